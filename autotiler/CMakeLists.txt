@@ -1,0 +1,14 @@
+# autotiler/: the compiler. One library per layer of the flow, the CLI on top.
+#   ir/      graph IR (graph.h, ops.def)
+#   front/   graph-file parser, verifier, shape inference, diagnostics
+#   ref/     reference executor (fixed point, both modes; float reference)
+#   tiling/  tiling search and cost model
+#   memory/  L2/L3 planning
+#   codegen/ C emission
+#   explore/ design-space exploration
+#   cli/     the autotiler command
+foreach(d ir ref front tiling memory codegen explore app cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
+    add_subdirectory(${d})
+  endif()
+endforeach()

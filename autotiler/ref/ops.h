@@ -1,0 +1,56 @@
+// Reference fixed-point ops: the exact arithmetic every kernel, tiling and generated network
+// is checked against, bit for bit. Whole tensors, channel-major int16, no tiling, no tricks.
+//
+// per_input_channel (GAP8 Fixed16 kernels, see docs/arithmetic.md):
+//   out = bias; for each input channel ci in order:
+//     out = sat16(((int32)out << N) + dot_ci + (1 << (N-1))) >> N)
+// int32:
+//   acc = ((int32)bias << N) + sum over all ci and taps; out = sat16((acc + (1 << (N-1))) >> N)
+// (for N = 0 the rounding term is 0). Padding is symmetric zero padding of pad pixels.
+// Every sum is a wrapping two's-complement 32-bit sum, as on the core (a dot product over a
+// 5x5 window can exceed 2^31); shifts are arithmetic.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "ir/graph.h"
+
+namespace at::ref {
+
+int16_t sat16(int32_t v);
+// (v + (1 << (n-1))) >> n with an arithmetic shift, 0 rounding term for n == 0.
+int32_t round_shift(int32_t v, int n);  // wrapping add of the rounding term
+
+struct ConvParams {
+  int k = 1, stride = 1, pad = 0;
+  int shift = 0;
+  Mode mode = Mode::kPerInputChannel;
+};
+Shape conv_out_shape(const Shape& in, int cout, int k, int stride, int pad);
+
+// Convolution with its bias as initial value (set_bias + conv). bias may be null (zero).
+// weights: [cout][cin][k][k].
+std::vector<int16_t> conv(const std::vector<int16_t>& in, const Shape& in_shape,
+                          const int16_t* weights, const int16_t* bias, int cout,
+                          const ConvParams& p, Shape* out_shape);
+
+// Max pooling, window k, stride s, no padding; output H = (H - k) / s + 1.
+Shape pool_out_shape(const Shape& in, int k, int stride);
+std::vector<int16_t> max_pool(const std::vector<int16_t>& in, const Shape& in_shape, int k,
+                              int stride, Shape* out_shape);
+
+std::vector<int16_t> relu(const std::vector<int16_t>& in);
+// sat16(a + b) elementwise.
+std::vector<int16_t> add(const std::vector<int16_t>& a, const std::vector<int16_t>& b);
+
+// Fully connected: in flattened channel-major (c*H*W + y*W + x); weights [nout][nin].
+// acc = (bias << N) + sum(in * w) (wrapping 32-bit); out = sat16(round_shift(acc, N)).
+// Same in both modes.
+std::vector<int16_t> linear(const std::vector<int16_t>& in, const int16_t* weights,
+                            const int16_t* bias, int nout, int shift);
+
+// Per-layer checksum of the release: the sum of the tensor's values read as uint16.
+uint32_t checksum(const std::vector<int16_t>& t);
+
+}  // namespace at::ref

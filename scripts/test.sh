@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Sets up, builds and runs every test: the main configuration (host + GAP8 guest, emulator
+# tests included), the AddressSanitizer/UndefinedBehaviorSanitizer configuration of the host
+# code, and a short bounded run of each fuzz target.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+
+echo "== build (release, host + GAP8 guest)"
+scripts/build.sh build
+echo "== tests (release)"
+ctest --test-dir build --output-on-failure -j "$(nproc)"
+
+echo "== build (ASan + UBSan, host code)"
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAT_SANITIZE=ON -DAT_GUEST=OFF
+echo "== tests (ASan + UBSan)"
+ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE slow
+
+echo "== fuzz (bounded)"
+scripts/build.sh build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DAT_FUZZ=ON -DAT_GUEST=OFF
+scripts/fuzz.sh build-fuzz "${AT_FUZZ_SECONDS:-30}"

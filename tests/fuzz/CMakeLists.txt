@@ -1,0 +1,16 @@
+# libFuzzer targets, built with -DAT_FUZZ=ON and clang; scripts/fuzz.sh runs each one for a
+# bounded time on its seeds in seeds/<name>/. One fragment per component adds its targets.
+if(NOT AT_FUZZ)
+  return()
+endif()
+function(at_add_fuzzer name)
+  add_executable(fuzz_${name} ${ARGN})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  at_warnings(fuzz_${name})
+endfunction()
+file(GLOB fragments ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+list(SORT fragments)
+foreach(f ${fragments})
+  include(${f})
+endforeach()
