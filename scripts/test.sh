@@ -17,6 +17,9 @@ echo "== tests (ASan + UBSan)"
 ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE slow
 
 echo "== fuzz (bounded)"
-scripts/build.sh build-fuzz -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DAT_FUZZ=ON -DAT_GUEST=OFF
+cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+  -DCMAKE_CXX_COMPILER=clang++ -DAT_FUZZ=ON -DAT_GUEST=OFF >/dev/null
+# Only the fuzz targets (and what they link): the rest is covered by the builds above.
+mapfile -t fuzzers < <(ninja -C build-fuzz -t targets all | grep -o '^fuzz_[A-Za-z0-9_]*' | sort -u)
+if ((${#fuzzers[@]})); then cmake --build build-fuzz -j "$(nproc)" --target "${fuzzers[@]}"; fi
 scripts/fuzz.sh build-fuzz "${AT_FUZZ_SECONDS:-30}"
