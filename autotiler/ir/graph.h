@@ -67,6 +67,8 @@ struct ParamSource {
   uint32_t seed = 0;   // kSynthetic: deterministic generator seed
   int lo = -256;       // kSynthetic: inclusive value range
   int hi = 255;
+  bool has_sum = false;  // the graph gives the expected checksum (sum of uint16 words)
+  uint32_t sum = 0;
   Loc loc;
 };
 

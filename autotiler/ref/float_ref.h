@@ -1,0 +1,27 @@
+// The float reference: the same graph in float (Eigen), without rounding or saturation, to
+// measure the quantisation error of the fixed-point result layer by layer.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ir/graph.h"
+#include "ref/executor.h"
+#include "ref/weights.h"
+
+namespace at::ref {
+
+// Real values of each node's output, node order. Input and parameters are read as
+// value / 2^frac.
+bool run_float(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
+               std::vector<std::vector<float>>* outputs, std::string* err);
+
+struct LayerError {
+  double max_abs = 0, rms = 0;          // real values
+  double max_abs_lsb = 0, rms_lsb = 0;  // in units of the output's LSB (2^-frac)
+};
+// Fixed (fx.outputs) vs float, per node.
+std::vector<LayerError> quantisation_error(const Graph& g, const RefResult& fx,
+                                           const std::vector<std::vector<float>>& fl);
+
+}  // namespace at::ref

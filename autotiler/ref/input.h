@@ -1,0 +1,22 @@
+// The network input: a camera frame (PGM) cropped as the graph says, or a raw int16 tensor.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ir/graph.h"
+
+namespace at::ref {
+
+// A PGM (P5, 8-bit; cropped as the graph's input says) or a raw little-endian int16 tensor
+// file of exactly the input tensor's size.
+bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* input,
+                std::string* err);
+
+// Deterministic synthetic input (for tests and for runs without --input): pixels 0..255
+// when the graph reads a camera frame, otherwise values in [-2^frac, 2^frac - 1] (clamped
+// to int16), from the same generator as synthetic parameters.
+std::vector<int16_t> synthetic_input(const Graph& g, uint32_t seed);
+
+}  // namespace at::ref
