@@ -1,3 +1,8 @@
 add_library(at_ref_ops ops.cc)
 target_link_libraries(at_ref_ops PUBLIC at_ir)
 at_warnings(at_ref_ops)
+
+# at_ref: the graph-level reference (executor, weights, inputs, float reference).
+add_library(at_ref executor.cc weights.cc input.cc float_ref.cc)
+target_link_libraries(at_ref PUBLIC at_ir at_ref_ops PRIVATE Eigen3::Eigen)
+at_warnings(at_ref)

@@ -1,0 +1,535 @@
+#include "front/parse.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "front/diag.h"
+#include "front/source_map.h"
+#include "front/verify.h"
+
+namespace at {
+namespace {
+
+using front::NodeSource;
+using front::SourceMap;
+
+// Larger files are not graphs a person wrote; the limit also bounds the parser's work.
+constexpr size_t kMaxTextBytes = 4 << 20;
+// yaml-cpp recurses once per nesting level; deeper flow nesting could exhaust the stack.
+constexpr int kMaxNesting = 64;
+
+// An approximate nesting depth of flow collections and block sequences started on one line
+// ("- - -"), ignoring quoted text and comments. Only used to refuse pathological input.
+bool nesting_ok(const std::string& text, int* line_out) {
+  int depth = 0, line = 0;
+  char quote = 0;
+  bool comment = false, line_start = true;
+  int dashes = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      comment = false;
+      line_start = true;
+      dashes = 0;
+      if (quote == '\'') continue;
+      continue;
+    }
+    if (comment) continue;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (line_start && (c == ' ' || c == '\t')) continue;
+    if (line_start && c == '-' && i + 1 < text.size() && (text[i + 1] == ' ')) {
+      if (++dashes > kMaxNesting) break;
+      continue;
+    }
+    line_start = false;
+    if (c == '#')
+      comment = true;
+    else if (c == '"' || c == '\'')
+      quote = c;
+    else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) break;
+    } else if (c == ']' || c == '}') {
+      if (depth > 0) --depth;
+    }
+  }
+  *line_out = line;
+  return depth <= kMaxNesting && dashes <= kMaxNesting;
+}
+
+// Reads the YAML tree into the IR, checking keys and types; positions come from marks.
+class Reader {
+ public:
+  Reader(Diag* d) : d_(d) {}
+
+  Loc loc(const YAML::Mark& m) const { return d_->loc(m.line, m.column); }
+  Loc loc(const YAML::Node& n) const { return loc(n.Mark()); }
+  bool fail(const YAML::Mark& m, const std::string& msg) { return d_->error(loc(m), msg); }
+
+  // A map's entries, checked against the allowed keys (no unknown, no duplicate keys).
+  struct Entry {
+    std::string key;
+    YAML::Node key_node, value;
+  };
+  struct Map {
+    YAML::Mark mark;
+    std::string what;
+    std::vector<Entry> entries;
+    const Entry* find(const std::string& k) const {
+      for (const Entry& e : entries)
+        if (e.key == k) return &e;
+      return nullptr;
+    }
+  };
+
+  bool map(const YAML::Node& n, const YAML::Mark& where, const std::string& what,
+           const std::vector<const char*>& allowed, Map* out) {
+    if (!n.IsMap()) return fail(mark_or(n, where), what + " must be a map" + got(n));
+    out->mark = mark_or(n, where);
+    out->what = what;
+    out->entries.clear();
+    for (const auto& kv : n) {
+      const YAML::Node k = kv.first;
+      if (!k.IsScalar()) return fail(k.Mark(), "keys of " + what + " must be plain names");
+      const std::string key = k.Scalar();
+      bool known = false;
+      for (const char* a : allowed) known = known || key == a;
+      if (!known) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        return fail(k.Mark(), "unknown key '" + key + "' in " + what + " (expected " + list + ")");
+      }
+      if (out->find(key)) return fail(k.Mark(), "duplicate key '" + key + "' in " + what);
+      out->entries.push_back(Entry{key, k, kv.second});
+    }
+    return true;
+  }
+
+  bool require(const Map& m, const char* key, const Entry** e) {
+    *e = m.find(key);
+    if (!*e) return fail(m.mark, m.what + " is missing key '" + key + "'");
+    return true;
+  }
+
+  bool str(const Entry& e, std::string* out) {
+    if (!e.value.IsScalar() || e.value.Scalar().empty())
+      return fail(mark_or(e.value, e.key_node.Mark()),
+                  "'" + e.key + "' must be a name" + got(e.value));
+    *out = e.value.Scalar();
+    return true;
+  }
+
+  bool integer(const YAML::Node& v, const YAML::Mark& where, const std::string& what, int64_t lo,
+               int64_t hi, int64_t* out) {
+    if (!v.IsScalar()) return fail(mark_or(v, where), what + " must be an integer" + got(v));
+    const std::string& s = v.Scalar();
+    const char* p = s.c_str();
+    char* end = nullptr;
+    errno = 0;
+    const long long x = std::strtoll(p, &end, 10);
+    const bool digits = !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) ||
+                                       ((s[0] == '-' || s[0] == '+') && s.size() > 1 &&
+                                        std::isdigit(static_cast<unsigned char>(s[1]))));
+    if (!digits || *end != '\0')
+      return fail(v.Mark(), what + " must be an integer, got '" + s + "'");
+    if (errno == ERANGE || x < lo || x > hi)
+      return fail(v.Mark(), what + " must be in " + std::to_string(lo) + ".." + std::to_string(hi) +
+                                ", got " + s);
+    *out = x;
+    return true;
+  }
+  bool integer(const Entry& e, int64_t lo, int64_t hi, int64_t* out) {
+    return integer(e.value, e.key_node.Mark(), "'" + e.key + "'", lo, hi, out);
+  }
+  bool int32(const Entry& e, int lo, int hi, int* out) {
+    int64_t x = 0;
+    if (!integer(e, lo, hi, &x)) return false;
+    *out = int(x);
+    return true;
+  }
+
+  bool seq(const Entry& e, const char* what_items) {
+    if (!e.value.IsSequence())
+      return fail(mark_or(e.value, e.key_node.Mark()),
+                  "'" + e.key + "' must be a sequence of " + what_items + got(e.value));
+    return true;
+  }
+
+  // The node's mark, or where's when the node has none (an empty value has no position).
+  static YAML::Mark mark_or(const YAML::Node& n, const YAML::Mark& where) {
+    const YAML::Mark m = n.Mark();
+    return m.line < 0 ? where : m;
+  }
+  static std::string got(const YAML::Node& n) {
+    switch (n.Type()) {
+      case YAML::NodeType::Null:
+      case YAML::NodeType::Undefined:
+        return ", got nothing";
+      case YAML::NodeType::Scalar:
+        return ", got '" + n.Scalar() + "'";
+      case YAML::NodeType::Sequence:
+        return ", got a sequence";
+      case YAML::NodeType::Map:
+        return ", got a map";
+    }
+    return "";
+  }
+
+  Diag* d_;
+};
+
+constexpr int kMaxDim = INT32_MAX;
+
+bool read_param(Reader& r, const Reader::Entry& e, Param* p, Loc* frac_loc) {
+  Reader::Map m;
+  if (!r.map(e.value, e.key_node.Mark(), "'" + e.key + "'", {"file", "synthetic", "frac", "sum"},
+             &m))
+    return false;
+  p->src.loc = r.loc(m.mark);
+  const Reader::Entry* f = nullptr;
+  if (!r.require(m, "frac", &f) || !r.int32(*f, 0, 15, &p->frac)) return false;
+  *frac_loc = r.loc(f->value);
+  const Reader::Entry* file = m.find("file");
+  const Reader::Entry* syn = m.find("synthetic");
+  if (file && syn)
+    return r.fail(syn->key_node.Mark(), "'" + e.key + "' takes either 'file' or 'synthetic'");
+  if (!file && !syn) return r.fail(m.mark, "'" + e.key + "' needs 'file' or 'synthetic'");
+  if (file) {
+    p->src.kind = ParamSource::Kind::kFile;
+    if (!r.str(*file, &p->src.file)) return false;
+    p->src.loc = r.loc(file->value);
+  } else {
+    p->src.kind = ParamSource::Kind::kSynthetic;
+    Reader::Map sm;
+    if (!r.map(syn->value, syn->key_node.Mark(), "'synthetic'", {"seed", "range"}, &sm))
+      return false;
+    p->src.loc = r.loc(sm.mark);
+    const Reader::Entry* seed = nullptr;
+    int64_t s = 0;
+    if (!r.require(sm, "seed", &seed) || !r.integer(*seed, 0, UINT32_MAX, &s)) return false;
+    p->src.seed = uint32_t(s);
+    if (const Reader::Entry* range = sm.find("range")) {
+      if (!range->value.IsSequence() || range->value.size() != 2)
+        return r.fail(Reader::mark_or(range->value, range->key_node.Mark()),
+                      "'range' must be a sequence [lo, hi]" + Reader::got(range->value));
+      int64_t lo = 0, hi = 0;
+      if (!r.integer(range->value[0], range->key_node.Mark(), "range lo", INT16_MIN, INT16_MAX,
+                     &lo) ||
+          !r.integer(range->value[1], range->key_node.Mark(), "range hi", INT16_MIN, INT16_MAX,
+                     &hi))
+        return false;
+      if (lo > hi)
+        return r.fail(range->value.Mark(),
+                      "range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] is empty");
+      p->src.lo = int(lo);
+      p->src.hi = int(hi);
+    }
+  }
+  if (const Reader::Entry* sum = m.find("sum")) {
+    int64_t s = 0;
+    if (!r.integer(*sum, 0, UINT32_MAX, &s)) return false;
+    p->src.has_sum = true;
+    p->src.sum = uint32_t(s);
+  }
+  return true;
+}
+
+// One op item: a bare name (`relu`) or a one-key map (`conv: {k: 3, out: 32}`).
+bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource* ns) {
+  Op op;
+  op.stage = stage;
+  op.loc = r.loc(item);
+  std::string name;
+  YAML::Node params;
+  YAML::Mark name_mark = item.Mark();
+  if (item.IsScalar()) {
+    name = item.Scalar();
+  } else if (item.IsMap() && item.size() == 1) {
+    const auto kv = *item.begin();
+    const YAML::Node key = kv.first;
+    name_mark = key.Mark();
+    if (!key.IsScalar())
+      return r.fail(name_mark, "an op is a name or a map with one key, the op's name");
+    name = key.Scalar();
+    params = kv.second;
+  } else {
+    return r.fail(item.Mark(),
+                  "an op is a name or a map with one key, the op's name" + Reader::got(item));
+  }
+  const std::optional<OpKind> kind = op_from_string(name);
+  if (!kind) {
+    return r.fail(name_mark, "unknown op '" + name +
+                                 "' (expected set_bias, conv, max_pool, relu, add, linear)");
+  }
+  op.kind = *kind;
+  std::vector<const char*> keys;
+  if (op.kind == OpKind::kConv) keys = {"k", "stride", "pad", "out"};
+  if (op.kind == OpKind::kMaxPool) keys = {"k", "stride"};
+  if (op.kind == OpKind::kLinear) keys = {"out"};
+  if (keys.empty()) {
+    if (params && !params.IsNull())
+      return r.fail(Reader::mark_or(params, name_mark), "op '" + name + "' takes no parameters");
+    n->ops.push_back(op);
+    return true;
+  }
+  if (!params || params.IsNull())
+    return r.fail(name_mark, "op '" + name + "' needs parameters (" +
+                                 std::string(op.kind == OpKind::kLinear ? "out" : "k, ...") + ")");
+  Reader::Map m;
+  if (!r.map(params, name_mark, "'" + name + "'", keys, &m)) return false;
+  const Reader::Entry* e = nullptr;
+  if (op.kind != OpKind::kLinear) {
+    if (!r.require(m, "k", &e) || !r.int32(*e, 1, kMaxDim, &op.k)) return false;
+    op.stride = op.kind == OpKind::kMaxPool ? op.k : 1;
+    if ((e = m.find("stride"))) {
+      int64_t s = 0;
+      if (!r.integer(*e, INT32_MIN, kMaxDim, &s)) return false;
+      if (s < 1)
+        return r.fail(e->value.Mark(), "stride must be at least 1, got " + e->value.Scalar());
+      op.stride = int(s);
+    }
+  }
+  if (op.kind == OpKind::kConv) {
+    if ((e = m.find("pad"))) {
+      if (!r.int32(*e, 0, kMaxDim, &op.pad)) return false;
+      if (op.pad >= op.k)
+        return r.fail(e->value.Mark(), "padding " + std::to_string(op.pad) +
+                                           " must be smaller than the kernel size " +
+                                           std::to_string(op.k));
+    }
+  }
+  if (op.kind == OpKind::kConv || op.kind == OpKind::kLinear) {
+    if (!r.require(m, "out", &e) || !r.int32(*e, 1, kMaxDim, &ns->cout)) return false;
+  }
+  n->ops.push_back(op);
+  return true;
+}
+
+bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode graph_mode) {
+  Reader::Map m;
+  if (!r.map(
+          y, y.Mark(), "a node",
+          {"name", "inputs", "output", "prologue", "body", "epilogue", "weights", "bias", "mode"},
+          &m))
+    return false;
+  n->loc = r.loc(m.mark);
+  const Reader::Entry* e = nullptr;
+  if (!r.require(m, "name", &e) || !r.str(*e, &n->name)) return false;
+  n->loc = r.loc(e->value);
+  m.what = "node '" + n->name + "'";
+  if (!r.require(m, "inputs", &e) || !r.seq(*e, "tensor names")) return false;
+  if (e->value.size() == 0) return r.fail(e->value.Mark(), "'inputs' must not be empty");
+  for (const YAML::Node& in : e->value) {
+    if (!in.IsScalar() || in.Scalar().empty())
+      return r.fail(Reader::mark_or(in, e->value.Mark()),
+                    "an input must be a tensor name" + Reader::got(in));
+    n->inputs.push_back(in.Scalar());
+    ns->input_locs.push_back(r.loc(in));
+  }
+  if (!r.require(m, "output", &e)) return false;
+  if (e->value.IsScalar()) {
+    if (!r.str(*e, &n->output)) return false;
+    ns->output_loc = r.loc(e->value);
+  } else {
+    Reader::Map om;
+    if (!r.map(e->value, e->key_node.Mark(), "'output'", {"name", "frac"}, &om)) return false;
+    const Reader::Entry* oe = nullptr;
+    if (!r.require(om, "name", &oe) || !r.str(*oe, &n->output)) return false;
+    ns->output_loc = r.loc(oe->value);
+    if ((oe = om.find("frac"))) {
+      if (!r.int32(*oe, 0, 15, &ns->output_frac)) return false;
+      ns->output_frac_given = true;
+      ns->output_frac_loc = r.loc(oe->value);
+    }
+  }
+  const char* stage_keys[] = {"prologue", "body", "epilogue"};
+  const Stage stages[] = {Stage::kPrologue, Stage::kBody, Stage::kEpilogue};
+  for (int s = 0; s < 3; ++s) {
+    e = m.find(stage_keys[s]);
+    if (!e) {
+      if (s == 1) return r.require(m, "body", &e);
+      continue;
+    }
+    if (!r.seq(*e, "ops")) return false;
+    if (s == 1) ns->body_loc = r.loc(e->key_node);
+    for (const YAML::Node& item : e->value)
+      if (!read_op(r, item, stages[s], n, ns)) return false;
+  }
+  if ((e = m.find("weights"))) {
+    n->weights.emplace();
+    if (!read_param(r, *e, &*n->weights, &ns->weights_frac_loc)) return false;
+  }
+  if ((e = m.find("bias"))) {
+    n->bias.emplace();
+    if (!read_param(r, *e, &*n->bias, &ns->bias_frac_loc)) return false;
+  }
+  n->mode = graph_mode;
+  if ((e = m.find("mode"))) {
+    std::string s;
+    if (!r.str(*e, &s)) return false;
+    const std::optional<Mode> md = mode_from_string(s);
+    if (!md)
+      return r.fail(e->value.Mark(),
+                    "unknown mode '" + s + "' (expected per_input_channel or int32)");
+    n->mode = *md;
+  }
+  return true;
+}
+
+bool read_input(Reader& r, const Reader::Entry& e, Graph* g) {
+  Reader::Map m;
+  if (!r.map(e.value, e.key_node.Mark(), "'input'", {"name", "shape", "frac", "frame"}, &m))
+    return false;
+  Tensor t;
+  t.loc = r.loc(m.mark);
+  const Reader::Entry* x = nullptr;
+  if (!r.require(m, "name", &x) || !r.str(*x, &t.name)) return false;
+  t.loc = r.loc(x->value);
+  if (!r.require(m, "shape", &x)) return false;
+  if (!x->value.IsSequence() || x->value.size() != 3)
+    return r.fail(Reader::mark_or(x->value, x->key_node.Mark()),
+                  "'shape' must be a sequence [C, H, W]" + Reader::got(x->value));
+  int64_t dims[3];
+  const char* dn[] = {"C", "H", "W"};
+  for (int i = 0; i < 3; ++i)
+    if (!r.integer(x->value[size_t(i)], x->key_node.Mark(), std::string("shape ") + dn[i], 1,
+                   kMaxDim, &dims[i]))
+      return false;
+  t.shape = Shape{int(dims[0]), int(dims[1]), int(dims[2])};
+  if (!r.require(m, "frac", &x) || !r.int32(*x, 0, 15, &t.frac)) return false;
+  g->input.tensor = t.name;
+  if ((x = m.find("frame"))) {
+    Reader::Map fm;
+    if (!r.map(x->value, x->key_node.Mark(), "'frame'", {"width", "height", "x", "y"}, &fm))
+      return false;
+    const Reader::Entry* f = nullptr;
+    if (!r.require(fm, "width", &f) || !r.int32(*f, 1, kMaxDim, &g->input.frame_w)) return false;
+    if (!r.require(fm, "height", &f) || !r.int32(*f, 1, kMaxDim, &g->input.frame_h)) return false;
+    if ((f = fm.find("x")) && !r.int32(*f, 0, kMaxDim, &g->input.crop_x)) return false;
+    if ((f = fm.find("y")) && !r.int32(*f, 0, kMaxDim, &g->input.crop_y)) return false;
+    if (t.shape.c != 1)
+      return r.fail(fm.mark, "a camera frame is grey: the input needs 1 channel, not " +
+                                 std::to_string(t.shape.c));
+    if (int64_t(g->input.crop_x) + t.shape.w > g->input.frame_w ||
+        int64_t(g->input.crop_y) + t.shape.h > g->input.frame_h)
+      return r.fail(fm.mark, "the crop " + std::to_string(t.shape.w) + "x" +
+                                 std::to_string(t.shape.h) + " at (" +
+                                 std::to_string(g->input.crop_x) + ", " +
+                                 std::to_string(g->input.crop_y) + ") does not fit in the " +
+                                 std::to_string(g->input.frame_w) + "x" +
+                                 std::to_string(g->input.frame_h) + " frame");
+  }
+  g->tensors.push_back(t);
+  return true;
+}
+
+bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
+  Reader::Map m;
+  if (!r.map(root, root.Mark(), "the graph", {"name", "mode", "input", "nodes", "outputs"}, &m))
+    return false;
+  const Reader::Entry* e = nullptr;
+  if (!r.require(m, "name", &e) || !r.str(*e, &g->name)) return false;
+  Mode mode = Mode::kPerInputChannel;
+  if ((e = m.find("mode"))) {
+    std::string s;
+    if (!r.str(*e, &s)) return false;
+    const std::optional<Mode> md = mode_from_string(s);
+    if (!md)
+      return r.fail(e->value.Mark(),
+                    "unknown mode '" + s + "' (expected per_input_channel or int32)");
+    mode = *md;
+  }
+  if (!r.require(m, "input", &e) || !read_input(r, *e, g)) return false;
+  if (!r.require(m, "nodes", &e) || !r.seq(*e, "nodes")) return false;
+  src->nodes_loc = r.loc(e->key_node);
+  if (e->value.size() == 0) return r.fail(e->key_node.Mark(), "'nodes' must not be empty");
+  for (const YAML::Node& y : e->value) {
+    g->nodes.emplace_back();
+    src->nodes.emplace_back();
+    if (!read_node(r, y, &g->nodes.back(), &src->nodes.back(), mode)) return false;
+  }
+  if ((e = m.find("outputs"))) {
+    if (!r.seq(*e, "tensor names")) return false;
+    src->outputs_given = true;
+    for (const YAML::Node& o : e->value) {
+      if (!o.IsScalar() || o.Scalar().empty())
+        return r.fail(Reader::mark_or(o, e->value.Mark()),
+                      "an output must be a tensor name" + Reader::got(o));
+      g->outputs.push_back(o.Scalar());
+      src->output_locs.push_back(r.loc(o));
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+bool parse_graph_text(const std::string& text, const std::string& file_name, Graph* g,
+                      std::string* err) {
+  Diag d(file_name, text);
+  *g = Graph{};
+  g->file = file_name;
+  if (text.size() > kMaxTextBytes) {
+    d.error(d.loc(-1, -1), "the file is larger than " + std::to_string(kMaxTextBytes) + " bytes");
+    *err = d.str();
+    return false;
+  }
+  if (text.find('\0') != std::string::npos) {
+    d.error(d.loc(-1, -1), "the file contains a NUL byte: not a text file");
+    *err = d.str();
+    return false;
+  }
+  int deep_line = 0;
+  if (!nesting_ok(text, &deep_line)) {
+    d.error(d.loc(deep_line, 0), "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+    *err = d.str();
+    return false;
+  }
+  SourceMap src;
+  bool ok = false;
+  try {
+    const YAML::Node root = YAML::Load(text);
+    Reader r(&d);
+    ok = read_graph(r, root, g, &src) && front::verify_graph(g, src, &d);
+  } catch (const YAML::Exception& ex) {
+    // yaml-cpp's messages are fine; its mark points at the offending token.
+    d.error(d.loc(ex.mark.line, ex.mark.column), ex.msg);
+    ok = false;
+  } catch (const std::exception& ex) {
+    d.error(d.loc(-1, -1), std::string("cannot read the graph: ") + ex.what());
+    ok = false;
+  }
+  if (!ok) {
+    *err = d.str();
+    if (err->empty()) *err = file_name + ": error: invalid graph\n";
+  }
+  return ok;
+}
+
+bool parse_graph_file(const std::string& path, Graph* g, std::string* err) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    *err = path + ": error: cannot open the graph file\n";
+    return false;
+  }
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return parse_graph_text(ss.str(), path, g, err);
+}
+
+Graph with_mode(const Graph& g, Mode m) {
+  Graph out = g;
+  for (Node& n : out.nodes)
+    if (n.has(OpKind::kConv) || n.has(OpKind::kLinear)) n.mode = m;
+  return out;
+}
+
+}  // namespace at

@@ -1,0 +1,38 @@
+#include "front/stats.h"
+
+namespace at {
+
+NodeStats node_stats(const Graph& g, const Node& n) {
+  NodeStats s;
+  if (!n.inputs.empty())
+    if (const Tensor* t = g.tensor(n.inputs[0])) s.in = t->shape;
+  if (const Tensor* t = g.tensor(n.output)) s.out = t->shape;
+  s.out_bytes = s.out.bytes();
+  if (n.weights) s.params += n.weights->count;
+  if (n.bias) s.params += n.bias->count;
+  s.weight_bytes = s.params * 2;
+  if (const Op* conv = n.find(OpKind::kConv)) {
+    // Per element of the conv's own output, before a pooling epilogue.
+    const int64_t oh = (int64_t(s.in.h) + 2 * conv->pad - conv->k) / conv->stride + 1;
+    const int64_t ow = (int64_t(s.in.w) + 2 * conv->pad - conv->k) / conv->stride + 1;
+    s.macs = int64_t(s.out.c) * oh * ow * s.in.c * conv->k * conv->k;
+  } else if (n.has(OpKind::kLinear)) {
+    s.macs = s.in.elems() * s.out.c;
+  }
+  return s;
+}
+
+GraphStats graph_stats(const Graph& g) {
+  GraphStats t;
+  for (const Node& n : g.nodes) {
+    const NodeStats s = node_stats(g, n);
+    t.macs += s.macs;
+    if (n.has(OpKind::kConv)) t.conv_macs += s.macs;
+    t.params += s.params;
+    t.weight_bytes += s.weight_bytes;
+    t.out_bytes += s.out_bytes;
+  }
+  return t;
+}
+
+}  // namespace at

@@ -1,0 +1,89 @@
+#include "ref/executor.h"
+
+#include "ref/ops.h"
+
+namespace at::ref {
+
+bool run_reference(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
+                   RefResult* r, std::string* err) {
+  const Tensor* in_t = g.tensor(g.input.tensor);
+  if (!in_t || int64_t(input.size()) != in_t->shape.elems()) {
+    *err = g.file + ": error: the input has " + std::to_string(input.size()) +
+           " values, the graph's input " + (in_t ? to_string(in_t->shape) : "?") + " needs " +
+           std::to_string(in_t ? in_t->shape.elems() : 0) + "\n";
+    return false;
+  }
+  if (w.nodes.size() != g.nodes.size()) {
+    *err = g.file + ": error: the weight set does not belong to this graph\n";
+    return false;
+  }
+  r->outputs.assign(g.nodes.size(), {});
+  r->checksums.assign(g.nodes.size(), 0);
+  // The value of a tensor: the input or an earlier node's output.
+  auto value = [&](const std::string& name, Shape* s) -> const std::vector<int16_t>* {
+    const Tensor* t = g.tensor(name);
+    if (!t) return nullptr;
+    *s = t->shape;
+    const int p = g.producer(name);
+    return p < 0 ? &input : &r->outputs[size_t(p)];
+  };
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const Node& n = g.nodes[i];
+    const NodeParams& np = w.nodes[i];
+    Shape s;
+    const std::vector<int16_t>* in = value(n.inputs.at(0), &s);
+    if (!in) {
+      *err = g.file + ": error: node '" + n.name + "' reads an unknown tensor\n";
+      return false;
+    }
+    const int64_t wneed = n.weights ? n.weights->count : 0;
+    const int64_t bneed = n.bias ? n.bias->count : 0;
+    if (int64_t(np.weights.size()) != wneed || int64_t(np.bias.size()) != bneed) {
+      *err = g.file + ": error: node '" + n.name + "' has " + std::to_string(np.weights.size()) +
+             " weights and " + std::to_string(np.bias.size()) + " biases, the graph needs " +
+             std::to_string(wneed) + " and " + std::to_string(bneed) + "\n";
+      return false;
+    }
+    const int cout = g.tensor(n.output)->shape.c;
+    std::vector<int16_t> cur = *in;
+    for (const Op& op : n.ops) {
+      switch (op.kind) {
+        case OpKind::kSetBias:
+          break;  // the conv starts from the bias (ops.h)
+        case OpKind::kConv: {
+          ConvParams p;
+          p.k = op.k;
+          p.stride = op.stride;
+          p.pad = op.pad;
+          p.shift = n.shift;
+          p.mode = n.mode;
+          const int16_t* bias = n.has(OpKind::kSetBias) ? np.bias.data() : nullptr;
+          cur = conv(cur, s, np.weights.data(), bias, cout, p, &s);
+          break;
+        }
+        case OpKind::kMaxPool:
+          cur = max_pool(cur, s, op.k, op.stride, &s);
+          break;
+        case OpKind::kRelu:
+          cur = relu(cur);
+          break;
+        case OpKind::kAdd: {
+          Shape s2;
+          const std::vector<int16_t>* b = value(n.inputs.at(1), &s2);
+          cur = add(cur, *b);
+          break;
+        }
+        case OpKind::kLinear:
+          cur = linear(cur, np.weights.data(), np.bias.empty() ? nullptr : np.bias.data(), cout,
+                       n.shift);
+          s = Shape{cout, 1, 1};
+          break;
+      }
+    }
+    r->checksums[i] = checksum(cur);
+    r->outputs[i] = std::move(cur);
+  }
+  return true;
+}
+
+}  // namespace at::ref

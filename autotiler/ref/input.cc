@@ -1,0 +1,110 @@
+#include "ref/input.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+#include "ref/weights.h"
+
+namespace at::ref {
+namespace {
+
+// Netpbm header field: skips whitespace and '#' comments, reads a decimal number.
+bool pgm_number(const std::vector<uint8_t>& b, size_t* pos, int64_t* v) {
+  size_t p = *pos;
+  for (;;) {
+    while (p < b.size() && std::isspace(b[p])) ++p;
+    if (p < b.size() && b[p] == '#') {
+      while (p < b.size() && b[p] != '\n') ++p;
+      continue;
+    }
+    break;
+  }
+  if (p >= b.size() || !std::isdigit(b[p])) return false;
+  int64_t x = 0;
+  while (p < b.size() && std::isdigit(b[p]) && x < (int64_t(1) << 40)) x = x * 10 + (b[p++] - '0');
+  *v = x;
+  *pos = p;
+  return true;
+}
+
+bool load_pgm(const Graph& g, const Tensor& t, const std::string& path,
+              const std::vector<uint8_t>& b, std::vector<int16_t>* out, std::string* err) {
+  size_t pos = 2;
+  int64_t w = 0, h = 0, maxval = 0;
+  if (!pgm_number(b, &pos, &w) || !pgm_number(b, &pos, &h) || !pgm_number(b, &pos, &maxval) ||
+      pos >= b.size() || !std::isspace(b[pos])) {
+    *err = path + ": error: malformed PGM header\n";
+    return false;
+  }
+  ++pos;  // the single whitespace byte before the raster
+  if (maxval < 1 || maxval > 255) {
+    *err = path + ": error: PGM maxval " + std::to_string(maxval) + ": only 8-bit PGM is read\n";
+    return false;
+  }
+  const int fw = g.input.frame_w ? g.input.frame_w : t.shape.w;
+  const int fh = g.input.frame_w ? g.input.frame_h : t.shape.h;
+  if (w != fw || h != fh || t.shape.c != 1) {
+    *err = path + ": error: the frame is " + std::to_string(w) + "x" + std::to_string(h) +
+           ", the graph's input expects " +
+           (t.shape.c != 1 ? "a " + to_string(t.shape) + " tensor, not a grey image"
+                           : std::to_string(fw) + "x" + std::to_string(fh)) +
+           "\n";
+    return false;
+  }
+  if (int64_t(b.size() - pos) < w * h) {
+    *err = path + ": error: the PGM raster has " + std::to_string(b.size() - pos) +
+           " bytes, expected " + std::to_string(w * h) + "\n";
+    return false;
+  }
+  out->resize(size_t(t.shape.elems()));
+  const int cx = g.input.frame_w ? g.input.crop_x : 0, cy = g.input.frame_w ? g.input.crop_y : 0;
+  for (int y = 0; y < t.shape.h; ++y)
+    for (int x = 0; x < t.shape.w; ++x)
+      (*out)[size_t(int64_t(y) * t.shape.w + x)] =
+          int16_t(b[pos + size_t((int64_t(y) + cy) * w + x + cx)]);
+  return true;
+}
+
+}  // namespace
+
+bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* input,
+                std::string* err) {
+  const Tensor* t = g.tensor(g.input.tensor);
+  if (!t) {
+    *err = g.file + ": error: the graph has no input tensor\n";
+    return false;
+  }
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    *err = path + ": error: cannot open the input file\n";
+    return false;
+  }
+  std::vector<uint8_t> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (b.size() >= 3 && b[0] == 'P' && b[1] == '5' && std::isspace(b[2]))
+    return load_pgm(g, *t, path, b, input, err);
+  if (g.input.frame_w) {
+    *err = path + ": error: the graph reads a camera frame: expected a P5 PGM file\n";
+    return false;
+  }
+  if (int64_t(b.size()) != t->shape.bytes()) {
+    *err = path + ": error: expected " + std::to_string(t->shape.bytes()) + " bytes (" +
+           to_string(t->shape) + " int16), the file has " + std::to_string(b.size()) + "\n";
+    return false;
+  }
+  input->resize(size_t(t->shape.elems()));
+  for (size_t i = 0; i < input->size(); ++i)
+    (*input)[i] = int16_t(uint16_t(b[2 * i]) | uint16_t(uint16_t(b[2 * i + 1]) << 8));
+  return true;
+}
+
+std::vector<int16_t> synthetic_input(const Graph& g, uint32_t seed) {
+  const Tensor* t = g.tensor(g.input.tensor);
+  if (!t) return {};
+  if (g.input.frame_w) return synthetic_values(seed, 0, 255, t->shape.elems());
+  const int lo = std::max(-32768, -(1 << t->frac));
+  const int hi = std::min(32767, (1 << t->frac) - 1);
+  return synthetic_values(seed, lo, hi, t->shape.elems());
+}
+
+}  // namespace at::ref

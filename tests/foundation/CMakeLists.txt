@@ -1,0 +1,18 @@
+# Foundation tests: front end (parser, verifier, bad-graph corpus), reference executor, the
+# DroNet reference run on the release data (skipped when ../shared is absent), the CLI.
+set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
+
+add_executable(test_foundation
+  parse_test.cc
+  bad_graphs_test.cc
+  stats_test.cc
+  ref_ops_test.cc
+  executor_test.cc
+  weights_input_test.cc
+  dronet_test.cc)
+target_link_libraries(test_foundation PRIVATE at_front at_ref GTest::gtest_main)
+target_compile_definitions(test_foundation PRIVATE
+  AT_GRAPHS_DIR="${CMAKE_SOURCE_DIR}/graphs"
+  AT_SHARED_DIR="${AT_SHARED_DIR}")
+at_warnings(test_foundation)
+gtest_discover_tests(test_foundation)
