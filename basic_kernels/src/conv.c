@@ -1,0 +1,128 @@
+/* Convolution KxK on one tile: argument checks, scratch sizing, work split, and the
+ * portable direct path (any k, stride, padding, shift). */
+#include <stddef.h>
+
+#include "bk_internal.h"
+
+int bk_conv_check(const bk_conv_args_t* a) {
+  if (!a || !a->in || !a->w || !a->out) return BK_ERR_NULL;
+  if (a->mode > BK_MODE_INT32 || a->scheme > BK_SCHEME_SPATIAL) return BK_ERR_PARAM;
+  if (a->k == 0 || a->stride == 0 || a->shift > 31) return BK_ERR_PARAM;
+  if (a->pad_top >= a->k || a->pad_bottom >= a->k || a->pad_left >= a->k || a->pad_right >= a->k)
+    return BK_ERR_PARAM;
+  if (a->nb_cores > RT_MAX_CORES) return BK_ERR_PARAM;
+  if (a->cin == 0 || a->cout == 0 || a->in_h == 0 || a->in_w == 0 || a->out_h == 0 || a->out_w == 0)
+    return BK_ERR_SHAPE;
+  uint32_t ph = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
+  uint32_t pw = (uint32_t)a->pad_left + a->in_w + a->pad_right;
+  if (ph < a->k || pw < a->k) return BK_ERR_SHAPE;
+  if (a->out_h > (ph - a->k) / a->stride + 1 || a->out_w > (pw - a->k) / a->stride + 1)
+    return BK_ERR_SHAPE;
+  if (a->pool_k > 0) {
+    if (a->pool_stride == 0) return BK_ERR_PARAM;
+    if (!a->first || !a->last) return BK_ERR_PARAM;
+    if (a->pool_k > a->out_h || a->pool_k > a->out_w) return BK_ERR_SHAPE;
+  }
+  if (a->mode == BK_MODE_INT32 && !(a->first && a->last) && !a->acc) return BK_ERR_NULL;
+  if (bk_conv_buffer_size(a) > 0 && !a->scratch) return BK_ERR_SCRATCH;
+  return BK_OK;
+}
+
+static uint32_t team_size(const bk_conv_args_t* a) {
+  return a->nb_cores ? a->nb_cores : RT_MAX_CORES;
+}
+
+uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
+  if (!a) return 0;
+  uint32_t bytes = 0;
+  /* Fused pooling: each core keeps the pool_k conv rows of one pooled row. */
+  if (a->pool_k > 0) bytes += team_size(a) * a->pool_k * a->out_w * (uint32_t)sizeof(int16_t);
+  return bytes;
+}
+
+/* One output row of one output channel, direct form. dst16 gets the int16 result (or the
+ * per_input_channel state when not last); dst32 the int32 partial sums (int32, not last). */
+static void conv_row_direct(const bk_conv_args_t* a, uint32_t co, uint32_t oy, int16_t* dst16,
+                            int32_t* dst32) {
+  const int k = a->k, n = a->shift;
+  const int32_t b = a->bias ? a->bias[co] : 0;
+  const int16_t* wco = a->w + (size_t)co * a->cin * k * k;
+  for (uint32_t ox = 0; ox < a->out_w; ++ox) {
+    int32_t s;
+    if (a->mode == BK_MODE_INT32)
+      s = a->first ? bk_wshl(b, n) : dst32[ox];
+    else
+      s = a->first ? b : dst16[ox];
+    const int iy0 = (int)(oy * a->stride) - a->pad_top;
+    const int ix0 = (int)(ox * a->stride) - a->pad_left;
+    for (uint32_t ci = 0; ci < a->cin; ++ci) {
+      const int16_t* wk = wco + (size_t)ci * k * k;
+      const int16_t* x = a->in + (size_t)ci * a->in_h * a->in_w;
+      int32_t dot = 0;
+      for (int ky = 0; ky < k; ++ky) {
+        const int iy = iy0 + ky;
+        if (iy < 0 || iy >= a->in_h) continue;
+        for (int kx = 0; kx < k; ++kx) {
+          const int ix = ix0 + kx;
+          if (ix < 0 || ix >= a->in_w) continue;
+          dot = bk_wadd(dot, (int32_t)x[iy * a->in_w + ix] * wk[ky * k + kx]);
+        }
+      }
+      if (a->mode == BK_MODE_INT32)
+        s = bk_wadd(s, dot);
+      else
+        s = bk_sat16(bk_round_shift(bk_wadd(bk_wshl(s, n), dot), n));
+    }
+    if (a->mode == BK_MODE_INT32) {
+      if (!a->last) {
+        dst32[ox] = s;
+        continue;
+      }
+      s = bk_sat16(bk_round_shift(s, n));
+    }
+    if (a->last && a->relu && s < 0) s = 0;
+    dst16[ox] = (int16_t)s;
+  }
+}
+
+/* Max over a pool_k x pool_k window of rows[] (pool_k rows of out_w values) into dst. */
+static void pool_rows(const int16_t* rows, uint32_t w, uint32_t pk, uint32_t ps, uint32_t pw,
+                      int16_t* dst) {
+  for (uint32_t px = 0; px < pw; ++px) {
+    int16_t m = INT16_MIN;
+    for (uint32_t j = 0; j < pk; ++j)
+      for (uint32_t i = 0; i < pk; ++i) {
+        int16_t v = rows[j * w + px * ps + i];
+        if (v > m) m = v;
+      }
+    dst[px] = m;
+  }
+}
+
+void bk_conv_q16(void* args) {
+  const bk_conv_args_t* a = (const bk_conv_args_t*)args;
+  const int id = rt_core_id();
+  const int nc = bk_team(a->nb_cores);
+  if (id >= nc) return;
+  const uint32_t pk = a->pool_k, ps = a->pool_stride;
+  const uint32_t rows = pk ? (a->out_h - pk) / ps + 1 : a->out_h;
+  const uint32_t pw = pk ? (a->out_w - pk) / ps + 1 : a->out_w;
+  uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = rows;
+  if (a->scheme == BK_SCHEME_FEATURE)
+    bk_split(a->cout, id, nc, &c_lo, &c_hi);
+  else
+    bk_split(rows, id, nc, &r_lo, &r_hi);
+  int16_t* buf = pk ? (int16_t*)a->scratch + (size_t)id * pk * a->out_w : NULL;
+  for (uint32_t co = c_lo; co < c_hi; ++co) {
+    for (uint32_t r = r_lo; r < r_hi; ++r) {
+      if (!pk) {
+        size_t off = ((size_t)co * a->out_h + r) * a->out_w;
+        conv_row_direct(a, co, r, a->out + off, a->acc ? a->acc + off : NULL);
+        continue;
+      }
+      for (uint32_t j = 0; j < pk; ++j)
+        conv_row_direct(a, co, r * ps + j, buf + j * a->out_w, NULL);
+      pool_rows(buf, a->out_w, pk, ps, pw, a->out + ((size_t)co * rows + r) * pw);
+    }
+  }
+}

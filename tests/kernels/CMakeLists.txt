@@ -1,0 +1,15 @@
+# Host tests of the basic kernels: every kernel against the reference ops, bit for bit.
+# They run the kernels on threads through the host runtime (rt_host); while that does not
+# exist, a test double of the cluster calls (rt_stub.cc) stands in.
+add_executable(bk_kernels_test conv_test.cc pool_test.cc eltwise_test.cc linear_test.cc
+                               harness.cc)
+target_include_directories(bk_kernels_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bk_kernels_test PRIVATE bk_host at_ref_ops GTest::gtest_main
+                                              Threads::Threads)
+if(TARGET rt_host)
+  target_link_libraries(bk_kernels_test PRIVATE rt_host)
+else()
+  target_sources(bk_kernels_test PRIVATE rt_stub.cc)
+endif()
+at_warnings(bk_kernels_test)
+gtest_discover_tests(bk_kernels_test DISCOVERY_TIMEOUT 30)
