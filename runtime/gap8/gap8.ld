@@ -5,7 +5,7 @@
  * TLS, BSS, the FC stack, then the L2 heap (rt_l2_alloc) up to the end of L2.
  * L1 (64 KB at 0x10000000): the cluster cores' stacks (core 0 first and larger, its
  * overflow runs off the bottom of L1), the runtime's L1 variables, then the L1 heap
- * (rt_l1_alloc) up to the end of L1.
+ * (rt_l1_alloc, RT_L1_HEAP_SIZE = 56256 bytes) up to the end of L1.
  * Stack sizes are defined here only; crt0.S and the emulator's stack guard read the
  * symbols.
  */
@@ -85,8 +85,13 @@ SECTIONS
     __rt_l1_bss_end = .;
   } > L1
 
-  __rt_l1_heap_start = ALIGN(__rt_l1_bss_end, 16);
+  /* A fixed reserve for the runtime's L1 variables keeps the heap size a constant
+     (RT_L1_HEAP_SIZE in rt/rt.h). */
+  __rt_l1_heap_start = __rt_cl_stacks_end + 64;
   __rt_l1_heap_end = ORIGIN(L1) + LENGTH(L1);
+  ASSERT(__rt_l1_bss_end <= __rt_l1_heap_start, "GAP8: runtime L1 variables exceed their 64 bytes")
+  ASSERT(__rt_l1_heap_end - __rt_l1_heap_start == 65536 - 2048 - 7 * 1024 - 64,
+         "GAP8: L1 heap size differs from RT_L1_HEAP_SIZE in rt/rt.h")
 
   ASSERT(__rt_l2_heap_start < __rt_l2_heap_end, "GAP8: code and data do not fit in L2")
 
