@@ -35,4 +35,29 @@ GraphStats graph_stats(const Graph& g) {
   return t;
 }
 
+std::string describe(const Node& n) {
+  std::string s;
+  for (const Op& op : n.ops) {
+    if (!s.empty()) s += "+";
+    const std::string k = std::to_string(op.k);
+    switch (op.kind) {
+      case OpKind::kSetBias:
+        s += "bias";
+        break;
+      case OpKind::kConv:
+        s += "conv" + k + "x" + k;
+        if (op.stride != 1) s += "/" + std::to_string(op.stride);
+        if (op.pad) s += "p" + std::to_string(op.pad);
+        break;
+      case OpKind::kMaxPool:
+        s += "pool" + k + "x" + k;
+        if (op.stride != op.k) s += "/" + std::to_string(op.stride);
+        break;
+      default:
+        s += to_string(op.kind);
+    }
+  }
+  return s;
+}
+
 }  // namespace at

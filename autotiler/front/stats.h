@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "ir/graph.h"
 
@@ -22,5 +23,10 @@ struct GraphStats {
   int64_t macs = 0, conv_macs = 0, params = 0, weight_bytes = 0, out_bytes = 0;
 };
 GraphStats graph_stats(const Graph& g);
+
+// A node kernel in one short word for tables: ops joined by '+', e.g.
+// "bias+conv5x5/2p2+pool2x2", "add+relu", "linear" (stride shown when not 1, for a pool
+// when not its window; padding when not 0).
+std::string describe(const Node& n);
 
 }  // namespace at

@@ -67,51 +67,87 @@ std::vector<float> pool_f(const std::vector<float>& in, const Shape& is, int k, 
 
 }  // namespace
 
-bool run_float(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
-               std::vector<std::vector<float>>* outputs, std::string* err) {
+namespace {
+
+// One node in float; in(k) is the real value of the node's k-th input.
+template <typename In>
+std::vector<float> float_node(const Graph& g, const WeightSet& w, size_t i, In in) {
+  const Node& n = g.nodes[i];
+  Shape s = g.tensor(n.inputs.at(0))->shape;
+  std::vector<float> cur = in(0);
+  const int cout = g.tensor(n.output)->shape.c;
+  std::vector<float> bias;
+  if (n.bias) bias = to_real(w.nodes[i].bias, n.bias->frac);
+  for (const Op& op : n.ops) {
+    if (op.kind == OpKind::kConv || op.kind == OpKind::kLinear) {
+      const std::vector<float> wr = to_real(w.nodes[i].weights, n.weights->frac);
+      const int64_t cols = int64_t(wr.size()) / cout;
+      const Mat wm = Eigen::Map<const Mat>(wr.data(), cout, cols);
+      if (op.kind == OpKind::kConv) {
+        cur =
+            conv_f(cur, s, wm, n.has(OpKind::kSetBias) ? bias : std::vector<float>{}, op, cout, &s);
+      } else {
+        const Eigen::Map<const Eigen::VectorXf> v(cur.data(), int64_t(cur.size()));
+        Eigen::VectorXf o = wm * v;
+        if (!bias.empty()) o += Eigen::Map<const Eigen::VectorXf>(bias.data(), cout);
+        cur.assign(o.data(), o.data() + o.size());
+        s = Shape{cout, 1, 1};
+      }
+    } else if (op.kind == OpKind::kMaxPool) {
+      cur = pool_f(cur, s, op.k, op.stride, &s);
+    } else if (op.kind == OpKind::kRelu) {
+      for (float& v : cur) v = std::max(v, 0.0f);
+    } else if (op.kind == OpKind::kAdd) {
+      const std::vector<float> b = in(1);
+      for (size_t j = 0; j < cur.size(); ++j) cur[j] += b[j];
+    }
+  }
+  return cur;
+}
+
+bool check(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
+           std::string* err) {
   const Tensor* in_t = g.tensor(g.input.tensor);
   if (!in_t || int64_t(input.size()) != in_t->shape.elems() || w.nodes.size() != g.nodes.size()) {
     *err = g.file + ": error: the input or the weights do not match the graph\n";
     return false;
   }
-  const std::vector<float> x = to_real(input, in_t->frac);
+  return true;
+}
+
+}  // namespace
+
+bool run_float(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
+               std::vector<std::vector<float>>* outputs, std::string* err) {
+  if (!check(g, w, input, err)) return false;
+  const std::vector<float> x = to_real(input, g.tensor(g.input.tensor)->frac);
   outputs->assign(g.nodes.size(), {});
-  auto value = [&](const std::string& name) -> const std::vector<float>& {
-    const int p = g.producer(name);
-    return p < 0 ? x : (*outputs)[size_t(p)];
-  };
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Node& n = g.nodes[i];
-    Shape s = g.tensor(n.inputs.at(0))->shape;
-    std::vector<float> cur = value(n.inputs[0]);
-    const int cout = g.tensor(n.output)->shape.c;
-    std::vector<float> bias;
-    if (n.bias) bias = to_real(w.nodes[i].bias, n.bias->frac);
-    for (const Op& op : n.ops) {
-      if (op.kind == OpKind::kConv || op.kind == OpKind::kLinear) {
-        const std::vector<float> wr = to_real(w.nodes[i].weights, n.weights->frac);
-        const int64_t cols = int64_t(wr.size()) / cout;
-        const Mat wm = Eigen::Map<const Mat>(wr.data(), cout, cols);
-        if (op.kind == OpKind::kConv) {
-          cur = conv_f(cur, s, wm, n.has(OpKind::kSetBias) ? bias : std::vector<float>{}, op, cout,
-                       &s);
-        } else {
-          const Eigen::Map<const Eigen::VectorXf> v(cur.data(), int64_t(cur.size()));
-          Eigen::VectorXf o = wm * v;
-          if (!bias.empty()) o += Eigen::Map<const Eigen::VectorXf>(bias.data(), cout);
-          cur.assign(o.data(), o.data() + o.size());
-          s = Shape{cout, 1, 1};
-        }
-      } else if (op.kind == OpKind::kMaxPool) {
-        cur = pool_f(cur, s, op.k, op.stride, &s);
-      } else if (op.kind == OpKind::kRelu) {
-        for (float& v : cur) v = std::max(v, 0.0f);
-      } else if (op.kind == OpKind::kAdd) {
-        const std::vector<float>& b = value(n.inputs.at(1));
-        for (size_t j = 0; j < cur.size(); ++j) cur[j] += b[j];
-      }
-    }
-    (*outputs)[i] = std::move(cur);
+    (*outputs)[i] = float_node(g, w, i, [&](size_t k) {
+      const int p = g.producer(n.inputs.at(k));
+      return p < 0 ? x : (*outputs)[size_t(p)];
+    });
+  }
+  return true;
+}
+
+bool run_float_layerwise(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
+                         const RefResult& fx, std::vector<std::vector<float>>* outputs,
+                         std::string* err) {
+  if (!check(g, w, input, err)) return false;
+  if (fx.outputs.size() != g.nodes.size()) {
+    *err = g.file + ": error: the fixed-point result does not belong to this graph\n";
+    return false;
+  }
+  outputs->assign(g.nodes.size(), {});
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const Node& n = g.nodes[i];
+    (*outputs)[i] = float_node(g, w, i, [&](size_t k) {
+      const Tensor& t = *g.tensor(n.inputs.at(k));
+      const int p = g.producer(t.name);
+      return to_real(p < 0 ? input : fx.outputs[size_t(p)], t.frac);
+    });
   }
   return true;
 }

@@ -11,10 +11,16 @@
 
 namespace at::ref {
 
-// Real values of each node's output, node order. Input and parameters are read as
-// value / 2^frac.
+// End to end: the real values of each node's output, node order, from the input and
+// parameters read as value / 2^frac.
 bool run_float(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
                std::vector<std::vector<float>>* outputs, std::string* err);
+
+// Each node alone in float, on the real values of its fixed-point inputs (fx, from
+// run_reference): the error this layer adds, without the error it inherits.
+bool run_float_layerwise(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
+                         const RefResult& fx, std::vector<std::vector<float>>* outputs,
+                         std::string* err);
 
 struct LayerError {
   double max_abs = 0, rms = 0;          // real values

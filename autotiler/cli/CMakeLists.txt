@@ -1,0 +1,12 @@
+# The `autotiler` command: main.cc is thin; the subcommands are cmd_<name>.cc, listed in
+# commands.def (see the top of that file for how to add one). Everything but main.cc is the
+# library at_cli, so tests can run subcommands in memory (cli::run_main).
+file(GLOB at_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
+list(SORT at_cli_commands)
+add_library(at_cli commands.cc args.cc common.cc json.cc ${at_cli_commands})
+target_link_libraries(at_cli PUBLIC at_ir PRIVATE at_front at_ref)
+at_warnings(at_cli)
+
+add_executable(autotiler main.cc)
+target_link_libraries(autotiler PRIVATE at_cli)
+at_warnings(autotiler)

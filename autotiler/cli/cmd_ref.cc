@@ -1,0 +1,207 @@
+// autotiler ref GRAPH [--weights DIR] [--input FILE] ...: the bit-exact reference run.
+#include <cmath>
+#include <fstream>
+#include <ostream>
+
+#include "cli/args.h"
+#include "cli/common.h"
+#include "cli/json.h"
+#include "ref/executor.h"
+#include "ref/float_ref.h"
+#include "ref/input.h"
+#include "ref/ops.h"
+#include "ref/weights.h"
+
+namespace at::cli {
+namespace {
+
+constexpr size_t kMaxPrinted = 16;  // network outputs up to this size are printed in full
+
+// The modes of the accumulating nodes: one name, or "mixed".
+std::string graph_mode(const Graph& g) {
+  std::string m;
+  for (const Node& n : g.nodes) {
+    if (!n.has(OpKind::kConv) && !n.has(OpKind::kLinear)) continue;
+    const std::string s = to_string(n.mode);
+    if (m.empty())
+      m = s;
+    else if (m != s)
+      return "mixed";
+  }
+  return m.empty() ? "none" : m;
+}
+
+bool dump(const Graph& g, const ref::RefResult& r, const std::string& dir, std::ostream& err) {
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const std::string path = dir + "/" + std::to_string(i) + "_" + g.nodes[i].output + ".raw";
+    std::ofstream f(path, std::ios::binary);
+    for (int16_t v : r.outputs[i]) {
+      const char b[2] = {char(uint16_t(v) & 0xff), char(uint16_t(v) >> 8)};
+      f.write(b, 2);
+    }
+    if (!f) {
+      err << path << ": error: cannot write the output\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Args a("ref",
+         "Runs a graph with the reference executor (bit-exact fixed point, each node in its\n"
+         "arithmetic mode) and prints every layer's checksum (the sum of its output's uint16\n"
+         "values) and the network outputs. With --float it also runs the graph in float and\n"
+         "prints the quantisation error of each layer, fixed vs float.");
+  std::string graph, weights, input, mode, dump_dir;
+  int64_t seed = 1;
+  bool json = false, fl = false;
+  a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
+  a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
+  a.option("--input", "FILE", "input: a P5 PGM frame or a raw little-endian int16 tensor", &input);
+  a.option_int("--seed", "N", "seed of the synthetic input used without --input (default 1)", 0,
+               UINT32_MAX, &seed);
+  a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
+  a.flag("--float", "also run in float and print the per-layer quantisation error", &fl);
+  a.option("--dump", "DIR", "write each layer's output to DIR/<id>_<tensor>.raw (int16 LE)",
+           &dump_dir);
+  a.flag("--json", "print JSON instead of tables", &json);
+  a.epilog(
+      "example:\n"
+      "  autotiler ref graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
+      "      --input ../shared/pulp-dronet-v1/frame_22.pgm --float\n");
+  if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (a.given("--seed") && !input.empty()) {
+    err << "autotiler ref: --seed is for the synthetic input; it cannot go with --input\n";
+    return 2;
+  }
+  Graph g;
+  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  ref::WeightSet w;
+  std::string e;
+  if (!ref::load_weights(g, weights, &w, &e)) {
+    err << e;
+    return 1;
+  }
+  std::vector<int16_t> x;
+  if (input.empty())
+    x = ref::synthetic_input(g, uint32_t(seed));
+  else if (!ref::load_input(g, input, &x, &e)) {
+    err << e;
+    return 1;
+  }
+  ref::RefResult r;
+  if (!ref::run_reference(g, w, x, &r, &e)) {
+    err << e;
+    return 1;
+  }
+  std::vector<ref::LayerError> qe, ql;  // end to end; each layer alone
+  if (fl) {
+    std::vector<std::vector<float>> fo, fa;
+    if (!ref::run_float(g, w, x, &fo, &e) || !ref::run_float_layerwise(g, w, x, r, &fa, &e)) {
+      err << e;
+      return 1;
+    }
+    qe = ref::quantisation_error(g, r, fo);
+    ql = ref::quantisation_error(g, r, fa);
+  }
+  if (!dump_dir.empty() && !dump(g, r, dump_dir, err)) return 1;
+
+  const std::string input_desc =
+      input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : "file";
+  if (json) {
+    Json j(out);
+    j.begin_object();
+    j.field("graph", g.name);
+    j.field("mode", graph_mode(g));
+    j.field("input", input.empty() ? std::string("synthetic") : std::string("file"));
+    if (input.empty()) j.field("seed", seed);
+    j.key("layers");
+    j.begin_array();
+    for (size_t i = 0; i < g.nodes.size(); ++i) {
+      const Tensor& t = *g.tensor(g.nodes[i].output);
+      j.begin_object();
+      j.field("id", int64_t(i));
+      j.field("name", g.nodes[i].name);
+      j.field("output", t.name);
+      j.field("checksum", r.checksums[i]);
+      if (fl) {
+        for (int pass = 0; pass < 2; ++pass) {
+          const ref::LayerError& le = (pass ? ql : qe)[i];
+          j.key(pass ? "error_layer" : "error_end_to_end");
+          j.begin_object();
+          j.field("max_lsb", le.max_abs_lsb);
+          j.field("rms_lsb", le.rms_lsb);
+          j.field("max", le.max_abs);
+          j.field("rms", le.rms);
+          j.end_object();
+        }
+      }
+      j.end_object();
+    }
+    j.end_array();
+    j.key("outputs");
+    j.begin_object();
+    for (const std::string& o : g.outputs) {
+      const Tensor& t = *g.tensor(o);
+      const int p = g.producer(o);
+      const std::vector<int16_t>& v = p < 0 ? x : r.outputs[size_t(p)];
+      j.key(o);
+      j.begin_object();
+      j.field("frac", t.frac);
+      j.key("values");
+      j.begin_array();
+      for (int16_t y : v) j.value(int64_t(y));
+      j.end_array();
+      j.end_object();
+    }
+    j.end_object();
+    j.end_object();
+    return 0;
+  }
+
+  out << "graph " << g.name << ", mode " << graph_mode(g) << ", input " << input_desc << "\n\n";
+  std::vector<std::string> head = {"id", "name", "output", "shape", "checksum"};
+  if (fl)
+    for (const char* h : {"e2e max LSB", "e2e rms LSB", "e2e max", "e2e rms", "layer max LSB",
+                          "layer rms LSB", "layer max", "layer rms"})
+      head.push_back(h);
+  Table t(head);
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const Tensor& ot = *g.tensor(g.nodes[i].output);
+    std::vector<std::string> row = {std::to_string(i), g.nodes[i].name, ot.name,
+                                    to_string(ot.shape), std::to_string(r.checksums[i])};
+    if (fl) {
+      for (const ref::LayerError* le : {&qe[i], &ql[i]}) {
+        row.push_back(fixed(le->max_abs_lsb, 1));
+        row.push_back(fixed(le->rms_lsb, 2));
+        row.push_back(fixed(le->max_abs, 5));
+        row.push_back(fixed(le->rms, 5));
+      }
+    }
+    t.row(row);
+  }
+  t.print(out);
+  if (fl)
+    out << "\nerror = |fixed - float| of the output, in LSBs of its Q format and in real "
+           "units;\ne2e: the whole graph in float; layer: this layer alone in float on its "
+           "fixed-point inputs\n";
+  out << "\noutputs:\n";
+  for (const std::string& o : g.outputs) {
+    const Tensor& ot = *g.tensor(o);
+    const int p = g.producer(o);
+    const std::vector<int16_t>& v = p < 0 ? x : r.outputs[size_t(p)];
+    out << "  " << o << " (" << to_string(ot.shape) << ", Q" << ot.frac << "):";
+    if (v.size() > kMaxPrinted) {
+      out << " " << v.size() << " values, checksum " << ref::checksum(v) << "\n";
+      continue;
+    }
+    for (int16_t y : v) out << " " << y << " (" << fixed(std::ldexp(double(y), -ot.frac), 6) << ")";
+    out << "\n";
+  }
+  return 0;
+}
+
+}  // namespace at::cli

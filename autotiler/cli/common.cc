@@ -1,0 +1,75 @@
+#include "cli/common.h"
+
+#include <cstdio>
+#include <optional>
+
+#include "front/parse.h"
+
+namespace at::cli {
+
+int load_graph(const std::string& path, const std::string& mode, Graph* g, std::ostream& err) {
+  std::optional<Mode> m;
+  if (!mode.empty()) {
+    m = mode_from_string(mode);
+    if (!m) {
+      err << "autotiler: unknown mode '" << mode << "' (expected per_input_channel or int32)\n";
+      return 2;
+    }
+  }
+  std::string e;
+  if (!parse_graph_file(path, g, &e)) {
+    err << e;
+    return 1;
+  }
+  if (m) *g = with_mode(*g, *m);
+  return -1;
+}
+
+std::string grouped(int64_t v) {
+  const bool neg = v < 0;
+  std::string d = std::to_string(neg ? -(v + 1) + uint64_t(1) : uint64_t(v));
+  std::string s;
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (i && (d.size() - i) % 3 == 0) s += ',';
+    s += d[i];
+  }
+  return neg ? "-" + s : s;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+void Table::print(std::ostream& os) const {
+  std::vector<size_t> w;
+  for (const auto& r : rows_)
+    for (size_t i = 0; i < r.size(); ++i) {
+      if (w.size() <= i) w.push_back(0);
+      w[i] = std::max(w[i], r[i].size());
+    }
+  size_t total = 0;
+  for (size_t x : w) total += x + 2;
+  for (size_t ri = 0; ri < rows_.size(); ++ri) {
+    const auto& r = rows_[ri];
+    if (r.empty()) {
+      os << std::string(total > 2 ? total - 2 : 0, '-') << "\n";
+      continue;
+    }
+    std::string line;
+    for (size_t i = 0; i < r.size(); ++i) {
+      const std::string& c = r[i];
+      const bool num =
+          ri > 0 && !c.empty() &&
+          (std::isdigit(static_cast<unsigned char>(c[0])) || (c[0] == '-' && c.size() > 1));
+      const std::string pad(w[i] - c.size(), ' ');
+      line += num ? pad + c : c + pad;
+      if (i + 1 < r.size()) line += "  ";
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    os << line << "\n";
+  }
+}
+
+}  // namespace at::cli

@@ -1,0 +1,36 @@
+// Helpers every subcommand shares: loading a graph (with the --mode override), number
+// formatting, aligned text tables.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "ir/graph.h"
+
+namespace at::cli {
+
+// Parses path into *g; mode, when not empty, overrides every accumulating node's mode
+// ("per_input_channel" or "int32"). Returns -1 on success, else the exit code, the reason
+// printed on err: 1 for a graph error (located diagnostics), 2 for a bad mode name.
+int load_graph(const std::string& path, const std::string& mode, Graph* g, std::ostream& err);
+
+// 41090560 -> "41,090,560".
+std::string grouped(int64_t v);
+// Fixed-point notation with `digits` decimals, deterministic across platforms.
+std::string fixed(double v, int digits);
+
+// A text table: columns aligned, numbers (cells starting with a digit or '-') right-aligned.
+class Table {
+ public:
+  explicit Table(std::vector<std::string> header) { rows_.push_back(std::move(header)); }
+  void row(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
+  void rule() { rows_.push_back({}); }  // a separator line
+  void print(std::ostream& os) const;
+
+ private:
+  std::vector<std::vector<std::string>> rows_;
+};
+
+}  // namespace at::cli
