@@ -16,6 +16,8 @@ class Diag {
   bool error(const Loc& loc, const std::string& msg);
   bool ok() const { return out_.empty(); }
   const std::string& str() const { return out_; }
+  // Adds already formatted diagnostics (of another file).
+  void append(const std::string& formatted) { out_ += formatted; }
   Loc loc(int line0, int col0) const;  // from yaml-cpp's 0-based marks; negative: unknown
   const std::string& file() const { return file_; }
 

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -472,8 +473,112 @@ bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
 
 }  // namespace
 
-bool parse_graph_text(const std::string& text, const std::string& file_name, Graph* g,
-                      std::string* err) {
+namespace {
+
+constexpr int kMaxExtends = 8;
+
+bool parse_impl(const std::string& text, const std::string& file_name, int depth, Graph* g,
+                std::string* err);
+
+// Reads a regular file of at most kMaxTextBytes; err names the file.
+bool read_text_file(const std::string& path, std::string* text, std::string* why) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    *why = std::filesystem::exists(path, ec) ? "not a regular file" : "no such file";
+    return false;
+  }
+  std::ifstream f(path, std::ios::binary);
+  if (!f) {
+    *why = "cannot open it";
+    return false;
+  }
+  text->clear();
+  char buf[65536];
+  while (f.read(buf, sizeof buf) || f.gcount() > 0) {
+    text->append(buf, size_t(f.gcount()));
+    if (text->size() > kMaxTextBytes) break;  // parse_impl reports the size
+  }
+  return true;
+}
+
+// A graph that extends another: the base graph with a new name and, optionally, every
+// accumulating node's mode or every parameter replaced (docs/graph-format.md, "extends").
+bool read_extends(Reader& r, const YAML::Node& root, const std::string& file_name, int depth,
+                  Graph* g) {
+  Reader::Map m;
+  if (!r.map(root, root.Mark(), "a graph that extends another",
+             {"extends", "name", "mode", "synthetic"}, &m))
+    return false;
+  const Reader::Entry* e = m.find("extends");
+  std::string base;
+  if (!r.str(*e, &base)) return false;
+  if (depth >= kMaxExtends)
+    return r.fail(e->value.Mark(), "'extends' chain longer than " + std::to_string(kMaxExtends) +
+                                       " graphs (a cycle?)");
+  const std::filesystem::path p(base);
+  const std::string path =
+      p.is_absolute() ? base : (std::filesystem::path(file_name).parent_path() / p).string();
+  std::string text, why;
+  if (!read_text_file(path, &text, &why))
+    return r.fail(e->value.Mark(), "cannot read the base graph " + path + ": " + why);
+  std::string base_err;
+  if (!parse_impl(text, path, depth + 1, g, &base_err)) {
+    r.fail(e->value.Mark(), "the base graph " + path + " has errors:");
+    r.d_->append(base_err);
+    return false;
+  }
+  g->file = file_name;
+  if (!r.require(m, "name", &e) || !r.str(*e, &g->name)) return false;
+  if ((e = m.find("mode"))) {
+    std::string s;
+    if (!r.str(*e, &s)) return false;
+    const std::optional<Mode> md = mode_from_string(s);
+    if (!md)
+      return r.fail(e->value.Mark(),
+                    "unknown mode '" + s + "' (expected per_input_channel or int32)");
+    *g = with_mode(*g, *md);
+  }
+  if ((e = m.find("synthetic"))) {
+    Reader::Map sm;
+    if (!r.map(e->value, e->key_node.Mark(), "'synthetic'", {"seed", "range"}, &sm)) return false;
+    const Reader::Entry* x = nullptr;
+    int64_t seed = 0;
+    if (!r.require(sm, "seed", &x) || !r.integer(*x, 0, UINT32_MAX, &seed)) return false;
+    ParamSource src;
+    src.kind = ParamSource::Kind::kSynthetic;
+    src.loc = r.loc(sm.mark);
+    if ((x = sm.find("range"))) {
+      int64_t lo = 0, hi = 0;
+      if (!x->value.IsSequence() || x->value.size() != 2)
+        return r.fail(Reader::mark_or(x->value, x->key_node.Mark()),
+                      "'range' must be a sequence [lo, hi]" + Reader::got(x->value));
+      if (!r.integer(x->value[0], x->key_node.Mark(), "range lo", INT16_MIN, INT16_MAX, &lo) ||
+          !r.integer(x->value[1], x->key_node.Mark(), "range hi", INT16_MIN, INT16_MAX, &hi))
+        return false;
+      if (lo > hi)
+        return r.fail(x->value.Mark(),
+                      "range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] is empty");
+      src.lo = int(lo);
+      src.hi = int(hi);
+    }
+    // Seeds: 2i for node i's weights, 2i + 1 for its bias, offset by the given seed.
+    for (size_t i = 0; i < g->nodes.size(); ++i) {
+      Node& n = g->nodes[i];
+      if (n.weights) {
+        n.weights->src = src;
+        n.weights->src.seed = uint32_t(uint64_t(seed) + 2 * i);
+      }
+      if (n.bias) {
+        n.bias->src = src;
+        n.bias->src.seed = uint32_t(uint64_t(seed) + 2 * i + 1);
+      }
+    }
+  }
+  return true;
+}
+
+bool parse_impl(const std::string& text, const std::string& file_name, int depth, Graph* g,
+                std::string* err) {
   Diag d(file_name, text);
   *g = Graph{};
   g->file = file_name;
@@ -498,7 +603,10 @@ bool parse_graph_text(const std::string& text, const std::string& file_name, Gra
   try {
     const YAML::Node root = YAML::Load(text);
     Reader r(&d);
-    ok = read_graph(r, root, g, &src) && front::verify_graph(g, src, &d);
+    if (root.IsMap() && root["extends"])
+      ok = read_extends(r, root, file_name, depth, g);
+    else
+      ok = read_graph(r, root, g, &src) && front::verify_graph(g, src, &d);
   } catch (const YAML::Exception& ex) {
     // yaml-cpp's messages are fine; its mark points at the offending token.
     d.error(d.loc(ex.mark.line, ex.mark.column), ex.msg);
@@ -514,15 +622,20 @@ bool parse_graph_text(const std::string& text, const std::string& file_name, Gra
   return ok;
 }
 
+}  // namespace
+
+bool parse_graph_text(const std::string& text, const std::string& file_name, Graph* g,
+                      std::string* err) {
+  return parse_impl(text, file_name, 0, g, err);
+}
+
 bool parse_graph_file(const std::string& path, Graph* g, std::string* err) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    *err = path + ": error: cannot open the graph file\n";
+  std::string text, why;
+  if (!read_text_file(path, &text, &why)) {
+    *err = path + ": error: cannot read the graph file: " + why + "\n";
     return false;
   }
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_graph_text(ss.str(), path, g, err);
+  return parse_graph_text(text, path, g, err);
 }
 
 Graph with_mode(const Graph& g, Mode m) {
