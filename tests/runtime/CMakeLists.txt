@@ -4,8 +4,45 @@
 set(RT_GUEST_SRC ${CMAKE_SOURCE_DIR}/tests/guest/runtime)
 
 # Shared programs compiled natively against the host backend.
-foreach(p hello reduce)
+foreach(p hello reduce fork dma l3)
   add_executable(rt_host_${p} ${RT_GUEST_SRC}/${p}.c)
   target_link_libraries(rt_host_${p} PRIVATE rt_host)
   at_warnings(rt_host_${p})
 endforeach()
+
+add_executable(rt_host_test rt_host_test.cc)
+target_include_directories(rt_host_test PRIVATE ${CMAKE_SOURCE_DIR}/runtime/gap8/src)
+target_link_libraries(rt_host_test PRIVATE rt_host GTest::gtest_main)
+at_warnings(rt_host_test)
+gtest_discover_tests(rt_host_test)
+
+# The programs: natively always; on gap8-emu and qemu-riscv32 when they are there (the test
+# skips with a message otherwise).
+find_program(RT_QEMU_RISCV32 qemu-riscv32)
+if(NOT RT_QEMU_RISCV32)
+  set(RT_QEMU_RISCV32 "")
+endif()
+set(rt_emu "")
+if(TARGET gap8-emu)
+  set(rt_emu $<TARGET_FILE:gap8-emu>)
+endif()
+set(rt_guest_dir "")
+if(GAP8_GUEST_ENABLED)
+  set(rt_guest_dir ${GAP8_GUEST_DIR}/tests/guest/runtime)
+endif()
+add_executable(rt_programs_test rt_programs_test.cc)
+target_link_libraries(rt_programs_test PRIVATE GTest::gtest_main)
+target_compile_definitions(rt_programs_test PRIVATE
+  RT_NATIVE_DIR="$<TARGET_FILE_DIR:rt_host_hello>"
+  RT_GUEST_DIR="${rt_guest_dir}"
+  RT_GAP8_EMU="${rt_emu}"
+  RT_QEMU="${RT_QEMU_RISCV32}")
+add_dependencies(rt_programs_test rt_host_hello rt_host_reduce rt_host_fork rt_host_dma rt_host_l3)
+if(GAP8_GUEST_ENABLED)
+  add_dependencies(rt_programs_test gap8_guest)
+endif()
+if(TARGET gap8-emu)
+  add_dependencies(rt_programs_test gap8-emu)
+endif()
+at_warnings(rt_programs_test)
+gtest_discover_tests(rt_programs_test)

@@ -167,6 +167,13 @@ static void l3_load(void) {
   l3_size = (uint32_t)n;
 }
 
+void rt_host_l3_reset(void) {
+  free(l3_image);
+  l3_image = NULL;
+  l3_size = 0;
+  l3_loaded = 0;
+}
+
 rt_l3_id_t rt_l3_read_async(void* l2, uint32_t l3_offset, uint32_t size) {
   if (rt_host_core >= 0)
     rt_host_fatal("rt_l3_read: called on cluster core %d; only the FC drives the uDMA",

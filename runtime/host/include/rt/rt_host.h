@@ -19,6 +19,9 @@ void* rt_host_l2_base(void);
  * programs in one process need it). */
 void rt_host_l2_free_all(void);
 
+/* Forgets the L3 image read so far: the next rt_l3_read loads RT_L3_IMAGE again. */
+void rt_host_l3_reset(void);
+
 /* Region statistics recorded so far: number of regions seen, and for region index i (in
  * order of first use) its id, name and how many times it began. */
 int rt_host_region_count(void);
