@@ -366,10 +366,12 @@ bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode gra
   }
   if ((e = m.find("weights"))) {
     n->weights.emplace();
+    ns->weights_key_loc = r.loc(e->key_node);
     if (!read_param(r, *e, &*n->weights, &ns->weights_frac_loc)) return false;
   }
   if ((e = m.find("bias"))) {
     n->bias.emplace();
+    ns->bias_key_loc = r.loc(e->key_node);
     if (!read_param(r, *e, &*n->bias, &ns->bias_frac_loc)) return false;
   }
   n->mode = graph_mode;

@@ -17,6 +17,7 @@ struct NodeSource {
   int cout = 0;  // conv `out` or linear `out`; 0 for the other kinds
   Loc body_loc;  // the `body` key, for composition errors without an op to point at
   Loc weights_frac_loc, bias_frac_loc;
+  Loc weights_key_loc, bias_key_loc;  // the `weights` and `bias` keys
 };
 
 struct SourceMap {

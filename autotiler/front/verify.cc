@@ -28,9 +28,14 @@ bool check_bytes(Diag* d, const Loc& loc, const std::string& what, int64_t n_ele
                  const std::string& dims) {
   const int64_t bytes = mul(n_elems, 2);
   if (bytes <= kMaxBytes) return true;
-  return d->error(loc, what + " (" + dims + " int16) needs " +
+  return d->error(loc, dims + " int16 for " + what + ": " +
                            (bytes == INT64_MAX ? std::string("more than 2^63") : num(bytes)) +
                            " bytes, more than a 32-bit address space holds");
+}
+
+// "a 'relu'", "an 'add'".
+std::string a_kind(OpKind k) {
+  return (k == OpKind::kAdd ? "an '" : "a '") + std::string(to_string(k)) + "'";
 }
 
 // The body op and the checks of a node's composition: which ops may appear in which stage.
@@ -95,12 +100,12 @@ bool depends_on(const Graph& g, size_t j, size_t i) {
   return false;
 }
 
-bool check_param(const std::optional<Param>& p, bool wanted, const char* what,
-                 const std::string& kind, Diag* d) {
+bool check_param(const std::optional<Param>& p, const Loc& key_loc, bool wanted, const char* what,
+                 OpKind kind, Diag* d) {
   if (p && !wanted) {
-    if (std::string(what) == "bias" && kind == "'conv'")
-      return d->error(p->src.loc, "a bias needs set_bias in the prologue");
-    return d->error(p->src.loc, "a " + kind + " node takes no " + what);
+    if (std::string(what) == "bias" && kind == OpKind::kConv)
+      return d->error(key_loc, "a bias needs set_bias in the prologue");
+    return d->error(key_loc, a_kind(kind) + " node takes no " + what);
   }
   return true;
 }
@@ -137,14 +142,13 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
     const Op* body = nullptr;
     if (!check_composition(n, ns, d, &body)) return false;
     const OpKind kind = body->kind;
-    const std::string kname = q(to_string(kind));
 
     // Edges: every input is the graph input or an earlier node's output.
     const size_t want_inputs = kind == OpKind::kAdd ? 2 : 1;
     if (n.inputs.size() != want_inputs)
       return d->error(
           ns.input_locs[n.inputs.size() > want_inputs ? want_inputs : n.inputs.size() - 1],
-          "a " + kname + " node takes " + num(int64_t(want_inputs)) + " input" +
+          a_kind(kind) + " node takes " + num(int64_t(want_inputs)) + " input" +
               (want_inputs > 1 ? "s" : "") + ", not " + num(int64_t(n.inputs.size())));
     std::vector<const Tensor*> ins;
     for (size_t k = 0; k < n.inputs.size(); ++k) {
@@ -169,9 +173,9 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
 
     // Parameters: which a node takes.
     const bool accum = kind == OpKind::kConv || kind == OpKind::kLinear;
-    if (!check_param(n.weights, accum, "weights", kname, d)) return false;
+    if (!check_param(n.weights, ns.weights_key_loc, accum, "weights", kind, d)) return false;
     const bool bias_ok = kind == OpKind::kLinear || n.has(OpKind::kSetBias);
-    if (!check_param(n.bias, bias_ok, "bias", kname, d)) return false;
+    if (!check_param(n.bias, ns.bias_key_loc, bias_ok, "bias", kind, d)) return false;
     if (accum && !n.weights) return d->error(n.loc, "node " + q(n.name) + " needs 'weights'");
     if (n.has(OpKind::kSetBias) && !n.bias)
       return d->error(n.ops.front().loc, "set_bias needs a 'bias' in the node");
@@ -241,7 +245,7 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
         return d->error(ns.bias_frac_loc, "bias frac " + num(n.bias->frac) +
                                               " must equal the output frac " + num(out.frac));
     } else if (out.frac != in.frac) {
-      return d->error(ns.output_frac_loc, "a " + kname + " node does not rescale: output frac " +
+      return d->error(ns.output_frac_loc, a_kind(kind) + " node does not rescale: output frac " +
                                               num(out.frac) + " must equal the input frac " +
                                               num(in.frac));
     } else {

@@ -1,0 +1,11 @@
+# bad graph: missing input
+name: bad
+nodes:
+  - name: c1
+    inputs: [x]
+    output: {name: y, frac: 8}
+    prologue: [set_bias]
+    body: [conv: {k: 3, stride: 1, pad: 1, out: 4}]
+    epilogue: [relu]
+    weights: {synthetic: {seed: 1}, frac: 8}
+    bias: {synthetic: {seed: 2}, frac: 8}

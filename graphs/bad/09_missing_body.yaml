@@ -1,0 +1,8 @@
+# bad graph: missing body
+name: bad
+input: {name: x, shape: [2, 8, 8], frac: 8}
+nodes:
+  - name: r
+    inputs: [x]
+    output: y
+    epilogue: [relu]

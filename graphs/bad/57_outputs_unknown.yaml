@@ -1,0 +1,9 @@
+# bad graph: outputs unknown
+name: bad
+input: {name: x, shape: [2, 8, 8], frac: 8}
+nodes:
+  - name: r
+    inputs: [x]
+    output: y
+    body: [relu]
+outputs: [y, z]

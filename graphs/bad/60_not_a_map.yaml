@@ -1,0 +1,3 @@
+# bad graph: not a map
+- name: bad
+- nodes: []

@@ -1,0 +1,1 @@
+# bad graph: empty file

@@ -1,0 +1,3 @@
+# bad graph: yaml bad indent
+name: bad
+  input: x

@@ -1,0 +1,3 @@
+# bad graph: extends missing base
+extends: no_such_graph.yaml
+name: bad

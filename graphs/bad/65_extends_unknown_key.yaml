@@ -1,0 +1,4 @@
+# bad graph: extends unknown key
+extends: ../dronet.yaml
+name: bad
+nodes: []

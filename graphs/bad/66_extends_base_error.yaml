@@ -1,0 +1,3 @@
+# bad graph: extends base error
+extends: 37_frac_too_large.yaml
+name: bad
