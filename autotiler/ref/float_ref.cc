@@ -21,7 +21,7 @@ std::vector<float> to_real(const std::vector<int16_t>& v, int frac) {
 }
 
 // Convolution as one matrix product: W [cout][cin*k*k] x im2col [cin*k*k][oh*ow].
-std::vector<float> conv_f(const std::vector<float>& in, const Shape& is, const Mat& w,
+std::vector<float> conv_f(const std::vector<float>& in, const Shape is, const Mat& w,
                           const std::vector<float>& bias, const Op& op, int cout, Shape* os) {
   const int k = op.k;
   const int oh = (is.h + 2 * op.pad - k) / op.stride + 1;
@@ -48,20 +48,22 @@ std::vector<float> conv_f(const std::vector<float>& in, const Shape& is, const M
   return std::vector<float>(out.data(), out.data() + out.size());
 }
 
-std::vector<float> pool_f(const std::vector<float>& in, const Shape& is, int k, int stride,
-                          Shape* os) {
-  *os = Shape{is.c, (is.h - k) / stride + 1, (is.w - k) / stride + 1};
-  std::vector<float> out(size_t(os->elems()));
-  for (int c = 0; c < os->c; ++c)
-    for (int oy = 0; oy < os->h; ++oy)
-      for (int ox = 0; ox < os->w; ++ox) {
+std::vector<float> pool_f(const std::vector<float>& in, const Shape is, int k, int stride,
+                          Shape* os_out) {
+  // is by value: os_out may alias the caller's input shape.
+  const Shape os{is.c, (is.h - k) / stride + 1, (is.w - k) / stride + 1};
+  std::vector<float> out(size_t(os.elems()));
+  for (int c = 0; c < os.c; ++c)
+    for (int oy = 0; oy < os.h; ++oy)
+      for (int ox = 0; ox < os.w; ++ox) {
         float m = -INFINITY;
         for (int ky = 0; ky < k; ++ky)
           for (int kx = 0; kx < k; ++kx)
             m = std::max(
                 m, in[size_t((int64_t(c) * is.h + oy * stride + ky) * is.w + ox * stride + kx)]);
-        out[size_t((int64_t(c) * os->h + oy) * os->w + ox)] = m;
+        out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
       }
+  *os_out = os;
   return out;
 }
 
