@@ -1,0 +1,13 @@
+# L2/L3 memory planning: lifetimes, planners (two-stack, one-stack, offset), passes that
+# lower the peak (execution order, weight streaming), reports (table, JSON, SVG).
+add_library(at_memory
+  planner.cc
+  stack_sim.cc
+  two_stack.cc
+  offset_planner.cc
+  memory_plan.cc
+  exec_order.cc
+  weight_streaming.cc
+  describe.cc)
+target_link_libraries(at_memory PUBLIC at_ir)
+at_warnings(at_memory)

@@ -1,0 +1,82 @@
+// The memory plan of a tiled graph: which buffers live in L2 when (tensor lifetimes,
+// residual bypasses included; each node's weights allocated just before it and freed just
+// after), where each one sits (from a Planner), and the L3 image (HyperRAM) that holds the
+// weights and, for a run from a file, the input.
+//
+// Buffers are listed in allocation order: the input first, then per step the node's output
+// tensor, then its weights+bias buffer (weights first, bias at the aligned offset after
+// them). A tensor lives from its producer's step (the input: step 0) to its last
+// consumer's step; a network output to the last step. See planner.h for the event order.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ir/graph.h"
+#include "memory/planner.h"
+
+namespace at::mem {
+
+struct PlanOptions {
+  std::string planner = "two-stack";
+  int64_t l2_capacity = 0;  // bytes available to the plan (the runtime's L2 heap); 0: no limit
+  int64_t align = 8;
+  // Added (issue 6), all off by default so the paper's plan stays the default.
+  // Choose the execution order among the valid topological orders to lower the most bytes
+  // live at once (exec_order.h); MemoryPlan::order records it.
+  bool reorder = false;
+  // Weight streaming (weight_streaming.h).
+  bool prefetch_weights = false;   // fetch a node's weights during the previous step if room
+  int64_t weight_chunk_bytes = 0;  // > 0: weights larger than this stream in chunks
+  // Per node (graph order), output channels of one tile from the tiling; 0 or absent:
+  // unknown (chunks then hold whole output channels of any count).
+  std::vector<int> out_channel_tile;
+};
+
+// Where one node's parameters sit in the L3 image (weights then bias, each aligned).
+struct L3Params {
+  int64_t weights_offset = -1, weights_bytes = 0;
+  int64_t bias_offset = -1, bias_bytes = 0;
+};
+
+// Added: how a node's weights reach L2 (weight streaming; the default is one buffer
+// fetched just before the node and freed just after).
+struct WeightStream {
+  bool prefetched = false;  // buffer allocated one step early; the uDMA runs during it
+  int chunks = 1;           // > 1: streamed in chunks, two chunk slots in L2
+  int out_channels_per_chunk = 0;
+  int64_t chunk_bytes = 0;  // weight bytes of one full chunk (unaligned)
+  std::string reason;       // why the planner decided so (deterministic text)
+};
+
+struct MemoryPlan {
+  std::vector<Buffer> buffers;
+  Plan plan;
+  std::vector<int> tensor_buffer;  // per graph tensor: index into buffers
+  std::vector<int> weight_buffer;  // per node: its weights+bias buffer, or -1
+  std::vector<L3Params> l3;        // per node
+  int64_t l3_input_offset = 0;     // the input tensor's bytes follow the weights
+  int64_t l3_size = 0;             // weights + input
+  // Added: execution order, order[step] = node index (identity unless reorder is on).
+  std::vector<int> order;
+  // Added: per node (graph order), its weight streaming; chunks == 1 and !prefetched by
+  // default.
+  std::vector<WeightStream> stream;
+  // Added: inside a weights+bias buffer, where the bias starts (per node; 0 if none).
+  std::vector<int64_t> bias_offset_in_buffer;
+};
+
+bool plan_memory(const Graph& g, const PlanOptions& opt, MemoryPlan* out, std::string* err);
+
+// A per-step table: what lives where, each stack's occupancy (plain text, deterministic).
+std::string describe(const Graph& g, const MemoryPlan& p);
+// Added: the same as JSON, for reports (deterministic, keys in a fixed order).
+std::string describe_json(const Graph& g, const MemoryPlan& p);
+
+// Added: step of each node (inverse of order) and the bytes each stack (or the offset
+// area) occupies at each step: occupancy[step][stack] = highest end of a live buffer on it.
+std::vector<int> step_of_node(const MemoryPlan& p);
+std::vector<std::vector<int64_t>> occupancy(const MemoryPlan& p);
+
+}  // namespace at::mem
