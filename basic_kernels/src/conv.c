@@ -2,7 +2,7 @@
  * portable direct path (any k, stride, padding, shift). */
 #include <stddef.h>
 
-#include "bk_internal.h"
+#include "conv_internal.h"
 
 int bk_conv_check(const bk_conv_args_t* a) {
   if (!a || !a->in || !a->w || !a->out) return BK_ERR_NULL;
@@ -24,20 +24,33 @@ int bk_conv_check(const bk_conv_args_t* a) {
     if (a->pool_k > a->out_h || a->pool_k > a->out_w) return BK_ERR_SHAPE;
   }
   if (a->mode == BK_MODE_INT32 && !(a->first && a->last) && !a->acc) return BK_ERR_NULL;
-  if (bk_conv_buffer_size(a) > 0 && !a->scratch) return BK_ERR_SCRATCH;
+  if (bk_conv_buffer_size(a) > 0 && (!a->scratch || ((uintptr_t)a->scratch & 3u)))
+    return BK_ERR_SCRATCH;
   return BK_OK;
 }
 
-static uint32_t team_size(const bk_conv_args_t* a) {
+uint32_t bk__conv_team(const bk_conv_args_t* a) {
   return a->nb_cores ? a->nb_cores : RT_MAX_CORES;
+}
+
+bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
+  if (a->mode == BK_MODE_INT32) return BK_PATH_HWC;
+  if (a->shift <= 15) return BK_PATH_CHW2;
+  return BK_PATH_DIRECT;
 }
 
 uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
   if (!a) return 0;
-  uint32_t bytes = 0;
+  switch (bk__conv_path(a)) {
+    case BK_PATH_HWC:
+      return bk__hwc_scratch(a);
+    case BK_PATH_CHW2:
+      return bk__chw2_scratch(a);
+    default:
+      break;
+  }
   /* Fused pooling: each core keeps the pool_k conv rows of one pooled row. */
-  if (a->pool_k > 0) bytes += team_size(a) * a->pool_k * a->out_w * (uint32_t)sizeof(int16_t);
-  return bytes;
+  return a->pool_k ? bk__conv_team(a) * a->pool_k * a->out_w * (uint32_t)sizeof(int16_t) : 0;
 }
 
 /* One output row of one output channel, direct form. dst16 gets the int16 result (or the
@@ -85,25 +98,7 @@ static void conv_row_direct(const bk_conv_args_t* a, uint32_t co, uint32_t oy, i
   }
 }
 
-/* Max over a pool_k x pool_k window of rows[] (pool_k rows of out_w values) into dst. */
-static void pool_rows(const int16_t* rows, uint32_t w, uint32_t pk, uint32_t ps, uint32_t pw,
-                      int16_t* dst) {
-  for (uint32_t px = 0; px < pw; ++px) {
-    int16_t m = INT16_MIN;
-    for (uint32_t j = 0; j < pk; ++j)
-      for (uint32_t i = 0; i < pk; ++i) {
-        int16_t v = rows[j * w + px * ps + i];
-        if (v > m) m = v;
-      }
-    dst[px] = m;
-  }
-}
-
-void bk_conv_q16(void* args) {
-  const bk_conv_args_t* a = (const bk_conv_args_t*)args;
-  const int id = rt_core_id();
-  const int nc = bk_team(a->nb_cores);
-  if (id >= nc) return;
+static void direct_run(const bk_conv_args_t* a, int id, int nc) {
   const uint32_t pk = a->pool_k, ps = a->pool_stride;
   const uint32_t rows = pk ? (a->out_h - pk) / ps + 1 : a->out_h;
   const uint32_t pw = pk ? (a->out_w - pk) / ps + 1 : a->out_w;
@@ -122,7 +117,24 @@ void bk_conv_q16(void* args) {
       }
       for (uint32_t j = 0; j < pk; ++j)
         conv_row_direct(a, co, r * ps + j, buf + j * a->out_w, NULL);
-      pool_rows(buf, a->out_w, pk, ps, pw, a->out + ((size_t)co * rows + r) * pw);
+      bk__pool_rows(buf, a->out_w, pk, ps, pw, a->out + ((size_t)co * rows + r) * pw);
     }
+  }
+}
+
+void bk_conv_q16(void* args) {
+  const bk_conv_args_t* a = (const bk_conv_args_t*)args;
+  const int id = rt_core_id();
+  const int nc = bk_team(a->nb_cores);
+  switch (bk__conv_path(a)) {
+    case BK_PATH_HWC:
+      bk__hwc_run(a, id, nc);
+      break;
+    case BK_PATH_CHW2:
+      bk__chw2_run(a, id, nc);
+      break;
+    default:
+      if (id < nc) direct_run(a, id, nc);
+      break;
   }
 }

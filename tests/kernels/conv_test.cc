@@ -230,6 +230,12 @@ TEST(Conv, CheckRejectsBadArguments) {
   a.stride = 1;
   a.first = a.last = 1;
   a.nb_cores = 1;
+  EXPECT_EQ(bk_conv_check(&a), BK_ERR_SCRATCH);  // the SIMD paths re-lay the tile out
+  alignas(4) static uint8_t scratch[4096];
+  ASSERT_LE(bk_conv_buffer_size(&a), sizeof scratch);
+  a.scratch = scratch + 2;
+  EXPECT_EQ(bk_conv_check(&a), BK_ERR_SCRATCH);  // not word-aligned
+  a.scratch = scratch;
   EXPECT_EQ(bk_conv_check(&a), BK_OK);
   bk_conv_args_t b = a;
   b.out_h = 2;

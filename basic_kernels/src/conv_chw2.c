@@ -1,0 +1,165 @@
+/*
+ * per_input_channel-mode convolution, SIMD over kernel columns.
+ *
+ * The mode rounds and saturates after every input channel, so sums may not cross channels:
+ * the SIMD pairs run along a window row instead. The tile is re-laid out (team, barrier)
+ * into scratch as X[cin][hp][wpe]: padded, rows of even length wpe >= wp + 1 so that every
+ * row starts on a word. A pixel whose window starts at an even column reads ceil(k/2) words
+ * from there against the weight row as pairs (w0,w1)(w2,w3)..(w_{k-1},0); one that starts at
+ * an odd column reads ceil((k+1)/2) words from the column before against (0,w0)(w1,w2)...
+ * W[cout][cin][k][nr] holds both forms per weight row (the odd form only for odd strides).
+ *
+ * Per channel the state update is 3 instructions: the running value is kept as
+ * T = (state << N) + 2^(N-1); after the channel's dot products, clip T to 16+N bits (that is
+ * sat16 of T >> N, still shifted), clear the low N bits and set the rounding bit again. The
+ * last channel ends with T >> N. This needs N <= 15 (else the direct path runs).
+ */
+#include <stddef.h>
+
+#include "bk/xpulp.h"
+#include "conv_internal.h"
+
+typedef struct {
+  uint32_t hp, wpe;
+  uint32_t ne, no, nr; /* words per weight row: even form, odd form, stored */
+  uint32_t x_elems, w_elems;
+} geom_t;
+
+static void geom(const bk_conv_args_t* a, geom_t* g) {
+  const uint32_t wp = (uint32_t)a->pad_left + a->in_w + a->pad_right;
+  g->hp = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
+  g->wpe = (wp + 2u) & ~1u;
+  g->ne = (a->k + 1u) / 2u;
+  g->no = (a->k + 2u) / 2u;
+  g->nr = g->ne + ((a->stride & 1u) ? g->no : 0u);
+  g->x_elems = (uint32_t)a->cin * g->hp * g->wpe;
+  g->w_elems = (uint32_t)a->cout * a->cin * a->k * g->nr * 2u;
+}
+
+uint32_t bk__chw2_scratch(const bk_conv_args_t* a) {
+  geom_t g;
+  geom(a, &g);
+  uint32_t bytes = (g.x_elems + g.w_elems) * 2u;
+  if (a->pool_k) bytes += bk__conv_team(a) * a->pool_k * a->out_w * 2u;
+  return bytes;
+}
+
+static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int id, int nc) {
+  uint32_t lo, hi;
+  bk_split((uint32_t)a->cin * g->hp, id, nc, &lo, &hi);
+  for (uint32_t r = lo; r < hi; ++r) {
+    const uint32_t ci = r / g->hp, y = r - ci * g->hp;
+    int16_t* row = x + (size_t)r * g->wpe;
+    const int iy = (int)y - a->pad_top;
+    uint32_t i = 0;
+    if (iy >= 0 && iy < a->in_h) {
+      const int16_t* src = a->in + ((size_t)ci * a->in_h + iy) * a->in_w;
+      for (; i < a->pad_left; ++i) row[i] = 0;
+      for (uint32_t j = 0; j < a->in_w; ++j) row[i++] = src[j];
+    }
+    for (; i < g->wpe; ++i) row[i] = 0;
+  }
+}
+
+static void relayout_w(const bk_conv_args_t* a, const geom_t* g, int16_t* w, int id, int nc) {
+  uint32_t lo, hi;
+  bk_split((uint32_t)a->cout * a->cin * a->k, id, nc, &lo, &hi);
+  const uint32_t k = a->k;
+  for (uint32_t r = lo; r < hi; ++r) {
+    const int16_t* src = a->w + (size_t)r * k; /* [cout][cin][k] rows of k */
+    int16_t* dst = w + (size_t)r * g->nr * 2u;
+    for (uint32_t j = 0; j < 2u * g->ne; ++j) dst[j] = j < k ? src[j] : 0;
+    if (a->stride & 1u) {
+      dst += 2u * g->ne;
+      for (uint32_t j = 0; j < 2u * g->no; ++j) dst[j] = (j >= 1 && j - 1 < k) ? src[j - 1] : 0;
+    }
+  }
+}
+
+typedef struct {
+  const bk_conv_args_t* a;
+  const geom_t* g;
+  const int16_t* x;
+  const int16_t* w;
+  int32_t mask, rnd, bound; /* 2^N - 1, 2^(N-1), 2^(15+N) - 1 */
+} ctx_t;
+
+/* One output value through all of this call's input channels, from T = init. */
+static int32_t pixel(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t ox, int32_t t) {
+  const bk_conv_args_t* a = c->a;
+  const geom_t* g = c->g;
+  const uint32_t k = a->k, sx = ox * a->stride, odd = sx & 1u;
+  const uint32_t nw = odd ? g->no : g->ne, wofs = odd ? 2u * g->ne : 0u;
+  const int16_t* xp = c->x + (size_t)oy * a->stride * g->wpe + (sx & ~1u);
+  const uint32_t plane = g->hp * g->wpe, wrow = g->nr * 2u;
+  for (uint32_t ci = 0; ci < a->cin; ++ci, xp += plane) {
+    const int16_t* wp = wco + (size_t)ci * k * wrow + wofs;
+    const int16_t* xr = xp;
+    for (uint32_t ky = 0; ky < k; ++ky, xr += g->wpe, wp += wrow)
+      for (uint32_t i = 0; i < nw; ++i) t = bk_sdotsp2(t, bk_ld2(xr + 2 * i), bk_ld2(wp + 2 * i));
+    t = (bk_clipr(t, c->bound) & ~c->mask) | c->rnd;
+  }
+  return t;
+}
+
+/* Output channel co, pixels [p_lo, p_hi) row-major, into dst[p - p_lo]. */
+static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst) {
+  const bk_conv_args_t* a = c->a;
+  const uint32_t ow = a->out_w, n = a->shift;
+  const int16_t* wco = c->w + (size_t)co * a->cin * a->k * c->g->nr * 2u;
+  const int32_t b = a->bias ? a->bias[co] : 0;
+  uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+  for (uint32_t p = p_lo; p < p_hi; ++p) {
+    const int32_t st = a->first ? b : dst[p - p_lo];
+    int32_t t = pixel(c, wco, oy, ox, bk_wshl(st, (int)n) | c->rnd);
+    int32_t v = t >> n;
+    if (a->last && a->relu && v < 0) v = 0;
+    dst[p - p_lo] = (int16_t)v;
+    if (++ox == ow) ox = 0, ++oy;
+  }
+}
+
+void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
+  geom_t g;
+  geom(a, &g);
+  int16_t* x = (int16_t*)a->scratch;
+  int16_t* w = x + g.x_elems;
+  if (id < nc) {
+    relayout_x(a, &g, x, id, nc);
+    relayout_w(a, &g, w, id, nc);
+  }
+  rt_team_barrier();
+  if (id >= nc) return;
+  const int32_t mask = (int32_t)((1u << a->shift) - 1u);
+  ctx_t c = {a,
+             &g,
+             x,
+             w,
+             mask,
+             a->shift ? (int32_t)1 << (a->shift - 1) : 0,
+             (int32_t)((1u << (15u + a->shift)) - 1u)};
+  const uint32_t hw = (uint32_t)a->out_h * a->out_w;
+  if (!a->pool_k) {
+    uint32_t c_lo = 0, c_hi = a->cout, p_lo = 0, p_hi = hw;
+    if (a->scheme == BK_SCHEME_FEATURE)
+      bk_split(a->cout, id, nc, &c_lo, &c_hi);
+    else
+      bk_split(hw, id, nc, &p_lo, &p_hi);
+    for (uint32_t co = c_lo; co < c_hi; ++co)
+      compute(&c, co, p_lo, p_hi, a->out + (size_t)co * hw + p_lo);
+    return;
+  }
+  const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
+  const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
+  int16_t* buf = w + g.w_elems + (size_t)id * pk * ow;
+  uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = ph;
+  if (a->scheme == BK_SCHEME_FEATURE)
+    bk_split(a->cout, id, nc, &c_lo, &c_hi);
+  else
+    bk_split(ph, id, nc, &r_lo, &r_hi);
+  for (uint32_t co = c_lo; co < c_hi; ++co)
+    for (uint32_t r = r_lo; r < r_hi; ++r) {
+      compute(&c, co, r * ps * ow, (r * ps + pk) * ow, buf);
+      bk__pool_rows(buf, ow, pk, ps, pw, a->out + ((size_t)co * ph + r) * pw);
+    }
+}

@@ -1,0 +1,345 @@
+/*
+ * int32-mode convolution, SIMD over input channels.
+ *
+ * The tile is first re-laid out (by the whole team, then a barrier) into scratch as
+ * X[hp][wp][c2]: padded rows and columns (zeros), input channels innermost, rounded up to an
+ * even count c2 with a zero channel. The weights become W[cout][k][k][c2]. One window row of
+ * an output pixel is then k*c2 contiguous int16 in X, matched by k*c2 contiguous weights: a
+ * run of k*c2/2 pv.sdotsp.h, whatever k and the stride. The inner step computes 4 output
+ * channels x 2 output pixels: 6 word loads and 8 pv.sdotsp.h (16 MAC in 14 cycles, no
+ * load-use stall), in a hardware loop nested in a hardware loop over the k window rows.
+ * Pixel pairs run in row-major order across row ends, so an odd width costs nothing.
+ */
+#include <stddef.h>
+
+#include "bk/xpulp.h"
+#include "conv_internal.h"
+
+typedef struct {
+  uint32_t hp, wp, c2;
+  uint32_t x_elems, w_elems;
+} geom_t;
+
+static void geom(const bk_conv_args_t* a, geom_t* g) {
+  g->hp = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
+  g->wp = (uint32_t)a->pad_left + a->in_w + a->pad_right;
+  g->c2 = (a->cin + 1u) & ~1u;
+  g->x_elems = g->hp * g->wp * g->c2;
+  g->w_elems = (uint32_t)a->cout * a->k * a->k * g->c2;
+}
+
+/* Channel blocking of the fused-pool rows buffer. */
+#define POOL_CO 4u
+
+uint32_t bk__hwc_scratch(const bk_conv_args_t* a) {
+  geom_t g;
+  geom(a, &g);
+  uint32_t bytes = (g.x_elems + g.w_elems) * 2u;
+  if (a->pool_k) bytes += bk__conv_team(a) * POOL_CO * a->pool_k * a->out_w * 2u;
+  return bytes;
+}
+
+/* ---- inner kernels: acc += window . weights, over k rows of n words --------------------
+ * x0/x1: first window row of two pixels; xadv: int16 elements between window rows;
+ * w: weights of the first channel, wco elements between channels. */
+#ifdef __riscv
+#define BK_SDOT ".insn r 0x57, 0, 0x5C, "
+#define BK_LW4 ".insn i 0x0b, 2, "
+static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
+                        uint32_t wco, uint32_t n, uint32_t k, uint32_t xadv) {
+  int32_t c00 = c[0], c01 = c[1], c10 = c[2], c11 = c[3], c20 = c[4], c21 = c[5], c30 = c[6],
+          c31 = c[7];
+  const int16_t *w0 = w, *w1 = w + wco, *w2 = w + 2 * wco, *w3 = w + 3 * wco;
+  uint32_t adv = xadv * 2u - n * 4u;
+  uint32_t xa, xb, wa, wb, wc, wd;
+  __asm__ volatile(
+      ".option push\n.option norelax\n"
+      "1: .insn i 0x7b, 4, x1, %[k], (3f - 1b) >> 1\n" /* lp.setup L1, k, 3f */
+      "4: .insn i 0x7b, 4, x0, %[n], (2f - 4b) >> 1\n" /* lp.setup L0, n, 2f */
+      BK_LW4 "%[xa], %[p0], 4\n" BK_LW4 "%[xb], %[p1], 4\n" BK_LW4 "%[wa], %[q0], 4\n" BK_LW4
+      "%[wb], %[q1], 4\n" BK_SDOT "%[c00], %[xa], %[wa]\n" BK_SDOT "%[c01], %[xb], %[wa]\n" BK_LW4
+      "%[wc], %[q2], 4\n" BK_SDOT "%[c10], %[xa], %[wb]\n" BK_SDOT "%[c11], %[xb], %[wb]\n" BK_LW4
+      "%[wd], %[q3], 4\n" BK_SDOT "%[c20], %[xa], %[wc]\n" BK_SDOT "%[c21], %[xb], %[wc]\n" BK_SDOT
+      "%[c30], %[xa], %[wd]\n"
+      "2: " BK_SDOT
+      "%[c31], %[xb], %[wd]\n"
+      "add %[p0], %[p0], %[adv]\n"
+      "3: add %[p1], %[p1], %[adv]\n"
+      ".option pop\n"
+      : [c00] "+r"(c00), [c01] "+r"(c01), [c10] "+r"(c10), [c11] "+r"(c11), [c20] "+r"(c20),
+        [c21] "+r"(c21), [c30] "+r"(c30), [c31] "+r"(c31), [p0] "+r"(x0), [p1] "+r"(x1),
+        [q0] "+r"(w0), [q1] "+r"(w1), [q2] "+r"(w2), [q3] "+r"(w3), [xa] "=&r"(xa), [xb] "=&r"(xb),
+        [wa] "=&r"(wa), [wb] "=&r"(wb), [wc] "=&r"(wc), [wd] "=&r"(wd)
+      : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)
+      : "memory");
+  c[0] = c00, c[1] = c01, c[2] = c10, c[3] = c11, c[4] = c20, c[5] = c21, c[6] = c30, c[7] = c31;
+}
+
+static inline void k4x1(int32_t c[4], const int16_t* x0, const int16_t* w, uint32_t wco, uint32_t n,
+                        uint32_t k, uint32_t xadv) {
+  int32_t c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
+  const int16_t *w0 = w, *w1 = w + wco, *w2 = w + 2 * wco, *w3 = w + 3 * wco;
+  uint32_t adv = xadv * 2u - n * 4u;
+  uint32_t xa, wa, wb, wc, wd;
+  __asm__ volatile(
+      ".option push\n.option norelax\n"
+      "1: .insn i 0x7b, 4, x1, %[k], (3f - 1b) >> 1\n"
+      "4: .insn i 0x7b, 4, x0, %[n], (2f - 4b) >> 1\n" BK_LW4 "%[xa], %[p0], 4\n" BK_LW4
+      "%[wa], %[q0], 4\n" BK_LW4 "%[wb], %[q1], 4\n" BK_SDOT "%[c0], %[xa], %[wa]\n" BK_LW4
+      "%[wc], %[q2], 4\n" BK_SDOT "%[c1], %[xa], %[wb]\n" BK_LW4 "%[wd], %[q3], 4\n" BK_SDOT
+      "%[c2], %[xa], %[wc]\n"
+      "2: " BK_SDOT
+      "%[c3], %[xa], %[wd]\n"
+      "nop\n"
+      "3: add %[p0], %[p0], %[adv]\n"
+      ".option pop\n"
+      : [c0] "+r"(c0), [c1] "+r"(c1), [c2] "+r"(c2), [c3] "+r"(c3), [p0] "+r"(x0), [q0] "+r"(w0),
+        [q1] "+r"(w1), [q2] "+r"(w2), [q3] "+r"(w3), [xa] "=&r"(xa), [wa] "=&r"(wa), [wb] "=&r"(wb),
+        [wc] "=&r"(wc), [wd] "=&r"(wd)
+      : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)
+      : "memory");
+  c[0] = c0, c[1] = c1, c[2] = c2, c[3] = c3;
+}
+
+static inline void k1x2(int32_t c[2], const int16_t* x0, const int16_t* x1, const int16_t* w,
+                        uint32_t n, uint32_t k, uint32_t xadv) {
+  int32_t c0 = c[0], c1 = c[1];
+  uint32_t adv = xadv * 2u - n * 4u;
+  uint32_t xa, xb, wa;
+  __asm__ volatile(
+      ".option push\n.option norelax\n"
+      "1: .insn i 0x7b, 4, x1, %[k], (3f - 1b) >> 1\n"
+      "4: .insn i 0x7b, 4, x0, %[n], (2f - 4b) >> 1\n" BK_LW4 "%[wa], %[q0], 4\n" BK_LW4
+      "%[xa], %[p0], 4\n" BK_LW4 "%[xb], %[p1], 4\n" BK_SDOT
+      "%[c0], %[xa], %[wa]\n"
+      "2: " BK_SDOT
+      "%[c1], %[xb], %[wa]\n"
+      "add %[p0], %[p0], %[adv]\n"
+      "3: add %[p1], %[p1], %[adv]\n"
+      ".option pop\n"
+      : [c0] "+r"(c0), [c1] "+r"(c1), [p0] "+r"(x0), [p1] "+r"(x1), [q0] "+r"(w), [xa] "=&r"(xa),
+        [xb] "=&r"(xb), [wa] "=&r"(wa)
+      : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)
+      : "memory");
+  c[0] = c0, c[1] = c1;
+}
+#else
+static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
+                        uint32_t wco, uint32_t n, uint32_t k, uint32_t xadv) {
+  for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv, x1 += xadv)
+    for (uint32_t i = 0; i < n; ++i, w += 2) {
+      bk_v2_t xa = bk_ld2(x0 + 2 * i), xb = bk_ld2(x1 + 2 * i);
+      for (uint32_t j = 0; j < 4; ++j) {
+        bk_v2_t wj = bk_ld2(w + j * wco);
+        c[2 * j] = bk_sdotsp2(c[2 * j], xa, wj);
+        c[2 * j + 1] = bk_sdotsp2(c[2 * j + 1], xb, wj);
+      }
+    }
+}
+static inline void k4x1(int32_t c[4], const int16_t* x0, const int16_t* w, uint32_t wco, uint32_t n,
+                        uint32_t k, uint32_t xadv) {
+  for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv)
+    for (uint32_t i = 0; i < n; ++i, w += 2) {
+      bk_v2_t xa = bk_ld2(x0 + 2 * i);
+      for (uint32_t j = 0; j < 4; ++j) c[j] = bk_sdotsp2(c[j], xa, bk_ld2(w + j * wco));
+    }
+}
+static inline void k1x2(int32_t c[2], const int16_t* x0, const int16_t* x1, const int16_t* w,
+                        uint32_t n, uint32_t k, uint32_t xadv) {
+  for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv, x1 += xadv)
+    for (uint32_t i = 0; i < n; ++i, w += 2) {
+      bk_v2_t wa = bk_ld2(w);
+      c[0] = bk_sdotsp2(c[0], bk_ld2(x0 + 2 * i), wa);
+      c[1] = bk_sdotsp2(c[1], bk_ld2(x1 + 2 * i), wa);
+    }
+}
+#endif
+
+static inline void k1x1(int32_t* c, const int16_t* x0, const int16_t* w, uint32_t n, uint32_t k,
+                        uint32_t xadv) {
+  int32_t s = *c;
+  for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv)
+    for (uint32_t i = 0; i < n; ++i, w += 2) s = bk_sdotsp2(s, bk_ld2(x0 + 2 * i), bk_ld2(w));
+  *c = s;
+}
+
+/* ---- re-layout of the tile and the weights (shared by the team) ------------------------ */
+static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int id, int nc) {
+  uint32_t lo, hi;
+  bk_split(g->hp, id, nc, &lo, &hi);
+  const uint32_t plane = (uint32_t)a->in_h * a->in_w;
+  for (uint32_t y = lo; y < hi; ++y) {
+    int16_t* row = x + (size_t)y * g->wp * g->c2;
+    const int iy = (int)y - a->pad_top;
+    if (iy < 0 || iy >= a->in_h) {
+      for (uint32_t i = 0; i < g->wp * g->c2; i += 2) bk_st2(row + i, 0);
+      continue;
+    }
+    for (uint32_t xx = 0; xx < g->wp; ++xx) {
+      int16_t* px = row + (size_t)xx * g->c2;
+      const int ix = (int)xx - a->pad_left;
+      if (ix < 0 || ix >= a->in_w) {
+        for (uint32_t c = 0; c < g->c2; c += 2) bk_st2(px + c, 0);
+        continue;
+      }
+      const int16_t* src = a->in + (size_t)iy * a->in_w + ix;
+      uint32_t c = 0;
+      for (; c + 1 < a->cin; c += 2)
+        bk_st2(px + c, bk_pack2((uint16_t)src[(c + 1) * plane], (uint16_t)src[c * plane]));
+      if (c < a->cin) bk_st2(px + c, (uint16_t)src[c * plane]);
+    }
+  }
+}
+
+static void relayout_w(const bk_conv_args_t* a, const geom_t* g, int16_t* w, int id, int nc) {
+  uint32_t lo, hi;
+  bk_split(a->cout, id, nc, &lo, &hi);
+  const uint32_t kk = (uint32_t)a->k * a->k;
+  for (uint32_t co = lo; co < hi; ++co) {
+    const int16_t* src = a->w + (size_t)co * a->cin * kk;
+    int16_t* dst = w + (size_t)co * kk * g->c2;
+    for (uint32_t t = 0; t < kk; ++t, dst += g->c2) {
+      uint32_t c = 0;
+      for (; c + 1 < a->cin; c += 2)
+        bk_st2(dst + c, bk_pack2((uint16_t)src[(c + 1) * kk + t], (uint16_t)src[c * kk + t]));
+      if (c < a->cin) bk_st2(dst + c, (uint16_t)src[c * kk + t]);
+    }
+  }
+}
+
+/* ---- compute ------------------------------------------------------------------------- */
+typedef struct {
+  const bk_conv_args_t* a;
+  const geom_t* g;
+  const int16_t* x;
+  const int16_t* w;
+  uint32_t n;    /* words per window row: k*c2/2 */
+  uint32_t wco;  /* weight elements per output channel */
+  uint32_t xadv; /* elements between window rows */
+} ctx_t;
+
+/* First window element of output pixel p (row-major over out_h x out_w). */
+static inline const int16_t* pix(const ctx_t* c, uint32_t oy, uint32_t ox) {
+  return c->x + ((size_t)oy * c->a->stride * c->g->wp + (size_t)ox * c->a->stride) * c->g->c2;
+}
+
+static inline int32_t init(const bk_conv_args_t* a, uint32_t co, const int32_t* acc) {
+  return a->first ? bk_wshl(a->bias ? a->bias[co] : 0, a->shift) : *acc;
+}
+static inline void fin(const bk_conv_args_t* a, int32_t v, int16_t* dst, int32_t* acc) {
+  if (a->last)
+    *dst = bk__conv_fin(a, v);
+  else
+    *acc = v;
+}
+
+/* Conv outputs for channels [co_lo, co_hi) and pixels [p_lo, p_hi); value (co, p) goes to
+ * dst[(co - co_lo) * ds + p - p_lo] (int16, when last) or acc[...] (int32, when not). */
+static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_lo, uint32_t p_hi,
+                    int16_t* dst, int32_t* acc, uint32_t ds) {
+  const bk_conv_args_t* a = c->a;
+  const uint32_t ow = a->out_w, n = c->n, k = a->k;
+  uint32_t co = co_lo;
+  for (; co + 4 <= co_hi; co += 4) {
+    const int16_t* w = c->w + (size_t)co * c->wco;
+    const size_t o = (size_t)(co - co_lo) * ds;
+    uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+    for (uint32_t p = p_lo; p < p_hi;) {
+      const int16_t* x0 = pix(c, oy, ox);
+      if (++ox == ow) ox = 0, ++oy;
+      const size_t i = o + p - p_lo;
+      if (p + 1 < p_hi) {
+        const int16_t* x1 = pix(c, oy, ox);
+        if (++ox == ow) ox = 0, ++oy;
+        int32_t s[8];
+        for (uint32_t j = 0; j < 4; ++j) {
+          s[2 * j] = init(a, co + j, acc + i + j * ds);
+          s[2 * j + 1] = init(a, co + j, acc + i + j * ds + 1);
+        }
+        k4x2(s, x0, x1, w, c->wco, n, k, c->xadv);
+        for (uint32_t j = 0; j < 4; ++j) {
+          fin(a, s[2 * j], dst + i + j * ds, acc + i + j * ds);
+          fin(a, s[2 * j + 1], dst + i + j * ds + 1, acc + i + j * ds + 1);
+        }
+        p += 2;
+      } else {
+        int32_t s[4];
+        for (uint32_t j = 0; j < 4; ++j) s[j] = init(a, co + j, acc + i + j * ds);
+        k4x1(s, x0, w, c->wco, n, k, c->xadv);
+        for (uint32_t j = 0; j < 4; ++j) fin(a, s[j], dst + i + j * ds, acc + i + j * ds);
+        p += 1;
+      }
+    }
+  }
+  for (; co < co_hi; ++co) {
+    const int16_t* w = c->w + (size_t)co * c->wco;
+    const size_t o = (size_t)(co - co_lo) * ds;
+    uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+    for (uint32_t p = p_lo; p < p_hi;) {
+      const int16_t* x0 = pix(c, oy, ox);
+      if (++ox == ow) ox = 0, ++oy;
+      const size_t i = o + p - p_lo;
+      if (p + 1 < p_hi) {
+        const int16_t* x1 = pix(c, oy, ox);
+        if (++ox == ow) ox = 0, ++oy;
+        int32_t s[2] = {init(a, co, acc + i), init(a, co, acc + i + 1)};
+        k1x2(s, x0, x1, w, n, k, c->xadv);
+        fin(a, s[0], dst + i, acc + i);
+        fin(a, s[1], dst + i + 1, acc + i + 1);
+        p += 2;
+      } else {
+        int32_t s = init(a, co, acc + i);
+        k1x1(&s, x0, w, n, k, c->xadv);
+        fin(a, s, dst + i, acc + i);
+        p += 1;
+      }
+    }
+  }
+}
+
+void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
+  geom_t g;
+  geom(a, &g);
+  int16_t* x = (int16_t*)a->scratch;
+  int16_t* w = x + g.x_elems;
+  if (id < nc) {
+    relayout_x(a, &g, x, id, nc);
+    relayout_w(a, &g, w, id, nc);
+  }
+  rt_team_barrier();
+  if (id >= nc) return;
+  ctx_t c = {a, &g, x, w, (uint32_t)a->k * g.c2 / 2u, (uint32_t)a->k * a->k * g.c2, g.wp * g.c2};
+  const uint32_t hw = (uint32_t)a->out_h * a->out_w;
+  /* acc is only touched when not (first && last); a dummy keeps the pointers valid. */
+  int32_t* acc = a->acc;
+  static int32_t dummy_acc[1];
+  if (!a->pool_k) {
+    uint32_t c_lo = 0, c_hi = a->cout, p_lo = 0, p_hi = hw;
+    if (a->scheme == BK_SCHEME_FEATURE)
+      bk_split(a->cout, id, nc, &c_lo, &c_hi);
+    else
+      bk_split(hw, id, nc, &p_lo, &p_hi);
+    if (c_lo >= c_hi || p_lo >= p_hi) return;
+    const size_t off = (size_t)c_lo * hw + p_lo;
+    compute(&c, c_lo, c_hi, p_lo, p_hi, a->out + off, acc ? acc + off : dummy_acc, hw);
+    return;
+  }
+  /* Fused pooling (first && last): conv rows of one pooled row into this core's buffer. */
+  const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
+  const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
+  int16_t* buf = w + g.w_elems + (size_t)id * POOL_CO * pk * ow;
+  uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = ph;
+  if (a->scheme == BK_SCHEME_FEATURE)
+    bk_split(a->cout, id, nc, &c_lo, &c_hi);
+  else
+    bk_split(ph, id, nc, &r_lo, &r_hi);
+  for (uint32_t co = c_lo; co < c_hi; co += POOL_CO) {
+    const uint32_t ce = co + POOL_CO < c_hi ? co + POOL_CO : c_hi;
+    for (uint32_t r = r_lo; r < r_hi; ++r) {
+      compute(&c, co, ce, r * ps * ow, (r * ps + pk) * ow, buf, dummy_acc, pk * ow);
+      for (uint32_t j = co; j < ce; ++j)
+        bk__pool_rows(buf + (size_t)(j - co) * pk * ow, ow, pk, ps, pw,
+                      a->out + ((size_t)j * ph + r) * pw);
+    }
+  }
+}

@@ -1,0 +1,48 @@
+/* Convolution paths, shared by conv.c (dispatch, checks, sizes) and one file per path. */
+#ifndef BK_CONV_INTERNAL_H
+#define BK_CONV_INTERNAL_H
+
+#include "bk_internal.h"
+
+/* How a convolution call is computed; a pure function of the arguments, the same on the
+ * host and on GAP8, so that bk_conv_buffer_size() is the same for both. */
+typedef enum {
+  BK_PATH_DIRECT = 0, /* portable direct loops, no scratch but the pool rows */
+  BK_PATH_HWC = 1,    /* int32: tile and weights re-laid out channel-pair-minor (SIMD over ci) */
+  BK_PATH_CHW2 = 2,   /* per_input_channel: padded CHW tile, weights as SIMD pairs (over kx) */
+} bk_conv_path_t;
+
+bk_conv_path_t bk__conv_path(const bk_conv_args_t* a);
+uint32_t bk__conv_team(const bk_conv_args_t* a);
+
+uint32_t bk__hwc_scratch(const bk_conv_args_t* a);
+void bk__hwc_run(const bk_conv_args_t* a, int id, int nc);
+uint32_t bk__chw2_scratch(const bk_conv_args_t* a);
+void bk__chw2_run(const bk_conv_args_t* a, int id, int nc);
+
+/* The end of an output value: int32 partial sum v -> int16, with ReLU. */
+static inline int16_t bk__conv_fin(const bk_conv_args_t* a, int32_t v) {
+  v = bk_sat16(bk_round_shift(v, a->shift));
+  if (a->relu && v < 0) v = 0;
+  return (int16_t)v;
+}
+
+/* Max over a pool_k x pool_k window of rows (pool_k rows of w values, row stride w). */
+static inline void bk__pool_rows(const int16_t* rows, uint32_t w, uint32_t pk, uint32_t ps,
+                                 uint32_t pw, int16_t* dst) {
+  for (uint32_t px = 0; px < pw; ++px) {
+    int16_t m = INT16_MIN;
+    for (uint32_t j = 0; j < pk; ++j)
+      for (uint32_t i = 0; i < pk; ++i) {
+        int16_t v = rows[j * w + px * ps + i];
+        if (v > m) m = v;
+      }
+    dst[px] = m;
+  }
+}
+
+static inline uint32_t bk__pooled(uint32_t n, uint32_t pk, uint32_t ps) {
+  return (n - pk) / ps + 1;
+}
+
+#endif /* BK_CONV_INTERNAL_H */
