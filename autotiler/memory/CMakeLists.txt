@@ -8,6 +8,7 @@ add_library(at_memory
   memory_plan.cc
   exec_order.cc
   weight_streaming.cc
-  describe.cc)
+  describe.cc
+  plan_svg.cc)
 target_link_libraries(at_memory PUBLIC at_ir)
 at_warnings(at_memory)

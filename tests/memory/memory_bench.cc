@@ -1,5 +1,5 @@
 // Prints DroNet's L2 plan figures for every planner and pass combination (docs/bench-memory.md).
-// Usage: memory_bench [GRAPH.yaml] [--describe PLANNER]
+// Usage: memory_bench [GRAPH.yaml] [--describe PLANNER] [--svg-dir DIR]
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -7,6 +7,7 @@
 
 #include "dronet_ir.h"
 #include "memory/memory_plan.h"
+#include "memory/plan_svg.h"
 #ifdef AT_HAVE_FRONT
 #include "front/parse.h"
 #endif
@@ -17,10 +18,14 @@ using namespace at::mem;
 int main(int argc, char** argv) {
   Graph g = mem::testing::dronet_graph();
   std::string source = "hand-built IR (tests/memory/dronet_ir.h)";
-  std::string show;
+  std::string show, svg_dir;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--describe") && i + 1 < argc) {
       show = argv[++i];
+      continue;
+    }
+    if (!std::strcmp(argv[i], "--svg-dir") && i + 1 < argc) {
+      svg_dir = argv[++i];
       continue;
     }
 #ifdef AT_HAVE_FRONT
@@ -39,14 +44,15 @@ int main(int argc, char** argv) {
               "stack0 B", "stack1 B", "eff %", "ms", "search");
   struct Variant {
     const char* name;
+    const char* tag;
     bool reorder, prefetch;
     int64_t chunk;
   };
   const Variant variants[] = {
-      {"none (paper's plan)", false, false, 0},
-      {"reorder", true, false, 0},
-      {"reorder+chunk64K", true, false, 65536},
-      {"reorder+chunk64K+prefetch", true, true, 65536},
+      {"none (paper's plan)", "paper", false, false, 0},
+      {"reorder", "reorder", true, false, 0},
+      {"reorder+chunk64K", "reorder_chunk", true, false, 65536},
+      {"reorder+chunk64K+prefetch", "reorder_chunk_prefetch", true, true, 65536},
   };
   for (const Variant& v : variants)
     for (const std::string& pl : planner_names()) {
@@ -69,6 +75,13 @@ int main(int argc, char** argv) {
                   (long long)mp.plan.stack_peak[1], 100.0 * mp.plan.efficiency(), ms,
                   mp.plan.note.c_str());
       if (show == pl && !v.reorder && !v.chunk) std::printf("%s\n", describe(g, mp).c_str());
+      if (!svg_dir.empty()) {
+        std::string f = svg_dir + "/dronet_" + pl + "_" + v.tag + ".svg";
+        if (FILE* out = std::fopen(f.c_str(), "w")) {
+          std::fputs(plan_svg(g, mp).c_str(), out);
+          std::fclose(out);
+        }
+      }
     }
   return 0;
 }

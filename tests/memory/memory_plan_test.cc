@@ -5,6 +5,7 @@
 #include "dronet_ir.h"
 #include "memory/exec_order.h"
 #include "memory/memory_plan.h"
+#include "memory/plan_svg.h"
 
 namespace at::mem {
 namespace {
@@ -119,6 +120,26 @@ TEST(MemoryPlan, DescribeIsDeterministic) {
   EXPECT_EQ(j.front(), '{');
   EXPECT_NE(j.find("\"planner\": \"two-stack\""), std::string::npos);
   EXPECT_NE(j.find("\"order\": [\"conv\", \"relu\", \"add\"]"), std::string::npos) << j;
+}
+
+int count(const std::string& s, const std::string& what) {
+  int n = 0;
+  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(MemoryPlan, SvgHasOneRectanglePerBuffer) {
+  const Graph g = small_graph();
+  MemoryPlan mp;
+  std::string err;
+  ASSERT_TRUE(plan_memory(g, PlanOptions{}, &mp, &err));
+  const std::string svg = plan_svg(g, mp);
+  EXPECT_EQ(svg, plan_svg(g, mp));
+  EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
+  EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+  EXPECT_EQ(count(svg, "<title>"), int(mp.buffers.size()));
+  EXPECT_NE(svg.find("<title>conv.params: 32 B at "), std::string::npos) << svg;
+  EXPECT_EQ(count(svg, "rotate(-60)"), 3);  // one node label per step
 }
 
 // ---- DroNet -------------------------------------------------------------------------
