@@ -9,8 +9,9 @@ add_executable(test_foundation
   ref_ops_test.cc
   executor_test.cc
   weights_input_test.cc
-  dronet_test.cc)
-target_link_libraries(test_foundation PRIVATE at_front at_ref GTest::gtest_main)
+  dronet_test.cc
+  cli_test.cc)
+target_link_libraries(test_foundation PRIVATE at_cli at_front at_ref GTest::gtest_main)
 target_compile_definitions(test_foundation PRIVATE
   AT_GRAPHS_DIR="${CMAKE_SOURCE_DIR}/graphs"
   AT_SHARED_DIR="${AT_SHARED_DIR}")

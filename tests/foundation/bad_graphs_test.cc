@@ -53,7 +53,9 @@ TEST_P(BadGraph, ExactDiagnostics) {
 INSTANTIATE_TEST_SUITE_P(Corpus, BadGraph, testing::ValuesIn(corpus()),
                          [](const testing::TestParamInfo<std::string>& i) { return i.param; });
 
-TEST(BadGraphCorpus, AtLeast25) { EXPECT_GE(corpus().size(), 25u); }
+TEST(BadGraphCorpus, AtLeast25) {
+  EXPECT_GE(corpus().size(), 25u);
+}
 
 }  // namespace
 }  // namespace at
