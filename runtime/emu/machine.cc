@@ -1,0 +1,1032 @@
+#include "machine.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstring>
+
+#include "elf_loader.h"
+
+namespace gap8emu {
+namespace {
+
+constexpr uint64_t kNever = UINT64_MAX;
+
+const char* const kStallNames[kNumStallCauses] = {
+    "load_use",  "branch",  "bank_conflict", "dma_wait", "barrier_wait", "event_wait",
+    "l2_access", "mul_div", "csr",           "periph",   "misaligned"};
+
+}  // namespace
+
+const char* stall_cause_name(int cause) {
+  return cause >= 0 && cause < kNumStallCauses ? kStallNames[cause] : "?";
+}
+
+Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
+  plat_ = find_platform(cfg.platform);
+  if (!plat_) {
+    cfg_error_ = "unknown platform '" + cfg.platform + "' (expected " + platform_names() + ")";
+    plat_ = find_platform("gap8");
+  }
+  auto khz = [&](double mhz, const char* what) -> uint64_t {
+    if (!(mhz >= 0.001 && mhz <= 10000.0)) {
+      cfg_error_ = std::string(what) + " must be between 0.001 and 10000 MHz";
+      return 1000;
+    }
+    return static_cast<uint64_t>(std::llround(mhz * 1000.0));
+  };
+  uint64_t fc_khz = khz(cfg.fc_mhz, "--fc-mhz"), cl_khz = khz(cfg.cl_mhz, "--cl-mhz");
+  if (!(cfg.hyper_mbps >= 0.001 && cfg.hyper_mbps <= 100000.0)) {
+    cfg_error_ = "--hyper-mbps must be between 0.001 and 100000";
+  }
+  fc_period_ = cl_khz;
+  cl_period_ = fc_khz;
+  ticks_per_sec_ = fc_khz * cl_khz * 1000;
+  udma_ticks_per_byte_ = static_cast<double>(ticks_per_sec_) / (cfg.hyper_mbps * 1e6);
+
+  l2_.base = kL2Base, l2_.size = kL2Size;
+  l1_.base = kL1Base, l1_.size = kL1Size;
+  fcmem_.base = kFcMemBase, fcmem_.size = plat_->fc_mem ? kFcMemSize : 0;
+  for (Region* r : {&l2_, &l1_, &fcmem_}) {
+    r->mem.assign(r->size, 0);
+    r->dec.assign(r->size / 2, Decoded());
+  }
+  for (int i = 0; i < kNumCores; ++i) {
+    Core& c = cores_[i];
+    c.id = i;
+    c.fc = i == kFc;
+    c.period = c.fc ? fc_period_ : cl_period_;
+    c.hartid = c.fc ? (plat_->fc_cluster_id << 5) : static_cast<uint32_t>(i);
+  }
+  cores_[kFc].x[2] = kL2Base + kL2Size;  // a usable stack for programs that do not set one
+  for (int b = 0; b < 16; ++b) l1_bank_cycle_[b] = kNever, l1_bank_owner_[b] = -1;
+
+  l3_.assign(kL3Size, 0);
+  if (!cfg.l3_file.empty()) {
+    std::vector<uint8_t> img;
+    std::string err;
+    if (!read_file(cfg.l3_file, kL3Size, &img, &err)) {
+      cfg_error_ = err + " (--l3: the HyperRAM holds 8 MB)";
+    } else {
+      std::copy(img.begin(), img.end(), l3_.begin());
+    }
+  } else if (!cfg.l3_data.empty()) {
+    if (cfg.l3_data.size() > kL3Size) {
+      cfg_error_ = "L3 image larger than the 8 MB HyperRAM";
+    } else {
+      std::copy(cfg.l3_data.begin(), cfg.l3_data.end(), l3_.begin());
+    }
+  }
+}
+
+bool Machine::ok(std::string* err) const {
+  if (cfg_error_.empty()) return true;
+  *err = cfg_error_;
+  return false;
+}
+
+// ---- memory map ------------------------------------------------------------------------
+
+Region* Machine::region_of(uint32_t addr, uint32_t* off, const Core* c) {
+  if (addr - kL2Base < kL2Size) return *off = addr - kL2Base, &l2_;
+  if (addr - kL1Base < kL1Size) return *off = addr - kL1Base, &l1_;
+  if (fcmem_.size && addr - kFcMemBase < fcmem_.size) return *off = addr - kFcMemBase, &fcmem_;
+  if (c && !c->fc && addr < kL1Size) return *off = addr, &l1_;  // own-cluster alias
+  return nullptr;
+}
+
+const Region* Machine::region_of_const(uint32_t addr, uint32_t* off) const {
+  return const_cast<Machine*>(this)->region_of(addr, off, nullptr);
+}
+
+bool Machine::peek(uint32_t addr, void* out, size_t size) const {
+  uint32_t off;
+  const Region* r = region_of_const(addr, &off);
+  if (!r || size > r->size - off) return false;
+  std::memcpy(out, r->mem.data() + off, size);
+  return true;
+}
+
+std::string Machine::guest_string(uint32_t addr, size_t max) const {
+  std::string s;
+  for (size_t i = 0; i < max; ++i) {
+    char ch;
+    if (!peek(addr + static_cast<uint32_t>(i), &ch, 1) || ch == 0) break;
+    s += ch;
+  }
+  return s;
+}
+
+bool Machine::load_raw(uint32_t addr, const uint8_t* bytes, size_t size, std::string* err) {
+  uint32_t off;
+  Region* r = region_of(addr, &off, nullptr);
+  char b[128];
+  if (!r || size > r->size - off) {
+    std::snprintf(b, sizeof b, "0x%08x..+%zu is not inside L2, L1 or FC memory", addr, size);
+    *err = b;
+    return false;
+  }
+  std::memcpy(r->mem.data() + off, bytes, size);
+  r->invalidate(off, static_cast<uint32_t>(size));
+  return true;
+}
+
+bool Machine::load_elf(const uint8_t* bytes, size_t size, std::string* err) {
+  ElfImage img;
+  if (!parse_elf(bytes, size, &img, err)) return false;
+  for (size_t i = 0; i < img.segments.size(); ++i) {
+    const ElfSegment& s = img.segments[i];
+    uint32_t off;
+    Region* r = region_of(s.addr, &off, nullptr);
+    if (!r || s.memsz > r->size - off) {
+      char b[160];
+      std::snprintf(b, sizeof b, "segment at 0x%08x (%u bytes) is not inside L2, L1 or FC memory",
+                    s.addr, s.memsz);
+      *err = b;
+      return false;
+    }
+    std::memcpy(r->mem.data() + off, s.data.data(), s.data.size());
+    std::memset(r->mem.data() + off + s.data.size(), 0, s.memsz - s.data.size());
+  }
+  cores_[kFc].pc = img.entry;
+  return true;
+}
+
+bool Machine::enter_code(Core& c) {
+  uint32_t off;
+  Region* r = region_of(c.pc, &off, &c);
+  if (!r || (c.pc & 1)) {
+    fault(c, StopReason::kBadAddress, "instruction fetch outside L2, L1 or FC memory");
+    return false;
+  }
+  c.freg = r;
+  c.fbase = c.pc - off;
+  c.fsize = r->size;
+  return true;
+}
+
+bool Machine::decode_at(Core& c, Decoded* d, uint32_t off) {
+  Region* r = c.freg;
+  uint32_t w = 0;
+  uint32_t avail = r->size - off;
+  std::memcpy(&w, r->mem.data() + off, avail >= 4 ? 4 : 2);
+  if ((w & 3) == 3 && avail < 4) {
+    fault(c, StopReason::kBadAddress, "instruction fetch past the end of memory");
+    return false;
+  }
+  if (!decode(w, d)) {
+    d->op = OP_INVALID;
+    char b[64];
+    std::snprintf(b, sizeof b, "illegal instruction 0x%0*x", (w & 3) == 3 ? 8 : 4,
+                  (w & 3) == 3 ? w : (w & 0xffff));
+    fault(c, StopReason::kIllegalInstruction, b);
+    return false;
+  }
+  r->code_lo = std::min(r->code_lo, off);
+  r->code_hi = std::max(r->code_hi, off + d->len);
+  return true;
+}
+
+// ---- loads and stores -----------------------------------------------------------------
+
+Acc Machine::load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc, bool elw) {
+  c.loads++;
+  if (!elw && !(addr & (size - 1))) {
+    uint32_t off = addr - kL1Base;
+    if (off < kL1Size && !c.fc) {
+      uint64_t t = c.cycle + *cyc - 1;
+      unsigned b = (addr >> 2) & 15;
+      while (l1_bank_cycle_[b] == t) {
+        ++t, ++*cyc;
+        c.stall[kStallBankConflict]++;
+        c.tcdm_cont++;
+      }
+      l1_bank_cycle_[b] = t;
+      uint32_t v = 0;
+      std::memcpy(&v, l1_.mem.data() + off, size);
+      *val = v;
+      return Acc::kOk;
+    }
+    off = addr - kL2Base;
+    if (off < kL2Size) {
+      uint32_t lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
+      add_stall(c, cyc, lat - 1, kStallL2Access);
+      c.ext_loads++;
+      c.ext_load_cyc += lat;
+      uint32_t v = 0;
+      std::memcpy(&v, l2_.mem.data() + off, size);
+      *val = v;
+      return Acc::kOk;
+    }
+  }
+  return slow_load(c, addr, size, val, cyc, elw);
+}
+
+Acc Machine::store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc) {
+  c.stores++;
+  if (!(addr & (size - 1))) {
+    uint32_t off = addr - kL1Base;
+    if (off < kL1Size && !c.fc) {
+      uint64_t t = c.cycle + *cyc - 1;
+      unsigned b = (addr >> 2) & 15;
+      while (l1_bank_cycle_[b] == t) {
+        ++t, ++*cyc;
+        c.stall[kStallBankConflict]++;
+        c.tcdm_cont++;
+      }
+      l1_bank_cycle_[b] = t;
+      std::memcpy(l1_.mem.data() + off, &val, size);
+      l1_.invalidate(off, size);
+      return Acc::kOk;
+    }
+    off = addr - kL2Base;
+    if (off < kL2Size) {
+      uint32_t lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
+      add_stall(c, cyc, lat - 1, kStallL2Access);
+      c.ext_stores++;
+      c.ext_store_cyc += lat;
+      std::memcpy(l2_.mem.data() + off, &val, size);
+      l2_.invalidate(off, size);
+      return Acc::kOk;
+    }
+  }
+  return slow_store(c, addr, size, val, cyc);
+}
+
+namespace {
+std::string addr_msg(const char* what, uint32_t addr, uint32_t size) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%s of %u byte%s at 0x%08x", what, size, size == 1 ? "" : "s", addr);
+  return b;
+}
+}  // namespace
+
+Acc Machine::slow_load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc,
+                       bool elw) {
+  (void)elw;  // p.elw sleeps only through the event unit's sleeping registers
+  uint32_t off;
+  bool tas = false;
+  Region* r = region_of(addr, &off, &c);
+  if (!r && addr - kL1TasBase < kL1Size) r = &l1_, off = addr - kL1TasBase, tas = true;
+  if (r) {
+    if (size > r->size - off) {
+      fault(c, StopReason::kBadAddress,
+            addr_msg("load", addr, size) + " runs past the end of memory");
+      return Acc::kFault;
+    }
+    bool mis = (addr & (size - 1)) != 0;
+    uint32_t n = mis ? 2 : 1;  // a misaligned access takes two memory transactions
+    if (r == &l1_ && !c.fc) {
+      for (uint32_t k = 0; k < n; ++k) {
+        uint64_t t = c.cycle + *cyc - 1;
+        unsigned b = ((addr >> 2) + k) & 15;
+        while (l1_bank_cycle_[b] == t) {
+          ++t, ++*cyc;
+          c.stall[kStallBankConflict]++;
+          c.tcdm_cont++;
+        }
+        l1_bank_cycle_[b] = t;
+        if (k) add_stall(c, cyc, 1, kStallMisaligned);
+      }
+    } else {
+      uint32_t lat = 1;
+      if (r == &l1_)
+        lat = tm_.fc_l1;
+      else if (r == &l2_)
+        lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
+      else if (r == &fcmem_)
+        lat = c.fc ? 1 : tm_.cl_l2;
+      add_stall(c, cyc, lat - 1, kStallL2Access);
+      if (mis) add_stall(c, cyc, lat, kStallMisaligned);
+      if (lat > 1) c.ext_loads++, c.ext_load_cyc += lat * n;
+    }
+    uint32_t v = 0;
+    std::memcpy(&v, r->mem.data() + off, size);
+    if (tas) {
+      std::memset(r->mem.data() + off, 0xff, size);
+      r->invalidate(off, size);
+    }
+    *val = v;
+    return Acc::kOk;
+  }
+  if (addr & (size - 1)) {
+    fault(c, StopReason::kMisaligned, addr_msg("misaligned device load", addr, size));
+    return Acc::kFault;
+  }
+  bool known = false;
+  uint32_t v = 0;
+  Acc a = periph_read(c, addr & ~3u, &v, cyc, &known);
+  if (!known) {
+    fault(c, StopReason::kBadAddress,
+          addr_msg("load", addr, size) + " outside any memory or device");
+    return Acc::kFault;
+  }
+  if (a == Acc::kOk)
+    *val = (v >> (8 * (addr & 3))) & (size == 4 ? 0xffffffffu : (1u << (8 * size)) - 1);
+  return a;
+}
+
+Acc Machine::slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc) {
+  uint32_t off;
+  Region* r = region_of(addr, &off, &c);
+  if (!r && addr - kL1TasBase < kL1Size) r = &l1_, off = addr - kL1TasBase;
+  if (r) {
+    if (size > r->size - off) {
+      fault(c, StopReason::kBadAddress,
+            addr_msg("store", addr, size) + " runs past the end of memory");
+      return Acc::kFault;
+    }
+    bool mis = (addr & (size - 1)) != 0;
+    uint32_t n = mis ? 2 : 1;
+    if (r == &l1_ && !c.fc) {
+      for (uint32_t k = 0; k < n; ++k) {
+        uint64_t t = c.cycle + *cyc - 1;
+        unsigned b = ((addr >> 2) + k) & 15;
+        while (l1_bank_cycle_[b] == t) {
+          ++t, ++*cyc;
+          c.stall[kStallBankConflict]++;
+          c.tcdm_cont++;
+        }
+        l1_bank_cycle_[b] = t;
+        if (k) add_stall(c, cyc, 1, kStallMisaligned);
+      }
+    } else {
+      uint32_t lat = 1;
+      if (r == &l1_)
+        lat = tm_.fc_l1;
+      else if (r == &l2_)
+        lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
+      else if (r == &fcmem_)
+        lat = c.fc ? 1 : tm_.cl_l2;
+      add_stall(c, cyc, lat - 1, kStallL2Access);
+      if (mis) add_stall(c, cyc, lat, kStallMisaligned);
+      if (lat > 1) c.ext_stores++, c.ext_store_cyc += lat * n;
+    }
+    std::memcpy(r->mem.data() + off, &val, size);
+    r->invalidate(off, size);
+    return Acc::kOk;
+  }
+  if (addr & (size - 1)) {
+    fault(c, StopReason::kMisaligned, addr_msg("misaligned device store", addr, size));
+    return Acc::kFault;
+  }
+  bool known = false;
+  uint32_t v = size == 4 ? val : (val & ((1u << (8 * size)) - 1)) << (8 * (addr & 3));
+  Acc a = periph_write(c, addr & ~3u, v, cyc, &known);
+  if (!known) {
+    fault(c, StopReason::kBadAddress,
+          addr_msg("store", addr, size) + " outside any memory or device");
+    return Acc::kFault;
+  }
+  return a;
+}
+
+// ---- peripherals ------------------------------------------------------------------------
+
+Acc Machine::periph_read(Core& c, uint32_t addr, uint32_t* val, uint64_t* cyc, bool* known) {
+  if (!c.fc && addr - 0x00200000u < 0x00100000u) addr += 0x10000000;  // own-cluster alias
+  c.yield = true;
+  *known = true;
+  if (addr - kClPeriph < 0x100000u) {
+    uint32_t off = addr - kClPeriph;
+    add_stall(c, cyc, (c.fc ? tm_.fc_cl_periph : tm_.cl_periph) - 1, kStallPeriph);
+    uint64_t tick = now_tick(c, *cyc);
+    if (off < 0x400) {  // cluster control
+      if (off == 0x08)
+        *val = fetch_en_;
+      else if (off >= 0x40 && off < 0x60)
+        *val = boot_addr_[(off - 0x40) / 4];
+      else
+        *val = stub_regs_[addr];
+      return Acc::kOk;
+    }
+    if (off < 0x800) {  // timer
+      uint64_t v = timer_held_;
+      if (timer_cfg_ & 1) v += (tick - timer_start_tick_) / cl_period_;
+      if (off == 0x00)
+        *val = timer_cfg_;
+      else if (off == 0x08)
+        *val = static_cast<uint32_t>(v);
+      else if (off == 0x0C)
+        *val = static_cast<uint32_t>(v >> 32);
+      else
+        *val = stub_regs_[addr];
+      return Acc::kOk;
+    }
+    if (off < 0x1000) {
+      fault(c, StopReason::kBadAddress,
+            "the event unit's global view (0x10200800) is not modelled; use the per-core view "
+            "at 0x10204000");
+      return Acc::kFault;
+    }
+    if (off >= 0x1400 && off < 0x1800) return *val = stub_regs_[addr], Acc::kOk;
+    if (off >= 0x1800 && off < 0x1C00) return dma_read(c, true, off - 0x1800, val, cyc, known);
+    if (off >= 0x4000 && off < 0x4400 && !c.fc) return eu_read(c, off - 0x4000, val, cyc, known);
+    if (off >= 0x4400 && off < 0x4800 && !c.fc)
+      return dma_read(c, false, off - 0x4400, val, cyc, known);
+    *known = false;
+    return Acc::kFault;
+  }
+  if (addr - kSocPeriph < 0x100000u) {
+    add_stall(c, cyc, (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph) - 1, kStallPeriph);
+    uint32_t off = addr - kSocPeriph;
+    if (off < 0x2000 || (off >= 0x6000 && off < 0x7000)) return *val = stub_regs_[addr], Acc::kOk;
+    if (off >= 0x2000 && off < 0x3000) return udma_read(c, off - 0x2000, val, known);
+    if (off >= 0x4000 && off < 0x5000) {
+      if (off == 0x4000)
+        *val = (kClusterCores << 16) | 1;  // INFO: cores, clusters
+      else
+        *val = stub_regs_[addr];
+      return Acc::kOk;
+    }
+    if (addr - plat_->console_base < plat_->console_size) return *val = 0, Acc::kOk;
+  }
+  *known = false;
+  return Acc::kFault;
+}
+
+Acc Machine::periph_write(Core& c, uint32_t addr, uint32_t val, uint64_t* cyc, bool* known) {
+  if (!c.fc && addr - 0x00200000u < 0x00100000u) addr += 0x10000000;
+  c.yield = true;
+  *known = true;
+  if (addr - kClPeriph < 0x100000u) {
+    uint32_t off = addr - kClPeriph;
+    add_stall(c, cyc, (c.fc ? tm_.fc_cl_periph : tm_.cl_periph) - 1, kStallPeriph);
+    uint64_t tick = now_tick(c, *cyc);
+    if (off < 0x400) {
+      if (off == 0x08) {
+        fetch_en_ = val;
+        for (int i = 0; i < kClusterCores; ++i) {
+          if ((val >> i) & 1) start_core(i, boot_addr_[i], tick);
+        }
+      } else if (off >= 0x40 && off < 0x60) {
+        boot_addr_[(off - 0x40) / 4] = val;
+      } else {
+        stub_regs_[addr] = val;
+      }
+      return Acc::kOk;
+    }
+    if (off < 0x800) {
+      if (off == 0x00) {
+        uint64_t v = timer_held_;
+        if (timer_cfg_ & 1) v += (tick - timer_start_tick_) / cl_period_;
+        if (val & 2) v = 0;  // reset
+        timer_held_ = v;
+        timer_start_tick_ = tick;
+        timer_cfg_ = val & ~2u;
+      } else if (off == 0x08) {
+        timer_held_ = val, timer_start_tick_ = tick;
+      } else {
+        stub_regs_[addr] = val;
+      }
+      return Acc::kOk;
+    }
+    if (off < 0x1000) {
+      fault(c, StopReason::kBadAddress,
+            "the event unit's global view (0x10200800) is not modelled; use the per-core view "
+            "at 0x10204000");
+      return Acc::kFault;
+    }
+    if (off >= 0x1400 && off < 0x1800) return stub_regs_[addr] = val, Acc::kOk;
+    if (off >= 0x1800 && off < 0x1C00) return dma_write(c, true, off - 0x1800, val, cyc, known);
+    if (off >= 0x4000 && off < 0x4400 && !c.fc) return eu_write(c, off - 0x4000, val, cyc, known);
+    if (off >= 0x4400 && off < 0x4800 && !c.fc)
+      return dma_write(c, false, off - 0x4400, val, cyc, known);
+    *known = false;
+    return Acc::kFault;
+  }
+  if (addr - kSocPeriph < 0x100000u) {
+    add_stall(c, cyc, (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph) - 1, kStallPeriph);
+    uint32_t off = addr - kSocPeriph;
+    if (off < 0x2000 || (off >= 0x6000 && off < 0x7000)) return stub_regs_[addr] = val, Acc::kOk;
+    if (off >= 0x2000 && off < 0x3000) return udma_write(c, off - 0x2000, val, known);
+    if (off >= 0x4000 && off < 0x5000) {
+      if (off == 0x40A0 && (val & 0x80000000u)) {
+        guest_exit(c, static_cast<int>(val & 0x7fffffff));
+        return Acc::kOk;
+      }
+      stub_regs_[addr] = val;
+      return Acc::kOk;
+    }
+    if (addr - plat_->console_base < plat_->console_size) {
+      console_put((addr - plat_->console_base) >> 3, static_cast<char>(val & 0xff));
+      return Acc::kOk;
+    }
+    if (addr - kDebugBase < 16) {
+      debug_write(c, addr - kDebugBase, val, now_tick(c, *cyc));
+      return Acc::kOk;
+    }
+  }
+  *known = false;
+  return Acc::kFault;
+}
+
+// ---- console, debug device, system calls -----------------------------------------------
+
+void Machine::console_put(uint32_t stream, char ch) {
+  std::string& line = console_lines_[stream];
+  line += ch;
+  if (ch == '\n' || line.size() >= 4096) {
+    console_ += line;
+    if (cfg_.echo_console) {
+      std::fwrite(line.data(), 1, line.size(), stdout);
+      std::fflush(stdout);
+    }
+    line.clear();
+  }
+}
+
+void Machine::flush_console() {
+  for (auto& kv : console_lines_) {
+    if (kv.second.empty()) continue;
+    console_ += kv.second;
+    if (cfg_.echo_console) std::fwrite(kv.second.data(), 1, kv.second.size(), stdout);
+    kv.second.clear();
+  }
+  if (cfg_.echo_console) std::fflush(stdout);
+}
+
+void Machine::debug_write(Core& c, uint32_t off, uint32_t val, uint64_t tick) {
+  if (off == 0x8) {
+    region_name_ptr_ = val;
+    return;
+  }
+  if (off == 0xC) {
+    c.stack_limit = val;
+    return;
+  }
+  Core::Snap now = {c.cycle,    c.instret, {},      c.loads,     c.stores,
+                    c.branches, c.taken,   c.jumps, c.compressed};
+  std::memcpy(now.stall, c.stall, sizeof now.stall);
+  if (off == 0x0) {  // begin
+    RegionRec& rec = regions_[val];
+    if (rec.name.empty()) {
+      rec.name = guest_string(region_name_ptr_, 64);
+      if (rec.name.empty()) rec.name = "region" + std::to_string(val);
+    }
+    if (c.open_regions.count(val)) return;  // nested begin of the same id on one core: ignored
+    if (rec.active++ == 0) rec.start_tick = tick;
+    c.open_regions[val] = now;
+    return;
+  }
+  if (off == 0x4) {  // end
+    auto it = c.open_regions.find(val);
+    if (it == c.open_regions.end()) return;
+    const Core::Snap& s = it->second;
+    RegionRec& rec = regions_[val];
+    CoreStats& cs = rec.cores[c.id];
+    cs.name = core_name(c.id);
+    cs.hartid = c.hartid;
+    cs.started = true;
+    cs.cycles += c.cycle - s.cycle;
+    cs.instructions += c.instret - s.instret;
+    for (int k = 0; k < kNumStallCauses; ++k) cs.stalls[k] += c.stall[k] - s.stall[k];
+    cs.loads += c.loads - s.loads;
+    cs.stores += c.stores - s.stores;
+    cs.branches += c.branches - s.branches;
+    cs.taken_branches += c.taken - s.taken;
+    cs.jumps += c.jumps - s.jumps;
+    cs.compressed += c.compressed - s.compressed;
+    c.open_regions.erase(it);
+    if (--rec.active == 0) {
+      rec.wall_ticks += tick - rec.start_tick;
+      rec.count++;
+      if (trace_) {
+        trace_segment(30, rec.name.c_str(), rec.start_tick, tick, "\"id\":" + std::to_string(val));
+      }
+    }
+  }
+}
+
+bool Machine::ecall(Core& c) {
+  uint32_t nr = c.x[17];
+  if (nr == 64) {
+    uint32_t fd = c.x[10], buf = c.x[11], len = c.x[12];
+    if (fd != 1 && fd != 2) {
+      fault(c, StopReason::kBadSyscall, "write to fd " + std::to_string(fd) + " (only 1 and 2)");
+      return false;
+    }
+    if (len > (1u << 20)) {
+      fault(c, StopReason::kBadSyscall, "write of more than 1 MB");
+      return false;
+    }
+    std::vector<char> tmp(len);
+    if (len && !peek(buf, tmp.data(), len)) {
+      fault(c, StopReason::kBadAddress, addr_msg("write() buffer", buf, len) + " outside memory");
+      return false;
+    }
+    uint32_t stream = c.fc ? (plat_->fc_cluster_id << 4) : static_cast<uint32_t>(c.id);
+    for (char ch : tmp) console_put(stream, ch);
+    c.x[10] = len;
+    return true;
+  }
+  if (nr == 93 || nr == 94) {
+    guest_exit(c, static_cast<int>(c.x[10]));
+    return true;
+  }
+  fault(c, StopReason::kBadSyscall,
+        "ecall with a7=" + std::to_string(nr) + " (only write 64, exit 93/94)");
+  return false;
+}
+
+// ---- CSRs -------------------------------------------------------------------------------
+
+uint32_t Machine::perf_event(const Core& c, int n) const {
+  switch (n) {
+    case 0:
+      return static_cast<uint32_t>(c.cycle - c.sleep_cycles);
+    case 1:
+      return static_cast<uint32_t>(c.instret);
+    case 2:
+      return static_cast<uint32_t>(c.stall[kStallLoadUse]);
+    case 3:
+      return static_cast<uint32_t>(c.stall[kStallBranch]);
+    case 5:
+      return static_cast<uint32_t>(c.loads);
+    case 6:
+      return static_cast<uint32_t>(c.stores);
+    case 7:
+      return static_cast<uint32_t>(c.jumps);
+    case 8:
+      return static_cast<uint32_t>(c.branches);
+    case 9:
+      return static_cast<uint32_t>(c.taken);
+    case 10:
+      return static_cast<uint32_t>(c.compressed);
+    case 11:
+      return static_cast<uint32_t>(c.elw);
+    case 12:
+      return static_cast<uint32_t>(c.ext_loads);
+    case 13:
+      return static_cast<uint32_t>(c.ext_stores);
+    case 14:
+      return static_cast<uint32_t>(c.ext_load_cyc);
+    case 15:
+      return static_cast<uint32_t>(c.ext_store_cyc);
+    case 16:
+      return static_cast<uint32_t>(c.tcdm_cont);
+    default:
+      return 0;
+  }
+}
+
+void Machine::perf_fold(Core& c) {
+  for (int n = 0; n < 17; ++n) {
+    uint32_t ev = perf_event(c, n);
+    if ((c.pcmr & 1) && ((c.pcer >> n) & 1)) c.pc_base[n] += ev - c.pc_snap[n];
+    c.pc_snap[n] = ev;
+  }
+}
+
+bool Machine::csr_access(Core& c, uint32_t csr, uint32_t kind, uint32_t src, bool write,
+                         uint32_t* old) {
+  auto apply = [&](uint32_t cur) {
+    return kind == 0 ? src : kind == 1 ? (cur | src) : (cur & ~src);
+  };
+  auto rw = [&](uint32_t& reg) {
+    *old = reg;
+    if (write) reg = apply(reg);
+    return true;
+  };
+  auto ro = [&](uint32_t v) {
+    *old = v;
+    if (write) {
+      char b[64];
+      std::snprintf(b, sizeof b, "write to read-only CSR 0x%03x", csr);
+      fault(c, StopReason::kIllegalInstruction, b);
+      return false;
+    }
+    return true;
+  };
+  switch (csr) {
+    case 0x300:
+      return rw(c.mstatus);
+    case 0x301:
+      return ro(0x40801104);  // RV32 IMC + X
+    case 0x304:
+      return rw(c.mie);
+    case 0x305:
+      return rw(c.mtvec);
+    case 0x340:
+      return rw(c.mscratch);
+    case 0x341:
+      return rw(c.mepc);
+    case 0x342:
+      return rw(c.mcause);
+    case 0x343:
+      return rw(c.mtval);
+    case 0x344:
+      return ro(0);
+    case 0xF11:
+    case 0xF12:
+    case 0xF13:
+      return ro(0);
+    case 0xF14:
+    case 0x014:
+      return ro(c.hartid);
+    case 0xC10:
+      return ro(3);
+    case 0x7B0:
+      return rw(c.lp_start[0]);
+    case 0x7B1:
+      return rw(c.lp_end[0]);
+    case 0x7B2: {
+      bool r = rw(c.lp_count[0]);
+      c.hwl = c.lp_count[0] | c.lp_count[1];
+      return r;
+    }
+    case 0x7B4:
+      return rw(c.lp_start[1]);
+    case 0x7B5:
+      return rw(c.lp_end[1]);
+    case 0x7B6: {
+      bool r = rw(c.lp_count[1]);
+      c.hwl = c.lp_count[0] | c.lp_count[1];
+      return r;
+    }
+    default:
+      break;
+  }
+  if (csr == plat_->csr_pcer || csr == plat_->csr_pcmr) {
+    perf_fold(c);
+    uint32_t& reg = csr == plat_->csr_pcer ? c.pcer : c.pcmr;
+    *old = reg;
+    if (write) reg = apply(reg);
+    return true;
+  }
+  if (csr >= 0x780 && csr <= 0x79F) {
+    perf_fold(c);
+    if (csr == 0x79F) {
+      *old = 0;
+      if (write) {
+        for (int n = 0; n < 32; ++n) c.pc_base[n] = apply(0);
+      }
+      return true;
+    }
+    int n = static_cast<int>(csr - 0x780);
+    *old = static_cast<uint32_t>(c.pc_base[n]);
+    if (write) c.pc_base[n] = apply(*old);
+    return true;
+  }
+  if (plat_->has_mcycle) {
+    uint64_t cy = c.cycle, in = c.instret;
+    switch (csr) {
+      case 0xB00:
+      case 0xC00:
+        return csr == 0xB00 && write ? (*old = static_cast<uint32_t>(cy), true)
+                                     : ro(static_cast<uint32_t>(cy));
+      case 0xB80:
+      case 0xC80:
+        return ro(static_cast<uint32_t>(cy >> 32));
+      case 0xB02:
+      case 0xC02:
+        return ro(static_cast<uint32_t>(in));
+      case 0xB82:
+      case 0xC82:
+        return ro(static_cast<uint32_t>(in >> 32));
+      default:
+        break;
+    }
+  }
+  char b[64];
+  std::snprintf(b, sizeof b, "unknown CSR 0x%03x on platform %s", csr, plat_->name);
+  fault(c, StopReason::kIllegalInstruction, b);
+  return false;
+}
+
+// ---- stopping ---------------------------------------------------------------------------
+
+void Machine::fault(Core& c, StopReason r, const std::string& why) {
+  if (stop_) return;
+  stop_ = true;
+  c.yield = true;
+  end_tick_ = c.cycle * c.period;
+  std::string insn = "?";
+  uint32_t off;
+  const Region* reg = region_of(c.pc, &off, &c);
+  if (reg && off + 2 <= reg->size) {
+    uint32_t w = 0;
+    std::memcpy(&w, reg->mem.data() + off, reg->size - off >= 4 ? 4 : 2);
+    insn = disasm_word(w, c.pc);
+  }
+  char b[64];
+  std::snprintf(b, sizeof b, " pc=0x%08x ", c.pc);
+  result_.reason = r;
+  result_.message = core_name(c.id) + b + "`" + insn + "`: " + why;
+}
+
+void Machine::guest_exit(Core& c, int status) {
+  if (stop_) return;
+  stop_ = true;
+  c.yield = true;
+  end_tick_ = (c.cycle + 1) * c.period;
+  result_.reason = StopReason::kExit;
+  result_.guest_status = status;
+}
+
+// ---- scheduling -------------------------------------------------------------------------
+
+void Machine::start_core(int i, uint32_t boot, uint64_t tick) {
+  Core& c = cores_[i];
+  if (c.state != CoreState::kOff) return;
+  c.pc = plat_->boot_low_0x80 ? ((boot & ~0xffu) | 0x80) : boot;
+  c.cycle = cycle_at(c, tick);
+  c.state = CoreState::kRunning;
+  c.started = true;
+  c.seg_start = c.cycle * c.period;
+}
+
+void Machine::sleep(Core& c, Wait w, uint8_t rd, int cause, uint32_t arg, uint64_t cyc) {
+  c.state = CoreState::kSleeping;
+  c.wait = w;
+  c.wait_rd = rd;
+  c.wait_cause = static_cast<uint8_t>(cause);
+  c.wait_arg = arg;
+  c.sleep_start = c.cycle + cyc;
+  c.yield = true;
+  if (trace_) trace_busy_end(c, c.sleep_start * c.period);
+}
+
+void Machine::wake(Core& c, uint64_t tick, uint32_t value) {
+  uint64_t resume = std::max(c.sleep_start, cycle_at(c, tick) + 1) + tm_.wake;
+  uint64_t slept = resume - c.sleep_start;
+  c.sleep_cycles += slept;
+  c.stall[c.wait_cause] += slept;
+  if (c.wait_rd) c.x[c.wait_rd] = value;
+  c.cycle = resume;
+  c.state = CoreState::kRunning;
+  c.wait = Wait::kNone;
+  c.load_mask = 0;
+  if (trace_) {
+    trace_segment(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, resume * c.period,
+                  "");
+    c.seg_start = resume * c.period;
+  }
+}
+
+RunResult Machine::run() {
+  Core& fc = cores_[kFc];
+  fc.state = CoreState::kRunning;
+  fc.started = true;
+  if (!cfg_.trace_file.empty()) {
+    trace_ = std::fopen(cfg_.trace_file.c_str(), "w");
+    if (trace_) {
+      std::fputs("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n", trace_);
+      const char* extra[] = {"dma", "udma", "regions"};
+      for (int i = 0; i < kNumCores + 3; ++i) {
+        int tid = i < kNumCores ? i : (i == kNumCores ? 20 : i == kNumCores + 1 ? 21 : 30);
+        std::string n = i < kNumCores ? core_name(i) : extra[i - kNumCores];
+        std::fprintf(trace_,
+                     "%s{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":0,\"tid\":%d,\"args\":{"
+                     "\"name\":\"%s\"}}\n",
+                     trace_first_ ? "" : ",", tid, n.c_str());
+        trace_first_ = false;
+      }
+    }
+  }
+  if (!cfg_.itrace_file.empty()) itrace_ = std::fopen(cfg_.itrace_file.c_str(), "w");
+  const uint64_t time_limit = cfg_.max_cycles ? cfg_.max_cycles * fc_period_ : kNever;
+  while (!stop_) {
+    int best = -1;
+    uint64_t bt = kNever, second = kNever;
+    for (int i = 0; i < kNumCores; ++i) {
+      const Core& c = cores_[i];
+      if (c.state != CoreState::kRunning) continue;
+      uint64_t t = c.cycle * c.period;
+      if (t < bt) {
+        second = bt, bt = t, best = i;
+      } else if (t < second) {
+        second = t;
+      }
+    }
+    uint64_t te = events_.empty() ? kNever : events_.top().tick;
+    if (best < 0 && te == kNever) {
+      std::string who;
+      for (int i = 0; i < kNumCores; ++i) {
+        if (cores_[i].state == CoreState::kSleeping) who += " " + core_name(i);
+      }
+      int first = 0;
+      while (first < kNumCores && cores_[first].state != CoreState::kSleeping) ++first;
+      fault(cores_[first < kNumCores ? first : kFc], StopReason::kDeadlock,
+            "deadlock: every core is asleep and no event is pending (asleep:" + who + ")");
+      break;
+    }
+    if (te <= bt) {
+      Ev e = events_.top();
+      events_.pop();
+      if (e.kind == kEvDmaDone)
+        dma_complete(e.idx);
+      else
+        udma_complete(e.idx);
+      continue;
+    }
+    if (bt >= time_limit) {
+      Core& c = cores_[best];
+      std::string asleep;
+      for (int i = 0; i < kNumCores; ++i) {
+        if (cores_[i].state == CoreState::kSleeping) asleep += " " + core_name(i);
+      }
+      fault(c, StopReason::kMaxCycles,
+            "simulated time passed --max-cycles=" + std::to_string(cfg_.max_cycles) + " FC cycles" +
+                (asleep.empty() ? "" : " (asleep:" + asleep + ")"));
+      break;
+    }
+    Core& c = cores_[best];
+    uint64_t lim = std::min(std::min(second, te), time_limit);
+    uint64_t lc = lim == kNever ? kNever : (lim + c.period - 1) / c.period;
+    if (lc <= c.cycle) lc = c.cycle + 1;
+    run_core(c, lc);
+  }
+  if (end_tick_ == 0) {
+    for (const Core& c : cores_) end_tick_ = std::max(end_tick_, c.cycle * c.period);
+  }
+  flush_console();
+  RunResult r = result_;
+  collect_stats(&r);
+  if (trace_) {
+    for (Core& c : cores_) {
+      if (c.state == CoreState::kRunning) trace_busy_end(c, std::max(end_tick_, c.seg_start));
+      if (c.state == CoreState::kSleeping && end_tick_ > c.sleep_start * c.period) {
+        trace_segment(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, end_tick_,
+                      "");
+      }
+    }
+    std::fputs("]}\n", trace_);
+    std::fclose(trace_);
+    trace_ = nullptr;
+  }
+  if (itrace_) std::fclose(itrace_), itrace_ = nullptr;
+  return r;
+}
+
+// ---- statistics and traces ---------------------------------------------------------------
+
+CoreStats Machine::core_stats(const Core& c) const {
+  CoreStats s;
+  s.name = core_name(c.id);
+  s.hartid = c.hartid;
+  s.started = c.started;
+  s.cycles = c.started ? c.cycle : 0;
+  s.instructions = c.instret;
+  std::memcpy(s.stalls, c.stall, sizeof s.stalls);
+  if (c.state == CoreState::kSleeping) {  // count the sleep up to the end of the run
+    uint64_t end = std::max(c.sleep_start, cycle_at(c, end_tick_));
+    s.stalls[c.wait_cause] += end - c.sleep_start;
+    s.cycles = end;
+  }
+  s.loads = c.loads, s.stores = c.stores, s.branches = c.branches, s.taken_branches = c.taken;
+  s.jumps = c.jumps, s.compressed = c.compressed;
+  return s;
+}
+
+void Machine::collect_stats(RunResult* r) {
+  r->exit_code = exit_code_of(r->reason, r->guest_status);
+  r->console = console_;
+  RunStats& s = r->stats;
+  s.platform = plat_->name;
+  s.fc_mhz = cfg_.fc_mhz, s.cl_mhz = cfg_.cl_mhz;
+  s.fc_cycles = end_tick_ / fc_period_;
+  s.cl_cycles = end_tick_ / cl_period_;
+  s.seconds = static_cast<double>(end_tick_) / static_cast<double>(ticks_per_sec_);
+  for (const Core& c : cores_) {
+    s.cores.push_back(core_stats(c));
+    s.instructions += c.instret;
+  }
+  for (const auto& kv : regions_) {
+    RegionStats rs;
+    rs.id = kv.first;
+    rs.name = kv.second.name;
+    rs.count = kv.second.count;
+    rs.fc_cycles = kv.second.wall_ticks / fc_period_;
+    rs.cl_cycles = kv.second.wall_ticks / cl_period_;
+    rs.seconds = static_cast<double>(kv.second.wall_ticks) / static_cast<double>(ticks_per_sec_);
+    for (const auto& cs : kv.second.cores) rs.cores.push_back(cs.second);
+    s.regions.push_back(rs);
+  }
+  s.dma_transfers = dma_count_, s.dma_bytes = dma_bytes_;
+  s.udma_transfers = udma_count_, s.udma_bytes = udma_bytes_;
+}
+
+void Machine::trace_segment(int tid, const char* name, uint64_t t0, uint64_t t1,
+                            const std::string& args) {
+  if (!trace_ || t1 <= t0) return;
+  if (++trace_events_ > 4000000) return;  // keep files openable
+  double us = static_cast<double>(ticks_per_sec_) / 1e6;
+  std::fprintf(
+      trace_,
+      ",{\"name\":\"%s\",\"ph\":\"X\",\"pid\":0,\"tid\":%d,\"ts\":%.6f,\"dur\":%.6f%s%s%s}\n", name,
+      tid, static_cast<double>(t0) / us, static_cast<double>(t1 - t0) / us,
+      args.empty() ? "" : ",\"args\":{", args.c_str(), args.empty() ? "" : "}");
+}
+
+void Machine::trace_busy_end(Core& c, uint64_t tick) {
+  trace_segment(c.id, "busy", c.seg_start, tick, "");
+  c.seg_start = tick;
+}
+
+void Machine::itrace(const Core& c, const Decoded& d) {
+  std::fprintf(itrace_, "%-4s %12" PRIu64 " %08x %08x %s\n", core_name(c.id).c_str(), c.cycle, c.pc,
+               d.len == 2 ? (d.raw & 0xffff) : d.raw, disasm(d, c.pc).c_str());
+}
+
+}  // namespace gap8emu
