@@ -1,0 +1,7 @@
+# bad graph: missing output
+name: bad
+input: {name: x, shape: [2, 8, 8], frac: 8}
+nodes:
+  - name: r
+    inputs: [x]
+    body: [relu]

@@ -1,0 +1,12 @@
+# bad graph: duplicate node name
+name: bad
+input: {name: x, shape: [2, 8, 8], frac: 8}
+nodes:
+  - name: r
+    inputs: [x]
+    output: y
+    body: [relu]
+  - name: r
+    inputs: [y]
+    output: z
+    body: [relu]

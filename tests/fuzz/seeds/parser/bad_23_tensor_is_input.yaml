@@ -1,0 +1,8 @@
+# bad graph: tensor is input
+name: bad
+input: {name: x, shape: [2, 8, 8], frac: 8}
+nodes:
+  - name: r
+    inputs: [x]
+    output: x
+    body: [relu]

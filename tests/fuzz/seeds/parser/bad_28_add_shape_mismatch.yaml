@@ -1,0 +1,16 @@
+# bad graph: add shape mismatch
+name: bad
+input: {name: x, shape: [2, 8, 8], frac: 8}
+nodes:
+  - name: c1
+    inputs: [x]
+    output: {name: y, frac: 8}
+    prologue: [set_bias]
+    body: [conv: {k: 3, stride: 2, pad: 1, out: 2}]
+    epilogue: [relu]
+    weights: {synthetic: {seed: 1}, frac: 8}
+    bias: {synthetic: {seed: 2}, frac: 8}
+  - name: sum
+    inputs: [x, y]
+    output: s
+    body: [add]
