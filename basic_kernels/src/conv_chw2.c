@@ -18,6 +18,9 @@
 
 #include "bk/xpulp.h"
 #include "conv_internal.h"
+#ifdef __riscv
+#include "conv_chw2_gap8.h"
+#endif
 
 typedef struct {
   uint32_t hp, wpe;
@@ -102,20 +105,63 @@ static int32_t pixel(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t o
   return t;
 }
 
-/* Output channel co, pixels [p_lo, p_hi) row-major, into dst[p - p_lo]. */
+#ifdef __riscv
+/* The generated kernel for (k, stride, pixels), or NULL. */
+static const chw2_kernel_t* find_kernel(uint32_t k, uint32_t s, uint32_t p) {
+  for (uint32_t i = 0; i < sizeof chw2_kernels / sizeof chw2_kernels[0]; ++i)
+    if (chw2_kernels[i].k == k && chw2_kernels[i].stride == s && chw2_kernels[i].pixels == p)
+      return &chw2_kernels[i];
+  return NULL;
+}
+#endif
+
+/* Output channel co, pixels [p_lo, p_hi) row-major, into dst[p - p_lo]. On GAP8, runs of up
+ * to 8 pixels of one row go to the generated kernels; the host runs the same arithmetic one
+ * pixel at a time. */
 static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, n = a->shift;
   const int16_t* wco = c->w + (size_t)co * a->cin * a->k * c->g->nr * 2u;
   const int32_t b = a->bias ? a->bias[co] : 0;
   uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
-  for (uint32_t p = p_lo; p < p_hi; ++p) {
+  for (uint32_t p = p_lo; p < p_hi;) {
+#ifdef __riscv
+    uint32_t run = ow - ox < p_hi - p ? ow - ox : p_hi - p;
+    if (run > 8) run = 8;
+    const chw2_kernel_t* kf =
+        (a->stride == 2 || (ox & 1u) == 0) ? find_kernel(a->k, a->stride, run) : NULL;
+    if (kf) {
+      int32_t t[8];
+      for (uint32_t j = 0; j < run; ++j)
+        t[j] = bk_wshl(a->first ? b : dst[p - p_lo + j], (int)n) | c->rnd;
+      const geom_t* g = c->g;
+      const int32_t last = 4 * ((int32_t)kf->words - 1);
+      chw2_k_t kc = {a->cin,
+                     (int32_t)g->wpe * 2 - last,
+                     (int32_t)(g->hp * g->wpe * 2u) - (int32_t)((a->k - 1u) * g->wpe * 2u) - last,
+                     c->bound,
+                     ~c->mask,
+                     c->rnd};
+      const int16_t* x = c->x + (size_t)oy * a->stride * g->wpe + ox * a->stride;
+      kf->fn(t, x, wco + 2u * kf->wfirst, &kc);
+      for (uint32_t j = 0; j < run; ++j) {
+        int32_t v = t[j] >> n;
+        if (a->last && a->relu && v < 0) v = 0;
+        dst[p - p_lo + j] = (int16_t)v;
+      }
+      p += run;
+      ox += run;
+      if (ox == ow) ox = 0, ++oy;
+      continue;
+    }
+#endif
     const int32_t st = a->first ? b : dst[p - p_lo];
     int32_t t = pixel(c, wco, oy, ox, bk_wshl(st, (int)n) | c->rnd);
     int32_t v = t >> n;
     if (a->last && a->relu && v < 0) v = 0;
     dst[p - p_lo] = (int16_t)v;
     if (++ox == ow) ox = 0, ++oy;
+    ++p;
   }
 }
 

@@ -40,114 +40,106 @@ uint32_t bk__hwc_scratch(const bk_conv_args_t* a) {
 }
 
 /* ---- inner kernels: acc += window . weights, over k rows of n words --------------------
- * x0/x1: first window row of two pixels; xadv: int16 elements between window rows;
- * w: weights of the first channel, wco elements between channels. */
+ * x0/x1: first window row of two pixels; xadv: int16 elements between window rows.
+ * 4-channel kernels read w interleaved (word i of the 4 channels side by side); 1-channel
+ * kernels read one channel's k*n words. */
 #ifdef __riscv
-#define BK_SDOT ".insn r 0x57, 0, 0x5C, "
-#define BK_LW4 ".insn i 0x0b, 2, "
+/* Temporaries are fixed registers (clobbers): GCC allows only 30 asm operands. The loop
+ * bodies are written without compressed instructions so that the hardware-loop end offsets
+ * (in half-words from the lp.setup) are the constants below. */
+#define SDOT(d, a, b) ".insn r 0x57, 0, 0x5C, " d ", " a ", " b "\n"
+#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n" /* p.lw d, 4(p!) */
 static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
-                        uint32_t wco, uint32_t n, uint32_t k, uint32_t xadv) {
+                        uint32_t n, uint32_t k, uint32_t xadv) {
   int32_t c00 = c[0], c01 = c[1], c10 = c[2], c11 = c[3], c20 = c[4], c21 = c[5], c30 = c[6],
           c31 = c[7];
-  const int16_t *w0 = w, *w1 = w + wco, *w2 = w + 2 * wco, *w3 = w + 3 * wco;
   uint32_t adv = xadv * 2u - n * 4u;
-  uint32_t xa, xb, wa, wb, wc, wd;
   __asm__ volatile(
-      ".option push\n.option norelax\n"
-      "1: .insn i 0x7b, 4, x1, %[k], (3f - 1b) >> 1\n" /* lp.setup L1, k, 3f */
-      "4: .insn i 0x7b, 4, x0, %[n], (2f - 4b) >> 1\n" /* lp.setup L0, n, 2f */
-      BK_LW4 "%[xa], %[p0], 4\n" BK_LW4 "%[xb], %[p1], 4\n" BK_LW4 "%[wa], %[q0], 4\n" BK_LW4
-      "%[wb], %[q1], 4\n" BK_SDOT "%[c00], %[xa], %[wa]\n" BK_SDOT "%[c01], %[xb], %[wa]\n" BK_LW4
-      "%[wc], %[q2], 4\n" BK_SDOT "%[c10], %[xa], %[wb]\n" BK_SDOT "%[c11], %[xb], %[wb]\n" BK_LW4
-      "%[wd], %[q3], 4\n" BK_SDOT "%[c20], %[xa], %[wc]\n" BK_SDOT "%[c21], %[xb], %[wc]\n" BK_SDOT
-      "%[c30], %[xa], %[wd]\n"
-      "2: " BK_SDOT
-      "%[c31], %[xb], %[wd]\n"
+      ".balign 4\n.option push\n.option norelax\n"
+      ".option norvc\n"
+      ".insn i 0x7b, 4, x1, %[k], 34\n" /* lp.setup L1, k: 17 instructions */
+      ".insn i 0x7b, 4, x0, %[n], 28\n" /* lp.setup L0, n: 14 instructions */
+      LW4("t0", "%[p0]") LW4("t1", "%[p1]") LW4("t2", "%[q]") LW4("t3", "%[q]")
+      SDOT("%[c00]", "t0", "t2") SDOT("%[c01]", "t1", "t2") LW4("t4", "%[q]")
+      SDOT("%[c10]", "t0", "t3") SDOT("%[c11]", "t1", "t3") LW4("t5", "%[q]")
+      SDOT("%[c20]", "t0", "t4") SDOT("%[c21]", "t1", "t4") SDOT("%[c30]", "t0", "t5")
+      SDOT("%[c31]", "t1", "t5")
       "add %[p0], %[p0], %[adv]\n"
-      "3: add %[p1], %[p1], %[adv]\n"
+      "add %[p1], %[p1], %[adv]\n"
       ".option pop\n"
       : [c00] "+r"(c00), [c01] "+r"(c01), [c10] "+r"(c10), [c11] "+r"(c11), [c20] "+r"(c20),
         [c21] "+r"(c21), [c30] "+r"(c30), [c31] "+r"(c31), [p0] "+r"(x0), [p1] "+r"(x1),
-        [q0] "+r"(w0), [q1] "+r"(w1), [q2] "+r"(w2), [q3] "+r"(w3), [xa] "=&r"(xa), [xb] "=&r"(xb),
-        [wa] "=&r"(wa), [wb] "=&r"(wb), [wc] "=&r"(wc), [wd] "=&r"(wd)
+        [q] "+r"(w)
       : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)
-      : "memory");
+      : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
   c[0] = c00, c[1] = c01, c[2] = c10, c[3] = c11, c[4] = c20, c[5] = c21, c[6] = c30, c[7] = c31;
 }
 
-static inline void k4x1(int32_t c[4], const int16_t* x0, const int16_t* w, uint32_t wco, uint32_t n,
-                        uint32_t k, uint32_t xadv) {
+static inline void k4x1(int32_t c[4], const int16_t* x0, const int16_t* w, uint32_t n, uint32_t k,
+                        uint32_t xadv) {
   int32_t c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
-  const int16_t *w0 = w, *w1 = w + wco, *w2 = w + 2 * wco, *w3 = w + 3 * wco;
   uint32_t adv = xadv * 2u - n * 4u;
-  uint32_t xa, wa, wb, wc, wd;
   __asm__ volatile(
-      ".option push\n.option norelax\n"
-      "1: .insn i 0x7b, 4, x1, %[k], (3f - 1b) >> 1\n"
-      "4: .insn i 0x7b, 4, x0, %[n], (2f - 4b) >> 1\n" BK_LW4 "%[xa], %[p0], 4\n" BK_LW4
-      "%[wa], %[q0], 4\n" BK_LW4 "%[wb], %[q1], 4\n" BK_SDOT "%[c0], %[xa], %[wa]\n" BK_LW4
-      "%[wc], %[q2], 4\n" BK_SDOT "%[c1], %[xa], %[wb]\n" BK_LW4 "%[wd], %[q3], 4\n" BK_SDOT
-      "%[c2], %[xa], %[wc]\n"
-      "2: " BK_SDOT
-      "%[c3], %[xa], %[wd]\n"
+      ".balign 4\n.option push\n.option norelax\n"
+      ".option norvc\n"
+      ".insn i 0x7b, 4, x1, %[k], 24\n" /* 12 instructions */
+      ".insn i 0x7b, 4, x0, %[n], 18\n" /* 9 instructions */
+      LW4("t0", "%[p0]") LW4("t2", "%[q]") LW4("t3", "%[q]") SDOT("%[c0]", "t0", "t2")
+      LW4("t4", "%[q]") SDOT("%[c1]", "t0", "t3") LW4("t5", "%[q]") SDOT("%[c2]", "t0", "t4")
+      SDOT("%[c3]", "t0", "t5")
       "nop\n"
-      "3: add %[p0], %[p0], %[adv]\n"
+      "add %[p0], %[p0], %[adv]\n"
       ".option pop\n"
-      : [c0] "+r"(c0), [c1] "+r"(c1), [c2] "+r"(c2), [c3] "+r"(c3), [p0] "+r"(x0), [q0] "+r"(w0),
-        [q1] "+r"(w1), [q2] "+r"(w2), [q3] "+r"(w3), [xa] "=&r"(xa), [wa] "=&r"(wa), [wb] "=&r"(wb),
-        [wc] "=&r"(wc), [wd] "=&r"(wd)
+      : [c0] "+r"(c0), [c1] "+r"(c1), [c2] "+r"(c2), [c3] "+r"(c3), [p0] "+r"(x0), [q] "+r"(w)
       : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)
-      : "memory");
+      : "t0", "t2", "t3", "t4", "t5", "memory");
   c[0] = c0, c[1] = c1, c[2] = c2, c[3] = c3;
 }
 
 static inline void k1x2(int32_t c[2], const int16_t* x0, const int16_t* x1, const int16_t* w,
-                        uint32_t n, uint32_t k, uint32_t xadv) {
+                        uint32_t wstep, uint32_t n, uint32_t k, uint32_t xadv) {
   int32_t c0 = c[0], c1 = c[1];
-  uint32_t adv = xadv * 2u - n * 4u;
-  uint32_t xa, xb, wa;
+  uint32_t adv = xadv * 2u - n * 4u, wb = wstep * 2u;
   __asm__ volatile(
-      ".option push\n.option norelax\n"
-      "1: .insn i 0x7b, 4, x1, %[k], (3f - 1b) >> 1\n"
-      "4: .insn i 0x7b, 4, x0, %[n], (2f - 4b) >> 1\n" BK_LW4 "%[wa], %[q0], 4\n" BK_LW4
-      "%[xa], %[p0], 4\n" BK_LW4 "%[xb], %[p1], 4\n" BK_SDOT
-      "%[c0], %[xa], %[wa]\n"
-      "2: " BK_SDOT
-      "%[c1], %[xb], %[wa]\n"
+      ".balign 4\n.option push\n.option norelax\n"
+      ".option norvc\n"
+      ".insn i 0x7b, 4, x1, %[k], 16\n" /* 8 instructions */
+      ".insn i 0x7b, 4, x0, %[n], 10\n" /* 5 instructions */
+      ".insn r 0x0b, 7, 0x10, t2, %[q], %[wb]\n" /* p.lw t2, wb(q!) */ LW4("t0", "%[p0]") LW4("t1", "%[p1]") SDOT("%[c0]", "t0", "t2")
+      SDOT("%[c1]", "t1", "t2")
       "add %[p0], %[p0], %[adv]\n"
-      "3: add %[p1], %[p1], %[adv]\n"
+      "add %[p1], %[p1], %[adv]\n"
       ".option pop\n"
-      : [c0] "+r"(c0), [c1] "+r"(c1), [p0] "+r"(x0), [p1] "+r"(x1), [q0] "+r"(w), [xa] "=&r"(xa),
-        [xb] "=&r"(xb), [wa] "=&r"(wa)
-      : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)
-      : "memory");
+      : [c0] "+r"(c0), [c1] "+r"(c1), [p0] "+r"(x0), [p1] "+r"(x1), [q] "+r"(w)
+      : [k] "r"(k), [n] "r"(n), [adv] "r"(adv), [wb] "r"(wb)
+      : "t0", "t1", "t2", "memory");
   c[0] = c0, c[1] = c1;
 }
 #else
 static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
-                        uint32_t wco, uint32_t n, uint32_t k, uint32_t xadv) {
+                        uint32_t n, uint32_t k, uint32_t xadv) {
   for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv, x1 += xadv)
-    for (uint32_t i = 0; i < n; ++i, w += 2) {
+    for (uint32_t i = 0; i < n; ++i, w += 8) {
       bk_v2_t xa = bk_ld2(x0 + 2 * i), xb = bk_ld2(x1 + 2 * i);
       for (uint32_t j = 0; j < 4; ++j) {
-        bk_v2_t wj = bk_ld2(w + j * wco);
+        bk_v2_t wj = bk_ld2(w + 2 * j);
         c[2 * j] = bk_sdotsp2(c[2 * j], xa, wj);
         c[2 * j + 1] = bk_sdotsp2(c[2 * j + 1], xb, wj);
       }
     }
 }
-static inline void k4x1(int32_t c[4], const int16_t* x0, const int16_t* w, uint32_t wco, uint32_t n,
-                        uint32_t k, uint32_t xadv) {
+static inline void k4x1(int32_t c[4], const int16_t* x0, const int16_t* w, uint32_t n, uint32_t k,
+                        uint32_t xadv) {
   for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv)
-    for (uint32_t i = 0; i < n; ++i, w += 2) {
+    for (uint32_t i = 0; i < n; ++i, w += 8) {
       bk_v2_t xa = bk_ld2(x0 + 2 * i);
-      for (uint32_t j = 0; j < 4; ++j) c[j] = bk_sdotsp2(c[j], xa, bk_ld2(w + j * wco));
+      for (uint32_t j = 0; j < 4; ++j) c[j] = bk_sdotsp2(c[j], xa, bk_ld2(w + 2 * j));
     }
 }
 static inline void k1x2(int32_t c[2], const int16_t* x0, const int16_t* x1, const int16_t* w,
-                        uint32_t n, uint32_t k, uint32_t xadv) {
+                        uint32_t wstep, uint32_t n, uint32_t k, uint32_t xadv) {
   for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv, x1 += xadv)
-    for (uint32_t i = 0; i < n; ++i, w += 2) {
+    for (uint32_t i = 0; i < n; ++i, w += wstep) {
       bk_v2_t wa = bk_ld2(w);
       c[0] = bk_sdotsp2(c[0], bk_ld2(x0 + 2 * i), wa);
       c[1] = bk_sdotsp2(c[1], bk_ld2(x1 + 2 * i), wa);
@@ -155,11 +147,11 @@ static inline void k1x2(int32_t c[2], const int16_t* x0, const int16_t* x1, cons
 }
 #endif
 
-static inline void k1x1(int32_t* c, const int16_t* x0, const int16_t* w, uint32_t n, uint32_t k,
-                        uint32_t xadv) {
+static inline void k1x1(int32_t* c, const int16_t* x0, const int16_t* w, uint32_t wstep, uint32_t n,
+                        uint32_t k, uint32_t xadv) {
   int32_t s = *c;
   for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv)
-    for (uint32_t i = 0; i < n; ++i, w += 2) s = bk_sdotsp2(s, bk_ld2(x0 + 2 * i), bk_ld2(w));
+    for (uint32_t i = 0; i < n; ++i, w += wstep) s = bk_sdotsp2(s, bk_ld2(x0 + 2 * i), bk_ld2(w));
   *c = s;
 }
 
@@ -191,18 +183,29 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
   }
 }
 
+/* W: channels in full blocks of 4 are interleaved word by word ([co/4][k][k*c2/2][4] words),
+ * the remaining ones plain ([co][k][k][c2]); both take wco elements per channel. */
 static void relayout_w(const bk_conv_args_t* a, const geom_t* g, int16_t* w, int id, int nc) {
   uint32_t lo, hi;
   bk_split(a->cout, id, nc, &lo, &hi);
-  const uint32_t kk = (uint32_t)a->k * a->k;
+  const uint32_t kk = (uint32_t)a->k * a->k, wco = kk * g->c2, full = a->cout & ~3u;
   for (uint32_t co = lo; co < hi; ++co) {
     const int16_t* src = a->w + (size_t)co * a->cin * kk;
-    int16_t* dst = w + (size_t)co * kk * g->c2;
-    for (uint32_t t = 0; t < kk; ++t, dst += g->c2) {
-      uint32_t c = 0;
-      for (; c + 1 < a->cin; c += 2)
-        bk_st2(dst + c, bk_pack2((uint16_t)src[(c + 1) * kk + t], (uint16_t)src[c * kk + t]));
-      if (c < a->cin) bk_st2(dst + c, (uint16_t)src[c * kk + t]);
+    int16_t* dst;
+    uint32_t step; /* elements between consecutive words of this channel */
+    if (co < full) {
+      dst = w + (size_t)(co & ~3u) * wco + 2u * (co & 3u);
+      step = 8;
+    } else {
+      dst = w + (size_t)co * wco;
+      step = 2;
+    }
+    for (uint32_t t = 0; t < kk; ++t) {
+      for (uint32_t c = 0; c < g->c2; c += 2, dst += step) {
+        uint16_t lo16 = c < a->cin ? (uint16_t)src[c * kk + t] : 0;
+        uint16_t hi16 = c + 1 < a->cin ? (uint16_t)src[(c + 1) * kk + t] : 0;
+        bk_st2(dst, bk_pack2(hi16, lo16));
+      }
     }
   }
 }
@@ -239,42 +242,45 @@ static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_l
                     int16_t* dst, int32_t* acc, uint32_t ds) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, n = c->n, k = a->k;
-  uint32_t co = co_lo;
-  for (; co + 4 <= co_hi; co += 4) {
-    const int16_t* w = c->w + (size_t)co * c->wco;
+  const uint32_t full = a->cout & ~3u;
+  for (uint32_t co = co_lo; co < co_hi;) {
     const size_t o = (size_t)(co - co_lo) * ds;
     uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
-    for (uint32_t p = p_lo; p < p_hi;) {
-      const int16_t* x0 = pix(c, oy, ox);
-      if (++ox == ow) ox = 0, ++oy;
-      const size_t i = o + p - p_lo;
-      if (p + 1 < p_hi) {
-        const int16_t* x1 = pix(c, oy, ox);
+    if ((co & 3u) == 0 && co + 4 <= co_hi) {
+      const int16_t* w = c->w + (size_t)co * c->wco;
+      for (uint32_t p = p_lo; p < p_hi;) {
+        const int16_t* x0 = pix(c, oy, ox);
         if (++ox == ow) ox = 0, ++oy;
-        int32_t s[8];
-        for (uint32_t j = 0; j < 4; ++j) {
-          s[2 * j] = init(a, co + j, acc + i + j * ds);
-          s[2 * j + 1] = init(a, co + j, acc + i + j * ds + 1);
+        const size_t i = o + p - p_lo;
+        if (p + 1 < p_hi) {
+          const int16_t* x1 = pix(c, oy, ox);
+          if (++ox == ow) ox = 0, ++oy;
+          int32_t s[8];
+          for (uint32_t j = 0; j < 4; ++j) {
+            s[2 * j] = init(a, co + j, acc + i + j * ds);
+            s[2 * j + 1] = init(a, co + j, acc + i + j * ds + 1);
+          }
+          k4x2(s, x0, x1, w, n, k, c->xadv);
+          for (uint32_t j = 0; j < 4; ++j) {
+            fin(a, s[2 * j], dst + i + j * ds, acc + i + j * ds);
+            fin(a, s[2 * j + 1], dst + i + j * ds + 1, acc + i + j * ds + 1);
+          }
+          p += 2;
+        } else {
+          int32_t s[4];
+          for (uint32_t j = 0; j < 4; ++j) s[j] = init(a, co + j, acc + i + j * ds);
+          k4x1(s, x0, w, n, k, c->xadv);
+          for (uint32_t j = 0; j < 4; ++j) fin(a, s[j], dst + i + j * ds, acc + i + j * ds);
+          p += 1;
         }
-        k4x2(s, x0, x1, w, c->wco, n, k, c->xadv);
-        for (uint32_t j = 0; j < 4; ++j) {
-          fin(a, s[2 * j], dst + i + j * ds, acc + i + j * ds);
-          fin(a, s[2 * j + 1], dst + i + j * ds + 1, acc + i + j * ds + 1);
-        }
-        p += 2;
-      } else {
-        int32_t s[4];
-        for (uint32_t j = 0; j < 4; ++j) s[j] = init(a, co + j, acc + i + j * ds);
-        k4x1(s, x0, w, c->wco, n, k, c->xadv);
-        for (uint32_t j = 0; j < 4; ++j) fin(a, s[j], dst + i + j * ds, acc + i + j * ds);
-        p += 1;
       }
+      co += 4;
+      continue;
     }
-  }
-  for (; co < co_hi; ++co) {
-    const int16_t* w = c->w + (size_t)co * c->wco;
-    const size_t o = (size_t)(co - co_lo) * ds;
-    uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+    /* A single channel, interleaved in its block of 4 or plain after the last full block. */
+    const int16_t* w = co < full ? c->w + (size_t)(co & ~3u) * c->wco + 2u * (co & 3u)
+                                 : c->w + (size_t)co * c->wco;
+    const uint32_t step = co < full ? 8u : 2u;
     for (uint32_t p = p_lo; p < p_hi;) {
       const int16_t* x0 = pix(c, oy, ox);
       if (++ox == ow) ox = 0, ++oy;
@@ -283,17 +289,29 @@ static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_l
         const int16_t* x1 = pix(c, oy, ox);
         if (++ox == ow) ox = 0, ++oy;
         int32_t s[2] = {init(a, co, acc + i), init(a, co, acc + i + 1)};
-        k1x2(s, x0, x1, w, n, k, c->xadv);
+        k1x2(s, x0, x1, w, step, n, k, c->xadv);
         fin(a, s[0], dst + i, acc + i);
         fin(a, s[1], dst + i + 1, acc + i + 1);
         p += 2;
       } else {
         int32_t s = init(a, co, acc + i);
-        k1x1(&s, x0, w, n, k, c->xadv);
+        k1x1(&s, x0, w, step, n, k, c->xadv);
         fin(a, s, dst + i, acc + i);
         p += 1;
       }
     }
+    ++co;
+  }
+}
+
+/* Feature scheme: whole blocks of 4 channels per core when there are enough of them. */
+static void split_co(uint32_t cout, int id, int nc, uint32_t* lo, uint32_t* hi) {
+  if (cout / 4u >= (uint32_t)nc) {
+    bk_split((cout + 3u) / 4u, id, nc, lo, hi);
+    *lo *= 4u;
+    *hi = *hi * 4u < cout ? *hi * 4u : cout;
+  } else {
+    bk_split(cout, id, nc, lo, hi);
   }
 }
 
@@ -316,7 +334,7 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   if (!a->pool_k) {
     uint32_t c_lo = 0, c_hi = a->cout, p_lo = 0, p_hi = hw;
     if (a->scheme == BK_SCHEME_FEATURE)
-      bk_split(a->cout, id, nc, &c_lo, &c_hi);
+      split_co(a->cout, id, nc, &c_lo, &c_hi);
     else
       bk_split(hw, id, nc, &p_lo, &p_hi);
     if (c_lo >= c_hi || p_lo >= p_hi) return;
@@ -330,7 +348,7 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   int16_t* buf = w + g.w_elems + (size_t)id * POOL_CO * pk * ow;
   uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = ph;
   if (a->scheme == BK_SCHEME_FEATURE)
-    bk_split(a->cout, id, nc, &c_lo, &c_hi);
+    split_co(a->cout, id, nc, &c_lo, &c_hi);
   else
     bk_split(ph, id, nc, &r_lo, &r_hi);
   for (uint32_t co = c_lo; co < c_hi; co += POOL_CO) {

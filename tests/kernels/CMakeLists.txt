@@ -13,3 +13,17 @@ else()
 endif()
 at_warnings(bk_kernels_test)
 gtest_discover_tests(bk_kernels_test DISCOVERY_TIMEOUT 30)
+
+# The emulator subset (tests/guest/kernels/kernels_check.c): natively against the host
+# runtime, and as a GAP8 ELF on gap8-emu when both the guest build and the emulator exist.
+set(BK_GUEST_SRC ${CMAKE_SOURCE_DIR}/tests/guest/kernels)
+if(TARGET rt_host)
+  add_executable(bk_kernels_check_host ${BK_GUEST_SRC}/kernels_check.c)
+  target_link_libraries(bk_kernels_check_host PRIVATE bk_host rt_host)
+  at_warnings(bk_kernels_check_host)
+  add_test(NAME bk_kernels_check_host COMMAND bk_kernels_check_host)
+endif()
+if(TARGET gap8-emu AND GAP8_GUEST_ENABLED)
+  add_test(NAME bk_kernels_check_emu
+           COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_kernels_check.elf)
+endif()

@@ -1,0 +1,5 @@
+# Guest programs of the kernels: the fixed emulator subset (kernels_check) and the benchmark
+# (bench_conv). Run by tests/kernels (ctest) and by bench_kernels (prints the table).
+if(COMMAND gap8_add_executable AND TARGET bk_gap8)
+  gap8_add_executable(bk_kernels_check SOURCES kernels_check.c LIBS bk_gap8)
+endif()
