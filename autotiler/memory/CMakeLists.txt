@@ -7,6 +7,7 @@ add_library(at_memory
   offset_planner.cc
   memory_plan.cc
   exec_order.cc
+  inplace.cc
   weight_streaming.cc
   describe.cc
   plan_svg.cc)

@@ -4,6 +4,8 @@
 #include <map>
 #include <unordered_map>
 
+#include "memory/inplace.h"
+
 namespace at::mem {
 
 namespace {
@@ -23,9 +25,10 @@ struct Dag {
   std::vector<int> consumers;  // per tensor
   std::vector<bool> is_output;
   std::vector<uint64_t> pred;  // per node, mask of producer nodes (n <= 64)
+  std::vector<bool> eltwise;   // per node: may write over a dying input (when inplace)
 };
 
-bool build(const Graph& g, int64_t align, Dag* d, std::string* err) {
+bool build(const Graph& g, int64_t align, bool inplace, Dag* d, std::string* err) {
   std::map<std::string, int> t;
   for (size_t i = 0; i < g.tensors.size(); ++i) t[g.tensors[i].name] = int(i);
   d->n = int(g.nodes.size());
@@ -39,7 +42,9 @@ bool build(const Graph& g, int64_t align, Dag* d, std::string* err) {
   d->out.resize(d->n);
   d->params.resize(d->n);
   d->pred.assign(d->n, 0);
+  d->eltwise.assign(d->n, false);
   for (int i = 0; i < d->n; ++i) {
+    d->eltwise[i] = inplace && is_elementwise(g.nodes[i]);
     const Node& nd = g.nodes[i];
     auto it = t.find(nd.output);
     if (it == t.end()) {
@@ -80,7 +85,13 @@ struct Walk {
       if (d.producer[t] < 0 && (left[t] > 0 || d.is_output[t])) alive += d.tbytes[t];
   }
   int64_t run(int v) {
-    const int64_t during = alive + d.tbytes[d.out[v]] + d.params[v];
+    // An in-place node's output takes the buffer of an input that dies here (inplace.h).
+    bool shares = false;
+    if (d.eltwise[v])
+      for (int t : d.in[v])
+        shares |= left[t] == 1 && !d.is_output[t] && d.producer[t] >= 0 &&
+                  d.tbytes[t] == d.tbytes[d.out[v]];
+    const int64_t during = alive + (shares ? 0 : d.tbytes[d.out[v]]) + d.params[v];
     for (int t : d.in[v])
       if (--left[t] == 0 && !d.is_output[t]) alive -= d.tbytes[t];
     if (left[d.out[v]] > 0 || d.is_output[d.out[v]]) alive += d.tbytes[d.out[v]];
@@ -145,18 +156,20 @@ class Dp {
 
 }  // namespace
 
-int64_t order_live_peak(const Graph& g, const std::vector<int>& order, int64_t align) {
+int64_t order_live_peak(const Graph& g, const std::vector<int>& order, int64_t align,
+                        bool inplace) {
   Dag d;
-  if (!build(g, align, &d, nullptr)) return -1;
+  if (!build(g, align, inplace, &d, nullptr)) return -1;
   Walk w(d);
   int64_t peak = w.alive;
   for (int v : order) peak = std::max(peak, w.run(v));
   return peak;
 }
 
-bool choose_order(const Graph& g, int64_t align, std::vector<int>* order, std::string* err) {
+bool choose_order(const Graph& g, int64_t align, std::vector<int>* order, std::string* err,
+                  bool inplace) {
   Dag d;
-  if (!build(g, align, &d, err)) return false;
+  if (!build(g, align, inplace, &d, err)) return false;
   order->clear();
   for (int i = 0; i < d.n; ++i) order->push_back(i);
   for (int i = 0; i < d.n; ++i)
@@ -173,7 +186,8 @@ bool choose_order(const Graph& g, int64_t align, std::vector<int>* order, std::s
   if (dp.overflow()) return true;
   const std::vector<int> best = dp.order();
   // Keep the graph order unless the new one is strictly better.
-  if (order_live_peak(g, best, align) < order_live_peak(g, *order, align)) *order = best;
+  if (order_live_peak(g, best, align, inplace) < order_live_peak(g, *order, align, inplace))
+    *order = best;
   return true;
 }
 

@@ -23,11 +23,14 @@
 namespace at::mem {
 
 // Most bytes live at one step when running g's nodes in order (sizes rounded to align).
-int64_t order_live_peak(const Graph& g, const std::vector<int>& order, int64_t align);
+// inplace: count element-wise nodes as writing over an input that dies there (inplace.h).
+int64_t order_live_peak(const Graph& g, const std::vector<int>& order, int64_t align,
+                        bool inplace = false);
 
 // Fills order (order[step] = node index). Fails only on a graph with a cycle or an unknown
 // tensor.
-bool choose_order(const Graph& g, int64_t align, std::vector<int>* order, std::string* err);
+bool choose_order(const Graph& g, int64_t align, std::vector<int>* order, std::string* err,
+                  bool inplace = false);
 
 // The same graph with its nodes in the given order (tensors: the input first, then the
 // node outputs in the new node order), so passes that follow node order follow it too.

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "memory/exec_order.h"
+#include "memory/inplace.h"
 #include "memory/stack_sim.h"
 #include "memory/weight_streaming.h"
 
@@ -100,10 +101,29 @@ bool plan_for_order(const Graph& g, const PlanOptions& opt, const Planner& plann
   };
   for (int t = 0; t < nt; ++t)
     if (prod[t] < 0) add_tensor(t);
+  std::vector<bool> is_output(nt, false);
+  for (const std::string& o : g.outputs) is_output[tindex[o]] = true;
+  mp.inplace.assign(n, -1);
   for (int s = 0; s < n; ++s) {
     const int i = mp.order[s];
     const Node& nd = g.nodes[i];
-    add_tensor(tindex[nd.output]);
+    const int out_t = tindex[nd.output];
+    int k = -1;
+    if (opt.inplace_eltwise)
+      k = inplace_input(g, nd, [&](const std::string& name) {
+        const int t = tindex[name];
+        const int b = mp.tensor_buffer[t];
+        return prod[t] >= 0 && !is_output[t] && last[t] == s && b >= 0 && mp.buffers[b].last == s;
+      });
+    if (k >= 0) {
+      const int b = mp.tensor_buffer[tindex[nd.inputs[k]]];
+      mp.buffers[b].last = last[out_t];
+      mp.buffers[b].name += "+" + nd.output;
+      mp.tensor_buffer[out_t] = b;
+      mp.inplace[i] = k;
+    } else {
+      add_tensor(out_t);
+    }
     const int64_t wb = nd.weights ? round_up(nd.weights->count * 2, opt.align) : 0;
     const int64_t bb = nd.bias ? round_up(nd.bias->count * 2, opt.align) : 0;
     if (wb + bb == 0) continue;
@@ -170,7 +190,7 @@ bool plan_memory(const Graph& g, const PlanOptions& opt, MemoryPlan* out, std::s
     // The order with the least live bytes is not always best for a planner's rules (LIFO
     // stacks): plan both and keep the graph order unless the other is strictly better.
     std::vector<int> alt;
-    if (!choose_order(g, opt.align, &alt, err)) return false;
+    if (!choose_order(g, opt.align, &alt, err, opt.inplace_eltwise)) return false;
     std::string why;
     if (alt != order) {
       MemoryPlan other;

@@ -26,6 +26,9 @@ struct PlanOptions {
   // Choose the execution order among the valid topological orders to lower the most bytes
   // live at once (exec_order.h); MemoryPlan::order records it.
   bool reorder = false;
+  // Element-wise nodes (ReLU, add) write over an input that dies there (inplace.h);
+  // MemoryPlan::inplace records which.
+  bool inplace_eltwise = false;
   // Weight streaming (weight_streaming.h).
   bool prefetch_weights = false;   // fetch a node's weights during the previous step if room
   int64_t weight_chunk_bytes = 0;  // > 0: weights larger than this stream in chunks
@@ -65,6 +68,9 @@ struct MemoryPlan {
   std::vector<WeightStream> stream;
   // Added: inside a weights+bias buffer, where the bias starts (per node; 0 if none).
   std::vector<int64_t> bias_offset_in_buffer;
+  // Added: per node, the index into its inputs of the input its output overwrites (both
+  // tensors map to one buffer in tensor_buffer), or -1 (always -1 unless inplace_eltwise).
+  std::vector<int> inplace;
 };
 
 bool plan_memory(const Graph& g, const PlanOptions& opt, MemoryPlan* out, std::string* err);

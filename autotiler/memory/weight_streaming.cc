@@ -1,7 +1,5 @@
 #include "memory/weight_streaming.h"
 
-#include "memory/stack_sim.h"
-
 namespace at::mem {
 
 namespace {
@@ -108,7 +106,7 @@ bool stream_weights(const Graph& g, const PlanOptions& opt, const Planner& plann
     }
   }
   mp->plan = cur;
-  return check_capacity(cur, opt.l2_capacity, err);
+  return true;  // plan_memory checks the capacity once the order is chosen
 }
 
 }  // namespace at::mem

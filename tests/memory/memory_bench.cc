@@ -1,5 +1,6 @@
 // Prints DroNet's L2 plan figures for every planner and pass combination (docs/bench-memory.md).
-// Usage: memory_bench [GRAPH.yaml] [--describe PLANNER] [--svg-dir DIR]
+// Usage: memory_bench [GRAPH.yaml] [--describe PLANNER[:TAG]] [--svg-dir DIR]
+// (TAG: paper, reorder, reorder_inplace, chunk, prefetch, prefetch256)
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -40,41 +41,60 @@ int main(int argc, char** argv) {
 #endif
   }
   std::printf("DroNet L2 plan, graph: %s, align 8 B; 1 KB = 1024 B\n", source.c_str());
-  std::printf("%-10s %-28s %9s %9s %9s %9s %7s %8s %s\n", "planner", "passes", "peak B", "KB",
-              "stack0 B", "stack1 B", "eff %", "ms", "search");
+  std::printf(
+      "hidden: share of the L3->L2 weight bytes whose transfer can overlap computation "
+      "(prefetched, or chunks after the first)\n");
+  std::printf("%-10s %-32s %9s %7s %9s %9s %6s %7s %7s  %s\n", "planner", "passes", "peak B", "KB",
+              "stack0 B", "stack1 B", "eff %", "hidden", "ms", "search");
   struct Variant {
     const char* name;
     const char* tag;
-    bool reorder, prefetch;
-    int64_t chunk;
+    bool reorder, inplace, prefetch;
+    int64_t chunk, capacity;
   };
   const Variant variants[] = {
-      {"none (paper's plan)", "paper", false, false, 0},
-      {"reorder", "reorder", true, false, 0},
-      {"reorder+chunk64K", "reorder_chunk", true, false, 65536},
-      {"reorder+chunk64K+prefetch", "reorder_chunk_prefetch", true, true, 65536},
+      {"none (paper's plan)", "paper", false, false, false, 0, 0},
+      {"reorder", "reorder", true, false, false, 0, 0},
+      {"reorder+inplace", "reorder_inplace", true, true, false, 0, 0},
+      {"reorder+inplace+chunk64K", "chunk", true, true, false, 65536, 0},
+      {"reorder+inplace+chunk64K+prefetch", "prefetch", true, true, true, 65536, 0},
+      {"  same, prefetch room 256 KB", "prefetch256", true, true, true, 65536, 262144},
   };
   for (const Variant& v : variants)
     for (const std::string& pl : planner_names()) {
       PlanOptions opt;
       opt.planner = pl;
       opt.reorder = v.reorder;
+      opt.inplace_eltwise = v.inplace;
       opt.prefetch_weights = v.prefetch;
       opt.weight_chunk_bytes = v.chunk;
+      opt.l2_capacity = v.capacity;
       MemoryPlan mp;
       std::string err;
       const auto t0 = std::chrono::steady_clock::now();
       if (!plan_memory(g, opt, &mp, &err)) {
-        std::fprintf(stderr, "%s: %s\n", pl.c_str(), err.c_str());
-        return 1;
+        std::printf("%-10s %-32s %s\n", pl.c_str(), v.name, err.c_str());
+        continue;
       }
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("%-10s %-28s %9lld %9.1f %9lld %9lld %7.1f %8.2f %s\n", pl.c_str(), v.name,
-                  (long long)mp.plan.peak, mp.plan.peak / 1024.0, (long long)mp.plan.stack_peak[0],
-                  (long long)mp.plan.stack_peak[1], 100.0 * mp.plan.efficiency(), ms,
-                  mp.plan.note.c_str());
-      if (show == pl && !v.reorder && !v.chunk) std::printf("%s\n", describe(g, mp).c_str());
+      int64_t all = 0, hidden = 0;
+      for (size_t i = 0; i < mp.l3.size(); ++i) {
+        const int64_t bytes = mp.l3[i].weights_bytes + mp.l3[i].bias_bytes;
+        all += bytes;
+        const WeightStream& ws = mp.stream[i];
+        if (ws.prefetched)
+          hidden += bytes;
+        else if (ws.chunks > 1)
+          hidden += mp.l3[i].weights_bytes - ws.chunk_bytes;
+      }
+      std::printf("%-10s %-32s %9lld %7.1f %9lld %9lld %6.1f %6.1f%% %7.2f  %s\n", pl.c_str(),
+                  v.name, (long long)mp.plan.peak, mp.plan.peak / 1024.0,
+                  (long long)mp.plan.stack_peak[0], (long long)mp.plan.stack_peak[1],
+                  100.0 * mp.plan.efficiency(), all ? 100.0 * double(hidden) / double(all) : 0.0,
+                  ms, mp.plan.note.c_str());
+      if (show == pl + ":" + v.tag || (show == pl && std::string(v.tag) == "paper"))
+        std::printf("%s\n", describe(g, mp).c_str());
       if (!svg_dir.empty()) {
         std::string f = svg_dir + "/dronet_" + pl + "_" + v.tag + ".svg";
         if (FILE* out = std::fopen(f.c_str(), "w")) {

@@ -2,6 +2,8 @@
 // DroNet (the paper's figures).
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "dronet_ir.h"
 #include "memory/exec_order.h"
 #include "memory/memory_plan.h"
@@ -142,6 +144,108 @@ TEST(MemoryPlan, SvgHasOneRectanglePerBuffer) {
   EXPECT_EQ(count(svg, "rotate(-60)"), 3);  // one node label per step
 }
 
+TEST(MemoryPlan, InplaceAddWritesOverTheDyingInput) {
+  const Graph g = small_graph();
+  MemoryPlan mp;
+  std::string err;
+  PlanOptions opt;
+  opt.inplace_eltwise = true;
+  ASSERT_TRUE(plan_memory(g, opt, &mp, &err)) << err;
+  // relu cannot: its input c lives on into add. add overwrites r (input 0), which dies.
+  EXPECT_EQ(mp.inplace, (std::vector<int>{-1, -1, 0}));
+  EXPECT_EQ(mp.tensor_buffer[3], mp.tensor_buffer[2]);
+  const Buffer& b = mp.buffers[mp.tensor_buffer[3]];
+  EXPECT_EQ(b.name, "r+s");
+  EXPECT_EQ(b.first, 1);
+  EXPECT_EQ(b.last, 2);
+  EXPECT_EQ(mp.buffers.size(), 4u);
+  EXPECT_EQ(mp.plan.lower_bound, 96);  // step 0: in, c and the weights
+}
+
+// Random graphs (convs, ReLUs, adds with bypasses), every planner and pass combination:
+// the plan is valid, each node's weights are live at its step, its inputs and output are
+// live at its step and never overlap in L2 except an in-place output over its input.
+TEST(MemoryPlanProperty, RandomGraphs) {
+  std::mt19937 rng(2024);
+  for (int trial = 0; trial < 60; ++trial) {
+    Graph g;
+    g.name = "random";
+    g.input.tensor = "t0";
+    const Shape sh{1 + int(rng() % 8), 1 + int(rng() % 16), 1 + int(rng() % 16)};
+    g.tensors.push_back({"t0", sh, 8, {}});
+    const int n = 1 + int(rng() % 12);
+    for (int i = 0; i < n; ++i) {
+      Node nd;
+      nd.name = "n" + std::to_string(i);
+      nd.output = "t" + std::to_string(i + 1);
+      const int kind = int(rng() % 3);
+      auto pick = [&] { return "t" + std::to_string(i - int(rng() % std::min(i + 1, 4))); };
+      if (kind == 0 || i == 0) {
+        nd.inputs = {pick()};
+        nd.ops = {op(OpKind::kSetBias), op(OpKind::kConv)};
+        nd.weights = Param{int64_t(1 + rng() % 3000), 12, {}};
+        nd.bias = Param{sh.c, 11, {}};
+      } else if (kind == 1) {
+        nd.inputs = {pick()};
+        nd.ops = {op(OpKind::kRelu)};
+      } else {
+        nd.inputs = {pick(), pick()};
+        nd.ops = {op(OpKind::kAdd)};
+      }
+      g.tensors.push_back({nd.output, sh, 11, {}});
+      g.nodes.push_back(nd);
+    }
+    g.outputs = {g.tensors.back().name};
+    for (const std::string& planner : planner_names())
+      for (int flags = 0; flags < 16; ++flags) {
+        PlanOptions opt;
+        opt.planner = planner;
+        opt.reorder = flags & 1;
+        opt.inplace_eltwise = flags & 2;
+        opt.prefetch_weights = flags & 4;
+        opt.weight_chunk_bytes = (flags & 8) ? 512 : 0;
+        MemoryPlan mp;
+        std::string err;
+        SCOPED_TRACE(planner + " flags " + std::to_string(flags) + " trial " +
+                     std::to_string(trial));
+        ASSERT_TRUE(plan_memory(g, opt, &mp, &err)) << err;
+        ASSERT_TRUE(verify_plan(mp.buffers, mp.plan, &err)) << err;
+        const std::vector<int> step = step_of_node(mp);
+        std::vector<int> seen(g.nodes.size(), 0);
+        for (int v : mp.order) ++seen[v];
+        EXPECT_EQ(seen, std::vector<int>(g.nodes.size(), 1));
+        for (size_t i = 0; i < g.nodes.size(); ++i) {
+          const Node& nd = g.nodes[i];
+          const int s = step[i];
+          auto live = [&](int b) { return mp.buffers[b].first <= s && s <= mp.buffers[b].last; };
+          const int ob = mp.tensor_buffer[g.tensor(nd.output) - g.tensors.data()];
+          EXPECT_TRUE(live(ob));
+          if (mp.weight_buffer[i] >= 0) {
+            EXPECT_TRUE(live(mp.weight_buffer[i]));
+            EXPECT_LE(mp.buffers[mp.weight_buffer[i]].first + 1, s + 1);
+          }
+          for (size_t k = 0; k < nd.inputs.size(); ++k) {
+            const int ib = mp.tensor_buffer[g.tensor(nd.inputs[k]) - g.tensors.data()];
+            EXPECT_TRUE(live(ib));
+            // Producers run before consumers.
+            const int p = g.producer(nd.inputs[k]);
+            if (p >= 0) {
+              EXPECT_LT(step[p], s);
+            }
+            if (ib == ob) {
+              EXPECT_TRUE(opt.inplace_eltwise);
+              continue;
+            }
+            const Placement& pi = mp.plan.place[ib];
+            const Placement& po = mp.plan.place[ob];
+            EXPECT_TRUE(pi.offset + mp.buffers[ib].size <= po.offset ||
+                        po.offset + mp.buffers[ob].size <= pi.offset);
+          }
+        }
+      }
+  }
+}
+
 // ---- DroNet -------------------------------------------------------------------------
 
 constexpr int64_t kPaper370KB = 370 * 1024;  // the paper's two-stack figure, 378,880 B
@@ -233,6 +337,26 @@ TEST(MemoryPlanDronet, ChunkedWeights) {
   EXPECT_NE(ws.reason.find("5 chunks of 28 output channels"), std::string::npos) << ws.reason;
   EXPECT_EQ(mp.stream[0].chunks, 1);   // conv1's 1,600 B stay one buffer
   EXPECT_EQ(mp.stream[16].chunks, 1);  // dense1: one output
+}
+
+// Issue 6's target: at most 256 KB of L2 in all, weight buffers included.
+TEST(MemoryPlanDronet, AllPassesWithin256KB) {
+  for (const std::string planner : {"offset", "two-stack"}) {
+    MemoryPlan mp;
+    std::string err;
+    PlanOptions opt;
+    opt.planner = planner;
+    opt.reorder = opt.inplace_eltwise = opt.prefetch_weights = true;
+    opt.weight_chunk_bytes = 65536;
+    opt.l2_capacity = 256 * 1024;
+    ASSERT_TRUE(plan_memory(testing::dronet_graph(), opt, &mp, &err)) << err;
+    EXPECT_TRUE(verify_plan(mp.buffers, mp.plan, &err)) << err;
+    EXPECT_EQ(mp.plan.peak, 258496) << planner;
+    EXPECT_EQ(mp.inplace[1], 0);   // relu1 over conv1's output (conv4 ran first)
+    EXPECT_EQ(mp.inplace[5], 0);   // add1 over conv3's output
+    EXPECT_EQ(mp.inplace[15], 0);  // add3 over conv9's output
+    EXPECT_TRUE(mp.stream[13].prefetched);
+  }
 }
 
 TEST(MemoryPlanDronet, PrefetchNeverRaisesThePeak) {

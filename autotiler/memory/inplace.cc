@@ -1,0 +1,24 @@
+#include "memory/inplace.h"
+
+namespace at::mem {
+
+bool is_elementwise(const Node& n) {
+  if (n.ops.empty()) return false;
+  for (const Op& op : n.ops)
+    if (op.kind != OpKind::kRelu && op.kind != OpKind::kAdd) return false;
+  return true;
+}
+
+int inplace_input(const Graph& g, const Node& n,
+                  const std::function<bool(const std::string&)>& dies_here) {
+  if (!is_elementwise(n)) return -1;
+  const Tensor* out = g.tensor(n.output);
+  if (!out) return -1;
+  for (size_t k = 0; k < n.inputs.size(); ++k) {
+    const Tensor* in = g.tensor(n.inputs[k]);
+    if (in && in->shape.bytes() == out->shape.bytes() && dies_here(n.inputs[k])) return int(k);
+  }
+  return -1;
+}
+
+}  // namespace at::mem
