@@ -3,3 +3,6 @@
 if(COMMAND gap8_add_executable AND TARGET bk_gap8)
   gap8_add_executable(bk_kernels_check SOURCES kernels_check.c LIBS bk_gap8)
 endif()
+if(COMMAND gap8_add_executable AND TARGET bk_gap8)
+  gap8_add_executable(bk_bench_conv SOURCES bench_conv.c LIBS bk_gap8)
+endif()

@@ -1,0 +1,196 @@
+/*
+ * Benchmark of the convolution kernels on every convolution layer shape of DroNet: the whole
+ * layer is computed as a sequence of L1-sized tiles with all data already in L1 (no DMA),
+ * on 1 core and on 8 cores, in both arithmetic modes and both parallel schemes. Prints the
+ * emulated MAC/cycle (per core on 1 core, in total on 8 cores). Timing: the cluster timer
+ * around each tile's rt_team_fork (fork and barrier included), summed over the tiles.
+ * Run: cmake --build BUILD --target bench_kernels (see docs/bench-kernels.md).
+ */
+#include "bk/bk.h"
+#include "rt/rt.h"
+
+#define L1_BUDGET 55000u
+
+typedef struct {
+  int id, cin, h, w, cout, k, s, pad, pool;
+  const char* name;
+} layer_t;
+
+static const layer_t layers[] = {
+    {0, 1, 200, 200, 32, 5, 2, 2, 2, "conv 5x5/2 + pool 2x2"},
+    {2, 32, 50, 50, 32, 3, 2, 1, 0, "conv 3x3/2"},
+    {3, 32, 25, 25, 32, 3, 1, 1, 0, "conv 3x3/1"},
+    {4, 32, 50, 50, 32, 1, 2, 0, 0, "conv 1x1/2"},
+    {7, 32, 25, 25, 64, 3, 2, 1, 0, "conv 3x3/2"},
+    {8, 64, 13, 13, 64, 3, 1, 1, 0, "conv 3x3/1"},
+    {9, 32, 25, 25, 64, 1, 2, 0, 0, "conv 1x1/2"},
+    {12, 64, 13, 13, 128, 3, 2, 1, 0, "conv 3x3/2"},
+    {13, 128, 7, 7, 128, 3, 1, 1, 0, "conv 3x3/1"},
+    {14, 64, 13, 13, 128, 1, 2, 0, 0, "conv 1x1/2"},
+};
+
+typedef struct {
+  int rows, co, ci; /* tile: final output rows, output channels, input channels */
+} tiling_t;
+
+typedef struct {
+  const layer_t* l;
+  int mode, scheme, cores;
+  tiling_t t;
+  uint8_t* l1;
+  uint32_t cycles, tiles;
+} job_t;
+
+static int in_rows(const layer_t* l, int r0, int r1, int oh, int* ir0, int* pt, int* pb) {
+  (void)oh;
+  int a = r0 * l->s - l->pad, b = (r1 - 1) * l->s - l->pad + l->k;
+  *pt = a < 0 ? -a : 0;
+  *pb = b > l->h ? b - l->h : 0;
+  *ir0 = a < 0 ? 0 : a;
+  return (b > l->h ? l->h : b) - *ir0;
+}
+
+/* Fills a for the tile (rows [r0,r1) of the final output, channels co0.., ci0..) and returns
+ * the L1 bytes it needs (in, w, out, acc, scratch; each rounded to 8). */
+static uint32_t setup(const job_t* j, const tiling_t* t, int r0, int co0, int ci0,
+                      bk_conv_args_t* a, uint8_t* l1) {
+  const layer_t* l = j->l;
+  const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1, ow = (l->w + 2 * l->pad - l->k) / l->s + 1;
+  const int fh = l->pool ? (oh - l->pool) / l->pool + 1 : oh;
+  const int r1 = r0 + t->rows < fh ? r0 + t->rows : fh;
+  const int co = co0 + t->co < l->cout ? t->co : l->cout - co0;
+  const int ci = ci0 + t->ci < l->cin ? t->ci : l->cin - ci0;
+  const int cr0 = l->pool ? r0 * l->pool : r0, cr1 = l->pool ? r1 * l->pool : r1;
+  int ir0, pt, pb;
+  const int ih = in_rows(l, cr0, cr1, oh, &ir0, &pt, &pb);
+  const int fw = l->pool ? (ow - l->pool) / l->pool + 1 : ow;
+  bk_conv_args_t z = {0};
+  *a = z;
+  a->cin = (uint16_t)ci;
+  a->in_h = (uint16_t)ih;
+  a->in_w = (uint16_t)l->w;
+  a->cout = (uint16_t)co;
+  a->out_h = (uint16_t)(cr1 - cr0);
+  a->out_w = (uint16_t)ow;
+  a->k = (uint8_t)l->k;
+  a->stride = (uint8_t)l->s;
+  a->pad_top = (uint8_t)pt;
+  a->pad_bottom = (uint8_t)pb;
+  a->pad_left = a->pad_right = (uint8_t)l->pad;
+  /* Stride 2 with even sizes: the last padded column/row is never read. */
+  if (l->pad && (l->w + 2 * l->pad - l->k) % l->s) a->pad_right = 0;
+  a->shift = 14;
+  a->mode = (uint8_t)j->mode;
+  a->scheme = (uint8_t)j->scheme;
+  a->first = ci0 == 0;
+  a->last = ci0 + ci == l->cin;
+  a->relu = 1;
+  a->pool_k = a->pool_stride = (uint8_t)l->pool;
+  a->nb_cores = (uint8_t)j->cores;
+  uint32_t off = 0;
+#define TAKE(p, bytes)                                 \
+  do {                                                 \
+    if (l1) p = (void*)(l1 + off);                     \
+    off += ((uint32_t)(bytes) + 7u) & ~7u;             \
+  } while (0)
+  void* p = 0;
+  TAKE(p, (uint32_t)ci * ih * l->w * 2);
+  a->in = (const int16_t*)p;
+  TAKE(p, (uint32_t)co * ci * l->k * l->k * 2);
+  a->w = (const int16_t*)p;
+  TAKE(p, (uint32_t)co * 2);
+  a->bias = (const int16_t*)p;
+  TAKE(p, (uint32_t)co * (r1 - r0) * fw * 2);
+  a->out = (int16_t*)p;
+  if (!(a->first && a->last)) {
+    TAKE(p, (uint32_t)co * a->out_h * ow * 4);
+    a->acc = (int32_t*)p;
+  }
+  if (!l1) a->acc = a->first && a->last ? 0 : (int32_t*)8; /* sizing only */
+  TAKE(p, bk_conv_buffer_size(a));
+  a->scratch = p;
+  return off;
+#undef TAKE
+}
+
+static void pick_tiling(job_t* j) {
+  const layer_t* l = j->l;
+  const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1;
+  const int fh = l->pool ? (oh - l->pool) / l->pool + 1 : oh;
+  uint32_t best = 0;
+  for (int ci = l->cin; ci >= 1; ci = ci > 1 ? (ci + 1) / 2 : 0)
+    for (int co = l->cout; co >= 1; co = co > 1 ? (co + 1) / 2 : 0)
+      for (int r = fh; r >= 1; --r) {
+        tiling_t t = {r, co, ci};
+        bk_conv_args_t a;
+        if (setup(j, &t, 0, 0, 0, &a, 0) > L1_BUDGET) continue;
+        uint32_t vol = (uint32_t)r * co * ci;
+        if (vol > best) best = vol, j->t = t;
+        break;
+      }
+}
+
+static void run_layer(void* arg) {
+  job_t* j = (job_t*)arg;
+  const layer_t* l = j->l;
+  const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1;
+  const int fh = l->pool ? (oh - l->pool) / l->pool + 1 : oh;
+  j->cycles = 0;
+  j->tiles = 0;
+  for (int r0 = 0; r0 < fh; r0 += j->t.rows)
+    for (int co0 = 0; co0 < l->cout; co0 += j->t.co)
+      for (int ci0 = 0; ci0 < l->cin; ci0 += j->t.ci) {
+        bk_conv_args_t a;
+        setup(j, &j->t, r0, co0, ci0, &a, j->l1);
+        uint32_t t0 = rt_cycles();
+        rt_team_fork(j->cores, bk_conv_q16, &a);
+        j->cycles += rt_cycles() - t0;
+        j->tiles++;
+      }
+}
+
+static uint32_t layer_macs(const layer_t* l) {
+  const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1, ow = (l->w + 2 * l->pad - l->k) / l->s + 1;
+  return (uint32_t)oh * ow * l->cout * l->cin * l->k * l->k;
+}
+
+/* x/1000 as "d.ddd" without floating point. */
+static void print_ratio(uint32_t macs, uint32_t cycles) {
+  uint32_t milli = (uint32_t)(((uint64_t)macs * 1000u + cycles / 2) / cycles);
+  rt_printf(" %2u.%03u", milli / 1000, milli % 1000);
+}
+
+int main(void) {
+  uint8_t* l1 = (uint8_t*)rt_l1_alloc(L1_BUDGET);
+  /* Random data once: the timing does not depend on the values. */
+  uint32_t x = 1;
+  for (uint32_t i = 0; i < L1_BUDGET / 4; ++i) {
+    x = x * 1664525u + 1013904223u;
+    ((uint32_t*)l1)[i] = (x >> 8) & 0x03FF03FFu;
+  }
+  rt_printf("| layer | shape | MAC | mode | scheme | tile (rows x cout x cin) | tiles | "
+            "1 core MAC/cyc | 8 cores MAC/cyc |\n");
+  rt_printf("|---|---|---|---|---|---|---|---|---|\n");
+  for (unsigned li = 0; li < sizeof layers / sizeof layers[0]; ++li) {
+    const layer_t* l = &layers[li];
+    for (int mode = 0; mode < 2; ++mode)
+      for (int scheme = 0; scheme < 2; ++scheme) {
+        job_t j1 = {l, mode, scheme, 1, {0, 0, 0}, l1, 0, 0};
+        job_t j8 = j1;
+        j8.cores = 8;
+        pick_tiling(&j1);
+        pick_tiling(&j8);
+        rt_cluster_call(run_layer, &j1);
+        rt_cluster_call(run_layer, &j8);
+        rt_printf("| %d | %s %dx%dx%d -> %d | %u | %s | %s | %dx%dx%d | %u |", l->id, l->name,
+                  l->cin, l->h, l->w, l->cout, layer_macs(l),
+                  mode ? "int32" : "per_input_channel", scheme ? "spatial" : "feature",
+                  j8.t.rows, j8.t.co, j8.t.ci, j8.tiles);
+        print_ratio(layer_macs(l), j1.cycles);
+        rt_printf(" |");
+        print_ratio(layer_macs(l), j8.cycles);
+        rt_printf(" |\n");
+      }
+  }
+  return 0;
+}
