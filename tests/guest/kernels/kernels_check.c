@@ -8,7 +8,7 @@
 #include "bk/bk.h"
 #include "rt/rt.h"
 
-#define MAXE 4096
+#define MAXE 8192
 
 static uint32_t rng_state = 12345u;
 static uint32_t rnd32(void) {
@@ -115,8 +115,8 @@ static int conv_case(int idx) {
   const int s = rnd(0, 3) == 0 ? 1 + (idx & 1) : 1 + (idx / 10) % 2;
   const int pad = rnd(0, 2) ? (k - 1) / 2 : rnd(0, k - 1);
   const int lo = imax(1, k - 2 * pad);
-  const int h = rnd(lo, lo + 9), w = rnd(lo, lo + 11);
-  const int cin = rnd(1, 7), cout = rnd(1, 9);
+  const int h = rnd(lo, lo + 9), w = rnd(lo, lo + 20);
+  const int cin = rnd(1, 7), cout = rnd(1, 12);
   const int n = rnd(0, 9) == 0 ? rnd(0, 31) : rnd(0, 15);
   const int mode = idx & 1, relu = rnd(0, 1), cores = 1 + idx % 8, scheme = (idx / 8) % 2;
   const int range = rnd(0, 3) == 0 ? 32767 : rnd(1, 600);
@@ -136,8 +136,13 @@ static int conv_case(int idx) {
     ref_pool(g_tmp, cout, oh, ow, pk, ps, g_ref, &fh, &fw);
   }
   /* The tile: a random box of the final output, its input rows/cols and border padding. */
-  const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh), q0 = rnd(0, fw - 1), q1 = rnd(q0 + 1, fw);
-  const int co0 = rnd(0, cout - 1), co1 = rnd(co0 + 1, cout), tco = co1 - co0;
+  /* Half of the tiles are whole rows and all channels, so that the blocked SIMD kernels
+   * (4 channels x 2 pixels, runs of 8 pixels) see long runs. */
+  const int whole = rnd(0, 1);
+  const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh);
+  const int q0 = whole ? 0 : rnd(0, fw - 1), q1 = whole ? fw : rnd(q0 + 1, fw);
+  const int co0 = whole ? 0 : rnd(0, cout - 1), co1 = whole ? cout : rnd(co0 + 1, cout);
+  const int tco = co1 - co0;
   int cr0 = r0, cr1 = r1, cq0 = q0, cq1 = q1;
   if (pk) cr0 = r0 * ps, cr1 = (r1 - 1) * ps + pk, cq0 = q0 * ps, cq1 = (q1 - 1) * ps + pk;
   const int ya = cr0 * s - pad, yb = (cr1 - 1) * s - pad + k;
@@ -268,7 +273,7 @@ static int small_cases(int idx) {
 
 int main(void) {
   int fails = 0, n = 0;
-  for (int i = 0; i < 64; ++i, ++n) fails += conv_case(i);
+  for (int i = 0; i < 96; ++i, ++n) fails += conv_case(i);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels_check: %d of %d cases failed\n", fails, n);
   return fails;
