@@ -1,7 +1,9 @@
 // Runs the runtime's test programs: the shared sources natively (against rt_host) and, when
 // gap8-emu is built, as GAP8 ELFs on the emulator, requiring the same console output and
 // exit status; and the plain RV32IM programs under qemu-riscv32 and gap8-emu, likewise.
-// Paths come from CMake (RT_NATIVE_DIR, RT_GUEST_DIR, RT_GAP8_EMU, RT_QEMU; empty = absent).
+// Paths come from CMake (RT_NATIVE_DIR, RT_GUEST_DIR, RT_GAP8_EMU, RT_QEMU; empty = absent);
+// the environment variable RT_GUEST_DIR, if set, overrides the guest folder (for runs against
+// a separately configured guest build).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -33,6 +35,11 @@ RunResult RunCommand(const std::string& cmd) {
   int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
   return r;
+}
+
+std::string GuestDir() {
+  const char* e = std::getenv("RT_GUEST_DIR");
+  return e && *e ? e : RT_GUEST_DIR;
 }
 
 bool Exists(const std::string& path) {
@@ -85,7 +92,7 @@ TEST_P(SharedProgram, NativeRunPasses) {
 TEST_P(SharedProgram, EmulatorMatchesNative) {
   std::string prog = GetParam();
   if (std::string(RT_GAP8_EMU).empty()) GTEST_SKIP() << "gap8-emu is not built";
-  std::string elf = std::string(RT_GUEST_DIR) + "/rt_" + prog + ".elf";
+  std::string elf = GuestDir() + "/rt_" + prog + ".elf";
   if (!Exists(elf)) GTEST_SKIP() << "guest build missing: " << elf;
   RunResult native = RunNative(prog, prog == "l3");
   RunResult emu = RunEmu(elf, prog == "l3");
@@ -101,7 +108,7 @@ class PlainProgram : public ::testing::TestWithParam<const char*> {};
 TEST_P(PlainProgram, QemuAndGap8EmuAgree) {
   if (std::string(RT_QEMU).empty()) GTEST_SKIP() << "qemu-riscv32 not found";
   if (std::string(RT_GAP8_EMU).empty()) GTEST_SKIP() << "gap8-emu is not built";
-  std::string elf = std::string(RT_GUEST_DIR) + "/plain_" + GetParam() + ".elf";
+  std::string elf = GuestDir() + "/plain_" + GetParam() + ".elf";
   if (!Exists(elf)) GTEST_SKIP() << "guest build missing: " << elf;
   RunResult q = RunCommand(Quote(RT_QEMU) + " " + Quote(elf) + " 2>/dev/null");
   RunResult e = RunEmu(elf, false);

@@ -9,6 +9,14 @@ extern char _start[];
 extern char __rt_l1_bss_start[];
 extern char __rt_l1_bss_end[];
 
+/* How the FC wakes core 0 for a call. With RT_GAP8_CALL_EVENT the FC raises software event 0
+ * on core 0 through the event unit's global view (0x10200800 + 0x100), which is what GAP8
+ * does, and core 0 sleeps in between; gap8-emu does not model that view yet, so by default
+ * core 0 polls the mailbox in L2 (one L2 load per ~19 cycles while idle). */
+#ifndef RT_GAP8_CALL_EVENT
+#define RT_GAP8_CALL_EVENT 0
+#endif
+
 /* FC <-> cluster core 0 mailbox, in L2: the FC polls `done` (SHARED_DEVICES.md item 6). */
 typedef struct {
   volatile uint32_t fn;
@@ -35,7 +43,9 @@ static void master_loop(void) {
   team_size = 1;
   RT_REG32(RT_CL_TIMER + RT_TIMER_CFG) = RT_TIMER_ENABLE | RT_TIMER_RESET;
   for (;;) {
-    while (!mailbox.pending) rt_eu_wait_only(1u << RT_EVT_SW_CLUSTER_CALL);
+    while (!mailbox.pending) {
+      if (RT_GAP8_CALL_EVENT) rt_eu_wait_only(1u << RT_EVT_SW_CLUSTER_CALL);
+    }
     mailbox.pending = 0;
     rt_fn_t fn = (rt_fn_t)(uintptr_t)mailbox.fn;
     fn((void*)(uintptr_t)mailbox.arg);
@@ -69,7 +79,7 @@ void rt_cluster_call_async(rt_fn_t fn, void* arg) {
   mailbox.done = 0;
   mailbox.pending = 1;
   if (!cluster_booted) cluster_boot();
-  RT_REG32(RT_EU_GLOBAL + RT_EU_SW_EVENT(RT_EVT_SW_CLUSTER_CALL)) = 1u; /* wake core 0 */
+  if (RT_GAP8_CALL_EVENT) RT_REG32(RT_EU_GLOBAL + RT_EU_SW_EVENT(RT_EVT_SW_CLUSTER_CALL)) = 1u;
 }
 
 void rt_cluster_wait(void) {
