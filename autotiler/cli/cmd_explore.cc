@@ -1,0 +1,167 @@
+// autotiler explore: the design-space exploration report (report.html + report.json).
+//
+//   autotiler explore --from-json FIGURES.json -o DIR [requirements]
+//   autotiler explore GRAPH [--weights DIR] -o DIR [requirements]   (runs the compile flow)
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+#include "cli/args.h"
+#include "explore/report.h"
+#include "explore/svg.h"
+
+namespace at::cli {
+namespace {
+
+bool read_text(const std::string& path, std::string* out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  *out = ss.str();
+  return true;
+}
+
+// A decimal option given as text; empty keeps *out.
+bool parse_double(const std::string& name, const std::string& v, double lo, double* out,
+                  std::ostream& err) {
+  if (v.empty()) return true;
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(v.c_str(), &end);
+  if (*end != '\0' || errno == ERANGE || !std::isfinite(x) || x < lo) {
+    err << "autotiler explore: option " << name << " needs a number >= " << lo << ", got '" << v
+        << "'\n(see autotiler explore --help)\n";
+    return false;
+  }
+  *out = x;
+  return true;
+}
+
+std::string base_name(const std::string& path) {
+  const size_t s = path.find_last_of('/');
+  return s == std::string::npos ? path : path.substr(s + 1);
+}
+
+}  // namespace
+
+int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  bool from_json = false;
+  for (const std::string& a : args)
+    if (a == "--from-json" || a.rfind("--from-json=", 0) == 0) from_json = true;
+
+  Args a("explore",
+         "design-space exploration: operating points, energy per frame, power model fitted to "
+         "the paper, the operating point for a frame-rate floor and a power budget, and the "
+         "closed-loop braking check; writes DIR/report.html and DIR/report.json");
+  std::string graph, weights, json_path, out_dir, urdf_path;
+  std::string min_fps, max_power, speed, free_dist, detect_range;
+  int64_t step = 25;
+  if (!from_json)
+    a.positional("GRAPH", "graph file (runs the compile flow on the emulator)", &graph);
+  a.option("--from-json", "FILE", "per-layer figures instead of a graph (docs/explore.md)",
+           &json_path);
+  a.option("--weights", "DIR", "weights directory for the flow run", &weights);
+  a.option("-o", "DIR", "output directory (created if missing)", &out_dir);
+  a.option("--min-fps", "F", "required frame rate (default: none)", &min_fps);
+  a.option("--max-power-mw", "P", "power budget, SoC average before the DC/DC (default: none)",
+           &max_power);
+  a.option("--speed", "V", "flight speed in m/s for the braking check (default 4)", &speed);
+  a.option("--free-distance", "D", "free distance ahead in m (default 4)", &free_dist);
+  a.option("--detect-range", "R",
+           "distance in m at which the network first sees the obstacle (default: D)",
+           &detect_range);
+  a.option_int("--step", "MHZ", "frequency grid step (default 25)", 1, 200, &step);
+  a.option("--urdf", "FILE", "drone description (default: the built-in Crazyflie 2.0)", &urdf_path);
+  a.epilog(
+      "examples:\n"
+      "  autotiler explore --from-json tests/explore/dronet_paper.json -o build/report\n"
+      "  autotiler explore graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
+      "      --min-fps 10 --max-power-mw 100 -o build/report\n");
+  if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (out_dir.empty()) {
+    err << "autotiler explore: missing -o DIR\n(see autotiler explore --help)\n";
+    return 2;
+  }
+
+  explore::ExploreOptions opt;
+  if (!parse_double("--min-fps", min_fps, 0, &opt.min_fps, err) ||
+      !parse_double("--max-power-mw", max_power, 0, &opt.max_power_mw, err) ||
+      !parse_double("--speed", speed, 0.01, &opt.speed_mps, err) ||
+      !parse_double("--free-distance", free_dist, 0.01, &opt.free_distance_m, err) ||
+      !parse_double("--detect-range", detect_range, 0.01, &opt.detect_range_m, err))
+    return 2;
+  opt.freq_step_mhz = static_cast<double>(step);
+  if (urdf_path.empty()) {
+    opt.urdf_text = explore::DefaultUrdf();
+    opt.urdf_name = explore::kDefaultUrdfName;
+  } else {
+    if (!read_text(urdf_path, &opt.urdf_text)) {
+      err << urdf_path << ": error: cannot read the file\n";
+      return 1;
+    }
+    opt.urdf_name = base_name(urdf_path);
+  }
+
+  explore::ExploreInput in;
+  std::string e;
+  if (from_json) {
+    std::string text;
+    if (!read_text(json_path, &text)) {
+      err << json_path << ": error: cannot read the file\n";
+      return 1;
+    }
+    if (!explore::ParseExploreJson(text, json_path, &in, &e)) {
+      err << e << "\n";
+      return 1;
+    }
+  } else {
+    (void)weights;
+    err << "autotiler explore: running the compile flow from a graph is not wired yet; use "
+           "--from-json FILE (see docs/explore.md)\n";
+    return 1;
+  }
+
+  explore::Report r;
+  if (!explore::BuildReport(in, opt, &r, &e)) {
+    err << e << "\n";
+    return 1;
+  }
+  if (::mkdir(out_dir.c_str(), 0777) != 0 && errno != EEXIST) {
+    err << out_dir << ": error: cannot create the directory\n";
+    return 1;
+  }
+  if (!explore::WriteReport(r, out_dir, &e)) {
+    err << e << "\n";
+    return 1;
+  }
+  for (const explore::PaperPointCompare& c : r.paper_points)
+    out << "paper " << c.paper.label << ": " << c.paper.fps << " fps, " << c.paper.power_mw
+        << " mW; model " << explore::Fixed(c.model.fps, 2) << " fps ("
+        << explore::Fixed(c.fps_error_pct(), 1) << "%), " << explore::Fixed(c.model.avg_power_mw, 1)
+        << " mW (" << explore::Fixed(c.power_error_pct(), 1) << "%)\n";
+  if (r.choice.feasible)
+    out << "chosen: VDD " << explore::Fixed(r.choice.chosen.op.vdd, 1) << " V, FC "
+        << explore::Fixed(r.choice.chosen.op.f_fc_mhz, 0) << " MHz, cluster "
+        << explore::Fixed(r.choice.chosen.op.f_cl_mhz, 0)
+        << " MHz: " << explore::Fixed(r.choice.chosen.fps, 2) << " fps, "
+        << explore::Fixed(r.choice.chosen.avg_power_mw, 1) << " mW, "
+        << explore::Fixed(r.choice.chosen.energy_mj, 2) << " mJ/frame\n";
+  else
+    out << "chosen: none (" << r.choice.how << ")\n";
+  out << "braking from 4 m/s: " << explore::Fixed(r.brake_paper.time_s, 3) << " s, "
+      << explore::Fixed(r.brake_paper.distance_m, 3) << " m (paper 0.400 s, 0.70 m; simulation "
+      << explore::Fixed(r.brake_paper_sim.result.time_s, 3) << " s, "
+      << explore::Fixed(r.brake_paper_sim.result.distance_m, 3) << " m)\n";
+  out << "minimum frame rate to stop within " << explore::Fixed(r.range_m, 2) << " m at "
+      << explore::Fixed(opt.speed_mps, 2) << " m/s: " << explore::Fixed(r.min_fps, 2) << " fps\n";
+  out << "wrote " << out_dir << "/report.html and " << out_dir << "/report.json\n";
+  return 0;
+}
+
+}  // namespace at::cli

@@ -1,0 +1,61 @@
+// `autotiler explore` in memory: files written, exit codes, messages.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <sstream>
+
+#include "explore_test_util.h"
+
+namespace at::cli {
+int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+}
+
+namespace at::explore {
+namespace {
+
+std::string TempDir() {
+  char tmpl[] = "/tmp/explore_cli_XXXXXX";
+  const char* d = mkdtemp(tmpl);
+  return d ? d : "";
+}
+
+TEST(ExploreCli, WritesBothFiles) {
+  const std::string dir = TempDir();
+  ASSERT_FALSE(dir.empty());
+  std::ostringstream out, err;
+  const int rc = cli::cmd_explore({"--from-json", test::FixturePath("dronet_paper.json"),
+                                   "--min-fps", "10", "--max-power-mw", "100", "-o", dir + "/r"},
+                                  out, err);
+  EXPECT_EQ(rc, 0) << err.str();
+  EXPECT_NE(out.str().find("chosen: VDD"), std::string::npos) << out.str();
+  const std::string json = test::ReadText(dir + "/r/report.json");
+  const std::string html = test::ReadText(dir + "/r/report.html");
+  EXPECT_NE(json.find("\"graph\": \"dronet\""), std::string::npos);
+  EXPECT_NE(html.find("<svg id=\"chart-energy-heatmap\""), std::string::npos);
+  // No host path in the report.
+  EXPECT_EQ(json.find(dir), std::string::npos);
+  EXPECT_EQ(html.find(dir), std::string::npos);
+  std::system(("rm -rf " + dir).c_str());
+}
+
+TEST(ExploreCli, UsageAndInputErrors) {
+  std::ostringstream out, err;
+  EXPECT_EQ(cli::cmd_explore({"--from-json", test::FixturePath("dronet_paper.json")}, out, err), 2);
+  EXPECT_EQ(err.str(), "autotiler explore: missing -o DIR\n(see autotiler explore --help)\n");
+  err.str("");
+  EXPECT_EQ(cli::cmd_explore({"--from-json", "x.json", "-o", "d", "--min-fps", "ten"}, out, err),
+            2);
+  EXPECT_EQ(err.str(),
+            "autotiler explore: option --min-fps needs a number >= 0, got 'ten'\n(see "
+            "autotiler explore --help)\n");
+  err.str("");
+  EXPECT_EQ(cli::cmd_explore({"--from-json", "no/such.json", "-o", "d"}, out, err), 1);
+  EXPECT_EQ(err.str(), "no/such.json: error: cannot read the file\n");
+  err.str("");
+  EXPECT_EQ(cli::cmd_explore({"--help"}, out, err), 0);
+  EXPECT_EQ(cli::cmd_explore({}, out, err), 2);  // GRAPH missing
+}
+
+}  // namespace
+}  // namespace at::explore
