@@ -5,6 +5,8 @@ file(GLOB at_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc
 list(SORT at_cli_commands)
 add_library(at_cli commands.cc args.cc common.cc json.cc ${at_cli_commands})
 target_link_libraries(at_cli PUBLIC at_ir PRIVATE at_front at_ref)
+# The design-space exploration report (explore).
+target_link_libraries(at_cli PRIVATE at_explore)
 at_warnings(at_cli)
 
 add_executable(autotiler main.cc)
