@@ -103,6 +103,15 @@ TEST_P(SharedProgram, EmulatorMatchesNative) {
 INSTANTIATE_TEST_SUITE_P(Rt, SharedProgram,
                          ::testing::Values("hello", "reduce", "fork", "dma", "l3"), ParamName);
 
+TEST(Gap8Runtime, StackOverflowOfACoreIsCaughtByTheGuard) {
+  if (std::string(RT_GAP8_EMU).empty()) GTEST_SKIP() << "gap8-emu is not built";
+  std::string elf = GuestDir() + "/rt_overflow.elf";
+  if (!Exists(elf)) GTEST_SKIP() << "guest build missing: " << elf;
+  RunResult r = RunEmu(elf, false);
+  EXPECT_EQ(r.status, 103) << "gap8-emu's stack-overflow exit code";
+  EXPECT_EQ(r.out, "");
+}
+
 class PlainProgram : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(PlainProgram, QemuAndGap8EmuAgree) {

@@ -6,6 +6,9 @@
  * mhartid tells them apart: the cluster has id 0, the FC 32 (31 on pulp-open).
  */
 #define RT_EXIT_REG 0x1A1040A0
+/* gap8-emu's debug device: the writing core's stack limit (lowest valid sp), for its stack
+   overflow guard. Emulator-only, like the region markers. */
+#define RT_DEBUG_STACK_LIMIT 0x1A1F000C
 
   .section .vectors, "ax"
   .option push
@@ -40,14 +43,23 @@ __rt_start:
   la sp, __rt_cl_stacks_start
   la t2, __rt_cl_stack0_size
   add sp, sp, t2
+  la t4, __rt_cl_stacks_start /* core 0's limit */
   la t2, __rt_cl_stack_size
   mul t3, a0, t2
   add sp, sp, t3
+  beqz a0, 3f
+  sub t4, sp, t2              /* core k's limit: its top minus 1 KB */
+3:
+  li t5, RT_DEBUG_STACK_LIMIT
+  sw t4, 0(t5)
   call __rt_cluster_entry
   j .
 
 .Lfc:
   la sp, __rt_fc_stack_end
+  la t4, __rt_fc_stack_start
+  li t5, RT_DEBUG_STACK_LIMIT
+  sw t4, 0(t5)
   la t0, __bss_start
   la t1, __bss_end
 1:

@@ -1,6 +1,6 @@
 # Guest programs of the runtime tests (built by the GAP8 guest build; run by tests/runtime,
 # which also builds the same sources natively against rt_host).
-foreach(p hello reduce fork dma l3 costs)
+foreach(p hello reduce fork dma l3 costs overflow)
   gap8_add_executable(rt_${p} SOURCES ${p}.c)
 endforeach()
 
