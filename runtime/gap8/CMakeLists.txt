@@ -10,7 +10,8 @@ add_library(rt_gap8 STATIC
   src/l3.c
   src/alloc.c
   src/console.c
-  src/format.c)
+  src/format.c
+  src/stdio.c)
 target_include_directories(rt_gap8 PRIVATE src)
 target_link_libraries(rt_gap8 PUBLIC rt_api)
 at_warnings(rt_gap8)
@@ -18,7 +19,8 @@ at_warnings(rt_gap8)
 add_library(rt_plain STATIC
   plain/crt0.S
   plain/plain.c
-  src/format.c)
+  src/format.c
+  src/stdio.c)
 target_include_directories(rt_plain PRIVATE src)
 target_link_libraries(rt_plain PUBLIC rt_api)
 # Plain programs are RV32IM: no compressed instructions, no CSRs.

@@ -25,7 +25,9 @@ function(gap8_add_executable name)
     set(script ${GAP8_RUNTIME_DIR}/gap8.ld)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} rt_gap8)
   endif()
-  target_link_options(${name} PRIVATE -march=rv32im -mabi=ilp32 -T${script}
+  # -u stdout: the runtime's stdio.c defines picolibc's streams, but libc is searched after
+  # the runtime library, too late to pull it in on demand.
+  target_link_options(${name} PRIVATE -march=rv32im -mabi=ilp32 -T${script} -Wl,-u,stdout
                       -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map)
   set_target_properties(${name} PROPERTIES LINK_DEPENDS ${script})
   at_warnings(${name})

@@ -1,5 +1,6 @@
 /* Plain RV32IM cross-check of the picolibc link (rv32im multilib): string and memory
- * functions, qsort, snprintf, strtol (which touches errno, i.e. TLS). */
+ * functions, qsort, snprintf, strtol (which touches errno, i.e. TLS), printf and puts on
+ * the runtime console. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,5 +31,7 @@ int main(void) {
   rt_printf("strtol %ld erange %d\n", big, errno == ERANGE);
   long neg = strtol("-0x7fff", 0, 16);
   rt_printf("strtol hex %ld\n", neg);
+  printf("printf through picolibc: %d %s %x\n", 42, "ok", 0xabcu);
+  puts("puts too");
   return 0;
 }
