@@ -5,9 +5,10 @@
 #   tiling/  tiling search and cost model
 #   memory/  L2/L3 planning
 #   codegen/ C emission
+#   flow/    compile + build + run a graph (host or gap8-emu)
 #   explore/ design-space exploration
 #   cli/     the autotiler command
-foreach(d ir ref front tiling memory codegen explore app cli)
+foreach(d ir ref front tiling memory codegen flow explore app cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

@@ -5,6 +5,9 @@ file(GLOB at_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc
 list(SORT at_cli_commands)
 add_library(at_cli commands.cc args.cc common.cc json.cc ${at_cli_commands})
 target_link_libraries(at_cli PUBLIC at_ir PRIVATE at_front at_ref)
+target_link_libraries(at_cli PRIVATE at_app)  # eval, stream
+# The tiler's subcommands (tile, plan, generate, run, calibrate).
+target_link_libraries(at_cli PRIVATE at_flow)
 # The design-space exploration report (explore).
 target_link_libraries(at_cli PRIVATE at_explore)
 at_warnings(at_cli)

@@ -1,0 +1,133 @@
+// autotiler run GRAPH: generate, build, run on the host or on gap8-emu, print the outputs,
+// per-layer checksums (checked against the reference executor) and the cycle table.
+#include <ostream>
+
+#include "cli/args.h"
+#include "cli/common.h"
+#include "cli/json.h"
+#include "flow/run.h"
+
+namespace at::cli {
+
+namespace {
+
+void print_json(const RunResult& r, std::ostream& out) {
+  Json j(out);
+  j.begin_object();
+  j.field("target", std::string(to_string(r.target)));
+  j.field("bit_exact", r.bit_exact);
+  j.field("reference_checked", r.reference_checked);
+  j.field("mismatches", int64_t(r.mismatches));
+  j.field("total_cycles", int64_t(r.total_cycles));
+  j.field("l3_cycles", int64_t(r.l3_cycles));
+  j.field("dma_stall_cycles", int64_t(r.dma_stall_cycles));
+  j.field("compute_cycles", int64_t(r.compute_cycles));
+  j.field("l2_peak", r.l2_peak);
+  j.field("l1_peak", r.l1_peak);
+  j.key("layers");
+  j.begin_array();
+  for (const LayerResult& l : r.layers) {
+    j.begin_object();
+    j.field("name", l.name);
+    j.field("kernel", l.kind);
+    j.field("tiling", l.tiling);
+    j.field("macs", l.macs);
+    j.field("cycles", int64_t(l.cycles));
+    j.field("l3_cycles", int64_t(l.l3_cycles));
+    j.field("dma_stall", int64_t(l.dma_stall));
+    j.field("compute", int64_t(l.compute));
+    j.field("predicted", int64_t(l.predicted));
+    j.field("checksum", int64_t(l.checksum));
+    j.field("match", l.match);
+    j.end_object();
+  }
+  j.end_array();
+  j.key("outputs");
+  j.begin_object();
+  for (const OutputValues& o : r.outputs) {
+    j.key(o.name);
+    j.begin_array();
+    for (int16_t v : o.values) j.value(int64_t(v));
+    j.end_array();
+  }
+  j.end_object();
+  j.end_object();
+  out << "\n";
+}
+
+}  // namespace
+
+int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Args a("run", "generate, build and run a graph on the host or on gap8-emu");
+  std::string graph, mode, weights, input, target = "emu", keep, planner = "two-stack";
+  bool json = false, no_check = false;
+  int64_t budget = kDefaultL1Budget, cores = 8, seed = 1, mhz = 50;
+  a.positional("GRAPH", "graph file", &graph);
+  a.option("--weights", "DIR", "folder of the weight files", &weights);
+  a.option("--input", "FRAME", "input frame (PGM) or raw int16 tensor; default synthetic", &input);
+  a.option_int("--seed", "N", "seed of the synthetic input", 0, 0xffffffffll, &seed);
+  a.option("--target", "T", "emu (gap8-emu, default) or host", &target);
+  a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
+  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &budget);
+  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
+  a.option("--planner", "NAME", "L2 planner (two-stack, one-stack, offset)", &planner);
+  a.option_int("--mhz", "F", "emulator: FC and cluster clock in MHz", 1, 1000, &mhz);
+  a.option("--keep", "DIR", "build in DIR and keep it (sources, L3 image, program)", &keep);
+  a.flag("--no-check", "do not compare with the reference executor", &no_check);
+  a.flag("--json", "JSON output", &json);
+  if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  RunOptions o;
+  if (target == "host") {
+    o.target = Target::kHost;
+  } else if (target == "emu") {
+    o.target = Target::kEmu;
+  } else {
+    err << "autotiler run: error: --target must be emu or host, not '" << target << "'\n";
+    return 2;
+  }
+  Graph g;
+  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  o.compile.tiling.l1_budget = budget;
+  o.compile.tiling.cores = int(cores);
+  o.compile.memory.planner = planner;
+  o.compile.source_name = source_name_for(graph);
+  o.weights_dir = weights;
+  o.input_path = input;
+  o.input_seed = uint32_t(seed);
+  o.check_reference = !no_check;
+  o.emu_mhz = double(mhz);
+  if (!keep.empty()) {
+    o.work_dir = keep;
+    o.keep_work_dir = true;
+  }
+  RunResult r;
+  std::string e;
+  if (!run_graph(g, o, &r, &e)) {
+    err << e << "\n";
+    return 1;
+  }
+  if (json) {
+    print_json(r, out);
+  } else {
+    for (const OutputValues& v : r.outputs) {
+      out << "output " << v.name << ":";
+      for (int16_t x : v.values) out << " " << x;
+      out << "\n";
+    }
+    out << "per-layer checksums:";
+    for (const LayerResult& l : r.layers) out << " " << l.checksum;
+    out << "\n\n" << layer_table(r);
+  }
+  if (r.reference_checked && !r.bit_exact) {
+    err << "error: " << r.mismatches << " layer(s)/output(s) differ from the reference executor\n";
+    for (size_t i = 0; i < r.layers.size(); ++i)
+      if (!r.layers[i].match)
+        err << "  layer " << i << " " << r.layers[i].name << ": checksum " << r.layers[i].checksum
+            << ", reference " << r.layers[i].ref_checksum << "\n";
+    return 1;
+  }
+  if (r.reference_checked && !json) out << "bit-exact with the reference executor\n";
+  return 0;
+}
+
+}  // namespace at::cli

@@ -1,0 +1,37 @@
+// autotiler tile GRAPH [--candidates]: the tiling decision of every node kernel.
+#include <ostream>
+
+#include "cli/args.h"
+#include "cli/common.h"
+#include "tiling/tiling.h"
+
+namespace at::cli {
+
+int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Args a("tile", "tiling decisions per node kernel (and every candidate)");
+  std::string graph, mode;
+  bool candidates = false;
+  int64_t budget = kDefaultL1Budget, cores = 8;
+  a.positional("GRAPH", "graph file", &graph);
+  a.flag("--candidates", "list every feasible candidate with its L1 bytes and predicted cycles",
+         &candidates);
+  a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
+  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &budget);
+  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
+  if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  Graph g;
+  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  TilingOptions opt;
+  opt.l1_budget = budget;
+  opt.cores = int(cores);
+  TilingPlan p;
+  std::string e;
+  if (!tile_graph(g, opt, &p, &e)) {
+    err << e << "\n";
+    return 1;
+  }
+  out << describe(g, p, candidates);
+  return 0;
+}
+
+}  // namespace at::cli

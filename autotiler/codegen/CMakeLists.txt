@@ -1,0 +1,5 @@
+# at_codegen: the C emitter (readable C99 for GAP8 and the host, deterministic).
+add_library(at_codegen c_writer.cc emit.cc)
+target_include_directories(at_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(at_codegen PUBLIC at_ir at_tiling at_memory)
+at_warnings(at_codegen)

@@ -1,0 +1,23 @@
+#include "flow/compile.h"
+
+namespace at {
+
+bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std::string* err) {
+  *out = Compiled{};
+  if (!tile_graph(g, opt.tiling, &out->tiling, err)) return false;
+  mem::PlanOptions po = opt.memory;
+  if (po.out_channel_tile.empty())
+    for (const NodeTiling& n : out->tiling.nodes)
+      po.out_channel_tile.push_back(n.nk.kind == KernelKind::kConv ? n.best.kout_tile : 0);
+  if (!mem::plan_memory(g, po, &out->memory, err)) return false;
+  EmitOptions eo;
+  eo.source_name = opt.source_name.empty() ? source_name_for(g.file) : opt.source_name;
+  return emit_network(g, out->tiling, out->memory, eo, &out->files, err);
+}
+
+std::string source_name_for(const std::string& path) {
+  if (path.empty() || path[0] != '/') return path;
+  return path.substr(path.rfind('/') + 1);
+}
+
+}  // namespace at

@@ -1,0 +1,33 @@
+// Running a command (the C compiler, a native program): argv in, exit status and captured
+// output out. The one place the flow starts processes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace at {
+
+struct ProcessResult {
+  int status = -1;  // exit code; 128 + signal when killed by a signal; -1 if not started
+  std::string out;  // standard output
+  std::string err;  // standard error
+};
+
+// Runs argv[0] (searched in PATH) with extra "NAME=value" environment entries; stdout and
+// stderr are captured through files in scratch_dir. False only when it could not start.
+bool run_process(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+                 const std::string& scratch_dir, ProcessResult* r, std::string* err);
+
+// Shell-like rendering of argv, for messages.
+std::string command_line(const std::vector<std::string>& argv);
+
+// Splits a space-separated flag string into words (no quoting: paths come from CMake).
+std::vector<std::string> split_words(const std::string& s);
+
+bool read_file(const std::string& path, std::string* out);
+bool write_file(const std::string& path, const std::string& bytes);
+// A new empty folder under $TMPDIR (or /tmp) named prefix-XXXXXX.
+bool make_temp_dir(const std::string& prefix, std::string* dir, std::string* err);
+void remove_tree(const std::string& dir);
+
+}  // namespace at

@@ -1,0 +1,51 @@
+// The cost model of the tiling search: predicted cycles of a basic kernel on one tile, of a
+// cluster DMA transfer, and the per-tile fixed costs (fork + barrier, DMA set-up, loop
+// bookkeeping). Its constants come from a checked-in table (cost_table.inc) that
+// `autotiler calibrate` measures on the emulator, so tiling stays deterministic and fast.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ir/graph.h"
+#include "tiling/node_kernel.h"
+
+namespace at {
+
+// Cycles of a convolution on one core: fixed + per_mac * MACs + per_out * outputs +
+// per_out_cin * outputs * input channels (the per-channel rounding of per_input_channel
+// mode and the channel loop's overhead).
+struct ConvCoef {
+  int k = 3;
+  Mode mode = Mode::kPerInputChannel;
+  double fixed = 0, per_mac = 0, per_out = 0, per_out_cin = 0;
+};
+
+struct CostTable {
+  std::string source;  // how the table was obtained (calibration command, date-free)
+  // Cluster DMA L2<->L1: engine time = per_byte * bytes + per_line * 2D lines; each transfer
+  // also costs the issuing core dma_setup cycles (command words, wait, bookkeeping).
+  double dma_setup = 0, dma_per_byte = 0, dma_per_line = 0;
+  double fork = 0;  // one rt_team_fork + implicit barrier on the whole team
+  double step = 0;  // tile-loop bookkeeping on the master core per step
+  std::vector<ConvCoef> conv;
+  double pool_fixed = 0, pool_per_out = 0;  // per output pixel (window 2x2 class)
+  double relu_fixed = 0, relu_per_elem = 0;
+  double add_fixed = 0, add_per_elem = 0;
+  double linear_fixed = 0, linear_per_mac = 0, linear_per_out = 0;
+  double l3_setup = 0, l3_per_byte = 0;  // uDMA L3 -> L2 (FC), for reports
+};
+
+// The table compiled into the tool (cost_table.inc).
+const CostTable& default_cost_table();
+
+// The coefficient row for a conv of kernel size k in mode m (nearest k of the same mode).
+const ConvCoef& conv_coef(const CostTable& t, int k, Mode m);
+
+double dma_engine_cycles(const CostTable& t, int64_t bytes, int64_t lines);
+
+// Renders a table as the C++ initializer kept in cost_table.inc.
+std::string cost_table_source(const CostTable& t);
+
+}  // namespace at

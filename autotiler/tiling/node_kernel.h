@@ -1,0 +1,50 @@
+// The tiler's view of one node kernel: which basic-kernel composition it is (conv with its
+// optional bias, ReLU and max-pool; standalone max-pool; ReLU; add; linear), with the shapes
+// and parameters the tiling, the cost model and the emitter need. Everything else in the
+// tiler works on this, not on the raw op list.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "ir/graph.h"
+
+namespace at {
+
+// The one list of node-kernel compositions the tiler and the emitter support.
+enum class KernelKind { kConv, kPool, kRelu, kAdd, kLinear };
+const char* to_string(KernelKind k);
+
+struct NodeKernel {
+  KernelKind kind = KernelKind::kConv;
+  int node = -1;
+  Shape in;                         // first input
+  Shape out;                        // final output (after pooling)
+  Shape conv_out;                   // conv: the convolution's output before pooling; others: == out
+  int k = 1, stride = 1, pad = 0;   // conv
+  int pool_k = 0, pool_stride = 0;  // conv with fused pool, or pool
+  bool has_bias = false;
+  bool relu = false;
+  int shift = 0;
+  Mode mode = Mode::kPerInputChannel;
+  int64_t macs = 0;
+
+  int cin() const { return in.c; }
+  int cout() const { return out.c; }
+  int64_t nin() const { return in.elems(); }  // linear, eltwise
+};
+
+// Fills *nk for node index n, or reports (file:line:col: error: ...) a composition the tiler
+// does not support.
+bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err);
+
+// Input rows [y0, y0+rows) of a conv or pool that produce final output rows [o0, o1), with
+// the virtual padding rows at each side (conv only; clipped at the map's border).
+struct RowSpan {
+  int in_y0 = 0, in_rows = 0;
+  int pad_top = 0, pad_bottom = 0;
+  int conv_rows = 0;  // conv output rows computed (pre-pool); pool: == output rows
+};
+RowSpan row_span(const NodeKernel& nk, int o0, int o1);
+
+}  // namespace at

@@ -1,0 +1,21 @@
+# Guest side of the autotiler (GAP8 build).
+#
+# 1. The flags file the autotiler's flow (autotiler/flow/toolchain.cc) reads to cross-compile
+#    generated code exactly as this build compiles its own programs.
+# 2. The checked-in generated DroNet (generated/dronet/) built as a GAP8 program, so the
+#    golden files are known to compile for the target.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/autotiler_flow_gap8.txt CONTENT
+"cc=${CMAKE_C_COMPILER}
+cflags=${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_bt}} -std=c99 -I${CMAKE_SOURCE_DIR}/runtime/include -I${CMAKE_SOURCE_DIR}/basic_kernels/include
+ldflags=${CMAKE_EXE_LINKER_FLAGS} -march=rv32im -mabi=ilp32 -T${GAP8_RUNTIME_DIR}/gap8.ld
+libs=$<TARGET_FILE:bk_gap8> $<TARGET_FILE:rt_gap8>
+")
+# The flow links these two; make sure they are built with the guest tree.
+add_custom_target(autotiler_flow_libs ALL DEPENDS bk_gap8 rt_gap8)
+
+set(_gen ${CMAKE_SOURCE_DIR}/generated/dronet)
+if(EXISTS ${_gen}/dronet.c)
+  gap8_add_executable(generated_dronet SOURCES ${_gen}/dronet.c ${_gen}/main.c LIBS bk_gap8)
+  target_include_directories(generated_dronet PRIVATE ${_gen})
+endif()
