@@ -24,6 +24,8 @@ int bk_conv_check(const bk_conv_args_t* a) {
     if (a->pool_k > a->out_h || a->pool_k > a->out_w) return BK_ERR_SHAPE;
   }
   if (a->mode == BK_MODE_INT32 && !(a->first && a->last) && !a->acc) return BK_ERR_NULL;
+  if (a->w_packed && bk__conv_path(a) != BK_PATH_DIRECT && ((uintptr_t)a->w & 3u))
+    return BK_ERR_PARAM; /* packed weights are read as words */
   if (bk_conv_buffer_size(a) > 0 && (!a->scratch || ((uintptr_t)a->scratch & 3u)))
     return BK_ERR_SCRATCH;
   return BK_OK;
@@ -137,4 +139,26 @@ void bk_conv_q16(void* args) {
       if (id < nc) direct_run(a, id, nc);
       break;
   }
+}
+
+uint32_t bk_conv_packed_weights_size(const bk_conv_args_t* a) {
+  if (!a) return 0;
+  switch (bk__conv_path(a)) {
+    case BK_PATH_HWC: return bk__hwc_wsize(a);
+    case BK_PATH_CHW2: return bk__chw2_wsize(a);
+    default: return (uint32_t)a->cout * a->cin * a->k * a->k;
+  }
+}
+
+int bk_conv_pack_weights(const bk_conv_args_t* a, const int16_t* w, int16_t* packed) {
+  if (!a || !w || !packed) return BK_ERR_NULL;
+  if (a->k == 0 || a->cin == 0 || a->cout == 0) return BK_ERR_SHAPE;
+  switch (bk__conv_path(a)) {
+    case BK_PATH_HWC: bk__hwc_pack(a, w, packed, 0, 1); break;
+    case BK_PATH_CHW2: bk__chw2_pack(a, w, packed, 0, 1); break;
+    default:
+      for (uint32_t i = 0; i < (uint32_t)a->cout * a->cin * a->k * a->k; ++i) packed[i] = w[i];
+      break;
+  }
+  return BK_OK;
 }

@@ -42,7 +42,7 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
 uint32_t bk__chw2_scratch(const bk_conv_args_t* a) {
   geom_t g;
   geom(a, &g);
-  uint32_t bytes = (g.x_elems + g.w_elems) * 2u;
+  uint32_t bytes = (g.x_elems + (a->w_packed ? 0u : g.w_elems)) * 2u;
   if (a->pool_k) bytes += bk__conv_team(a) * a->pool_k * a->out_w * 2u;
   return bytes;
 }
@@ -64,12 +64,13 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
   }
 }
 
-static void relayout_w(const bk_conv_args_t* a, const geom_t* g, int16_t* w, int id, int nc) {
+static void relayout_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
+                       int id, int nc) {
   uint32_t lo, hi;
   bk_split((uint32_t)a->cout * a->cin * a->k, id, nc, &lo, &hi);
   const uint32_t k = a->k;
   for (uint32_t r = lo; r < hi; ++r) {
-    const int16_t* src = a->w + (size_t)r * k; /* [cout][cin][k] rows of k */
+    const int16_t* src = wsrc + (size_t)r * k; /* [cout][cin][k] rows of k */
     int16_t* dst = w + (size_t)r * g->nr * 2u;
     for (uint32_t j = 0; j < 2u * g->ne; ++j) dst[j] = j < k ? src[j] : 0;
     if (a->stride & 1u) {
@@ -85,6 +86,9 @@ typedef struct {
   const int16_t* x;
   const int16_t* w;
   int32_t mask, rnd, bound; /* 2^N - 1, 2^(N-1), 2^(15+N) - 1 */
+#ifdef __riscv
+  const struct chw2_kernel* kern[9]; /* by run length 1..8; looked up once per call */
+#endif
 } ctx_t;
 
 /* One output value through all of this call's input channels, from T = init. */
@@ -129,7 +133,7 @@ static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, i
     uint32_t run = ow - ox < p_hi - p ? ow - ox : p_hi - p;
     if (run > 8) run = 8;
     const chw2_kernel_t* kf =
-        (a->stride == 2 || (ox & 1u) == 0) ? find_kernel(a->k, a->stride, run) : NULL;
+        (a->stride == 2 || (ox & 1u) == 0) ? c->kern[run] : NULL;
     if (kf) {
       int32_t t[8];
       for (uint32_t j = 0; j < run; ++j)
@@ -169,21 +173,25 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
   geom_t g;
   geom(a, &g);
   int16_t* x = (int16_t*)a->scratch;
-  int16_t* w = x + g.x_elems;
+  int16_t* wbuf = x + g.x_elems;
+  const int16_t* w = a->w_packed ? a->w : wbuf;
   if (id < nc) {
     relayout_x(a, &g, x, id, nc);
-    relayout_w(a, &g, w, id, nc);
+    if (!a->w_packed) relayout_w(a, &g, a->w, wbuf, id, nc);
   }
   rt_team_barrier();
   if (id >= nc) return;
   const int32_t mask = (int32_t)((1u << a->shift) - 1u);
-  ctx_t c = {a,
-             &g,
-             x,
-             w,
-             mask,
-             a->shift ? (int32_t)1 << (a->shift - 1) : 0,
-             (int32_t)((1u << (15u + a->shift)) - 1u)};
+  ctx_t c = {.a = a,
+             .g = &g,
+             .x = x,
+             .w = w,
+             .mask = mask,
+             .rnd = a->shift ? (int32_t)1 << (a->shift - 1) : 0,
+             .bound = (int32_t)((1u << (15u + a->shift)) - 1u)};
+#ifdef __riscv
+  for (uint32_t p = 0; p <= 8; ++p) c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
+#endif
   const uint32_t hw = (uint32_t)a->out_h * a->out_w;
   if (!a->pool_k) {
     uint32_t c_lo = 0, c_hi = a->cout, p_lo = 0, p_hi = hw;
@@ -197,7 +205,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
   }
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
-  int16_t* buf = w + g.w_elems + (size_t)id * pk * ow;
+  int16_t* buf = x + g.x_elems + (a->w_packed ? 0u : g.w_elems) + (size_t)id * pk * ow;
   uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = ph;
   if (a->scheme == BK_SCHEME_FEATURE)
     bk_split(a->cout, id, nc, &c_lo, &c_hi);
@@ -208,4 +216,16 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
       compute(&c, co, r * ps * ow, (r * ps + pk) * ow, buf);
       bk__pool_rows(buf, ow, pk, ps, pw, a->out + ((size_t)co * ph + r) * pw);
     }
+}
+
+uint32_t bk__chw2_wsize(const bk_conv_args_t* a) {
+  geom_t g;
+  geom(a, &g);
+  return g.w_elems;
+}
+
+void bk__chw2_pack(const bk_conv_args_t* a, const int16_t* src, int16_t* dst, int id, int nc) {
+  geom_t g;
+  geom(a, &g);
+  relayout_w(a, &g, src, dst, id, nc);
 }

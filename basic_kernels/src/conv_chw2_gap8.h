@@ -2354,7 +2354,7 @@ static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
 }
 
 typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);
-typedef struct {
+typedef struct chw2_kernel {
   uint8_t k, stride, pixels, words; /* words: input words read per window row */
   uint8_t wfirst; /* first weight word of a row that the kernel reads */
   chw2_fn_t fn;

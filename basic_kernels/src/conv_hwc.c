@@ -34,7 +34,7 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
 uint32_t bk__hwc_scratch(const bk_conv_args_t* a) {
   geom_t g;
   geom(a, &g);
-  uint32_t bytes = (g.x_elems + g.w_elems) * 2u;
+  uint32_t bytes = (g.x_elems + (a->w_packed ? 0u : g.w_elems)) * 2u;
   if (a->pool_k) bytes += bk__conv_team(a) * POOL_CO * a->pool_k * a->out_w * 2u;
   return bytes;
 }
@@ -185,12 +185,13 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
 
 /* W: channels in full blocks of 4 are interleaved word by word ([co/4][k][k*c2/2][4] words),
  * the remaining ones plain ([co][k][k][c2]); both take wco elements per channel. */
-static void relayout_w(const bk_conv_args_t* a, const geom_t* g, int16_t* w, int id, int nc) {
+static void relayout_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
+                       int id, int nc) {
   uint32_t lo, hi;
   bk_split(a->cout, id, nc, &lo, &hi);
   const uint32_t kk = (uint32_t)a->k * a->k, wco = kk * g->c2, full = a->cout & ~3u;
   for (uint32_t co = lo; co < hi; ++co) {
-    const int16_t* src = a->w + (size_t)co * a->cin * kk;
+    const int16_t* src = wsrc + (size_t)co * a->cin * kk;
     int16_t* dst;
     uint32_t step; /* elements between consecutive words of this channel */
     if (co < full) {
@@ -319,10 +320,11 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   geom_t g;
   geom(a, &g);
   int16_t* x = (int16_t*)a->scratch;
-  int16_t* w = x + g.x_elems;
+  int16_t* wbuf = x + g.x_elems;
+  const int16_t* w = a->w_packed ? a->w : wbuf;
   if (id < nc) {
     relayout_x(a, &g, x, id, nc);
-    relayout_w(a, &g, w, id, nc);
+    if (!a->w_packed) relayout_w(a, &g, a->w, wbuf, id, nc);
   }
   rt_team_barrier();
   if (id >= nc) return;
@@ -345,7 +347,7 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   /* Fused pooling (first && last): conv rows of one pooled row into this core's buffer. */
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
-  int16_t* buf = w + g.w_elems + (size_t)id * POOL_CO * pk * ow;
+  int16_t* buf = x + g.x_elems + (a->w_packed ? 0u : g.w_elems) + (size_t)id * POOL_CO * pk * ow;
   uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = ph;
   if (a->scheme == BK_SCHEME_FEATURE)
     split_co(a->cout, id, nc, &c_lo, &c_hi);
@@ -360,4 +362,16 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
                       a->out + ((size_t)j * ph + r) * pw);
     }
   }
+}
+
+uint32_t bk__hwc_wsize(const bk_conv_args_t* a) {
+  geom_t g;
+  geom(a, &g);
+  return g.w_elems;
+}
+
+void bk__hwc_pack(const bk_conv_args_t* a, const int16_t* src, int16_t* dst, int id, int nc) {
+  geom_t g;
+  geom(a, &g);
+  relayout_w(a, &g, src, dst, id, nc);
 }

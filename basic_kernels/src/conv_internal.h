@@ -16,6 +16,10 @@ bk_conv_path_t bk__conv_path(const bk_conv_args_t* a);
 uint32_t bk__conv_team(const bk_conv_args_t* a);
 
 uint32_t bk__hwc_scratch(const bk_conv_args_t* a);
+uint32_t bk__hwc_wsize(const bk_conv_args_t* a);
+void bk__hwc_pack(const bk_conv_args_t* a, const int16_t* src, int16_t* dst, int id, int nc);
+uint32_t bk__chw2_wsize(const bk_conv_args_t* a);
+void bk__chw2_pack(const bk_conv_args_t* a, const int16_t* src, int16_t* dst, int id, int nc);
 void bk__hwc_run(const bk_conv_args_t* a, int id, int nc);
 uint32_t bk__chw2_scratch(const bk_conv_args_t* a);
 void bk__chw2_run(const bk_conv_args_t* a, int id, int nc);

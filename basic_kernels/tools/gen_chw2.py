@@ -140,7 +140,7 @@ def main():
             print()
             table.append((k, s, P, name, nwords, w0))
     print("typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);")
-    print("typedef struct {")
+    print("typedef struct chw2_kernel {")
     print("  uint8_t k, stride, pixels, words; /* words: input words read per window row */")
     print("  uint8_t wfirst; /* first weight word of a row that the kernel reads */")
     print("  chw2_fn_t fn;")

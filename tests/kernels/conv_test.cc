@@ -36,6 +36,7 @@ struct Case {
   int cores;
   int scheme;
   int nb_cores;  // what the scratch is sized for (>= cores)
+  bool packed;   // weights packed by bk_conv_pack_weights()
 };
 
 // Runs one random case; returns false (after recording failures) on a mismatch.
@@ -131,6 +132,14 @@ void run_case(std::mt19937& rng, const Case& c) {
     a.pool_stride = uint8_t(c.ps);
     a.nb_cores = uint8_t(c.nb_cores);
     a.acc = (a.first && a.last) ? nullptr : acc.data();
+    // Half of the calls get weights packed ahead of time, as generated code does.
+    std::vector<int16_t> packed;
+    if (c.packed) {
+      packed.resize(bk_conv_packed_weights_size(&a));
+      ASSERT_EQ(bk_conv_pack_weights(&a, tw8.data(), packed.data()), BK_OK);
+      a.w = packed.data();
+      a.w_packed = 1;
+    }
     std::vector<uint8_t> scratch(bk_conv_buffer_size(&a) + 1);
     a.scratch = bk_conv_buffer_size(&a) ? scratch.data() : nullptr;
     ASSERT_EQ(bk_conv_check(&a), BK_OK);
@@ -176,6 +185,7 @@ Case random_case(std::mt19937& rng, int i, int k_choice) {
   c.cores = 1 + i % 8;
   c.scheme = (i / 8) % 2;
   c.nb_cores = rnd(rng, 0, 3) ? c.cores : 8;
+  c.packed = rnd(rng, 0, 1);
   return c;
 }
 
@@ -209,7 +219,7 @@ TEST(Conv, DroNetShapes) {
                l.h,   l.k,     l.s,
                l.pad, l.shift, mode ? at::Mode::kInt32 : at::Mode::kPerInputChannel,
                true,  l.pk,    l.pk,
-               cores, i % 2,   cores};
+               cores, i % 2,   cores, i % 4 < 2};
         run_case(rng, c);
         ++i;
       }

@@ -86,10 +86,19 @@ typedef struct {
   uint8_t relu;                /* ReLU at the end of the last call */
   uint8_t pool_k, pool_stride; /* 0: no pooling */
   uint8_t nb_cores; /* team size the scratch is sized for (rt_nb_cores() at run time) */
+  uint8_t w_packed; /* 0: w is [cout][cin][k][k]; 1: w is already in the kernel's layout, as
+                       written by bk_conv_pack_weights() for the same arguments (no re-layout
+                       at run time, less scratch) */
 } bk_conv_args_t;
 int bk_conv_check(const bk_conv_args_t* a);
 uint32_t bk_conv_buffer_size(const bk_conv_args_t* a);
 void bk_conv_q16(void* args);
+/* Packed weights for a call with these arguments (mode, k, stride, cin, cout and shift
+ * decide the layout; w_packed is ignored): size in int16 elements, and the packing itself
+ * from [cout][cin][k][k], single-threaded (for the code generator, once per weight tile, on
+ * the host). The size may exceed cout*cin*k*k (zero padding, paired forms). */
+uint32_t bk_conv_packed_weights_size(const bk_conv_args_t* a);
+int bk_conv_pack_weights(const bk_conv_args_t* a, const int16_t* w, int16_t* packed);
 
 /* ---- max-pool (window pool_k, stride pool_stride, no padding), optional ReLU ------------ */
 typedef struct {

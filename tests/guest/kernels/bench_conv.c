@@ -2,8 +2,11 @@
  * Benchmark of the convolution kernels on every convolution layer shape of DroNet: the whole
  * layer is computed as a sequence of L1-sized tiles with all data already in L1 (no DMA),
  * on 1 core and on 8 cores, in both arithmetic modes and both parallel schemes. Prints the
- * emulated MAC/cycle (per core on 1 core, in total on 8 cores). Timing: the cluster timer
- * around each tile's rt_team_fork (fork and barrier included), summed over the tiles.
+ * emulated MAC/cycle (per core on 1 core, in total on 8 cores). Timing: one emulator region
+ * per (layer, mode, scheme, cores) around each tile's rt_team_fork on cluster core 0 (fork
+ * and barrier included), summed over the tiles; the host driver (tests/kernels/
+ * bench_kernels.cc) reads the regions from gap8-emu --stats and prints the table.
+ * Region names: "L<layer> <mode> <scheme> <cores> <MAC> <rows>x<cout>x<cin> <tiles>".
  * Run: cmake --build BUILD --target bench_kernels (see docs/bench-kernels.md).
  */
 #include "bk/bk.h"
@@ -38,7 +41,9 @@ typedef struct {
   int mode, scheme, cores;
   tiling_t t;
   uint8_t* l1;
-  uint32_t cycles, tiles;
+  uint32_t tiles;
+  int region;
+  const char* name;
 } job_t;
 
 static int in_rows(const layer_t* l, int r0, int r1, int oh, int* ir0, int* pt, int* pb) {
@@ -135,16 +140,15 @@ static void run_layer(void* arg) {
   const layer_t* l = j->l;
   const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1;
   const int fh = l->pool ? (oh - l->pool) / l->pool + 1 : oh;
-  j->cycles = 0;
   j->tiles = 0;
   for (int r0 = 0; r0 < fh; r0 += j->t.rows)
     for (int co0 = 0; co0 < l->cout; co0 += j->t.co)
       for (int ci0 = 0; ci0 < l->cin; ci0 += j->t.ci) {
         bk_conv_args_t a;
         setup(j, &j->t, r0, co0, ci0, &a, j->l1);
-        uint32_t t0 = rt_cycles();
+        rt_region_begin(j->region, j->name);
         rt_team_fork(j->cores, bk_conv_q16, &a);
-        j->cycles += rt_cycles() - t0;
+        rt_region_end(j->region);
         j->tiles++;
       }
 }
@@ -154,11 +158,22 @@ static uint32_t layer_macs(const layer_t* l) {
   return (uint32_t)oh * ow * l->cout * l->cin * l->k * l->k;
 }
 
-/* x/1000 as "d.ddd" without floating point. */
-static void print_ratio(uint32_t macs, uint32_t cycles) {
-  uint32_t milli = (uint32_t)(((uint64_t)macs * 1000u + cycles / 2) / cycles);
-  rt_printf(" %2u.%03u", milli / 1000, milli % 1000);
+/* Minimal formatting into a region name buffer. */
+static char* put_str(char* p, const char* s) {
+  while (*s) *p++ = *s++;
+  return p;
 }
+static char* put_uint(char* p, uint32_t v) {
+  char d[10];
+  int n = 0;
+  do d[n++] = (char)('0' + v % 10u), v /= 10u;
+  while (v);
+  while (n) *p++ = d[--n];
+  return p;
+}
+
+#define NLAYERS (sizeof layers / sizeof layers[0])
+static char names[NLAYERS * 8][64];
 
 int main(void) {
   uint8_t* l1 = (uint8_t*)rt_l1_alloc(L1_BUDGET);
@@ -168,29 +183,42 @@ int main(void) {
     x = x * 1664525u + 1013904223u;
     ((uint32_t*)l1)[i] = (x >> 8) & 0x03FF03FFu;
   }
-  rt_printf("| layer | shape | MAC | mode | scheme | tile (rows x cout x cin) | tiles | "
-            "1 core MAC/cyc | 8 cores MAC/cyc |\n");
-  rt_printf("|---|---|---|---|---|---|---|---|---|\n");
-  for (unsigned li = 0; li < sizeof layers / sizeof layers[0]; ++li) {
+  int region = 0;
+  for (unsigned li = 0; li < NLAYERS; ++li) {
     const layer_t* l = &layers[li];
+#ifdef BENCH_QUICK
+    if (l->id != 3 && l->id != 13) continue;
+#endif
     for (int mode = 0; mode < 2; ++mode)
-      for (int scheme = 0; scheme < 2; ++scheme) {
-        job_t j1 = {l, mode, scheme, 1, {0, 0, 0}, l1, 0, 0};
-        job_t j8 = j1;
-        j8.cores = 8;
-        pick_tiling(&j1);
-        pick_tiling(&j8);
-        rt_cluster_call(run_layer, &j1);
-        rt_cluster_call(run_layer, &j8);
-        rt_printf("| %d | %s %dx%dx%d -> %d | %u | %s | %s | %dx%dx%d | %u |", l->id, l->name,
-                  l->cin, l->h, l->w, l->cout, layer_macs(l),
-                  mode ? "int32" : "per_input_channel", scheme ? "spatial" : "feature",
-                  j8.t.rows, j8.t.co, j8.t.ci, j8.tiles);
-        print_ratio(layer_macs(l), j1.cycles);
-        rt_printf(" |");
-        print_ratio(layer_macs(l), j8.cycles);
-        rt_printf(" |\n");
-      }
+      for (int scheme = 0; scheme < 2; ++scheme)
+        for (int cores = 1; cores <= 8; cores += 7, ++region) {
+          job_t j = {l, mode, scheme, cores, {0, 0, 0}, l1, 0, region + 1, names[region]};
+          pick_tiling(&j);
+          /* The tile count is known before the run: the region name carries it. */
+          const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1;
+          const int fh = l->pool ? (oh - l->pool) / l->pool + 1 : oh;
+          uint32_t tiles = (uint32_t)((fh + j.t.rows - 1) / j.t.rows) *
+                           (uint32_t)((l->cout + j.t.co - 1) / j.t.co) *
+                           (uint32_t)((l->cin + j.t.ci - 1) / j.t.ci);
+          char* p = put_str(names[region], "L");
+          p = put_uint(p, (uint32_t)l->id);
+          p = put_str(p, mode ? " int32 " : " per_input_channel ");
+          p = put_str(p, scheme ? "spatial " : "feature ");
+          p = put_uint(p, (uint32_t)cores);
+          p = put_str(p, " ");
+          p = put_uint(p, layer_macs(l));
+          p = put_str(p, " ");
+          p = put_uint(p, (uint32_t)j.t.rows);
+          p = put_str(p, "x");
+          p = put_uint(p, (uint32_t)j.t.co);
+          p = put_str(p, "x");
+          p = put_uint(p, (uint32_t)j.t.ci);
+          p = put_str(p, " ");
+          p = put_uint(p, tiles);
+          *p = 0;
+          rt_cluster_call(run_layer, &j);
+          rt_printf("%s: done\n", names[region]);
+        }
   }
   return 0;
 }

@@ -150,6 +150,7 @@ static int conv_case(int idx) {
   const int iy0 = imax(0, ya), iy1 = imin(h, yb), ix0 = imax(0, xa), ix1 = imin(w, xb);
   const int th = iy1 - iy0, tw = ix1 - ix0, toh = cr1 - cr0, tow = cq1 - cq0;
   const int fth = r1 - r0, ftw = q1 - q0;
+  const int packed = rnd(0, 1);
   const int split = !pk && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1) : cin;
 
   rt_l1_free_all();
@@ -195,6 +196,10 @@ static int conv_case(int idx) {
     a.pool_stride = (uint8_t)ps;
     a.nb_cores = (uint8_t)cores;
     a.acc = (a.first && a.last) ? 0 : acc;
+    if (packed) {
+      int16_t* pw = (int16_t*)rt_l1_alloc(bk_conv_packed_weights_size(&a) * 2u);
+      if (pw && bk_conv_pack_weights(&a, twt, pw) == BK_OK) a.w = pw, a.w_packed = 1;
+    }
     uint32_t sz = bk_conv_buffer_size(&a);
     a.scratch = sz ? rt_l1_alloc(sz) : 0;
     if (sz && !a.scratch) {
