@@ -14,12 +14,13 @@ namespace gap8emu {
 #define GAP8EMU_OPS(X)                                                                                   \
   X(INVALID)                                                                                             \
   X(LUI)                                                                                                 \
-  X(AUIPC) X(JAL) X(JALR) X(BEQ) X(BNE) X(BLT) X(BGE) X(BLTU) X(BGEU) X(BEQIMM) X(BNEIMM) X(LB) X(       \
-      LH) X(LW) X(LBU) X(LHU) X(SB) X(SH) X(SW) X(ADDI) X(SLTI) X(SLTIU) X(XORI) X(ORI) X(ANDI)          \
-      X(SLLI) X(SRLI) X(SRAI) X(ADD) X(SUB) X(SLL) X(SLT) X(SLTU) X(XOR) X(SRL) X(SRA) X(OR) X(          \
-          AND) X(FENCE) X(ECALL) X(EBREAK) X(MRET) X(WFI) X(CSRRW) X(CSRRS) X(CSRRC) X(CSRRWI)           \
-          X(CSRRSI) X(CSRRCI) X(MUL) X(MULH) X(MULHSU) X(MULHU) X(DIV) X(DIVU) X(REM) X(REMU) X(         \
-              P_ABS) X(P_SLET) X(P_SLETU) X(P_MIN) X(P_MINU) X(P_MAX) X(P_MAXU) X(P_FF1) X(P_FL1)        \
+  X(AUIPC)                                                                                               \
+  X(JAL) X(JALR) X(BEQ) X(BNE) X(BLT) X(BGE) X(BLTU) X(BGEU) X(BEQIMM) X(BNEIMM) X(LB) X(LH) X(          \
+      LW) X(LBU) X(LHU) X(SB) X(SH) X(SW) X(ADDI) X(SLTI) X(SLTIU) X(XORI) X(ORI) X(ANDI) X(SLLI)        \
+      X(SRLI) X(SRAI) X(ADD) X(SUB) X(SLL) X(SLT) X(SLTU) X(XOR) X(SRL) X(SRA) X(OR) X(AND) X(           \
+          FENCE) X(ECALL) X(EBREAK) X(MRET) X(WFI) X(CSRRW) X(CSRRS) X(CSRRC) X(CSRRWI) X(CSRRSI)        \
+          X(CSRRCI) X(MUL) X(MULH) X(MULHSU) X(MULHU) X(DIV) X(DIVU) X(REM) X(REMU) X(P_ABS) X(          \
+              P_SLET) X(P_SLETU) X(P_MIN) X(P_MINU) X(P_MAX) X(P_MAXU) X(P_FF1) X(P_FL1)                 \
               X(P_CLB) X(P_CNT) X(P_EXTHS) X(P_EXTHZ) X(P_EXTBS) X(P_EXTBZ) X(P_CLIP) X(                 \
                   P_CLIPU) X(P_CLIPR) X(P_CLIPUR) X(P_MAC) X(P_MSU)                                      \
                   X(P_ELW) X(LP_STARTI) X(LP_ENDI) X(LP_COUNT) X(LP_COUNTI) X(LP_SETUP) X(               \

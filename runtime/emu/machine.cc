@@ -496,7 +496,13 @@ Acc Machine::periph_write(Core& c, uint32_t addr, uint32_t val, uint64_t* cyc, b
     return Acc::kFault;
   }
   if (addr - kSocPeriph < 0x100000u) {
-    add_stall(c, cyc, (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph) - 1, kStallPeriph);
+    const uint32_t lat = c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph;
+    if (addr - kDebugBase < 16) {
+      debug_write(c, addr - kDebugBase, val, *cyc + lat - 1, lat - 1);
+      add_stall(c, cyc, lat - 1, kStallPeriph);
+      return Acc::kOk;
+    }
+    add_stall(c, cyc, lat - 1, kStallPeriph);
     uint32_t off = addr - kSocPeriph;
     if (off < 0x2000 || (off >= 0x6000 && off < 0x7000)) return stub_regs_[addr] = val, Acc::kOk;
     if (off >= 0x2000 && off < 0x3000) return udma_write(c, off - 0x2000, val, known);
@@ -510,10 +516,6 @@ Acc Machine::periph_write(Core& c, uint32_t addr, uint32_t val, uint64_t* cyc, b
     }
     if (addr - plat_->console_base < plat_->console_size) {
       console_put((addr - plat_->console_base) >> 3, static_cast<char>(val & 0xff));
-      return Acc::kOk;
-    }
-    if (addr - kDebugBase < 16) {
-      debug_write(c, addr - kDebugBase, val, now_tick(c, *cyc));
       return Acc::kOk;
     }
   }
@@ -546,7 +548,7 @@ void Machine::flush_console() {
   if (cfg_.echo_console) std::fflush(stdout);
 }
 
-void Machine::debug_write(Core& c, uint32_t off, uint32_t val, uint64_t tick) {
+void Machine::debug_write(Core& c, uint32_t off, uint32_t val, uint64_t cyc, uint32_t extra) {
   if (off == 0x8) {
     region_name_ptr_ = val;
     return;
@@ -555,9 +557,20 @@ void Machine::debug_write(Core& c, uint32_t off, uint32_t val, uint64_t tick) {
     c.stack_limit = val;
     return;
   }
+  // A region starts after the marker store that begins it (cyc: that store's cycles, extra:
+  // its device latency, not yet counted) and ends before the store that ends it.
   Core::Snap now = {c.cycle,    c.instret, {},      c.loads,     c.stores,
                     c.branches, c.taken,   c.jumps, c.compressed};
   std::memcpy(now.stall, c.stall, sizeof now.stall);
+  uint64_t tick = c.cycle * c.period;
+  if (off == 0x0) {
+    now.cycle += cyc;
+    now.instret += 1;
+    now.stall[kStallPeriph] += extra;
+    tick = now.cycle * c.period;
+  } else {
+    now.stores -= 1;
+  }
   if (off == 0x0) {  // begin
     RegionRec& rec = regions_[val];
     if (rec.name.empty()) {
@@ -580,9 +593,9 @@ void Machine::debug_write(Core& c, uint32_t off, uint32_t val, uint64_t tick) {
     cs.started = true;
     cs.cycles += c.cycle - s.cycle;
     cs.instructions += c.instret - s.instret;
+    cs.stores += now.stores - s.stores;
     for (int k = 0; k < kNumStallCauses; ++k) cs.stalls[k] += c.stall[k] - s.stall[k];
     cs.loads += c.loads - s.loads;
-    cs.stores += c.stores - s.stores;
     cs.branches += c.branches - s.branches;
     cs.taken_branches += c.taken - s.taken;
     cs.jumps += c.jumps - s.jumps;

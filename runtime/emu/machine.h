@@ -187,7 +187,7 @@ class Machine {
   void udma_complete(uint32_t idx);
 
   // Debug device, console.
-  void debug_write(Core& c, uint32_t off, uint32_t val, uint64_t tick);
+  void debug_write(Core& c, uint32_t off, uint32_t val, uint64_t cyc, uint32_t extra);
   void console_put(uint32_t stream, char ch);
   void flush_console();
   std::string guest_string(uint32_t addr, size_t max) const;
