@@ -12,10 +12,6 @@
 #include "ref/input.h"
 #include "ref/weights.h"
 
-#if AT_FLOW_HAVE_EMU
-#include "emulator.h"
-#endif
-
 namespace at {
 
 const char* to_string(Target t) {
@@ -189,24 +185,35 @@ bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::strin
       return false;
     }
   } else {
-#if AT_FLOW_HAVE_EMU
-    gap8emu::EmuConfig ec;
-    ec.fc_mhz = opt.emu_mhz;
-    ec.cl_mhz = opt.emu_mhz;
-    ec.hyper_mbps = opt.emu_hyper_mbps;
-    ec.max_cycles = opt.emu_max_cycles;
-    ec.l3_data = image;
-    gap8emu::RunResult er = gap8emu::run_elf(program, ec);
-    out->console = er.console;
-    if (er.reason != gap8emu::StopReason::kExit || er.guest_status != 0) {
-      *err = std::string("the program failed on gap8-emu (") +
-             gap8emu::stop_reason_name(er.reason) + "): " + er.message + "\n" + er.console;
+    std::string why;
+    if (!target_available(Target::kEmu, &why)) {
+      *err = why;
       return false;
     }
-#else
-    *err = "this autotiler was built without the emulator (gap8emu)";
-    return false;
-#endif
+    char mhz[32], mbps[32];
+    std::snprintf(mhz, sizeof mhz, "%g", opt.emu_mhz);
+    std::snprintf(mbps, sizeof mbps, "%g", opt.emu_hyper_mbps);
+    const std::vector<std::string> argv = {emulator_path(),
+                                           "--fc-mhz",
+                                           mhz,
+                                           "--cl-mhz",
+                                           mhz,
+                                           "--hyper-mbps",
+                                           mbps,
+                                           "--max-cycles",
+                                           std::to_string(opt.emu_max_cycles),
+                                           "--l3",
+                                           l3_path,
+                                           "-q",
+                                           program};
+    ProcessResult pr;
+    if (!run_process(argv, {}, dir, &pr, err)) return false;
+    out->console = pr.out;
+    if (pr.status != 0) {
+      *err = "the program failed on gap8-emu (exit " + std::to_string(pr.status) + "):\n" + pr.out +
+             pr.err;
+      return false;
+    }
   }
   out->run_ms = ms_since(t0);
   if (!parse_console(g, out->console, out, err)) return false;

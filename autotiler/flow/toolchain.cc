@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include <cstdlib>
+
 #include "flow/flow_config.h"
 #include "flow/process.h"
 
@@ -48,19 +50,24 @@ bool read_gap8_flags(Gap8Flags* f, std::string* err) {
 
 }  // namespace
 
+std::string emulator_path() {
+  const char* e = std::getenv("AT_GAP8_EMU");
+  return e && *e ? e : AT_FLOW_EMU;
+}
+
 bool target_available(Target target, std::string* why) {
   if (target == Target::kHost) return true;
-#if !AT_FLOW_HAVE_EMU
-  *why = "this autotiler was built without the emulator (gap8emu)";
-  return false;
-#else
   struct stat sb;
+  const std::string emu = emulator_path();
+  if (emu.empty() || stat(emu.c_str(), &sb) != 0) {
+    *why = "the emulator is not built (" + emu + ")";
+    return false;
+  }
   if (stat(AT_FLOW_GAP8_CONFIG, &sb) != 0) {
     *why = std::string("the GAP8 guest build is missing (") + AT_FLOW_GAP8_CONFIG + ")";
     return false;
   }
   return true;
-#endif
 }
 
 bool build_program(Target target, const std::string& src_dir,

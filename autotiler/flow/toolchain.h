@@ -18,6 +18,10 @@ bool build_program(Target target, const std::string& src_dir,
                    const std::vector<GeneratedFile>& files, const std::string& work_dir,
                    std::string* program, std::string* err);
 
+// The gap8-emu binary: $AT_GAP8_EMU when set (to try another emulator build), else the one
+// this build tree makes.
+std::string emulator_path();
+
 // Whether this build can produce and run programs for the target (GAP8: the guest build's
 // flags file exists and the emulator is linked in); *why says what is missing.
 bool target_available(Target target, std::string* why);
