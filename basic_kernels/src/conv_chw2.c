@@ -47,20 +47,43 @@ uint32_t bk__chw2_scratch(const bk_conv_args_t* a) {
   return bytes;
 }
 
+/* n int16 from s to d (any alignment). */
+static void copy_row(int16_t* d, const int16_t* s, uint32_t n) {
+#ifdef __riscv
+  uint32_t pairs = n / 2u;
+  if (pairs) {
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 8\n" /* 4 instructions */
+        ".insn i 0x0b, 1, t0, %[s], 2\n"  /* p.lh t0, 2(s!) */
+        ".insn i 0x0b, 1, t1, %[s], 2\n"
+        ".insn s 0x2b, 1, t0, 2(%[d])\n" /* p.sh t0, 2(d!) */
+        ".insn s 0x2b, 1, t1, 2(%[d])\n"
+        ".option pop\n"
+        : [s] "+r"(s), [d] "+r"(d)
+        : [n] "r"(pairs)
+        : "t0", "t1", "memory");
+  }
+  n -= 2u * pairs;
+#endif
+  for (uint32_t i = 0; i < n; ++i) d[i] = s[i];
+}
+
 static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int id, int nc) {
   uint32_t lo, hi;
   bk_split((uint32_t)a->cin * g->hp, id, nc, &lo, &hi);
+  uint32_t ci = lo / g->hp, y = lo - ci * g->hp;
   for (uint32_t r = lo; r < hi; ++r) {
-    const uint32_t ci = r / g->hp, y = r - ci * g->hp;
     int16_t* row = x + (size_t)r * g->wpe;
     const int iy = (int)y - a->pad_top;
     uint32_t i = 0;
     if (iy >= 0 && iy < a->in_h) {
-      const int16_t* src = a->in + ((size_t)ci * a->in_h + iy) * a->in_w;
       for (; i < a->pad_left; ++i) row[i] = 0;
-      for (uint32_t j = 0; j < a->in_w; ++j) row[i++] = src[j];
+      copy_row(row + i, a->in + ((size_t)ci * a->in_h + iy) * a->in_w, a->in_w);
+      i += a->in_w;
     }
     for (; i < g->wpe; ++i) row[i] = 0;
+    if (++y == g->hp) y = 0, ++ci;
   }
 }
 

@@ -156,30 +156,69 @@ static inline void k1x1(int32_t* c, const int16_t* x0, const int16_t* w, uint32_
 }
 
 /* ---- re-layout of the tile and the weights (shared by the team) ------------------------ */
+/* n pixels of channels (s0, s1) into words d[0], d[step], ...: (s1[i] << 16) | s0[i];
+ * s1 == NULL gives a zero high half (odd channel count). */
+static void pack_pixels(int16_t* d, const int16_t* s0, const int16_t* s1, uint32_t n,
+                        uint32_t step) {
+#ifdef __riscv
+  uint32_t sb = step * 2u, pairs = n / 2u;
+  if (pairs && s1) {
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 16\n" /* 8 instructions */
+        ".insn i 0x0b, 1, t0, %[a], 2\n"  /* p.lh t0, 2(a!) */
+        ".insn i 0x0b, 1, t1, %[b], 2\n"
+        ".insn i 0x0b, 1, t2, %[a], 2\n"
+        ".insn i 0x0b, 1, t3, %[b], 2\n"
+        ".insn r 0x57, 0, 0x68, t4, t1, t0\n" /* pv.pack.h */
+        ".insn r 0x57, 0, 0x68, t5, t3, t2\n"
+        ".insn r 0x2b, 6, 0, %[sb], %[d], t4\n" /* p.sw t4, sb(d!) */
+        ".insn r 0x2b, 6, 0, %[sb], %[d], t5\n"
+        ".option pop\n"
+        : [a] "+r"(s0), [b] "+r"(s1), [d] "+r"(d)
+        : [n] "r"(pairs), [sb] "r"(sb)
+        : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
+  } else if (pairs) {
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 12\n" /* 6 instructions */
+        ".insn i 0x0b, 1, t0, %[a], 2\n"
+        ".insn i 0x0b, 1, t2, %[a], 2\n"
+        ".insn r 0x57, 0, 0x68, t4, x0, t0\n"
+        ".insn r 0x57, 0, 0x68, t5, x0, t2\n"
+        ".insn r 0x2b, 6, 0, %[sb], %[d], t4\n"
+        ".insn r 0x2b, 6, 0, %[sb], %[d], t5\n"
+        ".option pop\n"
+        : [a] "+r"(s0), [d] "+r"(d)
+        : [n] "r"(pairs), [sb] "r"(sb)
+        : "t0", "t2", "t4", "t5", "memory");
+  }
+  n -= 2u * pairs;
+#endif
+  for (uint32_t i = 0; i < n; ++i, d += step)
+    bk_st2(d, bk_pack2(s1 ? (uint16_t)s1[i] : 0u, (uint16_t)s0[i]));
+}
+
 static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int id, int nc) {
   uint32_t lo, hi;
   bk_split(g->hp, id, nc, &lo, &hi);
-  const uint32_t plane = (uint32_t)a->in_h * a->in_w;
+  const uint32_t plane = (uint32_t)a->in_h * a->in_w, c2 = g->c2;
   for (uint32_t y = lo; y < hi; ++y) {
-    int16_t* row = x + (size_t)y * g->wp * g->c2;
+    int16_t* row = x + (size_t)y * g->wp * c2;
     const int iy = (int)y - a->pad_top;
     if (iy < 0 || iy >= a->in_h) {
-      for (uint32_t i = 0; i < g->wp * g->c2; i += 2) bk_st2(row + i, 0);
+      for (uint32_t i = 0; i < g->wp * c2; i += 2) bk_st2(row + i, 0);
       continue;
     }
-    for (uint32_t xx = 0; xx < g->wp; ++xx) {
-      int16_t* px = row + (size_t)xx * g->c2;
-      const int ix = (int)xx - a->pad_left;
-      if (ix < 0 || ix >= a->in_w) {
-        for (uint32_t c = 0; c < g->c2; c += 2) bk_st2(px + c, 0);
-        continue;
-      }
-      const int16_t* src = a->in + (size_t)iy * a->in_w + ix;
-      uint32_t c = 0;
-      for (; c + 1 < a->cin; c += 2)
-        bk_st2(px + c, bk_pack2((uint16_t)src[(c + 1) * plane], (uint16_t)src[c * plane]));
-      if (c < a->cin) bk_st2(px + c, (uint16_t)src[c * plane]);
-    }
+    for (uint32_t i = 0; i < a->pad_left * c2; i += 2) bk_st2(row + i, 0);
+    int16_t* tail = row + ((size_t)a->pad_left + a->in_w) * c2;
+    for (uint32_t i = 0; i < a->pad_right * c2; i += 2) bk_st2(tail + i, 0);
+    const int16_t* src = a->in + (size_t)iy * a->in_w;
+    int16_t* d = row + (size_t)a->pad_left * c2;
+    uint32_t c = 0;
+    for (; c + 1 < a->cin; c += 2)
+      pack_pixels(d + c, src + c * plane, src + (c + 1) * plane, a->in_w, c2);
+    if (c < a->cin) pack_pixels(d + c, src + c * plane, NULL, a->in_w, c2);
   }
 }
 

@@ -99,9 +99,12 @@ static uint32_t setup(const job_t* j, const tiling_t* t, int r0, int co0, int ci
     off += ((uint32_t)(bytes) + 7u) & ~7u;             \
   } while (0)
   void* p = 0;
-  TAKE(p, (uint32_t)ci * ih * l->w * 2);
+  /* Room for the tallest input stripe (an inner one has no padding rows). */
+  TAKE(p, (uint32_t)ci * ((cr1 - cr0 - 1) * l->s + l->k) * l->w * 2);
   a->in = (const int16_t*)p;
-  TAKE(p, (uint32_t)co * ci * l->k * l->k * 2);
+  /* Weights packed ahead of time, as generated code does (their values do not matter). */
+  a->w_packed = 1;
+  TAKE(p, bk_conv_packed_weights_size(a) * 2u);
   a->w = (const int16_t*)p;
   TAKE(p, (uint32_t)co * 2);
   a->bias = (const int16_t*)p;
@@ -129,7 +132,9 @@ static void pick_tiling(job_t* j) {
         tiling_t t = {r, co, ci};
         bk_conv_args_t a;
         if (setup(j, &t, 0, 0, 0, &a, 0) > L1_BUDGET) continue;
+        /* The feature scheme wants whole blocks of 4 channels on every core. */
         uint32_t vol = (uint32_t)r * co * ci;
+        if (j->scheme == BK_SCHEME_FEATURE && co % (4 * j->cores) && co != l->cout) vol /= 2;
         if (vol > best) best = vol, j->t = t;
         break;
       }
