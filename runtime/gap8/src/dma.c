@@ -22,6 +22,17 @@ static void dma_wait_mask(uint32_t mask) {
   RT_REG32(RT_DMA_DEMUX + RT_DMA_STATUS) = mask; /* free the ids */
 }
 
+/* One hardware transfer; returns its id's bit. */
+static inline uint32_t dma_issue(uint32_t cmd, uint32_t l1, uint32_t ext, int two_d,
+                                 uint32_t word2) {
+  uint32_t id = RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD);
+  RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = cmd;
+  RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = l1;
+  RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = ext;
+  if (two_d) RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = word2;
+  return 1u << id;
+}
+
 static void dma_push(rt_dma_batch_t* b, uint32_t l1, uint32_t ext, uint32_t len, int two_d,
                      uint32_t stride, uint32_t line) {
   if (b->count == RT_DMA_MAX_IN_FLIGHT) {
@@ -30,13 +41,8 @@ static void dma_push(rt_dma_batch_t* b, uint32_t l1, uint32_t ext, uint32_t len,
     b->mask = 0;
     b->count = 0;
   }
-  uint32_t id = RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD);
   uint32_t cmd = len | b->dir | RT_DMA_CMD_INC | RT_DMA_CMD_EVENT | (two_d ? RT_DMA_CMD_2D : 0);
-  RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = cmd;
-  RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = l1;
-  RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = ext;
-  if (two_d) RT_REG32(RT_DMA_DEMUX + RT_DMA_CMD) = (stride << 16) | line;
-  b->mask |= 1u << id;
+  b->mask |= dma_issue(cmd, l1, ext, two_d, (stride << 16) | line);
   b->count++;
 }
 
@@ -52,6 +58,12 @@ static void dma_1d(rt_dma_batch_t* b, uint32_t l1, uint32_t ext, uint32_t size) 
 
 static rt_dma_id_t dma_2d(uint32_t dir, uint32_t l1, uint32_t ext, uint32_t size, uint32_t stride,
                           uint32_t line) {
+  if (size <= RT_DMA_PIECE_MAX && line < size && stride != line && size % line == 0 &&
+      stride < RT_DMA_2D_FIELD_MAX) {
+    /* The common case: one hardware 2D transfer. */
+    uint32_t cmd = size | dir | RT_DMA_CMD_INC | RT_DMA_CMD_EVENT | RT_DMA_CMD_2D;
+    return (rt_dma_id_t)dma_issue(cmd, l1, ext, 1, (stride << 16) | line);
+  }
   rt_dma_batch_t b = {0, 0, dir};
   if (line == 0 || line >= size || stride == line) {
     dma_1d(&b, l1, ext, size); /* a single line, or lines that touch: contiguous */
@@ -84,12 +96,20 @@ static rt_dma_id_t dma_2d(uint32_t dir, uint32_t l1, uint32_t ext, uint32_t size
 }
 
 rt_dma_id_t rt_dma_l2_to_l1(void* l1, const void* l2, uint32_t size) {
+  if (size - 1 < RT_DMA_PIECE_MAX) {
+    uint32_t cmd = size | RT_DMA_CMD_TO_L1 | RT_DMA_CMD_INC | RT_DMA_CMD_EVENT;
+    return (rt_dma_id_t)dma_issue(cmd, (uint32_t)(uintptr_t)l1, (uint32_t)(uintptr_t)l2, 0, 0);
+  }
   rt_dma_batch_t b = {0, 0, RT_DMA_CMD_TO_L1};
   dma_1d(&b, (uint32_t)(uintptr_t)l1, (uint32_t)(uintptr_t)l2, size);
   return (rt_dma_id_t)b.mask;
 }
 
 rt_dma_id_t rt_dma_l1_to_l2(void* l2, const void* l1, uint32_t size) {
+  if (size - 1 < RT_DMA_PIECE_MAX) {
+    uint32_t cmd = size | RT_DMA_CMD_INC | RT_DMA_CMD_EVENT;
+    return (rt_dma_id_t)dma_issue(cmd, (uint32_t)(uintptr_t)l1, (uint32_t)(uintptr_t)l2, 0, 0);
+  }
   rt_dma_batch_t b = {0, 0, 0};
   dma_1d(&b, (uint32_t)(uintptr_t)l1, (uint32_t)(uintptr_t)l2, size);
   return (rt_dma_id_t)b.mask;
