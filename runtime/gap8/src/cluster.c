@@ -53,6 +53,12 @@ static void master_loop(void) {
   }
 }
 
+/* Barrier 0 of the current team, without the team-size check of rt_team_barrier. */
+static inline void team_barrier_now(void) {
+  RT_REG32(RT_EU_DEMUX + RT_EU_MASK) = 1u << RT_EVT_BARRIER;
+  (void)RT_REG32(RT_EU_DEMUX + RT_EU_BARRIER(0) + RT_EU_BAR_TRIG_WAIT_CLR);
+}
+
 static void worker_loop(void) __attribute__((noreturn));
 static void worker_loop(void) {
   for (;;) {
@@ -60,7 +66,7 @@ static void worker_loop(void) {
     rt_fn_t fn = (rt_fn_t)(uintptr_t)RT_REG32(RT_EU_DEMUX + RT_EU_DISPATCH_FIFO);
     void* arg = (void*)(uintptr_t)RT_REG32(RT_EU_DEMUX + RT_EU_DISPATCH_FIFO);
     fn(arg);
-    rt_team_barrier();
+    team_barrier_now(); /* a worker only runs inside a fork of 2 cores or more */
   }
 }
 
@@ -106,14 +112,13 @@ void rt_team_fork(int nb_cores, rt_fn_t fn, void* arg) {
     RT_REG32(RT_EU_DEMUX + RT_EU_DISPATCH_FIFO) = (uint32_t)(uintptr_t)arg;
   }
   fn(arg);
-  if (nb_cores > 1) rt_team_barrier();
+  if (nb_cores > 1) team_barrier_now();
   team_size = 1;
 }
 
 void rt_team_barrier(void) {
   if (team_size <= 1) return;
-  RT_REG32(RT_EU_DEMUX + RT_EU_MASK) = 1u << RT_EVT_BARRIER;
-  (void)RT_REG32(RT_EU_DEMUX + RT_EU_BARRIER(0) + RT_EU_BAR_TRIG_WAIT_CLR);
+  team_barrier_now();
 }
 
 int rt_core_id(void) {
