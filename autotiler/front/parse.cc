@@ -24,46 +24,38 @@ constexpr size_t kMaxTextBytes = 4 << 20;
 // yaml-cpp recurses once per nesting level; deeper flow nesting could exhaust the stack.
 constexpr int kMaxNesting = 64;
 
-// An approximate nesting depth of flow collections and block sequences started on one line
-// ("- - -"), ignoring quoted text and comments. Only used to refuse pathological input.
+constexpr int kMaxIndent = 256;
+
+// A conservative bound on yaml-cpp's recursion depth, checked before parsing: flow brackets
+// are counted everywhere (even in quotes and comments: over-counting is harmless, missing
+// one is not), block nesting by the indentation and by the "- " / "? " indicators that
+// open nested collections on one line. Only refuses pathological input.
 bool nesting_ok(const std::string& text, int* line_out) {
   int depth = 0, line = 0;
-  char quote = 0;
-  bool comment = false, line_start = true;
-  int dashes = 0;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') {
-      ++line;
-      comment = false;
-      line_start = true;
-      dashes = 0;
-      if (quote == '\'') continue;
-      continue;
+  size_t i = 0;
+  while (i < text.size()) {
+    int indent = 0, indicators = 0;
+    while (i < text.size() && text[i] == ' ') ++indent, ++i;
+    while (i + 1 < text.size() && (text[i] == '-' || text[i] == '?') &&
+           (text[i + 1] == ' ' || text[i + 1] == '\n')) {
+      ++indicators;
+      i += 2;
+      while (i < text.size() && text[i] == ' ') ++i;
     }
-    if (comment) continue;
-    if (quote) {
-      if (c == quote) quote = 0;
-      continue;
+    for (; i < text.size() && text[i] != '\n'; ++i) {
+      const char c = text[i];
+      if (c == '[' || c == '{') ++depth;
+      if ((c == ']' || c == '}') && depth > 0) --depth;
+      if (depth > kMaxNesting) break;
     }
-    if (line_start && (c == ' ' || c == '\t')) continue;
-    if (line_start && c == '-' && i + 1 < text.size() && (text[i + 1] == ' ')) {
-      if (++dashes > kMaxNesting) break;
-      continue;
+    if (indent > kMaxIndent || indicators > kMaxNesting || depth > kMaxNesting) {
+      *line_out = line;
+      return false;
     }
-    line_start = false;
-    if (c == '#')
-      comment = true;
-    else if (c == '"' || c == '\'')
-      quote = c;
-    else if (c == '[' || c == '{') {
-      if (++depth > kMaxNesting) break;
-    } else if (c == ']' || c == '}') {
-      if (depth > 0) --depth;
-    }
+    ++i;
+    ++line;
   }
-  *line_out = line;
-  return depth <= kMaxNesting && dashes <= kMaxNesting;
+  return true;
 }
 
 // Reads the YAML tree into the IR, checking keys and types; positions come from marks.
@@ -596,7 +588,9 @@ bool parse_impl(const std::string& text, const std::string& file_name, int depth
   }
   int deep_line = 0;
   if (!nesting_ok(text, &deep_line)) {
-    d.error(d.loc(deep_line, 0), "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+    d.error(d.loc(deep_line, 0), "nesting too deep (more than " + std::to_string(kMaxNesting) +
+                                     " levels, or indentation beyond " +
+                                     std::to_string(kMaxIndent) + " columns)");
     *err = d.str();
     return false;
   }

@@ -1,5 +1,7 @@
 #include "front/stats.h"
 
+#include <climits>
+
 namespace at {
 
 NodeStats node_stats(const Graph& g, const Node& n) {
@@ -22,15 +24,22 @@ NodeStats node_stats(const Graph& g, const Node& n) {
   return s;
 }
 
+namespace {
+// A verified node's counts are below 2^62, but a graph of many huge nodes could overflow.
+void add_sat(int64_t* a, int64_t b) {
+  *a = b > INT64_MAX - *a ? INT64_MAX : *a + b;
+}
+}  // namespace
+
 GraphStats graph_stats(const Graph& g) {
   GraphStats t;
   for (const Node& n : g.nodes) {
     const NodeStats s = node_stats(g, n);
-    t.macs += s.macs;
-    if (n.has(OpKind::kConv)) t.conv_macs += s.macs;
-    t.params += s.params;
-    t.weight_bytes += s.weight_bytes;
-    t.out_bytes += s.out_bytes;
+    add_sat(&t.macs, s.macs);
+    if (n.has(OpKind::kConv)) add_sat(&t.conv_macs, s.macs);
+    add_sat(&t.params, s.params);
+    add_sat(&t.weight_bytes, s.weight_bytes);
+    add_sat(&t.out_bytes, s.out_bytes);
   }
   return t;
 }

@@ -28,7 +28,12 @@ std::string where(const Param& p) {
 
 bool read_file(const std::string& dir, const Param& p, std::vector<int16_t>* out,
                std::string* err) {
-  const std::string path = dir.empty() ? p.src.file : dir + "/" + p.src.file;
+  if (dir.empty()) {
+    *err = where(p) + ": error: weights file " + p.src.file +
+           ": no weights directory given (--weights DIR)\n";
+    return false;
+  }
+  const std::string path = dir + "/" + p.src.file;
   std::ifstream f(path, std::ios::binary);
   if (!f) {
     *err = where(p) + ": error: cannot open weights file " + path + "\n";

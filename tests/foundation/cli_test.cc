@@ -92,6 +92,11 @@ TEST(Cli, RefNeedsTheWeightFiles) {
   EXPECT_EQ(r.rc, 1);
   EXPECT_EQ(r.err, kGraphs + "/dronet.yaml:23:21: error: cannot open weights file " + kGraphs +
                        "/no_such_dir/weights_conv2d_1.hex\n");
+  const Out n = run({"ref", kGraphs + "/dronet.yaml"});
+  EXPECT_EQ(n.rc, 1);
+  EXPECT_EQ(n.err, kGraphs +
+                       "/dronet.yaml:23:21: error: weights file weights_conv2d_1.hex: no weights "
+                       "directory given (--weights DIR)\n");
 }
 
 TEST(Cli, RefDronetFrame22) {

@@ -149,10 +149,20 @@ TEST(Parse, HostileYamlNeverThrows) {
   Graph g;
   std::string err;
   EXPECT_FALSE(parse_graph_text(deep, "t.yaml", &g, &err));
-  EXPECT_EQ(err.substr(0, 46), "t.yaml:1:1: error: nesting deeper than 64 leve");
+  EXPECT_EQ(err.substr(0, 40), "t.yaml:1:1: error: nesting too deep (mor");
   std::string dashes;
   for (int i = 0; i < 1000; ++i) dashes += "- ";
   EXPECT_FALSE(parse_graph_text(dashes, "t.yaml", &g, &err));
+  EXPECT_EQ(err.substr(0, 40), "t.yaml:1:1: error: nesting too deep (mor");
+  // Quotes and comments do not hide brackets from the guard.
+  std::string quoted = "name: it's\nx: '";
+  for (int i = 0; i < 100000; ++i) quoted += "[";
+  EXPECT_FALSE(parse_graph_text(quoted, "t.yaml", &g, &err));
+  EXPECT_EQ(err.substr(0, 40), "t.yaml:2:1: error: nesting too deep (mor");
+  std::string indented;
+  for (int i = 0; i < 2000; ++i) indented += std::string(size_t(i), ' ') + "k:\n";
+  EXPECT_FALSE(parse_graph_text(indented, "t.yaml", &g, &err));
+  EXPECT_EQ(err.substr(0, 42), "t.yaml:258:1: error: nesting too deep (mor");
 }
 
 TEST(Parse, MissingFileAndDirectory) {
