@@ -315,7 +315,7 @@ bool decode(uint32_t word, Decoded* d) {
   if (best < 0) return false;
   const Encoding& e = table[best];
   Insn in(w);
-  Decoded r;
+  Decoded r = Decoded();
   r.op = e.op;
   r.enc = static_cast<uint16_t>(best);
   r.len = e.len;

@@ -141,19 +141,21 @@ struct Encoding {
 // The table, built once.
 const std::vector<Encoding>& encodings();
 
-// A pre-decoded instruction, as cached per address.
+// A pre-decoded instruction, as cached per address. Trivial, so that the per-address caches
+// can come zeroed from calloc; all-zero (op = OP_INVALID) means "not decoded yet".
 struct Decoded {
-  uint16_t op = OP_INVALID;  // OP_INVALID = not decoded yet
-  uint16_t enc = 0;          // index into encodings()
-  uint8_t rd = 0, rs1 = 0, rs2 = 0, rs3 = 0;
-  uint8_t len = 4;
-  uint8_t tc = 0;
-  uint8_t mode = 0;       // SIMD operand: 0 vector, 1 scalar (.sc), 2 immediate (.sci)
-  uint8_t writes_sp = 0;  // rd or post-increment base is x2 (stack guard check)
-  uint32_t reads = 0;     // mask of registers read (x0 excluded): load-use and jalr deps
-  int32_t imm = 0;
-  uint32_t imm2 = 0;  // csr number, loop end offset, replicated .sci operand ...
-  uint32_t raw = 0;
+  uint16_t op;   // Op
+  uint16_t enc;  // index into encodings()
+  uint8_t rd, rs1, rs2, rs3;
+  uint8_t len;
+  uint8_t tc;
+  uint8_t mode;       // SIMD operand: 0 vector, 1 scalar (.sc), 2 immediate (.sci);
+                      // loads/stores: 0 imm, 1 imm post-inc, 2 reg, 3 reg post-inc
+  uint8_t writes_sp;  // rd or post-increment base is x2 (stack guard check)
+  uint32_t reads;     // mask of registers read (x0 excluded): load-use and jalr deps
+  int32_t imm;
+  uint32_t imm2;  // csr number, loop end offset, replicated .sci operand ...
+  uint32_t raw;
 };
 
 // Decodes the instruction whose first bytes are in `word` (low half only for RVC).

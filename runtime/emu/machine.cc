@@ -48,8 +48,8 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   l1_.base = kL1Base, l1_.size = kL1Size;
   fcmem_.base = kFcMemBase, fcmem_.size = plat_->fc_mem ? kFcMemSize : 0;
   for (Region* r : {&l2_, &l1_, &fcmem_}) {
-    r->mem.assign(r->size, 0);
-    r->dec.assign(r->size / 2, Decoded());
+    r->mem.reset(r->size);
+    r->dec.reset(r->size / 2);
   }
   for (int i = 0; i < kNumCores; ++i) {
     Core& c = cores_[i];
@@ -61,20 +61,20 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   cores_[kFc].x[2] = kL2Base + kL2Size;  // a usable stack for programs that do not set one
   for (int b = 0; b < 16; ++b) l1_bank_cycle_[b] = kNever, l1_bank_owner_[b] = -1;
 
-  l3_.assign(kL3Size, 0);
+  l3_.reset(kL3Size);
   if (!cfg.l3_file.empty()) {
     std::vector<uint8_t> img;
     std::string err;
     if (!read_file(cfg.l3_file, kL3Size, &img, &err)) {
       cfg_error_ = err + " (--l3: the HyperRAM holds 8 MB)";
     } else {
-      std::copy(img.begin(), img.end(), l3_.begin());
+      std::copy(img.begin(), img.end(), l3_.data());
     }
   } else if (!cfg.l3_data.empty()) {
     if (cfg.l3_data.size() > kL3Size) {
       cfg_error_ = "L3 image larger than the 8 MB HyperRAM";
     } else {
-      std::copy(cfg.l3_data.begin(), cfg.l3_data.end(), l3_.begin());
+      std::copy(cfg.l3_data.begin(), cfg.l3_data.end(), l3_.data());
     }
   }
 }
@@ -943,6 +943,15 @@ RunResult Machine::run() {
             "simulated time passed --max-cycles=" + std::to_string(cfg_.max_cycles) + " FC cycles" +
                 (asleep.empty() ? "" : " (asleep:" + asleep + ")"));
       break;
+    }
+    if (second == bt) {
+      // Several cores at the same time: one instruction each, in index order (the order
+      // of arbitration), without rescanning between them.
+      for (int i = best; i < kNumCores && !stop_; ++i) {
+        Core& c = cores_[i];
+        if (c.state == CoreState::kRunning && c.cycle * c.period == bt) run_core(c, c.cycle + 1);
+      }
+      continue;
     }
     Core& c = cores_[best];
     uint64_t lim = std::min(std::min(second, te), time_limit);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <deque>
 #include <map>
 #include <memory>
@@ -53,10 +54,31 @@ struct Timing {
   uint32_t udma_setup = 72, udma_cmd_bytes = 6;
 };
 
+// A zero-filled array from calloc: large memories cost nothing until touched.
+template <typename T>
+class ZeroBuf {
+ public:
+  void reset(size_t n) {
+    p_.reset(n ? static_cast<T*>(std::calloc(n, sizeof(T))) : nullptr);
+    n_ = p_ ? n : 0;
+  }
+  T* data() { return p_.get(); }
+  const T* data() const { return p_.get(); }
+  size_t size() const { return n_; }
+  T& operator[](size_t i) { return p_.get()[i]; }
+
+ private:
+  struct Free {
+    void operator()(T* p) const { std::free(p); }
+  };
+  std::unique_ptr<T, Free> p_;
+  size_t n_ = 0;
+};
+
 struct Region {
   uint32_t base = 0, size = 0;
-  std::vector<uint8_t> mem;
-  std::vector<Decoded> dec;                    // one per halfword
+  ZeroBuf<uint8_t> mem;
+  ZeroBuf<Decoded> dec;                        // one per halfword
   uint32_t code_lo = 0xffffffff, code_hi = 0;  // decoded offsets, for invalidation
   void invalidate(uint32_t off, uint32_t len) {
     if (off >= code_hi || off + len + 2 <= code_lo) return;
@@ -219,7 +241,7 @@ class Machine {
   uint64_t fc_period_ = 1, cl_period_ = 1;
   double udma_ticks_per_byte_ = 1;
   Region l2_, l1_, fcmem_;
-  std::vector<uint8_t> l3_;
+  ZeroBuf<uint8_t> l3_;
   Core cores_[kNumCores];
   uint64_t l1_bank_cycle_[16];
   int l1_bank_owner_[16];
