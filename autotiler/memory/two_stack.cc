@@ -83,7 +83,16 @@ class Search {
         assign_(b.size(), 0),
         off_(b.size(), 0),
         best_assign_(std::move(incumbent)),
-        best_(best) {}
+        best_(best) {
+    // unplaced_[k][t]: bytes of order[k..] live at step t (the buffers still to place).
+    for (const Buffer& x : b) steps_ = std::max(steps_, x.last + 1);
+    unplaced_.assign(order.size() + 1, std::vector<int64_t>(size_t(steps_), 0));
+    for (size_t k = order.size(); k-- > 0;) {
+      unplaced_[k] = unplaced_[k + 1];
+      const Buffer& x = b[size_t(order[k])];
+      for (int t = x.first; t <= x.last; ++t) unplaced_[k][size_t(t)] += x.size;
+    }
+  }
 
   void run() {
     if (best_ > lb_) dfs(0);
@@ -110,6 +119,8 @@ class Search {
     }
     const int i = order_[k];
     const int s = b_[i].first;
+    // The bound changes little within a step: evaluate it where a new step starts.
+    if ((k == 0 || b_[order_[k - 1]].first != s) && std::max(bound(k, s), lb_) >= best_) return;
     const size_t mark[2] = {popped_[0].size(), popped_[1].size()};
     const int64_t saved_top[2] = {top_[0], top_[1]};
     for (int q = 0; q < 2; ++q)
@@ -148,8 +159,30 @@ class Search {
     top_[1] = saved_top[1];
   }
 
+  // A bound on the final sum of peaks: at each step t >= s, a buffer already on a stack and
+  // live at t stays where it is, and every buffer still to place that is live at t goes
+  // above the highest such buffer of its stack (it is allocated while that one lives).
+  int64_t bound(size_t k, int s) {
+    int64_t worst = peak_[0] + peak_[1];
+    for (int t = s; t < steps_; ++t) {
+      int64_t h = unplaced_[k][size_t(t)];
+      for (int q = 0; q < 2; ++q)
+        for (size_t x = st_[q].size(); x-- > 0;) {
+          const int j = st_[q][x];
+          if (b_[j].first <= t && t <= b_[j].last) {
+            h += off_[j] + b_[j].size;
+            break;
+          }
+        }
+      worst = std::max(worst, h);
+    }
+    return worst;
+  }
+
   const std::vector<Buffer>& b_;
   const std::vector<int>& order_;
+  int steps_ = 0;
+  std::vector<std::vector<int64_t>> unplaced_;
   const int64_t lb_, budget_;
   std::vector<int> assign_;
   std::vector<int64_t> off_;

@@ -103,5 +103,23 @@ int main(int argc, char** argv) {
         }
       }
     }
+  // The paper's 665 KB single-stack figure is close to one stack of feature maps alone
+  // (weights kept elsewhere) with the adds written in place: print that variant too.
+  {
+    PlanOptions opt;
+    opt.planner = "one-stack";
+    opt.inplace_eltwise = true;
+    MemoryPlan mp;
+    std::string err;
+    if (plan_memory(g, opt, &mp, &err)) {
+      std::vector<Buffer> maps;
+      for (const Buffer& b : mp.buffers)
+        if (b.kind != BufferKind::kWeights) maps.push_back(b);
+      Plan p;
+      make_planner("one-stack")->plan(maps, 0, &p, &err);
+      std::printf("one-stack, feature maps only (no weights), adds in place: %lld B (%.1f KB)\n",
+                  (long long)p.peak, p.peak / 1024.0);
+    }
+  }
   return 0;
 }

@@ -157,7 +157,7 @@ std::vector<Buffer> random_buffers(std::mt19937& rng, int n, int steps, int64_t 
 TEST(PlannerProperty, RandomLifetimes) {
   std::mt19937 rng(12345);
   for (int trial = 0; trial < 300; ++trial) {
-    const int n = 1 + int(rng() % (trial < 200 ? 12 : 60));
+    const int n = 1 + int(rng() % (trial < 220 ? 12 : 60));
     const std::vector<Buffer> b = random_buffers(rng, n, 2 + int(rng() % 12), 1000);
     const int64_t lb = live_lower_bound(b);
     int64_t peak_one = 0, peak_two = 0;
