@@ -286,6 +286,36 @@ static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_l
   for (uint32_t co = co_lo; co < co_hi;) {
     const size_t o = (size_t)(co - co_lo) * ds;
     uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+    if ((co & 3u) == 0 && co + 4 <= co_hi && a->first && a->last && p_hi - p_lo >= 2) {
+      /* The common case, with the per-value work hoisted: start at bias << N, end with
+       * round, p.clip and a p.max against 0 (ReLU) or -32768. */
+      const int16_t* w = c->w + (size_t)co * c->wco;
+      const int sh = a->shift;
+      const int32_t rnd = sh ? (int32_t)1 << (sh - 1) : 0, floor_v = a->relu ? 0 : -32768;
+      int32_t b[4];
+      for (uint32_t j = 0; j < 4; ++j) b[j] = bk_wshl(a->bias ? a->bias[co + j] : 0, sh);
+      int16_t *d0 = dst + o, *d1 = d0 + ds, *d2 = d1 + ds, *d3 = d2 + ds;
+      uint32_t p = p_lo;
+      for (; p + 1 < p_hi; p += 2, d0 += 2, d1 += 2, d2 += 2, d3 += 2) {
+        const int16_t* x0 = pix(c, oy, ox);
+        if (++ox == ow) ox = 0, ++oy;
+        const int16_t* x1 = pix(c, oy, ox);
+        if (++ox == ow) ox = 0, ++oy;
+        int32_t s[8] = {b[0], b[0], b[1], b[1], b[2], b[2], b[3], b[3]};
+        k4x2(s, x0, x1, w, n, k, c->xadv);
+#define FIN(v) (int16_t) bk_max(BK_CLIP(bk_wadd((v), rnd) >> sh, 16), floor_v)
+        d0[0] = FIN(s[0]), d0[1] = FIN(s[1]), d1[0] = FIN(s[2]), d1[1] = FIN(s[3]);
+        d2[0] = FIN(s[4]), d2[1] = FIN(s[5]), d3[0] = FIN(s[6]), d3[1] = FIN(s[7]);
+      }
+      if (p < p_hi) {
+        int32_t s[4] = {b[0], b[1], b[2], b[3]};
+        k4x1(s, pix(c, oy, ox), w, n, k, c->xadv);
+        d0[0] = FIN(s[0]), d1[0] = FIN(s[1]), d2[0] = FIN(s[2]), d3[0] = FIN(s[3]);
+#undef FIN
+      }
+      co += 4;
+      continue;
+    }
     if ((co & 3u) == 0 && co + 4 <= co_hi) {
       const int16_t* w = c->w + (size_t)co * c->wco;
       for (uint32_t p = p_lo; p < p_hi;) {
