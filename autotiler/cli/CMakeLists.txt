@@ -9,7 +9,7 @@ target_link_libraries(at_cli PRIVATE at_app)  # eval, stream
 # The tiler's subcommands (tile, plan, generate, run, calibrate).
 target_link_libraries(at_cli PRIVATE at_flow)
 # The design-space exploration report (explore).
-target_link_libraries(at_cli PRIVATE at_explore)
+target_link_libraries(at_cli PRIVATE at_explore_flow)
 at_warnings(at_cli)
 
 add_executable(autotiler main.cc)

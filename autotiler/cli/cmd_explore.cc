@@ -12,6 +12,8 @@
 #include <sstream>
 
 #include "cli/args.h"
+#include "cli/common.h"
+#include "explore/flow_input.h"
 #include "explore/report.h"
 #include "explore/svg.h"
 
@@ -59,7 +61,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
          "design-space exploration: operating points, energy per frame, power model fitted to "
          "the paper, the operating point for a frame-rate floor and a power budget, and the "
          "closed-loop braking check; writes DIR/report.html and DIR/report.json");
-  std::string graph, weights, json_path, out_dir, urdf_path;
+  std::string graph, weights, input, mode, json_path, out_dir, urdf_path;
   std::string min_fps, max_power, speed, free_dist, detect_range;
   int64_t step = 25;
   if (!from_json)
@@ -67,6 +69,8 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
   a.option("--from-json", "FILE", "per-layer figures instead of a graph (docs/explore.md)",
            &json_path);
   a.option("--weights", "DIR", "weights directory for the flow run", &weights);
+  a.option("--input", "FILE", "input frame for the flow run (default: synthetic)", &input);
+  a.option("--mode", "MODE", "arithmetic mode override: per_input_channel or int32", &mode);
   a.option("-o", "DIR", "output directory (created if missing)", &out_dir);
   a.option("--min-fps", "F", "required frame rate (default: none)", &min_fps);
   a.option("--max-power-mw", "P", "power budget, SoC average before the DC/DC (default: none)",
@@ -121,10 +125,23 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
       return 1;
     }
   } else {
-    (void)weights;
-    err << "autotiler explore: running the compile flow from a graph is not wired yet; use "
-           "--from-json FILE (see docs/explore.md)\n";
-    return 1;
+    Graph g;
+    if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+    RunOptions ro;
+    ro.target = Target::kEmu;
+    ro.compile.source_name = source_name_for(graph);
+    ro.weights_dir = weights;
+    ro.input_path = input;
+    err << "explore: compiling " << ro.compile.source_name << " and running it on gap8-emu\n";
+    RunResult rr;
+    if (!run_graph(g, ro, &rr, &e)) {
+      err << e << "\n";
+      return 1;
+    }
+    if (!explore::ExploreInputFromRun(g, rr, ro.emu_mhz, &in, &e)) {
+      err << "autotiler explore: " << e << "\n";
+      return 1;
+    }
   }
 
   explore::Report r;

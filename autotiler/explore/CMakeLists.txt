@@ -32,3 +32,10 @@ target_include_directories(at_explore SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(at_explore PRIVATE yaml-cpp NLopt::nlopt ${urdfdom_LIBRARIES}
   PkgConfig::TINYXML)
 at_warnings(at_explore)
+
+# The glue from a compile-flow run (flow/run.h) to the exploration's input.
+if(TARGET at_flow)
+  add_library(at_explore_flow flow_input.cc)
+  target_link_libraries(at_explore_flow PUBLIC at_explore at_flow)
+  at_warnings(at_explore_flow)
+endif()

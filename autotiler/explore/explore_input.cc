@@ -76,7 +76,8 @@ class Reader {
         !Int(n, "fc_cycles", &l->fc_cycles, false) || !Int(n, "l3_bytes", &l->l3_bytes, false) ||
         !Int(n, "l3_cycles", &l->l3_cycles, false) ||
         !Int(n, "dma_stall_cycles", &l->dma_stall_cycles, false) ||
-        !Str(n, "tiling", &l->tiling, false) || !Num(n, "paper_power_mw", &l->paper_power_mw) ||
+        !Str(n, "tiling", &l->tiling, false) || !Num(n, "l3_clock_mhz", &l->l3_clock_mhz) ||
+        !Num(n, "paper_power_mw", &l->paper_power_mw) ||
         !Num(n, "paper_time_ms", &l->paper_time_ms))
       return false;
     if (n["predicted_cycles"] && !Int(n, "predicted_cycles", &l->predicted_cycles, true))

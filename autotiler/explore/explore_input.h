@@ -39,7 +39,7 @@ struct TilingCandidate {
 
 // Figures of one layer (node kernel). Cycles are in the clock of the domain that spends
 // them: cluster cycles at the cluster clock, FC cycles at the FC clock, L3 cycles at the
-// HyperBus clock (see frame_model.h).
+// clock l3_clock_mhz says (see frame_model.h).
 struct LayerFigures {
   std::string name;
   LayerKind kind = LayerKind::kConv;
@@ -48,7 +48,10 @@ struct LayerFigures {
   int64_t predicted_cycles = -1;  // the tiler's cost model; -1 if unknown
   int64_t fc_cycles = 0;          // FC-only work outside the cluster phase
   int64_t l3_bytes = 0;           // bytes moved L3 -> L2 for this layer (weights)
-  int64_t l3_cycles = 0;          // HyperBus cycles of those transfers
+  int64_t l3_cycles = 0;          // cycles of those transfers, at l3_clock_mhz
+  double l3_clock_mhz = 0;         // 0: the HyperBus clock, f_fc / 2 at each operating point
+                                   // (the paper's board); > 0: a fixed clock, the L3 time
+                                   // then does not depend on the operating point
   int64_t dma_stall_cycles = 0;   // cluster cycles spent waiting for L2<->L1 DMA
   std::string tiling;             // chosen scheme and tiles, as text
   std::vector<TilingCandidate> candidates;

@@ -10,14 +10,13 @@ FrameEval EvaluateFrame(const std::vector<LayerFigures>& layers, const PowerPara
   FrameEval f;
   f.op = op;
   const double cl_hz = op.f_cl_mhz * 1e6, fc_hz = op.f_fc_mhz * 1e6;
-  const double hyper_hz = HyperBusMhz(op.f_fc_mhz) * 1e6;
   const double wait_mw = L3WaitPowerMw(p, op);
   double core_mj = 0;
   for (const LayerFigures& l : layers) {
     LayerEval e;
     e.compute_s =
         static_cast<double>(l.cluster_cycles) / cl_hz + static_cast<double>(l.fc_cycles) / fc_hz;
-    e.l3_s = static_cast<double>(l.l3_cycles) / hyper_hz;
+    e.l3_s = static_cast<double>(l.l3_cycles) / (L3ClockMhz(l, op.f_fc_mhz) * 1e6);
     e.compute_core_mw = ComputePowerMw(p, op, l.kind, MacUtilisation(l));
     e.l3_core_mw = wait_mw;
     const double core = e.compute_core_mw * e.compute_s + e.l3_core_mw * e.l3_s;  // mW*s = mJ

@@ -2,8 +2,10 @@
 //
 // Each layer has a cluster phase and an L3 phase, not overlapped (as in the paper's
 // release, which fetches a layer's weights before running it):
-//   t_layer = cluster_cycles / f_cl + fc_cycles / f_fc + l3_cycles / f_hyper,
-//   f_hyper = f_fc / kHyperBusDivider  (the HyperBus clock comes from the SoC clock),
+//   t_layer = cluster_cycles / f_cl + fc_cycles / f_fc + l3_cycles / f_l3,
+//   f_l3 = f_fc / kHyperBusDivider (the HyperBus clock comes from the SoC clock, as on the
+//          paper's board), or the layer's fixed l3_clock_mhz when it gives one (the
+//          emulator's HyperBus has its own fixed bandwidth),
 //   frame time T = sum of t_layer, frame rate = 1 / T,
 //   energy per frame E = sum over phases of P_in * t  (P_in: power before the DC/DC),
 //   average power = E / T.
@@ -22,6 +24,10 @@ constexpr double kHyperBusDivider = 2;          // HyperBus clock = SoC (FC) clo
 
 inline double HyperBusMhz(double f_fc_mhz) {
   return f_fc_mhz / kHyperBusDivider;
+}
+// The clock a layer's L3 cycles count at, at an FC frequency.
+inline double L3ClockMhz(const LayerFigures& l, double f_fc_mhz) {
+  return l.l3_clock_mhz > 0 ? l.l3_clock_mhz : HyperBusMhz(f_fc_mhz);
 }
 
 struct LayerEval {

@@ -386,8 +386,8 @@ std::string ReportHtml(const Report& r) {
   // Operating points.
   add("<h2>Operating points</h2>\n<p class=\"note\">Frame time = sum over layers of "
       "cluster cycles / f<sub>CL</sub> + FC cycles / f<sub>FC</sub> + L3 cycles / "
-      "f<sub>HyperBus</sub> (f<sub>HyperBus</sub> = f<sub>FC</sub> / 2; L3 transfers are not "
-      "overlapped with compute). Power before the DC/DC converter.</p>\n");
+      "f<sub>L3</sub> (f<sub>L3</sub> = f<sub>FC</sub> / 2, the HyperBus clock, unless the "
+      "input gives a fixed L3 clock; L3 transfers are not overlapped with compute). Power before the DC/DC converter.</p>\n");
   add(HeatMap(r));
   add(FpsChart(r));
   add(PowerTimeChart(r));

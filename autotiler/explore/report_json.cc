@@ -90,7 +90,8 @@ std::string ReportJson(const Report& r) {
   w.Num("freq_step_mhz", r.options.freq_step_mhz);
   w.EndObject();
   w.Str("frame_model",
-        "frame_s = sum(cluster_cycles / f_cl + fc_cycles / f_fc + l3_cycles / (f_fc / 2)); "
+        "frame_s = sum(cluster_cycles / f_cl + fc_cycles / f_fc + l3_cycles / f_l3), f_l3 = "
+        "l3_clock_mhz if > 0 else f_fc / 2; "
         "fps = 1 / frame_s; energy_mj = sum(P_in * t); avg_power_mw = energy_mj / frame_s");
 
   w.BeginArray("layers");
@@ -111,6 +112,7 @@ std::string ReportJson(const Report& r) {
     w.Int("fc_cycles", l.fc_cycles);
     w.Int("l3_bytes", l.l3_bytes);
     w.Int("l3_cycles", l.l3_cycles);
+    w.Num("l3_clock_mhz", l.l3_clock_mhz);
     w.Int("dma_stall_cycles", l.dma_stall_cycles);
     w.Num("mac_utilisation", MacUtilisation(l));
     if (!l.tiling.empty()) w.Str("tiling", l.tiling);

@@ -45,7 +45,9 @@ TEST(ReportJson, ConsistentNumbers) {
     double t = 0;
     for (const YAML::Node& l : layers)
       t += l["cluster_cycles"].as<double>() / cl + l["fc_cycles"].as<double>() / fc +
-           l["l3_cycles"].as<double>() / (fc / 2);
+           l["l3_cycles"].as<double>() / (l["l3_clock_mhz"].as<double>() > 0
+                                              ? l["l3_clock_mhz"].as<double>() * 1e6
+                                              : fc / 2);
     const double frame_ms = p["frame_ms"].as<double>();
     EXPECT_LT(Rel(frame_ms, t * 1e3), 1e-6);
     EXPECT_LT(Rel(p["fps"].as<double>(), 1e3 / frame_ms), 1e-6);
