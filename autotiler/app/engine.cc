@@ -1,0 +1,90 @@
+#include "app/engine.h"
+
+#include <chrono>
+
+#include "ref/executor.h"
+
+namespace at::app {
+namespace {
+
+class RefEngine : public Engine {
+ public:
+  RefEngine(const Graph& g, const ref::WeightSet& w, const OutputMap& m) : g_(g), w_(w), m_(m) {}
+  bool infer(const std::vector<int16_t>& input, Inference* r, std::string* err) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    ref::RefResult rr;
+    if (!ref::run_reference(g_, w_, input, &rr, err)) return false;
+    r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    auto value = [&](int i) {
+      const int p = g_.producer(g_.outputs[size_t(i)]);
+      return p < 0 ? input[0] : rr.outputs[size_t(p)][0];
+    };
+    r->out.steering = value(m_.steering);
+    r->out.collision = value(m_.collision);
+    return true;
+  }
+
+ private:
+  const Graph& g_;
+  const ref::WeightSet& w_;
+  OutputMap m_;
+};
+
+}  // namespace
+
+bool map_outputs(const Graph& g, OutputMap* m, std::string* err) {
+  *m = OutputMap{};
+  for (size_t i = 0; i < g.outputs.size(); ++i) {
+    const Tensor* t = g.tensor(g.outputs[i]);
+    if (!t || t->shape.elems() != 1) continue;
+    if (t->name == "steering") m->steering = int(i), m->steering_frac = t->frac;
+    if (t->name == "collision") m->collision = int(i), m->collision_frac = t->frac;
+  }
+  if (m->steering < 0 || m->collision < 0) {
+    *err = g.file +
+           ": error: the graph needs two one-element outputs named 'steering' and "
+           "'collision' (the DroNet heads)\n";
+    return false;
+  }
+  return true;
+}
+
+std::unique_ptr<Engine> make_ref_engine(const Graph& g, const ref::WeightSet& w,
+                                        const OutputMap& m) {
+  return std::make_unique<RefEngine>(g, w, m);
+}
+
+bool parse_target(const std::string& s, Target* t) {
+  for (Target x : {Target::kRef, Target::kHost, Target::kEmu})
+    if (s == to_string(x)) {
+      *t = x;
+      return true;
+    }
+  return false;
+}
+
+const char* to_string(Target t) {
+  switch (t) {
+    case Target::kRef:
+      return "ref";
+    case Target::kHost:
+      return "host";
+    case Target::kEmu:
+      return "emu";
+  }
+  return "?";
+}
+
+bool make_engine(Target t, const Graph& g, const ref::WeightSet& w, const std::string& weights_dir,
+                 const OutputMap& m, std::unique_ptr<Engine>* e, std::string* err) {
+  (void)weights_dir;
+  if (t == Target::kRef) {
+    *e = make_ref_engine(g, w, m);
+    return true;
+  }
+  *err = std::string("autotiler: error: target '") + to_string(t) +
+         "' is not available in this build (the generated-code flow is missing)\n";
+  return false;
+}
+
+}  // namespace at::app

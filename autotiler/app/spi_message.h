@@ -1,0 +1,25 @@
+// The message the DroNet application sends to the drone's MCU over SPI after each frame:
+// 8 bytes, little-endian: 'D' 'N' (a sync mark), the frame's sequence number (uint16),
+// steering (int16) and collision logit (int16), raw fixed point as the network gives them.
+// The generated main loop (app_main_emit.h) writes it; the emulator's SPI device records it
+// and this decoder reads that record back.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace at::app {
+
+constexpr size_t kSpiMessageBytes = 8;
+
+struct SpiMessage {
+  uint16_t seq = 0;
+  int16_t steering = 0, collision = 0;
+};
+
+void encode_spi_message(const SpiMessage& m, uint8_t out[kSpiMessageBytes]);
+// Splits a byte stream into messages; false at a bad sync mark or a trailing partial message.
+bool decode_spi_messages(const std::vector<uint8_t>& bytes, std::vector<SpiMessage>* out);
+
+}  // namespace at::app

@@ -1,0 +1,145 @@
+// autotiler eval GRAPH --weights DIR --dataset DIR: collision accuracy and F1 over a
+// labelled frame folder (HiMax layout), per-frame raw outputs on stdout and in a CSV.
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <ostream>
+
+#include "app/csv.h"
+#include "app/dataset.h"
+#include "app/engine.h"
+#include "app/metrics.h"
+#include "app/progress.h"
+#include "cli/args.h"
+#include "cli/common.h"
+#include "ref/input.h"
+#include "ref/weights.h"
+
+namespace at::cli {
+
+int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Args a("eval",
+         "Runs a DroNet-like graph (outputs 'steering' and 'collision') on every frame of a\n"
+         "labelled dataset and prints the raw outputs per frame, then the collision accuracy\n"
+         "and F1 score (collision predicted when sigmoid(logit) > 0.5) per sequence and over\n"
+         "all frames. The dataset is a folder in the HiMax layout: sub-folders each with\n"
+         "frame_N.pgm files and a labels.txt of one 0/1 label per frame in frame order (or\n"
+         "one such folder).");
+  std::string graph, weights, dataset, target_name = "ref", csv, mode;
+  bool summary = false, no_progress = false;
+  a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
+  a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
+  a.option("--dataset", "DIR", "labelled frames (HiMax layout)", &dataset);
+  a.option("--target", "T", "ref (reference executor, default), host or emu (generated code)",
+           &target_name);
+  a.option("--csv", "FILE", "also write the per-frame results to FILE (CSV)", &csv);
+  a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
+  a.flag("--summary", "print only the per-sequence and total metrics", &summary);
+  a.flag("--no-progress", "no progress display on stderr", &no_progress);
+  a.epilog(
+      "example:\n"
+      "  autotiler eval graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
+      "      --dataset ../shared/himax-dev --csv himax.csv\n");
+  if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (dataset.empty()) {
+    err << "autotiler eval: --dataset DIR is required\n" << a.usage();
+    return 2;
+  }
+  app::Target target;
+  if (!app::parse_target(target_name, &target)) {
+    err << "autotiler eval: unknown target '" << target_name << "' (expected ref, host or emu)\n";
+    return 2;
+  }
+  Graph g;
+  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  std::string e;
+  app::OutputMap om;
+  std::vector<app::Frame> frames;
+  ref::WeightSet w;
+  if (!app::map_outputs(g, &om, &e) || !app::load_dataset(dataset, &frames, &e) ||
+      !ref::load_weights(g, weights, &w, &e)) {
+    err << e;
+    return 1;
+  }
+  std::ofstream csv_file;
+  if (!csv.empty()) {
+    csv_file.open(csv);
+    if (!csv_file) {
+      err << csv << ": error: cannot write the CSV file\n";
+      return 1;
+    }
+    app::csv_row(csv_file, {"sequence", "frame", "label", "steering_raw", "collision_raw",
+                            "steering", "collision_probability", "predicted"});
+  }
+  std::unique_ptr<app::Engine> engine;
+  if (!app::make_engine(target, g, w, weights, om, &engine, &e)) {
+    err << e;
+    return 1;
+  }
+
+  std::map<std::string, size_t> seq_index;  // sequence -> position in seqs (first-seen order)
+  std::vector<std::pair<std::string, app::Confusion>> seqs;
+  app::Confusion all;
+  Table t({"frame", "label", "steering", "collision", "probability", "predicted"});
+  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "eval", int64_t(frames.size()));
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const app::Frame& f = frames[i];
+    std::vector<int16_t> x;
+    app::Inference r;
+    if (!ref::load_input(g, f.path, &x, &e) || !engine->infer(x, &r, &e)) {
+      progress.finish();
+      err << e;
+      return 1;
+    }
+    const double prob = app::collision_probability(r.out.collision, om.collision_frac);
+    const bool pred = prob > 0.5;
+    all.add(pred, f.label == 1);
+    auto it = seq_index.find(f.sequence);
+    if (it == seq_index.end()) {
+      it = seq_index.emplace(f.sequence, seqs.size()).first;
+      seqs.push_back({f.sequence, {}});
+    }
+    seqs[it->second].second.add(pred, f.label == 1);
+    t.row({f.name, std::to_string(f.label), std::to_string(r.out.steering),
+           std::to_string(r.out.collision), fixed(prob, 6), pred ? "1" : "0"});
+    if (csv_file.is_open())
+      app::csv_row(
+          csv_file,
+          {f.sequence, f.name.substr(f.sequence.empty() ? 0 : f.sequence.size() + 1),
+           std::to_string(f.label), std::to_string(r.out.steering), std::to_string(r.out.collision),
+           fixed(std::ldexp(double(r.out.steering), -om.steering_frac), 6), fixed(prob, 6),
+           pred ? "1" : "0"});
+    progress.update(int64_t(i + 1));
+  }
+  progress.finish();
+  if (csv_file.is_open() && !csv_file.flush()) {
+    err << csv << ": error: cannot write the CSV file\n";
+    return 1;
+  }
+
+  out << "graph " << g.name << ", target " << app::to_string(target) << ", " << frames.size()
+      << " frames in " << seqs.size() << (seqs.size() == 1 ? " sequence" : " sequences") << "\n\n";
+  if (!summary) {
+    t.print(out);
+    out << "\n";
+  }
+  Table m({"sequence", "frames", "positives", "tp", "fp", "tn", "fn", "accuracy", "F1"});
+  auto metric_row = [&](const std::string& name, const app::Confusion& c) {
+    m.row({name.empty() ? "." : name, std::to_string(c.total()), std::to_string(c.tp + c.fn),
+           std::to_string(c.tp), std::to_string(c.fp), std::to_string(c.tn), std::to_string(c.fn),
+           fixed(c.accuracy(), 3), fixed(c.f1(), 3)});
+  };
+  for (const auto& s : seqs) metric_row(s.first, s.second);
+  if (seqs.size() > 1) {
+    m.rule();
+    metric_row("all", all);
+  }
+  m.print(out);
+  out << "\naccuracy " << fixed(all.accuracy(), 3) << ", F1 " << fixed(all.f1(), 3)
+      << " (collision when sigmoid(logit) > 0.5; precision " << fixed(all.precision(), 3)
+      << ", recall " << fixed(all.recall(), 3) << ")\n";
+  return 0;
+}
+
+}  // namespace at::cli

@@ -1,0 +1,183 @@
+// autotiler stream GRAPH --weights DIR --frames DIR: a camera-fed run of a DroNet-like graph:
+// per frame the raw outputs, the collision probability and the filtered DroNet commands;
+// then the frame rate achieved with double-buffered acquisition (app/acquisition.h).
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <ostream>
+
+#include "app/acquisition.h"
+#include "app/control.h"
+#include "app/csv.h"
+#include "app/dataset.h"
+#include "app/engine.h"
+#include "app/metrics.h"
+#include "app/progress.h"
+#include "app/spi_message.h"
+#include "cli/args.h"
+#include "cli/common.h"
+#include "ref/input.h"
+#include "ref/weights.h"
+
+namespace at::cli {
+namespace {
+
+// A positive finite number in [lo, hi]; false otherwise.
+bool parse_real(const std::string& s, double lo, double hi, double* v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(x) || x < lo || x > hi) return false;
+  *v = x;
+  return true;
+}
+
+}  // namespace
+
+int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Args a("stream",
+         "Feeds the frame_N.pgm files of a folder, in order, to a DroNet-like graph as a camera\n"
+         "would, and prints per frame the raw outputs, the collision probability\n"
+         "sigmoid(logit), the low-pass filtered probability and steering (a = 0.7) and the\n"
+         "commands derived from them: forward velocity v_max (1 - p), 0 when p > 0.7, and\n"
+         "yaw (pi/2) s. Then the frame rate achieved with double-buffered acquisition: the\n"
+         "camera captures frame k+1 while frame k is inferred, so the rate is\n"
+         "min(camera fps, 1 / (inference + SPI send)) (docs/app.md).");
+  std::string graph, weights, frames_dir, target_name = "ref", mode, csv;
+  std::string fps_s = "60", compute_s, spi_s = "10", vmax_s = "1";
+  bool no_progress = false;
+  a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
+  a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
+  a.option("--frames", "DIR", "folder of frame_N.pgm camera frames", &frames_dir);
+  a.option("--target", "T", "ref (reference executor, default), host or emu (generated code)",
+           &target_name);
+  a.option("--camera-fps", "F", "camera frame rate, frames per second (default 60, the HiMax max)",
+           &fps_s);
+  a.option("--compute-ms", "MS",
+           "model each inference as taking MS milliseconds instead of the measured time\n"
+           "(wall clock for ref/host, emulated for emu)",
+           &compute_s);
+  a.option("--spi-mhz", "M", "SPI clock to the drone's MCU, MHz (default 10)", &spi_s);
+  a.option("--v-max", "V", "forward velocity with no obstacle, m/s (default 1)", &vmax_s);
+  a.option("--csv", "FILE", "also write the per-frame results to FILE (CSV)", &csv);
+  a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
+  a.flag("--no-progress", "no progress display on stderr", &no_progress);
+  a.epilog(
+      "example:\n"
+      "  autotiler stream graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
+      "      --frames ../shared/himax-dev/test_2 --camera-fps 30 --compute-ms 166.7\n");
+  if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  double fps = 0, compute = -1, spi_mhz = 0, vmax = 0;
+  if (frames_dir.empty()) {
+    err << "autotiler stream: --frames DIR is required\n" << a.usage();
+    return 2;
+  }
+  if (!parse_real(fps_s, 1e-3, 1e6, &fps)) {
+    err << "autotiler stream: --camera-fps: expected a number in [0.001, 1e6], not '" << fps_s
+        << "'\n";
+    return 2;
+  }
+  if (!compute_s.empty() && !parse_real(compute_s, 0, 1e9, &compute)) {
+    err << "autotiler stream: --compute-ms: expected a number >= 0, not '" << compute_s << "'\n";
+    return 2;
+  }
+  if (!parse_real(spi_s, 1e-3, 1e4, &spi_mhz)) {
+    err << "autotiler stream: --spi-mhz: expected a number in [0.001, 1e4], not '" << spi_s
+        << "'\n";
+    return 2;
+  }
+  if (!parse_real(vmax_s, 0, 1e3, &vmax)) {
+    err << "autotiler stream: --v-max: expected a number in [0, 1000], not '" << vmax_s << "'\n";
+    return 2;
+  }
+  app::Target target;
+  if (!app::parse_target(target_name, &target)) {
+    err << "autotiler stream: unknown target '" << target_name << "' (expected ref, host or emu)\n";
+    return 2;
+  }
+  Graph g;
+  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  std::string e;
+  app::OutputMap om;
+  std::vector<app::Frame> frames;
+  ref::WeightSet w;
+  if (!app::map_outputs(g, &om, &e) || !app::list_frames(frames_dir, &frames, &e) ||
+      !ref::load_weights(g, weights, &w, &e)) {
+    err << e;
+    return 1;
+  }
+  std::ofstream csv_file;
+  if (!csv.empty()) {
+    csv_file.open(csv);
+    if (!csv_file) {
+      err << csv << ": error: cannot write the CSV file\n";
+      return 1;
+    }
+    app::csv_row(csv_file,
+                 {"frame", "steering_raw", "collision_raw", "collision_probability", "p_filtered",
+                  "s_filtered", "velocity_m_s", "yaw_rad", "stop", "infer_start_ms", "result_ms"});
+  }
+  std::unique_ptr<app::Engine> engine;
+  if (!app::make_engine(target, g, w, weights, om, &engine, &e)) {
+    err << e;
+    return 1;
+  }
+
+  // The SPI send is the one part of the loop that is not overlapped with anything.
+  const double spi_s_per_frame = double(app::kSpiMessageBytes) * 8.0 / (spi_mhz * 1e6);
+  app::AcquisitionModel acq(fps, spi_s_per_frame);
+  app::ControlParams cp;
+  cp.v_max = vmax;
+  app::CommandFilter filter(cp);
+  double compute_sum = 0;
+  Table t({"frame", "steering", "collision", "prob", "p_filt", "s_filt", "v m/s", "yaw rad", "stop",
+           "result ms"});
+  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "stream", int64_t(frames.size()));
+  for (size_t i = 0; i < frames.size(); ++i) {
+    std::vector<int16_t> x;
+    app::Inference r;
+    if (!ref::load_input(g, frames[i].path, &x, &e) || !engine->infer(x, &r, &e)) {
+      progress.finish();
+      err << e;
+      return 1;
+    }
+    const double T = compute >= 0 ? compute * 1e-3 : r.seconds;
+    compute_sum += T;
+    const app::FrameTiming& ft = acq.add(T);
+    const double prob = app::collision_probability(r.out.collision, om.collision_frac);
+    const app::Command c = filter.step(prob, std::ldexp(double(r.out.steering), -om.steering_frac));
+    t.row({frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
+           fixed(prob, 4), fixed(c.p, 4), fixed(c.s, 4), fixed(c.velocity, 3), fixed(c.yaw, 4),
+           c.stop ? "1" : "0", fixed(ft.result * 1e3, 1)});
+    if (csv_file.is_open())
+      app::csv_row(
+          csv_file,
+          {frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
+           fixed(prob, 6), fixed(c.p, 6), fixed(c.s, 6), fixed(c.velocity, 6), fixed(c.yaw, 6),
+           c.stop ? "1" : "0", fixed(ft.infer_start * 1e3, 3), fixed(ft.result * 1e3, 3)});
+    progress.update(int64_t(i + 1));
+  }
+  progress.finish();
+  if (csv_file.is_open() && !csv_file.flush()) {
+    err << csv << ": error: cannot write the CSV file\n";
+    return 1;
+  }
+
+  const double T = compute_sum / double(frames.size());
+  out << "graph " << g.name << ", target " << app::to_string(target) << ", " << frames.size()
+      << " frames\n\n";
+  t.print(out);
+  out << "\ncamera " << fixed(fps, 3) << " fps (a frame every " << fixed(1e3 / fps, 3)
+      << " ms), inference " << fixed(T * 1e3, 3) << " ms/frame ("
+      << (compute >= 0                  ? "given"
+          : target == app::Target::kEmu ? "emulated"
+                                        : "measured, wall clock")
+      << "), SPI send " << fixed(spi_s_per_frame * 1e3, 4) << " ms/frame (not overlapped)\n";
+  out << "achieved " << fixed(acq.achieved_fps(), 3) << " fps over " << frames.size() << " frames, "
+      << (acq.camera_bound() ? "camera-bound" : "compute-bound") << "; first result after "
+      << fixed(acq.frames().front().result * 1e3, 3) << " ms (one acquisition not overlapped)\n";
+  return 0;
+}
+
+}  // namespace at::cli

@@ -1,0 +1,40 @@
+// Scratch folders and PGM frames for the app tests.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace at::app::testing {
+
+// A fresh, empty folder under the test temp dir named after the running test.
+inline std::string scratch_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path p =
+      std::filesystem::path(::testing::TempDir()) /
+      (std::string("app_") + info->test_suite_name() + "_" + info->name());
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p.string();
+}
+
+inline void write_file(const std::string& path, const std::string& text) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// A w x h P5 frame whose pixels are a deterministic pattern of seed.
+inline void write_pgm(const std::string& path, int w, int h, uint32_t seed) {
+  std::string s = "P5\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  uint32_t x = seed * 2654435761u + 1;
+  for (int i = 0; i < w * h; ++i) {
+    x = x * 1664525u + 1013904223u;
+    s += char(x >> 24);
+  }
+  write_file(path, s);
+}
+
+}  // namespace at::app::testing
