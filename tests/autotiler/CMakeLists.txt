@@ -1,0 +1,61 @@
+# Tests of the tiling search, the C emitter and the flow (issue 5).
+set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
+
+# Fast unit tests: tiling, codegen (golden files of generated/dronet/).
+add_executable(test_autotiler tiling_test.cc codegen_test.cc)
+target_link_libraries(test_autotiler PRIVATE at_flow at_front GTest::gtest_main)
+target_compile_definitions(test_autotiler PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+at_warnings(test_autotiler)
+gtest_discover_tests(test_autotiler)
+
+# End-to-end runs (build + run generated code): DroNet on the release data, random graphs.
+add_library(at_test_random_graph STATIC random_graph.cc)
+target_link_libraries(at_test_random_graph PUBLIC rt_api)
+at_warnings(at_test_random_graph)
+
+function(at_flow_test name cases_host cases_emu)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE at_flow at_front at_test_random_graph GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    AT_SHARED_DIR="${AT_SHARED_DIR}" AT_PROPERTY_HOST_CASES=${cases_host}
+    AT_PROPERTY_EMU_CASES=${cases_emu})
+  # The flow runs the host compiler on rt_host/bk_host and gap8-emu on guest programs.
+  add_dependencies(${name} rt_host bk_host)
+  if(TARGET gap8-emu)
+    add_dependencies(${name} gap8-emu)
+  endif()
+  if(GAP8_GUEST_ENABLED)
+    add_dependencies(${name} gap8_guest)
+  endif()
+  at_warnings(${name})
+endfunction()
+
+at_flow_test(test_autotiler_dronet 0 0 dronet_e2e_test.cc)
+add_test(NAME autotiler.dronet.host COMMAND test_autotiler_dronet
+         --gtest_filter=DroNet.ReleaseChecksumsOnTheHost)
+add_test(NAME autotiler.dronet.emu COMMAND test_autotiler_dronet
+         --gtest_filter=DroNet.ReleaseChecksumsOnTheEmulator)
+set_tests_properties(autotiler.dronet.emu PROPERTIES LABELS slow)
+
+# 100 random graphs on the host and 20 on the emulator (slow); a short host run of 8 for
+# the sanitizer configuration, which skips slow tests.
+at_flow_test(test_autotiler_property 100 20 property_test.cc)
+add_test(NAME autotiler.property.host COMMAND test_autotiler_property
+         --gtest_filter=Property.RandomGraphsOnTheHost)
+add_test(NAME autotiler.property.emu COMMAND test_autotiler_property
+         --gtest_filter=Property.RandomGraphsOnTheEmulator)
+set_tests_properties(autotiler.property.host autotiler.property.emu PROPERTIES LABELS slow)
+at_flow_test(test_autotiler_property_quick 8 0 property_test.cc)
+add_test(NAME autotiler.property.quick COMMAND test_autotiler_property_quick
+         --gtest_filter=Property.RandomGraphsOnTheHost)
+
+# The checked-in generated DroNet builds natively (it also builds for GAP8 in the guest tree,
+# tests/guest/autotiler).
+set(_gen ${CMAKE_SOURCE_DIR}/generated/dronet)
+if(EXISTS ${_gen}/dronet.c)
+  add_executable(generated_dronet_host ${_gen}/dronet.c ${_gen}/main.c)
+  target_include_directories(generated_dronet_host PRIVATE ${_gen})
+  target_link_libraries(generated_dronet_host PRIVATE bk_host rt_host)
+  set_target_properties(generated_dronet_host PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+  at_warnings(generated_dronet_host)
+endif()

@@ -1,0 +1,133 @@
+// Tiling search: footprints, schemes, the no-fit diagnostic, determinism, DroNet decisions.
+#include <gtest/gtest.h>
+
+#include "front/parse.h"
+#include "tiling/tiling.h"
+
+namespace at {
+namespace {
+
+Graph dronet() {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
+  return g;
+}
+
+TEST(Tiling, EveryCandidateFitsAndCountsItsBuffers) {
+  const Graph g = dronet();
+  TilingOptions opt;
+  for (int64_t budget : {int64_t(16 * 1024), int64_t(kDefaultL1Budget)}) {
+    opt.l1_budget = budget;
+    TilingPlan p;
+    std::string err;
+    ASSERT_TRUE(tile_graph(g, opt, &p, &err)) << err;
+    for (const NodeTiling& n : p.nodes) {
+      ASSERT_FALSE(n.candidates.empty());
+      for (const Tiling& t : n.candidates) {
+        EXPECT_LE(t.l1_bytes, budget);
+        int64_t sum = 0, end = 0;
+        for (const L1Buffer& b : t.buffers) {
+          EXPECT_EQ(b.offset % kL1Align, 0);
+          EXPECT_EQ(b.offset, end) << "buffers are packed in order";
+          sum += b.bytes * b.copies;
+          end = b.offset + b.bytes * b.copies;
+        }
+        EXPECT_EQ(sum, t.l1_bytes);
+        if (t.scheme == Scheme::kFeature && n.nk.kind == KernelKind::kConv) {
+          EXPECT_EQ(t.n_h, 1);
+        }
+        if (n.nk.pool_k) {
+          EXPECT_EQ(t.n_kin, 1);
+        }
+        // Whatever is refilled during the loop is double-buffered.
+        if (!t.in_resident) {
+          EXPECT_EQ(t.buffer("in")->copies, 2);
+        }
+        if (t.wmode == WeightsMode::kPerKout || t.wmode == WeightsMode::kPerStep) {
+          EXPECT_EQ(t.buffer("w")->copies, 2);
+        }
+        if (n.nk.mode == Mode::kInt32 && t.n_kin > 1 && n.nk.kind == KernelKind::kConv) {
+          EXPECT_NE(t.buffer("acc"), nullptr);
+        }
+      }
+      // Best first.
+      for (size_t i = 1; i < n.candidates.size(); ++i)
+        EXPECT_LE(n.candidates[i - 1].cost.total(), n.candidates[i].cost.total());
+    }
+  }
+}
+
+TEST(Tiling, RowSpansOverlapByTheReceptiveField) {
+  const Graph g = dronet();
+  NodeKernel nk;
+  std::string err;
+  ASSERT_TRUE(classify_node(g, 0, &nk, &err)) << err;  // conv 5x5/2 pad 2 + pool 2x2/2
+  EXPECT_EQ(nk.conv_out, (Shape{32, 100, 100}));
+  RowSpan a = row_span(nk, 0, 5);  // pooled rows 0..4 = conv rows 0..9
+  EXPECT_EQ(a.conv_rows, 10);
+  EXPECT_EQ(a.pad_top, 2);
+  EXPECT_EQ(a.in_y0, 0);
+  EXPECT_EQ(a.in_rows, 21);  // rows -2 .. 20, the first two virtual
+  RowSpan b = row_span(nk, 5, 10);  // conv rows 10..19: input rows 18 .. 40
+  EXPECT_EQ(b.in_y0, 18);
+  EXPECT_EQ(b.in_rows, 23);
+  EXPECT_EQ(b.pad_top, 0);
+  RowSpan c = row_span(nk, 45, 50);  // conv rows 90..99: input rows 178 .. 200 (one virtual)
+  EXPECT_EQ(c.in_y0, 178);
+  EXPECT_EQ(c.in_rows, 22);
+  EXPECT_EQ(c.pad_bottom, 1);
+}
+
+TEST(Tiling, NoFitNamesTheNodeTheFootprintAndTheBudget) {
+  const Graph g = dronet();
+  TilingOptions opt;
+  opt.l1_budget = 1024;
+  TilingPlan p;
+  std::string err;
+  ASSERT_FALSE(tile_graph(g, opt, &p, &err));
+  EXPECT_NE(err.find("graphs/dronet.yaml:"), std::string::npos) << err;
+  EXPECT_NE(err.find(": error: node 'conv1' fits no tiling in L1: the smallest footprint is "),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find(" bytes, the budget 1024 bytes"), std::string::npos) << err;
+}
+
+TEST(Tiling, DeterministicAndIndependentOfOtherNodes) {
+  const Graph g = dronet();
+  TilingOptions opt;
+  TilingPlan a, b;
+  std::string err;
+  ASSERT_TRUE(tile_graph(g, opt, &a, &err)) << err;
+  ASSERT_TRUE(tile_graph(g, opt, &b, &err)) << err;
+  EXPECT_EQ(describe(g, a, true), describe(g, b, true));
+  NodeTiling alone;
+  ASSERT_TRUE(enumerate_tilings(g, 8, opt, &alone, &err)) << err;
+  EXPECT_EQ(alone.best.label(), a.nodes[8].best.label());
+}
+
+TEST(Tiling, DroNetUsesBothSchemesAndFitsTheDefaultBudget) {
+  const Graph g = dronet();
+  TilingPlan p;
+  std::string err;
+  ASSERT_TRUE(tile_graph(g, TilingOptions{}, &p, &err)) << err;
+  EXPECT_LE(p.l1_peak(), kDefaultL1Budget);
+  EXPECT_EQ(kDefaultL1Budget, RT_L1_HEAP_SIZE);
+  int feature = 0;
+  for (const NodeTiling& n : p.nodes)
+    if (n.nk.kind == KernelKind::kConv && n.best.scheme == Scheme::kFeature) ++feature;
+  EXPECT_GT(feature, 0);
+}
+
+TEST(CostTable, SourceRoundTripsTheCheckedInTable) {
+  const CostTable& t = default_cost_table();
+  EXPECT_FALSE(t.conv.empty());
+  const std::string src = cost_table_source(t);
+  EXPECT_NE(src.find("t.dma_per_byte = "), std::string::npos);
+  // Every mode has a coefficient row.
+  for (Mode m : {Mode::kPerInputChannel, Mode::kInt32})
+    for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, m).mode, m);
+}
+
+}  // namespace
+}  // namespace at
