@@ -4,7 +4,7 @@
 # code, and a short bounded run of each fuzz target.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh
+AT_WITH_BROWSER=1 scripts/setup.sh  # chromium: the report's screenshot test
 
 echo "== build (release, host + GAP8 guest)"
 scripts/build.sh build
