@@ -2,9 +2,7 @@
  * The console part of rt.h for plain RV32IM programs, on Linux system calls (write = 64,
  * exit = 93) that both qemu-riscv32 and gap8-emu serve. Output is buffered per line.
  */
-#include <stdarg.h>
 
-#include "format.h"
 #include "rt/rt.h"
 
 static char line[128];
@@ -32,23 +30,6 @@ static void flush(void) {
 void rt_putc(char c) {
   line[line_len++] = c;
   if (c == '\n' || line_len == sizeof line) flush();
-}
-
-void rt_puts(const char* s) {
-  while (*s) rt_putc(*s++);
-}
-
-static void put_console(char c, void* ctx) {
-  (void)ctx;
-  rt_putc(c);
-}
-
-int rt_printf(const char* fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  int n = rt_vformat(put_console, 0, fmt, ap);
-  va_end(ap);
-  return n;
 }
 
 void rt_exit(int status) {

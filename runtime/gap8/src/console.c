@@ -1,7 +1,5 @@
 /* FC start-up, console, exit, cycle counters and region markers on GAP8. */
-#include <stdarg.h>
 
-#include "format.h"
 #include "internal.h"
 #include "rt/rt.h"
 
@@ -49,23 +47,6 @@ void rt_putc(char c) {
   uint32_t addr =
       __rt_platform.console_base + RT_CONSOLE_OFFSET(RT_HART_CLUSTER(h), RT_HART_CORE(h));
   RT_REG32(addr) = (uint32_t)(unsigned char)c;
-}
-
-void rt_puts(const char* s) {
-  while (*s) rt_putc(*s++);
-}
-
-static void put_console(char c, void* ctx) {
-  (void)ctx;
-  rt_putc(c);
-}
-
-int rt_printf(const char* fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  int n = rt_vformat(put_console, 0, fmt, ap);
-  va_end(ap);
-  return n;
 }
 
 void rt_exit(int status) {

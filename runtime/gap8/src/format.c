@@ -2,6 +2,8 @@
 
 #include <stdint.h>
 
+#include "rt/rt.h"
+
 typedef struct {
   rt_put_fn put;
   void* ctx;
@@ -114,4 +116,22 @@ int rt_vformat(rt_put_fn put, void* ctx, const char* fmt, va_list ap) {
     }
   }
   return o.count;
+}
+
+/* The console functions on top of each backend's rt_putc. */
+void rt_puts(const char* s) {
+  while (*s) rt_putc(*s++);
+}
+
+static void put_console(char c, void* ctx) {
+  (void)ctx;
+  rt_putc(c);
+}
+
+int rt_printf(const char* fmt, ...) {
+  va_list ap;
+  va_start(ap, fmt);
+  int n = rt_vformat(put_console, 0, fmt, ap);
+  va_end(ap);
+  return n;
 }

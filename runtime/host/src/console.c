@@ -41,23 +41,6 @@ void rt_putc(char c) {
   if (c == '\n' || l->len == RT_LINE_MAX) flush_line(l);
 }
 
-void rt_puts(const char* s) {
-  while (*s) rt_putc(*s++);
-}
-
-static void put_console(char c, void* ctx) {
-  (void)ctx;
-  rt_putc(c);
-}
-
-int rt_printf(const char* fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  int n = rt_vformat(put_console, NULL, fmt, ap);
-  va_end(ap);
-  return n;
-}
-
 void rt_host_console_flush_all(void) {
   for (int i = 0; i <= RT_MAX_CORES; i++) flush_line(&lines[i]);
 }
