@@ -17,3 +17,10 @@ target_compile_definitions(test_foundation PRIVATE
   AT_SHARED_DIR="${AT_SHARED_DIR}")
 at_warnings(test_foundation)
 gtest_discover_tests(test_foundation)
+
+# Benchmark (not a test): front end and reference executor speed on DroNet.
+find_package(benchmark REQUIRED)
+add_executable(bench_foundation bench_foundation.cc)
+target_link_libraries(bench_foundation PRIVATE at_front at_ref benchmark::benchmark)
+target_compile_definitions(bench_foundation PRIVATE AT_GRAPHS_DIR="${CMAKE_SOURCE_DIR}/graphs")
+at_warnings(bench_foundation)
