@@ -36,7 +36,8 @@ uint32_t bk__conv_team(const bk_conv_args_t* a) {
 }
 
 bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
-  if (a->mode == BK_MODE_INT32) return BK_PATH_HWC;
+  if (bk__hwc_applies(a)) return BK_PATH_HWC;
+  if (a->shift <= 15 && a->k == 1 && a->pool_k == 0) return BK_PATH_P1X1;
   if (a->shift <= 15) return BK_PATH_CHW2;
   return BK_PATH_DIRECT;
 }
@@ -135,6 +136,9 @@ void bk_conv_q16(void* args) {
     case BK_PATH_CHW2:
       bk__chw2_run(a, id, nc);
       break;
+    case BK_PATH_P1X1:
+      bk__p1x1_run(a, id, nc);
+      break;
     default:
       if (id < nc) direct_run(a, id, nc);
       break;
@@ -144,9 +148,12 @@ void bk_conv_q16(void* args) {
 uint32_t bk_conv_packed_weights_size(const bk_conv_args_t* a) {
   if (!a) return 0;
   switch (bk__conv_path(a)) {
-    case BK_PATH_HWC: return bk__hwc_wsize(a);
-    case BK_PATH_CHW2: return bk__chw2_wsize(a);
-    default: return (uint32_t)a->cout * a->cin * a->k * a->k;
+    case BK_PATH_HWC:
+      return bk__hwc_wsize(a);
+    case BK_PATH_CHW2:
+      return bk__chw2_wsize(a);
+    default:
+      return (uint32_t)a->cout * a->cin * a->k * a->k;
   }
 }
 
@@ -154,8 +161,12 @@ int bk_conv_pack_weights(const bk_conv_args_t* a, const int16_t* w, int16_t* pac
   if (!a || !w || !packed) return BK_ERR_NULL;
   if (a->k == 0 || a->cin == 0 || a->cout == 0) return BK_ERR_SHAPE;
   switch (bk__conv_path(a)) {
-    case BK_PATH_HWC: bk__hwc_pack(a, w, packed, 0, 1); break;
-    case BK_PATH_CHW2: bk__chw2_pack(a, w, packed, 0, 1); break;
+    case BK_PATH_HWC:
+      bk__hwc_pack(a, w, packed, 0, 1);
+      break;
+    case BK_PATH_CHW2:
+      bk__chw2_pack(a, w, packed, 0, 1);
+      break;
     default:
       for (uint32_t i = 0; i < (uint32_t)a->cout * a->cin * a->k * a->k; ++i) packed[i] = w[i];
       break;

@@ -1,35 +1,93 @@
 /*
- * int32-mode convolution, SIMD over input channels.
+ * int32-mode convolution (and per_input_channel with one input channel, where both modes
+ * are the same arithmetic), SIMD dot products over contiguous pairs.
  *
- * The tile is first re-laid out (by the whole team, then a barrier) into scratch as
- * X[hp][wp][c2]: padded rows and columns (zeros), input channels innermost, rounded up to an
- * even count c2 with a zero channel. The weights become W[cout][k][k][c2]. One window row of
- * an output pixel is then k*c2 contiguous int16 in X, matched by k*c2 contiguous weights: a
- * run of k*c2/2 pv.sdotsp.h, whatever k and the stride. The inner step computes 4 output
- * channels x 2 output pixels: 6 word loads and 8 pv.sdotsp.h (16 MAC in 14 cycles, no
- * load-use stall), in a hardware loop nested in a hardware loop over the k window rows.
- * Pixel pairs run in row-major order across row ends, so an odd width costs nothing.
+ * The tile is first re-laid out (by the whole team, then a barrier) into scratch so that
+ * one window row of an output pixel is n contiguous words, matched by n contiguous weight
+ * words: a run of n pv.sdotsp.h whatever k and the stride. Three layouts:
+ *  - HWC: X[hp][wp][c2], padded rows and columns (zeros), input channels innermost, rounded
+ *    up to an even count c2 with a zero channel; weights W[cout][k][k][c2]; n = k*c2/2.
+ *  - SUB (k == 1): only the input pixels the outputs read, X[out_h][out_w][c2] (a 1x1
+ *    stride-2 conv reads a quarter of its tile: no time is spent re-laying out the rest).
+ *  - KXP (one input channel, even stride): X[hp][wpe], padded rows of even length; a window
+ *    row is ceil(k/2) words from an even column, weights paired along kx (w0,w1)(w2,w3)..
+ *    (w_{k-1},0). With one channel the HWC form would waste half of every dot product.
+ * The inner step computes 4 output channels x 4 output pixels of one output row: 8 word
+ * loads and 16 pv.sdotsp.h, 32 MAC in 24 cycles with no load-use stall, in a hardware loop
+ * nested in a hardware loop over the k window rows. Pixels left at a row end take the
+ * 4 x 2 step (14 cycles for 16 MAC, the two pixels may lie on two rows) or 4 x 1.
  */
 #include <stddef.h>
 
 #include "bk/xpulp.h"
 #include "conv_internal.h"
 
+typedef enum { LAY_HWC = 0, LAY_SUB = 1, LAY_KXP = 2 } layout_t;
+
 typedef struct {
-  uint32_t hp, wp, c2;
+  layout_t lay;
+  uint32_t hp, wp;       /* rows of X; pixels per row (HWC, SUB) or elements per row (KXP) */
+  uint32_t c2;           /* int16 per pixel: even channel count (HWC, SUB), 1 (KXP) */
+  uint32_t n;            /* words per window row */
+  uint32_t rstep, cstep; /* elements of X between output rows / output columns */
+  uint32_t xadv;         /* elements of X between window rows */
+  uint32_t wco;          /* weight elements per output channel */
   uint32_t x_elems, w_elems;
 } geom_t;
 
+static layout_t layout(const bk_conv_args_t* a) {
+  if (a->k == 1) return LAY_SUB;
+  if (a->cin == 1 && (a->stride & 1u) == 0) return LAY_KXP;
+  return LAY_HWC;
+}
+
 static void geom(const bk_conv_args_t* a, geom_t* g) {
+  const uint32_t k = a->k, s = a->stride;
+  g->lay = layout(a);
   g->hp = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
   g->wp = (uint32_t)a->pad_left + a->in_w + a->pad_right;
   g->c2 = (a->cin + 1u) & ~1u;
+  switch (g->lay) {
+    case LAY_SUB:
+      g->hp = a->out_h;
+      g->wp = a->out_w;
+      g->n = g->c2 / 2u;
+      g->rstep = g->wp * g->c2;
+      g->cstep = g->c2;
+      g->xadv = g->wp * g->c2;
+      g->wco = g->c2;
+      break;
+    case LAY_KXP: {
+      const uint32_t ne = (k + 1u) / 2u, need = (a->out_w - 1u) * s + 2u * ne;
+      g->c2 = 1;
+      g->wp = ((g->wp > need ? g->wp : need) + 1u) & ~1u;
+      g->n = ne;
+      g->rstep = s * g->wp;
+      g->cstep = s;
+      g->xadv = g->wp;
+      g->wco = k * ne * 2u;
+      break;
+    }
+    default:
+      g->n = k * g->c2 / 2u;
+      g->rstep = s * g->wp * g->c2;
+      g->cstep = s * g->c2;
+      g->xadv = g->wp * g->c2;
+      g->wco = k * k * g->c2;
+      break;
+  }
   g->x_elems = g->hp * g->wp * g->c2;
-  g->w_elems = (uint32_t)a->cout * a->k * a->k * g->c2;
+  g->w_elems = (uint32_t)a->cout * g->wco;
 }
 
 /* Channel blocking of the fused-pool rows buffer. */
 #define POOL_CO 4u
+
+int bk__hwc_applies(const bk_conv_args_t* a) {
+  if (a->mode == BK_MODE_INT32) return 1;
+  /* One input channel, whole sum in one call: per_input_channel is int32 arithmetic. */
+  return a->cin == 1 && a->first && a->last && layout(a) != LAY_HWC;
+}
 
 uint32_t bk__hwc_scratch(const bk_conv_args_t* a) {
   geom_t g;
@@ -43,12 +101,62 @@ uint32_t bk__hwc_scratch(const bk_conv_args_t* a) {
  * x0/x1: first window row of two pixels; xadv: int16 elements between window rows.
  * 4-channel kernels read w interleaved (word i of the 4 channels side by side); 1-channel
  * kernels read one channel's k*n words. */
+
+/* 4 channels x 4 pixels: pixel j's window starts at x + j*cstep; c[4*ch + j]. */
+typedef struct {
+  const int16_t* x;
+  const int16_t* w;
+  int32_t s, back; /* bytes: pixel spacing; 4 - 3*spacing */
+  uint32_t n, k;
+  int32_t adv; /* bytes added after a window row */
+  int32_t c[16];
+} k4x4_t;
+
 #ifdef __riscv
+#define SDOT(d, a, b) ".insn r 0x57, 0, 0x5C, " d ", " a ", " b "\n"
+#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n"              /* p.lw d, 4(p!) */
+#define LWR(d, p, r) ".insn r 0x0b, 7, 0x10, " d ", " p ", " r "\n" /* p.lw d, r(p!) */
+/* 28 registers are live in the loop (16 sums, 6 temporaries, 6 pointers and counts), more
+ * than GCC can allocate around an asm statement: the statement takes one pointer to its
+ * arguments, saves it on the stack and names every register itself. */
+static void k4x4(k4x4_t* t) {
+  register k4x4_t* a0 __asm__("a0") = t;
+  __asm__ volatile(
+      "addi sp, sp, -16\n"
+      "sw a0, 12(sp)\n"
+      "lw s0, 28(a0)\n lw s1, 32(a0)\n lw s2, 36(a0)\n lw s3, 40(a0)\n"
+      "lw s4, 44(a0)\n lw s5, 48(a0)\n lw s6, 52(a0)\n lw s7, 56(a0)\n"
+      "lw s8, 60(a0)\n lw s9, 64(a0)\n lw s10, 68(a0)\n lw s11, 72(a0)\n"
+      "lw a4, 76(a0)\n lw a5, 80(a0)\n lw a6, 84(a0)\n lw a7, 88(a0)\n"
+      "lw a1, 4(a0)\n lw a2, 8(a0)\n lw a3, 12(a0)\n lw t6, 16(a0)\n"
+      "lw t0, 20(a0)\n lw ra, 24(a0)\n lw a0, 0(a0)\n"
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x1, t0, 52\n" /* lp.setup L1, k: 26 instructions */
+      ".insn i 0x7b, 4, x0, t6, 48\n" /* lp.setup L0, n: 24 instructions */
+      LWR("t0", "a0", "a2") LW4("t2", "a1") LW4("t3", "a1") LWR("t1", "a0", "a2")
+      SDOT("s0", "t0", "t2") SDOT("s4", "t0", "t3") LW4("t4", "a1") SDOT("s1", "t1", "t2")
+      LW4("t5", "a1") SDOT("s5", "t1", "t3") SDOT("s8", "t0", "t4") SDOT("s9", "t1", "t4")
+      SDOT("a4", "t0", "t5") LWR("t0", "a0", "a2") SDOT("a5", "t1", "t5") LWR("t1", "a0", "a3")
+      SDOT("s2", "t0", "t2") SDOT("s6", "t0", "t3") SDOT("s3", "t1", "t2") SDOT("s7", "t1", "t3")
+      SDOT("s10", "t0", "t4") SDOT("s11", "t1", "t4") SDOT("a6", "t0", "t5")
+      SDOT("a7", "t1", "t5")
+      "add a0, a0, ra\n"
+      ".option pop\n"
+      "lw a0, 12(sp)\n"
+      "addi sp, sp, 16\n"
+      "sw s0, 28(a0)\n sw s1, 32(a0)\n sw s2, 36(a0)\n sw s3, 40(a0)\n"
+      "sw s4, 44(a0)\n sw s5, 48(a0)\n sw s6, 52(a0)\n sw s7, 56(a0)\n"
+      "sw s8, 60(a0)\n sw s9, 64(a0)\n sw s10, 68(a0)\n sw s11, 72(a0)\n"
+      "sw a4, 76(a0)\n sw a5, 80(a0)\n sw a6, 84(a0)\n sw a7, 88(a0)\n"
+      : "+r"(a0)
+      :
+      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", "s6",
+        "s7", "s8", "s9", "s10", "s11", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "memory");
+}
+
 /* Temporaries are fixed registers (clobbers): GCC allows only 30 asm operands. The loop
  * bodies are written without compressed instructions so that the hardware-loop end offsets
  * (in half-words from the lp.setup) are the constants below. */
-#define SDOT(d, a, b) ".insn r 0x57, 0, 0x5C, " d ", " a ", " b "\n"
-#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n" /* p.lw d, 4(p!) */
 static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
                         uint32_t n, uint32_t k, uint32_t xadv) {
   int32_t c00 = c[0], c01 = c[1], c10 = c[2], c11 = c[3], c20 = c[4], c21 = c[5], c30 = c[6],
@@ -103,10 +211,10 @@ static inline void k1x2(int32_t c[2], const int16_t* x0, const int16_t* x1, cons
   __asm__ volatile(
       ".balign 4\n.option push\n.option norelax\n"
       ".option norvc\n"
-      ".insn i 0x7b, 4, x1, %[k], 16\n" /* 8 instructions */
-      ".insn i 0x7b, 4, x0, %[n], 10\n" /* 5 instructions */
-      ".insn r 0x0b, 7, 0x10, t2, %[q], %[wb]\n" /* p.lw t2, wb(q!) */ LW4("t0", "%[p0]") LW4("t1", "%[p1]") SDOT("%[c0]", "t0", "t2")
-      SDOT("%[c1]", "t1", "t2")
+      ".insn i 0x7b, 4, x1, %[k], 16\n"          /* 8 instructions */
+      ".insn i 0x7b, 4, x0, %[n], 10\n"          /* 5 instructions */
+      ".insn r 0x0b, 7, 0x10, t2, %[q], %[wb]\n" /* p.lw t2, wb(q!) */
+      LW4("t0", "%[p0]") LW4("t1", "%[p1]") SDOT("%[c0]", "t0", "t2") SDOT("%[c1]", "t1", "t2")
       "add %[p0], %[p0], %[adv]\n"
       "add %[p1], %[p1], %[adv]\n"
       ".option pop\n"
@@ -116,6 +224,18 @@ static inline void k1x2(int32_t c[2], const int16_t* x0, const int16_t* x1, cons
   c[0] = c0, c[1] = c1;
 }
 #else
+static void k4x4(k4x4_t* t) {
+  const int16_t* x = t->x;
+  const int16_t* w = t->w;
+  const int32_t sp = t->s / 2; /* elements */
+  for (uint32_t ky = 0; ky < t->k; ++ky, x += (t->adv + 4 * (int32_t)t->n) / 2)
+    for (uint32_t i = 0; i < t->n; ++i, w += 8)
+      for (uint32_t j = 0; j < 4; ++j) {
+        bk_v2_t xj = bk_ld2(x + j * sp + 2 * i);
+        for (uint32_t ch = 0; ch < 4; ++ch)
+          t->c[4 * ch + j] = bk_sdotsp2(t->c[4 * ch + j], xj, bk_ld2(w + 2 * ch));
+      }
+}
 static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
                         uint32_t n, uint32_t k, uint32_t xadv) {
   for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv, x1 += xadv)
@@ -156,89 +276,121 @@ static inline void k1x1(int32_t* c, const int16_t* x0, const int16_t* w, uint32_
 }
 
 /* ---- re-layout of the tile and the weights (shared by the team) ------------------------ */
-/* n pixels of channels (s0, s1) into words d[0], d[step], ...: (s1[i] << 16) | s0[i];
- * s1 == NULL gives a zero high half (odd channel count). */
-static void pack_pixels(int16_t* d, const int16_t* s0, const int16_t* s1, uint32_t n,
-                        uint32_t step) {
+/* n pixels of channels (s0, s1), sstep elements apart, into words d[0], d[step], ...:
+ * (s1[i] << 16) | s0[i]; s1 == NULL gives a zero high half (odd channel count). */
+static void pack_pixels(int16_t* d, const int16_t* s0, const int16_t* s1, uint32_t n, uint32_t step,
+                        uint32_t sstep) {
 #ifdef __riscv
-  uint32_t sb = step * 2u, pairs = n / 2u;
+  uint32_t sb = step * 2u, ss = sstep * 2u, pairs = n / 2u;
   if (pairs && s1) {
     __asm__ volatile(
         ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x0, %[n], 16\n" /* 8 instructions */
-        ".insn i 0x0b, 1, t0, %[a], 2\n"  /* p.lh t0, 2(a!) */
-        ".insn i 0x0b, 1, t1, %[b], 2\n"
-        ".insn i 0x0b, 1, t2, %[a], 2\n"
-        ".insn i 0x0b, 1, t3, %[b], 2\n"
+        ".insn i 0x7b, 4, x0, %[n], 16\n"          /* 8 instructions */
+        ".insn r 0x0b, 7, 0x08, t0, %[a], %[ss]\n" /* p.lh t0, ss(a!) */
+        ".insn r 0x0b, 7, 0x08, t1, %[b], %[ss]\n"
+        ".insn r 0x0b, 7, 0x08, t2, %[a], %[ss]\n"
+        ".insn r 0x0b, 7, 0x08, t3, %[b], %[ss]\n"
         ".insn r 0x57, 0, 0x68, t4, t1, t0\n" /* pv.pack.h */
         ".insn r 0x57, 0, 0x68, t5, t3, t2\n"
         ".insn r 0x2b, 6, 0, %[sb], %[d], t4\n" /* p.sw t4, sb(d!) */
         ".insn r 0x2b, 6, 0, %[sb], %[d], t5\n"
         ".option pop\n"
         : [a] "+r"(s0), [b] "+r"(s1), [d] "+r"(d)
-        : [n] "r"(pairs), [sb] "r"(sb)
+        : [n] "r"(pairs), [sb] "r"(sb), [ss] "r"(ss)
         : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
   } else if (pairs) {
     __asm__ volatile(
         ".balign 4\n.option push\n.option norvc\n"
         ".insn i 0x7b, 4, x0, %[n], 12\n" /* 6 instructions */
-        ".insn i 0x0b, 1, t0, %[a], 2\n"
-        ".insn i 0x0b, 1, t2, %[a], 2\n"
+        ".insn r 0x0b, 7, 0x08, t0, %[a], %[ss]\n"
+        ".insn r 0x0b, 7, 0x08, t2, %[a], %[ss]\n"
         ".insn r 0x57, 0, 0x68, t4, x0, t0\n"
         ".insn r 0x57, 0, 0x68, t5, x0, t2\n"
         ".insn r 0x2b, 6, 0, %[sb], %[d], t4\n"
         ".insn r 0x2b, 6, 0, %[sb], %[d], t5\n"
         ".option pop\n"
         : [a] "+r"(s0), [d] "+r"(d)
-        : [n] "r"(pairs), [sb] "r"(sb)
+        : [n] "r"(pairs), [sb] "r"(sb), [ss] "r"(ss)
         : "t0", "t2", "t4", "t5", "memory");
   }
   n -= 2u * pairs;
 #endif
   for (uint32_t i = 0; i < n; ++i, d += step)
-    bk_st2(d, bk_pack2(s1 ? (uint16_t)s1[i] : 0u, (uint16_t)s0[i]));
+    bk_st2(d, bk_pack2(s1 ? (uint16_t)s1[i * sstep] : 0u, (uint16_t)s0[i * sstep]));
+}
+
+static void zero_words(int16_t* d, uint32_t elems) {
+  for (uint32_t i = 0; i < elems; i += 2) bk_st2(d + i, 0);
+}
+
+/* HWC and SUB: output-side row y of X from input row iy (sampled every cstep/c2 pixels for
+ * SUB). */
+static void relayout_row_pixels(const bk_conv_args_t* a, const geom_t* g, int16_t* row, int iy,
+                                uint32_t first_col, uint32_t ncols, uint32_t sstep) {
+  const uint32_t plane = (uint32_t)a->in_h * a->in_w, c2 = g->c2;
+  const int16_t* src = a->in + (size_t)iy * a->in_w + first_col;
+  uint32_t c = 0;
+  for (; c + 1 < a->cin; c += 2)
+    pack_pixels(row + c, src + c * plane, src + (c + 1) * plane, ncols, c2, sstep);
+  if (c < a->cin) pack_pixels(row + c, src + c * plane, NULL, ncols, c2, sstep);
 }
 
 static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int id, int nc) {
   uint32_t lo, hi;
   bk_split(g->hp, id, nc, &lo, &hi);
-  const uint32_t plane = (uint32_t)a->in_h * a->in_w, c2 = g->c2;
+  const uint32_t c2 = g->c2;
   for (uint32_t y = lo; y < hi; ++y) {
     int16_t* row = x + (size_t)y * g->wp * c2;
-    const int iy = (int)y - a->pad_top;
-    if (iy < 0 || iy >= a->in_h) {
-      for (uint32_t i = 0; i < g->wp * c2; i += 2) bk_st2(row + i, 0);
+    if (g->lay == LAY_SUB) { /* k == 1: no padding */
+      relayout_row_pixels(a, g, row, (int)(y * a->stride), 0, g->wp, a->stride);
       continue;
     }
-    for (uint32_t i = 0; i < a->pad_left * c2; i += 2) bk_st2(row + i, 0);
-    int16_t* tail = row + ((size_t)a->pad_left + a->in_w) * c2;
-    for (uint32_t i = 0; i < a->pad_right * c2; i += 2) bk_st2(tail + i, 0);
-    const int16_t* src = a->in + (size_t)iy * a->in_w;
-    int16_t* d = row + (size_t)a->pad_left * c2;
-    uint32_t c = 0;
-    for (; c + 1 < a->cin; c += 2)
-      pack_pixels(d + c, src + c * plane, src + (c + 1) * plane, a->in_w, c2);
-    if (c < a->cin) pack_pixels(d + c, src + c * plane, NULL, a->in_w, c2);
+    const int iy = (int)y - a->pad_top;
+    if (iy < 0 || iy >= a->in_h) {
+      zero_words(row, g->wp * c2);
+      continue;
+    }
+    const uint32_t lead = a->pad_left * c2, body = (uint32_t)a->in_w * c2;
+    if (g->lay == LAY_KXP) { /* one channel: a padded copy of the row (lead may be odd) */
+      const int16_t* src = a->in + (size_t)iy * a->in_w;
+      for (uint32_t i = 0; i < lead; ++i) row[i] = 0;
+      for (uint32_t i = 0; i < body; ++i) row[lead + i] = src[i];
+      for (uint32_t i = lead + body; i < g->wp; ++i) row[i] = 0;
+      continue;
+    }
+    zero_words(row, lead);
+    zero_words(row + lead + body, g->wp * c2 - lead - body);
+    relayout_row_pixels(a, g, row + lead, iy, 0, a->in_w, 1);
   }
 }
 
-/* W: channels in full blocks of 4 are interleaved word by word ([co/4][k][k*c2/2][4] words),
- * the remaining ones plain ([co][k][k][c2]); both take wco elements per channel. */
+/* W: channels in full blocks of 4 are interleaved word by word ([co/4][wco/2][4] words),
+ * the remaining ones plain ([co][wco]); both take wco elements per channel. Word order per
+ * channel: HWC/SUB [ky][kx][c2/2] channel pairs, KXP [ky][ne] kx pairs. */
 static void relayout_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
                        int id, int nc) {
   uint32_t lo, hi;
   bk_split(a->cout, id, nc, &lo, &hi);
-  const uint32_t kk = (uint32_t)a->k * a->k, wco = kk * g->c2, full = a->cout & ~3u;
+  const uint32_t k = a->k, kk = k * k, full = a->cout & ~3u;
   for (uint32_t co = lo; co < hi; ++co) {
     const int16_t* src = wsrc + (size_t)co * a->cin * kk;
     int16_t* dst;
     uint32_t step; /* elements between consecutive words of this channel */
     if (co < full) {
-      dst = w + (size_t)(co & ~3u) * wco + 2u * (co & 3u);
+      dst = w + (size_t)(co & ~3u) * g->wco + 2u * (co & 3u);
       step = 8;
     } else {
-      dst = w + (size_t)co * wco;
+      dst = w + (size_t)co * g->wco;
       step = 2;
+    }
+    if (g->lay == LAY_KXP) {
+      for (uint32_t ky = 0; ky < k; ++ky)
+        for (uint32_t j = 0; j < 2u * g->n; j += 2, dst += step) {
+          uint16_t lo16 = j < k ? (uint16_t)src[ky * k + j] : 0;
+          uint16_t hi16 = j + 1 < k ? (uint16_t)src[ky * k + j + 1] : 0;
+          bk_st2(dst, bk_pack2(hi16, lo16));
+        }
+      continue;
     }
     for (uint32_t t = 0; t < kk; ++t) {
       for (uint32_t c = 0; c < g->c2; c += 2, dst += step) {
@@ -256,14 +408,11 @@ typedef struct {
   const geom_t* g;
   const int16_t* x;
   const int16_t* w;
-  uint32_t n;    /* words per window row: k*c2/2 */
-  uint32_t wco;  /* weight elements per output channel */
-  uint32_t xadv; /* elements between window rows */
 } ctx_t;
 
-/* First window element of output pixel p (row-major over out_h x out_w). */
+/* First window element of output pixel (oy, ox). */
 static inline const int16_t* pix(const ctx_t* c, uint32_t oy, uint32_t ox) {
-  return c->x + ((size_t)oy * c->a->stride * c->g->wp + (size_t)ox * c->a->stride) * c->g->c2;
+  return c->x + (size_t)oy * c->g->rstep + (size_t)ox * c->g->cstep;
 }
 
 static inline int32_t init(const bk_conv_args_t* a, uint32_t co, const int32_t* acc) {
@@ -276,81 +425,90 @@ static inline void fin(const bk_conv_args_t* a, int32_t v, int16_t* dst, int32_t
     *acc = v;
 }
 
+/* Output channels co..co+3 (a block of 4 in the weight layout), pixels [p_lo, p_hi). */
+static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst,
+                     int32_t* acc, uint32_t ds) {
+  const bk_conv_args_t* a = c->a;
+  const geom_t* g = c->g;
+  const uint32_t ow = a->out_w, n = g->n, k = a->k;
+  const int16_t* w = c->w + (size_t)co * g->wco;
+  const int sh = a->shift;
+  const int32_t rnd = sh ? (int32_t)1 << (sh - 1) : 0, floor_v = a->relu ? 0 : -32768;
+  int32_t b[4];
+  for (uint32_t j = 0; j < 4; ++j) b[j] = bk_wshl(a->bias ? a->bias[co + j] : 0, sh);
+  k4x4_t t;
+  t.w = w;
+  t.s = (int32_t)g->cstep * 2;
+  t.back = 4 - 3 * t.s;
+  t.n = n;
+  t.k = k;
+  t.adv = (int32_t)(g->xadv * 2u - n * 4u);
+  uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+  for (uint32_t p = p_lo; p < p_hi;) {
+    const size_t i = p - p_lo;
+    int32_t s[16]; /* s[4 * channel + pixel] */
+    uint32_t np;
+    if (ox + 4 <= ow && p + 4 <= p_hi) {
+      np = 4;
+      for (uint32_t j = 0; j < 4; ++j)
+        for (uint32_t q = 0; q < 4; ++q) t.c[4 * j + q] = a->first ? b[j] : acc[i + j * ds + q];
+      t.x = pix(c, oy, ox);
+      k4x4(&t);
+      for (uint32_t q = 0; q < 16; ++q) s[q] = t.c[q];
+      ox += 4;
+    } else if (p + 2 <= p_hi) {
+      np = 2;
+      const int16_t* x0 = pix(c, oy, ox);
+      if (++ox == ow) ox = 0, ++oy;
+      const int16_t* x1 = pix(c, oy, ox);
+      int32_t v[8];
+      for (uint32_t j = 0; j < 4; ++j)
+        for (uint32_t q = 0; q < 2; ++q) v[2 * j + q] = a->first ? b[j] : acc[i + j * ds + q];
+      k4x2(v, x0, x1, w, n, k, g->xadv);
+      for (uint32_t j = 0; j < 4; ++j) s[4 * j] = v[2 * j], s[4 * j + 1] = v[2 * j + 1];
+      ++ox;
+    } else {
+      np = 1;
+      int32_t v[4];
+      for (uint32_t j = 0; j < 4; ++j) v[j] = a->first ? b[j] : acc[i + j * ds];
+      k4x1(v, pix(c, oy, ox), w, n, k, g->xadv);
+      for (uint32_t j = 0; j < 4; ++j) s[4 * j] = v[j];
+      ++ox;
+    }
+    if (ox == ow) ox = 0, ++oy;
+    if (a->last) {
+      for (uint32_t j = 0; j < 4; ++j)
+        for (uint32_t q = 0; q < np; ++q)
+          dst[i + j * ds + q] =
+              (int16_t)bk_max(BK_CLIP(bk_wadd(s[4 * j + q], rnd) >> sh, 16), floor_v);
+    } else {
+      for (uint32_t j = 0; j < 4; ++j)
+        for (uint32_t q = 0; q < np; ++q) acc[i + j * ds + q] = s[4 * j + q];
+    }
+    p += np;
+  }
+}
+
 /* Conv outputs for channels [co_lo, co_hi) and pixels [p_lo, p_hi); value (co, p) goes to
  * dst[(co - co_lo) * ds + p - p_lo] (int16, when last) or acc[...] (int32, when not). */
 static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_lo, uint32_t p_hi,
                     int16_t* dst, int32_t* acc, uint32_t ds) {
   const bk_conv_args_t* a = c->a;
-  const uint32_t ow = a->out_w, n = c->n, k = a->k;
+  const geom_t* g = c->g;
+  const uint32_t ow = a->out_w, n = g->n, k = a->k;
   const uint32_t full = a->cout & ~3u;
   for (uint32_t co = co_lo; co < co_hi;) {
     const size_t o = (size_t)(co - co_lo) * ds;
-    uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
-    if ((co & 3u) == 0 && co + 4 <= co_hi && a->first && a->last && p_hi - p_lo >= 2) {
-      /* The common case, with the per-value work hoisted: start at bias << N, end with
-       * round, p.clip and a p.max against 0 (ReLU) or -32768. */
-      const int16_t* w = c->w + (size_t)co * c->wco;
-      const int sh = a->shift;
-      const int32_t rnd = sh ? (int32_t)1 << (sh - 1) : 0, floor_v = a->relu ? 0 : -32768;
-      int32_t b[4];
-      for (uint32_t j = 0; j < 4; ++j) b[j] = bk_wshl(a->bias ? a->bias[co + j] : 0, sh);
-      int16_t *d0 = dst + o, *d1 = d0 + ds, *d2 = d1 + ds, *d3 = d2 + ds;
-      uint32_t p = p_lo;
-      for (; p + 1 < p_hi; p += 2, d0 += 2, d1 += 2, d2 += 2, d3 += 2) {
-        const int16_t* x0 = pix(c, oy, ox);
-        if (++ox == ow) ox = 0, ++oy;
-        const int16_t* x1 = pix(c, oy, ox);
-        if (++ox == ow) ox = 0, ++oy;
-        int32_t s[8] = {b[0], b[0], b[1], b[1], b[2], b[2], b[3], b[3]};
-        k4x2(s, x0, x1, w, n, k, c->xadv);
-#define FIN(v) (int16_t) bk_max(BK_CLIP(bk_wadd((v), rnd) >> sh, 16), floor_v)
-        d0[0] = FIN(s[0]), d0[1] = FIN(s[1]), d1[0] = FIN(s[2]), d1[1] = FIN(s[3]);
-        d2[0] = FIN(s[4]), d2[1] = FIN(s[5]), d3[0] = FIN(s[6]), d3[1] = FIN(s[7]);
-      }
-      if (p < p_hi) {
-        int32_t s[4] = {b[0], b[1], b[2], b[3]};
-        k4x1(s, pix(c, oy, ox), w, n, k, c->xadv);
-        d0[0] = FIN(s[0]), d1[0] = FIN(s[1]), d2[0] = FIN(s[2]), d3[0] = FIN(s[3]);
-#undef FIN
-      }
-      co += 4;
-      continue;
-    }
     if ((co & 3u) == 0 && co + 4 <= co_hi) {
-      const int16_t* w = c->w + (size_t)co * c->wco;
-      for (uint32_t p = p_lo; p < p_hi;) {
-        const int16_t* x0 = pix(c, oy, ox);
-        if (++ox == ow) ox = 0, ++oy;
-        const size_t i = o + p - p_lo;
-        if (p + 1 < p_hi) {
-          const int16_t* x1 = pix(c, oy, ox);
-          if (++ox == ow) ox = 0, ++oy;
-          int32_t s[8];
-          for (uint32_t j = 0; j < 4; ++j) {
-            s[2 * j] = init(a, co + j, acc + i + j * ds);
-            s[2 * j + 1] = init(a, co + j, acc + i + j * ds + 1);
-          }
-          k4x2(s, x0, x1, w, n, k, c->xadv);
-          for (uint32_t j = 0; j < 4; ++j) {
-            fin(a, s[2 * j], dst + i + j * ds, acc + i + j * ds);
-            fin(a, s[2 * j + 1], dst + i + j * ds + 1, acc + i + j * ds + 1);
-          }
-          p += 2;
-        } else {
-          int32_t s[4];
-          for (uint32_t j = 0; j < 4; ++j) s[j] = init(a, co + j, acc + i + j * ds);
-          k4x1(s, x0, w, n, k, c->xadv);
-          for (uint32_t j = 0; j < 4; ++j) fin(a, s[j], dst + i + j * ds, acc + i + j * ds);
-          p += 1;
-        }
-      }
+      compute4(c, co, p_lo, p_hi, dst + o, acc + o, ds);
       co += 4;
       continue;
     }
     /* A single channel, interleaved in its block of 4 or plain after the last full block. */
-    const int16_t* w = co < full ? c->w + (size_t)(co & ~3u) * c->wco + 2u * (co & 3u)
-                                 : c->w + (size_t)co * c->wco;
+    const int16_t* w = co < full ? c->w + (size_t)(co & ~3u) * g->wco + 2u * (co & 3u)
+                                 : c->w + (size_t)co * g->wco;
     const uint32_t step = co < full ? 8u : 2u;
+    uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
     for (uint32_t p = p_lo; p < p_hi;) {
       const int16_t* x0 = pix(c, oy, ox);
       if (++ox == ow) ox = 0, ++oy;
@@ -359,13 +517,13 @@ static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_l
         const int16_t* x1 = pix(c, oy, ox);
         if (++ox == ow) ox = 0, ++oy;
         int32_t s[2] = {init(a, co, acc + i), init(a, co, acc + i + 1)};
-        k1x2(s, x0, x1, w, step, n, k, c->xadv);
+        k1x2(s, x0, x1, w, step, n, k, g->xadv);
         fin(a, s[0], dst + i, acc + i);
         fin(a, s[1], dst + i + 1, acc + i + 1);
         p += 2;
       } else {
         int32_t s = init(a, co, acc + i);
-        k1x1(&s, x0, w, step, n, k, c->xadv);
+        k1x1(&s, x0, w, step, n, k, g->xadv);
         fin(a, s, dst + i, acc + i);
         p += 1;
       }
@@ -397,7 +555,7 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   }
   rt_team_barrier();
   if (id >= nc) return;
-  ctx_t c = {a, &g, x, w, (uint32_t)a->k * g.c2 / 2u, (uint32_t)a->k * a->k * g.c2, g.wp * g.c2};
+  ctx_t c = {a, &g, x, w};
   const uint32_t hw = (uint32_t)a->out_h * a->out_w;
   /* acc is only touched when not (first && last); a dummy keeps the pointers valid. */
   int32_t* acc = a->acc;

@@ -1,13 +1,13 @@
 /*
  * Benchmark of the convolution kernels on every convolution layer shape of DroNet: the whole
  * layer is computed as a sequence of L1-sized tiles with all data already in L1 (no DMA),
- * on 1 core and on 8 cores, in both arithmetic modes and both parallel schemes. Prints the
- * emulated MAC/cycle (per core on 1 core, in total on 8 cores). Timing: one emulator region
- * per (layer, mode, scheme, cores) around each tile's rt_team_fork on cluster core 0 (fork
- * and barrier included), summed over the tiles; the host driver (tests/kernels/
- * bench_kernels.cc) reads the regions from gap8-emu --stats and prints the table.
- * Region names: "L<layer> <mode> <scheme> <cores> <MAC> <rows>x<cout>x<cin> <tiles>".
- * Run: cmake --build BUILD --target bench_kernels (see docs/bench-kernels.md).
+ * on 1 core and on 8 cores, in both arithmetic modes and both parallel schemes. Prints a
+ * table of the emulated MAC/cycle (per core on 1 core, in total on 8 cores). Timing: the
+ * cycle counter of cluster core 0 around each tile's rt_team_fork, fork and barrier
+ * included, summed over the tiles. The same spans are emulator regions, named
+ * "L<layer> <mode> <scheme> <cores> <MAC> <rows>x<cout>x<cin> <tiles>", for gap8-emu --stats
+ * (stalls by cause per core).
+ * Run: gap8-emu -q BUILD/gap8/tests/guest/kernels/bk_bench_conv.elf (docs/bench-kernels.md).
  */
 #include "bk/bk.h"
 #include "rt/rt.h"
@@ -42,6 +42,7 @@ typedef struct {
   tiling_t t;
   uint8_t* l1;
   uint32_t tiles;
+  uint32_t cycles;
   int region;
   const char* name;
 } job_t;
@@ -93,10 +94,10 @@ static uint32_t setup(const job_t* j, const tiling_t* t, int r0, int co0, int ci
   a->pool_k = a->pool_stride = (uint8_t)l->pool;
   a->nb_cores = (uint8_t)j->cores;
   uint32_t off = 0;
-#define TAKE(p, bytes)                                 \
-  do {                                                 \
-    if (l1) p = (void*)(l1 + off);                     \
-    off += ((uint32_t)(bytes) + 7u) & ~7u;             \
+#define TAKE(p, bytes)                     \
+  do {                                     \
+    if (l1) p = (void*)(l1 + off);         \
+    off += ((uint32_t)(bytes) + 7u) & ~7u; \
   } while (0)
   void* p = 0;
   /* Room for the tallest input stripe (an inner one has no padding rows). */
@@ -140,19 +141,36 @@ static void pick_tiling(job_t* j) {
       }
 }
 
+/* Cycles of the calling cluster core: its performance counter 0 (cycles), enabled on first
+ * use (PCER 0x7A0 = cycles event, PCMR 0x7A1 = counting on). The cluster timer would do
+ * too, but gap8-emu does not return its count yet (reads of 0x10200408 give 0). */
+static uint32_t cycles_now(void) {
+  static int on;
+  if (!on) {
+    __asm__ volatile("csrw 0x7A0, %0\n csrw 0x7A1, %0" : : "r"(1));
+    on = 1;
+  }
+  uint32_t c;
+  __asm__ volatile("csrr %0, 0x780" : "=r"(c));
+  return c;
+}
+
 static void run_layer(void* arg) {
   job_t* j = (job_t*)arg;
   const layer_t* l = j->l;
   const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1;
   const int fh = l->pool ? (oh - l->pool) / l->pool + 1 : oh;
   j->tiles = 0;
+  j->cycles = 0;
   for (int r0 = 0; r0 < fh; r0 += j->t.rows)
     for (int co0 = 0; co0 < l->cout; co0 += j->t.co)
       for (int ci0 = 0; ci0 < l->cin; ci0 += j->t.ci) {
         bk_conv_args_t a;
         setup(j, &j->t, r0, co0, ci0, &a, j->l1);
         rt_region_begin(j->region, j->name);
+        uint32_t t0 = cycles_now();
         rt_team_fork(j->cores, bk_conv_q16, &a);
+        j->cycles += cycles_now() - t0;
         rt_region_end(j->region);
         j->tiles++;
       }
@@ -179,6 +197,42 @@ static char* put_uint(char* p, uint32_t v) {
 
 #define NLAYERS (sizeof layers / sizeof layers[0])
 static char names[NLAYERS * 8][64];
+static uint32_t cycles[NLAYERS][2][2][2]; /* [layer][mode][scheme][1 core, 8 cores] */
+static tiling_t tilings[NLAYERS][2][2][2];
+
+/* v / 1000 with three decimals. */
+static void put_milli(uint32_t v) {
+  rt_printf("%u.%03u", v / 1000u, v % 1000u);
+}
+
+static void print_table(void) {
+  rt_printf("\nMAC/cycle, whole layer in L1-sized tiles, data in L1 (fork and barrier included)\n");
+  rt_printf("%-4s %-22s %-17s %-8s %9s %10s %10s %9s  %s\n", "L", "layer", "mode", "scheme", "MAC",
+            "1c/core", "8c total", "8c/core", "tile rows x cout x cin (1c / 8c)");
+  for (unsigned li = 0; li < NLAYERS; ++li) {
+    const layer_t* l = &layers[li];
+    for (int mode = 0; mode < 2; ++mode)
+      for (int scheme = 0; scheme < 2; ++scheme) {
+        const uint32_t* c = cycles[li][mode][scheme];
+        if (!c[0] || !c[1]) continue;
+        const uint32_t macs = layer_macs(l);
+        /* MAC * 1000 / cycles without 64-bit division: MACs < 2^24, scale in two steps. */
+        const uint32_t m1 = (uint32_t)(((uint64_t)macs * 1000u) / c[0]);
+        const uint32_t m8 = (uint32_t)(((uint64_t)macs * 1000u) / c[1]);
+        rt_printf("L%-3d %-22s %-17s %-8s %9u ", l->id, l->name,
+                  mode ? "int32" : "per_input_channel", scheme ? "spatial" : "feature", macs);
+        rt_printf("%6s", "");
+        put_milli(m1);
+        rt_printf("%5s", "");
+        put_milli(m8);
+        rt_printf("%4s", "");
+        put_milli(m8 / 8u);
+        const tiling_t* t1 = &tilings[li][mode][scheme][0];
+        const tiling_t* t8 = &tilings[li][mode][scheme][1];
+        rt_printf("  %dx%dx%d / %dx%dx%d\n", t1->rows, t1->co, t1->ci, t8->rows, t8->co, t8->ci);
+      }
+  }
+}
 
 int main(void) {
   uint8_t* l1 = (uint8_t*)rt_l1_alloc(L1_BUDGET);
@@ -197,7 +251,7 @@ int main(void) {
     for (int mode = 0; mode < 2; ++mode)
       for (int scheme = 0; scheme < 2; ++scheme)
         for (int cores = 1; cores <= 8; cores += 7, ++region) {
-          job_t j = {l, mode, scheme, cores, {0, 0, 0}, l1, 0, region + 1, names[region]};
+          job_t j = {l, mode, scheme, cores, {0, 0, 0}, l1, 0, 0, region + 1, names[region]};
           pick_tiling(&j);
           /* The tile count is known before the run: the region name carries it. */
           const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1;
@@ -222,8 +276,10 @@ int main(void) {
           p = put_uint(p, tiles);
           *p = 0;
           rt_cluster_call(run_layer, &j);
-          rt_printf("%s: done\n", names[region]);
+          cycles[li][mode][scheme][cores > 1] = j.cycles;
+          tilings[li][mode][scheme][cores > 1] = j.t;
         }
   }
+  print_table();
   return 0;
 }
