@@ -3,20 +3,22 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
+#include "cli/memory_flags.h"
 #include "flow/compile.h"
 
 namespace at::cli {
 
 int cmd_generate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("generate", "tile, plan and write the C code of a graph");
-  std::string graph, dir, mode, source_name, planner = "two-stack";
+  std::string graph, dir, mode, source_name;
   int64_t budget = kDefaultL1Budget, cores = 8;
   a.positional("GRAPH", "graph file", &graph);
   a.option("-o", "DIR", "output folder (created if missing)", &dir);
   a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
   a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 1024, RT_L1_SIZE, &budget);
   a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
-  a.option("--planner", "NAME", "L2 planner (two-stack, one-stack, offset)", &planner);
+  MemoryFlags mf;
+  add_memory_flags(a, &mf);
   a.option("--source-name", "NAME", "graph name shown in the banner (default: GRAPH as given)",
            &source_name);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
@@ -29,7 +31,7 @@ int cmd_generate(const std::vector<std::string>& args, std::ostream& out, std::o
   CompileOptions opt;
   opt.tiling.l1_budget = budget;
   opt.tiling.cores = int(cores);
-  opt.memory.planner = planner;
+  apply_memory_flags(mf, &opt.memory);
   opt.source_name = source_name.empty() ? source_name_for(graph) : source_name;
   Compiled c;
   std::string e;

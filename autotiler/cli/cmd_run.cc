@@ -5,6 +5,7 @@
 #include "cli/args.h"
 #include "cli/common.h"
 #include "cli/json.h"
+#include "cli/memory_flags.h"
 #include "flow/run.h"
 
 namespace at::cli {
@@ -59,7 +60,7 @@ void print_json(const RunResult& r, std::ostream& out) {
 
 int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("run", "generate, build and run a graph on the host or on gap8-emu");
-  std::string graph, mode, weights, input, target = "emu", keep, planner = "two-stack";
+  std::string graph, mode, weights, input, target = "emu", keep;
   bool json = false, no_check = false;
   int64_t budget = kDefaultL1Budget, cores = 8, seed = 1, mhz = 50;
   a.positional("GRAPH", "graph file", &graph);
@@ -70,7 +71,8 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
   a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &budget);
   a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
-  a.option("--planner", "NAME", "L2 planner (two-stack, one-stack, offset)", &planner);
+  MemoryFlags mf;
+  add_memory_flags(a, &mf);
   a.option_int("--mhz", "F", "emulator: FC and cluster clock in MHz", 1, 1000, &mhz);
   a.option("--keep", "DIR", "build in DIR and keep it (sources, L3 image, program)", &keep);
   a.flag("--no-check", "do not compare with the reference executor", &no_check);
@@ -89,7 +91,7 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
   o.compile.tiling.l1_budget = budget;
   o.compile.tiling.cores = int(cores);
-  o.compile.memory.planner = planner;
+  apply_memory_flags(mf, &o.compile.memory);
   o.compile.source_name = source_name_for(graph);
   o.weights_dir = weights;
   o.input_path = input;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "codegen/c_writer.h"
+#include "codegen/network_fn.h"
 
 namespace at {
 
@@ -32,12 +33,6 @@ bool has_weights(const NodeKernel& nk) {
 int64_t bias_in_buffer(const mem::MemoryPlan& mp, int n) {
   if (size_t(n) < mp.bias_offset_in_buffer.size()) return mp.bias_offset_in_buffer[size_t(n)];
   return mp.l3[size_t(n)].bias_offset - mp.l3[size_t(n)].weights_offset;
-}
-
-// Whether weights and bias are laid out alike in L3 and in L2, so one uDMA read fetches both.
-bool one_l3_read(const NodeKernel& nk, const mem::MemoryPlan& mp, int n) {
-  const mem::L3Params& l3 = mp.l3[size_t(n)];
-  return !nk.has_bias || l3.bias_offset - l3.weights_offset == bias_in_buffer(mp, n);
 }
 
 struct Names {
@@ -196,10 +191,15 @@ void emit_conv(CWriter& w, const Ctx& c, int n) {
         strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int a)", p.c_str()));
     w.line(strf("const int c0 = a * %s_KOUT_T;", P.c_str()));
     w.line(strf("const int cn = net_min(%s_KOUT_T, %s_COUT - c0);", P.c_str(), P.c_str()));
-    w.line(
-        strf("return rt_dma_l2_to_l1(dst, w + (int32_t)c0 * %s_CIN * %s_KK, (uint32_t)(cn * "
-             "%s_CIN * %s_KK * 2));",
-             P.c_str(), P.c_str(), P.c_str(), P.c_str()));
+    // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
+    const bool chunked = size_t(n) < c.mp.stream.size() && c.mp.stream[size_t(n)].chunks > 1;
+    if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
+    const std::string src =
+        chunked
+            ? chunk_weights_expr(c.mp, n, "c0", strf("%s_CIN * %s_KK", P.c_str(), P.c_str()), "")
+            : strf("w + (int32_t)c0 * %s_CIN * %s_KK", P.c_str(), P.c_str());
+    w.line(strf("return rt_dma_l2_to_l1(dst, %s, (uint32_t)(cn * %s_CIN * %s_KK * 2));",
+                src.c_str(), P.c_str(), P.c_str()));
     w.close_scope();
     w.blank();
   } else if (t.wmode == WeightsMode::kPerStep) {
@@ -213,11 +213,18 @@ void emit_conv(CWriter& w, const Ctx& c, int n) {
     w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
     w.line(strf("const int c0 = (s %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()));
     w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
+    // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
+    const bool chunked = size_t(n) < c.mp.stream.size() && c.mp.stream[size_t(n)].chunks > 1;
+    if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
+    const std::string src =
+        chunked ? chunk_weights_expr(c.mp, n, "o0", strf("%s_CIN * %s_KK", P.c_str(), P.c_str()),
+                                     strf(" + c0 * %s_KK", P.c_str()))
+                : strf("w + ((int32_t)o0 * %s_CIN + c0) * %s_KK", P.c_str(), P.c_str());
     w.line(
-        strf("return rt_dma_l2_to_l1_2d(dst, w + ((int32_t)o0 * %s_CIN + c0) * %s_KK, "
+        strf("return rt_dma_l2_to_l1_2d(dst, %s, "
              "(uint32_t)(on * cn * %s_KK * 2),\n                          %s_CIN * %s_KK * 2, "
              "(uint32_t)(cn * %s_KK * 2));",
-             P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str()));
+             src.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str()));
     w.close_scope();
     w.blank();
   }
@@ -562,7 +569,9 @@ void emit_linear(CWriter& w, const Ctx& c, int n) {
   w.line("if (out_busy[a & 1]) net_wait(ctx, out_dma[a & 1]);");
   w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
   w.comment("Input tiles: inputs [c0, c0 + cn)");
-  w.line(strf("const int s = a * %s_NKIN + j; /* step */", P.c_str()));
+  // The step index only matters when something changes between steps.
+  if (!t.in_resident || t.steps() > 1)
+    w.line(strf("const int s = a * %s_NKIN + j; /* step */", P.c_str()));
   w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
   w.line(strf("const int cn = net_min(%s_KIN_T, %s_NIN - c0);", P.c_str(), P.c_str()));
   if (!t.in_resident) {
@@ -697,21 +706,19 @@ bool check_plan(const Ctx& c, std::string* err) {
     *err = "internal: memory plan does not match the graph";
     return false;
   }
+  if (!check_streaming(g, c.tp, c.mp, err)) return false;
   for (size_t n = 0; n < g.nodes.size(); ++n) {
     const NodeKernel& nk = c.tp.nodes[n].nk;
     const mem::L3Params& l3 = c.mp.l3[n];
-    if (n < c.mp.stream.size() && (c.mp.stream[n].chunks > 1 || c.mp.stream[n].prefetched)) {
-      *err = "node '" + g.nodes[n].name +
-             "': the emitter does not support weight streaming or prefetch plans yet";
-      return false;
-    }
     if (has_weights(nk)) {
       const int wb = c.mp.weight_buffer[n];
       if (wb < 0 || l3.weights_offset < 0) {
         *err = "internal: node '" + g.nodes[n].name + "' has no weights buffer in the memory plan";
         return false;
       }
-      int64_t end = l3.weights_bytes;
+      // Weights streamed in chunks need only their two chunk slots (before the bias).
+      const bool chunked = n < c.mp.stream.size() && c.mp.stream[n].chunks > 1;
+      int64_t end = chunked ? 2 * c.mp.stream[n].chunk_bytes : l3.weights_bytes;
       if (nk.has_bias) end = std::max(end, bias_in_buffer(c.mp, int(n)) + l3.bias_bytes);
       if (end > c.mp.buffers[size_t(wb)].size) {
         *err = "internal: weights buffer of node '" + g.nodes[n].name + "' is too small";
@@ -863,6 +870,7 @@ std::string emit_source(const Ctx& c) {
   w.line("ctx->compute += rt_cycles() - t0;");
   w.close_scope();
   w.blank();
+  emit_stream_support(w, c.mp);
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     switch (c.tp.nodes[i].nk.kind) {
       case KernelKind::kConv:
@@ -895,54 +903,8 @@ std::string emit_source(const Ctx& c) {
     w.line(strf("%lldu,", static_cast<long long>(g.tensor(o)->shape.elems())));
   w.close_scope(";");
   w.blank();
-  // The network function.
-  w.comment(
-      "The network, following the memory plan: per layer, its weights from L3 into their\n"
-      "L2 buffer, then the node kernel on the cluster; one region per layer.");
-  w.open_scope(
-      strf("void %s_run(uint8_t* l2, %s_layer_fn on_layer, void* user)", n.c_str(), n.c_str()));
-  w.line("net_ctx_t ctx;");
-  w.line(strf("%s_layer_stats_t st;", n.c_str()));
-  w.line("uint32_t t0, t1;");
-  w.line("ctx.l2 = l2;");
-  for (size_t step = 0; step < g.nodes.size(); ++step) {
-    const size_t i = step < c.mp.order.size() ? size_t(c.mp.order[step]) : step;
-    const Node& nd = g.nodes[i];
-    const NodeKernel& nk = c.tp.nodes[i].nk;
-    w.blank();
-    w.comment(strf("layer %zu \"%s\": %s", i, nd.name.c_str(), to_string(nk.kind)));
-    w.line(strf("rt_region_begin(%zu, \"%s\");", i, nd.name.c_str()));
-    w.line("t0 = rt_cycles();");
-    if (has_weights(nk)) {
-      const std::string& wm = c.names.buffer_macro[size_t(c.mp.weight_buffer[i])];
-      const mem::L3Params& l = c.mp.l3[i];
-      if (one_l3_read(nk, c.mp, int(i))) {
-        const int64_t bytes =
-            nk.has_bias ? l.bias_offset + l.bias_bytes - l.weights_offset : l.weights_bytes;
-        w.line(strf("rt_l3_read(l2 + %s, N%zu_L3_W, %lldu); /* weights and bias */", wm.c_str(), i,
-                    static_cast<long long>(bytes)));
-      } else {
-        w.line(strf("rt_l3_read(l2 + %s, N%zu_L3_W, %lldu); /* weights */", wm.c_str(), i,
-                    static_cast<long long>(l.weights_bytes)));
-        w.line(strf("rt_l3_read(l2 + %s + %lld, N%zu_L3_B, %lldu); /* bias */", wm.c_str(),
-                    static_cast<long long>(bias_in_buffer(c.mp, int(i))), i,
-                    static_cast<long long>(l.bias_bytes)));
-      }
-    }
-    w.line("t1 = rt_cycles();");
-    w.line("ctx.dma_stall = 0;");
-    w.line("ctx.compute = 0;");
-    w.line(strf("rt_cluster_call(%s, &ctx);", c.names.node_fn[i].c_str()));
-    w.line("st.cycles = rt_cycles() - t0;");
-    w.line(strf("rt_region_end(%zu);", i));
-    w.line("st.l3 = t1 - t0;");
-    w.line("st.dma_stall = ctx.dma_stall;");
-    w.line("st.compute = ctx.compute;");
-    w.line(strf("if (on_layer) on_layer(%zu, (const int16_t*)(l2 + %s), %lldu, &st, user);", i,
-                tensor_macro(c, nd.output).c_str(),
-                static_cast<long long>(g.tensor(nd.output)->shape.elems())));
-  }
-  w.close_scope();
+  // The network function (network_fn.h).
+  emit_network_fn(w, NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn});
   return w.str();
 }
 

@@ -8,7 +8,11 @@ bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std
   mem::PlanOptions po = opt.memory;
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)
-      po.out_channel_tile.push_back(n.nk.kind == KernelKind::kConv ? n.best.kout_tile : 0);
+      // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole.
+      po.out_channel_tile.push_back(n.nk.kind == KernelKind::kConv &&
+                                            n.best.wmode != WeightsMode::kResident
+                                        ? n.best.kout_tile
+                                        : -1);
   if (!mem::plan_memory(g, po, &out->memory, err)) return false;
   EmitOptions eo;
   eo.source_name = opt.source_name.empty() ? source_name_for(g.file) : opt.source_name;

@@ -33,7 +33,8 @@ struct PlanOptions {
   bool prefetch_weights = false;   // fetch a node's weights during the previous step if room
   int64_t weight_chunk_bytes = 0;  // > 0: weights larger than this stream in chunks
   // Per node (graph order), output channels of one tile from the tiling; 0 or absent:
-  // unknown (chunks then hold whole output channels of any count).
+  // unknown (chunks then hold whole output channels of any count); < 0: the node's tiling
+  // needs all its weights at once (never chunked).
   std::vector<int> out_channel_tile;
 };
 

@@ -38,6 +38,11 @@ void chunk(const Graph& g, const PlanOptions& opt, MemoryPlan* mp) {
                   "one buffer";
       continue;
     }
+    if (i < opt.out_channel_tile.size() && opt.out_channel_tile[i] < 0) {
+      ws.reason = "weights " + bytes(wbytes) +
+                  " over the chunk limit, but the tiling reads them all at once: one buffer";
+      continue;
+    }
     const int64_t per_out = wbytes / outs;
     int64_t tile = 1;
     if (i < opt.out_channel_tile.size() && opt.out_channel_tile[i] > 0)

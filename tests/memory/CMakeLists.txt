@@ -24,3 +24,42 @@ if(TARGET at_front)
   target_link_libraries(memory_bench PRIVATE at_front)
   target_compile_definitions(memory_bench PRIVATE AT_HAVE_FRONT)
 endif()
+
+# Plans through the whole flow (build + run generated code): DroNet with every planner and
+# with weight streaming, random graphs with tiny weight chunks. Host runs are fast; emulator
+# runs carry the slow label.
+if(TARGET at_flow AND TARGET at_test_random_graph)
+  add_executable(memory_streaming_test streaming_flow_test.cc)
+  target_link_libraries(memory_streaming_test PRIVATE at_flow at_front at_test_random_graph
+                        GTest::gtest_main)
+  target_compile_definitions(memory_streaming_test PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  add_dependencies(memory_streaming_test rt_host bk_host)
+  if(TARGET gap8-emu)
+    add_dependencies(memory_streaming_test gap8-emu)
+  endif()
+  if(GAP8_GUEST_ENABLED)
+    add_dependencies(memory_streaming_test gap8_guest)
+  endif()
+  at_warnings(memory_streaming_test)
+  # The benchmark of docs/bench-memory.md (frame cycles, L3 cycles hidden; not a test).
+  add_executable(memory_stream_bench stream_bench.cc)
+  target_link_libraries(memory_stream_bench PRIVATE at_flow at_front)
+  target_compile_definitions(memory_stream_bench PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(memory_stream_bench rt_host bk_host)
+  at_warnings(memory_stream_bench)
+  foreach(v two_stack one_stack_reorder_inplace offset two_stack_stream offset_stream_256k)
+    add_test(NAME memory.dronet.host.${v} COMMAND memory_streaming_test
+             --gtest_filter=Memory/DroNetPlans.Host/${v})
+    add_test(NAME memory.dronet.emu.${v} COMMAND memory_streaming_test
+             --gtest_filter=Memory/DroNetPlans.Emu/${v})
+    set_tests_properties(memory.dronet.emu.${v} PROPERTIES LABELS slow)
+  endforeach()
+  add_test(NAME memory.streaming.codegen COMMAND memory_streaming_test
+           --gtest_filter=StreamingCodegen.*)
+  add_test(NAME memory.streaming.random.host COMMAND memory_streaming_test
+           --gtest_filter=StreamingRandom.Host)
+  add_test(NAME memory.streaming.random.emu COMMAND memory_streaming_test
+           --gtest_filter=StreamingRandom.Emu)
+  set_tests_properties(memory.streaming.random.emu PROPERTIES LABELS slow)
+endif()

@@ -235,6 +235,111 @@ TEST(PlannerProperty, OffsetExactBeatsEveryFirstFitOrder) {
   }
 }
 
+// An independent, deliberately naive check of a plan (it shares no code with verify_plan
+// or the stack simulation): at every step, the live buffers are pairwise disjoint in L2 and
+// inside [0, peak); for stack planners, allocating in the documented event order, each
+// buffer sits exactly on its stack's top, where the top is the highest end among the buffers
+// on that stack allocated before it that are still held (not yet popped: since each step
+// boundary it or a buffer pushed after it stayed live).
+std::string naive_check(const std::vector<Buffer>& b, const Plan& p, bool stacks) {
+  const size_t n = b.size();
+  if (p.place.size() != n) return "placement count";
+  int steps = 0;
+  for (const Buffer& x : b) steps = std::max(steps, x.last + 1);
+  for (int s = 0; s < steps; ++s)
+    for (size_t i = 0; i < n; ++i) {
+      if (b[i].first > s || s > b[i].last || b[i].size == 0) continue;
+      const int64_t oi = p.place[i].offset;
+      if (oi < 0 || oi + b[i].size > p.peak) return b[i].name + " outside the peak";
+      for (size_t j = i + 1; j < n; ++j) {
+        if (b[j].first > s || s > b[j].last || b[j].size == 0) continue;
+        const int64_t oj = p.place[j].offset;
+        if (oi < oj + b[j].size && oj < oi + b[i].size)
+          return b[i].name + " and " + b[j].name + " overlap at step " + std::to_string(s);
+      }
+    }
+  if (!stacks) return "";
+  // Event order: by first step, then the one freed last first, then by index.
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+    if (b[x].first != b[y].first) return b[x].first < b[y].first;
+    if (b[x].last != b[y].last) return b[x].last > b[y].last;
+    return x < y;
+  });
+  int64_t peak[2] = {0, 0};
+  for (size_t x = 0; x < n; ++x) {
+    const size_t i = order[x];
+    const int k = p.place[i].stack;
+    if (k != 0 && k != 1) return "bad stack";
+    const int64_t base = k ? p.stack_peak[0] : 0;
+    int64_t top = base;
+    for (size_t y = 0; y < x; ++y) {
+      const size_t j = order[y];
+      if (p.place[j].stack != k) continue;
+      // j is popped at the end of a step once it and everything pushed on its stack after
+      // it are dead: held unless that happened at some step boundary s' before i's step.
+      bool held = true;
+      for (int s2 = b[j].first + 1; s2 <= b[i].first && held; ++s2) {
+        bool alive = false;
+        for (size_t z = y; z < x && !alive; ++z)
+          alive = p.place[order[z]].stack == k && b[order[z]].first < s2 && b[order[z]].last >= s2;
+        held = alive;
+      }
+      if (held) top = std::max(top, p.place[j].offset + b[j].size);
+    }
+    if (p.place[i].offset != top)
+      return b[i].name + " not on its stack's top (" + std::to_string(p.place[i].offset) + " vs " +
+             std::to_string(top) + ")";
+    peak[k] = std::max(peak[k], top + b[i].size - base);
+  }
+  if (peak[0] != p.stack_peak[0] || peak[1] != p.stack_peak[1] ||
+      p.peak != p.stack_peak[0] + p.stack_peak[1])
+    return "stack peaks";
+  return "";
+}
+
+// Every planner, random lifetimes and sizes, checked by the naive checker above; and the
+// checker itself catches a moved buffer (so the property cannot pass vacuously).
+TEST(PlannerProperty, RandomLifetimesNaiveCheck) {
+  std::mt19937 rng(2468);
+  int caught = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 2 + int(rng() % 24);
+    const std::vector<Buffer> b = random_buffers(rng, n, 2 + int(rng() % 10), 800);
+    for (const std::string& name : planner_names()) {
+      Plan p = run(name, b);
+      const bool stacks = planner_uses_stacks(name);
+      EXPECT_EQ(naive_check(b, p, stacks), "") << name << " trial " << trial;
+      // Move one non-empty buffer onto another one live at the same time (or up by 8 on a
+      // stack): the checker must object.
+      for (size_t i = 0; i < b.size(); ++i) {
+        if (b[i].size == 0) continue;
+        Plan bad = p;
+        bool moved = false;
+        for (size_t j = 0; j < b.size() && !moved; ++j)
+          if (j != i && b[j].size && b[i].first <= b[j].last && b[j].first <= b[i].last &&
+              p.place[j].offset != p.place[i].offset) {
+            bad.place[i].offset = p.place[j].offset;
+            moved = true;
+          }
+        if (!moved && stacks) {
+          bad.place[i].offset += 8;
+          bad.peak += 8;
+          moved = true;
+        }
+        if (!moved) continue;
+        EXPECT_NE(naive_check(b, bad, stacks), "") << name << " trial " << trial;
+        std::string e;
+        EXPECT_FALSE(verify_plan(b, bad, &e)) << name << " trial " << trial;
+        ++caught;
+        break;
+      }
+    }
+  }
+  EXPECT_GT(caught, 300);
+}
+
 // Past the exact limit the stack planner still returns a valid plan, quickly.
 TEST(PlannerProperty, LargeInstances) {
   std::mt19937 rng(4242);

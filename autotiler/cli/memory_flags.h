@@ -1,0 +1,28 @@
+// The memory-planning options shared by `autotiler plan`, `generate` and `run` (one
+// declaration, so the three commands take the same flags): --planner, --l2-capacity,
+// --reorder, --inplace, --prefetch, --chunk-bytes, --stream. Defined in cmd_plan.cc.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "cli/args.h"
+#include "memory/memory_plan.h"
+
+namespace at::cli {
+
+struct MemoryFlags {
+  std::string planner = "two-stack";
+  int64_t l2_capacity = 0;  // 0: the command's default
+  int64_t chunk_bytes = 0;
+  bool reorder = false, inplace = false, prefetch = false, stream = false;
+};
+
+// Weight chunk limit --stream uses unless --chunk-bytes is given.
+constexpr int64_t kStreamChunkBytes = 16 * 1024;
+
+void add_memory_flags(Args& a, MemoryFlags* f);
+// Copies the flags into po (l2_capacity only when given).
+void apply_memory_flags(const MemoryFlags& f, mem::PlanOptions* po);
+
+}  // namespace at::cli

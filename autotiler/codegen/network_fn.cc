@@ -1,0 +1,286 @@
+#include "codegen/network_fn.h"
+
+#include <algorithm>
+
+namespace at {
+
+namespace {
+
+bool has_weights(const NodeKernel& nk) {
+  return nk.kind == KernelKind::kConv || nk.kind == KernelKind::kLinear;
+}
+
+int64_t bias_in_buffer(const mem::MemoryPlan& mp, int n) {
+  if (size_t(n) < mp.bias_offset_in_buffer.size()) return mp.bias_offset_in_buffer[size_t(n)];
+  return mp.l3[size_t(n)].bias_offset - mp.l3[size_t(n)].weights_offset;
+}
+
+const mem::WeightStream& stream_of(const mem::MemoryPlan& mp, int n) {
+  static const mem::WeightStream kNone;
+  return size_t(n) < mp.stream.size() ? mp.stream[size_t(n)] : kNone;
+}
+
+bool chunked(const mem::MemoryPlan& mp, int n) {
+  return stream_of(mp, n).chunks > 1;
+}
+
+const std::string& tensor_macro(const NetworkFnInput& c, const std::string& tensor) {
+  size_t t = 0;
+  while (t < c.g.tensors.size() && c.g.tensors[t].name != tensor) ++t;
+  return c.buffer_macro[size_t(c.mp.tensor_buffer[t])];
+}
+
+long long ll(int64_t v) {
+  return static_cast<long long>(v);
+}
+
+// One uDMA read of a node's parameters.
+struct Read {
+  std::string dst;  // L2 address expression
+  std::string src;  // L3 offset expression
+  int64_t bytes;
+  std::string what;
+};
+
+// Chunked nodes: [chunk 0 -> slot 0, chunk 1 -> slot 1, bias]; others: weights (and bias
+// in the same read when laid out alike in L3 and L2) or weights, bias.
+std::vector<Read> reads_of(const NetworkFnInput& c, int i) {
+  const NodeKernel& nk = c.tp.nodes[size_t(i)].nk;
+  const std::string& wm = c.buffer_macro[size_t(c.mp.weight_buffer[size_t(i)])];
+  const mem::L3Params& l = c.mp.l3[size_t(i)];
+  const std::string W = strf("N%d_L3_W", i), B = strf("N%d_L3_B", i);
+  std::vector<Read> r;
+  const int64_t bias_at = bias_in_buffer(c.mp, i);
+  if (chunked(c.mp, i)) {
+    const mem::WeightStream& ws = stream_of(c.mp, i);
+    const int64_t slot = bias_at / 2;
+    r.push_back({"l2 + " + wm, W, ws.chunk_bytes, "weights chunk 0 -> slot 0"});
+    r.push_back({strf("l2 + %s + %lld", wm.c_str(), ll(slot)),
+                 strf("%s + %lldu", W.c_str(), ll(ws.chunk_bytes)),
+                 std::min(ws.chunk_bytes, l.weights_bytes - ws.chunk_bytes),
+                 "weights chunk 1 -> slot 1"});
+    if (nk.has_bias)
+      r.push_back({strf("l2 + %s + %lld", wm.c_str(), ll(bias_at)), B, l.bias_bytes, "bias"});
+    return r;
+  }
+  if (!nk.has_bias || l.bias_offset - l.weights_offset == bias_at) {
+    const int64_t bytes =
+        nk.has_bias ? l.bias_offset + l.bias_bytes - l.weights_offset : l.weights_bytes;
+    r.push_back({"l2 + " + wm, W, bytes, "weights and bias"});  // the original text
+  } else {
+    r.push_back({"l2 + " + wm, W, l.weights_bytes, "weights"});
+    r.push_back({strf("l2 + %s + %lld", wm.c_str(), ll(bias_at)), B, l.bias_bytes, "bias"});
+  }
+  return r;
+}
+
+void issue(CWriter& w, const std::vector<Read>& r, const char* ids) {
+  for (size_t k = 0; k < r.size(); ++k)
+    w.line(strf("%s[%zu] = rt_l3_read_async(%s, %s, %lldu); /* %s */", ids, k, r[k].dst.c_str(),
+                r[k].src.c_str(), ll(r[k].bytes), r[k].what.c_str()));
+}
+
+// The paper's sequence: blocking reads, then the layer (the text of the original emitter).
+void emit_plain_weights(CWriter& w, const NetworkFnInput& c, int i) {
+  for (const Read& r : reads_of(c, i))
+    w.line(strf("rt_l3_read(%s, %s, %lldu); /* %s */", r.dst.c_str(), r.src.c_str(), ll(r.bytes),
+                r.what.c_str()));
+}
+
+bool any_streaming(const mem::MemoryPlan& mp) {
+  for (const mem::WeightStream& ws : mp.stream)
+    if (ws.prefetched || ws.chunks > 1) return true;
+  return false;
+}
+
+}  // namespace
+
+bool plan_has_chunks(const mem::MemoryPlan& mp) {
+  for (const mem::WeightStream& ws : mp.stream)
+    if (ws.chunks > 1) return true;
+  return false;
+}
+
+bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan& mp,
+                     std::string* err) {
+  for (size_t n = 0; n < g.nodes.size() && n < mp.stream.size(); ++n) {
+    const mem::WeightStream& ws = mp.stream[n];
+    if (ws.chunks <= 1) continue;
+    const NodeKernel& nk = tp.nodes[n].nk;
+    const Tiling& t = tp.nodes[n].best;
+    const std::string where = "node '" + g.nodes[n].name + "': weights streamed in chunks ";
+    if (nk.kind != KernelKind::kConv) {
+      *err = where + "are supported for conv nodes only";
+      return false;
+    }
+    if (t.wmode == WeightsMode::kResident) {
+      *err = where + "but its tiling keeps all weights in L1 (resident)";
+      return false;
+    }
+    const int64_t per_out = int64_t(nk.in.c) * nk.k * nk.k * 2;
+    if (ws.out_channels_per_chunk <= 0 || ws.out_channels_per_chunk % t.kout_tile != 0 ||
+        ws.chunk_bytes != ws.out_channels_per_chunk * per_out ||
+        mp.l3[n].weights_bytes != int64_t(nk.out.c) * per_out || ws.chunks < 3 ||
+        int64_t(ws.chunks - 1) * ws.out_channels_per_chunk >= nk.out.c) {
+      *err = where + strf("of %d output channels do not hold whole K_out tiles of %d",
+                          ws.out_channels_per_chunk, t.kout_tile);
+      return false;
+    }
+  }
+  return true;
+}
+
+void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp) {
+  if (!plan_has_chunks(mp)) return;
+  w.comment(
+      "Weight streaming: a layer's weights in chunks of output channels, two chunk slots in\n"
+      "L2. The FC sets ready = k + 1 once chunk k is in its slot; cluster core 0 sets done = k\n"
+      "when it starts the L1 weight fetches of chunk k (those of chunk k - 1 have all ended,\n"
+      "so the FC may refill that slot) and counts the cycles it waits for a chunk.");
+  w.open_scope("typedef struct");
+  w.line("const int16_t* slot[2];");
+  w.line("uint32_t ready; /* chunks in L2 */");
+  w.line("uint32_t done;  /* chunk core 0 fetches from */");
+  w.line("uint32_t wait;  /* cycles core 0 waited for chunks */");
+  w.close_scope(" net_stream_t;");
+  w.line("static volatile net_stream_t net_stream;");
+  w.blank();
+  w.comment("Cluster core 0: chunk k's slot, once the chunk is in L2.");
+  w.open_scope("static const int16_t* net_chunk(int k)");
+  w.line("net_stream.done = (uint32_t)k;");
+  w.open_scope("if (net_stream.ready <= (uint32_t)k)");
+  w.line("const uint32_t t0 = rt_cycles();");
+  w.open_scope("while (net_stream.ready <= (uint32_t)k)");
+  w.close_scope();
+  w.line("net_stream.wait += rt_cycles() - t0;");
+  w.close_scope();
+  w.line("return net_stream.slot[k & 1];");
+  w.close_scope();
+  w.blank();
+}
+
+std::string chunk_weights_expr(const mem::MemoryPlan& mp, int n, const std::string& o0,
+                               const std::string& per_out, const std::string& rest) {
+  const int ch = stream_of(mp, n).out_channels_per_chunk;
+  return strf("net_chunk(%s / %d) + ((int32_t)(%s %% %d) * %s%s)", o0.c_str(), ch, o0.c_str(), ch,
+              per_out.c_str(), rest.c_str());
+}
+
+void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
+  const Graph& g = c.g;
+  const std::string& n = c.net;
+  const bool streaming = any_streaming(c.mp);
+  const bool chunks = plan_has_chunks(c.mp);
+  w.comment(
+      "The network, following the memory plan: per layer, its weights from L3 into their\n"
+      "L2 buffer, then the node kernel on the cluster; one region per layer." +
+      std::string(streaming ? "\nWeight streaming: prefetched layers' reads are issued before "
+                              "the previous layer runs\n(cur: this layer's reads, pre: the "
+                              "next layer's); chunked layers run asynchronously\nwhile the FC "
+                              "refills their chunk slots."
+                            : ""));
+  w.open_scope(
+      strf("void %s_run(uint8_t* l2, %s_layer_fn on_layer, void* user)", n.c_str(), n.c_str()));
+  w.line("net_ctx_t ctx;");
+  w.line(strf("%s_layer_stats_t st;", n.c_str()));
+  w.line("uint32_t t0, t1;");
+  if (streaming) w.line("rt_l3_id_t cur[3], pre[3];");
+  if (chunks) {
+    w.line("rt_l3_id_t ck; /* the chunk in flight */");
+    w.line("uint32_t k;");
+  }
+  w.line("ctx.l2 = l2;");
+  const size_t steps = g.nodes.size();
+  auto node_at = [&](size_t step) {
+    return step < c.mp.order.size() ? size_t(c.mp.order[step]) : step;
+  };
+  for (size_t step = 0; step < steps; ++step) {
+    const size_t i = node_at(step);
+    const Node& nd = g.nodes[i];
+    const NodeKernel& nk = c.tp.nodes[i].nk;
+    const mem::WeightStream& ws = stream_of(c.mp, int(i));
+    const bool chunk = chunked(c.mp, int(i));
+    // The next step's node, when its weights are to be prefetched during this one.
+    int next = -1;
+    if (step + 1 < steps) {
+      const size_t j = node_at(step + 1);
+      if (has_weights(c.tp.nodes[j].nk) && stream_of(c.mp, int(j)).prefetched) next = int(j);
+    }
+    auto prefetch_next = [&]() {
+      if (next < 0) return;
+      w.comment(strf("Prefetch of layer %d \"%s\"'s parameters while this layer runs.", next,
+                     g.nodes[size_t(next)].name.c_str()));
+      issue(w, reads_of(c, next), "pre");
+    };
+    w.blank();
+    w.comment(strf("layer %zu \"%s\": %s", i, nd.name.c_str(), to_string(nk.kind)));
+    w.line(strf("rt_region_begin(%zu, \"%s\");", i, nd.name.c_str()));
+    w.line("t0 = rt_cycles();");
+    if (has_weights(nk)) {
+      if (!streaming) {
+        emit_plain_weights(w, c, int(i));
+      } else {
+        const std::vector<Read> r = reads_of(c, int(i));
+        const char* ids = ws.prefetched ? "pre" : "cur";
+        if (ws.prefetched)
+          w.comment("Parameters prefetched during the previous layer: wait for them.");
+        else
+          issue(w, r, "cur");
+        for (size_t k = 0; k < r.size(); ++k)
+          if (!(chunk && k == 1)) w.line(strf("rt_l3_wait(%s[%zu]);", ids, k));
+        if (chunk) {
+          w.comment(strf("%d chunks of %d output channels; chunk 1 is on its way.", ws.chunks,
+                         ws.out_channels_per_chunk));
+          w.line(strf("ck = %s[1];", ids));
+          const std::string& wm = c.buffer_macro[size_t(c.mp.weight_buffer[i])];
+          w.line(strf("net_stream.slot[0] = (const int16_t*)(l2 + %s);", wm.c_str()));
+          w.line(strf("net_stream.slot[1] = (const int16_t*)(l2 + %s + %lld);", wm.c_str(),
+                      ll(bias_in_buffer(c.mp, int(i)) / 2)));
+          w.line("net_stream.ready = 1;");
+          w.line("net_stream.done = 0;");
+          w.line("net_stream.wait = 0;");
+        }
+      }
+    }
+    if (!chunk) prefetch_next();
+    w.line("t1 = rt_cycles();");
+    w.line("ctx.dma_stall = 0;");
+    w.line("ctx.compute = 0;");
+    if (!chunk) {
+      w.line(strf("rt_cluster_call(%s, &ctx);", c.node_fn[i].c_str()));
+    } else {
+      const mem::L3Params& l = c.mp.l3[i];
+      const std::string& wm = c.buffer_macro[size_t(c.mp.weight_buffer[i])];
+      const int64_t slot = bias_in_buffer(c.mp, int(i)) / 2;
+      const int64_t last = l.weights_bytes - int64_t(ws.chunks - 1) * ws.chunk_bytes;
+      w.line(strf("rt_cluster_call_async(%s, &ctx);", c.node_fn[i].c_str()));
+      w.comment(
+          "While the cluster computes: chunk k arrives, then chunk k + 1 goes into the slot\n"
+          "of chunk k - 1 once core 0 has moved on to chunk k.");
+      w.open_scope(strf("for (k = 1; k < %du; k++)", ws.chunks));
+      w.line("rt_l3_wait(ck);");
+      w.line("net_stream.ready = k + 1;");
+      w.open_scope(strf("if (k + 1 < %du)", ws.chunks));
+      w.open_scope("while (net_stream.done < k)");
+      w.close_scope();
+      w.line(strf(
+          "ck = rt_l3_read_async(l2 + %s + ((k + 1) & 1) * %lldu, N%zu_L3_W + (k + 1) * "
+          "%lldu,\n                        k + 2 == %du ? %lldu : %lldu);",
+          wm.c_str(), ll(slot), i, ll(ws.chunk_bytes), ws.chunks, ll(last), ll(ws.chunk_bytes)));
+      w.close_scope();
+      w.close_scope();
+      prefetch_next();
+      w.line("rt_cluster_wait();");
+    }
+    w.line("st.cycles = rt_cycles() - t0;");
+    w.line(strf("rt_region_end(%zu);", i));
+    w.line(chunk ? "st.l3 = t1 - t0 + net_stream.wait;" : "st.l3 = t1 - t0;");
+    w.line("st.dma_stall = ctx.dma_stall;");
+    w.line("st.compute = ctx.compute;");
+    w.line(strf("if (on_layer) on_layer(%zu, (const int16_t*)(l2 + %s), %lldu, &st, user);", i,
+                tensor_macro(c, nd.output).c_str(), ll(g.tensor(nd.output)->shape.elems())));
+  }
+  w.close_scope();
+}
+
+}  // namespace at

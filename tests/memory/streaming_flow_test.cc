@@ -1,0 +1,215 @@
+// Memory plans through the whole flow: DroNet with every planner and with weight streaming
+// (prefetch of the next layer's weights, chunks in step with the output-channel tiles) stays
+// bit-exact against the reference executor, on the host (fast) and on gap8-emu (slow label);
+// random graphs with tiny weight chunks on the host. Plus the generated text itself.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include "../autotiler/random_graph.h"
+#include "flow/run.h"
+#include "flow/toolchain.h"
+#include "front/parse.h"
+
+namespace at {
+namespace {
+
+const uint32_t kReleaseChecksums[18] = {3583346007u, 33640519u, 3054757u, 969723858u, 733574305u,
+                                        961234035u,  5702624u,  800684u,  568751660u, 536587146u,
+                                        562176438u,  2426322u,  310799u,  400248723u, 382744684u,
+                                        34510u,      193u,      59518u};
+
+bool have_data() {
+  struct stat sb;
+  return stat(AT_SHARED_DIR "/pulp-dronet-v1/weights", &sb) == 0 &&
+         stat(AT_SHARED_DIR "/pulp-dronet-v1/frame_22.pgm", &sb) == 0;
+}
+
+// One memory configuration, as the CLI flags would set it.
+struct Variant {
+  const char* name;
+  const char* planner;
+  bool reorder, inplace, prefetch;
+  int64_t chunk_bytes, capacity;  // capacity 0: the flow's default
+};
+
+const Variant kVariants[] = {
+    {"two_stack", "two-stack", false, false, false, 0, 0},
+    {"one_stack_reorder_inplace", "one-stack", true, true, false, 0, 0},
+    {"offset", "offset", false, false, false, 0, 0},
+    {"two_stack_stream", "two-stack", false, false, true, 16384, 0},
+    {"offset_stream_256k", "offset", true, true, true, 16384, 262144},
+};
+
+mem::PlanOptions plan_options(const Variant& v) {
+  mem::PlanOptions po;
+  po.planner = v.planner;
+  po.l2_capacity = v.capacity > 0 ? v.capacity : kDefaultL2Capacity;
+  po.reorder = v.reorder;
+  po.inplace_eltwise = v.inplace;
+  po.prefetch_weights = v.prefetch;
+  po.weight_chunk_bytes = v.chunk_bytes;
+  return po;
+}
+
+Graph dronet() {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
+  return g;
+}
+
+const std::string& source_of(const Compiled& c) {
+  for (const GeneratedFile& f : c.files)
+    if (f.name == "dronet.c") return f.text;
+  static const std::string none;
+  return none;
+}
+
+// The generated network function follows the streaming plan; output is deterministic.
+TEST(StreamingCodegen, DroNetText) {
+  const Graph g = dronet();
+  CompileOptions o;
+  o.memory = plan_options(kVariants[4]);
+  Compiled a, b;
+  std::string err;
+  ASSERT_TRUE(compile_graph(g, o, &a, &err)) << err;
+  ASSERT_TRUE(compile_graph(g, o, &b, &err)) << err;
+  const std::string& src = source_of(a);
+  EXPECT_EQ(src, source_of(b));
+  EXPECT_NE(src.find("rt_l3_read_async"), std::string::npos);
+  EXPECT_NE(src.find("pre[0] = rt_l3_read_async"), std::string::npos) << "no prefetch emitted";
+  EXPECT_NE(src.find("net_chunk("), std::string::npos) << "no chunked weight fetch";
+  EXPECT_NE(src.find("rt_cluster_call_async"), std::string::npos);
+  EXPECT_LE(a.memory.plan.peak, 262144);
+  int chunked = 0, prefetched = 0;
+  for (const mem::WeightStream& ws : a.memory.stream) {
+    chunked += ws.chunks > 1;
+    prefetched += ws.prefetched;
+  }
+  EXPECT_GT(chunked, 0);
+  EXPECT_GT(prefetched, 0);
+  // Without streaming options the paper's blocking sequence is emitted.
+  Compiled plain;
+  ASSERT_TRUE(compile_graph(g, CompileOptions{}, &plain, &err)) << err;
+  EXPECT_EQ(source_of(plain).find("rt_l3_read_async"), std::string::npos);
+  EXPECT_EQ(source_of(plain).find("net_chunk"), std::string::npos);
+}
+
+// Chunks must follow K_out tiles of a tiling that fetches weights per tile: a node whose
+// tiling keeps its weights resident in L1 is never chunked, and the emitter refuses a plan
+// that does so anyway.
+TEST(StreamingCodegen, ResidentWeightsAreNotChunked) {
+  const Graph g = dronet();
+  CompileOptions o;
+  o.memory = plan_options(kVariants[4]);
+  o.memory.weight_chunk_bytes = 256;  // every conv over it
+  Compiled c;
+  std::string err;
+  ASSERT_TRUE(compile_graph(g, o, &c, &err)) << err;
+  int resident = -1;
+  for (size_t n = 0; n < c.tiling.nodes.size(); ++n) {
+    if (c.tiling.nodes[n].nk.kind != KernelKind::kConv) continue;
+    if (c.tiling.nodes[n].best.wmode == WeightsMode::kResident) {
+      EXPECT_EQ(c.memory.stream[n].chunks, 1) << g.nodes[n].name;
+      resident = int(n);
+    } else {
+      EXPECT_GT(c.memory.stream[n].chunks, 1)
+          << g.nodes[n].name << ": " << c.memory.stream[n].reason;
+      EXPECT_EQ(c.memory.stream[n].out_channels_per_chunk % c.tiling.nodes[n].best.kout_tile, 0);
+    }
+  }
+  if (resident < 0) GTEST_SKIP() << "no DroNet conv keeps its weights resident in L1";
+  mem::MemoryPlan bad = c.memory;
+  bad.stream[size_t(resident)].chunks = 3;
+  bad.stream[size_t(resident)].out_channels_per_chunk = 1;
+  std::vector<GeneratedFile> files;
+  EXPECT_FALSE(emit_network(g, c.tiling, bad, EmitOptions{}, &files, &err));
+  EXPECT_NE(err.find("resident"), std::string::npos) << err;
+}
+
+void run_dronet(Target target, const Variant& v) {
+  if (!have_data()) GTEST_SKIP() << "../shared/pulp-dronet-v1 not found: DroNet data test skipped";
+  std::string why;
+  if (!target_available(target, &why)) GTEST_SKIP() << why;
+  const Graph g = dronet();
+  RunOptions o;
+  o.target = target;
+  o.weights_dir = AT_SHARED_DIR "/pulp-dronet-v1/weights";
+  o.input_path = AT_SHARED_DIR "/pulp-dronet-v1/frame_22.pgm";
+  o.compile.source_name = "graphs/dronet.yaml";
+  o.compile.memory = plan_options(v);
+  RunResult r;
+  std::string err;
+  ASSERT_TRUE(run_graph(g, o, &r, &err)) << v.name << ": " << err;
+  ASSERT_EQ(r.layers.size(), 18u);
+  for (size_t i = 0; i < 18; ++i) {
+    EXPECT_EQ(r.layers[i].checksum, kReleaseChecksums[i]) << v.name << " layer " << i;
+    EXPECT_TRUE(r.layers[i].match) << v.name << " layer " << i;
+  }
+  EXPECT_TRUE(r.bit_exact) << v.name;
+  std::cout << v.name << " (" << to_string(target) << "): L2 " << r.compiled.memory.plan.peak
+            << " B, frame " << r.total_cycles << " cycles, L3 not hidden " << r.l3_cycles
+            << " cycles\n";
+}
+
+class DroNetPlans : public ::testing::TestWithParam<Variant> {};
+
+TEST_P(DroNetPlans, Host) {
+  run_dronet(Target::kHost, GetParam());
+}
+TEST_P(DroNetPlans, Emu) {
+  run_dronet(Target::kEmu, GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(Memory, DroNetPlans, ::testing::ValuesIn(kVariants),
+                         [](const ::testing::TestParamInfo<Variant>& i) {
+                           return std::string(i.param.name);
+                         });
+
+// Random graphs with every planner, prefetch and tiny weight chunks (so most convs stream),
+// checked against the reference executor.
+void run_random(Target target, int cases) {
+  std::string why;
+  if (!target_available(target, &why)) GTEST_SKIP() << why;
+  const char* planners[] = {"two-stack", "one-stack", "offset"};
+  int done = 0, chunked = 0;
+  for (uint32_t seed = 500; done < cases && seed < 500 + 4 * uint32_t(cases); ++seed) {
+    const test::RandomCase rc = test::random_case(seed);
+    Graph g;
+    std::string err;
+    ASSERT_TRUE(parse_graph_text(rc.yaml, "random.yaml", &g, &err)) << err;
+    RunOptions o;
+    o.target = target;
+    o.input_seed = seed;
+    o.compile.tiling.l1_budget = rc.l1_budget;
+    o.compile.tiling.cores = rc.cores;
+    o.compile.source_name = "random.yaml";
+    o.compile.memory.planner = planners[seed % 3];
+    o.compile.memory.reorder = seed % 2 == 0;
+    o.compile.memory.inplace_eltwise = seed % 4 < 2;
+    o.compile.memory.prefetch_weights = true;
+    o.compile.memory.weight_chunk_bytes = 64 << (seed % 4);
+    RunResult r;
+    if (!run_graph(g, o, &r, &err)) {
+      if (err.find("fits no tiling") != std::string::npos) continue;
+      ADD_FAILURE() << "seed " << seed << ": " << err << "\n" << rc.yaml;
+      continue;
+    }
+    for (const mem::WeightStream& ws : r.compiled.memory.stream) chunked += ws.chunks > 1;
+    EXPECT_TRUE(r.bit_exact) << "seed " << seed << " (" << o.compile.memory.planner << ")\n"
+                             << layer_table(r) << rc.yaml;
+    ++done;
+  }
+  EXPECT_EQ(done, cases);
+  EXPECT_GT(chunked, 0) << "no random graph streamed its weights in chunks";
+}
+
+TEST(StreamingRandom, Host) {
+  run_random(Target::kHost, 12);
+}
+TEST(StreamingRandom, Emu) {
+  run_random(Target::kEmu, 4);
+}
+
+}  // namespace
+}  // namespace at
