@@ -37,7 +37,11 @@ if "$at" --help 2>&1 | grep -q '^ *tile'; then
   "$at" run "$graph" "${args[@]}" --target host
 fi
 if "$at" --help 2>&1 | grep -q '^ *explore'; then
-  step "autotiler explore"
-  "$at" explore "$graph" "${args[@]/--input*/}" -o build/report
-  echo "report: build/report/report.html"
+  # With the released weights the report is the committed example (docs/report, regenerated
+  # byte for byte by this step); with synthetic weights it goes to build/report.
+  report=build/report
+  if [[ -d "$data/weights" ]]; then report=docs/report; fi
+  step "autotiler explore (design-space report)"
+  "$at" explore "$graph" "${args[@]}" --min-fps 10 --max-power-mw 100 -o "$report"
+  echo "report: $report/report.html"
 fi

@@ -387,7 +387,8 @@ std::string ReportHtml(const Report& r) {
   add("<h2>Operating points</h2>\n<p class=\"note\">Frame time = sum over layers of "
       "cluster cycles / f<sub>CL</sub> + FC cycles / f<sub>FC</sub> + L3 cycles / "
       "f<sub>L3</sub> (f<sub>L3</sub> = f<sub>FC</sub> / 2, the HyperBus clock, unless the "
-      "input gives a fixed L3 clock; L3 transfers are not overlapped with compute). Power before the DC/DC converter.</p>\n");
+      "input gives a fixed L3 clock; L3 transfers are not overlapped with compute). Power before "
+      "the DC/DC converter.</p>\n");
   add(HeatMap(r));
   add(FpsChart(r));
   add(PowerTimeChart(r));
@@ -459,10 +460,12 @@ std::string ReportHtml(const Report& r) {
     any_candidates = true;
     add("<details><summary>" + HtmlEscape(l.name) + ": " + std::to_string(l.candidates.size()) +
         " candidates</summary>\n<table><tr><th>scheme</th><th>tiles</th><th>L1 bytes</th>"
-        "<th>predicted cycles</th><th></th></tr>\n");
+        "<th>predicted cycles</th><th>emulated cycles</th><th></th></tr>\n");
+    // Only the chosen tiling runs, so only it has emulated cycles.
     for (const TilingCandidate& c : l.candidates)
       add("<tr><td>" + HtmlEscape(c.scheme) + "</td><td>" + HtmlEscape(c.tiles) + "</td>" +
-          Cell(std::to_string(c.l1_bytes)) + Cell(std::to_string(c.predicted_cycles)) + "<td>" +
+          Cell(std::to_string(c.l1_bytes)) + Cell(std::to_string(c.predicted_cycles)) +
+          Cell(c.chosen ? std::to_string(l.cluster_cycles) : "-") + "<td>" +
           (c.chosen ? "chosen" : "") + "</td></tr>\n");
     add("</table></details>\n");
   }

@@ -124,6 +124,7 @@ std::string ReportJson(const Report& r) {
         w.Str("tiles", c.tiles);
         w.Int("l1_bytes", c.l1_bytes);
         w.Int("predicted_cycles", c.predicted_cycles);
+        if (c.chosen) w.Int("emulated_cycles", l.cluster_cycles);
         w.Bool("chosen", c.chosen);
         w.EndObject();
       }

@@ -20,6 +20,7 @@ target_include_directories(explore_test PRIVATE ${PROJECT_SOURCE_DIR}/autotiler)
 target_link_libraries(explore_test PRIVATE at_explore_flow at_front yaml-cpp GTest::gtest_main)
 target_compile_definitions(explore_test PRIVATE
   AT_EXPLORE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  AT_EXPLORE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
   AT_EXPLORE_GRAPHS_DIR="${PROJECT_SOURCE_DIR}/graphs")
 at_warnings(explore_test)
 gtest_discover_tests(explore_test)
