@@ -15,6 +15,9 @@ namespace {
 // Runs up to `want` random graphs starting at seed `first`; returns how many were checked.
 int run_cases(Target target, uint32_t first, int want, int max_tries) {
   int done = 0, tries = 0, no_fit = 0;
+  // Graphs checked that contain each kind of node kernel (the generator must reach them all).
+  const char* const kinds[] = {"conv:", "max_pool", "[relu]", "[add]", "linear:", "mode: int32"};
+  int with[6] = {0, 0, 0, 0, 0, 0};
   for (uint32_t seed = first; done < want && tries < max_tries; ++seed, ++tries) {
     const test::RandomCase rc = test::random_case(seed);
     Graph g;
@@ -46,9 +49,15 @@ int run_cases(Target target, uint32_t first, int want, int max_tries) {
                              << " cores): " << r.mismatches << " mismatches\n"
                              << layer_table(r) << rc.yaml;
     ++done;
+    for (int k = 0; k < 6; ++k)
+      if (rc.yaml.find(kinds[k]) != std::string::npos) ++with[k];
   }
   std::cout << to_string(target) << ": " << done << " random graphs bit-exact, " << no_fit
-            << " skipped (no tiling fits their L1 budget)\n";
+            << " skipped (no tiling fits their L1 budget); graphs with";
+  for (int k = 0; k < 6; ++k) std::cout << " " << kinds[k] << " " << with[k];
+  std::cout << "\n";
+  if (done >= 20)
+    for (int k = 0; k < 6; ++k) EXPECT_GT(with[k], 0) << "no checked graph has " << kinds[k];
   return done;
 }
 

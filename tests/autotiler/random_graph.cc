@@ -25,8 +25,7 @@ class Gen {
 };
 
 std::string shape(const T& t) {
-  return "[" + std::to_string(t.c) + ", " + std::to_string(t.h) + ", " + std::to_string(t.w) +
-         "]";
+  return "[" + std::to_string(t.c) + ", " + std::to_string(t.h) + ", " + std::to_string(t.w) + "]";
 }
 
 }  // namespace
@@ -58,11 +57,13 @@ RandomCase random_case(uint32_t seed) {
     const T& last = ts.back();
     const T& src = r.chance(70) ? last : ts[size_t(r.in(0, int(ts.size()) - 1))];
     const std::string name = "n" + std::to_string(i);
-    // Pairs of same-shaped tensors an add can take.
+    // Pairs of tensors an add can take: same shape and same fractional bits (the verifier
+    // rejects an add that would need a rescale).
     std::vector<std::pair<int, int>> pairs;
     for (size_t a = 0; a < ts.size(); ++a)
       for (size_t b = a + 1; b < ts.size(); ++b)
-        if (ts[a].c == ts[b].c && ts[a].h == ts[b].h && ts[a].w == ts[b].w)
+        if (ts[a].c == ts[b].c && ts[a].h == ts[b].h && ts[a].w == ts[b].w &&
+            ts[a].frac == ts[b].frac)
           pairs.push_back({int(a), int(b)});
     const int pick = r.in(1, 100);
     T out{"t" + std::to_string(i), src.c, src.h, src.w, src.frac};
@@ -107,7 +108,8 @@ RandomCase random_case(uint32_t seed) {
       out.c = same ? src.c : r.in(1, 16);
       out.h = (src.h + 2 * pad - k) / s + 1;
       out.w = (src.w + 2 * pad - k) / s + 1;
-      out.frac = r.in(8, 12);
+      // Shape-keeping convs often keep the Q format too, so that adds find partners.
+      out.frac = same && r.chance(50) ? src.frac : r.in(8, 12);
       const int wf = std::clamp(out.frac - src.frac + r.in(0, 14), 0, 15);
       std::string epi;
       if (r.chance(40)) epi += "relu";
