@@ -55,7 +55,7 @@ static void copy_row(int16_t* d, const int16_t* s, uint32_t n) {
     __asm__ volatile(
         ".balign 4\n.option push\n.option norvc\n"
         ".insn i 0x7b, 4, x0, %[n], 8\n" /* 4 instructions */
-        ".insn i 0x0b, 1, t0, %[s], 2\n"  /* p.lh t0, 2(s!) */
+        ".insn i 0x0b, 1, t0, %[s], 2\n" /* p.lh t0, 2(s!) */
         ".insn i 0x0b, 1, t1, %[s], 2\n"
         ".insn s 0x2b, 1, t0, 2(%[d])\n" /* p.sh t0, 2(d!) */
         ".insn s 0x2b, 1, t1, 2(%[d])\n"
@@ -110,7 +110,10 @@ typedef struct {
   const int16_t* w;
   int32_t mask, rnd, bound; /* 2^N - 1, 2^(N-1), 2^(15+N) - 1 */
 #ifdef __riscv
-  const struct chw2_kernel* kern[9]; /* by run length 1..8; looked up once per call */
+  /* Kernels by run length 1..8, copied out of the table once per call: the table is in L2,
+   * where every load costs a cluster core about 16 cycles. */
+  const struct chw2_kernel* kern[9];
+  struct chw2_kernel kcopy[9];
 #endif
 } ctx_t;
 
@@ -155,13 +158,13 @@ static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, i
 #ifdef __riscv
     uint32_t run = ow - ox < p_hi - p ? ow - ox : p_hi - p;
     if (run > 8) run = 8;
-    const chw2_kernel_t* kf =
-        (a->stride == 2 || (ox & 1u) == 0) ? c->kern[run] : NULL;
+    const chw2_kernel_t* kf = (a->stride == 2 || (ox & 1u) == 0) ? c->kern[run] : NULL;
     if (kf) {
       int32_t t[8];
       for (uint32_t j = 0; j < run; ++j)
         t[j] = bk_wshl(a->first ? b : dst[p - p_lo + j], (int)n) | c->rnd;
       const geom_t* g = c->g;
+      kf = &c->kcopy[run];
       const int32_t last = 4 * ((int32_t)kf->words - 1);
       chw2_k_t kc = {a->cin,
                      (int32_t)g->wpe * 2 - last,
@@ -213,7 +216,10 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
              .rnd = a->shift ? (int32_t)1 << (a->shift - 1) : 0,
              .bound = (int32_t)((1u << (15u + a->shift)) - 1u)};
 #ifdef __riscv
-  for (uint32_t p = 0; p <= 8; ++p) c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
+  for (uint32_t p = 0; p <= 8; ++p) {
+    c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
+    if (c.kern[p]) c.kcopy[p] = *c.kern[p];
+  }
 #endif
   const uint32_t hw = (uint32_t)a->out_h * a->out_w;
   if (!a->pool_k) {

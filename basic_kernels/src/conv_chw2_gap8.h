@@ -40,14 +40,16 @@ static void chw2_k3s1p1(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v0], %[v0], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
 }
 
 /* k=3 stride=1, 2 pixel(s): 36 instructions per input channel, 0 load-use stall(s), 18 MAC. */
 static void chw2_k3s1p2(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 72\n" /* lp.setup L0, cnt */
@@ -89,14 +91,18 @@ static void chw2_k3s1p2(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v1], %[v1], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1;
+  t[0] = v0;
+  t[1] = v1;
 }
 
 /* k=3 stride=1, 3 pixel(s): 48 instructions per input channel, 0 load-use stall(s), 27 MAC. */
 static void chw2_k3s1p3(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 96\n" /* lp.setup L0, cnt */
@@ -150,14 +156,20 @@ static void chw2_k3s1p3(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v2], %[v2], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
 }
 
 /* k=3 stride=1, 4 pixel(s): 57 instructions per input channel, 0 load-use stall(s), 36 MAC. */
 static void chw2_k3s1p4(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 114\n" /* lp.setup L0, cnt */
@@ -220,14 +232,22 @@ static void chw2_k3s1p4(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v3], %[v3], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
 }
 
 /* k=3 stride=1, 5 pixel(s): 69 instructions per input channel, 0 load-use stall(s), 45 MAC. */
 static void chw2_k3s1p5(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 138\n" /* lp.setup L0, cnt */
@@ -301,15 +321,26 @@ static void chw2_k3s1p5(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v4], %[v4], %[nmask]\n"
       "or %[v4], %[v4], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x),
+        [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
 }
 
 /* k=3 stride=1, 6 pixel(s): 78 instructions per input channel, 0 load-use stall(s), 54 MAC. */
 static void chw2_k3s1p6(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 156\n" /* lp.setup L0, cnt */
@@ -392,15 +423,28 @@ static void chw2_k3s1p6(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v5], %[v5], %[nmask]\n"
       "or %[v5], %[v5], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
 }
 
 /* k=3 stride=1, 7 pixel(s): 90 instructions per input channel, 0 load-use stall(s), 63 MAC. */
 static void chw2_k3s1p7(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5]; int32_t v6 = t[6];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 180\n" /* lp.setup L0, cnt */
@@ -495,15 +539,30 @@ static void chw2_k3s1p7(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v6], %[v6], %[nmask]\n"
       "or %[v6], %[v6], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5; t[6] = v6;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
 }
 
 /* k=3 stride=1, 8 pixel(s): 99 instructions per input channel, 0 load-use stall(s), 72 MAC. */
 static void chw2_k3s1p8(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5]; int32_t v6 = t[6]; int32_t v7 = t[7];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
+  int32_t v7 = t[7];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 198\n" /* lp.setup L0, cnt */
@@ -607,10 +666,19 @@ static void chw2_k3s1p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v7], %[v7], %[nmask]\n"
       "or %[v7], %[v7], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5; t[6] = v6; t[7] = v7;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
+  t[7] = v7;
 }
 
 /* k=3 stride=2, 1 pixel(s): 21 instructions per input channel, 0 load-use stall(s), 9 MAC. */
@@ -642,14 +710,16 @@ static void chw2_k3s2p1(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v0], %[v0], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
 }
 
 /* k=3 stride=2, 2 pixel(s): 33 instructions per input channel, 0 load-use stall(s), 18 MAC. */
 static void chw2_k3s2p2(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 66\n" /* lp.setup L0, cnt */
@@ -688,14 +758,18 @@ static void chw2_k3s2p2(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v1], %[v1], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1;
+  t[0] = v0;
+  t[1] = v1;
 }
 
 /* k=3 stride=2, 3 pixel(s): 45 instructions per input channel, 0 load-use stall(s), 27 MAC. */
 static void chw2_k3s2p3(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 90\n" /* lp.setup L0, cnt */
@@ -746,14 +820,20 @@ static void chw2_k3s2p3(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v2], %[v2], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
 }
 
 /* k=3 stride=2, 4 pixel(s): 57 instructions per input channel, 0 load-use stall(s), 36 MAC. */
 static void chw2_k3s2p4(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 114\n" /* lp.setup L0, cnt */
@@ -816,14 +896,22 @@ static void chw2_k3s2p4(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v3], %[v3], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
 }
 
 /* k=3 stride=2, 5 pixel(s): 69 instructions per input channel, 0 load-use stall(s), 45 MAC. */
 static void chw2_k3s2p5(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 138\n" /* lp.setup L0, cnt */
@@ -897,15 +985,26 @@ static void chw2_k3s2p5(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v4], %[v4], %[nmask]\n"
       "or %[v4], %[v4], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x),
+        [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
 }
 
 /* k=3 stride=2, 6 pixel(s): 81 instructions per input channel, 0 load-use stall(s), 54 MAC. */
 static void chw2_k3s2p6(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 162\n" /* lp.setup L0, cnt */
@@ -991,15 +1090,28 @@ static void chw2_k3s2p6(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v5], %[v5], %[nmask]\n"
       "or %[v5], %[v5], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
 }
 
 /* k=3 stride=2, 7 pixel(s): 93 instructions per input channel, 0 load-use stall(s), 63 MAC. */
 static void chw2_k3s2p7(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5]; int32_t v6 = t[6];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 186\n" /* lp.setup L0, cnt */
@@ -1097,15 +1209,30 @@ static void chw2_k3s2p7(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v6], %[v6], %[nmask]\n"
       "or %[v6], %[v6], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5; t[6] = v6;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
 }
 
 /* k=3 stride=2, 8 pixel(s): 105 instructions per input channel, 0 load-use stall(s), 72 MAC. */
 static void chw2_k3s2p8(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5]; int32_t v6 = t[6]; int32_t v7 = t[7];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
+  int32_t v7 = t[7];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 210\n" /* lp.setup L0, cnt */
@@ -1215,10 +1342,19 @@ static void chw2_k3s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v7], %[v7], %[nmask]\n"
       "or %[v7], %[v7], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5; t[6] = v6; t[7] = v7;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
+  t[7] = v7;
 }
 
 /* k=5 stride=2, 1 pixel(s): 48 instructions per input channel, 0 load-use stall(s), 25 MAC. */
@@ -1277,14 +1413,16 @@ static void chw2_k5s2p1(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v0], %[v0], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
 }
 
 /* k=5 stride=2, 2 pixel(s): 71 instructions per input channel, 0 load-use stall(s), 50 MAC. */
 static void chw2_k5s2p2(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 142\n" /* lp.setup L0, cnt */
@@ -1361,14 +1499,18 @@ static void chw2_k5s2p2(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v1], %[v1], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1;
+  t[0] = v0;
+  t[1] = v1;
 }
 
 /* k=5 stride=2, 3 pixel(s): 94 instructions per input channel, 0 load-use stall(s), 75 MAC. */
 static void chw2_k5s2p3(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 188\n" /* lp.setup L0, cnt */
@@ -1468,14 +1610,20 @@ static void chw2_k5s2p3(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v2], %[v2], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
 }
 
 /* k=5 stride=2, 4 pixel(s): 117 instructions per input channel, 0 load-use stall(s), 100 MAC. */
 static void chw2_k5s2p4(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 234\n" /* lp.setup L0, cnt */
@@ -1598,14 +1746,22 @@ static void chw2_k5s2p4(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "or %[v3], %[v3], %[rnd]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
 }
 
 /* k=5 stride=2, 5 pixel(s): 140 instructions per input channel, 0 load-use stall(s), 125 MAC. */
 static void chw2_k5s2p5(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 280\n" /* lp.setup L0, cnt */
@@ -1750,15 +1906,26 @@ static void chw2_k5s2p5(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v4], %[v4], %[nmask]\n"
       "or %[v4], %[v4], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x),
+        [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
 }
 
 /* k=5 stride=2, 6 pixel(s): 163 instructions per input channel, 0 load-use stall(s), 150 MAC. */
 static void chw2_k5s2p6(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 326\n" /* lp.setup L0, cnt */
@@ -1926,15 +2093,28 @@ static void chw2_k5s2p6(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v5], %[v5], %[nmask]\n"
       "or %[v5], %[v5], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
 }
 
 /* k=5 stride=2, 7 pixel(s): 186 instructions per input channel, 0 load-use stall(s), 175 MAC. */
 static void chw2_k5s2p7(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5]; int32_t v6 = t[6];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 372\n" /* lp.setup L0, cnt */
@@ -2125,15 +2305,30 @@ static void chw2_k5s2p7(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v6], %[v6], %[nmask]\n"
       "or %[v6], %[v6], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5; t[6] = v6;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
 }
 
 /* k=5 stride=2, 8 pixel(s): 209 instructions per input channel, 0 load-use stall(s), 200 MAC. */
 static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0]; int32_t v1 = t[1]; int32_t v2 = t[2]; int32_t v3 = t[3]; int32_t v4 = t[4]; int32_t v5 = t[5]; int32_t v6 = t[6]; int32_t v7 = t[7];
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
+  int32_t v7 = t[7];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
       ".insn i 0x7b, 4, x0, %[cnt], 418\n" /* lp.setup L0, cnt */
@@ -2347,43 +2542,36 @@ static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
       "and %[v7], %[v7], %[nmask]\n"
       "or %[v7], %[v7], %[rnd]\n"
       ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5), [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0; t[1] = v1; t[2] = v2; t[3] = v3; t[4] = v4; t[5] = v5; t[6] = v6; t[7] = v7;
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
+  t[7] = v7;
 }
 
 typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);
 typedef struct chw2_kernel {
   uint8_t k, stride, pixels, words; /* words: input words read per window row */
-  uint8_t wfirst; /* first weight word of a row that the kernel reads */
+  uint8_t wfirst;                   /* first weight word of a row that the kernel reads */
   chw2_fn_t fn;
 } chw2_kernel_t;
 static const chw2_kernel_t chw2_kernels[] = {
-    {3, 1, 1, 2, 0, chw2_k3s1p1},
-    {3, 1, 2, 2, 0, chw2_k3s1p2},
-    {3, 1, 3, 3, 0, chw2_k3s1p3},
-    {3, 1, 4, 3, 0, chw2_k3s1p4},
-    {3, 1, 5, 4, 0, chw2_k3s1p5},
-    {3, 1, 6, 4, 0, chw2_k3s1p6},
-    {3, 1, 7, 5, 0, chw2_k3s1p7},
-    {3, 1, 8, 5, 0, chw2_k3s1p8},
-    {3, 2, 1, 2, 0, chw2_k3s2p1},
-    {3, 2, 2, 3, 0, chw2_k3s2p2},
-    {3, 2, 3, 4, 0, chw2_k3s2p3},
-    {3, 2, 4, 5, 0, chw2_k3s2p4},
-    {3, 2, 5, 6, 0, chw2_k3s2p5},
-    {3, 2, 6, 7, 0, chw2_k3s2p6},
-    {3, 2, 7, 8, 0, chw2_k3s2p7},
-    {3, 2, 8, 9, 0, chw2_k3s2p8},
-    {5, 2, 1, 3, 0, chw2_k5s2p1},
-    {5, 2, 2, 4, 0, chw2_k5s2p2},
-    {5, 2, 3, 5, 0, chw2_k5s2p3},
-    {5, 2, 4, 6, 0, chw2_k5s2p4},
-    {5, 2, 5, 7, 0, chw2_k5s2p5},
-    {5, 2, 6, 8, 0, chw2_k5s2p6},
-    {5, 2, 7, 9, 0, chw2_k5s2p7},
-    {5, 2, 8, 10, 0, chw2_k5s2p8},
+    {3, 1, 1, 2, 0, chw2_k3s1p1}, {3, 1, 2, 2, 0, chw2_k3s1p2}, {3, 1, 3, 3, 0, chw2_k3s1p3},
+    {3, 1, 4, 3, 0, chw2_k3s1p4}, {3, 1, 5, 4, 0, chw2_k3s1p5}, {3, 1, 6, 4, 0, chw2_k3s1p6},
+    {3, 1, 7, 5, 0, chw2_k3s1p7}, {3, 1, 8, 5, 0, chw2_k3s1p8}, {3, 2, 1, 2, 0, chw2_k3s2p1},
+    {3, 2, 2, 3, 0, chw2_k3s2p2}, {3, 2, 3, 4, 0, chw2_k3s2p3}, {3, 2, 4, 5, 0, chw2_k3s2p4},
+    {3, 2, 5, 6, 0, chw2_k3s2p5}, {3, 2, 6, 7, 0, chw2_k3s2p6}, {3, 2, 7, 8, 0, chw2_k3s2p7},
+    {3, 2, 8, 9, 0, chw2_k3s2p8}, {5, 2, 1, 3, 0, chw2_k5s2p1}, {5, 2, 2, 4, 0, chw2_k5s2p2},
+    {5, 2, 3, 5, 0, chw2_k5s2p3}, {5, 2, 4, 6, 0, chw2_k5s2p4}, {5, 2, 5, 7, 0, chw2_k5s2p5},
+    {5, 2, 6, 8, 0, chw2_k5s2p6}, {5, 2, 7, 9, 0, chw2_k5s2p7}, {5, 2, 8, 10, 0, chw2_k5s2p8},
 };
 
 #endif /* BK_CONV_CHW2_GAP8_H */

@@ -449,14 +449,25 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
     int32_t s[16]; /* s[4 * channel + pixel] */
     uint32_t np;
     if (ox + 4 <= ow && p + 4 <= p_hi) {
-      np = 4;
-      for (uint32_t j = 0; j < 4; ++j)
-        for (uint32_t q = 0; q < 4; ++q) t.c[4 * j + q] = a->first ? b[j] : acc[i + j * ds + q];
+      /* The common step, with constant loops (unrolled) and no copies. */
+      if (a->first)
+        for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+      else
+        for (uint32_t j = 0; j < 16; ++j) t.c[j] = acc[i + (j / 4) * ds + j % 4];
       t.x = pix(c, oy, ox);
       k4x4(&t);
-      for (uint32_t q = 0; q < 16; ++q) s[q] = t.c[q];
+      if (a->last)
+        for (uint32_t j = 0; j < 16; ++j)
+          dst[i + (j / 4) * ds + j % 4] =
+              (int16_t)bk_max(BK_CLIP(bk_wadd(t.c[j], rnd) >> sh, 16), floor_v);
+      else
+        for (uint32_t j = 0; j < 16; ++j) acc[i + (j / 4) * ds + j % 4] = t.c[j];
       ox += 4;
-    } else if (p + 2 <= p_hi) {
+      if (ox == ow) ox = 0, ++oy;
+      p += 4;
+      continue;
+    }
+    if (p + 2 <= p_hi) {
       np = 2;
       const int16_t* x0 = pix(c, oy, ox);
       if (++ox == ow) ox = 0, ++oy;
@@ -575,19 +586,22 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
   int16_t* buf = x + g.x_elems + (a->w_packed ? 0u : g.w_elems) + (size_t)id * POOL_CO * pk * ow;
-  uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = ph;
-  if (a->scheme == BK_SCHEME_FEATURE)
-    split_co(a->cout, id, nc, &c_lo, &c_hi);
-  else
-    bk_split(ph, id, nc, &r_lo, &r_hi);
-  for (uint32_t co = c_lo; co < c_hi; co += POOL_CO) {
+  /* Work items: (block of POOL_CO channels, pooled row). Feature: each core takes its
+   * channels' items; spatial: the team splits all items, so that a tile with fewer pooled
+   * rows than cores still keeps every core busy. */
+  uint32_t c_lo = 0, c_hi = a->cout;
+  if (a->scheme == BK_SCHEME_FEATURE) split_co(a->cout, id, nc, &c_lo, &c_hi);
+  if (c_lo >= c_hi) return;
+  const uint32_t nblk = (c_hi - c_lo + POOL_CO - 1u) / POOL_CO;
+  uint32_t it_lo = 0, it_hi = nblk * ph;
+  if (a->scheme == BK_SCHEME_SPATIAL) bk_split(nblk * ph, id, nc, &it_lo, &it_hi);
+  for (uint32_t it = it_lo; it < it_hi; ++it) {
+    const uint32_t co = c_lo + (it / ph) * POOL_CO, r = it % ph;
     const uint32_t ce = co + POOL_CO < c_hi ? co + POOL_CO : c_hi;
-    for (uint32_t r = r_lo; r < r_hi; ++r) {
-      compute(&c, co, ce, r * ps * ow, (r * ps + pk) * ow, buf, dummy_acc, pk * ow);
-      for (uint32_t j = co; j < ce; ++j)
-        bk__pool_rows(buf + (size_t)(j - co) * pk * ow, ow, pk, ps, pw,
-                      a->out + ((size_t)j * ph + r) * pw);
-    }
+    compute(&c, co, ce, r * ps * ow, (r * ps + pk) * ow, buf, dummy_acc, pk * ow);
+    for (uint32_t j = co; j < ce; ++j)
+      bk__pool_rows(buf + (size_t)(j - co) * pk * ow, ow, pk, ps, pw,
+                    a->out + ((size_t)j * ph + r) * pw);
   }
 }
 

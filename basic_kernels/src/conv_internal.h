@@ -2,6 +2,7 @@
 #ifndef BK_CONV_INTERNAL_H
 #define BK_CONV_INTERNAL_H
 
+#include "bk/xpulp.h"
 #include "bk_internal.h"
 
 /* How a convolution call is computed; a pure function of the arguments, the same on the
@@ -37,6 +38,14 @@ static inline int16_t bk__conv_fin(const bk_conv_args_t* a, int32_t v) {
 /* Max over a pool_k x pool_k window of rows (pool_k rows of w values, row stride w). */
 static inline void bk__pool_rows(const int16_t* rows, uint32_t w, uint32_t pk, uint32_t ps,
                                  uint32_t pw, int16_t* dst) {
+  if (pk == 2 && ps == 2 && (w & 1u) == 0 && ((uintptr_t)rows & 3u) == 0) {
+    /* 2x2/2 on word-aligned rows: one pv.max.h of the two rows' words, then its halves. */
+    for (uint32_t px = 0; px < pw; ++px) {
+      const bk_v2_t m = bk_max2(bk_ld2(rows + 2 * px), bk_ld2(rows + w + 2 * px));
+      dst[px] = (int16_t)bk_max((int16_t)(m & 0xFFFFu), (int32_t)m >> 16);
+    }
+    return;
+  }
   for (uint32_t px = 0; px < pw; ++px) {
     int16_t m = INT16_MIN;
     for (uint32_t j = 0; j < pk; ++j)

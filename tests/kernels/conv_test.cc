@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <string>
 
 #include "bk/bk.h"
 #include "harness.h"
@@ -39,8 +41,24 @@ struct Case {
   bool packed;   // weights packed by bk_conv_pack_weights()
 };
 
+// What the random cases covered, printed by each test so that the counts can be checked.
+struct Coverage {
+  int cases = 0, int32 = 0, feature = 0, pooled = 0, split = 0, one_pixel = 0, padded = 0;
+  int packed = 0, by_cores[9] = {0};
+  void print(const char* what) const {
+    std::printf(
+        "[ cases    ] %s: %d random cases vs the reference (int32 %d, per_input_channel %d;"
+        " feature %d, spatial %d; fused pool %d; K_in split %d; 1-pixel tiles %d; border"
+        " padding %d; packed weights %d; cores 1..8:",
+        what, cases, int32, cases - int32, feature, cases - feature, pooled, split, one_pixel,
+        padded, packed);
+    for (int n = 1; n <= 8; ++n) std::printf(" %d", by_cores[n]);
+    std::printf(")\n");
+  }
+};
+
 // Runs one random case; returns false (after recording failures) on a mismatch.
-void run_case(std::mt19937& rng, const Case& c) {
+void run_case(std::mt19937& rng, const Case& c, Coverage* cov = nullptr) {
   SCOPED_TRACE(testing::Message() << "cin " << c.cin << " cout " << c.cout << " map " << c.h << "x"
                                   << c.w << " k " << c.k << " s " << c.s << " pad " << c.pad
                                   << " shift " << c.shift << " mode " << at::to_string(c.mode)
@@ -89,6 +107,17 @@ void run_case(std::mt19937& rng, const Case& c) {
 
   const int oh = cr.hi - cr.lo, ow = cq.hi - cq.lo;
   const int fh = r1 - r0, fw = q1 - q0;
+  if (cov) {
+    ++cov->cases;
+    cov->int32 += c.mode == at::Mode::kInt32;
+    cov->feature += c.scheme == BK_SCHEME_FEATURE;
+    cov->pooled += c.pk > 0;
+    cov->split += cuts.size() > 2;
+    cov->one_pixel += fh == 1 && fw == 1;
+    cov->padded += pt + pb + pl + pr > 0;
+    cov->packed += c.packed;
+    ++cov->by_cores[c.cores];
+  }
   std::vector<int16_t> out(size_t(tco) * fh * fw, int16_t(0x5a5a));
   std::vector<int32_t> acc(size_t(tco) * oh * ow, 0x5a5a5a5a);
   for (size_t ck = 0; ck + 1 < cuts.size(); ++ck) {
@@ -193,10 +222,20 @@ class ConvRandom : public testing::TestWithParam<int> {};
 
 TEST_P(ConvRandom, MatchesReference) {
   std::mt19937 rng(1234u + unsigned(GetParam()));
+  Coverage cov;
   for (int i = 0; i < 240; ++i) {
-    run_case(rng, random_case(rng, i, GetParam()));
+    run_case(rng, random_case(rng, i, GetParam()), &cov);
     if (HasFailure()) return;
   }
+  const std::string what = GetParam() ? "conv k=" + std::to_string(GetParam()) : "conv k=1..7";
+  cov.print(what.c_str());
+  EXPECT_GE(cov.cases, 200);
+  EXPECT_GT(cov.one_pixel, 0);
+  EXPECT_GT(cov.split, 0);
+  if (GetParam() != 1) {  // a 1x1 conv has no padding
+    EXPECT_GT(cov.padded, 0);
+  }
+  for (int n = 1; n <= 8; ++n) EXPECT_GT(cov.by_cores[n], 0) << n << " cores";
 }
 
 // 0 = any kernel size 1..7; the sizes with specialised paths get their own runs.
@@ -215,11 +254,12 @@ TEST(Conv, DroNetShapes) {
   for (const L& l : ls)
     for (int cores : {8, 3})
       for (int mode = 0; mode < 2; ++mode) {
-        Case c{l.cin, l.cout,  l.h,
-               l.h,   l.k,     l.s,
-               l.pad, l.shift, mode ? at::Mode::kInt32 : at::Mode::kPerInputChannel,
-               true,  l.pk,    l.pk,
-               cores, i % 2,   cores, i % 4 < 2};
+        Case c{l.cin,    l.cout,  l.h,
+               l.h,      l.k,     l.s,
+               l.pad,    l.shift, mode ? at::Mode::kInt32 : at::Mode::kPerInputChannel,
+               true,     l.pk,    l.pk,
+               cores,    i % 2,   cores,
+               i % 4 < 2};
         run_case(rng, c);
         ++i;
       }

@@ -2,6 +2,7 @@
 // any core count, in place and out of place.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 
 #include "bk/bk.h"
@@ -24,7 +25,8 @@ size_t random_len(std::mt19937& rng) {
 
 TEST(Relu, MatchesReference) {
   std::mt19937 rng(5);
-  for (int i = 0; i < 250 && !HasFailure(); ++i) {
+  int ran = 0;
+  for (int i = 0; i < 250 && !HasFailure(); ++i, ++ran) {
     const size_t n = random_len(rng);
     auto in = bktest::random_vec(rng, n, 32767);
     auto ref = at::ref::relu(in);
@@ -39,11 +41,14 @@ TEST(Relu, MatchesReference) {
     bktest::run_team(1 + i % 8, bk_relu_q16, &a);
     ASSERT_EQ(inplace ? in : out, ref) << "n " << n << " cores " << 1 + i % 8;
   }
+  std::printf("[ cases    ] relu: %d random cases vs the reference (cores 1..8)\n", ran);
+  EXPECT_GE(ran, 200);
 }
 
 TEST(Add, MatchesReference) {
   std::mt19937 rng(6);
-  for (int i = 0; i < 250 && !HasFailure(); ++i) {
+  int ran = 0;
+  for (int i = 0; i < 250 && !HasFailure(); ++i, ++ran) {
     const size_t n = random_len(rng);
     auto x = bktest::random_vec(rng, n, 32767);
     auto y = bktest::random_vec(rng, n, rnd(rng, 0, 1) ? 32767 : 100);
@@ -62,11 +67,14 @@ TEST(Add, MatchesReference) {
     bktest::run_team(1 + i % 8, bk_add_q16, &a);
     ASSERT_EQ(inplace ? y : out, ref) << "n " << n << " relu " << relu;
   }
+  std::printf("[ cases    ] add (+relu): %d random cases vs the reference (cores 1..8)\n", ran);
+  EXPECT_GE(ran, 200);
 }
 
 TEST(SetBias, FillsChannels) {
   std::mt19937 rng(8);
-  for (int i = 0; i < 250 && !HasFailure(); ++i) {
+  int ran = 0;
+  for (int i = 0; i < 250 && !HasFailure(); ++i, ++ran) {
     const int c = rnd(rng, 1, 12);
     const uint32_t hw = uint32_t(rnd(rng, 0, 3) ? rnd(rng, 1, 9) : rnd(rng, 10, 700));
     auto bias = bktest::random_vec(rng, size_t(c), 32767);
@@ -78,6 +86,8 @@ TEST(SetBias, FillsChannels) {
     bktest::run_team(1 + i % 8, bk_setbias_q16, &a);
     ASSERT_EQ(out, ref) << "c " << c << " hw " << hw << " cores " << 1 + i % 8;
   }
+  std::printf("[ cases    ] set-bias: %d random cases vs the reference (cores 1..8)\n", ran);
+  EXPECT_GE(ran, 200);
 }
 
 TEST(Eltwise, CheckRejectsBadArguments) {

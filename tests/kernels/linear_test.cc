@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "bk/bk.h"
@@ -14,7 +15,8 @@ using bktest::rnd;
 
 TEST(Linear, MatchesReference) {
   std::mt19937 rng(11);
-  for (int i = 0; i < 300 && !HasFailure(); ++i) {
+  int ran = 0;
+  for (int i = 0; i < 300 && !HasFailure(); ++i, ++ran) {
     const int nin = rnd(rng, 0, 3) ? rnd(rng, 1, 60) : rnd(rng, 60, 7000);
     const int nout = rnd(rng, 1, 12);
     const int shift = rnd(rng, 0, 5) ? rnd(rng, 0, 16) : rnd(rng, 0, 31);
@@ -59,6 +61,8 @@ TEST(Linear, MatchesReference) {
     }
     ASSERT_EQ(out, ref);
   }
+  std::printf("[ cases    ] linear: %d random cases vs the reference (cores 1..8)\n", ran);
+  EXPECT_GE(ran, 200);
 }
 
 TEST(Linear, CheckRejectsBadArguments) {

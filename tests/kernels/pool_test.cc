@@ -2,6 +2,7 @@
 // input rows, no padding), any core count, both schemes, with and without ReLU.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 
 #include "bk/bk.h"
@@ -13,7 +14,8 @@ using bktest::rnd;
 
 TEST(MaxPool, MatchesReference) {
   std::mt19937 rng(99);
-  for (int i = 0; i < 300 && !HasFailure(); ++i) {
+  int ran = 0;
+  for (int i = 0; i < 300 && !HasFailure(); ++i, ++ran) {
     const int k = rnd(rng, 0, 2) ? rnd(rng, 2, 3) : rnd(rng, 1, 5);
     const int s = rnd(rng, 0, 2) ? 2 : rnd(rng, 1, 4);
     const at::Shape is{rnd(rng, 1, 9), rnd(rng, k, k + 13), rnd(rng, k, k + 13)};
@@ -57,6 +59,8 @@ TEST(MaxPool, MatchesReference) {
                     ref[(size_t(c0 + c) * os.h + r0 + y) * os.w + x])
               << "c " << c << " y " << y << " x " << x;
   }
+  std::printf("[ cases    ] max-pool: %d random cases vs the reference (cores 1..8)\n", ran);
+  EXPECT_GE(ran, 200);
 }
 
 TEST(MaxPool, CheckRejectsBadArguments) {
