@@ -4,5 +4,6 @@
 file(GLOB at_app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(SORT at_app_sources)
 add_library(at_app ${at_app_sources})
-target_link_libraries(at_app PUBLIC at_ir at_ref)
+find_package(Threads REQUIRED)
+target_link_libraries(at_app PUBLIC at_ir at_ref at_flow Threads::Threads)
 at_warnings(at_app)

@@ -2,7 +2,9 @@
 
 #include <chrono>
 
+#include "app/camera_app.h"
 #include "ref/executor.h"
+#include "ref/input.h"
 
 namespace at::app {
 namespace {
@@ -83,8 +85,54 @@ bool make_engine(Target t, const Graph& g, const ref::WeightSet& w, const std::s
     return true;
   }
   *err = std::string("autotiler: error: target '") + to_string(t) +
-         "' is not available in this build (the generated-code flow is missing)\n";
+         "' runs whole frame lists (run_frames), not single frames\n";
   return false;
+}
+
+bool run_frames(Target t, const Graph& g, const ref::WeightSet& w, const OutputMap& m,
+                const std::vector<std::string>& paths, const FramesOptions& opt, FramesRun* out,
+                std::string* err) {
+  *out = FramesRun{};
+  if (t == Target::kRef) {
+    RefEngine e(g, w, m);
+    for (size_t i = 0; i < paths.size(); ++i) {
+      std::vector<int16_t> x;
+      Inference r;
+      if (!ref::load_input(g, paths[i], &x, err) || !e.infer(x, &r, err)) return false;
+      out->frames.push_back(r);
+      if (opt.on_progress) opt.on_progress(int64_t(i + 1));
+    }
+    return true;
+  }
+  CameraAppOptions o;
+  o.target = t == Target::kEmu ? at::Target::kEmu : at::Target::kHost;
+  o.compile.source_name = source_name_for(g.file);
+  o.weights_dir = opt.weights_dir;
+  o.frames = paths;
+  o.camera_fps = opt.camera_fps;
+  o.spi_mhz = opt.spi_mhz;
+  o.mhz = opt.mhz;
+  o.on_progress = opt.on_progress;
+  CameraAppResult r;
+  if (!run_camera_app(g, o, &r, err)) {
+    if (!err->empty() && err->back() != '\n') *err += "\n";
+    return false;
+  }
+  out->timed = r.timed;
+  out->fc_hz = r.fc_hz;
+  out->build_ms = r.build_ms;
+  out->run_ms = r.run_ms;
+  for (const CameraFrameResult& f : r.frames) {
+    Inference i;
+    i.out = f.out;
+    // The emulator's FC timer counts FC cycles; the host's counts nanoseconds.
+    i.seconds = double(f.infer_cycles) / (r.timed ? r.fc_hz : 1e9);
+    out->frames.push_back(i);
+    out->capture_queued.push_back(f.capture_queued);
+    out->capture_done.push_back(f.capture_done);
+    out->result.push_back(f.result_cycle);
+  }
+  return true;
 }
 
 }  // namespace at::app

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,9 +49,30 @@ enum class Target { kRef, kHost, kEmu };
 bool parse_target(const std::string& s, Target* t);
 const char* to_string(Target t);
 
-// The engine of a target. g, w must outlive it; weights_dir is where the generated code's
-// build reads the weight files. host and emu build the generated code once, here.
+// The engine of a target, frame by frame. Only ref: host and emu run the camera
+// application over all frames at once (run_frames).
 bool make_engine(Target t, const Graph& g, const ref::WeightSet& w, const std::string& weights_dir,
                  const OutputMap& m, std::unique_ptr<Engine>* e, std::string* err);
+
+// What a target gives for a list of frames: per frame the outputs and seconds of compute
+// (ref: wall clock; host: the program's timer; emu: emulated FC cycles / clock).
+struct FramesRun {
+  std::vector<Inference> frames;
+  bool timed = false;  // emu: device stamps of every capture and SPI send
+  double fc_hz = 0;
+  // emu, FC cycles per frame: capture queued, in L2, result sent over SPI.
+  std::vector<uint64_t> capture_queued, capture_done, result;
+  double build_ms = 0, run_ms = 0;
+};
+struct FramesOptions {
+  std::string weights_dir;
+  double camera_fps = 60, spi_mhz = 10, mhz = 50;  // the emulator's devices and clock
+  std::function<void(int64_t)> on_progress;        // frames done so far
+};
+// ref: the reference executor per frame (input as ref::load_input crops it); host, emu: the
+// generated camera application (app/camera_app.h) over the frames in this order.
+bool run_frames(Target t, const Graph& g, const ref::WeightSet& w, const OutputMap& m,
+                const std::vector<std::string>& paths, const FramesOptions& opt, FramesRun* out,
+                std::string* err);
 
 }  // namespace at::app

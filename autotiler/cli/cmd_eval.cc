@@ -1,6 +1,7 @@
 // autotiler eval GRAPH --weights DIR --dataset DIR: collision accuracy and F1 over a
 // labelled frame folder (HiMax layout), per-frame raw outputs on stdout and in a CSV.
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -17,16 +18,29 @@
 #include "ref/weights.h"
 
 namespace at::cli {
+namespace {
+
+bool parse_mhz(const std::string& s, double* v) {
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || !(x >= 1 && x <= 1000)) return false;
+  *v = x;
+  return true;
+}
+
+}  // namespace
 
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("eval",
          "Runs a DroNet-like graph (outputs 'steering' and 'collision') on every frame of a\n"
-         "labelled dataset and prints the raw outputs per frame, then the collision accuracy\n"
+         "labelled dataset (ref: the reference executor; host, emu: the generated camera\n"
+         "application, fed the frames by the camera, outputs read back from SPI) and prints the "
+         "raw outputs per frame, then the collision accuracy\n"
          "and F1 score (collision predicted when sigmoid(logit) > 0.5) per sequence and over\n"
          "all frames. The dataset is a folder in the HiMax layout: sub-folders each with\n"
          "frame_N.pgm files and a labels.txt of one 0/1 label per frame in frame order (or\n"
          "one such folder).");
-  std::string graph, weights, dataset, target_name = "ref", csv, mode;
+  std::string graph, weights, dataset, target_name = "ref", csv, mode, mhz_s;
   bool summary = false, no_progress = false;
   a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
@@ -34,6 +48,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   a.option("--target", "T", "ref (reference executor, default), host or emu (generated code)",
            &target_name);
   a.option("--csv", "FILE", "also write the per-frame results to FILE (CSV)", &csv);
+  a.option("--mhz", "F", "emu: FC and cluster clock in MHz (default 50, the paper's)", &mhz_s);
   a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
   a.flag("--summary", "print only the per-sequence and total metrics", &summary);
   a.flag("--no-progress", "no progress display on stderr", &no_progress);
@@ -72,26 +87,31 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     app::csv_row(csv_file, {"sequence", "frame", "label", "steering_raw", "collision_raw",
                             "steering", "collision_probability", "predicted"});
   }
-  std::unique_ptr<app::Engine> engine;
-  if (!app::make_engine(target, g, w, weights, om, &engine, &e)) {
+  std::vector<std::string> paths;
+  for (const app::Frame& f : frames) paths.push_back(f.path);
+  app::FramesOptions fo;
+  fo.weights_dir = weights;
+  if (!mhz_s.empty() && !parse_mhz(mhz_s, &fo.mhz)) {
+    err << "autotiler eval: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
+    return 2;
+  }
+  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "eval", int64_t(frames.size()));
+  fo.on_progress = [&](int64_t done) { progress.update(done); };
+  app::FramesRun run;
+  if (!app::run_frames(target, g, w, om, paths, fo, &run, &e)) {
+    progress.finish();
     err << e;
     return 1;
   }
+  progress.finish();
 
   std::map<std::string, size_t> seq_index;  // sequence -> position in seqs (first-seen order)
   std::vector<std::pair<std::string, app::Confusion>> seqs;
   app::Confusion all;
   Table t({"frame", "label", "steering", "collision", "probability", "predicted"});
-  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "eval", int64_t(frames.size()));
   for (size_t i = 0; i < frames.size(); ++i) {
     const app::Frame& f = frames[i];
-    std::vector<int16_t> x;
-    app::Inference r;
-    if (!ref::load_input(g, f.path, &x, &e) || !engine->infer(x, &r, &e)) {
-      progress.finish();
-      err << e;
-      return 1;
-    }
+    const app::Inference& r = run.frames[i];
     const double prob = app::collision_probability(r.out.collision, om.collision_frac);
     const bool pred = prob > 0.5;
     all.add(pred, f.label == 1);
@@ -110,9 +130,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
            std::to_string(f.label), std::to_string(r.out.steering), std::to_string(r.out.collision),
            fixed(std::ldexp(double(r.out.steering), -om.steering_frac), 6), fixed(prob, 6),
            pred ? "1" : "0"});
-    progress.update(int64_t(i + 1));
   }
-  progress.finish();
   if (csv_file.is_open() && !csv_file.flush()) {
     err << csv << ": error: cannot write the CSV file\n";
     return 1;

@@ -33,6 +33,14 @@ bool parse_real(const std::string& s, double lo, double hi, double* v) {
   return true;
 }
 
+// Results per second from the SPI stamps of the emulator run.
+double measured(const app::FramesRun& r) {
+  const size_t n = r.result.size();
+  if (n == 0 || r.fc_hz <= 0) return 0;
+  if (n == 1) return r.result[0] ? r.fc_hz / double(r.result[0]) : 0;
+  return double(n - 1) * r.fc_hz / double(r.result[n - 1] - r.result[0]);
+}
+
 }  // namespace
 
 int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -45,7 +53,7 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
          "camera captures frame k+1 while frame k is inferred, so the rate is\n"
          "min(camera fps, 1 / (inference + SPI send)) (docs/app.md).");
   std::string graph, weights, frames_dir, target_name = "ref", mode, csv;
-  std::string fps_s = "60", compute_s, spi_s = "10", vmax_s = "1";
+  std::string fps_s = "60", compute_s, spi_s = "10", vmax_s = "1", mhz_s = "50";
   bool no_progress = false;
   a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
@@ -59,6 +67,7 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
            "(wall clock for ref/host, emulated for emu)",
            &compute_s);
   a.option("--spi-mhz", "M", "SPI clock to the drone's MCU, MHz (default 10)", &spi_s);
+  a.option("--mhz", "F", "emu: FC and cluster clock in MHz (default 50, the paper's)", &mhz_s);
   a.option("--v-max", "V", "forward velocity with no obstacle, m/s (default 1)", &vmax_s);
   a.option("--csv", "FILE", "also write the per-frame results to FILE (CSV)", &csv);
   a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
@@ -68,7 +77,7 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
       "  autotiler stream graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
       "      --frames ../shared/himax-dev/test_2 --camera-fps 30 --compute-ms 166.7\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
-  double fps = 0, compute = -1, spi_mhz = 0, vmax = 0;
+  double fps = 0, compute = -1, spi_mhz = 0, vmax = 0, mhz = 0;
   if (frames_dir.empty()) {
     err << "autotiler stream: --frames DIR is required\n" << a.usage();
     return 2;
@@ -85,6 +94,10 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
   if (!parse_real(spi_s, 1e-3, 1e4, &spi_mhz)) {
     err << "autotiler stream: --spi-mhz: expected a number in [0.001, 1e4], not '" << spi_s
         << "'\n";
+    return 2;
+  }
+  if (!parse_real(mhz_s, 1, 1000, &mhz)) {
+    err << "autotiler stream: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
     return 2;
   }
   if (!parse_real(vmax_s, 0, 1e3, &vmax)) {
@@ -114,15 +127,30 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
       err << csv << ": error: cannot write the CSV file\n";
       return 1;
     }
-    app::csv_row(csv_file,
-                 {"frame", "steering_raw", "collision_raw", "collision_probability", "p_filtered",
-                  "s_filtered", "velocity_m_s", "yaw_rad", "stop", "infer_start_ms", "result_ms"});
+    app::csv_row(csv_file, {"frame", "steering_raw", "collision_raw", "collision_probability",
+                            "p_filtered", "s_filtered", "velocity_m_s", "yaw_rad", "stop",
+                            "infer_start_ms", "result_ms", "emu_in_l2_ms", "emu_sent_ms"});
   }
-  std::unique_ptr<app::Engine> engine;
-  if (!app::make_engine(target, g, w, weights, om, &engine, &e)) {
+  if (target == app::Target::kEmu && fps > 60) {
+    err << "autotiler stream: --camera-fps: the HiMax camera of gap8-emu runs at up to 60 fps\n";
+    return 2;
+  }
+  std::vector<std::string> paths;
+  for (const app::Frame& f : frames) paths.push_back(f.path);
+  app::FramesOptions fo;
+  fo.weights_dir = weights;
+  fo.camera_fps = fps;
+  fo.spi_mhz = spi_mhz;
+  fo.mhz = mhz;
+  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "stream", int64_t(frames.size()));
+  fo.on_progress = [&](int64_t done) { progress.update(done); };
+  app::FramesRun run;
+  if (!app::run_frames(target, g, w, om, paths, fo, &run, &e)) {
+    progress.finish();
     err << e;
     return 1;
   }
+  progress.finish();
 
   // The SPI send is the one part of the loop that is not overlapped with anything.
   const double spi_s_per_frame = double(app::kSpiMessageBytes) * 8.0 / (spi_mhz * 1e6);
@@ -131,34 +159,35 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
   cp.v_max = vmax;
   app::CommandFilter filter(cp);
   double compute_sum = 0;
+  const double hz = run.fc_hz;
+  auto ms = [&](uint64_t cyc) { return double(cyc) / hz * 1e3; };
   Table t({"frame", "steering", "collision", "prob", "p_filt", "s_filt", "v m/s", "yaw rad", "stop",
-           "result ms"});
-  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "stream", int64_t(frames.size()));
+           run.timed ? "in L2 ms" : "model ms", run.timed ? "sent ms" : "result ms"});
+  int64_t camera_waits = 0;  // measured: frames whose capture ended after the loop was ready
   for (size_t i = 0; i < frames.size(); ++i) {
-    std::vector<int16_t> x;
-    app::Inference r;
-    if (!ref::load_input(g, frames[i].path, &x, &e) || !engine->infer(x, &r, &e)) {
-      progress.finish();
-      err << e;
-      return 1;
-    }
+    const app::Inference& r = run.frames[i];
     const double T = compute >= 0 ? compute * 1e-3 : r.seconds;
     compute_sum += T;
     const app::FrameTiming& ft = acq.add(T);
+    if (run.timed && i > 0 &&
+        run.capture_done[i] > run.capture_queued[i] + uint64_t(run.frames[i - 1].seconds * hz))
+      ++camera_waits;
     const double prob = app::collision_probability(r.out.collision, om.collision_frac);
     const app::Command c = filter.step(prob, std::ldexp(double(r.out.steering), -om.steering_frac));
+    const std::string t_in =
+        run.timed ? fixed(ms(run.capture_done[i]), 3) : fixed(ft.infer_start * 1e3, 3);
+    const std::string t_out = run.timed ? fixed(ms(run.result[i]), 3) : fixed(ft.result * 1e3, 3);
     t.row({frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
            fixed(prob, 4), fixed(c.p, 4), fixed(c.s, 4), fixed(c.velocity, 3), fixed(c.yaw, 4),
-           c.stop ? "1" : "0", fixed(ft.result * 1e3, 1)});
+           c.stop ? "1" : "0", t_in, t_out});
     if (csv_file.is_open())
-      app::csv_row(
-          csv_file,
-          {frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
-           fixed(prob, 6), fixed(c.p, 6), fixed(c.s, 6), fixed(c.velocity, 6), fixed(c.yaw, 6),
-           c.stop ? "1" : "0", fixed(ft.infer_start * 1e3, 3), fixed(ft.result * 1e3, 3)});
-    progress.update(int64_t(i + 1));
+      app::csv_row(csv_file,
+                   {frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
+                    fixed(prob, 6), fixed(c.p, 6), fixed(c.s, 6), fixed(c.velocity, 6),
+                    fixed(c.yaw, 6), c.stop ? "1" : "0", fixed(ft.infer_start * 1e3, 3),
+                    fixed(ft.result * 1e3, 3), run.timed ? fixed(ms(run.capture_done[i]), 3) : "",
+                    run.timed ? fixed(ms(run.result[i]), 3) : ""});
   }
-  progress.finish();
   if (csv_file.is_open() && !csv_file.flush()) {
     err << csv << ": error: cannot write the CSV file\n";
     return 1;
@@ -170,11 +199,22 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
   t.print(out);
   out << "\ncamera " << fixed(fps, 3) << " fps (a frame every " << fixed(1e3 / fps, 3)
       << " ms), inference " << fixed(T * 1e3, 3) << " ms/frame ("
-      << (compute >= 0                  ? "given"
-          : target == app::Target::kEmu ? "emulated"
-                                        : "measured, wall clock")
+      << (compute >= 0                   ? "given"
+          : target == app::Target::kEmu  ? "emulated, FC timer at " + fixed(mhz, 0) + " MHz"
+          : target == app::Target::kHost ? "host program's timer"
+                                         : "measured, wall clock")
       << "), SPI send " << fixed(spi_s_per_frame * 1e3, 4) << " ms/frame (not overlapped)\n";
-  out << "achieved " << fixed(acq.achieved_fps(), 3) << " fps over " << frames.size() << " frames, "
+  if (run.timed) {
+    const size_t n = frames.size();
+    const bool cam_bound = camera_waits * 2 > int64_t(n) - 1;
+    out << "measured on gap8-emu: " << fixed(measured(run), 3) << " fps over " << n
+        << " frames (SPI send stamps), " << (cam_bound ? "camera-bound" : "compute-bound") << " ("
+        << camera_waits << " of " << (n - 1)
+        << " frames waited for the camera); first result after " << fixed(ms(run.result[0]), 3)
+        << " ms\n";
+  }
+  out << (run.timed ? "model (app/acquisition.h): " : "achieved ") << fixed(acq.achieved_fps(), 3)
+      << " fps over " << frames.size() << " frames, "
       << (acq.camera_bound() ? "camera-bound" : "compute-bound") << "; first result after "
       << fixed(acq.frames().front().result * 1e3, 3) << " ms (one acquisition not overlapped)\n";
   return 0;

@@ -1,5 +1,6 @@
 # The GAP8 ISA emulator: library gap8emu (in-process API in emulator.h) and the gap8-emu CLI.
 add_library(gap8emu
+  camera.cc
   dma.cc
   elf_loader.cc
   emulator.cc
@@ -9,6 +10,7 @@ add_library(gap8emu
   machine.cc
   platform.cc
   report.cc
+  spi.cc
   udma.cc)
 target_include_directories(gap8emu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 at_warnings(gap8emu)

@@ -37,6 +37,12 @@ struct EmuConfig {
   bool echo_console = false;            // also print console lines to stdout as they come
   std::string trace_file;               // Chrome trace-event JSON timeline, optional
   std::string itrace_file;              // one line per executed instruction, optional
+  // Application devices (camera.h, spi.h; docs/app.md).
+  std::string camera_frames_dir;  // folder of 324x244 PGM frames; empty: no camera
+  double camera_fps = 60.0;       // frame period of the HiMax sensor, up to 60 fps
+  std::string spi_out_file;       // every byte sent on SPI master 0's TX channel
+  double spi_mhz = 10.0;          // SPI clock to the MCU
+  std::string device_log_file;    // one line per capture and SPI send, FC cycle stamps
 };
 
 // Stall causes, in the order of CoreStats::stalls.

@@ -77,6 +77,8 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
       std::copy(cfg.l3_data.begin(), cfg.l3_data.end(), l3_.data());
     }
   }
+  std::string dev_err;
+  if (cfg_error_.empty() && !app_devices_init(&dev_err)) cfg_error_ = dev_err;
 }
 
 bool Machine::ok(std::string* err) const {
@@ -431,6 +433,10 @@ Acc Machine::periph_read(Core& c, uint32_t addr, uint32_t* val, uint64_t* cyc, b
     add_stall(c, cyc, (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph) - 1, kStallPeriph);
     uint32_t off = addr - kSocPeriph;
     if (off < 0x2000 || (off >= 0x6000 && off < 0x7000)) return *val = stub_regs_[addr], Acc::kOk;
+    if (off - (0x2000 + kCamBase) < 0x80u)
+      return camera_access(c, off - 0x2000 - kCamBase, false, val);
+    if (off - (0x2000 + kSpimBase) < 0x80u)
+      return spi_access(c, off - 0x2000 - kSpimBase, false, val);
     if (off >= 0x2000 && off < 0x3000) return udma_read(c, off - 0x2000, val, known);
     if (off >= 0x4000 && off < 0x5000) {
       if (off == 0x4000)
@@ -505,6 +511,10 @@ Acc Machine::periph_write(Core& c, uint32_t addr, uint32_t val, uint64_t* cyc, b
     add_stall(c, cyc, lat - 1, kStallPeriph);
     uint32_t off = addr - kSocPeriph;
     if (off < 0x2000 || (off >= 0x6000 && off < 0x7000)) return stub_regs_[addr] = val, Acc::kOk;
+    if (off - (0x2000 + kCamBase) < 0x80u)
+      return camera_access(c, off - 0x2000 - kCamBase, true, &val);
+    if (off - (0x2000 + kSpimBase) < 0x80u)
+      return spi_access(c, off - 0x2000 - kSpimBase, true, &val);
     if (off >= 0x2000 && off < 0x3000) return udma_write(c, off - 0x2000, val, known);
     if (off >= 0x4000 && off < 0x5000) {
       if (off == 0x40A0 && (val & 0x80000000u)) {
@@ -929,8 +939,12 @@ RunResult Machine::run() {
       events_.pop();
       if (e.kind == kEvDmaDone)
         dma_complete(e.idx);
-      else
+      else if (e.kind == kEvUdmaDone)
         udma_complete(e.idx);
+      else if (e.kind == kEvCameraDone)
+        camera_complete(e.idx);
+      else
+        spi_complete(e.idx);
       continue;
     }
     if (bt >= time_limit) {

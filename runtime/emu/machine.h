@@ -16,6 +16,7 @@
 #include "emulator.h"
 #include "isa.h"
 #include "platform.h"
+#include "spi.h"
 
 namespace gap8emu {
 
@@ -208,6 +209,13 @@ class Machine {
   Acc udma_write(Core& c, uint32_t off, uint32_t val, bool* known);
   void udma_complete(uint32_t idx);
 
+  // Camera and SPI (camera.cc, spi.cc): off is the offset inside the peripheral.
+  bool app_devices_init(std::string* err);
+  Acc camera_access(Core& c, uint32_t off, bool write, uint32_t* val);
+  Acc spi_access(Core& c, uint32_t off, bool write, uint32_t* val);
+  void camera_complete(uint32_t serial);
+  void spi_complete(uint32_t serial);
+
   // Debug device, console.
   void debug_write(Core& c, uint32_t off, uint32_t val, uint64_t cyc, uint32_t extra);
   void console_put(uint32_t stream, char ch);
@@ -215,7 +223,7 @@ class Machine {
   std::string guest_string(uint32_t addr, size_t max) const;
 
   // Device events in simulated time.
-  enum EvKind : uint8_t { kEvDmaDone, kEvUdmaDone };
+  enum EvKind : uint8_t { kEvDmaDone, kEvUdmaDone, kEvCameraDone, kEvSpiDone };
   struct Ev {
     uint64_t tick, seq;
     EvKind kind;
@@ -307,6 +315,11 @@ class Machine {
   uint32_t udma_serial_ = 0;
   uint64_t udma_bus_free_ = 0;
   uint64_t udma_count_ = 0, udma_bytes_ = 0;
+
+  // Camera, SPI and their event log.
+  CameraState cam_;
+  SpiState spi_;
+  File dev_log_;
 
   // Console.
   std::map<uint32_t, std::string> console_lines_;

@@ -23,6 +23,11 @@ const char kUsage[] =
     "  --stats FILE.json   write statistics (cores, stalls, regions)\n"
     "  --trace FILE.json   write a Chrome trace-event timeline (opens in Perfetto)\n"
     "  --itrace FILE       write one line per executed instruction\n"
+    "  --frames DIR        HiMax camera: 324x244 PGM frames, one per capture, in order\n"
+    "  --camera-fps F      camera frame rate, up to 60 (default 60)\n"
+    "  --spi-out FILE      record the bytes sent on SPI master 0 (TX)\n"
+    "  --spi-mhz F         SPI clock in MHz (default 10)\n"
+    "  --device-log FILE   one line per camera capture and SPI send (FC cycles)\n"
     "  -q, --quiet         no summary on stderr\n"
     "exit code: the guest's exit status, or 100 bad address, 101 misaligned, 102 illegal\n"
     "instruction, 103 stack overflow, 104 max cycles, 105 deadlock, 106 bad system call,\n"
@@ -73,6 +78,15 @@ int main(int argc, char** argv) {
                            gap8emu::platform_names() + ")");
       }
       cfg.platform = v;
+    } else if (a == "--frames" || a == "--spi-out" || a == "--device-log") {
+      if (!value(&v)) return usage_error(a + " needs a path");
+      (a == "--frames"    ? cfg.camera_frames_dir
+       : a == "--spi-out" ? cfg.spi_out_file
+                          : cfg.device_log_file) = v;
+    } else if (a == "--camera-fps" || a == "--spi-mhz") {
+      double d;
+      if (!value(&v) || !parse_double(v, &d)) return usage_error(a + " needs a number");
+      (a == "--camera-fps" ? cfg.camera_fps : cfg.spi_mhz) = d;
     } else if (a == "--fc-mhz" || a == "--cl-mhz" || a == "--hyper-mbps") {
       double d;
       if (!value(&v) || !parse_double(v, &d)) return usage_error(a + " needs a number");

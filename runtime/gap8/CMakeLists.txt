@@ -5,6 +5,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/Gap8Executable.cmake)
 
 add_library(rt_gap8 STATIC
   src/crt0.S
+  src/camera.c
   src/cluster.c
   src/dma.c
   src/l3.c

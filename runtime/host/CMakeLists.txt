@@ -2,6 +2,7 @@
 # debugging: threads for the cluster cores, DMA as checked copies, L3 from RT_L3_IMAGE.
 find_package(Threads REQUIRED)
 add_library(rt_host STATIC
+  src/camera.c
   src/cluster.c
   src/memory.c
   src/console.c

@@ -14,7 +14,7 @@ TEST(Metrics, Probability) {
   EXPECT_NEAR(collision_probability(2048, 11), 0.7310585786300049, 1e-15);  // sigmoid(1)
   EXPECT_NEAR(collision_probability(-2048, 11), 0.2689414213699951, 1e-15);
   // The extremes neither overflow nor reach the wrong side.
-  EXPECT_GE(collision_probability(-32768, 0), 0.0);  // exp(-32768) underflows to 0
+  EXPECT_GE(collision_probability(-32768, 0), 0.0);   // exp(-32768) underflows to 0
   EXPECT_GT(collision_probability(-32768, 11), 0.0);  // sigmoid(-16)
   EXPECT_LT(collision_probability(32767, 0), 1.0 + 1e-12);
   EXPECT_EQ(collision_probability(32767, 0), 1.0);

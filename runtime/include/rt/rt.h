@@ -79,6 +79,29 @@ rt_l3_id_t rt_l3_read_async(void* l2, uint32_t l3_offset, uint32_t size);
 void rt_l3_wait(rt_l3_id_t id);
 void rt_l3_read(void* l2, uint32_t l3_offset, uint32_t size);
 
+/* ---- camera and SPI (the DroNet application, docs/app.md) ---------------------------- */
+
+/* The HiMax sensor: 324x244, 8-bit grey. GAP8: the CPI interface through its uDMA channel
+ * (gap8-emu --frames DIR); host: the PGM files of $RT_CAMERA_FRAMES in order. */
+#define RT_CAMERA_WIDTH 324
+#define RT_CAMERA_HEIGHT 244
+/* FC: delivers the window at (x, y) of w x h pixels of each frame (the CPI frame slice) and
+ * starts the sensor. */
+void rt_camera_open(uint32_t x, uint32_t y, uint32_t w, uint32_t h);
+/* FC: queues the capture of the next frame into l2 (w * h bytes, row after row); at most
+ * two captures are queued. Wait for each exactly once, in any order. */
+typedef int rt_camera_id_t;
+rt_camera_id_t rt_camera_capture_async(uint8_t* l2);
+void rt_camera_wait(rt_camera_id_t id);
+void rt_camera_close(void);
+
+/* FC: sends size bytes from l2 to the drone's MCU over SPI master 0 (GAP8: the uDMA TX
+ * channel, recorded by gap8-emu --spi-out FILE; host: appended to $RT_SPI_OUT). The bytes
+ * must stay unchanged until rt_spi_wait returns. */
+typedef int rt_spi_id_t;
+rt_spi_id_t rt_spi_send_async(const void* l2, uint32_t size);
+void rt_spi_wait(rt_spi_id_t id);
+
 /* ---- memory -------------------------------------------------------------------------- */
 
 /* Linear allocators: generated code plans its own offsets and takes one block up front.

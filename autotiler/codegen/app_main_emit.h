@@ -1,0 +1,35 @@
+// The application main loop of a graph with a camera input (replaces emit_network's
+// main.c): double-buffered acquisition overlapped with inference, results to the drone's
+// MCU over SPI, one message per frame.
+//
+//   rt_camera_open(crop of the graph's input)          the CPI slices the frame in hardware
+//   capture frame 0 into buffer 0
+//   for k in 0 .. nb_frames-1:
+//     wait for frame k (buffer k % 2)
+//     queue the capture of frame k+1 into buffer (k+1) % 2     <- overlaps what follows
+//     pixels -> the network's int16 input; <net>_run
+//     wait for message k-1 to have left; send message k over SPI (8 bytes, below)
+//     print "frame <k> steering <s> collision <c> infer <FC cycles>"
+//   wait for the last message; print "done"
+//
+// The message is app/spi_message.h's: 'D' 'N', uint16 frame number, int16 steering,
+// int16 collision, little-endian. Deterministic output, like emit_network.
+#pragma once
+
+#include <string>
+
+#include "codegen/emit.h"
+#include "ir/graph.h"
+
+namespace at {
+
+struct AppMainOptions {
+  std::string source_name;  // the graph file as named in the banner
+  int nb_frames = 1;        // frames the loop processes (>= 1)
+};
+
+// The graph needs a camera input (`input.frame` of 324x244, one channel) and one-element
+// outputs named 'steering' and 'collision'; otherwise false with a located message.
+bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out, std::string* err);
+
+}  // namespace at

@@ -1,0 +1,245 @@
+// The HiMax camera on the CPI uDMA channel. Registers (offsets in the peripheral, uDMA
+// +0x480), after GAP8's CPI v1 layout:
+//   +0x00 RX L2 address, +0x04 RX size (bytes), +0x08 RX config: write bit 4 queues a
+//         capture, bit 5 drops what is queued; read bit 4 = a capture is queued or running,
+//         bit 5 = a second one is queued
+//   +0x20 GLOB: bit 31 enable (the sensor streams), bit 7 frame slice enable; the format,
+//         shift and frame-drop fields are kept but only 8-bit grey (bypass) is modelled
+//   +0x24 LL (x | y << 16) and +0x28 UR (x | y << 16): the slice window, corners included
+//   +0x2C SIZE, +0x30 FILTER: kept, no effect (the row length is the sensor's 324)
+// Timing: a capture takes one frame period from when it is queued with the sensor idle,
+// or from the end of the capture before it; captures never overlap, no frame is dropped
+// (each capture gets the next file). The pixels land in L2 when the capture completes.
+#include <dirent.h>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+
+#include "elf_loader.h"
+#include "machine.h"
+
+namespace gap8emu {
+namespace {
+
+constexpr uint32_t kRxAddr = 0x00, kRxSize = 0x04, kRxCfg = 0x08;
+constexpr uint32_t kGlob = 0x20, kLl = 0x24, kUr = 0x28;
+constexpr uint32_t kCfgEn = 1u << 4, kCfgClear = 1u << 5;
+constexpr uint32_t kGlobEnable = 1u << 31, kGlobSlice = 1u << 7;
+
+// The number before ".pgm" (-1 if none) for the camera order.
+long frame_number(const std::string& name) {
+  size_t end = name.size() - 4, b = end;
+  while (b > 0 && std::isdigit(static_cast<unsigned char>(name[b - 1]))) --b;
+  return b == end ? -1 : std::strtol(name.substr(b, end - b).c_str(), nullptr, 10);
+}
+
+// Header of a binary 8-bit PGM; *raster = offset of the pixels.
+bool parse_pgm(const std::vector<uint8_t>& b, uint32_t* w, uint32_t* h, size_t* raster) {
+  if (b.size() < 2 || b[0] != 'P' || b[1] != '5') return false;
+  size_t p = 2;
+  uint32_t v[3];
+  for (uint32_t& x : v) {
+    for (;;) {
+      while (p < b.size() && std::isspace(b[p])) ++p;
+      if (p < b.size() && b[p] == '#') {
+        while (p < b.size() && b[p] != '\n') ++p;
+        continue;
+      }
+      break;
+    }
+    if (p >= b.size() || !std::isdigit(b[p])) return false;
+    x = 0;
+    while (p < b.size() && std::isdigit(b[p]) && x < 100000) x = x * 10 + (b[p++] - '0');
+  }
+  if (p >= b.size() || v[2] < 1 || v[2] > 255) return false;
+  *w = v[0], *h = v[1], *raster = p + 1;
+  return true;
+}
+
+}  // namespace
+
+bool list_camera_frames(const std::string& dir, std::vector<std::string>* paths, std::string* err) {
+  DIR* d = opendir(dir.c_str());
+  if (!d) {
+    *err = dir + ": cannot open the frames folder (--frames)";
+    return false;
+  }
+  std::vector<std::string> names;
+  while (dirent* e = readdir(d)) {
+    std::string n = e->d_name;
+    if (n.size() > 4 && n.compare(n.size() - 4, 4, ".pgm") == 0) names.push_back(n);
+  }
+  closedir(d);
+  std::sort(names.begin(), names.end(), [](const std::string& a, const std::string& b) {
+    long na = frame_number(a), nb = frame_number(b);
+    return na != nb ? na < nb : a < b;
+  });
+  if (names.empty()) {
+    *err = dir + ": no .pgm frames in the folder (--frames)";
+    return false;
+  }
+  paths->clear();
+  for (const std::string& n : names) paths->push_back(dir + "/" + n);
+  return true;
+}
+
+bool Machine::app_devices_init(std::string* err) {
+  if (!(cfg_.camera_fps > 0 && cfg_.camera_fps <= 60.0)) {
+    *err = "--camera-fps must be in (0, 60] (the HiMax sensor's range)";
+    return false;
+  }
+  if (!(cfg_.spi_mhz >= 0.001 && cfg_.spi_mhz <= 100.0)) {
+    *err = "--spi-mhz must be between 0.001 and 100";
+    return false;
+  }
+  cam_.period_ticks = static_cast<uint64_t>(std::llround(double(ticks_per_sec_) / cfg_.camera_fps));
+  spi_.ticks_per_byte = 8.0 * double(ticks_per_sec_) / (cfg_.spi_mhz * 1e6);
+  if (!cfg_.camera_frames_dir.empty()) {
+    if (!list_camera_frames(cfg_.camera_frames_dir, &cam_.frames, err)) return false;
+    cam_.present = true;
+  }
+  if (!cfg_.spi_out_file.empty()) {
+    spi_.out.reset(std::fopen(cfg_.spi_out_file.c_str(), "wb"));
+    if (!spi_.out) {
+      *err = cfg_.spi_out_file + ": cannot write (--spi-out)";
+      return false;
+    }
+  }
+  if (!cfg_.device_log_file.empty()) {
+    dev_log_.reset(std::fopen(cfg_.device_log_file.c_str(), "w"));
+    if (!dev_log_) {
+      *err = cfg_.device_log_file + ": cannot write (--device-log)";
+      return false;
+    }
+  }
+  return true;
+}
+
+Acc Machine::camera_access(Core& c, uint32_t off, bool write, uint32_t* val) {
+  const uint32_t r = (off & 0x7f) / 4;
+  if (!write) {
+    *val = cam_.regs[r];
+    if (off == kRxCfg) {
+      size_t n = 0;
+      for (const auto& k : cam_.captures) n += !k.cancelled;
+      *val = (*val & ~(kCfgEn | kCfgClear)) | (n >= 1 ? kCfgEn : 0) | (n >= 2 ? kCfgClear : 0);
+    }
+    return Acc::kOk;
+  }
+  cam_.regs[r] = *val;
+  if (off != kRxCfg) return Acc::kOk;
+  const uint32_t v = *val;
+  if (v & kCfgClear) {
+    for (auto& k : cam_.captures) k.cancelled = true;
+  }
+  if (!(v & kCfgEn)) return Acc::kOk;
+  CameraState::Capture k{};
+  k.l2 = cam_.regs[kRxAddr / 4];
+  k.size = cam_.regs[kRxSize / 4];
+  char what[160];
+  std::snprintf(what, sizeof what, "camera capture (%u bytes to 0x%08x)", k.size, k.l2);
+  if (!cam_.present) {
+    fault(c, StopReason::kDeviceError,
+          std::string(what) + ": no camera frames (run gap8-emu with --frames DIR)");
+    return Acc::kFault;
+  }
+  const uint32_t glob = cam_.regs[kGlob / 4];
+  if (!(glob & kGlobEnable)) {
+    fault(c, StopReason::kDeviceError,
+          std::string(what) + ": the camera interface is not enabled (GLOB bit 31)");
+    return Acc::kFault;
+  }
+  k.x0 = 0, k.y0 = 0, k.w = kCamWidth, k.h = kCamHeight;
+  if (glob & kGlobSlice) {
+    const uint32_t ll = cam_.regs[kLl / 4], ur = cam_.regs[kUr / 4];
+    const uint32_t x0 = ll & 0xffff, y0 = ll >> 16, x1 = ur & 0xffff, y1 = ur >> 16;
+    if (x1 < x0 || y1 < y0 || x1 >= kCamWidth || y1 >= kCamHeight) {
+      fault(c, StopReason::kDeviceError,
+            std::string(what) + ": slice window outside the 324x244 frame or empty");
+      return Acc::kFault;
+    }
+    k.x0 = x0, k.y0 = y0, k.w = x1 - x0 + 1, k.h = y1 - y0 + 1;
+  }
+  if (k.size != k.w * k.h) {
+    fault(c, StopReason::kDeviceError,
+          std::string(what) + ": size must be the window's " + std::to_string(k.w * k.h) +
+              " bytes (" + std::to_string(k.w) + "x" + std::to_string(k.h) + ")");
+    return Acc::kFault;
+  }
+  uint32_t o;
+  Region* reg = region_of(k.l2, &o, nullptr);
+  if (!reg || reg == &l1_ || k.size > reg->size - o) {
+    fault(c, StopReason::kDeviceError, std::string(what) + ": outside L2/FC memory");
+    return Acc::kFault;
+  }
+  size_t live = 0;
+  for (const auto& q : cam_.captures) live += !q.cancelled;
+  if (live >= 2) {
+    fault(c, StopReason::kDeviceError,
+          std::string(what) +
+              ": the channel already holds two captures (poll bit 5 of the "
+              "config)");
+    return Acc::kFault;
+  }
+  if (cam_.next_frame >= cam_.frames.size()) {
+    fault(c, StopReason::kDeviceError,
+          std::string(what) + ": no frame left (" + std::to_string(cam_.frames.size()) +
+              " in the --frames folder)");
+    return Acc::kFault;
+  }
+  const uint64_t now = c.cycle * c.period;
+  k.frame = cam_.next_frame++;
+  k.queued = now;
+  k.start = std::max(now, cam_.free_tick);
+  k.done = k.start + cam_.period_ticks;
+  cam_.free_tick = k.done;
+  k.serial = cam_.serial++;
+  cam_.captures.push_back(k);
+  post(k.done, kEvCameraDone, k.serial);
+  return Acc::kOk;
+}
+
+void Machine::camera_complete(uint32_t serial) {
+  auto it = std::find_if(cam_.captures.begin(), cam_.captures.end(),
+                         [&](const CameraState::Capture& k) { return k.serial == serial; });
+  if (it == cam_.captures.end()) return;
+  const CameraState::Capture k = *it;
+  cam_.captures.erase(it);
+  if (k.cancelled) return;
+  const std::string& path = cam_.frames[k.frame];
+  std::vector<uint8_t> bytes;
+  std::string err;
+  uint32_t w = 0, h = 0;
+  size_t raster = 0;
+  if (!read_file(path, 1u << 24, &bytes, &err) || !parse_pgm(bytes, &w, &h, &raster) ||
+      w != kCamWidth || h != kCamHeight || bytes.size() - raster < size_t(w) * h) {
+    fault(cores_[kFc], StopReason::kDeviceError,
+          "camera: " + path + ": not a 324x244 8-bit binary PGM" +
+              (err.empty() ? "" : " (" + err + ")"));
+    return;
+  }
+  uint32_t o;
+  Region* reg = region_of(k.l2, &o, nullptr);
+  if (!reg) return;
+  for (uint32_t y = 0; y < k.h; ++y)
+    std::memcpy(reg->mem.data() + o + size_t(y) * k.w,
+                bytes.data() + raster + size_t(k.y0 + y) * w + k.x0, k.w);
+  reg->invalidate(o, k.size);
+  cam_.completed++;
+  if (dev_log_) {
+    const char* slash = std::strrchr(path.c_str(), '/');
+    std::fprintf(dev_log_.get(), "camera %u %s queued %llu start %llu done %llu\n", k.frame,
+                 slash ? slash + 1 : path.c_str(),
+                 static_cast<unsigned long long>(k.queued / fc_period_),
+                 static_cast<unsigned long long>(k.start / fc_period_),
+                 static_cast<unsigned long long>(k.done / fc_period_));
+  }
+  if (trace_) {
+    char nm[64];
+    std::snprintf(nm, sizeof nm, "camera frame %u", k.frame);
+    trace_segment(22, nm, k.start, k.done, "");
+  }
+}
+
+}  // namespace gap8emu
