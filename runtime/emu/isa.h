@@ -156,6 +156,7 @@ struct Decoded {
   int32_t imm;
   uint32_t imm2;  // csr number, loop end offset, replicated .sci operand ...
   uint32_t raw;
+  uint32_t pad;  // 32-byte entries: the hot loop indexes the cache with a shift
 };
 
 // Decodes the instruction whose first bytes are in `word` (low half only for RVC).

@@ -109,7 +109,7 @@ struct Core {
   Region* freg = nullptr;
   // Pipeline state for the timing model.
   uint32_t load_mask = 0;  // register written by the previous instruction if it was a load
-  uint32_t last_wr = 0;    // register written by the previous instruction
+  uint8_t last_rd = 0;     // register written by the previous instruction (x0: none)
   // Hardware loops.
   uint32_t lp_start[2] = {}, lp_end[2] = {}, lp_count[2] = {};
   bool hwl = false;  // any loop count non-zero
