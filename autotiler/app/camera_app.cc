@@ -22,38 +22,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// "frame <k> steering <s> collision <c> infer <cycles>" lines of the program.
-bool parse_frames(const std::string& console, size_t n, std::vector<CameraFrameResult>* fr,
-                  std::string* err) {
-  std::istringstream lines(console);
-  std::string line;
-  size_t seen = 0;
-  bool done = false;
-  while (std::getline(lines, line)) {
-    std::istringstream is(line);
-    std::string w[4];
-    long k = -1, s = 0, c = 0;
-    unsigned long long t = 0;
-    if (line == "done") done = true;
-    if (!(is >> w[0]) || w[0] != "frame") continue;
-    if (!(is >> k >> w[1] >> s >> w[2] >> c >> w[3] >> t) || w[1] != "steering" ||
-        w[2] != "collision" || w[3] != "infer" || k != long(seen) || size_t(k) >= n) {
-      *err = "cannot parse the application's line: " + line;
-      return false;
-    }
-    (*fr)[seen].out.steering = int16_t(s);
-    (*fr)[seen].out.collision = int16_t(c);
-    (*fr)[seen].infer_cycles = t;
-    ++seen;
-  }
-  if (seen != n || !done) {
-    *err = "the application reported " + std::to_string(seen) + " of " + std::to_string(n) +
-           " frames" + (done ? "" : " and did not finish");
-    return false;
-  }
-  return true;
-}
-
 // The emulator's device log (runtime/emu/camera.cc, spi.cc).
 bool parse_device_log(const std::string& text, std::vector<CameraFrameResult>* fr,
                       std::string* err) {
@@ -230,8 +198,10 @@ bool run_camera_app(const Graph& g, const CameraAppOptions& opt, CameraAppResult
            std::to_string(pr.status) + "):\n" + pr.out + pr.err;
     return false;
   }
-  out->frames.resize(n);
-  if (!parse_frames(pr.out, n, &out->frames, err)) return false;
+  if (pr.out.find("done\n") == std::string::npos) {
+    *err = "the camera application did not finish (no 'done' line):\n" + pr.out + pr.err;
+    return false;
+  }
   std::string spi_bytes;
   std::vector<SpiMessage> msgs;
   if (!read_file(spi_path, &spi_bytes) ||
@@ -240,13 +210,16 @@ bool run_camera_app(const Graph& g, const CameraAppOptions& opt, CameraAppResult
     *err = spi_path + ": the SPI record does not hold " + std::to_string(n) + " messages";
     return false;
   }
+  out->frames.resize(n);
   for (size_t k = 0; k < n; ++k) {
-    const CameraFrameResult& f = out->frames[k];
-    if (msgs[k].seq != uint16_t(k) || msgs[k].steering != f.out.steering ||
-        msgs[k].collision != f.out.collision) {
-      *err = "SPI message " + std::to_string(k) + " differs from what the application printed";
+    if (msgs[k].seq != uint16_t(k)) {
+      *err = "SPI message " + std::to_string(k) + " carries frame number " +
+             std::to_string(msgs[k].seq);
       return false;
     }
+    out->frames[k].out.steering = msgs[k].steering;
+    out->frames[k].out.collision = msgs[k].collision;
+    out->frames[k].infer_cycles = msgs[k].infer;
   }
   if (opt.target == at::Target::kEmu) {
     std::string log;

@@ -39,8 +39,8 @@ struct CameraAppOptions {
 };
 
 struct CameraFrameResult {
-  NetOutputs out;             // as sent over SPI (equal to the console's, checked)
-  uint64_t infer_cycles = 0;  // FC cycles from "frame in L2" to the outputs (guest timer)
+  NetOutputs out;             // as sent over SPI
+  uint64_t infer_cycles = 0;  // FC timer from "frame in L2" to the outputs (in the message)
   // Emulator only, FC cycles from the start (device log): the capture queued / begun /
   // in L2, and the SPI message fully sent.
   uint64_t capture_queued = 0, capture_start = 0, capture_done = 0, result_cycle = 0;

@@ -10,6 +10,7 @@ void encode_spi_message(const SpiMessage& m, uint8_t out[kSpiMessageBytes]) {
     out[2 + 2 * i] = uint8_t(w[i] & 0xff);
     out[3 + 2 * i] = uint8_t(w[i] >> 8);
   }
+  for (int i = 0; i < 4; ++i) out[8 + i] = uint8_t(m.infer >> (8 * i));
 }
 
 bool decode_spi_messages(const std::vector<uint8_t>& bytes, std::vector<SpiMessage>* out) {
@@ -22,6 +23,7 @@ bool decode_spi_messages(const std::vector<uint8_t>& bytes, std::vector<SpiMessa
     m.seq = u16(2);
     m.steering = int16_t(u16(4));
     m.collision = int16_t(u16(6));
+    m.infer = uint32_t(u16(8)) | uint32_t(u16(10)) << 16;
     out->push_back(m);
   }
   return true;

@@ -42,8 +42,9 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
             "\n"
             "The camera application: captures frame k+1 (uDMA, CPI slice of the graph's crop)\n"
             "while frame k is inferred, and sends each frame's steering and collision to the\n"
-            "MCU over SPI: 'D' 'N', frame (uint16), steering, collision (int16), "
-            "little-endian.");
+            "MCU over SPI: 'D' 'N', frame (uint16), steering, collision (int16), inference FC\n"
+            "cycles (uint32), little-endian. Nothing is printed per frame: the loop's timing is\n"
+            "the application's.");
   w.line(strf("#include \"%s.h\"", n.c_str()));
   w.line("#include \"rt/rt.h\"");
   w.blank();
@@ -53,7 +54,7 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
   w.line(strf("#define APP_CROP_W %d", in->shape.w));
   w.line(strf("#define APP_CROP_H %d", in->shape.h));
   w.line("#define APP_FRAME_BYTES (APP_CROP_W * APP_CROP_H)");
-  w.line("#define APP_MSG_BYTES 8");
+  w.line("#define APP_MSG_BYTES 12");
   w.line(strf("#define APP_OUT_STEERING %d", si));
   w.line(strf("#define APP_OUT_COLLISION %d", ci));
   w.blank();
@@ -104,10 +105,9 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
   w.line("put16(m + 2, (uint32_t)k);");
   w.line("put16(m + 4, (uint32_t)(uint16_t)steering);");
   w.line("put16(m + 6, (uint32_t)(uint16_t)collision);");
+  w.line("put16(m + 8, t0);");
+  w.line("put16(m + 10, t0 >> 16);");
   w.line("spi = rt_spi_send_async(m, APP_MSG_BYTES);");
-  w.line(
-      "rt_printf(\"frame %d steering %d collision %d infer %u\\n\", k, steering, collision, "
-      "t0);");
   w.close_scope();
   w.line("rt_spi_wait(spi);");
   w.line("rt_camera_close();");

@@ -8,12 +8,12 @@
 //     wait for frame k (buffer k % 2)
 //     queue the capture of frame k+1 into buffer (k+1) % 2     <- overlaps what follows
 //     pixels -> the network's int16 input; <net>_run
-//     wait for message k-1 to have left; send message k over SPI (8 bytes, below)
-//     print "frame <k> steering <s> collision <c> infer <FC cycles>"
+//     wait for message k-1 to have left; send message k over SPI (12 bytes, below)
 //   wait for the last message; print "done"
 //
 // The message is app/spi_message.h's: 'D' 'N', uint16 frame number, int16 steering,
-// int16 collision, little-endian. Deterministic output, like emit_network.
+// int16 collision, uint32 FC timer ticks of the inference, little-endian. Deterministic output,
+// like emit_network.
 #pragma once
 
 #include <string>

@@ -95,8 +95,8 @@ TEST(AppDevices, EmulatorCameraAndSpi) {
   make_frames(d + "/frames", &console, &spi);
   // 50 MHz and 50 fps: a frame period is 1,000,000 FC cycles; SPI at 1 MHz: 400 cycles/byte.
   Shell r = sh("'" + kEmu + "' -q --fc-mhz 50 --cl-mhz 50 --frames '" + d +
-             "/frames' --camera-fps 50 --spi-mhz 1 --spi-out '" + d + "/spi.bin' --device-log '" +
-             d + "/dev.log' '" + kElf + "'");
+               "/frames' --camera-fps 50 --spi-mhz 1 --spi-out '" + d + "/spi.bin' --device-log '" +
+               d + "/dev.log' '" + kElf + "'");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(r.out, console);
   EXPECT_EQ(read(d + "/spi.bin"), spi);

@@ -12,11 +12,12 @@ namespace {
 
 TEST(SpiMessage, RoundTrip) {
   uint8_t b[kSpiMessageBytes];
-  encode_spi_message({258, -2, 4543}, b);
-  const std::vector<uint8_t> want = {'D', 'N', 2, 1, 0xfe, 0xff, 0xbf, 0x11};
+  encode_spi_message({258, -2, 4543, 0x12345678u}, b);
+  const std::vector<uint8_t> want = {'D',  'N',  2,    1,    0xfe, 0xff,
+                                     0xbf, 0x11, 0x78, 0x56, 0x34, 0x12};
   std::vector<uint8_t> bytes(b, b + kSpiMessageBytes);
   EXPECT_EQ(bytes, want);
-  encode_spi_message({259, 193, -6018}, b);
+  encode_spi_message({259, 193, -6018, 7}, b);
   bytes.insert(bytes.end(), b, b + kSpiMessageBytes);
   std::vector<SpiMessage> m;
   ASSERT_TRUE(decode_spi_messages(bytes, &m));
@@ -24,12 +25,14 @@ TEST(SpiMessage, RoundTrip) {
   EXPECT_EQ(m[0].seq, 258);
   EXPECT_EQ(m[0].steering, -2);
   EXPECT_EQ(m[0].collision, 4543);
+  EXPECT_EQ(m[0].infer, 0x12345678u);
   EXPECT_EQ(m[1].seq, 259);
   EXPECT_EQ(m[1].steering, 193);
   EXPECT_EQ(m[1].collision, -6018);
+  EXPECT_EQ(m[1].infer, 7u);
   bytes.pop_back();
   EXPECT_FALSE(decode_spi_messages(bytes, &m));
-  bytes.assign(8, 0);
+  bytes.assign(kSpiMessageBytes, 0);
   EXPECT_FALSE(decode_spi_messages(bytes, &m));
 }
 
