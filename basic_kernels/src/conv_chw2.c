@@ -26,6 +26,12 @@ typedef struct {
   uint32_t hp, wpe;
   uint32_t ne, no, nr; /* words per weight row: even form, odd form, stored */
   uint32_t x_elems, w_elems;
+  /* 3x3, stride 1 or 2: the V view too (see below), and its weights */
+  int v;
+  uint32_t hv;      /* pair rows of V: ceil(hp / 2) */
+  uint32_t nwv;     /* weight words per (output, input channel): 3 V + 2 even (+ 2 odd) */
+  uint32_t npar;    /* weight sets: which window rows form the V pair (2 for stride 1) */
+  uint32_t v_elems; /* int16 elements of V */
 } geom_t;
 
 static void geom(const bk_conv_args_t* a, geom_t* g) {
@@ -37,12 +43,21 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
   g->nr = g->ne + ((a->stride & 1u) ? g->no : 0u);
   g->x_elems = (uint32_t)a->cin * g->hp * g->wpe;
   g->w_elems = (uint32_t)a->cout * a->cin * a->k * g->nr * 2u;
+  g->v = a->k == 3 && (a->stride == 1 || a->stride == 2);
+  g->hv = g->nwv = g->npar = g->v_elems = 0;
+  if (g->v) {
+    g->hv = (g->hp + 1u) / 2u;
+    g->nwv = a->stride == 1 ? 7u : 5u;
+    g->npar = a->stride == 1 ? 2u : 1u;
+    g->v_elems = (uint32_t)a->cin * g->hv * g->wpe * 2u;
+    g->w_elems = g->npar * a->cout * a->cin * g->nwv * 2u;
+  }
 }
 
 uint32_t bk__chw2_scratch(const bk_conv_args_t* a) {
   geom_t g;
   geom(a, &g);
-  uint32_t bytes = (g.x_elems + (a->w_packed ? 0u : g.w_elems)) * 2u;
+  uint32_t bytes = (g.x_elems + g.v_elems + (a->w_packed ? 0u : g.w_elems)) * 2u;
   if (a->pool_k) bytes += bk__conv_team(a) * a->pool_k * a->out_w * 2u;
   return bytes;
 }
@@ -87,8 +102,99 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
   }
 }
 
+/* n words d[i] = (s1[i] << 16) | s0[i]; s1 == NULL gives zero high halves. */
+static void pack_rows(int16_t* d, const int16_t* s0, const int16_t* s1, uint32_t n) {
+#ifdef __riscv
+  uint32_t pairs = n / 2u;
+  if (pairs && s1) {
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 16\n" /* 8 instructions */
+        ".insn i 0x0b, 1, t0, %[a], 2\n"  /* p.lh t0, 2(a!) */
+        ".insn i 0x0b, 1, t1, %[b], 2\n"
+        ".insn i 0x0b, 1, t2, %[a], 2\n"
+        ".insn i 0x0b, 1, t3, %[b], 2\n"
+        ".insn r 0x57, 0, 0x68, t4, t1, t0\n" /* pv.pack.h */
+        ".insn r 0x57, 0, 0x68, t5, t3, t2\n"
+        ".insn s 0x2b, 2, t4, 4(%[d])\n" /* p.sw t4, 4(d!) */
+        ".insn s 0x2b, 2, t5, 4(%[d])\n"
+        ".option pop\n"
+        : [a] "+r"(s0), [b] "+r"(s1), [d] "+r"(d)
+        : [n] "r"(pairs)
+        : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
+  } else if (pairs) {
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 8\n" /* 4 instructions */
+        ".insn i 0x0b, 5, t0, %[a], 2\n" /* p.lhu t0, 2(a!) */
+        ".insn i 0x0b, 5, t2, %[a], 2\n"
+        ".insn s 0x2b, 2, t0, 4(%[d])\n"
+        ".insn s 0x2b, 2, t2, 4(%[d])\n"
+        ".option pop\n"
+        : [a] "+r"(s0), [d] "+r"(d)
+        : [n] "r"(pairs)
+        : "t0", "t2", "memory");
+  }
+  n -= 2u * pairs;
+#endif
+  for (uint32_t i = 0; i < n; ++i, d += 2)
+    bk_st2(d, bk_pack2(s1 ? (uint16_t)s1[i] : 0u, (uint16_t)s0[i]));
+}
+
+/* V view: word (ci, r, x) = (H[ci][2r][x] low, H[ci][2r+1][x] high), padded like H. */
+static void relayout_v(const bk_conv_args_t* a, const geom_t* g, int16_t* v, int id, int nc) {
+  uint32_t lo, hi;
+  bk_split((uint32_t)a->cin * g->hv, id, nc, &lo, &hi);
+  const uint32_t pl = a->pad_left, iw = a->in_w;
+  uint32_t ci = lo / g->hv, r = lo - ci * g->hv;
+  for (uint32_t it = lo; it < hi; ++it, r = r + 1u == g->hv ? (++ci, 0u) : r + 1u) {
+    const int16_t* src[2];
+    for (uint32_t j = 0; j < 2; ++j) {
+      const int iy = (int)(2u * r + j) - a->pad_top;
+      src[j] = iy >= 0 && iy < a->in_h ? a->in + ((size_t)ci * a->in_h + iy) * iw : NULL;
+    }
+    int16_t* d = v + (size_t)it * g->wpe * 2u;
+    for (uint32_t x = 0; x < pl; ++x) bk_st2(d + 2 * x, 0);
+    if (src[0])
+      pack_rows(d + 2 * pl, src[0], src[1], iw);
+    else if (src[1]) /* a padding row above: zero low halves */
+      for (uint32_t x = 0; x < iw; ++x)
+        bk_st2(d + 2 * (pl + x), (uint32_t)(uint16_t)src[1][x] << 16);
+    else
+      for (uint32_t x = 0; x < iw; ++x) bk_st2(d + 2 * (pl + x), 0);
+    for (uint32_t x = pl + iw; x < g->wpe; ++x) bk_st2(d + 2 * x, 0);
+  }
+}
+
+/* V weights, [par][cout][cin][nwv words]: set par pairs window rows (par, par + 1) in V
+ * (kx = 0..2) and takes row 2 - 2 * par from H, even form (w0,w1)(w2,0) then, for stride
+ * 1, odd form (0,w0)(w1,w2). */
+static void relayout_wv(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
+                        int id, int nc) {
+  uint32_t lo, hi;
+  const uint32_t n = (uint32_t)a->cout * a->cin;
+  bk_split(n, id, nc, &lo, &hi);
+  for (uint32_t it = lo; it < hi; ++it) {
+    const int16_t* k = wsrc + (size_t)it * 9u;
+    for (uint32_t par = 0; par < g->npar; ++par) {
+      int16_t* d = w + ((size_t)par * n + it) * g->nwv * 2u;
+      const int16_t* h = k + (par ? 0u : 6u);
+      for (uint32_t kx = 0; kx < 3; ++kx) {
+        d[2 * kx] = k[par * 3u + kx];
+        d[2 * kx + 1] = k[par * 3u + 3u + kx];
+      }
+      d[6] = h[0], d[7] = h[1], d[8] = h[2], d[9] = 0;
+      if (g->nwv == 7) d[10] = 0, d[11] = h[0], d[12] = h[1], d[13] = h[2];
+    }
+  }
+}
+
 static void relayout_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
                        int id, int nc) {
+  if (g->v) {
+    relayout_wv(a, g, wsrc, w, id, nc);
+    return;
+  }
   uint32_t lo, hi;
   bk_split((uint32_t)a->cout * a->cin * a->k, id, nc, &lo, &hi);
   const uint32_t k = a->k;
@@ -108,12 +214,15 @@ typedef struct {
   const geom_t* g;
   const int16_t* x;
   const int16_t* w;
+  const int16_t* xv;        /* the V view (3x3, stride 1 or 2) */
   int32_t mask, rnd, bound; /* 2^N - 1, 2^(N-1), 2^(15+N) - 1 */
 #ifdef __riscv
   /* Kernels by run length 1..8, copied out of the table once per call: the table is in L2,
    * where every load costs a cluster core about 16 cycles. */
   const struct chw2_kernel* kern[9];
   struct chw2_kernel kcopy[9];
+  struct chw2v_kernel vcopy[9]; /* fn NULL: none */
+  chw2v_k_t vk[9];              /* their constants */
 #endif
 } ctx_t;
 
@@ -195,14 +304,105 @@ static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, i
   }
 }
 
+/* ---- 3x3 with the V view ---------------------------------------------------------- */
+/* Where output pixel (oy, ox) of input channel 0 reads: its V word of column sx, its H row
+ * (word-aligned start, the odd form begins one column before sx), its weight set. */
+typedef struct {
+  const int16_t* v;
+  const int16_t* h;
+  uint32_t par;
+} vpos_t;
+
+static vpos_t vpos(const ctx_t* c, uint32_t oy, uint32_t ox) {
+  const geom_t* g = c->g;
+  const uint32_t ty = oy * c->a->stride, sx = ox * c->a->stride, par = ty & 1u;
+  vpos_t p;
+  p.v = c->xv + ((size_t)((ty + par) / 2u) * g->wpe + sx) * 2u;
+  p.h = c->x + (size_t)(par ? ty : ty + 2u) * g->wpe + (sx & ~1u);
+  p.par = par;
+  return p;
+}
+
+/* One output value through this call's input channels, from T = t (any column parity). */
+static int32_t pixel_v(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t ox, int32_t t) {
+  const bk_conv_args_t* a = c->a;
+  const geom_t* g = c->g;
+  const vpos_t p = vpos(c, oy, ox);
+  const uint32_t odd = (ox * a->stride) & 1u;
+  const int16_t* w = wco + (size_t)p.par * a->cout * a->cin * g->nwv * 2u;
+  const uint32_t vplane = g->hv * g->wpe * 2u, hplane = g->hp * g->wpe;
+  for (uint32_t ci = 0; ci < a->cin; ++ci, w += g->nwv * 2u) {
+    const int16_t* v = p.v + (size_t)ci * vplane;
+    const int16_t* h = p.h + (size_t)ci * hplane;
+    for (uint32_t kx = 0; kx < 3; ++kx) t = bk_sdotsp2(t, bk_ld2(v + 2 * kx), bk_ld2(w + 2 * kx));
+    const int16_t* hw = w + (odd ? 10 : 6);
+    t = bk_sdotsp2(t, bk_ld2(h), bk_ld2(hw));
+    t = bk_sdotsp2(t, bk_ld2(h + 2), bk_ld2(hw + 2));
+    t = (bk_clipr(t, c->bound) & ~c->mask) | c->rnd;
+  }
+  return t;
+}
+
+/* Output channel co, pixels [p_lo, p_hi) row-major, into dst[p - p_lo]. On GAP8, runs of up
+ * to 8 pixels of one row starting at an even column go to the generated kernels. */
+static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst) {
+  const bk_conv_args_t* a = c->a;
+  const uint32_t ow = a->out_w, n = a->shift;
+  /* The weights of (par 0, co); pixel_v and the kernels add the parity offset. */
+  const int16_t* wco = c->w + (size_t)co * a->cin * c->g->nwv * 2u;
+  const int32_t b = a->bias ? a->bias[co] : 0;
+  uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+#ifdef __riscv
+  const int16_t* wco1 = wco + (size_t)a->cout * a->cin * c->g->nwv * 2u; /* parity 1 */
+  const int32_t tb = bk_wshl(b, (int)n) | c->rnd, floor_v = a->last && a->relu ? 0 : -32768;
+#endif
+  for (uint32_t p = p_lo; p < p_hi;) {
+#ifdef __riscv
+    uint32_t run = ow - ox < p_hi - p ? ow - ox : p_hi - p;
+    if (run > 8) run = 8;
+    const struct chw2v_kernel* kf = &c->vcopy[run];
+    if (kf->fn && ((ox * a->stride) & 1u) == 0) {
+      int32_t t[8];
+      if (a->first)
+        for (uint32_t j = 0; j < run; ++j) t[j] = tb;
+      else
+        for (uint32_t j = 0; j < run; ++j) t[j] = bk_wshl(dst[p - p_lo + j], (int)n) | c->rnd;
+      const vpos_t q = vpos(c, oy, ox);
+      kf->fn(t, q.v, q.h, q.par ? wco1 : wco, &c->vk[run]);
+      for (uint32_t j = 0; j < run; ++j) dst[p - p_lo + j] = (int16_t)bk_max(t[j] >> n, floor_v);
+      p += run;
+      ox += run;
+      if (ox == ow) ox = 0, ++oy;
+      continue;
+    }
+#endif
+    const int32_t st = a->first ? b : dst[p - p_lo];
+    int32_t t = pixel_v(c, wco, oy, ox, bk_wshl(st, (int)n) | c->rnd);
+    int32_t v = t >> n;
+    if (a->last && a->relu && v < 0) v = 0;
+    dst[p - p_lo] = (int16_t)v;
+    if (++ox == ow) ox = 0, ++oy;
+    ++p;
+  }
+}
+
+static void compute_any(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst) {
+  if (c->g->v)
+    compute_v(c, co, p_lo, p_hi, dst);
+  else
+    compute(c, co, p_lo, p_hi, dst);
+}
+
 void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
   geom_t g;
   geom(a, &g);
   int16_t* x = (int16_t*)a->scratch;
-  int16_t* wbuf = x + g.x_elems;
+  int16_t* xv = x + g.x_elems;
+  int16_t* wbuf = xv + g.v_elems;
   const int16_t* w = a->w_packed ? a->w : wbuf;
   if (id < nc) {
     relayout_x(a, &g, x, id, nc);
+    if (g.v) relayout_v(a, &g, xv, id, nc);
     if (!a->w_packed) relayout_w(a, &g, a->w, wbuf, id, nc);
   }
   rt_team_barrier();
@@ -212,6 +412,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
              .g = &g,
              .x = x,
              .w = w,
+             .xv = xv,
              .mask = mask,
              .rnd = a->shift ? (int32_t)1 << (a->shift - 1) : 0,
              .bound = (int32_t)((1u << (15u + a->shift)) - 1u)};
@@ -219,6 +420,19 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
   for (uint32_t p = 0; p <= 8; ++p) {
     c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
     if (c.kern[p]) c.kcopy[p] = *c.kern[p];
+    c.vcopy[p].fn = NULL;
+    for (uint32_t i = 0; p && i < sizeof chw2v_kernels / sizeof chw2v_kernels[0]; ++i)
+      if (chw2v_kernels[i].stride == a->stride && chw2v_kernels[i].pixels == p)
+        c.vcopy[p] = chw2v_kernels[i];
+    if (c.vcopy[p].fn) {
+      const chw2v_k_t k = {a->cin,
+                           (int32_t)(g.hv * g.wpe * 4u) - 4 * ((int32_t)c.vcopy[p].vwords - 1),
+                           (int32_t)(g.hp * g.wpe * 2u) - 4 * ((int32_t)c.vcopy[p].hwords - 1),
+                           c.bound,
+                           ~c.mask,
+                           c.rnd};
+      c.vk[p] = k;
+    }
   }
 #endif
   const uint32_t hw = (uint32_t)a->out_h * a->out_w;
@@ -229,12 +443,12 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     else
       bk_split(hw, id, nc, &p_lo, &p_hi);
     for (uint32_t co = c_lo; co < c_hi; ++co)
-      compute(&c, co, p_lo, p_hi, a->out + (size_t)co * hw + p_lo);
+      compute_any(&c, co, p_lo, p_hi, a->out + (size_t)co * hw + p_lo);
     return;
   }
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
-  int16_t* buf = x + g.x_elems + (a->w_packed ? 0u : g.w_elems) + (size_t)id * pk * ow;
+  int16_t* buf = wbuf + (a->w_packed ? 0u : g.w_elems) + (size_t)id * pk * ow;
   uint32_t c_lo = 0, c_hi = a->cout, r_lo = 0, r_hi = ph;
   if (a->scheme == BK_SCHEME_FEATURE)
     bk_split(a->cout, id, nc, &c_lo, &c_hi);
@@ -242,7 +456,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     bk_split(ph, id, nc, &r_lo, &r_hi);
   for (uint32_t co = c_lo; co < c_hi; ++co)
     for (uint32_t r = r_lo; r < r_hi; ++r) {
-      compute(&c, co, r * ps * ow, (r * ps + pk) * ow, buf);
+      compute_any(&c, co, r * ps * ow, (r * ps + pk) * ow, buf);
       bk__pool_rows(buf, ow, pk, ps, pw, a->out + ((size_t)co * ph + r) * pw);
     }
 }

@@ -11,1352 +11,6 @@ typedef struct {
   int32_t bound, nmask, rnd;
 } chw2_k_t;
 
-/* k=3 stride=1, 1 pixel(s): 21 instructions per input channel, 0 load-use stall(s), 9 MAC. */
-static void chw2_k3s1p1(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 42\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 12\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 12\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 12\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-}
-
-/* k=3 stride=1, 2 pixel(s): 36 instructions per input channel, 0 load-use stall(s), 18 MAC. */
-static void chw2_k3s1p2(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 72\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-}
-
-/* k=3 stride=1, 3 pixel(s): 48 instructions per input channel, 0 load-use stall(s), 27 MAC. */
-static void chw2_k3s1p3(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 96\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-}
-
-/* k=3 stride=1, 4 pixel(s): 57 instructions per input channel, 0 load-use stall(s), 36 MAC. */
-static void chw2_k3s1p4(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 114\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-}
-
-/* k=3 stride=1, 5 pixel(s): 69 instructions per input channel, 0 load-use stall(s), 45 MAC. */
-static void chw2_k3s1p5(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 138\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x),
-        [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-}
-
-/* k=3 stride=1, 6 pixel(s): 78 instructions per input channel, 0 load-use stall(s), 54 MAC. */
-static void chw2_k3s1p6(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 156\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-}
-
-/* k=3 stride=1, 7 pixel(s): 90 instructions per input channel, 0 load-use stall(s), 63 MAC. */
-static void chw2_k3s1p7(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 180\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-}
-
-/* k=3 stride=1, 8 pixel(s): 99 instructions per input channel, 0 load-use stall(s), 72 MAC. */
-static void chw2_k3s1p8(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  int32_t v7 = t[7];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 198\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t3\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
-      "and %[v7], %[v7], %[nmask]\n"
-      "or %[v7], %[v7], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-  t[7] = v7;
-}
-
-/* k=3 stride=2, 1 pixel(s): 21 instructions per input channel, 0 load-use stall(s), 9 MAC. */
-static void chw2_k3s2p1(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 42\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-}
-
-/* k=3 stride=2, 2 pixel(s): 33 instructions per input channel, 0 load-use stall(s), 18 MAC. */
-static void chw2_k3s2p2(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 66\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-}
-
-/* k=3 stride=2, 3 pixel(s): 45 instructions per input channel, 0 load-use stall(s), 27 MAC. */
-static void chw2_k3s2p3(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 90\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-}
-
-/* k=3 stride=2, 4 pixel(s): 57 instructions per input channel, 0 load-use stall(s), 36 MAC. */
-static void chw2_k3s2p4(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 114\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-}
-
-/* k=3 stride=2, 5 pixel(s): 69 instructions per input channel, 0 load-use stall(s), 45 MAC. */
-static void chw2_k3s2p5(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 138\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x0b, 7, 0x10, t2, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x0b, 7, 0x10, t2, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x0b, 7, 0x10, t2, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x),
-        [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-}
-
-/* k=3 stride=2, 6 pixel(s): 81 instructions per input channel, 0 load-use stall(s), 54 MAC. */
-static void chw2_k3s2p6(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 162\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-}
-
-/* k=3 stride=2, 7 pixel(s): 93 instructions per input channel, 0 load-use stall(s), 63 MAC. */
-static void chw2_k3s2p7(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 186\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-}
-
-/* k=3 stride=2, 8 pixel(s): 105 instructions per input channel, 0 load-use stall(s), 72 MAC. */
-static void chw2_k3s2p8(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  int32_t v7 = t[7];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 210\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[rowj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t1\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn i 0x0b, 2, t5, %[x], 4\n"
-      ".insn i 0x0b, 2, t6, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[x], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[x], %[chanj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
-      ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
-      "and %[v7], %[v7], %[nmask]\n"
-      "or %[v7], %[v7], %[rnd]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-  t[7] = v7;
-}
-
 /* k=5 stride=2, 1 pixel(s): 48 instructions per input channel, 0 load-use stall(s), 25 MAC. */
 static void chw2_k5s2p1(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
@@ -2557,6 +1211,1267 @@ static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
   t[7] = v7;
 }
 
+/* V+H kernels: channel count, byte jumps after the last V / H word of a channel to the
+ * next channel's first one, clip bound, ~mask and rounding bit. */
+typedef struct {
+  uint32_t cnt;
+  int32_t vj, hj;
+  int32_t bound, nmask, rnd;
+} chw2v_k_t;
+
+/* k=3 stride=1, 1 pixel(s), V+H: 20 instructions per input channel, 0 load-use stall(s), 9 MAC. */
+static void chw2v_k3s1p1(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 40\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+}
+
+/* k=3 stride=1, 2 pixel(s), V+H: 29 instructions per input channel, 0 load-use stall(s), 18 MAC. */
+static void chw2v_k3s1p2(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 58\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x0b, 7, 0x10, t6, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+}
+
+/* k=3 stride=1, 3 pixel(s), V+H: 39 instructions per input channel, 0 load-use stall(s), 27 MAC. */
+static void chw2v_k3s1p3(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 78\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t6, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+}
+
+/* k=3 stride=1, 4 pixel(s), V+H: 48 instructions per input channel, 0 load-use stall(s), 36 MAC. */
+static void chw2v_k3s1p4(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 96\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
+      ".insn r 0x0b, 7, 0x10, t4, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t6, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [xv] "+r"(xv), [xh] "+r"(xh),
+        [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+}
+
+/* k=3 stride=1, 5 pixel(s), V+H: 58 instructions per input channel, 0 load-use stall(s), 45 MAC. */
+static void chw2v_k3s1p5(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 116\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
+      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [xv] "+r"(xv),
+        [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+}
+
+/* k=3 stride=1, 6 pixel(s), V+H: 67 instructions per input channel, 0 load-use stall(s), 54 MAC. */
+static void chw2v_k3s1p6(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 134\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
+      ".insn r 0x0b, 7, 0x10, t6, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
+      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
+      "and %[v5], %[v5], %[nmask]\n"
+      "or %[v5], %[v5], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+}
+
+/* k=3 stride=1, 7 pixel(s), V+H: 77 instructions per input channel, 0 load-use stall(s), 63 MAC. */
+static void chw2v_k3s1p7(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 154\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t3, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
+      "and %[v5], %[v5], %[nmask]\n"
+      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
+      "and %[v6], %[v6], %[nmask]\n"
+      "or %[v6], %[v6], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
+}
+
+/* k=3 stride=1, 8 pixel(s), V+H: 86 instructions per input channel, 0 load-use stall(s), 72 MAC. */
+static void chw2v_k3s1p8(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
+  int32_t v7 = t[7];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 172\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t4, t0\n"
+      ".insn r 0x0b, 7, 0x10, t4, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[w], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t5, t3\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
+      "and %[v5], %[v5], %[nmask]\n"
+      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
+      "and %[v6], %[v6], %[nmask]\n"
+      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
+      "and %[v7], %[v7], %[nmask]\n"
+      "or %[v7], %[v7], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [v7] "+r"(v7), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
+  t[7] = v7;
+}
+
+/* k=3 stride=2, 1 pixel(s), V+H: 18 instructions per input channel, 0 load-use stall(s), 9 MAC. */
+static void chw2v_k3s2p1(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 36\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+}
+
+/* k=3 stride=2, 2 pixel(s), V+H: 29 instructions per input channel, 0 load-use stall(s), 18 MAC. */
+static void chw2v_k3s2p2(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 58\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+}
+
+/* k=3 stride=2, 3 pixel(s), V+H: 40 instructions per input channel, 0 load-use stall(s), 27 MAC. */
+static void chw2v_k3s2p3(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 80\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+}
+
+/* k=3 stride=2, 4 pixel(s), V+H: 51 instructions per input channel, 0 load-use stall(s), 36 MAC. */
+static void chw2v_k3s2p4(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 102\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn r 0x0b, 7, 0x10, t6, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [xv] "+r"(xv), [xh] "+r"(xh),
+        [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+}
+
+/* k=3 stride=2, 5 pixel(s), V+H: 62 instructions per input channel, 0 load-use stall(s), 45 MAC. */
+static void chw2v_k3s2p5(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 124\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn r 0x0b, 7, 0x10, t2, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [xv] "+r"(xv),
+        [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+}
+
+/* k=3 stride=2, 6 pixel(s), V+H: 73 instructions per input channel, 0 load-use stall(s), 54 MAC. */
+static void chw2v_k3s2p6(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 146\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t3, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
+      "and %[v5], %[v5], %[nmask]\n"
+      "or %[v5], %[v5], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+}
+
+/* k=3 stride=2, 7 pixel(s), V+H: 84 instructions per input channel, 0 load-use stall(s), 63 MAC. */
+static void chw2v_k3s2p7(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 168\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t5, t0\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t5, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
+      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
+      "and %[v5], %[v5], %[nmask]\n"
+      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
+      "and %[v6], %[v6], %[nmask]\n"
+      "or %[v6], %[v6], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
+}
+
+/* k=3 stride=2, 8 pixel(s), V+H: 95 instructions per input channel, 0 load-use stall(s), 72 MAC. */
+static void chw2v_k3s2p8(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
+                         const chw2v_k_t* c) {
+  int32_t v0 = t[0];
+  int32_t v1 = t[1];
+  int32_t v2 = t[2];
+  int32_t v3 = t[3];
+  int32_t v4 = t[4];
+  int32_t v5 = t[5];
+  int32_t v6 = t[6];
+  int32_t v7 = t[7];
+  __asm__ volatile(
+      ".balign 4\n.option push\n.option norvc\n"
+      ".insn i 0x7b, 4, x0, %[cnt], 190\n" /* lp.setup L0, cnt */
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[w], 4\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
+      ".insn i 0x0b, 2, t4, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t5, t0\n"
+      ".insn i 0x0b, 2, t5, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t6, t1\n"
+      ".insn i 0x0b, 2, t6, %[xv], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t3, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
+      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t5, t2\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t5, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t3, t2\n"
+      ".insn i 0x0b, 2, t0, %[w], 4\n"
+      ".insn i 0x0b, 2, t1, %[w], 4\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn i 0x0b, 2, t5, %[xh], 4\n"
+      ".insn i 0x0b, 2, t6, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
+      ".insn i 0x0b, 2, t2, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
+      ".insn i 0x0b, 2, t3, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
+      ".insn i 0x0b, 2, t4, %[xh], 4\n"
+      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
+      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
+      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t4, t0\n"
+      ".insn r 0x57, 0, 0x5C, %[v7], t5, t1\n"
+      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
+      "and %[v0], %[v0], %[nmask]\n"
+      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
+      "and %[v1], %[v1], %[nmask]\n"
+      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
+      "and %[v2], %[v2], %[nmask]\n"
+      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
+      "and %[v3], %[v3], %[nmask]\n"
+      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
+      "and %[v4], %[v4], %[nmask]\n"
+      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
+      "and %[v5], %[v5], %[nmask]\n"
+      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
+      "and %[v6], %[v6], %[nmask]\n"
+      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
+      "and %[v7], %[v7], %[nmask]\n"
+      "or %[v7], %[v7], %[rnd]\n"
+      ".option pop\n"
+      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
+        [v6] "+r"(v6), [v7] "+r"(v7), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
+      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
+        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+  t[0] = v0;
+  t[1] = v1;
+  t[2] = v2;
+  t[3] = v3;
+  t[4] = v4;
+  t[5] = v5;
+  t[6] = v6;
+  t[7] = v7;
+}
+
+typedef void (*chw2v_fn_t)(int32_t*, const int16_t*, const int16_t*, const int16_t*,
+                           const chw2v_k_t*);
+typedef struct chw2v_kernel {
+  uint8_t stride, pixels, vwords, hwords; /* words read per channel from V and H */
+  chw2v_fn_t fn;
+} chw2v_kernel_t;
+static const chw2v_kernel_t chw2v_kernels[] = {
+    {1, 1, 3, 2, chw2v_k3s1p1},  {1, 2, 4, 2, chw2v_k3s1p2},  {1, 3, 5, 3, chw2v_k3s1p3},
+    {1, 4, 6, 3, chw2v_k3s1p4},  {1, 5, 7, 4, chw2v_k3s1p5},  {1, 6, 8, 4, chw2v_k3s1p6},
+    {1, 7, 9, 5, chw2v_k3s1p7},  {1, 8, 10, 5, chw2v_k3s1p8}, {2, 1, 3, 2, chw2v_k3s2p1},
+    {2, 2, 5, 3, chw2v_k3s2p2},  {2, 3, 7, 4, chw2v_k3s2p3},  {2, 4, 9, 5, chw2v_k3s2p4},
+    {2, 5, 11, 6, chw2v_k3s2p5}, {2, 6, 13, 7, chw2v_k3s2p6}, {2, 7, 15, 8, chw2v_k3s2p7},
+    {2, 8, 17, 9, chw2v_k3s2p8},
+};
+
 typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);
 typedef struct chw2_kernel {
   uint8_t k, stride, pixels, words; /* words: input words read per window row */
@@ -2564,14 +2479,9 @@ typedef struct chw2_kernel {
   chw2_fn_t fn;
 } chw2_kernel_t;
 static const chw2_kernel_t chw2_kernels[] = {
-    {3, 1, 1, 2, 0, chw2_k3s1p1}, {3, 1, 2, 2, 0, chw2_k3s1p2}, {3, 1, 3, 3, 0, chw2_k3s1p3},
-    {3, 1, 4, 3, 0, chw2_k3s1p4}, {3, 1, 5, 4, 0, chw2_k3s1p5}, {3, 1, 6, 4, 0, chw2_k3s1p6},
-    {3, 1, 7, 5, 0, chw2_k3s1p7}, {3, 1, 8, 5, 0, chw2_k3s1p8}, {3, 2, 1, 2, 0, chw2_k3s2p1},
-    {3, 2, 2, 3, 0, chw2_k3s2p2}, {3, 2, 3, 4, 0, chw2_k3s2p3}, {3, 2, 4, 5, 0, chw2_k3s2p4},
-    {3, 2, 5, 6, 0, chw2_k3s2p5}, {3, 2, 6, 7, 0, chw2_k3s2p6}, {3, 2, 7, 8, 0, chw2_k3s2p7},
-    {3, 2, 8, 9, 0, chw2_k3s2p8}, {5, 2, 1, 3, 0, chw2_k5s2p1}, {5, 2, 2, 4, 0, chw2_k5s2p2},
-    {5, 2, 3, 5, 0, chw2_k5s2p3}, {5, 2, 4, 6, 0, chw2_k5s2p4}, {5, 2, 5, 7, 0, chw2_k5s2p5},
-    {5, 2, 6, 8, 0, chw2_k5s2p6}, {5, 2, 7, 9, 0, chw2_k5s2p7}, {5, 2, 8, 10, 0, chw2_k5s2p8},
+    {5, 2, 1, 3, 0, chw2_k5s2p1}, {5, 2, 2, 4, 0, chw2_k5s2p2},  {5, 2, 3, 5, 0, chw2_k5s2p3},
+    {5, 2, 4, 6, 0, chw2_k5s2p4}, {5, 2, 5, 7, 0, chw2_k5s2p5},  {5, 2, 6, 8, 0, chw2_k5s2p6},
+    {5, 2, 7, 9, 0, chw2_k5s2p7}, {5, 2, 8, 10, 0, chw2_k5s2p8},
 };
 
 #endif /* BK_CONV_CHW2_GAP8_H */

@@ -11,10 +11,17 @@ After the k rows, the 3-instruction state update (clip to 16+N bits, clear the l
 set the rounding bit) runs on each pixel. Loop bodies use no compressed instructions, so the
 hardware-loop end offset is a constant.
 
-Usage: gen_chw2.py > basic_kernels/src/conv_chw2_gap8.h
+3x3 kernels (chw2v_*) take two views of the tile: V, words of vertically adjacent pairs
+(rows 2r, 2r+1) one per column, and H, the plain rows. Two window rows are 3 pv.sdotsp.h
+over V columns with weights (w[a][kx], w[a+1][kx]); the third row is 2 over H words with
+the even form (w0,w1)(w2,0) or the odd form (0,w0)(w1,w2): 5 dot products for 9 MAC instead
+of 6. The caller picks which rows are the pair (output row parity) through the weights.
+
+Usage: gen_chw2.py | clang-format > basic_kernels/src/conv_chw2_gap8.h
 """
 
-CONFIGS = [(3, 1), (3, 2), (5, 2)]
+CONFIGS = [(5, 2)]  # k=3 uses the V+H kernels below
+V_STRIDES = [1, 2]
 PIXELS = range(1, 9)
 TEMPS = ["t0", "t1", "t2", "t3", "t4", "t5", "t6"]
 
@@ -118,6 +125,101 @@ def gen(k, s, P):
     return name, nwords, wneeded[0], "\n".join(out)
 
 
+def schedule(body, weights, words, uses, jump, wreg_names, temps):
+    """Loads the weights, then streams the input words through the free temporaries, one
+    pv.sdotsp.h per (pixel, word) use, loading each word as soon as a register is free."""
+    for i, _ in enumerate(weights):
+        body.append(f".insn i 0x0b, 2, {wreg_names[i]}, %[w], 4")
+    order = [(j, m, t) for j in range(len(uses)) for (m, t) in uses[j]]
+    last_use = {}
+    for idx, (j, m, t) in enumerate(order):
+        last_use[m] = idx
+    pool = list(temps[len(weights):])
+    reg_of = {}
+    loaded = 0
+
+    def load_next():
+        nonlocal loaded
+        m = loaded
+        rd = pool.pop(0)
+        reg_of[m] = rd
+        if m == words - 1:
+            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {jump[0]}, {jump[1]}")
+        else:
+            body.append(f".insn i 0x0b, 2, {rd}, {jump[0]}, 4")
+        loaded += 1
+
+    while pool and loaded < words:
+        load_next()
+    for idx, (j, m, t) in enumerate(order):
+        body.append(f".insn r 0x57, 0, 0x5C, %[v{j}], {reg_of[m]}, {wreg_names[t]}")
+        if last_use[m] == idx:
+            pool.append(reg_of[m])
+            if loaded < words:
+                load_next()
+
+
+def gen_v(s, P):
+    # V phase: pixel j reads V columns j*s + kx with weight word kx.
+    v_uses = [[(j * s + kx, kx) for kx in range(3)] for j in range(P)]
+    v_words = (P - 1) * s + 3
+    # H phase: weight words 0,1 even form, 2,3 odd form (stride 1 only).
+    h_uses = []
+    for j in range(P):
+        c = j * s
+        if c % 2 == 0:
+            h_uses.append([(c // 2, 0), (c // 2 + 1, 1)])
+        else:
+            h_uses.append([((c - 1) // 2, 2), ((c - 1) // 2 + 1, 3)])
+    h_words = 1 + max(m for u in h_uses for m, _ in u)
+    nh = 4 if s == 1 else 2
+    body = []
+    schedule(body, range(3), v_words, v_uses, ("%[xv]", "%[vj]"), TEMPS[:3], TEMPS)
+    schedule(body, range(nh), h_words, h_uses, ("%[xh]", "%[hj]"), TEMPS[:nh], TEMPS)
+    for j in range(P):
+        body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")
+        body.append(f"and %[v{j}], %[v{j}], %[nmask]")
+        body.append(f"or %[v{j}], %[v{j}], %[rnd]")
+    stalls = count_stalls(body)
+    name = f"chw2v_k3s{s}p{P}"
+    out = []
+    out.append(f"/* k=3 stride={s}, {P} pixel(s), V+H: {len(body)} instructions per input channel, "
+               f"{stalls} load-use stall(s), {P * 9} MAC. */")
+    out.append(f"static void {name}(int32_t* t, const int16_t* xv, const int16_t* xh, "
+               "const int16_t* w, const chw2v_k_t* c) {")
+    out.append("  " + " ".join(f"int32_t v{j} = t[{j}];" for j in range(P)))
+    out.append("  __asm__ volatile(")
+    out.append('      ".balign 4\\n.option push\\n.option norvc\\n"')
+    out.append(f'      ".insn i 0x7b, 4, x0, %[cnt], {2 * len(body)}\\n" /* lp.setup L0, cnt */')
+    for ins in body:
+        out.append(f'      "{ins}\\n"')
+    out.append('      ".option pop\\n"')
+    outs = ", ".join(f'[v{j}] "+r"(v{j})' for j in range(P))
+    out.append(f'      : {outs}, [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)')
+    out.append('      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), '
+               '[bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)')
+    clob = ", ".join(f'"{r}"' for r in TEMPS)
+    out.append(f'      : {clob}, "memory");')
+    out.append("  " + " ".join(f"t[{j}] = v{j};" for j in range(P)))
+    out.append("}")
+    return name, v_words, h_words, "\n".join(out)
+
+
+def count_stalls(body):
+    def dst_of(ins):
+        if ins.startswith(".insn i 0x0b"):
+            return ins.split(",")[2].strip()
+        if ins.startswith(".insn r 0x0b"):
+            return ins.split(",")[3].strip()
+        return None
+    stalls = 0
+    for a, b in zip(body, body[1:]):
+        d = dst_of(a)
+        if d and d in [x.strip() for x in b.split(",")[3:]]:
+            stalls += 1
+    return stalls
+
+
 def main():
     print("/* Generated by basic_kernels/tools/gen_chw2.py; do not edit. */")
     print("#ifndef BK_CONV_CHW2_GAP8_H")
@@ -139,6 +241,32 @@ def main():
             print(text)
             print()
             table.append((k, s, P, name, nwords, w0))
+    print("/* V+H kernels: channel count, byte jumps after the last V / H word of a channel to the")
+    print(" * next channel's first one, clip bound, ~mask and rounding bit. */")
+    print("typedef struct {")
+    print("  uint32_t cnt;")
+    print("  int32_t vj, hj;")
+    print("  int32_t bound, nmask, rnd;")
+    print("} chw2v_k_t;")
+    print()
+    vtable = []
+    for s in V_STRIDES:
+        for P in PIXELS:
+            name, vw, hw, text = gen_v(s, P)
+            print(text)
+            print()
+            vtable.append((s, P, name, vw, hw))
+    print("typedef void (*chw2v_fn_t)(int32_t*, const int16_t*, const int16_t*, const int16_t*,")
+    print("                           const chw2v_k_t*);")
+    print("typedef struct chw2v_kernel {")
+    print("  uint8_t stride, pixels, vwords, hwords; /* words read per channel from V and H */")
+    print("  chw2v_fn_t fn;")
+    print("} chw2v_kernel_t;")
+    print("static const chw2v_kernel_t chw2v_kernels[] = {")
+    for s, P, name, vw, hw in vtable:
+        print(f"    {{{s}, {P}, {vw}, {hw}, {name}}},")
+    print("};")
+    print()
     print("typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);")
     print("typedef struct chw2_kernel {")
     print("  uint8_t k, stride, pixels, words; /* words: input words read per window row */")

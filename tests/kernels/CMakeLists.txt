@@ -26,4 +26,8 @@ endif()
 if(TARGET gap8-emu AND GAP8_GUEST_ENABLED)
   add_test(NAME bk_kernels_check_emu
            COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_kernels_check.elf)
+  # Two DroNet layers on the emulator; fails when an int32 3x3 row misses its target.
+  add_test(NAME bk_bench_conv_quick_emu
+           COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_bench_conv_quick.elf)
+  set_tests_properties(bk_bench_conv_quick_emu PROPERTIES LABELS slow TIMEOUT 300)
 endif()

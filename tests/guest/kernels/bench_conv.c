@@ -205,6 +205,22 @@ static void put_milli(uint32_t v) {
   rt_printf("%u.%03u", v / 1000u, v % 1000u);
 }
 
+/* Rows of int32 3x3 layers below the targets (1.0 MAC/cycle on one core, 7 on 8 cores). */
+static int missed_targets(void) {
+  int missed = 0;
+  for (unsigned li = 0; li < NLAYERS; ++li)
+    for (int scheme = 0; scheme < 2; ++scheme) {
+      const uint32_t* c = cycles[li][1][scheme];
+      if (layers[li].k != 3 || !c[0] || !c[1]) continue;
+      const uint32_t macs = layer_macs(&layers[li]);
+      if (macs < c[0] || (uint64_t)macs < (uint64_t)c[1] * 7u) {
+        rt_printf("L%d int32 %s: below the target\n", layers[li].id, scheme ? "spatial" : "feature");
+        ++missed;
+      }
+    }
+  return missed;
+}
+
 static void print_table(void) {
   rt_printf("\nMAC/cycle, whole layer in L1-sized tiles, data in L1 (fork and barrier included)\n");
   rt_printf("%-4s %-22s %-17s %-8s %9s %10s %10s %9s  %s\n", "L", "layer", "mode", "scheme", "MAC",
@@ -281,5 +297,10 @@ int main(void) {
         }
   }
   print_table();
+#ifdef BENCH_QUICK
+  return missed_targets(); /* the quick run is a test: exit status = rows below target */
+#else
+  (void)missed_targets;
   return 0;
+#endif
 }
