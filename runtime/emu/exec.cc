@@ -316,6 +316,16 @@ void Machine::run_core(Core& c, uint64_t limit) {
   }
 
   if (cycle >= lim) return;
+  if (c.freg && !itr) {  // entry fast path: the window and the decode cache are known
+    fbase = c.fbase, fsize = c.fsize, dec = c.freg->dec.data();
+    off = pc - fbase;
+    if (off < fsize) {
+      d = &dec[off >> 1];
+      if (d->op != OP_INVALID) {
+        DISPATCH();
+      }
+    }
+  }
 fetch:
   SYNC();
   if (pc - c.fbase >= c.fsize && !enter_code(c)) return;

@@ -857,6 +857,7 @@ void Machine::start_core(int i, uint32_t boot, uint64_t tick) {
   c.state = CoreState::kRunning;
   c.started = true;
   c.seg_start = c.cycle * c.period;
+  pos_[i] = c.cycle * c.period;
 }
 
 void Machine::sleep(Core& c, Wait w, uint8_t rd, int cause, uint32_t arg, uint64_t cyc) {
@@ -867,6 +868,7 @@ void Machine::sleep(Core& c, Wait w, uint8_t rd, int cause, uint32_t arg, uint64
   c.wait_arg = arg;
   c.sleep_start = c.cycle + cyc;
   c.yield = true;
+  pos_[c.id] = kNever;
   if (trace_) trace_busy_end(c, c.sleep_start * c.period);
 }
 
@@ -880,6 +882,7 @@ void Machine::wake(Core& c, uint64_t tick, uint32_t value) {
   c.state = CoreState::kRunning;
   c.wait = Wait::kNone;
   c.load_mask = 0;
+  pos_[c.id] = c.cycle * c.period;
   if (trace_) {
     trace_segment(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, resume * c.period,
                   "");
@@ -891,6 +894,10 @@ RunResult Machine::run() {
   Core& fc = cores_[kFc];
   fc.state = CoreState::kRunning;
   fc.started = true;
+  for (int i = 0; i < kNumCores; ++i) {
+    const Core& c = cores_[i];
+    pos_[i] = c.state == CoreState::kRunning ? c.cycle * c.period : kNever;
+  }
   if (!cfg_.trace_file.empty()) {
     trace_ = std::fopen(cfg_.trace_file.c_str(), "w");
     if (trace_) {
@@ -913,9 +920,7 @@ RunResult Machine::run() {
     int best = -1;
     uint64_t bt = kNever, second = kNever;
     for (int i = 0; i < kNumCores; ++i) {
-      const Core& c = cores_[i];
-      if (c.state != CoreState::kRunning) continue;
-      uint64_t t = c.cycle * c.period;
+      const uint64_t t = pos_[i];
       if (t < bt) {
         second = bt, bt = t, best = i;
       } else if (t < second) {
@@ -962,8 +967,10 @@ RunResult Machine::run() {
       // Several cores at the same time: one instruction each, in index order (the order
       // of arbitration), without rescanning between them.
       for (int i = best; i < kNumCores && !stop_; ++i) {
+        if (pos_[i] != bt) continue;
         Core& c = cores_[i];
-        if (c.state == CoreState::kRunning && c.cycle * c.period == bt) run_core(c, c.cycle + 1);
+        run_core(c, c.cycle + 1);
+        if (c.state == CoreState::kRunning) pos_[i] = c.cycle * c.period;
       }
       continue;
     }
@@ -972,6 +979,7 @@ RunResult Machine::run() {
     uint64_t lc = lim == kNever ? kNever : (lim + c.period - 1) / c.period;
     if (lc <= c.cycle) lc = c.cycle + 1;
     run_core(c, lc);
+    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
   }
   if (end_tick_ == 0) {
     for (const Core& c : cores_) end_tick_ = std::max(end_tick_, c.cycle * c.period);

@@ -251,6 +251,9 @@ class Machine {
   Region l2_, l1_, fcmem_;
   ZeroBuf<uint8_t> l3_;
   Core cores_[kNumCores];
+  // Scheduler: tick of the next instruction of each running core, UINT64_MAX for the
+  // others; kept by start_core(), sleep(), wake() and after run_core().
+  uint64_t pos_[kNumCores];
   uint64_t l1_bank_cycle_[16];
   int l1_bank_owner_[16];
 
