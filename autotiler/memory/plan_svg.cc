@@ -80,10 +80,10 @@ std::string plan_svg(const Graph& g, const MemoryPlan& p) {
                  (long long)pl.stack_peak[1]);
   o += fmt("<text x=\"%.0f\" y=\"20\" font-size=\"13\">%s</text>\n", kLeft, xml(title).c_str());
   o += fmt(
-      "<text x=\"%.0f\" y=\"38\" fill=\"#555555\">feature maps <tspan fill=\"%s\">&#9632;"
-      "</tspan>  weights <tspan fill=\"%s\">&#9632;</tspan>  input <tspan fill=\"%s\">"
-      "&#9632;</tspan>  held by a stack, not live <tspan fill=\"#dddddd\">&#9632;</tspan>"
-      "</text>\n",
+      "<text x=\"%.0f\" y=\"38\" fill=\"#555555\"><tspan fill=\"%s\">&#9632;</tspan> "
+      "feature maps  <tspan fill=\"%s\">&#9632;</tspan> weights  <tspan fill=\"%s\">"
+      "&#9632;</tspan> input  <tspan fill=\"#dddddd\">&#9632;</tspan> freed, still held by a "
+      "stack</text>\n",
       kLeft, fill(BufferKind::kFeatureMap), fill(BufferKind::kWeights), fill(BufferKind::kInput));
   // Address axis: ticks every 64 KB (or finer for small plans).
   int64_t tick = 64 * 1024;

@@ -48,7 +48,7 @@ if(TARGET at_flow AND TARGET at_test_random_graph)
   target_compile_definitions(memory_stream_bench PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   add_dependencies(memory_stream_bench rt_host bk_host)
   at_warnings(memory_stream_bench)
-  foreach(v two_stack one_stack_reorder_inplace offset two_stack_stream offset_stream_256k)
+  foreach(v two_stack one_stack_stream offset two_stack_stream offset_stream_256k)
     add_test(NAME memory.dronet.host.${v} COMMAND memory_streaming_test
              --gtest_filter=Memory/DroNetPlans.Host/${v})
     add_test(NAME memory.dronet.emu.${v} COMMAND memory_streaming_test

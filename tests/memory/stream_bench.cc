@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: memory_stream_bench SHARED_DIR [--target emu|host] [--only N]\n");
     return 2;
   }
+  setvbuf(stdout, nullptr, _IOLBF, 0);  // one line per finished run
   const std::string shared = argv[1];
   Target target = Target::kEmu;
   std::string only;
