@@ -1,12 +1,12 @@
 // The timing of a camera-fed inference loop with double-buffered acquisition, as the
 // generated main loop runs it (app_main_emit.h):
 //
-//   enqueue capture of frame 0 into buffer 0
+//   enqueue capture of frame 0 into the frame buffer
 //   for k = 0, 1, ...:
-//     wait until frame k is in buffer k % 2
-//     enqueue capture of frame k + 1 into buffer (k + 1) % 2   <- overlaps the inference
-//     infer on buffer k % 2                                     (T_k seconds)
-//     send the results over SPI                                 (T_o, not overlapped)
+//     wait until frame k is in the frame buffer; copy it to the network input
+//     enqueue capture of frame k + 1 into the frame buffer     <- overlaps the inference
+//     infer on the network input                               (T_k seconds, copy included)
+//     send the results over SPI                                (T_o, not overlapped)
 //
 // The camera model (the emulator's HiMax device, runtime/emu/camera.h): a capture takes one
 // frame period 1/F from the moment it is enqueued with the sensor idle; captures never

@@ -81,7 +81,7 @@ TEST(AppMainEmit, NeedsACameraInputAndTheHeads) {
       has(f.text, "#define APP_CROP_X 146\n#define APP_CROP_Y 106\n#define APP_CROP_W 32\n"))
       << f.text;
   // Capture of k+1 queued before the inference of k.
-  const size_t q = f.text.find("cap = rt_camera_capture_async(frame[(k + 1) & 1])");
+  const size_t q = f.text.find("cap = rt_camera_capture_async(frame);", f.text.find("for (k"));
   const size_t inf = f.text.find("tiny_camera_run(l2, 0, 0);");
   ASSERT_NE(q, std::string::npos);
   ASSERT_NE(inf, std::string::npos);
