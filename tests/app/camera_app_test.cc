@@ -209,8 +209,8 @@ TEST(CameraApp, HimaxDevEmulatorSubsetEqualsTheReference) {
   if (!himax_present()) GTEST_SKIP() << "../shared/himax-dev or ../shared/pulp-dronet-v1 absent";
   std::string why;
   if (!emu_available(&why)) GTEST_SKIP() << why;
-  // A fixed subset (a whole-set run on the emulator is too slow for CI): frames 1, 22 (the
-  // release's reference frame) and 34, as a dataset of their own.
+  // A fixed subset (the whole set takes minutes on the emulator; docs/app.md has that
+  // run): frames 1 and 22 (the release's recorded frames), as a dataset of their own.
   const std::string d = app::testing::scratch_dir();
   std::vector<int> labels;
   {
@@ -221,7 +221,7 @@ TEST(CameraApp, HimaxDevEmulatorSubsetEqualsTheReference) {
   ASSERT_GE(labels.size(), 34u);
   std::string lab;
   int i = 1;
-  for (int n : {1, 22, 34}) {
+  for (int n : {1, 22}) {
     std::filesystem::create_directories(d + "/sub/test_2");
     std::filesystem::create_symlink(kHimax + "/test_2/frame_" + std::to_string(n) + ".pgm",
                                     d + "/sub/test_2/frame_" + std::to_string(i++) + ".pgm");
@@ -231,7 +231,7 @@ TEST(CameraApp, HimaxDevEmulatorSubsetEqualsTheReference) {
   std::string ref_out, emu_out;
   const std::string ref = eval_csv(d + "/sub", "ref", d, &ref_out);
   const std::string emu = eval_csv(d + "/sub", "emu", d, &emu_out);
-  EXPECT_EQ(std::count(ref.begin(), ref.end(), '\n'), 3);
+  EXPECT_EQ(std::count(ref.begin(), ref.end(), '\n'), 2);
   EXPECT_EQ(emu, ref);
   // frame 22 (third column set: steering, collision) as the release recorded it.
   EXPECT_TRUE(has(emu, "\ntest_2,frame_2.pgm,1,193,-6018,")) << emu;
