@@ -38,10 +38,11 @@ if "$at" --help 2>&1 | grep -q '^ *tile'; then
 fi
 if "$at" --help 2>&1 | grep -q '^ *explore'; then
   # With the released weights the report is the committed example (docs/report, regenerated
-  # byte for byte by this step); with synthetic weights it goes to build/report.
+  # byte for byte by this step); with synthetic weights it goes to build/report. The frame
+  # rate required is the closed loop's (stop within 4 m at 4 m/s, the paper's experiment).
   report=build/report
   if [[ -d "$data/weights" ]]; then report=docs/report; fi
   step "autotiler explore (design-space report)"
-  "$at" explore "$graph" "${args[@]}" --min-fps 10 --max-power-mw 100 -o "$report"
+  "$at" explore "$graph" "${args[@]}" --min-fps closed-loop --max-power-mw 100 -o "$report"
   echo "report: $report/report.html"
 fi

@@ -72,7 +72,10 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
   a.option("--input", "FILE", "input frame for the flow run (default: synthetic)", &input);
   a.option("--mode", "MODE", "arithmetic mode override: per_input_channel or int32", &mode);
   a.option("-o", "DIR", "output directory (created if missing)", &out_dir);
-  a.option("--min-fps", "F", "required frame rate (default: none)", &min_fps);
+  a.option("--min-fps", "F",
+           "required frame rate (default: none); 'closed-loop': the lowest rate that stops "
+           "within the detection range at --speed",
+           &min_fps);
   a.option("--max-power-mw", "P", "power budget, SoC average before the DC/DC (default: none)",
            &max_power);
   a.option("--speed", "V", "flight speed in m/s for the braking check (default 4)", &speed);
@@ -86,7 +89,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
       "examples:\n"
       "  autotiler explore --from-json tests/explore/dronet_paper.json -o build/report\n"
       "  autotiler explore graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
-      "      --min-fps 10 --max-power-mw 100 -o build/report\n");
+      "      --min-fps closed-loop --max-power-mw 100 -o build/report\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   if (out_dir.empty()) {
     err << "autotiler explore: missing -o DIR\n(see autotiler explore --help)\n";
@@ -94,6 +97,8 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
   }
 
   explore::ExploreOptions opt;
+  opt.min_fps_from_closed_loop = min_fps == "closed-loop";
+  if (opt.min_fps_from_closed_loop) min_fps.clear();
   if (!parse_double("--min-fps", min_fps, 0, &opt.min_fps, err) ||
       !parse_double("--max-power-mw", max_power, 0, &opt.max_power_mw, err) ||
       !parse_double("--speed", speed, 0.01, &opt.speed_mps, err) ||

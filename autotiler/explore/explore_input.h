@@ -49,9 +49,9 @@ struct LayerFigures {
   int64_t fc_cycles = 0;          // FC-only work outside the cluster phase
   int64_t l3_bytes = 0;           // bytes moved L3 -> L2 for this layer (weights)
   int64_t l3_cycles = 0;          // cycles of those transfers, at l3_clock_mhz
-  double l3_clock_mhz = 0;         // 0: the HyperBus clock, f_fc / 2 at each operating point
-                                   // (the paper's board); > 0: a fixed clock, the L3 time
-                                   // then does not depend on the operating point
+  double l3_clock_mhz = 0;        // 0: the HyperBus clock, f_fc / 2 at each operating point
+                                  // (the paper's board); > 0: a fixed clock, the L3 time
+                                  // then does not depend on the operating point
   int64_t dma_stall_cycles = 0;   // cluster cycles spent waiting for L2<->L1 DMA
   std::string tiling;             // chosen scheme and tiles, as text
   std::vector<TilingCandidate> candidates;
@@ -89,6 +89,8 @@ struct ExploreInput {
 // The user's requirements. A non-positive min_fps or max_power_mw means "no constraint".
 struct ExploreOptions {
   double min_fps = 0;
+  bool min_fps_from_closed_loop = false;  // min_fps := the closed loop's minimum frame rate
+                                          // to stop within the range at speed_mps
   double max_power_mw = 0;
   double speed_mps = 4.0;        // flight speed for the closed-loop check
   double free_distance_m = 4.0;  // free distance in front of the drone

@@ -9,7 +9,8 @@ namespace explore {
 namespace {
 
 LayerKind KindOf(const Node& n) {
-  if (const Op* c = n.find(OpKind::kConv)) return c->k == 1 ? LayerKind::kConv1x1 : LayerKind::kConv;
+  if (const Op* c = n.find(OpKind::kConv))
+    return c->k == 1 ? LayerKind::kConv1x1 : LayerKind::kConv;
   if (n.has(OpKind::kLinear)) return LayerKind::kLinear;
   return LayerKind::kEltwise;  // relu, add, stand-alone pooling
 }
@@ -29,10 +30,11 @@ bool ExploreInputFromRun(const Graph& g, const RunResult& r, double emu_mhz, Exp
   }
   ExploreInput in;
   in.graph_name = g.name;
-  in.source = "emulated on gap8-emu (FC = cluster = " + std::to_string(int(std::lround(emu_mhz))) +
-              " MHz), " + (r.reference_checked ? (r.bit_exact ? "bit-exact" : "NOT bit-exact") :
-                                                 "not checked") +
-              " against the reference executor";
+  in.source =
+      "emulated on gap8-emu (FC = cluster = " + std::to_string(int(std::lround(emu_mhz))) +
+      " MHz), " +
+      (r.reference_checked ? (r.bit_exact ? "bit-exact" : "NOT bit-exact") : "not checked") +
+      " against the reference executor";
   const TilingPlan& tp = r.compiled.tiling;
   for (size_t i = 0; i < r.layers.size(); ++i) {
     const LayerResult& lr = r.layers[i];
@@ -40,7 +42,8 @@ bool ExploreInputFromRun(const Graph& g, const RunResult& r, double emu_mhz, Exp
     l.name = lr.name;
     l.kind = KindOf(g.nodes[i]);
     l.macs = lr.macs;
-    l.cluster_cycles = static_cast<int64_t>(lr.cycles >= lr.l3_cycles ? lr.cycles - lr.l3_cycles : 0);
+    l.cluster_cycles =
+        static_cast<int64_t>(lr.cycles >= lr.l3_cycles ? lr.cycles - lr.l3_cycles : 0);
     l.l3_cycles = static_cast<int64_t>(lr.l3_cycles);
     l.l3_clock_mhz = emu_mhz;
     l.dma_stall_cycles = static_cast<int64_t>(lr.dma_stall);

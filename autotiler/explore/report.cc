@@ -1,5 +1,6 @@
 #include "explore/report.h"
 
+#include <cmath>
 #include <fstream>
 
 namespace at {
@@ -28,13 +29,18 @@ bool BuildReport(const ExploreInput& in, const ExploreOptions& opt, Report* out,
   r.detect_frames = loop.frames;
   r.range_m = opt.detect_range_m > 0 ? opt.detect_range_m : opt.free_distance_m;
 
+  r.min_fps = loop.MinFps(opt.speed_mps, r.range_m);
+  // The frame-rate floor the drone needs, when asked for; a stop that braking alone cannot
+  // make has no floor that helps, so none is set and the report says so.
+  if (opt.min_fps_from_closed_loop) r.options.min_fps = std::isfinite(r.min_fps) ? r.min_fps : 0;
+
   for (const OperatingPoint& op : OperatingGrid(opt.freq_step_mhz)) {
     GridPoint g;
     g.eval = EvaluateFrame(in.layers, p, op);
     g.max_safe_speed = loop.MaxSafeSpeed(g.eval.fps, r.range_m);
     r.grid.push_back(g);
   }
-  Constraints c{opt.min_fps, opt.max_power_mw};
+  Constraints c{r.options.min_fps, r.options.max_power_mw};
   r.choice = ChooseOperatingPoint(in.layers, p, c, opt.freq_step_mhz);
   if (r.choice.feasible)
     r.chosen_max_safe_speed = loop.MaxSafeSpeed(r.choice.chosen.fps, r.range_m);
@@ -43,7 +49,6 @@ bool BuildReport(const ExploreInput& in, const ExploreOptions& opt, Report* out,
   r.brake_sim = BrakeSimulate(r.drone, opt.speed_mps);
   r.brake_paper = BrakeAnalytic(r.drone, kPaperBrakeSpeed);
   r.brake_paper_sim = BrakeSimulate(r.drone, kPaperBrakeSpeed);
-  r.min_fps = loop.MinFps(opt.speed_mps, r.range_m);
   for (double f : {kPaperRateFails, kPaperRateOk}) {
     RateCheck rc;
     rc.fps = f;

@@ -103,15 +103,21 @@ std::string FpsChart(const Report& r) {
           "Frame rate per configuration, coloured by average power");
   Scale y{0, fps_hi * 1.1, top + h, top};
   Scale x{0, static_cast<double>(n), left, left + n * bw};
-  svg.Axes({0, 1, left, left + n * bw}, y, "", "frames per second");
-  double prev_v = -1;
+  svg.Axes({0, 1, left, left + n * bw}, y, "", "frames per second", false);
+  double prev_v = -1, prev_fc = -1;
   for (int i = 0; i < n; ++i) {
     const FrameEval& f = r.grid[i].eval;
     const double t = (f.avg_power_mw - p_lo) / std::max(1e-12, p_hi - p_lo);
     svg.Rect(x(i) + 0.5, y(f.fps), bw - 1, y(0) - y(f.fps), RampColor(t),
              OpText(f.op) + ": " + Fixed(f.fps, 2) + " fps, " + Fixed(f.avg_power_mw, 1) + " mW");
+    // A group per (VDD, FC), the cluster frequency rising within it.
+    if (f.op.vdd != prev_v || f.op.f_fc_mhz != prev_fc) {
+      svg.Line(x(i), top + h, x(i), top + h + 16, "#888");
+      svg.Text(x(i) + 2, top + h + 12, Fixed(f.op.f_fc_mhz, 0), 9);
+      prev_fc = f.op.f_fc_mhz;
+    }
     if (f.op.vdd != prev_v) {
-      svg.Text(x(i), top + h + 18, "VDD " + Fixed(f.op.vdd, 1) + " V (FC-major order)", 10);
+      svg.Text(x(i), top + h + 30, "VDD " + Fixed(f.op.vdd, 1) + " V", 10);
       prev_v = f.op.vdd;
     }
   }
@@ -120,8 +126,11 @@ std::string FpsChart(const Report& r) {
     svg.Text(left + n * bw, y(r.options.min_fps) - 4, "required " + Fixed(r.options.min_fps, 1), 10,
              "end", "#e6194b");
   }
-  svg.Text(left, top + h + 40,
-           "colour: " + Fixed(p_lo, 0) + " mW (dark) to " + Fixed(p_hi, 0) + " mW (yellow)", 10);
+  svg.Text(left, top + h + 46,
+           "groups: FC MHz; within a group the cluster clock rises from 50 MHz in steps. "
+           "Colour: " +
+               Fixed(p_lo, 0) + " mW (dark) to " + Fixed(p_hi, 0) + " mW (yellow)",
+           10);
   return svg.Finish();
 }
 
@@ -190,7 +199,7 @@ std::string LayerPowerChart(const Report& r) {
   double hi = 0;
   for (const FitPoint* p : layers) hi = std::max({hi, p->paper_mw, p->model_mw});
   Scale y{0, hi * 1.1, top + h, top};
-  svg.Axes({0, 1, left, left + n * gw}, y, "", "mW (after DC/DC)");
+  svg.Axes({0, 1, left, left + n * gw}, y, "", "mW (after DC/DC)", false);
   for (int i = 0; i < n; ++i) {
     const double x = left + i * gw + 3;
     svg.Rect(x, y(layers[i]->paper_mw), 13, y(0) - y(layers[i]->paper_mw), "#3b528b",
@@ -215,7 +224,7 @@ std::string LayerCyclesChart(const Report& r) {
     hi = std::max(
         {hi, static_cast<double>(l.cluster_cycles), static_cast<double>(l.predicted_cycles)});
   Scale y{0, hi * 1.1 / 1e6, top + h, top};
-  svg.Axes({0, 1, left, left + n * gw}, y, "", "Mcycles");
+  svg.Axes({0, 1, left, left + n * gw}, y, "", "Mcycles", false);
   for (int i = 0; i < n; ++i) {
     const double x = left + i * gw + 3;
     const double e = ls[i].cluster_cycles / 1e6;
@@ -334,13 +343,21 @@ std::string L2PlanChart(const Report& r) {
   return svg.Finish();
 }
 
+// A chart with its title (the svg's <title>, already escaped) as a visible caption.
+std::string Figure(const std::string& svg) {
+  const size_t a = svg.find("<title>"), b = svg.find("</title>");
+  const std::string caption = a < b && b != std::string::npos ? svg.substr(a + 7, b - a - 7) : "";
+  return "<figure>\n<figcaption>" + caption + "</figcaption>\n" + svg + "</figure>\n";
+}
+
 const char kStyle[] =
     "body{font-family:sans-serif;max-width:1200px;margin:1em auto;padding:0 1em;color:#222}"
     "h1{font-size:1.5em}h2{font-size:1.25em;border-bottom:1px solid #ccc;margin-top:1.6em}"
     "table{border-collapse:collapse;margin:.6em 0;font-size:.9em}"
     "td,th{border:1px solid #ccc;padding:2px 8px;text-align:left}td.n{text-align:right}"
     "th{background:#f2f2f2}.note{color:#555;font-size:.9em}svg{display:block;margin:.8em 0}"
-    ".bad{color:#b00}.good{color:#070}code{background:#f4f4f4;padding:0 3px}";
+    ".bad{color:#b00}.good{color:#070}code{background:#f4f4f4;padding:0 3px}"
+    "figure{margin:1.4em 0}figcaption{font-weight:bold;font-size:.95em}";
 
 }  // namespace
 
@@ -369,6 +386,10 @@ std::string ReportHtml(const Report& r) {
   add("</table>\n");
   add("<p>Requirements: minimum frame rate " +
       (r.options.min_fps > 0 ? Fixed(r.options.min_fps, 2) + " fps" : std::string("none")) +
+      (r.options.min_fps_from_closed_loop
+           ? " (from the closed loop: to stop within " + Fixed(r.range_m, 2) + " m at " +
+                 Fixed(r.options.speed_mps, 2) + " m/s)"
+           : std::string()) +
       ", power budget " +
       (r.options.max_power_mw > 0 ? Fixed(r.options.max_power_mw, 1) + " mW"
                                   : std::string("none")) +
@@ -389,9 +410,9 @@ std::string ReportHtml(const Report& r) {
       "f<sub>L3</sub> (f<sub>L3</sub> = f<sub>FC</sub> / 2, the HyperBus clock, unless the "
       "input gives a fixed L3 clock; L3 transfers are not overlapped with compute). Power before "
       "the DC/DC converter.</p>\n");
-  add(HeatMap(r));
-  add(FpsChart(r));
-  add(PowerTimeChart(r));
+  add(Figure(HeatMap(r)));
+  add(Figure(FpsChart(r)));
+  add(Figure(PowerTimeChart(r)));
   add("<h3>Choice</h3>\n<table><tr><th>VDD</th><th>relaxed FC MHz</th><th>relaxed CL MHz</th>"
       "<th>mJ/frame</th><th>feasible</th><th>NLopt evaluations</th></tr>\n");
   for (const RelaxedPoint& p : r.choice.relaxed)
@@ -435,7 +456,7 @@ std::string ReportHtml(const Report& r) {
         Cell(Fixed(q.model_mw, 2)) + Cell(Pct(q.error_pct())) + "</tr>\n");
   }
   add("</table>\n");
-  add(LayerPowerChart(r));
+  add(Figure(LayerPowerChart(r)));
 
   // Tiling.
   add("<h2>Tiling</h2>\n<table><tr><th>layer</th><th>kind</th><th>MACs</th><th>chosen tiling"
@@ -470,7 +491,7 @@ std::string ReportHtml(const Report& r) {
     add("</table></details>\n");
   }
   if (!any_candidates) add("<p class=\"note\">The input lists no tiling candidates.</p>\n");
-  add(LayerCyclesChart(r));
+  add(Figure(LayerCyclesChart(r)));
 
   if (r.input.has_l2_plan) {
     add("<h2>L2 plan</h2>\n<p>Strategy: " + HtmlEscape(r.input.l2_plan.strategy) + ". ");
@@ -480,7 +501,7 @@ std::string ReportHtml(const Report& r) {
       total += s.peak_bytes;
     }
     add("In all " + std::to_string(total) + " B.</p>\n");
-    add(L2PlanChart(r));
+    add(Figure(L2PlanChart(r)));
   }
 
   // Closed loop.
@@ -514,7 +535,7 @@ std::string ReportHtml(const Report& r) {
       Fixed(b.drag_per_s, 3) + "/s &times; v, attitude manoeuvre " +
       Fixed(b.attitude_time_s * 1e3, 0) + " ms; simulated altitude change " +
       Fixed(s.altitude_change_m * 100, 1) + " cm.</p>\n");
-  add(BrakingChart(r));
+  add(Figure(BrakingChart(r)));
   add("<p>Detection: p<sub>k</sub> = (1 - a) p<sub>k-1</sub> + a c<sub>k</sub>, a = " +
       Fixed(r.filter.alpha, 2) + ", stop when p<sub>k</sub> &gt; " + Fixed(r.filter.threshold, 2) +
       "; with c<sub>k</sub> = " + Fixed(r.filter.c_obstacle, 2) +
@@ -540,7 +561,7 @@ std::string ReportHtml(const Report& r) {
            ? "; if it saw the obstacle at the full " + Fixed(kPaperFreeDistance, 0) +
                  " m, 5 Hz would suffice as well.</p>\n"
            : std::string(".</p>\n")));
-  add(SafeSpeedChart(r));
+  add(Figure(SafeSpeedChart(r)));
   add("</body>\n</html>\n");
   return h;
 }

@@ -83,6 +83,7 @@ std::string ReportJson(const Report& r) {
   w.Str("source", r.input.source);
   w.BeginObject("options");
   w.Num("min_fps", r.options.min_fps);
+  w.Bool("min_fps_from_closed_loop", r.options.min_fps_from_closed_loop);
   w.Num("max_power_mw", r.options.max_power_mw);
   w.Num("speed_mps", r.options.speed_mps);
   w.Num("free_distance_m", r.options.free_distance_m);

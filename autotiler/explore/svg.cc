@@ -130,10 +130,10 @@ void Svg::Text(double x, double y, const std::string& text, int size, const char
 }
 
 void Svg::Axes(const Scale& x, const Scale& y, const std::string& x_label,
-               const std::string& y_label) {
+               const std::string& y_label, bool x_ticks) {
   const double left = std::min(x.r0, x.r1), right = std::max(x.r0, x.r1);
   const double top = std::min(y.r0, y.r1), bottom = std::max(y.r0, y.r1);
-  for (double v : NiceTicks(x.d0, x.d1, 6)) {
+  for (double v : x_ticks ? NiceTicks(x.d0, x.d1, 6) : std::vector<double>()) {
     const double px = x(v);
     Line(px, top, px, bottom, "#e4e4e4");
     Text(px, bottom + 14, Fixed(v, std::fabs(v) < 10 && v != std::floor(v) ? 1 : 0), 10, "middle");

@@ -35,7 +35,9 @@ class Svg {
   void Text(double x, double y, const std::string& text, int size = 11,
             const char* anchor = "start", const std::string& fill = "#222", double rotate = 0);
   // Axes with ticks, grid lines and labels for a plot area given by the two scales.
-  void Axes(const Scale& x, const Scale& y, const std::string& x_label, const std::string& y_label);
+  // x_ticks false: categories along x (bars), no numeric ticks.
+  void Axes(const Scale& x, const Scale& y, const std::string& x_label, const std::string& y_label,
+            bool x_ticks = true);
   void Legend(double x, double y, const std::vector<std::pair<std::string, std::string>>& items);
   std::string Finish();
 

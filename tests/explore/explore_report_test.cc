@@ -190,6 +190,16 @@ TEST(ReportJson, ConsistentNumbers) {
   o.free_distance_m = 3;
   o.freq_step_mhz = 12.5;
   CheckConsistent(YAML::Load(ReportJson(Build(in, o))), "power budget only");
+  // The frame-rate floor from the closed loop.
+  o = DefaultOptions();
+  o.min_fps_from_closed_loop = true;
+  o.max_power_mw = 100;
+  const YAML::Node j = YAML::Load(ReportJson(Build(in, o)));
+  CheckConsistent(j, "closed-loop floor");
+  EXPECT_TRUE(j["options"]["min_fps_from_closed_loop"].as<bool>());
+  EXPECT_LT(Rel(j["options"]["min_fps"].as<double>(), j["closed_loop"]["min_fps"].as<double>()),
+            kJsonRel);
+  EXPECT_GT(j["options"]["min_fps"].as<double>(), 1);
   o = DefaultOptions();
   CheckConsistent(YAML::Load(ReportJson(Build(LoadFixture("tiny_synthetic.json"), o))), "tiny");
 }
