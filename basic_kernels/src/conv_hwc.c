@@ -80,8 +80,17 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
   g->w_elems = (uint32_t)a->cout * g->wco;
 }
 
-/* Channel blocking of the fused-pool rows buffer. */
+/* Fused pooling works on chunks of POOL_QC pooled columns of POOL_CO channels: the conv
+ * rows of a chunk go to a small per-core buffer (a whole row of 4 channels on 8 cores would
+ * take 12.8 KB of L1 for DroNet's conv1). */
 #define POOL_CO 4u
+#define POOL_QC 8u
+
+/* Conv columns of one chunk (at most). */
+static uint32_t pool_chunk_w(const bk_conv_args_t* a) {
+  const uint32_t w = (POOL_QC - 1u) * a->pool_stride + a->pool_k;
+  return w < a->out_w ? w : a->out_w;
+}
 
 int bk__hwc_applies(const bk_conv_args_t* a) {
   if (a->mode == BK_MODE_INT32) return 1;
@@ -93,7 +102,7 @@ uint32_t bk__hwc_scratch(const bk_conv_args_t* a) {
   geom_t g;
   geom(a, &g);
   uint32_t bytes = (g.x_elems + (a->w_packed ? 0u : g.w_elems)) * 2u;
-  if (a->pool_k) bytes += bk__conv_team(a) * POOL_CO * a->pool_k * a->out_w * 2u;
+  if (a->pool_k) bytes += bk__conv_team(a) * POOL_CO * a->pool_k * pool_chunk_w(a) * 2u;
   return bytes;
 }
 
@@ -585,7 +594,8 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   /* Fused pooling (first && last): conv rows of one pooled row into this core's buffer. */
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
-  int16_t* buf = x + g.x_elems + (a->w_packed ? 0u : g.w_elems) + (size_t)id * POOL_CO * pk * ow;
+  int16_t* buf =
+      x + g.x_elems + (a->w_packed ? 0u : g.w_elems) + (size_t)id * POOL_CO * pk * pool_chunk_w(a);
   /* Work items: (block of POOL_CO channels, pooled row). Feature: each core takes its
    * channels' items; spatial: the team splits all items, so that a tile with fewer pooled
    * rows than cores still keeps every core busy. */
@@ -598,10 +608,17 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   for (uint32_t it = it_lo; it < it_hi; ++it) {
     const uint32_t co = c_lo + (it / ph) * POOL_CO, r = it % ph;
     const uint32_t ce = co + POOL_CO < c_hi ? co + POOL_CO : c_hi;
-    compute(&c, co, ce, r * ps * ow, (r * ps + pk) * ow, buf, dummy_acc, pk * ow);
-    for (uint32_t j = co; j < ce; ++j)
-      bk__pool_rows(buf + (size_t)(j - co) * pk * ow, ow, pk, ps, pw,
-                    a->out + ((size_t)j * ph + r) * pw);
+    for (uint32_t q0 = 0; q0 < pw; q0 += POOL_QC) {
+      const uint32_t q1 = q0 + POOL_QC < pw ? q0 + POOL_QC : pw;
+      const uint32_t x0 = q0 * ps, cw = (q1 - 1u) * ps + pk - x0; /* conv columns */
+      for (uint32_t j = 0; j < pk; ++j) {
+        const uint32_t y = r * ps + j;
+        compute(&c, co, ce, y * ow + x0, y * ow + x0 + cw, buf + j * cw, dummy_acc, pk * cw);
+      }
+      for (uint32_t j = co; j < ce; ++j)
+        bk__pool_rows(buf + (size_t)(j - co) * pk * cw, cw, pk, ps, q1 - q0,
+                      a->out + ((size_t)j * ph + r) * pw + q0);
+    }
   }
 }
 

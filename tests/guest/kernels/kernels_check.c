@@ -278,7 +278,7 @@ static int small_cases(int idx) {
 
 int main(void) {
   int fails = 0, n = 0;
-  for (int i = 0; i < 96; ++i, ++n) fails += conv_case(i);
+  for (int i = 0; i < 200; ++i, ++n) fails += conv_case(i);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels_check: %d of %d cases failed\n", fails, n);
   return fails;
