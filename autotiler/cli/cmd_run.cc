@@ -6,6 +6,7 @@
 #include "cli/common.h"
 #include "cli/json.h"
 #include "cli/memory_flags.h"
+#include "flow/measure.h"
 #include "flow/run.h"
 
 namespace at::cli {
@@ -62,7 +63,7 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   Args a("run", "generate, build and run a graph on the host or on gap8-emu");
   std::string graph, mode, weights, input, target = "emu", keep;
   bool json = false, no_check = false;
-  int64_t budget = kDefaultL1Budget, cores = 8, seed = 1, mhz = 50;
+  int64_t budget = kDefaultL1Budget, cores = 8, seed = 1, mhz = 50, measure = 0;
   a.positional("GRAPH", "graph file", &graph);
   a.option("--weights", "DIR", "folder of the weight files", &weights);
   a.option("--input", "FRAME", "input frame (PGM) or raw int16 tensor; default synthetic", &input);
@@ -71,6 +72,9 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
   a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &budget);
   a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
+  a.option_int("--measure", "K",
+               "run the K best candidates of every node on gap8-emu, keep the fastest measured", 0,
+               1000, &measure);
   MemoryFlags mf;
   add_memory_flags(a, &mf);
   a.option_int("--mhz", "F", "emulator: FC and cluster clock in MHz", 1, 1000, &mhz);
@@ -101,6 +105,11 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (!keep.empty()) {
     o.work_dir = keep;
     o.keep_work_dir = true;
+  }
+  EmuMeasurer measurer(o);
+  if (measure > 0) {
+    o.compile.tiling.measure_k = int(measure);
+    o.compile.tiling.measurer = &measurer;
   }
   RunResult r;
   std::string e;

@@ -3,27 +3,42 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
+#include "flow/measure.h"
 #include "tiling/tiling.h"
 
 namespace at::cli {
 
 int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("tile", "tiling decisions per node kernel (and every candidate)");
-  std::string graph, mode;
+  std::string graph, mode, weights, input;
   bool candidates = false;
-  int64_t budget = kDefaultL1Budget, cores = 8;
+  int64_t budget = kDefaultL1Budget, cores = 8, measure = 0;
   a.positional("GRAPH", "graph file", &graph);
   a.flag("--candidates", "list every feasible candidate with its L1 bytes and predicted cycles",
          &candidates);
   a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
   a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &budget);
   a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
+  a.option_int("--measure", "K",
+               "run the K best candidates of every node on gap8-emu, keep the fastest measured", 0,
+               1000, &measure);
+  a.option("--weights", "DIR", "with --measure: folder of the weight files", &weights);
+  a.option("--input", "FRAME", "with --measure: input frame (default synthetic)", &input);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
   TilingOptions opt;
   opt.l1_budget = budget;
   opt.cores = int(cores);
+  RunOptions ro;
+  ro.compile.tiling = opt;
+  ro.weights_dir = weights;
+  ro.input_path = input;
+  EmuMeasurer measurer(ro);
+  if (measure > 0) {
+    opt.measure_k = int(measure);
+    opt.measurer = &measurer;
+  }
   TilingPlan p;
   std::string e;
   if (!tile_graph(g, opt, &p, &e)) {

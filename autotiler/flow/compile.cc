@@ -3,8 +3,15 @@
 namespace at {
 
 bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std::string* err) {
+  TilingPlan tp;
+  if (!tile_graph(g, opt.tiling, &tp, err)) return false;
+  return compile_tiled(g, tp, opt, out, err);
+}
+
+bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOptions& opt,
+                   Compiled* out, std::string* err) {
   *out = Compiled{};
-  if (!tile_graph(g, opt.tiling, &out->tiling, err)) return false;
+  out->tiling = tiling;
   mem::PlanOptions po = opt.memory;
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)

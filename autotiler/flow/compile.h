@@ -33,6 +33,10 @@ struct Compiled {
 // tiling -> memory plan -> C; stops at the first failing pass with its message.
 bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std::string* err);
 
+// memory plan -> C with a tiling decided elsewhere (forced candidates, --measure runs).
+bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOptions& opt,
+                   Compiled* out, std::string* err);
+
 // The name a graph file gets in generated banners: the path as given when relative, the file
 // name alone when absolute (never a host path).
 std::string source_name_for(const std::string& path);

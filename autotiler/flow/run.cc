@@ -122,7 +122,9 @@ bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::strin
   *out = RunResult{};
   out->target = opt.target;
   auto t0 = std::chrono::steady_clock::now();
-  if (!compile_graph(g, opt.compile, &out->compiled, err)) return false;
+  if (opt.tiling ? !compile_tiled(g, *opt.tiling, opt.compile, &out->compiled, err)
+                 : !compile_graph(g, opt.compile, &out->compiled, err))
+    return false;
   out->compile_ms = ms_since(t0);
   const Compiled& c = out->compiled;
   out->l2_peak = c.memory.plan.peak;

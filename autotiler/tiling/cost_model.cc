@@ -15,14 +15,17 @@ const CostTable& default_cost_table() {
   return table;
 }
 
-const ConvCoef& conv_coef(const CostTable& t, int k, Mode m) {
+const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int cin, Mode m) {
   const ConvCoef* best = nullptr;
+  int best_score = 0;
   for (const ConvCoef& c : t.conv) {
     if (c.mode != m) continue;
-    if (!best || std::abs(c.k - k) < std::abs(best->k - k)) best = &c;
+    const int score =
+        100 * std::abs(c.k - k) + 10 * (c.one_channel != (cin == 1)) + (c.stride != stride);
+    if (!best || score < best_score) best = &c, best_score = score;
   }
   if (!best) {
-    static const ConvCoef fallback{3, Mode::kPerInputChannel, 100, 1, 4, 1};
+    static const ConvCoef fallback{3, 1, false, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0};
     return t.conv.empty() ? fallback : t.conv.front();
   }
   return *best;
@@ -53,10 +56,11 @@ std::string cost_table_source(const CostTable& t) {
   s += "t.step = " + num(t.step) + ";\n";
   s += "t.conv = {\n";
   for (const ConvCoef& c : t.conv)
-    s += "    {" + std::to_string(c.k) + ", Mode::" +
+    s += "    {" + std::to_string(c.k) + ", " + std::to_string(c.stride) + ", " +
+         (c.one_channel ? "true" : "false") + ", Mode::" +
          (c.mode == Mode::kInt32 ? std::string("kInt32") : std::string("kPerInputChannel")) + ", " +
          num(c.fixed) + ", " + num(c.per_mac) + ", " + num(c.per_out) + ", " + num(c.per_out_cin) +
-         "},\n";
+         ", " + num(c.per_in) + ", " + num(c.per_pooled) + "},\n";
   s += "};\n";
   s += "t.pool_fixed = " + num(t.pool_fixed) + ";\n";
   s += "t.pool_per_out = " + num(t.pool_per_out) + ";\n";

@@ -13,13 +13,27 @@
 
 namespace at {
 
-// Cycles of a convolution on one core: fixed + per_mac * MACs + per_out * outputs +
-// per_out_cin * outputs * input channels (the per-channel rounding of per_input_channel
-// mode and the channel loop's overhead).
+// Cycles of one fork of a convolution (the slowest core, the fork included): fixed +
+// per_mac * MACs + per_out * outputs + per_out_cin * outputs * input channels (the
+// per-channel rounding of per_input_channel mode and the channel loop's overhead) + per_in *
+// input tile elements (the kernels' re-layout of the tile, shared by the team) + per_pooled
+// * pooled outputs; counts per core.
+// Rows are per kernel size, stride and mode, with separate rows for one-input-channel convs
+// (the kernels have a special path for them).
 struct ConvCoef {
-  int k = 3;
+  int k = 3, stride = 1;
+  bool one_channel = false;
   Mode mode = Mode::kPerInputChannel;
-  double fixed = 0, per_mac = 0, per_out = 0, per_out_cin = 0;
+  double fixed = 0, per_mac = 0, per_out = 0, per_out_cin = 0, per_in = 0, per_pooled = 0;
+};
+
+// The compute part of the model is linear in its coefficients: a node's compute cycles are
+// the dot product of its coefficient row (ConvCoef in that order; pool: fixed, per_out;
+// relu / add: fixed, per_elem; linear: fixed, per_mac, per_out) with the sums of the
+// per-fork counts over its steps. Calibration fits the rows to measured cycles.
+constexpr int kMaxFeatures = 6;
+struct ComputeFeatures {
+  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0};
 };
 
 struct CostTable {
@@ -40,8 +54,9 @@ struct CostTable {
 // The table compiled into the tool (cost_table.inc).
 const CostTable& default_cost_table();
 
-// The coefficient row for a conv of kernel size k in mode m (nearest k of the same mode).
-const ConvCoef& conv_coef(const CostTable& t, int k, Mode m);
+// The coefficient row for a conv of kernel size k, stride s and cin input channels in mode m:
+// the same mode, the nearest k, then the same one-channel class, then the same stride.
+const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int cin, Mode m);
 
 double dma_engine_cycles(const CostTable& t, int64_t bytes, int64_t lines);
 

@@ -166,10 +166,17 @@ uint32_t linear_scratch(const NodeKernel&, const Tiling& t) {
   return bk_linear_buffer_size(&a);
 }
 
-// Compute cycles of one fork on a tile (the slowest core), without the fork itself.
+// Compute cycles of one fork on a tile (the slowest core, the fork included); *f gets the
+// fork's counts (see ComputeFeatures).
+double dot(const double* coef, int n, const ComputeFeatures& f) {
+  double s = 0;
+  for (int i = 0; i < n; ++i) s += coef[i] * f.v[i];
+  return s;
+}
+
 double conv_compute(const NodeKernel& nk, const CostTable& tab, Scheme s, int cores, int kout_n,
-                    int out_rows, int conv_rows, int kin_n) {
-  const ConvCoef& c = conv_coef(tab, nk.k, nk.mode);
+                    int out_rows, int conv_rows, int in_rows, int kin_n, ComputeFeatures* f) {
+  const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, nk.in.c, nk.mode);
   const int64_t wc = nk.conv_out.w;
   int64_t outs_core;
   int64_t pooled_core = 0;
@@ -185,18 +192,35 @@ double conv_compute(const NodeKernel& nk, const CostTable& tab, Scheme s, int co
   } else {
     outs_core = int64_t(kout_n) * ceil_div(conv_rows, cores) * wc;
   }
-  const double macs = double(outs_core) * kin_n * nk.k * nk.k;
-  return c.fixed + c.per_mac * macs + c.per_out * double(outs_core) +
-         c.per_out_cin * double(outs_core) * kin_n + tab.pool_per_out * double(pooled_core);
+  *f = ComputeFeatures{};
+  f->v[0] = 1;
+  f->v[1] = double(outs_core) * kin_n * nk.k * nk.k;
+  f->v[2] = double(outs_core);
+  f->v[3] = double(outs_core) * kin_n;
+  f->v[4] = double(int64_t(kin_n) * in_rows * nk.in.w) / cores;
+  f->v[5] = double(pooled_core);
+  const double coef[6] = {c.fixed, c.per_mac, c.per_out, c.per_out_cin, c.per_in, c.per_pooled};
+  return dot(coef, 6, *f);
 }
 
-double linear_compute(const CostTable& tab, Scheme s, int cores, int kout_n, int kin_n) {
+double linear_compute(const CostTable& tab, Scheme s, int cores, int kout_n, int kin_n,
+                      ComputeFeatures* f) {
+  *f = ComputeFeatures{};
+  f->v[0] = 1;
   if (s == Scheme::kFeature) {
     const double o = ceil_div(kout_n, cores);
-    return tab.linear_fixed + tab.linear_per_mac * o * kin_n + tab.linear_per_out * o;
+    f->v[1] = o * kin_n;
+    f->v[2] = o;
+  } else {
+    f->v[1] = double(kout_n) * ceil_div(kin_n, cores);
+    f->v[2] = double(kout_n) * cores;
   }
-  return tab.linear_fixed + tab.linear_per_mac * double(kout_n) * ceil_div(kin_n, cores) +
-         tab.linear_per_out * double(kout_n) * cores;
+  const double coef[3] = {tab.linear_fixed, tab.linear_per_mac, tab.linear_per_out};
+  return dot(coef, 3, *f);
+}
+
+void add_features(ComputeFeatures* sum, const ComputeFeatures& f, double n) {
+  for (int i = 0; i < kMaxFeatures; ++i) sum->v[i] += n * f.v[i];
 }
 
 struct Xfer {
@@ -239,9 +263,10 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
         const int64_t n = int64_t(po.count) * ph.count * pi.count;
         const int kin_n = pool ? po.size : pi.size;
         double comp;
+        ComputeFeatures f;
         Xfer in, w, out;
         if (linear) {
-          comp = linear_compute(tab, t->scheme, P, po.size, pi.size);
+          comp = linear_compute(tab, t->scheme, P, po.size, pi.size, &f);
           in = Xfer{int64_t(pi.size) * 2, 0};
           w = xfer(po.size, int64_t(pi.size) * 2, t->n_kin == 1);
           out = Xfer{int64_t(po.size) * 2, 0};
@@ -249,11 +274,14 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
           const int64_t per_core = t->scheme == Scheme::kFeature
                                        ? int64_t(ceil_div(po.size, P)) * ph.size * nk.out.w
                                        : int64_t(po.size) * ceil_div(ph.size, P) * nk.out.w;
+          f.v[0] = 1;
+          f.v[1] = double(per_core);
           comp = tab.pool_fixed + tab.pool_per_out * double(per_core);
           in = xfer(po.size, int64_t(in_rows) * nk.in.w * 2, in_rows == nk.in.h);
           out = xfer(po.size, int64_t(ph.size) * nk.out.w * 2, ph.size == nk.out.h);
         } else {
-          comp = conv_compute(nk, tab, t->scheme, P, po.size, ph.size, rs.conv_rows, kin_n);
+          comp = conv_compute(nk, tab, t->scheme, P, po.size, ph.size, rs.conv_rows, in_rows, kin_n,
+                              &f);
           in = xfer(kin_n, int64_t(in_rows) * nk.in.w * 2, in_rows == nk.in.h);
           w = xfer(po.size, int64_t(kin_n) * kk * 2, t->n_kin == 1);
           out = xfer(po.size, int64_t(ph.size) * nk.out.w * 2, ph.size == nk.out.h);
@@ -276,8 +304,9 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
         d += dma(out) / double(pool ? 1 : t->n_kin);
         xf += 1.0 / double(pool ? 1 : t->n_kin);
         c.compute += double(n) * comp;
+        add_features(&c.features, f, double(n));
         c.dma_exposed += double(n) * std::max(0.0, d - comp);
-        c.fixed += double(n) * (tab.fork + tab.step + xf * tab.dma_setup);
+        c.fixed += double(n) * (tab.step + xf * tab.dma_setup);
       }
     }
   }
@@ -315,10 +344,12 @@ void cost_eltwise(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
     const double in = dma_engine_cycles(tab, int64_t(p.size) * 2 * inputs, 0);
     const double out = dma_engine_cycles(tab, int64_t(p.size) * 2, 0);
     c.compute += p.count * comp;
+    c.features.v[0] += p.count;
+    c.features.v[1] += double(p.count) * ceil_div(p.size, t->cores);
     // The next tile's inputs overlap this tile's compute; the output of a tile must drain
     // before its buffer is refilled, so it is not hidden (two buffers, not three).
     c.dma_exposed += p.count * (std::max(0.0, in - comp) + out);
-    c.fixed += p.count * (tab.fork + tab.step + (inputs + 1) * tab.dma_setup);
+    c.fixed += p.count * (tab.step + (inputs + 1) * tab.dma_setup);
   }
   c.dma_exposed += dma_engine_cycles(tab, int64_t(std::min<int64_t>(n, t->h_tile)) * 2 * inputs, 0);
   t->cost = c;
@@ -529,15 +560,6 @@ bool enumerate_tilings(const Graph& g, int n, const TilingOptions& opt, NodeTili
     return false;
   }
   std::stable_sort(out->candidates.begin(), out->candidates.end(), better);
-  if (opt.measure_k > 0 && opt.measurer) {
-    const size_t k = std::min(out->candidates.size(), size_t(opt.measure_k));
-    for (size_t i = 0; i < k; ++i) {
-      double cyc = 0;
-      if (!opt.measurer->measure(g, out->candidates[i], &cyc, err)) return false;
-      out->candidates[i].measured = cyc;
-    }
-    std::stable_sort(out->candidates.begin(), out->candidates.begin() + long(k), better);
-  }
   out->best = out->candidates.front();
   return true;
 }
@@ -550,6 +572,32 @@ bool tile_graph(const Graph& g, const TilingOptions& opt, TilingPlan* out, std::
     NodeTiling nt;
     if (!enumerate_tilings(g, int(n), opt, &nt, err)) return false;
     out->nodes.push_back(std::move(nt));
+  }
+  if (opt.measure_k <= 0) return true;
+  if (!opt.measurer) {
+    *err = "internal: --measure needs a measurer (the emulator)";
+    return false;
+  }
+  // Run k: every node with its k-th candidate (its last one when it has fewer).
+  size_t most = 0;
+  for (const NodeTiling& n : out->nodes) most = std::max(most, n.candidates.size());
+  const size_t runs = std::min(most, size_t(opt.measure_k));
+  for (size_t k = 0; k < runs; ++k) {
+    TilingPlan trial = *out;
+    for (NodeTiling& n : trial.nodes) n.best = n.candidates[std::min(k, n.candidates.size() - 1)];
+    std::vector<double> cyc;
+    if (!opt.measurer->measure(g, trial, &cyc, err)) return false;
+    if (cyc.size() != out->nodes.size()) {
+      *err = "internal: the measurer returned " + std::to_string(cyc.size()) + " node cycles";
+      return false;
+    }
+    for (size_t i = 0; i < out->nodes.size(); ++i)
+      if (k < out->nodes[i].candidates.size()) out->nodes[i].candidates[k].measured = cyc[i];
+  }
+  for (NodeTiling& n : out->nodes) {
+    const size_t k = std::min(n.candidates.size(), runs);
+    std::stable_sort(n.candidates.begin(), n.candidates.begin() + long(k), better);
+    n.best = n.candidates.front();
   }
   return true;
 }

@@ -52,9 +52,10 @@ struct L1Buffer {
 };
 
 struct TileCost {
-  double compute = 0;      // basic kernels on the cores
-  double dma_exposed = 0;  // DMA not hidden behind compute
-  double fixed = 0;        // forks, barriers, DMA set-up, loop bookkeeping
+  double compute = 0;        // basic kernels on the cores
+  double dma_exposed = 0;    // DMA not hidden behind compute
+  double fixed = 0;          // tile-loop bookkeeping and DMA set-up on the master core
+  ComputeFeatures features;  // compute == the kind's coefficient row . features
   double total() const { return compute + dma_exposed + fixed; }
 };
 
@@ -80,12 +81,17 @@ struct Tiling {
   std::string label() const;  // "feature h=25/1 kin=32/1 kout=8/4 w=per_kout"
 };
 
-// Runs one node with one tiling on the emulator and returns its measured cycles; the flow
-// implements it (tiling does not depend on the build machinery).
+struct TilingPlan;
+
+// Runs a whole graph with the given tiling of every node on the emulator and returns each
+// node's measured cycles (its layer without the L3 transfer); the flow implements it (tiling
+// does not depend on the build machinery). Layers run one after the other, each with L1 to
+// itself, so one run measures one candidate of every node at once: --measure K costs K runs.
 class Measurer {
  public:
   virtual ~Measurer() = default;
-  virtual bool measure(const Graph& g, const Tiling& t, double* cycles, std::string* err) = 0;
+  virtual bool measure(const Graph& g, const TilingPlan& p, std::vector<double>* node_cycles,
+                       std::string* err) = 0;
 };
 
 struct TilingOptions {
@@ -93,7 +99,7 @@ struct TilingOptions {
   int cores = 8;
   const CostTable* table = nullptr;  // nullptr: default_cost_table()
   int measure_k = 0;                 // > 0: measure the K best of each node, keep the fastest
-  Measurer* measurer = nullptr;      // required when measure_k > 0
+  Measurer* measurer = nullptr;      // required when measure_k > 0 (tile_graph only)
 };
 
 struct NodeTiling {

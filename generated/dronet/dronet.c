@@ -98,7 +98,7 @@ static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args) {
 }
 
 /* ---- node 0 "conv1": set_bias + conv 5x5/2 pad 2 + max_pool 2x2/2, 1x200x200 -> 32x50x50
- * Tiling: spatial h=8/7 kin=1/1 kout=5/7 w=per_kout (output rows over the cores), 56144 bytes of L1.
+ * Tiling: spatial h=7/8 kin=1/1 kout=8/4 w=per_kout (output rows over the cores), 53672 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N0_CIN 1 /* input channels */
 #define N0_H 200 /* input rows */
@@ -110,23 +110,24 @@ static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args) {
 #define N0_KK 25 /* taps per filter */
 #define N0_KIN_T 1 /* input channels per K_in tile */
 #define N0_NKIN 1 /* K_in tiles */
-#define N0_KOUT_T 5 /* output channels per K_out tile */
-#define N0_NKOUT 7 /* K_out tiles */
-#define N0_NH 7 /* row tiles */
-#define N0_STEPS 49 /* NKOUT * NH * NKIN */
-#define N0_L1_BYTES 56144 /* L1 block of this node */
+#define N0_KOUT_T 8 /* output channels per K_out tile */
+#define N0_NKOUT 4 /* K_out tiles */
+#define N0_NH 8 /* row tiles */
+#define N0_STEPS 32 /* NKOUT * NH * NKIN */
+#define N0_L1_BYTES 53672 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n0_rows[N0_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 33, 2, 0, 16, 0, 8},
-  {30, 35, 0, 0, 16, 8, 8},
-  {62, 35, 0, 0, 16, 16, 8},
-  {94, 35, 0, 0, 16, 24, 8},
-  {126, 35, 0, 0, 16, 32, 8},
-  {158, 35, 0, 0, 16, 40, 8},
-  {190, 10, 0, 1, 4, 48, 2},
+  {0, 29, 2, 0, 14, 0, 7},
+  {26, 31, 0, 0, 14, 7, 7},
+  {54, 31, 0, 0, 14, 14, 7},
+  {82, 31, 0, 0, 14, 21, 7},
+  {110, 31, 0, 0, 14, 28, 7},
+  {138, 31, 0, 0, 14, 35, 7},
+  {166, 31, 0, 0, 14, 42, 7},
+  {194, 6, 0, 1, 2, 49, 1},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -156,11 +157,11 @@ static void node0_conv1(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV1_PARAMS + 1600); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV1); /* conv1, 32x50x50 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N0_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 14000)}; /* input tile [kin][rows][w]: 14000 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 28000), (int16_t*)(l1 + 28256)}; /* weights of a K_out tile [kout][cin][k][k]: 256 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 28512); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 28576), (int16_t*)(l1 + 32576)}; /* output tile [kout][rows][w]: 4000 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36576); /* kernel scratch (bk_conv_buffer_size): 19568 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 12400)}; /* input tile [kin][rows][w]: 12400 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 24800), (int16_t*)(l1 + 25200)}; /* weights of a K_out tile [kout][cin][k][k]: 400 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 25600); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 25664), (int16_t*)(l1 + 31264)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36864); /* kernel scratch (bk_conv_buffer_size): 16808 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -236,11 +237,11 @@ static void node0_conv1(void* arg) {
 }
 
 /* ---- node 1 "relu1": relu, 32x50x50 -> 32x50x50
- * Tiling: spatial elems=8000/10, 32000 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=13334/6, 53344 bytes of L1; the result is computed in place in the input tile. */
 #define N1_N 80000 /* elements */
-#define N1_E_T 8000 /* elements per tile */
-#define N1_NT 10 /* tiles */
-#define N1_L1_BYTES 32000 /* L1 block of this node */
+#define N1_E_T 13334 /* elements per tile */
+#define N1_NT 6 /* tiles */
+#define N1_L1_BYTES 53344 /* L1 block of this node */
 
 /* Node 1 "relu1" on cluster core 0. */
 static void node1_relu1(void* arg) {
@@ -248,7 +249,7 @@ static void node1_relu1(void* arg) {
   const int16_t* in = (const int16_t*)(ctx->l2 + DRONET_L2_CONV1); /* conv1, 32x50x50 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_RELU1); /* relu1, 32x50x50 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N1_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 16000)}; /* input tile, result computed in place: 16000 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 26672)}; /* input tile, result computed in place: 26672 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
@@ -285,7 +286,7 @@ static void node1_relu1(void* arg) {
 }
 
 /* ---- node 2 "conv2": set_bias + conv 3x3/2 pad 1 + relu, 32x50x50 -> 32x25x25
- * Tiling: feature h=25/1 kin=2/16 kout=8/4 w=per_step (output channels over the cores), 52256 bytes of L1.
+ * Tiling: spatial h=7/4 kin=5/7 kout=16/2 w=per_step (output rows over the cores), 49656 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N2_CIN 32 /* input channels */
 #define N2_H 50 /* input rows */
@@ -295,29 +296,34 @@ static void node1_relu1(void* arg) {
 #define N2_WO 25 /* output columns */
 #define N2_WC 25 /* conv output columns (before pooling) */
 #define N2_KK 9 /* taps per filter */
-#define N2_KIN_T 2 /* input channels per K_in tile */
-#define N2_NKIN 16 /* K_in tiles */
-#define N2_KOUT_T 8 /* output channels per K_out tile */
-#define N2_NKOUT 4 /* K_out tiles */
-#define N2_NH 1 /* row tiles */
-#define N2_STEPS 64 /* NKOUT * NH * NKIN */
-#define N2_L1_BYTES 52256 /* L1 block of this node */
+#define N2_KIN_T 5 /* input channels per K_in tile */
+#define N2_NKIN 7 /* K_in tiles */
+#define N2_KOUT_T 16 /* output channels per K_out tile */
+#define N2_NKOUT 2 /* K_out tiles */
+#define N2_NH 4 /* row tiles */
+#define N2_STEPS 56 /* NKOUT * NH * NKIN */
+#define N2_L1_BYTES 49656 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n2_rows[N2_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 50, 1, 0, 25, 0, 25},
+  {0, 14, 1, 0, 7, 0, 7},
+  {13, 15, 0, 0, 7, 7, 7},
+  {27, 15, 0, 0, 7, 14, 7},
+  {41, 9, 0, 0, 4, 21, 4},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
+ * of in_rows * W pixels, H * W pixels apart in L2. */
 static rt_dma_id_t n2_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N2_NKIN) % N2_NH;
   const int c0 = (s % N2_NKIN) * N2_KIN_T;
   const int cn = net_min(N2_KIN_T, N2_CIN - c0);
   const net_rows_t* r = &n2_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N2_H + r->in_y0) * N2_W;
-  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N2_H * N2_W * 2));
+  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N2_W * 2), N2_H * N2_W * 2,
+                          (uint32_t)(r->in_rows * N2_W * 2));
 }
 
 /* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
@@ -339,11 +345,11 @@ static void node2_conv2(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV2_PARAMS + 18432); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV2); /* conv2, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N2_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10000)}; /* input tile [kin][rows][w]: 10000 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 20000), (int16_t*)(l1 + 20288)}; /* weights of a step [kout][kin][k][k]: 288 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 20576); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 20640), (int16_t*)(l1 + 30640)}; /* output tile [kout][rows][w]: 10000 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 40640); /* kernel scratch (bk_conv_buffer_size): 11616 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 7504)}; /* input tile [kin][rows][w]: 7504 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 15008), (int16_t*)(l1 + 16448)}; /* weights of a step [kout][kin][k][k]: 1440 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 17888); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 17952), (int16_t*)(l1 + 23552)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 29152); /* kernel scratch (bk_conv_buffer_size): 20504 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -395,7 +401,7 @@ static void node2_conv2(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N2_NKIN - 1);
         args.relu = 1;
@@ -405,7 +411,9 @@ static void node2_conv2(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N2_HO * N2_WO, y, (uint32_t)(on * N2_HO * N2_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N2_HO + r->out_y0) * N2_WO, y,
+                                    (uint32_t)(on * r->out_rows * N2_WO * 2), N2_HO * N2_WO * 2,
+                                    (uint32_t)(r->out_rows * N2_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -416,7 +424,7 @@ static void node2_conv2(void* arg) {
 }
 
 /* ---- node 3 "conv3": set_bias + conv 3x3/1 pad 1, 32x25x25 -> 32x25x25
- * Tiling: feature h=25/1 kin=7/5 kout=8/4 w=per_step (output channels over the cores), 52856 bytes of L1.
+ * Tiling: feature h=25/1 kin=5/7 kout=8/4 w=per_step (output channels over the cores), 51656 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N3_CIN 32 /* input channels */
 #define N3_H 25 /* input rows */
@@ -426,13 +434,13 @@ static void node2_conv2(void* arg) {
 #define N3_WO 25 /* output columns */
 #define N3_WC 25 /* conv output columns (before pooling) */
 #define N3_KK 9 /* taps per filter */
-#define N3_KIN_T 7 /* input channels per K_in tile */
-#define N3_NKIN 5 /* K_in tiles */
+#define N3_KIN_T 5 /* input channels per K_in tile */
+#define N3_NKIN 7 /* K_in tiles */
 #define N3_KOUT_T 8 /* output channels per K_out tile */
 #define N3_NKOUT 4 /* K_out tiles */
 #define N3_NH 1 /* row tiles */
-#define N3_STEPS 20 /* NKOUT * NH * NKIN */
-#define N3_L1_BYTES 52856 /* L1 block of this node */
+#define N3_STEPS 28 /* NKOUT * NH * NKIN */
+#define N3_L1_BYTES 51656 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -470,11 +478,11 @@ static void node3_conv3(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV3_PARAMS + 18432); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV3); /* conv3, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N3_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 8752)}; /* input tile [kin][rows][w]: 8752 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 17504), (int16_t*)(l1 + 18512)}; /* weights of a step [kout][kin][k][k]: 1008 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 19520); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 19584), (int16_t*)(l1 + 29584)}; /* output tile [kout][rows][w]: 10000 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 39584); /* kernel scratch (bk_conv_buffer_size): 13272 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6256)}; /* input tile [kin][rows][w]: 6256 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 12512), (int16_t*)(l1 + 13232)}; /* weights of a step [kout][kin][k][k]: 720 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 13952); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 14016), (int16_t*)(l1 + 24016)}; /* output tile [kout][rows][w]: 10000 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34016); /* kernel scratch (bk_conv_buffer_size): 17640 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -547,7 +555,7 @@ static void node3_conv3(void* arg) {
 }
 
 /* ---- node 4 "conv4": set_bias + conv 1x1/2 pad 0, 32x50x50 -> 32x25x25
- * Tiling: spatial h=7/4 kin=11/3 kout=16/2 w=per_step (output rows over the cores), 56152 bytes of L1.
+ * Tiling: spatial h=7/4 kin=11/3 kout=32/1 w=resident (output rows over the cores), 53120 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N4_CIN 32 /* input channels */
 #define N4_H 50 /* input rows */
@@ -559,11 +567,11 @@ static void node3_conv3(void* arg) {
 #define N4_KK 1 /* taps per filter */
 #define N4_KIN_T 11 /* input channels per K_in tile */
 #define N4_NKIN 3 /* K_in tiles */
-#define N4_KOUT_T 16 /* output channels per K_out tile */
-#define N4_NKOUT 2 /* K_out tiles */
+#define N4_KOUT_T 32 /* output channels per K_out tile */
+#define N4_NKOUT 1 /* K_out tiles */
 #define N4_NH 4 /* row tiles */
-#define N4_STEPS 24 /* NKOUT * NH * NKIN */
-#define N4_L1_BYTES 56152 /* L1 block of this node */
+#define N4_STEPS 12 /* NKOUT * NH * NKIN */
+#define N4_L1_BYTES 53120 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -587,17 +595,6 @@ static rt_dma_id_t n4_fetch_in(const int16_t* in, int16_t* dst, int s) {
                           (uint32_t)(r->in_rows * N4_W * 2));
 }
 
-/* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
- * CIN * KK taps apart in L2. */
-static rt_dma_id_t n4_fetch_w(const int16_t* w, int16_t* dst, int s) {
-  const int o0 = (s / (N4_NH * N4_NKIN)) * N4_KOUT_T;
-  const int on = net_min(N4_KOUT_T, N4_COUT - o0);
-  const int c0 = (s % N4_NKIN) * N4_KIN_T;
-  const int cn = net_min(N4_KIN_T, N4_CIN - c0);
-  return rt_dma_l2_to_l1_2d(dst, w + ((int32_t)o0 * N4_CIN + c0) * N4_KK, (uint32_t)(on * cn * N4_KK * 2),
-                          N4_CIN * N4_KK * 2, (uint32_t)(cn * N4_KK * 2));
-}
-
 /* Node 4 "conv4" on cluster core 0. */
 static void node4_conv4(void* arg) {
   net_ctx_t* ctx = (net_ctx_t*)arg;
@@ -607,12 +604,10 @@ static void node4_conv4(void* arg) {
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV4); /* conv4, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N4_L1_BYTES);
   int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 14304)}; /* input tile [kin][rows][w]: 14304 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 28608), (int16_t*)(l1 + 28960)}; /* weights of a step [kout][kin][k][k]: 352 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 29312); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 29376), (int16_t*)(l1 + 34976)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 40576); /* kernel scratch (bk_conv_buffer_size): 15576 bytes */
+  int16_t* const l1_w = (int16_t*)(l1 + 28608); /* weights, all of them, [kin tile][cout][kin][k][k]: 2048 bytes */
+  int16_t* const l1_bias = (int16_t*)(l1 + 30656); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 30720), (int16_t*)(l1 + 41920)}; /* output tile [kout][rows][w]: 11200 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
-  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -620,7 +615,14 @@ static void node4_conv4(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N4_COUT * 2));
-  w_dma = n4_fetch_w(w, l1_w[0], 0);
+  /* All weights, rearranged per K_in tile j as [j][COUT][kin][k][k]. */
+  for (int j = 0; j < N4_NKIN; j++) {
+    const int c0 = j * N4_KIN_T;
+    const int cn = net_min(N4_KIN_T, N4_CIN - c0);
+    net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * N4_COUT * N4_KIN_T * N4_KK, w + c0 * N4_KK,
+                                (uint32_t)(N4_COUT * cn * N4_KK * 2), N4_CIN * N4_KK * 2,
+                                (uint32_t)(cn * N4_KK * 2)));
+  }
   in_dma = n4_fetch_in(in, l1_in[0], 0);
   for (int a = 0; a < N4_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
@@ -640,14 +642,12 @@ static void node4_conv4(void* arg) {
         /* This step's input tile; the next one loads while the cores compute. */
         net_wait(ctx, in_dma);
         if (s + 1 < N4_STEPS) in_dma = n4_fetch_in(in, l1_in[(s + 1) & 1], s + 1);
-        net_wait(ctx, w_dma);
-        if (s + 1 < N4_STEPS) w_dma = n4_fetch_w(w, l1_w[(s + 1) & 1], s + 1);
         args.in = l1_in[s & 1];
-        args.w = l1_w[s & 1];
+        args.w = l1_w + (int32_t)j * N4_COUT * N4_KIN_T * N4_KK;
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
-        args.scratch = l1_scratch;
+        args.scratch = NULL;
         args.cin = (uint16_t)cn;
         args.in_h = r->in_rows;
         args.in_w = N4_W;
@@ -685,11 +685,11 @@ static void node4_conv4(void* arg) {
 }
 
 /* ---- node 5 "add1": add, 32x25x25 -> 32x25x25
- * Tiling: spatial elems=2858/7, 22880 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=6668/3, 53344 bytes of L1; the result is computed in place in the input tile. */
 #define N5_N 20000 /* elements */
-#define N5_E_T 2858 /* elements per tile */
-#define N5_NT 7 /* tiles */
-#define N5_L1_BYTES 22880 /* L1 block of this node */
+#define N5_E_T 6668 /* elements per tile */
+#define N5_NT 3 /* tiles */
+#define N5_L1_BYTES 53344 /* L1 block of this node */
 
 /* Node 5 "add1" on cluster core 0. */
 static void node5_add1(void* arg) {
@@ -698,8 +698,8 @@ static void node5_add1(void* arg) {
   const int16_t* in2 = (const int16_t*)(ctx->l2 + DRONET_L2_CONV4); /* conv4 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_ADD1); /* add1, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N5_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 5720)}; /* input tile, result computed in place: 5720 bytes, double-buffered */
-  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 11440), (int16_t*)(l1 + 17160)}; /* second input tile: 5720 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 13336)}; /* input tile, result computed in place: 13336 bytes, double-buffered */
+  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 26672), (int16_t*)(l1 + 40008)}; /* second input tile: 13336 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t in2_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -740,11 +740,11 @@ static void node5_add1(void* arg) {
 }
 
 /* ---- node 6 "relu2": relu, 32x25x25 -> 32x25x25
- * Tiling: spatial elems=4000/5, 16000 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=6668/3, 26672 bytes of L1; the result is computed in place in the input tile. */
 #define N6_N 20000 /* elements */
-#define N6_E_T 4000 /* elements per tile */
-#define N6_NT 5 /* tiles */
-#define N6_L1_BYTES 16000 /* L1 block of this node */
+#define N6_E_T 6668 /* elements per tile */
+#define N6_NT 3 /* tiles */
+#define N6_L1_BYTES 26672 /* L1 block of this node */
 
 /* Node 6 "relu2" on cluster core 0. */
 static void node6_relu2(void* arg) {
@@ -752,7 +752,7 @@ static void node6_relu2(void* arg) {
   const int16_t* in = (const int16_t*)(ctx->l2 + DRONET_L2_ADD1); /* add1, 32x25x25 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_RELU2); /* relu2, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N6_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 8000)}; /* input tile, result computed in place: 8000 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 13336)}; /* input tile, result computed in place: 13336 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
@@ -789,7 +789,7 @@ static void node6_relu2(void* arg) {
 }
 
 /* ---- node 7 "conv5": set_bias + conv 3x3/2 pad 1 + relu, 32x25x25 -> 64x13x13
- * Tiling: feature h=13/1 kin=11/3 kout=8/8 w=per_step (output channels over the cores), 54952 bytes of L1.
+ * Tiling: spatial h=7/2 kin=8/4 kout=32/2 w=per_step (output rows over the cores), 51648 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N7_CIN 32 /* input channels */
 #define N7_H 25 /* input rows */
@@ -799,29 +799,32 @@ static void node6_relu2(void* arg) {
 #define N7_WO 13 /* output columns */
 #define N7_WC 13 /* conv output columns (before pooling) */
 #define N7_KK 9 /* taps per filter */
-#define N7_KIN_T 11 /* input channels per K_in tile */
-#define N7_NKIN 3 /* K_in tiles */
-#define N7_KOUT_T 8 /* output channels per K_out tile */
-#define N7_NKOUT 8 /* K_out tiles */
-#define N7_NH 1 /* row tiles */
-#define N7_STEPS 24 /* NKOUT * NH * NKIN */
-#define N7_L1_BYTES 54952 /* L1 block of this node */
+#define N7_KIN_T 8 /* input channels per K_in tile */
+#define N7_NKIN 4 /* K_in tiles */
+#define N7_KOUT_T 32 /* output channels per K_out tile */
+#define N7_NKOUT 2 /* K_out tiles */
+#define N7_NH 2 /* row tiles */
+#define N7_STEPS 16 /* NKOUT * NH * NKIN */
+#define N7_L1_BYTES 51648 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n7_rows[N7_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 25, 1, 1, 13, 0, 13},
+  {0, 14, 1, 0, 7, 0, 7},
+  {13, 12, 0, 1, 6, 7, 6},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
+ * of in_rows * W pixels, H * W pixels apart in L2. */
 static rt_dma_id_t n7_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N7_NKIN) % N7_NH;
   const int c0 = (s % N7_NKIN) * N7_KIN_T;
   const int cn = net_min(N7_KIN_T, N7_CIN - c0);
   const net_rows_t* r = &n7_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N7_H + r->in_y0) * N7_W;
-  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N7_H * N7_W * 2));
+  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N7_W * 2), N7_H * N7_W * 2,
+                          (uint32_t)(r->in_rows * N7_W * 2));
 }
 
 /* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
@@ -843,11 +846,11 @@ static void node7_conv5(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV5_PARAMS + 36864); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV5); /* conv5, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N7_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 13752)}; /* input tile [kin][rows][w]: 13752 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 27504), (int16_t*)(l1 + 29088)}; /* weights of a step [kout][kin][k][k]: 1584 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 30672); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 30800), (int16_t*)(l1 + 33504)}; /* output tile [kout][rows][w]: 2704 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36208); /* kernel scratch (bk_conv_buffer_size): 18744 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 5600)}; /* input tile [kin][rows][w]: 5600 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 11200), (int16_t*)(l1 + 15808)}; /* weights of a step [kout][kin][k][k]: 4608 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 20416); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 20544), (int16_t*)(l1 + 26368)}; /* output tile [kout][rows][w]: 5824 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 32192); /* kernel scratch (bk_conv_buffer_size): 19456 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -899,7 +902,7 @@ static void node7_conv5(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N7_NKIN - 1);
         args.relu = 1;
@@ -909,7 +912,9 @@ static void node7_conv5(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N7_HO * N7_WO, y, (uint32_t)(on * N7_HO * N7_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N7_HO + r->out_y0) * N7_WO, y,
+                                    (uint32_t)(on * r->out_rows * N7_WO * 2), N7_HO * N7_WO * 2,
+                                    (uint32_t)(r->out_rows * N7_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -920,7 +925,7 @@ static void node7_conv5(void* arg) {
 }
 
 /* ---- node 8 "conv6": set_bias + conv 3x3/1 pad 1, 64x13x13 -> 64x13x13
- * Tiling: feature h=13/1 kin=22/3 kout=8/8 w=per_step (output channels over the cores), 45760 bytes of L1.
+ * Tiling: feature h=13/1 kin=13/5 kout=16/4 w=per_step (output channels over the cores), 51776 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N8_CIN 64 /* input channels */
 #define N8_H 13 /* input rows */
@@ -930,13 +935,13 @@ static void node7_conv5(void* arg) {
 #define N8_WO 13 /* output columns */
 #define N8_WC 13 /* conv output columns (before pooling) */
 #define N8_KK 9 /* taps per filter */
-#define N8_KIN_T 22 /* input channels per K_in tile */
-#define N8_NKIN 3 /* K_in tiles */
-#define N8_KOUT_T 8 /* output channels per K_out tile */
-#define N8_NKOUT 8 /* K_out tiles */
+#define N8_KIN_T 13 /* input channels per K_in tile */
+#define N8_NKIN 5 /* K_in tiles */
+#define N8_KOUT_T 16 /* output channels per K_out tile */
+#define N8_NKOUT 4 /* K_out tiles */
 #define N8_NH 1 /* row tiles */
-#define N8_STEPS 24 /* NKOUT * NH * NKIN */
-#define N8_L1_BYTES 45760 /* L1 block of this node */
+#define N8_STEPS 20 /* NKOUT * NH * NKIN */
+#define N8_L1_BYTES 51776 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -974,11 +979,11 @@ static void node8_conv6(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV6_PARAMS + 73728); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV6); /* conv6, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N8_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 7440)}; /* input tile [kin][rows][w]: 7440 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 14880), (int16_t*)(l1 + 18048)}; /* weights of a step [kout][kin][k][k]: 3168 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 21216); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 21344), (int16_t*)(l1 + 24048)}; /* output tile [kout][rows][w]: 2704 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 26752); /* kernel scratch (bk_conv_buffer_size): 19008 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4400)}; /* input tile [kin][rows][w]: 4400 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8800), (int16_t*)(l1 + 12544)}; /* weights of a step [kout][kin][k][k]: 3744 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 16288); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 16416), (int16_t*)(l1 + 21824)}; /* output tile [kout][rows][w]: 5408 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 27232); /* kernel scratch (bk_conv_buffer_size): 24544 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1051,7 +1056,7 @@ static void node8_conv6(void* arg) {
 }
 
 /* ---- node 9 "conv7": set_bias + conv 1x1/2 pad 0, 32x25x25 -> 64x13x13
- * Tiling: feature h=13/1 kin=11/3 kout=16/4 w=per_step (output channels over the cores), 54160 bytes of L1.
+ * Tiling: feature h=13/1 kin=11/3 kout=64/1 w=per_step (output channels over the cores), 52080 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N9_CIN 32 /* input channels */
 #define N9_H 25 /* input rows */
@@ -1063,11 +1068,11 @@ static void node8_conv6(void* arg) {
 #define N9_KK 1 /* taps per filter */
 #define N9_KIN_T 11 /* input channels per K_in tile */
 #define N9_NKIN 3 /* K_in tiles */
-#define N9_KOUT_T 16 /* output channels per K_out tile */
-#define N9_NKOUT 4 /* K_out tiles */
+#define N9_KOUT_T 64 /* output channels per K_out tile */
+#define N9_NKOUT 1 /* K_out tiles */
 #define N9_NH 1 /* row tiles */
-#define N9_STEPS 12 /* NKOUT * NH * NKIN */
-#define N9_L1_BYTES 54160 /* L1 block of this node */
+#define N9_STEPS 3 /* NKOUT * NH * NKIN */
+#define N9_L1_BYTES 52080 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -1106,10 +1111,9 @@ static void node9_conv7(void* arg) {
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV7); /* conv7, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N9_L1_BYTES);
   int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 13752)}; /* input tile [kin][rows][w]: 13752 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 27504), (int16_t*)(l1 + 27856)}; /* weights of a step [kout][kin][k][k]: 352 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 28208); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 28336), (int16_t*)(l1 + 33744)}; /* output tile [kout][rows][w]: 5408 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 39152); /* kernel scratch (bk_conv_buffer_size): 15008 bytes */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 27504), (int16_t*)(l1 + 28912)}; /* weights of a step [kout][kin][k][k]: 1408 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 30320); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out = (int16_t*)(l1 + 30448); /* output tile [kout][rows][w]: 21632 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1129,7 +1133,7 @@ static void node9_conv7(void* arg) {
       /* Row tiles */
       const net_rows_t* r = &n9_rows[t];
       const int o = a * N9_NH + t; /* output tile */
-      int16_t* const y = l1_out[o & 1];
+      int16_t* const y = l1_out;
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N9_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
@@ -1146,7 +1150,7 @@ static void node9_conv7(void* arg) {
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
-        args.scratch = l1_scratch;
+        args.scratch = NULL;
         args.cin = (uint16_t)cn;
         args.in_h = r->in_rows;
         args.in_w = N9_W;
@@ -1182,11 +1186,11 @@ static void node9_conv7(void* arg) {
 }
 
 /* ---- node 10 "add2": add, 64x13x13 -> 64x13x13
- * Tiling: spatial elems=2164/5, 17312 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=5408/2, 43264 bytes of L1; the result is computed in place in the input tile. */
 #define N10_N 10816 /* elements */
-#define N10_E_T 2164 /* elements per tile */
-#define N10_NT 5 /* tiles */
-#define N10_L1_BYTES 17312 /* L1 block of this node */
+#define N10_E_T 5408 /* elements per tile */
+#define N10_NT 2 /* tiles */
+#define N10_L1_BYTES 43264 /* L1 block of this node */
 
 /* Node 10 "add2" on cluster core 0. */
 static void node10_add2(void* arg) {
@@ -1195,8 +1199,8 @@ static void node10_add2(void* arg) {
   const int16_t* in2 = (const int16_t*)(ctx->l2 + DRONET_L2_CONV7); /* conv7 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_ADD2); /* add2, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N10_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4328)}; /* input tile, result computed in place: 4328 bytes, double-buffered */
-  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 8656), (int16_t*)(l1 + 12984)}; /* second input tile: 4328 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10816)}; /* input tile, result computed in place: 10816 bytes, double-buffered */
+  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 21632), (int16_t*)(l1 + 32448)}; /* second input tile: 10816 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t in2_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1237,11 +1241,11 @@ static void node10_add2(void* arg) {
 }
 
 /* ---- node 11 "relu3": relu, 64x13x13 -> 64x13x13
- * Tiling: spatial elems=2704/4, 10816 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=5408/2, 21632 bytes of L1; the result is computed in place in the input tile. */
 #define N11_N 10816 /* elements */
-#define N11_E_T 2704 /* elements per tile */
-#define N11_NT 4 /* tiles */
-#define N11_L1_BYTES 10816 /* L1 block of this node */
+#define N11_E_T 5408 /* elements per tile */
+#define N11_NT 2 /* tiles */
+#define N11_L1_BYTES 21632 /* L1 block of this node */
 
 /* Node 11 "relu3" on cluster core 0. */
 static void node11_relu3(void* arg) {
@@ -1249,7 +1253,7 @@ static void node11_relu3(void* arg) {
   const int16_t* in = (const int16_t*)(ctx->l2 + DRONET_L2_ADD2); /* add2, 64x13x13 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_RELU3); /* relu3, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N11_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 5408)}; /* input tile, result computed in place: 5408 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10816)}; /* input tile, result computed in place: 10816 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
@@ -1286,7 +1290,7 @@ static void node11_relu3(void* arg) {
 }
 
 /* ---- node 12 "conv8": set_bias + conv 3x3/2 pad 1 + relu, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=32/2 kout=8/16 w=per_step (output channels over the cores), 54176 bytes of L1.
+ * Tiling: feature h=7/1 kin=13/5 kout=32/4 w=per_step (output channels over the cores), 51520 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N12_CIN 64 /* input channels */
 #define N12_H 13 /* input rows */
@@ -1296,13 +1300,13 @@ static void node11_relu3(void* arg) {
 #define N12_WO 7 /* output columns */
 #define N12_WC 7 /* conv output columns (before pooling) */
 #define N12_KK 9 /* taps per filter */
-#define N12_KIN_T 32 /* input channels per K_in tile */
-#define N12_NKIN 2 /* K_in tiles */
-#define N12_KOUT_T 8 /* output channels per K_out tile */
-#define N12_NKOUT 16 /* K_out tiles */
+#define N12_KIN_T 13 /* input channels per K_in tile */
+#define N12_NKIN 5 /* K_in tiles */
+#define N12_KOUT_T 32 /* output channels per K_out tile */
+#define N12_NKOUT 4 /* K_out tiles */
 #define N12_NH 1 /* row tiles */
-#define N12_STEPS 32 /* NKOUT * NH * NKIN */
-#define N12_L1_BYTES 54176 /* L1 block of this node */
+#define N12_STEPS 20 /* NKOUT * NH * NKIN */
+#define N12_L1_BYTES 51520 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -1340,11 +1344,11 @@ static void node12_conv8(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV8_PARAMS + 147456); /* bias [128] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV8); /* conv8, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N12_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10816)}; /* input tile [kin][rows][w]: 10816 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 21632), (int16_t*)(l1 + 26240)}; /* weights of a step [kout][kin][k][k]: 4608 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 30848); /* bias [cout]: 256 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 31104), (int16_t*)(l1 + 31888)}; /* output tile [kout][rows][w]: 784 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 32672); /* kernel scratch (bk_conv_buffer_size): 21504 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4400)}; /* input tile [kin][rows][w]: 4400 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8800), (int16_t*)(l1 + 16288)}; /* weights of a step [kout][kin][k][k]: 7488 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 23776); /* bias [cout]: 256 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 24032), (int16_t*)(l1 + 27168)}; /* output tile [kout][rows][w]: 3136 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 30304); /* kernel scratch (bk_conv_buffer_size): 21216 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1417,7 +1421,7 @@ static void node12_conv8(void* arg) {
 }
 
 /* ---- node 13 "conv9": set_bias + conv 3x3/1 pad 1, 128x7x7 -> 128x7x7
- * Tiling: feature h=7/1 kin=43/3 kout=8/16 w=per_step (output channels over the cores), 46896 bytes of L1.
+ * Tiling: feature h=7/1 kin=22/6 kout=16/8 w=per_step (output channels over the cores), 48456 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N13_CIN 128 /* input channels */
 #define N13_H 7 /* input rows */
@@ -1427,13 +1431,13 @@ static void node12_conv8(void* arg) {
 #define N13_WO 7 /* output columns */
 #define N13_WC 7 /* conv output columns (before pooling) */
 #define N13_KK 9 /* taps per filter */
-#define N13_KIN_T 43 /* input channels per K_in tile */
-#define N13_NKIN 3 /* K_in tiles */
-#define N13_KOUT_T 8 /* output channels per K_out tile */
-#define N13_NKOUT 16 /* K_out tiles */
+#define N13_KIN_T 22 /* input channels per K_in tile */
+#define N13_NKIN 6 /* K_in tiles */
+#define N13_KOUT_T 16 /* output channels per K_out tile */
+#define N13_NKOUT 8 /* K_out tiles */
 #define N13_NH 1 /* row tiles */
 #define N13_STEPS 48 /* NKOUT * NH * NKIN */
-#define N13_L1_BYTES 46896 /* L1 block of this node */
+#define N13_L1_BYTES 48456 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -1471,11 +1475,11 @@ static void node13_conv9(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV9_PARAMS + 294912); /* bias [128] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV9); /* conv9, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N13_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4216)}; /* input tile [kin][rows][w]: 4216 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8432), (int16_t*)(l1 + 14624)}; /* weights of a step [kout][kin][k][k]: 6192 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 20816); /* bias [cout]: 256 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 21072), (int16_t*)(l1 + 21856)}; /* output tile [kout][rows][w]: 784 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 22640); /* kernel scratch (bk_conv_buffer_size): 24256 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 2160)}; /* input tile [kin][rows][w]: 2160 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 4320), (int16_t*)(l1 + 10656)}; /* weights of a step [kout][kin][k][k]: 6336 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 16992); /* bias [cout]: 256 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 17248), (int16_t*)(l1 + 18816)}; /* output tile [kout][rows][w]: 1568 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 20384); /* kernel scratch (bk_conv_buffer_size): 28072 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1548,7 +1552,7 @@ static void node13_conv9(void* arg) {
 }
 
 /* ---- node 14 "conv10": set_bias + conv 1x1/2 pad 0, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=64/1 kout=8/16 w=per_kout (output channels over the cores), 50848 bytes of L1.
+ * Tiling: feature h=7/1 kin=64/1 kout=128/1 w=resident (output channels over the cores), 50816 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N14_CIN 64 /* input channels */
 #define N14_H 13 /* input rows */
@@ -1560,11 +1564,11 @@ static void node13_conv9(void* arg) {
 #define N14_KK 1 /* taps per filter */
 #define N14_KIN_T 64 /* input channels per K_in tile */
 #define N14_NKIN 1 /* K_in tiles */
-#define N14_KOUT_T 8 /* output channels per K_out tile */
-#define N14_NKOUT 16 /* K_out tiles */
+#define N14_KOUT_T 128 /* output channels per K_out tile */
+#define N14_NKOUT 1 /* K_out tiles */
 #define N14_NH 1 /* row tiles */
-#define N14_STEPS 16 /* NKOUT * NH * NKIN */
-#define N14_L1_BYTES 50848 /* L1 block of this node */
+#define N14_STEPS 1 /* NKOUT * NH * NKIN */
+#define N14_L1_BYTES 50816 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -1583,13 +1587,6 @@ static rt_dma_id_t n14_fetch_in(const int16_t* in, int16_t* dst, int s) {
   return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N14_H * N14_W * 2));
 }
 
-/* Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2). */
-static rt_dma_id_t n14_fetch_w(const int16_t* w, int16_t* dst, int a) {
-  const int c0 = a * N14_KOUT_T;
-  const int cn = net_min(N14_KOUT_T, N14_COUT - c0);
-  return rt_dma_l2_to_l1(dst, w + (int32_t)c0 * N14_CIN * N14_KK, (uint32_t)(cn * N14_CIN * N14_KK * 2));
-}
-
 /* Node 14 "conv10" on cluster core 0. */
 static void node14_conv10(void* arg) {
   net_ctx_t* ctx = (net_ctx_t*)arg;
@@ -1599,12 +1596,10 @@ static void node14_conv10(void* arg) {
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV10); /* conv10, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N14_L1_BYTES);
   int16_t* const l1_in = (int16_t*)(l1 + 0); /* input tile [kin][rows][w]: 21632 bytes */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 21632), (int16_t*)(l1 + 22656)}; /* weights of a K_out tile [kout][cin][k][k]: 1024 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 23680); /* bias [cout]: 256 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 23936), (int16_t*)(l1 + 24720)}; /* output tile [kout][rows][w]: 784 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 25504); /* kernel scratch (bk_conv_buffer_size): 25344 bytes */
+  int16_t* const l1_w = (int16_t*)(l1 + 21632); /* weights, all of them, [kin tile][cout][kin][k][k]: 16384 bytes */
+  int16_t* const l1_bias = (int16_t*)(l1 + 38016); /* bias [cout]: 256 bytes */
+  int16_t* const l1_out = (int16_t*)(l1 + 38272); /* output tile [kout][rows][w]: 12544 bytes */
   rt_dma_id_t in_dma = 0;
-  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -1612,31 +1607,28 @@ static void node14_conv10(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N14_COUT * 2));
-  w_dma = n14_fetch_w(w, l1_w[0], 0);
+  net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, N14_COUT * N14_CIN * N14_KK * 2));
   net_wait(ctx, n14_fetch_in(in, l1_in, 0));
   for (int a = 0; a < N14_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
     const int o0 = a * N14_KOUT_T;
     const int on = net_min(N14_KOUT_T, N14_COUT - o0);
-    /* This tile's weights; the next tile's load while this one computes. */
-    net_wait(ctx, w_dma);
-    if (a + 1 < N14_NKOUT) w_dma = n14_fetch_w(w, l1_w[(a + 1) & 1], a + 1);
     for (int t = 0; t < N14_NH; t++) {
       /* Row tiles */
       const net_rows_t* r = &n14_rows[t];
       const int o = a * N14_NH + t; /* output tile */
-      int16_t* const y = l1_out[o & 1];
+      int16_t* const y = l1_out;
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N14_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
         const int c0 = j * N14_KIN_T;
         const int cn = net_min(N14_KIN_T, N14_CIN - c0);
         args.in = l1_in;
-        args.w = l1_w[a & 1];
+        args.w = l1_w + (int32_t)j * N14_COUT * N14_KIN_T * N14_KK;
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
-        args.scratch = l1_scratch;
+        args.scratch = NULL;
         args.cin = (uint16_t)cn;
         args.in_h = r->in_rows;
         args.in_w = N14_W;
@@ -1672,11 +1664,11 @@ static void node14_conv10(void* arg) {
 }
 
 /* ---- node 15 "add3": add + relu, 128x7x7 -> 128x7x7
- * Tiling: spatial elems=1568/4, 12544 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=3136/2, 25088 bytes of L1; the result is computed in place in the input tile. */
 #define N15_N 6272 /* elements */
-#define N15_E_T 1568 /* elements per tile */
-#define N15_NT 4 /* tiles */
-#define N15_L1_BYTES 12544 /* L1 block of this node */
+#define N15_E_T 3136 /* elements per tile */
+#define N15_NT 2 /* tiles */
+#define N15_L1_BYTES 25088 /* L1 block of this node */
 
 /* Node 15 "add3" on cluster core 0. */
 static void node15_add3(void* arg) {
@@ -1685,8 +1677,8 @@ static void node15_add3(void* arg) {
   const int16_t* in2 = (const int16_t*)(ctx->l2 + DRONET_L2_CONV10); /* conv10 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_ADD3); /* add3, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N15_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 3136)}; /* input tile, result computed in place: 3136 bytes, double-buffered */
-  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 6272), (int16_t*)(l1 + 9408)}; /* second input tile: 3136 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6272)}; /* input tile, result computed in place: 6272 bytes, double-buffered */
+  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 12544), (int16_t*)(l1 + 18816)}; /* second input tile: 6272 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t in2_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1727,16 +1719,16 @@ static void node15_add3(void* arg) {
 }
 
 /* ---- node 16 "dense1": linear, 128x7x7 -> 1x1x1
- * Tiling: spatial in=1568/4 out=1/1 (inputs over the cores), 12600 bytes of L1.
+ * Tiling: spatial in=3136/2 out=1/1 (inputs over the cores), 25144 bytes of L1.
  * Steps: output tile a, input tile j (innermost); s = a * NKIN + j. */
 #define N16_NIN 6272 /* inputs (flattened channel-major) */
 #define N16_NOUT 1 /* outputs */
-#define N16_KIN_T 1568 /* inputs per tile */
-#define N16_NKIN 4 /* input tiles */
+#define N16_KIN_T 3136 /* inputs per tile */
+#define N16_NKIN 2 /* input tiles */
 #define N16_KOUT_T 1 /* outputs per tile */
 #define N16_NKOUT 1 /* output tiles */
-#define N16_STEPS 4 /* NKOUT * NKIN */
-#define N16_L1_BYTES 12600 /* L1 block of this node */
+#define N16_STEPS 2 /* NKOUT * NKIN */
+#define N16_L1_BYTES 25144 /* L1 block of this node */
 
 /* Starts the DMA of step s's weights [kout][kin]: kout lines of kin weights, NIN apart. */
 static rt_dma_id_t n16_fetch_w(const int16_t* w, int16_t* dst, int s) {
@@ -1756,12 +1748,12 @@ static void node16_dense1(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_DENSE1_PARAMS + 12544); /* bias [1] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_STEERING); /* steering, 1x1x1 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N16_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 3136)}; /* input slice [in]: 3136 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 6272), (int16_t*)(l1 + 9408)}; /* weights [out][in]: 3136 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 12544); /* bias [out]: 8 bytes */
-  int16_t* const l1_out = (int16_t*)(l1 + 12552); /* outputs [out]: 8 bytes */
-  int32_t* const l1_acc = (int32_t*)(l1 + 12560); /* int32 partial sums [out]: 8 bytes */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 12568); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6272)}; /* input slice [in]: 6272 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 12544), (int16_t*)(l1 + 18816)}; /* weights [out][in]: 6272 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 25088); /* bias [out]: 8 bytes */
+  int16_t* const l1_out = (int16_t*)(l1 + 25096); /* outputs [out]: 8 bytes */
+  int32_t* const l1_acc = (int32_t*)(l1 + 25104); /* int32 partial sums [out]: 8 bytes */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 25112); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1817,16 +1809,16 @@ static void node16_dense1(void* arg) {
 }
 
 /* ---- node 17 "dense2": linear, 128x7x7 -> 1x1x1
- * Tiling: spatial in=1568/4 out=1/1 (inputs over the cores), 12600 bytes of L1.
+ * Tiling: spatial in=3136/2 out=1/1 (inputs over the cores), 25144 bytes of L1.
  * Steps: output tile a, input tile j (innermost); s = a * NKIN + j. */
 #define N17_NIN 6272 /* inputs (flattened channel-major) */
 #define N17_NOUT 1 /* outputs */
-#define N17_KIN_T 1568 /* inputs per tile */
-#define N17_NKIN 4 /* input tiles */
+#define N17_KIN_T 3136 /* inputs per tile */
+#define N17_NKIN 2 /* input tiles */
 #define N17_KOUT_T 1 /* outputs per tile */
 #define N17_NKOUT 1 /* output tiles */
-#define N17_STEPS 4 /* NKOUT * NKIN */
-#define N17_L1_BYTES 12600 /* L1 block of this node */
+#define N17_STEPS 2 /* NKOUT * NKIN */
+#define N17_L1_BYTES 25144 /* L1 block of this node */
 
 /* Starts the DMA of step s's weights [kout][kin]: kout lines of kin weights, NIN apart. */
 static rt_dma_id_t n17_fetch_w(const int16_t* w, int16_t* dst, int s) {
@@ -1846,12 +1838,12 @@ static void node17_dense2(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_DENSE2_PARAMS + 12544); /* bias [1] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_COLLISION); /* collision, 1x1x1 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N17_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 3136)}; /* input slice [in]: 3136 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 6272), (int16_t*)(l1 + 9408)}; /* weights [out][in]: 3136 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 12544); /* bias [out]: 8 bytes */
-  int16_t* const l1_out = (int16_t*)(l1 + 12552); /* outputs [out]: 8 bytes */
-  int32_t* const l1_acc = (int32_t*)(l1 + 12560); /* int32 partial sums [out]: 8 bytes */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 12568); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6272)}; /* input slice [in]: 6272 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 12544), (int16_t*)(l1 + 18816)}; /* weights [out][in]: 6272 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 25088); /* bias [out]: 8 bytes */
+  int16_t* const l1_out = (int16_t*)(l1 + 25096); /* outputs [out]: 8 bytes */
+  int32_t* const l1_acc = (int32_t*)(l1 + 25104); /* int32 partial sums [out]: 8 bytes */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 25112); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};

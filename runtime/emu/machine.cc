@@ -402,14 +402,14 @@ Acc Machine::periph_read(Core& c, uint32_t addr, uint32_t* val, uint64_t* cyc, b
         *val = stub_regs_[addr];
       return Acc::kOk;
     }
-    if (off < 0x800) {  // timer
+    if (off < 0x800) {  // timer: registers relative to its base at +0x400
       uint64_t v = timer_held_;
       if (timer_cfg_ & 1) v += (tick - timer_start_tick_) / cl_period_;
-      if (off == 0x00)
+      if (off == 0x400)
         *val = timer_cfg_;
-      else if (off == 0x08)
+      else if (off == 0x408)
         *val = static_cast<uint32_t>(v);
-      else if (off == 0x0C)
+      else if (off == 0x40C)
         *val = static_cast<uint32_t>(v >> 32);
       else
         *val = stub_regs_[addr];
@@ -472,15 +472,15 @@ Acc Machine::periph_write(Core& c, uint32_t addr, uint32_t val, uint64_t* cyc, b
       }
       return Acc::kOk;
     }
-    if (off < 0x800) {
-      if (off == 0x00) {
+    if (off < 0x800) {  // timer: registers relative to its base at +0x400
+      if (off == 0x400) {
         uint64_t v = timer_held_;
         if (timer_cfg_ & 1) v += (tick - timer_start_tick_) / cl_period_;
         if (val & 2) v = 0;  // reset
         timer_held_ = v;
         timer_start_tick_ = tick;
         timer_cfg_ = val & ~2u;
-      } else if (off == 0x08) {
+      } else if (off == 0x408) {
         timer_held_ = val, timer_start_tick_ = tick;
       } else {
         stub_regs_[addr] = val;

@@ -59,3 +59,9 @@ if(EXISTS ${_gen}/dronet.c)
   set_target_properties(generated_dronet_host PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
   at_warnings(generated_dronet_host)
 endif()
+
+# Compile-time benchmark (tile + plan + emit): DroNet and synthetic chains up to 200 nodes.
+add_executable(bench_autotiler_compile compile_bench.cc)
+target_link_libraries(bench_autotiler_compile PRIVATE at_flow at_front)
+target_compile_definitions(bench_autotiler_compile PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+at_warnings(bench_autotiler_compile)

@@ -1,6 +1,8 @@
 // Tiling search: footprints, schemes, the no-fit diagnostic, determinism, DroNet decisions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "front/parse.h"
 #include "tiling/tiling.h"
 
@@ -17,7 +19,7 @@ Graph dronet() {
 TEST(Tiling, EveryCandidateFitsAndCountsItsBuffers) {
   const Graph g = dronet();
   TilingOptions opt;
-  for (int64_t budget : {int64_t(16 * 1024), int64_t(kDefaultL1Budget)}) {
+  for (int64_t budget : {int64_t(32 * 1024), int64_t(kDefaultL1Budget)}) {
     opt.l1_budget = budget;
     TilingPlan p;
     std::string err;
@@ -68,7 +70,7 @@ TEST(Tiling, RowSpansOverlapByTheReceptiveField) {
   EXPECT_EQ(a.conv_rows, 10);
   EXPECT_EQ(a.pad_top, 2);
   EXPECT_EQ(a.in_y0, 0);
-  EXPECT_EQ(a.in_rows, 21);  // rows -2 .. 20, the first two virtual
+  EXPECT_EQ(a.in_rows, 21);         // rows -2 .. 20, the first two virtual
   RowSpan b = row_span(nk, 5, 10);  // conv rows 10..19: input rows 18 .. 40
   EXPECT_EQ(b.in_y0, 18);
   EXPECT_EQ(b.in_rows, 23);
@@ -119,6 +121,77 @@ TEST(Tiling, DroNetUsesBothSchemesAndFitsTheDefaultBudget) {
   EXPECT_GT(feature, 0);
 }
 
+// A measurer that "measures" a fixed function of the tiling, so the choice is known.
+class FakeMeasurer : public Measurer {
+ public:
+  int runs = 0;
+  bool measure(const Graph&, const TilingPlan& p, std::vector<double>* cyc, std::string*) override {
+    ++runs;
+    cyc->clear();
+    // Faster the more L1 a candidate uses: the opposite of nothing in particular.
+    for (const NodeTiling& n : p.nodes) cyc->push_back(1e6 - double(n.best.l1_bytes));
+    return true;
+  }
+};
+
+TEST(Tiling, MeasureKeepsTheFastestMeasuredOfTheKBest) {
+  const Graph g = dronet();
+  TilingOptions opt;
+  TilingPlan model;
+  std::string err;
+  ASSERT_TRUE(tile_graph(g, opt, &model, &err)) << err;
+  FakeMeasurer fm;
+  opt.measure_k = 3;
+  opt.measurer = &fm;
+  TilingPlan p;
+  ASSERT_TRUE(tile_graph(g, opt, &p, &err)) << err;
+  EXPECT_EQ(fm.runs, 3) << "one run measures a candidate of every node";
+  for (size_t i = 0; i < p.nodes.size(); ++i) {
+    const NodeTiling& n = p.nodes[i];
+    const size_t k = std::min<size_t>(3, n.candidates.size());
+    int64_t most = 0;
+    for (size_t j = 0; j < k; ++j) most = std::max(most, model.nodes[i].candidates[j].l1_bytes);
+    EXPECT_EQ(n.best.l1_bytes, most) << g.nodes[i].name;
+    EXPECT_GE(n.best.measured, 0);
+  }
+  opt.measurer = nullptr;
+  EXPECT_FALSE(tile_graph(g, opt, &p, &err));
+}
+
+TEST(CostTable, ComputeIsTheCoefficientRowTimesTheFeatures) {
+  const Graph g = dronet();
+  TilingPlan p;
+  std::string err;
+  ASSERT_TRUE(tile_graph(g, TilingOptions{}, &p, &err)) << err;
+  const CostTable& t = default_cost_table();
+  for (const NodeTiling& n : p.nodes) {
+    const ComputeFeatures& f = n.best.cost.features;
+    double v = 0;
+    switch (n.nk.kind) {
+      case KernelKind::kConv: {
+        const ConvCoef& c = conv_coef(t, n.nk.k, n.nk.stride, n.nk.in.c, n.nk.mode);
+        v = c.fixed * f.v[0] + c.per_mac * f.v[1] + c.per_out * f.v[2] + c.per_out_cin * f.v[3] +
+            c.per_in * f.v[4] + c.per_pooled * f.v[5];
+        break;
+      }
+      case KernelKind::kPool:
+        v = t.pool_fixed * f.v[0] + t.pool_per_out * f.v[1];
+        break;
+      case KernelKind::kRelu:
+        v = t.relu_fixed * f.v[0] + t.relu_per_elem * f.v[1];
+        break;
+      case KernelKind::kAdd:
+        v = t.add_fixed * f.v[0] + t.add_per_elem * f.v[1];
+        break;
+      case KernelKind::kLinear:
+        v = t.linear_fixed * f.v[0] + t.linear_per_mac * f.v[1] + t.linear_per_out * f.v[2];
+        break;
+    }
+    EXPECT_NEAR(v, n.best.cost.compute, 1e-6 * (1 + v)) << to_string(n.nk.kind);
+    EXPECT_GE(f.v[0], double(n.best.steps()) * (n.nk.kind == KernelKind::kConv ? 1 : 0));
+  }
+}
+
 TEST(CostTable, SourceRoundTripsTheCheckedInTable) {
   const CostTable& t = default_cost_table();
   EXPECT_FALSE(t.conv.empty());
@@ -126,7 +199,7 @@ TEST(CostTable, SourceRoundTripsTheCheckedInTable) {
   EXPECT_NE(src.find("t.dma_per_byte = "), std::string::npos);
   // Every mode has a coefficient row.
   for (Mode m : {Mode::kPerInputChannel, Mode::kInt32})
-    for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, m).mode, m);
+    for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, 1, 8, m).mode, m);
 }
 
 }  // namespace

@@ -1,0 +1,62 @@
+// autotiler calibrate [-o FILE]: measures the cost model's constants on gap8-emu and writes
+// them as the checked-in table (default autotiler/tiling/cost_table.inc, run from the repo).
+#include <fstream>
+#include <ostream>
+
+#include "cli/args.h"
+#include "cli/common.h"
+#include "flow/calibrate.h"
+#include "flow/toolchain.h"
+
+namespace at::cli {
+
+int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  Args a("calibrate", "measure the cost model's constants on gap8-emu (writes cost_table.inc)");
+  std::string file = "autotiler/tiling/cost_table.inc";
+  int64_t plans = 4;
+  bool verbose = false;
+  a.option("-o", "FILE", "where to write the table (default autotiler/tiling/cost_table.inc)",
+           &file);
+  a.option_int("--plans", "K", "tilings per node and L1 budget", 1, 64, &plans);
+  a.flag("--verbose", "progress on stderr", &verbose);
+  if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  std::string why;
+  if (!target_available(Target::kEmu, &why)) {
+    err << "autotiler calibrate: error: " << why << "\n";
+    return 1;
+  }
+  CalibrationOptions o;
+  o.plans = int(plans);
+  o.verbose = verbose;
+  CalibrationResult r;
+  std::string e;
+  if (!calibrate(o, &r, &e)) {
+    err << e << "\n";
+    return 1;
+  }
+  r.table.source = "autotiler calibrate --plans " + std::to_string(plans) + " (gap8-emu, " +
+                   std::to_string(r.runs) + " runs, " + std::to_string(r.samples) + " samples)";
+  {
+    std::ofstream f(file, std::ios::binary | std::ios::trunc);
+    f << cost_table_source(r.table);
+    if (!f) {
+      err << "autotiler calibrate: error: cannot write " << file << "\n";
+      return 1;
+    }
+  }
+  out << "wrote " << file << " (" << r.runs << " runs, " << r.samples << " samples)\n";
+  out << "check (plan 0, default L1 budget): cycles without L3\n";
+  char line[200];
+  std::snprintf(line, sizeof line, "%-26s %-6s %-7s %10s %10s %7s\n", "graph", "layer", "kernel",
+                "measured", "predicted", "error");
+  out << line;
+  for (const CalibrationCheck& c : r.check) {
+    std::snprintf(line, sizeof line, "%-26s %-6s %-7s %10.0f %10.0f %+6.1f%%\n", c.graph.c_str(),
+                  c.layer.c_str(), c.kind.c_str(), c.measured, c.predicted,
+                  c.measured > 0 ? 100.0 * (c.predicted - c.measured) / c.measured : 0.0);
+    out << line;
+  }
+  return 0;
+}
+
+}  // namespace at::cli

@@ -1,0 +1,304 @@
+#include "flow/calibrate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "flow/compile.h"
+#include "flow/run.h"
+#include "front/parse.h"
+#include "tiling/tiling.h"
+
+namespace at {
+
+std::string calibration_graph(const std::string& mode) {
+  // Shapes like DroNet's, smaller: a one-channel 5x5/2 conv with pooling, 3x3 at strides 1
+  // and 2, 1x1 shortcuts at strides 1 and 2, 5x5 over many channels, relu, add, pool, linear.
+  int seed = 0;
+  auto p = [&](const char* key, int frac) {
+    return std::string("    ") + key + ": {synthetic: {seed: " + std::to_string(++seed) +
+           ", range: [-256, 255]}, frac: " + std::to_string(frac) + "}\n";
+  };
+  auto conv = [&](const std::string& name, const std::string& in, int k, int s, int pad, int out,
+                  const std::string& epi) {
+    return "  - name: " + name + "\n    inputs: [" + in + "]\n    output: {name: " + name +
+           ", frac: 10}\n    prologue: [set_bias]\n    body: [conv: {k: " + std::to_string(k) +
+           ", stride: " + std::to_string(s) + ", pad: " + std::to_string(pad) +
+           ", out: " + std::to_string(out) + "}]\n" +
+           (epi.empty() ? std::string() : "    epilogue: [" + epi + "]\n") + p("weights", 10) +
+           p("bias", 10);
+  };
+  std::string y = "name: calibrate_" + mode + "\nmode: " + mode +
+                  "\ninput: {name: x, shape: [1, 96, 96], frac: 10}\nnodes:\n";
+  y += conv("c0", "x", 5, 2, 2, 16, "max_pool: {k: 2, stride: 2}");  // [16, 24, 24]
+  y += "  - name: r0\n    inputs: [c0]\n    output: r0\n    body: [relu]\n";
+  y += conv("c1", "r0", 3, 1, 1, 16, "relu");  // [16, 24, 24]
+  y += conv("c2", "c1", 3, 2, 1, 32, "");      // [32, 12, 12]
+  y += conv("c3", "c0", 1, 2, 0, 32, "");      // [32, 12, 12]
+  y += "  - name: a0\n    inputs: [c2, c3]\n    output: a0\n    body: [add]\n";
+  y += conv("c4", "a0", 3, 1, 1, 32, "relu");  // [32, 12, 12]
+  y += conv("c5", "c4", 1, 1, 0, 16, "");      // [16, 12, 12]
+  y += conv("c6", "r0", 5, 1, 2, 8, "");       // [8, 24, 24]
+  y += "  - name: p0\n    inputs: [c5]\n    output: p0\n    body: [max_pool: {k: 2, stride: 2}]\n";
+  y += "  - name: l0\n    inputs: [p0]\n    output: {name: l0, frac: 10}\n"
+       "    body: [linear: {out: 8}]\n" +
+       p("weights", 10) + p("bias", 10);
+  y += "outputs: [c6, l0]\n";
+  return y;
+}
+
+namespace {
+
+struct Sample {
+  KernelKind kind;
+  int k, stride;
+  bool one_channel;
+  Mode mode;
+  ComputeFeatures f;
+  double compute;           // measured cycles in forks
+  double overhead;          // measured cycles outside forks, DMA waits and L3
+  double steps, transfers;  // the model's counts
+  double l3_cycles, l3_bytes;
+};
+
+// Non-negative least squares by elimination of negative coefficients: fits y ~ X c over
+// the columns in `use`, returns false when there are too few samples.
+bool fit(const std::vector<std::vector<double>>& X, const std::vector<double>& y, int n,
+         std::vector<double>* c) {
+  c->assign(size_t(n), 0.0);
+  std::vector<bool> use(size_t(n), true);
+  for (int col = 0; col < n; ++col) {
+    bool any = false;
+    for (const auto& row : X) any = any || row[size_t(col)] != 0;
+    use[size_t(col)] = any;
+  }
+  for (int iter = 0; iter <= n; ++iter) {
+    std::vector<int> cols;
+    for (int i = 0; i < n; ++i)
+      if (use[size_t(i)]) cols.push_back(i);
+    const size_t m = cols.size();
+    if (m == 0) return true;
+    if (X.size() < m) return false;
+    // Normal equations on columns scaled to unit maximum (conditioning).
+    std::vector<double> scale(m, 0.0);
+    for (size_t j = 0; j < m; ++j)
+      for (const auto& row : X) scale[j] = std::max(scale[j], std::fabs(row[size_t(cols[j])]));
+    std::vector<std::vector<double>> A(m, std::vector<double>(m + 1, 0.0));
+    for (size_t r = 0; r < X.size(); ++r)
+      for (size_t i = 0; i < m; ++i) {
+        const double xi = X[r][size_t(cols[i])] / scale[i];
+        for (size_t j = 0; j < m; ++j) A[i][j] += xi * X[r][size_t(cols[j])] / scale[j];
+        A[i][m] += xi * y[r];
+      }
+    for (size_t i = 0; i < m; ++i) A[i][i] += 1e-9 * (1.0 + A[i][i]);
+    for (size_t i = 0; i < m; ++i) {
+      size_t piv = i;
+      for (size_t r = i + 1; r < m; ++r)
+        if (std::fabs(A[r][i]) > std::fabs(A[piv][i])) piv = r;
+      std::swap(A[i], A[piv]);
+      if (std::fabs(A[i][i]) < 1e-300) return false;
+      for (size_t r = 0; r < m; ++r) {
+        if (r == i) continue;
+        const double q = A[r][i] / A[i][i];
+        for (size_t j = i; j <= m; ++j) A[r][j] -= q * A[i][j];
+      }
+    }
+    bool negative = false;
+    c->assign(size_t(n), 0.0);
+    for (size_t i = 0; i < m; ++i) {
+      const double v = A[i][m] / A[i][i] / scale[i];
+      (*c)[size_t(cols[i])] = v;
+      if (v < 0) negative = true;
+    }
+    if (!negative) return true;
+    // Drop the most negative coefficient and refit.
+    int worst = -1;
+    for (int i : cols)
+      if ((*c)[size_t(i)] < 0 && (worst < 0 || (*c)[size_t(i)] < (*c)[size_t(worst)])) worst = i;
+    use[size_t(worst)] = false;
+  }
+  return true;
+}
+
+bool fit_row(const std::vector<Sample>& s, int n, const std::vector<double*>& dst) {
+  std::vector<std::vector<double>> X;
+  std::vector<double> y;
+  for (const Sample& e : s) {
+    X.push_back(std::vector<double>(e.f.v, e.f.v + n));
+    y.push_back(e.compute);
+  }
+  std::vector<double> c;
+  if (s.empty() || !fit(X, y, n, &c)) return false;
+  for (int i = 0; i < n; ++i) *dst[size_t(i)] = c[size_t(i)];
+  return true;
+}
+
+// The model's count of steps and of DMA transfers of a tiling: its fixed cost under a table
+// whose only non-zero constant is step, or dma_setup.
+void counts(const NodeKernel& nk, const Tiling& t, int cores, double* steps, double* transfers) {
+  CostTable one;
+  one.step = 1;
+  TilingOptions o;
+  o.cores = cores;
+  o.table = &one;
+  Tiling x = t;
+  complete_tiling(nk, o, &x);
+  *steps = x.cost.fixed;
+  one.step = 0;
+  one.dma_setup = 1;
+  x = t;
+  complete_tiling(nk, o, &x);
+  *transfers = x.cost.fixed;
+}
+
+}  // namespace
+
+bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::string* err) {
+  *out = CalibrationResult{};
+  std::vector<Sample> samples;
+  struct Kept {
+    Graph g;
+    TilingPlan plan;
+    RunResult run;
+  };
+  std::vector<Kept> check_runs;
+  for (const char* mode : {"per_input_channel", "int32"}) {
+    Graph g;
+    if (!parse_graph_text(calibration_graph(mode), std::string("calibrate_") + mode + ".yaml", &g,
+                          err))
+      return false;
+    for (int64_t budget : {kDefaultL1Budget, int64_t(20 * 1024)}) {
+      TilingOptions to;
+      to.cores = opt.cores;
+      to.l1_budget = budget;
+      TilingPlan base;
+      if (!tile_graph(g, to, &base, err)) return false;
+      for (int k = 0; k < opt.plans; ++k) {
+        TilingPlan trial = base;
+        for (NodeTiling& n : trial.nodes)
+          n.best = n.candidates[std::min(size_t(k), n.candidates.size() - 1)];
+        RunOptions ro;
+        ro.target = Target::kEmu;
+        ro.tiling = &trial;
+        ro.compile.tiling = to;
+        ro.check_reference = true;
+        RunResult r;
+        if (!run_graph(g, ro, &r, err)) return false;
+        if (!r.bit_exact) {
+          *err = std::string("calibration graph ") + mode + " is not bit-exact on gap8-emu";
+          return false;
+        }
+        ++out->runs;
+        if (opt.verbose)
+          std::cerr << "calibrate: " << mode << ", L1 " << budget << ", plan " << k << ": "
+                    << r.total_cycles << " cycles\n";
+        for (size_t i = 0; i < g.nodes.size(); ++i) {
+          const NodeTiling& nt = trial.nodes[i];
+          const LayerResult& l = r.layers[i];
+          Sample s;
+          s.kind = nt.nk.kind;
+          s.k = nt.nk.k;
+          s.stride = nt.nk.stride;
+          s.one_channel = nt.nk.in.c == 1;
+          s.mode = nt.nk.mode;
+          s.f = nt.best.cost.features;
+          s.compute = double(l.compute);
+          s.overhead =
+              double(l.cycles) - double(l.l3_cycles) - double(l.compute) - double(l.dma_stall);
+          counts(nt.nk, nt.best, opt.cores, &s.steps, &s.transfers);
+          s.l3_cycles = double(l.l3_cycles);
+          const mem::L3Params& l3 = r.compiled.memory.l3[i];
+          s.l3_bytes = double(l3.weights_bytes + l3.bias_bytes);
+          samples.push_back(s);
+        }
+        if (k == 0 && budget == kDefaultL1Budget) check_runs.push_back({g, trial, r});
+      }
+    }
+  }
+  out->samples = int(samples.size());
+
+  CostTable t = default_cost_table();
+  auto of = [&](KernelKind kind) {
+    std::vector<Sample> v;
+    for (const Sample& s : samples)
+      if (s.kind == kind) v.push_back(s);
+    return v;
+  };
+  // One conv row per (k, stride, one-channel, mode) the calibration graphs have.
+  t.conv.clear();
+  for (const Sample& s : samples) {
+    if (s.kind != KernelKind::kConv) continue;
+    bool known = false;
+    for (const ConvCoef& c : t.conv)
+      known = known || (c.k == s.k && c.stride == s.stride && c.one_channel == s.one_channel &&
+                        c.mode == s.mode);
+    if (known) continue;
+    ConvCoef c;
+    c.k = s.k;
+    c.stride = s.stride;
+    c.one_channel = s.one_channel;
+    c.mode = s.mode;
+    std::vector<Sample> v;
+    for (const Sample& e : samples)
+      if (e.kind == KernelKind::kConv && e.k == c.k && e.stride == c.stride &&
+          e.one_channel == c.one_channel && e.mode == c.mode)
+        v.push_back(e);
+    if (!fit_row(v, 6,
+                 {&c.fixed, &c.per_mac, &c.per_out, &c.per_out_cin, &c.per_in, &c.per_pooled})) {
+      *err = "calibration: too few samples for a conv row";
+      return false;
+    }
+    t.conv.push_back(c);
+  }
+  fit_row(of(KernelKind::kPool), 2, {&t.pool_fixed, &t.pool_per_out});
+  fit_row(of(KernelKind::kRelu), 2, {&t.relu_fixed, &t.relu_per_elem});
+  fit_row(of(KernelKind::kAdd), 2, {&t.add_fixed, &t.add_per_elem});
+  fit_row(of(KernelKind::kLinear), 3, {&t.linear_fixed, &t.linear_per_mac, &t.linear_per_out});
+  {
+    std::vector<std::vector<double>> X;
+    std::vector<double> y, c;
+    for (const Sample& s : samples) {
+      X.push_back({s.steps, s.transfers});
+      y.push_back(s.overhead);
+    }
+    if (fit(X, y, 2, &c)) {
+      t.step = c[0];
+      t.dma_setup = c[1];
+    }
+    X.clear();
+    y.clear();
+    for (const Sample& s : samples)
+      if (s.l3_bytes > 0) {
+        X.push_back({1.0, s.l3_bytes});
+        y.push_back(s.l3_cycles);
+      }
+    if (fit(X, y, 2, &c)) {
+      t.l3_setup = c[0];
+      t.l3_per_byte = c[1];
+    }
+  }
+  // The DMA engine itself: GAP8.md's measured rates, as gap8-emu models them.
+  t.dma_per_byte = 1.0 / 8.14545;
+  t.dma_per_line = 0.0759;
+  t.fork = 0;  // part of every kind's fixed term
+  t.source = "autotiler calibrate (gap8-emu, " + std::to_string(out->runs) + " runs, " +
+             std::to_string(out->samples) + " samples)";
+  out->table = t;
+
+  for (const Kept& kr : check_runs) {
+    TilingOptions o;
+    o.cores = opt.cores;
+    o.table = &out->table;
+    for (size_t i = 0; i < kr.g.nodes.size(); ++i) {
+      Tiling x = kr.plan.nodes[i].best;
+      complete_tiling(kr.plan.nodes[i].nk, o, &x);
+      const LayerResult& l = kr.run.layers[i];
+      out->check.push_back({kr.g.name, kr.g.nodes[i].name, to_string(kr.plan.nodes[i].nk.kind),
+                            double(l.cycles) - double(l.l3_cycles), x.cost.total()});
+    }
+  }
+  return true;
+}
+
+}  // namespace at

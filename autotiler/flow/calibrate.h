@@ -1,0 +1,40 @@
+// `autotiler calibrate`: measures the cost model's constants on gap8-emu. Two fixed
+// calibration graphs (one per arithmetic mode; every node-kernel kind, kernel sizes 1, 3, 5,
+// strides 1 and 2, fused pooling, a one-channel input) run with several tilings per node
+// (the K best candidates, under two L1 budgets); every layer gives one sample, and a
+// least-squares fit per coefficient row (tiling/cost_model.h) turns them into a CostTable.
+// The emulator is deterministic, so the same tree gives the same table.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "tiling/cost_model.h"
+
+namespace at {
+
+struct CalibrationOptions {
+  int plans = 4;  // candidates per node and budget (runs = modes x budgets x plans)
+  int cores = 8;
+  bool verbose = false;  // progress on stderr
+};
+
+// One layer of the check run (plan 0, default budget) with the fitted table.
+struct CalibrationCheck {
+  std::string graph, layer, kind;
+  double measured = 0, predicted = 0;  // cycles without L3
+};
+
+struct CalibrationResult {
+  CostTable table;
+  std::vector<CalibrationCheck> check;
+  int runs = 0, samples = 0;
+};
+
+// The calibration graphs as YAML (synthetic parameters); mode is "per_input_channel" or
+// "int32".
+std::string calibration_graph(const std::string& mode);
+
+bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::string* err);
+
+}  // namespace at
