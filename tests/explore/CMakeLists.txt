@@ -25,7 +25,8 @@ target_compile_definitions(explore_test PRIVATE
 at_warnings(explore_test)
 gtest_discover_tests(explore_test)
 
-# Renders report.html in headless Chromium (screenshot + DOM dump); skips without chromium.
+# Renders report.html in headless Chromium (per-chart boxes + full-page screenshot); skips
+# without chromium. About 25 s: release configuration only (label slow).
 add_executable(explore_browser_test explore_browser_test.cc)
 target_link_libraries(explore_browser_test PRIVATE at_explore GTest::gtest_main)
 if(ZLIB_FOUND)
@@ -35,4 +36,4 @@ endif()
 target_compile_definitions(explore_browser_test PRIVATE
   AT_EXPLORE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 at_warnings(explore_browser_test)
-gtest_discover_tests(explore_browser_test PROPERTIES TIMEOUT 120)
+gtest_discover_tests(explore_browser_test PROPERTIES TIMEOUT 120 LABELS slow)
