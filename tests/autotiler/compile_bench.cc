@@ -1,10 +1,12 @@
 // Time to tile, plan and emit: DroNet and synthetic chains of 25 to 200 node kernels (conv
 // 3x3, ReLU, residual add in a repeating pattern). Prints milliseconds per compile (best of
-// a few runs) so that growth with the node count can be read off.
+// a few runs) so that growth with the node count can be read off: CPU time of the compiling
+// thread (what the passes cost) and wall time (what a loaded machine adds).
 //   build/tests/autotiler/bench_autotiler_compile [AT_SOURCE_DIR/graphs/dronet.yaml]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include "flow/compile.h"
@@ -39,20 +41,31 @@ std::string chain(int nodes) {
   return y;
 }
 
-double best_ms(const at::Graph& g, int reps) {
+double cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+// Best of reps: CPU ms (returned) and wall ms (*wall).
+double best_ms(const at::Graph& g, int reps, double* wall) {
   double best = 1e30;
+  *wall = 1e30;
   for (int r = 0; r < reps; ++r) {
     at::CompileOptions o;
     o.source_name = "bench";
     at::Compiled c;
     std::string err;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_ms();
     if (!at::compile_graph(g, o, &c, &err)) {
       std::fprintf(stderr, "%s\n", err.c_str());
       return -1;
     }
+    const double c1 = cpu_ms();
     const auto t1 = std::chrono::steady_clock::now();
-    best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+    best = std::min(best, c1 - c0);
+    *wall = std::min(*wall, std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
   return best;
 }
@@ -67,20 +80,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", err.c_str());
     return 1;
   }
-  std::printf("graph        nodes  tile+plan+emit ms  ms/node\n");
-  double ms = best_ms(g, 5);
+  std::printf("graph        nodes  tile+plan+emit CPU ms  CPU ms/node  wall ms\n");
+  double wall = 0;
+  double ms = best_ms(g, 5, &wall);
   if (ms < 0) return 1;
-  std::printf("%-12s %5zu %18.2f %8.3f\n", "dronet", g.nodes.size(), ms,
-              ms / double(g.nodes.size()));
+  std::printf("%-12s %5zu %22.2f %12.3f %8.2f\n", "dronet", g.nodes.size(), ms,
+              ms / double(g.nodes.size()), wall);
   for (int n : {25, 50, 100, 200}) {
     at::Graph c;
     if (!at::parse_graph_text(chain(n), "chain.yaml", &c, &err)) {
       std::fprintf(stderr, "%s\n", err.c_str());
       return 1;
     }
-    ms = best_ms(c, 3);
+    ms = best_ms(c, 3, &wall);
     if (ms < 0) return 1;
-    std::printf("%-12s %5d %18.2f %8.3f\n", ("chain" + std::to_string(n)).c_str(), n, ms, ms / n);
+    std::printf("%-12s %5d %22.2f %12.3f %8.2f\n", ("chain" + std::to_string(n)).c_str(), n, ms,
+                ms / n, wall);
   }
   return 0;
 }
