@@ -184,7 +184,17 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
   w.line("net_ctx_t ctx;");
   w.line(strf("%s_layer_stats_t st;", n.c_str()));
   w.line("uint32_t t0, t1;");
-  if (streaming) w.line("rt_l3_id_t cur[3], pre[3];");
+  // cur: reads issued at their own layer; pre: reads issued one layer early.
+  bool use_cur = false, use_pre = false;
+  for (size_t i = 0; i < g.nodes.size(); ++i)
+    if (has_weights(c.tp.nodes[i].nk))
+      (stream_of(c.mp, int(i)).prefetched ? use_pre : use_cur) = true;
+  if (streaming && use_cur && use_pre)
+    w.line("rt_l3_id_t cur[3], pre[3];");
+  else if (streaming && use_cur)
+    w.line("rt_l3_id_t cur[3];");
+  else if (streaming && use_pre)
+    w.line("rt_l3_id_t pre[3];");
   if (chunks) {
     w.line("rt_l3_id_t ck; /* the chunk in flight */");
     w.line("uint32_t k;");

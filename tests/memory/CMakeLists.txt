@@ -51,6 +51,9 @@ if(TARGET at_flow AND TARGET at_test_random_graph)
   foreach(v two_stack one_stack_stream offset two_stack_stream offset_stream_256k)
     add_test(NAME memory.dronet.host.${v} COMMAND memory_streaming_test
              --gtest_filter=Memory/DroNetPlans.Host/${v})
+  endforeach()
+  # one_stack_stream needs more L2 than the GAP8 program's heap: host only.
+  foreach(v two_stack offset two_stack_stream offset_stream_256k)
     add_test(NAME memory.dronet.emu.${v} COMMAND memory_streaming_test
              --gtest_filter=Memory/DroNetPlans.Emu/${v})
     set_tests_properties(memory.dronet.emu.${v} PROPERTIES LABELS slow)

@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <random>
+
 #include "../autotiler/random_graph.h"
 #include "flow/run.h"
 #include "flow/toolchain.h"
@@ -30,13 +33,15 @@ struct Variant {
   const char* planner;
   bool reorder, inplace, prefetch;
   int64_t chunk_bytes, capacity;  // capacity 0: the flow's default
+  bool host_only = false;         // needs more L2 than the emulated program can allocate
 };
 
 const Variant kVariants[] = {
     {"two_stack", "two-stack", false, false, false, 0, 0},
     // The paper's single stack needs more than L2 for DroNet (948,416 B); with the passes
-    // and streaming it needs 459,648 B, just over the flow's default capacity.
-    {"one_stack_stream", "one-stack", true, true, true, 16384, 462848},
+    // and streaming 459,648 B, more than the GAP8 program's L2 heap (the host's is 512 KB):
+    // the emulator runs one-stack plans of random graphs instead (StreamingRandom).
+    {"one_stack_stream", "one-stack", true, true, false, 16384, 462848, true},
     {"offset", "offset", false, false, false, 0, 0},
     {"two_stack_stream", "two-stack", false, false, true, 16384, 0},
     {"offset_stream_256k", "offset", true, true, true, 16384, 262144},
@@ -138,6 +143,8 @@ void run_dronet(Target target, const Variant& v) {
   if (!have_data()) GTEST_SKIP() << "../shared/pulp-dronet-v1 not found: DroNet data test skipped";
   std::string why;
   if (!target_available(target, &why)) GTEST_SKIP() << why;
+  if (target == Target::kEmu && v.host_only)
+    GTEST_SKIP() << v.name << " needs more L2 than the GAP8 program's heap";
   const Graph g = dronet();
   RunOptions o;
   o.target = target;
@@ -173,6 +180,35 @@ INSTANTIATE_TEST_SUITE_P(Memory, DroNetPlans, ::testing::ValuesIn(kVariants),
                            return std::string(i.param.name);
                          });
 
+// A chain of 2 to 4 convs (3x3 or 1x1, optional ReLU) with 8 to 40 channels on a small map.
+std::string conv_chain(uint32_t seed) {
+  std::mt19937 rng(seed);
+  auto pick = [&](int lo, int hi) { return lo + int(rng() % uint32_t(hi - lo + 1)); };
+  int c = pick(4, 24);
+  const int h = pick(6, 14), w = pick(6, 14);
+  std::string y = "name: chain_" + std::to_string(seed) +
+                  "\nmode: " + (rng() % 2 ? "int32" : "per_input_channel") +
+                  "\ninput: {name: x, shape: [" + std::to_string(c) + ", " + std::to_string(h) +
+                  ", " + std::to_string(w) + "], frac: 10}\nnodes:\n";
+  std::string prev = "x";
+  const int n = pick(2, 4);
+  for (int i = 0; i < n; ++i) {
+    const int out = pick(8, 40), k = rng() % 3 ? 3 : 1;
+    const std::string t = "t" + std::to_string(i);
+    y += "  - name: n" + std::to_string(i) + "\n    inputs: [" + prev +
+         "]\n    output: {name: " + t +
+         ", frac: 10}\n    prologue: [set_bias]\n    body: [conv: {k: " + std::to_string(k) +
+         ", stride: 1, pad: " + std::to_string(k / 2) + ", out: " + std::to_string(out) + "}]\n";
+    if (rng() % 2) y += "    epilogue: [relu]\n";
+    y += "    weights: {synthetic: {seed: " + std::to_string(seed * 10 + 2 * i) +
+         ", range: [-256, 255]}, frac: 14}\n    bias: {synthetic: {seed: " +
+         std::to_string(seed * 10 + 2 * i + 1) + ", range: [-256, 255]}, frac: 10}\n";
+    prev = t;
+    c = out;
+  }
+  return y + "outputs: [" + prev + "]\n";
+}
+
 // Random graphs with every planner, prefetch and tiny weight chunks (so most convs stream),
 // checked against the reference executor.
 void run_random(Target target, int cases) {
@@ -180,22 +216,27 @@ void run_random(Target target, int cases) {
   if (!target_available(target, &why)) GTEST_SKIP() << why;
   const char* planners[] = {"two-stack", "one-stack", "offset"};
   int done = 0, chunked = 0;
-  for (uint32_t seed = 500; done < cases && seed < 500 + 4 * uint32_t(cases); ++seed) {
-    const test::RandomCase rc = test::random_case(seed);
+  for (uint32_t seed = 500; done < cases && seed < 500 + 10 * uint32_t(cases); ++seed) {
+    // Odd seeds: the flow's random graphs (small convs, weights resident in L1); even
+    // seeds: conv chains wide enough that weights go to L1 per K_out tile or per step.
+    const test::RandomCase rc =
+        seed % 2 ? test::random_case(seed) : test::RandomCase{seed, conv_chain(seed), 8192, 8};
     Graph g;
     std::string err;
-    ASSERT_TRUE(parse_graph_text(rc.yaml, "random.yaml", &g, &err)) << err;
+    ASSERT_TRUE(parse_graph_text(rc.yaml, "random.yaml", &g, &err)) << err << rc.yaml;
     RunOptions o;
     o.target = target;
     o.input_seed = seed;
-    o.compile.tiling.l1_budget = rc.l1_budget;
+    // A small L1 budget makes convs fetch weights per K_out tile or per step, which is
+    // what chunks follow (resident weights are never chunked).
+    o.compile.tiling.l1_budget = std::min<int64_t>(rc.l1_budget, 3072 + 1024 * (seed % 4));
     o.compile.tiling.cores = rc.cores;
     o.compile.source_name = "random.yaml";
     o.compile.memory.planner = planners[seed % 3];
     o.compile.memory.reorder = seed % 2 == 0;
     o.compile.memory.inplace_eltwise = seed % 4 < 2;
     o.compile.memory.prefetch_weights = true;
-    o.compile.memory.weight_chunk_bytes = 64 << (seed % 4);
+    o.compile.memory.weight_chunk_bytes = 8 << (seed % 3);  // random weights are small
     RunResult r;
     if (!run_graph(g, o, &r, &err)) {
       if (err.find("fits no tiling") != std::string::npos) continue;
@@ -207,6 +248,8 @@ void run_random(Target target, int cases) {
                              << layer_table(r) << rc.yaml;
     ++done;
   }
+  std::cout << to_string(target) << ": " << done << " graphs bit-exact, " << chunked
+            << " nodes streamed in chunks\n";
   EXPECT_EQ(done, cases);
   EXPECT_GT(chunked, 0) << "no random graph streamed its weights in chunks";
 }
