@@ -39,9 +39,10 @@ struct Variant {
 const Variant kVariants[] = {
     {"two_stack", "two-stack", false, false, false, 0, 0},
     // The paper's single stack needs more than L2 for DroNet (948,416 B); with the passes
-    // and streaming 459,648 B, more than the GAP8 program's L2 heap (the host's is 512 KB):
-    // the emulator runs one-stack plans of random graphs instead (StreamingRandom).
-    {"one_stack_stream", "one-stack", true, true, false, 16384, 462848, true},
+    // and streaming about 460 KB (depending on the tiling's K_out tiles), more than the GAP8
+    // program's L2 heap; the host's L2 arena is the whole 512 KB. The emulator runs one-stack
+    // plans of random graphs instead (StreamingRandom).
+    {"one_stack_stream", "one-stack", true, true, true, 16384, RT_L2_SIZE, true},
     {"offset", "offset", false, false, false, 0, 0},
     {"two_stack_stream", "two-stack", false, false, true, 16384, 0},
     {"offset_stream_256k", "offset", true, true, true, 16384, 262144},
