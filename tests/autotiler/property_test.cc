@@ -56,8 +56,11 @@ int run_cases(Target target, uint32_t first, int want, int max_tries) {
             << " skipped (no tiling fits their L1 budget); graphs with";
   for (int k = 0; k < 6; ++k) std::cout << " " << kinds[k] << " " << with[k];
   std::cout << "\n";
-  if (done >= 20)
-    for (int k = 0; k < 6; ++k) EXPECT_GT(with[k], 0) << "no checked graph has " << kinds[k];
+  if (done >= 20) {
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_GT(with[k], 0) << "no checked graph has " << kinds[k];
+    }
+  }
   return done;
 }
 
