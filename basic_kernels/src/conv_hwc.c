@@ -84,7 +84,7 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
  * rows of a chunk go to a small per-core buffer (a whole row of 4 channels on 8 cores would
  * take 12.8 KB of L1 for DroNet's conv1). */
 #define POOL_CO 4u
-#define POOL_QC 8u
+#define POOL_QC 16u
 
 /* Conv columns of one chunk (at most). */
 static uint32_t pool_chunk_w(const bk_conv_args_t* a) {
@@ -435,8 +435,8 @@ static inline void fin(const bk_conv_args_t* a, int32_t v, int16_t* dst, int32_t
 }
 
 /* Output channels co..co+3 (a block of 4 in the weight layout), pixels [p_lo, p_hi). */
-static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst,
-                     int32_t* acc, uint32_t ds) {
+static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, uint32_t oy0,
+                     int16_t* dst, int32_t* acc, uint32_t ds) {
   const bk_conv_args_t* a = c->a;
   const geom_t* g = c->g;
   const uint32_t ow = a->out_w, n = g->n, k = a->k;
@@ -452,7 +452,7 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
   t.n = n;
   t.k = k;
   t.adv = (int32_t)(g->xadv * 2u - n * 4u);
-  uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+  uint32_t oy = oy0, ox = p_lo - oy * ow;
   for (uint32_t p = p_lo; p < p_hi;) {
     const size_t i = p - p_lo;
     int32_t s[16]; /* s[4 * channel + pixel] */
@@ -511,8 +511,9 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
 
 /* Conv outputs for channels [co_lo, co_hi) and pixels [p_lo, p_hi); value (co, p) goes to
  * dst[(co - co_lo) * ds + p - p_lo] (int16, when last) or acc[...] (int32, when not). */
+/* oy0 = p_lo / out_w, from the caller (no division here: it costs up to 35 cycles). */
 static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_lo, uint32_t p_hi,
-                    int16_t* dst, int32_t* acc, uint32_t ds) {
+                    uint32_t oy0, int16_t* dst, int32_t* acc, uint32_t ds) {
   const bk_conv_args_t* a = c->a;
   const geom_t* g = c->g;
   const uint32_t ow = a->out_w, n = g->n, k = a->k;
@@ -520,7 +521,7 @@ static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_l
   for (uint32_t co = co_lo; co < co_hi;) {
     const size_t o = (size_t)(co - co_lo) * ds;
     if ((co & 3u) == 0 && co + 4 <= co_hi) {
-      compute4(c, co, p_lo, p_hi, dst + o, acc + o, ds);
+      compute4(c, co, p_lo, p_hi, oy0, dst + o, acc + o, ds);
       co += 4;
       continue;
     }
@@ -528,7 +529,7 @@ static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_l
     const int16_t* w = co < full ? c->w + (size_t)(co & ~3u) * g->wco + 2u * (co & 3u)
                                  : c->w + (size_t)co * g->wco;
     const uint32_t step = co < full ? 8u : 2u;
-    uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
+    uint32_t oy = oy0, ox = p_lo - oy * ow;
     for (uint32_t p = p_lo; p < p_hi;) {
       const int16_t* x0 = pix(c, oy, ox);
       if (++ox == ow) ox = 0, ++oy;
@@ -588,7 +589,8 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
       bk_split(hw, id, nc, &p_lo, &p_hi);
     if (c_lo >= c_hi || p_lo >= p_hi) return;
     const size_t off = (size_t)c_lo * hw + p_lo;
-    compute(&c, c_lo, c_hi, p_lo, p_hi, a->out + off, acc ? acc + off : dummy_acc, hw);
+    compute(&c, c_lo, c_hi, p_lo, p_hi, p_lo / a->out_w, a->out + off, acc ? acc + off : dummy_acc,
+            hw);
     return;
   }
   /* Fused pooling (first && last): conv rows of one pooled row into this core's buffer. */
@@ -613,7 +615,7 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
       const uint32_t x0 = q0 * ps, cw = (q1 - 1u) * ps + pk - x0; /* conv columns */
       for (uint32_t j = 0; j < pk; ++j) {
         const uint32_t y = r * ps + j;
-        compute(&c, co, ce, y * ow + x0, y * ow + x0 + cw, buf + j * cw, dummy_acc, pk * cw);
+        compute(&c, co, ce, y * ow + x0, y * ow + x0 + cw, y, buf + j * cw, dummy_acc, pk * cw);
       }
       for (uint32_t j = co; j < ce; ++j)
         bk__pool_rows(buf + (size_t)(j - co) * pk * cw, cw, pk, ps, q1 - q0,

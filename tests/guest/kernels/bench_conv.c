@@ -264,6 +264,9 @@ int main(void) {
 #ifdef BENCH_QUICK
     if (l->id != 3 && l->id != 13) continue;
 #endif
+#ifdef BENCH_LAYER /* one layer only, for experiments: -DBENCH_LAYER=<id> */
+    if (l->id != BENCH_LAYER) continue;
+#endif
     for (int mode = 0; mode < 2; ++mode)
       for (int scheme = 0; scheme < 2; ++scheme)
         for (int cores = 1; cores <= 8; cores += 7, ++region) {
