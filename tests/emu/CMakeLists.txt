@@ -5,6 +5,7 @@ add_executable(emu_tests
   emu_guest_test.cc
   emu_timing_test.cc
   emu_fault_test.cc
+  emu_trace_test.cc
   emu_test_util.cc)
 target_link_libraries(emu_tests PRIVATE gap8emu GTest::gtest_main)
 at_warnings(emu_tests)
