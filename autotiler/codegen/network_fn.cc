@@ -273,10 +273,15 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
       w.open_scope(strf("if (k + 1 < %du)", ws.chunks));
       w.open_scope("while (net_stream.done < k)");
       w.close_scope();
-      w.line(strf(
-          "ck = rt_l3_read_async(l2 + %s + ((k + 1) & 1) * %lldu, N%zu_L3_W + (k + 1) * "
-          "%lldu,\n                        k + 2 == %du ? %lldu : %lldu);",
-          wm.c_str(), ll(slot), i, ll(ws.chunk_bytes), ws.chunks, ll(last), ll(ws.chunk_bytes)));
+      // The last chunk may be shorter.
+      const std::string size =
+          last == ws.chunk_bytes
+              ? strf("%lldu", ll(last))
+              : strf("k + 2 == %du ? %lldu : %lldu", ws.chunks, ll(last), ll(ws.chunk_bytes));
+      w.line(
+          strf("ck = rt_l3_read_async(l2 + %s + ((k + 1) & 1) * %lldu, N%zu_L3_W + (k + 1) * "
+               "%lldu,\n                        %s);",
+               wm.c_str(), ll(slot), i, ll(ws.chunk_bytes), size.c_str()));
       w.close_scope();
       w.close_scope();
       prefetch_next();

@@ -1,7 +1,7 @@
 // DroNet on gap8-emu (or the host) with each memory configuration: L2 in all, frame cycles,
 // L3->L2 cycles not hidden behind computation (from the generated code's per-layer L3 wait
 // cycles), and the share hidden against the paper's plan (every transfer waited for).
-// Usage: memory_stream_bench SHARED_DIR [--target emu|host] [--only NAME]
+// Usage: memory_stream_bench SHARED_DIR [--target emu|host] [--only NAME] [--keep DIR]
 // (docs/bench-memory.md). Every run is checked bit for bit against the reference executor.
 #include <cstdio>
 #include <cstring>
@@ -41,11 +41,12 @@ int main(int argc, char** argv) {
   setvbuf(stdout, nullptr, _IOLBF, 0);  // one line per finished run
   const std::string shared = argv[1];
   Target target = Target::kEmu;
-  std::string only;
+  std::string only, keep;  // keep: build folder of the last variant run (sources, program)
   for (int i = 2; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--target"))
       target = !std::strcmp(argv[i + 1], "host") ? Target::kHost : Target::kEmu;
     if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
+    if (!std::strcmp(argv[i], "--keep")) keep = argv[i + 1];
   }
   Graph g;
   std::string err;
@@ -72,6 +73,10 @@ int main(int argc, char** argv) {
     po.inplace_eltwise = v.inplace;
     po.prefetch_weights = v.prefetch;
     po.weight_chunk_bytes = v.chunk_bytes;
+    if (!keep.empty()) {
+      o.work_dir = keep;
+      o.keep_work_dir = true;
+    }
     RunResult r;
     if (!run_graph(g, o, &r, &err)) {
       std::printf("%-20s error: %s\n", v.name, err.c_str());
