@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <thread>
@@ -198,6 +199,8 @@ bool run_camera_app(const Graph& g, const CameraAppOptions& opt, CameraAppResult
            std::to_string(pr.status) + "):\n" + pr.out + pr.err;
     return false;
   }
+  const size_t fb = pr.out.find("frame buffers ");
+  if (fb != std::string::npos) out->frame_buffers = std::atoi(pr.out.c_str() + fb + 14);
   if (pr.out.find("done\n") == std::string::npos) {
     *err = "the camera application did not finish (no 'done' line):\n" + pr.out + pr.err;
     return false;

@@ -48,8 +48,9 @@ struct CameraFrameResult {
 
 struct CameraAppResult {
   std::vector<CameraFrameResult> frames;
-  bool timed = false;  // device stamps present (emulator)
-  double fc_hz = 0;    // the clock of the stamps
+  bool timed = false;     // device stamps present (emulator)
+  int frame_buffers = 0;  // 2, or 1 when L2 had room for one (the network input is the other)
+  double fc_hz = 0;       // the clock of the stamps
   std::string console;
   double build_ms = 0, run_ms = 0;
 };

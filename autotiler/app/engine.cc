@@ -119,6 +119,7 @@ bool run_frames(Target t, const Graph& g, const ref::WeightSet& w, const OutputM
     return false;
   }
   out->timed = r.timed;
+  out->frame_buffers = r.frame_buffers;
   out->fc_hz = r.fc_hz;
   out->build_ms = r.build_ms;
   out->run_ms = r.run_ms;

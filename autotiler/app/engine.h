@@ -58,7 +58,8 @@ bool make_engine(Target t, const Graph& g, const ref::WeightSet& w, const std::s
 // (ref: wall clock; host: the program's timer; emu: emulated FC cycles / clock).
 struct FramesRun {
   std::vector<Inference> frames;
-  bool timed = false;  // emu: device stamps of every capture and SPI send
+  bool timed = false;     // emu: device stamps of every capture and SPI send
+  int frame_buffers = 0;  // host, emu: the application's frame buffers (1 or 2)
   double fc_hz = 0;
   // emu, FC cycles per frame: capture queued, in L2, result sent over SPI.
   std::vector<uint64_t> capture_queued, capture_done, result;

@@ -50,8 +50,11 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
          "sigmoid(logit), the low-pass filtered probability and steering (a = 0.7) and the\n"
          "commands derived from them: forward velocity v_max (1 - p), 0 when p > 0.7, and\n"
          "yaw (pi/2) s. Then the frame rate achieved with double-buffered acquisition: the\n"
-         "camera captures frame k+1 while frame k is inferred, so the rate is\n"
-         "min(camera fps, 1 / (inference + SPI send)) (docs/app.md).");
+         "camera captures frame k+1 while frame k is inferred. On emu (the generated camera\n"
+         "application on gap8-emu's HiMax camera and SPI devices) the rate is measured from\n"
+         "the cycle stamps of the captures and SPI sends, with the model\n"
+         "min(camera fps, 1 / (inference + SPI send)) beside it; on ref and host, the model\n"
+         "(docs/app.md).");
   std::string graph, weights, frames_dir, target_name = "ref", mode, csv;
   std::string fps_s = "60", compute_s, spi_s = "10", vmax_s = "1", mhz_s = "50";
   bool no_progress = false;
@@ -64,7 +67,7 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
            &fps_s);
   a.option("--compute-ms", "MS",
            "model each inference as taking MS milliseconds instead of the measured time\n"
-           "(wall clock for ref/host, emulated for emu)",
+           "(wall clock for ref/host, emulated for emu; the emu measurement is unaffected)",
            &compute_s);
   a.option("--spi-mhz", "M", "SPI clock to the drone's MCU, MHz (default 10)", &spi_s);
   a.option("--mhz", "F", "emu: FC and cluster clock in MHz (default 50, the paper's)", &mhz_s);
@@ -204,6 +207,13 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
           : target == app::Target::kHost ? "host program's timer"
                                          : "measured, wall clock")
       << "), SPI send " << fixed(spi_s_per_frame * 1e3, 4) << " ms/frame (not overlapped)\n";
+  if (run.frame_buffers)
+    out << "acquisition: "
+        << (run.frame_buffers == 2
+                ? "2 frame buffers (the capture of k+1 overlaps the pixel copy of k too)"
+                : "1 frame buffer and the network input (L2 has no room for a second; the "
+                  "capture of k+1 starts after the pixel copy of k)")
+        << "\n";
   if (run.timed) {
     const size_t n = frames.size();
     const bool cam_bound = camera_waits * 2 > int64_t(n) - 1;

@@ -41,8 +41,7 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
             " \xe2\x80\x94 do not edit\n"
             "\n"
             "The camera application: captures frame k+1 (uDMA, CPI slice of the graph's crop)\n"
-            "while frame k is inferred (the two buffers: the 8-bit frame buffer and the\n"
-            "network's int16 input), and sends each frame's steering and collision to the\n"
+            "while frame k is inferred, and sends each frame's steering and collision to the\n"
             "MCU over SPI: 'D' 'N', frame (uint16), steering, collision (int16), inference FC\n"
             "cycles (uint32), little-endian. Nothing is printed per frame: the loop's timing is\n"
             "the application's.");
@@ -68,30 +67,41 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
   w.blank();
   w.open_scope("int main(void)");
   w.line(strf("uint8_t* l2 = (uint8_t*)rt_l2_alloc(%s_L2_BYTES);", N.c_str()));
-  w.line("uint8_t* frame;");
+  w.line("uint8_t* frame[2];");
+  w.line("int nbuf;");
   w.line("rt_camera_id_t cap;");
   w.line("rt_spi_id_t spi = -1;");
   w.line("int k;");
-  w.line("frame = (uint8_t*)rt_l2_alloc(APP_FRAME_BYTES);");
-  w.open_scope("if (!l2 || !frame)");
+  w.comment(
+      "Two frame buffers when L2 has room for them (the capture of k+1 then overlaps the\n"
+      "copy of k too); else one, and the network's input is the second buffer.");
+  w.line("frame[0] = (uint8_t*)rt_l2_alloc(APP_FRAME_BYTES);");
+  w.line("frame[1] = (uint8_t*)rt_l2_alloc(APP_FRAME_BYTES);");
+  w.line("nbuf = frame[1] ? 2 : 1;");
+  w.open_scope("if (!l2 || !frame[0])");
   w.line(
-      strf("rt_printf(\"error: the L2 plan and the frame buffer need %%u bytes\\n\",\n"
+      strf("rt_printf(\"error: the L2 plan and a frame buffer need %%u bytes\\n\",\n"
            "          (uint32_t)(%s_L2_BYTES + APP_FRAME_BYTES));",
            N.c_str()));
   w.line("rt_exit(1);");
   w.close_scope();
+  w.line("rt_printf(\"frame buffers %d\\n\", nbuf);");
   w.line("rt_camera_open(APP_CROP_X, APP_CROP_Y, APP_CROP_W, APP_CROP_H);");
-  w.line("cap = rt_camera_capture_async(frame);");
+  w.line("cap = rt_camera_capture_async(frame[0]);");
   w.open_scope("for (k = 0; k < APP_NB_FRAMES; k++)");
+  w.line("const uint8_t* px = frame[k % nbuf];");
   w.line(strf("int16_t* input = (int16_t*)(l2 + %s_L2_INPUT);", N.c_str()));
   w.line("uint8_t* m = msg[k & 1];");
   w.line("uint32_t i, t0;");
   w.line("int16_t steering, collision;");
   w.line("rt_camera_wait(cap);");
   w.line("t0 = rt_cycles();");
-  w.line("for (i = 0; i < APP_FRAME_BYTES; i++) input[i] = (int16_t)frame[i];");
   w.comment("The next frame arrives while this one is inferred.");
-  w.line("if (k + 1 < APP_NB_FRAMES) cap = rt_camera_capture_async(frame);");
+  w.line(
+      "if (nbuf == 2 && k + 1 < APP_NB_FRAMES) cap = rt_camera_capture_async(frame[(k + 1) & "
+      "1]);");
+  w.line("for (i = 0; i < APP_FRAME_BYTES; i++) input[i] = (int16_t)px[i];");
+  w.line("if (nbuf == 1 && k + 1 < APP_NB_FRAMES) cap = rt_camera_capture_async(frame[0]);");
   w.line(strf("%s_run(l2, 0, 0);", n.c_str()));
   w.line(
       strf("steering = *(const int16_t*)(l2 + %s_output_offsets[APP_OUT_STEERING]);", n.c_str()));

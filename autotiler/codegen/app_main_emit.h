@@ -1,14 +1,16 @@
 // The application main loop of a graph with a camera input (replaces emit_network's
 // main.c): double-buffered acquisition overlapped with inference, results to the drone's
-// MCU over SPI, one message per frame. The two buffers are the 8-bit frame buffer the
-// camera writes and the network's int16 input tensor (in the L2 plan): DroNet's plan
-// (378 KB) leaves L2 room for one more 40 KB frame, not two.
+// MCU over SPI, one message per frame. Two 8-bit frame buffers when L2 has room for them
+// (decided at run time by rt_l2_alloc); else one, and the network's int16 input tensor is
+// the second buffer: DroNet's plan (378 KB) leaves room for one 40 KB frame, not two.
 //
 //   rt_camera_open(crop of the graph's input)          the CPI slices the frame in hardware
-//   capture frame 0 into the frame buffer
+//   print "frame buffers <1|2>"; capture frame 0 into buffer 0
 //   for k in 0 .. nb_frames-1:
-//     wait for frame k; pixels -> the network's int16 input
-//     queue the capture of frame k+1 into the frame buffer     <- overlaps what follows
+//     wait for frame k (buffer k % nbuf)
+//     2 buffers: queue the capture of frame k+1 into the other buffer   <- overlaps the rest
+//     pixels -> the network's int16 input
+//     1 buffer:  queue the capture of frame k+1 into buffer 0          <- overlaps the rest
 //     <net>_run
 //     wait for message k-1 to have left; send message k over SPI (12 bytes, below)
 //   wait for the last message; print "done"

@@ -38,4 +38,9 @@ target_compile_definitions(test_app PRIVATE
   AT_GUEST_APP_DIR="${_guest}"
   AT_NATIVE_DEVICES="$<TARGET_FILE:app_host_devices>")
 at_warnings(test_app)
-gtest_discover_tests(test_app)
+# DroNet on the HiMax frames through the generated code (host: all 34 frames, emu: two)
+# takes tens of seconds: release configuration only.
+gtest_discover_tests(test_app TEST_FILTER "-CameraApp.HimaxDev*")
+add_test(NAME app.himax.host COMMAND test_app --gtest_filter=CameraApp.HimaxDevHost*)
+add_test(NAME app.himax.emu COMMAND test_app --gtest_filter=CameraApp.HimaxDevEmulator*)
+set_tests_properties(app.himax.host app.himax.emu PROPERTIES LABELS slow)

@@ -81,7 +81,7 @@ TEST(AppMainEmit, NeedsACameraInputAndTheHeads) {
       has(f.text, "#define APP_CROP_X 146\n#define APP_CROP_Y 106\n#define APP_CROP_W 32\n"))
       << f.text;
   // Capture of k+1 queued before the inference of k.
-  const size_t q = f.text.find("cap = rt_camera_capture_async(frame);", f.text.find("for (k"));
+  const size_t q = f.text.find("cap = rt_camera_capture_async(frame[(k + 1) & 1]);");
   const size_t inf = f.text.find("tiny_camera_run(l2, 0, 0);");
   ASSERT_NE(q, std::string::npos);
   ASSERT_NE(inf, std::string::npos);
@@ -155,6 +155,8 @@ TEST(CameraApp, StreamRateCameraBoundAndComputeBound) {
                   "camera-bound (4 of 4 frames waited for the camera)"))
       << slow.out;
   EXPECT_TRUE(has(slow.out, "\nmodel (app/acquisition.h): 5.000 fps over 5 frames, camera-bound"))
+      << slow.out;
+  EXPECT_TRUE(has(slow.out, "\nacquisition: 2 frame buffers (the capture of k+1 overlaps"))
       << slow.out;
   // A fast camera: 60 fps, with the chip clocked at 1 MHz so that the same cycles take
   // longer than a frame period.

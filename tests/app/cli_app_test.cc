@@ -171,12 +171,12 @@ TEST(Stream, CameraBoundAndComputeBound) {
                   "--no-progress"});
   ASSERT_EQ(slow.rc, 0) << slow.err;
   EXPECT_TRUE(has(slow.out, "\nachieved 2.000 fps over 3 frames, camera-bound;")) << slow.out;
-  // A fast camera: 1000 fps; the rate is 1 / (100 ms + the 8-byte SPI send at 10 MHz).
+  // A fast camera: 1000 fps; the rate is 1 / (100 ms + the 12-byte SPI send at 10 MHz).
   Out fast = run({"stream", graph, "--frames", d, "--camera-fps", "1000", "--compute-ms", "100",
                   "--no-progress"});
   ASSERT_EQ(fast.rc, 0) << fast.err;
   EXPECT_TRUE(has(fast.out, "\nachieved 9.999 fps over 3 frames, compute-bound;")) << fast.out;
-  EXPECT_TRUE(has(fast.out, "SPI send 0.0064 ms/frame (not overlapped)")) << fast.out;
+  EXPECT_TRUE(has(fast.out, "SPI send 0.0096 ms/frame (not overlapped)")) << fast.out;
   // Same outputs either way; only the timing differs.
   EXPECT_EQ(slow.out.substr(0, slow.out.find("result ms")),
             fast.out.substr(0, fast.out.find("result ms")));
@@ -214,7 +214,7 @@ TEST(Stream, HimaxDevCommands) {
                d + "/s.csv", "--no-progress"});
   ASSERT_EQ(r.rc, 0) << r.err;
   // The paper's efficient point: 6 fps, compute-bound against a 30 fps camera.
-  EXPECT_TRUE(has(r.out, "\nachieved 5.999 fps over 34 frames, compute-bound;")) << r.out;
+  EXPECT_TRUE(has(r.out, "\nachieved 5.998 fps over 34 frames, compute-bound;")) << r.out;
   const std::string csv = read(d + "/s.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 35);
   // frame_1: c = sigmoid(-23937 / 2048), p_1 = 0.7 c; steering 134 / 2048, s_1 = 0.7 q.
