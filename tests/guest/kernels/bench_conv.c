@@ -214,7 +214,8 @@ static int missed_targets(void) {
       if (layers[li].k != 3 || !c[0] || !c[1]) continue;
       const uint32_t macs = layer_macs(&layers[li]);
       if (macs < c[0] || (uint64_t)macs < (uint64_t)c[1] * 7u) {
-        rt_printf("L%d int32 %s: below the target\n", layers[li].id, scheme ? "spatial" : "feature");
+        rt_printf("L%d int32 %s: below the target\n", layers[li].id,
+                  scheme ? "spatial" : "feature");
         ++missed;
       }
     }
@@ -272,6 +273,12 @@ int main(void) {
         for (int cores = 1; cores <= 8; cores += 7, ++region) {
           job_t j = {l, mode, scheme, cores, {0, 0, 0}, l1, 0, 0, region + 1, names[region]};
           pick_tiling(&j);
+#ifdef BENCH_TILE /* a forced tiling, for experiments: -DBENCH_TILE=rows,cout,cin */
+          {
+            const tiling_t forced = {BENCH_TILE};
+            j.t = forced;
+          }
+#endif
           /* The tile count is known before the run: the region name carries it. */
           const int oh = (l->h + 2 * l->pad - l->k) / l->s + 1;
           const int fh = l->pool ? (oh - l->pool) / l->pool + 1 : oh;
