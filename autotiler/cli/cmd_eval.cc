@@ -137,7 +137,19 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
 
   out << "graph " << g.name << ", target " << app::to_string(target) << ", " << frames.size()
-      << " frames in " << seqs.size() << (seqs.size() == 1 ? " sequence" : " sequences") << "\n\n";
+      << " frames in " << seqs.size() << (seqs.size() == 1 ? " sequence" : " sequences") << "\n";
+  if (target != app::Target::kRef && !run.frames.empty()) {
+    double secs = 0;
+    for (const app::Inference& r : run.frames) secs += r.seconds;
+    out << "the generated camera application "
+        << (target == app::Target::kEmu ? "on gap8-emu" : "on the host")
+        << " (outputs as sent over SPI): inference "
+        << fixed(secs * 1e3 / double(run.frames.size()), 3) << " ms/frame"
+        << (target == app::Target::kEmu ? " emulated at " + fixed(fo.mhz, 0) + " MHz"
+                                        : " (host timer)")
+        << "\n";
+  }
+  out << "\n";
   if (!summary) {
     t.print(out);
     out << "\n";
