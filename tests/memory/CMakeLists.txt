@@ -66,3 +66,12 @@ if(TARGET at_flow AND TARGET at_test_random_graph)
            --gtest_filter=StreamingRandom.Emu)
   set_tests_properties(memory.streaming.random.emu PROPERTIES LABELS slow)
 endif()
+
+# `autotiler plan` and the memory flags (in memory, through cli::run_main).
+if(TARGET at_cli)
+  add_executable(memory_cli_plan_test cli_plan_test.cc)
+  target_link_libraries(memory_cli_plan_test PRIVATE at_cli GTest::gtest_main)
+  target_compile_definitions(memory_cli_plan_test PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  at_warnings(memory_cli_plan_test)
+  gtest_discover_tests(memory_cli_plan_test)
+endif()
