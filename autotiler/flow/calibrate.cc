@@ -244,8 +244,9 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
       if (e.kind == KernelKind::kConv && e.k == c.k && e.stride == c.stride &&
           e.one_channel == c.one_channel && e.mode == c.mode)
         v.push_back(e);
-    if (!fit_row(v, 6,
-                 {&c.fixed, &c.per_mac, &c.per_out, &c.per_out_cin, &c.per_in, &c.per_pooled})) {
+    if (!fit_row(v, 7,
+                 {&c.fixed, &c.per_mac, &c.per_out, &c.per_out_cin, &c.per_in, &c.per_pooled,
+                  &c.per_blocked_mac})) {
       *err = "calibration: too few samples for a conv row";
       return false;
     }

@@ -17,7 +17,8 @@ namespace at {
 // per_mac * MACs + per_out * outputs + per_out_cin * outputs * input channels (the
 // per-channel rounding of per_input_channel mode and the channel loop's overhead) + per_in *
 // input tile elements (the kernels' re-layout of the tile, shared by the team) + per_pooled
-// * pooled outputs; counts per core.
+// * pooled outputs + per_blocked_mac * MACs with the output channels of a core rounded up
+// to blocks of 4 (the register-blocked inner steps); counts per core.
 // Rows are per kernel size, stride and mode, with separate rows for one-input-channel convs
 // (the kernels have a special path for them).
 struct ConvCoef {
@@ -25,15 +26,16 @@ struct ConvCoef {
   bool one_channel = false;
   Mode mode = Mode::kPerInputChannel;
   double fixed = 0, per_mac = 0, per_out = 0, per_out_cin = 0, per_in = 0, per_pooled = 0;
+  double per_blocked_mac = 0;
 };
 
 // The compute part of the model is linear in its coefficients: a node's compute cycles are
 // the dot product of its coefficient row (ConvCoef in that order; pool: fixed, per_out;
 // relu / add: fixed, per_elem; linear: fixed, per_mac, per_out) with the sums of the
 // per-fork counts over its steps. Calibration fits the rows to measured cycles.
-constexpr int kMaxFeatures = 6;
+constexpr int kMaxFeatures = 7;
 struct ComputeFeatures {
-  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0};
+  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0, 0};
 };
 
 struct CostTable {

@@ -178,19 +178,23 @@ double conv_compute(const NodeKernel& nk, const CostTable& tab, Scheme s, int co
                     int out_rows, int conv_rows, int in_rows, int kin_n, ComputeFeatures* f) {
   const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, nk.in.c, nk.mode);
   const int64_t wc = nk.conv_out.w;
-  int64_t outs_core;
+  int64_t outs_core, blocked_core;  // blocked: channels per core rounded up to 4
   int64_t pooled_core = 0;
+  auto block4 = [](int64_t ch) { return (ch + 3) / 4 * 4; };
   if (s == Scheme::kFeature) {
     const int64_t co = ceil_div(kout_n, cores);
     outs_core = co * conv_rows * wc;
+    blocked_core = block4(co) * conv_rows * wc;
     pooled_core = nk.pool_k ? co * out_rows * nk.out.w : 0;
   } else if (nk.pool_k) {
     const int64_t pr = ceil_div(out_rows, cores);
     const int64_t cr = std::min<int64_t>(conv_rows, (pr - 1) * nk.pool_stride + nk.pool_k);
     outs_core = kout_n * cr * wc;
+    blocked_core = block4(kout_n) * cr * wc;
     pooled_core = kout_n * pr * nk.out.w;
   } else {
     outs_core = int64_t(kout_n) * ceil_div(conv_rows, cores) * wc;
+    blocked_core = block4(kout_n) * ceil_div(conv_rows, cores) * wc;
   }
   *f = ComputeFeatures{};
   f->v[0] = 1;
@@ -199,8 +203,10 @@ double conv_compute(const NodeKernel& nk, const CostTable& tab, Scheme s, int co
   f->v[3] = double(outs_core) * kin_n;
   f->v[4] = double(int64_t(kin_n) * in_rows * nk.in.w) / cores;
   f->v[5] = double(pooled_core);
-  const double coef[6] = {c.fixed, c.per_mac, c.per_out, c.per_out_cin, c.per_in, c.per_pooled};
-  return dot(coef, 6, *f);
+  f->v[6] = double(blocked_core) * kin_n * nk.k * nk.k;
+  const double coef[7] = {c.fixed,  c.per_mac,    c.per_out,        c.per_out_cin,
+                          c.per_in, c.per_pooled, c.per_blocked_mac};
+  return dot(coef, 7, *f);
 }
 
 double linear_compute(const CostTable& tab, Scheme s, int cores, int kout_n, int kin_n,

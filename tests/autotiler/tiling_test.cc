@@ -171,7 +171,7 @@ TEST(CostTable, ComputeIsTheCoefficientRowTimesTheFeatures) {
       case KernelKind::kConv: {
         const ConvCoef& c = conv_coef(t, n.nk.k, n.nk.stride, n.nk.in.c, n.nk.mode);
         v = c.fixed * f.v[0] + c.per_mac * f.v[1] + c.per_out * f.v[2] + c.per_out_cin * f.v[3] +
-            c.per_in * f.v[4] + c.per_pooled * f.v[5];
+            c.per_in * f.v[4] + c.per_pooled * f.v[5] + c.per_blocked_mac * f.v[6];
         break;
       }
       case KernelKind::kPool:
