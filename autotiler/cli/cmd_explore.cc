@@ -31,14 +31,14 @@ bool read_text(const std::string& path, std::string* out) {
 
 // A decimal option given as text; empty keeps *out.
 bool parse_double(const std::string& name, const std::string& v, double lo, double* out,
-                  std::ostream& err) {
+                  std::ostream& err, const char* alternative = "") {
   if (v.empty()) return true;
   char* end = nullptr;
   errno = 0;
   const double x = std::strtod(v.c_str(), &end);
   if (*end != '\0' || errno == ERANGE || !std::isfinite(x) || x < lo) {
-    err << "autotiler explore: option " << name << " needs a number >= " << lo << ", got '" << v
-        << "'\n(see autotiler explore --help)\n";
+    err << "autotiler explore: option " << name << " needs a number >= " << lo << alternative
+        << ", got '" << v << "'\n(see autotiler explore --help)\n";
     return false;
   }
   *out = x;
@@ -99,7 +99,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
   explore::ExploreOptions opt;
   opt.min_fps_from_closed_loop = min_fps == "closed-loop";
   if (opt.min_fps_from_closed_loop) min_fps.clear();
-  if (!parse_double("--min-fps", min_fps, 0, &opt.min_fps, err) ||
+  if (!parse_double("--min-fps", min_fps, 0, &opt.min_fps, err, " or 'closed-loop'") ||
       !parse_double("--max-power-mw", max_power, 0, &opt.max_power_mw, err) ||
       !parse_double("--speed", speed, 0.01, &opt.speed_mps, err) ||
       !parse_double("--free-distance", free_dist, 0.01, &opt.free_distance_m, err) ||

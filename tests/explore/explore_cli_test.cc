@@ -39,6 +39,32 @@ TEST(ExploreCli, WritesBothFiles) {
   std::system(("rm -rf " + dir).c_str());
 }
 
+// The frame-rate floor from the closed loop (what scripts/main.sh asks for).
+TEST(ExploreCli, MinFpsFromTheClosedLoop) {
+  const std::string dir = TempDir();
+  ASSERT_FALSE(dir.empty());
+  std::ostringstream out, err;
+  EXPECT_EQ(cli::cmd_explore({"--from-json", test::FixturePath("dronet_paper.json"), "--min-fps",
+                              "closed-loop", "--max-power-mw", "100", "-o", dir},
+                             out, err),
+            0)
+      << err.str();
+  const std::string json = test::ReadText(dir + "/report.json");
+  EXPECT_NE(json.find("\"min_fps_from_closed_loop\": true"), std::string::npos);
+  EXPECT_NE(
+      test::ReadText(dir + "/report.html").find("(from the closed loop: to stop within 4.00 m"),
+      std::string::npos);
+  EXPECT_NE(out.str().find("chosen: VDD"), std::string::npos) << out.str();
+  std::system(("rm -rf " + dir).c_str());
+  err.str("");
+  EXPECT_EQ(cli::cmd_explore({"--from-json", "x.json", "-o", "d", "--min-fps", "closed"}, out, err),
+            2);
+  EXPECT_EQ(err.str(),
+            "autotiler explore: option --min-fps needs a number >= 0 or 'closed-loop', got "
+            "'closed'\n(see "
+            "autotiler explore --help)\n");
+}
+
 TEST(ExploreCli, UsageAndInputErrors) {
   std::ostringstream out, err;
   EXPECT_EQ(cli::cmd_explore({"--from-json", test::FixturePath("dronet_paper.json")}, out, err), 2);
@@ -46,9 +72,10 @@ TEST(ExploreCli, UsageAndInputErrors) {
   err.str("");
   EXPECT_EQ(cli::cmd_explore({"--from-json", "x.json", "-o", "d", "--min-fps", "ten"}, out, err),
             2);
-  EXPECT_EQ(err.str(),
-            "autotiler explore: option --min-fps needs a number >= 0, got 'ten'\n(see "
-            "autotiler explore --help)\n");
+  EXPECT_EQ(
+      err.str(),
+      "autotiler explore: option --min-fps needs a number >= 0 or 'closed-loop', got 'ten'\n(see "
+      "autotiler explore --help)\n");
   err.str("");
   EXPECT_EQ(cli::cmd_explore({"--from-json", "no/such.json", "-o", "d"}, out, err), 1);
   EXPECT_EQ(err.str(), "no/such.json: error: cannot read the file\n");
