@@ -5,6 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 AT_WITH_BROWSER=1 scripts/setup.sh  # chromium: the report's screenshot test
+# Chromium was installed just above, so the screenshot test must run, not skip.
+export AT_REQUIRE_BROWSER=1
 
 echo "== build (release, host + GAP8 guest)"
 scripts/build.sh build
