@@ -30,6 +30,12 @@ function(at_flow_test name cases_host cases_emu)
   at_warnings(${name})
 endfunction()
 
+at_flow_test(test_autotiler_measure 0 0 measure_test.cc)
+add_test(NAME autotiler.calibration_graphs COMMAND test_autotiler_measure
+         --gtest_filter=Calibration.*)
+add_test(NAME autotiler.measure.emu COMMAND test_autotiler_measure --gtest_filter=Measure.*)
+set_tests_properties(autotiler.measure.emu PROPERTIES LABELS slow)
+
 at_flow_test(test_autotiler_dronet 0 0 dronet_e2e_test.cc)
 add_test(NAME autotiler.dronet.host COMMAND test_autotiler_dronet
          --gtest_filter=DroNet.ReleaseChecksumsOnTheHost)

@@ -10,10 +10,10 @@
 namespace at {
 namespace {
 
-const uint32_t kReleaseChecksums[18] = {
-    3583346007u, 33640519u,  3054757u,   969723858u, 733574305u, 961234035u,
-    5702624u,    800684u,    568751660u, 536587146u, 562176438u, 2426322u,
-    310799u,     400248723u, 382744684u, 34510u,     193u,       59518u};
+const uint32_t kReleaseChecksums[18] = {3583346007u, 33640519u, 3054757u, 969723858u, 733574305u,
+                                        961234035u,  5702624u,  800684u,  568751660u, 536587146u,
+                                        562176438u,  2426322u,  310799u,  400248723u, 382744684u,
+                                        34510u,      193u,      59518u};
 
 bool have_data() {
   struct stat sb;
@@ -47,12 +47,24 @@ void run_dronet(Target target) {
   EXPECT_TRUE(r.bit_exact);
   if (target == Target::kEmu) {
     EXPECT_GT(r.total_cycles, 0u);
+    // Waits and forks are timed with the cluster timer: every layer forks, and waits at
+    // least for its first tiles (a timer that does not count would print zeros).
+    EXPECT_GT(r.dma_stall_cycles, 0u);
+    for (const LayerResult& l : r.layers) {
+      EXPECT_GT(l.compute, 0u) << l.name;
+      EXPECT_GT(l.dma_stall, 0u) << l.name;
+      EXPECT_LE(l.compute + l.dma_stall + l.l3_cycles, l.cycles) << l.name;
+    }
     std::cout << layer_table(r);
   }
 }
 
-TEST(DroNet, ReleaseChecksumsOnTheHost) { run_dronet(Target::kHost); }
-TEST(DroNet, ReleaseChecksumsOnTheEmulator) { run_dronet(Target::kEmu); }
+TEST(DroNet, ReleaseChecksumsOnTheHost) {
+  run_dronet(Target::kHost);
+}
+TEST(DroNet, ReleaseChecksumsOnTheEmulator) {
+  run_dronet(Target::kEmu);
+}
 
 }  // namespace
 }  // namespace at
