@@ -1,12 +1,14 @@
 // The timing of a camera-fed inference loop with double-buffered acquisition, as the
 // generated main loop runs it (app_main_emit.h):
 //
-//   enqueue capture of frame 0 into the frame buffer
+//   enqueue capture of frame 0
 //   for k = 0, 1, ...:
-//     wait until frame k is in the frame buffer; copy it to the network input
-//     enqueue capture of frame k + 1 into the frame buffer     <- overlaps the inference
-//     infer on the network input                               (T_k seconds, copy included)
+//     wait until frame k is in L2
+//     enqueue capture of frame k + 1                            <- overlaps the inference
+//     copy frame k to the network input and infer              (T_k seconds, copy included)
 //     send the results over SPI                                (T_o, not overlapped)
+// (With one frame buffer the loop queues the capture after the copy: camera-bound, the
+// measured period is then 1/F plus the copy, which this model leaves out.)
 //
 // The camera model (the emulator's HiMax device, runtime/emu/camera.h): a capture takes one
 // frame period 1/F from the moment it is enqueued with the sensor idle; captures never
