@@ -27,7 +27,9 @@ class Insn {
   uint32_t csr() const { return x(20, 12); }
   int32_t i_imm() const { return static_cast<int32_t>(w_) >> 20; }
   uint32_t i_uimm() const { return x(20, 12); }
-  int32_t s_imm() const { return static_cast<int32_t>((sx(25, 7) << 5) | x(7, 5)); }
+  int32_t s_imm() const {  // shifts on unsigned: a negative left operand is undefined
+    return static_cast<int32_t>((static_cast<uint32_t>(sx(25, 7)) << 5) | x(7, 5));
+  }
   int32_t b_imm() const {
     return static_cast<int32_t>((static_cast<uint32_t>(sx(31, 1)) << 12) | (x(7, 1) << 11) |
                                 (x(25, 6) << 5) | (x(8, 4) << 1));
@@ -63,7 +65,7 @@ class Insn {
     return static_cast<int32_t>((static_cast<uint32_t>(sx(12, 1)) << 9) | (x(3, 2) << 7) |
                                 (x(5, 1) << 6) | (x(2, 1) << 5) | (x(6, 1) << 4));
   }
-  int32_t c_lui_imm() const { return c_imm6() << 12; }
+  int32_t c_lui_imm() const { return static_cast<int32_t>(static_cast<uint32_t>(c_imm6()) << 12); }
   int32_t c_j_imm() const {
     return static_cast<int32_t>((static_cast<uint32_t>(sx(12, 1)) << 11) | (x(8, 1) << 10) |
                                 (x(9, 2) << 8) | (x(6, 1) << 7) | (x(7, 1) << 6) | (x(2, 1) << 5) |

@@ -1,0 +1,11 @@
+# The GAP8 emulator (runtime/emu): random instruction words in a small program image, and
+# random ELF files. gap8emu is instrumented like at_front (see front.cmake).
+at_add_fuzzer(emu_insn ${CMAKE_CURRENT_LIST_DIR}/fuzz_emu_insn.cc)
+target_link_libraries(fuzz_emu_insn PRIVATE gap8emu)
+at_add_fuzzer(emu_elf ${CMAKE_CURRENT_LIST_DIR}/fuzz_emu_elf.cc)
+target_link_libraries(fuzz_emu_elf PRIVATE gap8emu)
+# Undefined behaviour stops the run (the default only reports it), so that fuzz.sh fails.
+target_compile_options(gap8emu PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                       -fno-sanitize-recover=undefined)
+target_compile_options(fuzz_emu_insn PRIVATE -fno-sanitize-recover=undefined)
+target_compile_options(fuzz_emu_elf PRIVATE -fno-sanitize-recover=undefined)
