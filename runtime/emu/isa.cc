@@ -296,13 +296,35 @@ const char* op_name(Op op) {
   return op < OP_COUNT ? kOpNames[op] : "?";
 }
 
+namespace {
+
+// The table rows that can match a word, by the word's low 7 bits (the major opcode of a
+// 32-bit word, op and part of the operands of an RVC one): a row is listed under every
+// value its mask and match allow there, in table order. Only speeds up the search.
+const std::vector<std::vector<uint16_t>>& candidates() {
+  static const std::vector<std::vector<uint16_t>> index = [] {
+    std::vector<std::vector<uint16_t>> ix(128);
+    const auto& table = encodings();
+    for (uint32_t lo = 0; lo < 128; ++lo) {
+      for (size_t i = 0; i < table.size(); ++i) {
+        if ((lo & table[i].mask & 0x7f) == (table[i].match & 0x7f))
+          ix[lo].push_back(static_cast<uint16_t>(i));
+      }
+    }
+    return ix;
+  }();
+  return index;
+}
+
+}  // namespace
+
 bool decode(uint32_t word, Decoded* d) {
   const auto& table = encodings();
   *d = Decoded();
   const bool rvc = (word & 3) != 3;
   const uint32_t w = rvc ? (word & 0xffff) : word;
   int best = -1, best_bits = -1;
-  for (size_t i = 0; i < table.size(); ++i) {
+  for (uint16_t i : candidates()[w & 0x7f]) {
     const Encoding& e = table[i];
     if ((e.len == 2) != rvc) continue;
     if ((w & e.mask) != e.match) continue;
