@@ -6,6 +6,7 @@ add_executable(emu_tests
   emu_timing_test.cc
   emu_fault_test.cc
   emu_trace_test.cc
+  emu_simd_test.cc
   emu_test_util.cc)
 target_link_libraries(emu_tests PRIVATE gap8emu GTest::gtest_main)
 at_warnings(emu_tests)
