@@ -128,7 +128,7 @@ bool Machine::load_raw(uint32_t addr, const uint8_t* bytes, size_t size, std::st
     *err = b;
     return false;
   }
-  std::memcpy(r->mem.data() + off, bytes, size);
+  if (size) std::memcpy(r->mem.data() + off, bytes, size);  // bytes may be null when empty
   r->invalidate(off, static_cast<uint32_t>(size));
   return true;
 }
@@ -147,7 +147,7 @@ bool Machine::load_elf(const uint8_t* bytes, size_t size, std::string* err) {
       *err = b;
       return false;
     }
-    std::memcpy(r->mem.data() + off, s.data.data(), s.data.size());
+    if (!s.data.empty()) std::memcpy(r->mem.data() + off, s.data.data(), s.data.size());
     std::memset(r->mem.data() + off + s.data.size(), 0, s.memsz - s.data.size());
   }
   cores_[kFc].pc = img.entry;
