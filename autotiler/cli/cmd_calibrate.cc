@@ -6,6 +6,7 @@
 #include "cli/args.h"
 #include "cli/common.h"
 #include "flow/calibrate.h"
+#include "flow/compile.h"
 #include "flow/toolchain.h"
 
 namespace at::cli {
@@ -15,10 +16,14 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   std::string file = "autotiler/tiling/cost_table.inc";
   int64_t plans = 4;
   bool verbose = false;
+  std::string graph, weights, input;
   a.option("-o", "FILE", "where to write the table (default autotiler/tiling/cost_table.inc)",
            &file);
   a.option_int("--plans", "K", "tilings per node and L1 budget", 1, 64, &plans);
   a.flag("--verbose", "progress on stderr", &verbose);
+  a.option("--graph", "FILE", "also sample this graph (both modes, default L1 budget)", &graph);
+  a.option("--weights", "DIR", "with --graph: folder of its weight files", &weights);
+  a.option("--input", "FRAME", "with --graph: input frame (default synthetic)", &input);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   std::string why;
   if (!target_available(Target::kEmu, &why)) {
@@ -28,14 +33,19 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   CalibrationOptions o;
   o.plans = int(plans);
   o.verbose = verbose;
+  if (!graph.empty()) o.graphs.push_back(graph);
+  o.weights_dir = weights;
+  o.input_path = input;
   CalibrationResult r;
   std::string e;
   if (!calibrate(o, &r, &e)) {
     err << e << "\n";
     return 1;
   }
-  r.table.source = "autotiler calibrate --plans " + std::to_string(plans) + " (gap8-emu, " +
-                   std::to_string(r.runs) + " runs, " + std::to_string(r.samples) + " samples)";
+  r.table.source = "autotiler calibrate --plans " + std::to_string(plans) +
+                   (graph.empty() ? std::string() : " --graph " + source_name_for(graph)) +
+                   " (gap8-emu, " + std::to_string(r.runs) + " runs, " + std::to_string(r.samples) +
+                   " samples)";
   {
     std::ofstream f(file, std::ios::binary | std::ios::trunc);
     f << cost_table_source(r.table);

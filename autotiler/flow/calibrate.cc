@@ -163,12 +163,31 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     RunResult run;
   };
   std::vector<Kept> check_runs;
-  for (const char* mode : {"per_input_channel", "int32"}) {
+  struct Set {
     Graph g;
-    if (!parse_graph_text(calibration_graph(mode), std::string("calibrate_") + mode + ".yaml", &g,
+    bool extra;
+  };
+  std::vector<Set> sets;
+  for (const char* mode : {"per_input_channel", "int32"}) {
+    Set s{Graph{}, false};
+    if (!parse_graph_text(calibration_graph(mode), std::string("calibrate_") + mode + ".yaml", &s.g,
                           err))
       return false;
+    sets.push_back(std::move(s));
+  }
+  for (const std::string& file : opt.graphs)
+    for (Mode m : {Mode::kPerInputChannel, Mode::kInt32}) {
+      Graph g;
+      if (!parse_graph_file(file, &g, err)) return false;
+      Set s{with_mode(g, m), true};
+      s.g.name += m == Mode::kInt32 ? "_int32" : "_per_input_channel";
+      sets.push_back(std::move(s));
+    }
+  for (const Set& set : sets) {
+    const Graph& g = set.g;
+    const std::string mode = g.name;
     for (int64_t budget : {kDefaultL1Budget, int64_t(20 * 1024)}) {
+      if (set.extra && budget != kDefaultL1Budget) continue;
       TilingOptions to;
       to.cores = opt.cores;
       to.l1_budget = budget;
@@ -183,10 +202,14 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         ro.tiling = &trial;
         ro.compile.tiling = to;
         ro.check_reference = true;
+        if (set.extra) {
+          ro.weights_dir = opt.weights_dir;
+          ro.input_path = opt.input_path;
+        }
         RunResult r;
         if (!run_graph(g, ro, &r, err)) return false;
         if (!r.bit_exact) {
-          *err = std::string("calibration graph ") + mode + " is not bit-exact on gap8-emu";
+          *err = "calibration graph " + mode + " is not bit-exact on gap8-emu";
           return false;
         }
         ++out->runs;

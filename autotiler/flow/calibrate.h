@@ -17,6 +17,10 @@ struct CalibrationOptions {
   int plans = 4;  // candidates per node and budget (runs = modes x budgets x plans)
   int cores = 8;
   bool verbose = false;  // progress on stderr
+  // Further graphs to sample (e.g. the network the table is for), each in both modes, with
+  // the default L1 budget and `plans` candidates; their parameters from weights_dir.
+  std::vector<std::string> graphs;
+  std::string weights_dir, input_path;
 };
 
 // One layer of the check run (plan 0, default budget) with the fitted table.

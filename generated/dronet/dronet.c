@@ -98,7 +98,7 @@ static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args) {
 }
 
 /* ---- node 0 "conv1": set_bias + conv 5x5/2 pad 2 + max_pool 2x2/2, 1x200x200 -> 32x50x50
- * Tiling: spatial h=5/10 kin=1/1 kout=16/2 w=per_kout (output rows over the cores), 52136 bytes of L1.
+ * Tiling: spatial h=7/8 kin=1/1 kout=8/4 w=per_kout (output rows over the cores), 55720 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N0_CIN 1 /* input channels */
 #define N0_H 200 /* input rows */
@@ -110,26 +110,24 @@ static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args) {
 #define N0_KK 25 /* taps per filter */
 #define N0_KIN_T 1 /* input channels per K_in tile */
 #define N0_NKIN 1 /* K_in tiles */
-#define N0_KOUT_T 16 /* output channels per K_out tile */
-#define N0_NKOUT 2 /* K_out tiles */
-#define N0_NH 10 /* row tiles */
-#define N0_STEPS 20 /* NKOUT * NH * NKIN */
-#define N0_L1_BYTES 52136 /* L1 block of this node */
+#define N0_KOUT_T 8 /* output channels per K_out tile */
+#define N0_NKOUT 4 /* K_out tiles */
+#define N0_NH 8 /* row tiles */
+#define N0_STEPS 32 /* NKOUT * NH * NKIN */
+#define N0_L1_BYTES 55720 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n0_rows[N0_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 21, 2, 0, 10, 0, 5},
-  {18, 23, 0, 0, 10, 5, 5},
-  {38, 23, 0, 0, 10, 10, 5},
-  {58, 23, 0, 0, 10, 15, 5},
-  {78, 23, 0, 0, 10, 20, 5},
-  {98, 23, 0, 0, 10, 25, 5},
-  {118, 23, 0, 0, 10, 30, 5},
-  {138, 23, 0, 0, 10, 35, 5},
-  {158, 23, 0, 0, 10, 40, 5},
-  {178, 22, 0, 1, 10, 45, 5},
+  {0, 29, 2, 0, 14, 0, 7},
+  {26, 31, 0, 0, 14, 7, 7},
+  {54, 31, 0, 0, 14, 14, 7},
+  {82, 31, 0, 0, 14, 21, 7},
+  {110, 31, 0, 0, 14, 28, 7},
+  {138, 31, 0, 0, 14, 35, 7},
+  {166, 31, 0, 0, 14, 42, 7},
+  {194, 6, 0, 1, 2, 49, 1},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -159,11 +157,11 @@ static void node0_conv1(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV1_PARAMS + 1600); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV1); /* conv1, 32x50x50 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N0_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 9200)}; /* input tile [kin][rows][w]: 9200 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 18400), (int16_t*)(l1 + 19200)}; /* weights of a K_out tile [kout][cin][k][k]: 800 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 20000); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 20064), (int16_t*)(l1 + 28064)}; /* output tile [kout][rows][w]: 8000 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36064); /* kernel scratch (bk_conv_buffer_size): 16072 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 12400)}; /* input tile [kin][rows][w]: 12400 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 24800), (int16_t*)(l1 + 25200)}; /* weights of a K_out tile [kout][cin][k][k]: 400 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 25600); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 25664), (int16_t*)(l1 + 31264)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36864); /* kernel scratch (bk_conv_buffer_size): 18856 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -288,7 +286,7 @@ static void node1_relu1(void* arg) {
 }
 
 /* ---- node 2 "conv2": set_bias + conv 3x3/2 pad 1 + relu, 32x50x50 -> 32x25x25
- * Tiling: spatial h=5/5 kin=8/4 kout=16/2 w=per_step (output rows over the cores), 56160 bytes of L1.
+ * Tiling: spatial h=7/4 kin=5/7 kout=16/2 w=per_step (output rows over the cores), 49656 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N2_CIN 32 /* input channels */
 #define N2_H 50 /* input rows */
@@ -298,23 +296,22 @@ static void node1_relu1(void* arg) {
 #define N2_WO 25 /* output columns */
 #define N2_WC 25 /* conv output columns (before pooling) */
 #define N2_KK 9 /* taps per filter */
-#define N2_KIN_T 8 /* input channels per K_in tile */
-#define N2_NKIN 4 /* K_in tiles */
+#define N2_KIN_T 5 /* input channels per K_in tile */
+#define N2_NKIN 7 /* K_in tiles */
 #define N2_KOUT_T 16 /* output channels per K_out tile */
 #define N2_NKOUT 2 /* K_out tiles */
-#define N2_NH 5 /* row tiles */
-#define N2_STEPS 40 /* NKOUT * NH * NKIN */
-#define N2_L1_BYTES 56160 /* L1 block of this node */
+#define N2_NH 4 /* row tiles */
+#define N2_STEPS 56 /* NKOUT * NH * NKIN */
+#define N2_L1_BYTES 49656 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n2_rows[N2_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 10, 1, 0, 5, 0, 5},
-  {9, 11, 0, 0, 5, 5, 5},
-  {19, 11, 0, 0, 5, 10, 5},
-  {29, 11, 0, 0, 5, 15, 5},
-  {39, 11, 0, 0, 5, 20, 5},
+  {0, 14, 1, 0, 7, 0, 7},
+  {13, 15, 0, 0, 7, 7, 7},
+  {27, 15, 0, 0, 7, 14, 7},
+  {41, 9, 0, 0, 4, 21, 4},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -348,11 +345,11 @@ static void node2_conv2(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV2_PARAMS + 18432); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV2); /* conv2, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N2_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 8800)}; /* input tile [kin][rows][w]: 8800 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 17600), (int16_t*)(l1 + 19904)}; /* weights of a step [kout][kin][k][k]: 2304 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 22208); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 22272), (int16_t*)(l1 + 26272)}; /* output tile [kout][rows][w]: 4000 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 30272); /* kernel scratch (bk_conv_buffer_size): 25888 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 7504)}; /* input tile [kin][rows][w]: 7504 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 15008), (int16_t*)(l1 + 16448)}; /* weights of a step [kout][kin][k][k]: 1440 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 17888); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 17952), (int16_t*)(l1 + 23552)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 29152); /* kernel scratch (bk_conv_buffer_size): 20504 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -427,7 +424,7 @@ static void node2_conv2(void* arg) {
 }
 
 /* ---- node 3 "conv3": set_bias + conv 3x3/1 pad 1, 32x25x25 -> 32x25x25
- * Tiling: spatial h=7/4 kin=16/2 kout=8/4 w=per_step (output rows over the cores), 52448 bytes of L1.
+ * Tiling: spatial h=13/2 kin=7/5 kout=16/2 w=per_step (output rows over the cores), 53520 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N3_CIN 32 /* input channels */
 #define N3_H 25 /* input rows */
@@ -437,22 +434,20 @@ static void node2_conv2(void* arg) {
 #define N3_WO 25 /* output columns */
 #define N3_WC 25 /* conv output columns (before pooling) */
 #define N3_KK 9 /* taps per filter */
-#define N3_KIN_T 16 /* input channels per K_in tile */
-#define N3_NKIN 2 /* K_in tiles */
-#define N3_KOUT_T 8 /* output channels per K_out tile */
-#define N3_NKOUT 4 /* K_out tiles */
-#define N3_NH 4 /* row tiles */
-#define N3_STEPS 32 /* NKOUT * NH * NKIN */
-#define N3_L1_BYTES 52448 /* L1 block of this node */
+#define N3_KIN_T 7 /* input channels per K_in tile */
+#define N3_NKIN 5 /* K_in tiles */
+#define N3_KOUT_T 16 /* output channels per K_out tile */
+#define N3_NKOUT 2 /* K_out tiles */
+#define N3_NH 2 /* row tiles */
+#define N3_STEPS 20 /* NKOUT * NH * NKIN */
+#define N3_L1_BYTES 53520 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n3_rows[N3_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 8, 1, 0, 7, 0, 7},
-  {6, 9, 0, 0, 7, 7, 7},
-  {13, 9, 0, 0, 7, 14, 7},
-  {20, 5, 0, 1, 4, 21, 4},
+  {0, 14, 1, 0, 13, 0, 13},
+  {12, 13, 0, 1, 12, 13, 12},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -486,11 +481,11 @@ static void node3_conv3(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV3_PARAMS + 18432); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV3); /* conv3, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N3_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 7200)}; /* input tile [kin][rows][w]: 7200 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 14400), (int16_t*)(l1 + 16704)}; /* weights of a step [kout][kin][k][k]: 2304 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 19008); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 19072), (int16_t*)(l1 + 21872)}; /* output tile [kout][rows][w]: 2800 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 24672); /* kernel scratch (bk_conv_buffer_size): 27776 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4904)}; /* input tile [kin][rows][w]: 4904 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 9808), (int16_t*)(l1 + 11824)}; /* weights of a step [kout][kin][k][k]: 2016 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 13840); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 13904), (int16_t*)(l1 + 24304)}; /* output tile [kout][rows][w]: 10400 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34704); /* kernel scratch (bk_conv_buffer_size): 18816 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -565,7 +560,7 @@ static void node3_conv3(void* arg) {
 }
 
 /* ---- node 4 "conv4": set_bias + conv 1x1/2 pad 0, 32x50x50 -> 32x25x25
- * Tiling: spatial h=3/9 kin=32/1 kout=32/1 w=resident (output rows over the cores), 43712 bytes of L1.
+ * Tiling: spatial h=5/5 kin=16/2 kout=32/1 w=resident (output rows over the cores), 46912 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N4_CIN 32 /* input channels */
 #define N4_H 50 /* input rows */
@@ -575,27 +570,23 @@ static void node3_conv3(void* arg) {
 #define N4_WO 25 /* output columns */
 #define N4_WC 25 /* conv output columns (before pooling) */
 #define N4_KK 1 /* taps per filter */
-#define N4_KIN_T 32 /* input channels per K_in tile */
-#define N4_NKIN 1 /* K_in tiles */
+#define N4_KIN_T 16 /* input channels per K_in tile */
+#define N4_NKIN 2 /* K_in tiles */
 #define N4_KOUT_T 32 /* output channels per K_out tile */
 #define N4_NKOUT 1 /* K_out tiles */
-#define N4_NH 9 /* row tiles */
-#define N4_STEPS 9 /* NKOUT * NH * NKIN */
-#define N4_L1_BYTES 43712 /* L1 block of this node */
+#define N4_NH 5 /* row tiles */
+#define N4_STEPS 10 /* NKOUT * NH * NKIN */
+#define N4_L1_BYTES 46912 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n4_rows[N4_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 5, 0, 0, 3, 0, 3},
-  {6, 5, 0, 0, 3, 3, 3},
-  {12, 5, 0, 0, 3, 6, 3},
-  {18, 5, 0, 0, 3, 9, 3},
-  {24, 5, 0, 0, 3, 12, 3},
-  {30, 5, 0, 0, 3, 15, 3},
-  {36, 5, 0, 0, 3, 18, 3},
-  {42, 5, 0, 0, 3, 21, 3},
-  {48, 1, 0, 0, 1, 24, 1},
+  {0, 9, 0, 0, 5, 0, 5},
+  {10, 9, 0, 0, 5, 5, 5},
+  {20, 9, 0, 0, 5, 10, 5},
+  {30, 9, 0, 0, 5, 15, 5},
+  {40, 9, 0, 0, 5, 20, 5},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -618,10 +609,10 @@ static void node4_conv4(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV4_PARAMS + 2048); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV4); /* conv4, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N4_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 16000)}; /* input tile [kin][rows][w]: 16000 bytes, double-buffered */
-  int16_t* const l1_w = (int16_t*)(l1 + 32000); /* weights, all of them, [kin tile][cout][kin][k][k]: 2048 bytes */
-  int16_t* const l1_bias = (int16_t*)(l1 + 34048); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 34112), (int16_t*)(l1 + 38912)}; /* output tile [kout][rows][w]: 4800 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 14400)}; /* input tile [kin][rows][w]: 14400 bytes, double-buffered */
+  int16_t* const l1_w = (int16_t*)(l1 + 28800); /* weights, all of them, [kin tile][cout][kin][k][k]: 2048 bytes */
+  int16_t* const l1_bias = (int16_t*)(l1 + 30848); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 30912), (int16_t*)(l1 + 38912)}; /* output tile [kout][rows][w]: 8000 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
@@ -630,7 +621,14 @@ static void node4_conv4(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N4_COUT * 2));
-  net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, N4_COUT * N4_CIN * N4_KK * 2));
+  /* All weights, rearranged per K_in tile j as [j][COUT][kin][k][k]. */
+  for (int j = 0; j < N4_NKIN; j++) {
+    const int c0 = j * N4_KIN_T;
+    const int cn = net_min(N4_KIN_T, N4_CIN - c0);
+    net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * N4_COUT * N4_KIN_T * N4_KK, w + c0 * N4_KK,
+                                (uint32_t)(N4_COUT * cn * N4_KK * 2), N4_CIN * N4_KK * 2,
+                                (uint32_t)(cn * N4_KK * 2)));
+  }
   in_dma = n4_fetch_in(in, l1_in[0], 0);
   for (int a = 0; a < N4_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
@@ -797,7 +795,7 @@ static void node6_relu2(void* arg) {
 }
 
 /* ---- node 7 "conv5": set_bias + conv 3x3/2 pad 1 + relu, 32x25x25 -> 64x13x13
- * Tiling: spatial h=7/2 kin=8/4 kout=32/2 w=per_step (output rows over the cores), 51648 bytes of L1.
+ * Tiling: feature h=13/1 kin=3/11 kout=64/1 w=per_step (output channels over the cores), 49256 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N7_CIN 32 /* input channels */
 #define N7_H 25 /* input rows */
@@ -807,32 +805,29 @@ static void node6_relu2(void* arg) {
 #define N7_WO 13 /* output columns */
 #define N7_WC 13 /* conv output columns (before pooling) */
 #define N7_KK 9 /* taps per filter */
-#define N7_KIN_T 8 /* input channels per K_in tile */
-#define N7_NKIN 4 /* K_in tiles */
-#define N7_KOUT_T 32 /* output channels per K_out tile */
-#define N7_NKOUT 2 /* K_out tiles */
-#define N7_NH 2 /* row tiles */
-#define N7_STEPS 16 /* NKOUT * NH * NKIN */
-#define N7_L1_BYTES 51648 /* L1 block of this node */
+#define N7_KIN_T 3 /* input channels per K_in tile */
+#define N7_NKIN 11 /* K_in tiles */
+#define N7_KOUT_T 64 /* output channels per K_out tile */
+#define N7_NKOUT 1 /* K_out tiles */
+#define N7_NH 1 /* row tiles */
+#define N7_STEPS 11 /* NKOUT * NH * NKIN */
+#define N7_L1_BYTES 49256 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n7_rows[N7_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 14, 1, 0, 7, 0, 7},
-  {13, 12, 0, 1, 6, 7, 6},
+  {0, 25, 1, 1, 13, 0, 13},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
- * of in_rows * W pixels, H * W pixels apart in L2. */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
 static rt_dma_id_t n7_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N7_NKIN) % N7_NH;
   const int c0 = (s % N7_NKIN) * N7_KIN_T;
   const int cn = net_min(N7_KIN_T, N7_CIN - c0);
   const net_rows_t* r = &n7_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N7_H + r->in_y0) * N7_W;
-  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N7_W * 2), N7_H * N7_W * 2,
-                          (uint32_t)(r->in_rows * N7_W * 2));
+  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N7_H * N7_W * 2));
 }
 
 /* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
@@ -854,11 +849,11 @@ static void node7_conv5(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV5_PARAMS + 36864); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV5); /* conv5, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N7_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 5600)}; /* input tile [kin][rows][w]: 5600 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 11200), (int16_t*)(l1 + 15808)}; /* weights of a step [kout][kin][k][k]: 4608 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 20416); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 20544), (int16_t*)(l1 + 26368)}; /* output tile [kout][rows][w]: 5824 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 32192); /* kernel scratch (bk_conv_buffer_size): 19456 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 3752)}; /* input tile [kin][rows][w]: 3752 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 7504), (int16_t*)(l1 + 10960)}; /* weights of a step [kout][kin][k][k]: 3456 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 14416); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out = (int16_t*)(l1 + 14544); /* output tile [kout][rows][w]: 21632 bytes */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36176); /* kernel scratch (bk_conv_buffer_size): 13080 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -878,7 +873,7 @@ static void node7_conv5(void* arg) {
       /* Row tiles */
       const net_rows_t* r = &n7_rows[t];
       const int o = a * N7_NH + t; /* output tile */
-      int16_t* const y = l1_out[o & 1];
+      int16_t* const y = l1_out;
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N7_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
@@ -910,7 +905,7 @@ static void node7_conv5(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_SPATIAL;
+        args.scheme = BK_SCHEME_FEATURE;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N7_NKIN - 1);
         args.relu = 1;
@@ -920,9 +915,7 @@ static void node7_conv5(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N7_HO + r->out_y0) * N7_WO, y,
-                                    (uint32_t)(on * r->out_rows * N7_WO * 2), N7_HO * N7_WO * 2,
-                                    (uint32_t)(r->out_rows * N7_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N7_HO * N7_WO, y, (uint32_t)(on * N7_HO * N7_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -933,7 +926,7 @@ static void node7_conv5(void* arg) {
 }
 
 /* ---- node 8 "conv6": set_bias + conv 3x3/1 pad 1, 64x13x13 -> 64x13x13
- * Tiling: feature h=13/1 kin=13/5 kout=16/4 w=per_step (output channels over the cores), 51776 bytes of L1.
+ * Tiling: feature h=13/1 kin=7/10 kout=32/2 w=per_step (output channels over the cores), 54048 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N8_CIN 64 /* input channels */
 #define N8_H 13 /* input rows */
@@ -943,13 +936,13 @@ static void node7_conv5(void* arg) {
 #define N8_WO 13 /* output columns */
 #define N8_WC 13 /* conv output columns (before pooling) */
 #define N8_KK 9 /* taps per filter */
-#define N8_KIN_T 13 /* input channels per K_in tile */
-#define N8_NKIN 5 /* K_in tiles */
-#define N8_KOUT_T 16 /* output channels per K_out tile */
-#define N8_NKOUT 4 /* K_out tiles */
+#define N8_KIN_T 7 /* input channels per K_in tile */
+#define N8_NKIN 10 /* K_in tiles */
+#define N8_KOUT_T 32 /* output channels per K_out tile */
+#define N8_NKOUT 2 /* K_out tiles */
 #define N8_NH 1 /* row tiles */
 #define N8_STEPS 20 /* NKOUT * NH * NKIN */
-#define N8_L1_BYTES 51776 /* L1 block of this node */
+#define N8_L1_BYTES 54048 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -987,11 +980,11 @@ static void node8_conv6(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV6_PARAMS + 73728); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV6); /* conv6, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N8_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4400)}; /* input tile [kin][rows][w]: 4400 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8800), (int16_t*)(l1 + 12544)}; /* weights of a step [kout][kin][k][k]: 3744 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 16288); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 16416), (int16_t*)(l1 + 21824)}; /* output tile [kout][rows][w]: 5408 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 27232); /* kernel scratch (bk_conv_buffer_size): 24544 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 2368)}; /* input tile [kin][rows][w]: 2368 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 4736), (int16_t*)(l1 + 8768)}; /* weights of a step [kout][kin][k][k]: 4032 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 12800); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 12928), (int16_t*)(l1 + 23744)}; /* output tile [kout][rows][w]: 10816 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34560); /* kernel scratch (bk_conv_buffer_size): 19488 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1064,7 +1057,7 @@ static void node8_conv6(void* arg) {
 }
 
 /* ---- node 9 "conv7": set_bias + conv 1x1/2 pad 0, 32x25x25 -> 64x13x13
- * Tiling: spatial h=5/3 kin=32/1 kout=64/1 w=resident (output rows over the cores), 49664 bytes of L1.
+ * Tiling: spatial h=7/2 kin=16/2 kout=64/1 w=resident (output rows over the cores), 48320 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N9_CIN 32 /* input channels */
 #define N9_H 25 /* input rows */
@@ -1074,21 +1067,20 @@ static void node8_conv6(void* arg) {
 #define N9_WO 13 /* output columns */
 #define N9_WC 13 /* conv output columns (before pooling) */
 #define N9_KK 1 /* taps per filter */
-#define N9_KIN_T 32 /* input channels per K_in tile */
-#define N9_NKIN 1 /* K_in tiles */
+#define N9_KIN_T 16 /* input channels per K_in tile */
+#define N9_NKIN 2 /* K_in tiles */
 #define N9_KOUT_T 64 /* output channels per K_out tile */
 #define N9_NKOUT 1 /* K_out tiles */
-#define N9_NH 3 /* row tiles */
-#define N9_STEPS 3 /* NKOUT * NH * NKIN */
-#define N9_L1_BYTES 49664 /* L1 block of this node */
+#define N9_NH 2 /* row tiles */
+#define N9_STEPS 4 /* NKOUT * NH * NKIN */
+#define N9_L1_BYTES 48320 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n9_rows[N9_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 9, 0, 0, 5, 0, 5},
-  {10, 9, 0, 0, 5, 5, 5},
-  {20, 5, 0, 0, 3, 10, 3},
+  {0, 13, 0, 0, 7, 0, 7},
+  {14, 11, 0, 0, 6, 7, 6},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -1111,10 +1103,10 @@ static void node9_conv7(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV7_PARAMS + 4096); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV7); /* conv7, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N9_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 14400)}; /* input tile [kin][rows][w]: 14400 bytes, double-buffered */
-  int16_t* const l1_w = (int16_t*)(l1 + 28800); /* weights, all of them, [kin tile][cout][kin][k][k]: 4096 bytes */
-  int16_t* const l1_bias = (int16_t*)(l1 + 32896); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 33024), (int16_t*)(l1 + 41344)}; /* output tile [kout][rows][w]: 8320 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10400)}; /* input tile [kin][rows][w]: 10400 bytes, double-buffered */
+  int16_t* const l1_w = (int16_t*)(l1 + 20800); /* weights, all of them, [kin tile][cout][kin][k][k]: 4096 bytes */
+  int16_t* const l1_bias = (int16_t*)(l1 + 24896); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 25024), (int16_t*)(l1 + 36672)}; /* output tile [kout][rows][w]: 11648 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
@@ -1123,7 +1115,14 @@ static void node9_conv7(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N9_COUT * 2));
-  net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, N9_COUT * N9_CIN * N9_KK * 2));
+  /* All weights, rearranged per K_in tile j as [j][COUT][kin][k][k]. */
+  for (int j = 0; j < N9_NKIN; j++) {
+    const int c0 = j * N9_KIN_T;
+    const int cn = net_min(N9_KIN_T, N9_CIN - c0);
+    net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * N9_COUT * N9_KIN_T * N9_KK, w + c0 * N9_KK,
+                                (uint32_t)(N9_COUT * cn * N9_KK * 2), N9_CIN * N9_KK * 2,
+                                (uint32_t)(cn * N9_KK * 2)));
+  }
   in_dma = n9_fetch_in(in, l1_in[0], 0);
   for (int a = 0; a < N9_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
@@ -1290,7 +1289,7 @@ static void node11_relu3(void* arg) {
 }
 
 /* ---- node 12 "conv8": set_bias + conv 3x3/2 pad 1 + relu, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=13/5 kout=32/4 w=per_step (output channels over the cores), 51520 bytes of L1.
+ * Tiling: feature h=7/1 kin=8/8 kout=64/2 w=per_step (output channels over the cores), 54816 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N12_CIN 64 /* input channels */
 #define N12_H 13 /* input rows */
@@ -1300,13 +1299,13 @@ static void node11_relu3(void* arg) {
 #define N12_WO 7 /* output columns */
 #define N12_WC 7 /* conv output columns (before pooling) */
 #define N12_KK 9 /* taps per filter */
-#define N12_KIN_T 13 /* input channels per K_in tile */
-#define N12_NKIN 5 /* K_in tiles */
-#define N12_KOUT_T 32 /* output channels per K_out tile */
-#define N12_NKOUT 4 /* K_out tiles */
+#define N12_KIN_T 8 /* input channels per K_in tile */
+#define N12_NKIN 8 /* K_in tiles */
+#define N12_KOUT_T 64 /* output channels per K_out tile */
+#define N12_NKOUT 2 /* K_out tiles */
 #define N12_NH 1 /* row tiles */
-#define N12_STEPS 20 /* NKOUT * NH * NKIN */
-#define N12_L1_BYTES 51520 /* L1 block of this node */
+#define N12_STEPS 16 /* NKOUT * NH * NKIN */
+#define N12_L1_BYTES 54816 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -1344,11 +1343,11 @@ static void node12_conv8(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV8_PARAMS + 147456); /* bias [128] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV8); /* conv8, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N12_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4400)}; /* input tile [kin][rows][w]: 4400 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8800), (int16_t*)(l1 + 16288)}; /* weights of a step [kout][kin][k][k]: 7488 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 23776); /* bias [cout]: 256 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 24032), (int16_t*)(l1 + 27168)}; /* output tile [kout][rows][w]: 3136 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 30304); /* kernel scratch (bk_conv_buffer_size): 21216 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 2704)}; /* input tile [kin][rows][w]: 2704 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 5408), (int16_t*)(l1 + 14624)}; /* weights of a step [kout][kin][k][k]: 9216 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 23840); /* bias [cout]: 256 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 24096), (int16_t*)(l1 + 30368)}; /* output tile [kout][rows][w]: 6272 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36640); /* kernel scratch (bk_conv_buffer_size): 18176 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1719,16 +1718,16 @@ static void node15_add3(void* arg) {
 }
 
 /* ---- node 16 "dense1": linear, 128x7x7 -> 1x1x1
- * Tiling: spatial in=6272/1 out=1/1 (inputs over the cores), 25136 bytes of L1.
+ * Tiling: spatial in=3136/2 out=1/1 (inputs over the cores), 25144 bytes of L1.
  * Steps: output tile a, input tile j (innermost); s = a * NKIN + j. */
 #define N16_NIN 6272 /* inputs (flattened channel-major) */
 #define N16_NOUT 1 /* outputs */
-#define N16_KIN_T 6272 /* inputs per tile */
-#define N16_NKIN 1 /* input tiles */
+#define N16_KIN_T 3136 /* inputs per tile */
+#define N16_NKIN 2 /* input tiles */
 #define N16_KOUT_T 1 /* outputs per tile */
 #define N16_NKOUT 1 /* output tiles */
-#define N16_STEPS 1 /* NKOUT * NKIN */
-#define N16_L1_BYTES 25136 /* L1 block of this node */
+#define N16_STEPS 2 /* NKOUT * NKIN */
+#define N16_L1_BYTES 25144 /* L1 block of this node */
 
 /* Starts the DMA of step s's weights [kout][kin]: kout lines of kin weights, NIN apart. */
 static rt_dma_id_t n16_fetch_w(const int16_t* w, int16_t* dst, int s) {
@@ -1736,7 +1735,8 @@ static rt_dma_id_t n16_fetch_w(const int16_t* w, int16_t* dst, int s) {
   const int on = net_min(N16_KOUT_T, N16_NOUT - o0);
   const int c0 = (s % N16_NKIN) * N16_KIN_T;
   const int cn = net_min(N16_KIN_T, N16_NIN - c0);
-  return rt_dma_l2_to_l1(dst, w + (int32_t)o0 * N16_NIN, (uint32_t)(on * cn * 2));
+  return rt_dma_l2_to_l1_2d(dst, w + (int32_t)o0 * N16_NIN + c0, (uint32_t)(on * cn * 2), N16_NIN * 2,
+                          (uint32_t)(cn * 2));
 }
 
 /* Node 16 "dense1" on cluster core 0. */
@@ -1747,11 +1747,12 @@ static void node16_dense1(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_DENSE1_PARAMS + 12544); /* bias [1] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_STEERING); /* steering, 1x1x1 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N16_L1_BYTES);
-  int16_t* const l1_in = (int16_t*)(l1 + 0); /* input slice [in]: 12544 bytes */
-  int16_t* const l1_w = (int16_t*)(l1 + 12544); /* weights [out][in]: 12544 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6272)}; /* input slice [in]: 6272 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 12544), (int16_t*)(l1 + 18816)}; /* weights [out][in]: 6272 bytes, double-buffered */
   int16_t* const l1_bias = (int16_t*)(l1 + 25088); /* bias [out]: 8 bytes */
   int16_t* const l1_out = (int16_t*)(l1 + 25096); /* outputs [out]: 8 bytes */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 25104); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
+  int32_t* const l1_acc = (int32_t*)(l1 + 25104); /* int32 partial sums [out]: 8 bytes */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 25112); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1760,8 +1761,8 @@ static void node16_dense1(void* arg) {
   memset(&args, 0, sizeof args);
 
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N16_NOUT * 2));
-  net_wait(ctx, rt_dma_l2_to_l1(l1_in, in, N16_NIN * 2));
-  w_dma = n16_fetch_w(w, l1_w, 0);
+  in_dma = rt_dma_l2_to_l1(l1_in[0], in, N16_KIN_T * 2);
+  w_dma = n16_fetch_w(w, l1_w[0], 0);
   for (int a = 0; a < N16_NKOUT; a++) {
     /* Output tiles: outputs [o0, o0 + on) */
     const int o0 = a * N16_KOUT_T;
@@ -1770,14 +1771,21 @@ static void node16_dense1(void* arg) {
     if (out_busy[a & 1]) net_wait(ctx, out_dma[a & 1]);
     for (int j = 0; j < N16_NKIN; j++) {
       /* Input tiles: inputs [c0, c0 + cn) */
+      const int s = a * N16_NKIN + j; /* step */
       const int c0 = j * N16_KIN_T;
       const int cn = net_min(N16_KIN_T, N16_NIN - c0);
+      net_wait(ctx, in_dma);
+      if (s + 1 < N16_STEPS) {
+        const int c1 = ((s + 1) % N16_NKIN) * N16_KIN_T;
+        in_dma = rt_dma_l2_to_l1(l1_in[(s + 1) & 1], in + c1, (uint32_t)(net_min(N16_KIN_T, N16_NIN - c1) * 2));
+      }
       net_wait(ctx, w_dma);
-      args.in = l1_in;
-      args.w = l1_w;
+      if (s + 1 < N16_STEPS) w_dma = n16_fetch_w(w, l1_w[(s + 1) & 1], s + 1);
+      args.in = l1_in[s & 1];
+      args.w = l1_w[s & 1];
       args.bias = l1_bias + o0;
       args.out = y;
-      args.acc = NULL;
+      args.acc = l1_acc;
       args.scratch = l1_scratch;
       args.nin = (uint32_t)cn;
       args.w_stride = (uint32_t)cn;
@@ -1800,16 +1808,16 @@ static void node16_dense1(void* arg) {
 }
 
 /* ---- node 17 "dense2": linear, 128x7x7 -> 1x1x1
- * Tiling: spatial in=6272/1 out=1/1 (inputs over the cores), 25136 bytes of L1.
+ * Tiling: spatial in=3136/2 out=1/1 (inputs over the cores), 25144 bytes of L1.
  * Steps: output tile a, input tile j (innermost); s = a * NKIN + j. */
 #define N17_NIN 6272 /* inputs (flattened channel-major) */
 #define N17_NOUT 1 /* outputs */
-#define N17_KIN_T 6272 /* inputs per tile */
-#define N17_NKIN 1 /* input tiles */
+#define N17_KIN_T 3136 /* inputs per tile */
+#define N17_NKIN 2 /* input tiles */
 #define N17_KOUT_T 1 /* outputs per tile */
 #define N17_NKOUT 1 /* output tiles */
-#define N17_STEPS 1 /* NKOUT * NKIN */
-#define N17_L1_BYTES 25136 /* L1 block of this node */
+#define N17_STEPS 2 /* NKOUT * NKIN */
+#define N17_L1_BYTES 25144 /* L1 block of this node */
 
 /* Starts the DMA of step s's weights [kout][kin]: kout lines of kin weights, NIN apart. */
 static rt_dma_id_t n17_fetch_w(const int16_t* w, int16_t* dst, int s) {
@@ -1817,7 +1825,8 @@ static rt_dma_id_t n17_fetch_w(const int16_t* w, int16_t* dst, int s) {
   const int on = net_min(N17_KOUT_T, N17_NOUT - o0);
   const int c0 = (s % N17_NKIN) * N17_KIN_T;
   const int cn = net_min(N17_KIN_T, N17_NIN - c0);
-  return rt_dma_l2_to_l1(dst, w + (int32_t)o0 * N17_NIN, (uint32_t)(on * cn * 2));
+  return rt_dma_l2_to_l1_2d(dst, w + (int32_t)o0 * N17_NIN + c0, (uint32_t)(on * cn * 2), N17_NIN * 2,
+                          (uint32_t)(cn * 2));
 }
 
 /* Node 17 "dense2" on cluster core 0. */
@@ -1828,11 +1837,12 @@ static void node17_dense2(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_DENSE2_PARAMS + 12544); /* bias [1] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_COLLISION); /* collision, 1x1x1 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N17_L1_BYTES);
-  int16_t* const l1_in = (int16_t*)(l1 + 0); /* input slice [in]: 12544 bytes */
-  int16_t* const l1_w = (int16_t*)(l1 + 12544); /* weights [out][in]: 12544 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6272)}; /* input slice [in]: 6272 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 12544), (int16_t*)(l1 + 18816)}; /* weights [out][in]: 6272 bytes, double-buffered */
   int16_t* const l1_bias = (int16_t*)(l1 + 25088); /* bias [out]: 8 bytes */
   int16_t* const l1_out = (int16_t*)(l1 + 25096); /* outputs [out]: 8 bytes */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 25104); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
+  int32_t* const l1_acc = (int32_t*)(l1 + 25104); /* int32 partial sums [out]: 8 bytes */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 25112); /* kernel scratch (bk_linear_buffer_size): 32 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1841,8 +1851,8 @@ static void node17_dense2(void* arg) {
   memset(&args, 0, sizeof args);
 
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N17_NOUT * 2));
-  net_wait(ctx, rt_dma_l2_to_l1(l1_in, in, N17_NIN * 2));
-  w_dma = n17_fetch_w(w, l1_w, 0);
+  in_dma = rt_dma_l2_to_l1(l1_in[0], in, N17_KIN_T * 2);
+  w_dma = n17_fetch_w(w, l1_w[0], 0);
   for (int a = 0; a < N17_NKOUT; a++) {
     /* Output tiles: outputs [o0, o0 + on) */
     const int o0 = a * N17_KOUT_T;
@@ -1851,14 +1861,21 @@ static void node17_dense2(void* arg) {
     if (out_busy[a & 1]) net_wait(ctx, out_dma[a & 1]);
     for (int j = 0; j < N17_NKIN; j++) {
       /* Input tiles: inputs [c0, c0 + cn) */
+      const int s = a * N17_NKIN + j; /* step */
       const int c0 = j * N17_KIN_T;
       const int cn = net_min(N17_KIN_T, N17_NIN - c0);
+      net_wait(ctx, in_dma);
+      if (s + 1 < N17_STEPS) {
+        const int c1 = ((s + 1) % N17_NKIN) * N17_KIN_T;
+        in_dma = rt_dma_l2_to_l1(l1_in[(s + 1) & 1], in + c1, (uint32_t)(net_min(N17_KIN_T, N17_NIN - c1) * 2));
+      }
       net_wait(ctx, w_dma);
-      args.in = l1_in;
-      args.w = l1_w;
+      if (s + 1 < N17_STEPS) w_dma = n17_fetch_w(w, l1_w[(s + 1) & 1], s + 1);
+      args.in = l1_in[s & 1];
+      args.w = l1_w[s & 1];
       args.bias = l1_bias + o0;
       args.out = y;
-      args.acc = NULL;
+      args.acc = l1_acc;
       args.scratch = l1_scratch;
       args.nin = (uint32_t)cn;
       args.w_stride = (uint32_t)cn;
