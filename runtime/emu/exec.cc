@@ -100,18 +100,15 @@ void Machine::run_core(Core& c, uint64_t limit) {
 #define AFTER_CALL() \
   if (c.yield) lim = 0;
 
-  // One bank access of a cluster core at the current cycle: one access per bank and cycle,
-  // the later one stalls a cycle (the arbitration order is the order cores run in).
-#define L1_BANK(EA)                  \
-  {                                  \
-    uint64_t t_ = cycle + cyc - 1;   \
-    unsigned b_ = ((EA) >> 2) & 15;  \
-    if (l1_bank_cycle_[b_] == t_) {  \
-      ++t_, ++cyc;                   \
-      c.stall[kStallBankConflict]++; \
-      c.tcdm_cont++;                 \
-    }                                \
-    l1_bank_cycle_[b_] = t_;         \
+  // One bank access of a cluster core at the current cycle (see Machine::l1_bank_wait).
+#define L1_BANK(EA)                                                      \
+  {                                                                      \
+    const uint64_t w_ = l1_bank_wait(((EA) >> 2) & 15, cycle + cyc - 1); \
+    if (w_) {                                                            \
+      cyc += w_;                                                         \
+      c.stall[kStallBankConflict] += w_;                                 \
+      c.tcdm_cont += w_;                                                 \
+    }                                                                    \
   }
   // Aligned L1 (cluster cores) and L2 accesses inline, the rest in slow_load/slow_store.
 #define MEM_LOAD(SIZE, EA, V, R)                                  \

@@ -59,7 +59,7 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
     c.hartid = c.fc ? (plat_->fc_cluster_id << 5) : static_cast<uint32_t>(i);
   }
   cores_[kFc].x[2] = kL2Base + kL2Size;  // a usable stack for programs that do not set one
-  for (int b = 0; b < 16; ++b) l1_bank_cycle_[b] = kNever, l1_bank_owner_[b] = -1;
+  for (int b = 0; b < 16; ++b) l1_bank_free_[b] = 0;
 
   l3_.reset(kL3Size);
   if (!cfg.l3_file.empty()) {
@@ -196,14 +196,7 @@ Acc Machine::load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t
   if (!elw && !(addr & (size - 1))) {
     uint32_t off = addr - kL1Base;
     if (off < kL1Size && !c.fc) {
-      uint64_t t = c.cycle + *cyc - 1;
-      unsigned b = (addr >> 2) & 15;
-      while (l1_bank_cycle_[b] == t) {
-        ++t, ++*cyc;
-        c.stall[kStallBankConflict]++;
-        c.tcdm_cont++;
-      }
-      l1_bank_cycle_[b] = t;
+      l1_bank_access(c, (addr >> 2) & 15, cyc);
       uint32_t v = 0;
       std::memcpy(&v, l1_.mem.data() + off, size);
       *val = v;
@@ -229,14 +222,7 @@ Acc Machine::store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t
   if (!(addr & (size - 1))) {
     uint32_t off = addr - kL1Base;
     if (off < kL1Size && !c.fc) {
-      uint64_t t = c.cycle + *cyc - 1;
-      unsigned b = (addr >> 2) & 15;
-      while (l1_bank_cycle_[b] == t) {
-        ++t, ++*cyc;
-        c.stall[kStallBankConflict]++;
-        c.tcdm_cont++;
-      }
-      l1_bank_cycle_[b] = t;
+      l1_bank_access(c, (addr >> 2) & 15, cyc);
       std::memcpy(l1_.mem.data() + off, &val, size);
       l1_.invalidate(off, size);
       return Acc::kOk;
@@ -280,14 +266,7 @@ Acc Machine::slow_load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uin
     uint32_t n = mis ? 2 : 1;  // a misaligned access takes two memory transactions
     if (r == &l1_ && !c.fc) {
       for (uint32_t k = 0; k < n; ++k) {
-        uint64_t t = c.cycle + *cyc - 1;
-        unsigned b = ((addr >> 2) + k) & 15;
-        while (l1_bank_cycle_[b] == t) {
-          ++t, ++*cyc;
-          c.stall[kStallBankConflict]++;
-          c.tcdm_cont++;
-        }
-        l1_bank_cycle_[b] = t;
+        l1_bank_access(c, ((addr >> 2) + k) & 15, cyc);
         if (k) add_stall(c, cyc, 1, kStallMisaligned);
       }
     } else {
@@ -342,14 +321,7 @@ Acc Machine::slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uin
     uint32_t n = mis ? 2 : 1;
     if (r == &l1_ && !c.fc) {
       for (uint32_t k = 0; k < n; ++k) {
-        uint64_t t = c.cycle + *cyc - 1;
-        unsigned b = ((addr >> 2) + k) & 15;
-        while (l1_bank_cycle_[b] == t) {
-          ++t, ++*cyc;
-          c.stall[kStallBankConflict]++;
-          c.tcdm_cont++;
-        }
-        l1_bank_cycle_[b] = t;
+        l1_bank_access(c, ((addr >> 2) + k) & 15, cyc);
         if (k) add_stall(c, cyc, 1, kStallMisaligned);
       }
     } else {

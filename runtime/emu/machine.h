@@ -254,8 +254,25 @@ class Machine {
   // Scheduler: tick of the next instruction of each running core, UINT64_MAX for the
   // others; kept by start_core(), sleep(), wake() and after run_core().
   uint64_t pos_[kNumCores];
-  uint64_t l1_bank_cycle_[16];
-  int l1_bank_owner_[16];
+  // TCDM arbitration: each bank serves one access per cycle; l1_bank_free_[b] is the first
+  // cycle bank b is free again. Accesses are simulated in time order (equal times in core
+  // index order, the arbitration order), so a request waits for every earlier one on its
+  // bank: k cores on one bank in one cycle are served over k cycles (GAP8.md: the losers
+  // retry next cycle).
+  uint64_t l1_bank_free_[16];
+  // Claims bank b for an access wanted at cycle t; returns the cycles the access waits.
+  uint64_t l1_bank_wait(unsigned b, uint64_t t) {
+    const uint64_t w = l1_bank_free_[b] > t ? l1_bank_free_[b] - t : 0;
+    l1_bank_free_[b] = t + w + 1;
+    return w;
+  }
+  // The same for an access in the current instruction of c, *cyc cycles into it.
+  void l1_bank_access(Core& c, unsigned b, uint64_t* cyc) {
+    const uint64_t w = l1_bank_wait(b, c.cycle + *cyc - 1);
+    *cyc += w;
+    c.stall[kStallBankConflict] += w;
+    c.tcdm_cont += w;
+  }
 
   // Stop state.
   bool stop_ = false;

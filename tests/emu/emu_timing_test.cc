@@ -73,6 +73,17 @@ TEST(EmuTiming, ClusterBanksDmaBarrier) {
     EXPECT_GE(core_cycles(same, c), 64u + 56u) << c;  // at least 56 of 64 loads lose a cycle
     EXPECT_LE(core_cycles(same, c), 2u * 64u + 2u) << c;
   }
+  // Eight cores on one bank: one access per cycle in all, so 8 x 64 loads take about 512
+  // cycles and every core, served in turn, finishes near the end (not "every second core
+  // loses one cycle").
+  const RegionStats* same8 = region(r, "bank_same8");
+  ASSERT_NE(same8, nullptr);
+  ASSERT_EQ(same8->cores.size(), 8u);
+  for (int i = 0; i < 8; ++i) {
+    const std::string c = "cl" + std::to_string(i);
+    EXPECT_GE(core_cycles(same8, c), 8u * 64u - 8u) << c;
+    EXPECT_LE(core_cycles(same8, c), 8u * 64u + 16u) << c;
+  }
   // DMA, measured on pulp-open (GAP8.md), including the software around it: 15% for the
   // small transfer (the programming and polling weigh ~10 cycles), 3% for the large ones.
   struct {

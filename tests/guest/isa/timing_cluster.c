@@ -1,4 +1,4 @@
-/* Cluster timing: TCDM bank conflicts (two cores on one bank, then on two banks), cluster
+/* Cluster timing: TCDM bank conflicts (two cores on one bank, on two banks, eight on one), cluster
  * DMA (256 B and 16 KB L2->L1, 16 KB L1->L2, 2D 8 KB in 64 B lines) and an 8-core hardware
  * barrier. Figures come out as regions; tests/emu/emu_timing_test.cc checks them against
  * GAP8.md. */
@@ -16,6 +16,7 @@ static uint8_t l2big[32768] __attribute__((aligned(64)));
 
 const char n_same[] = "bank_same";
 const char n_diff[] = "bank_diff";
+const char n_same8[] = "bank_same8";
 const char n_d256[] = "dma_in_256";
 const char n_d16k[] = "dma_in_16k";
 const char n_o16k[] = "dma_out_16k";
@@ -39,6 +40,14 @@ static void banks(uint32_t core) {
   if (core < 2) {
     volatile uint32_t* p = l1buf + core; /* neighbouring banks */
     __asm__ volatile(BEGIN(2, "n_diff") : : : "t5", "t6");
+    loads(p);
+    __asm__ volatile(END : : : "t5", "t6");
+  }
+  cl_barrier();
+  {
+    /* all 8 cores on bank 0 (words 0, 16, 32, 48): every load waits for the others */
+    volatile uint32_t* p = l1buf + 16 * (core & 3);
+    __asm__ volatile(BEGIN(8, "n_same8") : : : "t5", "t6");
     loads(p);
     __asm__ volatile(END : : : "t5", "t6");
   }
