@@ -19,7 +19,7 @@ Graph dronet() {
 TEST(Tiling, EveryCandidateFitsAndCountsItsBuffers) {
   const Graph g = dronet();
   TilingOptions opt;
-  for (int64_t budget : {int64_t(32 * 1024), int64_t(kDefaultL1Budget)}) {
+  for (int64_t budget : {int64_t(16 * 1024), int64_t(kDefaultL1Budget)}) {
     opt.l1_budget = budget;
     TilingPlan p;
     std::string err;
