@@ -6,8 +6,8 @@
 // known), two chunk slots in L2 so the next chunk arrives while the current one is used;
 // its L2 buffer becomes two slots + the bias. A node whose out_channel_tile is < 0 (its
 // tiling reads all weights at once: resident in L1, or not a conv) is never chunked. The
-// generated code follows these decisions (codegen/network_fn.h). Example: DroNet layer 13 (295,168 bytes of
-// weights, 128 output channels of 2,304 bytes) with a 65,536-byte limit: 5 chunks of 28
+// generated code follows these decisions (codegen/network_fn.h). Example: DroNet layer 13 (295,168
+// bytes of weights, 128 output channels of 2,304 bytes) with a 65,536-byte limit: 5 chunks of 28
 // channels, two 64,512-byte slots + 256 bytes of bias instead of 295,424.
 //
 // Prefetch (prefetch_weights): in execution order, each node's weights buffer is allocated

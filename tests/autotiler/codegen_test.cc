@@ -63,9 +63,11 @@ TEST(Codegen, GoldenFilesOfDroNet) {
     if (golden == f.text) continue;
     // Point at the first differing line.
     size_t line = 1, i = 0;
-    while (i < golden.size() && i < f.text.size() && golden[i] == f.text[i]) line += golden[i++] == '\n';
-    ADD_FAILURE() << "generated/dronet/" << f.name << " differs from the autotiler's output at line "
-                  << line << "; if the change is intended, run scripts/update-golden.sh";
+    while (i < golden.size() && i < f.text.size() && golden[i] == f.text[i])
+      line += golden[i++] == '\n';
+    ADD_FAILURE() << "generated/dronet/" << f.name
+                  << " differs from the autotiler's output at line " << line
+                  << "; if the change is intended, run scripts/update-golden.sh";
   }
 }
 

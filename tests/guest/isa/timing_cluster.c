@@ -9,8 +9,9 @@ static volatile uint32_t l1buf[64] __attribute__((section(".l1"), aligned(64)));
 static uint8_t l1big[16384] __attribute__((section(".l1"), aligned(64)));
 static uint8_t l2big[32768] __attribute__((aligned(64)));
 
-#define BEGIN(id, name)                                                    \
-  "li t5, 0x1A1F0000\n la t6, " name "\n sw t6, 8(t5)\n li t6, " #id "\n" \
+#define BEGIN(id, name)                                              \
+  "li t5, 0x1A1F0000\n la t6, " name "\n sw t6, 8(t5)\n li t6, " #id \
+  "\n"                                                               \
   "sw t6, 0(t5)\n"
 #define END "sw t6, 4(t5)\n"
 
