@@ -14,7 +14,9 @@ echo "== tests (release)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
 
 echo "== build (ASan + UBSan, host code)"
-scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAT_SANITIZE=ON -DAT_GUEST=OFF
+# -O1 -g1 (line tables for the reports): 2.5x faster to build than -O2 -g.
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAT_SANITIZE=ON -DAT_GUEST=OFF \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
 echo "== tests (ASan + UBSan)"
 ASAN_OPTIONS=detect_leaks=1 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -LE slow
 

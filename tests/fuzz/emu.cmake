@@ -9,3 +9,7 @@ target_compile_options(gap8emu PRIVATE -fsanitize=fuzzer-no-link,address,undefin
                        -fno-sanitize-recover=undefined)
 target_compile_options(fuzz_emu_insn PRIVATE -fno-sanitize-recover=undefined)
 target_compile_options(fuzz_emu_elf PRIVATE -fno-sanitize-recover=undefined)
+# The interpreter is one very large function: clang with coverage and sanitizers takes about
+# 5 minutes on it at -O2 (3 at -O1) and 5 s at -O0. Fuzzing at -O0 finds the same bugs.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/runtime/emu/exec.cc TARGET_DIRECTORY gap8emu
+                            PROPERTIES COMPILE_OPTIONS -O0)
