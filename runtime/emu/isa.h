@@ -11,51 +11,170 @@
 namespace gap8emu {
 
 // Semantic operations. A compressed encoding maps onto the operation of its 32-bit form.
-#define GAP8EMU_OPS(X)                                                                               \
-  X(INVALID)                                                                                         \
-  X(LUI)                                                                                             \
-  X(AUIPC)                                                                                           \
-  X(JAL)                                                                                             \
-  X(JALR) X(BEQ) X(BNE) X(BLT) X(BGE) X(BLTU) X(BGEU) X(BEQIMM) X(BNEIMM) X(LB) X(LH) X(LW) X(LBU)   \
-      X(LHU) X(SB) X(SH) X(SW) X(ADDI) X(SLTI) X(SLTIU) X(XORI) X(ORI) X(ANDI) X(SLLI) X(SRLI) X(    \
-          SRAI) X(ADD) X(SUB) X(SLL) X(SLT) X(SLTU) X(XOR) X(SRL) X(SRA) X(OR) X(AND) X(FENCE)       \
-          X(ECALL) X(EBREAK) X(MRET) X(WFI) X(CSRRW) X(CSRRS) X(CSRRC) X(CSRRWI) X(CSRRSI) X(        \
-              CSRRCI) X(MUL) X(MULH) X(MULHSU) X(MULHU) X(DIV) X(DIVU) X(REM) X(REMU) X(P_ABS)       \
-              X(P_SLET) X(P_SLETU) X(P_MIN) X(P_MINU) X(P_MAX) X(P_MAXU) X(P_FF1) X(P_FL1)           \
-                  X(P_CLB) X(P_CNT) X(P_EXTHS) X(P_EXTHZ) X(P_EXTBS) X(P_EXTBZ) X(P_CLIP) X(         \
-                      P_CLIPU) X(P_CLIPR) X(P_CLIPUR) X(P_MAC) X(P_MSU)                              \
-                      X(P_ELW) X(LP_STARTI) X(LP_ENDI) X(LP_COUNT) X(LP_COUNTI) X(LP_SETUP) X(       \
-                          LP_SETUPI) X(PV_ADD_H) X(PV_ADD_B) X(PV_SUB_H) X(PV_SUB_B) X(PV_AVG_H)     \
-                          X(PV_AVG_B)                                                                \
-                              X(PV_AVGU_H) X(PV_AVGU_B) X(PV_MIN_H) X(PV_MIN_B) X(PV_MINU_H) X(      \
-                                  PV_MINU_B) X(PV_MAX_H) X(PV_MAX_B) X(PV_MAXU_H)                    \
-                                  X(PV_MAXU_B) X(PV_SRL_H) X(PV_SRL_B) X(PV_SRA_H) X(PV_SRA_B) X(    \
-                                      PV_SLL_H) X(PV_SLL_B)                                          \
-                                      X(PV_OR_H) X(PV_OR_B) X(PV_XOR_H) X(PV_XOR_B) X(PV_AND_H) X(   \
-                                          PV_AND_B) X(PV_ABS_H) X(PV_ABS_B) X(PV_EXTRACT_H)          \
-                                          X(PV_EXTRACT_B) X(PV_EXTRACTU_H) X(PV_EXTRACTU_B) X(       \
-                                              PV_INSERT_H) X(PV_INSERT_B) X(PV_DOTUP_H)              \
-                                              X(PV_DOTUP_B) X(PV_DOTUSP_H) X(PV_DOTUSP_B) X(         \
-                                                  PV_DOTSP_H) X(PV_DOTSP_B) X(PV_SDOTUP_H)           \
-                                                  X(PV_SDOTUP_B) X(PV_SDOTUSP_H) X(                  \
-                                                      PV_SDOTUSP_B) X(PV_SDOTSP_H)                   \
-                                                      X(PV_SDOTSP_B) X(PV_SHUFFLE_H) X(              \
-                                                          PV_SHUFFLE_B) X(PV_SHUFFLE2_H)             \
-                                                          X(PV_SHUFFLE2_B) X(PV_PACK_H) X(           \
-                                                              PV_CMPEQ_H) X(PV_CMPEQ_B)              \
-                                                              X(PV_CMPNE_H) X(PV_CMPNE_B) X(         \
-                                                                  PV_CMPGT_H) X(PV_CMPGT_B)          \
-                                                                  X(PV_CMPGE_H) X(PV_CMPGE_B) X(     \
-                                                                      PV_CMPLT_H) X(PV_CMPLT_B)      \
-                                                                      X(PV_CMPLE_H) X(               \
-                                                                          PV_CMPLE_B) X(PV_CMPGTU_H) \
-                                                                          X(PV_CMPGTU_B) X(          \
-                                                                              PV_CMPGEU_H)           \
-                                                                              X(PV_CMPGEU_B) X(      \
-                                                                                  PV_CMPLTU_H)       \
-                                                                                  X(PV_CMPLTU_B) X(  \
-                                                                                      PV_CMPLEU_H)   \
-                                                                                      X(PV_CMPLEU_B)
+// One op per line: clang-format would re-pack this list differently on every run.
+// clang-format off
+#define GAP8EMU_OPS(X) \
+  X(INVALID)           \
+  X(LUI)               \
+  X(AUIPC)             \
+  X(JAL)               \
+  X(JALR)              \
+  X(BEQ)               \
+  X(BNE)               \
+  X(BLT)               \
+  X(BGE)               \
+  X(BLTU)              \
+  X(BGEU)              \
+  X(BEQIMM)            \
+  X(BNEIMM)            \
+  X(LB)                \
+  X(LH)                \
+  X(LW)                \
+  X(LBU)               \
+  X(LHU)               \
+  X(SB)                \
+  X(SH)                \
+  X(SW)                \
+  X(ADDI)              \
+  X(SLTI)              \
+  X(SLTIU)             \
+  X(XORI)              \
+  X(ORI)               \
+  X(ANDI)              \
+  X(SLLI)              \
+  X(SRLI)              \
+  X(SRAI)              \
+  X(ADD)               \
+  X(SUB)               \
+  X(SLL)               \
+  X(SLT)               \
+  X(SLTU)              \
+  X(XOR)               \
+  X(SRL)               \
+  X(SRA)               \
+  X(OR)                \
+  X(AND)               \
+  X(FENCE)             \
+  X(ECALL)             \
+  X(EBREAK)            \
+  X(MRET)              \
+  X(WFI)               \
+  X(CSRRW)             \
+  X(CSRRS)             \
+  X(CSRRC)             \
+  X(CSRRWI)            \
+  X(CSRRSI)            \
+  X(CSRRCI)            \
+  X(MUL)               \
+  X(MULH)              \
+  X(MULHSU)            \
+  X(MULHU)             \
+  X(DIV)               \
+  X(DIVU)              \
+  X(REM)               \
+  X(REMU)              \
+  X(P_ABS)             \
+  X(P_SLET)            \
+  X(P_SLETU)           \
+  X(P_MIN)             \
+  X(P_MINU)            \
+  X(P_MAX)             \
+  X(P_MAXU)            \
+  X(P_FF1)             \
+  X(P_FL1)             \
+  X(P_CLB)             \
+  X(P_CNT)             \
+  X(P_EXTHS)           \
+  X(P_EXTHZ)           \
+  X(P_EXTBS)           \
+  X(P_EXTBZ)           \
+  X(P_CLIP)            \
+  X(P_CLIPU)           \
+  X(P_CLIPR)           \
+  X(P_CLIPUR)          \
+  X(P_MAC)             \
+  X(P_MSU)             \
+  X(P_ELW)             \
+  X(LP_STARTI)         \
+  X(LP_ENDI)           \
+  X(LP_COUNT)          \
+  X(LP_COUNTI)         \
+  X(LP_SETUP)          \
+  X(LP_SETUPI)         \
+  X(PV_ADD_H)          \
+  X(PV_ADD_B)          \
+  X(PV_SUB_H)          \
+  X(PV_SUB_B)          \
+  X(PV_AVG_H)          \
+  X(PV_AVG_B)          \
+  X(PV_AVGU_H)         \
+  X(PV_AVGU_B)         \
+  X(PV_MIN_H)          \
+  X(PV_MIN_B)          \
+  X(PV_MINU_H)         \
+  X(PV_MINU_B)         \
+  X(PV_MAX_H)          \
+  X(PV_MAX_B)          \
+  X(PV_MAXU_H)         \
+  X(PV_MAXU_B)         \
+  X(PV_SRL_H)          \
+  X(PV_SRL_B)          \
+  X(PV_SRA_H)          \
+  X(PV_SRA_B)          \
+  X(PV_SLL_H)          \
+  X(PV_SLL_B)          \
+  X(PV_OR_H)           \
+  X(PV_OR_B)           \
+  X(PV_XOR_H)          \
+  X(PV_XOR_B)          \
+  X(PV_AND_H)          \
+  X(PV_AND_B)          \
+  X(PV_ABS_H)          \
+  X(PV_ABS_B)          \
+  X(PV_EXTRACT_H)      \
+  X(PV_EXTRACT_B)      \
+  X(PV_EXTRACTU_H)     \
+  X(PV_EXTRACTU_B)     \
+  X(PV_INSERT_H)       \
+  X(PV_INSERT_B)       \
+  X(PV_DOTUP_H)        \
+  X(PV_DOTUP_B)        \
+  X(PV_DOTUSP_H)       \
+  X(PV_DOTUSP_B)       \
+  X(PV_DOTSP_H)        \
+  X(PV_DOTSP_B)        \
+  X(PV_SDOTUP_H)       \
+  X(PV_SDOTUP_B)       \
+  X(PV_SDOTUSP_H)      \
+  X(PV_SDOTUSP_B)      \
+  X(PV_SDOTSP_H)       \
+  X(PV_SDOTSP_B)       \
+  X(PV_SHUFFLE_H)      \
+  X(PV_SHUFFLE_B)      \
+  X(PV_SHUFFLE2_H)     \
+  X(PV_SHUFFLE2_B)     \
+  X(PV_PACK_H)         \
+  X(PV_CMPEQ_H)        \
+  X(PV_CMPEQ_B)        \
+  X(PV_CMPNE_H)        \
+  X(PV_CMPNE_B)        \
+  X(PV_CMPGT_H)        \
+  X(PV_CMPGT_B)        \
+  X(PV_CMPGE_H)        \
+  X(PV_CMPGE_B)        \
+  X(PV_CMPLT_H)        \
+  X(PV_CMPLT_B)        \
+  X(PV_CMPLE_H)        \
+  X(PV_CMPLE_B)        \
+  X(PV_CMPGTU_H)       \
+  X(PV_CMPGTU_B)       \
+  X(PV_CMPGEU_H)       \
+  X(PV_CMPGEU_B)       \
+  X(PV_CMPLTU_H)       \
+  X(PV_CMPLTU_B)       \
+  X(PV_CMPLEU_H)       \
+  X(PV_CMPLEU_B)
+// clang-format on
 
 enum Op : uint16_t {
 #define GAP8EMU_OP_ENUM(n) OP_##n,
