@@ -92,21 +92,10 @@ bool run_camera_app(const Graph& g, const CameraAppOptions& opt, CameraAppResult
   }
   const std::vector<uint8_t> image = l3_image(g, c.memory, wv, bv, {});
 
-  std::string dir = opt.work_dir;
-  bool temp = false;
-  if (dir.empty()) {
-    if (!make_temp_dir("autotiler-app", &dir, err)) return false;
-    temp = true;
-  } else if (!write_files(dir, {}, err)) {
-    return false;
-  }
-  struct Cleanup {
-    std::string dir;
-    bool on;
-    ~Cleanup() {
-      if (on) remove_tree(dir);
-    }
-  } cleanup{dir, temp};
+  WorkDir work;
+  if (!work.open(opt.work_dir, "autotiler-app", false, err)) return false;
+  const std::string& dir = work.path();
+  if (!opt.work_dir.empty() && !write_files(dir, {}, err)) return false;
   if (!write_files(dir + "/src", c.files, err)) return false;
   const std::string l3_path = dir + "/l3.bin", spi_path = dir + "/spi.bin",
                     log_path = dir + "/devices.log", frames_dir = dir + "/frames";

@@ -134,4 +134,19 @@ void remove_tree(const std::string& dir) {
   rmdir(dir.c_str());
 }
 
+WorkDir::~WorkDir() {
+  if (remove_) remove_tree(path_);
+}
+
+bool WorkDir::open(const std::string& given, const std::string& prefix, bool keep,
+                   std::string* err) {
+  if (!given.empty()) {
+    path_ = given;
+    return true;
+  }
+  if (!make_temp_dir(prefix, &path_, err)) return false;
+  remove_ = !keep;
+  return true;
+}
+
 }  // namespace at

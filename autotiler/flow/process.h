@@ -30,4 +30,20 @@ bool write_file(const std::string& path, const std::string& bytes);
 bool make_temp_dir(const std::string& prefix, std::string* dir, std::string* err);
 void remove_tree(const std::string& dir);
 
+// The work folder of one build-and-run: the given folder (kept), or when none is given a new
+// temporary one, removed when this object goes unless keep is set.
+class WorkDir {
+ public:
+  WorkDir() = default;
+  WorkDir(const WorkDir&) = delete;
+  WorkDir& operator=(const WorkDir&) = delete;
+  ~WorkDir();
+  bool open(const std::string& given, const std::string& prefix, bool keep, std::string* err);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  bool remove_ = false;
+};
+
 }  // namespace at

@@ -147,21 +147,10 @@ bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::strin
   const std::vector<uint8_t> image = l3_image(g, c.memory, wv, bv, input);
 
   // Work folder.
-  std::string dir = opt.work_dir;
-  bool temp = false;
-  if (dir.empty()) {
-    if (!make_temp_dir("autotiler-run", &dir, err)) return false;
-    temp = true;
-  } else if (!write_files(dir, {}, err)) {
-    return false;
-  }
-  struct Cleanup {
-    std::string dir;
-    bool on;
-    ~Cleanup() {
-      if (on) remove_tree(dir);
-    }
-  } cleanup{dir, temp && !opt.keep_work_dir};
+  WorkDir work;
+  if (!work.open(opt.work_dir, "autotiler-run", opt.keep_work_dir, err)) return false;
+  const std::string& dir = work.path();
+  if (!opt.work_dir.empty() && !write_files(dir, {}, err)) return false;
   if (!write_files(dir + "/src", c.files, err)) return false;
   const std::string l3_path = dir + "/l3.bin";
   if (!write_file(l3_path, std::string(image.begin(), image.end()))) {
