@@ -20,4 +20,16 @@ void csv_row(std::ostream& os, const std::vector<std::string>& fields) {
   os << '\n';
 }
 
+bool open_csv(const std::string& path, const std::vector<std::string>& header, std::ofstream* f,
+              std::string* err) {
+  if (path.empty()) return true;
+  f->open(path);
+  if (!*f) {
+    *err = path + ": error: cannot write the CSV file\n";
+    return false;
+  }
+  csv_row(*f, header);
+  return true;
+}
+
 }  // namespace at::app

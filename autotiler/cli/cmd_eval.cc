@@ -78,14 +78,12 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 1;
   }
   std::ofstream csv_file;
-  if (!csv.empty()) {
-    csv_file.open(csv);
-    if (!csv_file) {
-      err << csv << ": error: cannot write the CSV file\n";
-      return 1;
-    }
-    app::csv_row(csv_file, {"sequence", "frame", "label", "steering_raw", "collision_raw",
-                            "steering", "collision_probability", "predicted"});
+  if (!app::open_csv(csv,
+                     {"sequence", "frame", "label", "steering_raw", "collision_raw", "steering",
+                      "collision_probability", "predicted"},
+                     &csv_file, &e)) {
+    err << e;
+    return 1;
   }
   std::vector<std::string> paths;
   for (const app::Frame& f : frames) paths.push_back(f.path);

@@ -124,15 +124,13 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
     return 1;
   }
   std::ofstream csv_file;
-  if (!csv.empty()) {
-    csv_file.open(csv);
-    if (!csv_file) {
-      err << csv << ": error: cannot write the CSV file\n";
-      return 1;
-    }
-    app::csv_row(csv_file, {"frame", "steering_raw", "collision_raw", "collision_probability",
-                            "p_filtered", "s_filtered", "velocity_m_s", "yaw_rad", "stop",
-                            "infer_start_ms", "result_ms", "emu_in_l2_ms", "emu_sent_ms"});
+  if (!app::open_csv(csv,
+                     {"frame", "steering_raw", "collision_raw", "collision_probability",
+                      "p_filtered", "s_filtered", "velocity_m_s", "yaw_rad", "stop",
+                      "infer_start_ms", "result_ms", "emu_in_l2_ms", "emu_sent_ms"},
+                     &csv_file, &e)) {
+    err << e;
+    return 1;
   }
   if (target == app::Target::kEmu && fps > 60) {
     err << "autotiler stream: --camera-fps: the HiMax camera of gap8-emu runs at up to 60 fps\n";

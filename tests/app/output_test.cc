@@ -1,6 +1,8 @@
 // SPI messages, CSV rows, the progress display.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
 #include <sstream>
 
 #include "app/csv.h"
@@ -69,6 +71,30 @@ TEST(Progress, Disabled) {
   p.update(1);
   p.finish();
   EXPECT_EQ(os.str(), "");
+}
+
+}  // namespace
+}  // namespace at::app
+
+namespace at::app {
+namespace {
+
+TEST(Csv, OpenWritesTheHeaderOrNamesTheFile) {
+  std::ofstream f;
+  std::string err;
+  EXPECT_TRUE(open_csv("", {"a"}, &f, &err));  // no file asked for
+  EXPECT_FALSE(f.is_open());
+  EXPECT_FALSE(open_csv("no_such_dir/x.csv", {"a"}, &f, &err));
+  EXPECT_EQ(err, "no_such_dir/x.csv: error: cannot write the CSV file\n");
+  const std::string path = ::testing::TempDir() + "/open_csv_test.csv";
+  std::ofstream g;
+  ASSERT_TRUE(open_csv(path, {"frame", "x,y"}, &g, &err));
+  g.close();
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "frame,\"x,y\"");
+  std::remove(path.c_str());
 }
 
 }  // namespace
