@@ -40,6 +40,23 @@ inline int32_t clip(int32_t v, int32_t lo, int32_t hi) {
   return v < lo ? lo : v > hi ? hi : v;
 }
 
+// Bit fields of the p.extract / p.insert / p.bclr / p.bset family: w1 = width - 1, pos =
+// lowest bit; a field that would pass bit 31 ends there.
+inline uint32_t bits_mask(uint32_t w1, uint32_t pos) {
+  const uint32_t low = w1 >= 31 ? 0xffffffffu : (2u << w1) - 1u;
+  return low << pos;
+}
+inline uint32_t bits_extract(uint32_t v, uint32_t w1, uint32_t pos, bool sign) {
+  uint32_t top = w1 + pos > 31 ? 31 - pos : w1;  // the field's last bit, relative to pos
+  uint32_t f = (v >> pos) & bits_mask(top, 0);
+  if (sign && top < 31 && ((f >> top) & 1u)) f |= ~bits_mask(top, 0);
+  return f;
+}
+inline uint32_t bits_insert(uint32_t rd, uint32_t v, uint32_t w1, uint32_t pos) {
+  const uint32_t m = bits_mask(w1, pos);
+  return (rd & ~m) | ((v << pos) & m);
+}
+
 // Fixed-size memory words (a constant size, so no library call).
 template <unsigned N>
 inline uint32_t rd_mem(const uint8_t* p) {
@@ -615,6 +632,36 @@ L_P_CLIPR : {
 }
 L_P_CLIPUR:
   x[d->rd] = static_cast<uint32_t>(clip(static_cast<int32_t>(rs1v), 0, static_cast<int32_t>(rs2v)));
+  NEXT;
+L_P_EXTRACT:
+  x[d->rd] = bits_extract(rs1v, IMM, d->imm2, true);
+  NEXT;
+L_P_EXTRACTU:
+  x[d->rd] = bits_extract(rs1v, IMM, d->imm2, false);
+  NEXT;
+L_P_INSERT:
+  x[d->rd] = bits_insert(x[d->rd], rs1v, IMM, d->imm2);
+  NEXT;
+L_P_BCLR:
+  x[d->rd] = rs1v & ~bits_mask(IMM, d->imm2);
+  NEXT;
+L_P_BSET:
+  x[d->rd] = rs1v | bits_mask(IMM, d->imm2);
+  NEXT;
+L_P_EXTRACTR:
+  x[d->rd] = bits_extract(rs1v, (rs2v >> 5) & 31u, rs2v & 31u, true);
+  NEXT;
+L_P_EXTRACTUR:
+  x[d->rd] = bits_extract(rs1v, (rs2v >> 5) & 31u, rs2v & 31u, false);
+  NEXT;
+L_P_INSERTR:
+  x[d->rd] = bits_insert(x[d->rd], rs1v, (rs2v >> 5) & 31u, rs2v & 31u);
+  NEXT;
+L_P_BCLRR:
+  x[d->rd] = rs1v & ~bits_mask((rs2v >> 5) & 31u, rs2v & 31u);
+  NEXT;
+L_P_BSETR:
+  x[d->rd] = rs1v | bits_mask((rs2v >> 5) & 31u, rs2v & 31u);
   NEXT;
 L_P_MAC:
   x[d->rd] += rs1v * rs2v;

@@ -156,6 +156,18 @@ std::vector<Encoding> build_table() {
       {"p.clipu", 0x14002033, kF7F3, 4, F::CLIP, OP_P_CLIPU, Tc::ALU, F_NONE},
       {"p.clipr", 0x14005033, kF7F3, 4, F::R, OP_P_CLIPR, Tc::ALU, F_NONE},
       {"p.clipur", 0x14006033, kF7F3, 4, F::R, OP_P_CLIPUR, Tc::ALU, F_NONE},
+      // Bit manipulation: immediate forms (bits 31:30 = 11), register forms (funct7 0x40)
+      // take Is3 from rs2[9:5] and Is2 from rs2[4:0].
+      {"p.extract", 0xc0000033, 0xc000707f, 4, F::BITS, OP_P_EXTRACT, Tc::ALU, F_NONE},
+      {"p.extractu", 0xc0001033, 0xc000707f, 4, F::BITS, OP_P_EXTRACTU, Tc::ALU, F_NONE},
+      {"p.insert", 0xc0002033, 0xc000707f, 4, F::BITS, OP_P_INSERT, Tc::ALU, F_READS_RD},
+      {"p.bclr", 0xc0003033, 0xc000707f, 4, F::BITS, OP_P_BCLR, Tc::ALU, F_NONE},
+      {"p.bset", 0xc0004033, 0xc000707f, 4, F::BITS, OP_P_BSET, Tc::ALU, F_NONE},
+      {"p.extractr", 0x80000033, kF7F3, 4, F::R, OP_P_EXTRACTR, Tc::ALU, F_NONE},
+      {"p.extractur", 0x80001033, kF7F3, 4, F::R, OP_P_EXTRACTUR, Tc::ALU, F_NONE},
+      {"p.insertr", 0x80002033, kF7F3, 4, F::R, OP_P_INSERTR, Tc::ALU, F_READS_RD},
+      {"p.bclrr", 0x80003033, kF7F3, 4, F::R, OP_P_BCLRR, Tc::ALU, F_NONE},
+      {"p.bsetr", 0x80004033, kF7F3, 4, F::R, OP_P_BSETR, Tc::ALU, F_NONE},
       {"p.mac", 0x42000033, kF7F3, 4, F::R, OP_P_MAC, Tc::MUL, F_READS_RD},
       {"p.msu", 0x42001033, kF7F3, 4, F::R, OP_P_MSU, Tc::MUL, F_READS_RD},
       // Xpulp loads and stores: event load, register-register, post-increment.
@@ -378,6 +390,11 @@ bool decode(uint32_t word, Decoded* d) {
     case F::ISH:
     case F::CLIP:
       r.rd = in.rd(), r.rs1 = in.rs1(), r.imm = static_cast<int32_t>(in.rs2());
+      r.reads = bit(r.rs1);
+      break;
+    case F::BITS:
+      r.rd = in.rd(), r.rs1 = in.rs1(), r.imm = static_cast<int32_t>((w >> 25) & 31u);
+      r.imm2 = in.rs2();
       r.reads = bit(r.rs1);
       break;
     case F::LOAD_RR:
@@ -619,6 +636,10 @@ std::string disasm(const Decoded& d, uint32_t pc) {
     case F::SIMD_SCI:
     case F::SIMD_SCIU:
       s += std::string(R[d.rd]) + ", " + R[d.rs1] + ", " + sdec(d.imm);
+      break;
+    case F::BITS:
+      s += std::string(R[d.rd]) + ", " + R[d.rs1] + ", " + sdec(d.imm) + ", " +
+           sdec(static_cast<int32_t>(d.imm2));
       break;
     case F::LOAD:
     case F::JALR:

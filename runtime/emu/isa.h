@@ -92,6 +92,16 @@ namespace gap8emu {
   X(P_CLIPU)           \
   X(P_CLIPR)           \
   X(P_CLIPUR)          \
+  X(P_EXTRACT)         \
+  X(P_EXTRACTU)        \
+  X(P_INSERT)          \
+  X(P_BCLR)            \
+  X(P_BSET)            \
+  X(P_EXTRACTR)        \
+  X(P_EXTRACTUR)       \
+  X(P_INSERTR)         \
+  X(P_BCLRR)           \
+  X(P_BSETR)           \
   X(P_MAC)             \
   X(P_MSU)             \
   X(P_ELW)             \
@@ -190,6 +200,7 @@ enum class Fmt : uint8_t {
   I,           // rd, rs1, imm
   ISH,         // rd, rs1, shamt
   CLIP,        // rd, rs1, N (rs2 field)
+  BITS,        // rd, rs1, Is3, Is2 (bit-field width - 1 in [29:25], position in [24:20])
   LOAD,        // rd, imm(rs1)
   LOAD_PI,     // rd, imm(rs1!)
   LOAD_RR,     // rd, rs2(rs1)

@@ -31,7 +31,7 @@ TEST(EmuGuest, Xpulp) {
   RunResult r = run_guest("isa_xpulp");
   EXPECT_EQ(r.reason, StopReason::kExit) << r.message;
   EXPECT_EQ(r.exit_code, 0) << r.console;
-  EXPECT_NE(r.console.find("PASSED 126/126"), std::string::npos) << r.console;
+  EXPECT_NE(r.console.find("PASSED 143/143"), std::string::npos) << r.console;
 }
 
 TEST(EmuGuest, Rv32OnPulpOpen) {

@@ -70,6 +70,17 @@
                      : "=r"(r_) : "r"(a), "i"(0x140 | (n)));                         \
     r_;                                                                              \
   })
+/* Bit manipulation, immediate form: imm12 = 0b11 << 10 | Is3 << 5 | Is2 (width - 1, position),
+ * as a signed 12-bit value. acc is the old rd (read by p.insert). */
+#define BITI(f3, acc, a, is3, is2)                                                   \
+  ({                                                                                 \
+    uint32_t r_ = (acc);                                                             \
+    __asm__ volatile(".insn i 0x33, " STR(f3) ", %0, %1, %2"                          \
+                     : "+r"(r_) : "r"(a), "i"((0xc00 | ((is3) << 5) | (is2)) - 4096)); \
+    r_;                                                                              \
+  })
+/* Register form (funct7 0x40): rs2 = Is3 << 5 | Is2. */
+#define BITR(f3, acc, a, is3, is2) XACC(f3, 0x40, acc, a, ((is3) << 5) | (is2))
 
 static volatile uint32_t mem[8] = {0x11111111, 0x22222222, 0x83338333, 0x44444444,
                                    0, 0, 0, 0};
@@ -165,6 +176,24 @@ int main(void) {
   tst_check("p.clipr.neg", XR(5, 0x0a, (uint32_t)-300, 100), (uint32_t)-101);
   tst_check("p.clipur", XR(6, 0x0a, 300, 100), 100);
   tst_check("p.clipur.neg", XR(6, 0x0a, (uint32_t)-3, 100), 0);
+  /* bit fields: width Is3 + 1 at bit Is2; a field passing bit 31 ends there */
+  tst_check("p.extract", BITI(0, 0, 0x00000f70, 7, 4), 0xfffffff7);
+  tst_check("p.extract.pos", BITI(0, 0, 0x00000370, 3, 4), 7);
+  tst_check("p.extract.top", BITI(0, 0, 0x80000000, 7, 28), 0xfffffff8);
+  tst_check("p.extractu", BITI(1, 0, 0x00000f70, 7, 4), 0xf7);
+  tst_check("p.extractu.top", BITI(1, 0, 0xf0000000, 7, 28), 0xf);
+  tst_check("p.insert", BITI(2, 0xffffffff, 0x5, 3, 8), 0xfffff5ff);
+  tst_check("p.insert.low", BITI(2, 0x12345678, 0x40, 6, 0), 0x12345640);
+  tst_check("p.insert.top", BITI(2, 0x0, 0xff, 7, 28), 0xf0000000);
+  tst_check("p.bclr", BITI(3, 0, 0xffffffff, 7, 4), 0xfffff00f);
+  tst_check("p.bset", BITI(4, 0, 0x0, 0, 31), 0x80000000);
+  tst_check("p.bset.wide", BITI(4, 0, 0x1, 31, 0), 0xffffffff);
+  tst_check("p.extractr", BITR(0, 0, 0x00000f70, 7, 4), 0xfffffff7);
+  tst_check("p.extractur", BITR(1, 0, 0x00000f70, 7, 4), 0xf7);
+  tst_check("p.insertr", BITR(2, 0x7fffe3ff, 0x100, 8, 0), 0x7fffe300);
+  tst_check("p.insertr.mid", BITR(2, 0xffffffff, 0x0, 3, 8), 0xfffff0ff);
+  tst_check("p.bclrr", BITR(3, 0, 0xffffffff, 7, 4), 0xfffff00f);
+  tst_check("p.bsetr", BITR(4, 0, 0x0, 3, 8), 0x00000f00);
   tst_check("p.exths", XR1(4, 0x08, 0x18000), 0xffff8000);
   tst_check("p.exthz", XR1(5, 0x08, 0x18000), 0x8000);
   tst_check("p.extbs", XR1(6, 0x08, 0x180), 0xffffff80);
