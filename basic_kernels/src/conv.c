@@ -37,8 +37,9 @@ uint32_t bk__conv_team(const bk_conv_args_t* a) {
 
 bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
   if (bk__hwc_applies(a)) return BK_PATH_HWC;
-  if (a->shift <= 15 && a->k == 1 && a->pool_k == 0) return BK_PATH_P1X1;
-  if (a->shift <= 15) return BK_PATH_CHW2;
+  /* The state update of both needs 1 <= N <= 15 (p.insertr sets N >= 1 low bits). */
+  if (a->shift >= 1 && a->shift <= 15 && a->k == 1 && a->pool_k == 0) return BK_PATH_P1X1;
+  if (a->shift >= 1 && a->shift <= 15) return BK_PATH_CHW2;
   return BK_PATH_DIRECT;
 }
 

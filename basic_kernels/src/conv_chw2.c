@@ -16,10 +16,11 @@
  * [par][cout][cin][3 V words, 2 even-form words, 2 odd-form words (stride 1)], par = which
  * window rows form the V pair (the output row's parity, stride 1).
  *
- * Per channel the state update is 3 instructions: the running value is kept as
- * T = (state << N) + 2^(N-1); after the channel's dot products, clip T to 16+N bits (that is
- * sat16 of T >> N, still shifted), clear the low N bits and set the rounding bit again. The
- * last channel ends with T >> N. This needs N <= 15 (else the direct path runs).
+ * Per channel the state update is 2 instructions: the running value is kept as
+ * T = (state << N) + 2^(N-1); after the channel's dot products, clip T to 16+N bits (p.clipr:
+ * that is sat16 of T >> N, still shifted), then set its low N bits to the rounding pattern
+ * 10..0 again (p.insertr; the host build clears and sets them). The last channel ends with
+ * T >> N. This needs 1 <= N <= 15 (else the direct path runs).
  */
 #include <stddef.h>
 
@@ -223,6 +224,7 @@ typedef struct {
   const int16_t* w;
   const int16_t* xv;        /* the V view (3x3, stride 1 or 2) */
   int32_t mask, rnd, bound; /* 2^N - 1, 2^(N-1), 2^(15+N) - 1 */
+  int32_t ins;              /* p.insertr control: rnd's low N bits into T's (N >= 1) */
 #ifdef __riscv
   /* Kernels by run length 1..8, copied out of the table once per call: the table is in L2,
    * where every load costs a cluster core about 16 cycles. */
@@ -286,7 +288,7 @@ static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, i
                      (int32_t)g->wpe * 2 - last,
                      (int32_t)(g->hp * g->wpe * 2u) - (int32_t)((a->k - 1u) * g->wpe * 2u) - last,
                      c->bound,
-                     ~c->mask,
+                     c->ins,
                      c->rnd};
       const int16_t* x = c->x + (size_t)oy * a->stride * g->wpe + ox * a->stride;
       kf->fn(t, x, wco + 2u * kf->wfirst, &kc);
@@ -441,7 +443,8 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
              .xv = xv,
              .mask = mask,
              .rnd = a->shift ? (int32_t)1 << (a->shift - 1) : 0,
-             .bound = (int32_t)((1u << (15u + a->shift)) - 1u)};
+             .bound = (int32_t)((1u << (15u + a->shift)) - 1u),
+             .ins = (int32_t)((a->shift - 1u) << 5)};
 #ifdef __riscv
   for (uint32_t p = 0; p <= 8; ++p) {
     c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
@@ -455,7 +458,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
                            (int32_t)(g.hv * g.wpe * 4u) - 4 * ((int32_t)c.vcopy[p].vwords - 1),
                            (int32_t)(g.hp * g.wpe * 2u) - 4 * ((int32_t)c.vcopy[p].hwords - 1),
                            c.bound,
-                           ~c.mask,
+                           c.ins,
                            c.rnd};
       c.vk[p] = k;
     }

@@ -3,20 +3,20 @@
 #define BK_CONV_CHW2_GAP8_H
 
 /* Constants of a call: channel count, pointer jumps (bytes) after the last input word of
- * a row (to the next row / to the first row of the next channel), clip bound, ~mask and
- * rounding bit of the state update. */
+ * a row (to the next row / to the first row of the next channel), clip bound, p.insertr
+ * control ((N - 1) << 5: N bits at bit 0) and rounding bit of the state update. */
 typedef struct {
   uint32_t cnt;
   int32_t rowj, chanj;
-  int32_t bound, nmask, rnd;
+  int32_t bound, ins, rnd;
 } chw2_k_t;
 
-/* k=5 stride=2, 1 pixel(s): 48 instructions per input channel, 0 load-use stall(s), 25 MAC. */
+/* k=5 stride=2, 1 pixel(s): 47 instructions per input channel, 0 load-use stall(s), 25 MAC. */
 static void chw2_k5s2p1(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 96\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 94\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -63,23 +63,22 @@ static void chw2_k5s2p1(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [x] "+r"(x), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
 }
 
-/* k=5 stride=2, 2 pixel(s): 71 instructions per input channel, 0 load-use stall(s), 50 MAC. */
+/* k=5 stride=2, 2 pixel(s): 69 instructions per input channel, 0 load-use stall(s), 50 MAC. */
 static void chw2_k5s2p2(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 142\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 138\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -146,28 +145,26 @@ static void chw2_k5s2p2(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [x] "+r"(x), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
 }
 
-/* k=5 stride=2, 3 pixel(s): 94 instructions per input channel, 0 load-use stall(s), 75 MAC. */
+/* k=5 stride=2, 3 pixel(s): 91 instructions per input channel, 0 load-use stall(s), 75 MAC. */
 static void chw2_k5s2p3(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
   int32_t v2 = t[2];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 188\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 182\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -254,25 +251,22 @@ static void chw2_k5s2p3(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [x] "+r"(x), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
   t[2] = v2;
 }
 
-/* k=5 stride=2, 4 pixel(s): 117 instructions per input channel, 0 load-use stall(s), 100 MAC. */
+/* k=5 stride=2, 4 pixel(s): 113 instructions per input channel, 0 load-use stall(s), 100 MAC. */
 static void chw2_k5s2p4(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
@@ -280,7 +274,7 @@ static void chw2_k5s2p4(int32_t* t, const int16_t* x, const int16_t* w, const ch
   int32_t v3 = t[3];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 234\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 226\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -387,21 +381,17 @@ static void chw2_k5s2p4(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [x] "+r"(x), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -409,7 +399,7 @@ static void chw2_k5s2p4(int32_t* t, const int16_t* x, const int16_t* w, const ch
   t[3] = v3;
 }
 
-/* k=5 stride=2, 5 pixel(s): 140 instructions per input channel, 0 load-use stall(s), 125 MAC. */
+/* k=5 stride=2, 5 pixel(s): 135 instructions per input channel, 0 load-use stall(s), 125 MAC. */
 static void chw2_k5s2p5(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
@@ -418,7 +408,7 @@ static void chw2_k5s2p5(int32_t* t, const int16_t* x, const int16_t* w, const ch
   int32_t v4 = t[4];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 280\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 270\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -545,25 +535,20 @@ static void chw2_k5s2p5(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [x] "+r"(x),
         [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -572,7 +557,7 @@ static void chw2_k5s2p5(int32_t* t, const int16_t* x, const int16_t* w, const ch
   t[4] = v4;
 }
 
-/* k=5 stride=2, 6 pixel(s): 163 instructions per input channel, 0 load-use stall(s), 150 MAC. */
+/* k=5 stride=2, 6 pixel(s): 157 instructions per input channel, 0 load-use stall(s), 150 MAC. */
 static void chw2_k5s2p6(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
@@ -582,7 +567,7 @@ static void chw2_k5s2p6(int32_t* t, const int16_t* x, const int16_t* w, const ch
   int32_t v5 = t[5];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 326\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 314\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -729,28 +714,22 @@ static void chw2_k5s2p6(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v5], t5, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [x] "+r"(x), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -760,7 +739,7 @@ static void chw2_k5s2p6(int32_t* t, const int16_t* x, const int16_t* w, const ch
   t[5] = v5;
 }
 
-/* k=5 stride=2, 7 pixel(s): 186 instructions per input channel, 0 load-use stall(s), 175 MAC. */
+/* k=5 stride=2, 7 pixel(s): 179 instructions per input channel, 0 load-use stall(s), 175 MAC. */
 static void chw2_k5s2p7(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
@@ -771,7 +750,7 @@ static void chw2_k5s2p7(int32_t* t, const int16_t* x, const int16_t* w, const ch
   int32_t v6 = t[6];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 372\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 358\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -938,31 +917,24 @@ static void chw2_k5s2p7(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v6], t6, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v6], t3, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [v6] "+r"(v6), [x] "+r"(x), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -973,7 +945,7 @@ static void chw2_k5s2p7(int32_t* t, const int16_t* x, const int16_t* w, const ch
   t[6] = v6;
 }
 
-/* k=5 stride=2, 8 pixel(s): 209 instructions per input channel, 0 load-use stall(s), 200 MAC. */
+/* k=5 stride=2, 8 pixel(s): 201 instructions per input channel, 0 load-use stall(s), 200 MAC. */
 static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
@@ -985,7 +957,7 @@ static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
   int32_t v7 = t[7];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 418\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 402\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1172,34 +1144,26 @@ static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
       ".insn r 0x57, 0, 0x5C, %[v7], t3, t1\n"
       ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
-      "and %[v7], %[v7], %[nmask]\n"
-      "or %[v7], %[v7], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v7], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [v6] "+r"(v6), [v7] "+r"(v7), [x] "+r"(x), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -1212,20 +1176,20 @@ static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
 }
 
 /* V+H kernels: channel count, byte jumps after the last V / H word of a channel to the
- * next channel's first one, clip bound, ~mask and rounding bit. */
+ * next channel's first one, clip bound, p.insertr control, rounding bit. */
 typedef struct {
   uint32_t cnt;
   int32_t vj, hj;
-  int32_t bound, nmask, rnd;
+  int32_t bound, ins, rnd;
 } chw2v_k_t;
 
-/* k=3 stride=1, 1 pixel(s), V+H: 20 instructions per input channel, 0 load-use stall(s), 9 MAC. */
+/* k=3 stride=1, 1 pixel(s), V+H: 19 instructions per input channel, 0 load-use stall(s), 9 MAC. */
 static void chw2v_k3s1p1(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 40\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 38\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1244,24 +1208,23 @@ static void chw2v_k3s1p1(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
 }
 
-/* k=3 stride=1, 2 pixel(s), V+H: 29 instructions per input channel, 0 load-use stall(s), 18 MAC. */
+/* k=3 stride=1, 2 pixel(s), V+H: 27 instructions per input channel, 0 load-use stall(s), 18 MAC. */
 static void chw2v_k3s1p2(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 58\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 54\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1286,21 +1249,19 @@ static void chw2v_k3s1p2(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
       ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
 }
 
-/* k=3 stride=1, 3 pixel(s), V+H: 39 instructions per input channel, 0 load-use stall(s), 27 MAC. */
+/* k=3 stride=1, 3 pixel(s), V+H: 36 instructions per input channel, 0 load-use stall(s), 27 MAC. */
 static void chw2v_k3s1p3(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1308,7 +1269,7 @@ static void chw2v_k3s1p3(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v2 = t[2];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 78\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 72\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1340,25 +1301,22 @@ static void chw2v_k3s1p3(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
   t[2] = v2;
 }
 
-/* k=3 stride=1, 4 pixel(s), V+H: 48 instructions per input channel, 0 load-use stall(s), 36 MAC. */
+/* k=3 stride=1, 4 pixel(s), V+H: 44 instructions per input channel, 0 load-use stall(s), 36 MAC. */
 static void chw2v_k3s1p4(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1367,7 +1325,7 @@ static void chw2v_k3s1p4(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v3 = t[3];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 96\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 88\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1405,22 +1363,18 @@ static void chw2v_k3s1p4(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
       ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [xv] "+r"(xv), [xh] "+r"(xh),
         [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -1428,7 +1382,7 @@ static void chw2v_k3s1p4(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[3] = v3;
 }
 
-/* k=3 stride=1, 5 pixel(s), V+H: 58 instructions per input channel, 0 load-use stall(s), 45 MAC. */
+/* k=3 stride=1, 5 pixel(s), V+H: 53 instructions per input channel, 0 load-use stall(s), 45 MAC. */
 static void chw2v_k3s1p5(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1438,7 +1392,7 @@ static void chw2v_k3s1p5(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v4 = t[4];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 116\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 106\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1483,25 +1437,20 @@ static void chw2v_k3s1p5(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [xv] "+r"(xv),
         [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -1510,7 +1459,7 @@ static void chw2v_k3s1p5(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[4] = v4;
 }
 
-/* k=3 stride=1, 6 pixel(s), V+H: 67 instructions per input channel, 0 load-use stall(s), 54 MAC. */
+/* k=3 stride=1, 6 pixel(s), V+H: 61 instructions per input channel, 0 load-use stall(s), 54 MAC. */
 static void chw2v_k3s1p6(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1521,7 +1470,7 @@ static void chw2v_k3s1p6(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v5 = t[5];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 134\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 122\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1572,28 +1521,22 @@ static void chw2v_k3s1p6(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
       ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -1603,7 +1546,7 @@ static void chw2v_k3s1p6(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[5] = v5;
 }
 
-/* k=3 stride=1, 7 pixel(s), V+H: 77 instructions per input channel, 0 load-use stall(s), 63 MAC. */
+/* k=3 stride=1, 7 pixel(s), V+H: 70 instructions per input channel, 0 load-use stall(s), 63 MAC. */
 static void chw2v_k3s1p7(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1615,7 +1558,7 @@ static void chw2v_k3s1p7(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v6 = t[6];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 154\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 140\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1673,31 +1616,24 @@ static void chw2v_k3s1p7(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [v6] "+r"(v6), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -1708,7 +1644,7 @@ static void chw2v_k3s1p7(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[6] = v6;
 }
 
-/* k=3 stride=1, 8 pixel(s), V+H: 86 instructions per input channel, 0 load-use stall(s), 72 MAC. */
+/* k=3 stride=1, 8 pixel(s), V+H: 78 instructions per input channel, 0 load-use stall(s), 72 MAC. */
 static void chw2v_k3s1p8(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1721,7 +1657,7 @@ static void chw2v_k3s1p8(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v7 = t[7];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 172\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 156\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1785,34 +1721,26 @@ static void chw2v_k3s1p8(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
       ".insn r 0x57, 0, 0x5C, %[v7], t5, t3\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
-      "and %[v7], %[v7], %[nmask]\n"
-      "or %[v7], %[v7], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v7], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [v6] "+r"(v6), [v7] "+r"(v7), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -1824,13 +1752,13 @@ static void chw2v_k3s1p8(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[7] = v7;
 }
 
-/* k=3 stride=2, 1 pixel(s), V+H: 18 instructions per input channel, 0 load-use stall(s), 9 MAC. */
+/* k=3 stride=2, 1 pixel(s), V+H: 17 instructions per input channel, 0 load-use stall(s), 9 MAC. */
 static void chw2v_k3s2p1(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 36\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 34\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1847,24 +1775,23 @@ static void chw2v_k3s2p1(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
 }
 
-/* k=3 stride=2, 2 pixel(s), V+H: 29 instructions per input channel, 0 load-use stall(s), 18 MAC. */
+/* k=3 stride=2, 2 pixel(s), V+H: 27 instructions per input channel, 0 load-use stall(s), 18 MAC. */
 static void chw2v_k3s2p2(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
   int32_t v1 = t[1];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 58\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 54\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1889,21 +1816,19 @@ static void chw2v_k3s2p2(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
 }
 
-/* k=3 stride=2, 3 pixel(s), V+H: 40 instructions per input channel, 0 load-use stall(s), 27 MAC. */
+/* k=3 stride=2, 3 pixel(s), V+H: 37 instructions per input channel, 0 load-use stall(s), 27 MAC. */
 static void chw2v_k3s2p3(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1911,7 +1836,7 @@ static void chw2v_k3s2p3(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v2 = t[2];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 80\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 74\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -1944,25 +1869,22 @@ static void chw2v_k3s2p3(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
   t[2] = v2;
 }
 
-/* k=3 stride=2, 4 pixel(s), V+H: 51 instructions per input channel, 0 load-use stall(s), 36 MAC. */
+/* k=3 stride=2, 4 pixel(s), V+H: 47 instructions per input channel, 0 load-use stall(s), 36 MAC. */
 static void chw2v_k3s2p4(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -1971,7 +1893,7 @@ static void chw2v_k3s2p4(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v3 = t[3];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 102\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 94\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -2012,22 +1934,18 @@ static void chw2v_k3s2p4(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [xv] "+r"(xv), [xh] "+r"(xh),
         [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -2035,7 +1953,7 @@ static void chw2v_k3s2p4(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[3] = v3;
 }
 
-/* k=3 stride=2, 5 pixel(s), V+H: 62 instructions per input channel, 0 load-use stall(s), 45 MAC. */
+/* k=3 stride=2, 5 pixel(s), V+H: 57 instructions per input channel, 0 load-use stall(s), 45 MAC. */
 static void chw2v_k3s2p5(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -2045,7 +1963,7 @@ static void chw2v_k3s2p5(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v4 = t[4];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 124\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 114\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -2094,25 +2012,20 @@ static void chw2v_k3s2p5(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [xv] "+r"(xv),
         [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -2121,7 +2034,7 @@ static void chw2v_k3s2p5(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[4] = v4;
 }
 
-/* k=3 stride=2, 6 pixel(s), V+H: 73 instructions per input channel, 0 load-use stall(s), 54 MAC. */
+/* k=3 stride=2, 6 pixel(s), V+H: 67 instructions per input channel, 0 load-use stall(s), 54 MAC. */
 static void chw2v_k3s2p6(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -2132,7 +2045,7 @@ static void chw2v_k3s2p6(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v5 = t[5];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 146\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 134\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -2189,28 +2102,22 @@ static void chw2v_k3s2p6(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -2220,7 +2127,7 @@ static void chw2v_k3s2p6(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[5] = v5;
 }
 
-/* k=3 stride=2, 7 pixel(s), V+H: 84 instructions per input channel, 0 load-use stall(s), 63 MAC. */
+/* k=3 stride=2, 7 pixel(s), V+H: 77 instructions per input channel, 0 load-use stall(s), 63 MAC. */
 static void chw2v_k3s2p7(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -2232,7 +2139,7 @@ static void chw2v_k3s2p7(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v6 = t[6];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 168\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 154\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -2297,31 +2204,24 @@ static void chw2v_k3s2p7(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [v6] "+r"(v6), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;
@@ -2332,7 +2232,7 @@ static void chw2v_k3s2p7(int32_t* t, const int16_t* xv, const int16_t* xh, const
   t[6] = v6;
 }
 
-/* k=3 stride=2, 8 pixel(s), V+H: 95 instructions per input channel, 0 load-use stall(s), 72 MAC. */
+/* k=3 stride=2, 8 pixel(s), V+H: 87 instructions per input channel, 0 load-use stall(s), 72 MAC. */
 static void chw2v_k3s2p8(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
                          const chw2v_k_t* c) {
   int32_t v0 = t[0];
@@ -2345,7 +2245,7 @@ static void chw2v_k3s2p8(int32_t* t, const int16_t* xv, const int16_t* xh, const
   int32_t v7 = t[7];
   __asm__ volatile(
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 190\n" /* lp.setup L0, cnt */
+      ".insn i 0x7b, 4, x0, %[cnt], 174\n" /* lp.setup L0, cnt */
       ".insn i 0x0b, 2, t0, %[w], 4\n"
       ".insn i 0x0b, 2, t1, %[w], 4\n"
       ".insn i 0x0b, 2, t2, %[w], 4\n"
@@ -2418,34 +2318,26 @@ static void chw2v_k3s2p8(int32_t* t, const int16_t* xv, const int16_t* xh, const
       ".insn r 0x57, 0, 0x5C, %[v7], t4, t0\n"
       ".insn r 0x57, 0, 0x5C, %[v7], t5, t1\n"
       ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      "and %[v0], %[v0], %[nmask]\n"
-      "or %[v0], %[v0], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      "and %[v1], %[v1], %[nmask]\n"
-      "or %[v1], %[v1], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      "and %[v2], %[v2], %[nmask]\n"
-      "or %[v2], %[v2], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      "and %[v3], %[v3], %[nmask]\n"
-      "or %[v3], %[v3], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      "and %[v4], %[v4], %[nmask]\n"
-      "or %[v4], %[v4], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      "and %[v5], %[v5], %[nmask]\n"
-      "or %[v5], %[v5], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      "and %[v6], %[v6], %[nmask]\n"
-      "or %[v6], %[v6], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
       ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
-      "and %[v7], %[v7], %[nmask]\n"
-      "or %[v7], %[v7], %[rnd]\n"
+      ".insn r 0x33, 2, 0x40, %[v7], %[rnd], %[ins]\n"
       ".option pop\n"
       : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
         [v6] "+r"(v6), [v7] "+r"(v7), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
       : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)
+        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
       : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
   t[0] = v0;
   t[1] = v1;

@@ -2,10 +2,10 @@
  * per_input_channel-mode 1x1 convolution, straight from the input tile (no re-layout, no
  * scratch). Each product is followed by the mode's rounding and saturation, so SIMD dot
  * products would only waste a lane: the inner step is, per input channel, 4 pixel loads,
- * 2 weight loads, 8 p.mac and the 3-instruction state update of conv_chw2.c on 8 values
- * (2 output channels x 4 pixels, anywhere in the tile), in a hardware loop over the input
- * channels with post-increment loads: 38 cycles for 8 MAC. The state update bounds the
- * mode at 0.25 MAC/cycle for 1x1 (4 instructions per MAC at best).
+ * 2 weight loads, 8 p.mac and the 2-instruction state update of conv_chw2.c (p.clipr,
+ * p.insertr) on 8 values (2 output channels x 4 pixels, anywhere in the tile), in a hardware
+ * loop over the input channels with post-increment loads: 30 cycles for 8 MAC. The state
+ * update bounds the mode at 0.33 MAC/cycle for 1x1 (3 instructions per MAC at best).
  */
 #include <stddef.h>
 
@@ -15,6 +15,7 @@
 typedef struct {
   int32_t bound, nmask, rnd; /* 2^(15+N) - 1, ~(2^N - 1), 2^(N-1) */
   int32_t plane;             /* bytes between input channels */
+  int32_t ins;               /* p.insertr control: N bits at bit 0, (N - 1) << 5 */
 } consts_t;
 
 /* Arguments of k2x4, read by its asm through one pointer (GCC allows only 30 operands). */
@@ -25,27 +26,26 @@ typedef struct {
   consts_t c;
   int32_t t[8]; /* t[4*ch + j]: state of channel ch, pixel j */
 } k2x4_t;
+#ifdef __riscv
+/* The asm below reads the fields at fixed offsets. */
+typedef char k2x4_layout_ok[(offsetof(k2x4_t, c) == 28 && offsetof(k2x4_t, t) == 48) ? 1 : -1];
+#endif
 
 /* For every input channel: t += x_j * w_ch, then the state update. */
 static void k2x4(k2x4_t* k) {
 #ifdef __riscv
   register k2x4_t* a0 __asm__("a0") = k;
-#define UPD(v)                       \
-  ".insn r 0x33, 5, 0x0A, " v ", " v \
-  ", s9\n"                           \
-  "and " v ", " v                    \
-  ", s10\n"                          \
-  "or " v ", " v ", s11\n"
+#define UPD(v) ".insn r 0x33, 5, 0x0A, " v ", " v ", s9\n.insn r 0x33, 2, 0x40, " v ", s11, s10\n"
   __asm__ volatile(
       "addi sp, sp, -16\n"
       "sw a0, 12(sp)\n"
       "lw a1, 0(a0)\n lw a2, 4(a0)\n lw a3, 8(a0)\n lw a4, 12(a0)\n"
       "lw a5, 16(a0)\n lw a6, 20(a0)\n lw a7, 24(a0)\n"
-      "lw s9, 28(a0)\n lw s10, 32(a0)\n lw s11, 36(a0)\n lw s8, 40(a0)\n"
-      "lw s0, 44(a0)\n lw s1, 48(a0)\n lw s2, 52(a0)\n lw s3, 56(a0)\n"
-      "lw s4, 60(a0)\n lw s5, 64(a0)\n lw s6, 68(a0)\n lw s7, 72(a0)\n"
+      "lw s9, 28(a0)\n lw s10, 44(a0)\n lw s11, 36(a0)\n lw s8, 40(a0)\n"
+      "lw s0, 48(a0)\n lw s1, 52(a0)\n lw s2, 56(a0)\n lw s3, 60(a0)\n"
+      "lw s4, 64(a0)\n lw s5, 68(a0)\n lw s6, 72(a0)\n lw s7, 76(a0)\n"
       ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, a7, 76\n"         /* lp.setup L0, cin: 38 instructions */
+      ".insn i 0x7b, 4, x0, a7, 60\n"         /* lp.setup L0, cin: 30 instructions */
       ".insn r 0x0b, 7, 0x08, t0, a1, s8\n" /* p.lh t0, plane(x0!) */
       ".insn r 0x0b, 7, 0x08, t1, a2, s8\n"
       ".insn r 0x0b, 7, 0x08, t2, a3, s8\n"
@@ -63,8 +63,8 @@ static void k2x4(k2x4_t* k) {
           UPD("s5") UPD("s6") UPD("s7") ".option pop\n"
       "lw a0, 12(sp)\n"
       "addi sp, sp, 16\n"
-      "sw s0, 44(a0)\n sw s1, 48(a0)\n sw s2, 52(a0)\n sw s3, 56(a0)\n"
-      "sw s4, 60(a0)\n sw s5, 64(a0)\n sw s6, 68(a0)\n sw s7, 72(a0)\n"
+      "sw s0, 48(a0)\n sw s1, 52(a0)\n sw s2, 56(a0)\n sw s3, 60(a0)\n"
+      "sw s4, 64(a0)\n sw s5, 68(a0)\n sw s6, 72(a0)\n sw s7, 76(a0)\n"
       : "+r"(a0)
       :
       : "t0", "t1", "t2", "t3", "t4", "t5", "s0", "s1", "s2", "s3", "s4", "s5", "s6", "s7", "s8",
@@ -139,7 +139,7 @@ void bk__p1x1_run(const bk_conv_args_t* a, int id, int nc) {
   if (id >= nc) return;
   const consts_t c = {(int32_t)((1u << (15u + a->shift)) - 1u), (int32_t) ~((1u << a->shift) - 1u),
                       a->shift ? (int32_t)1 << (a->shift - 1) : 0,
-                      (int32_t)((uint32_t)a->in_h * a->in_w * 2u)};
+                      (int32_t)((uint32_t)a->in_h * a->in_w * 2u), (int32_t)((a->shift - 1u) << 5)};
   const uint32_t hw = (uint32_t)a->out_h * a->out_w, pairs = (a->cout + 1u) / 2u;
   uint32_t c_lo = 0, c_hi = pairs, p_lo = 0, p_hi = hw;
   if (a->scheme == BK_SCHEME_FEATURE)

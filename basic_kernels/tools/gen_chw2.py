@@ -7,8 +7,8 @@ over all input channels of the call (a hardware loop over channels). Per channel
 row it loads the row's weight words, then the row's input words once (each input word is
 shared by the pixels whose windows overlap it), issuing pv.sdotsp.h per (pixel, word) and
 placing every load at least one instruction before its first use (RI5CY load-use stall).
-After the k rows, the 3-instruction state update (clip to 16+N bits, clear the low N bits,
-set the rounding bit) runs on each pixel. Loop bodies use no compressed instructions, so the
+After the k rows, the 2-instruction state update (p.clipr to 16+N bits, then p.insertr of
+the rounding bit pattern 10..0 into the low N bits) runs on each pixel. Loop bodies use no compressed instructions, so the
 hardware-loop end offset is a constant.
 
 3x3 kernels (chw2v_*) take two views of the tile: V, words of vertically adjacent pairs
@@ -90,8 +90,7 @@ def gen(k, s, P):
                     load_next()
     for j in range(P):
         body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")  # p.clipr
-        body.append(f"and %[v{j}], %[v{j}], %[nmask]")
-        body.append(f"or %[v{j}], %[v{j}], %[rnd]")
+        body.append(f".insn r 0x33, 2, 0x40, %[v{j}], %[rnd], %[ins]")  # p.insertr
     # Load-use check: a load's destination must not be read by the next instruction.
     def dst_of(ins):
         if ins.startswith(".insn i 0x0b") or ins.startswith(".insn r 0x0b"):
@@ -117,7 +116,7 @@ def gen(k, s, P):
     outs = ", ".join(f'[v{j}] "+r"(v{j})' for j in range(P))
     out.append(f'      : {outs}, [x] "+r"(x), [w] "+r"(w)')
     out.append('      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), '
-               '[bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)')
+               '[bound] "r"(c->bound), [ins] "r"(c->ins), [rnd] "r"(c->rnd)')
     clob = ", ".join(f'"{r}"' for r in TEMPS)
     out.append(f'      : {clob}, "memory");')
     out.append("  " + " ".join(f"t[{j}] = v{j};" for j in range(P)))
@@ -177,9 +176,8 @@ def gen_v(s, P):
     schedule(body, range(3), v_words, v_uses, ("%[xv]", "%[vj]"), TEMPS[:3], TEMPS)
     schedule(body, range(nh), h_words, h_uses, ("%[xh]", "%[hj]"), TEMPS[:nh], TEMPS)
     for j in range(P):
-        body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")
-        body.append(f"and %[v{j}], %[v{j}], %[nmask]")
-        body.append(f"or %[v{j}], %[v{j}], %[rnd]")
+        body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")  # p.clipr
+        body.append(f".insn r 0x33, 2, 0x40, %[v{j}], %[rnd], %[ins]")  # p.insertr
     stalls = count_stalls(body)
     name = f"chw2v_k3s{s}p{P}"
     out = []
@@ -197,7 +195,7 @@ def gen_v(s, P):
     outs = ", ".join(f'[v{j}] "+r"(v{j})' for j in range(P))
     out.append(f'      : {outs}, [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)')
     out.append('      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), '
-               '[bound] "r"(c->bound), [nmask] "r"(c->nmask), [rnd] "r"(c->rnd)')
+               '[bound] "r"(c->bound), [ins] "r"(c->ins), [rnd] "r"(c->rnd)')
     clob = ", ".join(f'"{r}"' for r in TEMPS)
     out.append(f'      : {clob}, "memory");')
     out.append("  " + " ".join(f"t[{j}] = v{j};" for j in range(P)))
@@ -226,12 +224,12 @@ def main():
     print("#define BK_CONV_CHW2_GAP8_H")
     print()
     print("/* Constants of a call: channel count, pointer jumps (bytes) after the last input word of")
-    print(" * a row (to the next row / to the first row of the next channel), clip bound, ~mask and")
-    print(" * rounding bit of the state update. */")
+    print(" * a row (to the next row / to the first row of the next channel), clip bound, p.insertr")
+    print(" * control ((N - 1) << 5: N bits at bit 0) and rounding bit of the state update. */")
     print("typedef struct {")
     print("  uint32_t cnt;")
     print("  int32_t rowj, chanj;")
-    print("  int32_t bound, nmask, rnd;")
+    print("  int32_t bound, ins, rnd;")
     print("} chw2_k_t;")
     print()
     table = []
@@ -242,11 +240,11 @@ def main():
             print()
             table.append((k, s, P, name, nwords, w0))
     print("/* V+H kernels: channel count, byte jumps after the last V / H word of a channel to the")
-    print(" * next channel's first one, clip bound, ~mask and rounding bit. */")
+    print(" * next channel's first one, clip bound, p.insertr control, rounding bit. */")
     print("typedef struct {")
     print("  uint32_t cnt;")
     print("  int32_t vj, hj;")
-    print("  int32_t bound, nmask, rnd;")
+    print("  int32_t bound, ins, rnd;")
     print("} chw2v_k_t;")
     print()
     vtable = []

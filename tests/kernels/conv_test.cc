@@ -280,6 +280,7 @@ TEST(Conv, CheckRejectsBadArguments) {
   a.stride = 1;
   a.first = a.last = 1;
   a.nb_cores = 1;
+  a.shift = 7;  // N = 0 takes the direct path, which needs no scratch
   EXPECT_EQ(bk_conv_check(&a), BK_ERR_SCRATCH);  // the SIMD paths re-lay the tile out
   alignas(4) static uint8_t scratch[4096];
   ASSERT_LE(bk_conv_buffer_size(&a), sizeof scratch);
