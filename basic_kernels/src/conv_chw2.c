@@ -370,22 +370,24 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
     uint32_t run = ow - ox < p_hi - p ? ow - ox : p_hi - p;
     if (run > 8) run = 8;
     const struct chw2v_kernel* kf = &c->vcopy[run];
-    if (run == 8 && ((ox * a->stride) & 1u) == 0) {
-      /* The common run, with constant loops and a direct call the compiler inlines: no
-       * call overhead, the sums stay in registers. */
-      int32_t t[8];
+    const uint32_t nruns = (ow - ox < p_hi - p ? ow - ox : p_hi - p) / 8u;
+    if (nruns && ((ox * a->stride) & 1u) == 0) {
+      /* The common case: all whole runs of 8 of this row in one call of the row kernel,
+       * which keeps the state in the output (the bias first). */
+      int16_t* d = dst + (p - p_lo);
       if (a->first)
-        for (uint32_t j = 0; j < 8; ++j) t[j] = tb;
-      else
-        for (uint32_t j = 0; j < 8; ++j) t[j] = bk_wshl(dst[p - p_lo + j], (int)n) | c->rnd;
+        for (uint32_t j = 0; j < 8u * nruns; ++j) d[j] = (int16_t)b;
       const vpos_t q = vpos(c, oy, ox);
+      const chw2v_row_t r = {
+          q.v,         q.h,         q.par ? wco1 : wco, d,      nruns,  a->cin,
+          c->vk[8].vj, c->vk[8].hj, c->bound,           c->ins, c->rnd, (int32_t)n,
+          floor_v};
       if (a->stride == 1)
-        chw2v_k3s1p8(t, q.v, q.h, q.par ? wco1 : wco, &c->vk[8]);
+        bk__chw2v_row_s1(&r);
       else
-        chw2v_k3s2p8(t, q.v, q.h, wco, &c->vk[8]);
-      for (uint32_t j = 0; j < 8; ++j) dst[p - p_lo + j] = (int16_t)bk_max(t[j] >> n, floor_v);
-      p += 8;
-      ox += 8;
+        bk__chw2v_row_s2(&r);
+      p += 8u * nruns;
+      ox += 8u * nruns;
       if (ox == ow) ox = 0, ++oy;
       continue;
     }

@@ -158,7 +158,8 @@ def schedule(body, weights, words, uses, jump, wreg_names, temps):
                 load_next()
 
 
-def gen_v(s, P):
+def v_body(s, P):
+    """The per-channel instructions of the V+H kernel (operands as %[name] placeholders)."""
     # V phase: pixel j reads V columns j*s + kx with weight word kx.
     v_uses = [[(j * s + kx, kx) for kx in range(3)] for j in range(P)]
     v_words = (P - 1) * s + 3
@@ -178,12 +179,18 @@ def gen_v(s, P):
     for j in range(P):
         body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, %[v{j}], %[rnd], %[ins]")  # p.insertr
+    return body, v_words, h_words
+
+
+def gen_v(s, P):
+    body, v_words, h_words = v_body(s, P)
     stalls = count_stalls(body)
     name = f"chw2v_k3s{s}p{P}"
     out = []
     out.append(f"/* k=3 stride={s}, {P} pixel(s), V+H: {len(body)} instructions per input channel, "
                f"{stalls} load-use stall(s), {P * 9} MAC. */")
-    out.append(f"static void {name}(int32_t* t, const int16_t* xv, const int16_t* xh, "
+    inl = ''
+    out.append(f"static {inl}void {name}(int32_t* t, const int16_t* xv, const int16_t* xh, "
                "const int16_t* w, const chw2v_k_t* c) {")
     out.append("  " + " ".join(f"int32_t v{j} = t[{j}];" for j in range(P)))
     out.append("  __asm__ volatile(")
@@ -201,6 +208,85 @@ def gen_v(s, P):
     out.append("  " + " ".join(f"t[{j}] = v{j};" for j in range(P)))
     out.append("}")
     return name, v_words, h_words, "\n".join(out)
+
+
+# Registers of the row kernels (a whole-function asm, so all 28 free registers are ours).
+ROW_REGS = {"xv": "a1", "xh": "a2", "w": "a3", "vj": "s8", "hj": "s9", "bound": "s10",
+            "ins": "s11", "rnd": "ra"}
+ROW_RUN = ("a4", "a5", "a6", "a7")  # V and H pointers and weights of the run, output
+
+
+def gen_row(s):
+    """bk__chw2v_row_s<s>: nruns runs of 8 pixels of one output row and channel, one call.
+
+    Per run: load the 8 states from the output (int16) as T = (state << N) | 2^(N-1), the
+    channel loop (hardware loop 0, the 8-pixel body), then T >> N, the floor (ReLU on the
+    last call), stores, and the next run's pointers; the runs are hardware loop 1. What the
+    per-run C code cost (about 170 instructions, spills around the asm) is 40 here."""
+    P = 8
+    body, _, _ = v_body(s, P)
+    regs = dict(ROW_REGS)
+    for j in range(P):
+        regs[f"v{j}"] = f"s{j}"
+    def sub(ins):
+        for k, v in regs.items():
+            ins = ins.replace(f"%[{k}]", v)
+        assert "%[" not in ins, ins
+        return ins
+    body = [sub(i) for i in body]
+    xv0, xh0, w0, dst = ROW_RUN
+    run = []  # hardware loop 1 body
+    run.append("lw t1, 44(a0)")  # N
+    for j in range(4):
+        run.append(f"lh t{2 + j}, {2 * j}(a7)")
+    for j in range(4):
+        run.append(f"sll s{j}, t{2 + j}, t1")
+        run.append(f"lh t{2 + j}, {2 * (j + 4)}(a7)")
+    for j in range(4):
+        run.append(f"or s{j}, s{j}, ra")
+    for j in range(4, 8):
+        run.append(f"sll s{j}, t{j - 2}, t1")
+    for j in range(4, 8):
+        run.append(f"or s{j}, s{j}, ra")
+    run.append("lw t0, 20(a0)")  # channel count
+    run.append(f"mv a1, {xv0}")
+    run.append(f"mv a2, {xh0}")
+    run.append(f"mv a3, {w0}")
+    run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
+    run += body
+    run.append("lw t1, 44(a0)")
+    run.append("lw t2, 48(a0)")  # floor: 0 (ReLU) or -32768
+    for j in range(P):
+        run.append(f"sra s{j}, s{j}, t1")
+    for j in range(P):
+        run.append(f".insn r 0x33, 6, 0x02, s{j}, s{j}, t2")  # p.max
+    for j in range(P):
+        run.append(f".insn s 0x2b, 1, s{j}, 2({dst})")  # p.sh s_j, 2(dst!)
+    run.append(f"addi {xv0}, {xv0}, {32 * s}")
+    run.append(f"addi {xh0}, {xh0}, {16 * s}")
+    name = f"bk__chw2v_row_s{s}"
+    saves = ["ra"] + [f"s{i}" for i in range(12)]
+    pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
+    pro += ["lw a4, 0(a0)", "lw a5, 4(a0)", "lw a6, 8(a0)", "lw a7, 12(a0)", "lw s8, 24(a0)",
+            "lw s9, 28(a0)", "lw s10, 32(a0)", "lw s11, 36(a0)", "lw ra, 40(a0)", "lw t0, 16(a0)",
+            "nop"]
+    # lp.setup L1, nruns: the end is the last instruction of the run body.
+    pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")
+    epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(saves)] + [f"addi sp, sp, {4 * 14}", "ret"]
+    out = [f"/* k=3 stride={s}, runs of 8 pixels: {len(body)} instructions per input channel, "
+           f"{len(run) - len(body)} per run. */"]
+    out.append(f"void {name}(const chw2v_row_t* r);")
+    out.append("__asm__(")
+    out.append(f'    ".pushsection .text.{name},\\"ax\\",@progbits\\n"')
+    out.append(f'    ".globl {name}\\n.type {name}, @function\\n.balign 4\\n"')
+    out.append('    ".option push\\n.option norvc\\n"')
+    out.append(f'    "{name}:\\n"')
+    for ins in pro + run + epi:
+        out.append(f'    "{ins}\\n"')
+    out.append('    ".option pop\\n"')
+    out.append(f'    ".size {name}, .-{name}\\n"')
+    out.append('    ".popsection\\n");')
+    return "\n".join(out)
 
 
 def count_stalls(body):
@@ -254,6 +340,17 @@ def main():
             print(text)
             print()
             vtable.append((s, P, name, vw, hw))
+    print("/* Row kernels: the arguments, read by offset (keep the order). */")
+    print("typedef struct {")
+    print("  const int16_t *xv, *xh, *w; /* the first run's V and H words, channel 0 weights */")
+    print("  int16_t* dst;               /* first output; in: the state (bias if first) */")
+    print("  uint32_t nruns, cnt;        /* runs of 8 pixels; input channels */")
+    print("  int32_t vj, hj, bound, ins, rnd, n, floor;")
+    print("} chw2v_row_t;")
+    print()
+    for s in V_STRIDES:
+        print(gen_row(s))
+        print()
     print("typedef void (*chw2v_fn_t)(int32_t*, const int16_t*, const int16_t*, const int16_t*,")
     print("                           const chw2v_k_t*);")
     print("typedef struct chw2v_kernel {")
