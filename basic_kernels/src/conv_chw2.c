@@ -364,6 +364,38 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
 #ifdef __riscv
   const int16_t* wco1 = wco + (size_t)a->cout * a->cin * c->g->nwv * 2u; /* parity 1 */
   const int32_t tb = bk_wshl(b, (int)n) | c->rnd, floor_v = a->last && a->relu ? 0 : -32768;
+  /* The run kernels keep the state in the output: the bias first. */
+  if (a->first)
+    for (uint32_t p = p_lo; p < p_hi; ++p) dst[p - p_lo] = (int16_t)b;
+  if (p_lo % ow == 0 && p_hi % ow == 0) {
+    /* Whole rows: blocks of up to 8 columns, each down the rows of one weight set (output
+     * row parity, stride 1) in one call. */
+    const uint32_t s = a->stride, step = s == 1 ? 2u : 1u, oy0 = p_lo / ow, oy1 = p_hi / ow;
+    for (uint32_t x0 = 0; x0 < ow; x0 += 8u) {
+      const uint32_t np = ow - x0 < 8u ? ow - x0 : 8u;
+      for (uint32_t oyf = oy0; oyf < oy0 + step && oyf < oy1; ++oyf) {
+        const vpos_t q = vpos(c, oyf, x0), q2 = vpos(c, oyf + step, x0);
+        const chw2v_run_t r = {q.v,
+                               q.h,
+                               q.par ? wco1 : wco,
+                               dst + (oyf * ow + x0 - p_lo),
+                               (oy1 - oyf + step - 1u) / step,
+                               a->cin,
+                               c->vk[np].vj,
+                               c->vk[np].hj,
+                               c->bound,
+                               c->ins,
+                               c->rnd,
+                               (int32_t)n,
+                               floor_v,
+                               (int32_t)((const char*)q2.v - (const char*)q.v),
+                               (int32_t)((const char*)q2.h - (const char*)q.h),
+                               (int32_t)((step * ow - np) * 2u)};
+        chw2v_runs[s - 1u][np](&r);
+      }
+    }
+    return;
+  }
 #endif
   for (uint32_t p = p_lo; p < p_hi;) {
 #ifdef __riscv
@@ -372,20 +404,25 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
     const struct chw2v_kernel* kf = &c->vcopy[run];
     const uint32_t nruns = (ow - ox < p_hi - p ? ow - ox : p_hi - p) / 8u;
     if (nruns && ((ox * a->stride) & 1u) == 0) {
-      /* The common case: all whole runs of 8 of this row in one call of the row kernel,
-       * which keeps the state in the output (the bias first). */
-      int16_t* d = dst + (p - p_lo);
-      if (a->first)
-        for (uint32_t j = 0; j < 8u * nruns; ++j) d[j] = (int16_t)b;
+      /* All whole runs of 8 of this row in one call. */
       const vpos_t q = vpos(c, oy, ox);
-      const chw2v_row_t r = {
-          q.v,         q.h,         q.par ? wco1 : wco, d,      nruns,  a->cin,
-          c->vk[8].vj, c->vk[8].hj, c->bound,           c->ins, c->rnd, (int32_t)n,
-          floor_v};
-      if (a->stride == 1)
-        bk__chw2v_row_s1(&r);
-      else
-        bk__chw2v_row_s2(&r);
+      const chw2v_run_t r = {q.v,
+                             q.h,
+                             q.par ? wco1 : wco,
+                             dst + (p - p_lo),
+                             nruns,
+                             a->cin,
+                             c->vk[8].vj,
+                             c->vk[8].hj,
+                             c->bound,
+                             c->ins,
+                             c->rnd,
+                             (int32_t)n,
+                             floor_v,
+                             32 * (int32_t)a->stride,
+                             16 * (int32_t)a->stride,
+                             0};
+      chw2v_runs[a->stride - 1u][8](&r);
       p += 8u * nruns;
       ox += 8u * nruns;
       if (ox == ow) ox = 0, ++oy;

@@ -216,14 +216,16 @@ ROW_REGS = {"xv": "a1", "xh": "a2", "w": "a3", "vj": "s8", "hj": "s9", "bound": 
 ROW_RUN = ("a4", "a5", "a6", "a7")  # V and H pointers and weights of the run, output
 
 
-def gen_row(s):
-    """bk__chw2v_row_s<s>: nruns runs of 8 pixels of one output row and channel, one call.
+def gen_row(s, P):
+    """bk__chw2v_run_s<s>p<P>: nruns runs of P pixels of one output channel, one call.
 
-    Per run: load the 8 states from the output (int16) as T = (state << N) | 2^(N-1), the
-    channel loop (hardware loop 0, the 8-pixel body), then T >> N, the floor (ReLU on the
-    last call), stores, and the next run's pointers; the runs are hardware loop 1. What the
-    per-run C code cost (about 170 instructions, spills around the asm) is 40 here."""
-    P = 8
+    A run is P consecutive pixels of a row; after it the V and H start pointers advance by
+    xv_adv / xh_adv bytes and the output by dst_adv bytes (past its own 2P): along a row
+    (runs of 8) or down the rows of a narrow map (a column block per call). Per run: load
+    the P states from the output (int16) as T = (state << N) | 2^(N-1), the channel loop
+    (hardware loop 0), then T >> N, the floor (ReLU on the last call) and the stores; the
+    runs are hardware loop 1. About 30 + 4P instructions per run, where the C code around
+    one kernel call cost about 170."""
     body, _, _ = v_body(s, P)
     regs = dict(ROW_REGS)
     for j in range(P):
@@ -235,18 +237,15 @@ def gen_row(s):
         return ins
     body = [sub(i) for i in body]
     xv0, xh0, w0, dst = ROW_RUN
-    run = []  # hardware loop 1 body
-    run.append("lw t1, 44(a0)")  # N
-    for j in range(4):
-        run.append(f"lh t{2 + j}, {2 * j}(a7)")
-    for j in range(4):
-        run.append(f"sll s{j}, t{2 + j}, t1")
-        run.append(f"lh t{2 + j}, {2 * (j + 4)}(a7)")
-    for j in range(4):
-        run.append(f"or s{j}, s{j}, ra")
-    for j in range(4, 8):
-        run.append(f"sll s{j}, t{j - 2}, t1")
-    for j in range(4, 8):
+    tmp = ["t2", "t3", "t4", "t5"]
+    run = ["lw t1, 44(a0)"]  # N
+    for j in range(min(P, 4)):
+        run.append(f"lh {tmp[j]}, {2 * j}({dst})")
+    for j in range(P):
+        run.append(f"sll s{j}, {tmp[j % 4]}, t1")
+        if j + 4 < P:
+            run.append(f"lh {tmp[j % 4]}, {2 * (j + 4)}({dst})")
+    for j in range(P):
         run.append(f"or s{j}, s{j}, ra")
     run.append("lw t0, 20(a0)")  # channel count
     run.append(f"mv a1, {xv0}")
@@ -254,17 +253,15 @@ def gen_row(s):
     run.append(f"mv a3, {w0}")
     run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
     run += body
-    run.append("lw t1, 44(a0)")
-    run.append("lw t2, 48(a0)")  # floor: 0 (ReLU) or -32768
+    run += ["lw t1, 44(a0)", "lw t2, 48(a0)", "lw t3, 52(a0)", "lw t4, 56(a0)", "lw t5, 60(a0)"]
     for j in range(P):
         run.append(f"sra s{j}, s{j}, t1")
     for j in range(P):
-        run.append(f".insn r 0x33, 6, 0x02, s{j}, s{j}, t2")  # p.max
+        run.append(f".insn r 0x33, 6, 0x02, s{j}, s{j}, t2")  # p.max: the floor
     for j in range(P):
         run.append(f".insn s 0x2b, 1, s{j}, 2({dst})")  # p.sh s_j, 2(dst!)
-    run.append(f"addi {xv0}, {xv0}, {32 * s}")
-    run.append(f"addi {xh0}, {xh0}, {16 * s}")
-    name = f"bk__chw2v_row_s{s}"
+    run += [f"add {xv0}, {xv0}, t3", f"add {xh0}, {xh0}, t4", f"add {dst}, {dst}, t5"]
+    name = f"bk__chw2v_run_s{s}p{P}"
     saves = ["ra"] + [f"s{i}" for i in range(12)]
     pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
     pro += ["lw a4, 0(a0)", "lw a5, 4(a0)", "lw a6, 8(a0)", "lw a7, 12(a0)", "lw s8, 24(a0)",
@@ -273,9 +270,9 @@ def gen_row(s):
     # lp.setup L1, nruns: the end is the last instruction of the run body.
     pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")
     epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(saves)] + [f"addi sp, sp, {4 * 14}", "ret"]
-    out = [f"/* k=3 stride={s}, runs of 8 pixels: {len(body)} instructions per input channel, "
+    out = [f"/* k=3 stride={s}, runs of {P} pixel(s): {len(body)} instructions per input channel, "
            f"{len(run) - len(body)} per run. */"]
-    out.append(f"void {name}(const chw2v_row_t* r);")
+    out.append(f"void {name}(const chw2v_run_t* r);")
     out.append("__asm__(")
     out.append(f'    ".pushsection .text.{name},\\"ax\\",@progbits\\n"')
     out.append(f'    ".globl {name}\\n.type {name}, @function\\n.balign 4\\n"')
@@ -340,17 +337,26 @@ def main():
             print(text)
             print()
             vtable.append((s, P, name, vw, hw))
-    print("/* Row kernels: the arguments, read by offset (keep the order). */")
+    print("/* Run kernels: the arguments, read by offset (keep the order). */")
     print("typedef struct {")
     print("  const int16_t *xv, *xh, *w; /* the first run's V and H words, channel 0 weights */")
-    print("  int16_t* dst;               /* first output; in: the state (bias if first) */")
-    print("  uint32_t nruns, cnt;        /* runs of 8 pixels; input channels */")
+    print("  int16_t* dst;               /* first output; in: the state (the bias if first) */")
+    print("  uint32_t nruns, cnt;        /* runs; input channels */")
     print("  int32_t vj, hj, bound, ins, rnd, n, floor;")
-    print("} chw2v_row_t;")
+    print("  int32_t xv_adv, xh_adv, dst_adv; /* bytes from one run to the next */")
+    print("} chw2v_run_t;")
     print()
     for s in V_STRIDES:
-        print(gen_row(s))
-        print()
+        for P in PIXELS:
+            print(gen_row(s, P))
+            print()
+    print("typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);")
+    print("/* [stride - 1][pixels per run] */")
+    print("static chw2v_run_fn_t const chw2v_runs[2][9] = {")
+    for s in V_STRIDES:
+        print("    {NULL, " + ", ".join(f"bk__chw2v_run_s{s}p{P}" for P in PIXELS) + "},")
+    print("};")
+    print()
     print("typedef void (*chw2v_fn_t)(int32_t*, const int16_t*, const int16_t*, const int16_t*,")
     print("                           const chw2v_k_t*);")
     print("typedef struct chw2v_kernel {")
