@@ -36,6 +36,7 @@ uint32_t bk__conv_team(const bk_conv_args_t* a) {
 }
 
 bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
+  if (bk__c1_applies(a)) return BK_PATH_C1;
   if (bk__hwc_applies(a)) return BK_PATH_HWC;
   /* The state update of both needs 1 <= N <= 15 (p.insertr sets N >= 1 low bits). */
   if (a->shift >= 1 && a->shift <= 15 && a->k == 1 && a->pool_k == 0) return BK_PATH_P1X1;
@@ -50,6 +51,8 @@ uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
       return bk__hwc_scratch(a);
     case BK_PATH_CHW2:
       return bk__chw2_scratch(a);
+    case BK_PATH_C1:
+      return bk__c1_scratch(a);
     default:
       break;
   }
@@ -140,6 +143,9 @@ void bk_conv_q16(void* args) {
     case BK_PATH_P1X1:
       bk__p1x1_run(a, id, nc);
       break;
+    case BK_PATH_C1:
+      bk__c1_run(a, id, nc);
+      break;
     default:
       if (id < nc) direct_run(a, id, nc);
       break;
@@ -153,6 +159,8 @@ uint32_t bk_conv_packed_weights_size(const bk_conv_args_t* a) {
       return bk__hwc_wsize(a);
     case BK_PATH_CHW2:
       return bk__chw2_wsize(a);
+    case BK_PATH_C1:
+      return bk__c1_wsize(a);
     default:
       return (uint32_t)a->cout * a->cin * a->k * a->k;
   }
@@ -167,6 +175,9 @@ int bk_conv_pack_weights(const bk_conv_args_t* a, const int16_t* w, int16_t* pac
       break;
     case BK_PATH_CHW2:
       bk__chw2_pack(a, w, packed, 0, 1);
+      break;
+    case BK_PATH_C1:
+      bk__c1_pack(a, w, packed, 0, 1);
       break;
     default:
       for (uint32_t i = 0; i < (uint32_t)a->cout * a->cin * a->k * a->k; ++i) packed[i] = w[i];

@@ -1,7 +1,8 @@
 /*
  * The kernels' fixed subset for the emulator (and, built natively, for the host runtime):
  * random convolution tiles (k 1/3/5/any, stride 1/2, border padding, both modes, fused
- * pooling, input-channel splits, 1..8 cores, both schemes), max-pool, add, ReLU and linear
+ * pooling, input-channel splits, 1..8 cores, both schemes; then one-input-channel tiles with
+ * an even stride), max-pool, add, ReLU and linear
  * cases, each compared bit for bit with a plain C99 copy of the reference ops
  * (autotiler/ref/ops.cc). Exit status: the number of failing cases (0 = all pass).
  */
@@ -109,14 +110,18 @@ static int imin(int a, int b) {
   return a < b ? a : b;
 }
 
-static int conv_case(int idx) {
-  const int ks[] = {1, 3, 3, 5, 3, 1, 5, 2, 4, 7};
-  const int k = ks[idx % 10];
-  const int s = rnd(0, 3) == 0 ? 1 + (idx & 1) : 1 + (idx / 10) % 2;
+/* one_ch: one input channel, even stride, wider maps (DroNet's first layer: k 5, stride 2, pool
+ * 2x2/2, the GAP8 block kernel of conv_c1.c). */
+static int conv_case(int idx, int one_ch) {
+  const int ks[] = {1, 3, 3, 5, 3, 1, 5, 2, 4, 7}, c1_ks[] = {5, 5, 3, 7};
+  const int k = one_ch ? c1_ks[idx % 4] : ks[idx % 10];
+  const int s = one_ch           ? (idx % 5 == 4 ? 4 : 2)
+                : rnd(0, 3) == 0 ? 1 + (idx & 1)
+                                 : 1 + (idx / 10) % 2;
   const int pad = rnd(0, 2) ? (k - 1) / 2 : rnd(0, k - 1);
   const int lo = imax(1, k - 2 * pad);
-  const int h = rnd(lo, lo + 9), w = rnd(lo, lo + 20);
-  const int cin = rnd(1, 7), cout = rnd(1, 12);
+  const int h = rnd(lo, lo + (one_ch ? 20 : 9)), w = rnd(lo, lo + (one_ch ? 50 : 20));
+  const int cin = one_ch ? 1 : rnd(1, 7), cout = rnd(1, 12);
   const int n = rnd(0, 9) == 0 ? rnd(0, 31) : rnd(0, 15);
   const int mode = idx & 1, relu = rnd(0, 1), cores = 1 + idx % 8, scheme = (idx / 8) % 2;
   const int range = rnd(0, 3) == 0 ? 32767 : rnd(1, 600);
@@ -129,8 +134,10 @@ static int conv_case(int idx) {
   if (relu)
     for (int i = 0; i < cout * oh * ow; ++i) g_ref[i] = g_ref[i] < 0 ? 0 : g_ref[i];
   int fh = oh, fw = ow;
-  if (rnd(0, 3) == 0 && oh >= 3 && ow >= 3) {
-    pk = rnd(2, 3);
+  /* The first one-channel cases: whole tiles with the 2x2/2 pool (the block kernel). */
+  const int dronet = one_ch && idx < 16;
+  if ((dronet || (one_ch ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
+    pk = dronet || (one_ch && rnd(0, 3)) ? 2 : rnd(2, 3);
     ps = 2;
     for (int i = 0; i < cout * oh * ow; ++i) g_tmp[i] = g_ref[i];
     ref_pool(g_tmp, cout, oh, ow, pk, ps, g_ref, &fh, &fw);
@@ -138,7 +145,7 @@ static int conv_case(int idx) {
   /* The tile: a random box of the final output, its input rows/cols and border padding. */
   /* Half of the tiles are whole rows and all channels, so that the blocked SIMD kernels
    * (4 channels x 2 pixels, runs of 8 pixels) see long runs. */
-  const int whole = rnd(0, 1);
+  const int whole = dronet || rnd(0, 1);
   const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh);
   const int q0 = whole ? 0 : rnd(0, fw - 1), q1 = whole ? fw : rnd(q0 + 1, fw);
   const int co0 = whole ? 0 : rnd(0, cout - 1), co1 = whole ? cout : rnd(co0 + 1, cout);
@@ -278,7 +285,8 @@ static int small_cases(int idx) {
 
 int main(void) {
   int fails = 0, n = 0;
-  for (int i = 0; i < 200; ++i, ++n) fails += conv_case(i);
+  for (int i = 0; i < 200; ++i, ++n) fails += conv_case(i, 0);
+  for (int i = 0; i < 64; ++i, ++n) fails += conv_case(i, 1);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels_check: %d of %d cases failed\n", fails, n);
   return fails;
