@@ -505,13 +505,25 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
 #endif
   const uint32_t hw = (uint32_t)a->out_h * a->out_w;
   if (!a->pool_k) {
-    uint32_t c_lo = 0, c_hi = a->cout, p_lo = 0, p_hi = hw;
-    if (a->scheme == BK_SCHEME_FEATURE)
+    if (a->scheme == BK_SCHEME_FEATURE) {
+      uint32_t c_lo, c_hi;
       bk_split(a->cout, id, nc, &c_lo, &c_hi);
-    else
-      bk_split(hw, id, nc, &p_lo, &p_hi);
-    for (uint32_t co = c_lo; co < c_hi; ++co)
-      compute_any(&c, co, p_lo, p_hi, a->out + (size_t)co * hw + p_lo);
+      for (uint32_t co = c_lo; co < c_hi; ++co)
+        compute_any(&c, co, 0, hw, a->out + (size_t)co * hw);
+      return;
+    }
+    /* Spatial: the output rows of all channels (cout x out_h rows) over the cores, so that
+     * every core gets whole rows (the fast path) and the same count to within one even
+     * when the tile has fewer rows than cores. */
+    const uint32_t oh = a->out_h, ow = a->out_w;
+    uint32_t u_lo, u_hi;
+    bk_split((uint32_t)a->cout * oh, id, nc, &u_lo, &u_hi);
+    while (u_lo < u_hi) {
+      const uint32_t co = u_lo / oh, r0 = u_lo - co * oh;
+      const uint32_t r1 = u_hi - co * oh < oh ? u_hi - co * oh : oh;
+      compute_any(&c, co, r0 * ow, r1 * ow, a->out + (size_t)co * hw + r0 * ow);
+      u_lo += r1 - r0;
+    }
     return;
   }
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
