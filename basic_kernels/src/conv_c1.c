@@ -1,7 +1,7 @@
 /*
- * Convolution with one input channel and an even stride, the whole sum in one call (both
- * arithmetic modes are then the same: one accumulation from (bias << N), one rounding).
- * DroNet's first layer: 5x5/2 on the 200x200 frame, 32 output channels, fused 2x2/2 pool.
+ * Convolution with one input channel, 5x5, stride 2 and a fused 2x2/2 max-pool, the whole
+ * sum in one call (both arithmetic modes are then the same: one accumulation from
+ * (bias << N), one rounding): DroNet's first layer, 32 channels on the 200x200 frame.
  *
  * With one channel the SIMD pairs must come from the window itself. A 5-wide window row
  * fills 3 word pairs with one lane wasted (15 dot products for 25 MAC); here rows go in
@@ -21,14 +21,15 @@
  * depend on the order), so that the end of an output is a shift, a clip and the ReLU,
  * all non-decreasing: the fused max-pool takes the maximum of the 32-bit sums first.
  *
- * GAP8, k 5, stride 2, pool 2x2/2: one hardware loop over blocks of 2 channels x 2 conv
+ * GAP8: hardware loops over the rows and over the blocks of 2 channels x 2 conv
  * rows x 4 pixels (2 x 2 pooled outputs): 16 sums in registers, per part of the window
  * (V pair-row 0 even taps, odd taps, pair-row 1 even, odd, H row) the part's weights of
  * both channels in registers and the input words streamed once per conv row:
  * 208 pv.sdotsp.h, 82 loads, 49 instructions of init/pooling/stores: 339 cycles for
- * 400 MAC, no load-use stall (basic_kernels/tools/gen_c1.py writes the body). Everything
- * else (other k, stride, pooling, an odd last channel or pooled column) takes the C loop
- * over the same layout.
+ * 400 MAC, no load-use stall (basic_kernels/tools/gen_c1.py writes the body). An odd last
+ * channel or pooled column takes the C loop over the same layout (the layout and that loop
+ * take any k, even stride and pooling; bk__c1_applies() keeps other shapes on conv_hwc.c's
+ * kx pairs, which have an assembly kernel for them).
  */
 #include <stddef.h>
 
@@ -59,8 +60,11 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
   g->w_elems = g->npair * 4u * g->nw;
 }
 
+/* The GAP8 block kernel's shape. (The layout and the C loop take any k and even stride, but
+ * without a kernel of their own they are slower than the kx pairs of conv_hwc.c.) */
 int bk__c1_applies(const bk_conv_args_t* a) {
-  return a->cin == 1 && a->k >= 2 && (a->stride & 1u) == 0 && a->first && a->last;
+  return a->cin == 1 && a->k == 5 && a->stride == 2 && a->pool_k == 2 && a->pool_stride == 2 &&
+         a->first && a->last;
 }
 
 uint32_t bk__c1_scratch(const bk_conv_args_t* a) {

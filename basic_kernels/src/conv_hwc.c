@@ -4,12 +4,15 @@
  *
  * The tile is first re-laid out (by the whole team, then a barrier) into scratch so that
  * one window row of an output pixel is n contiguous words, matched by n contiguous weight
- * words: a run of n pv.sdotsp.h whatever k and the stride. Two layouts:
+ * words: a run of n pv.sdotsp.h whatever k and the stride. Three layouts:
  *  - HWC: X[hp][wp][c2], padded rows and columns (zeros), input channels innermost, rounded
  *    up to an even count c2 with a zero channel; weights W[cout][k][k][c2]; n = k*c2/2.
  *  - SUB (k == 1): only the input pixels the outputs read, X[out_h][out_w][c2] (a 1x1
  *    stride-2 conv reads a quarter of its tile: no time is spent re-laying out the rest).
- * (One input channel with an even stride, whole sum in one call: conv_c1.c.)
+ *  - KXP (one input channel, even stride): X[hp][wpe], padded rows of even length; a window
+ *    row is ceil(k/2) words from an even column, weights paired along kx (w0,w1)(w2,w3)..
+ *    (w_{k-1},0). With one channel the HWC form would waste half of every dot product.
+ *    (5x5/2 with a fused 2x2/2 pool, DroNet's first layer, goes to conv_c1.c instead.)
  * The inner step computes 4 output channels x 4 output pixels of one output row: 8 word
  * loads and 16 pv.sdotsp.h, 32 MAC in 24 cycles with no load-use stall, in a hardware loop
  * nested in a hardware loop over the k window rows. Pixels left at a row end take the
@@ -20,12 +23,12 @@
 #include "bk/xpulp.h"
 #include "conv_internal.h"
 
-typedef enum { LAY_HWC = 0, LAY_SUB = 1 } layout_t;
+typedef enum { LAY_HWC = 0, LAY_SUB = 1, LAY_KXP = 2 } layout_t;
 
 typedef struct {
   layout_t lay;
-  uint32_t hp, wp;       /* rows of X; pixels per row */
-  uint32_t c2;           /* int16 per pixel: even channel count */
+  uint32_t hp, wp;       /* rows of X; pixels per row (HWC, SUB) or elements per row (KXP) */
+  uint32_t c2;           /* int16 per pixel: even channel count (HWC, SUB), 1 (KXP) */
   uint32_t n;            /* words per window row */
   uint32_t rstep, cstep; /* elements of X between output rows / output columns */
   uint32_t xadv;         /* elements of X between window rows */
@@ -34,7 +37,9 @@ typedef struct {
 } geom_t;
 
 static layout_t layout(const bk_conv_args_t* a) {
-  return a->k == 1 ? LAY_SUB : LAY_HWC;
+  if (a->k == 1) return LAY_SUB;
+  if (a->cin == 1 && (a->stride & 1u) == 0) return LAY_KXP;
+  return LAY_HWC;
 }
 
 static void geom(const bk_conv_args_t* a, geom_t* g) {
@@ -53,6 +58,17 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
       g->xadv = g->wp * g->c2;
       g->wco = g->c2;
       break;
+    case LAY_KXP: {
+      const uint32_t ne = (k + 1u) / 2u, need = (a->out_w - 1u) * s + 2u * ne;
+      g->c2 = 1;
+      g->wp = ((g->wp > need ? g->wp : need) + 1u) & ~1u;
+      g->n = ne;
+      g->rstep = s * g->wp;
+      g->cstep = s;
+      g->xadv = g->wp;
+      g->wco = k * ne * 2u;
+      break;
+    }
     default:
       g->n = k * g->c2 / 2u;
       g->rstep = s * g->wp * g->c2;
@@ -345,6 +361,13 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
       continue;
     }
     const uint32_t lead = a->pad_left * c2, body = (uint32_t)a->in_w * c2;
+    if (g->lay == LAY_KXP) { /* one channel: a padded copy of the row (lead may be odd) */
+      const int16_t* src = a->in + (size_t)iy * a->in_w;
+      for (uint32_t i = 0; i < lead; ++i) row[i] = 0;
+      for (uint32_t i = 0; i < body; ++i) row[lead + i] = src[i];
+      for (uint32_t i = lead + body; i < g->wp; ++i) row[i] = 0;
+      continue;
+    }
     zero_words(row, lead);
     zero_words(row + lead + body, g->wp * c2 - lead - body);
     relayout_row_pixels(a, g, row + lead, iy, 0, a->in_w, 1);
@@ -353,7 +376,7 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
 
 /* W: channels in full blocks of 4 are interleaved word by word ([co/4][wco/2][4] words),
  * the remaining ones plain ([co][wco]); both take wco elements per channel. Word order per
- * channel: [ky][kx][c2/2] channel pairs. */
+ * channel: HWC/SUB [ky][kx][c2/2] channel pairs, KXP [ky][ne] kx pairs. */
 static void relayout_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
                        int id, int nc) {
   uint32_t lo, hi;
@@ -369,6 +392,15 @@ static void relayout_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* 
     } else {
       dst = w + (size_t)co * g->wco;
       step = 2;
+    }
+    if (g->lay == LAY_KXP) {
+      for (uint32_t ky = 0; ky < k; ++ky)
+        for (uint32_t j = 0; j < 2u * g->n; j += 2, dst += step) {
+          uint16_t lo16 = j < k ? (uint16_t)src[ky * k + j] : 0;
+          uint16_t hi16 = j + 1 < k ? (uint16_t)src[ky * k + j + 1] : 0;
+          bk_st2(dst, bk_pack2(hi16, lo16));
+        }
+      continue;
     }
     for (uint32_t t = 0; t < kk; ++t) {
       for (uint32_t c = 0; c < g->c2; c += 2, dst += step) {

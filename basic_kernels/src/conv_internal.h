@@ -9,10 +9,10 @@
  * host and on GAP8, so that bk_conv_buffer_size() is the same for both. */
 typedef enum {
   BK_PATH_DIRECT = 0, /* portable direct loops, no scratch but the pool rows */
-  BK_PATH_HWC = 1,    /* int32 (and per_input_channel 1x1 with one channel): SIMD over ci pairs */
+  BK_PATH_HWC = 1,    /* int32 (and one-channel per_input_channel): SIMD over ci or kx pairs */
   BK_PATH_CHW2 = 2,   /* per_input_channel: padded CHW tile, weights as SIMD pairs (over kx) */
   BK_PATH_P1X1 = 3,   /* per_input_channel 1x1: straight from the tile, p.mac per product */
-  BK_PATH_C1 = 4,     /* one input channel, even stride, whole sum: rows in vertical pairs */
+  BK_PATH_C1 = 4,     /* one input channel, 5x5/2 + pool 2x2/2: rows in vertical pairs */
 } bk_conv_path_t;
 
 bk_conv_path_t bk__conv_path(const bk_conv_args_t* a);

@@ -241,14 +241,15 @@ TEST_P(ConvRandom, MatchesReference) {
 // 0 = any kernel size 1..7; the sizes with specialised paths get their own runs.
 INSTANTIATE_TEST_SUITE_P(K, ConvRandom, testing::Values(0, 1, 3, 5));
 
-// One input channel with an even stride (DroNet's first layer, BK_PATH_C1): k 3/5/7,
-// stride 2 and 4, odd and even widths, wide enough maps for runs of 4-pixel blocks, most
-// cases with the 2x2/2 pool that the GAP8 block kernel fuses (k 5, stride 2).
+// One input channel with an even stride: k 3/5/7, stride 2 and 4, odd and even widths, wide
+// enough maps for runs of blocks, most cases pooled. 5x5/2 with the 2x2/2 pool is DroNet's
+// first layer (conv_c1.c), the others take the kx pairs of conv_hwc.c.
 Case random_c1_case(std::mt19937& rng, int i) {
   Case c;
-  const int ks[] = {5, 5, 3, 7, 5};
-  c.k = ks[rnd(rng, 0, 4)];
-  c.s = rnd(rng, 0, 3) ? 2 : 4;
+  const bool dronet = rnd(rng, 0, 2) != 0;  // 5x5/2 + pool 2x2/2
+  const int ks[] = {5, 3, 7};
+  c.k = dronet ? 5 : ks[rnd(rng, 0, 2)];
+  c.s = dronet || rnd(rng, 0, 1) ? 2 : 4;
   c.pad = rnd(rng, 0, 2) ? (c.k - 1) / 2 : rnd(rng, 0, c.k - 1);
   const int lo = std::max(1, c.k - 2 * c.pad);
   c.h = rnd(rng, lo, lo + 24);
@@ -261,7 +262,7 @@ Case random_c1_case(std::mt19937& rng, int i) {
   c.pk = c.ps = 0;
   const int oh = (c.h + 2 * c.pad - c.k) / c.s + 1, ow = (c.w + 2 * c.pad - c.k) / c.s + 1;
   const int pool = rnd(rng, 0, 9);
-  if (pool < 6) {
+  if (dronet || pool < 4) {
     c.pk = c.ps = 2;
   } else if (pool < 8) {
     c.pk = rnd(rng, 2, 3);
@@ -279,7 +280,7 @@ TEST(Conv, OneInputChannelMatchesReference) {
   std::mt19937 rng(4321u);
   Coverage cov;
   int k5s2p2 = 0, stride4 = 0, odd_w = 0, by_k[8] = {0};
-  for (int i = 0; i < 320; ++i) {
+  for (int i = 0; i < 400; ++i) {
     const Case c = random_c1_case(rng, i);
     k5s2p2 += c.k == 5 && c.s == 2 && c.pk == 2 && c.ps == 2;
     stride4 += c.s == 4;
@@ -290,13 +291,16 @@ TEST(Conv, OneInputChannelMatchesReference) {
   }
   cov.print("conv cin=1, even stride");
   std::printf(
-      "[ cases    ] of which k5/2 + pool 2x2/2 %d, stride 4 %d, odd widths %d, k 3/5/7: %d %d %d\n",
+      "[ cases    ] of which 5x5/2 + pool 2x2/2 (conv_c1.c) %d, stride 4 %d, odd widths %d,"
+      " k 3/5/7: %d %d %d\n",
       k5s2p2, stride4, odd_w, by_k[3], by_k[5], by_k[7]);
   EXPECT_GE(cov.cases, 200);
   EXPECT_GT(cov.padded, 0);
   EXPECT_GT(cov.one_pixel, 0);
-  EXPECT_GE(k5s2p2, 50);
+  EXPECT_GE(k5s2p2, 200);
   EXPECT_GT(stride4, 0);
+  EXPECT_GT(by_k[3], 0);
+  EXPECT_GT(by_k[7], 0);
   for (int n = 1; n <= 8; ++n) EXPECT_GT(cov.by_cores[n], 0) << n << " cores";
 }
 

@@ -110,8 +110,8 @@ static int imin(int a, int b) {
   return a < b ? a : b;
 }
 
-/* one_ch: one input channel, even stride, wider maps (DroNet's first layer: k 5, stride 2, pool
- * 2x2/2, the GAP8 block kernel of conv_c1.c). */
+/* one_ch: one input channel, even stride, wider maps; half of them DroNet's first layer (k 5,
+ * stride 2, pool 2x2/2: the block kernel of conv_c1.c), the others the kx pairs of conv_hwc.c. */
 static int conv_case(int idx, int one_ch) {
   const int ks[] = {1, 3, 3, 5, 3, 1, 5, 2, 4, 7}, c1_ks[] = {5, 5, 3, 7};
   const int k = one_ch ? c1_ks[idx % 4] : ks[idx % 10];
@@ -134,8 +134,8 @@ static int conv_case(int idx, int one_ch) {
   if (relu)
     for (int i = 0; i < cout * oh * ow; ++i) g_ref[i] = g_ref[i] < 0 ? 0 : g_ref[i];
   int fh = oh, fw = ow;
-  /* The first one-channel cases: whole tiles with the 2x2/2 pool (the block kernel). */
-  const int dronet = one_ch && idx < 16;
+  /* 5x5/2 one-channel cases: the 2x2/2 pool (the block kernel), the first ones whole tiles. */
+  const int dronet = one_ch && k == 5 && s == 2;
   if ((dronet || (one_ch ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
     pk = dronet || (one_ch && rnd(0, 3)) ? 2 : rnd(2, 3);
     ps = 2;
@@ -145,7 +145,7 @@ static int conv_case(int idx, int one_ch) {
   /* The tile: a random box of the final output, its input rows/cols and border padding. */
   /* Half of the tiles are whole rows and all channels, so that the blocked SIMD kernels
    * (4 channels x 2 pixels, runs of 8 pixels) see long runs. */
-  const int whole = dronet || rnd(0, 1);
+  const int whole = (dronet && idx < 32) || rnd(0, 1);
   const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh);
   const int q0 = whole ? 0 : rnd(0, fw - 1), q1 = whole ? fw : rnd(q0 + 1, fw);
   const int co0 = whole ? 0 : rnd(0, cout - 1), co1 = whole ? cout : rnd(co0 + 1, cout);
