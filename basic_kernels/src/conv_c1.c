@@ -26,7 +26,7 @@
  * (V pair-row 0 even taps, odd taps, pair-row 1 even, odd, H row) the part's weights of
  * both channels in registers and the input words streamed once per conv row:
  * 208 pv.sdotsp.h, 82 loads, 49 instructions of init/pooling/stores: 339 cycles for
- * 400 MAC, no load-use stall (basic_kernels/tools/gen_c1.py writes the body). An odd last
+ * 400 MAC, no load-use stall (body: basic_kernels/tools/gen_c1.py --write). An odd last
  * channel or pooled column takes the C loop over the same layout (the layout and that loop
  * take any k, even stride and pooling; bk__c1_applies() keeps other shapes on conv_hwc.c's
  * kx pairs, which have an assembly kernel for them).
