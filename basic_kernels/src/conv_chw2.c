@@ -232,6 +232,7 @@ typedef struct {
   struct chw2_kernel kcopy[9];
   struct chw2v_kernel vcopy[9]; /* fn NULL: none */
   chw2v_k_t vk[9];              /* their constants */
+  chw2v_run_fn_t runs[9];       /* run kernels of this stride by run length (from L2 too) */
 #endif
 } ctx_t;
 
@@ -379,7 +380,7 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
                                q.h,
                                q.par ? wco1 : wco,
                                dst + (oyf * ow + x0 - p_lo),
-                               (oy1 - oyf + step - 1u) / step,
+                               (oy1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
                                a->cin,
                                c->vk[np].vj,
                                c->vk[np].hj,
@@ -391,7 +392,7 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
                                (int32_t)((const char*)q2.v - (const char*)q.v),
                                (int32_t)((const char*)q2.h - (const char*)q.h),
                                (int32_t)((step * ow - np) * 2u)};
-        chw2v_runs[s - 1u][np](&r);
+        c->runs[np](&r);
       }
     }
     return;
@@ -422,7 +423,7 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
                              32 * (int32_t)a->stride,
                              16 * (int32_t)a->stride,
                              0};
-      chw2v_runs[a->stride - 1u][8](&r);
+      c->runs[8](&r);
       p += 8u * nruns;
       ox += 8u * nruns;
       if (ox == ow) ox = 0, ++oy;
@@ -486,6 +487,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
              .ins = (int32_t)((a->shift - 1u) << 5)};
 #ifdef __riscv
   for (uint32_t p = 0; p <= 8; ++p) {
+    c.runs[p] = g.v ? chw2v_runs[a->stride - 1u][p] : NULL;
     c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
     if (c.kern[p]) c.kcopy[p] = *c.kern[p];
     c.vcopy[p].fn = NULL;
