@@ -88,30 +88,39 @@ static inline uint32_t wh_idx(uint32_t k, uint32_t c, uint32_t h) {
   return (k / 2u) * 2u * k + c * ((k + 1u) / 2u) + h;
 }
 
+/* The words of one channel pair in order (w1 NULL: a zero channel). */
+static void pack_pair(const int16_t* w0, const int16_t* w1, uint32_t k, int16_t* d) {
+  for (uint32_t i = 0; i < k / 2u; ++i)
+    for (uint32_t par = 0; par < 2; ++par)
+      for (uint32_t c = 0; c < 2; ++c) {
+        const int16_t* r = c ? w1 : w0;
+        if (!r) {
+          for (uint32_t t = par; t < k; t += 2, d += 2) bk_st2(d, 0);
+          continue;
+        }
+        r += 2u * i * k;
+        for (uint32_t t = par; t < k; t += 2, d += 2)
+          bk_st2(d, bk_pack2((uint16_t)r[k + t], (uint16_t)r[t]));
+      }
+  if (k & 1u)
+    for (uint32_t c = 0; c < 2; ++c) {
+      const int16_t* r = c ? w1 : w0;
+      for (uint32_t h = 0; h < k; h += 2, d += 2) {
+        const uint16_t l = r ? (uint16_t)r[(k - 1u) * k + h] : 0;
+        const uint16_t u = r && h + 1u < k ? (uint16_t)r[(k - 1u) * k + h + 1u] : 0;
+        bk_st2(d, bk_pack2(u, l));
+      }
+    }
+}
+
 static void pack_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* src, int16_t* dst,
                    int id, int nc) {
   uint32_t lo, hi;
   bk_split(g->npair, id, nc, &lo, &hi);
-  const uint32_t k = a->k;
+  const uint32_t k = a->k, kk = k * k;
   for (uint32_t p = lo; p < hi; ++p) {
-    int16_t* d = dst + (size_t)p * 4u * g->nw;
-    for (uint32_t c = 0; c < 2; ++c) {
-      const uint32_t co = 2u * p + c;
-      const int16_t* w = co < a->cout ? src + (size_t)co * k * k : NULL;
-      for (uint32_t i = 0; i < k / 2u; ++i)
-        for (uint32_t t = 0; t < k; ++t) {
-          uint16_t l = w ? (uint16_t)w[2u * i * k + t] : 0,
-                   h = w ? (uint16_t)w[(2u * i + 1u) * k + t] : 0;
-          bk_st2(d + 2u * wv_idx(k, c, i, t), bk_pack2(h, l));
-        }
-      if (k & 1u)
-        for (uint32_t h = 0; h < (k + 1u) / 2u; ++h) {
-          const int16_t* r = w ? w + (k - 1u) * k : NULL;
-          uint16_t l = r ? (uint16_t)r[2u * h] : 0,
-                   u = r && 2u * h + 1u < k ? (uint16_t)r[2u * h + 1u] : 0;
-          bk_st2(d + 2u * wh_idx(k, c, h), bk_pack2(u, l));
-        }
-    }
+    const int16_t* w0 = src + (size_t)(2u * p) * kk;
+    pack_pair(w0, 2u * p + 1u < a->cout ? w0 + kk : NULL, k, dst + (size_t)p * 4u * g->nw);
   }
 }
 
