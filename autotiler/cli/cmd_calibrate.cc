@@ -14,12 +14,14 @@ namespace at::cli {
 int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("calibrate", "measure the cost model's constants on gap8-emu (writes cost_table.inc)");
   std::string file = "autotiler/tiling/cost_table.inc";
-  int64_t plans = 4;
+  int64_t plans = 4, rounds = 2;
   bool verbose = false;
   std::string graph, weights, input;
   a.option("-o", "FILE", "where to write the table (default autotiler/tiling/cost_table.inc)",
            &file);
   a.option_int("--plans", "K", "tilings per node and L1 budget", 1, 64, &plans);
+  a.option_int("--rounds", "R", "refinement rounds: the fitted model's picks are run and added", 0,
+               8, &rounds);
   a.flag("--verbose", "progress on stderr", &verbose);
   a.option("--graph", "FILE", "also sample this graph (both modes, default L1 budget)", &graph);
   a.option("--weights", "DIR", "with --graph: folder of its weight files", &weights);
@@ -32,6 +34,7 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   }
   CalibrationOptions o;
   o.plans = int(plans);
+  o.rounds = int(rounds);
   o.verbose = verbose;
   if (!graph.empty()) o.graphs.push_back(graph);
   o.weights_dir = weights;
@@ -42,7 +45,8 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
     err << e << "\n";
     return 1;
   }
-  r.table.source = "autotiler calibrate --plans " + std::to_string(plans) +
+  r.table.source = "autotiler calibrate --plans " + std::to_string(plans) + " --rounds " +
+                   std::to_string(rounds) +
                    (graph.empty() ? std::string() : " --graph " + source_name_for(graph)) +
                    " (gap8-emu, " + std::to_string(r.runs) + " runs, " + std::to_string(r.samples) +
                    " samples)";
@@ -55,7 +59,7 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
     }
   }
   out << "wrote " << file << " (" << r.runs << " runs, " << r.samples << " samples)\n";
-  out << "check (plan 0, default L1 budget): cycles without L3\n";
+  out << "check (the model's picks, default L1 budget): cycles without L3\n";
   char line[200];
   std::snprintf(line, sizeof line, "%-26s %-6s %-7s %10s %10s %7s\n", "graph", "layer", "kernel",
                 "measured", "predicted", "error");

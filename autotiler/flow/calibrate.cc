@@ -183,133 +183,155 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
       s.g.name += m == Mode::kInt32 ? "_int32" : "_per_input_channel";
       sets.push_back(std::move(s));
     }
-  for (const Set& set : sets) {
+  // Runs plans [k0, k1) of every node of a set under `table` (nullptr: the checked-in one)
+  // and adds their layers to the samples.
+  auto sample_set = [&](const Set& set, int64_t budget, const CostTable* table, int k0, int k1,
+                        bool keep) -> bool {
     const Graph& g = set.g;
     const std::string mode = g.name;
+    TilingOptions to;
+    to.cores = opt.cores;
+    to.l1_budget = budget;
+    to.table = table;
+    TilingPlan base;
+    if (!tile_graph(g, to, &base, err)) return false;
+    for (int k = k0; k < k1; ++k) {
+      TilingPlan trial = base;
+      for (NodeTiling& n : trial.nodes)
+        n.best = n.candidates[std::min(size_t(k), n.candidates.size() - 1)];
+      RunOptions ro;
+      ro.target = Target::kEmu;
+      ro.tiling = &trial;
+      ro.compile.tiling = to;
+      ro.check_reference = true;
+      if (set.extra) {
+        ro.weights_dir = opt.weights_dir;
+        ro.input_path = opt.input_path;
+      }
+      RunResult r;
+      if (!run_graph(g, ro, &r, err)) return false;
+      if (!r.bit_exact) {
+        *err = "calibration graph " + mode + " is not bit-exact on gap8-emu";
+        return false;
+      }
+      ++out->runs;
+      if (opt.verbose)
+        std::cerr << "calibrate: " << mode << ", L1 " << budget << ", plan " << k << ": "
+                  << r.total_cycles << " cycles\n";
+      for (size_t i = 0; i < g.nodes.size(); ++i) {
+        const NodeTiling& nt = trial.nodes[i];
+        const LayerResult& l = r.layers[i];
+        Sample smp;
+        smp.kind = nt.nk.kind;
+        smp.k = nt.nk.k;
+        smp.stride = nt.nk.stride;
+        smp.one_channel = nt.nk.in.c == 1;
+        smp.mode = nt.nk.mode;
+        smp.f = nt.best.cost.features;
+        smp.compute = double(l.compute);
+        smp.overhead =
+            double(l.cycles) - double(l.l3_cycles) - double(l.compute) - double(l.dma_stall);
+        counts(nt.nk, nt.best, opt.cores, &smp.steps, &smp.transfers);
+        smp.l3_cycles = double(l.l3_cycles);
+        const mem::L3Params& l3 = r.compiled.memory.l3[i];
+        smp.l3_bytes = double(l3.weights_bytes + l3.bias_bytes);
+        samples.push_back(smp);
+      }
+      if (keep) check_runs.push_back({g, trial, r});
+    }
+    return true;
+  };
+  for (const Set& set : sets)
     for (int64_t budget : {kDefaultL1Budget, int64_t(20 * 1024)}) {
       if (set.extra && budget != kDefaultL1Budget) continue;
-      TilingOptions to;
-      to.cores = opt.cores;
-      to.l1_budget = budget;
-      TilingPlan base;
-      if (!tile_graph(g, to, &base, err)) return false;
-      for (int k = 0; k < opt.plans; ++k) {
-        TilingPlan trial = base;
-        for (NodeTiling& n : trial.nodes)
-          n.best = n.candidates[std::min(size_t(k), n.candidates.size() - 1)];
-        RunOptions ro;
-        ro.target = Target::kEmu;
-        ro.tiling = &trial;
-        ro.compile.tiling = to;
-        ro.check_reference = true;
-        if (set.extra) {
-          ro.weights_dir = opt.weights_dir;
-          ro.input_path = opt.input_path;
-        }
-        RunResult r;
-        if (!run_graph(g, ro, &r, err)) return false;
-        if (!r.bit_exact) {
-          *err = "calibration graph " + mode + " is not bit-exact on gap8-emu";
-          return false;
-        }
-        ++out->runs;
-        if (opt.verbose)
-          std::cerr << "calibrate: " << mode << ", L1 " << budget << ", plan " << k << ": "
-                    << r.total_cycles << " cycles\n";
-        for (size_t i = 0; i < g.nodes.size(); ++i) {
-          const NodeTiling& nt = trial.nodes[i];
-          const LayerResult& l = r.layers[i];
-          Sample s;
-          s.kind = nt.nk.kind;
-          s.k = nt.nk.k;
-          s.stride = nt.nk.stride;
-          s.one_channel = nt.nk.in.c == 1;
-          s.mode = nt.nk.mode;
-          s.f = nt.best.cost.features;
-          s.compute = double(l.compute);
-          s.overhead =
-              double(l.cycles) - double(l.l3_cycles) - double(l.compute) - double(l.dma_stall);
-          counts(nt.nk, nt.best, opt.cores, &s.steps, &s.transfers);
-          s.l3_cycles = double(l.l3_cycles);
-          const mem::L3Params& l3 = r.compiled.memory.l3[i];
-          s.l3_bytes = double(l3.weights_bytes + l3.bias_bytes);
-          samples.push_back(s);
-        }
-        if (k == 0 && budget == kDefaultL1Budget) check_runs.push_back({g, trial, r});
-      }
+      const bool keep = opt.rounds == 0 && budget == kDefaultL1Budget;  // else the last round's
+      if (!sample_set(set, budget, nullptr, 0, 1, keep) ||
+          !sample_set(set, budget, nullptr, 1, opt.plans, false))
+        return false;
     }
-  }
-  out->samples = int(samples.size());
-
-  CostTable t = default_cost_table();
-  auto of = [&](KernelKind kind) {
-    std::vector<Sample> v;
-    for (const Sample& s : samples)
-      if (s.kind == kind) v.push_back(s);
-    return v;
-  };
-  // One conv row per (k, stride, one-channel, mode) the calibration graphs have.
-  t.conv.clear();
-  for (const Sample& s : samples) {
-    if (s.kind != KernelKind::kConv) continue;
-    bool known = false;
-    for (const ConvCoef& c : t.conv)
-      known = known || (c.k == s.k && c.stride == s.stride && c.one_channel == s.one_channel &&
-                        c.mode == s.mode);
-    if (known) continue;
-    ConvCoef c;
-    c.k = s.k;
-    c.stride = s.stride;
-    c.one_channel = s.one_channel;
-    c.mode = s.mode;
-    std::vector<Sample> v;
-    for (const Sample& e : samples)
-      if (e.kind == KernelKind::kConv && e.k == c.k && e.stride == c.stride &&
-          e.one_channel == c.one_channel && e.mode == c.mode)
-        v.push_back(e);
-    if (!fit_row(v, 7,
-                 {&c.fixed, &c.per_mac, &c.per_out, &c.per_out_cin, &c.per_in, &c.per_pooled,
-                  &c.per_blocked_mac})) {
-      *err = "calibration: too few samples for a conv row";
-      return false;
-    }
-    t.conv.push_back(c);
-  }
-  fit_row(of(KernelKind::kPool), 2, {&t.pool_fixed, &t.pool_per_out});
-  fit_row(of(KernelKind::kRelu), 2, {&t.relu_fixed, &t.relu_per_elem});
-  fit_row(of(KernelKind::kAdd), 2, {&t.add_fixed, &t.add_per_elem});
-  fit_row(of(KernelKind::kLinear), 3, {&t.linear_fixed, &t.linear_per_mac, &t.linear_per_out});
-  {
-    std::vector<std::vector<double>> X;
-    std::vector<double> y, c;
+  // Fits the table to all samples so far.
+  auto fit_table = [&]() -> bool {
+    CostTable t = default_cost_table();
+    auto of = [&](KernelKind kind) {
+      std::vector<Sample> v;
+      for (const Sample& s : samples)
+        if (s.kind == kind) v.push_back(s);
+      return v;
+    };
+    // One conv row per (k, stride, one-channel, mode) the calibration graphs have.
+    t.conv.clear();
     for (const Sample& s : samples) {
-      X.push_back({s.steps, s.transfers});
-      y.push_back(s.overhead);
-    }
-    if (fit(X, y, 2, &c)) {
-      t.step = c[0];
-      t.dma_setup = c[1];
-    }
-    X.clear();
-    y.clear();
-    for (const Sample& s : samples)
-      if (s.l3_bytes > 0) {
-        X.push_back({1.0, s.l3_bytes});
-        y.push_back(s.l3_cycles);
+      if (s.kind != KernelKind::kConv) continue;
+      bool known = false;
+      for (const ConvCoef& c : t.conv)
+        known = known || (c.k == s.k && c.stride == s.stride && c.one_channel == s.one_channel &&
+                          c.mode == s.mode);
+      if (known) continue;
+      ConvCoef c;
+      c.k = s.k;
+      c.stride = s.stride;
+      c.one_channel = s.one_channel;
+      c.mode = s.mode;
+      std::vector<Sample> v;
+      for (const Sample& e : samples)
+        if (e.kind == KernelKind::kConv && e.k == c.k && e.stride == c.stride &&
+            e.one_channel == c.one_channel && e.mode == c.mode)
+          v.push_back(e);
+      if (!fit_row(v, 7,
+                   {&c.fixed, &c.per_mac, &c.per_out, &c.per_out_cin, &c.per_in, &c.per_pooled,
+                    &c.per_blocked_mac})) {
+        *err = "calibration: too few samples for a conv row";
+        return false;
       }
-    if (fit(X, y, 2, &c)) {
-      t.l3_setup = c[0];
-      t.l3_per_byte = c[1];
+      t.conv.push_back(c);
     }
+    fit_row(of(KernelKind::kPool), 2, {&t.pool_fixed, &t.pool_per_out});
+    fit_row(of(KernelKind::kRelu), 2, {&t.relu_fixed, &t.relu_per_elem});
+    fit_row(of(KernelKind::kAdd), 2, {&t.add_fixed, &t.add_per_elem});
+    fit_row(of(KernelKind::kLinear), 3, {&t.linear_fixed, &t.linear_per_mac, &t.linear_per_out});
+    {
+      std::vector<std::vector<double>> X;
+      std::vector<double> y, c;
+      for (const Sample& s : samples) {
+        X.push_back({s.steps, s.transfers});
+        y.push_back(s.overhead);
+      }
+      if (fit(X, y, 2, &c)) {
+        t.step = c[0];
+        t.dma_setup = c[1];
+      }
+      X.clear();
+      y.clear();
+      for (const Sample& s : samples)
+        if (s.l3_bytes > 0) {
+          X.push_back({1.0, s.l3_bytes});
+          y.push_back(s.l3_cycles);
+        }
+      if (fit(X, y, 2, &c)) {
+        t.l3_setup = c[0];
+        t.l3_per_byte = c[1];
+      }
+    }
+    // The DMA engine itself: GAP8.md's measured rates, as gap8-emu models them.
+    t.dma_per_byte = 1.0 / 8.14545;
+    t.dma_per_line = 0.0759;
+    t.fork = 0;  // part of every kind's fixed term
+    out->samples = int(samples.size());
+    t.source = "autotiler calibrate (gap8-emu, " + std::to_string(out->runs) + " runs, " +
+               std::to_string(out->samples) + " samples)";
+    out->table = t;
+    return true;
+  };
+  if (!fit_table()) return false;
+  // Refinement: the fitted model's own choices (its best tiling of every node) are run and
+  // added to the samples, then the table is fitted again. Without it the model can prefer
+  // tilings far from every sample (say one input channel per step) where it extrapolates.
+  for (int round = 0; round < opt.rounds; ++round) {
+    const CostTable fitted = out->table;
+    for (const Set& set : sets)
+      if (!sample_set(set, kDefaultL1Budget, &fitted, 0, 1, round + 1 == opt.rounds)) return false;
+    if (!fit_table()) return false;
   }
-  // The DMA engine itself: GAP8.md's measured rates, as gap8-emu models them.
-  t.dma_per_byte = 1.0 / 8.14545;
-  t.dma_per_line = 0.0759;
-  t.fork = 0;  // part of every kind's fixed term
-  t.source = "autotiler calibrate (gap8-emu, " + std::to_string(out->runs) + " runs, " +
-             std::to_string(out->samples) + " samples)";
-  out->table = t;
-
   for (const Kept& kr : check_runs) {
     TilingOptions o;
     o.cores = opt.cores;

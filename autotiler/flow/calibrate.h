@@ -14,7 +14,8 @@
 namespace at {
 
 struct CalibrationOptions {
-  int plans = 4;  // candidates per node and budget (runs = modes x budgets x plans)
+  int plans = 4;   // candidates per node and budget (runs = modes x budgets x plans)
+  int rounds = 2;  // refinement rounds: the fitted model's own picks run and added
   int cores = 8;
   bool verbose = false;  // progress on stderr
   // Further graphs to sample (e.g. the network the table is for), each in both modes, with

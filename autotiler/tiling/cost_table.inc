@@ -1,34 +1,34 @@
 // Cost-model constants, measured on gap8-emu. Regenerate with:
-//   autotiler calibrate --plans 4 --graph graphs/dronet.yaml (gap8-emu, 24 runs, 320 samples)
+//   autotiler calibrate --plans 4 --rounds 2 --graph graphs/dronet.yaml (gap8-emu, 32 runs, 436 samples)
 // Included by cost_model.cc inside a function that fills CostTable t.
-t.source = "autotiler calibrate --plans 4 --graph graphs/dronet.yaml (gap8-emu, 24 runs, 320 samples)";
-t.dma_setup = 174.236;
+t.source = "autotiler calibrate --plans 4 --rounds 2 --graph graphs/dronet.yaml (gap8-emu, 32 runs, 436 samples)";
+t.dma_setup = 261.706;
 t.dma_per_byte = 0.122768;
 t.dma_per_line = 0.0759;
 t.fork = 0;
-t.step = 233.046;
+t.step = 0;
 t.conv = {
-    {5, 2, true, Mode::kPerInputChannel, 0, 0, 0, 0, 35.8394, 0, 1.36113},
-    {3, 1, false, Mode::kPerInputChannel, 9147.11, 0.687881, 4.86739, 6.19093, 0, 0, 0.0999786},
-    {3, 2, false, Mode::kPerInputChannel, 11297.2, 0.256185, 7.01502, 2.30567, 0, 0, 0.860181},
-    {1, 2, false, Mode::kPerInputChannel, 0, 0.385923, 30.1181, 0.385923, 27.4309, 0, 0.385923},
-    {1, 1, false, Mode::kPerInputChannel, 1599, 1.21014, 22.9444, 1.21014, 20.3533, 0, 0.538534},
-    {5, 1, false, Mode::kPerInputChannel, 6699.08, 3.65338, 73.2496, 91.3344, 0.97171, 0, 0},
-    {5, 2, true, Mode::kInt32, 0, 0, 0, 0, 35.817, 0, 1.36106},
-    {3, 1, false, Mode::kInt32, 4958.87, 0.171853, 0, 1.54668, 0, 0, 0.534331},
-    {3, 2, false, Mode::kInt32, 2628.33, 0, 0, 0, 0, 0, 1.02848},
-    {1, 2, false, Mode::kInt32, 988.454, 0.117946, 15.4263, 0.117946, 0, 0, 0.117946},
-    {1, 1, false, Mode::kInt32, 1730.52, 0, 0, 0, 2.48272, 0, 1.31742},
-    {5, 1, false, Mode::kInt32, 3163.56, 0.252038, 0, 6.30095, 10.7195, 0, 0.252038},
+    {5, 2, true, Mode::kPerInputChannel, 0, 0.0359672, 0.899182, 0.899182, 55.8813, 3.59673, 0.0359673},
+    {3, 1, false, Mode::kPerInputChannel, 8135.62, 0.687095, 8.32885, 6.18386, 0, 0, 0},
+    {3, 2, false, Mode::kPerInputChannel, 4990.18, 0.376143, 16.3696, 3.38529, 0, 0, 0.376143},
+    {1, 2, false, Mode::kPerInputChannel, 0, 0, 26.3976, 0, 0, 0, 4.3824},
+    {1, 1, false, Mode::kPerInputChannel, 1697, 1.15545, 23.066, 1.15545, 15.7003, 0, 0.249746},
+    {5, 1, false, Mode::kPerInputChannel, 6199.62, 5.3227, 70.016, 133.067, 1.62063, 0, 0},
+    {5, 2, true, Mode::kInt32, 0, 0.0359672, 0.899182, 0.899182, 55.8813, 3.59673, 0.0359673},
+    {3, 1, false, Mode::kInt32, 699.534, 0.0119135, 19.2054, 0.107222, 0, 0, 0.914172},
+    {3, 2, false, Mode::kInt32, 456.317, 0, 9.42427, 0, 0, 0, 1.03907},
+    {1, 2, false, Mode::kInt32, 4750.9, 0, 1.37652, 0, 2.90717, 0, 0.48235},
+    {1, 1, false, Mode::kInt32, 2067.4, 0, 7.83053, 0, 0, 0, 1.27787},
+    {5, 1, false, Mode::kInt32, 0, 0, 29.5253, 0, 36.6333, 0, 0.517689},
 };
-t.pool_fixed = 162.559;
-t.pool_per_out = 82.2835;
-t.relu_fixed = 327.43;
-t.relu_per_elem = 11.9153;
-t.add_fixed = 289.127;
-t.add_per_elem = 18.8996;
-t.linear_fixed = 325.54;
-t.linear_per_mac = 9.80866;
+t.pool_fixed = 196.466;
+t.pool_per_out = 81.4529;
+t.relu_fixed = 297.916;
+t.relu_per_elem = 2.09896;
+t.add_fixed = 120.801;
+t.add_per_elem = 6.85;
+t.linear_fixed = 370.767;
+t.linear_per_mac = 9.38067;
 t.linear_per_out = 0;
-t.l3_setup = 343.219;
-t.l3_per_byte = 0.155663;
+t.l3_setup = 342.246;
+t.l3_per_byte = 0.155672;

@@ -98,7 +98,7 @@ static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args) {
 }
 
 /* ---- node 0 "conv1": set_bias + conv 5x5/2 pad 2 + max_pool 2x2/2, 1x200x200 -> 32x50x50
- * Tiling: spatial h=7/8 kin=1/1 kout=8/4 w=per_kout (output rows over the cores), 55720 bytes of L1.
+ * Tiling: spatial h=3/17 kin=1/1 kout=32/1 w=resident (output rows over the cores), 44512 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N0_CIN 1 /* input channels */
 #define N0_H 200 /* input rows */
@@ -110,24 +110,33 @@ static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args) {
 #define N0_KK 25 /* taps per filter */
 #define N0_KIN_T 1 /* input channels per K_in tile */
 #define N0_NKIN 1 /* K_in tiles */
-#define N0_KOUT_T 8 /* output channels per K_out tile */
-#define N0_NKOUT 4 /* K_out tiles */
-#define N0_NH 8 /* row tiles */
-#define N0_STEPS 32 /* NKOUT * NH * NKIN */
-#define N0_L1_BYTES 55720 /* L1 block of this node */
+#define N0_KOUT_T 32 /* output channels per K_out tile */
+#define N0_NKOUT 1 /* K_out tiles */
+#define N0_NH 17 /* row tiles */
+#define N0_STEPS 17 /* NKOUT * NH * NKIN */
+#define N0_L1_BYTES 44512 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n0_rows[N0_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 29, 2, 0, 14, 0, 7},
-  {26, 31, 0, 0, 14, 7, 7},
-  {54, 31, 0, 0, 14, 14, 7},
-  {82, 31, 0, 0, 14, 21, 7},
-  {110, 31, 0, 0, 14, 28, 7},
-  {138, 31, 0, 0, 14, 35, 7},
-  {166, 31, 0, 0, 14, 42, 7},
-  {194, 6, 0, 1, 2, 49, 1},
+  {0, 13, 2, 0, 6, 0, 3},
+  {10, 15, 0, 0, 6, 3, 3},
+  {22, 15, 0, 0, 6, 6, 3},
+  {34, 15, 0, 0, 6, 9, 3},
+  {46, 15, 0, 0, 6, 12, 3},
+  {58, 15, 0, 0, 6, 15, 3},
+  {70, 15, 0, 0, 6, 18, 3},
+  {82, 15, 0, 0, 6, 21, 3},
+  {94, 15, 0, 0, 6, 24, 3},
+  {106, 15, 0, 0, 6, 27, 3},
+  {118, 15, 0, 0, 6, 30, 3},
+  {130, 15, 0, 0, 6, 33, 3},
+  {142, 15, 0, 0, 6, 36, 3},
+  {154, 15, 0, 0, 6, 39, 3},
+  {166, 15, 0, 0, 6, 42, 3},
+  {178, 15, 0, 0, 6, 45, 3},
+  {190, 10, 0, 1, 4, 48, 2},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -142,13 +151,6 @@ static rt_dma_id_t n0_fetch_in(const int16_t* in, int16_t* dst, int s) {
                           (uint32_t)(r->in_rows * N0_W * 2));
 }
 
-/* Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2). */
-static rt_dma_id_t n0_fetch_w(const int16_t* w, int16_t* dst, int a) {
-  const int c0 = a * N0_KOUT_T;
-  const int cn = net_min(N0_KOUT_T, N0_COUT - c0);
-  return rt_dma_l2_to_l1(dst, w + (int32_t)c0 * N0_CIN * N0_KK, (uint32_t)(cn * N0_CIN * N0_KK * 2));
-}
-
 /* Node 0 "conv1" on cluster core 0. */
 static void node0_conv1(void* arg) {
   net_ctx_t* ctx = (net_ctx_t*)arg;
@@ -157,13 +159,12 @@ static void node0_conv1(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV1_PARAMS + 1600); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV1); /* conv1, 32x50x50 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N0_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 12400)}; /* input tile [kin][rows][w]: 12400 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 24800), (int16_t*)(l1 + 25200)}; /* weights of a K_out tile [kout][cin][k][k]: 400 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 25600); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 25664), (int16_t*)(l1 + 31264)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36864); /* kernel scratch (bk_conv_buffer_size): 18856 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6000)}; /* input tile [kin][rows][w]: 6000 bytes, double-buffered */
+  int16_t* const l1_w = (int16_t*)(l1 + 12000); /* weights, all of them, [kin tile][cout][kin][k][k]: 1600 bytes */
+  int16_t* const l1_bias = (int16_t*)(l1 + 13600); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 13664), (int16_t*)(l1 + 23264)}; /* output tile [kout][rows][w]: 9600 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 32864); /* kernel scratch (bk_conv_buffer_size): 11648 bytes */
   rt_dma_id_t in_dma = 0;
-  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -171,15 +172,12 @@ static void node0_conv1(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N0_COUT * 2));
-  w_dma = n0_fetch_w(w, l1_w[0], 0);
+  net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, N0_COUT * N0_CIN * N0_KK * 2));
   in_dma = n0_fetch_in(in, l1_in[0], 0);
   for (int a = 0; a < N0_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
     const int o0 = a * N0_KOUT_T;
     const int on = net_min(N0_KOUT_T, N0_COUT - o0);
-    /* This tile's weights; the next tile's load while this one computes. */
-    net_wait(ctx, w_dma);
-    if (a + 1 < N0_NKOUT) w_dma = n0_fetch_w(w, l1_w[(a + 1) & 1], a + 1);
     for (int t = 0; t < N0_NH; t++) {
       /* Row tiles */
       const net_rows_t* r = &n0_rows[t];
@@ -195,7 +193,7 @@ static void node0_conv1(void* arg) {
         net_wait(ctx, in_dma);
         if (s + 1 < N0_STEPS) in_dma = n0_fetch_in(in, l1_in[(s + 1) & 1], s + 1);
         args.in = l1_in[s & 1];
-        args.w = l1_w[a & 1];
+        args.w = l1_w + (int32_t)j * N0_COUT * N0_KIN_T * N0_KK;
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
@@ -424,7 +422,7 @@ static void node2_conv2(void* arg) {
 }
 
 /* ---- node 3 "conv3": set_bias + conv 3x3/1 pad 1, 32x25x25 -> 32x25x25
- * Tiling: spatial h=13/2 kin=7/5 kout=16/2 w=per_step (output rows over the cores), 53520 bytes of L1.
+ * Tiling: feature h=25/1 kin=5/7 kout=8/4 w=per_step (output channels over the cores), 51656 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N3_CIN 32 /* input channels */
 #define N3_H 25 /* input rows */
@@ -434,32 +432,29 @@ static void node2_conv2(void* arg) {
 #define N3_WO 25 /* output columns */
 #define N3_WC 25 /* conv output columns (before pooling) */
 #define N3_KK 9 /* taps per filter */
-#define N3_KIN_T 7 /* input channels per K_in tile */
-#define N3_NKIN 5 /* K_in tiles */
-#define N3_KOUT_T 16 /* output channels per K_out tile */
-#define N3_NKOUT 2 /* K_out tiles */
-#define N3_NH 2 /* row tiles */
-#define N3_STEPS 20 /* NKOUT * NH * NKIN */
-#define N3_L1_BYTES 53520 /* L1 block of this node */
+#define N3_KIN_T 5 /* input channels per K_in tile */
+#define N3_NKIN 7 /* K_in tiles */
+#define N3_KOUT_T 8 /* output channels per K_out tile */
+#define N3_NKOUT 4 /* K_out tiles */
+#define N3_NH 1 /* row tiles */
+#define N3_STEPS 28 /* NKOUT * NH * NKIN */
+#define N3_L1_BYTES 51656 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n3_rows[N3_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 14, 1, 0, 13, 0, 13},
-  {12, 13, 0, 1, 12, 13, 12},
+  {0, 25, 1, 1, 25, 0, 25},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
- * of in_rows * W pixels, H * W pixels apart in L2. */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
 static rt_dma_id_t n3_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N3_NKIN) % N3_NH;
   const int c0 = (s % N3_NKIN) * N3_KIN_T;
   const int cn = net_min(N3_KIN_T, N3_CIN - c0);
   const net_rows_t* r = &n3_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N3_H + r->in_y0) * N3_W;
-  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N3_W * 2), N3_H * N3_W * 2,
-                          (uint32_t)(r->in_rows * N3_W * 2));
+  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N3_H * N3_W * 2));
 }
 
 /* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
@@ -481,11 +476,11 @@ static void node3_conv3(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV3_PARAMS + 18432); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV3); /* conv3, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N3_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4904)}; /* input tile [kin][rows][w]: 4904 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 9808), (int16_t*)(l1 + 11824)}; /* weights of a step [kout][kin][k][k]: 2016 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 13840); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 13904), (int16_t*)(l1 + 24304)}; /* output tile [kout][rows][w]: 10400 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34704); /* kernel scratch (bk_conv_buffer_size): 18816 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6256)}; /* input tile [kin][rows][w]: 6256 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 12512), (int16_t*)(l1 + 13232)}; /* weights of a step [kout][kin][k][k]: 720 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 13952); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 14016), (int16_t*)(l1 + 24016)}; /* output tile [kout][rows][w]: 10000 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34016); /* kernel scratch (bk_conv_buffer_size): 17640 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -537,7 +532,7 @@ static void node3_conv3(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_SPATIAL;
+        args.scheme = BK_SCHEME_FEATURE;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N3_NKIN - 1);
         args.relu = 0;
@@ -547,9 +542,7 @@ static void node3_conv3(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N3_HO + r->out_y0) * N3_WO, y,
-                                    (uint32_t)(on * r->out_rows * N3_WO * 2), N3_HO * N3_WO * 2,
-                                    (uint32_t)(r->out_rows * N3_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N3_HO * N3_WO, y, (uint32_t)(on * N3_HO * N3_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -560,7 +553,7 @@ static void node3_conv3(void* arg) {
 }
 
 /* ---- node 4 "conv4": set_bias + conv 1x1/2 pad 0, 32x50x50 -> 32x25x25
- * Tiling: spatial h=5/5 kin=16/2 kout=32/1 w=resident (output rows over the cores), 46912 bytes of L1.
+ * Tiling: spatial h=7/4 kin=16/2 kout=16/2 w=per_step (output rows over the cores), 53888 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N4_CIN 32 /* input channels */
 #define N4_H 50 /* input rows */
@@ -572,21 +565,20 @@ static void node3_conv3(void* arg) {
 #define N4_KK 1 /* taps per filter */
 #define N4_KIN_T 16 /* input channels per K_in tile */
 #define N4_NKIN 2 /* K_in tiles */
-#define N4_KOUT_T 32 /* output channels per K_out tile */
-#define N4_NKOUT 1 /* K_out tiles */
-#define N4_NH 5 /* row tiles */
-#define N4_STEPS 10 /* NKOUT * NH * NKIN */
-#define N4_L1_BYTES 46912 /* L1 block of this node */
+#define N4_KOUT_T 16 /* output channels per K_out tile */
+#define N4_NKOUT 2 /* K_out tiles */
+#define N4_NH 4 /* row tiles */
+#define N4_STEPS 16 /* NKOUT * NH * NKIN */
+#define N4_L1_BYTES 53888 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n4_rows[N4_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 9, 0, 0, 5, 0, 5},
-  {10, 9, 0, 0, 5, 5, 5},
-  {20, 9, 0, 0, 5, 10, 5},
-  {30, 9, 0, 0, 5, 15, 5},
-  {40, 9, 0, 0, 5, 20, 5},
+  {0, 13, 0, 0, 7, 0, 7},
+  {14, 13, 0, 0, 7, 7, 7},
+  {28, 13, 0, 0, 7, 14, 7},
+  {42, 7, 0, 0, 4, 21, 4},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -601,6 +593,17 @@ static rt_dma_id_t n4_fetch_in(const int16_t* in, int16_t* dst, int s) {
                           (uint32_t)(r->in_rows * N4_W * 2));
 }
 
+/* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
+ * CIN * KK taps apart in L2. */
+static rt_dma_id_t n4_fetch_w(const int16_t* w, int16_t* dst, int s) {
+  const int o0 = (s / (N4_NH * N4_NKIN)) * N4_KOUT_T;
+  const int on = net_min(N4_KOUT_T, N4_COUT - o0);
+  const int c0 = (s % N4_NKIN) * N4_KIN_T;
+  const int cn = net_min(N4_KIN_T, N4_CIN - c0);
+  return rt_dma_l2_to_l1_2d(dst, w + ((int32_t)o0 * N4_CIN + c0) * N4_KK, (uint32_t)(on * cn * N4_KK * 2),
+                          N4_CIN * N4_KK * 2, (uint32_t)(cn * N4_KK * 2));
+}
+
 /* Node 4 "conv4" on cluster core 0. */
 static void node4_conv4(void* arg) {
   net_ctx_t* ctx = (net_ctx_t*)arg;
@@ -609,11 +612,12 @@ static void node4_conv4(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV4_PARAMS + 2048); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV4); /* conv4, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N4_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 14400)}; /* input tile [kin][rows][w]: 14400 bytes, double-buffered */
-  int16_t* const l1_w = (int16_t*)(l1 + 28800); /* weights, all of them, [kin tile][cout][kin][k][k]: 2048 bytes */
-  int16_t* const l1_bias = (int16_t*)(l1 + 30848); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 30912), (int16_t*)(l1 + 38912)}; /* output tile [kout][rows][w]: 8000 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 20800)}; /* input tile [kin][rows][w]: 20800 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 41600), (int16_t*)(l1 + 42112)}; /* weights of a step [kout][kin][k][k]: 512 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 42624); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 42688), (int16_t*)(l1 + 48288)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
+  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -621,14 +625,7 @@ static void node4_conv4(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N4_COUT * 2));
-  /* All weights, rearranged per K_in tile j as [j][COUT][kin][k][k]. */
-  for (int j = 0; j < N4_NKIN; j++) {
-    const int c0 = j * N4_KIN_T;
-    const int cn = net_min(N4_KIN_T, N4_CIN - c0);
-    net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * N4_COUT * N4_KIN_T * N4_KK, w + c0 * N4_KK,
-                                (uint32_t)(N4_COUT * cn * N4_KK * 2), N4_CIN * N4_KK * 2,
-                                (uint32_t)(cn * N4_KK * 2)));
-  }
+  w_dma = n4_fetch_w(w, l1_w[0], 0);
   in_dma = n4_fetch_in(in, l1_in[0], 0);
   for (int a = 0; a < N4_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
@@ -648,8 +645,10 @@ static void node4_conv4(void* arg) {
         /* This step's input tile; the next one loads while the cores compute. */
         net_wait(ctx, in_dma);
         if (s + 1 < N4_STEPS) in_dma = n4_fetch_in(in, l1_in[(s + 1) & 1], s + 1);
+        net_wait(ctx, w_dma);
+        if (s + 1 < N4_STEPS) w_dma = n4_fetch_w(w, l1_w[(s + 1) & 1], s + 1);
         args.in = l1_in[s & 1];
-        args.w = l1_w + (int32_t)j * N4_COUT * N4_KIN_T * N4_KK;
+        args.w = l1_w[s & 1];
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
@@ -795,7 +794,7 @@ static void node6_relu2(void* arg) {
 }
 
 /* ---- node 7 "conv5": set_bias + conv 3x3/2 pad 1 + relu, 32x25x25 -> 64x13x13
- * Tiling: feature h=13/1 kin=3/11 kout=64/1 w=per_step (output channels over the cores), 49256 bytes of L1.
+ * Tiling: feature h=13/1 kin=4/8 kout=32/2 w=per_step (output channels over the cores), 51248 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N7_CIN 32 /* input channels */
 #define N7_H 25 /* input rows */
@@ -805,13 +804,13 @@ static void node6_relu2(void* arg) {
 #define N7_WO 13 /* output columns */
 #define N7_WC 13 /* conv output columns (before pooling) */
 #define N7_KK 9 /* taps per filter */
-#define N7_KIN_T 3 /* input channels per K_in tile */
-#define N7_NKIN 11 /* K_in tiles */
-#define N7_KOUT_T 64 /* output channels per K_out tile */
-#define N7_NKOUT 1 /* K_out tiles */
+#define N7_KIN_T 4 /* input channels per K_in tile */
+#define N7_NKIN 8 /* K_in tiles */
+#define N7_KOUT_T 32 /* output channels per K_out tile */
+#define N7_NKOUT 2 /* K_out tiles */
 #define N7_NH 1 /* row tiles */
-#define N7_STEPS 11 /* NKOUT * NH * NKIN */
-#define N7_L1_BYTES 49256 /* L1 block of this node */
+#define N7_STEPS 16 /* NKOUT * NH * NKIN */
+#define N7_L1_BYTES 51248 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -849,11 +848,11 @@ static void node7_conv5(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV5_PARAMS + 36864); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV5); /* conv5, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N7_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 3752)}; /* input tile [kin][rows][w]: 3752 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 7504), (int16_t*)(l1 + 10960)}; /* weights of a step [kout][kin][k][k]: 3456 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 14416); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out = (int16_t*)(l1 + 14544); /* output tile [kout][rows][w]: 21632 bytes */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36176); /* kernel scratch (bk_conv_buffer_size): 13080 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 5000)}; /* input tile [kin][rows][w]: 5000 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 10000), (int16_t*)(l1 + 12304)}; /* weights of a step [kout][kin][k][k]: 2304 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 14608); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 14736), (int16_t*)(l1 + 25552)}; /* output tile [kout][rows][w]: 10816 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36368); /* kernel scratch (bk_conv_buffer_size): 14880 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -873,7 +872,7 @@ static void node7_conv5(void* arg) {
       /* Row tiles */
       const net_rows_t* r = &n7_rows[t];
       const int o = a * N7_NH + t; /* output tile */
-      int16_t* const y = l1_out;
+      int16_t* const y = l1_out[o & 1];
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N7_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
@@ -926,7 +925,7 @@ static void node7_conv5(void* arg) {
 }
 
 /* ---- node 8 "conv6": set_bias + conv 3x3/1 pad 1, 64x13x13 -> 64x13x13
- * Tiling: feature h=13/1 kin=7/10 kout=32/2 w=per_step (output channels over the cores), 54048 bytes of L1.
+ * Tiling: feature h=13/1 kin=13/5 kout=16/4 w=per_step (output channels over the cores), 51776 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N8_CIN 64 /* input channels */
 #define N8_H 13 /* input rows */
@@ -936,13 +935,13 @@ static void node7_conv5(void* arg) {
 #define N8_WO 13 /* output columns */
 #define N8_WC 13 /* conv output columns (before pooling) */
 #define N8_KK 9 /* taps per filter */
-#define N8_KIN_T 7 /* input channels per K_in tile */
-#define N8_NKIN 10 /* K_in tiles */
-#define N8_KOUT_T 32 /* output channels per K_out tile */
-#define N8_NKOUT 2 /* K_out tiles */
+#define N8_KIN_T 13 /* input channels per K_in tile */
+#define N8_NKIN 5 /* K_in tiles */
+#define N8_KOUT_T 16 /* output channels per K_out tile */
+#define N8_NKOUT 4 /* K_out tiles */
 #define N8_NH 1 /* row tiles */
 #define N8_STEPS 20 /* NKOUT * NH * NKIN */
-#define N8_L1_BYTES 54048 /* L1 block of this node */
+#define N8_L1_BYTES 51776 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -980,11 +979,11 @@ static void node8_conv6(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV6_PARAMS + 73728); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV6); /* conv6, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N8_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 2368)}; /* input tile [kin][rows][w]: 2368 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 4736), (int16_t*)(l1 + 8768)}; /* weights of a step [kout][kin][k][k]: 4032 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 12800); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 12928), (int16_t*)(l1 + 23744)}; /* output tile [kout][rows][w]: 10816 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34560); /* kernel scratch (bk_conv_buffer_size): 19488 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4400)}; /* input tile [kin][rows][w]: 4400 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8800), (int16_t*)(l1 + 12544)}; /* weights of a step [kout][kin][k][k]: 3744 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 16288); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 16416), (int16_t*)(l1 + 21824)}; /* output tile [kout][rows][w]: 5408 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 27232); /* kernel scratch (bk_conv_buffer_size): 24544 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1057,7 +1056,7 @@ static void node8_conv6(void* arg) {
 }
 
 /* ---- node 9 "conv7": set_bias + conv 1x1/2 pad 0, 32x25x25 -> 64x13x13
- * Tiling: spatial h=7/2 kin=16/2 kout=64/1 w=resident (output rows over the cores), 48320 bytes of L1.
+ * Tiling: spatial h=13/1 kin=32/1 kout=16/4 w=per_kout (output rows over the cores), 52992 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N9_CIN 32 /* input channels */
 #define N9_H 25 /* input rows */
@@ -1067,32 +1066,36 @@ static void node8_conv6(void* arg) {
 #define N9_WO 13 /* output columns */
 #define N9_WC 13 /* conv output columns (before pooling) */
 #define N9_KK 1 /* taps per filter */
-#define N9_KIN_T 16 /* input channels per K_in tile */
-#define N9_NKIN 2 /* K_in tiles */
-#define N9_KOUT_T 64 /* output channels per K_out tile */
-#define N9_NKOUT 1 /* K_out tiles */
-#define N9_NH 2 /* row tiles */
+#define N9_KIN_T 32 /* input channels per K_in tile */
+#define N9_NKIN 1 /* K_in tiles */
+#define N9_KOUT_T 16 /* output channels per K_out tile */
+#define N9_NKOUT 4 /* K_out tiles */
+#define N9_NH 1 /* row tiles */
 #define N9_STEPS 4 /* NKOUT * NH * NKIN */
-#define N9_L1_BYTES 48320 /* L1 block of this node */
+#define N9_L1_BYTES 52992 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n9_rows[N9_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 13, 0, 0, 7, 0, 7},
-  {14, 11, 0, 0, 6, 7, 6},
+  {0, 25, 0, 0, 13, 0, 13},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
- * of in_rows * W pixels, H * W pixels apart in L2. */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
 static rt_dma_id_t n9_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N9_NKIN) % N9_NH;
   const int c0 = (s % N9_NKIN) * N9_KIN_T;
   const int cn = net_min(N9_KIN_T, N9_CIN - c0);
   const net_rows_t* r = &n9_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N9_H + r->in_y0) * N9_W;
-  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N9_W * 2), N9_H * N9_W * 2,
-                          (uint32_t)(r->in_rows * N9_W * 2));
+  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N9_H * N9_W * 2));
+}
+
+/* Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2). */
+static rt_dma_id_t n9_fetch_w(const int16_t* w, int16_t* dst, int a) {
+  const int c0 = a * N9_KOUT_T;
+  const int cn = net_min(N9_KOUT_T, N9_COUT - c0);
+  return rt_dma_l2_to_l1(dst, w + (int32_t)c0 * N9_CIN * N9_KK, (uint32_t)(cn * N9_CIN * N9_KK * 2));
 }
 
 /* Node 9 "conv7" on cluster core 0. */
@@ -1103,11 +1106,12 @@ static void node9_conv7(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV7_PARAMS + 4096); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV7); /* conv7, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N9_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10400)}; /* input tile [kin][rows][w]: 10400 bytes, double-buffered */
-  int16_t* const l1_w = (int16_t*)(l1 + 20800); /* weights, all of them, [kin tile][cout][kin][k][k]: 4096 bytes */
-  int16_t* const l1_bias = (int16_t*)(l1 + 24896); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 25024), (int16_t*)(l1 + 36672)}; /* output tile [kout][rows][w]: 11648 bytes, double-buffered */
+  int16_t* const l1_in = (int16_t*)(l1 + 0); /* input tile [kin][rows][w]: 40000 bytes */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 40000), (int16_t*)(l1 + 41024)}; /* weights of a K_out tile [kout][cin][k][k]: 1024 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 42048); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 42176), (int16_t*)(l1 + 47584)}; /* output tile [kout][rows][w]: 5408 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
+  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -1115,19 +1119,15 @@ static void node9_conv7(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N9_COUT * 2));
-  /* All weights, rearranged per K_in tile j as [j][COUT][kin][k][k]. */
-  for (int j = 0; j < N9_NKIN; j++) {
-    const int c0 = j * N9_KIN_T;
-    const int cn = net_min(N9_KIN_T, N9_CIN - c0);
-    net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * N9_COUT * N9_KIN_T * N9_KK, w + c0 * N9_KK,
-                                (uint32_t)(N9_COUT * cn * N9_KK * 2), N9_CIN * N9_KK * 2,
-                                (uint32_t)(cn * N9_KK * 2)));
-  }
-  in_dma = n9_fetch_in(in, l1_in[0], 0);
+  w_dma = n9_fetch_w(w, l1_w[0], 0);
+  net_wait(ctx, n9_fetch_in(in, l1_in, 0));
   for (int a = 0; a < N9_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
     const int o0 = a * N9_KOUT_T;
     const int on = net_min(N9_KOUT_T, N9_COUT - o0);
+    /* This tile's weights; the next tile's load while this one computes. */
+    net_wait(ctx, w_dma);
+    if (a + 1 < N9_NKOUT) w_dma = n9_fetch_w(w, l1_w[(a + 1) & 1], a + 1);
     for (int t = 0; t < N9_NH; t++) {
       /* Row tiles */
       const net_rows_t* r = &n9_rows[t];
@@ -1136,14 +1136,10 @@ static void node9_conv7(void* arg) {
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N9_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
-        const int s = o * N9_NKIN + j; /* step */
         const int c0 = j * N9_KIN_T;
         const int cn = net_min(N9_KIN_T, N9_CIN - c0);
-        /* This step's input tile; the next one loads while the cores compute. */
-        net_wait(ctx, in_dma);
-        if (s + 1 < N9_STEPS) in_dma = n9_fetch_in(in, l1_in[(s + 1) & 1], s + 1);
-        args.in = l1_in[s & 1];
-        args.w = l1_w + (int32_t)j * N9_COUT * N9_KIN_T * N9_KK;
+        args.in = l1_in;
+        args.w = l1_w[a & 1];
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
@@ -1172,9 +1168,7 @@ static void node9_conv7(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N9_HO + r->out_y0) * N9_WO, y,
-                                    (uint32_t)(on * r->out_rows * N9_WO * 2), N9_HO * N9_WO * 2,
-                                    (uint32_t)(r->out_rows * N9_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N9_HO * N9_WO, y, (uint32_t)(on * N9_HO * N9_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -1289,7 +1283,7 @@ static void node11_relu3(void* arg) {
 }
 
 /* ---- node 12 "conv8": set_bias + conv 3x3/2 pad 1 + relu, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=8/8 kout=64/2 w=per_step (output channels over the cores), 54816 bytes of L1.
+ * Tiling: feature h=7/1 kin=13/5 kout=32/4 w=per_step (output channels over the cores), 51520 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N12_CIN 64 /* input channels */
 #define N12_H 13 /* input rows */
@@ -1299,13 +1293,13 @@ static void node11_relu3(void* arg) {
 #define N12_WO 7 /* output columns */
 #define N12_WC 7 /* conv output columns (before pooling) */
 #define N12_KK 9 /* taps per filter */
-#define N12_KIN_T 8 /* input channels per K_in tile */
-#define N12_NKIN 8 /* K_in tiles */
-#define N12_KOUT_T 64 /* output channels per K_out tile */
-#define N12_NKOUT 2 /* K_out tiles */
+#define N12_KIN_T 13 /* input channels per K_in tile */
+#define N12_NKIN 5 /* K_in tiles */
+#define N12_KOUT_T 32 /* output channels per K_out tile */
+#define N12_NKOUT 4 /* K_out tiles */
 #define N12_NH 1 /* row tiles */
-#define N12_STEPS 16 /* NKOUT * NH * NKIN */
-#define N12_L1_BYTES 54816 /* L1 block of this node */
+#define N12_STEPS 20 /* NKOUT * NH * NKIN */
+#define N12_L1_BYTES 51520 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -1343,11 +1337,11 @@ static void node12_conv8(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV8_PARAMS + 147456); /* bias [128] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV8); /* conv8, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N12_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 2704)}; /* input tile [kin][rows][w]: 2704 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 5408), (int16_t*)(l1 + 14624)}; /* weights of a step [kout][kin][k][k]: 9216 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 23840); /* bias [cout]: 256 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 24096), (int16_t*)(l1 + 30368)}; /* output tile [kout][rows][w]: 6272 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36640); /* kernel scratch (bk_conv_buffer_size): 18176 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4400)}; /* input tile [kin][rows][w]: 4400 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8800), (int16_t*)(l1 + 16288)}; /* weights of a step [kout][kin][k][k]: 7488 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 23776); /* bias [cout]: 256 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 24032), (int16_t*)(l1 + 27168)}; /* output tile [kout][rows][w]: 3136 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 30304); /* kernel scratch (bk_conv_buffer_size): 21216 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1551,7 +1545,7 @@ static void node13_conv9(void* arg) {
 }
 
 /* ---- node 14 "conv10": set_bias + conv 1x1/2 pad 0, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=64/1 kout=128/1 w=resident (output channels over the cores), 50816 bytes of L1.
+ * Tiling: feature h=7/1 kin=64/1 kout=64/2 w=per_kout (output channels over the cores), 50816 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N14_CIN 64 /* input channels */
 #define N14_H 13 /* input rows */
@@ -1563,10 +1557,10 @@ static void node13_conv9(void* arg) {
 #define N14_KK 1 /* taps per filter */
 #define N14_KIN_T 64 /* input channels per K_in tile */
 #define N14_NKIN 1 /* K_in tiles */
-#define N14_KOUT_T 128 /* output channels per K_out tile */
-#define N14_NKOUT 1 /* K_out tiles */
+#define N14_KOUT_T 64 /* output channels per K_out tile */
+#define N14_NKOUT 2 /* K_out tiles */
 #define N14_NH 1 /* row tiles */
-#define N14_STEPS 1 /* NKOUT * NH * NKIN */
+#define N14_STEPS 2 /* NKOUT * NH * NKIN */
 #define N14_L1_BYTES 50816 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
@@ -1586,6 +1580,13 @@ static rt_dma_id_t n14_fetch_in(const int16_t* in, int16_t* dst, int s) {
   return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N14_H * N14_W * 2));
 }
 
+/* Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2). */
+static rt_dma_id_t n14_fetch_w(const int16_t* w, int16_t* dst, int a) {
+  const int c0 = a * N14_KOUT_T;
+  const int cn = net_min(N14_KOUT_T, N14_COUT - c0);
+  return rt_dma_l2_to_l1(dst, w + (int32_t)c0 * N14_CIN * N14_KK, (uint32_t)(cn * N14_CIN * N14_KK * 2));
+}
+
 /* Node 14 "conv10" on cluster core 0. */
 static void node14_conv10(void* arg) {
   net_ctx_t* ctx = (net_ctx_t*)arg;
@@ -1595,10 +1596,11 @@ static void node14_conv10(void* arg) {
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV10); /* conv10, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N14_L1_BYTES);
   int16_t* const l1_in = (int16_t*)(l1 + 0); /* input tile [kin][rows][w]: 21632 bytes */
-  int16_t* const l1_w = (int16_t*)(l1 + 21632); /* weights, all of them, [kin tile][cout][kin][k][k]: 16384 bytes */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 21632), (int16_t*)(l1 + 29824)}; /* weights of a K_out tile [kout][cin][k][k]: 8192 bytes, double-buffered */
   int16_t* const l1_bias = (int16_t*)(l1 + 38016); /* bias [cout]: 256 bytes */
-  int16_t* const l1_out = (int16_t*)(l1 + 38272); /* output tile [kout][rows][w]: 12544 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 38272), (int16_t*)(l1 + 44544)}; /* output tile [kout][rows][w]: 6272 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
+  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -1606,24 +1608,27 @@ static void node14_conv10(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N14_COUT * 2));
-  net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, N14_COUT * N14_CIN * N14_KK * 2));
+  w_dma = n14_fetch_w(w, l1_w[0], 0);
   net_wait(ctx, n14_fetch_in(in, l1_in, 0));
   for (int a = 0; a < N14_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
     const int o0 = a * N14_KOUT_T;
     const int on = net_min(N14_KOUT_T, N14_COUT - o0);
+    /* This tile's weights; the next tile's load while this one computes. */
+    net_wait(ctx, w_dma);
+    if (a + 1 < N14_NKOUT) w_dma = n14_fetch_w(w, l1_w[(a + 1) & 1], a + 1);
     for (int t = 0; t < N14_NH; t++) {
       /* Row tiles */
       const net_rows_t* r = &n14_rows[t];
       const int o = a * N14_NH + t; /* output tile */
-      int16_t* const y = l1_out;
+      int16_t* const y = l1_out[o & 1];
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N14_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
         const int c0 = j * N14_KIN_T;
         const int cn = net_min(N14_KIN_T, N14_CIN - c0);
         args.in = l1_in;
-        args.w = l1_w + (int32_t)j * N14_COUT * N14_KIN_T * N14_KK;
+        args.w = l1_w[a & 1];
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
