@@ -141,10 +141,21 @@ void bk__p1x1_run(const bk_conv_args_t* a, int id, int nc) {
                       a->shift ? (int32_t)1 << (a->shift - 1) : 0,
                       (int32_t)((uint32_t)a->in_h * a->in_w * 2u), (int32_t)((a->shift - 1u) << 5)};
   const uint32_t hw = (uint32_t)a->out_h * a->out_w, pairs = (a->cout + 1u) / 2u;
-  uint32_t c_lo = 0, c_hi = pairs, p_lo = 0, p_hi = hw;
-  if (a->scheme == BK_SCHEME_FEATURE)
+  if (a->scheme == BK_SCHEME_FEATURE) {
+    uint32_t c_lo, c_hi;
     bk_split(pairs, id, nc, &c_lo, &c_hi);
-  else
-    bk_split(hw, id, nc, &p_lo, &p_hi);
-  for (uint32_t q = c_lo; q < c_hi; ++q) compute(a, &c, 2u * q, p_lo, p_hi);
+    for (uint32_t q = c_lo; q < c_hi; ++q) compute(a, &c, 2u * q, 0, hw);
+    return;
+  }
+  /* Spatial: units of (channel pair, 4 pixels) over the cores, so that a small tile still
+   * gives every core whole 2x4 steps and the same count to within one. */
+  const uint32_t quads = (hw + 3u) / 4u;
+  uint32_t u_lo, u_hi;
+  bk_split(pairs * quads, id, nc, &u_lo, &u_hi);
+  while (u_lo < u_hi) {
+    const uint32_t q = u_lo / quads, k0 = u_lo - q * quads;
+    const uint32_t k1 = u_hi - q * quads < quads ? u_hi - q * quads : quads;
+    compute(a, &c, 2u * q, 4u * k0, 4u * k1 < hw ? 4u * k1 : hw);
+    u_lo += k1 - k0;
+  }
 }
