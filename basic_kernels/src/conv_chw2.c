@@ -230,9 +230,9 @@ typedef struct {
    * where every load costs a cluster core about 16 cycles. */
   const struct chw2_kernel* kern[9];
   struct chw2_kernel kcopy[9];
-  struct chw2v_kernel vcopy[9]; /* fn NULL: none */
-  chw2v_k_t vk[9];              /* their constants */
-  chw2v_run_fn_t runs[9];       /* run kernels of this stride by run length (from L2 too) */
+  int32_t vj[9], hj[9];     /* run kernels' jumps to the next channel, by run length */
+  chw2v_run_fn_t runs[9];   /* run kernels of this stride by run length (from L2 too) */
+  chw2v_run2_fn_t runs2[5]; /* two-channel run kernels (stride 2) */
 #endif
 } ctx_t;
 
@@ -364,7 +364,7 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
   uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
 #ifdef __riscv
   const int16_t* wco1 = wco + (size_t)a->cout * a->cin * c->g->nwv * 2u; /* parity 1 */
-  const int32_t tb = bk_wshl(b, (int)n) | c->rnd, floor_v = a->last && a->relu ? 0 : -32768;
+  const int32_t floor_v = a->last && a->relu ? 0 : -32768;
   /* The run kernels keep the state in the output: the bias first. */
   if (a->first)
     for (uint32_t p = p_lo; p < p_hi; ++p) dst[p - p_lo] = (int16_t)b;
@@ -382,8 +382,8 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
                                dst + (oyf * ow + x0 - p_lo),
                                (oy1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
                                a->cin,
-                               c->vk[np].vj,
-                               c->vk[np].hj,
+                               c->vj[np],
+                               c->hj[np],
                                c->bound,
                                c->ins,
                                c->rnd,
@@ -398,52 +398,8 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
     return;
   }
 #endif
+  /* Partial rows (no caller makes them on GAP8) and the host: one pixel at a time. */
   for (uint32_t p = p_lo; p < p_hi;) {
-#ifdef __riscv
-    uint32_t run = ow - ox < p_hi - p ? ow - ox : p_hi - p;
-    if (run > 8) run = 8;
-    const struct chw2v_kernel* kf = &c->vcopy[run];
-    const uint32_t nruns = (ow - ox < p_hi - p ? ow - ox : p_hi - p) / 8u;
-    if (nruns && ((ox * a->stride) & 1u) == 0) {
-      /* All whole runs of 8 of this row in one call. */
-      const vpos_t q = vpos(c, oy, ox);
-      const chw2v_run_t r = {q.v,
-                             q.h,
-                             q.par ? wco1 : wco,
-                             dst + (p - p_lo),
-                             nruns,
-                             a->cin,
-                             c->vk[8].vj,
-                             c->vk[8].hj,
-                             c->bound,
-                             c->ins,
-                             c->rnd,
-                             (int32_t)n,
-                             floor_v,
-                             32 * (int32_t)a->stride,
-                             16 * (int32_t)a->stride,
-                             0};
-      c->runs[8](&r);
-      p += 8u * nruns;
-      ox += 8u * nruns;
-      if (ox == ow) ox = 0, ++oy;
-      continue;
-    }
-    if (kf->fn && ((ox * a->stride) & 1u) == 0) {
-      int32_t t[8];
-      if (a->first)
-        for (uint32_t j = 0; j < run; ++j) t[j] = tb;
-      else
-        for (uint32_t j = 0; j < run; ++j) t[j] = bk_wshl(dst[p - p_lo + j], (int)n) | c->rnd;
-      const vpos_t q = vpos(c, oy, ox);
-      kf->fn(t, q.v, q.h, q.par ? wco1 : wco, &c->vk[run]);
-      for (uint32_t j = 0; j < run; ++j) dst[p - p_lo + j] = (int16_t)bk_max(t[j] >> n, floor_v);
-      p += run;
-      ox += run;
-      if (ox == ow) ox = 0, ++oy;
-      continue;
-    }
-#endif
     const int32_t st = a->first ? b : dst[p - p_lo];
     int32_t t = pixel_v(c, wco, oy, ox, bk_wshl(st, (int)n) | c->rnd);
     int32_t v = t >> n;
@@ -459,6 +415,53 @@ static void compute_any(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_h
     compute_v(c, co, p_lo, p_hi, dst);
   else
     compute(c, co, p_lo, p_hi, dst);
+}
+
+/* Output channels co and co + 1 (n = 2) or co alone (n = 1), whole rows [r0, r1). Stride 2
+ * with the V view on GAP8: two channels per run kernel call (each input word serves both),
+ * blocks of up to 4 columns down the rows. */
+static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, uint32_t r1) {
+  const bk_conv_args_t* a = c->a;
+  const uint32_t ow = a->out_w, hw = (uint32_t)a->out_h * ow;
+  int16_t* dst = a->out + (size_t)co * hw + r0 * ow;
+#ifdef __riscv
+  if (n == 2 && c->g->v && a->stride == 2 && r1 > r0) {
+    const geom_t* g = c->g;
+    const uint32_t ci = a->cin, wch = ci * g->nwv * 2u; /* weight elements per channel */
+    if (a->first)
+      for (uint32_t p = 0; p < (r1 - r0) * ow; ++p) {
+        dst[p] = (int16_t)(a->bias ? a->bias[co] : 0);
+        dst[hw + p] = (int16_t)(a->bias ? a->bias[co + 1] : 0);
+      }
+    const int32_t vch = (int32_t)(g->hv * g->wpe * 4u), hch = (int32_t)(g->hp * g->wpe * 2u);
+    for (uint32_t x0 = 0; x0 < ow; x0 += 4u) {
+      const uint32_t np = ow - x0 < 4u ? ow - x0 : 4u;
+      const vpos_t q = vpos(c, r0, x0), q2 = vpos(c, r0 + 1u, x0);
+      const chw2v_run2_t r = {q.v,
+                              q.h,
+                              c->w + (size_t)co * wch,
+                              c->w + (size_t)(co + 1u) * wch,
+                              dst + x0,
+                              r1 - r0,
+                              ci,
+                              c->vj[np],
+                              c->hj[np],
+                              c->bound,
+                              c->ins,
+                              c->rnd,
+                              (int32_t)a->shift,
+                              a->last && a->relu ? 0 : -32768,
+                              (int32_t)((const char*)q2.v - (const char*)q.v) - (int32_t)ci * vch,
+                              (int32_t)((const char*)q2.h - (const char*)q.h) - (int32_t)ci * hch,
+                              -(int32_t)(wch * 2u),
+                              (int32_t)((ow - np) * 2u),
+                              (int32_t)(hw * 2u)};
+      c->runs2[np](&r);
+    }
+    return;
+  }
+#endif
+  for (uint32_t j = 0; j < n; ++j) compute_any(c, co + j, r0 * ow, r1 * ow, dst + (size_t)j * hw);
 }
 
 void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
@@ -490,40 +493,34 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     c.runs[p] = g.v ? chw2v_runs[a->stride - 1u][p] : NULL;
     c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
     if (c.kern[p]) c.kcopy[p] = *c.kern[p];
-    c.vcopy[p].fn = NULL;
-    for (uint32_t i = 0; p && i < sizeof chw2v_kernels / sizeof chw2v_kernels[0]; ++i)
-      if (chw2v_kernels[i].stride == a->stride && chw2v_kernels[i].pixels == p)
-        c.vcopy[p] = chw2v_kernels[i];
-    if (c.vcopy[p].fn) {
-      const chw2v_k_t k = {a->cin,
-                           (int32_t)(g.hv * g.wpe * 4u) - 4 * ((int32_t)c.vcopy[p].vwords - 1),
-                           (int32_t)(g.hp * g.wpe * 2u) - 4 * ((int32_t)c.vcopy[p].hwords - 1),
-                           c.bound,
-                           c.ins,
-                           c.rnd};
-      c.vk[p] = k;
-    }
+    if (p < 5) c.runs2[p] = chw2v_runs2[p];
+    /* Words a run of p pixels reads per channel from V and H, the last read jumping to
+     * the next channel (as the generator's v_body). */
+    const int32_t vw = p ? (int32_t)((p - 1u) * a->stride + 3u) : 0;
+    const int32_t hwd = p ? (int32_t)(a->stride == 2 ? p + 1u : (p - 1u) / 2u + 2u) : 0;
+    c.vj[p] = (int32_t)(g.hv * g.wpe * 4u) - 4 * (vw - 1);
+    c.hj[p] = (int32_t)(g.hp * g.wpe * 2u) - 4 * (hwd - 1);
   }
 #endif
-  const uint32_t hw = (uint32_t)a->out_h * a->out_w;
   if (!a->pool_k) {
+    const uint32_t oh = a->out_h;
     if (a->scheme == BK_SCHEME_FEATURE) {
       uint32_t c_lo, c_hi;
       bk_split(a->cout, id, nc, &c_lo, &c_hi);
-      for (uint32_t co = c_lo; co < c_hi; ++co)
-        compute_any(&c, co, 0, hw, a->out + (size_t)co * hw);
+      for (uint32_t co = c_lo; co < c_hi; co += 2u)
+        compute_rows(&c, co, c_hi - co >= 2u ? 2u : 1u, 0, oh);
       return;
     }
-    /* Spatial: the output rows of all channels (cout x out_h rows) over the cores, so that
-     * every core gets whole rows (the fast path) and the same count to within one even
+    /* Spatial: the output rows of all channel pairs (pairs x out_h rows) over the cores, so
+     * that every core gets whole rows (the fast path) and the same count to within one even
      * when the tile has fewer rows than cores. */
-    const uint32_t oh = a->out_h, ow = a->out_w;
+    const uint32_t pairs = (a->cout + 1u) / 2u;
     uint32_t u_lo, u_hi;
-    bk_split((uint32_t)a->cout * oh, id, nc, &u_lo, &u_hi);
+    bk_split(pairs * oh, id, nc, &u_lo, &u_hi);
     while (u_lo < u_hi) {
-      const uint32_t co = u_lo / oh, r0 = u_lo - co * oh;
-      const uint32_t r1 = u_hi - co * oh < oh ? u_hi - co * oh : oh;
-      compute_any(&c, co, r0 * ow, r1 * ow, a->out + (size_t)co * hw + r0 * ow);
+      const uint32_t q = u_lo / oh, r0 = u_lo - q * oh;
+      const uint32_t r1 = u_hi - q * oh < oh ? u_hi - q * oh : oh;
+      compute_rows(&c, 2u * q, a->cout - 2u * q >= 2u ? 2u : 1u, r0, r1);
       u_lo += r1 - r0;
     }
     return;

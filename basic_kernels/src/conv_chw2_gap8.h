@@ -1175,1180 +1175,6 @@ static void chw2_k5s2p8(int32_t* t, const int16_t* x, const int16_t* w, const ch
   t[7] = v7;
 }
 
-/* V+H kernels: channel count, byte jumps after the last V / H word of a channel to the
- * next channel's first one, clip bound, p.insertr control, rounding bit. */
-typedef struct {
-  uint32_t cnt;
-  int32_t vj, hj;
-  int32_t bound, ins, rnd;
-} chw2v_k_t;
-
-/* k=3 stride=1, 1 pixel(s), V+H: 19 instructions per input channel, 0 load-use stall(s), 9 MAC. */
-static void chw2v_k3s1p1(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 38\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-}
-
-/* k=3 stride=1, 2 pixel(s), V+H: 27 instructions per input channel, 0 load-use stall(s), 18 MAC. */
-static void chw2v_k3s1p2(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 54\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-}
-
-/* k=3 stride=1, 3 pixel(s), V+H: 36 instructions per input channel, 0 load-use stall(s), 27 MAC. */
-static void chw2v_k3s1p3(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 72\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-}
-
-/* k=3 stride=1, 4 pixel(s), V+H: 44 instructions per input channel, 0 load-use stall(s), 36 MAC. */
-static void chw2v_k3s1p4(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 88\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [xv] "+r"(xv), [xh] "+r"(xh),
-        [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-}
-
-/* k=3 stride=1, 5 pixel(s), V+H: 53 instructions per input channel, 0 load-use stall(s), 45 MAC. */
-static void chw2v_k3s1p5(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 106\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [xv] "+r"(xv),
-        [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-}
-
-/* k=3 stride=1, 6 pixel(s), V+H: 61 instructions per input channel, 0 load-use stall(s), 54 MAC. */
-static void chw2v_k3s1p6(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 122\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-}
-
-/* k=3 stride=1, 7 pixel(s), V+H: 70 instructions per input channel, 0 load-use stall(s), 63 MAC. */
-static void chw2v_k3s1p7(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 140\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-}
-
-/* k=3 stride=1, 8 pixel(s), V+H: 78 instructions per input channel, 0 load-use stall(s), 72 MAC. */
-static void chw2v_k3s1p8(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  int32_t v7 = t[7];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 156\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t0\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t0\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[w], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t2\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t2\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t4, t3\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t3\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v7], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [v7] "+r"(v7), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-  t[7] = v7;
-}
-
-/* k=3 stride=2, 1 pixel(s), V+H: 17 instructions per input channel, 0 load-use stall(s), 9 MAC. */
-static void chw2v_k3s2p1(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 34\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-}
-
-/* k=3 stride=2, 2 pixel(s), V+H: 27 instructions per input channel, 0 load-use stall(s), 18 MAC. */
-static void chw2v_k3s2p2(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 54\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-}
-
-/* k=3 stride=2, 3 pixel(s), V+H: 37 instructions per input channel, 0 load-use stall(s), 27 MAC. */
-static void chw2v_k3s2p3(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 74\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-}
-
-/* k=3 stride=2, 4 pixel(s), V+H: 47 instructions per input channel, 0 load-use stall(s), 36 MAC. */
-static void chw2v_k3s2p4(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 94\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn r 0x0b, 7, 0x10, t6, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [xv] "+r"(xv), [xh] "+r"(xh),
-        [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-}
-
-/* k=3 stride=2, 5 pixel(s), V+H: 57 instructions per input channel, 0 load-use stall(s), 45 MAC. */
-static void chw2v_k3s2p5(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 114\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn r 0x0b, 7, 0x10, t2, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [xv] "+r"(xv),
-        [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-}
-
-/* k=3 stride=2, 6 pixel(s), V+H: 67 instructions per input channel, 0 load-use stall(s), 54 MAC. */
-static void chw2v_k3s2p6(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 134\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-}
-
-/* k=3 stride=2, 7 pixel(s), V+H: 77 instructions per input channel, 0 load-use stall(s), 63 MAC. */
-static void chw2v_k3s2p7(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 154\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn r 0x0b, 7, 0x10, t4, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-}
-
-/* k=3 stride=2, 8 pixel(s), V+H: 87 instructions per input channel, 0 load-use stall(s), 72 MAC. */
-static void chw2v_k3s2p8(int32_t* t, const int16_t* xv, const int16_t* xh, const int16_t* w,
-                         const chw2v_k_t* c) {
-  int32_t v0 = t[0];
-  int32_t v1 = t[1];
-  int32_t v2 = t[2];
-  int32_t v3 = t[3];
-  int32_t v4 = t[4];
-  int32_t v5 = t[5];
-  int32_t v6 = t[6];
-  int32_t v7 = t[7];
-  __asm__ volatile(
-      ".balign 4\n.option push\n.option norvc\n"
-      ".insn i 0x7b, 4, x0, %[cnt], 174\n" /* lp.setup L0, cnt */
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[w], 4\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t4, t1\n"
-      ".insn i 0x0b, 2, t4, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t5, t0\n"
-      ".insn i 0x0b, 2, t5, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t6, t1\n"
-      ".insn i 0x0b, 2, t6, %[xv], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x0b, 7, 0x10, t3, %[xv], %[vj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t5, t2\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t3, t2\n"
-      ".insn i 0x0b, 2, t0, %[w], 4\n"
-      ".insn i 0x0b, 2, t1, %[w], 4\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn i 0x0b, 2, t5, %[xh], 4\n"
-      ".insn i 0x0b, 2, t6, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t2, t0\n"
-      ".insn i 0x0b, 2, t2, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v0], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t3, t0\n"
-      ".insn i 0x0b, 2, t3, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v1], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t4, t0\n"
-      ".insn i 0x0b, 2, t4, %[xh], 4\n"
-      ".insn r 0x57, 0, 0x5C, %[v2], t5, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t5, t0\n"
-      ".insn r 0x0b, 7, 0x10, t5, %[xh], %[hj]\n"
-      ".insn r 0x57, 0, 0x5C, %[v3], t6, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t6, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v4], t2, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t2, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v5], t3, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t3, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v6], t4, t1\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t4, t0\n"
-      ".insn r 0x57, 0, 0x5C, %[v7], t5, t1\n"
-      ".insn r 0x33, 5, 0x0A, %[v0], %[v0], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v0], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v1], %[v1], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v1], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v2], %[v2], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v2], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v3], %[v3], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v3], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v4], %[v4], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v4], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v5], %[v5], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v5], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v6], %[v6], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v6], %[rnd], %[ins]\n"
-      ".insn r 0x33, 5, 0x0A, %[v7], %[v7], %[bound]\n"
-      ".insn r 0x33, 2, 0x40, %[v7], %[rnd], %[ins]\n"
-      ".option pop\n"
-      : [v0] "+r"(v0), [v1] "+r"(v1), [v2] "+r"(v2), [v3] "+r"(v3), [v4] "+r"(v4), [v5] "+r"(v5),
-        [v6] "+r"(v6), [v7] "+r"(v7), [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)
-      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), [bound] "r"(c->bound),
-        [ins] "r"(c->ins), [rnd] "r"(c->rnd)
-      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
-  t[0] = v0;
-  t[1] = v1;
-  t[2] = v2;
-  t[3] = v3;
-  t[4] = v4;
-  t[5] = v5;
-  t[6] = v6;
-  t[7] = v7;
-}
-
 /* Run kernels: the arguments, read by offset (keep the order). */
 typedef struct {
   const int16_t *xv, *xh, *w; /* the first run's V and H words, channel 0 weights */
@@ -4650,6 +3476,646 @@ __asm__(
     ".size bk__chw2v_run_s2p8, .-bk__chw2v_run_s2p8\n"
     ".popsection\n");
 
+/* Two-channel run kernels (stride 2): the arguments, read by offset (keep the order). */
+typedef struct {
+  const int16_t *xv, *xh, *wa, *wb; /* first run's V and H words; A's and B's weights */
+  int16_t* dst;                     /* A's first output; B's is plane bytes after */
+  uint32_t nruns, cnt;
+  int32_t vj, hj, bound, ins, rnd, n, floor;
+  int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */
+  int32_t plane;
+} chw2v_run2_t;
+
+/* k=3 stride=2, two output channels, runs of 1 pixel(s): 29 instructions per input channel (0
+ * load-use stall(s), 18 MAC), 29 per run. */
+void bk__chw2v_run2_s2p1(const chw2v_run2_t* r);
+__asm__(
+    ".pushsection .text.bk__chw2v_run2_s2p1,\"ax\",@progbits\n"
+    ".globl bk__chw2v_run2_s2p1\n.type bk__chw2v_run2_s2p1, @function\n.balign 4\n"
+    ".option push\n.option norvc\n"
+    "bk__chw2v_run2_s2p1:\n"
+    "addi sp, sp, -56\n"
+    "sw ra, 0(sp)\n"
+    "sw s0, 4(sp)\n"
+    "sw s1, 8(sp)\n"
+    "sw s2, 12(sp)\n"
+    "sw s3, 16(sp)\n"
+    "sw s4, 20(sp)\n"
+    "sw s5, 24(sp)\n"
+    "sw s6, 28(sp)\n"
+    "sw s7, 32(sp)\n"
+    "sw s8, 36(sp)\n"
+    "sw s9, 40(sp)\n"
+    "sw s10, 44(sp)\n"
+    "sw s11, 48(sp)\n"
+    "lw a1, 0(a0)\n"
+    "lw a2, 4(a0)\n"
+    "lw a3, 8(a0)\n"
+    "lw a4, 12(a0)\n"
+    "lw a5, 16(a0)\n"
+    "lw a6, 72(a0)\n"
+    "lw a7, 28(a0)\n"
+    "lw s9, 32(a0)\n"
+    "lw s10, 36(a0)\n"
+    "lw s11, 40(a0)\n"
+    "lw ra, 44(a0)\n"
+    "lw t0, 20(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x1, t0, 116\n"
+    "lw t1, 48(a0)\n"
+    "add t6, a5, a6\n"
+    "lh t2, 0(a5)\n"
+    "lh t3, 0(t6)\n"
+    "sll s0, t2, t1\n"
+    "sll s4, t3, t1\n"
+    "or s0, s0, ra\n"
+    "or s4, s4, ra\n"
+    "lw t0, 24(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x0, t0, 58\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t2, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t5, a4, 4\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t3\n"
+    ".insn r 0x0b, 7, 0x10, t6, a1, a7\n"
+    ".insn r 0x57, 0, 0x5C, s0, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, s8, t4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t5\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t2, a2, 4\n"
+    ".insn r 0x0b, 7, 0x10, t5, a2, s9\n"
+    ".insn r 0x57, 0, 0x5C, s0, t2, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t2, t3\n"
+    ".insn r 0x57, 0, 0x5C, s0, t5, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, t5, t4\n"
+    ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
+    ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
+    ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
+    "lw t1, 48(a0)\n"
+    "lw t2, 52(a0)\n"
+    "add t6, a5, a6\n"
+    "sra s0, s0, t1\n"
+    "sra s4, s4, t1\n"
+    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
+    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
+    "sh s4, 0(t6)\n"
+    ".insn s 0x2b, 1, s0, 2(a5)\n"
+    "lw t3, 56(a0)\n"
+    "lw t4, 60(a0)\n"
+    "lw t5, 64(a0)\n"
+    "lw t6, 68(a0)\n"
+    "add a1, a1, t3\n"
+    "add a2, a2, t4\n"
+    "add a3, a3, t5\n"
+    "add a4, a4, t5\n"
+    "add a5, a5, t6\n"
+    "lw ra, 0(sp)\n"
+    "lw s0, 4(sp)\n"
+    "lw s1, 8(sp)\n"
+    "lw s2, 12(sp)\n"
+    "lw s3, 16(sp)\n"
+    "lw s4, 20(sp)\n"
+    "lw s5, 24(sp)\n"
+    "lw s6, 28(sp)\n"
+    "lw s7, 32(sp)\n"
+    "lw s8, 36(sp)\n"
+    "lw s9, 40(sp)\n"
+    "lw s10, 44(sp)\n"
+    "lw s11, 48(sp)\n"
+    "addi sp, sp, 56\n"
+    "ret\n"
+    ".option pop\n"
+    ".size bk__chw2v_run2_s2p1, .-bk__chw2v_run2_s2p1\n"
+    ".popsection\n");
+
+/* k=3 stride=2, two output channels, runs of 2 pixel(s): 46 instructions per input channel (0
+ * load-use stall(s), 36 MAC), 41 per run. */
+void bk__chw2v_run2_s2p2(const chw2v_run2_t* r);
+__asm__(
+    ".pushsection .text.bk__chw2v_run2_s2p2,\"ax\",@progbits\n"
+    ".globl bk__chw2v_run2_s2p2\n.type bk__chw2v_run2_s2p2, @function\n.balign 4\n"
+    ".option push\n.option norvc\n"
+    "bk__chw2v_run2_s2p2:\n"
+    "addi sp, sp, -56\n"
+    "sw ra, 0(sp)\n"
+    "sw s0, 4(sp)\n"
+    "sw s1, 8(sp)\n"
+    "sw s2, 12(sp)\n"
+    "sw s3, 16(sp)\n"
+    "sw s4, 20(sp)\n"
+    "sw s5, 24(sp)\n"
+    "sw s6, 28(sp)\n"
+    "sw s7, 32(sp)\n"
+    "sw s8, 36(sp)\n"
+    "sw s9, 40(sp)\n"
+    "sw s10, 44(sp)\n"
+    "sw s11, 48(sp)\n"
+    "lw a1, 0(a0)\n"
+    "lw a2, 4(a0)\n"
+    "lw a3, 8(a0)\n"
+    "lw a4, 12(a0)\n"
+    "lw a5, 16(a0)\n"
+    "lw a6, 72(a0)\n"
+    "lw a7, 28(a0)\n"
+    "lw s9, 32(a0)\n"
+    "lw s10, 36(a0)\n"
+    "lw s11, 40(a0)\n"
+    "lw ra, 44(a0)\n"
+    "lw t0, 20(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x1, t0, 174\n"
+    "lw t1, 48(a0)\n"
+    "add t6, a5, a6\n"
+    "lh t2, 0(a5)\n"
+    "lh t3, 0(t6)\n"
+    "sll s0, t2, t1\n"
+    "sll s4, t3, t1\n"
+    "lh t2, 2(a5)\n"
+    "lh t3, 2(t6)\n"
+    "sll s1, t2, t1\n"
+    "sll s5, t3, t1\n"
+    "or s0, s0, ra\n"
+    "or s1, s1, ra\n"
+    "or s4, s4, ra\n"
+    "or s5, s5, ra\n"
+    "lw t0, 24(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x0, t0, 92\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t2, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t5, a4, 4\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t3\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, s8, t4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t5\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t3\n"
+    ".insn r 0x0b, 7, 0x10, t6, a1, a7\n"
+    ".insn r 0x57, 0, 0x5C, s1, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s5, s8, t4\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t5\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t2, a2, 4\n"
+    ".insn i 0x0b, 2, t5, a2, 4\n"
+    ".insn r 0x0b, 7, 0x10, t6, a2, s9\n"
+    ".insn r 0x57, 0, 0x5C, s0, t2, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t2, t3\n"
+    ".insn r 0x57, 0, 0x5C, s0, t5, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, t5, t4\n"
+    ".insn r 0x57, 0, 0x5C, s1, t5, t0\n"
+    ".insn r 0x57, 0, 0x5C, s5, t5, t3\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t1\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t4\n"
+    ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
+    ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
+    ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
+    ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
+    ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
+    "lw t1, 48(a0)\n"
+    "lw t2, 52(a0)\n"
+    "add t6, a5, a6\n"
+    "sra s0, s0, t1\n"
+    "sra s1, s1, t1\n"
+    "sra s4, s4, t1\n"
+    "sra s5, s5, t1\n"
+    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
+    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
+    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
+    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
+    "sh s4, 0(t6)\n"
+    "sh s5, 2(t6)\n"
+    ".insn s 0x2b, 1, s0, 2(a5)\n"
+    ".insn s 0x2b, 1, s1, 2(a5)\n"
+    "lw t3, 56(a0)\n"
+    "lw t4, 60(a0)\n"
+    "lw t5, 64(a0)\n"
+    "lw t6, 68(a0)\n"
+    "add a1, a1, t3\n"
+    "add a2, a2, t4\n"
+    "add a3, a3, t5\n"
+    "add a4, a4, t5\n"
+    "add a5, a5, t6\n"
+    "lw ra, 0(sp)\n"
+    "lw s0, 4(sp)\n"
+    "lw s1, 8(sp)\n"
+    "lw s2, 12(sp)\n"
+    "lw s3, 16(sp)\n"
+    "lw s4, 20(sp)\n"
+    "lw s5, 24(sp)\n"
+    "lw s6, 28(sp)\n"
+    "lw s7, 32(sp)\n"
+    "lw s8, 36(sp)\n"
+    "lw s9, 40(sp)\n"
+    "lw s10, 44(sp)\n"
+    "lw s11, 48(sp)\n"
+    "addi sp, sp, 56\n"
+    "ret\n"
+    ".option pop\n"
+    ".size bk__chw2v_run2_s2p2, .-bk__chw2v_run2_s2p2\n"
+    ".popsection\n");
+
+/* k=3 stride=2, two output channels, runs of 3 pixel(s): 63 instructions per input channel (0
+ * load-use stall(s), 54 MAC), 53 per run. */
+void bk__chw2v_run2_s2p3(const chw2v_run2_t* r);
+__asm__(
+    ".pushsection .text.bk__chw2v_run2_s2p3,\"ax\",@progbits\n"
+    ".globl bk__chw2v_run2_s2p3\n.type bk__chw2v_run2_s2p3, @function\n.balign 4\n"
+    ".option push\n.option norvc\n"
+    "bk__chw2v_run2_s2p3:\n"
+    "addi sp, sp, -56\n"
+    "sw ra, 0(sp)\n"
+    "sw s0, 4(sp)\n"
+    "sw s1, 8(sp)\n"
+    "sw s2, 12(sp)\n"
+    "sw s3, 16(sp)\n"
+    "sw s4, 20(sp)\n"
+    "sw s5, 24(sp)\n"
+    "sw s6, 28(sp)\n"
+    "sw s7, 32(sp)\n"
+    "sw s8, 36(sp)\n"
+    "sw s9, 40(sp)\n"
+    "sw s10, 44(sp)\n"
+    "sw s11, 48(sp)\n"
+    "lw a1, 0(a0)\n"
+    "lw a2, 4(a0)\n"
+    "lw a3, 8(a0)\n"
+    "lw a4, 12(a0)\n"
+    "lw a5, 16(a0)\n"
+    "lw a6, 72(a0)\n"
+    "lw a7, 28(a0)\n"
+    "lw s9, 32(a0)\n"
+    "lw s10, 36(a0)\n"
+    "lw s11, 40(a0)\n"
+    "lw ra, 44(a0)\n"
+    "lw t0, 20(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x1, t0, 232\n"
+    "lw t1, 48(a0)\n"
+    "add t6, a5, a6\n"
+    "lh t2, 0(a5)\n"
+    "lh t3, 0(t6)\n"
+    "sll s0, t2, t1\n"
+    "sll s4, t3, t1\n"
+    "lh t2, 2(a5)\n"
+    "lh t3, 2(t6)\n"
+    "sll s1, t2, t1\n"
+    "sll s5, t3, t1\n"
+    "lh t2, 4(a5)\n"
+    "lh t3, 4(t6)\n"
+    "sll s2, t2, t1\n"
+    "sll s6, t3, t1\n"
+    "or s0, s0, ra\n"
+    "or s1, s1, ra\n"
+    "or s2, s2, ra\n"
+    "or s4, s4, ra\n"
+    "or s5, s5, ra\n"
+    "or s6, s6, ra\n"
+    "lw t0, 24(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x0, t0, 126\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t2, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t5, a4, 4\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t3\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, s8, t4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t5\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t3\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s1, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s5, s8, t4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t5\n"
+    ".insn r 0x57, 0, 0x5C, s2, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s6, t6, t3\n"
+    ".insn r 0x0b, 7, 0x10, t6, a1, a7\n"
+    ".insn r 0x57, 0, 0x5C, s2, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s6, s8, t4\n"
+    ".insn r 0x57, 0, 0x5C, s2, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s6, t6, t5\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t2, a2, 4\n"
+    ".insn i 0x0b, 2, t5, a2, 4\n"
+    ".insn i 0x0b, 2, t6, a2, 4\n"
+    ".insn r 0x0b, 7, 0x10, s8, a2, s9\n"
+    ".insn r 0x57, 0, 0x5C, s0, t2, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t2, t3\n"
+    ".insn r 0x57, 0, 0x5C, s0, t5, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, t5, t4\n"
+    ".insn r 0x57, 0, 0x5C, s1, t5, t0\n"
+    ".insn r 0x57, 0, 0x5C, s5, t5, t3\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t1\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t4\n"
+    ".insn r 0x57, 0, 0x5C, s2, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s6, t6, t3\n"
+    ".insn r 0x57, 0, 0x5C, s2, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s6, s8, t4\n"
+    ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
+    ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
+    ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s2, s2, s10\n"
+    ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
+    ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
+    ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s6, s6, s10\n"
+    ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
+    "lw t1, 48(a0)\n"
+    "lw t2, 52(a0)\n"
+    "add t6, a5, a6\n"
+    "sra s0, s0, t1\n"
+    "sra s1, s1, t1\n"
+    "sra s2, s2, t1\n"
+    "sra s4, s4, t1\n"
+    "sra s5, s5, t1\n"
+    "sra s6, s6, t1\n"
+    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
+    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
+    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
+    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
+    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
+    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
+    "sh s4, 0(t6)\n"
+    "sh s5, 2(t6)\n"
+    "sh s6, 4(t6)\n"
+    ".insn s 0x2b, 1, s0, 2(a5)\n"
+    ".insn s 0x2b, 1, s1, 2(a5)\n"
+    ".insn s 0x2b, 1, s2, 2(a5)\n"
+    "lw t3, 56(a0)\n"
+    "lw t4, 60(a0)\n"
+    "lw t5, 64(a0)\n"
+    "lw t6, 68(a0)\n"
+    "add a1, a1, t3\n"
+    "add a2, a2, t4\n"
+    "add a3, a3, t5\n"
+    "add a4, a4, t5\n"
+    "add a5, a5, t6\n"
+    "lw ra, 0(sp)\n"
+    "lw s0, 4(sp)\n"
+    "lw s1, 8(sp)\n"
+    "lw s2, 12(sp)\n"
+    "lw s3, 16(sp)\n"
+    "lw s4, 20(sp)\n"
+    "lw s5, 24(sp)\n"
+    "lw s6, 28(sp)\n"
+    "lw s7, 32(sp)\n"
+    "lw s8, 36(sp)\n"
+    "lw s9, 40(sp)\n"
+    "lw s10, 44(sp)\n"
+    "lw s11, 48(sp)\n"
+    "addi sp, sp, 56\n"
+    "ret\n"
+    ".option pop\n"
+    ".size bk__chw2v_run2_s2p3, .-bk__chw2v_run2_s2p3\n"
+    ".popsection\n");
+
+/* k=3 stride=2, two output channels, runs of 4 pixel(s): 80 instructions per input channel (0
+ * load-use stall(s), 72 MAC), 65 per run. */
+void bk__chw2v_run2_s2p4(const chw2v_run2_t* r);
+__asm__(
+    ".pushsection .text.bk__chw2v_run2_s2p4,\"ax\",@progbits\n"
+    ".globl bk__chw2v_run2_s2p4\n.type bk__chw2v_run2_s2p4, @function\n.balign 4\n"
+    ".option push\n.option norvc\n"
+    "bk__chw2v_run2_s2p4:\n"
+    "addi sp, sp, -56\n"
+    "sw ra, 0(sp)\n"
+    "sw s0, 4(sp)\n"
+    "sw s1, 8(sp)\n"
+    "sw s2, 12(sp)\n"
+    "sw s3, 16(sp)\n"
+    "sw s4, 20(sp)\n"
+    "sw s5, 24(sp)\n"
+    "sw s6, 28(sp)\n"
+    "sw s7, 32(sp)\n"
+    "sw s8, 36(sp)\n"
+    "sw s9, 40(sp)\n"
+    "sw s10, 44(sp)\n"
+    "sw s11, 48(sp)\n"
+    "lw a1, 0(a0)\n"
+    "lw a2, 4(a0)\n"
+    "lw a3, 8(a0)\n"
+    "lw a4, 12(a0)\n"
+    "lw a5, 16(a0)\n"
+    "lw a6, 72(a0)\n"
+    "lw a7, 28(a0)\n"
+    "lw s9, 32(a0)\n"
+    "lw s10, 36(a0)\n"
+    "lw s11, 40(a0)\n"
+    "lw ra, 44(a0)\n"
+    "lw t0, 20(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x1, t0, 290\n"
+    "lw t1, 48(a0)\n"
+    "add t6, a5, a6\n"
+    "lh t2, 0(a5)\n"
+    "lh t3, 0(t6)\n"
+    "sll s0, t2, t1\n"
+    "sll s4, t3, t1\n"
+    "lh t2, 2(a5)\n"
+    "lh t3, 2(t6)\n"
+    "sll s1, t2, t1\n"
+    "sll s5, t3, t1\n"
+    "lh t2, 4(a5)\n"
+    "lh t3, 4(t6)\n"
+    "sll s2, t2, t1\n"
+    "sll s6, t3, t1\n"
+    "lh t2, 6(a5)\n"
+    "lh t3, 6(t6)\n"
+    "sll s3, t2, t1\n"
+    "sll s7, t3, t1\n"
+    "or s0, s0, ra\n"
+    "or s1, s1, ra\n"
+    "or s2, s2, ra\n"
+    "or s3, s3, ra\n"
+    "or s4, s4, ra\n"
+    "or s5, s5, ra\n"
+    "or s6, s6, ra\n"
+    "or s7, s7, ra\n"
+    "lw t0, 24(a0)\n"
+    "nop\n"
+    ".insn i 0x7b, 4, x0, t0, 160\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t2, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t5, a4, 4\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t3\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, s8, t4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s4, t6, t5\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t3\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s1, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s5, s8, t4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t5\n"
+    ".insn r 0x57, 0, 0x5C, s2, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s6, t6, t3\n"
+    ".insn i 0x0b, 2, t6, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s2, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s6, s8, t4\n"
+    ".insn i 0x0b, 2, s8, a1, 4\n"
+    ".insn r 0x57, 0, 0x5C, s2, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s6, t6, t5\n"
+    ".insn r 0x57, 0, 0x5C, s3, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s7, t6, t3\n"
+    ".insn r 0x0b, 7, 0x10, t6, a1, a7\n"
+    ".insn r 0x57, 0, 0x5C, s3, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s7, s8, t4\n"
+    ".insn r 0x57, 0, 0x5C, s3, t6, t2\n"
+    ".insn r 0x57, 0, 0x5C, s7, t6, t5\n"
+    ".insn i 0x0b, 2, t0, a3, 4\n"
+    ".insn i 0x0b, 2, t1, a3, 4\n"
+    ".insn i 0x0b, 2, t3, a4, 4\n"
+    ".insn i 0x0b, 2, t4, a4, 4\n"
+    ".insn i 0x0b, 2, t2, a2, 4\n"
+    ".insn i 0x0b, 2, t5, a2, 4\n"
+    ".insn i 0x0b, 2, t6, a2, 4\n"
+    ".insn i 0x0b, 2, s8, a2, 4\n"
+    ".insn r 0x57, 0, 0x5C, s0, t2, t0\n"
+    ".insn r 0x57, 0, 0x5C, s4, t2, t3\n"
+    ".insn r 0x0b, 7, 0x10, t2, a2, s9\n"
+    ".insn r 0x57, 0, 0x5C, s0, t5, t1\n"
+    ".insn r 0x57, 0, 0x5C, s4, t5, t4\n"
+    ".insn r 0x57, 0, 0x5C, s1, t5, t0\n"
+    ".insn r 0x57, 0, 0x5C, s5, t5, t3\n"
+    ".insn r 0x57, 0, 0x5C, s1, t6, t1\n"
+    ".insn r 0x57, 0, 0x5C, s5, t6, t4\n"
+    ".insn r 0x57, 0, 0x5C, s2, t6, t0\n"
+    ".insn r 0x57, 0, 0x5C, s6, t6, t3\n"
+    ".insn r 0x57, 0, 0x5C, s2, s8, t1\n"
+    ".insn r 0x57, 0, 0x5C, s6, s8, t4\n"
+    ".insn r 0x57, 0, 0x5C, s3, s8, t0\n"
+    ".insn r 0x57, 0, 0x5C, s7, s8, t3\n"
+    ".insn r 0x57, 0, 0x5C, s3, t2, t1\n"
+    ".insn r 0x57, 0, 0x5C, s7, t2, t4\n"
+    ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
+    ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
+    ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s2, s2, s10\n"
+    ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s3, s3, s10\n"
+    ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
+    ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
+    ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s6, s6, s10\n"
+    ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
+    ".insn r 0x33, 5, 0x0A, s7, s7, s10\n"
+    ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
+    "lw t1, 48(a0)\n"
+    "lw t2, 52(a0)\n"
+    "add t6, a5, a6\n"
+    "sra s0, s0, t1\n"
+    "sra s1, s1, t1\n"
+    "sra s2, s2, t1\n"
+    "sra s3, s3, t1\n"
+    "sra s4, s4, t1\n"
+    "sra s5, s5, t1\n"
+    "sra s6, s6, t1\n"
+    "sra s7, s7, t1\n"
+    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
+    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
+    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
+    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
+    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
+    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
+    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
+    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
+    "sh s4, 0(t6)\n"
+    "sh s5, 2(t6)\n"
+    "sh s6, 4(t6)\n"
+    "sh s7, 6(t6)\n"
+    ".insn s 0x2b, 1, s0, 2(a5)\n"
+    ".insn s 0x2b, 1, s1, 2(a5)\n"
+    ".insn s 0x2b, 1, s2, 2(a5)\n"
+    ".insn s 0x2b, 1, s3, 2(a5)\n"
+    "lw t3, 56(a0)\n"
+    "lw t4, 60(a0)\n"
+    "lw t5, 64(a0)\n"
+    "lw t6, 68(a0)\n"
+    "add a1, a1, t3\n"
+    "add a2, a2, t4\n"
+    "add a3, a3, t5\n"
+    "add a4, a4, t5\n"
+    "add a5, a5, t6\n"
+    "lw ra, 0(sp)\n"
+    "lw s0, 4(sp)\n"
+    "lw s1, 8(sp)\n"
+    "lw s2, 12(sp)\n"
+    "lw s3, 16(sp)\n"
+    "lw s4, 20(sp)\n"
+    "lw s5, 24(sp)\n"
+    "lw s6, 28(sp)\n"
+    "lw s7, 32(sp)\n"
+    "lw s8, 36(sp)\n"
+    "lw s9, 40(sp)\n"
+    "lw s10, 44(sp)\n"
+    "lw s11, 48(sp)\n"
+    "addi sp, sp, 56\n"
+    "ret\n"
+    ".option pop\n"
+    ".size bk__chw2v_run2_s2p4, .-bk__chw2v_run2_s2p4\n"
+    ".popsection\n");
+
+typedef void (*chw2v_run2_fn_t)(const chw2v_run2_t*);
+static chw2v_run2_fn_t const chw2v_runs2[5] = {NULL, bk__chw2v_run2_s2p1, bk__chw2v_run2_s2p2,
+                                               bk__chw2v_run2_s2p3, bk__chw2v_run2_s2p4};
+
 typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);
 /* [stride - 1][pixels per run] */
 static chw2v_run_fn_t const chw2v_runs[2][9] = {
@@ -4657,21 +4123,6 @@ static chw2v_run_fn_t const chw2v_runs[2][9] = {
      bk__chw2v_run_s1p5, bk__chw2v_run_s1p6, bk__chw2v_run_s1p7, bk__chw2v_run_s1p8},
     {NULL, bk__chw2v_run_s2p1, bk__chw2v_run_s2p2, bk__chw2v_run_s2p3, bk__chw2v_run_s2p4,
      bk__chw2v_run_s2p5, bk__chw2v_run_s2p6, bk__chw2v_run_s2p7, bk__chw2v_run_s2p8},
-};
-
-typedef void (*chw2v_fn_t)(int32_t*, const int16_t*, const int16_t*, const int16_t*,
-                           const chw2v_k_t*);
-typedef struct chw2v_kernel {
-  uint8_t stride, pixels, vwords, hwords; /* words read per channel from V and H */
-  chw2v_fn_t fn;
-} chw2v_kernel_t;
-static const chw2v_kernel_t chw2v_kernels[] = {
-    {1, 1, 3, 2, chw2v_k3s1p1},  {1, 2, 4, 2, chw2v_k3s1p2},  {1, 3, 5, 3, chw2v_k3s1p3},
-    {1, 4, 6, 3, chw2v_k3s1p4},  {1, 5, 7, 4, chw2v_k3s1p5},  {1, 6, 8, 4, chw2v_k3s1p6},
-    {1, 7, 9, 5, chw2v_k3s1p7},  {1, 8, 10, 5, chw2v_k3s1p8}, {2, 1, 3, 2, chw2v_k3s2p1},
-    {2, 2, 5, 3, chw2v_k3s2p2},  {2, 3, 7, 4, chw2v_k3s2p3},  {2, 4, 9, 5, chw2v_k3s2p4},
-    {2, 5, 11, 6, chw2v_k3s2p5}, {2, 6, 13, 7, chw2v_k3s2p6}, {2, 7, 15, 8, chw2v_k3s2p7},
-    {2, 8, 17, 9, chw2v_k3s2p8},
 };
 
 typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);

@@ -286,6 +286,118 @@ def gen_row(s, P):
     return "\n".join(out)
 
 
+def stream(body, words, uses, ptr, jump, temps):
+    """Streams `words` input words from ptr (the last one with the register jump) through
+    `temps`, in word order: every (accumulator, weight register) use of a word right after
+    its load, the next word loading while the current one is in use."""
+    pool = list(temps)
+    reg_of, loaded = {}, 0
+
+    def load_next():
+        nonlocal loaded
+        rd = pool.pop(0)
+        reg_of[loaded] = rd
+        if loaded == words - 1:
+            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {jump}")  # p.lw rd, jump(ptr!)
+        else:
+            body.append(f".insn i 0x0b, 2, {rd}, {ptr}, 4")  # p.lw rd, 4(ptr!)
+        loaded += 1
+
+    while pool and loaded < words:
+        load_next()
+    for m in range(words):
+        for acc, wreg in uses.get(m, []):
+            body.append(f".insn r 0x57, 0, 0x5C, {acc}, {reg_of[m]}, {wreg}")
+        pool.append(reg_of[m])
+        if loaded < words:
+            load_next()
+
+
+def gen_run2(P):
+    """bk__chw2v_run2_s2p<P>: as the run kernels, for two output channels (A, B) at once,
+    stride 2: every input word loaded once serves both channels (80 instructions per 72 MAC
+    at P = 4, where one channel takes 87). The registers are all used: 2P states, 6 weights
+    + 2 streamed words, 4 pointers, the output, the B plane offset, 5 constants, a0."""
+    accA = [f"s{j}" for j in range(P)]
+    accB = [f"s{4 + j}" for j in range(P)]
+    wA, wB = ["t0", "t1", "t2"], ["t3", "t4", "t5"]
+    st = ["t6", "s8"]
+    body = []
+    # V phase: weights (w[a][kx], w[a+1][kx]) kx = 0..2 of A and B; pixel j reads V words
+    # 2j + kx.
+    for r in wA:
+        body.append(f".insn i 0x0b, 2, {r}, a3, 4")
+    for r in wB:
+        body.append(f".insn i 0x0b, 2, {r}, a4, 4")
+    uses = {}
+    for j in range(P):
+        for kx in range(3):
+            uses.setdefault(2 * j + kx, []).extend([(accA[j], wA[kx]), (accB[j], wB[kx])])
+    stream(body, 2 * (P - 1) + 3, uses, "a1", "a7", st)
+    # H phase: even form (w0, w1), (w2, 0); pixel j reads H words j and j + 1.
+    hA, hB = ["t0", "t1"], ["t3", "t4"]
+    for r in hA:
+        body.append(f".insn i 0x0b, 2, {r}, a3, 4")
+    for r in hB:
+        body.append(f".insn i 0x0b, 2, {r}, a4, 4")
+    uses = {}
+    for j in range(P):
+        for i in range(2):
+            uses.setdefault(j + i, []).extend([(accA[j], hA[i]), (accB[j], hB[i])])
+    stream(body, P + 1, uses, "a2", "s9", ["t2", "t5", "t6", "s8"])
+    for acc in accA + accB:
+        body.append(f".insn r 0x33, 5, 0x0A, {acc}, {acc}, s10")  # p.clipr
+        body.append(f".insn r 0x33, 2, 0x40, {acc}, ra, s11")  # p.insertr
+    run = ["lw t1, 48(a0)", "add t6, a5, a6"]  # N; B's first output
+    for j in range(P):
+        run.append(f"lh t2, {2 * j}(a5)")
+        run.append(f"lh t3, {2 * j}(t6)")
+        run.append(f"sll {accA[j]}, t2, t1")
+        run.append(f"sll {accB[j]}, t3, t1")
+    for acc in accA + accB:
+        run.append(f"or {acc}, {acc}, ra")
+    run.append("lw t0, 24(a0)")  # channel count
+    run.append("nop")
+    run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
+    run += body
+    run += ["lw t1, 48(a0)", "lw t2, 52(a0)", "add t6, a5, a6"]  # N, floor
+    for acc in accA + accB:
+        run.append(f"sra {acc}, {acc}, t1")
+    for acc in accA + accB:
+        run.append(f".insn r 0x33, 6, 0x02, {acc}, {acc}, t2")  # p.max: the floor
+    for j in range(P):
+        run.append(f"sh {accB[j]}, {2 * j}(t6)")
+    for j in range(P):
+        run.append(f".insn s 0x2b, 1, {accA[j]}, 2(a5)")  # p.sh, 2(dst!)
+    run += ["lw t3, 56(a0)", "lw t4, 60(a0)", "lw t5, 64(a0)", "lw t6, 68(a0)",
+            "add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5", "add a4, a4, t5",
+            "add a5, a5, t6"]
+    name = f"bk__chw2v_run2_s2p{P}"
+    saves = ["ra"] + [f"s{i}" for i in range(12)]
+    pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
+    pro += ["lw a1, 0(a0)", "lw a2, 4(a0)", "lw a3, 8(a0)", "lw a4, 12(a0)", "lw a5, 16(a0)",
+            "lw a6, 72(a0)", "lw a7, 28(a0)", "lw s9, 32(a0)",
+            "lw s10, 36(a0)", "lw s11, 40(a0)", "lw ra, 44(a0)", "lw t0, 20(a0)", "nop"]
+    pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")  # lp.setup L1, nruns
+    epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(saves)] + [f"addi sp, sp, {4 * 14}", "ret"]
+    stalls = count_stalls(body)
+    out = [f"/* k=3 stride=2, two output channels, runs of {P} pixel(s): {len(body)} instructions "
+           f"per input channel ({stalls} load-use stall(s), {2 * P * 9} MAC), "
+           f"{len(run) - len(body)} per run. */"]
+    out.append(f"void {name}(const chw2v_run2_t* r);")
+    out.append("__asm__(")
+    out.append(f'    ".pushsection .text.{name},\\"ax\\",@progbits\\n"')
+    out.append(f'    ".globl {name}\\n.type {name}, @function\\n.balign 4\\n"')
+    out.append('    ".option push\\n.option norvc\\n"')
+    out.append(f'    "{name}:\\n"')
+    for ins in pro + run + epi:
+        out.append(f'    "{ins}\\n"')
+    out.append('    ".option pop\\n"')
+    out.append(f'    ".size {name}, .-{name}\\n"')
+    out.append('    ".popsection\\n");')
+    return "\n".join(out)
+
+
 def count_stalls(body):
     def dst_of(ins):
         if ins.startswith(".insn i 0x0b"):
@@ -322,21 +434,6 @@ def main():
             print(text)
             print()
             table.append((k, s, P, name, nwords, w0))
-    print("/* V+H kernels: channel count, byte jumps after the last V / H word of a channel to the")
-    print(" * next channel's first one, clip bound, p.insertr control, rounding bit. */")
-    print("typedef struct {")
-    print("  uint32_t cnt;")
-    print("  int32_t vj, hj;")
-    print("  int32_t bound, ins, rnd;")
-    print("} chw2v_k_t;")
-    print()
-    vtable = []
-    for s in V_STRIDES:
-        for P in PIXELS:
-            name, vw, hw, text = gen_v(s, P)
-            print(text)
-            print()
-            vtable.append((s, P, name, vw, hw))
     print("/* Run kernels: the arguments, read by offset (keep the order). */")
     print("typedef struct {")
     print("  const int16_t *xv, *xh, *w; /* the first run's V and H words, channel 0 weights */")
@@ -350,22 +447,28 @@ def main():
         for P in PIXELS:
             print(gen_row(s, P))
             print()
+    print("/* Two-channel run kernels (stride 2): the arguments, read by offset (keep the order). */")
+    print("typedef struct {")
+    print("  const int16_t *xv, *xh, *wa, *wb; /* first run's V and H words; A's and B's weights */")
+    print("  int16_t* dst;                    /* A's first output; B's is plane bytes after */")
+    print("  uint32_t nruns, cnt;")
+    print("  int32_t vj, hj, bound, ins, rnd, n, floor;")
+    print("  int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */")
+    print("  int32_t plane;")
+    print("} chw2v_run2_t;")
+    print()
+    for P in range(1, 5):
+        print(gen_run2(P))
+        print()
+    print("typedef void (*chw2v_run2_fn_t)(const chw2v_run2_t*);")
+    print("static chw2v_run2_fn_t const chw2v_runs2[5] = {NULL, " +
+          ", ".join(f"bk__chw2v_run2_s2p{P}" for P in range(1, 5)) + "};")
+    print()
     print("typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);")
     print("/* [stride - 1][pixels per run] */")
     print("static chw2v_run_fn_t const chw2v_runs[2][9] = {")
     for s in V_STRIDES:
         print("    {NULL, " + ", ".join(f"bk__chw2v_run_s{s}p{P}" for P in PIXELS) + "},")
-    print("};")
-    print()
-    print("typedef void (*chw2v_fn_t)(int32_t*, const int16_t*, const int16_t*, const int16_t*,")
-    print("                           const chw2v_k_t*);")
-    print("typedef struct chw2v_kernel {")
-    print("  uint8_t stride, pixels, vwords, hwords; /* words read per channel from V and H */")
-    print("  chw2v_fn_t fn;")
-    print("} chw2v_kernel_t;")
-    print("static const chw2v_kernel_t chw2v_kernels[] = {")
-    for s, P, name, vw, hw in vtable:
-        print(f"    {{{s}, {P}, {vw}, {hw}, {name}}},")
     print("};")
     print()
     print("typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);")
