@@ -230,9 +230,10 @@ typedef struct {
    * where every load costs a cluster core about 16 cycles. */
   const struct chw2_kernel* kern[9];
   struct chw2_kernel kcopy[9];
-  int32_t vj[9], hj[9];     /* run kernels' jumps to the next channel, by run length */
-  chw2v_run_fn_t runs[9];   /* run kernels of this stride by run length (from L2 too) */
-  chw2v_run2_fn_t runs2[5]; /* two-channel run kernels (stride 2) */
+  int32_t vj[CHW2V_RUN_MAX + 1]; /* run kernels' jumps to the next channel, by run length */
+  int32_t hj[CHW2V_RUN_MAX + 1];
+  chw2v_run_fn_t runs[CHW2V_RUN_MAX + 1]; /* of this stride by run length (from L2 too) */
+  chw2v_run2_fn_t runs2[5];               /* two-channel run kernels (stride 2) */
 #endif
 } ctx_t;
 
@@ -369,11 +370,15 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
   if (a->first)
     for (uint32_t p = p_lo; p < p_hi; ++p) dst[p - p_lo] = (int16_t)b;
   if (p_lo % ow == 0 && p_hi % ow == 0) {
-    /* Whole rows: blocks of up to 8 columns, each down the rows of one weight set (output
-     * row parity, stride 1) in one call. */
+    /* Whole rows: blocks of columns (up to 11 at stride 1, 8 at stride 2; all but the last
+     * of even length, the V kernels start on an even column), each down the rows of one
+     * weight set (output row parity, stride 1) in one call. */
     const uint32_t s = a->stride, step = s == 1 ? 2u : 1u, oy0 = p_lo / ow, oy1 = p_hi / ow;
-    for (uint32_t x0 = 0; x0 < ow; x0 += 8u) {
-      const uint32_t np = ow - x0 < 8u ? ow - x0 : 8u;
+    const uint32_t pmax = s == 1 ? CHW2V_RUN_MAX : 8u;
+    const int32_t vch = (int32_t)(c->g->hv * c->g->wpe * 4u);
+    const int32_t hch = (int32_t)(c->g->hp * c->g->wpe * 2u), ci = (int32_t)a->cin;
+    for (uint32_t x0 = 0, np; x0 < ow; x0 += np) {
+      np = ow - x0 <= pmax ? ow - x0 : pmax & ~1u;
       for (uint32_t oyf = oy0; oyf < oy0 + step && oyf < oy1; ++oyf) {
         const vpos_t q = vpos(c, oyf, x0), q2 = vpos(c, oyf + step, x0);
         const chw2v_run_t r = {q.v,
@@ -389,8 +394,9 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
                                c->rnd,
                                (int32_t)n,
                                floor_v,
-                               (int32_t)((const char*)q2.v - (const char*)q.v),
-                               (int32_t)((const char*)q2.h - (const char*)q.h),
+                               (int32_t)((const char*)q2.v - (const char*)q.v) - ci * vch,
+                               (int32_t)((const char*)q2.h - (const char*)q.h) - ci * hch,
+                               -ci * (int32_t)(c->g->nwv * 4u),
                                (int32_t)((step * ow - np) * 2u)};
         c->runs[np](&r);
       }
@@ -489,10 +495,10 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
              .bound = (int32_t)((1u << (15u + a->shift)) - 1u),
              .ins = (int32_t)((a->shift - 1u) << 5)};
 #ifdef __riscv
-  for (uint32_t p = 0; p <= 8; ++p) {
+  for (uint32_t p = 0; p <= CHW2V_RUN_MAX; ++p) {
     c.runs[p] = g.v ? chw2v_runs[a->stride - 1u][p] : NULL;
-    c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
-    if (c.kern[p]) c.kcopy[p] = *c.kern[p];
+    if (p <= 8) c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
+    if (p <= 8 && c.kern[p]) c.kcopy[p] = *c.kern[p];
     if (p < 5) c.runs2[p] = chw2v_runs2[p];
     /* Words a run of p pixels reads per channel from V and H, the last read jumping to
      * the next channel (as the generator's v_body). */

@@ -210,61 +210,63 @@ def gen_v(s, P):
     return name, v_words, h_words, "\n".join(out)
 
 
-# Registers of the row kernels (a whole-function asm, so all 28 free registers are ours).
+# Registers of the run kernels (a whole-function asm, so all 28 free registers are ours):
+# up to 11 states, the 7 temporaries of v_body, 3 pointers, the output, 5 constants, a0.
 ROW_REGS = {"xv": "a1", "xh": "a2", "w": "a3", "vj": "s8", "hj": "s9", "bound": "s10",
             "ins": "s11", "rnd": "ra"}
-ROW_RUN = ("a4", "a5", "a6", "a7")  # V and H pointers and weights of the run, output
+ROW_ACC = [f"s{i}" for i in range(8)] + ["a4", "a5", "a6"]
+ROW_DST = "a7"
+RUN_PIXELS = {1: range(1, 12), 2: range(1, 9)}
 
 
 def gen_row(s, P):
     """bk__chw2v_run_s<s>p<P>: nruns runs of P pixels of one output channel, one call.
 
-    A run is P consecutive pixels of a row; after it the V and H start pointers advance by
-    xv_adv / xh_adv bytes and the output by dst_adv bytes (past its own 2P): along a row
-    (runs of 8) or down the rows of a narrow map (a column block per call). Per run: load
-    the P states from the output (int16) as T = (state << N) | 2^(N-1), the channel loop
-    (hardware loop 0), then T >> N, the floor (ReLU on the last call) and the stores; the
-    runs are hardware loop 1. About 30 + 4P instructions per run, where the C code around
-    one kernel call cost about 170."""
+    A run is P consecutive pixels of a row; after the channel loop the V, H and weight
+    pointers move on by dv / dh / dw bytes and the output by ddst (past its own 2P): to the
+    next run along a row or down the rows of a narrow map (a column block per call). Per
+    run: load the P states from the output (int16) as T = (state << N) | 2^(N-1), the
+    channel loop (hardware loop 0), then T >> N, the floor (ReLU on the last call) and the
+    stores; the runs are hardware loop 1. About 30 + 4P instructions per run, where the C
+    code around one kernel call cost about 170."""
     body, _, _ = v_body(s, P)
     regs = dict(ROW_REGS)
+    acc = ROW_ACC[:P]
     for j in range(P):
-        regs[f"v{j}"] = f"s{j}"
+        regs[f"v{j}"] = acc[j]
+
     def sub(ins):
-        for k, v in regs.items():
+        for k, v in sorted(regs.items(), key=lambda kv: -len(kv[0])):
             ins = ins.replace(f"%[{k}]", v)
         assert "%[" not in ins, ins
         return ins
     body = [sub(i) for i in body]
-    xv0, xh0, w0, dst = ROW_RUN
+    dst = ROW_DST
     tmp = ["t2", "t3", "t4", "t5"]
-    run = ["lw t1, 44(a0)"]  # N
+    run = ["lw t1, 44(a0)", "lw t0, 20(a0)"]  # N, channel count
     for j in range(min(P, 4)):
         run.append(f"lh {tmp[j]}, {2 * j}({dst})")
     for j in range(P):
-        run.append(f"sll s{j}, {tmp[j % 4]}, t1")
+        run.append(f"sll {acc[j]}, {tmp[j % 4]}, t1")
         if j + 4 < P:
             run.append(f"lh {tmp[j % 4]}, {2 * (j + 4)}({dst})")
     for j in range(P):
-        run.append(f"or s{j}, s{j}, ra")
-    run.append("lw t0, 20(a0)")  # channel count
-    run.append(f"mv a1, {xv0}")
-    run.append(f"mv a2, {xh0}")
-    run.append(f"mv a3, {w0}")
+        run.append(f"or {acc[j]}, {acc[j]}, ra")
     run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
     run += body
-    run += ["lw t1, 44(a0)", "lw t2, 48(a0)", "lw t3, 52(a0)", "lw t4, 56(a0)", "lw t5, 60(a0)"]
+    run += ["lw t1, 44(a0)", "lw t2, 48(a0)", "lw t3, 52(a0)", "lw t4, 56(a0)", "lw t5, 60(a0)",
+            "lw t6, 64(a0)"]
     for j in range(P):
-        run.append(f"sra s{j}, s{j}, t1")
+        run.append(f"sra {acc[j]}, {acc[j]}, t1")
     for j in range(P):
-        run.append(f".insn r 0x33, 6, 0x02, s{j}, s{j}, t2")  # p.max: the floor
+        run.append(f".insn r 0x33, 6, 0x02, {acc[j]}, {acc[j]}, t2")  # p.max: the floor
     for j in range(P):
-        run.append(f".insn s 0x2b, 1, s{j}, 2({dst})")  # p.sh s_j, 2(dst!)
-    run += [f"add {xv0}, {xv0}, t3", f"add {xh0}, {xh0}, t4", f"add {dst}, {dst}, t5"]
+        run.append(f".insn s 0x2b, 1, {acc[j]}, 2({dst})")  # p.sh, 2(dst!)
+    run += ["add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5", f"add {dst}, {dst}, t6"]
     name = f"bk__chw2v_run_s{s}p{P}"
     saves = ["ra"] + [f"s{i}" for i in range(12)]
     pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
-    pro += ["lw a4, 0(a0)", "lw a5, 4(a0)", "lw a6, 8(a0)", "lw a7, 12(a0)", "lw s8, 24(a0)",
+    pro += ["lw a1, 0(a0)", "lw a2, 4(a0)", "lw a3, 8(a0)", f"lw {dst}, 12(a0)", "lw s8, 24(a0)",
             "lw s9, 28(a0)", "lw s10, 32(a0)", "lw s11, 36(a0)", "lw ra, 40(a0)", "lw t0, 16(a0)",
             "nop"]
     # lp.setup L1, nruns: the end is the last instruction of the run body.
@@ -440,11 +442,11 @@ def main():
     print("  int16_t* dst;               /* first output; in: the state (the bias if first) */")
     print("  uint32_t nruns, cnt;        /* runs; input channels */")
     print("  int32_t vj, hj, bound, ins, rnd, n, floor;")
-    print("  int32_t xv_adv, xh_adv, dst_adv; /* bytes from one run to the next */")
+    print("  int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */")
     print("} chw2v_run_t;")
     print()
     for s in V_STRIDES:
-        for P in PIXELS:
+        for P in RUN_PIXELS[s]:
             print(gen_row(s, P))
             print()
     print("/* Two-channel run kernels (stride 2): the arguments, read by offset (keep the order). */")
@@ -465,10 +467,12 @@ def main():
           ", ".join(f"bk__chw2v_run2_s2p{P}" for P in range(1, 5)) + "};")
     print()
     print("typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);")
-    print("/* [stride - 1][pixels per run] */")
-    print("static chw2v_run_fn_t const chw2v_runs[2][9] = {")
+    print("/* [stride - 1][pixels per run], NULL where there is none */")
+    print("#define CHW2V_RUN_MAX 11")
+    print("static chw2v_run_fn_t const chw2v_runs[2][CHW2V_RUN_MAX + 1] = {")
     for s in V_STRIDES:
-        print("    {NULL, " + ", ".join(f"bk__chw2v_run_s{s}p{P}" for P in PIXELS) + "},")
+        names = [f"bk__chw2v_run_s{s}p{P}" if P in RUN_PIXELS[s] else "NULL" for P in range(1, 12)]
+        print("    {NULL, " + ", ".join(names) + "},")
     print("};")
     print()
     print("typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);")
