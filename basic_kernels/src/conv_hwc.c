@@ -565,6 +565,28 @@ static void split_co(uint32_t cout, int id, int nc, uint32_t* lo, uint32_t* hi) 
   }
 }
 
+/* A point of the nb x hw (block of 4 channels, pixel) plane: block, pixel, its row. */
+typedef struct {
+  uint32_t b, p, y;
+} ppos_t;
+
+/* Start of core id's share of the plane, block-major, exact to the pixel: rounding the
+ * shares to whole 4x4 steps (4 columns) unbalanced them by up to 14 % (13-pixel rows), more
+ * than the 4x2 / 4x1 steps at the share ends cost. */
+static ppos_t spatial_bound(uint32_t nb, uint32_t hw, uint32_t ow, int id, int nc) {
+  ppos_t r = {0, 0, 0};
+  if (id == 0) return r;
+  if (id >= nc) {
+    r.b = nb;
+    return r;
+  }
+  const uint32_t f = nb * hw * (uint32_t)id / (uint32_t)nc;
+  r.b = f / hw;
+  r.p = f - r.b * hw;
+  r.y = r.p / ow;
+  return r;
+}
+
 void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   geom_t g;
   geom(a, &g);
@@ -582,16 +604,33 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   /* acc is only touched when not (first && last); a dummy keeps the pointers valid. */
   int32_t* acc = a->acc;
   static int32_t dummy_acc[1];
+  if (!a->pool_k && a->scheme == BK_SCHEME_FEATURE) {
+    uint32_t c_lo, c_hi;
+    split_co(a->cout, id, nc, &c_lo, &c_hi);
+    if (c_lo >= c_hi) return;
+    const size_t off = (size_t)c_lo * hw;
+    compute(&c, c_lo, c_hi, 0, hw, 0, a->out + off, acc ? acc + off : dummy_acc, hw);
+    return;
+  }
   if (!a->pool_k) {
-    uint32_t c_lo = 0, c_hi = a->cout, p_lo = 0, p_hi = hw;
-    if (a->scheme == BK_SCHEME_FEATURE)
-      split_co(a->cout, id, nc, &c_lo, &c_hi);
-    else
-      bk_split(hw, id, nc, &p_lo, &p_hi);
-    if (c_lo >= c_hi || p_lo >= p_hi) return;
-    const size_t off = (size_t)c_lo * hw + p_lo;
-    compute(&c, c_lo, c_hi, p_lo, p_hi, p_lo / a->out_w, a->out + off, acc ? acc + off : dummy_acc,
-            hw);
+    /* Spatial: the team splits the (block of 4 channels, pixel) plane, block-major, in equal
+     * shares. Splitting the pixels alone left a small tile (50 pixels) ~6 pixels per core
+     * for every block: mostly 4x2 / 4x1 steps and per-block overhead. */
+    const uint32_t nb = (a->cout + 3u) / 4u;
+    const ppos_t lo = spatial_bound(nb, hw, a->out_w, id, nc);
+    const ppos_t hi = spatial_bound(nb, hw, a->out_w, id + 1, nc);
+    /* At most three calls: the end of lo's block, whole blocks, the start of hi's block. */
+    for (uint32_t b = lo.b; b < hi.b || (b == hi.b && hi.p);) {
+      const uint32_t p_lo = b == lo.b ? lo.p : 0u, p_hi = b == hi.b ? hi.p : hw;
+      uint32_t be = b + 1u; /* end of the blocks of this call */
+      if (p_lo == 0 && p_hi == hw) be = hi.b;
+      const uint32_t co = 4u * b, ce = 4u * be < a->cout ? 4u * be : a->cout;
+      const size_t off = (size_t)co * hw + p_lo;
+      if (p_lo < p_hi)
+        compute(&c, co, ce, p_lo, p_hi, b == lo.b ? lo.y : 0u, a->out + off,
+                acc ? acc + off : dummy_acc, hw);
+      b = be;
+    }
     return;
   }
   /* Fused pooling (first && last): conv rows of one pooled row into this core's buffer. */

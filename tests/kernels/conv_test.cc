@@ -377,4 +377,43 @@ TEST(Conv, CheckRejectsBadArguments) {
   EXPECT_EQ(bk_conv_check(nullptr), BK_ERR_NULL);
 }
 
+// int32, spatial scheme: the team splits the (block of 4 output channels, pixel) plane, so
+// shares start and end inside blocks and rows. Few output rows, up to 40 output channels
+// (partial last blocks), 2..8 cores, K_in split.
+TEST(Conv, Int32SpatialSharesMatchReference) {
+  std::mt19937 rng(2468u);
+  Coverage cov;
+  int partial_block = 0, rows_lt_cores = 0;
+  for (int i = 0; i < 240; ++i) {
+    Case c;
+    c.k = rnd(rng, 0, 2) ? 3 : 1;
+    c.s = rnd(rng, 1, 2);
+    c.pad = c.k == 3 && rnd(rng, 0, 3) ? 1 : 0;
+    const int lo = std::max(1, c.k - 2 * c.pad);
+    c.h = rnd(rng, lo, lo + 6);
+    c.w = rnd(rng, lo, lo + 40);
+    c.cin = rnd(rng, 1, 9);
+    c.cout = rnd(rng, 1, 40);
+    c.shift = rnd(rng, 0, 16);
+    c.mode = at::Mode::kInt32;
+    c.relu = rnd(rng, 0, 1);
+    c.pk = c.ps = 0;
+    c.cores = 2 + i % 7;
+    c.scheme = BK_SCHEME_SPATIAL;
+    c.nb_cores = rnd(rng, 0, 3) ? c.cores : 8;
+    c.packed = rnd(rng, 0, 1);
+    partial_block += c.cout % 4 != 0;
+    rows_lt_cores += (c.h + 2 * c.pad - c.k) / c.s + 1 < c.cores;
+    run_case(rng, c, &cov);
+    if (HasFailure()) return;
+  }
+  cov.print("conv int32 spatial shares");
+  std::printf("[ cases    ] of which partial last block %d, fewer output rows than cores %d\n",
+              partial_block, rows_lt_cores);
+  EXPECT_GE(cov.cases, 200);
+  EXPECT_GT(cov.split, 0);
+  EXPECT_GT(partial_block, 0);
+  EXPECT_GT(rows_lt_cores, 0);
+}
+
 }  // namespace

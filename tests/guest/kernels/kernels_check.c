@@ -287,6 +287,9 @@ int main(void) {
   int fails = 0, n = 0;
   for (int i = 0; i < 200; ++i, ++n) fails += conv_case(i, 0);
   for (int i = 0; i < 64; ++i, ++n) fails += conv_case(i, 1);
+  /* int32, spatial scheme, 8 and 6 cores: the team's shares of the (block of 4 channels,
+   * pixel) plane start and end inside blocks and rows. */
+  for (int i = 0; i < 24; ++i, ++n) fails += conv_case(16 * i + (i & 1 ? 13 : 15), 0);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels_check: %d of %d cases failed\n", fails, n);
   return fails;
