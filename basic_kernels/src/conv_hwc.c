@@ -120,6 +120,13 @@ typedef struct {
   uint32_t n, k;
   int32_t adv; /* bytes added after a window row */
   int32_t c[16];
+  /* The sums start from ci and end in co, 4 words per channel, channel rows cis / cos bytes
+   * apart: the bias block or the accumulators, the accumulators or c. Copying them
+   * through c cost 32 to 64 memory accesses per 4x4 block. */
+  const int32_t* ci;
+  int32_t cis;
+  int32_t* co;
+  int32_t cos;
 } k4x4_t;
 
 #ifdef __riscv
@@ -134,10 +141,11 @@ static void k4x4(k4x4_t* t) {
   __asm__ volatile(
       "addi sp, sp, -16\n"
       "sw a0, 12(sp)\n"
-      "lw s0, 28(a0)\n lw s1, 32(a0)\n lw s2, 36(a0)\n lw s3, 40(a0)\n"
-      "lw s4, 44(a0)\n lw s5, 48(a0)\n lw s6, 52(a0)\n lw s7, 56(a0)\n"
-      "lw s8, 60(a0)\n lw s9, 64(a0)\n lw s10, 68(a0)\n lw s11, 72(a0)\n"
-      "lw a4, 76(a0)\n lw a5, 80(a0)\n lw a6, 84(a0)\n lw a7, 88(a0)\n"
+      "lw t0, 92(a0)\n lw t1, 96(a0)\n"
+      "lw s0, 0(t0)\n lw s1, 4(t0)\n lw s2, 8(t0)\n lw s3, 12(t0)\n add t0, t0, t1\n"
+      "lw s4, 0(t0)\n lw s5, 4(t0)\n lw s6, 8(t0)\n lw s7, 12(t0)\n add t0, t0, t1\n"
+      "lw s8, 0(t0)\n lw s9, 4(t0)\n lw s10, 8(t0)\n lw s11, 12(t0)\n add t0, t0, t1\n"
+      "lw a4, 0(t0)\n lw a5, 4(t0)\n lw a6, 8(t0)\n lw a7, 12(t0)\n"
       "lw a1, 4(a0)\n lw a2, 8(a0)\n lw a3, 12(a0)\n lw t6, 16(a0)\n"
       "lw t0, 20(a0)\n lw ra, 24(a0)\n lw a0, 0(a0)\n"
       ".balign 4\n.option push\n.option norvc\n"
@@ -154,10 +162,11 @@ static void k4x4(k4x4_t* t) {
       ".option pop\n"
       "lw a0, 12(sp)\n"
       "addi sp, sp, 16\n"
-      "sw s0, 28(a0)\n sw s1, 32(a0)\n sw s2, 36(a0)\n sw s3, 40(a0)\n"
-      "sw s4, 44(a0)\n sw s5, 48(a0)\n sw s6, 52(a0)\n sw s7, 56(a0)\n"
-      "sw s8, 60(a0)\n sw s9, 64(a0)\n sw s10, 68(a0)\n sw s11, 72(a0)\n"
-      "sw a4, 76(a0)\n sw a5, 80(a0)\n sw a6, 84(a0)\n sw a7, 88(a0)\n"
+      "lw t0, 100(a0)\n lw t1, 104(a0)\n"
+      "sw s0, 0(t0)\n sw s1, 4(t0)\n sw s2, 8(t0)\n sw s3, 12(t0)\n add t0, t0, t1\n"
+      "sw s4, 0(t0)\n sw s5, 4(t0)\n sw s6, 8(t0)\n sw s7, 12(t0)\n add t0, t0, t1\n"
+      "sw s8, 0(t0)\n sw s9, 4(t0)\n sw s10, 8(t0)\n sw s11, 12(t0)\n add t0, t0, t1\n"
+      "sw a4, 0(t0)\n sw a5, 4(t0)\n sw a6, 8(t0)\n sw a7, 12(t0)\n"
       : "+r"(a0)
       :
       : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", "s6",
@@ -238,6 +247,7 @@ static void k4x4(k4x4_t* t) {
   const int16_t* x = t->x;
   const int16_t* w = t->w;
   const int32_t sp = t->s / 2; /* elements */
+  for (uint32_t j = 0; j < 16; ++j) t->c[j] = t->ci[(j / 4) * (uint32_t)(t->cis / 4) + j % 4];
   for (uint32_t ky = 0; ky < t->k; ++ky, x += (t->adv + 4 * (int32_t)t->n) / 2)
     for (uint32_t i = 0; i < t->n; ++i, w += 8)
       for (uint32_t j = 0; j < 4; ++j) {
@@ -245,6 +255,7 @@ static void k4x4(k4x4_t* t) {
         for (uint32_t ch = 0; ch < 4; ++ch)
           t->c[4 * ch + j] = bk_sdotsp2(t->c[4 * ch + j], xj, bk_ld2(w + 2 * ch));
       }
+  for (uint32_t j = 0; j < 16; ++j) t->co[(j / 4) * (uint32_t)(t->cos / 4) + j % 4] = t->c[j];
 }
 static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
                         uint32_t n, uint32_t k, uint32_t xadv) {
@@ -444,8 +455,9 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
   const int16_t* w = c->w + (size_t)co * g->wco;
   const int sh = a->shift;
   const int32_t rnd = sh ? (int32_t)1 << (sh - 1) : 0, floor_v = a->relu ? 0 : -32768;
-  int32_t b[4];
+  int32_t b[4], b16[16]; /* b16: the bias block, 4 words per channel */
   for (uint32_t j = 0; j < 4; ++j) b[j] = bk_wshl(a->bias ? a->bias[co + j] : 0, sh);
+  for (uint32_t j = 0; j < 16; ++j) b16[j] = b[j / 4];
   k4x4_t t;
   t.w = w;
   t.s = (int32_t)g->cstep * 2;
@@ -461,17 +473,19 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
     if (ox + 4 <= ow && p + 4 <= p_hi) {
       /* The common step, with constant loops (unrolled) and no copies. */
       if (a->first)
-        for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+        t.ci = b16, t.cis = 16;
       else
-        for (uint32_t j = 0; j < 16; ++j) t.c[j] = acc[i + (j / 4) * ds + j % 4];
+        t.ci = acc + i, t.cis = (int32_t)ds * 4;
+      if (a->last)
+        t.co = t.c, t.cos = 16;
+      else
+        t.co = acc + i, t.cos = (int32_t)ds * 4;
       t.x = pix(c, oy, ox);
       k4x4(&t);
       if (a->last)
         for (uint32_t j = 0; j < 16; ++j)
           dst[i + (j / 4) * ds + j % 4] =
               (int16_t)bk_max(BK_CLIP(bk_wadd(t.c[j], rnd) >> sh, 16), floor_v);
-      else
-        for (uint32_t j = 0; j < 16; ++j) acc[i + (j / 4) * ds + j % 4] = t.c[j];
       ox += 4;
       if (ox == ow) ox = 0, ++oy;
       p += 4;
