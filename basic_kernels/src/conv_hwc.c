@@ -344,44 +344,66 @@ static void zero_words(int16_t* d, uint32_t elems) {
   for (uint32_t i = 0; i < elems; i += 2) bk_st2(d + i, 0);
 }
 
-/* HWC and SUB: output-side row y of X from input row iy (sampled every cstep/c2 pixels for
- * SUB). */
-static void relayout_row_pixels(const bk_conv_args_t* a, const geom_t* g, int16_t* row, int iy,
-                                uint32_t first_col, uint32_t ncols, uint32_t sstep) {
-  const uint32_t plane = (uint32_t)a->in_h * a->in_w, c2 = g->c2;
-  const int16_t* src = a->in + (size_t)iy * a->in_w + first_col;
-  uint32_t c = 0;
-  for (; c + 1 < a->cin; c += 2)
-    pack_pixels(row + c, src + c * plane, src + (c + 1) * plane, ncols, c2, sstep);
-  if (c < a->cin) pack_pixels(row + c, src + c * plane, NULL, ncols, c2, sstep);
+/* Zeros channel pairs [q0, q1) of n pixels (c2 elements apart). */
+static void zero_pairs(int16_t* d, uint32_t n, uint32_t c2, uint32_t q0, uint32_t q1) {
+  if (q0 == 0 && 2u * q1 == c2) {
+    zero_words(d, n * c2);
+    return;
+  }
+  for (uint32_t i = 0; i < n; ++i, d += c2)
+    for (uint32_t q = q0; q < q1; ++q) bk_st2(d + 2u * q, 0);
 }
 
 static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int id, int nc) {
   uint32_t lo, hi;
-  bk_split(g->hp, id, nc, &lo, &hi);
   const uint32_t c2 = g->c2;
+  if (g->lay != LAY_KXP) {
+    /* Units of (row, channel pair), row-major: a tile has few rows (5 for 2 output rows of
+     * a 3x3/2 conv), rows alone left cores idle or took two rows against one. */
+    const uint32_t np = c2 / 2u, plane = (uint32_t)a->in_h * a->in_w, pl = a->pad_left;
+    const uint32_t w = g->lay == LAY_SUB ? g->wp : a->in_w,
+                   sstep = g->lay == LAY_SUB ? a->stride : 1u;
+    bk_split(g->hp * np, id, nc, &lo, &hi);
+    if (lo >= hi) return;
+    uint32_t y = lo / np, q0 = lo - y * np;
+    for (uint32_t u = lo; u < hi; ++y, q0 = 0) {
+      const uint32_t q1 = hi - u < np - q0 ? q0 + hi - u : np; /* pairs [q0, q1) of row y */
+      u += q1 - q0;
+      int16_t* row = x + (size_t)y * g->wp * c2;
+      int iy = (int)(y * sstep);
+      if (g->lay == LAY_HWC) {
+        iy = (int)y - a->pad_top;
+        if (iy < 0 || iy >= a->in_h) {
+          zero_pairs(row, g->wp, c2, q0, q1);
+          continue;
+        }
+        zero_pairs(row, pl, c2, q0, q1);
+        zero_pairs(row + (pl + w) * c2, g->wp - pl - w, c2, q0, q1);
+        row += pl * c2;
+      }
+      const int16_t* src = a->in + (size_t)iy * a->in_w;
+      for (uint32_t q = q0; q < q1; ++q) {
+        const uint32_t c = 2u * q;
+        pack_pixels(row + c, src + c * plane, c + 1u < a->cin ? src + (c + 1u) * plane : NULL, w,
+                    c2, sstep);
+      }
+    }
+    return;
+  }
+  bk_split(g->hp, id, nc, &lo, &hi);
   for (uint32_t y = lo; y < hi; ++y) {
     int16_t* row = x + (size_t)y * g->wp * c2;
-    if (g->lay == LAY_SUB) { /* k == 1: no padding */
-      relayout_row_pixels(a, g, row, (int)(y * a->stride), 0, g->wp, a->stride);
-      continue;
-    }
     const int iy = (int)y - a->pad_top;
     if (iy < 0 || iy >= a->in_h) {
       zero_words(row, g->wp * c2);
       continue;
     }
+    /* One channel: a padded copy of the row (lead may be odd). */
     const uint32_t lead = a->pad_left * c2, body = (uint32_t)a->in_w * c2;
-    if (g->lay == LAY_KXP) { /* one channel: a padded copy of the row (lead may be odd) */
-      const int16_t* src = a->in + (size_t)iy * a->in_w;
-      for (uint32_t i = 0; i < lead; ++i) row[i] = 0;
-      for (uint32_t i = 0; i < body; ++i) row[lead + i] = src[i];
-      for (uint32_t i = lead + body; i < g->wp; ++i) row[i] = 0;
-      continue;
-    }
-    zero_words(row, lead);
-    zero_words(row + lead + body, g->wp * c2 - lead - body);
-    relayout_row_pixels(a, g, row + lead, iy, 0, a->in_w, 1);
+    const int16_t* src = a->in + (size_t)iy * a->in_w;
+    for (uint32_t i = 0; i < lead; ++i) row[i] = 0;
+    for (uint32_t i = 0; i < body; ++i) row[lead + i] = src[i];
+    for (uint32_t i = lead + body; i < g->wp; ++i) row[i] = 0;
   }
 }
 
