@@ -127,12 +127,19 @@ typedef struct {
   int32_t cis;
   int32_t* co;
   int32_t cos;
+  /* dst != NULL (last call): the sums are rounded, shifted by sh, clipped to int16, floored
+   * and stored there instead (channel rows dsb bytes apart). */
+  int32_t rnd, sh, floor_v;
+  int16_t* dst;
+  int32_t dsb;
 } k4x4_t;
 
 #ifdef __riscv
 #define SDOT(d, a, b) ".insn r 0x57, 0, 0x5C, " d ", " a ", " b "\n"
 #define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n"              /* p.lw d, 4(p!) */
 #define LWR(d, p, r) ".insn r 0x0b, 7, 0x10, " d ", " p ", " r "\n" /* p.lw d, r(p!) */
+#define CLIP16(d) ".insn i 0x33, 1, " d ", " d ", 0x150\n"          /* p.clip d, d, 16 */
+#define MAXF(d) ".insn r 0x33, 6, 0x02, " d ", " d ", t2\n"         /* p.max d, d, t2 */
 /* 28 registers are live in the loop (16 sums, 6 temporaries, 6 pointers and counts), more
  * than GCC can allocate around an asm statement: the statement takes one pointer to its
  * arguments, saves it on the stack and names every register itself. */
@@ -162,11 +169,37 @@ static void k4x4(k4x4_t* t) {
       ".option pop\n"
       "lw a0, 12(sp)\n"
       "addi sp, sp, 16\n"
+      "lw t3, 120(a0)\n"
+      "beqz t3, 1f\n"
+      "lw t0, 108(a0)\n lw t1, 112(a0)\n lw t2, 116(a0)\n lw t4, 124(a0)\n"
+      "add s0, s0, t0\n add s1, s1, t0\n add s2, s2, t0\n add s3, s3, t0\n"
+      "sra s0, s0, t1\n sra s1, s1, t1\n sra s2, s2, t1\n sra s3, s3, t1\n"
+      CLIP16("s0") CLIP16("s1") CLIP16("s2") CLIP16("s3")
+      MAXF("s0") MAXF("s1") MAXF("s2") MAXF("s3")
+      "sh s0, 0(t3)\n sh s1, 2(t3)\n sh s2, 4(t3)\n sh s3, 6(t3)\n add t3, t3, t4\n"
+      "add s4, s4, t0\n add s5, s5, t0\n add s6, s6, t0\n add s7, s7, t0\n"
+      "sra s4, s4, t1\n sra s5, s5, t1\n sra s6, s6, t1\n sra s7, s7, t1\n"
+      CLIP16("s4") CLIP16("s5") CLIP16("s6") CLIP16("s7")
+      MAXF("s4") MAXF("s5") MAXF("s6") MAXF("s7")
+      "sh s4, 0(t3)\n sh s5, 2(t3)\n sh s6, 4(t3)\n sh s7, 6(t3)\n add t3, t3, t4\n"
+      "add s8, s8, t0\n add s9, s9, t0\n add s10, s10, t0\n add s11, s11, t0\n"
+      "sra s8, s8, t1\n sra s9, s9, t1\n sra s10, s10, t1\n sra s11, s11, t1\n"
+      CLIP16("s8") CLIP16("s9") CLIP16("s10") CLIP16("s11")
+      MAXF("s8") MAXF("s9") MAXF("s10") MAXF("s11")
+      "sh s8, 0(t3)\n sh s9, 2(t3)\n sh s10, 4(t3)\n sh s11, 6(t3)\n add t3, t3, t4\n"
+      "add a4, a4, t0\n add a5, a5, t0\n add a6, a6, t0\n add a7, a7, t0\n"
+      "sra a4, a4, t1\n sra a5, a5, t1\n sra a6, a6, t1\n sra a7, a7, t1\n"
+      CLIP16("a4") CLIP16("a5") CLIP16("a6") CLIP16("a7")
+      MAXF("a4") MAXF("a5") MAXF("a6") MAXF("a7")
+      "sh a4, 0(t3)\n sh a5, 2(t3)\n sh a6, 4(t3)\n sh a7, 6(t3)\n add t3, t3, t4\n"
+      "j 2f\n"
+      "1:\n"
       "lw t0, 100(a0)\n lw t1, 104(a0)\n"
       "sw s0, 0(t0)\n sw s1, 4(t0)\n sw s2, 8(t0)\n sw s3, 12(t0)\n add t0, t0, t1\n"
       "sw s4, 0(t0)\n sw s5, 4(t0)\n sw s6, 8(t0)\n sw s7, 12(t0)\n add t0, t0, t1\n"
       "sw s8, 0(t0)\n sw s9, 4(t0)\n sw s10, 8(t0)\n sw s11, 12(t0)\n add t0, t0, t1\n"
       "sw a4, 0(t0)\n sw a5, 4(t0)\n sw a6, 8(t0)\n sw a7, 12(t0)\n"
+      "2:\n"
       : "+r"(a0)
       :
       : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", "s6",
@@ -255,7 +288,13 @@ static void k4x4(k4x4_t* t) {
         for (uint32_t ch = 0; ch < 4; ++ch)
           t->c[4 * ch + j] = bk_sdotsp2(t->c[4 * ch + j], xj, bk_ld2(w + 2 * ch));
       }
-  for (uint32_t j = 0; j < 16; ++j) t->co[(j / 4) * (uint32_t)(t->cos / 4) + j % 4] = t->c[j];
+  for (uint32_t j = 0; j < 16; ++j) {
+    if (t->dst)
+      t->dst[(j / 4) * (uint32_t)(t->dsb / 2) + j % 4] =
+          (int16_t)bk_max(BK_CLIP(bk_wadd(t->c[j], t->rnd) >> t->sh, 16), t->floor_v);
+    else
+      t->co[(j / 4) * (uint32_t)(t->cos / 4) + j % 4] = t->c[j];
+  }
 }
 static inline void k4x2(int32_t c[8], const int16_t* x0, const int16_t* x1, const int16_t* w,
                         uint32_t n, uint32_t k, uint32_t xadv) {
@@ -487,6 +526,8 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
   t.n = n;
   t.k = k;
   t.adv = (int32_t)(g->xadv * 2u - n * 4u);
+  t.rnd = rnd, t.sh = sh, t.floor_v = floor_v, t.dst = NULL, t.dsb = (int32_t)ds * 2;
+  t.co = t.c, t.cos = 16;
   uint32_t oy = oy0, ox = p_lo - oy * ow;
   for (uint32_t p = p_lo; p < p_hi;) {
     const size_t i = p - p_lo;
@@ -499,15 +540,11 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
       else
         t.ci = acc + i, t.cis = (int32_t)ds * 4;
       if (a->last)
-        t.co = t.c, t.cos = 16;
+        t.dst = dst + i;
       else
         t.co = acc + i, t.cos = (int32_t)ds * 4;
       t.x = pix(c, oy, ox);
       k4x4(&t);
-      if (a->last)
-        for (uint32_t j = 0; j < 16; ++j)
-          dst[i + (j / 4) * ds + j % 4] =
-              (int16_t)bk_max(BK_CLIP(bk_wadd(t.c[j], rnd) >> sh, 16), floor_v);
       ox += 4;
       if (ox == ow) ox = 0, ++oy;
       p += 4;
