@@ -677,19 +677,23 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   /* acc is only touched when not (first && last); a dummy keeps the pointers valid. */
   int32_t* acc = a->acc;
   static int32_t dummy_acc[1];
-  if (!a->pool_k && a->scheme == BK_SCHEME_FEATURE) {
-    uint32_t c_lo, c_hi;
-    split_co(a->cout, id, nc, &c_lo, &c_hi);
+  /* Feature: whole blocks of 4 channels per core when they divide evenly; otherwise (e.g.
+   * 9 blocks, or 2 blocks split by channel over 8 cores: 1-channel steps) the plane split
+   * below, which keeps the blocks and balances the team. */
+  const uint32_t nb = (a->cout + 3u) / 4u, nbq = nb / (uint32_t)nc;
+  if (!a->pool_k && a->scheme == BK_SCHEME_FEATURE && nbq * (uint32_t)nc == nb) {
+    const uint32_t c_lo = 4u * nbq * (uint32_t)id;
+    const uint32_t c_hi = c_lo + 4u * nbq < a->cout ? c_lo + 4u * nbq : a->cout;
     if (c_lo >= c_hi) return;
     const size_t off = (size_t)c_lo * hw;
     compute(&c, c_lo, c_hi, 0, hw, 0, a->out + off, acc ? acc + off : dummy_acc, hw);
     return;
   }
   if (!a->pool_k) {
-    /* Spatial: the team splits the (block of 4 channels, pixel) plane, block-major, in equal
-     * shares. Splitting the pixels alone left a small tile (50 pixels) ~6 pixels per core
-     * for every block: mostly 4x2 / 4x1 steps and per-block overhead. */
-    const uint32_t nb = (a->cout + 3u) / 4u;
+    /* The team splits the (block of 4 channels, pixel) plane, block-major, in equal
+     * shares (spatial, and feature with uneven blocks). Splitting the pixels alone left a small
+     * tile (50 pixels) ~6 pixels per core for every block: mostly 4x2 / 4x1 steps and per-block
+     * overhead. */
     const ppos_t lo = spatial_bound(nb, hw, a->out_w, id, nc);
     const ppos_t hi = spatial_bound(nb, hw, a->out_w, id + 1, nc);
     /* At most three calls: the end of lo's block, whole blocks, the start of hi's block. */
