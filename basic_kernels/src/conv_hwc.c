@@ -490,6 +490,7 @@ typedef struct {
   const geom_t* g;
   const int16_t* x;
   const int16_t* w;
+  uint32_t ow; /* pixels per row of the steps */
 } ctx_t;
 
 /* First window element of output pixel (oy, ox). */
@@ -512,7 +513,7 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
                      int16_t* dst, int32_t* acc, uint32_t ds) {
   const bk_conv_args_t* a = c->a;
   const geom_t* g = c->g;
-  const uint32_t ow = a->out_w, n = g->n, k = a->k;
+  const uint32_t ow = c->ow, n = g->n, k = a->k;
   const int16_t* w = c->w + (size_t)co * g->wco;
   const int sh = a->shift;
   const int32_t rnd = sh ? (int32_t)1 << (sh - 1) : 0, floor_v = a->relu ? 0 : -32768;
@@ -590,7 +591,7 @@ static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_l
                     uint32_t oy0, int16_t* dst, int32_t* acc, uint32_t ds) {
   const bk_conv_args_t* a = c->a;
   const geom_t* g = c->g;
-  const uint32_t ow = a->out_w, n = g->n, k = a->k;
+  const uint32_t ow = c->ow, n = g->n, k = a->k;
   const uint32_t full = a->cout & ~3u;
   for (uint32_t co = co_lo; co < co_hi;) {
     const size_t o = (size_t)(co - co_lo) * ds;
@@ -672,8 +673,10 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
   }
   rt_team_barrier();
   if (id >= nc) return;
-  ctx_t c = {a, &g, x, w};
   const uint32_t hw = (uint32_t)a->out_h * a->out_w;
+  /* SUB without pooling: the output pixels are evenly spaced in X, so its rows are one:
+   * 4x4 steps run across the row ends (no 4x2 / 4x1 there). */
+  ctx_t c = {a, &g, x, w, g.lay == LAY_SUB && !a->pool_k ? hw : a->out_w};
   /* acc is only touched when not (first && last); a dummy keeps the pointers valid. */
   int32_t* acc = a->acc;
   static int32_t dummy_acc[1];
@@ -694,8 +697,8 @@ void bk__hwc_run(const bk_conv_args_t* a, int id, int nc) {
      * shares (spatial, and feature with uneven blocks). Splitting the pixels alone left a small
      * tile (50 pixels) ~6 pixels per core for every block: mostly 4x2 / 4x1 steps and per-block
      * overhead. */
-    const ppos_t lo = spatial_bound(nb, hw, a->out_w, id, nc);
-    const ppos_t hi = spatial_bound(nb, hw, a->out_w, id + 1, nc);
+    const ppos_t lo = spatial_bound(nb, hw, c.ow, id, nc);
+    const ppos_t hi = spatial_bound(nb, hw, c.ow, id + 1, nc);
     /* At most three calls: the end of lo's block, whole blocks, the start of hi's block. */
     for (uint32_t b = lo.b; b < hi.b || (b == hi.b && hi.p);) {
       const uint32_t p_lo = b == lo.b ? lo.p : 0u, p_hi = b == hi.b ? hi.p : hw;
