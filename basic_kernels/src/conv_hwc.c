@@ -474,11 +474,21 @@ static void relayout_w(const bk_conv_args_t* a, const geom_t* g, const int16_t* 
         }
       continue;
     }
-    for (uint32_t t = 0; t < kk; ++t) {
-      for (uint32_t c = 0; c < g->c2; c += 2, dst += step) {
-        uint16_t lo16 = c < a->cin ? (uint16_t)src[c * kk + t] : 0;
-        uint16_t hi16 = c + 1 < a->cin ? (uint16_t)src[(c + 1) * kk + t] : 0;
-        bk_st2(dst, bk_pack2(hi16, lo16));
+    /* Word (t, c/2) = (src[(c+1) kk + t], src[c kk + t]): the longer of the two runs (taps
+     * of a channel pair, or the pairs of a tap) in one pack_pixels (it runs every call: the
+     * generated code does not pack the weights ahead). */
+    const uint32_t np = g->c2 / 2u, full_pairs = a->cin / 2u, row = np * step;
+    if (kk >= np) {
+      for (uint32_t q = 0; q < np; ++q) {
+        const int16_t* s0 = src + (size_t)2u * q * kk;
+        pack_pixels(dst + q * step, s0, q < full_pairs ? s0 + kk : NULL, kk, row, 1);
+      }
+    } else {
+      for (uint32_t t = 0; t < kk; ++t) {
+        pack_pixels(dst + t * row, src + t, src + kk + t, full_pairs, step, 2u * kk);
+        if (full_pairs < np)
+          pack_pixels(dst + t * row + full_pairs * step, src + (size_t)2u * full_pairs * kk + t,
+                      NULL, 1, step, 0);
       }
     }
   }
