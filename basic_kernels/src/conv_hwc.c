@@ -518,6 +518,19 @@ static inline void fin(const bk_conv_args_t* a, int32_t v, int16_t* dst, int32_t
     *acc = v;
 }
 
+/* The np (1 or 2, a constant after inlining) pixels of 4 channels of a remainder step,
+ * v[np * channel + pixel], to dst (last) or acc. */
+static inline void put(const bk_conv_args_t* a, const int32_t* v, uint32_t np, int16_t* dst,
+                       int32_t* acc, uint32_t ds, int32_t rnd, int sh, int32_t floor_v) {
+  for (uint32_t j = 0; j < 4; ++j)
+    for (uint32_t q = 0; q < np; ++q) {
+      if (a->last)
+        dst[j * ds + q] = (int16_t)bk_max(BK_CLIP(bk_wadd(v[np * j + q], rnd) >> sh, 16), floor_v);
+      else
+        acc[j * ds + q] = v[np * j + q];
+    }
+}
+
 /* Output channels co..co+3 (a block of 4 in the weight layout), pixels [p_lo, p_hi). */
 static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, uint32_t oy0,
                      int16_t* dst, int32_t* acc, uint32_t ds) {
@@ -542,8 +555,6 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
   uint32_t oy = oy0, ox = p_lo - oy * ow;
   for (uint32_t p = p_lo; p < p_hi;) {
     const size_t i = p - p_lo;
-    int32_t s[16]; /* s[4 * channel + pixel] */
-    uint32_t np;
     if (ox + 4 <= ow && p + 4 <= p_hi) {
       /* The common step, with constant loops (unrolled) and no copies. */
       if (a->first)
@@ -562,35 +573,23 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
       continue;
     }
     if (p + 2 <= p_hi) {
-      np = 2;
       const int16_t* x0 = pix(c, oy, ox);
       if (++ox == ow) ox = 0, ++oy;
       const int16_t* x1 = pix(c, oy, ox);
-      int32_t v[8];
+      int32_t v[8]; /* v[2 * channel + pixel] */
       for (uint32_t j = 0; j < 4; ++j)
         for (uint32_t q = 0; q < 2; ++q) v[2 * j + q] = a->first ? b[j] : acc[i + j * ds + q];
       k4x2(v, x0, x1, w, n, k, g->xadv);
-      for (uint32_t j = 0; j < 4; ++j) s[4 * j] = v[2 * j], s[4 * j + 1] = v[2 * j + 1];
-      ++ox;
+      put(a, v, 2, dst + i, acc + i, ds, rnd, sh, floor_v);
+      p += 2;
     } else {
-      np = 1;
       int32_t v[4];
       for (uint32_t j = 0; j < 4; ++j) v[j] = a->first ? b[j] : acc[i + j * ds];
       k4x1(v, pix(c, oy, ox), w, n, k, g->xadv);
-      for (uint32_t j = 0; j < 4; ++j) s[4 * j] = v[j];
-      ++ox;
+      put(a, v, 1, dst + i, acc + i, ds, rnd, sh, floor_v);
+      p += 1;
     }
-    if (ox == ow) ox = 0, ++oy;
-    if (a->last) {
-      for (uint32_t j = 0; j < 4; ++j)
-        for (uint32_t q = 0; q < np; ++q)
-          dst[i + j * ds + q] =
-              (int16_t)bk_max(BK_CLIP(bk_wadd(s[4 * j + q], rnd) >> sh, 16), floor_v);
-    } else {
-      for (uint32_t j = 0; j < 4; ++j)
-        for (uint32_t q = 0; q < np; ++q) acc[i + j * ds + q] = s[4 * j + q];
-    }
-    p += np;
+    if (++ox == ow) ox = 0, ++oy;
   }
 }
 
