@@ -16,7 +16,16 @@
  * The inner step computes 4 output channels x 4 output pixels of one output row: 8 word
  * loads and 16 pv.sdotsp.h, 32 MAC in 24 cycles with no load-use stall, in a hardware loop
  * nested in a hardware loop over the k window rows. Pixels left at a row end take the
- * 4 x 2 step (14 cycles for 16 MAC, the two pixels may lie on two rows) or 4 x 1.
+ * 4 x 2 step (14 cycles for 16 MAC, the two pixels may lie on two rows) or 4 x 1; with SUB
+ * the tile is one row (its pixels are evenly spaced), so 4 x 4 steps run across row ends.
+ * The 4 x 4 step reads its sums from the bias block or the accumulators and writes the
+ * accumulators or the quantized outputs itself.
+ *
+ * Team work: the tile re-layout in (row, channel pair) units, the weights by output channel
+ * (every call: the generated code does not pack them ahead); the compute in equal shares of the
+ * (block of 4 output channels, pixel) plane, block-major (spatial scheme, and feature when
+ * the blocks do not divide evenly over the cores; otherwise feature gives each core whole
+ * blocks), so that a small tile still gives every core long runs of 4 x 4 steps.
  */
 #include <stddef.h>
 
