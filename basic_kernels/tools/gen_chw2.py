@@ -219,6 +219,22 @@ ROW_DST = "a7"
 RUN_PIXELS = {1: range(1, 12), 2: range(1, 9)}
 
 
+def asm_function(name, lines):
+    """A whole function in a top-level asm block: its own section (for --gc-sections), no
+    compressed instructions (hardware-loop offsets are counted in 4-byte instructions)."""
+    out = ["__asm__("]
+    out.append(f'    ".pushsection .text.{name},\\"ax\\",@progbits\\n"')
+    out.append(f'    ".globl {name}\\n.type {name}, @function\\n.balign 4\\n"')
+    out.append('    ".option push\\n.option norvc\\n"')
+    out.append(f'    "{name}:\\n"')
+    for ins in lines:
+        out.append(f'    "{ins}\\n"')
+    out.append('    ".option pop\\n"')
+    out.append(f'    ".size {name}, .-{name}\\n"')
+    out.append('    ".popsection\\n");')
+    return out
+
+
 def gen_row(s, P):
     """bk__chw2v_run_s<s>p<P>: nruns runs of P pixels of one output channel, one call.
 
@@ -275,17 +291,7 @@ def gen_row(s, P):
     out = [f"/* k=3 stride={s}, runs of {P} pixel(s): {len(body)} instructions per input channel, "
            f"{len(run) - len(body)} per run. */"]
     out.append(f"void {name}(const chw2v_run_t* r);")
-    out.append("__asm__(")
-    out.append(f'    ".pushsection .text.{name},\\"ax\\",@progbits\\n"')
-    out.append(f'    ".globl {name}\\n.type {name}, @function\\n.balign 4\\n"')
-    out.append('    ".option push\\n.option norvc\\n"')
-    out.append(f'    "{name}:\\n"')
-    for ins in pro + run + epi:
-        out.append(f'    "{ins}\\n"')
-    out.append('    ".option pop\\n"')
-    out.append(f'    ".size {name}, .-{name}\\n"')
-    out.append('    ".popsection\\n");')
-    return "\n".join(out)
+    return "\n".join(out + asm_function(name, pro + run + epi))
 
 
 def stream(body, words, uses, ptr, jump, temps):
@@ -387,17 +393,7 @@ def gen_run2(P):
            f"per input channel ({stalls} load-use stall(s), {2 * P * 9} MAC), "
            f"{len(run) - len(body)} per run. */"]
     out.append(f"void {name}(const chw2v_run2_t* r);")
-    out.append("__asm__(")
-    out.append(f'    ".pushsection .text.{name},\\"ax\\",@progbits\\n"')
-    out.append(f'    ".globl {name}\\n.type {name}, @function\\n.balign 4\\n"')
-    out.append('    ".option push\\n.option norvc\\n"')
-    out.append(f'    "{name}:\\n"')
-    for ins in pro + run + epi:
-        out.append(f'    "{ins}\\n"')
-    out.append('    ".option pop\\n"')
-    out.append(f'    ".size {name}, .-{name}\\n"')
-    out.append('    ".popsection\\n");')
-    return "\n".join(out)
+    return "\n".join(out + asm_function(name, pro + run + epi))
 
 
 def count_stalls(body):
