@@ -42,7 +42,7 @@ void bk_relu_q16(void* args) {
     int16_t* d = a->out + lo;
     __asm__ volatile(
         ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x0, %[n], 6\n" /* lp.setup L0, pairs: 3 instructions */
+        ".insn i 0x7b, 4, x0, %[n], 6\n"   /* lp.setup L0, pairs: 3 instructions */
         ".insn i 0x0b, 2, t0, %[s], 4\n"   /* p.lw t0, 4(s!) */
         ".insn i 0x57, 6, t0, t0, 0x300\n" /* pv.max.sci.h t0, t0, 0 */
         ".insn s 0x2b, 2, t0, 4(%[d])\n"   /* p.sw t0, 4(d!) */

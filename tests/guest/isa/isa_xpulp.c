@@ -5,85 +5,91 @@
 #define STR_(x) #x
 #define STR(x) STR_(x)
 /* SIMD funct7 = funct5 << 2 | bit26 << 1. */
-#define PV(f3, f7, a, b)                                                             \
-  ({                                                                                 \
-    uint32_t r_;                                                                     \
-    __asm__ volatile(".insn r 0x57, " STR(f3) ", " STR(f7) ", %0, %1, %2"             \
-                     : "=r"(r_) : "r"(a), "r"(b));                                   \
-    r_;                                                                              \
+#define PV(f3, f7, a, b)                                                  \
+  ({                                                                      \
+    uint32_t r_;                                                          \
+    __asm__ volatile(".insn r 0x57, " STR(f3) ", " STR(f7) ", %0, %1, %2" \
+                     : "=r"(r_)                                           \
+                     : "r"(a), "r"(b));                                   \
+    r_;                                                                   \
   })
-#define PV1(f3, f7, a)                                                               \
-  ({                                                                                 \
-    uint32_t r_;                                                                     \
-    __asm__ volatile(".insn r 0x57, " STR(f3) ", " STR(f7) ", %0, %1, x0"             \
-                     : "=r"(r_) : "r"(a));                                           \
-    r_;                                                                              \
+#define PV1(f3, f7, a)                                                                          \
+  ({                                                                                            \
+    uint32_t r_;                                                                                \
+    __asm__ volatile(".insn r 0x57, " STR(f3) ", " STR(f7) ", %0, %1, x0" : "=r"(r_) : "r"(a)); \
+    r_;                                                                                         \
   })
-#define PVACC(f3, f7, acc, a, b)                                                     \
-  ({                                                                                 \
-    uint32_t r_ = (acc);                                                             \
-    __asm__ volatile(".insn r 0x57, " STR(f3) ", " STR(f7) ", %0, %1, %2"             \
-                     : "+r"(r_) : "r"(a), "r"(b));                                   \
-    r_;                                                                              \
+#define PVACC(f3, f7, acc, a, b)                                          \
+  ({                                                                      \
+    uint32_t r_ = (acc);                                                  \
+    __asm__ volatile(".insn r 0x57, " STR(f3) ", " STR(f7) ", %0, %1, %2" \
+                     : "+r"(r_)                                           \
+                     : "r"(a), "r"(b));                                   \
+    r_;                                                                   \
   })
 /* .sci: imm12 = funct6 << 6 | imm[0] << 5 | imm[5:1], as a signed 12-bit value. */
-#define SCI12(f6, imm) ((((f6) << 6) | (((imm) & 1) << 5) | (((imm) >> 1) & 31)) - (((f6) >= 32) ? 4096 : 0))
-#define PVSCI(f3, f6, imm, a)                                                        \
-  ({                                                                                 \
-    uint32_t r_;                                                                     \
-    __asm__ volatile(".insn i 0x57, " STR(f3) ", %0, %1, %2"                          \
-                     : "=r"(r_) : "r"(a), "i"(SCI12(f6, imm)));                      \
-    r_;                                                                              \
+#define SCI12(f6, imm) \
+  ((((f6) << 6) | (((imm)&1) << 5) | (((imm) >> 1) & 31)) - (((f6) >= 32) ? 4096 : 0))
+#define PVSCI(f3, f6, imm, a)                                \
+  ({                                                         \
+    uint32_t r_;                                             \
+    __asm__ volatile(".insn i 0x57, " STR(f3) ", %0, %1, %2" \
+                     : "=r"(r_)                              \
+                     : "r"(a), "i"(SCI12(f6, imm)));         \
+    r_;                                                      \
   })
-#define PVSCIACC(f3, f6, imm, acc, a)                                                \
-  ({                                                                                 \
-    uint32_t r_ = (acc);                                                             \
-    __asm__ volatile(".insn i 0x57, " STR(f3) ", %0, %1, %2"                          \
-                     : "+r"(r_) : "r"(a), "i"(SCI12(f6, imm)));                      \
-    r_;                                                                              \
+#define PVSCIACC(f3, f6, imm, acc, a)                        \
+  ({                                                         \
+    uint32_t r_ = (acc);                                     \
+    __asm__ volatile(".insn i 0x57, " STR(f3) ", %0, %1, %2" \
+                     : "+r"(r_)                              \
+                     : "r"(a), "i"(SCI12(f6, imm)));         \
+    r_;                                                      \
   })
-#define XR(f3, f7, a, b)                                                             \
-  ({                                                                                 \
-    uint32_t r_;                                                                     \
-    __asm__ volatile(".insn r 0x33, " STR(f3) ", " STR(f7) ", %0, %1, %2"             \
-                     : "=r"(r_) : "r"(a), "r"(b));                                   \
-    r_;                                                                              \
+#define XR(f3, f7, a, b)                                                  \
+  ({                                                                      \
+    uint32_t r_;                                                          \
+    __asm__ volatile(".insn r 0x33, " STR(f3) ", " STR(f7) ", %0, %1, %2" \
+                     : "=r"(r_)                                           \
+                     : "r"(a), "r"(b));                                   \
+    r_;                                                                   \
   })
-#define XR1(f3, f7, a)                                                               \
-  ({                                                                                 \
-    uint32_t r_;                                                                     \
-    __asm__ volatile(".insn r 0x33, " STR(f3) ", " STR(f7) ", %0, %1, x0"             \
-                     : "=r"(r_) : "r"(a));                                           \
-    r_;                                                                              \
+#define XR1(f3, f7, a)                                                                          \
+  ({                                                                                            \
+    uint32_t r_;                                                                                \
+    __asm__ volatile(".insn r 0x33, " STR(f3) ", " STR(f7) ", %0, %1, x0" : "=r"(r_) : "r"(a)); \
+    r_;                                                                                         \
   })
-#define XACC(f3, f7, acc, a, b)                                                      \
-  ({                                                                                 \
-    uint32_t r_ = (acc);                                                             \
-    __asm__ volatile(".insn r 0x33, " STR(f3) ", " STR(f7) ", %0, %1, %2"             \
-                     : "+r"(r_) : "r"(a), "r"(b));                                   \
-    r_;                                                                              \
+#define XACC(f3, f7, acc, a, b)                                           \
+  ({                                                                      \
+    uint32_t r_ = (acc);                                                  \
+    __asm__ volatile(".insn r 0x33, " STR(f3) ", " STR(f7) ", %0, %1, %2" \
+                     : "+r"(r_)                                           \
+                     : "r"(a), "r"(b));                                   \
+    r_;                                                                   \
   })
-#define CLIPI(f3, a, n)                                                              \
-  ({                                                                                 \
-    uint32_t r_;                                                                     \
-    __asm__ volatile(".insn i 0x33, " STR(f3) ", %0, %1, %2"                          \
-                     : "=r"(r_) : "r"(a), "i"(0x140 | (n)));                         \
-    r_;                                                                              \
+#define CLIPI(f3, a, n)                                      \
+  ({                                                         \
+    uint32_t r_;                                             \
+    __asm__ volatile(".insn i 0x33, " STR(f3) ", %0, %1, %2" \
+                     : "=r"(r_)                              \
+                     : "r"(a), "i"(0x140 | (n)));            \
+    r_;                                                      \
   })
 /* Bit manipulation, immediate form: imm12 = 0b11 << 10 | Is3 << 5 | Is2 (width - 1, position),
  * as a signed 12-bit value. acc is the old rd (read by p.insert). */
-#define BITI(f3, acc, a, is3, is2)                                                   \
-  ({                                                                                 \
-    uint32_t r_ = (acc);                                                             \
-    __asm__ volatile(".insn i 0x33, " STR(f3) ", %0, %1, %2"                          \
-                     : "+r"(r_) : "r"(a), "i"((0xc00 | ((is3) << 5) | (is2)) - 4096)); \
-    r_;                                                                              \
+#define BITI(f3, acc, a, is3, is2)                                          \
+  ({                                                                        \
+    uint32_t r_ = (acc);                                                    \
+    __asm__ volatile(".insn i 0x33, " STR(f3) ", %0, %1, %2"                \
+                     : "+r"(r_)                                             \
+                     : "r"(a), "i"((0xc00 | ((is3) << 5) | (is2)) - 4096)); \
+    r_;                                                                     \
   })
 /* Register form (funct7 0x40): rs2 = Is3 << 5 | Is2. */
 #define BITR(f3, acc, a, is3, is2) XACC(f3, 0x40, acc, a, ((is3) << 5) | (is2))
 
-static volatile uint32_t mem[8] = {0x11111111, 0x22222222, 0x83338333, 0x44444444,
-                                   0, 0, 0, 0};
+static volatile uint32_t mem[8] = {0x11111111, 0x22222222, 0x83338333, 0x44444444, 0, 0, 0, 0};
 
 int main(void) {
   /* SIMD arithmetic, .h (funct3 0), .b (1), .sc (4/5), .sci (6/7) */
@@ -266,11 +272,17 @@ int main(void) {
   /* immediate branches */
   {
     uint32_t t;
-    __asm__ volatile(".insn b 0x63, 2, %1, x5, 1f\n li %0, 0\n j 2f\n1: li %0, 1\n2:" : "=r"(t) : "r"(5));
+    __asm__ volatile(".insn b 0x63, 2, %1, x5, 1f\n li %0, 0\n j 2f\n1: li %0, 1\n2:"
+                     : "=r"(t)
+                     : "r"(5));
     tst_check("p.beqimm", t, 1);
-    __asm__ volatile(".insn b 0x63, 2, %1, x31, 1f\n li %0, 0\n j 2f\n1: li %0, 1\n2:" : "=r"(t) : "r"(-1));
+    __asm__ volatile(".insn b 0x63, 2, %1, x31, 1f\n li %0, 0\n j 2f\n1: li %0, 1\n2:"
+                     : "=r"(t)
+                     : "r"(-1));
     tst_check("p.beqimm.neg", t, 1);
-    __asm__ volatile(".insn b 0x63, 3, %1, x5, 1f\n li %0, 0\n j 2f\n1: li %0, 1\n2:" : "=r"(t) : "r"(5));
+    __asm__ volatile(".insn b 0x63, 3, %1, x5, 1f\n li %0, 0\n j 2f\n1: li %0, 1\n2:"
+                     : "=r"(t)
+                     : "r"(5));
     tst_check("p.bneimm", t, 0);
   }
   /* hardware loops */
@@ -278,28 +290,32 @@ int main(void) {
     uint32_t t;
     __asm__ volatile(
         ".option push\n .option norvc\n li %0, 0\n"
-        ".insn i 0x7b, 5, x0, x4, 10\n"  /* lp.setupi 0, 10, end = pc + 8 */
+        ".insn i 0x7b, 5, x0, x4, 10\n" /* lp.setupi 0, 10, end = pc + 8 */
         "addi %0, %0, 1\n addi %0, %0, 2\n .option pop"
         : "=&r"(t));
     tst_check("lp.setupi", t, 30);
     __asm__ volatile(
         ".option push\n .option norvc\n li %0, 0\n li t0, 7\n"
-        ".insn i 0x7b, 4, x0, t0, 4\n"  /* lp.setup 0, t0, end = pc + 8 */
+        ".insn i 0x7b, 4, x0, t0, 4\n" /* lp.setup 0, t0, end = pc + 8 */
         "addi %0, %0, 1\n addi %0, %0, 2\n .option pop"
-        : "=&r"(t) : : "t0");
+        : "=&r"(t)
+        :
+        : "t0");
     tst_check("lp.setup", t, 21);
     __asm__ volatile(
         ".option push\n .option norvc\n li %0, 0\n li t0, 3\n"
-        ".insn i 0x7b, 0, x1, x0, 6\n"   /* lp.starti 1, pc + 12 */
-        ".insn i 0x7b, 1, x1, x0, 16\n"  /* lp.endi 1, pc + 32 */
-        ".insn i 0x7b, 2, x1, t0, 0\n"   /* lp.count 1, t0 */
-        "li t1, 4\n"                     /* outer body starts here */
-        ".insn i 0x7b, 4, x0, t1, 6\n"   /* lp.setup 0, t1, end = pc + 12 */
+        ".insn i 0x7b, 0, x1, x0, 6\n"  /* lp.starti 1, pc + 12 */
+        ".insn i 0x7b, 1, x1, x0, 16\n" /* lp.endi 1, pc + 32 */
+        ".insn i 0x7b, 2, x1, t0, 0\n"  /* lp.count 1, t0 */
+        "li t1, 4\n"                    /* outer body starts here */
+        ".insn i 0x7b, 4, x0, t1, 6\n"  /* lp.setup 0, t1, end = pc + 12 */
         "addi %0, %0, 1\n addi %0, %0, 1\n addi %0, %0, 1\n"
-        "addi %0, %0, 100\n"             /* last of the outer body */
-        ".insn i 0x7b, 3, x0, x0, 2\n"   /* lp.counti 0, 2 (not looping: no end set) */
+        "addi %0, %0, 100\n"           /* last of the outer body */
+        ".insn i 0x7b, 3, x0, x0, 2\n" /* lp.counti 0, 2 (not looping: no end set) */
         ".option pop"
-        : "=&r"(t) : : "t0", "t1");
+        : "=&r"(t)
+        :
+        : "t0", "t1");
     tst_check("lp.nested", t, 3 * (4 * 3 + 100));
   }
   return tst_done();
