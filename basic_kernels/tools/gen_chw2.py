@@ -8,10 +8,11 @@ row it loads the row's weight words, then the row's input words once (each input
 shared by the pixels whose windows overlap it), issuing pv.sdotsp.h per (pixel, word) and
 placing every load at least one instruction before its first use (RI5CY load-use stall).
 After the k rows, the 2-instruction state update (p.clipr to 16+N bits, then p.insertr of
-the rounding bit pattern 10..0 into the low N bits) runs on each pixel. Loop bodies use no compressed instructions, so the
-hardware-loop end offset is a constant.
+the rounding bit pattern 10..0 into the low N bits) runs on each pixel. Loop bodies use no
+compressed instructions, so the hardware-loop end offset is a constant.
 
-3x3 kernels (chw2v_*) take two views of the tile: V, words of vertically adjacent pairs
+3x3 run kernels (bk__chw2v_run*, whole functions in asm, several runs per call) take two
+views of the tile: V, words of vertically adjacent pairs
 (rows 2r, 2r+1) one per column, and H, the plain rows. Two window rows are 3 pv.sdotsp.h
 over V columns with weights (w[a][kx], w[a+1][kx]); the third row is 2 over H words with
 the even form (w0,w1)(w2,0) or the odd form (0,w0)(w1,w2): 5 dot products for 9 MAC instead
@@ -180,34 +181,6 @@ def v_body(s, P):
         body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, %[v{j}], %[rnd], %[ins]")  # p.insertr
     return body, v_words, h_words
-
-
-def gen_v(s, P):
-    body, v_words, h_words = v_body(s, P)
-    stalls = count_stalls(body)
-    name = f"chw2v_k3s{s}p{P}"
-    out = []
-    out.append(f"/* k=3 stride={s}, {P} pixel(s), V+H: {len(body)} instructions per input channel, "
-               f"{stalls} load-use stall(s), {P * 9} MAC. */")
-    inl = ''
-    out.append(f"static {inl}void {name}(int32_t* t, const int16_t* xv, const int16_t* xh, "
-               "const int16_t* w, const chw2v_k_t* c) {")
-    out.append("  " + " ".join(f"int32_t v{j} = t[{j}];" for j in range(P)))
-    out.append("  __asm__ volatile(")
-    out.append('      ".balign 4\\n.option push\\n.option norvc\\n"')
-    out.append(f'      ".insn i 0x7b, 4, x0, %[cnt], {2 * len(body)}\\n" /* lp.setup L0, cnt */')
-    for ins in body:
-        out.append(f'      "{ins}\\n"')
-    out.append('      ".option pop\\n"')
-    outs = ", ".join(f'[v{j}] "+r"(v{j})' for j in range(P))
-    out.append(f'      : {outs}, [xv] "+r"(xv), [xh] "+r"(xh), [w] "+r"(w)')
-    out.append('      : [cnt] "r"(c->cnt), [vj] "r"(c->vj), [hj] "r"(c->hj), '
-               '[bound] "r"(c->bound), [ins] "r"(c->ins), [rnd] "r"(c->rnd)')
-    clob = ", ".join(f'"{r}"' for r in TEMPS)
-    out.append(f'      : {clob}, "memory");')
-    out.append("  " + " ".join(f"t[{j}] = v{j};" for j in range(P)))
-    out.append("}")
-    return name, v_words, h_words, "\n".join(out)
 
 
 # Registers of the run kernels (a whole-function asm, so all 28 free registers are ours):
