@@ -354,12 +354,13 @@ static int32_t pixel_v(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t
   return t;
 }
 
-/* Output channel co, pixels [p_lo, p_hi) row-major, into dst[p - p_lo]. On GAP8, runs of up
- * to 8 pixels of one row starting at an even column go to the generated kernels. */
+/* Output channel co, pixels [p_lo, p_hi) row-major, into dst[p - p_lo]. On GAP8 whole rows
+ * go to the generated run kernels (column blocks down the rows); the host, and partial rows,
+ * one pixel at a time. */
 static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, n = a->shift;
-  /* The weights of (par 0, co); pixel_v and the kernels add the parity offset. */
+  /* The weights of (par 0, co); pixel_v adds the parity offset, the run kernels get wco1. */
   const int16_t* wco = c->w + (size_t)co * a->cin * c->g->nwv * 2u;
   const int32_t b = a->bias ? a->bias[co] : 0;
   uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
