@@ -149,6 +149,15 @@ typedef struct {
 #define LWR(d, p, r) ".insn r 0x0b, 7, 0x10, " d ", " p ", " r "\n" /* p.lw d, r(p!) */
 #define CLIP16(d) ".insn i 0x33, 1, " d ", " d ", 0x150\n"          /* p.clip d, d, 16 */
 #define MAXF(d) ".insn r 0x33, 6, 0x02, " d ", " d ", t2\n"         /* p.max d, d, t2 */
+/* The end of one output channel's 4 sums (a, b, c, d): round (t0), shift (t1), clip, floor,
+ * stores at t3, which then moves to the next channel (t4). */
+#define FIN4(a, b, c, d)                                                               \
+  "add " a ", " a ", t0\n add " b ", " b ", t0\n add " c ", " c ", t0\n add " d ", " d \
+  ", t0\n"                                                                             \
+  "sra " a ", " a ", t1\n sra " b ", " b ", t1\n sra " c ", " c ", t1\n sra " d ", " d \
+  ", t1\n" CLIP16(a) CLIP16(b) CLIP16(c) CLIP16(d) MAXF(a) MAXF(b) MAXF(c)             \
+      MAXF(d) "sh " a ", 0(t3)\n sh " b ", 2(t3)\n sh " c ", 4(t3)\n sh " d            \
+              ", 6(t3)\n add t3, t3, t4\n"
 /* 28 registers are live in the loop (16 sums, 6 temporaries, 6 pointers and counts), more
  * than GCC can allocate around an asm statement: the statement takes one pointer to its
  * arguments, saves it on the stack and names every register itself. */
@@ -181,26 +190,10 @@ static void k4x4(k4x4_t* t) {
       "lw t3, 120(a0)\n"
       "beqz t3, 1f\n"
       "lw t0, 108(a0)\n lw t1, 112(a0)\n lw t2, 116(a0)\n lw t4, 124(a0)\n"
-      "add s0, s0, t0\n add s1, s1, t0\n add s2, s2, t0\n add s3, s3, t0\n"
-      "sra s0, s0, t1\n sra s1, s1, t1\n sra s2, s2, t1\n sra s3, s3, t1\n"
-      CLIP16("s0") CLIP16("s1") CLIP16("s2") CLIP16("s3")
-      MAXF("s0") MAXF("s1") MAXF("s2") MAXF("s3")
-      "sh s0, 0(t3)\n sh s1, 2(t3)\n sh s2, 4(t3)\n sh s3, 6(t3)\n add t3, t3, t4\n"
-      "add s4, s4, t0\n add s5, s5, t0\n add s6, s6, t0\n add s7, s7, t0\n"
-      "sra s4, s4, t1\n sra s5, s5, t1\n sra s6, s6, t1\n sra s7, s7, t1\n"
-      CLIP16("s4") CLIP16("s5") CLIP16("s6") CLIP16("s7")
-      MAXF("s4") MAXF("s5") MAXF("s6") MAXF("s7")
-      "sh s4, 0(t3)\n sh s5, 2(t3)\n sh s6, 4(t3)\n sh s7, 6(t3)\n add t3, t3, t4\n"
-      "add s8, s8, t0\n add s9, s9, t0\n add s10, s10, t0\n add s11, s11, t0\n"
-      "sra s8, s8, t1\n sra s9, s9, t1\n sra s10, s10, t1\n sra s11, s11, t1\n"
-      CLIP16("s8") CLIP16("s9") CLIP16("s10") CLIP16("s11")
-      MAXF("s8") MAXF("s9") MAXF("s10") MAXF("s11")
-      "sh s8, 0(t3)\n sh s9, 2(t3)\n sh s10, 4(t3)\n sh s11, 6(t3)\n add t3, t3, t4\n"
-      "add a4, a4, t0\n add a5, a5, t0\n add a6, a6, t0\n add a7, a7, t0\n"
-      "sra a4, a4, t1\n sra a5, a5, t1\n sra a6, a6, t1\n sra a7, a7, t1\n"
-      CLIP16("a4") CLIP16("a5") CLIP16("a6") CLIP16("a7")
-      MAXF("a4") MAXF("a5") MAXF("a6") MAXF("a7")
-      "sh a4, 0(t3)\n sh a5, 2(t3)\n sh a6, 4(t3)\n sh a7, 6(t3)\n add t3, t3, t4\n"
+      FIN4("s0", "s1", "s2", "s3")
+      FIN4("s4", "s5", "s6", "s7")
+      FIN4("s8", "s9", "s10", "s11")
+      FIN4("a4", "a5", "a6", "a7")
       "j 2f\n"
       "1:\n"
       "lw t0, 100(a0)\n lw t1, 104(a0)\n"

@@ -294,6 +294,14 @@ def stream(body, words, uses, ptr, jump, temps):
             load_next()
 
 
+def load_weights(body, ra, rb):
+    """The next weight words of channel A (pointer a3) and B (a4), post-increment."""
+    for r in ra:
+        body.append(f".insn i 0x0b, 2, {r}, a3, 4")
+    for r in rb:
+        body.append(f".insn i 0x0b, 2, {r}, a4, 4")
+
+
 def gen_run2(P):
     """bk__chw2v_run2_s2p<P>: as the run kernels, for two output channels (A, B) at once,
     stride 2: every input word loaded once serves both channels (80 instructions per 72 MAC
@@ -306,10 +314,7 @@ def gen_run2(P):
     body = []
     # V phase: weights (w[a][kx], w[a+1][kx]) kx = 0..2 of A and B; pixel j reads V words
     # 2j + kx.
-    for r in wA:
-        body.append(f".insn i 0x0b, 2, {r}, a3, 4")
-    for r in wB:
-        body.append(f".insn i 0x0b, 2, {r}, a4, 4")
+    load_weights(body, wA, wB)
     uses = {}
     for j in range(P):
         for kx in range(3):
@@ -317,10 +322,7 @@ def gen_run2(P):
     stream(body, 2 * (P - 1) + 3, uses, "a1", "a7", st)
     # H phase: even form (w0, w1), (w2, 0); pixel j reads H words j and j + 1.
     hA, hB = ["t0", "t1"], ["t3", "t4"]
-    for r in hA:
-        body.append(f".insn i 0x0b, 2, {r}, a3, 4")
-    for r in hB:
-        body.append(f".insn i 0x0b, 2, {r}, a4, 4")
+    load_weights(body, hA, hB)
     uses = {}
     for j in range(P):
         for i in range(2):
