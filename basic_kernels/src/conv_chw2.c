@@ -54,7 +54,9 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
   g->v = a->k == 3 && (a->stride == 1 || a->stride == 2);
   g->hv = g->nwv = g->npar = g->v_elems = 0;
   if (g->v) {
-    g->hv = (g->hp + 1u) / 2u;
+    g->hp = (g->hp + 1u) & ~1u; /* X rows in pairs for V (an odd count gets a zero row) */
+    g->x_elems = (uint32_t)a->cin * g->hp * g->wpe;
+    g->hv = g->hp / 2u;
     g->nwv = a->stride == 1 ? 7u : 5u;
     g->npar = a->stride == 1 ? 2u : 1u;
     g->v_elems = (uint32_t)a->cin * g->hv * g->wpe * 2u;
@@ -110,67 +112,119 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
   }
 }
 
-/* n words d[i] = (s1[i] << 16) | s0[i]; s1 == NULL gives zero high halves. */
-static void pack_rows(int16_t* d, const int16_t* s0, const int16_t* s1, uint32_t n) {
+/* n words of zero from d (word-aligned). Hardware loop bodies have at least 3 instructions
+ * (RI5CY). */
+static void zero_words(int16_t* d, uint32_t n) {
 #ifdef __riscv
-  uint32_t pairs = n / 2u;
-  if (pairs && s1) {
-    __asm__ volatile(
-        ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x0, %[n], 16\n" /* 8 instructions */
-        ".insn i 0x0b, 1, t0, %[a], 2\n"  /* p.lh t0, 2(a!) */
-        ".insn i 0x0b, 1, t1, %[b], 2\n"
-        ".insn i 0x0b, 1, t2, %[a], 2\n"
-        ".insn i 0x0b, 1, t3, %[b], 2\n"
-        ".insn r 0x57, 0, 0x68, t4, t1, t0\n" /* pv.pack.h */
-        ".insn r 0x57, 0, 0x68, t5, t3, t2\n"
-        ".insn s 0x2b, 2, t4, 4(%[d])\n" /* p.sw t4, 4(d!) */
-        ".insn s 0x2b, 2, t5, 4(%[d])\n"
-        ".option pop\n"
-        : [a] "+r"(s0), [b] "+r"(s1), [d] "+r"(d)
-        : [n] "r"(pairs)
-        : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
-  } else if (pairs) {
+  if (n >= 4u)
     __asm__ volatile(
         ".balign 4\n.option push\n.option norvc\n"
         ".insn i 0x7b, 4, x0, %[n], 8\n" /* 4 instructions */
-        ".insn i 0x0b, 5, t0, %[a], 2\n" /* p.lhu t0, 2(a!) */
-        ".insn i 0x0b, 5, t2, %[a], 2\n"
-        ".insn s 0x2b, 2, t0, 4(%[d])\n"
-        ".insn s 0x2b, 2, t2, 4(%[d])\n"
+        ".insn s 0x2b, 2, x0, 4(%[d])\n" /* p.sw zero, 4(d!) */
+        ".insn s 0x2b, 2, x0, 4(%[d])\n"
+        ".insn s 0x2b, 2, x0, 4(%[d])\n"
+        ".insn s 0x2b, 2, x0, 4(%[d])\n"
         ".option pop\n"
-        : [a] "+r"(s0), [d] "+r"(d)
-        : [n] "r"(pairs)
-        : "t0", "t2", "memory");
-  }
-  n -= 2u * pairs;
+        : [d] "+r"(d)
+        : [n] "r"(n / 4u)
+        : "memory");
+  n &= 3u;
 #endif
-  for (uint32_t i = 0; i < n; ++i, d += 2)
-    bk_st2(d, bk_pack2(s1 ? (uint16_t)s1[i] : 0u, (uint16_t)s0[i]));
+  for (uint32_t i = 0; i < n; ++i) bk_st2(d + 2 * i, 0);
 }
 
-/* V view: word (ci, r, x) = (H[ci][2r][x] low, H[ci][2r+1][x] high), padded like H. */
-static void relayout_v(const bk_conv_args_t* a, const geom_t* g, int16_t* v, int id, int nc) {
+/* rows rows of n int16 from s (contiguous) to d, the destination rows dstride apart. */
+static void copy_rows(int16_t* d, const int16_t* s, uint32_t rows, uint32_t n, uint32_t dstride) {
+#ifdef __riscv
+  const uint32_t pairs = n / 2u;
+  const int32_t skip = (int32_t)(dstride - n) * 2;
+  if (rows && pairs && (n & 1u))
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x1, %[r], 16\n" /* lp.setup L1, rows: 8 instructions */
+        ".insn i 0x7b, 4, x0, %[n], 8\n"  /* lp.setup L0, pairs: 4 instructions */
+        ".insn i 0x0b, 1, t0, %[s], 2\n"  /* p.lh t0, 2(s!) */
+        ".insn i 0x0b, 1, t1, %[s], 2\n"
+        ".insn s 0x2b, 1, t0, 2(%[d])\n" /* p.sh t0, 2(d!) */
+        ".insn s 0x2b, 1, t1, 2(%[d])\n"
+        ".insn i 0x0b, 1, t0, %[s], 2\n" /* the odd element */
+        ".insn s 0x2b, 1, t0, 2(%[d])\n"
+        "add %[d], %[d], %[k]\n"
+        ".option pop\n"
+        : [s] "+r"(s), [d] "+r"(d)
+        : [n] "r"(pairs), [r] "r"(rows), [k] "r"(skip)
+        : "t0", "t1", "memory");
+  else if (rows && pairs)
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x1, %[r], 12\n" /* lp.setup L1, rows: 6 instructions */
+        ".insn i 0x7b, 4, x0, %[n], 8\n"  /* lp.setup L0, pairs: 4 instructions */
+        ".insn i 0x0b, 1, t0, %[s], 2\n"  /* p.lh t0, 2(s!) */
+        ".insn i 0x0b, 1, t1, %[s], 2\n"
+        ".insn s 0x2b, 1, t0, 2(%[d])\n" /* p.sh t0, 2(d!) */
+        ".insn s 0x2b, 1, t1, 2(%[d])\n"
+        "add %[d], %[d], %[k]\n"
+        ".option pop\n"
+        : [s] "+r"(s), [d] "+r"(d)
+        : [n] "r"(pairs), [r] "r"(rows), [k] "r"(skip)
+        : "t0", "t1", "memory");
+  else
+#endif
+    for (uint32_t r = 0; r < rows; ++r, s += n, d += dstride)
+      for (uint32_t i = 0; i < n; ++i) d[i] = s[i];
+}
+
+/* rows V rows of wpe words from X rows 2r, 2r + 1 (x: row 2r of the first, word-aligned, wpe
+ * even): word x = (X[2r][x] low, X[2r + 1][x] high). */
+static void v_from_x(int16_t* v, const int16_t* x, uint32_t rows, uint32_t wpe) {
+#ifdef __riscv
+  const int16_t* x1 = x + wpe;
+  const int32_t k = (int32_t)wpe * 2, mask = 0x00010003; /* shuffle2: (a.hi, b.hi) */
+  if (rows)
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x1, %[r], 18\n"       /* lp.setup L1, rows: 9 instructions */
+        ".insn i 0x7b, 4, x0, %[n], 12\n"       /* lp.setup L0, wpe / 2: 6 instructions */
+        ".insn i 0x0b, 2, t0, %[a], 4\n"        /* p.lw t0, 4(a!): X[2r][x, x+1] */
+        ".insn i 0x0b, 2, t1, %[b], 4\n"        /* p.lw t1, 4(b!): X[2r+1][x, x+1] */
+        ".insn r 0x57, 0, 0x68, t2, t1, t0\n"   /* pv.pack.h: word x */
+        ".insn r 0x57, 0, 0x64, t1, t0, %[m]\n" /* pv.shuffle2.h: word x + 1 */
+        ".insn s 0x2b, 2, t2, 4(%[v])\n"        /* p.sw t2, 4(v!) */
+        ".insn s 0x2b, 2, t1, 4(%[v])\n"
+        "add %[a], %[a], %[k]\n"
+        "add %[b], %[b], %[k]\n"
+        ".option pop\n"
+        : [a] "+r"(x), [b] "+r"(x1), [v] "+r"(v)
+        : [n] "r"(wpe / 2u), [r] "r"(rows), [k] "r"(k), [m] "r"(mask)
+        : "t0", "t1", "t2", "memory");
+#else
+  for (uint32_t r = 0; r < rows; ++r, x += 2u * wpe, v += 2u * wpe)
+    for (uint32_t i = 0; i < wpe; ++i)
+      bk_st2(v + 2 * i, bk_pack2((uint16_t)x[wpe + i], (uint16_t)x[i]));
+#endif
+}
+
+/* 3x3 with the V view: X and V together, in units of (channel, pair row r): a core writes
+ * X rows 2r, 2r + 1 (hp is even here) and then V row r from them, so no barrier between. */
+static void relayout_xv(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int16_t* v, int id,
+                        int nc) {
   uint32_t lo, hi;
   bk_split((uint32_t)a->cin * g->hv, id, nc, &lo, &hi);
-  const uint32_t pl = a->pad_left, iw = a->in_w;
-  uint32_t ci = lo / g->hv, r = lo - ci * g->hv;
-  for (uint32_t it = lo; it < hi; ++it, r = r + 1u == g->hv ? (++ci, 0u) : r + 1u) {
-    const int16_t* src[2];
-    for (uint32_t j = 0; j < 2; ++j) {
-      const int iy = (int)(2u * r + j) - a->pad_top;
-      src[j] = iy >= 0 && iy < a->in_h ? a->in + ((size_t)ci * a->in_h + iy) * iw : NULL;
-    }
-    int16_t* d = v + (size_t)it * g->wpe * 2u;
-    for (uint32_t x = 0; x < pl; ++x) bk_st2(d + 2 * x, 0);
-    if (src[0])
-      pack_rows(d + 2 * pl, src[0], src[1], iw);
-    else if (src[1]) /* a padding row above: zero low halves */
-      for (uint32_t x = 0; x < iw; ++x)
-        bk_st2(d + 2 * (pl + x), (uint32_t)(uint16_t)src[1][x] << 16);
-    else
-      for (uint32_t x = 0; x < iw; ++x) bk_st2(d + 2 * (pl + x), 0);
-    for (uint32_t x = pl + iw; x < g->wpe; ++x) bk_st2(d + 2 * x, 0);
+  const uint32_t wpe = g->wpe, iw = a->in_w, pt = a->pad_top;
+  while (lo < hi) {
+    const uint32_t ci = lo / g->hv, r0 = lo - ci * g->hv;
+    const uint32_t r1 = hi - ci * g->hv < g->hv ? hi - ci * g->hv : g->hv;
+    int16_t* xr = x + ((size_t)ci * g->hp + 2u * r0) * wpe;
+    zero_words(xr, (r1 - r0) * wpe); /* 2 rows of wpe int16 per pair row */
+    /* input rows landing in padded rows [2 r0, 2 r1) */
+    const int y0 = (int)(2u * r0) - (int)pt, y1 = (int)(2u * r1) - (int)pt;
+    const int iy0 = y0 > 0 ? y0 : 0, iy1 = y1 < a->in_h ? y1 : a->in_h;
+    if (iy1 > iy0)
+      copy_rows(x + ((size_t)ci * g->hp + (uint32_t)iy0 + pt) * wpe + a->pad_left,
+                a->in + ((size_t)ci * a->in_h + (uint32_t)iy0) * iw, (uint32_t)(iy1 - iy0), iw,
+                wpe);
+    v_from_x(v + ((size_t)ci * g->hv + r0) * wpe * 2u, xr, r1 - r0, wpe);
+    lo += r1 - r0;
   }
 }
 
@@ -315,6 +369,28 @@ static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, i
   }
 }
 
+#ifdef __riscv
+/* n int16 of v from d (any alignment). */
+static void fill16(int16_t* d, uint32_t n, int16_t v) {
+  if (n && ((uintptr_t)d & 2u)) *d++ = v, --n;
+  const uint32_t w = ((uint32_t)(uint16_t)v << 16) | (uint16_t)v;
+  if (n >= 8u)
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 8\n"   /* 4 instructions */
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n" /* p.sw w, 4(d!) */
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
+        ".option pop\n"
+        : [d] "+r"(d)
+        : [n] "r"(n / 8u), [w] "r"(w)
+        : "memory");
+  n &= 7u;
+  for (uint32_t i = 0; i < n; ++i) d[i] = v;
+}
+#endif
+
 /* ---- 3x3 with the V view ---------------------------------------------------------- */
 /* Where output pixel (oy, ox) of input channel 0 reads: its V word of column sx, its H row
  * (word-aligned start, the odd form begins one column before sx), its weight set. */
@@ -368,38 +444,42 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
   const int16_t* wco1 = wco + (size_t)a->cout * a->cin * c->g->nwv * 2u; /* parity 1 */
   const int32_t floor_v = a->last && a->relu ? 0 : -32768;
   /* The run kernels keep the state in the output: the bias first. */
-  if (a->first)
-    for (uint32_t p = p_lo; p < p_hi; ++p) dst[p - p_lo] = (int16_t)b;
+  if (a->first) fill16(dst, p_hi - p_lo, (int16_t)b);
   if (p_lo % ow == 0 && p_hi % ow == 0) {
     /* Whole rows: blocks of columns (up to 11 at stride 1, 8 at stride 2; all but the last
      * of even length, the V kernels start on an even column), each down the rows of one
-     * weight set (output row parity, stride 1) in one call. */
+     * weight set (output row parity, stride 1) in one call. The arguments are set up once
+     * per parity; a block moves the pointers on. */
     const uint32_t s = a->stride, step = s == 1 ? 2u : 1u, oy0 = p_lo / ow, oy1 = p_hi / ow;
-    const uint32_t pmax = s == 1 ? CHW2V_RUN_MAX : 8u;
+    const uint32_t pmax = s == 1 ? CHW2V_RUN_MAX : 8u, nb = ow <= pmax ? ow : pmax & ~1u;
     const int32_t vch = (int32_t)(c->g->hv * c->g->wpe * 4u);
     const int32_t hch = (int32_t)(c->g->hp * c->g->wpe * 2u), ci = (int32_t)a->cin;
-    for (uint32_t x0 = 0, np; x0 < ow; x0 += np) {
-      np = ow - x0 <= pmax ? ow - x0 : pmax & ~1u;
-      for (uint32_t oyf = oy0; oyf < oy0 + step && oyf < oy1; ++oyf) {
-        const vpos_t q = vpos(c, oyf, x0), q2 = vpos(c, oyf + step, x0);
-        const chw2v_run_t r = {q.v,
-                               q.h,
-                               q.par ? wco1 : wco,
-                               dst + (oyf * ow + x0 - p_lo),
-                               (oy1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
-                               a->cin,
-                               c->vj[np],
-                               c->hj[np],
-                               c->bound,
-                               c->ins,
-                               c->rnd,
-                               (int32_t)n,
-                               floor_v,
-                               (int32_t)((const char*)q2.v - (const char*)q.v) - ci * vch,
-                               (int32_t)((const char*)q2.h - (const char*)q.h) - ci * hch,
-                               -ci * (int32_t)(c->g->nwv * 4u),
-                               (int32_t)((step * ow - np) * 2u)};
+    for (uint32_t oyf = oy0; oyf < oy0 + step && oyf < oy1; ++oyf) {
+      const vpos_t q = vpos(c, oyf, 0), q2 = vpos(c, oyf + step, 0);
+      chw2v_run_t r = {q.v,
+                       q.h,
+                       q.par ? wco1 : wco,
+                       dst + (oyf * ow - p_lo),
+                       (oy1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
+                       a->cin,
+                       c->vj[nb],
+                       c->hj[nb],
+                       c->bound,
+                       c->ins,
+                       c->rnd,
+                       (int32_t)n,
+                       floor_v,
+                       (int32_t)((const char*)q2.v - (const char*)q.v) - ci * vch,
+                       (int32_t)((const char*)q2.h - (const char*)q.h) - ci * hch,
+                       -ci * (int32_t)(c->g->nwv * 4u),
+                       (int32_t)((step * ow - nb) * 2u)};
+      for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
+        if (ow - x0 < np) { /* the last block, shorter */
+          np = ow - x0;
+          r.vj = c->vj[np], r.hj = c->hj[np], r.ddst = (int32_t)((step * ow - np) * 2u);
+        }
         c->runs[np](&r);
+        r.xv += 2u * s * np, r.xh += s * np, r.dst += np;
       }
     }
     return;
@@ -435,35 +515,39 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
   if (n == 2 && c->g->v && a->stride == 2 && r1 > r0) {
     const geom_t* g = c->g;
     const uint32_t ci = a->cin, wch = ci * g->nwv * 2u; /* weight elements per channel */
-    if (a->first)
-      for (uint32_t p = 0; p < (r1 - r0) * ow; ++p) {
-        dst[p] = (int16_t)(a->bias ? a->bias[co] : 0);
-        dst[hw + p] = (int16_t)(a->bias ? a->bias[co + 1] : 0);
-      }
+    if (a->first) {
+      fill16(dst, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co] : 0));
+      fill16(dst + hw, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co + 1] : 0));
+    }
     const int32_t vch = (int32_t)(g->hv * g->wpe * 4u), hch = (int32_t)(g->hp * g->wpe * 2u);
-    for (uint32_t x0 = 0; x0 < ow; x0 += 4u) {
-      const uint32_t np = ow - x0 < 4u ? ow - x0 : 4u;
-      const vpos_t q = vpos(c, r0, x0), q2 = vpos(c, r0 + 1u, x0);
-      const chw2v_run2_t r = {q.v,
-                              q.h,
-                              c->w + (size_t)co * wch,
-                              c->w + (size_t)(co + 1u) * wch,
-                              dst + x0,
-                              r1 - r0,
-                              ci,
-                              c->vj[np],
-                              c->hj[np],
-                              c->bound,
-                              c->ins,
-                              c->rnd,
-                              (int32_t)a->shift,
-                              a->last && a->relu ? 0 : -32768,
-                              (int32_t)((const char*)q2.v - (const char*)q.v) - (int32_t)ci * vch,
-                              (int32_t)((const char*)q2.h - (const char*)q.h) - (int32_t)ci * hch,
-                              -(int32_t)(wch * 2u),
-                              (int32_t)((ow - np) * 2u),
-                              (int32_t)(hw * 2u)};
+    const uint32_t nb = ow < 4u ? ow : 4u;
+    const vpos_t q = vpos(c, r0, 0), q2 = vpos(c, r0 + 1u, 0);
+    chw2v_run2_t r = {q.v,
+                      q.h,
+                      c->w + (size_t)co * wch,
+                      c->w + (size_t)(co + 1u) * wch,
+                      dst,
+                      r1 - r0,
+                      ci,
+                      c->vj[nb],
+                      c->hj[nb],
+                      c->bound,
+                      c->ins,
+                      c->rnd,
+                      (int32_t)a->shift,
+                      a->last && a->relu ? 0 : -32768,
+                      (int32_t)((const char*)q2.v - (const char*)q.v) - (int32_t)ci * vch,
+                      (int32_t)((const char*)q2.h - (const char*)q.h) - (int32_t)ci * hch,
+                      -(int32_t)(wch * 2u),
+                      (int32_t)((ow - nb) * 2u),
+                      (int32_t)(hw * 2u)};
+    for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
+      if (ow - x0 < np) { /* the last block, shorter */
+        np = ow - x0;
+        r.vj = c->vj[np], r.hj = c->hj[np], r.ddst = (int32_t)((ow - np) * 2u);
+      }
       c->runs2[np](&r);
+      r.xv += 4u * np, r.xh += 2u * np, r.dst += np;
     }
     return;
   }
@@ -479,8 +563,10 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
   int16_t* wbuf = xv + g.v_elems;
   const int16_t* w = a->w_packed ? a->w : wbuf;
   if (id < nc) {
-    relayout_x(a, &g, x, id, nc);
-    if (g.v) relayout_v(a, &g, xv, id, nc);
+    if (g.v)
+      relayout_xv(a, &g, x, xv, id, nc);
+    else
+      relayout_x(a, &g, x, id, nc);
     if (!a->w_packed) relayout_w(a, &g, a->w, wbuf, id, nc);
   }
   rt_team_barrier();
