@@ -410,6 +410,7 @@ static vpos_t vpos(const ctx_t* c, uint32_t oy, uint32_t ox) {
   return p;
 }
 
+#ifndef __riscv
 /* One output value through this call's input channels, from T = t (any column parity). */
 static int32_t pixel_v(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t ox, int32_t t) {
   const bk_conv_args_t* a = c->a;
@@ -429,79 +430,74 @@ static int32_t pixel_v(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t
   }
   return t;
 }
+#endif
 
-/* Output channel co, pixels [p_lo, p_hi) row-major, into dst[p - p_lo]. On GAP8 whole rows
- * go to the generated run kernels (column blocks down the rows); the host, and partial rows,
- * one pixel at a time. */
-static void compute_v(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst) {
+/* Output channel co, rows [r0, r1), into dst. On GAP8 the generated run kernels (column
+ * blocks down the rows); the host one pixel at a time. */
+static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int16_t* dst) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, n = a->shift;
   /* The weights of (par 0, co); pixel_v adds the parity offset, the run kernels get wco1. */
   const int16_t* wco = c->w + (size_t)co * a->cin * c->g->nwv * 2u;
   const int32_t b = a->bias ? a->bias[co] : 0;
-  uint32_t oy = p_lo / ow, ox = p_lo - oy * ow;
 #ifdef __riscv
   const int16_t* wco1 = wco + (size_t)a->cout * a->cin * c->g->nwv * 2u; /* parity 1 */
   const int32_t floor_v = a->last && a->relu ? 0 : -32768;
   /* The run kernels keep the state in the output: the bias first. */
-  if (a->first) fill16(dst, p_hi - p_lo, (int16_t)b);
-  if (p_lo % ow == 0 && p_hi % ow == 0) {
-    /* Whole rows: blocks of columns (up to 11 at stride 1, 8 at stride 2; all but the last
-     * of even length, the V kernels start on an even column), each down the rows of one
-     * weight set (output row parity, stride 1) in one call. The arguments are set up once
-     * per parity; a block moves the pointers on. */
-    const uint32_t s = a->stride, step = s == 1 ? 2u : 1u, oy0 = p_lo / ow, oy1 = p_hi / ow;
-    const uint32_t pmax = s == 1 ? CHW2V_RUN_MAX : 8u, nb = ow <= pmax ? ow : pmax & ~1u;
-    const int32_t vch = (int32_t)(c->g->hv * c->g->wpe * 4u);
-    const int32_t hch = (int32_t)(c->g->hp * c->g->wpe * 2u), ci = (int32_t)a->cin;
-    for (uint32_t oyf = oy0; oyf < oy0 + step && oyf < oy1; ++oyf) {
-      const vpos_t q = vpos(c, oyf, 0), q2 = vpos(c, oyf + step, 0);
-      chw2v_run_t r = {q.v,
-                       q.h,
-                       q.par ? wco1 : wco,
-                       dst + (oyf * ow - p_lo),
-                       (oy1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
-                       a->cin,
-                       c->vj[nb],
-                       c->hj[nb],
-                       c->bound,
-                       c->ins,
-                       c->rnd,
-                       (int32_t)n,
-                       floor_v,
-                       (int32_t)((const char*)q2.v - (const char*)q.v) - ci * vch,
-                       (int32_t)((const char*)q2.h - (const char*)q.h) - ci * hch,
-                       -ci * (int32_t)(c->g->nwv * 4u),
-                       (int32_t)((step * ow - nb) * 2u)};
-      for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
-        if (ow - x0 < np) { /* the last block, shorter */
-          np = ow - x0;
-          r.vj = c->vj[np], r.hj = c->hj[np], r.ddst = (int32_t)((step * ow - np) * 2u);
-        }
-        c->runs[np](&r);
-        r.xv += 2u * s * np, r.xh += s * np, r.dst += np;
+  if (a->first) fill16(dst, (r1 - r0) * ow, (int16_t)b);
+  /* Blocks of columns (up to 11 at stride 1, 8 at stride 2; all but the last of even length,
+   * the V kernels start on an even column), each down the rows of one weight set (output
+   * row parity, stride 1) in one call. The arguments are set up once per parity; a block
+   * moves the pointers on. */
+  const uint32_t s = a->stride, step = s == 1 ? 2u : 1u;
+  const uint32_t pmax = s == 1 ? CHW2V_RUN_MAX : 8u, nb = ow <= pmax ? ow : pmax & ~1u;
+  const int32_t vch = (int32_t)(c->g->hv * c->g->wpe * 4u);
+  const int32_t hch = (int32_t)(c->g->hp * c->g->wpe * 2u), ci = (int32_t)a->cin;
+  for (uint32_t oyf = r0; oyf < r0 + step && oyf < r1; ++oyf) {
+    const vpos_t q = vpos(c, oyf, 0), q2 = vpos(c, oyf + step, 0);
+    chw2v_run_t r = {q.v,
+                     q.h,
+                     q.par ? wco1 : wco,
+                     dst + (oyf - r0) * ow,
+                     (r1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
+                     a->cin,
+                     c->vj[nb],
+                     c->hj[nb],
+                     c->bound,
+                     c->ins,
+                     c->rnd,
+                     (int32_t)n,
+                     floor_v,
+                     (int32_t)((const char*)q2.v - (const char*)q.v) - ci * vch,
+                     (int32_t)((const char*)q2.h - (const char*)q.h) - ci * hch,
+                     -ci * (int32_t)(c->g->nwv * 4u),
+                     (int32_t)((step * ow - nb) * 2u)};
+    for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
+      if (ow - x0 < np) { /* the last block, shorter */
+        np = ow - x0;
+        r.vj = c->vj[np], r.hj = c->hj[np], r.ddst = (int32_t)((step * ow - np) * 2u);
       }
+      c->runs[np](&r);
+      r.xv += 2u * s * np, r.xh += s * np, r.dst += np;
     }
-    return;
   }
+#else
+  for (uint32_t oy = r0, p = 0; oy < r1; ++oy)
+    for (uint32_t ox = 0; ox < ow; ++ox, ++p) {
+      const int32_t st = a->first ? b : dst[p];
+      int32_t v = pixel_v(c, wco, oy, ox, bk_wshl(st, (int)n) | c->rnd) >> n;
+      if (a->last && a->relu && v < 0) v = 0;
+      dst[p] = (int16_t)v;
+    }
 #endif
-  /* Partial rows (no caller makes them on GAP8) and the host: one pixel at a time. */
-  for (uint32_t p = p_lo; p < p_hi;) {
-    const int32_t st = a->first ? b : dst[p - p_lo];
-    int32_t t = pixel_v(c, wco, oy, ox, bk_wshl(st, (int)n) | c->rnd);
-    int32_t v = t >> n;
-    if (a->last && a->relu && v < 0) v = 0;
-    dst[p - p_lo] = (int16_t)v;
-    if (++ox == ow) ox = 0, ++oy;
-    ++p;
-  }
 }
 
-static void compute_any(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, int16_t* dst) {
+/* Output channel co, rows [r0, r1), into dst. */
+static void compute_any(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int16_t* dst) {
   if (c->g->v)
-    compute_v(c, co, p_lo, p_hi, dst);
+    compute_v(c, co, r0, r1, dst);
   else
-    compute(c, co, p_lo, p_hi, dst);
+    compute(c, co, r0 * c->a->out_w, r1 * c->a->out_w, dst);
 }
 
 /* Output channels co and co + 1 (n = 2) or co alone (n = 1), whole rows [r0, r1). Stride 2
@@ -552,7 +548,7 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
     return;
   }
 #endif
-  for (uint32_t j = 0; j < n; ++j) compute_any(c, co + j, r0 * ow, r1 * ow, dst + (size_t)j * hw);
+  for (uint32_t j = 0; j < n; ++j) compute_any(c, co + j, r0, r1, dst + (size_t)j * hw);
 }
 
 void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
@@ -628,7 +624,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     bk_split(ph, id, nc, &r_lo, &r_hi);
   for (uint32_t co = c_lo; co < c_hi; ++co)
     for (uint32_t r = r_lo; r < r_hi; ++r) {
-      compute_any(&c, co, r * ps * ow, (r * ps + pk) * ow, buf);
+      compute_any(&c, co, r * ps, r * ps + pk, buf);
       bk__pool_rows(buf, ow, pk, ps, pw, a->out + ((size_t)co * ph + r) * pw);
     }
 }
