@@ -40,6 +40,7 @@ typedef struct {
   uint32_t nwv;     /* weight words per (output, input channel): 3 V + 2 even (+ 2 odd) */
   uint32_t npar;    /* weight sets: which window rows form the V pair (2 for stride 1) */
   uint32_t v_elems; /* int16 elements of V */
+  int ilv;          /* weights of channel pairs interleaved (see wpos) */
 } geom_t;
 
 static void geom(const bk_conv_args_t* a, geom_t* g) {
@@ -53,6 +54,7 @@ static void geom(const bk_conv_args_t* a, geom_t* g) {
   g->w_elems = (uint32_t)a->cout * a->cin * a->k * g->nr * 2u;
   g->v = a->k == 3 && (a->stride == 1 || a->stride == 2);
   g->hv = g->nwv = g->npar = g->v_elems = 0;
+  g->ilv = g->v && a->stride == 2 && !a->pool_k;
   if (g->v) {
     g->hp = (g->hp + 1u) & ~1u; /* X rows in pairs for V (an odd count gets a zero row) */
     g->x_elems = (uint32_t)a->cin * g->hp * g->wpe;
@@ -228,25 +230,51 @@ static void relayout_xv(const bk_conv_args_t* a, const geom_t* g, int16_t* x, in
   }
 }
 
-/* V weights, [par][cout][cin][nwv words]: set par pairs window rows (par, par + 1) in V
- * (kx = 0..2) and takes row 2 - 2 * par from H, even form (w0,w1)(w2,0) then, for stride
- * 1, odd form (0,w0)(w1,w2). */
+/* Where the V weights of (co, input channel 0, set par) are in the packed weights, how far
+ * after them its H weights start (even form; the odd form 4 further) and the elements from
+ * one input channel to the next. Stride 2 without pooling: the channel pairs (2q, 2q + 1)
+ * are interleaved per input channel as the two-channel kernels read them: A's 3 V words,
+ * B's, A's 2 H words, B's (a lone last channel as below). Else [par][cout][cin][nwv words]:
+ * 3 V words, 2 even-form words, for stride 1 2 odd-form words. */
+typedef struct {
+  uint32_t v, h, step; /* element offsets */
+} wpos_t;
+
+static wpos_t wpos(const bk_conv_args_t* a, const geom_t* g, uint32_t co, uint32_t par) {
+  const uint32_t nw = g->nwv * 2u;
+  wpos_t p;
+  if (g->ilv && (co | 1u) < a->cout) {
+    p.v = (co & ~1u) * a->cin * nw + (co & 1u) * 6u;
+    p.h = (co & 1u) ? 10u : 12u;
+    p.step = 2u * nw;
+  } else {
+    p.v = (par * a->cout + co) * a->cin * nw;
+    p.h = 6u;
+    p.step = nw;
+  }
+  return p;
+}
+
+/* V weights: set par pairs window rows (par, par + 1) in V (kx = 0..2) and takes row
+ * 2 - 2 * par from H, even form (w0,w1)(w2,0) then, for stride 1, odd form (0,w0)(w1,w2). */
 static void relayout_wv(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
                         int id, int nc) {
   uint32_t lo, hi;
-  const uint32_t n = (uint32_t)a->cout * a->cin;
-  bk_split(n, id, nc, &lo, &hi);
+  bk_split((uint32_t)a->cout * a->cin, id, nc, &lo, &hi);
   for (uint32_t it = lo; it < hi; ++it) {
+    const uint32_t co = it / a->cin, ci = it - co * a->cin;
     const int16_t* k = wsrc + (size_t)it * 9u;
     for (uint32_t par = 0; par < g->npar; ++par) {
-      int16_t* d = w + ((size_t)par * n + it) * g->nwv * 2u;
+      const wpos_t p = wpos(a, g, co, par);
+      int16_t* d = w + p.v + (size_t)ci * p.step;
       const int16_t* h = k + (par ? 0u : 6u);
       for (uint32_t kx = 0; kx < 3; ++kx) {
         d[2 * kx] = k[par * 3u + kx];
         d[2 * kx + 1] = k[par * 3u + 3u + kx];
       }
-      d[6] = h[0], d[7] = h[1], d[8] = h[2], d[9] = 0;
-      if (g->nwv == 7) d[10] = 0, d[11] = h[0], d[12] = h[1], d[13] = h[2];
+      d += p.h;
+      d[0] = h[0], d[1] = h[1], d[2] = h[2], d[3] = 0;
+      if (g->nwv == 7) d[4] = 0, d[5] = h[0], d[6] = h[1], d[7] = h[2];
     }
   }
 }
@@ -286,8 +314,8 @@ typedef struct {
   struct chw2_kernel kcopy[9];
   int32_t vj[CHW2V_RUN_MAX + 1]; /* run kernels' jumps to the next channel, by run length */
   int32_t hj[CHW2V_RUN_MAX + 1];
-  chw2v_run_fn_t runs[CHW2V_RUN_MAX + 1]; /* of this stride by run length (from L2 too) */
-  chw2v_run2_fn_t runs2[5];               /* two-channel run kernels (stride 2) */
+  chw2v_run_fn_t runs[CHW2V_RUN_MAX + 1];    /* of this stride by run length (from L2 too) */
+  chw2v_run2_fn_t runs2[CHW2V_RUN2_MAX + 1]; /* two-channel run kernels (stride 2) */
 #endif
 } ctx_t;
 
@@ -412,18 +440,19 @@ static vpos_t vpos(const ctx_t* c, uint32_t oy, uint32_t ox) {
 
 #ifndef __riscv
 /* One output value through this call's input channels, from T = t (any column parity). */
-static int32_t pixel_v(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t ox, int32_t t) {
+static int32_t pixel_v(const ctx_t* c, uint32_t co, uint32_t oy, uint32_t ox, int32_t t) {
   const bk_conv_args_t* a = c->a;
   const geom_t* g = c->g;
   const vpos_t p = vpos(c, oy, ox);
   const uint32_t odd = (ox * a->stride) & 1u;
-  const int16_t* w = wco + (size_t)p.par * a->cout * a->cin * g->nwv * 2u;
+  const wpos_t wp = wpos(a, g, co, p.par);
+  const int16_t* w = c->w + wp.v;
   const uint32_t vplane = g->hv * g->wpe * 2u, hplane = g->hp * g->wpe;
-  for (uint32_t ci = 0; ci < a->cin; ++ci, w += g->nwv * 2u) {
+  for (uint32_t ci = 0; ci < a->cin; ++ci, w += wp.step) {
     const int16_t* v = p.v + (size_t)ci * vplane;
     const int16_t* h = p.h + (size_t)ci * hplane;
     for (uint32_t kx = 0; kx < 3; ++kx) t = bk_sdotsp2(t, bk_ld2(v + 2 * kx), bk_ld2(w + 2 * kx));
-    const int16_t* hw = w + (odd ? 10 : 6);
+    const int16_t* hw = w + wp.h + (odd ? 4 : 0);
     t = bk_sdotsp2(t, bk_ld2(h), bk_ld2(hw));
     t = bk_sdotsp2(t, bk_ld2(h + 2), bk_ld2(hw + 2));
     t = (bk_clipr(t, c->bound) & ~c->mask) | c->rnd;
@@ -437,11 +466,12 @@ static int32_t pixel_v(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t
 static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int16_t* dst) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, n = a->shift;
-  /* The weights of (par 0, co); pixel_v adds the parity offset, the run kernels get wco1. */
-  const int16_t* wco = c->w + (size_t)co * a->cin * c->g->nwv * 2u;
   const int32_t b = a->bias ? a->bias[co] : 0;
 #ifdef __riscv
-  const int16_t* wco1 = wco + (size_t)a->cout * a->cin * c->g->nwv * 2u; /* parity 1 */
+  /* The single-channel kernels read a channel's weights as one run per input channel: not
+   * for an interleaved pair (compute_rows takes those two at a time). */
+  const int16_t* wco = c->w + wpos(a, c->g, co, 0).v;
+  const int16_t* wco1 = c->w + wpos(a, c->g, co, 1).v; /* parity 1 */
   const int32_t floor_v = a->last && a->relu ? 0 : -32768;
   /* The run kernels keep the state in the output: the bias first. */
   if (a->first) fill16(dst, (r1 - r0) * ow, (int16_t)b);
@@ -485,7 +515,7 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
   for (uint32_t oy = r0, p = 0; oy < r1; ++oy)
     for (uint32_t ox = 0; ox < ow; ++ox, ++p) {
       const int32_t st = a->first ? b : dst[p];
-      int32_t v = pixel_v(c, wco, oy, ox, bk_wshl(st, (int)n) | c->rnd) >> n;
+      int32_t v = pixel_v(c, co, oy, ox, bk_wshl(st, (int)n) | c->rnd) >> n;
       if (a->last && a->relu && v < 0) v = 0;
       dst[p] = (int16_t)v;
     }
@@ -502,7 +532,7 @@ static void compute_any(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, i
 
 /* Output channels co and co + 1 (n = 2) or co alone (n = 1), whole rows [r0, r1). Stride 2
  * with the V view on GAP8: two channels per run kernel call (each input word serves both),
- * blocks of up to 4 columns down the rows. */
+ * blocks of up to 5 columns down the rows. */
 static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, uint32_t r1) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, hw = (uint32_t)a->out_h * ow;
@@ -510,18 +540,17 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
 #ifdef __riscv
   if (n == 2 && c->g->v && a->stride == 2 && r1 > r0) {
     const geom_t* g = c->g;
-    const uint32_t ci = a->cin, wch = ci * g->nwv * 2u; /* weight elements per channel */
+    const uint32_t ci = a->cin;
     if (a->first) {
       fill16(dst, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co] : 0));
       fill16(dst + hw, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co + 1] : 0));
     }
     const int32_t vch = (int32_t)(g->hv * g->wpe * 4u), hch = (int32_t)(g->hp * g->wpe * 2u);
-    const uint32_t nb = ow < 4u ? ow : 4u;
+    const uint32_t nb = ow < CHW2V_RUN2_MAX ? ow : CHW2V_RUN2_MAX;
     const vpos_t q = vpos(c, r0, 0), q2 = vpos(c, r0 + 1u, 0);
     chw2v_run2_t r = {q.v,
                       q.h,
-                      c->w + (size_t)co * wch,
-                      c->w + (size_t)(co + 1u) * wch,
+                      c->w + wpos(a, g, co, 0).v,
                       dst,
                       r1 - r0,
                       ci,
@@ -534,7 +563,7 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
                       a->last && a->relu ? 0 : -32768,
                       (int32_t)((const char*)q2.v - (const char*)q.v) - (int32_t)ci * vch,
                       (int32_t)((const char*)q2.h - (const char*)q.h) - (int32_t)ci * hch,
-                      -(int32_t)(wch * 2u),
+                      -(int32_t)(ci * g->nwv * 8u), /* both channels' weights */
                       (int32_t)((ow - nb) * 2u),
                       (int32_t)(hw * 2u)};
     for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
@@ -582,7 +611,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     c.runs[p] = g.v ? chw2v_runs[a->stride - 1u][p] : NULL;
     if (p <= 8) c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
     if (p <= 8 && c.kern[p]) c.kcopy[p] = *c.kern[p];
-    if (p < 5) c.runs2[p] = chw2v_runs2[p];
+    if (p <= CHW2V_RUN2_MAX) c.runs2[p] = chw2v_runs2[p];
     /* Words a run of p pixels reads per channel from V and H, the last read jumping to
      * the next channel (as the generator's v_body). */
     const int32_t vw = p ? (int32_t)((p - 1u) * a->stride + 3u) : 0;
@@ -595,7 +624,12 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     const uint32_t oh = a->out_h;
     if (a->scheme == BK_SCHEME_FEATURE) {
       uint32_t c_lo, c_hi;
-      bk_split(a->cout, id, nc, &c_lo, &c_hi);
+      if (g.ilv) { /* whole pairs: their weights are interleaved */
+        bk_split((a->cout + 1u) / 2u, id, nc, &c_lo, &c_hi);
+        c_lo *= 2u, c_hi = 2u * c_hi < a->cout ? 2u * c_hi : a->cout;
+      } else {
+        bk_split(a->cout, id, nc, &c_lo, &c_hi);
+      }
       for (uint32_t co = c_lo; co < c_hi; co += 2u)
         compute_rows(&c, co, c_hi - co >= 2u ? 2u : 1u, 0, oh);
       return;

@@ -294,27 +294,37 @@ def stream(body, words, uses, ptr, jump, temps):
             load_next()
 
 
-def load_weights(body, ra, rb):
-    """The next weight words of channel A (pointer a3) and B (a4), post-increment."""
-    for r in ra:
+def load_weights(body, regs):
+    """The next weight words of the pair (pointer a3, post-increment)."""
+    for r in regs:
         body.append(f".insn i 0x0b, 2, {r}, a3, 4")
-    for r in rb:
-        body.append(f".insn i 0x0b, 2, {r}, a4, 4")
+
+
+# The two-channel kernels' arguments (struct chw2v_run2_t), by byte offset.
+RUN2_FIELDS = ["xv", "xh", "w", "dst", "nruns", "cnt", "vj", "hj", "bound", "ins", "rnd", "n",
+               "floor", "dv", "dh", "dw", "ddst", "plane"]
+RUN2_PMAX = 5
+
+
+def off2(field):
+    return 4 * RUN2_FIELDS.index(field)
 
 
 def gen_run2(P):
     """bk__chw2v_run2_s2p<P>: as the run kernels, for two output channels (A, B) at once,
-    stride 2: every input word loaded once serves both channels (80 instructions per 72 MAC
-    at P = 4, where one channel takes 87). The registers are all used: 2P states, 6 weights
-    + 2 streamed words, 4 pointers, the output, the B plane offset, 5 constants, a0."""
+    stride 2: every input word loaded once serves both channels (97 instructions per 90 MAC
+    at P = 5, where one channel takes 87 per 72). The pair's weights are interleaved per
+    input channel (A's V words, B's, A's H words, B's) behind one pointer. The registers are
+    all used: 2P states, 6 weights + 2 streamed words, 3 pointers, the output, 2 jumps, 3
+    constants, a0."""
     accA = [f"s{j}" for j in range(P)]
-    accB = [f"s{4 + j}" for j in range(P)]
+    accB = (["s5", "s6", "s7", "a4", "a6"] if P == 5 else [f"s{4 + j}" for j in range(4)])[:P]
     wA, wB = ["t0", "t1", "t2"], ["t3", "t4", "t5"]
     st = ["t6", "s8"]
     body = []
     # V phase: weights (w[a][kx], w[a+1][kx]) kx = 0..2 of A and B; pixel j reads V words
     # 2j + kx.
-    load_weights(body, wA, wB)
+    load_weights(body, wA + wB)
     uses = {}
     for j in range(P):
         for kx in range(3):
@@ -322,7 +332,7 @@ def gen_run2(P):
     stream(body, 2 * (P - 1) + 3, uses, "a1", "a7", st)
     # H phase: even form (w0, w1), (w2, 0); pixel j reads H words j and j + 1.
     hA, hB = ["t0", "t1"], ["t3", "t4"]
-    load_weights(body, hA, hB)
+    load_weights(body, hA + hB)
     uses = {}
     for j in range(P):
         for i in range(2):
@@ -331,7 +341,8 @@ def gen_run2(P):
     for acc in accA + accB:
         body.append(f".insn r 0x33, 5, 0x0A, {acc}, {acc}, s10")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, {acc}, ra, s11")  # p.insertr
-    run = ["lw t1, 48(a0)", "add t6, a5, a6"]  # N; B's first output
+    # B's outputs are `plane` bytes after A's (t6 while the states move).
+    run = [f"lw t6, {off2('plane')}(a0)", f"lw t1, {off2('n')}(a0)", "add t6, a5, t6"]
     for j in range(P):
         run.append(f"lh t2, {2 * j}(a5)")
         run.append(f"lh t3, {2 * j}(t6)")
@@ -339,11 +350,12 @@ def gen_run2(P):
         run.append(f"sll {accB[j]}, t3, t1")
     for acc in accA + accB:
         run.append(f"or {acc}, {acc}, ra")
-    run.append("lw t0, 24(a0)")  # channel count
+    run.append(f"lw t0, {off2('cnt')}(a0)")
     run.append("nop")
     run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
     run += body
-    run += ["lw t1, 48(a0)", "lw t2, 52(a0)", "add t6, a5, a6"]  # N, floor
+    run += [f"lw t6, {off2('plane')}(a0)", f"lw t1, {off2('n')}(a0)",
+            f"lw t2, {off2('floor')}(a0)", "add t6, a5, t6"]
     for acc in accA + accB:
         run.append(f"sra {acc}, {acc}, t1")
     for acc in accA + accB:
@@ -352,15 +364,16 @@ def gen_run2(P):
         run.append(f"sh {accB[j]}, {2 * j}(t6)")
     for j in range(P):
         run.append(f".insn s 0x2b, 1, {accA[j]}, 2(a5)")  # p.sh, 2(dst!)
-    run += ["lw t3, 56(a0)", "lw t4, 60(a0)", "lw t5, 64(a0)", "lw t6, 68(a0)",
-            "add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5", "add a4, a4, t5",
+    run += [f"lw t3, {off2('dv')}(a0)", f"lw t4, {off2('dh')}(a0)", f"lw t5, {off2('dw')}(a0)",
+            f"lw t6, {off2('ddst')}(a0)", "add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5",
             "add a5, a5, t6"]
     name = f"bk__chw2v_run2_s2p{P}"
     saves = ["ra"] + [f"s{i}" for i in range(12)]
     pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
-    pro += ["lw a1, 0(a0)", "lw a2, 4(a0)", "lw a3, 8(a0)", "lw a4, 12(a0)", "lw a5, 16(a0)",
-            "lw a6, 72(a0)", "lw a7, 28(a0)", "lw s9, 32(a0)",
-            "lw s10, 36(a0)", "lw s11, 40(a0)", "lw ra, 44(a0)", "lw t0, 20(a0)", "nop"]
+    pro += [f"lw a1, {off2('xv')}(a0)", f"lw a2, {off2('xh')}(a0)", f"lw a3, {off2('w')}(a0)",
+            f"lw a5, {off2('dst')}(a0)", f"lw a7, {off2('vj')}(a0)", f"lw s9, {off2('hj')}(a0)",
+            f"lw s10, {off2('bound')}(a0)", f"lw s11, {off2('ins')}(a0)",
+            f"lw ra, {off2('rnd')}(a0)", f"lw t0, {off2('nruns')}(a0)", "nop"]
     pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")  # lp.setup L1, nruns
     epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(saves)] + [f"addi sp, sp, {4 * 14}", "ret"]
     stalls = count_stalls(body)
@@ -422,20 +435,22 @@ def main():
             print()
     print("/* Two-channel run kernels (stride 2): the arguments, read by offset (keep the order). */")
     print("typedef struct {")
-    print("  const int16_t *xv, *xh, *wa, *wb; /* first run's V and H words; A's and B's weights */")
-    print("  int16_t* dst;                    /* A's first output; B's is plane bytes after */")
+    print("  const int16_t *xv, *xh; /* the first run's V and H words */")
+    print("  const int16_t* w;       /* the pair's weights, interleaved per input channel */")
+    print("  int16_t* dst;           /* A's first output; B's is plane bytes after */")
     print("  uint32_t nruns, cnt;")
     print("  int32_t vj, hj, bound, ins, rnd, n, floor;")
     print("  int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */")
     print("  int32_t plane;")
     print("} chw2v_run2_t;")
+    print(f"#define CHW2V_RUN2_MAX {RUN2_PMAX}")
     print()
-    for P in range(1, 5):
+    for P in range(1, RUN2_PMAX + 1):
         print(gen_run2(P))
         print()
     print("typedef void (*chw2v_run2_fn_t)(const chw2v_run2_t*);")
-    print("static chw2v_run2_fn_t const chw2v_runs2[5] = {NULL, " +
-          ", ".join(f"bk__chw2v_run2_s2p{P}" for P in range(1, 5)) + "};")
+    print("static chw2v_run2_fn_t const chw2v_runs2[CHW2V_RUN2_MAX + 1] = {NULL, " +
+          ", ".join(f"bk__chw2v_run2_s2p{P}" for P in range(1, RUN2_PMAX + 1)) + "};")
     print()
     print("typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);")
     print("/* [stride - 1][pixels per run], NULL where there is none */")
