@@ -42,4 +42,7 @@ static inline int bk_team(uint8_t sized_for) {
   return nc;
 }
 
+/* out[i] = max(in[i], 0), i < n (in place allowed; SIMD when both are word-aligned). */
+void bk__relu_span(const int16_t* in, int16_t* out, uint32_t n);
+
 #endif /* BK_INTERNAL_H */

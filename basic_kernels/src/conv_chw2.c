@@ -472,7 +472,6 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
    * for an interleaved pair (compute_rows takes those two at a time). */
   const int16_t* wco = c->w + wpos(a, c->g, co, 0).v;
   const int16_t* wco1 = c->w + wpos(a, c->g, co, 1).v; /* parity 1 */
-  const int32_t floor_v = a->last && a->relu ? 0 : -32768;
   /* The run kernels keep the state in the output: the bias first. */
   if (a->first) fill16(dst, (r1 - r0) * ow, (int16_t)b);
   /* Blocks of columns (up to 11 at stride 1, 8 at stride 2; all but the last of even length,
@@ -497,7 +496,6 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
                      c->ins,
                      c->rnd,
                      (int32_t)n,
-                     floor_v,
                      (int32_t)((const char*)q2.v - (const char*)q.v) - ci * vch,
                      (int32_t)((const char*)q2.h - (const char*)q.h) - ci * hch,
                      -ci * (int32_t)(c->g->nwv * 4u),
@@ -511,6 +509,7 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
       r.xv += 2u * s * np, r.xh += s * np, r.dst += np;
     }
   }
+  if (a->last && a->relu) bk__relu_span(dst, dst, (r1 - r0) * ow);
 #else
   for (uint32_t oy = r0, p = 0; oy < r1; ++oy)
     for (uint32_t ox = 0; ox < ow; ++ox, ++p) {
@@ -560,7 +559,6 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
                       c->ins,
                       c->rnd,
                       (int32_t)a->shift,
-                      a->last && a->relu ? 0 : -32768,
                       (int32_t)((const char*)q2.v - (const char*)q.v) - (int32_t)ci * vch,
                       (int32_t)((const char*)q2.h - (const char*)q.h) - (int32_t)ci * hch,
                       -(int32_t)(ci * g->nwv * 8u), /* both channels' weights */
@@ -573,6 +571,10 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
       }
       c->runs2[np](&r);
       r.xv += 4u * np, r.xh += 2u * np, r.dst += np;
+    }
+    if (a->last && a->relu) {
+      bk__relu_span(dst, dst, (r1 - r0) * ow);
+      bk__relu_span(dst + hw, dst + hw, (r1 - r0) * ow);
     }
     return;
   }

@@ -1180,11 +1180,11 @@ typedef struct {
   const int16_t *xv, *xh, *w; /* the first run's V and H words, channel 0 weights */
   int16_t* dst;               /* first output; in: the state (the bias if first) */
   uint32_t nruns, cnt;        /* runs; input channels */
-  int32_t vj, hj, bound, ins, rnd, n, floor;
+  int32_t vj, hj, bound, ins, rnd, n;
   int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */
 } chw2v_run_t;
 
-/* k=3 stride=1, runs of 1 pixel(s): 19 instructions per input channel, 19 per run. */
+/* k=3 stride=1, runs of 1 pixel(s): 19 instructions per input channel, 17 per run. */
 void bk__chw2v_run_s1p1(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p1,\"ax\",@progbits\n"
@@ -1216,7 +1216,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 76\n"
+    ".insn i 0x7b, 4, x1, t0, 72\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -1243,13 +1243,11 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     "add a1, a1, t3\n"
     "add a2, a2, t4\n"
@@ -1274,7 +1272,7 @@ __asm__(
     ".size bk__chw2v_run_s1p1, .-bk__chw2v_run_s1p1\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 2 pixel(s): 27 instructions per input channel, 25 per run. */
+/* k=3 stride=1, runs of 2 pixel(s): 27 instructions per input channel, 22 per run. */
 void bk__chw2v_run_s1p2(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p2,\"ax\",@progbits\n"
@@ -1306,7 +1304,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 104\n"
+    ".insn i 0x7b, 4, x1, t0, 98\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -1344,15 +1342,12 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
     ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     "add a1, a1, t3\n"
@@ -1378,7 +1373,7 @@ __asm__(
     ".size bk__chw2v_run_s1p2, .-bk__chw2v_run_s1p2\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 3 pixel(s): 36 instructions per input channel, 31 per run. */
+/* k=3 stride=1, runs of 3 pixel(s): 36 instructions per input channel, 27 per run. */
 void bk__chw2v_run_s1p3(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p3,\"ax\",@progbits\n"
@@ -1410,7 +1405,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 134\n"
+    ".insn i 0x7b, 4, x1, t0, 126\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -1460,17 +1455,13 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s2, s2, s10\n"
     ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -1497,7 +1488,7 @@ __asm__(
     ".size bk__chw2v_run_s1p3, .-bk__chw2v_run_s1p3\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 4 pixel(s): 44 instructions per input channel, 37 per run. */
+/* k=3 stride=1, runs of 4 pixel(s): 44 instructions per input channel, 32 per run. */
 void bk__chw2v_run_s1p4(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p4,\"ax\",@progbits\n"
@@ -1529,7 +1520,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 162\n"
+    ".insn i 0x7b, 4, x1, t0, 152\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -1590,19 +1581,14 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s3, s3, s10\n"
     ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
     "sra s3, s3, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -1630,7 +1616,7 @@ __asm__(
     ".size bk__chw2v_run_s1p4, .-bk__chw2v_run_s1p4\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 5 pixel(s): 53 instructions per input channel, 43 per run. */
+/* k=3 stride=1, runs of 5 pixel(s): 53 instructions per input channel, 37 per run. */
 void bk__chw2v_run_s1p5(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p5,\"ax\",@progbits\n"
@@ -1662,7 +1648,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 192\n"
+    ".insn i 0x7b, 4, x1, t0, 180\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -1735,21 +1721,15 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
     "sra s3, s3, t1\n"
     "sra s4, s4, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -1778,7 +1758,7 @@ __asm__(
     ".size bk__chw2v_run_s1p5, .-bk__chw2v_run_s1p5\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 6 pixel(s): 61 instructions per input channel, 49 per run. */
+/* k=3 stride=1, runs of 6 pixel(s): 61 instructions per input channel, 42 per run. */
 void bk__chw2v_run_s1p6(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p6,\"ax\",@progbits\n"
@@ -1810,7 +1790,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 220\n"
+    ".insn i 0x7b, 4, x1, t0, 206\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -1894,23 +1874,16 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
     "sra s3, s3, t1\n"
     "sra s4, s4, t1\n"
     "sra s5, s5, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -1940,7 +1913,7 @@ __asm__(
     ".size bk__chw2v_run_s1p6, .-bk__chw2v_run_s1p6\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 7 pixel(s): 70 instructions per input channel, 55 per run. */
+/* k=3 stride=1, runs of 7 pixel(s): 70 instructions per input channel, 47 per run. */
 void bk__chw2v_run_s1p7(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p7,\"ax\",@progbits\n"
@@ -1972,7 +1945,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 250\n"
+    ".insn i 0x7b, 4, x1, t0, 234\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -2068,11 +2041,10 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s6, s6, s10\n"
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
@@ -2080,13 +2052,6 @@ __asm__(
     "sra s4, s4, t1\n"
     "sra s5, s5, t1\n"
     "sra s6, s6, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -2117,7 +2082,7 @@ __asm__(
     ".size bk__chw2v_run_s1p7, .-bk__chw2v_run_s1p7\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 8 pixel(s): 78 instructions per input channel, 61 per run. */
+/* k=3 stride=1, runs of 8 pixel(s): 78 instructions per input channel, 52 per run. */
 void bk__chw2v_run_s1p8(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p8,\"ax\",@progbits\n"
@@ -2149,7 +2114,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 278\n"
+    ".insn i 0x7b, 4, x1, t0, 260\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -2256,11 +2221,10 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s7, s7, s10\n"
     ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
@@ -2269,14 +2233,6 @@ __asm__(
     "sra s5, s5, t1\n"
     "sra s6, s6, t1\n"
     "sra s7, s7, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
-    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -2308,7 +2264,7 @@ __asm__(
     ".size bk__chw2v_run_s1p8, .-bk__chw2v_run_s1p8\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 9 pixel(s): 87 instructions per input channel, 67 per run. */
+/* k=3 stride=1, runs of 9 pixel(s): 87 instructions per input channel, 57 per run. */
 void bk__chw2v_run_s1p9(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p9,\"ax\",@progbits\n"
@@ -2340,7 +2296,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 308\n"
+    ".insn i 0x7b, 4, x1, t0, 288\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -2459,11 +2415,10 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, a4, a4, s10\n"
     ".insn r 0x33, 2, 0x40, a4, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
@@ -2473,15 +2428,6 @@ __asm__(
     "sra s6, s6, t1\n"
     "sra s7, s7, t1\n"
     "sra a4, a4, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
-    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
-    ".insn r 0x33, 6, 0x02, a4, a4, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -2514,7 +2460,7 @@ __asm__(
     ".size bk__chw2v_run_s1p9, .-bk__chw2v_run_s1p9\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 10 pixel(s): 95 instructions per input channel, 73 per run. */
+/* k=3 stride=1, runs of 10 pixel(s): 95 instructions per input channel, 62 per run. */
 void bk__chw2v_run_s1p10(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p10,\"ax\",@progbits\n"
@@ -2546,7 +2492,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 336\n"
+    ".insn i 0x7b, 4, x1, t0, 314\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -2676,11 +2622,10 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, a5, a5, s10\n"
     ".insn r 0x33, 2, 0x40, a5, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
@@ -2691,16 +2636,6 @@ __asm__(
     "sra s7, s7, t1\n"
     "sra a4, a4, t1\n"
     "sra a5, a5, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
-    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
-    ".insn r 0x33, 6, 0x02, a4, a4, t2\n"
-    ".insn r 0x33, 6, 0x02, a5, a5, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -2734,7 +2669,7 @@ __asm__(
     ".size bk__chw2v_run_s1p10, .-bk__chw2v_run_s1p10\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 11 pixel(s): 104 instructions per input channel, 79 per run. */
+/* k=3 stride=1, runs of 11 pixel(s): 104 instructions per input channel, 67 per run. */
 void bk__chw2v_run_s1p11(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s1p11,\"ax\",@progbits\n"
@@ -2766,7 +2701,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 366\n"
+    ".insn i 0x7b, 4, x1, t0, 342\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -2908,11 +2843,10 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, a6, a6, s10\n"
     ".insn r 0x33, 2, 0x40, a6, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
@@ -2924,17 +2858,6 @@ __asm__(
     "sra a4, a4, t1\n"
     "sra a5, a5, t1\n"
     "sra a6, a6, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
-    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
-    ".insn r 0x33, 6, 0x02, a4, a4, t2\n"
-    ".insn r 0x33, 6, 0x02, a5, a5, t2\n"
-    ".insn r 0x33, 6, 0x02, a6, a6, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -2969,7 +2892,7 @@ __asm__(
     ".size bk__chw2v_run_s1p11, .-bk__chw2v_run_s1p11\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 1 pixel(s): 17 instructions per input channel, 19 per run. */
+/* k=3 stride=2, runs of 1 pixel(s): 17 instructions per input channel, 17 per run. */
 void bk__chw2v_run_s2p1(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p1,\"ax\",@progbits\n"
@@ -3001,7 +2924,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 72\n"
+    ".insn i 0x7b, 4, x1, t0, 68\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -3026,13 +2949,11 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     "add a1, a1, t3\n"
     "add a2, a2, t4\n"
@@ -3057,7 +2978,7 @@ __asm__(
     ".size bk__chw2v_run_s2p1, .-bk__chw2v_run_s2p1\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 2 pixel(s): 27 instructions per input channel, 25 per run. */
+/* k=3 stride=2, runs of 2 pixel(s): 27 instructions per input channel, 22 per run. */
 void bk__chw2v_run_s2p2(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p2,\"ax\",@progbits\n"
@@ -3089,7 +3010,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 104\n"
+    ".insn i 0x7b, 4, x1, t0, 98\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -3127,15 +3048,12 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
     ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     "add a1, a1, t3\n"
@@ -3161,7 +3079,7 @@ __asm__(
     ".size bk__chw2v_run_s2p2, .-bk__chw2v_run_s2p2\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 3 pixel(s): 37 instructions per input channel, 31 per run. */
+/* k=3 stride=2, runs of 3 pixel(s): 37 instructions per input channel, 27 per run. */
 void bk__chw2v_run_s2p3(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p3,\"ax\",@progbits\n"
@@ -3193,7 +3111,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 136\n"
+    ".insn i 0x7b, 4, x1, t0, 128\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -3244,17 +3162,13 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s2, s2, s10\n"
     ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -3281,7 +3195,7 @@ __asm__(
     ".size bk__chw2v_run_s2p3, .-bk__chw2v_run_s2p3\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 4 pixel(s): 47 instructions per input channel, 37 per run. */
+/* k=3 stride=2, runs of 4 pixel(s): 47 instructions per input channel, 32 per run. */
 void bk__chw2v_run_s2p4(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p4,\"ax\",@progbits\n"
@@ -3313,7 +3227,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 168\n"
+    ".insn i 0x7b, 4, x1, t0, 158\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -3377,19 +3291,14 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s3, s3, s10\n"
     ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
     "sra s3, s3, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -3417,7 +3326,7 @@ __asm__(
     ".size bk__chw2v_run_s2p4, .-bk__chw2v_run_s2p4\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 5 pixel(s): 57 instructions per input channel, 43 per run. */
+/* k=3 stride=2, runs of 5 pixel(s): 57 instructions per input channel, 37 per run. */
 void bk__chw2v_run_s2p5(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p5,\"ax\",@progbits\n"
@@ -3449,7 +3358,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 200\n"
+    ".insn i 0x7b, 4, x1, t0, 188\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -3526,21 +3435,15 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
     "sra s3, s3, t1\n"
     "sra s4, s4, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -3569,7 +3472,7 @@ __asm__(
     ".size bk__chw2v_run_s2p5, .-bk__chw2v_run_s2p5\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 6 pixel(s): 67 instructions per input channel, 49 per run. */
+/* k=3 stride=2, runs of 6 pixel(s): 67 instructions per input channel, 42 per run. */
 void bk__chw2v_run_s2p6(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p6,\"ax\",@progbits\n"
@@ -3601,7 +3504,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 232\n"
+    ".insn i 0x7b, 4, x1, t0, 218\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -3691,23 +3594,16 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
     "sra s3, s3, t1\n"
     "sra s4, s4, t1\n"
     "sra s5, s5, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -3737,7 +3633,7 @@ __asm__(
     ".size bk__chw2v_run_s2p6, .-bk__chw2v_run_s2p6\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 7 pixel(s): 77 instructions per input channel, 55 per run. */
+/* k=3 stride=2, runs of 7 pixel(s): 77 instructions per input channel, 47 per run. */
 void bk__chw2v_run_s2p7(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p7,\"ax\",@progbits\n"
@@ -3769,7 +3665,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 264\n"
+    ".insn i 0x7b, 4, x1, t0, 248\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -3872,11 +3768,10 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s6, s6, s10\n"
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
@@ -3884,13 +3779,6 @@ __asm__(
     "sra s4, s4, t1\n"
     "sra s5, s5, t1\n"
     "sra s6, s6, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -3921,7 +3809,7 @@ __asm__(
     ".size bk__chw2v_run_s2p7, .-bk__chw2v_run_s2p7\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 8 pixel(s): 87 instructions per input channel, 61 per run. */
+/* k=3 stride=2, runs of 8 pixel(s): 87 instructions per input channel, 52 per run. */
 void bk__chw2v_run_s2p8(const chw2v_run_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run_s2p8,\"ax\",@progbits\n"
@@ -3953,7 +3841,7 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 296\n"
+    ".insn i 0x7b, 4, x1, t0, 278\n"
     "lw t1, 44(a0)\n"
     "lw t0, 20(a0)\n"
     "lh t2, 0(a7)\n"
@@ -4069,11 +3957,10 @@ __asm__(
     ".insn r 0x33, 5, 0x0A, s7, s7, s10\n"
     ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s2, s2, t1\n"
@@ -4082,14 +3969,6 @@ __asm__(
     "sra s5, s5, t1\n"
     "sra s6, s6, t1\n"
     "sra s7, s7, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
-    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
     ".insn s 0x2b, 1, s0, 2(a7)\n"
     ".insn s 0x2b, 1, s1, 2(a7)\n"
     ".insn s 0x2b, 1, s2, 2(a7)\n"
@@ -4127,14 +4006,14 @@ typedef struct {
   const int16_t* w;       /* the pair's weights, interleaved per input channel */
   int16_t* dst;           /* A's first output; B's is plane bytes after */
   uint32_t nruns, cnt;
-  int32_t vj, hj, bound, ins, rnd, n, floor;
+  int32_t vj, hj, bound, ins, rnd, n;
   int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */
   int32_t plane;
 } chw2v_run2_t;
 #define CHW2V_RUN2_MAX 5
 
 /* k=3 stride=2, two output channels, runs of 1 pixel(s): 29 instructions per input channel (0
- * load-use stall(s), 18 MAC), 30 per run. */
+ * load-use stall(s), 18 MAC), 27 per run. */
 void bk__chw2v_run2_s2p1(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p1,\"ax\",@progbits\n"
@@ -4166,8 +4045,8 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 118\n"
-    "lw t6, 68(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 112\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
     "add t6, a5, t6\n"
     "lh t2, 0(a5)\n"
@@ -4208,20 +4087,17 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
-    "lw t6, 68(a0)\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
     "add t6, a5, t6\n"
     "sra s0, s0, t1\n"
     "sra s4, s4, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
     "sh s4, 0(t6)\n"
     ".insn s 0x2b, 1, s0, 2(a5)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "add a1, a1, t3\n"
     "add a2, a2, t4\n"
     "add a3, a3, t5\n"
@@ -4246,7 +4122,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 2 pixel(s): 46 instructions per input channel (0
- * load-use stall(s), 36 MAC), 42 per run. */
+ * load-use stall(s), 36 MAC), 37 per run. */
 void bk__chw2v_run2_s2p2(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p2,\"ax\",@progbits\n"
@@ -4278,8 +4154,8 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 176\n"
-    "lw t6, 68(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 166\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
     "add t6, a5, t6\n"
     "lh t2, 0(a5)\n"
@@ -4343,26 +4219,21 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
-    "lw t6, 68(a0)\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
     "add t6, a5, t6\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
     "sra s4, s4, t1\n"
     "sra s5, s5, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
     "sh s4, 0(t6)\n"
     "sh s5, 2(t6)\n"
     ".insn s 0x2b, 1, s0, 2(a5)\n"
     ".insn s 0x2b, 1, s1, 2(a5)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "add a1, a1, t3\n"
     "add a2, a2, t4\n"
     "add a3, a3, t5\n"
@@ -4387,7 +4258,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 3 pixel(s): 63 instructions per input channel (0
- * load-use stall(s), 54 MAC), 54 per run. */
+ * load-use stall(s), 54 MAC), 47 per run. */
 void bk__chw2v_run2_s2p3(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p3,\"ax\",@progbits\n"
@@ -4419,8 +4290,8 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 234\n"
-    "lw t6, 68(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 220\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
     "add t6, a5, t6\n"
     "lh t2, 0(a5)\n"
@@ -4507,9 +4378,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s6, s6, s10\n"
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
-    "lw t6, 68(a0)\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
     "add t6, a5, t6\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
@@ -4517,22 +4387,16 @@ __asm__(
     "sra s4, s4, t1\n"
     "sra s5, s5, t1\n"
     "sra s6, s6, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
     "sh s4, 0(t6)\n"
     "sh s5, 2(t6)\n"
     "sh s6, 4(t6)\n"
     ".insn s 0x2b, 1, s0, 2(a5)\n"
     ".insn s 0x2b, 1, s1, 2(a5)\n"
     ".insn s 0x2b, 1, s2, 2(a5)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "add a1, a1, t3\n"
     "add a2, a2, t4\n"
     "add a3, a3, t5\n"
@@ -4557,7 +4421,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 4 pixel(s): 80 instructions per input channel (0
- * load-use stall(s), 72 MAC), 66 per run. */
+ * load-use stall(s), 72 MAC), 57 per run. */
 void bk__chw2v_run2_s2p4(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p4,\"ax\",@progbits\n"
@@ -4589,8 +4453,8 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 292\n"
-    "lw t6, 68(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 274\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
     "add t6, a5, t6\n"
     "lh t2, 0(a5)\n"
@@ -4700,9 +4564,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s7, s7, s10\n"
     ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
-    "lw t6, 68(a0)\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
     "add t6, a5, t6\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
@@ -4712,14 +4575,6 @@ __asm__(
     "sra s5, s5, t1\n"
     "sra s6, s6, t1\n"
     "sra s7, s7, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
-    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
     "sh s4, 0(t6)\n"
     "sh s5, 2(t6)\n"
     "sh s6, 4(t6)\n"
@@ -4728,10 +4583,10 @@ __asm__(
     ".insn s 0x2b, 1, s1, 2(a5)\n"
     ".insn s 0x2b, 1, s2, 2(a5)\n"
     ".insn s 0x2b, 1, s3, 2(a5)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "add a1, a1, t3\n"
     "add a2, a2, t4\n"
     "add a3, a3, t5\n"
@@ -4756,7 +4611,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 5 pixel(s): 97 instructions per input channel (0
- * load-use stall(s), 90 MAC), 78 per run. */
+ * load-use stall(s), 90 MAC), 67 per run. */
 void bk__chw2v_run2_s2p5(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p5,\"ax\",@progbits\n"
@@ -4788,8 +4643,8 @@ __asm__(
     "lw ra, 40(a0)\n"
     "lw t0, 16(a0)\n"
     "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 350\n"
-    "lw t6, 68(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 328\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
     "add t6, a5, t6\n"
     "lh t2, 0(a5)\n"
@@ -4922,9 +4777,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, a4, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a6, a6, s10\n"
     ".insn r 0x33, 2, 0x40, a6, ra, s11\n"
-    "lw t6, 68(a0)\n"
+    "lw t6, 64(a0)\n"
     "lw t1, 44(a0)\n"
-    "lw t2, 48(a0)\n"
     "add t6, a5, t6\n"
     "sra s0, s0, t1\n"
     "sra s1, s1, t1\n"
@@ -4936,16 +4790,6 @@ __asm__(
     "sra s7, s7, t1\n"
     "sra a4, a4, t1\n"
     "sra a6, a6, t1\n"
-    ".insn r 0x33, 6, 0x02, s0, s0, t2\n"
-    ".insn r 0x33, 6, 0x02, s1, s1, t2\n"
-    ".insn r 0x33, 6, 0x02, s2, s2, t2\n"
-    ".insn r 0x33, 6, 0x02, s3, s3, t2\n"
-    ".insn r 0x33, 6, 0x02, s4, s4, t2\n"
-    ".insn r 0x33, 6, 0x02, s5, s5, t2\n"
-    ".insn r 0x33, 6, 0x02, s6, s6, t2\n"
-    ".insn r 0x33, 6, 0x02, s7, s7, t2\n"
-    ".insn r 0x33, 6, 0x02, a4, a4, t2\n"
-    ".insn r 0x33, 6, 0x02, a6, a6, t2\n"
     "sh s5, 0(t6)\n"
     "sh s6, 2(t6)\n"
     "sh s7, 4(t6)\n"
@@ -4956,10 +4800,10 @@ __asm__(
     ".insn s 0x2b, 1, s2, 2(a5)\n"
     ".insn s 0x2b, 1, s3, 2(a5)\n"
     ".insn s 0x2b, 1, s4, 2(a5)\n"
-    "lw t3, 52(a0)\n"
-    "lw t4, 56(a0)\n"
-    "lw t5, 60(a0)\n"
-    "lw t6, 64(a0)\n"
+    "lw t3, 48(a0)\n"
+    "lw t4, 52(a0)\n"
+    "lw t5, 56(a0)\n"
+    "lw t6, 60(a0)\n"
     "add a1, a1, t3\n"
     "add a2, a2, t4\n"
     "add a3, a3, t5\n"

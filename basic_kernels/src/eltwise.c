@@ -29,31 +29,41 @@ static int aligned(const void* p) {
 }
 #endif
 
+void bk__relu_span(const int16_t* in, int16_t* out, uint32_t n) {
+  uint32_t i = 0;
+#ifdef __riscv
+  /* Both on the same half of a word: one element first puts both on a word. */
+  if (n && (((uintptr_t)in ^ (uintptr_t)out) & 3u) == 0 && ((uintptr_t)in & 2u))
+    out[0] = in[0] < 0 ? 0 : in[0], i = 1;
+  const uint32_t quads = (n - i) / 4u;
+  if (quads && aligned(in + i) && aligned(out + i)) {
+    /* 2 p.lw, 2 pv.max.sci.h (x, 0), 2 p.sw: 1.5 instructions per element, no stall. */
+    const int16_t* s = in + i;
+    int16_t* d = out + i;
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 12\n" /* lp.setup L0, quads: 6 instructions */
+        ".insn i 0x0b, 2, t0, %[s], 4\n"  /* p.lw t0, 4(s!) */
+        ".insn i 0x0b, 2, t1, %[s], 4\n"
+        ".insn i 0x57, 6, t0, t0, 0x300\n" /* pv.max.sci.h t0, t0, 0 */
+        ".insn i 0x57, 6, t1, t1, 0x300\n"
+        ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */
+        ".insn s 0x2b, 2, t1, 4(%[d])\n"
+        ".option pop\n"
+        : [s] "+r"(s), [d] "+r"(d)
+        : [n] "r"(quads)
+        : "t0", "t1", "memory");
+    i += 4u * quads;
+  }
+#endif
+  for (; i < n; ++i) out[i] = in[i] < 0 ? 0 : in[i];
+}
+
 void bk_relu_q16(void* args) {
   const bk_eltwise_args_t* a = (const bk_eltwise_args_t*)args;
   uint32_t lo, hi;
   split_pairs(a->n, &lo, &hi);
-  uint32_t i = lo;
-#ifdef __riscv
-  const uint32_t pairs = (hi - lo) / 2u;
-  if (pairs && aligned(a->in) && aligned(a->out)) {
-    /* p.lw, pv.max.sci.h (x, 0), p.sw: 3 instructions per 2 elements. */
-    const int16_t* s = a->in + lo;
-    int16_t* d = a->out + lo;
-    __asm__ volatile(
-        ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x0, %[n], 6\n"   /* lp.setup L0, pairs: 3 instructions */
-        ".insn i 0x0b, 2, t0, %[s], 4\n"   /* p.lw t0, 4(s!) */
-        ".insn i 0x57, 6, t0, t0, 0x300\n" /* pv.max.sci.h t0, t0, 0 */
-        ".insn s 0x2b, 2, t0, 4(%[d])\n"   /* p.sw t0, 4(d!) */
-        ".option pop\n"
-        : [s] "+r"(s), [d] "+r"(d)
-        : [n] "r"(pairs)
-        : "t0", "memory");
-    i += 2u * pairs;
-  }
-#endif
-  for (; i < hi; ++i) a->out[i] = a->in[i] < 0 ? 0 : a->in[i];
+  bk__relu_span(a->in + lo, a->out + lo, hi - lo);
 }
 
 void bk_add_q16(void* args) {

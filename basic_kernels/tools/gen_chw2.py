@@ -208,6 +208,15 @@ def asm_function(name, lines):
     return out
 
 
+# The run kernels' arguments (struct chw2v_run_t), by byte offset.
+RUN_FIELDS = ["xv", "xh", "w", "dst", "nruns", "cnt", "vj", "hj", "bound", "ins", "rnd", "n",
+              "dv", "dh", "dw", "ddst"]
+
+
+def off1(field):
+    return 4 * RUN_FIELDS.index(field)
+
+
 def gen_row(s, P):
     """bk__chw2v_run_s<s>p<P>: nruns runs of P pixels of one output channel, one call.
 
@@ -215,7 +224,7 @@ def gen_row(s, P):
     pointers move on by dv / dh / dw bytes and the output by ddst (past its own 2P): to the
     next run along a row or down the rows of a narrow map (a column block per call). Per
     run: load the P states from the output (int16) as T = (state << N) | 2^(N-1), the
-    channel loop (hardware loop 0), then T >> N, the floor (ReLU on the last call) and the
+    channel loop (hardware loop 0), then T >> N (a ReLU on the last call is the caller's) and the
     stores; the runs are hardware loop 1. About 30 + 4P instructions per run, where the C
     code around one kernel call cost about 170."""
     body, _, _ = v_body(s, P)
@@ -232,7 +241,7 @@ def gen_row(s, P):
     body = [sub(i) for i in body]
     dst = ROW_DST
     tmp = ["t2", "t3", "t4", "t5"]
-    run = ["lw t1, 44(a0)", "lw t0, 20(a0)"]  # N, channel count
+    run = [f"lw t1, {off1('n')}(a0)", f"lw t0, {off1('cnt')}(a0)"]
     for j in range(min(P, 4)):
         run.append(f"lh {tmp[j]}, {2 * j}({dst})")
     for j in range(P):
@@ -243,21 +252,20 @@ def gen_row(s, P):
         run.append(f"or {acc[j]}, {acc[j]}, ra")
     run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
     run += body
-    run += ["lw t1, 44(a0)", "lw t2, 48(a0)", "lw t3, 52(a0)", "lw t4, 56(a0)", "lw t5, 60(a0)",
-            "lw t6, 64(a0)"]
+    run += [f"lw t1, {off1('n')}(a0)", f"lw t3, {off1('dv')}(a0)", f"lw t4, {off1('dh')}(a0)",
+            f"lw t5, {off1('dw')}(a0)", f"lw t6, {off1('ddst')}(a0)"]
     for j in range(P):
         run.append(f"sra {acc[j]}, {acc[j]}, t1")
-    for j in range(P):
-        run.append(f".insn r 0x33, 6, 0x02, {acc[j]}, {acc[j]}, t2")  # p.max: the floor
     for j in range(P):
         run.append(f".insn s 0x2b, 1, {acc[j]}, 2({dst})")  # p.sh, 2(dst!)
     run += ["add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5", f"add {dst}, {dst}, t6"]
     name = f"bk__chw2v_run_s{s}p{P}"
     saves = ["ra"] + [f"s{i}" for i in range(12)]
     pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
-    pro += ["lw a1, 0(a0)", "lw a2, 4(a0)", "lw a3, 8(a0)", f"lw {dst}, 12(a0)", "lw s8, 24(a0)",
-            "lw s9, 28(a0)", "lw s10, 32(a0)", "lw s11, 36(a0)", "lw ra, 40(a0)", "lw t0, 16(a0)",
-            "nop"]
+    pro += [f"lw a1, {off1('xv')}(a0)", f"lw a2, {off1('xh')}(a0)", f"lw a3, {off1('w')}(a0)",
+            f"lw {dst}, {off1('dst')}(a0)", f"lw s8, {off1('vj')}(a0)", f"lw s9, {off1('hj')}(a0)",
+            f"lw s10, {off1('bound')}(a0)", f"lw s11, {off1('ins')}(a0)",
+            f"lw ra, {off1('rnd')}(a0)", f"lw t0, {off1('nruns')}(a0)", "nop"]
     # lp.setup L1, nruns: the end is the last instruction of the run body.
     pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")
     epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(saves)] + [f"addi sp, sp, {4 * 14}", "ret"]
@@ -302,7 +310,7 @@ def load_weights(body, regs):
 
 # The two-channel kernels' arguments (struct chw2v_run2_t), by byte offset.
 RUN2_FIELDS = ["xv", "xh", "w", "dst", "nruns", "cnt", "vj", "hj", "bound", "ins", "rnd", "n",
-               "floor", "dv", "dh", "dw", "ddst", "plane"]
+               "dv", "dh", "dw", "ddst", "plane"]
 RUN2_PMAX = 5
 
 
@@ -354,12 +362,9 @@ def gen_run2(P):
     run.append("nop")
     run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
     run += body
-    run += [f"lw t6, {off2('plane')}(a0)", f"lw t1, {off2('n')}(a0)",
-            f"lw t2, {off2('floor')}(a0)", "add t6, a5, t6"]
+    run += [f"lw t6, {off2('plane')}(a0)", f"lw t1, {off2('n')}(a0)", "add t6, a5, t6"]
     for acc in accA + accB:
         run.append(f"sra {acc}, {acc}, t1")
-    for acc in accA + accB:
-        run.append(f".insn r 0x33, 6, 0x02, {acc}, {acc}, t2")  # p.max: the floor
     for j in range(P):
         run.append(f"sh {accB[j]}, {2 * j}(t6)")
     for j in range(P):
@@ -425,7 +430,7 @@ def main():
     print("  const int16_t *xv, *xh, *w; /* the first run's V and H words, channel 0 weights */")
     print("  int16_t* dst;               /* first output; in: the state (the bias if first) */")
     print("  uint32_t nruns, cnt;        /* runs; input channels */")
-    print("  int32_t vj, hj, bound, ins, rnd, n, floor;")
+    print("  int32_t vj, hj, bound, ins, rnd, n;")
     print("  int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */")
     print("} chw2v_run_t;")
     print()
@@ -439,7 +444,7 @@ def main():
     print("  const int16_t* w;       /* the pair's weights, interleaved per input channel */")
     print("  int16_t* dst;           /* A's first output; B's is plane bytes after */")
     print("  uint32_t nruns, cnt;")
-    print("  int32_t vj, hj, bound, ins, rnd, n, floor;")
+    print("  int32_t vj, hj, bound, ins, rnd, n;")
     print("  int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */")
     print("  int32_t plane;")
     print("} chw2v_run2_t;")
