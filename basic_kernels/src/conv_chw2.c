@@ -135,45 +135,49 @@ static void zero_words(int16_t* d, uint32_t n) {
   for (uint32_t i = 0; i < n; ++i) bk_st2(d + 2 * i, 0);
 }
 
-/* rows rows of n int16 from s (contiguous) to d, the destination rows dstride apart. */
+#ifdef __riscv
+/* One row copy of copy_rows: [a head element to reach a word] words in pairs (hardware loop
+ * 0) [a last word] [a last element], then the jump to the next row; the rows are hardware
+ * loop 1 (LEN: its body in instructions). Loads may be misaligned (two cycles). */
+#define COPY_ROWS(LEN, HEAD, WORD, TAIL)                                                     \
+  __asm__ volatile(".balign 4\n.option push\n.option norvc\n"                                \
+                   ".insn i 0x7b, 4, x1, %[r], " #LEN "\n" HEAD                             \
+                   ".insn i 0x7b, 4, x0, %[n], 8\n"                                         \
+                   ".insn i 0x0b, 2, t0, %[s], 4\n" /* p.lw t0, 4(s!) */                    \
+                   ".insn i 0x0b, 2, t1, %[s], 4\n"                                         \
+                   ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */                    \
+                   ".insn s 0x2b, 2, t1, 4(%[d])\n" WORD TAIL "add %[d], %[d], %[k]\n"      \
+                   ".option pop\n"                                                          \
+                   : [s] "+r"(s), [d] "+r"(d)                                                \
+                   : [n] "r"(quads), [r] "r"(rows), [k] "r"(skip)                           \
+                   : "t0", "t1", "memory")
+#define CR_HALF ".insn i 0x0b, 1, t0, %[s], 2\n.insn s 0x2b, 1, t0, 2(%[d])\n" /* p.lh, p.sh */
+#define CR_WORD ".insn i 0x0b, 2, t0, %[s], 4\n.insn s 0x2b, 2, t0, 4(%[d])\n" /* p.lw, p.sw */
+#endif
+
+/* rows rows of n int16 from s (contiguous) to d, the destination rows dstride apart
+ * (dstride even): word stores, the loads aligned or not. */
 static void copy_rows(int16_t* d, const int16_t* s, uint32_t rows, uint32_t n, uint32_t dstride) {
 #ifdef __riscv
-  const uint32_t pairs = n / 2u;
+  const uint32_t head = ((uintptr_t)d & 2u) ? 1u : 0u, words = (n - head) / 2u;
+  const uint32_t quads = words / 2u, word = words & 1u, tail = (n - head) & 1u;
   const int32_t skip = (int32_t)(dstride - n) * 2;
-  if (rows && pairs && (n & 1u))
-    __asm__ volatile(
-        ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x1, %[r], 16\n" /* lp.setup L1, rows: 8 instructions */
-        ".insn i 0x7b, 4, x0, %[n], 8\n"  /* lp.setup L0, pairs: 4 instructions */
-        ".insn i 0x0b, 1, t0, %[s], 2\n"  /* p.lh t0, 2(s!) */
-        ".insn i 0x0b, 1, t1, %[s], 2\n"
-        ".insn s 0x2b, 1, t0, 2(%[d])\n" /* p.sh t0, 2(d!) */
-        ".insn s 0x2b, 1, t1, 2(%[d])\n"
-        ".insn i 0x0b, 1, t0, %[s], 2\n" /* the odd element */
-        ".insn s 0x2b, 1, t0, 2(%[d])\n"
-        "add %[d], %[d], %[k]\n"
-        ".option pop\n"
-        : [s] "+r"(s), [d] "+r"(d)
-        : [n] "r"(pairs), [r] "r"(rows), [k] "r"(skip)
-        : "t0", "t1", "memory");
-  else if (rows && pairs)
-    __asm__ volatile(
-        ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x1, %[r], 12\n" /* lp.setup L1, rows: 6 instructions */
-        ".insn i 0x7b, 4, x0, %[n], 8\n"  /* lp.setup L0, pairs: 4 instructions */
-        ".insn i 0x0b, 1, t0, %[s], 2\n"  /* p.lh t0, 2(s!) */
-        ".insn i 0x0b, 1, t1, %[s], 2\n"
-        ".insn s 0x2b, 1, t0, 2(%[d])\n" /* p.sh t0, 2(d!) */
-        ".insn s 0x2b, 1, t1, 2(%[d])\n"
-        "add %[d], %[d], %[k]\n"
-        ".option pop\n"
-        : [s] "+r"(s), [d] "+r"(d)
-        : [n] "r"(pairs), [r] "r"(rows), [k] "r"(skip)
-        : "t0", "t1", "memory");
-  else
+  if (rows && n > head && quads) {
+    switch (head * 4u + word * 2u + tail) {
+      case 0: COPY_ROWS(12, "", "", ""); break;
+      case 1: COPY_ROWS(16, "", "", CR_HALF); break;
+      case 2: COPY_ROWS(16, "", CR_WORD, ""); break;
+      case 3: COPY_ROWS(20, "", CR_WORD, CR_HALF); break;
+      case 4: COPY_ROWS(16, CR_HALF, "", ""); break;
+      case 5: COPY_ROWS(20, CR_HALF, "", CR_HALF); break;
+      case 6: COPY_ROWS(20, CR_HALF, CR_WORD, ""); break;
+      default: COPY_ROWS(24, CR_HALF, CR_WORD, CR_HALF); break;
+    }
+    return;
+  }
 #endif
-    for (uint32_t r = 0; r < rows; ++r, s += n, d += dstride)
-      for (uint32_t i = 0; i < n; ++i) d[i] = s[i];
+  for (uint32_t r = 0; r < rows; ++r, s += n, d += dstride)
+    for (uint32_t i = 0; i < n; ++i) d[i] = s[i];
 }
 
 /* rows V rows of wpe words from X rows 2r, 2r + 1 (x: row 2r of the first, word-aligned, wpe
@@ -182,28 +186,49 @@ static void v_from_x(int16_t* v, const int16_t* x, uint32_t rows, uint32_t wpe) 
 #ifdef __riscv
   const int16_t* x1 = x + wpe;
   const int32_t k = (int32_t)wpe * 2, mask = 0x00010003; /* shuffle2: (a.hi, b.hi) */
-  if (rows)
-    __asm__ volatile(
-        ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x1, %[r], 18\n"       /* lp.setup L1, rows: 9 instructions */
-        ".insn i 0x7b, 4, x0, %[n], 12\n"       /* lp.setup L0, wpe / 2: 6 instructions */
-        ".insn i 0x0b, 2, t0, %[a], 4\n"        /* p.lw t0, 4(a!): X[2r][x, x+1] */
-        ".insn i 0x0b, 2, t1, %[b], 4\n"        /* p.lw t1, 4(b!): X[2r+1][x, x+1] */
-        ".insn r 0x57, 0, 0x68, t2, t1, t0\n"   /* pv.pack.h: word x */
-        ".insn r 0x57, 0, 0x64, t1, t0, %[m]\n" /* pv.shuffle2.h: word x + 1 */
-        ".insn s 0x2b, 2, t2, 4(%[v])\n"        /* p.sw t2, 4(v!) */
-        ".insn s 0x2b, 2, t1, 4(%[v])\n"
-        "add %[a], %[a], %[k]\n"
-        "add %[b], %[b], %[k]\n"
-        ".option pop\n"
-        : [a] "+r"(x), [b] "+r"(x1), [v] "+r"(v)
-        : [n] "r"(wpe / 2u), [r] "r"(rows), [k] "r"(k), [m] "r"(mask)
-        : "t0", "t1", "t2", "memory");
-#else
+  const uint32_t quads = wpe / 4u;                        /* 2 column pairs per iteration */
+  if (rows && quads) {
+#define VX_PAIR(A, B, C)                                                    \
+  ".insn r 0x57, 0, 0x68, " C ", " B ", " A "\n"   /* pv.pack.h: word x */ \
+  ".insn r 0x57, 0, 0x64, " B ", " A ", %[m]\n" /* pv.shuffle2.h: x + 1 */
+#define VX_LOAD(A, B)                                              \
+  ".insn i 0x0b, 2, " A ", %[a], 4\n" /* p.lw A, 4(a!): row 2r */ \
+  ".insn i 0x0b, 2, " B ", %[b], 4\n" /* row 2r + 1 */
+#define VX_STORE(C, B) ".insn s 0x2b, 2, " C ", 4(%[v])\n.insn s 0x2b, 2, " B ", 4(%[v])\n"
+    if (wpe & 2u) /* an odd column-pair count: one more pair per row after the loop */
+      __asm__ volatile(".balign 4\n.option push\n.option norvc\n"
+                       ".insn i 0x7b, 4, x1, %[r], 42\n" /* lp.setup L1, rows: 21 instructions */
+                       ".insn i 0x7b, 4, x0, %[n], 24\n" /* lp.setup L0: 12 instructions */
+                       VX_LOAD("t0", "t1") VX_LOAD("t3", "t4") VX_PAIR("t0", "t1", "t2")
+                           VX_PAIR("t3", "t4", "t5") VX_STORE("t2", "t1") VX_STORE("t5", "t4")
+                               VX_LOAD("t0", "t1") VX_PAIR("t0", "t1", "t2") VX_STORE("t2", "t1")
+                       "add %[a], %[a], %[k]\n"
+                       "add %[b], %[b], %[k]\n"
+                       ".option pop\n"
+                       : [a] "+r"(x), [b] "+r"(x1), [v] "+r"(v)
+                       : [n] "r"(quads), [r] "r"(rows), [k] "r"(k), [m] "r"(mask)
+                       : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
+    else
+      __asm__ volatile(".balign 4\n.option push\n.option norvc\n"
+                       ".insn i 0x7b, 4, x1, %[r], 30\n" /* lp.setup L1, rows: 15 instructions */
+                       ".insn i 0x7b, 4, x0, %[n], 24\n" /* lp.setup L0: 12 instructions */
+                       VX_LOAD("t0", "t1") VX_LOAD("t3", "t4") VX_PAIR("t0", "t1", "t2")
+                           VX_PAIR("t3", "t4", "t5") VX_STORE("t2", "t1") VX_STORE("t5", "t4")
+                       "add %[a], %[a], %[k]\n"
+                       "add %[b], %[b], %[k]\n"
+                       ".option pop\n"
+                       : [a] "+r"(x), [b] "+r"(x1), [v] "+r"(v)
+                       : [n] "r"(quads), [r] "r"(rows), [k] "r"(k), [m] "r"(mask)
+                       : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
+#undef VX_PAIR
+#undef VX_LOAD
+#undef VX_STORE
+    return;
+  }
+#endif
   for (uint32_t r = 0; r < rows; ++r, x += 2u * wpe, v += 2u * wpe)
     for (uint32_t i = 0; i < wpe; ++i)
       bk_st2(v + 2 * i, bk_pack2((uint16_t)x[wpe + i], (uint16_t)x[i]));
-#endif
 }
 
 /* 3x3 with the V view: X and V together, in units of (channel, pair row r): a core writes
