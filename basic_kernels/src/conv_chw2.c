@@ -242,14 +242,32 @@ static void relayout_xv(const bk_conv_args_t* a, const geom_t* g, int16_t* x, in
     const uint32_t ci = lo / g->hv, r0 = lo - ci * g->hv;
     const uint32_t r1 = hi - ci * g->hv < g->hv ? hi - ci * g->hv : g->hv;
     int16_t* xr = x + ((size_t)ci * g->hp + 2u * r0) * wpe;
-    zero_words(xr, (r1 - r0) * wpe); /* 2 rows of wpe int16 per pair row */
     /* input rows landing in padded rows [2 r0, 2 r1) */
     const int y0 = (int)(2u * r0) - (int)pt, y1 = (int)(2u * r1) - (int)pt;
     const int iy0 = y0 > 0 ? y0 : 0, iy1 = y1 < a->in_h ? y1 : a->in_h;
+    int16_t* xd = x + ((size_t)ci * g->hp + (uint32_t)iy0 + pt) * wpe; /* first data row */
+    if (iy1 <= iy0 || wpe < 24u) {
+      zero_words(xr, (r1 - r0) * wpe); /* 2 rows of wpe int16 per pair row */
+    } else {
+      /* Wide rows: zero the padding rows above and below and the padding columns only. */
+      const uint32_t nd = (uint32_t)(iy1 - iy0), pl = a->pad_left, pr = wpe - pl - iw;
+      zero_words(xr, (uint32_t)(xd - xr) / 2u);
+      int16_t* end = xr + (size_t)(r1 - r0) * 2u * wpe;
+      zero_words(xd + nd * wpe, (uint32_t)(end - (xd + nd * wpe)) / 2u);
+      /* The gap between two data rows: a right padding, the next left padding. */
+      const uint32_t gap = pl + pr;
+      int16_t* q = xd + pl + iw;
+      for (uint32_t i = 0; i < pl; ++i) xd[i] = 0;
+      if (gap == 2)
+        for (uint32_t r = 1; r < nd; ++r, q += wpe) q[0] = 0, q[1] = 0;
+      else
+        for (uint32_t r = 1; r < nd; ++r, q += wpe)
+          for (uint32_t i = 0; i < gap; ++i) q[i] = 0;
+      for (uint32_t i = 0; i < pr; ++i) q[i] = 0;
+    }
     if (iy1 > iy0)
-      copy_rows(x + ((size_t)ci * g->hp + (uint32_t)iy0 + pt) * wpe + a->pad_left,
-                a->in + ((size_t)ci * a->in_h + (uint32_t)iy0) * iw, (uint32_t)(iy1 - iy0), iw,
-                wpe);
+      copy_rows(xd + a->pad_left, a->in + ((size_t)ci * a->in_h + (uint32_t)iy0) * iw,
+                (uint32_t)(iy1 - iy0), iw, wpe);
     v_from_x(v + ((size_t)ci * g->hv + r0) * wpe * 2u, xr, r1 - r0, wpe);
     lo += r1 - r0;
   }
