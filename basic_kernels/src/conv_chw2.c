@@ -139,18 +139,20 @@ static void zero_words(int16_t* d, uint32_t n) {
 /* One row copy of copy_rows: [a head element to reach a word] words in pairs (hardware loop
  * 0) [a last word] [a last element], then the jump to the next row; the rows are hardware
  * loop 1 (LEN: its body in instructions). Loads may be misaligned (two cycles). */
-#define COPY_ROWS(LEN, HEAD, WORD, TAIL)                                                     \
-  __asm__ volatile(".balign 4\n.option push\n.option norvc\n"                                \
-                   ".insn i 0x7b, 4, x1, %[r], " #LEN "\n" HEAD                             \
-                   ".insn i 0x7b, 4, x0, %[n], 8\n"                                         \
-                   ".insn i 0x0b, 2, t0, %[s], 4\n" /* p.lw t0, 4(s!) */                    \
-                   ".insn i 0x0b, 2, t1, %[s], 4\n"                                         \
-                   ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */                    \
-                   ".insn s 0x2b, 2, t1, 4(%[d])\n" WORD TAIL "add %[d], %[d], %[k]\n"      \
-                   ".option pop\n"                                                          \
-                   : [s] "+r"(s), [d] "+r"(d)                                                \
-                   : [n] "r"(quads), [r] "r"(rows), [k] "r"(skip)                           \
-                   : "t0", "t1", "memory")
+#define COPY_ROWS(LEN, HEAD, WORD, TAIL)                    \
+  __asm__ volatile(                                         \
+      ".balign 4\n.option push\n.option norvc\n"            \
+      ".insn i 0x7b, 4, x1, %[r], " #LEN "\n" HEAD          \
+      ".insn i 0x7b, 4, x0, %[n], 8\n"                      \
+      ".insn i 0x0b, 2, t0, %[s], 4\n" /* p.lw t0, 4(s!) */ \
+      ".insn i 0x0b, 2, t1, %[s], 4\n"                      \
+      ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */ \
+      ".insn s 0x2b, 2, t1, 4(%[d])\n" WORD TAIL            \
+      "add %[d], %[d], %[k]\n"                              \
+      ".option pop\n"                                       \
+      : [s] "+r"(s), [d] "+r"(d)                            \
+      : [n] "r"(quads), [r] "r"(rows), [k] "r"(skip)        \
+      : "t0", "t1", "memory")
 #define CR_HALF ".insn i 0x0b, 1, t0, %[s], 2\n.insn s 0x2b, 1, t0, 2(%[d])\n" /* p.lh, p.sh */
 #define CR_WORD ".insn i 0x0b, 2, t0, %[s], 4\n.insn s 0x2b, 2, t0, 4(%[d])\n" /* p.lw, p.sw */
 #endif
@@ -164,14 +166,30 @@ static void copy_rows(int16_t* d, const int16_t* s, uint32_t rows, uint32_t n, u
   const int32_t skip = (int32_t)(dstride - n) * 2;
   if (rows && n > head && quads) {
     switch (head * 4u + word * 2u + tail) {
-      case 0: COPY_ROWS(12, "", "", ""); break;
-      case 1: COPY_ROWS(16, "", "", CR_HALF); break;
-      case 2: COPY_ROWS(16, "", CR_WORD, ""); break;
-      case 3: COPY_ROWS(20, "", CR_WORD, CR_HALF); break;
-      case 4: COPY_ROWS(16, CR_HALF, "", ""); break;
-      case 5: COPY_ROWS(20, CR_HALF, "", CR_HALF); break;
-      case 6: COPY_ROWS(20, CR_HALF, CR_WORD, ""); break;
-      default: COPY_ROWS(24, CR_HALF, CR_WORD, CR_HALF); break;
+      case 0:
+        COPY_ROWS(12, "", "", "");
+        break;
+      case 1:
+        COPY_ROWS(16, "", "", CR_HALF);
+        break;
+      case 2:
+        COPY_ROWS(16, "", CR_WORD, "");
+        break;
+      case 3:
+        COPY_ROWS(20, "", CR_WORD, CR_HALF);
+        break;
+      case 4:
+        COPY_ROWS(16, CR_HALF, "", "");
+        break;
+      case 5:
+        COPY_ROWS(20, CR_HALF, "", CR_HALF);
+        break;
+      case 6:
+        COPY_ROWS(20, CR_HALF, CR_WORD, "");
+        break;
+      default:
+        COPY_ROWS(24, CR_HALF, CR_WORD, CR_HALF);
+        break;
     }
     return;
   }
@@ -186,13 +204,15 @@ static void v_from_x(int16_t* v, const int16_t* x, uint32_t rows, uint32_t wpe) 
 #ifdef __riscv
   const int16_t* x1 = x + wpe;
   const int32_t k = (int32_t)wpe * 2, mask = 0x00010003; /* shuffle2: (a.hi, b.hi) */
-  const uint32_t quads = wpe / 4u;                        /* 2 column pairs per iteration */
+  const uint32_t quads = wpe / 4u;                       /* 2 column pairs per iteration */
   if (rows && quads) {
-#define VX_PAIR(A, B, C)                                                    \
-  ".insn r 0x57, 0, 0x68, " C ", " B ", " A "\n"   /* pv.pack.h: word x */ \
+#define VX_PAIR(A, B, C)                                                \
+  ".insn r 0x57, 0, 0x68, " C ", " B ", " A                             \
+  "\n"                                          /* pv.pack.h: word x */ \
   ".insn r 0x57, 0, 0x64, " B ", " A ", %[m]\n" /* pv.shuffle2.h: x + 1 */
-#define VX_LOAD(A, B)                                              \
-  ".insn i 0x0b, 2, " A ", %[a], 4\n" /* p.lw A, 4(a!): row 2r */ \
+#define VX_LOAD(A, B)                                             \
+  ".insn i 0x0b, 2, " A                                           \
+  ", %[a], 4\n"                       /* p.lw A, 4(a!): row 2r */ \
   ".insn i 0x0b, 2, " B ", %[b], 4\n" /* row 2r + 1 */
 #define VX_STORE(C, B) ".insn s 0x2b, 2, " C ", 4(%[v])\n.insn s 0x2b, 2, " B ", 4(%[v])\n"
     if (wpe & 2u) /* an odd column-pair count: one more pair per row after the loop */
@@ -273,26 +293,29 @@ static void relayout_xv(const bk_conv_args_t* a, const geom_t* g, int16_t* x, in
   }
 }
 
-/* Where the V weights of (co, input channel 0, set par) are in the packed weights, how far
- * after them its H weights start (even form; the odd form 4 further) and the elements from
- * one input channel to the next. Stride 2 without pooling: the channel pairs (2q, 2q + 1)
- * are interleaved per input channel as the two-channel kernels read them: A's 3 V words,
- * B's, A's 2 H words, B's (a lone last channel as below). Else [par][cout][cin][nwv words]:
- * 3 V words, 2 even-form words, for stride 1 2 odd-form words. */
+/* Where the weights of (co, input channel 0, set par) are in the packed weights: element
+ * offsets of its V words kx = 0..2 and of its H words (even form; the odd form 4 further),
+ * and the elements from one input channel to the next. Stride 2 without pooling: the
+ * channel pairs (2q, 2q + 1) are interleaved per input channel in the order the
+ * two-channel kernels read them: V words kx = 0, 2 of A then B, kx = 1 of A and B, the H
+ * words of A then B (a lone last channel as below). Else [par][cout][cin][nwv words]: 3 V
+ * words, 2 even-form words, for stride 1 2 odd-form words. */
 typedef struct {
-  uint32_t v, h, step; /* element offsets */
+  uint32_t base, v[3], h, step;
 } wpos_t;
 
 static wpos_t wpos(const bk_conv_args_t* a, const geom_t* g, uint32_t co, uint32_t par) {
   const uint32_t nw = g->nwv * 2u;
   wpos_t p;
   if (g->ilv && (co | 1u) < a->cout) {
-    p.v = (co & ~1u) * a->cin * nw + (co & 1u) * 6u;
-    p.h = (co & 1u) ? 10u : 12u;
+    const uint32_t b = co & 1u;
+    p.base = (co & ~1u) * a->cin * nw;
+    p.v[0] = 4u * b, p.v[2] = 4u * b + 2u, p.v[1] = 8u + 2u * b;
+    p.h = 12u + 4u * b;
     p.step = 2u * nw;
   } else {
-    p.v = (par * a->cout + co) * a->cin * nw;
-    p.h = 6u;
+    p.base = (par * a->cout + co) * a->cin * nw;
+    p.v[0] = 0u, p.v[1] = 2u, p.v[2] = 4u, p.h = 6u;
     p.step = nw;
   }
   return p;
@@ -309,11 +332,11 @@ static void relayout_wv(const bk_conv_args_t* a, const geom_t* g, const int16_t*
     const int16_t* k = wsrc + (size_t)it * 9u;
     for (uint32_t par = 0; par < g->npar; ++par) {
       const wpos_t p = wpos(a, g, co, par);
-      int16_t* d = w + p.v + (size_t)ci * p.step;
+      int16_t* d = w + p.base + (size_t)ci * p.step;
       const int16_t* h = k + (par ? 0u : 6u);
       for (uint32_t kx = 0; kx < 3; ++kx) {
-        d[2 * kx] = k[par * 3u + kx];
-        d[2 * kx + 1] = k[par * 3u + 3u + kx];
+        d[p.v[kx]] = k[par * 3u + kx];
+        d[p.v[kx] + 1] = k[par * 3u + 3u + kx];
       }
       d += p.h;
       d[0] = h[0], d[1] = h[1], d[2] = h[2], d[3] = 0;
@@ -355,12 +378,24 @@ typedef struct {
    * where every load costs a cluster core about 16 cycles. */
   const struct chw2_kernel* kern[9];
   struct chw2_kernel kcopy[9];
-  int32_t vj[CHW2V_RUN_MAX + 1]; /* run kernels' jumps to the next channel, by run length */
-  int32_t hj[CHW2V_RUN_MAX + 1];
-  chw2v_run_fn_t runs[CHW2V_RUN_MAX + 1];    /* of this stride by run length (from L2 too) */
-  chw2v_run2_fn_t runs2[CHW2V_RUN2_MAX + 1]; /* two-channel run kernels (stride 2) */
 #endif
 } ctx_t;
+
+#ifdef __riscv
+/* The run kernels' jumps from the last V / H word of a run of p pixels in one input channel
+ * to the first of the next (the words read as the generator's v_body and gen_run2). */
+static int32_t vjump(const ctx_t* c, uint32_t p) {
+  const int32_t words = (int32_t)((p - 1u) * c->a->stride + 3u);
+  return (int32_t)(c->g->hv * c->g->wpe * 4u) - 4 * (words - 1);
+}
+static int32_t vjump2(const ctx_t* c, uint32_t p) { /* two channels: the last word is odd */
+  return (int32_t)(c->g->hv * c->g->wpe * 4u) - 4 * (2 * (int32_t)p - 1);
+}
+static int32_t hjump(const ctx_t* c, uint32_t p) {
+  const int32_t words = (int32_t)(c->a->stride == 2 ? p + 1u : (p - 1u) / 2u + 2u);
+  return (int32_t)(c->g->hp * c->g->wpe * 2u) - 4 * (words - 1);
+}
+#endif
 
 /* One output value through all of this call's input channels, from T = init. */
 static int32_t pixel(const ctx_t* c, const int16_t* wco, uint32_t oy, uint32_t ox, int32_t t) {
@@ -489,12 +524,12 @@ static int32_t pixel_v(const ctx_t* c, uint32_t co, uint32_t oy, uint32_t ox, in
   const vpos_t p = vpos(c, oy, ox);
   const uint32_t odd = (ox * a->stride) & 1u;
   const wpos_t wp = wpos(a, g, co, p.par);
-  const int16_t* w = c->w + wp.v;
+  const int16_t* w = c->w + wp.base;
   const uint32_t vplane = g->hv * g->wpe * 2u, hplane = g->hp * g->wpe;
   for (uint32_t ci = 0; ci < a->cin; ++ci, w += wp.step) {
     const int16_t* v = p.v + (size_t)ci * vplane;
     const int16_t* h = p.h + (size_t)ci * hplane;
-    for (uint32_t kx = 0; kx < 3; ++kx) t = bk_sdotsp2(t, bk_ld2(v + 2 * kx), bk_ld2(w + 2 * kx));
+    for (uint32_t kx = 0; kx < 3; ++kx) t = bk_sdotsp2(t, bk_ld2(v + 2 * kx), bk_ld2(w + wp.v[kx]));
     const int16_t* hw = w + wp.h + (odd ? 4 : 0);
     t = bk_sdotsp2(t, bk_ld2(h), bk_ld2(hw));
     t = bk_sdotsp2(t, bk_ld2(h + 2), bk_ld2(hw + 2));
@@ -513,8 +548,8 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
 #ifdef __riscv
   /* The single-channel kernels read a channel's weights as one run per input channel: not
    * for an interleaved pair (compute_rows takes those two at a time). */
-  const int16_t* wco = c->w + wpos(a, c->g, co, 0).v;
-  const int16_t* wco1 = c->w + wpos(a, c->g, co, 1).v; /* parity 1 */
+  const int16_t* wco = c->w + wpos(a, c->g, co, 0).base;
+  const int16_t* wco1 = c->w + wpos(a, c->g, co, 1).base; /* parity 1 */
   /* The run kernels keep the state in the output: the bias first. */
   if (a->first) fill16(dst, (r1 - r0) * ow, (int16_t)b);
   /* Blocks of columns (up to 11 at stride 1, 8 at stride 2; all but the last of even length,
@@ -533,8 +568,8 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
                      dst + (oyf - r0) * ow,
                      (r1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
                      a->cin,
-                     c->vj[nb],
-                     c->hj[nb],
+                     vjump(c, nb),
+                     hjump(c, nb),
                      c->bound,
                      c->ins,
                      c->rnd,
@@ -546,9 +581,9 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
     for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
       if (ow - x0 < np) { /* the last block, shorter */
         np = ow - x0;
-        r.vj = c->vj[np], r.hj = c->hj[np], r.ddst = (int32_t)((step * ow - np) * 2u);
+        r.vj = vjump(c, np), r.hj = hjump(c, np), r.ddst = (int32_t)((step * ow - np) * 2u);
       }
-      c->runs[np](&r);
+      chw2v_runs[s - 1u][np](&r);
       r.xv += 2u * s * np, r.xh += s * np, r.dst += np;
     }
   }
@@ -592,12 +627,12 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
     const vpos_t q = vpos(c, r0, 0), q2 = vpos(c, r0 + 1u, 0);
     chw2v_run2_t r = {q.v,
                       q.h,
-                      c->w + wpos(a, g, co, 0).v,
+                      c->w + wpos(a, g, co, 0).base,
                       dst,
                       r1 - r0,
                       ci,
-                      c->vj[nb],
-                      c->hj[nb],
+                      vjump2(c, nb),
+                      hjump(c, nb),
                       c->bound,
                       c->ins,
                       c->rnd,
@@ -610,9 +645,9 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
     for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
       if (ow - x0 < np) { /* the last block, shorter */
         np = ow - x0;
-        r.vj = c->vj[np], r.hj = c->hj[np], r.ddst = (int32_t)((ow - np) * 2u);
+        r.vj = vjump2(c, np), r.hj = hjump(c, np), r.ddst = (int32_t)((ow - np) * 2u);
       }
-      c->runs2[np](&r);
+      chw2v_runs2[np](&r);
       r.xv += 4u * np, r.xh += 2u * np, r.dst += np;
     }
     if (a->last && a->relu) {
@@ -652,18 +687,11 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
              .bound = (int32_t)((1u << (15u + a->shift)) - 1u),
              .ins = (int32_t)((a->shift - 1u) << 5)};
 #ifdef __riscv
-  for (uint32_t p = 0; p <= CHW2V_RUN_MAX; ++p) {
-    c.runs[p] = g.v ? chw2v_runs[a->stride - 1u][p] : NULL;
-    if (p <= 8) c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
-    if (p <= 8 && c.kern[p]) c.kcopy[p] = *c.kern[p];
-    if (p <= CHW2V_RUN2_MAX) c.runs2[p] = chw2v_runs2[p];
-    /* Words a run of p pixels reads per channel from V and H, the last read jumping to
-     * the next channel (as the generator's v_body). */
-    const int32_t vw = p ? (int32_t)((p - 1u) * a->stride + 3u) : 0;
-    const int32_t hwd = p ? (int32_t)(a->stride == 2 ? p + 1u : (p - 1u) / 2u + 2u) : 0;
-    c.vj[p] = (int32_t)(g.hv * g.wpe * 4u) - 4 * (vw - 1);
-    c.hj[p] = (int32_t)(g.hp * g.wpe * 2u) - 4 * (hwd - 1);
-  }
+  if (!g.v) /* the generic kernels by run length (the V path calls its own) */
+    for (uint32_t p = 0; p <= 8; ++p) {
+      c.kern[p] = p ? find_kernel(a->k, a->stride, p) : NULL;
+      if (c.kern[p]) c.kcopy[p] = *c.kern[p];
+    }
 #endif
   if (!a->pool_k) {
     const uint32_t oh = a->out_h;

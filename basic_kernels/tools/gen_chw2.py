@@ -159,7 +159,7 @@ def schedule(body, weights, words, uses, jump, wreg_names, temps):
                 load_next()
 
 
-def v_body(s, P):
+def v_body(s, P, temps=TEMPS):
     """The per-channel instructions of the V+H kernel (operands as %[name] placeholders)."""
     # V phase: pixel j reads V columns j*s + kx with weight word kx.
     v_uses = [[(j * s + kx, kx) for kx in range(3)] for j in range(P)]
@@ -175,21 +175,76 @@ def v_body(s, P):
     h_words = 1 + max(m for u in h_uses for m, _ in u)
     nh = 4 if s == 1 else 2
     body = []
-    schedule(body, range(3), v_words, v_uses, ("%[xv]", "%[vj]"), TEMPS[:3], TEMPS)
-    schedule(body, range(nh), h_words, h_uses, ("%[xh]", "%[hj]"), TEMPS[:nh], TEMPS)
+    schedule(body, range(3), v_words, v_uses, ("%[xv]", "%[vj]"), temps[:3], temps)
+    schedule(body, range(nh), h_words, h_uses, ("%[xh]", "%[hj]"), temps[:nh], temps)
     for j in range(P):
         body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, %[v{j}], %[rnd], %[ins]")  # p.insertr
     return body, v_words, h_words
 
 
-# Registers of the run kernels (a whole-function asm, so all 28 free registers are ours):
-# up to 11 states, the 7 temporaries of v_body, 3 pointers, the output, 5 constants, a0.
+# Registers of the run kernels (whole functions in asm, so all 28 free registers are ours).
+# In the channel loop: the states, 6 temporaries, the V, H and weight pointers, 2 jumps and
+# 3 constants; the argument and output pointers wait on the stack (RUN_ARGS, RUN_DST) and
+# their registers hold states too.
 ROW_REGS = {"xv": "a1", "xh": "a2", "w": "a3", "vj": "s8", "hj": "s9", "bound": "s10",
             "ins": "s11", "rnd": "ra"}
-ROW_ACC = [f"s{i}" for i in range(8)] + ["a4", "a5", "a6"]
-ROW_DST = "a7"
-RUN_PIXELS = {1: range(1, 12), 2: range(1, 9)}
+ROW_TEMPS = ["t0", "t1", "t2", "t3", "t4", "t5"]
+ROW_ACC = [f"s{i}" for i in range(8)] + ["t6", "a4", "a5", "a6", "a0", "a7"]
+RUN_PIXELS = {1: range(1, 15), 2: range(1, 9)}
+SAVES = ["ra"] + [f"s{i}" for i in range(12)]
+FRAME = 4 * 16
+RUN_ARGS, RUN_DST = 4 * 14, 4 * 15  # stack slots
+
+
+def run_frame(name, comment, off, body, planes):
+    """The function around a channel loop `body`: nruns runs (hardware loop 1). planes:
+    per output channel (its plane's byte offset field or None for the first, its states).
+    A run loads the states from the output as T = (state << N) | 2^(N-1), runs the channel
+    loop (hardware loop 0), stores T >> N and moves the V, H, weight and output pointers on
+    by dv / dh / dw / ddst bytes (ddst: past its own P outputs)."""
+    states = [acc for _, accs in planes for acc in accs]
+    P = len(planes[0][1])
+    run = [f"lw t0, {RUN_DST}(sp)", f"lw t1, {RUN_ARGS}(sp)", "nop",
+           f"lw t3, {off('n')}(t1)", f"lw t4, {off('cnt')}(t1)"]
+    bases = []
+    for k, (field, accs) in enumerate(planes):
+        if field is None:
+            bases.append("t0")
+        else:
+            run += [f"lw t2, {off(field)}(t1)", "nop", "add t2, t0, t2"]
+            bases.append("t2")
+    for (field, accs), base in zip(planes, bases):
+        for j, acc in enumerate(accs):
+            run.append(f"lh {acc}, {2 * j}({base})")
+    run += [f"sll {acc}, {acc}, t3" for acc in states]
+    run += [f"or {acc}, {acc}, ra" for acc in states]
+    run.append(f".insn i 0x7b, 4, x0, t4, {2 * len(body)}")  # lp.setup L0, cnt
+    run += body
+    run += [f"lw t0, {RUN_DST}(sp)", f"lw t1, {RUN_ARGS}(sp)", "nop", f"lw t3, {off('n')}(t1)"]
+    for field, accs in planes:
+        if field is not None:
+            run += [f"lw t2, {off(field)}(t1)"]
+    run += [f"sra {acc}, {acc}, t3" for acc in states]
+    if any(f is not None for f, _ in planes):
+        run.append("add t2, t0, t2")
+    for (field, accs), base in zip(planes, bases):
+        for j, acc in enumerate(accs):
+            run.append(f"sh {acc}, {2 * j}({base})")
+    run += [f"lw t3, {off('dv')}(t1)", f"lw t4, {off('dh')}(t1)", f"lw t5, {off('dw')}(t1)",
+            f"lw t6, {off('ddst')}(t1)", "add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5",
+            f"addi t0, t0, {2 * P}", "add t0, t0, t6", f"sw t0, {RUN_DST}(sp)"]
+    pro = [f"addi sp, sp, -{FRAME}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(SAVES)]
+    pro += [f"sw a0, {RUN_ARGS}(sp)", f"lw t0, {off('dst')}(a0)", f"lw a1, {off('xv')}(a0)",
+            f"lw a2, {off('xh')}(a0)", f"lw a3, {off('w')}(a0)", f"lw s8, {off('vj')}(a0)",
+            f"lw s9, {off('hj')}(a0)", f"lw s10, {off('bound')}(a0)",
+            f"lw s11, {off('ins')}(a0)", f"lw ra, {off('rnd')}(a0)", f"sw t0, {RUN_DST}(sp)",
+            f"lw t0, {off('nruns')}(a0)", "nop"]
+    pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")  # lp.setup L1, nruns
+    epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(SAVES)] + [f"addi sp, sp, {FRAME}", "ret"]
+    out = [comment.format(body=len(body), run=len(run) - len(body),
+                          stalls=count_stalls(body))]
+    return out, asm_function(name, pro + run + epi)
 
 
 def asm_function(name, lines):
@@ -220,14 +275,9 @@ def off1(field):
 def gen_row(s, P):
     """bk__chw2v_run_s<s>p<P>: nruns runs of P pixels of one output channel, one call.
 
-    A run is P consecutive pixels of a row; after the channel loop the V, H and weight
-    pointers move on by dv / dh / dw bytes and the output by ddst (past its own 2P): to the
-    next run along a row or down the rows of a narrow map (a column block per call). Per
-    run: load the P states from the output (int16) as T = (state << N) | 2^(N-1), the
-    channel loop (hardware loop 0), then T >> N (a ReLU on the last call is the caller's) and the
-    stores; the runs are hardware loop 1. About 30 + 4P instructions per run, where the C
-    code around one kernel call cost about 170."""
-    body, _, _ = v_body(s, P)
+    A run is P consecutive pixels of a row; the runs go along a row or down the rows of a
+    narrow map (a column block per call). See run_frame."""
+    body, _, _ = v_body(s, P, ROW_TEMPS)
     regs = dict(ROW_REGS)
     acc = ROW_ACC[:P]
     for j in range(P):
@@ -239,46 +289,19 @@ def gen_row(s, P):
         assert "%[" not in ins, ins
         return ins
     body = [sub(i) for i in body]
-    dst = ROW_DST
-    tmp = ["t2", "t3", "t4", "t5"]
-    run = [f"lw t1, {off1('n')}(a0)", f"lw t0, {off1('cnt')}(a0)"]
-    for j in range(min(P, 4)):
-        run.append(f"lh {tmp[j]}, {2 * j}({dst})")
-    for j in range(P):
-        run.append(f"sll {acc[j]}, {tmp[j % 4]}, t1")
-        if j + 4 < P:
-            run.append(f"lh {tmp[j % 4]}, {2 * (j + 4)}({dst})")
-    for j in range(P):
-        run.append(f"or {acc[j]}, {acc[j]}, ra")
-    run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
-    run += body
-    run += [f"lw t1, {off1('n')}(a0)", f"lw t3, {off1('dv')}(a0)", f"lw t4, {off1('dh')}(a0)",
-            f"lw t5, {off1('dw')}(a0)", f"lw t6, {off1('ddst')}(a0)"]
-    for j in range(P):
-        run.append(f"sra {acc[j]}, {acc[j]}, t1")
-    for j in range(P):
-        run.append(f".insn s 0x2b, 1, {acc[j]}, 2({dst})")  # p.sh, 2(dst!)
-    run += ["add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5", f"add {dst}, {dst}, t6"]
     name = f"bk__chw2v_run_s{s}p{P}"
-    saves = ["ra"] + [f"s{i}" for i in range(12)]
-    pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
-    pro += [f"lw a1, {off1('xv')}(a0)", f"lw a2, {off1('xh')}(a0)", f"lw a3, {off1('w')}(a0)",
-            f"lw {dst}, {off1('dst')}(a0)", f"lw s8, {off1('vj')}(a0)", f"lw s9, {off1('hj')}(a0)",
-            f"lw s10, {off1('bound')}(a0)", f"lw s11, {off1('ins')}(a0)",
-            f"lw ra, {off1('rnd')}(a0)", f"lw t0, {off1('nruns')}(a0)", "nop"]
-    # lp.setup L1, nruns: the end is the last instruction of the run body.
-    pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")
-    epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(saves)] + [f"addi sp, sp, {4 * 14}", "ret"]
-    out = [f"/* k=3 stride={s}, runs of {P} pixel(s): {len(body)} instructions per input channel, "
-           f"{len(run) - len(body)} per run. */"]
+    out, fn = run_frame(name, f"/* k=3 stride={s}, runs of {P} pixel(s): {{body}} instructions "
+                        "per input channel ({stalls} load-use stall(s)), {run} per run. */",
+                        off1, body, [(None, acc)])
     out.append(f"void {name}(const chw2v_run_t* r);")
-    return "\n".join(out + asm_function(name, pro + run + epi))
+    return "\n".join(out + fn)
 
 
-def stream(body, words, uses, ptr, jump, temps):
-    """Streams `words` input words from ptr (the last one with the register jump) through
-    `temps`, in word order: every (accumulator, weight register) use of a word right after
-    its load, the next word loading while the current one is in use."""
+def stream(body, words, uses, ptr, jump, temps, inc=4):
+    """Streams `words` input words from ptr (post-increment inc; the last one jumps by the
+    register jump, or by the immediate if jump is an int) through `temps`, in word order:
+    every (accumulator, weight register) use of a word right after its load, the next word
+    loading while the current one is in use."""
     pool = list(temps)
     reg_of, loaded = {}, 0
 
@@ -286,10 +309,11 @@ def stream(body, words, uses, ptr, jump, temps):
         nonlocal loaded
         rd = pool.pop(0)
         reg_of[loaded] = rd
-        if loaded == words - 1:
+        if loaded == words - 1 and isinstance(jump, str):
             body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {jump}")  # p.lw rd, jump(ptr!)
         else:
-            body.append(f".insn i 0x0b, 2, {rd}, {ptr}, 4")  # p.lw rd, 4(ptr!)
+            step = jump if loaded == words - 1 else inc
+            body.append(f".insn i 0x0b, 2, {rd}, {ptr}, {step}")  # p.lw rd, step(ptr!)
         loaded += 1
 
     while pool and loaded < words:
@@ -311,7 +335,7 @@ def load_weights(body, regs):
 # The two-channel kernels' arguments (struct chw2v_run2_t), by byte offset.
 RUN2_FIELDS = ["xv", "xh", "w", "dst", "nruns", "cnt", "vj", "hj", "bound", "ins", "rnd", "n",
                "dv", "dh", "dw", "ddst", "plane"]
-RUN2_PMAX = 5
+RUN2_PMAX = 7
 
 
 def off2(field):
@@ -320,73 +344,43 @@ def off2(field):
 
 def gen_run2(P):
     """bk__chw2v_run2_s2p<P>: as the run kernels, for two output channels (A, B) at once,
-    stride 2: every input word loaded once serves both channels (97 instructions per 90 MAC
-    at P = 5, where one channel takes 87 per 72). The pair's weights are interleaved per
-    input channel (A's V words, B's, A's H words, B's) behind one pointer. The registers are
-    all used: 2P states, 6 weights + 2 streamed words, 3 pointers, the output, 2 jumps, 3
-    constants, a0."""
-    accA = [f"s{j}" for j in range(P)]
-    accB = (["s5", "s6", "s7", "a4", "a6"] if P == 5 else [f"s{4 + j}" for j in range(4)])[:P]
-    wA, wB = ["t0", "t1", "t2"], ["t3", "t4", "t5"]
-    st = ["t6", "s8"]
+    stride 2: every input word loaded once serves both channels. Per input channel the V
+    words are read in two passes so that at most 4 weights are live: the even words
+    (kx = 0 of pixel j, kx = 2 of pixel j - 1), then the odd ones (kx = 1); then the H
+    words (even form). The pair's weights are interleaved per input channel in that order:
+    A's and B's V words kx = 0, 2 (A0 A2 B0 B2), kx = 1 (A1 B1), H words (A A B B)."""
+    regs = ROW_ACC[:2 * P]
+    accA, accB = regs[:P], regs[P:]
     body = []
-    # V phase: weights (w[a][kx], w[a+1][kx]) kx = 0..2 of A and B; pixel j reads V words
-    # 2j + kx.
-    load_weights(body, wA + wB)
+    w4, st2 = ["t0", "t1", "t2", "t3"], ["t4", "t5"]
+    # Even V words 0, 2, .., 2P: the last one steps back to word 1.
+    load_weights(body, w4)  # A0 A2 B0 B2
     uses = {}
     for j in range(P):
-        for kx in range(3):
-            uses.setdefault(2 * j + kx, []).extend([(accA[j], wA[kx]), (accB[j], wB[kx])])
-    stream(body, 2 * (P - 1) + 3, uses, "a1", "a7", st)
+        uses.setdefault(j, []).extend([(accA[j], "t0"), (accB[j], "t2")])
+        uses.setdefault(j + 1, []).extend([(accA[j], "t1"), (accB[j], "t3")])
+    stream(body, P + 1, uses, "a1", 4 - 8 * P, st2, inc=8)
+    # Odd V words 1, 3, .., 2P - 1: the last one jumps to the next channel (vj).
+    load_weights(body, ["t0", "t1"])  # A1 B1
+    uses = {j: [(accA[j], "t0"), (accB[j], "t1")] for j in range(P)}
+    stream(body, P, uses, "a1", "s8", ["t2", "t3", "t4", "t5"], inc=8)
     # H phase: even form (w0, w1), (w2, 0); pixel j reads H words j and j + 1.
-    hA, hB = ["t0", "t1"], ["t3", "t4"]
-    load_weights(body, hA + hB)
+    load_weights(body, w4)  # hA0 hA1 hB0 hB1
     uses = {}
     for j in range(P):
         for i in range(2):
-            uses.setdefault(j + i, []).extend([(accA[j], hA[i]), (accB[j], hB[i])])
-    stream(body, P + 1, uses, "a2", "s9", ["t2", "t5", "t6", "s8"])
+            uses.setdefault(j + i, []).extend([(accA[j], w4[i]), (accB[j], w4[2 + i])])
+    stream(body, P + 1, uses, "a2", "s9", st2)
     for acc in accA + accB:
         body.append(f".insn r 0x33, 5, 0x0A, {acc}, {acc}, s10")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, {acc}, ra, s11")  # p.insertr
-    # B's outputs are `plane` bytes after A's (t6 while the states move).
-    run = [f"lw t6, {off2('plane')}(a0)", f"lw t1, {off2('n')}(a0)", "add t6, a5, t6"]
-    for j in range(P):
-        run.append(f"lh t2, {2 * j}(a5)")
-        run.append(f"lh t3, {2 * j}(t6)")
-        run.append(f"sll {accA[j]}, t2, t1")
-        run.append(f"sll {accB[j]}, t3, t1")
-    for acc in accA + accB:
-        run.append(f"or {acc}, {acc}, ra")
-    run.append(f"lw t0, {off2('cnt')}(a0)")
-    run.append("nop")
-    run.append(f".insn i 0x7b, 4, x0, t0, {2 * len(body)}")  # lp.setup L0, cnt
-    run += body
-    run += [f"lw t6, {off2('plane')}(a0)", f"lw t1, {off2('n')}(a0)", "add t6, a5, t6"]
-    for acc in accA + accB:
-        run.append(f"sra {acc}, {acc}, t1")
-    for j in range(P):
-        run.append(f"sh {accB[j]}, {2 * j}(t6)")
-    for j in range(P):
-        run.append(f".insn s 0x2b, 1, {accA[j]}, 2(a5)")  # p.sh, 2(dst!)
-    run += [f"lw t3, {off2('dv')}(a0)", f"lw t4, {off2('dh')}(a0)", f"lw t5, {off2('dw')}(a0)",
-            f"lw t6, {off2('ddst')}(a0)", "add a1, a1, t3", "add a2, a2, t4", "add a3, a3, t5",
-            "add a5, a5, t6"]
     name = f"bk__chw2v_run2_s2p{P}"
-    saves = ["ra"] + [f"s{i}" for i in range(12)]
-    pro = [f"addi sp, sp, -{4 * 14}"] + [f"sw {r}, {4 * i}(sp)" for i, r in enumerate(saves)]
-    pro += [f"lw a1, {off2('xv')}(a0)", f"lw a2, {off2('xh')}(a0)", f"lw a3, {off2('w')}(a0)",
-            f"lw a5, {off2('dst')}(a0)", f"lw a7, {off2('vj')}(a0)", f"lw s9, {off2('hj')}(a0)",
-            f"lw s10, {off2('bound')}(a0)", f"lw s11, {off2('ins')}(a0)",
-            f"lw ra, {off2('rnd')}(a0)", f"lw t0, {off2('nruns')}(a0)", "nop"]
-    pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")  # lp.setup L1, nruns
-    epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(saves)] + [f"addi sp, sp, {4 * 14}", "ret"]
-    stalls = count_stalls(body)
-    out = [f"/* k=3 stride=2, two output channels, runs of {P} pixel(s): {len(body)} instructions "
-           f"per input channel ({stalls} load-use stall(s), {2 * P * 9} MAC), "
-           f"{len(run) - len(body)} per run. */"]
+    out, fn = run_frame(name, f"/* k=3 stride=2, two output channels, runs of {P} pixel(s): "
+                        "{body} instructions per input channel ({stalls} load-use stall(s), "
+                        f"{2 * P * 9} MAC), {{run}} per run. */", off2, body,
+                        [(None, accA), ("plane", accB)])
     out.append(f"void {name}(const chw2v_run2_t* r);")
-    return "\n".join(out + asm_function(name, pro + run + epi))
+    return "\n".join(out + fn)
 
 
 def count_stalls(body):
@@ -459,10 +453,12 @@ def main():
     print()
     print("typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);")
     print("/* [stride - 1][pixels per run], NULL where there is none */")
-    print("#define CHW2V_RUN_MAX 11")
+    rmax = max(max(r) for r in RUN_PIXELS.values())
+    print(f"#define CHW2V_RUN_MAX {rmax}")
     print("static chw2v_run_fn_t const chw2v_runs[2][CHW2V_RUN_MAX + 1] = {")
     for s in V_STRIDES:
-        names = [f"bk__chw2v_run_s{s}p{P}" if P in RUN_PIXELS[s] else "NULL" for P in range(1, 12)]
+        names = [f"bk__chw2v_run_s{s}p{P}" if P in RUN_PIXELS[s] else "NULL"
+                 for P in range(1, rmax + 1)]
         print("    {NULL, " + ", ".join(names) + "},")
     print("};")
     print()
