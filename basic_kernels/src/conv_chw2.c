@@ -539,37 +539,36 @@ static int32_t pixel_v(const ctx_t* c, uint32_t co, uint32_t oy, uint32_t ox, in
 }
 #endif
 
-/* Output channel co, rows [r0, r1), into dst. On GAP8 the generated run kernels (column
- * blocks down the rows); the host one pixel at a time. */
-static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int16_t* dst) {
+/* Output channels [co, co + nch), rows [r0, r1), into dst (the channels plane int16 apart).
+ * On GAP8 the generated run kernels, blocks of columns (up to 14 at stride 1, 8 at stride 2;
+ * all but the last of even length: the V kernels start on an even column), each down the
+ * rows of one weight set (output row parity, stride 1) in one call; the arguments are set
+ * up once per parity. The host: one pixel at a time. */
+static void compute_v(const ctx_t* c, uint32_t co, uint32_t nch, uint32_t r0, uint32_t r1,
+                      int16_t* dst, uint32_t plane) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, n = a->shift;
-  const int32_t b = a->bias ? a->bias[co] : 0;
 #ifdef __riscv
-  /* The single-channel kernels read a channel's weights as one run per input channel: not
-   * for an interleaved pair (compute_rows takes those two at a time). */
-  const int16_t* wco = c->w + wpos(a, c->g, co, 0).base;
-  const int16_t* wco1 = c->w + wpos(a, c->g, co, 1).base; /* parity 1 */
   /* The run kernels keep the state in the output: the bias first. */
-  if (a->first) fill16(dst, (r1 - r0) * ow, (int16_t)b);
-  /* Blocks of columns (up to 11 at stride 1, 8 at stride 2; all but the last of even length,
-   * the V kernels start on an even column), each down the rows of one weight set (output
-   * row parity, stride 1) in one call. The arguments are set up once per parity; a block
-   * moves the pointers on. */
+  if (a->first)
+    for (uint32_t j = 0; j < nch; ++j)
+      fill16(dst + j * plane, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co + j] : 0));
   const uint32_t s = a->stride, step = s == 1 ? 2u : 1u;
   const uint32_t pmax = s == 1 ? CHW2V_RUN_MAX : 8u, nb = ow <= pmax ? ow : pmax & ~1u;
+  const uint32_t nl = ow % nb ? ow % nb : nb; /* the last block */
+  const chw2v_run_fn_t fb = chw2v_runs[s - 1u][nb], fl = chw2v_runs[s - 1u][nl];
   const int32_t vch = (int32_t)(c->g->hv * c->g->wpe * 4u);
   const int32_t hch = (int32_t)(c->g->hp * c->g->wpe * 2u), ci = (int32_t)a->cin;
   for (uint32_t oyf = r0; oyf < r0 + step && oyf < r1; ++oyf) {
     const vpos_t q = vpos(c, oyf, 0), q2 = vpos(c, oyf + step, 0);
     chw2v_run_t r = {q.v,
                      q.h,
-                     q.par ? wco1 : wco,
-                     dst + (oyf - r0) * ow,
+                     NULL,
+                     NULL,
                      (r1 - oyf + step - 1u) >> (step - 1u), /* step 1 or 2 */
                      a->cin,
-                     vjump(c, nb),
-                     hjump(c, nb),
+                     0,
+                     0,
                      c->bound,
                      c->ins,
                      c->rnd,
@@ -577,62 +576,69 @@ static void compute_v(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int
                      (int32_t)((const char*)q2.v - (const char*)q.v) - ci * vch,
                      (int32_t)((const char*)q2.h - (const char*)q.h) - ci * hch,
                      -ci * (int32_t)(c->g->nwv * 4u),
-                     (int32_t)((step * ow - nb) * 2u)};
-    for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
-      if (ow - x0 < np) { /* the last block, shorter */
-        np = ow - x0;
-        r.vj = vjump(c, np), r.hj = hjump(c, np), r.ddst = (int32_t)((step * ow - np) * 2u);
+                     0};
+    const int32_t vjb = vjump(c, nb), hjb = hjump(c, nb), vjl = vjump(c, nl), hjl = hjump(c, nl);
+    for (uint32_t j = 0; j < nch; ++j) {
+      /* Single-channel kernels read a channel's weights as one run per input channel: not
+       * an interleaved pair (compute_rows takes those two at a time). */
+      r.xv = q.v, r.xh = q.h, r.w = c->w + wpos(a, c->g, co + j, q.par).base;
+      r.dst = dst + j * plane + (oyf - r0) * ow;
+      r.vj = vjb, r.hj = hjb, r.ddst = (int32_t)((step * ow - nb) * 2u);
+      for (uint32_t x0 = 0; x0 + nb < ow; x0 += nb) {
+        fb(&r);
+        r.xv += 2u * s * nb, r.xh += s * nb, r.dst += nb;
       }
-      chw2v_runs[s - 1u][np](&r);
-      r.xv += 2u * s * np, r.xh += s * np, r.dst += np;
+      r.vj = vjl, r.hj = hjl, r.ddst = (int32_t)((step * ow - nl) * 2u);
+      fl(&r);
     }
   }
-  if (a->last && a->relu) bk__relu_span(dst, dst, (r1 - r0) * ow);
+  if (a->last && a->relu)
+    for (uint32_t j = 0; j < nch; ++j)
+      bk__relu_span(dst + j * plane, dst + j * plane, (r1 - r0) * ow);
 #else
-  for (uint32_t oy = r0, p = 0; oy < r1; ++oy)
-    for (uint32_t ox = 0; ox < ow; ++ox, ++p) {
-      const int32_t st = a->first ? b : dst[p];
-      int32_t v = pixel_v(c, co, oy, ox, bk_wshl(st, (int)n) | c->rnd) >> n;
-      if (a->last && a->relu && v < 0) v = 0;
-      dst[p] = (int16_t)v;
-    }
+  for (uint32_t j = 0; j < nch; ++j, dst += plane)
+    for (uint32_t oy = r0, p = 0; oy < r1; ++oy)
+      for (uint32_t ox = 0; ox < ow; ++ox, ++p) {
+        const int32_t st = a->first ? (a->bias ? a->bias[co + j] : 0) : dst[p];
+        int32_t v = pixel_v(c, co + j, oy, ox, bk_wshl(st, (int)n) | c->rnd) >> n;
+        if (a->last && a->relu && v < 0) v = 0;
+        dst[p] = (int16_t)v;
+      }
 #endif
 }
 
-/* Output channel co, rows [r0, r1), into dst. */
-static void compute_any(const ctx_t* c, uint32_t co, uint32_t r0, uint32_t r1, int16_t* dst) {
-  if (c->g->v)
-    compute_v(c, co, r0, r1, dst);
-  else
-    compute(c, co, r0 * c->a->out_w, r1 * c->a->out_w, dst);
-}
-
-/* Output channels co and co + 1 (n = 2) or co alone (n = 1), whole rows [r0, r1). Stride 2
- * with the V view on GAP8: two channels per run kernel call (each input word serves both),
- * blocks of up to 5 columns down the rows. */
+/* Output channels [co, co + n), whole rows [r0, r1). Stride 2 with interleaved weights on
+ * GAP8: two channels per run kernel call (each input word serves both), blocks of up to 7
+ * columns down the rows. */
 static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, uint32_t r1) {
   const bk_conv_args_t* a = c->a;
   const uint32_t ow = a->out_w, hw = (uint32_t)a->out_h * ow;
   int16_t* dst = a->out + (size_t)co * hw + r0 * ow;
+  if (!c->g->v) {
+    for (uint32_t j = 0; j < n; ++j) compute(c, co + j, r0 * ow, r1 * ow, dst + (size_t)j * hw);
+    return;
+  }
 #ifdef __riscv
-  if (n == 2 && c->g->v && a->stride == 2 && r1 > r0) {
+  if (c->g->ilv && n >= 2u && r1 > r0) {
     const geom_t* g = c->g;
-    const uint32_t ci = a->cin;
-    if (a->first) {
-      fill16(dst, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co] : 0));
-      fill16(dst + hw, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co + 1] : 0));
-    }
+    const uint32_t ci = a->cin, pairs = n / 2u;
+    if (a->first)
+      for (uint32_t j = 0; j < 2u * pairs; ++j)
+        fill16(dst + j * hw, (r1 - r0) * ow, (int16_t)(a->bias ? a->bias[co + j] : 0));
     const int32_t vch = (int32_t)(g->hv * g->wpe * 4u), hch = (int32_t)(g->hp * g->wpe * 2u);
     const uint32_t nb = ow < CHW2V_RUN2_MAX ? ow : CHW2V_RUN2_MAX;
+    const uint32_t nl = ow % nb ? ow % nb : nb; /* the last block */
+    const chw2v_run2_fn_t fb = chw2v_runs2[nb], fl = chw2v_runs2[nl];
+    const int32_t vjb = vjump2(c, nb), hjb = hjump(c, nb), vjl = vjump2(c, nl), hjl = hjump(c, nl);
     const vpos_t q = vpos(c, r0, 0), q2 = vpos(c, r0 + 1u, 0);
     chw2v_run2_t r = {q.v,
                       q.h,
-                      c->w + wpos(a, g, co, 0).base,
-                      dst,
+                      NULL,
+                      NULL,
                       r1 - r0,
                       ci,
-                      vjump2(c, nb),
-                      hjump(c, nb),
+                      0,
+                      0,
                       c->bound,
                       c->ins,
                       c->rnd,
@@ -640,24 +646,27 @@ static void compute_rows(const ctx_t* c, uint32_t co, uint32_t n, uint32_t r0, u
                       (int32_t)((const char*)q2.v - (const char*)q.v) - (int32_t)ci * vch,
                       (int32_t)((const char*)q2.h - (const char*)q.h) - (int32_t)ci * hch,
                       -(int32_t)(ci * g->nwv * 8u), /* both channels' weights */
-                      (int32_t)((ow - nb) * 2u),
+                      0,
                       (int32_t)(hw * 2u)};
-    for (uint32_t x0 = 0, np = nb; x0 < ow; x0 += np) {
-      if (ow - x0 < np) { /* the last block, shorter */
-        np = ow - x0;
-        r.vj = vjump2(c, np), r.hj = hjump(c, np), r.ddst = (int32_t)((ow - np) * 2u);
+    for (uint32_t pq = 0; pq < pairs; ++pq) {
+      r.xv = q.v, r.xh = q.h, r.w = c->w + wpos(a, g, co + 2u * pq, 0).base;
+      r.dst = dst + 2u * pq * hw;
+      r.vj = vjb, r.hj = hjb, r.ddst = (int32_t)((ow - nb) * 2u);
+      for (uint32_t x0 = 0; x0 + nb < ow; x0 += nb) {
+        fb(&r);
+        r.xv += 4u * nb, r.xh += 2u * nb, r.dst += nb;
       }
-      chw2v_runs2[np](&r);
-      r.xv += 4u * np, r.xh += 2u * np, r.dst += np;
+      r.vj = vjl, r.hj = hjl, r.ddst = (int32_t)((ow - nl) * 2u);
+      fl(&r);
     }
-    if (a->last && a->relu) {
-      bk__relu_span(dst, dst, (r1 - r0) * ow);
-      bk__relu_span(dst + hw, dst + hw, (r1 - r0) * ow);
-    }
+    if (a->last && a->relu)
+      for (uint32_t j = 0; j < 2u * pairs; ++j)
+        bk__relu_span(dst + j * hw, dst + j * hw, (r1 - r0) * ow);
+    if (n & 1u) compute_v(c, co + n - 1u, 1, r0, r1, dst + (n - 1u) * hw, hw);
     return;
   }
 #endif
-  for (uint32_t j = 0; j < n; ++j) compute_any(c, co + j, r0, r1, dst + (size_t)j * hw);
+  compute_v(c, co, n, r0, r1, dst, hw);
 }
 
 void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
@@ -703,8 +712,7 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
       } else {
         bk_split(a->cout, id, nc, &c_lo, &c_hi);
       }
-      for (uint32_t co = c_lo; co < c_hi; co += 2u)
-        compute_rows(&c, co, c_hi - co >= 2u ? 2u : 1u, 0, oh);
+      if (c_hi > c_lo) compute_rows(&c, c_lo, c_hi - c_lo, 0, oh);
       return;
     }
     /* Spatial: the output rows of all channel pairs (pairs x out_h rows) over the cores, so
@@ -715,6 +723,12 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     bk_split(pairs * oh, id, nc, &u_lo, &u_hi);
     while (u_lo < u_hi) {
       const uint32_t q = u_lo / oh, r0 = u_lo - q * oh;
+      if (r0 == 0 && u_hi - u_lo >= 2u * oh) { /* whole pairs: one call */
+        const uint32_t m = (u_hi - u_lo) / oh, co = 2u * q;
+        compute_rows(&c, co, 2u * m < a->cout - co ? 2u * m : a->cout - co, 0, oh);
+        u_lo += m * oh;
+        continue;
+      }
       const uint32_t r1 = u_hi - q * oh < oh ? u_hi - q * oh : oh;
       compute_rows(&c, 2u * q, a->cout - 2u * q >= 2u ? 2u : 1u, r0, r1);
       u_lo += r1 - r0;
@@ -731,7 +745,10 @@ void bk__chw2_run(const bk_conv_args_t* a, int id, int nc) {
     bk_split(ph, id, nc, &r_lo, &r_hi);
   for (uint32_t co = c_lo; co < c_hi; ++co)
     for (uint32_t r = r_lo; r < r_hi; ++r) {
-      compute_any(&c, co, r * ps, r * ps + pk, buf);
+      if (g.v)
+        compute_v(&c, co, 1, r * ps, r * ps + pk, buf, 0);
+      else
+        compute(&c, co, r * ps * ow, (r * ps + pk) * ow, buf);
       bk__pool_rows(buf, ow, pk, ps, pw, a->out + ((size_t)co * ph + r) * pw);
     }
 }
