@@ -165,32 +165,23 @@ static void copy_rows(int16_t* d, const int16_t* s, uint32_t rows, uint32_t n, u
   const uint32_t quads = words / 2u, word = words & 1u, tail = (n - head) & 1u;
   const int32_t skip = (int32_t)(dstride - n) * 2;
   if (rows && n > head && quads) {
-    switch (head * 4u + word * 2u + tail) {
-      case 0:
-        COPY_ROWS(12, "", "", "");
-        break;
-      case 1:
-        COPY_ROWS(16, "", "", CR_HALF);
-        break;
-      case 2:
-        COPY_ROWS(16, "", CR_WORD, "");
-        break;
-      case 3:
-        COPY_ROWS(20, "", CR_WORD, CR_HALF);
-        break;
-      case 4:
-        COPY_ROWS(16, CR_HALF, "", "");
-        break;
-      case 5:
-        COPY_ROWS(20, CR_HALF, "", CR_HALF);
-        break;
-      case 6:
-        COPY_ROWS(20, CR_HALF, CR_WORD, "");
-        break;
-      default:
-        COPY_ROWS(24, CR_HALF, CR_WORD, CR_HALF);
-        break;
-    }
+    /* Branches, not a switch: its jump table would be read from L2. */
+    if (!head && !word && !tail)
+      COPY_ROWS(12, "", "", "");
+    else if (!head && !word)
+      COPY_ROWS(16, "", "", CR_HALF);
+    else if (!head && !tail)
+      COPY_ROWS(16, "", CR_WORD, "");
+    else if (!head)
+      COPY_ROWS(20, "", CR_WORD, CR_HALF);
+    else if (!word && !tail)
+      COPY_ROWS(16, CR_HALF, "", "");
+    else if (!word)
+      COPY_ROWS(20, CR_HALF, "", CR_HALF);
+    else if (!tail)
+      COPY_ROWS(20, CR_HALF, CR_WORD, "");
+    else
+      COPY_ROWS(24, CR_HALF, CR_WORD, CR_HALF);
     return;
   }
 #endif
@@ -258,8 +249,7 @@ static void relayout_xv(const bk_conv_args_t* a, const geom_t* g, int16_t* x, in
   uint32_t lo, hi;
   bk_split((uint32_t)a->cin * g->hv, id, nc, &lo, &hi);
   const uint32_t wpe = g->wpe, iw = a->in_w, pt = a->pad_top;
-  while (lo < hi) {
-    const uint32_t ci = lo / g->hv, r0 = lo - ci * g->hv;
+  for (uint32_t ci = lo / g->hv, r0 = lo - ci * g->hv; lo < hi; ++ci, r0 = 0) {
     const uint32_t r1 = hi - ci * g->hv < g->hv ? hi - ci * g->hv : g->hv;
     int16_t* xr = x + ((size_t)ci * g->hp + 2u * r0) * wpe;
     /* input rows landing in padded rows [2 r0, 2 r1) */
