@@ -114,16 +114,24 @@ static int imin(int a, int b) {
  * stride 2, pool 2x2/2: the block kernel of conv_c1.c), the others the kx pairs of conv_hwc.c. */
 static int conv_case(int idx, int one_ch) {
   const int ks[] = {1, 3, 3, 5, 3, 1, 5, 2, 4, 7}, c1_ks[] = {5, 5, 3, 7};
-  const int k = one_ch ? c1_ks[idx % 4] : ks[idx % 10];
-  const int s = one_ch           ? (idx % 5 == 4 ? 4 : 2)
+  /* one_ch 2, the sweep: per_input_channel 3x3 whole rows, every output width up to 30
+   * (stride 1) / 16 (stride 2): every column-block length of the run kernels. */
+  const int sweep = one_ch == 2;
+  if (sweep) one_ch = 0;
+  const int k = sweep ? 3 : one_ch ? c1_ks[idx % 4] : ks[idx % 10];
+  const int s = sweep            ? 1 + (idx & 1)
+                : one_ch         ? (idx % 5 == 4 ? 4 : 2)
                 : rnd(0, 3) == 0 ? 1 + (idx & 1)
                                  : 1 + (idx / 10) % 2;
-  const int pad = rnd(0, 2) ? (k - 1) / 2 : rnd(0, k - 1);
+  const int pad = sweep ? 1 : rnd(0, 2) ? (k - 1) / 2 : rnd(0, k - 1);
   const int lo = imax(1, k - 2 * pad);
-  const int h = rnd(lo, lo + (one_ch ? 20 : 9)), w = rnd(lo, lo + (one_ch ? 50 : 20));
+  const int sw = s == 1 ? 1 + (idx / 2) % 30 : 2 * (1 + (idx / 2) % 16) - rnd(0, 1);
+  const int h = rnd(lo, lo + (one_ch ? 20 : 9));
+  const int w = sweep ? sw : rnd(lo, lo + (one_ch ? 50 : 20));
   const int cin = one_ch ? 1 : rnd(1, 7), cout = rnd(1, 12);
   const int n = rnd(0, 9) == 0 ? rnd(0, 31) : rnd(0, 15);
-  const int mode = idx & 1, relu = rnd(0, 1), cores = 1 + idx % 8, scheme = (idx / 8) % 2;
+  const int mode = sweep ? 0 : idx & 1, relu = rnd(0, 1), cores = 1 + idx % 8;
+  const int scheme = (idx / 8) % 2;
   const int range = rnd(0, 3) == 0 ? 32767 : rnd(1, 600);
   int pk = 0, ps = 0;
   int oh, ow;
@@ -136,7 +144,7 @@ static int conv_case(int idx, int one_ch) {
   int fh = oh, fw = ow;
   /* 5x5/2 one-channel cases: the 2x2/2 pool (the block kernel), the first ones whole tiles. */
   const int dronet = one_ch && k == 5 && s == 2;
-  if ((dronet || (one_ch ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
+  if (!sweep && (dronet || (one_ch ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
     pk = dronet || (one_ch && rnd(0, 3)) ? 2 : rnd(2, 3);
     ps = 2;
     for (int i = 0; i < cout * oh * ow; ++i) g_tmp[i] = g_ref[i];
@@ -145,7 +153,7 @@ static int conv_case(int idx, int one_ch) {
   /* The tile: a random box of the final output, its input rows/cols and border padding. */
   /* Half of the tiles are whole rows and all channels, so that the blocked SIMD kernels
    * (4 channels x 2 pixels, runs of 8 pixels) see long runs. */
-  const int whole = (dronet && idx < 32) || rnd(0, 1);
+  const int whole = sweep || (dronet && idx < 32) || rnd(0, 1);
   const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh);
   const int q0 = whole ? 0 : rnd(0, fw - 1), q1 = whole ? fw : rnd(q0 + 1, fw);
   const int co0 = whole ? 0 : rnd(0, cout - 1), co1 = whole ? cout : rnd(co0 + 1, cout);
@@ -290,6 +298,7 @@ int main(void) {
   /* int32, spatial scheme, 8 and 6 cores: the team's shares of the (block of 4 channels,
    * pixel) plane start and end inside blocks and rows. */
   for (int i = 0; i < 24; ++i, ++n) fails += conv_case(16 * i + (i & 1 ? 13 : 15), 0);
+  for (int i = 0; i < 92; ++i, ++n) fails += conv_case(i, 2);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels_check: %d of %d cases failed\n", fails, n);
   return fails;
