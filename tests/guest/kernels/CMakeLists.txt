@@ -1,6 +1,6 @@
 # Guest programs of the kernels: the fixed emulator subset (kernels_check) and the benchmark
 # (bench_conv, the table of docs/bench-kernels.md; bench_conv_quick: two layers, exit status
-# = int32 3x3 rows below the targets). Registered as tests in tests/kernels/CMakeLists.txt.
+# = 3x3 rows below the targets, both modes). Registered as tests in tests/kernels/CMakeLists.txt.
 if(COMMAND gap8_add_executable AND TARGET bk_gap8)
   gap8_add_executable(bk_kernels_check SOURCES kernels_check.c LIBS bk_gap8)
 endif()

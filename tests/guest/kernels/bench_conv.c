@@ -205,16 +205,23 @@ static void put_milli(uint32_t v) {
   rt_printf("%u.%03u", v / 1000u, v % 1000u);
 }
 
-/* Rows of int32 3x3 layers below the targets (1.0 MAC/cycle on one core, 7 on 8 cores). */
+/* Rows of 3x3 layers below the targets: int32 1.0 MAC/cycle on one core and 7 on 8 cores,
+ * per_input_channel 0.8 on one core. */
 static int missed_targets(void) {
   int missed = 0;
   for (unsigned li = 0; li < NLAYERS; ++li)
     for (int scheme = 0; scheme < 2; ++scheme) {
-      const uint32_t* c = cycles[li][1][scheme];
-      if (layers[li].k != 3 || !c[0] || !c[1]) continue;
       const uint32_t macs = layer_macs(&layers[li]);
-      if (macs < c[0] || (uint64_t)macs < (uint64_t)c[1] * 7u) {
+      const uint32_t* c = cycles[li][1][scheme];
+      const uint32_t* p = cycles[li][0][scheme];
+      if (layers[li].k != 3) continue;
+      if (c[0] && c[1] && (macs < c[0] || (uint64_t)macs < (uint64_t)c[1] * 7u)) {
         rt_printf("L%d int32 %s: below the target\n", layers[li].id,
+                  scheme ? "spatial" : "feature");
+        ++missed;
+      }
+      if (p[0] && (uint64_t)macs * 5u < (uint64_t)p[0] * 4u) {
+        rt_printf("L%d per_input_channel %s: below the target\n", layers[li].id,
                   scheme ? "spatial" : "feature");
         ++missed;
       }
