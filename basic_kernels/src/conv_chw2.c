@@ -311,27 +311,111 @@ static wpos_t wpos(const bk_conv_args_t* a, const geom_t* g, uint32_t co, uint32
   return p;
 }
 
+#ifdef __riscv
+/* The weight re-layout's loops (relayout_wv): per input channel its 9 weights (p.lhu, so
+ * that a lone weight is a word with a zero high half), then pv.pack.h pairs stored at fixed
+ * offsets. */
+#define WV_LOADS                                                                      \
+  ".insn i 0x0b, 5, t0, %[k], 2\n.insn i 0x0b, 5, t1, %[k], 2\n" /* p.lhu w00, w01 */ \
+  ".insn i 0x0b, 5, t2, %[k], 2\n.insn i 0x0b, 5, t3, %[k], 2\n" /* w02, w10 */       \
+  ".insn i 0x0b, 5, t4, %[k], 2\n.insn i 0x0b, 5, t5, %[k], 2\n" /* w11, w12 */       \
+  ".insn i 0x0b, 5, t6, %[k], 2\n.insn i 0x0b, 5, a6, %[k], 2\n" /* w20, w21 */       \
+  ".insn i 0x0b, 5, a7, %[k], 2\n"                               /* w22 */
+#define WV_PACK(HI, LO, OFF, D) \
+  ".insn r 0x57, 0, 0x68, %[u], " HI ", " LO "\nsw %[u], " OFF "(%[" D "])\n"
+
+/* Stride 1: both weight sets, par 0 at d0 and par 1 at d1, 7 words each per input channel. */
+static void wv_s1(int16_t* d0, int16_t* d1, const int16_t* k, uint32_t n) {
+  uint32_t u;
+  __asm__ volatile(".balign 4\n.option push\n.option norvc\n"
+                   ".insn i 0x7b, 4, x0, %[n], 74\n" /* lp.setup L0, n: 37 instructions */
+                   WV_LOADS WV_PACK("t3", "t0", "0", "a") WV_PACK("t4", "t1", "4", "a")
+                       WV_PACK("t5", "t2", "8", "a") WV_PACK("a6", "t6", "12", "a")
+                   "sw a7, 16(%[a])\n"
+                   "slli %[u], t6, 16\nsw %[u], 20(%[a])\n" WV_PACK("a7", "a6", "24", "a")
+                       WV_PACK("t6", "t3", "0", "b") WV_PACK("a6", "t4", "4", "b")
+                           WV_PACK("a7", "t5", "8", "b") WV_PACK("t1", "t0", "12", "b")
+                   "sw t2, 16(%[b])\n"
+                   "slli %[u], t0, 16\nsw %[u], 20(%[b])\n" WV_PACK("t2", "t1", "24", "b")
+                   "addi %[a], %[a], 28\naddi %[b], %[b], 28\n"
+                   ".option pop\n"
+                   : [a] "+r"(d0), [b] "+r"(d1), [k] "+r"(k), [u] "=&r"(u)
+                   : [n] "r"(n)
+                   : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "a6", "a7", "memory");
+}
+
+/* Stride 2: one set, 5 words per input channel at byte offsets K0 K1 K2 (V words kx) and H
+ * (2 H words), STEP bytes from one input channel to the next. */
+#define WV_S2(K0, K1, K2, H, H4, STEP)                                                      \
+  __asm__ volatile(                                                                         \
+      ".balign 4\n.option push\n.option norvc\n"                                            \
+      ".insn i 0x7b, 4, x0, %[n], 38\n" /* lp.setup L0, n: 19 instructions */               \
+      WV_LOADS WV_PACK("t3", "t0", K0, "a") WV_PACK("t4", "t1", K1, "a")                    \
+          WV_PACK("t5", "t2", K2, "a") WV_PACK("a6", "t6", H, "a") "sw a7, " H4             \
+                                                                   "(%[a])\n"               \
+                                                                   "addi %[a], %[a], " STEP \
+                                                                   "\n"                     \
+                                                                   ".option pop\n"          \
+      : [a] "+r"(d), [k] "+r"(k), [u] "=&r"(u)                                              \
+      : [n] "r"(n)                                                                          \
+      : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "a6", "a7", "memory")
+
+/* ilv: 0 plain, 1 channel A of an interleaved pair, 2 channel B (see wpos). */
+static void wv_s2(int16_t* d, const int16_t* k, uint32_t n, int ilv) {
+  uint32_t u;
+  if (ilv == 0)
+    WV_S2("0", "4", "8", "12", "16", "20");
+  else if (ilv == 1)
+    WV_S2("0", "16", "4", "24", "28", "40");
+  else
+    WV_S2("8", "20", "12", "32", "36", "40");
+}
+#undef WV_S2
+#undef WV_PACK
+#undef WV_LOADS
+#endif
+
 /* V weights: set par pairs window rows (par, par + 1) in V (kx = 0..2) and takes row
- * 2 - 2 * par from H, even form (w0,w1)(w2,0) then, for stride 1, odd form (0,w0)(w1,w2). */
+ * 2 - 2 * par from H, even form (w0,w1)(w2,0) then, for stride 1, odd form (0,w0)(w1,w2).
+ * Generated code hands over unpacked weights, so this runs once per call. */
 static void relayout_wv(const bk_conv_args_t* a, const geom_t* g, const int16_t* wsrc, int16_t* w,
                         int id, int nc) {
   uint32_t lo, hi;
-  bk_split((uint32_t)a->cout * a->cin, id, nc, &lo, &hi);
-  for (uint32_t it = lo; it < hi; ++it) {
-    const uint32_t co = it / a->cin, ci = it - co * a->cin;
-    const int16_t* k = wsrc + (size_t)it * 9u;
+  const uint32_t cin = a->cin;
+  bk_split((uint32_t)a->cout * cin, id, nc, &lo, &hi);
+  uint32_t co = lo / cin, ci = lo - co * cin;
+  const int16_t* k = wsrc + (size_t)lo * 9u;
+  while (lo < hi) {
+    const uint32_t n = hi - lo < cin - ci ? hi - lo : cin - ci; /* this channel's part */
+#ifdef __riscv
+    const wpos_t p0 = wpos(a, g, co, 0);
+    if (g->npar == 2) {
+      const wpos_t p1 = wpos(a, g, co, 1);
+      wv_s1(w + p0.base + (size_t)ci * p0.step, w + p1.base + (size_t)ci * p1.step, k, n);
+    } else {
+      const int ilv = g->ilv && (co | 1u) < a->cout ? 1 + (int)(co & 1u) : 0;
+      wv_s2(w + p0.base + (size_t)ci * p0.step, k, n, ilv);
+    }
+#else
     for (uint32_t par = 0; par < g->npar; ++par) {
       const wpos_t p = wpos(a, g, co, par);
       int16_t* d = w + p.base + (size_t)ci * p.step;
-      const int16_t* h = k + (par ? 0u : 6u);
-      for (uint32_t kx = 0; kx < 3; ++kx) {
-        d[p.v[kx]] = k[par * 3u + kx];
-        d[p.v[kx] + 1] = k[par * 3u + 3u + kx];
+      const int16_t* kr = k;
+      const uint32_t r0 = par * 3u, r1 = r0 + 3u, rh = par ? 0u : 6u; /* V rows, H row */
+      for (uint32_t i = 0; i < n; ++i, kr += 9, d += p.step) {
+        for (uint32_t kx = 0; kx < 3; ++kx)
+          bk_st2(d + p.v[kx], bk_pack2((uint16_t)kr[r1 + kx], (uint16_t)kr[r0 + kx]));
+        const bk_v2_t h0 = (uint16_t)kr[rh], h1 = (uint16_t)kr[rh + 1], h2 = (uint16_t)kr[rh + 2];
+        bk_st2(d + p.h, bk_pack2(h1, h0));
+        bk_st2(d + p.h + 2, h2);
+        if (g->nwv == 7) {
+          bk_st2(d + p.h + 4, h0 << 16);
+          bk_st2(d + p.h + 6, bk_pack2(h2, h1));
+        }
       }
-      d += p.h;
-      d[0] = h[0], d[1] = h[1], d[2] = h[2], d[3] = 0;
-      if (g->nwv == 7) d[4] = 0, d[5] = h[0], d[6] = h[1], d[7] = h[2];
     }
+#endif
+    lo += n, k += 9u * n, ci = 0, ++co;
   }
 }
 
