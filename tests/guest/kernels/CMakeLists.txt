@@ -11,3 +11,8 @@ if(COMMAND gap8_add_executable AND TARGET bk_gap8)
   gap8_add_executable(bk_bench_conv_quick SOURCES bench_conv.c LIBS bk_gap8)
   target_compile_definitions(bk_bench_conv_quick PRIVATE BENCH_QUICK)
 endif()
+if(COMMAND gap8_add_executable AND TARGET bk_gap8)
+  # The same table with unpacked weights (re-laid out in every call), as generated code runs.
+  gap8_add_executable(bk_bench_conv_unpacked SOURCES bench_conv.c LIBS bk_gap8)
+  target_compile_definitions(bk_bench_conv_unpacked PRIVATE BENCH_UNPACKED)
+endif()

@@ -103,9 +103,14 @@ static uint32_t setup(const job_t* j, const tiling_t* t, int r0, int co0, int ci
   /* Room for the tallest input stripe (an inner one has no padding rows). */
   TAKE(p, (uint32_t)ci * ((cr1 - cr0 - 1) * l->s + l->k) * l->w * 2);
   a->in = (const int16_t*)p;
-  /* Weights packed ahead of time, as generated code does (their values do not matter). */
+#ifndef BENCH_UNPACKED
+  /* Weights packed ahead of time (their values do not matter). */
   a->w_packed = 1;
   TAKE(p, bk_conv_packed_weights_size(a) * 2u);
+#else /* -DBENCH_UNPACKED: [cout][cin][k][k], re-laid out every call, as generated code does */
+  a->w_packed = 0;
+  TAKE(p, (uint32_t)co * ci * l->k * l->k * 2u);
+#endif
   a->w = (const int16_t*)p;
   TAKE(p, (uint32_t)co * 2);
   a->bias = (const int16_t*)p;
