@@ -114,25 +114,29 @@ static void relayout_x(const bk_conv_args_t* a, const geom_t* g, int16_t* x, int
   }
 }
 
-/* n words of zero from d (word-aligned). Hardware loop bodies have at least 3 instructions
+/* n words of w from d (word-aligned). Hardware loop bodies have at least 3 instructions
  * (RI5CY). */
-static void zero_words(int16_t* d, uint32_t n) {
+static void fill_words(int16_t* d, uint32_t n, uint32_t w) {
 #ifdef __riscv
   if (n >= 4u)
     __asm__ volatile(
         ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x0, %[n], 8\n" /* 4 instructions */
-        ".insn s 0x2b, 2, x0, 4(%[d])\n" /* p.sw zero, 4(d!) */
-        ".insn s 0x2b, 2, x0, 4(%[d])\n"
-        ".insn s 0x2b, 2, x0, 4(%[d])\n"
-        ".insn s 0x2b, 2, x0, 4(%[d])\n"
+        ".insn i 0x7b, 4, x0, %[n], 8\n"   /* 4 instructions */
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n" /* p.sw w, 4(d!) */
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
+        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
         ".option pop\n"
         : [d] "+r"(d)
-        : [n] "r"(n / 4u)
+        : [n] "r"(n / 4u), [w] "r"(w)
         : "memory");
   n &= 3u;
 #endif
-  for (uint32_t i = 0; i < n; ++i) bk_st2(d + 2 * i, 0);
+  for (uint32_t i = 0; i < n; ++i) bk_st2(d + 2 * i, w);
+}
+
+static void zero_words(int16_t* d, uint32_t n) {
+  fill_words(d, n, 0);
 }
 
 #ifdef __riscv
@@ -206,31 +210,27 @@ static void v_from_x(int16_t* v, const int16_t* x, uint32_t rows, uint32_t wpe) 
   ", %[a], 4\n"                       /* p.lw A, 4(a!): row 2r */ \
   ".insn i 0x0b, 2, " B ", %[b], 4\n" /* row 2r + 1 */
 #define VX_STORE(C, B) ".insn s 0x2b, 2, " C ", 4(%[v])\n.insn s 0x2b, 2, " B ", 4(%[v])\n"
+/* The rows (hardware loop 1, LEN: its body in instructions), two column pairs per iteration
+ * of hardware loop 0, then TAIL. */
+#define VX_ROWS(LEN, TAIL)                                                                        \
+  __asm__ volatile(                                                                               \
+      ".balign 4\n.option push\n.option norvc\n"                                                  \
+      ".insn i 0x7b, 4, x1, %[r], " #LEN                                                          \
+      "\n"                                                                                        \
+      ".insn i 0x7b, 4, x0, %[n], 24\n" /* 12 instructions */                                     \
+      VX_LOAD("t0", "t1") VX_LOAD("t3", "t4") VX_PAIR("t0", "t1", "t2") VX_PAIR("t3", "t4", "t5") \
+          VX_STORE("t2", "t1") VX_STORE("t5", "t4") TAIL                                          \
+      "add %[a], %[a], %[k]\n"                                                                    \
+      "add %[b], %[b], %[k]\n"                                                                    \
+      ".option pop\n"                                                                             \
+      : [a] "+r"(x), [b] "+r"(x1), [v] "+r"(v)                                                    \
+      : [n] "r"(quads), [r] "r"(rows), [k] "r"(k), [m] "r"(mask)                                  \
+      : "t0", "t1", "t2", "t3", "t4", "t5", "memory")
     if (wpe & 2u) /* an odd column-pair count: one more pair per row after the loop */
-      __asm__ volatile(".balign 4\n.option push\n.option norvc\n"
-                       ".insn i 0x7b, 4, x1, %[r], 42\n" /* lp.setup L1, rows: 21 instructions */
-                       ".insn i 0x7b, 4, x0, %[n], 24\n" /* lp.setup L0: 12 instructions */
-                       VX_LOAD("t0", "t1") VX_LOAD("t3", "t4") VX_PAIR("t0", "t1", "t2")
-                           VX_PAIR("t3", "t4", "t5") VX_STORE("t2", "t1") VX_STORE("t5", "t4")
-                               VX_LOAD("t0", "t1") VX_PAIR("t0", "t1", "t2") VX_STORE("t2", "t1")
-                       "add %[a], %[a], %[k]\n"
-                       "add %[b], %[b], %[k]\n"
-                       ".option pop\n"
-                       : [a] "+r"(x), [b] "+r"(x1), [v] "+r"(v)
-                       : [n] "r"(quads), [r] "r"(rows), [k] "r"(k), [m] "r"(mask)
-                       : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
+      VX_ROWS(42, VX_LOAD("t0", "t1") VX_PAIR("t0", "t1", "t2") VX_STORE("t2", "t1"));
     else
-      __asm__ volatile(".balign 4\n.option push\n.option norvc\n"
-                       ".insn i 0x7b, 4, x1, %[r], 30\n" /* lp.setup L1, rows: 15 instructions */
-                       ".insn i 0x7b, 4, x0, %[n], 24\n" /* lp.setup L0: 12 instructions */
-                       VX_LOAD("t0", "t1") VX_LOAD("t3", "t4") VX_PAIR("t0", "t1", "t2")
-                           VX_PAIR("t3", "t4", "t5") VX_STORE("t2", "t1") VX_STORE("t5", "t4")
-                       "add %[a], %[a], %[k]\n"
-                       "add %[b], %[b], %[k]\n"
-                       ".option pop\n"
-                       : [a] "+r"(x), [b] "+r"(x1), [v] "+r"(v)
-                       : [n] "r"(quads), [r] "r"(rows), [k] "r"(k), [m] "r"(mask)
-                       : "t0", "t1", "t2", "t3", "t4", "t5", "memory");
+      VX_ROWS(30, "");
+#undef VX_ROWS
 #undef VX_PAIR
 #undef VX_LOAD
 #undef VX_STORE
@@ -553,21 +553,8 @@ static void compute(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, i
 /* n int16 of v from d (any alignment). */
 static void fill16(int16_t* d, uint32_t n, int16_t v) {
   if (n && ((uintptr_t)d & 2u)) *d++ = v, --n;
-  const uint32_t w = ((uint32_t)(uint16_t)v << 16) | (uint16_t)v;
-  if (n >= 8u)
-    __asm__ volatile(
-        ".balign 4\n.option push\n.option norvc\n"
-        ".insn i 0x7b, 4, x0, %[n], 8\n"   /* 4 instructions */
-        ".insn s 0x2b, 2, %[w], 4(%[d])\n" /* p.sw w, 4(d!) */
-        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
-        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
-        ".insn s 0x2b, 2, %[w], 4(%[d])\n"
-        ".option pop\n"
-        : [d] "+r"(d)
-        : [n] "r"(n / 8u), [w] "r"(w)
-        : "memory");
-  n &= 7u;
-  for (uint32_t i = 0; i < n; ++i) d[i] = v;
+  fill_words(d, n / 2u, ((uint32_t)(uint16_t)v << 16) | (uint16_t)v);
+  if (n & 1u) d[n - 1u] = v;
 }
 #endif
 
