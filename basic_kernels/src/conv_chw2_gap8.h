@@ -1184,7 +1184,7 @@ typedef struct {
   int32_t dv, dh, dw, ddst; /* bytes from the end of a run to the next one's start */
 } chw2v_run_t;
 
-/* k=3 stride=1, runs of 1 pixel(s): 19 instructions per input channel (0 load-use stall(s)), 25 per
+/* k=3 stride=1, runs of 1 pixel(s): 19 instructions per input channel (0 load-use stall(s)), 23 per
  * run. */
 void bk__chw2v_run_s1p1(const chw2v_run_t* r);
 __asm__(
@@ -1215,14 +1215,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 88\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 84\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -1248,9 +1246,8 @@ __asm__(
     ".insn r 0x57, 0, 0x5C, s0, t5, t1\n"
     ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sh s0, 0(t0)\n"
@@ -1283,7 +1280,7 @@ __asm__(
     ".size bk__chw2v_run_s1p1, .-bk__chw2v_run_s1p1\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 2 pixel(s): 27 instructions per input channel (0 load-use stall(s)), 30 per
+/* k=3 stride=1, runs of 2 pixel(s): 27 instructions per input channel (0 load-use stall(s)), 28 per
  * run. */
 void bk__chw2v_run_s1p2(const chw2v_run_t* r);
 __asm__(
@@ -1314,14 +1311,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 114\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 110\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -1358,9 +1353,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
     ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -1395,7 +1389,7 @@ __asm__(
     ".size bk__chw2v_run_s1p2, .-bk__chw2v_run_s1p2\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 3 pixel(s): 36 instructions per input channel (0 load-use stall(s)), 35 per
+/* k=3 stride=1, runs of 3 pixel(s): 36 instructions per input channel (0 load-use stall(s)), 33 per
  * run. */
 void bk__chw2v_run_s1p3(const chw2v_run_t* r);
 __asm__(
@@ -1426,14 +1420,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 142\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 138\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -1482,9 +1474,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s2, s2, s10\n"
     ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -1521,7 +1512,7 @@ __asm__(
     ".size bk__chw2v_run_s1p3, .-bk__chw2v_run_s1p3\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 4 pixel(s): 44 instructions per input channel (0 load-use stall(s)), 40 per
+/* k=3 stride=1, runs of 4 pixel(s): 44 instructions per input channel (0 load-use stall(s)), 38 per
  * run. */
 void bk__chw2v_run_s1p4(const chw2v_run_t* r);
 __asm__(
@@ -1552,14 +1543,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 168\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 164\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -1619,9 +1608,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s3, s3, s10\n"
     ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -1660,7 +1648,7 @@ __asm__(
     ".size bk__chw2v_run_s1p4, .-bk__chw2v_run_s1p4\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 5 pixel(s): 53 instructions per input channel (0 load-use stall(s)), 45 per
+/* k=3 stride=1, runs of 5 pixel(s): 53 instructions per input channel (0 load-use stall(s)), 43 per
  * run. */
 void bk__chw2v_run_s1p5(const chw2v_run_t* r);
 __asm__(
@@ -1691,14 +1679,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 196\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 192\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -1770,9 +1756,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -1813,7 +1798,7 @@ __asm__(
     ".size bk__chw2v_run_s1p5, .-bk__chw2v_run_s1p5\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 6 pixel(s): 61 instructions per input channel (0 load-use stall(s)), 50 per
+/* k=3 stride=1, runs of 6 pixel(s): 61 instructions per input channel (0 load-use stall(s)), 48 per
  * run. */
 void bk__chw2v_run_s1p6(const chw2v_run_t* r);
 __asm__(
@@ -1844,14 +1829,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 222\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 218\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -1934,9 +1917,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -1979,7 +1961,7 @@ __asm__(
     ".size bk__chw2v_run_s1p6, .-bk__chw2v_run_s1p6\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 7 pixel(s): 70 instructions per input channel (0 load-use stall(s)), 55 per
+/* k=3 stride=1, runs of 7 pixel(s): 70 instructions per input channel (0 load-use stall(s)), 53 per
  * run. */
 void bk__chw2v_run_s1p7(const chw2v_run_t* r);
 __asm__(
@@ -2010,14 +1992,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 250\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 246\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -2112,9 +2092,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s6, s6, s10\n"
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -2159,7 +2138,7 @@ __asm__(
     ".size bk__chw2v_run_s1p7, .-bk__chw2v_run_s1p7\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 8 pixel(s): 78 instructions per input channel (0 load-use stall(s)), 60 per
+/* k=3 stride=1, runs of 8 pixel(s): 78 instructions per input channel (0 load-use stall(s)), 58 per
  * run. */
 void bk__chw2v_run_s1p8(const chw2v_run_t* r);
 __asm__(
@@ -2190,14 +2169,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 276\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 272\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -2303,9 +2280,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s7, s7, s10\n"
     ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -2352,7 +2328,7 @@ __asm__(
     ".size bk__chw2v_run_s1p8, .-bk__chw2v_run_s1p8\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 9 pixel(s): 87 instructions per input channel (0 load-use stall(s)), 65 per
+/* k=3 stride=1, runs of 9 pixel(s): 87 instructions per input channel (0 load-use stall(s)), 63 per
  * run. */
 void bk__chw2v_run_s1p9(const chw2v_run_t* r);
 __asm__(
@@ -2383,14 +2359,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 304\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 300\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -2508,9 +2482,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, t6, t6, s10\n"
     ".insn r 0x33, 2, 0x40, t6, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -2559,7 +2532,7 @@ __asm__(
     ".size bk__chw2v_run_s1p9, .-bk__chw2v_run_s1p9\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 10 pixel(s): 95 instructions per input channel (0 load-use stall(s)), 70
+/* k=3 stride=1, runs of 10 pixel(s): 95 instructions per input channel (0 load-use stall(s)), 68
  * per run. */
 void bk__chw2v_run_s1p10(const chw2v_run_t* r);
 __asm__(
@@ -2590,14 +2563,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 330\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 326\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -2726,9 +2697,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, t6, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a4, a4, s10\n"
     ".insn r 0x33, 2, 0x40, a4, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -2779,7 +2749,7 @@ __asm__(
     ".size bk__chw2v_run_s1p10, .-bk__chw2v_run_s1p10\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 11 pixel(s): 104 instructions per input channel (0 load-use stall(s)), 75
+/* k=3 stride=1, runs of 11 pixel(s): 104 instructions per input channel (0 load-use stall(s)), 73
  * per run. */
 void bk__chw2v_run_s1p11(const chw2v_run_t* r);
 __asm__(
@@ -2810,14 +2780,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 358\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 354\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -2958,9 +2926,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, a4, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a5, a5, s10\n"
     ".insn r 0x33, 2, 0x40, a5, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -3013,7 +2980,7 @@ __asm__(
     ".size bk__chw2v_run_s1p11, .-bk__chw2v_run_s1p11\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 12 pixel(s): 112 instructions per input channel (0 load-use stall(s)), 80
+/* k=3 stride=1, runs of 12 pixel(s): 112 instructions per input channel (0 load-use stall(s)), 78
  * per run. */
 void bk__chw2v_run_s1p12(const chw2v_run_t* r);
 __asm__(
@@ -3044,14 +3011,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 384\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 380\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -3203,9 +3168,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, a5, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a6, a6, s10\n"
     ".insn r 0x33, 2, 0x40, a6, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -3260,7 +3224,7 @@ __asm__(
     ".size bk__chw2v_run_s1p12, .-bk__chw2v_run_s1p12\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 13 pixel(s): 121 instructions per input channel (0 load-use stall(s)), 85
+/* k=3 stride=1, runs of 13 pixel(s): 121 instructions per input channel (0 load-use stall(s)), 83
  * per run. */
 void bk__chw2v_run_s1p13(const chw2v_run_t* r);
 __asm__(
@@ -3291,14 +3255,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 412\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 408\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -3462,9 +3424,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, a6, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a0, a0, s10\n"
     ".insn r 0x33, 2, 0x40, a0, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -3521,7 +3482,7 @@ __asm__(
     ".size bk__chw2v_run_s1p13, .-bk__chw2v_run_s1p13\n"
     ".popsection\n");
 
-/* k=3 stride=1, runs of 14 pixel(s): 129 instructions per input channel (0 load-use stall(s)), 90
+/* k=3 stride=1, runs of 14 pixel(s): 129 instructions per input channel (0 load-use stall(s)), 88
  * per run. */
 void bk__chw2v_run_s1p14(const chw2v_run_t* r);
 __asm__(
@@ -3552,14 +3513,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 438\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 434\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -3734,9 +3693,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, a0, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a7, a7, s10\n"
     ".insn r 0x33, 2, 0x40, a7, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -3795,7 +3753,7 @@ __asm__(
     ".size bk__chw2v_run_s1p14, .-bk__chw2v_run_s1p14\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 1 pixel(s): 17 instructions per input channel (0 load-use stall(s)), 25 per
+/* k=3 stride=2, runs of 1 pixel(s): 17 instructions per input channel (0 load-use stall(s)), 23 per
  * run. */
 void bk__chw2v_run_s2p1(const chw2v_run_t* r);
 __asm__(
@@ -3826,14 +3784,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 84\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 80\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -3857,9 +3813,8 @@ __asm__(
     ".insn r 0x57, 0, 0x5C, s0, t3, t1\n"
     ".insn r 0x33, 5, 0x0A, s0, s0, s10\n"
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sh s0, 0(t0)\n"
@@ -3892,7 +3847,7 @@ __asm__(
     ".size bk__chw2v_run_s2p1, .-bk__chw2v_run_s2p1\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 2 pixel(s): 27 instructions per input channel (0 load-use stall(s)), 30 per
+/* k=3 stride=2, runs of 2 pixel(s): 27 instructions per input channel (0 load-use stall(s)), 28 per
  * run. */
 void bk__chw2v_run_s2p2(const chw2v_run_t* r);
 __asm__(
@@ -3923,14 +3878,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 114\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 110\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -3967,9 +3920,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
     ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -4004,7 +3956,7 @@ __asm__(
     ".size bk__chw2v_run_s2p2, .-bk__chw2v_run_s2p2\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 3 pixel(s): 37 instructions per input channel (0 load-use stall(s)), 35 per
+/* k=3 stride=2, runs of 3 pixel(s): 37 instructions per input channel (0 load-use stall(s)), 33 per
  * run. */
 void bk__chw2v_run_s2p3(const chw2v_run_t* r);
 __asm__(
@@ -4035,14 +3987,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 144\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 140\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -4092,9 +4042,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s2, s2, s10\n"
     ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -4131,7 +4080,7 @@ __asm__(
     ".size bk__chw2v_run_s2p3, .-bk__chw2v_run_s2p3\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 4 pixel(s): 47 instructions per input channel (0 load-use stall(s)), 40 per
+/* k=3 stride=2, runs of 4 pixel(s): 47 instructions per input channel (0 load-use stall(s)), 38 per
  * run. */
 void bk__chw2v_run_s2p4(const chw2v_run_t* r);
 __asm__(
@@ -4162,14 +4111,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 174\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 170\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -4232,9 +4179,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s3, s3, s10\n"
     ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -4273,7 +4219,7 @@ __asm__(
     ".size bk__chw2v_run_s2p4, .-bk__chw2v_run_s2p4\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 5 pixel(s): 57 instructions per input channel (0 load-use stall(s)), 45 per
+/* k=3 stride=2, runs of 5 pixel(s): 57 instructions per input channel (0 load-use stall(s)), 43 per
  * run. */
 void bk__chw2v_run_s2p5(const chw2v_run_t* r);
 __asm__(
@@ -4304,14 +4250,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 204\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 200\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -4387,9 +4331,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s4, s4, s10\n"
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -4430,7 +4373,7 @@ __asm__(
     ".size bk__chw2v_run_s2p5, .-bk__chw2v_run_s2p5\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 6 pixel(s): 67 instructions per input channel (0 load-use stall(s)), 50 per
+/* k=3 stride=2, runs of 6 pixel(s): 67 instructions per input channel (0 load-use stall(s)), 48 per
  * run. */
 void bk__chw2v_run_s2p6(const chw2v_run_t* r);
 __asm__(
@@ -4461,14 +4404,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 234\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 230\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -4557,9 +4498,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -4602,7 +4542,7 @@ __asm__(
     ".size bk__chw2v_run_s2p6, .-bk__chw2v_run_s2p6\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 7 pixel(s): 77 instructions per input channel (0 load-use stall(s)), 55 per
+/* k=3 stride=2, runs of 7 pixel(s): 77 instructions per input channel (0 load-use stall(s)), 53 per
  * run. */
 void bk__chw2v_run_s2p7(const chw2v_run_t* r);
 __asm__(
@@ -4633,14 +4573,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 264\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 260\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -4742,9 +4680,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s6, s6, s10\n"
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -4789,7 +4726,7 @@ __asm__(
     ".size bk__chw2v_run_s2p7, .-bk__chw2v_run_s2p7\n"
     ".popsection\n");
 
-/* k=3 stride=2, runs of 8 pixel(s): 87 instructions per input channel (0 load-use stall(s)), 60 per
+/* k=3 stride=2, runs of 8 pixel(s): 87 instructions per input channel (0 load-use stall(s)), 58 per
  * run. */
 void bk__chw2v_run_s2p8(const chw2v_run_t* r);
 __asm__(
@@ -4820,14 +4757,12 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 294\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 290\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
     "lh s0, 0(t0)\n"
@@ -4942,9 +4877,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s7, s7, s10\n"
     ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "sra s0, s0, t3\n"
     "sra s1, s1, t3\n"
@@ -5004,7 +4938,7 @@ typedef struct {
 #define CHW2V_RUN2_MAX 7
 
 /* k=3 stride=2, two output channels, runs of 1 pixel(s): 29 instructions per input channel (1
- * load-use stall(s), 18 MAC), 35 per run. */
+ * load-use stall(s), 18 MAC), 32 per run. */
 void bk__chw2v_run2_s2p1(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p1,\"ax\",@progbits\n"
@@ -5034,18 +4968,15 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 128\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 122\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
+    "lw t2, 64(t1)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
-    "lw t2, 64(t1)\n"
-    "nop\n"
     "add t2, t0, t2\n"
     "lh s0, 0(t0)\n"
     "lh s1, 0(t2)\n"
@@ -5083,9 +5014,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s0, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s1, s1, s10\n"
     ".insn r 0x33, 2, 0x40, s1, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t2, 64(t1)\n"
     "sra s0, s0, t3\n"
@@ -5123,7 +5053,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 2 pixel(s): 46 instructions per input channel (0
- * load-use stall(s), 36 MAC), 45 per run. */
+ * load-use stall(s), 36 MAC), 42 per run. */
 void bk__chw2v_run2_s2p2(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p2,\"ax\",@progbits\n"
@@ -5153,18 +5083,15 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 182\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 176\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
+    "lw t2, 64(t1)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
-    "lw t2, 64(t1)\n"
-    "nop\n"
     "add t2, t0, t2\n"
     "lh s0, 0(t0)\n"
     "lh s1, 2(t0)\n"
@@ -5225,9 +5152,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s2, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s3, s3, s10\n"
     ".insn r 0x33, 2, 0x40, s3, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t2, 64(t1)\n"
     "sra s0, s0, t3\n"
@@ -5269,7 +5195,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 3 pixel(s): 63 instructions per input channel (0
- * load-use stall(s), 54 MAC), 55 per run. */
+ * load-use stall(s), 54 MAC), 52 per run. */
 void bk__chw2v_run2_s2p3(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p3,\"ax\",@progbits\n"
@@ -5299,18 +5225,15 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 236\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 230\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
+    "lw t2, 64(t1)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
-    "lw t2, 64(t1)\n"
-    "nop\n"
     "add t2, t0, t2\n"
     "lh s0, 0(t0)\n"
     "lh s1, 2(t0)\n"
@@ -5394,9 +5317,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s4, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s5, s5, s10\n"
     ".insn r 0x33, 2, 0x40, s5, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t2, 64(t1)\n"
     "sra s0, s0, t3\n"
@@ -5442,7 +5364,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 4 pixel(s): 80 instructions per input channel (0
- * load-use stall(s), 72 MAC), 65 per run. */
+ * load-use stall(s), 72 MAC), 62 per run. */
 void bk__chw2v_run2_s2p4(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p4,\"ax\",@progbits\n"
@@ -5472,18 +5394,15 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 290\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 284\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
+    "lw t2, 64(t1)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
-    "lw t2, 64(t1)\n"
-    "nop\n"
     "add t2, t0, t2\n"
     "lh s0, 0(t0)\n"
     "lh s1, 2(t0)\n"
@@ -5590,9 +5509,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, s6, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, s7, s7, s10\n"
     ".insn r 0x33, 2, 0x40, s7, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t2, 64(t1)\n"
     "sra s0, s0, t3\n"
@@ -5642,7 +5560,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 5 pixel(s): 97 instructions per input channel (0
- * load-use stall(s), 90 MAC), 75 per run. */
+ * load-use stall(s), 90 MAC), 72 per run. */
 void bk__chw2v_run2_s2p5(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p5,\"ax\",@progbits\n"
@@ -5672,18 +5590,15 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 344\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 338\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
+    "lw t2, 64(t1)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
-    "lw t2, 64(t1)\n"
-    "nop\n"
     "add t2, t0, t2\n"
     "lh s0, 0(t0)\n"
     "lh s1, 2(t0)\n"
@@ -5813,9 +5728,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, t6, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a4, a4, s10\n"
     ".insn r 0x33, 2, 0x40, a4, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t2, 64(t1)\n"
     "sra s0, s0, t3\n"
@@ -5869,7 +5783,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 6 pixel(s): 114 instructions per input channel (0
- * load-use stall(s), 108 MAC), 85 per run. */
+ * load-use stall(s), 108 MAC), 82 per run. */
 void bk__chw2v_run2_s2p6(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p6,\"ax\",@progbits\n"
@@ -5899,18 +5813,15 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 398\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 392\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
+    "lw t2, 64(t1)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
-    "lw t2, 64(t1)\n"
-    "nop\n"
     "add t2, t0, t2\n"
     "lh s0, 0(t0)\n"
     "lh s1, 2(t0)\n"
@@ -6063,9 +5974,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, a5, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a6, a6, s10\n"
     ".insn r 0x33, 2, 0x40, a6, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t2, 64(t1)\n"
     "sra s0, s0, t3\n"
@@ -6123,7 +6033,7 @@ __asm__(
     ".popsection\n");
 
 /* k=3 stride=2, two output channels, runs of 7 pixel(s): 131 instructions per input channel (0
- * load-use stall(s), 126 MAC), 95 per run. */
+ * load-use stall(s), 126 MAC), 92 per run. */
 void bk__chw2v_run2_s2p7(const chw2v_run2_t* r);
 __asm__(
     ".pushsection .text.bk__chw2v_run2_s2p7,\"ax\",@progbits\n"
@@ -6153,18 +6063,15 @@ __asm__(
     "lw s9, 28(a0)\n"
     "lw s10, 32(a0)\n"
     "lw s11, 36(a0)\n"
-    "lw ra, 40(a0)\n"
     "sw t0, 60(sp)\n"
     "lw t0, 16(a0)\n"
-    "nop\n"
-    ".insn i 0x7b, 4, x1, t0, 452\n"
-    "lw t0, 60(sp)\n"
+    "lw ra, 40(a0)\n"
+    ".insn i 0x7b, 4, x1, t0, 446\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
+    "lw t2, 64(t1)\n"
     "lw t3, 44(t1)\n"
     "lw t4, 20(t1)\n"
-    "lw t2, 64(t1)\n"
-    "nop\n"
     "add t2, t0, t2\n"
     "lh s0, 0(t0)\n"
     "lh s1, 2(t0)\n"
@@ -6340,9 +6247,8 @@ __asm__(
     ".insn r 0x33, 2, 0x40, a0, ra, s11\n"
     ".insn r 0x33, 5, 0x0A, a7, a7, s10\n"
     ".insn r 0x33, 2, 0x40, a7, ra, s11\n"
-    "lw t0, 60(sp)\n"
     "lw t1, 56(sp)\n"
-    "nop\n"
+    "lw t0, 60(sp)\n"
     "lw t3, 44(t1)\n"
     "lw t2, 64(t1)\n"
     "sra s0, s0, t3\n"

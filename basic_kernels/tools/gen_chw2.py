@@ -205,15 +205,12 @@ def run_frame(name, comment, off, body, planes):
     by dv / dh / dw / ddst bytes (ddst: past its own P outputs)."""
     states = [acc for _, accs in planes for acc in accs]
     P = len(planes[0][1])
-    run = [f"lw t0, {RUN_DST}(sp)", f"lw t1, {RUN_ARGS}(sp)", "nop",
-           f"lw t3, {off('n')}(t1)", f"lw t4, {off('cnt')}(t1)"]
-    bases = []
-    for k, (field, accs) in enumerate(planes):
-        if field is None:
-            bases.append("t0")
-        else:
-            run += [f"lw t2, {off(field)}(t1)", "nop", "add t2, t0, t2"]
-            bases.append("t2")
+    run = [f"lw t1, {RUN_ARGS}(sp)", f"lw t0, {RUN_DST}(sp)"]
+    fields = [f for f, _ in planes if f is not None]
+    run += [f"lw t2, {off(f)}(t1)" for f in fields]
+    run += [f"lw t3, {off('n')}(t1)", f"lw t4, {off('cnt')}(t1)"]
+    run += ["add t2, t0, t2" for _ in fields]
+    bases = ["t0" if field is None else "t2" for field, _ in planes]
     for (field, accs), base in zip(planes, bases):
         for j, acc in enumerate(accs):
             run.append(f"lh {acc}, {2 * j}({base})")
@@ -221,7 +218,7 @@ def run_frame(name, comment, off, body, planes):
     run += [f"or {acc}, {acc}, ra" for acc in states]
     run.append(f".insn i 0x7b, 4, x0, t4, {2 * len(body)}")  # lp.setup L0, cnt
     run += body
-    run += [f"lw t0, {RUN_DST}(sp)", f"lw t1, {RUN_ARGS}(sp)", "nop", f"lw t3, {off('n')}(t1)"]
+    run += [f"lw t1, {RUN_ARGS}(sp)", f"lw t0, {RUN_DST}(sp)", f"lw t3, {off('n')}(t1)"]
     for field, accs in planes:
         if field is not None:
             run += [f"lw t2, {off(field)}(t1)"]
@@ -238,8 +235,8 @@ def run_frame(name, comment, off, body, planes):
     pro += [f"sw a0, {RUN_ARGS}(sp)", f"lw t0, {off('dst')}(a0)", f"lw a1, {off('xv')}(a0)",
             f"lw a2, {off('xh')}(a0)", f"lw a3, {off('w')}(a0)", f"lw s8, {off('vj')}(a0)",
             f"lw s9, {off('hj')}(a0)", f"lw s10, {off('bound')}(a0)",
-            f"lw s11, {off('ins')}(a0)", f"lw ra, {off('rnd')}(a0)", f"sw t0, {RUN_DST}(sp)",
-            f"lw t0, {off('nruns')}(a0)", "nop"]
+            f"lw s11, {off('ins')}(a0)", f"sw t0, {RUN_DST}(sp)", f"lw t0, {off('nruns')}(a0)",
+            f"lw ra, {off('rnd')}(a0)"]
     pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")  # lp.setup L1, nruns
     epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(SAVES)] + [f"addi sp, sp, {FRAME}", "ret"]
     out = [comment.format(body=len(body), run=len(run) - len(body),
