@@ -9,12 +9,14 @@
  * an odd column reads ceil((k+1)/2) words from the column before against (0,w0)(w1,w2)...
  * W[cout][cin][k][nr] holds both forms per weight row (the odd form only for odd strides).
  *
- * 3x3 with stride 1 or 2 also gets the V view V[cin][ceil(hp/2)][wpe] of words (row 2r in
- * the low half, row 2r+1 in the high half): two window rows are then one word per column
- * against (w[a][kx], w[a+1][kx]), 3 dot products with no lane wasted, and only the third
- * row goes through X with the pair forms: 5 dot products for 9 MAC instead of 6. Weights:
- * [par][cout][cin][3 V words, 2 even-form words, 2 odd-form words (stride 1)], par = which
- * window rows form the V pair (the output row's parity, stride 1).
+ * 3x3 with stride 1 or 2 also gets the V view V[cin][hp/2][wpe] of words (hp rounded up to
+ * even; row 2r in the low half, row 2r+1 in the high half), built from X rows: two window
+ * rows are then one word per column against (w[a][kx], w[a+1][kx]), 3 dot products with no
+ * lane wasted, and only the third row goes through X with the pair forms: 5 dot products
+ * for 9 MAC instead of 6. Weights: [par][cout][cin][3 V words, 2 even-form words, 2
+ * odd-form words (stride 1)], par = which window rows form the V pair (the output row's
+ * parity, stride 1); at stride 2 without pooling the channel pairs are interleaved for the
+ * two-channel kernels (wpos). The GAP8 run kernels are generated (tools/gen_chw2.py).
  *
  * Per channel the state update is 2 instructions: the running value is kept as
  * T = (state << N) + 2^(N-1); after the channel's dot products, clip T to 16+N bits (p.clipr:
