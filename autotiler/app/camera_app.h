@@ -1,4 +1,5 @@
-// The camera application (codegen/app_main_emit.h) built and run through the tiler's flow:
+// The camera application (codegen/app_main_emit.h) built and run through the runner
+// (flow/runner.h), its main.c chosen before the program's files are put together:
 // on the host (frames from the folder, SPI to a file) or on gap8-emu with its HiMax camera
 // and SPI devices. Gives per frame the outputs the application sent over SPI and, on the
 // emulator, the cycle stamps of the capture and of the SPI send (the device log), so
@@ -18,7 +19,7 @@
 
 #include "app/engine.h"
 #include "flow/compile.h"
-#include "flow/run.h"
+#include "flow/runner.h"
 #include "ir/graph.h"
 
 namespace at::app {

@@ -8,14 +8,11 @@
 #include <ostream>
 
 #include "app/csv.h"
-#include "app/dataset.h"
-#include "app/engine.h"
 #include "app/metrics.h"
 #include "app/progress.h"
+#include "app/session.h"
 #include "cli/args.h"
 #include "cli/common.h"
-#include "ref/input.h"
-#include "ref/weights.h"
 
 namespace at::cli {
 namespace {
@@ -61,47 +58,43 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     err << "autotiler eval: --dataset DIR is required\n" << a.usage();
     return 2;
   }
-  app::Target target;
-  if (!app::parse_target(target_name, &target)) {
+  app::SessionOptions so;
+  so.label = "eval";
+  so.frames_dir = dataset;
+  so.labelled = true;
+  so.weights_dir = weights;
+  so.csv = csv;
+  so.csv_header = {"sequence",
+                   "frame",
+                   "label",
+                   "steering_raw",
+                   "collision_raw",
+                   "steering",
+                   "collision_probability",
+                   "predicted"};
+  so.progress = !no_progress;
+  so.tty = app::stderr_is_tty();
+  if (!app::parse_target(target_name, &so.target)) {
     err << "autotiler eval: unknown target '" << target_name << "' (expected ref, host or emu)\n";
+    return 2;
+  }
+  if (!mhz_s.empty() && !parse_mhz(mhz_s, &so.run.mhz)) {
+    err << "autotiler eval: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
     return 2;
   }
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  app::Session session;
   std::string e;
-  app::OutputMap om;
-  std::vector<app::Frame> frames;
-  ref::WeightSet w;
-  if (!app::map_outputs(g, &om, &e) || !app::load_dataset(dataset, &frames, &e) ||
-      !ref::load_weights(g, weights, &w, &e)) {
+  if (!app::run_session(g, so, err, &session, &e)) {
     err << e;
     return 1;
   }
-  std::ofstream csv_file;
-  if (!app::open_csv(csv,
-                     {"sequence", "frame", "label", "steering_raw", "collision_raw", "steering",
-                      "collision_probability", "predicted"},
-                     &csv_file, &e)) {
-    err << e;
-    return 1;
-  }
-  std::vector<std::string> paths;
-  for (const app::Frame& f : frames) paths.push_back(f.path);
-  app::FramesOptions fo;
-  fo.weights_dir = weights;
-  if (!mhz_s.empty() && !parse_mhz(mhz_s, &fo.mhz)) {
-    err << "autotiler eval: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
-    return 2;
-  }
-  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "eval", int64_t(frames.size()));
-  fo.on_progress = [&](int64_t done) { progress.update(done); };
-  app::FramesRun run;
-  if (!app::run_frames(target, g, w, om, paths, fo, &run, &e)) {
-    progress.finish();
-    err << e;
-    return 1;
-  }
-  progress.finish();
+  const app::Target target = so.target;
+  const app::OutputMap& om = session.heads;
+  const std::vector<app::Frame>& frames = session.frames;
+  const app::FramesRun& run = session.run;
+  std::ofstream& csv_file = session.csv;
 
   std::map<std::string, size_t> seq_index;  // sequence -> position in seqs (first-seen order)
   std::vector<std::pair<std::string, app::Confusion>> seqs;
@@ -143,7 +136,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
         << (target == app::Target::kEmu ? "on gap8-emu" : "on the host")
         << " (outputs as sent over SPI): inference "
         << fixed(secs * 1e3 / double(run.frames.size()), 3) << " ms/frame"
-        << (target == app::Target::kEmu ? " emulated at " + fixed(fo.mhz, 0) + " MHz"
+        << (target == app::Target::kEmu ? " emulated at " + fixed(so.run.mhz, 0) + " MHz"
                                         : " (host timer)")
         << "\n";
   }

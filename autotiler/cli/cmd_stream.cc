@@ -10,15 +10,12 @@
 #include "app/acquisition.h"
 #include "app/control.h"
 #include "app/csv.h"
-#include "app/dataset.h"
-#include "app/engine.h"
 #include "app/metrics.h"
 #include "app/progress.h"
+#include "app/session.h"
 #include "app/spi_message.h"
 #include "cli/args.h"
 #include "cli/common.h"
-#include "ref/input.h"
-#include "ref/weights.h"
 
 namespace at::cli {
 namespace {
@@ -107,51 +104,41 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
     err << "autotiler stream: --v-max: expected a number in [0, 1000], not '" << vmax_s << "'\n";
     return 2;
   }
-  app::Target target;
-  if (!app::parse_target(target_name, &target)) {
+  app::SessionOptions so;
+  so.label = "stream";
+  so.frames_dir = frames_dir;
+  so.weights_dir = weights;
+  so.csv = csv;
+  so.csv_header = {"frame",      "steering_raw",   "collision_raw", "collision_probability",
+                   "p_filtered", "s_filtered",     "velocity_m_s",  "yaw_rad",
+                   "stop",       "infer_start_ms", "result_ms",     "emu_in_l2_ms",
+                   "emu_sent_ms"};
+  so.run.camera_fps = fps;
+  so.run.spi_mhz = spi_mhz;
+  so.run.mhz = mhz;
+  so.progress = !no_progress;
+  so.tty = app::stderr_is_tty();
+  if (!app::parse_target(target_name, &so.target)) {
     err << "autotiler stream: unknown target '" << target_name << "' (expected ref, host or emu)\n";
+    return 2;
+  }
+  if (so.target == app::Target::kEmu && fps > 60) {
+    err << "autotiler stream: --camera-fps: the HiMax camera of gap8-emu runs at up to 60 fps\n";
     return 2;
   }
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  app::Session session;
   std::string e;
-  app::OutputMap om;
-  std::vector<app::Frame> frames;
-  ref::WeightSet w;
-  if (!app::map_outputs(g, &om, &e) || !app::list_frames(frames_dir, &frames, &e) ||
-      !ref::load_weights(g, weights, &w, &e)) {
+  if (!app::run_session(g, so, err, &session, &e)) {
     err << e;
     return 1;
   }
-  std::ofstream csv_file;
-  if (!app::open_csv(csv,
-                     {"frame", "steering_raw", "collision_raw", "collision_probability",
-                      "p_filtered", "s_filtered", "velocity_m_s", "yaw_rad", "stop",
-                      "infer_start_ms", "result_ms", "emu_in_l2_ms", "emu_sent_ms"},
-                     &csv_file, &e)) {
-    err << e;
-    return 1;
-  }
-  if (target == app::Target::kEmu && fps > 60) {
-    err << "autotiler stream: --camera-fps: the HiMax camera of gap8-emu runs at up to 60 fps\n";
-    return 2;
-  }
-  std::vector<std::string> paths;
-  for (const app::Frame& f : frames) paths.push_back(f.path);
-  app::FramesOptions fo;
-  fo.weights_dir = weights;
-  fo.camera_fps = fps;
-  fo.spi_mhz = spi_mhz;
-  fo.mhz = mhz;
-  app::Progress progress(err, app::stderr_is_tty(), !no_progress, "stream", int64_t(frames.size()));
-  fo.on_progress = [&](int64_t done) { progress.update(done); };
-  app::FramesRun run;
-  if (!app::run_frames(target, g, w, om, paths, fo, &run, &e)) {
-    progress.finish();
-    err << e;
-    return 1;
-  }
-  progress.finish();
+  const app::Target target = so.target;
+  const app::OutputMap& om = session.heads;
+  const std::vector<app::Frame>& frames = session.frames;
+  const app::FramesRun& run = session.run;
+  std::ofstream& csv_file = session.csv;
 
   // The SPI send is the one part of the loop that is not overlapped with anything.
   const double spi_s_per_frame = double(app::kSpiMessageBytes) * 8.0 / (spi_mhz * 1e6);

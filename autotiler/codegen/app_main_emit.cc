@@ -129,4 +129,15 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
   return true;
 }
 
+bool program_files(const Graph& g, const std::vector<GeneratedFile>& network,
+                   const ProgramMain& main, std::vector<GeneratedFile>* files, std::string* err) {
+  GeneratedFile app;
+  if (main.camera && !emit_app_main(g, main.app, &app, err)) return false;
+  *files = network;
+  if (main.camera)
+    for (GeneratedFile& f : *files)
+      if (f.name == app.name) f = app;
+  return true;
+}
+
 }  // namespace at

@@ -1,8 +1,9 @@
-// The application main loop of a graph with a camera input (replaces emit_network's
-// main.c): double-buffered acquisition overlapped with inference, results to the drone's
-// MCU over SPI, one message per frame. Two 8-bit frame buffers when L2 has room for them
-// (decided at run time by rt_l2_alloc); else one, and the network's int16 input tensor is
-// the second buffer: DroNet's plan (378 KB) leaves room for one 40 KB frame, not two.
+// The application main loop of a graph with a camera input (a main.c of its own, chosen
+// instead of emit_network's before the program's files are put together): double-buffered
+// acquisition overlapped with inference, results to the drone's MCU over SPI, one message per
+// frame. Two 8-bit frame buffers when L2 has room for them (decided at run time by rt_l2_alloc);
+// else one, and the network's int16 input tensor is the second buffer: DroNet's plan (378 KB)
+// leaves room for one 40 KB frame, not two.
 //
 //   rt_camera_open(crop of the graph's input)          the CPI slices the frame in hardware
 //   print "frame buffers <1|2>"; capture frame 0 into buffer 0
@@ -21,6 +22,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "codegen/emit.h"
 #include "ir/graph.h"
@@ -35,5 +37,18 @@ struct AppMainOptions {
 // The graph needs a camera input (`input.frame` of 324x244, one channel) and one-element
 // outputs named 'steering' and 'collision'; otherwise false with a located message.
 bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out, std::string* err);
+
+// Which main.c a program is built with, decided before its files are put together: the
+// network's own (emit_network's: the input from L3, every layer's checksum and statistics
+// printed) or the camera application's.
+struct ProgramMain {
+  bool camera = false;
+  AppMainOptions app;  // the camera application's
+};
+
+// The files of a program: emit_network's output (network) with the chosen main.c, in
+// emit_network's order. False when the camera application cannot be emitted for g.
+bool program_files(const Graph& g, const std::vector<GeneratedFile>& network,
+                   const ProgramMain& main, std::vector<GeneratedFile>* files, std::string* err);
 
 }  // namespace at

@@ -31,6 +31,10 @@ bool write_file(const std::string& path, const std::string& bytes) {
   return bool(out);
 }
 
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 std::string command_line(const std::vector<std::string>& argv) {
   std::string s;
   for (const std::string& a : argv) {

@@ -2,6 +2,7 @@
 // output out. The one place the flow starts processes.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct ProcessResult {
 // stderr are captured through files in scratch_dir. False only when it could not start.
 bool run_process(const std::vector<std::string>& argv, const std::vector<std::string>& env,
                  const std::string& scratch_dir, ProcessResult* r, std::string* err);
+
+// Milliseconds of wall clock since t0 (build and run times).
+double ms_since(std::chrono::steady_clock::time_point t0);
 
 // Shell-like rendering of argv, for messages.
 std::string command_line(const std::vector<std::string>& argv);

@@ -5,45 +5,13 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "flow/flow_config.h"
-#include "flow/process.h"
-#include "flow/toolchain.h"
 #include "ref/executor.h"
 #include "ref/input.h"
 #include "ref/weights.h"
 
 namespace at {
 
-const char* to_string(Target t) {
-  return t == Target::kEmu ? "emu" : "host";
-}
-
-std::vector<uint8_t> l3_image(const Graph& g, const mem::MemoryPlan& mp,
-                              const std::vector<std::vector<int16_t>>& weights,
-                              const std::vector<std::vector<int16_t>>& biases,
-                              const std::vector<int16_t>& input) {
-  std::vector<uint8_t> img(size_t(mp.l3_size), 0);
-  auto put = [&](int64_t off, const std::vector<int16_t>& v) {
-    if (off < 0) return;
-    for (size_t i = 0; i < v.size() && size_t(off) + 2 * i + 1 < img.size(); ++i) {
-      const uint16_t u = uint16_t(v[i]);
-      img[size_t(off) + 2 * i] = uint8_t(u & 0xff);
-      img[size_t(off) + 2 * i + 1] = uint8_t(u >> 8);
-    }
-  };
-  for (size_t n = 0; n < g.nodes.size() && n < mp.l3.size(); ++n) {
-    if (n < weights.size()) put(mp.l3[n].weights_offset, weights[n]);
-    if (n < biases.size()) put(mp.l3[n].bias_offset, biases[n]);
-  }
-  put(mp.l3_input_offset, input);
-  return img;
-}
-
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 bool expect_word(std::istringstream& is, const char* w) {
   std::string s;
@@ -118,129 +86,109 @@ bool parse_console(const Graph& g, const std::string& console, RunResult* r, std
   return true;
 }
 
-bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::string* err) {
-  *out = RunResult{};
-  out->target = opt.target;
-  auto t0 = std::chrono::steady_clock::now();
-  if (opt.tiling ? !compile_tiled(g, *opt.tiling, opt.compile, &out->compiled, err)
-                 : !compile_graph(g, opt.compile, &out->compiled, err))
-    return false;
-  out->compile_ms = ms_since(t0);
-  const Compiled& c = out->compiled;
-  out->l2_peak = c.memory.plan.peak;
-  out->l1_peak = c.tiling.l1_peak();
+namespace {
 
-  // Parameters and input.
-  ref::WeightSet ws;
-  if (!ref::load_weights(g, opt.weights_dir, &ws, err)) return false;
+// The parameters and the input of a run.
+struct Inputs {
+  ref::WeightSet weights;
   std::vector<int16_t> input;
-  if (!opt.input_path.empty()) {
-    if (!ref::load_input(g, opt.input_path, &input, err)) return false;
-  } else {
-    input = ref::synthetic_input(g, opt.input_seed);
-  }
-  std::vector<std::vector<int16_t>> wv, bv;
-  for (const ref::NodeParams& p : ws.nodes) {
-    wv.push_back(p.weights);
-    bv.push_back(p.bias);
-  }
-  const std::vector<uint8_t> image = l3_image(g, c.memory, wv, bv, input);
+};
 
-  // Work folder.
-  WorkDir work;
-  if (!work.open(opt.work_dir, "autotiler-run", opt.keep_work_dir, err)) return false;
-  const std::string& dir = work.path();
-  if (!opt.work_dir.empty() && !write_files(dir, {}, err)) return false;
-  if (!write_files(dir + "/src", c.files, err)) return false;
-  const std::string l3_path = dir + "/l3.bin";
-  if (!write_file(l3_path, std::string(image.begin(), image.end()))) {
-    *err = "cannot write " + l3_path;
-    return false;
+bool load_inputs(const Graph& g, const RunOptions& opt, Inputs* in, std::string* err) {
+  if (!ref::load_weights(g, opt.weights_dir, &in->weights, err)) return false;
+  if (opt.input_path.empty()) {
+    in->input = ref::synthetic_input(g, opt.input_seed);
+    return true;
   }
+  return ref::load_input(g, opt.input_path, &in->input, err);
+}
 
-  // Build.
-  t0 = std::chrono::steady_clock::now();
-  std::string program;
-  if (!build_program(opt.target, dir + "/src", c.files, dir, &program, err)) return false;
-  out->build_ms = ms_since(t0);
+// The given tiling, or the search's.
+bool tile(const Graph& g, const RunOptions& opt, TilingPlan* tp, std::string* err) {
+  if (!opt.tiling) return tile_graph(g, opt.compile.tiling, tp, err);
+  *tp = *opt.tiling;
+  return true;
+}
 
-  // Run.
-  t0 = std::chrono::steady_clock::now();
-  if (opt.target == Target::kHost) {
-    ProcessResult pr;
-    if (!run_process({program}, {"RT_L3_IMAGE=" + l3_path}, dir, &pr, err)) return false;
-    out->console = pr.out;
-    if (pr.status != 0) {
-      *err =
-          "the host program failed (exit " + std::to_string(pr.status) + "):\n" + pr.out + pr.err;
-      return false;
-    }
-  } else {
-    std::string why;
-    if (!target_available(Target::kEmu, &why)) {
-      *err = why;
-      return false;
-    }
-    char mhz[32], mbps[32];
-    std::snprintf(mhz, sizeof mhz, "%g", opt.emu_mhz);
-    std::snprintf(mbps, sizeof mbps, "%g", opt.emu_hyper_mbps);
-    const std::vector<std::string> argv = {emulator_path(),
-                                           "--fc-mhz",
-                                           mhz,
-                                           "--cl-mhz",
-                                           mhz,
-                                           "--hyper-mbps",
-                                           mbps,
-                                           "--max-cycles",
-                                           std::to_string(opt.emu_max_cycles),
-                                           "--l3",
-                                           l3_path,
-                                           "-q",
-                                           program};
-    ProcessResult pr;
-    if (!run_process(argv, {}, dir, &pr, err)) return false;
-    out->console = pr.out;
-    if (pr.status != 0) {
-      *err = "the program failed on gap8-emu (exit " + std::to_string(pr.status) + "):\n" + pr.out +
-             pr.err;
-      return false;
-    }
-  }
-  out->run_ms = ms_since(t0);
-  if (!parse_console(g, out->console, out, err)) return false;
+EmuOptions emu_options(const RunOptions& opt) {
+  EmuOptions e;
+  e.mhz = opt.emu_mhz;
+  e.hyper_mbps = opt.emu_hyper_mbps;
+  e.max_cycles = opt.emu_max_cycles;
+  return e;
+}
 
+// The program's console into r, with each layer's kernel, tiling and prediction, and the
+// totals.
+bool read_results(const Graph& g, const std::string& console, RunResult* r, std::string* err) {
+  r->console = console;
+  if (!parse_console(g, console, r, err)) return false;
+  const Compiled& c = r->compiled;
+  r->l2_peak = c.memory.plan.peak;
+  r->l1_peak = c.tiling.l1_peak();
   for (size_t i = 0; i < g.nodes.size(); ++i) {
-    LayerResult& l = out->layers[i];
+    LayerResult& l = r->layers[i];
     const NodeTiling& nt = c.tiling.nodes[i];
     l.kind = to_string(nt.nk.kind);
     l.tiling = nt.best.label();
     l.macs = nt.nk.macs;
     l.predicted = nt.best.cost.total();
-    out->total_cycles += l.cycles;
-    out->l3_cycles += l.l3_cycles;
-    out->dma_stall_cycles += l.dma_stall;
+    r->total_cycles += l.cycles;
+    r->l3_cycles += l.l3_cycles;
+    r->dma_stall_cycles += l.dma_stall;
   }
-  out->compute_cycles = out->total_cycles - out->l3_cycles - out->dma_stall_cycles;
-
-  if (opt.check_reference) {
-    ref::RefResult rr;
-    if (!ref::run_reference(g, ws, input, &rr, err)) return false;
-    out->reference_checked = true;
-    for (size_t i = 0; i < g.nodes.size(); ++i) {
-      LayerResult& l = out->layers[i];
-      l.ref_checksum = rr.checksums[i];
-      l.ref_hash = output_hash(rr.outputs[i]);
-      l.match = l.checksum == l.ref_checksum && l.hash == l.ref_hash;
-      if (!l.match) ++out->mismatches;
-    }
-    for (OutputValues& o : out->outputs) {
-      const int p = g.producer(o.name);
-      if (p >= 0) o.ref = rr.outputs[size_t(p)];
-      if (o.ref != o.values) ++out->mismatches;
-    }
-    out->bit_exact = out->mismatches == 0;
-  }
+  r->compute_cycles = r->total_cycles - r->l3_cycles - r->dma_stall_cycles;
   return true;
+}
+
+// Every layer and output against the reference executor.
+bool check(const Graph& g, const Inputs& in, RunResult* r, std::string* err) {
+  ref::RefResult rr;
+  if (!ref::run_reference(g, in.weights, in.input, &rr, err)) return false;
+  r->reference_checked = true;
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    LayerResult& l = r->layers[i];
+    l.ref_checksum = rr.checksums[i];
+    l.ref_hash = output_hash(rr.outputs[i]);
+    l.match = l.checksum == l.ref_checksum && l.hash == l.ref_hash;
+    if (!l.match) ++r->mismatches;
+  }
+  for (OutputValues& o : r->outputs) {
+    const int p = g.producer(o.name);
+    if (p >= 0) o.ref = rr.outputs[size_t(p)];
+    if (o.ref != o.values) ++r->mismatches;
+  }
+  r->bit_exact = r->mismatches == 0;
+  return true;
+}
+
+}  // namespace
+
+bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::string* err) {
+  *out = RunResult{};
+  out->target = opt.target;
+  Inputs in;
+  if (!load_inputs(g, opt, &in, err)) return false;
+  const auto t0 = std::chrono::steady_clock::now();
+  TilingPlan tp;
+  if (!tile(g, opt, &tp, err) || !compile_tiled(g, tp, opt.compile, &out->compiled, err))
+    return false;  // tile, plan, emit
+  out->compile_ms = ms_since(t0);
+  Program program;  // main.c: the network's, which prints every layer
+  if (!make_program(g, opt.target, out->compiled, ProgramMain{}, in.weights, in.input, &program,
+                    err))
+    return false;
+  WorkDir work;
+  Built built;
+  if (!work.open(opt.work_dir, "autotiler-run", opt.keep_work_dir, err) ||
+      !build(program, work.path(), &built, err))
+    return false;
+  out->build_ms = built.build_ms;
+  Ran ran;
+  if (!run(built, emu_options(opt), "the program", {}, &ran, err)) return false;
+  out->run_ms = ran.run_ms;
+  if (!read_results(g, ran.process.out, out, err)) return false;
+  return !opt.check_reference || check(g, in, out, err);
 }
 
 std::string layer_table(const RunResult& r) {

@@ -1,6 +1,7 @@
-// The whole flow as one call: compile a graph (tile, plan, emit), write the L3 image
-// (weights, biases, input), build the C for the host or for GAP8, run it natively or on the
-// emulator, parse what it prints, and check every layer against the reference executor.
+// The way from a graph to checked outputs, as one list of passes (run.cc): load the
+// weights and the input, tile, plan and emit (flow/compile.h), put the network's program
+// together with its L3 image, build and run it on the host or on gap8-emu (flow/runner.h),
+// read what it printed, and check every layer against the reference executor.
 //
 //   at::RunOptions o;
 //   o.target = at::Target::kEmu;
@@ -15,12 +16,10 @@
 #include <vector>
 
 #include "flow/compile.h"
+#include "flow/runner.h"
 #include "ir/graph.h"
 
 namespace at {
-
-enum class Target { kHost, kEmu };
-const char* to_string(Target t);
 
 struct RunOptions {
   Target target = Target::kHost;
@@ -80,13 +79,6 @@ struct RunResult {
 };
 
 bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::string* err);
-
-// The L3 image of a memory plan: each node's weights and bias at their offsets, then the
-// input tensor (little-endian int16).
-std::vector<uint8_t> l3_image(const Graph& g, const mem::MemoryPlan& mp,
-                              const std::vector<std::vector<int16_t>>& weights,
-                              const std::vector<std::vector<int16_t>>& biases,
-                              const std::vector<int16_t>& input);
 
 // Parses the program's console (see codegen/emit.h for the line formats) into layers and
 // outputs; false with a message when a line is missing or malformed.

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "codegen/emit.h"
-#include "flow/run.h"
+#include "flow/runner.h"
 
 namespace at {
 

@@ -16,6 +16,8 @@
 namespace at {
 namespace {
 
+using namespace app::testing;
+
 const std::string kEmu = AT_GAP8_EMU;
 const std::string kElf = std::string(AT_GUEST_APP_DIR) + "/app_devices.elf";
 const std::string kNative = AT_NATIVE_DEVICES;
@@ -35,17 +37,6 @@ Shell sh(const std::string& cmd) {
   const int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
   return r;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-bool has(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
 }
 
 // Three frames named so that only numeric order is right (1, 2, 10), and a stray file.

@@ -22,32 +22,9 @@
 namespace at {
 namespace {
 
-const std::string kGraphs = AT_GRAPHS_DIR;
+using namespace app::testing;
+
 const std::string kTiny = AT_APP_GRAPHS_DIR "/tiny_camera.yaml";
-const std::string kShared = AT_SHARED_DIR;
-const std::string kWeights = kShared + "/pulp-dronet-v1/weights";
-const std::string kHimax = kShared + "/himax-dev";
-
-struct Out {
-  int rc;
-  std::string out, err;
-};
-Out run(const std::vector<std::string>& args) {
-  std::ostringstream o, e;
-  const int rc = cli::run_main(args, o, e);
-  return {rc, o.str(), e.str()};
-}
-
-bool has(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 bool emu_available(std::string* why) {
   return target_available(at::Target::kEmu, why);

@@ -17,31 +17,7 @@
 namespace at {
 namespace {
 
-const std::string kGraphs = AT_GRAPHS_DIR;
-const std::string kShared = AT_SHARED_DIR;
-const std::string kWeights = kShared + "/pulp-dronet-v1/weights";
-const std::string kHimax = kShared + "/himax-dev";
-
-struct Out {
-  int rc;
-  std::string out, err;
-};
-Out run(const std::vector<std::string>& args) {
-  std::ostringstream o, e;
-  const int rc = cli::run_main(args, o, e);
-  return {rc, o.str(), e.str()};
-}
-
-bool has(const std::string& s, const std::string& part) {
-  return s.find(part) != std::string::npos;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using namespace app::testing;
 
 // The reference executor's (steering, collision) on one frame.
 std::pair<int, int> ref_outputs(const std::string& graph, const std::string& weights,

@@ -1,4 +1,4 @@
-// Scratch folders and PGM frames for the app tests.
+// Scratch folders, files, PGM frames and the command run in memory, for the app tests.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -6,7 +6,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include "cli/commands.h"
 
 namespace at::app::testing {
 
@@ -25,6 +29,34 @@ inline void write_file(const std::string& path, const std::string& text) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   std::ofstream(path, std::ios::binary) << text;
 }
+
+inline std::string read(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+inline bool has(const std::string& s, const std::string& part) {
+  return s.find(part) != std::string::npos;
+}
+
+// The autotiler command, run in memory.
+struct Out {
+  int rc;
+  std::string out, err;
+};
+inline Out run(const std::vector<std::string>& args) {
+  std::ostringstream o, e;
+  const int rc = cli::run_main(args, o, e);
+  return {rc, o.str(), e.str()};
+}
+
+// The graphs of the tree and the data beside it (../shared: the release, the HiMax frames).
+inline const std::string kGraphs = AT_GRAPHS_DIR;
+inline const std::string kShared = AT_SHARED_DIR;
+inline const std::string kWeights = kShared + "/pulp-dronet-v1/weights";
+inline const std::string kHimax = kShared + "/himax-dev";
 
 // A w x h P5 frame whose pixels are a deterministic pattern of seed.
 inline void write_pgm(const std::string& path, int w, int h, uint32_t seed) {

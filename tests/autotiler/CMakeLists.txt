@@ -30,6 +30,10 @@ function(at_flow_test name cases_host cases_emu)
   at_warnings(${name})
 endfunction()
 
+# The runner: command lines, and a small program built and run on both targets.
+at_flow_test(test_autotiler_runner 0 0 runner_test.cc)
+gtest_discover_tests(test_autotiler_runner)
+
 at_flow_test(test_autotiler_measure 0 0 measure_test.cc)
 add_test(NAME autotiler.calibration_graphs COMMAND test_autotiler_measure
          --gtest_filter=Calibration.*)

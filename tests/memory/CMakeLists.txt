@@ -75,3 +75,8 @@ if(TARGET at_cli)
   at_warnings(memory_cli_plan_test)
   gtest_discover_tests(memory_cli_plan_test)
 endif()
+
+add_executable(memory_l3_image_test l3_image_test.cc)
+target_link_libraries(memory_l3_image_test PRIVATE at_memory GTest::gtest_main)
+at_warnings(memory_l3_image_test)
+gtest_discover_tests(memory_l3_image_test)
