@@ -9,6 +9,9 @@
 namespace at::app {
 namespace {
 
+// By Target, in --help order.
+const char* const kTargetNames[] = {"ref", "host", "emu"};
+
 class RefEngine : public Engine {
  public:
   RefEngine(const Graph& g, const ref::WeightSet& w, const OutputMap& m) : g_(g), w_(w), m_(m) {}
@@ -57,24 +60,16 @@ std::unique_ptr<Engine> make_ref_engine(const Graph& g, const ref::WeightSet& w,
 }
 
 bool parse_target(const std::string& s, Target* t) {
-  for (Target x : {Target::kRef, Target::kHost, Target::kEmu})
-    if (s == to_string(x)) {
-      *t = x;
+  for (int i = 0; i < 3; ++i)
+    if (s == kTargetNames[i]) {
+      *t = Target(i);
       return true;
     }
   return false;
 }
 
 const char* to_string(Target t) {
-  switch (t) {
-    case Target::kRef:
-      return "ref";
-    case Target::kHost:
-      return "host";
-    case Target::kEmu:
-      return "emu";
-  }
-  return "?";
+  return kTargetNames[int(t)];
 }
 
 bool make_engine(Target t, const Graph& g, const ref::WeightSet& w, const std::string& weights_dir,

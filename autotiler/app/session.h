@@ -1,14 +1,19 @@
 // The set-up `eval` and `stream` share, from a loaded graph to every frame's outputs: the
 // graph's heads (map_outputs), the frames (a labelled dataset or a plain frame folder), the
 // weights, the CSV file opened with its header, then the frames run on the target
-// (run_frames) with a progress display on the diagnostics stream.
+// (run_frames) with a progress display on the diagnostics stream, where every error of
+// theirs goes too.
 //
 //   app::SessionOptions o;
 //   o.label = "eval";
 //   o.frames_dir = dataset;
 //   o.labelled = true;
+//   if (!app::set_target("emu", &o, err)) return 2;
 //   app::Session s;
-//   if (!app::run_session(g, o, err_stream, &s, &e)) ...;   // s.frames[i], s.run.frames[i]
+//   ... load the graph into s.graph ...
+//   if (!app::run_session(o, err, &s)) return 1;   // s.frames[i], s.run.frames[i]
+//   ... app::csv_row(s.csv, ...) ...
+//   if (!app::close_csv(o, &s, err)) return 1;
 #pragma once
 
 #include <fstream>
@@ -37,6 +42,7 @@ struct SessionOptions {
 };
 
 struct Session {
+  Graph graph;  // loaded by the command
   OutputMap heads;
   std::vector<Frame> frames;
   ref::WeightSet weights;
@@ -44,7 +50,12 @@ struct Session {
   FramesRun run;      // run.frames[i] is frames[i]'s
 };
 
-bool run_session(const Graph& g, const SessionOptions& opt, std::ostream& diag, Session* s,
-                 std::string* err);
+// The target named `name` (ref, host, emu); false with the command's message on diag.
+bool set_target(const std::string& name, SessionOptions* opt, std::ostream& diag);
+
+bool run_session(const SessionOptions& opt, std::ostream& diag, Session* s);
+
+// Flushes the CSV file, when there is one; false with the message on diag.
+bool close_csv(const SessionOptions& opt, Session* s, std::ostream& diag);
 
 }  // namespace at::app

@@ -59,6 +59,10 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 2;
   }
   app::SessionOptions so;
+  if (!mhz_s.empty() && !parse_mhz(mhz_s, &so.run.mhz)) {
+    err << "autotiler eval: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
+    return 2;
+  }
   so.label = "eval";
   so.frames_dir = dataset;
   so.labelled = true;
@@ -74,27 +78,12 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
                    "predicted"};
   so.progress = !no_progress;
   so.tty = app::stderr_is_tty();
-  if (!app::parse_target(target_name, &so.target)) {
-    err << "autotiler eval: unknown target '" << target_name << "' (expected ref, host or emu)\n";
-    return 2;
-  }
-  if (!mhz_s.empty() && !parse_mhz(mhz_s, &so.run.mhz)) {
-    err << "autotiler eval: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
-    return 2;
-  }
-  Graph g;
-  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  if (!app::set_target(target_name, &so, err)) return 2;
   app::Session session;
-  std::string e;
-  if (!app::run_session(g, so, err, &session, &e)) {
-    err << e;
-    return 1;
-  }
-  const app::Target target = so.target;
-  const app::OutputMap& om = session.heads;
+  if (int rc = load_graph(graph, mode, &session.graph, err); rc >= 0) return rc;
+  if (!app::run_session(so, err, &session)) return 1;
+  const Graph& g = session.graph;
   const std::vector<app::Frame>& frames = session.frames;
-  const app::FramesRun& run = session.run;
-  std::ofstream& csv_file = session.csv;
 
   std::map<std::string, size_t> seq_index;  // sequence -> position in seqs (first-seen order)
   std::vector<std::pair<std::string, app::Confusion>> seqs;
@@ -102,8 +91,8 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   Table t({"frame", "label", "steering", "collision", "probability", "predicted"});
   for (size_t i = 0; i < frames.size(); ++i) {
     const app::Frame& f = frames[i];
-    const app::Inference& r = run.frames[i];
-    const double prob = app::collision_probability(r.out.collision, om.collision_frac);
+    const app::Inference& r = session.run.frames[i];
+    const double prob = app::collision_probability(r.out.collision, session.heads.collision_frac);
     const bool pred = prob > 0.5;
     all.add(pred, f.label == 1);
     auto it = seq_index.find(f.sequence);
@@ -114,30 +103,27 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     seqs[it->second].second.add(pred, f.label == 1);
     t.row({f.name, std::to_string(f.label), std::to_string(r.out.steering),
            std::to_string(r.out.collision), fixed(prob, 6), pred ? "1" : "0"});
-    if (csv_file.is_open())
+    if (session.csv.is_open())
       app::csv_row(
-          csv_file,
+          session.csv,
           {f.sequence, f.name.substr(f.sequence.empty() ? 0 : f.sequence.size() + 1),
            std::to_string(f.label), std::to_string(r.out.steering), std::to_string(r.out.collision),
-           fixed(std::ldexp(double(r.out.steering), -om.steering_frac), 6), fixed(prob, 6),
-           pred ? "1" : "0"});
+           fixed(std::ldexp(double(r.out.steering), -session.heads.steering_frac), 6),
+           fixed(prob, 6), pred ? "1" : "0"});
   }
-  if (csv_file.is_open() && !csv_file.flush()) {
-    err << csv << ": error: cannot write the CSV file\n";
-    return 1;
-  }
+  if (!app::close_csv(so, &session, err)) return 1;
 
-  out << "graph " << g.name << ", target " << app::to_string(target) << ", " << frames.size()
+  out << "graph " << g.name << ", target " << app::to_string(so.target) << ", " << frames.size()
       << " frames in " << seqs.size() << (seqs.size() == 1 ? " sequence" : " sequences") << "\n";
-  if (target != app::Target::kRef && !run.frames.empty()) {
+  if (so.target != app::Target::kRef && !session.run.frames.empty()) {
     double secs = 0;
-    for (const app::Inference& r : run.frames) secs += r.seconds;
+    for (const app::Inference& r : session.run.frames) secs += r.seconds;
     out << "the generated camera application "
-        << (target == app::Target::kEmu ? "on gap8-emu" : "on the host")
+        << (so.target == app::Target::kEmu ? "on gap8-emu" : "on the host")
         << " (outputs as sent over SPI): inference "
-        << fixed(secs * 1e3 / double(run.frames.size()), 3) << " ms/frame"
-        << (target == app::Target::kEmu ? " emulated at " + fixed(so.run.mhz, 0) + " MHz"
-                                        : " (host timer)")
+        << fixed(secs * 1e3 / double(session.run.frames.size()), 3) << " ms/frame"
+        << (so.target == app::Target::kEmu ? " emulated at " + fixed(so.run.mhz, 0) + " MHz"
+                                           : " (host timer)")
         << "\n";
   }
   out << "\n";

@@ -6,6 +6,7 @@
 #include "cli/common.h"
 #include "cli/json.h"
 #include "cli/memory_flags.h"
+#include "cli/tiling_flags.h"
 #include "flow/measure.h"
 #include "flow/run.h"
 
@@ -61,23 +62,21 @@ void print_json(const RunResult& r, std::ostream& out) {
 
 int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("run", "generate, build and run a graph on the host or on gap8-emu");
-  std::string graph, mode, weights, input, target = "emu", keep;
-  bool json = false, no_check = false;
-  int64_t budget = kDefaultL1Budget, cores = 8, seed = 1, mhz = 50, measure = 0;
+  std::string graph, weights, input, target = "emu", keep;
+  bool json = false, no_check = false, in_process = false;
+  int64_t seed = 1, mhz = 50;
+  TilingFlags tf;
   a.positional("GRAPH", "graph file", &graph);
   a.option("--weights", "DIR", "folder of the weight files", &weights);
   a.option("--input", "FRAME", "input frame (PGM) or raw int16 tensor; default synthetic", &input);
   a.option_int("--seed", "N", "seed of the synthetic input", 0, 0xffffffffll, &seed);
   a.option("--target", "T", "emu (gap8-emu, default) or host", &target);
-  a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
-  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &budget);
-  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
-  a.option_int("--measure", "K",
-               "run the K best candidates of every node on gap8-emu, keep the fastest measured", 0,
-               1000, &measure);
+  add_tiling_flags(a, &tf);
   MemoryFlags mf;
   add_memory_flags(a, &mf);
   a.option_int("--mhz", "F", "emulator: FC and cluster clock in MHz", 1, 1000, &mhz);
+  a.flag("--in-process", "emulator: run its library in this process, not the gap8-emu command",
+         &in_process);
   a.option("--keep", "DIR", "build in DIR and keep it (sources, L3 image, program)", &keep);
   a.flag("--no-check", "do not compare with the reference executor", &no_check);
   a.flag("--json", "JSON output", &json);
@@ -92,9 +91,8 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return 2;
   }
   Graph g;
-  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
-  o.compile.tiling.l1_budget = budget;
-  o.compile.tiling.cores = int(cores);
+  if (int rc = load_graph(graph, tf.mode, &g, err); rc >= 0) return rc;
+  o.compile.tiling = tiling_options(tf);
   apply_memory_flags(mf, &o.compile.memory);
   o.compile.source_name = source_name_for(graph);
   o.weights_dir = weights;
@@ -102,15 +100,13 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   o.input_seed = uint32_t(seed);
   o.check_reference = !no_check;
   o.emu_mhz = double(mhz);
+  o.emu_in_process = in_process;
   if (!keep.empty()) {
     o.work_dir = keep;
     o.keep_work_dir = true;
   }
   EmuMeasurer measurer(o);
-  if (measure > 0) {
-    o.compile.tiling.measure_k = int(measure);
-    o.compile.tiling.measurer = &measurer;
-  }
+  measure_with(tf, &measurer, &o.compile.tiling);
   RunResult r;
   std::string e;
   if (!run_graph(g, o, &r, &e)) {

@@ -30,7 +30,7 @@ bool parse_real(const std::string& s, double lo, double hi, double* v) {
   return true;
 }
 
-// Results per second from the SPI stamps of the emulator run.
+// Results per second from the SPI stamps of the emulator session.run.
 double measured(const app::FramesRun& r) {
   const size_t n = r.result.size();
   if (n == 0 || r.fc_hz <= 0) return 0;
@@ -118,27 +118,16 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
   so.run.mhz = mhz;
   so.progress = !no_progress;
   so.tty = app::stderr_is_tty();
-  if (!app::parse_target(target_name, &so.target)) {
-    err << "autotiler stream: unknown target '" << target_name << "' (expected ref, host or emu)\n";
-    return 2;
-  }
+  if (!app::set_target(target_name, &so, err)) return 2;
   if (so.target == app::Target::kEmu && fps > 60) {
     err << "autotiler stream: --camera-fps: the HiMax camera of gap8-emu runs at up to 60 fps\n";
     return 2;
   }
-  Graph g;
-  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
   app::Session session;
-  std::string e;
-  if (!app::run_session(g, so, err, &session, &e)) {
-    err << e;
-    return 1;
-  }
-  const app::Target target = so.target;
-  const app::OutputMap& om = session.heads;
+  if (int rc = load_graph(graph, mode, &session.graph, err); rc >= 0) return rc;
+  if (!app::run_session(so, err, &session)) return 1;
+  const Graph& g = session.graph;
   const std::vector<app::Frame>& frames = session.frames;
-  const app::FramesRun& run = session.run;
-  std::ofstream& csv_file = session.csv;
 
   // The SPI send is the one part of the loop that is not overlapped with anything.
   const double spi_s_per_frame = double(app::kSpiMessageBytes) * 8.0 / (spi_mhz * 1e6);
@@ -147,69 +136,71 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
   cp.v_max = vmax;
   app::CommandFilter filter(cp);
   double compute_sum = 0;
-  const double hz = run.fc_hz;
+  const double hz = session.run.fc_hz;
   auto ms = [&](uint64_t cyc) { return double(cyc) / hz * 1e3; };
   Table t({"frame", "steering", "collision", "prob", "p_filt", "s_filt", "v m/s", "yaw rad", "stop",
-           run.timed ? "in L2 ms" : "model ms", run.timed ? "sent ms" : "result ms"});
+           session.run.timed ? "in L2 ms" : "model ms",
+           session.run.timed ? "sent ms" : "result ms"});
   int64_t camera_waits = 0;  // measured: frames whose capture ended after the loop was ready
   for (size_t i = 0; i < frames.size(); ++i) {
-    const app::Inference& r = run.frames[i];
+    const app::Inference& r = session.run.frames[i];
     const double T = compute >= 0 ? compute * 1e-3 : r.seconds;
     compute_sum += T;
     const app::FrameTiming& ft = acq.add(T);
-    if (run.timed && i > 0 &&
-        run.capture_done[i] > run.capture_queued[i] + uint64_t(run.frames[i - 1].seconds * hz))
+    if (session.run.timed && i > 0 &&
+        session.run.capture_done[i] >
+            session.run.capture_queued[i] + uint64_t(session.run.frames[i - 1].seconds * hz))
       ++camera_waits;
-    const double prob = app::collision_probability(r.out.collision, om.collision_frac);
-    const app::Command c = filter.step(prob, std::ldexp(double(r.out.steering), -om.steering_frac));
-    const std::string t_in =
-        run.timed ? fixed(ms(run.capture_done[i]), 3) : fixed(ft.infer_start * 1e3, 3);
-    const std::string t_out = run.timed ? fixed(ms(run.result[i]), 3) : fixed(ft.result * 1e3, 3);
+    const double prob = app::collision_probability(r.out.collision, session.heads.collision_frac);
+    const app::Command c =
+        filter.step(prob, std::ldexp(double(r.out.steering), -session.heads.steering_frac));
+    const std::string t_in = session.run.timed ? fixed(ms(session.run.capture_done[i]), 3)
+                                               : fixed(ft.infer_start * 1e3, 3);
+    const std::string t_out =
+        session.run.timed ? fixed(ms(session.run.result[i]), 3) : fixed(ft.result * 1e3, 3);
     t.row({frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
            fixed(prob, 4), fixed(c.p, 4), fixed(c.s, 4), fixed(c.velocity, 3), fixed(c.yaw, 4),
            c.stop ? "1" : "0", t_in, t_out});
-    if (csv_file.is_open())
-      app::csv_row(csv_file,
-                   {frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
-                    fixed(prob, 6), fixed(c.p, 6), fixed(c.s, 6), fixed(c.velocity, 6),
-                    fixed(c.yaw, 6), c.stop ? "1" : "0", fixed(ft.infer_start * 1e3, 3),
-                    fixed(ft.result * 1e3, 3), run.timed ? fixed(ms(run.capture_done[i]), 3) : "",
-                    run.timed ? fixed(ms(run.result[i]), 3) : ""});
+    if (session.csv.is_open())
+      app::csv_row(
+          session.csv,
+          {frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
+           fixed(prob, 6), fixed(c.p, 6), fixed(c.s, 6), fixed(c.velocity, 6), fixed(c.yaw, 6),
+           c.stop ? "1" : "0", fixed(ft.infer_start * 1e3, 3), fixed(ft.result * 1e3, 3),
+           session.run.timed ? fixed(ms(session.run.capture_done[i]), 3) : "",
+           session.run.timed ? fixed(ms(session.run.result[i]), 3) : ""});
   }
-  if (csv_file.is_open() && !csv_file.flush()) {
-    err << csv << ": error: cannot write the CSV file\n";
-    return 1;
-  }
+  if (!app::close_csv(so, &session, err)) return 1;
 
   const double T = compute_sum / double(frames.size());
-  out << "graph " << g.name << ", target " << app::to_string(target) << ", " << frames.size()
+  out << "graph " << g.name << ", target " << app::to_string(so.target) << ", " << frames.size()
       << " frames\n\n";
   t.print(out);
   out << "\ncamera " << fixed(fps, 3) << " fps (a frame every " << fixed(1e3 / fps, 3)
       << " ms), inference " << fixed(T * 1e3, 3) << " ms/frame ("
-      << (compute >= 0                   ? "given"
-          : target == app::Target::kEmu  ? "emulated, FC timer at " + fixed(mhz, 0) + " MHz"
-          : target == app::Target::kHost ? "host program's timer"
-                                         : "measured, wall clock")
+      << (compute >= 0                      ? "given"
+          : so.target == app::Target::kEmu  ? "emulated, FC timer at " + fixed(mhz, 0) + " MHz"
+          : so.target == app::Target::kHost ? "host program's timer"
+                                            : "measured, wall clock")
       << "), SPI send " << fixed(spi_s_per_frame * 1e3, 4) << " ms/frame (not overlapped)\n";
-  if (run.frame_buffers)
+  if (session.run.frame_buffers)
     out << "acquisition: "
-        << (run.frame_buffers == 2
+        << (session.run.frame_buffers == 2
                 ? "2 frame buffers (the capture of k+1 overlaps the pixel copy of k too)"
                 : "1 frame buffer and the network input (L2 has no room for a second; the "
                   "capture of k+1 starts after the pixel copy of k)")
         << "\n";
-  if (run.timed) {
+  if (session.run.timed) {
     const size_t n = frames.size();
     const bool cam_bound = camera_waits * 2 > int64_t(n) - 1;
-    out << "measured on gap8-emu: " << fixed(measured(run), 3) << " fps over " << n
+    out << "measured on gap8-emu: " << fixed(measured(session.run), 3) << " fps over " << n
         << " frames (SPI send stamps), " << (cam_bound ? "camera-bound" : "compute-bound") << " ("
         << camera_waits << " of " << (n - 1)
-        << " frames waited for the camera); first result after " << fixed(ms(run.result[0]), 3)
-        << " ms\n";
+        << " frames waited for the camera); first result after "
+        << fixed(ms(session.run.result[0]), 3) << " ms\n";
   }
-  out << (run.timed ? "model (app/acquisition.h): " : "achieved ") << fixed(acq.achieved_fps(), 3)
-      << " fps over " << frames.size() << " frames, "
+  out << (session.run.timed ? "model (app/acquisition.h): " : "achieved ")
+      << fixed(acq.achieved_fps(), 3) << " fps over " << frames.size() << " frames, "
       << (acq.camera_bound() ? "camera-bound" : "compute-bound") << "; first result after "
       << fixed(acq.frames().front().result * 1e3, 3) << " ms (one acquisition not overlapped)\n";
   return 0;

@@ -3,42 +3,55 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
+#include "cli/tiling_flags.h"
 #include "flow/measure.h"
 #include "tiling/tiling.h"
 
 namespace at::cli {
 
+void add_tiling_flags(Args& a, TilingFlags* f) {
+  a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &f->mode);
+  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &f->l1_budget);
+  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &f->cores);
+  a.option_int("--measure", "K",
+               "run the K best candidates of every node on gap8-emu, keep the fastest measured", 0,
+               1000, &f->measure);
+}
+
+TilingOptions tiling_options(const TilingFlags& f) {
+  TilingOptions o;
+  o.l1_budget = f.l1_budget;
+  o.cores = int(f.cores);
+  return o;
+}
+
+void measure_with(const TilingFlags& f, Measurer* m, TilingOptions* o) {
+  if (f.measure <= 0) return;
+  o->measure_k = int(f.measure);
+  o->measurer = m;
+}
+
 int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("tile", "tiling decisions per node kernel (and every candidate)");
-  std::string graph, mode, weights, input;
+  std::string graph, weights, input;
   bool candidates = false;
-  int64_t budget = kDefaultL1Budget, cores = 8, measure = 0;
+  TilingFlags tf;
   a.positional("GRAPH", "graph file", &graph);
   a.flag("--candidates", "list every feasible candidate with its L1 bytes and predicted cycles",
          &candidates);
-  a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
-  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &budget);
-  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
-  a.option_int("--measure", "K",
-               "run the K best candidates of every node on gap8-emu, keep the fastest measured", 0,
-               1000, &measure);
+  add_tiling_flags(a, &tf);
   a.option("--weights", "DIR", "with --measure: folder of the weight files", &weights);
   a.option("--input", "FRAME", "with --measure: input frame (default synthetic)", &input);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   Graph g;
-  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
-  TilingOptions opt;
-  opt.l1_budget = budget;
-  opt.cores = int(cores);
+  if (int rc = load_graph(graph, tf.mode, &g, err); rc >= 0) return rc;
+  TilingOptions opt = tiling_options(tf);
   RunOptions ro;
   ro.compile.tiling = opt;
   ro.weights_dir = weights;
   ro.input_path = input;
   EmuMeasurer measurer(ro);
-  if (measure > 0) {
-    opt.measure_k = int(measure);
-    opt.measurer = &measurer;
-  }
+  measure_with(tf, &measurer, &opt);
   TilingPlan p;
   std::string e;
   if (!tile_graph(g, opt, &p, &e)) {

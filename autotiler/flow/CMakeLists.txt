@@ -2,7 +2,7 @@
 # (host or gap8-emu) a graph, and parse what the program prints.
 add_library(at_flow calibrate.cc compile.cc measure.cc process.cc toolchain.cc run.cc runner.cc)
 target_include_directories(at_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/..)
-target_link_libraries(at_flow PUBLIC at_ir at_tiling at_memory at_codegen at_ref PRIVATE at_front)
+target_link_libraries(at_flow PUBLIC at_ir at_tiling at_memory at_codegen at_ref PRIVATE at_front gap8emu)
 
 # Where the compilers and libraries are: generated into the build tree, never committed.
 set(_src ${CMAKE_SOURCE_DIR})
@@ -13,7 +13,7 @@ if(AT_SANITIZE)
   string(APPEND _host_libs " -fsanitize=address,undefined")
 endif()
 # The emulator runs as a process (a guest fault or an emulator bug cannot take the caller
-# down); its path is the gap8-emu target's.
+# down), its path the gap8-emu target's; or in process, through the gap8emu library.
 if(TARGET gap8-emu)
   set(_emu "$<TARGET_FILE:gap8-emu>")
 else()

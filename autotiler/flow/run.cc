@@ -115,6 +115,7 @@ EmuOptions emu_options(const RunOptions& opt) {
   e.mhz = opt.emu_mhz;
   e.hyper_mbps = opt.emu_hyper_mbps;
   e.max_cycles = opt.emu_max_cycles;
+  e.in_process = opt.emu_in_process;
   return e;
 }
 

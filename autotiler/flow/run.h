@@ -36,6 +36,7 @@ struct RunOptions {
   double emu_mhz = 50.0;
   double emu_hyper_mbps = 333.0;
   uint64_t emu_max_cycles = 2000000000ull;
+  bool emu_in_process = false;  // the emulator library in this process (flow/runner.h)
 };
 
 struct LayerResult {

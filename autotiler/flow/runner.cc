@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "emulator.h"
 #include "flow/toolchain.h"
 #include "memory/l3_image.h"
 
@@ -17,15 +18,47 @@ std::string number(const char* format, double v) {
   return s;
 }
 
-// run_process, with on_wait called every 100 ms from this thread while the command runs.
-bool run_polled(const Command& c, const std::string& dir, const std::function<void()>& on_wait,
-                ProcessResult* pr, std::string* err) {
-  if (!on_wait) return run_process(c.argv, c.env, dir, pr, err);
+// The emulator's configuration: what program_command gives the gap8-emu command.
+gap8emu::EmuConfig emu_config(const ProgramIo& io, const EmuOptions& emu) {
+  gap8emu::EmuConfig c;
+  c.fc_mhz = c.cl_mhz = emu.mhz;
+  c.hyper_mbps = emu.hyper_mbps;
+  c.max_cycles = emu.max_cycles;
+  c.l3_file = io.l3_image;
+  c.camera_frames_dir = io.frames_dir;
+  if (!io.frames_dir.empty()) {
+    c.camera_fps = emu.camera_fps;
+    c.spi_mhz = emu.spi_mhz;
+  }
+  c.spi_out_file = io.spi_out;
+  c.device_log_file = io.device_log;
+  return c;
+}
+
+// The emulator library run as the gap8-emu command runs (-q): the console as its standard
+// output, a fault as its standard error, its exit code.
+bool run_in_process(const std::string& elf, const gap8emu::EmuConfig& config, ProcessResult* pr) {
+  const gap8emu::RunResult r = gap8emu::run_elf(elf, config);
+  *pr = ProcessResult{};
+  pr->status = r.exit_code;
+  pr->out = r.console;
+  if (r.reason == gap8emu::StopReason::kLoadError)
+    pr->err = "gap8-emu: error: " + r.message + "\n";
+  else if (!r.message.empty())
+    pr->err =
+        std::string("gap8-emu: ") + gap8emu::stop_reason_name(r.reason) + ": " + r.message + "\n";
+  return true;
+}
+
+// start(), with on_wait called every 100 ms from this thread while it runs.
+bool run_polled(const std::function<bool(std::string*)>& start,
+                const std::function<void()>& on_wait, std::string* err) {
+  if (!on_wait) return start(err);
   bool started = false;
   std::string run_err;
   std::atomic<bool> finished{false};
   std::thread runner([&] {
-    started = run_process(c.argv, c.env, dir, pr, &run_err);
+    started = start(&run_err);
     finished = true;
   });
   while (!finished) {
@@ -68,29 +101,30 @@ Command program_command(Target target, const std::string& program, const Program
     if (!io.spi_out.empty()) c.env.push_back("RT_SPI_OUT=" + io.spi_out);
     return c;
   }
-  const std::string mhz = number("%g", emu.mhz);
+  // The configuration as gap8-emu's flags (runtime/emu/main.cc).
+  const gap8emu::EmuConfig e = emu_config(io, emu);
   c.argv = {emulator_path(),
             "--fc-mhz",
-            mhz,
+            number("%g", e.fc_mhz),
             "--cl-mhz",
-            mhz,
+            number("%g", e.cl_mhz),
             "--hyper-mbps",
-            number("%g", emu.hyper_mbps),
+            number("%g", e.hyper_mbps),
             "--max-cycles",
-            std::to_string(emu.max_cycles)};
+            std::to_string(e.max_cycles)};
   auto add = [&](const char* flag, const std::string& v) {
     if (v.empty()) return;
     c.argv.push_back(flag);
     c.argv.push_back(v);
   };
-  add("--l3", io.l3_image);
-  if (!io.frames_dir.empty()) {
-    add("--frames", io.frames_dir);
-    add("--camera-fps", number("%.17g", emu.camera_fps));
-    add("--spi-mhz", number("%.17g", emu.spi_mhz));
+  add("--l3", e.l3_file);
+  if (!e.camera_frames_dir.empty()) {
+    add("--frames", e.camera_frames_dir);
+    add("--camera-fps", number("%.17g", e.camera_fps));
+    add("--spi-mhz", number("%.17g", e.spi_mhz));
   }
-  add("--spi-out", io.spi_out);
-  add("--device-log", io.device_log);
+  add("--spi-out", e.spi_out_file);
+  add("--device-log", e.device_log_file);
   c.argv.push_back("-q");
   c.argv.push_back(program);
   return c;
@@ -123,9 +157,15 @@ bool run(const Built& b, const EmuOptions& emu, const std::string& what,
   *out = Ran{};
   if (b.target == Target::kEmu && !check_target(b.target, err)) return false;
   const auto t0 = std::chrono::steady_clock::now();
-  if (!run_polled(program_command(b.target, b.program, b.io, emu), b.dir, on_wait, &out->process,
-                  err))
-    return false;
+  ProcessResult* pr_out = &out->process;
+  std::function<bool(std::string*)> start;
+  if (b.target == Target::kEmu && emu.in_process) {
+    start = [&](std::string*) { return run_in_process(b.program, emu_config(b.io, emu), pr_out); };
+  } else {
+    const Command c = program_command(b.target, b.program, b.io, emu);
+    start = [&, c](std::string* e) { return run_process(c.argv, c.env, b.dir, pr_out, e); };
+  }
+  if (!run_polled(start, on_wait, err)) return false;
   out->run_ms = ms_since(t0);
   const ProcessResult& pr = out->process;
   if (pr.status != 0) {

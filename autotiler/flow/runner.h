@@ -1,9 +1,11 @@
 // One generated program built and run: its files written into a work folder (the sources
 // in src/, the L3 image as l3.bin), compiled for the target (toolchain.h), then started
-// natively with the runtime's RT_* environment or on gap8-emu with its flags. Both run as a
-// process, so a guest fault or an emulator bug cannot take the caller down. This is the one
-// place that knows the emulator's command line; `run_graph` (run.h) and the camera
-// application (app/camera_app.h) are lists of passes over these functions.
+// natively with the runtime's RT_* environment or on gap8-emu with its flags. Programs run
+// as a process, so a guest fault or an emulator bug cannot take the caller down; on request
+// the emulator runs in this process instead (its library, the same configuration, the same
+// output and cycles, without the process start). This is the one place that knows the
+// emulator's command line and configuration; `run_graph` (run.h) and the camera application
+// (app/camera_app.h) are lists of passes over these functions.
 //
 //   Program p{Target::kEmu, files, image};
 //   Built b;
@@ -37,6 +39,7 @@ struct EmuOptions {
   uint64_t max_cycles = 2000000000ull;
   // The HiMax camera and the SPI link, for a program with a camera (ProgramIo::frames_dir).
   double camera_fps = 60, spi_mhz = 10;
+  bool in_process = false;  // the emulator library in this process, not the gap8-emu command
 };
 
 // A program before anything of it is on disk: its sources (main.c among them, chosen when

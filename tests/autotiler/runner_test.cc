@@ -1,10 +1,13 @@
 // The runner (flow/runner.h): the command lines of both targets, and a small program built
-// and run on the host and on gap8-emu, its exit status and output as the caller sees them.
+// and run on the host and on gap8-emu (as a command and in process), its exit status and
+// output as the caller sees them.
 #include "flow/runner.h"
 
 #include <gtest/gtest.h>
 
+#include "flow/run.h"
 #include "flow/toolchain.h"
+#include "front/parse.h"
 
 namespace at {
 namespace {
@@ -68,7 +71,9 @@ Program tiny_program(Target t, int status) {
   return p;
 }
 
-void build_and_run(Target t) {
+void build_and_run(Target t, bool in_process) {
+  EmuOptions emu;
+  emu.in_process = in_process;
   WorkDir work;
   std::string err;
   ASSERT_TRUE(work.open("", "runner-test", false, &err)) << err;
@@ -78,7 +83,7 @@ void build_and_run(Target t) {
   ASSERT_TRUE(read_file(b.io.l3_image, &image));
   EXPECT_EQ(image, std::string("\x01\x02\x03", 3));
   Ran r;
-  ASSERT_TRUE(run(b, EmuOptions{}, "the test program", {}, &r, &err)) << err;
+  ASSERT_TRUE(run(b, emu, "the test program", {}, &r, &err)) << err;
   EXPECT_EQ(r.process.out, "hello 0\n");
   ASSERT_TRUE(build(tiny_program(t, 3), work.path(), &b, &err)) << err;
   int waits = 0;
@@ -93,13 +98,34 @@ void build_and_run(Target t) {
 }
 
 TEST(Runner, BuildsAndRunsOnTheHost) {
-  build_and_run(Target::kHost);
+  build_and_run(Target::kHost, false);
 }
 
 TEST(Runner, BuildsAndRunsOnTheEmulator) {
   std::string why;
   if (!check_target(Target::kEmu, &why)) GTEST_SKIP() << why;
-  build_and_run(Target::kEmu);
+  build_and_run(Target::kEmu, false);
+  build_and_run(Target::kEmu, true);
+}
+
+// The emulator in process gives what the gap8-emu command gives: console, per-layer cycles.
+TEST(Runner, EmulatorInProcessEqualsTheCommand) {
+  std::string why, err;
+  if (!check_target(Target::kEmu, &why)) GTEST_SKIP() << why;
+  Graph g;
+  ASSERT_TRUE(parse_graph_file(std::string(AT_SOURCE_DIR) + "/graphs/examples/tiny_residual.yaml",
+                               &g, &err))
+      << err;
+  RunOptions o;
+  o.target = Target::kEmu;
+  RunResult a, b;
+  ASSERT_TRUE(run_graph(g, o, &a, &err)) << err;
+  o.emu_in_process = true;
+  ASSERT_TRUE(run_graph(g, o, &b, &err)) << err;
+  EXPECT_TRUE(a.bit_exact);
+  EXPECT_EQ(a.console, b.console);
+  EXPECT_GT(a.total_cycles, 0u);
+  EXPECT_EQ(a.total_cycles, b.total_cycles);
 }
 
 }  // namespace

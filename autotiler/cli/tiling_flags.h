@@ -1,0 +1,25 @@
+// The tiling options shared by `autotiler tile` and `run` (one declaration, so the two
+// commands take the same flags): --mode, --l1-budget, --cores, --measure. Defined in
+// cmd_tile.cc.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "cli/args.h"
+#include "tiling/tiling.h"
+
+namespace at::cli {
+
+struct TilingFlags {
+  std::string mode;  // empty: the graph's
+  int64_t l1_budget = kDefaultL1Budget, cores = 8, measure = 0;
+};
+
+void add_tiling_flags(Args& a, TilingFlags* f);
+// The L1 budget and the cores.
+TilingOptions tiling_options(const TilingFlags& f);
+// With --measure K: the K best candidates of every node measured by m.
+void measure_with(const TilingFlags& f, Measurer* m, TilingOptions* o);
+
+}  // namespace at::cli
