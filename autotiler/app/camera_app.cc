@@ -59,17 +59,10 @@ bool link_frames(const std::vector<std::string>& frames, const std::string& dir,
   return false;
 }
 
+// Enough for n frames at 2 s of simulated time each, and at least the flow's default.
 EmuOptions emu_options(const CameraAppOptions& opt) {
-  EmuOptions e;
-  e.mhz = opt.mhz;
-  e.hyper_mbps = opt.hyper_mbps;
-  // Enough for n frames at 2 s of simulated time each, and at least the flow's default.
-  e.max_cycles =
-      opt.max_cycles
-          ? opt.max_cycles
-          : std::max<uint64_t>(e.max_cycles, uint64_t(opt.mhz * 1e6 * 2.0 * opt.frames.size()));
-  e.camera_fps = opt.camera_fps;
-  e.spi_mhz = opt.spi_mhz;
+  EmuOptions e = opt.emu;
+  e.max_cycles = std::max<uint64_t>(e.max_cycles, uint64_t(e.mhz * 1e6 * 2.0 * opt.frames.size()));
   return e;
 }
 
@@ -112,7 +105,7 @@ bool read_results(const CameraAppOptions& opt, const Built& b, const ProcessResu
     return false;
   }
   out->timed = true;
-  out->fc_hz = opt.mhz * 1e6;
+  out->fc_hz = opt.emu.mhz * 1e6;
   return true;
 }
 

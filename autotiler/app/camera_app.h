@@ -29,12 +29,10 @@ struct CameraAppOptions {
   CompileOptions compile;
   std::string weights_dir;          // empty: every parameter must be synthetic
   std::vector<std::string> frames;  // the frames, in the order the camera delivers them
-  double camera_fps = 60;           // emulator: the sensor's frame rate (<= 60)
-  double spi_mhz = 10;              // emulator: SPI clock
-  double mhz = 50;                  // emulator: FC and cluster clock, as the flow's
-  double hyper_mbps = 333;
-  uint64_t max_cycles = 0;  // emulator; 0: from the frame count (generous)
-  std::string work_dir;     // empty: a temporary folder, removed afterwards
+  // The emulator's clocks and devices; max_cycles is raised to 2 s of simulated time per
+  // frame when that is more.
+  EmuOptions emu;
+  std::string work_dir;  // empty: a temporary folder, removed afterwards
   // Called now and then while the program runs with the frames sent so far.
   std::function<void(int64_t)> on_progress;
 };

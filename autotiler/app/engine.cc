@@ -104,9 +104,7 @@ bool run_frames(Target t, const Graph& g, const ref::WeightSet& w, const OutputM
   o.compile.source_name = source_name_for(g.file);
   o.weights_dir = opt.weights_dir;
   o.frames = paths;
-  o.camera_fps = opt.camera_fps;
-  o.spi_mhz = opt.spi_mhz;
-  o.mhz = opt.mhz;
+  o.emu = opt.emu;
   o.on_progress = opt.on_progress;
   CameraAppResult r;
   if (!run_camera_app(g, o, &r, err)) {

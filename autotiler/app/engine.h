@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "flow/runner.h"
 #include "ir/graph.h"
 #include "ref/weights.h"
 
@@ -67,8 +68,8 @@ struct FramesRun {
 };
 struct FramesOptions {
   std::string weights_dir;
-  double camera_fps = 60, spi_mhz = 10, mhz = 50;  // the emulator's devices and clock
-  std::function<void(int64_t)> on_progress;        // frames done so far
+  EmuOptions emu;                            // the emulator's clock and devices
+  std::function<void(int64_t)> on_progress;  // frames done so far
 };
 // ref: the reference executor per frame (input as ref::load_input crops it); host, emu: the
 // generated camera application (app/camera_app.h) over the frames in this order.

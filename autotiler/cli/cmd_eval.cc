@@ -59,7 +59,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 2;
   }
   app::SessionOptions so;
-  if (!mhz_s.empty() && !parse_mhz(mhz_s, &so.run.mhz)) {
+  if (!mhz_s.empty() && !parse_mhz(mhz_s, &so.run.emu.mhz)) {
     err << "autotiler eval: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
     return 2;
   }
@@ -122,7 +122,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
         << (so.target == app::Target::kEmu ? "on gap8-emu" : "on the host")
         << " (outputs as sent over SPI): inference "
         << fixed(secs * 1e3 / double(session.run.frames.size()), 3) << " ms/frame"
-        << (so.target == app::Target::kEmu ? " emulated at " + fixed(so.run.mhz, 0) + " MHz"
+        << (so.target == app::Target::kEmu ? " emulated at " + fixed(so.run.emu.mhz, 0) + " MHz"
                                            : " (host timer)")
         << "\n";
   }

@@ -113,9 +113,9 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
                    "p_filtered", "s_filtered",     "velocity_m_s",  "yaw_rad",
                    "stop",       "infer_start_ms", "result_ms",     "emu_in_l2_ms",
                    "emu_sent_ms"};
-  so.run.camera_fps = fps;
-  so.run.spi_mhz = spi_mhz;
-  so.run.mhz = mhz;
+  so.run.emu.camera_fps = fps;
+  so.run.emu.spi_mhz = spi_mhz;
+  so.run.emu.mhz = mhz;
   so.progress = !no_progress;
   so.tty = app::stderr_is_tty();
   if (!app::set_target(target_name, &so, err)) return 2;

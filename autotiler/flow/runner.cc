@@ -26,10 +26,8 @@ gap8emu::EmuConfig emu_config(const ProgramIo& io, const EmuOptions& emu) {
   c.max_cycles = emu.max_cycles;
   c.l3_file = io.l3_image;
   c.camera_frames_dir = io.frames_dir;
-  if (!io.frames_dir.empty()) {
-    c.camera_fps = emu.camera_fps;
-    c.spi_mhz = emu.spi_mhz;
-  }
+  c.camera_fps = emu.camera_fps;
+  c.spi_mhz = emu.spi_mhz;
   c.spi_out_file = io.spi_out;
   c.device_log_file = io.device_log;
   return c;
@@ -37,7 +35,7 @@ gap8emu::EmuConfig emu_config(const ProgramIo& io, const EmuOptions& emu) {
 
 // The emulator library run as the gap8-emu command runs (-q): the console as its standard
 // output, a fault as its standard error, its exit code.
-bool run_in_process(const std::string& elf, const gap8emu::EmuConfig& config, ProcessResult* pr) {
+void run_in_process(const std::string& elf, const gap8emu::EmuConfig& config, ProcessResult* pr) {
   const gap8emu::RunResult r = gap8emu::run_elf(elf, config);
   *pr = ProcessResult{};
   pr->status = r.exit_code;
@@ -47,7 +45,6 @@ bool run_in_process(const std::string& elf, const gap8emu::EmuConfig& config, Pr
   else if (!r.message.empty())
     pr->err =
         std::string("gap8-emu: ") + gap8emu::stop_reason_name(r.reason) + ": " + r.message + "\n";
-  return true;
 }
 
 // start(), with on_wait called every 100 ms from this thread while it runs.
@@ -142,7 +139,7 @@ bool build(const Program& p, const std::string& dir, Built* out, std::string* er
   out->target = p.target;
   out->dir = dir;
   out->io.l3_image = dir + "/l3.bin";
-  // The one writer: the folder, the image, then the sources.
+  // write_files makes the folder and is the one way the files reach the disk.
   if (!write_files(dir, {{"l3.bin", std::string(p.l3_image.begin(), p.l3_image.end())}}, err) ||
       !write_files(dir + "/src", p.files, err))
     return false;
@@ -160,7 +157,10 @@ bool run(const Built& b, const EmuOptions& emu, const std::string& what,
   ProcessResult* pr_out = &out->process;
   std::function<bool(std::string*)> start;
   if (b.target == Target::kEmu && emu.in_process) {
-    start = [&](std::string*) { return run_in_process(b.program, emu_config(b.io, emu), pr_out); };
+    start = [&](std::string*) {
+      run_in_process(b.program, emu_config(b.io, emu), pr_out);
+      return true;
+    };
   } else {
     const Command c = program_command(b.target, b.program, b.io, emu);
     start = [&, c](std::string* e) { return run_process(c.argv, c.env, b.dir, pr_out, e); };

@@ -68,6 +68,30 @@ TEST(AppMainEmit, NeedsACameraInputAndTheHeads) {
   EXPECT_EQ(f.text, again.text);  // deterministic
 }
 
+// The program's files: the network's with the chosen main.c in its place, in their order.
+TEST(AppMainEmit, ProgramFilesChooseTheMain) {
+  Graph g;
+  std::string err;
+  ASSERT_TRUE(parse_graph_file(kTiny, &g, &err)) << err;
+  const std::vector<GeneratedFile> network = {
+      {"tiny_camera.h", "h"}, {"main.c", "network main"}, {"plan.txt", "plan"}};
+  std::vector<GeneratedFile> files;
+  ASSERT_TRUE(program_files(g, network, ProgramMain{}, &files, &err)) << err;
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[1].text, "network main");
+  ProgramMain camera;
+  camera.camera = true;
+  camera.app.nb_frames = 2;
+  ASSERT_TRUE(program_files(g, network, camera, &files, &err)) << err;
+  ASSERT_EQ(files.size(), 3u);
+  EXPECT_EQ(files[0].text, "h");
+  EXPECT_EQ(files[1].name, "main.c");
+  EXPECT_TRUE(has(files[1].text, "#define APP_NB_FRAMES 2\n")) << files[1].text;
+  EXPECT_EQ(files[2].text, "plan");
+  ASSERT_TRUE(parse_graph_file(kGraphs + "/examples/tiny_residual.yaml", &g, &err)) << err;
+  EXPECT_FALSE(program_files(g, network, camera, &files, &err));
+}
+
 // Per-frame outputs of one target for the tiny graph.
 std::vector<app::Inference> outputs(app::Target t, const std::vector<std::string>& frames,
                                     app::FramesRun* run_out = nullptr) {
