@@ -15,18 +15,6 @@
 #include "cli/common.h"
 
 namespace at::cli {
-namespace {
-
-bool parse_mhz(const std::string& s, double* v) {
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !(x >= 1 && x <= 1000)) return false;
-  *v = x;
-  return true;
-}
-
-}  // namespace
-
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("eval",
          "Runs a DroNet-like graph (outputs 'steering' and 'collision') on every frame of a\n"
@@ -59,7 +47,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     return 2;
   }
   app::SessionOptions so;
-  if (!mhz_s.empty() && !parse_mhz(mhz_s, &so.run.emu.mhz)) {
+  if (!mhz_s.empty() && !parse_real(mhz_s, 1, 1000, &so.run.emu.mhz)) {
     err << "autotiler eval: --mhz: expected a number in [1, 1000], not '" << mhz_s << "'\n";
     return 2;
   }

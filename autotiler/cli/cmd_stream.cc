@@ -20,17 +20,7 @@
 namespace at::cli {
 namespace {
 
-// A positive finite number in [lo, hi]; false otherwise.
-bool parse_real(const std::string& s, double lo, double hi, double* v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  const double x = std::strtod(s.c_str(), &end);
-  if (*end != '\0' || !std::isfinite(x) || x < lo || x > hi) return false;
-  *v = x;
-  return true;
-}
-
-// Results per second from the SPI stamps of the emulator session.run.
+// Results per second from the SPI stamps of the emulator run.
 double measured(const app::FramesRun& r) {
   const size_t n = r.result.size();
   if (n == 0 || r.fc_hz <= 0) return 0;

@@ -1,6 +1,8 @@
 #include "cli/common.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include "front/parse.h"
@@ -23,6 +25,15 @@ int load_graph(const std::string& path, const std::string& mode, Graph* g, std::
   }
   if (m) *g = with_mode(*g, *m);
   return -1;
+}
+
+bool parse_real(const std::string& s, double lo, double hi, double* v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  const double x = std::strtod(s.c_str(), &end);
+  if (*end != '\0' || !std::isfinite(x) || x < lo || x > hi) return false;
+  *v = x;
+  return true;
 }
 
 std::string grouped(int64_t v) {

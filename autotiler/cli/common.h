@@ -16,6 +16,9 @@ namespace at::cli {
 // printed on err: 1 for a graph error (located diagnostics), 2 for a bad mode name.
 int load_graph(const std::string& path, const std::string& mode, Graph* g, std::ostream& err);
 
+// A finite number in [lo, hi] (an option's value); false otherwise, *v untouched.
+bool parse_real(const std::string& s, double lo, double hi, double* v);
+
 // 41090560 -> "41,090,560".
 std::string grouped(int64_t v);
 // Fixed-point notation with `digits` decimals, deterministic across platforms.

@@ -25,9 +25,13 @@ gap8emu::EmuConfig emu_config(const ProgramIo& io, const EmuOptions& emu) {
   c.hyper_mbps = emu.hyper_mbps;
   c.max_cycles = emu.max_cycles;
   c.l3_file = io.l3_image;
+  // The camera's settings only with a camera, as the flags give them (program_command), so
+  // that both ways of running see the same configuration.
   c.camera_frames_dir = io.frames_dir;
-  c.camera_fps = emu.camera_fps;
-  c.spi_mhz = emu.spi_mhz;
+  if (!io.frames_dir.empty()) {
+    c.camera_fps = emu.camera_fps;
+    c.spi_mhz = emu.spi_mhz;
+  }
   c.spi_out_file = io.spi_out;
   c.device_log_file = io.device_log;
   return c;
