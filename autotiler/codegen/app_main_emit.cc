@@ -134,9 +134,13 @@ bool program_files(const Graph& g, const std::vector<GeneratedFile>& network,
   GeneratedFile app;
   if (main.camera && !emit_app_main(g, main.app, &app, err)) return false;
   *files = network;
-  if (main.camera)
-    for (GeneratedFile& f : *files)
-      if (f.name == app.name) f = app;
+  if (!main.camera) return true;
+  for (GeneratedFile& f : *files)
+    if (f.name == app.name) {
+      f = app;
+      return true;
+    }
+  files->push_back(app);  // a network emitted without a main of its own
   return true;
 }
 

@@ -46,8 +46,9 @@ struct ProgramMain {
   AppMainOptions app;  // the camera application's
 };
 
-// The files of a program: emit_network's output (network) with the chosen main.c, in
-// emit_network's order. False when the camera application cannot be emitted for g.
+// The files of a program: emit_network's output (network) with the chosen main.c in place
+// of its own (appended when it has none), in emit_network's order. False when the camera
+// application cannot be emitted for g.
 bool program_files(const Graph& g, const std::vector<GeneratedFile>& network,
                    const ProgramMain& main, std::vector<GeneratedFile>* files, std::string* err);
 

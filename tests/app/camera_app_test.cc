@@ -88,6 +88,9 @@ TEST(AppMainEmit, ProgramFilesChooseTheMain) {
   EXPECT_EQ(files[1].name, "main.c");
   EXPECT_TRUE(has(files[1].text, "#define APP_NB_FRAMES 2\n")) << files[1].text;
   EXPECT_EQ(files[2].text, "plan");
+  ASSERT_TRUE(program_files(g, {network[0]}, camera, &files, &err)) << err;
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[1].name, "main.c");
   ASSERT_TRUE(parse_graph_file(kGraphs + "/examples/tiny_residual.yaml", &g, &err)) << err;
   EXPECT_FALSE(program_files(g, network, camera, &files, &err));
 }
