@@ -1,5 +1,6 @@
 # autotiler/: the compiler. One library per layer of the flow, the CLI on top.
 #   ir/      graph IR (graph.h, ops.def)
+#   json/    how JSON output is written (nlohmann-json)
 #   front/   graph-file parser, verifier, shape inference, diagnostics
 #   ref/     reference executor (fixed point, both modes; float reference)
 #   tiling/  tiling search and cost model
@@ -8,7 +9,7 @@
 #   flow/    compile + build + run a graph (host or gap8-emu)
 #   explore/ design-space exploration
 #   cli/     the autotiler command
-foreach(d ir ref front tiling memory codegen flow explore app cli)
+foreach(d ir json ref front tiling memory codegen flow explore app cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   clang libclang-rt-14-dev clang-format
-  libyaml-cpp-dev libeigen3-dev libnlopt-cxx-dev liburdfdom-dev
+  libyaml-cpp-dev nlohmann-json3-dev libeigen3-dev libnlopt-cxx-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev libelf-dev
   gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf qemu-user
 )

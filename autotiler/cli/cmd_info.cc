@@ -3,19 +3,14 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
-#include "cli/json.h"
 #include "front/stats.h"
+#include "json/json.h"
 
 namespace at::cli {
 namespace {
 
-void shape_json(Json& j, const std::string& k, const Shape& s) {
-  j.key(k);
-  j.begin_array();
-  j.value(s.c);
-  j.value(s.h);
-  j.value(s.w);
-  j.end_array();
+json::Value shape_json(const Shape& s) {
+  return {s.c, s.h, s.w};
 }
 
 bool accumulates(const Node& n) {
@@ -23,67 +18,48 @@ bool accumulates(const Node& n) {
 }
 
 void print_json(const Graph& g, std::ostream& out) {
-  Json j(out);
-  j.begin_object();
-  j.field("graph", g.name);
+  json::Value j;
+  j["graph"] = g.name;
   const Tensor& in = *g.tensor(g.input.tensor);
-  j.key("input");
-  j.begin_object();
-  j.field("name", in.name);
-  shape_json(j, "shape", in.shape);
-  j.field("frac", in.frac);
-  if (g.input.frame_w) {
-    j.key("frame");
-    j.begin_object();
-    j.field("width", g.input.frame_w);
-    j.field("height", g.input.frame_h);
-    j.field("x", g.input.crop_x);
-    j.field("y", g.input.crop_y);
-    j.end_object();
-  }
-  j.end_object();
-  j.key("layers");
-  j.begin_array();
+  json::Value& ji = j["input"];
+  ji["name"] = in.name;
+  ji["shape"] = shape_json(in.shape);
+  ji["frac"] = in.frac;
+  if (g.input.frame_w)
+    ji["frame"] = {{"width", g.input.frame_w},
+                   {"height", g.input.frame_h},
+                   {"x", g.input.crop_x},
+                   {"y", g.input.crop_y}};
+  json::Value& layers = j["layers"] = json::Value::array();
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Node& n = g.nodes[i];
     const NodeStats s = node_stats(g, n);
-    j.begin_object();
-    j.field("id", int64_t(i));
-    j.field("name", n.name);
-    j.field("op", describe(n));
-    j.key("inputs");
-    j.begin_array();
-    for (const std::string& t : n.inputs) j.value(t);
-    j.end_array();
-    j.field("output", n.output);
-    shape_json(j, "in", s.in);
-    shape_json(j, "out", s.out);
-    j.field("frac", g.tensor(n.output)->frac);
+    json::Value& l = layers.emplace_back();
+    l["id"] = i;
+    l["name"] = n.name;
+    l["op"] = describe(n);
+    l["inputs"] = n.inputs;
+    l["output"] = n.output;
+    l["in"] = shape_json(s.in);
+    l["out"] = shape_json(s.out);
+    l["frac"] = g.tensor(n.output)->frac;
     if (accumulates(n)) {
-      j.field("shift", n.shift);
-      j.field("mode", to_string(n.mode));
+      l["shift"] = n.shift;
+      l["mode"] = to_string(n.mode);
     }
-    j.field("macs", s.macs);
-    j.field("params", s.params);
-    j.field("weight_bytes", s.weight_bytes);
-    j.field("out_bytes", s.out_bytes);
-    j.end_object();
+    l["macs"] = s.macs;
+    l["params"] = s.params;
+    l["weight_bytes"] = s.weight_bytes;
+    l["out_bytes"] = s.out_bytes;
   }
-  j.end_array();
   const GraphStats t = graph_stats(g);
-  j.key("totals");
-  j.begin_object();
-  j.field("conv_macs", t.conv_macs);
-  j.field("macs", t.macs);
-  j.field("params", t.params);
-  j.field("weight_bytes", t.weight_bytes);
-  j.field("out_bytes", t.out_bytes);
-  j.end_object();
-  j.key("outputs");
-  j.begin_array();
-  for (const std::string& o : g.outputs) j.value(o);
-  j.end_array();
-  j.end_object();
+  j["totals"] = {{"conv_macs", t.conv_macs},
+                 {"macs", t.macs},
+                 {"params", t.params},
+                 {"weight_bytes", t.weight_bytes},
+                 {"out_bytes", t.out_bytes}};
+  j["outputs"] = g.outputs;
+  out << json::dump(j, 9);
 }
 
 void print_text(const Graph& g, std::ostream& out) {

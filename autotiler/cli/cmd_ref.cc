@@ -5,7 +5,7 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
-#include "cli/json.h"
+#include "json/json.h"
 #include "ref/executor.h"
 #include "ref/float_ref.h"
 #include "ref/input.h"
@@ -111,54 +111,35 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
 
   const std::string input_desc =
       input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : "file";
-  if (json) {
-    Json j(out);
-    j.begin_object();
-    j.field("graph", g.name);
-    j.field("mode", graph_mode(g));
-    j.field("input", input.empty() ? std::string("synthetic") : std::string("file"));
-    if (input.empty()) j.field("seed", seed);
-    j.key("layers");
-    j.begin_array();
+  if (json) {  // the flag (the library is at::json)
+    at::json::Value j;
+    j["graph"] = g.name;
+    j["mode"] = graph_mode(g);
+    j["input"] = input.empty() ? "synthetic" : "file";
+    if (input.empty()) j["seed"] = seed;
+    at::json::Value& layers = j["layers"] = at::json::Value::array();
     for (size_t i = 0; i < g.nodes.size(); ++i) {
-      const Tensor& t = *g.tensor(g.nodes[i].output);
-      j.begin_object();
-      j.field("id", int64_t(i));
-      j.field("name", g.nodes[i].name);
-      j.field("output", t.name);
-      j.field("checksum", r.checksums[i]);
+      at::json::Value& l = layers.emplace_back();
+      l["id"] = i;
+      l["name"] = g.nodes[i].name;
+      l["output"] = g.tensor(g.nodes[i].output)->name;
+      l["checksum"] = r.checksums[i];
       if (fl) {
         for (int pass = 0; pass < 2; ++pass) {
           const ref::LayerError& le = (pass ? ql : qe)[i];
-          j.key(pass ? "error_layer" : "error_end_to_end");
-          j.begin_object();
-          j.field("max_lsb", le.max_abs_lsb);
-          j.field("rms_lsb", le.rms_lsb);
-          j.field("max", le.max_abs);
-          j.field("rms", le.rms);
-          j.end_object();
+          l[pass ? "error_layer" : "error_end_to_end"] = {{"max_lsb", le.max_abs_lsb},
+                                                          {"rms_lsb", le.rms_lsb},
+                                                          {"max", le.max_abs},
+                                                          {"rms", le.rms}};
         }
       }
-      j.end_object();
     }
-    j.end_array();
-    j.key("outputs");
-    j.begin_object();
+    at::json::Value& outputs = j["outputs"] = at::json::Value::object();
     for (const std::string& o : g.outputs) {
-      const Tensor& t = *g.tensor(o);
       const int p = g.producer(o);
-      const std::vector<int16_t>& v = p < 0 ? x : r.outputs[size_t(p)];
-      j.key(o);
-      j.begin_object();
-      j.field("frac", t.frac);
-      j.key("values");
-      j.begin_array();
-      for (int16_t y : v) j.value(int64_t(y));
-      j.end_array();
-      j.end_object();
+      outputs[o] = {{"frac", g.tensor(o)->frac}, {"values", p < 0 ? x : r.outputs[size_t(p)]}};
     }
-    j.end_object();
-    j.end_object();
+    out << at::json::dump(j, 9);
     return 0;
   }
 

@@ -4,57 +4,44 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
-#include "cli/json.h"
 #include "cli/memory_flags.h"
 #include "flow/measure.h"
 #include "flow/run.h"
+#include "json/json.h"
 
 namespace at::cli {
 
 namespace {
 
 void print_json(const RunResult& r, std::ostream& out) {
-  Json j(out);
-  j.begin_object();
-  j.field("target", std::string(to_string(r.target)));
-  j.field("bit_exact", r.bit_exact);
-  j.field("reference_checked", r.reference_checked);
-  j.field("mismatches", int64_t(r.mismatches));
-  j.field("total_cycles", int64_t(r.total_cycles));
-  j.field("l3_cycles", int64_t(r.l3_cycles));
-  j.field("dma_stall_cycles", int64_t(r.dma_stall_cycles));
-  j.field("compute_cycles", int64_t(r.compute_cycles));
-  j.field("l2_peak", r.l2_peak);
-  j.field("l1_peak", r.l1_peak);
-  j.key("layers");
-  j.begin_array();
-  for (const LayerResult& l : r.layers) {
-    j.begin_object();
-    j.field("name", l.name);
-    j.field("kernel", l.kind);
-    j.field("tiling", l.tiling);
-    j.field("macs", l.macs);
-    j.field("cycles", int64_t(l.cycles));
-    j.field("l3_cycles", int64_t(l.l3_cycles));
-    j.field("dma_stall", int64_t(l.dma_stall));
-    j.field("compute", int64_t(l.compute));
-    j.field("predicted", int64_t(l.predicted));
-    j.field("checksum", int64_t(l.checksum));
-    j.field("match", l.match);
-    j.end_object();
-  }
-  j.end_array();
-  j.key("outputs");
-  j.begin_object();
-  for (const OutputValues& o : r.outputs) {
-    j.key(o.name);
-    j.begin_array();
-    for (int16_t v : o.values) j.value(int64_t(v));
-    j.end_array();
-  }
-  j.end_object();
-  j.end_object();
-  out << "\n";
+  json::Value j;
+  j["target"] = to_string(r.target);
+  j["bit_exact"] = r.bit_exact;
+  j["reference_checked"] = r.reference_checked;
+  j["mismatches"] = r.mismatches;
+  j["total_cycles"] = r.total_cycles;
+  j["l3_cycles"] = r.l3_cycles;
+  j["dma_stall_cycles"] = r.dma_stall_cycles;
+  j["compute_cycles"] = r.compute_cycles;
+  j["l2_peak"] = r.l2_peak;
+  j["l1_peak"] = r.l1_peak;
+  json::Value& layers = j["layers"] = json::Value::array();
+  for (const LayerResult& l : r.layers)
+    layers.push_back({{"name", l.name},
+                      {"kernel", l.kind},
+                      {"tiling", l.tiling},
+                      {"macs", l.macs},
+                      {"cycles", l.cycles},
+                      {"l3_cycles", l.l3_cycles},
+                      {"dma_stall", l.dma_stall},
+                      {"compute", l.compute},
+                      {"predicted", int64_t(l.predicted)},
+                      {"checksum", l.checksum},
+                      {"match", l.match}});
+  json::Value& outputs = j["outputs"] = json::Value::object();
+  for (const OutputValues& o : r.outputs) outputs[o.name] = o.values;
+  // The document is followed by an empty line (the output format of `run --json`).
+  out << json::dump(j, 9) << "\n";
 }
 
 }  // namespace

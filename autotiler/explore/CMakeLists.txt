@@ -24,12 +24,11 @@ add_library(at_explore
   report.cc
   report_json.cc
   report_html.cc
-  json_writer.cc
   svg.cc
 )
 target_include_directories(at_explore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(at_explore SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(at_explore PRIVATE yaml-cpp NLopt::nlopt ${urdfdom_LIBRARIES}
+target_link_libraries(at_explore PRIVATE at_json yaml-cpp NLopt::nlopt ${urdfdom_LIBRARIES}
   PkgConfig::TINYXML)
 at_warnings(at_explore)
 

@@ -1,5 +1,6 @@
 # Foundation tests: front end (parser, verifier, bad-graph corpus), reference executor, the
-# DroNet reference run on the release data (skipped when ../shared is absent), the CLI.
+# DroNet reference run on the release data (skipped when ../shared is absent), the CLI, the
+# JSON output.
 set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 add_executable(test_foundation
@@ -10,8 +11,9 @@ add_executable(test_foundation
   executor_test.cc
   weights_input_test.cc
   dronet_test.cc
-  cli_test.cc)
-target_link_libraries(test_foundation PRIVATE at_cli at_front at_ref GTest::gtest_main)
+  cli_test.cc
+  json_test.cc)
+target_link_libraries(test_foundation PRIVATE at_cli at_front at_ref at_json GTest::gtest_main)
 target_compile_definitions(test_foundation PRIVATE
   AT_GRAPHS_DIR="${CMAKE_SOURCE_DIR}/graphs"
   AT_SHARED_DIR="${AT_SHARED_DIR}")
