@@ -18,13 +18,63 @@ over V columns with weights (w[a][kx], w[a+1][kx]); the third row is 2 over H wo
 the even form (w0,w1)(w2,0) or the odd form (0,w0)(w1,w2): 5 dot products for 9 MAC instead
 of 6. The caller picks which rows are the pair (output row parity) through the weights.
 
-Usage: gen_chw2.py | clang-format > basic_kernels/src/conv_chw2_gap8.h
+Usage: gen_chw2.py OUT.h (the build runs it: basic_kernels/src/CMakeLists.txt). The text is
+laid out as clang-format lays out the sources (.clang-format: 100 columns), so the build needs
+no formatter and the header reads like the rest of the tree.
 """
+
+import contextlib
+import io
+import sys
 
 CONFIGS = [(5, 2)]  # k=3 uses the V+H kernels below
 V_STRIDES = [1, 2]
 PIXELS = range(1, 9)
 TEMPS = ["t0", "t1", "t2", "t3", "t4", "t5", "t6"]
+
+
+WIDTH = 100  # .clang-format ColumnLimit
+
+
+def comment(text):
+    """A block comment, filled to WIDTH as clang-format reflows it."""
+    lines, line = [], "/*"
+    for word in text.split():
+        if len(line) + 1 + len(word) > WIDTH:
+            lines.append(line)
+            line = " *"
+        line += " " + word
+    if len(line) + 3 > WIDTH:  # the closing " */" goes with the last word
+        last = line.rsplit(" ", 1)
+        lines.append(last[0])
+        line = " * " + last[1]
+    return lines + [line + " */"]
+
+
+def fill(items, first, cont, end=""):
+    """items joined by ", " in lines of at most WIDTH columns (first line prefix `first`, the
+    others `cont`), `end` after the last item: clang-format's bin-packing of a list."""
+    lines, line = [], first
+    for i, item in enumerate(items):
+        piece = item + ("," if i + 1 < len(items) else end)
+        if line not in (first, cont) and len(line) + 1 + len(piece) > WIDTH:
+            lines.append(line)
+            line = cont
+        line += ("" if line in (first, cont) else " ") + piece
+    return lines + [line]
+
+
+def columns(items, indent):
+    """Initialiser rows of equal-width columns, as many per line as fit in WIDTH (clang-format's
+    layout of an array of structs); every item ends with a comma."""
+    cells = [item + "," for item in items]
+    for n in range(len(cells), 0, -1):
+        widths = [max(len(c) for c in cells[j::n]) for j in range(n)]
+        if len(indent) + sum(widths) + n - 1 <= WIDTH:
+            break
+    rows = [cells[i:i + n] for i in range(0, len(cells), n)]
+    return [(indent + " ".join(c.ljust(widths[j]) for j, c in enumerate(row))).rstrip()
+            for row in rows]
 
 
 def gen(k, s, P):
@@ -104,23 +154,23 @@ def gen(k, s, P):
             stalls += 1
     name = f"chw2_k{k}s{s}p{P}"
     out = []
-    out.append(f"/* k={k} stride={s}, {P} pixel(s): {len(body)} instructions per input channel, "
-               f"{stalls} load-use stall(s), {P * k * k} MAC. */")
+    out += comment(f"k={k} stride={s}, {P} pixel(s): {len(body)} instructions per input channel, "
+                   f"{stalls} load-use stall(s), {P * k * k} MAC.")
     out.append(f"static void {name}(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {{")
-    out.append("  " + " ".join(f"int32_t v{j} = t[{j}];" for j in range(P)))
+    out += [f"  int32_t v{j} = t[{j}];" for j in range(P)]
     out.append("  __asm__ volatile(")
     out.append('      ".balign 4\\n.option push\\n.option norvc\\n"')
     out.append(f'      ".insn i 0x7b, 4, x0, %[cnt], {2 * len(body)}\\n" /* lp.setup L0, cnt */')
     for ins in body:
         out.append(f'      "{ins}\\n"')
     out.append('      ".option pop\\n"')
-    outs = ", ".join(f'[v{j}] "+r"(v{j})' for j in range(P))
-    out.append(f'      : {outs}, [x] "+r"(x), [w] "+r"(w)')
-    out.append('      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), '
-               '[bound] "r"(c->bound), [ins] "r"(c->ins), [rnd] "r"(c->rnd)')
+    outs = [f'[v{j}] "+r"(v{j})' for j in range(P)] + ['[x] "+r"(x)', '[w] "+r"(w)']
+    out += fill(outs, "      : ", "        ")
+    out += fill([f'[{f}] "r"(c->{f})' for f in ["cnt", "rowj", "chanj", "bound", "ins", "rnd"]],
+                "      : ", "        ")
     clob = ", ".join(f'"{r}"' for r in TEMPS)
     out.append(f'      : {clob}, "memory");')
-    out.append("  " + " ".join(f"t[{j}] = v{j};" for j in range(P)))
+    out += [f"  t[{j}] = v{j};" for j in range(P)]
     out.append("}")
     return name, nwords, wneeded[0], "\n".join(out)
 
@@ -197,7 +247,7 @@ FRAME = 4 * 16
 RUN_ARGS, RUN_DST = 4 * 14, 4 * 15  # stack slots
 
 
-def run_frame(name, comment, off, body, planes):
+def run_frame(name, text, off, body, planes):
     """The function around a channel loop `body`: nruns runs (hardware loop 1). planes:
     per output channel (its plane's byte offset field or None for the first, its states).
     A run loads the states from the output as T = (state << N) | 2^(N-1), runs the channel
@@ -239,8 +289,8 @@ def run_frame(name, comment, off, body, planes):
             f"lw ra, {off('rnd')}(a0)"]
     pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")  # lp.setup L1, nruns
     epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(SAVES)] + [f"addi sp, sp, {FRAME}", "ret"]
-    out = [comment.format(body=len(body), run=len(run) - len(body),
-                          stalls=count_stalls(body))]
+    out = comment(text.format(body=len(body), run=len(run) - len(body),
+                              stalls=count_stalls(body)))
     return out, asm_function(name, pro + run + epi)
 
 
@@ -287,8 +337,8 @@ def gen_row(s, P):
         return ins
     body = [sub(i) for i in body]
     name = f"bk__chw2v_run_s{s}p{P}"
-    out, fn = run_frame(name, f"/* k=3 stride={s}, runs of {P} pixel(s): {{body}} instructions "
-                        "per input channel ({stalls} load-use stall(s)), {run} per run. */",
+    out, fn = run_frame(name, f"k=3 stride={s}, runs of {P} pixel(s): {{body}} instructions "
+                        "per input channel ({stalls} load-use stall(s)), {run} per run.",
                         off1, body, [(None, acc)])
     out.append(f"void {name}(const chw2v_run_t* r);")
     return "\n".join(out + fn)
@@ -372,9 +422,9 @@ def gen_run2(P):
         body.append(f".insn r 0x33, 5, 0x0A, {acc}, {acc}, s10")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, {acc}, ra, s11")  # p.insertr
     name = f"bk__chw2v_run2_s2p{P}"
-    out, fn = run_frame(name, f"/* k=3 stride=2, two output channels, runs of {P} pixel(s): "
+    out, fn = run_frame(name, f"k=3 stride=2, two output channels, runs of {P} pixel(s): "
                         "{body} instructions per input channel ({stalls} load-use stall(s), "
-                        f"{2 * P * 9} MAC), {{run}} per run. */", off2, body,
+                        f"{2 * P * 9} MAC), {{run}} per run.", off2, body,
                         [(None, accA), ("plane", accB)])
     out.append(f"void {name}(const chw2v_run2_t* r);")
     return "\n".join(out + fn)
@@ -396,7 +446,7 @@ def count_stalls(body):
 
 
 def main():
-    print("/* Generated by basic_kernels/tools/gen_chw2.py; do not edit. */")
+    print("/* Generated at build time by basic_kernels/tools/gen_chw2.py; do not edit. */")
     print("#ifndef BK_CONV_CHW2_GAP8_H")
     print("#define BK_CONV_CHW2_GAP8_H")
     print()
@@ -445,8 +495,10 @@ def main():
         print(gen_run2(P))
         print()
     print("typedef void (*chw2v_run2_fn_t)(const chw2v_run2_t*);")
-    print("static chw2v_run2_fn_t const chw2v_runs2[CHW2V_RUN2_MAX + 1] = {NULL, " +
-          ", ".join(f"bk__chw2v_run2_s2p{P}" for P in range(1, RUN2_PMAX + 1)) + "};")
+    # clang-format puts one name a line, aligned after the brace, when the list does not fit.
+    head = "static chw2v_run2_fn_t const chw2v_runs2[CHW2V_RUN2_MAX + 1] = {"
+    names = ["NULL"] + [f"bk__chw2v_run2_s2p{P}" for P in range(1, RUN2_PMAX + 1)]
+    print(head + (",\n" + " " * len(head)).join(names) + "};")
     print()
     print("typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);")
     print("/* [stride - 1][pixels per run], NULL where there is none */")
@@ -456,22 +508,28 @@ def main():
     for s in V_STRIDES:
         names = [f"bk__chw2v_run_s{s}p{P}" if P in RUN_PIXELS[s] else "NULL"
                  for P in range(1, rmax + 1)]
-        print("    {NULL, " + ", ".join(names) + "},")
+        print("\n".join(fill(["NULL"] + names, "    {", "     ", "},")))
     print("};")
     print()
     print("typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);")
     print("typedef struct chw2_kernel {")
     print("  uint8_t k, stride, pixels, words; /* words: input words read per window row */")
-    print("  uint8_t wfirst; /* first weight word of a row that the kernel reads */")
+    print("  uint8_t wfirst;                   /* first weight word of a row that the kernel reads */")
     print("  chw2_fn_t fn;")
     print("} chw2_kernel_t;")
     print("static const chw2_kernel_t chw2_kernels[] = {")
-    for k, s, P, name, nwords, w0 in table:
-        print(f"    {{{k}, {s}, {P}, {nwords}, {w0}, {name}}},")
+    rows = [f"{{{k}, {s}, {P}, {nwords}, {w0}, {name}}}" for k, s, P, name, nwords, w0 in table]
+    print("\n".join(columns(rows, "    ")))
     print("};")
     print()
     print("#endif /* BK_CONV_CHW2_GAP8_H */")
 
 
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) != 2:
+        raise SystemExit("usage: gen_chw2.py OUT.h")
+    text = io.StringIO()
+    with contextlib.redirect_stdout(text):
+        main()
+    with open(sys.argv[1], "w") as f:
+        f.write(text.getvalue())
