@@ -21,7 +21,16 @@ target_link_libraries(explore_test PRIVATE at_explore_flow at_front yaml-cpp GTe
 target_compile_definitions(explore_test PRIVATE
   AT_EXPLORE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   AT_EXPLORE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
-  AT_EXPLORE_GRAPHS_DIR="${PROJECT_SOURCE_DIR}/graphs")
+  AT_EXPLORE_GRAPHS_DIR="${PROJECT_SOURCE_DIR}/graphs"
+  AT_EXPLORE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+# The DroNet report test compiles and runs the graph on gap8-emu.
+add_dependencies(explore_test rt_host bk_host)
+if(TARGET gap8-emu)
+  add_dependencies(explore_test gap8-emu)
+endif()
+if(GAP8_GUEST_ENABLED)
+  add_dependencies(explore_test gap8_guest)
+endif()
 at_warnings(explore_test)
 gtest_discover_tests(explore_test)
 

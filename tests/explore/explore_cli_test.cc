@@ -1,8 +1,10 @@
 // `autotiler explore` in memory: files written, exit codes, messages.
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "explore_test_util.h"
@@ -36,6 +38,28 @@ TEST(ExploreCli, WritesBothFiles) {
   // No host path in the report.
   EXPECT_EQ(json.find(dir), std::string::npos);
   EXPECT_EQ(html.find(dir), std::string::npos);
+  std::system(("rm -rf " + dir).c_str());
+}
+
+// docs/report is what scripts/main.sh's explore step writes; it must be reproducible from the
+// tree (the same command, byte for byte).
+TEST(ExploreCli, DronetReportIsTheCheckedInOne) {
+  const std::string release = AT_EXPLORE_SHARED_DIR "/pulp-dronet-v1";
+  if (!std::ifstream(release + "/frame_22.pgm").good())
+    GTEST_SKIP() << "PULP-DroNet v1 release data not found in " << release;
+  const std::string dir = TempDir();
+  ASSERT_FALSE(dir.empty());
+  std::ostringstream out, err;
+  ASSERT_EQ(cli::cmd_explore({AT_EXPLORE_GRAPHS_DIR "/dronet.yaml", "--weights",
+                              release + "/weights", "--input", release + "/frame_22.pgm",
+                              "--min-fps", "closed-loop", "--max-power-mw", "100", "-o", dir},
+                             out, err),
+            0)
+      << err.str();
+  for (const char* f : {"report.json", "report.html"})
+    EXPECT_TRUE(test::ReadText(dir + "/" + f) ==
+                test::ReadText(std::string(AT_EXPLORE_DOCS_DIR) + "/report/" + f))
+        << f << " differs from docs/report/" << f << " (regenerate with scripts/main.sh)";
   std::system(("rm -rf " + dir).c_str());
 }
 
