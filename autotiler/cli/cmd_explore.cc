@@ -107,7 +107,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
     return 2;
   opt.freq_step_mhz = static_cast<double>(step);
   if (urdf_path.empty()) {
-    opt.urdf_text = explore::DefaultUrdf();
+    opt.urdf_text = explore::default_urdf();
     opt.urdf_name = explore::kDefaultUrdfName;
   } else {
     if (!read_text(urdf_path, &opt.urdf_text)) {
@@ -125,7 +125,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
       err << json_path << ": error: cannot read the file\n";
       return 1;
     }
-    if (!explore::ParseExploreJson(text, json_path, &in, &e)) {
+    if (!explore::parse_explore_json(text, json_path, &in, &e)) {
       err << e << "\n";
       return 1;
     }
@@ -143,14 +143,14 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
       err << e << "\n";
       return 1;
     }
-    if (!explore::ExploreInputFromRun(g, rr, ro.emu_mhz, &in, &e)) {
+    if (!explore::explore_input_from_run(g, rr, ro.emu_mhz, &in, &e)) {
       err << "autotiler explore: " << e << "\n";
       return 1;
     }
   }
 
   explore::Report r;
-  if (!explore::BuildReport(in, opt, &r, &e)) {
+  if (!explore::build_report(in, opt, &r, &e)) {
     err << e << "\n";
     return 1;
   }
@@ -158,30 +158,30 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
     err << out_dir << ": error: cannot create the directory\n";
     return 1;
   }
-  if (!explore::WriteReport(r, out_dir, &e)) {
+  if (!explore::write_report(r, out_dir, &e)) {
     err << e << "\n";
     return 1;
   }
   for (const explore::PaperPointCompare& c : r.paper_points)
     out << "paper " << c.paper.label << ": " << c.paper.fps << " fps, " << c.paper.power_mw
-        << " mW; model " << explore::Fixed(c.model.fps, 2) << " fps ("
-        << explore::Fixed(c.fps_error_pct(), 1) << "%), " << explore::Fixed(c.model.avg_power_mw, 1)
-        << " mW (" << explore::Fixed(c.power_error_pct(), 1) << "%)\n";
+        << " mW; model " << explore::fixed(c.model.fps, 2) << " fps ("
+        << explore::fixed(c.fps_error_pct(), 1) << "%), " << explore::fixed(c.model.avg_power_mw, 1)
+        << " mW (" << explore::fixed(c.power_error_pct(), 1) << "%)\n";
   if (r.choice.feasible)
-    out << "chosen: VDD " << explore::Fixed(r.choice.chosen.op.vdd, 1) << " V, FC "
-        << explore::Fixed(r.choice.chosen.op.f_fc_mhz, 0) << " MHz, cluster "
-        << explore::Fixed(r.choice.chosen.op.f_cl_mhz, 0)
-        << " MHz: " << explore::Fixed(r.choice.chosen.fps, 2) << " fps, "
-        << explore::Fixed(r.choice.chosen.avg_power_mw, 1) << " mW, "
-        << explore::Fixed(r.choice.chosen.energy_mj, 2) << " mJ/frame\n";
+    out << "chosen: VDD " << explore::fixed(r.choice.chosen.op.vdd, 1) << " V, FC "
+        << explore::fixed(r.choice.chosen.op.f_fc_mhz, 0) << " MHz, cluster "
+        << explore::fixed(r.choice.chosen.op.f_cl_mhz, 0)
+        << " MHz: " << explore::fixed(r.choice.chosen.fps, 2) << " fps, "
+        << explore::fixed(r.choice.chosen.avg_power_mw, 1) << " mW, "
+        << explore::fixed(r.choice.chosen.energy_mj, 2) << " mJ/frame\n";
   else
     out << "chosen: none (" << r.choice.how << ")\n";
-  out << "braking from 4 m/s: " << explore::Fixed(r.brake_paper.time_s, 3) << " s, "
-      << explore::Fixed(r.brake_paper.distance_m, 3) << " m (paper 0.400 s, 0.70 m; simulation "
-      << explore::Fixed(r.brake_paper_sim.result.time_s, 3) << " s, "
-      << explore::Fixed(r.brake_paper_sim.result.distance_m, 3) << " m)\n";
-  out << "minimum frame rate to stop within " << explore::Fixed(r.range_m, 2) << " m at "
-      << explore::Fixed(opt.speed_mps, 2) << " m/s: " << explore::Fixed(r.min_fps, 2) << " fps\n";
+  out << "braking from 4 m/s: " << explore::fixed(r.brake_paper.time_s, 3) << " s, "
+      << explore::fixed(r.brake_paper.distance_m, 3) << " m (paper 0.400 s, 0.70 m; simulation "
+      << explore::fixed(r.brake_paper_sim.result.time_s, 3) << " s, "
+      << explore::fixed(r.brake_paper_sim.result.distance_m, 3) << " m)\n";
+  out << "minimum frame rate to stop within " << explore::fixed(r.range_m, 2) << " m at "
+      << explore::fixed(opt.speed_mps, 2) << " m/s: " << explore::fixed(r.min_fps, 2) << " fps\n";
   out << "wrote " << out_dir << "/report.html and " << out_dir << "/report.json\n";
   return 0;
 }

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 namespace {
 
@@ -18,7 +17,7 @@ struct Derived {
   double k_brake;       // 1/s
 };
 
-Derived Derive(const QuadrotorParams& q) {
+Derived derive(const QuadrotorParams& q) {
   Derived d;
   const double w = q.mass_kg * kGravity;
   d.hover_rotor = w / q.rotors;
@@ -26,24 +25,24 @@ Derived Derive(const QuadrotorParams& q) {
   const double theta_thrust = std::acos(std::min(1.0, w / d.usable_total));
   d.theta_b = std::min(q.max_tilt_rad, theta_thrust);
   d.brake_rotor = w / std::cos(d.theta_b) / q.rotors;
-  d.k_brake = q.drag_xy * q.rotors * q.RotorSpeed(d.brake_rotor) / q.mass_kg;
+  d.k_brake = q.drag_xy * q.rotors * q.rotor_speed(d.brake_rotor) / q.mass_kg;
   return d;
 }
 
 // Largest pitch acceleration about a collective of f_rotor per rotor: half the rotors up,
 // half down, by the same amount, within [0, max].
-double AlphaMax(const QuadrotorParams& q, double f_rotor) {
+double alpha_max(const QuadrotorParams& q, double f_rotor) {
   const double df = std::min(q.rotor_thrust_max_n - f_rotor, f_rotor);
   return q.rotors * df * q.pitch_arm_m / q.iyy;
 }
 
 }  // namespace
 
-BrakingResult BrakeAnalytic(const QuadrotorParams& q, double v0) {
+BrakingResult brake_analytic(const QuadrotorParams& q, double v0) {
   BrakingResult r;
   r.v0 = v0;
-  const Derived d = Derive(q);
-  const double k_cruise = q.drag_xy * q.rotors * q.RotorSpeed(d.hover_rotor) / q.mass_kg;
+  const Derived d = derive(q);
+  const double k_cruise = q.drag_xy * q.rotors * q.rotor_speed(d.hover_rotor) / q.mass_kg;
   const double theta_c = std::atan(k_cruise * v0 / kGravity);
   r.cruise_pitch_deg = theta_c * kRadToDeg;
   r.brake_pitch_deg = d.theta_b * kRadToDeg;
@@ -51,7 +50,7 @@ BrakingResult BrakeAnalytic(const QuadrotorParams& q, double v0) {
   r.decel_mps2 = a_b;
   r.drag_per_s = d.k_brake;
   // The manoeuvre starts from about hover thrust per rotor.
-  r.alpha_max = AlphaMax(q, d.hover_rotor);
+  r.alpha_max = alpha_max(q, d.hover_rotor);
   const double t_a = 2 * std::sqrt((theta_c + d.theta_b) / r.alpha_max) + q.motor_tau_s;
   r.attitude_time_s = t_a;
   // Phase A: for tau_motor nothing changes (cruise: net force 0); then the pitch follows
@@ -93,10 +92,10 @@ BrakingResult BrakeAnalytic(const QuadrotorParams& q, double v0) {
   return r;
 }
 
-BrakingSim BrakeSimulate(const QuadrotorParams& q, double v0) {
+BrakingSim brake_simulate(const QuadrotorParams& q, double v0) {
   BrakingSim s;
   s.dt = 2e-5;
-  const Derived d = Derive(q);
+  const Derived d = derive(q);
   const double m = q.mass_kg, w = m * kGravity, lp = q.pitch_arm_m;
   const double f_max = q.rotor_thrust_max_n;
   const double target = -d.theta_b;  // nose up: thrust tilted backwards
@@ -104,7 +103,7 @@ BrakingSim BrakeSimulate(const QuadrotorParams& q, double v0) {
   double theta = 0;
   for (int i = 0; i < 50; ++i) {  // fixed point: drag depends on the thrust it balances
     const double f = w / std::cos(theta) / q.rotors;
-    const double k = q.drag_xy * q.rotors * q.RotorSpeed(f) / m;
+    const double k = q.drag_xy * q.rotors * q.rotor_speed(f) / m;
     theta = std::atan(k * v0 / kGravity);
   }
   double x = 0, z = 0, vx = v0, vz = 0, rate = 0;
@@ -112,7 +111,7 @@ BrakingSim BrakeSimulate(const QuadrotorParams& q, double v0) {
   // Attitude: the bang-bang pitch profile of the analytic model as a reference (its
   // acceleration commanded one rotor time constant early, as the thrust lags by that much),
   // tracked by a PD loop on angle and rate.
-  const double alpha = AlphaMax(q, d.hover_rotor);
+  const double alpha = alpha_max(q, d.hover_rotor);
   const double swing = theta - target;  // > 0: the nose comes up by this much
   const double t_half = std::sqrt(swing / alpha);
   auto ref_acc = [&](double tt) { return tt < t_half ? -alpha : tt < 2 * t_half ? alpha : 0.0; };
@@ -148,7 +147,7 @@ BrakingSim BrakeSimulate(const QuadrotorParams& q, double v0) {
     f_rear += (cmd_rear - f_rear) * s.dt / q.motor_tau_s;
     f_front += (cmd_front - f_front) * s.dt / q.motor_tau_s;
     const double thrust = (q.rotors / 2) * (f_rear + f_front);
-    const double sum_speed = (q.rotors / 2) * (q.RotorSpeed(f_rear) + q.RotorSpeed(f_front));
+    const double sum_speed = (q.rotors / 2) * (q.rotor_speed(f_rear) + q.rotor_speed(f_front));
     const double ax = (thrust * std::sin(theta) - q.drag_xy * sum_speed * vx) / m;
     const double az = (thrust * std::cos(theta) - q.drag_xy * sum_speed * vz) / m - kGravity;
     const double acc = (q.rotors / 2) * (f_rear - f_front) * lp / q.iyy;
@@ -172,5 +171,4 @@ BrakingSim BrakeSimulate(const QuadrotorParams& q, double v0) {
   return s;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -19,8 +19,7 @@
 
 #include "explore/quadrotor.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 constexpr double kGravity = 9.81;
 
@@ -37,7 +36,7 @@ struct BrakingResult {
   double altitude_change_m = 0;  // simulation only
 };
 
-BrakingResult BrakeAnalytic(const QuadrotorParams& q, double v0);
+BrakingResult brake_analytic(const QuadrotorParams& q, double v0);
 
 struct SimSample {
   double t, x, v, pitch_deg;
@@ -47,7 +46,6 @@ struct BrakingSim {
   std::vector<SimSample> trace;  // every 5 ms
   double dt = 0;
 };
-BrakingSim BrakeSimulate(const QuadrotorParams& q, double v0);
+BrakingSim brake_simulate(const QuadrotorParams& q, double v0);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

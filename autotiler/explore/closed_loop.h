@@ -14,8 +14,7 @@
 
 #include "explore/braking.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 struct FilterSpec {
   double alpha = 0.7;
@@ -25,22 +24,21 @@ struct FilterSpec {
 };
 
 // Frames until the filtered probability exceeds the threshold; 0 if it never does.
-int FramesToDetect(const FilterSpec& f);
-double DetectionLatency(double fps, int frames);
+int frames_to_detect(const FilterSpec& f);
+double detection_latency(double fps, int frames);
 
 struct ClosedLoop {
   const QuadrotorParams* drone;
   FilterSpec filter;
   int frames = 2;
 
-  double StopDistance(double speed, double fps) const;  // distance used from the obstacle's
-                                                        // first sighting to standstill
-  bool StopsInTime(double speed, double fps, double range) const;
-  double MinFps(double speed, double range) const;  // +inf if braking alone is too long
-  double MaxSafeSpeed(double fps, double range) const;
+  double stop_distance(double speed, double fps) const;  // distance used from the obstacle's
+                                                         // first sighting to standstill
+  bool stops_in_time(double speed, double fps, double range) const;
+  double min_fps(double speed, double range) const;  // +inf if braking alone is too long
+  double max_safe_speed(double fps, double range) const;
 };
 
-ClosedLoop MakeClosedLoop(const QuadrotorParams& q, const FilterSpec& f);
+ClosedLoop make_closed_loop(const QuadrotorParams& q, const FilterSpec& f);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

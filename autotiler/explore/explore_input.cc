@@ -4,8 +4,7 @@
 
 #include <sstream>
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 namespace {
 
@@ -24,7 +23,7 @@ class Reader {
  public:
   Reader(const std::string& file, std::string* err) : file_(file), err_(err) {}
 
-  bool Fail(const YAML::Node& n, const std::string& msg) {
+  bool fail(const YAML::Node& n, const std::string& msg) {
     std::ostringstream os;
     YAML::Mark m = n.Mark();
     int line = m.line >= 0 ? m.line + 1 : 1;
@@ -34,68 +33,71 @@ class Reader {
     return false;
   }
 
-  bool Str(const YAML::Node& obj, const char* key, std::string* out, bool required) {
+  bool read_str(const YAML::Node& obj, const char* key, std::string* out, bool required) {
     YAML::Node v = obj[key];
-    if (!v) return required ? Fail(obj, std::string("missing key \"") + key + "\"") : true;
-    if (!v.IsScalar()) return Fail(v, std::string("\"") + key + "\" must be a string");
+    if (!v) return required ? fail(obj, std::string("missing key \"") + key + "\"") : true;
+    if (!v.IsScalar()) return fail(v, std::string("\"") + key + "\" must be a string");
     *out = v.Scalar();
     return true;
   }
 
-  bool Int(const YAML::Node& obj, const char* key, int64_t* out, bool required) {
+  bool read_int(const YAML::Node& obj, const char* key, int64_t* out, bool required) {
     YAML::Node v = obj[key];
-    if (!v) return required ? Fail(obj, std::string("missing key \"") + key + "\"") : true;
+    if (!v) return required ? fail(obj, std::string("missing key \"") + key + "\"") : true;
     int64_t x = 0;
     if (!v.IsScalar() || !YAML::convert<int64_t>::decode(v, x))
-      return Fail(v, std::string("\"") + key + "\" must be an integer");
-    if (x < 0) return Fail(v, std::string("\"") + key + "\" must not be negative");
+      return fail(v, std::string("\"") + key + "\" must be an integer");
+    if (x < 0) return fail(v, std::string("\"") + key + "\" must not be negative");
     *out = x;
     return true;
   }
 
-  bool Num(const YAML::Node& obj, const char* key, double* out) {
+  bool read_num(const YAML::Node& obj, const char* key, double* out) {
     YAML::Node v = obj[key];
     if (!v) return true;
     double x = 0;
     if (!v.IsScalar() || !YAML::convert<double>::decode(v, x))
-      return Fail(v, std::string("\"") + key + "\" must be a number");
+      return fail(v, std::string("\"") + key + "\" must be a number");
     *out = x;
     return true;
   }
 
-  bool Layer(const YAML::Node& n, LayerFigures* l) {
-    if (!n.IsMap()) return Fail(n, "a layer must be an object");
+  bool read_layer(const YAML::Node& n, LayerFigures* l) {
+    if (!n.IsMap()) return fail(n, "a layer must be an object");
     std::string kind;
-    if (!Str(n, "name", &l->name, true) || !Str(n, "kind", &kind, true)) return false;
-    if (!LayerKindFromName(kind, &l->kind)) {
+    if (!read_str(n, "name", &l->name, true) || !read_str(n, "kind", &kind, true)) return false;
+    if (!layer_kind_from_name(kind, &l->kind)) {
       std::string names;
       for (const KindEntry& k : kKinds) names += std::string(names.empty() ? "" : ", ") + k.name;
-      return Fail(n["kind"], "unknown kind \"" + kind + "\" (expected one of " + names + ")");
+      return fail(n["kind"], "unknown kind \"" + kind + "\" (expected one of " + names + ")");
     }
-    if (!Int(n, "macs", &l->macs, false) || !Int(n, "cluster_cycles", &l->cluster_cycles, true) ||
-        !Int(n, "fc_cycles", &l->fc_cycles, false) || !Int(n, "l3_bytes", &l->l3_bytes, false) ||
-        !Int(n, "l3_cycles", &l->l3_cycles, false) ||
-        !Int(n, "dma_stall_cycles", &l->dma_stall_cycles, false) ||
-        !Str(n, "tiling", &l->tiling, false) || !Num(n, "l3_clock_mhz", &l->l3_clock_mhz) ||
-        !Num(n, "paper_power_mw", &l->paper_power_mw) ||
-        !Num(n, "paper_time_ms", &l->paper_time_ms))
+    if (!read_int(n, "macs", &l->macs, false) ||
+        !read_int(n, "cluster_cycles", &l->cluster_cycles, true) ||
+        !read_int(n, "fc_cycles", &l->fc_cycles, false) ||
+        !read_int(n, "l3_bytes", &l->l3_bytes, false) ||
+        !read_int(n, "l3_cycles", &l->l3_cycles, false) ||
+        !read_int(n, "dma_stall_cycles", &l->dma_stall_cycles, false) ||
+        !read_str(n, "tiling", &l->tiling, false) ||
+        !read_num(n, "l3_clock_mhz", &l->l3_clock_mhz) ||
+        !read_num(n, "paper_power_mw", &l->paper_power_mw) ||
+        !read_num(n, "paper_time_ms", &l->paper_time_ms))
       return false;
-    if (n["predicted_cycles"] && !Int(n, "predicted_cycles", &l->predicted_cycles, true))
+    if (n["predicted_cycles"] && !read_int(n, "predicted_cycles", &l->predicted_cycles, true))
       return false;
     if (l->cluster_cycles == 0 && l->fc_cycles == 0)
-      return Fail(n, "layer \"" + l->name + "\" has neither cluster_cycles nor fc_cycles");
+      return fail(n, "layer \"" + l->name + "\" has neither cluster_cycles nor fc_cycles");
     if (YAML::Node c = n["candidates"]) {
-      if (!c.IsSequence()) return Fail(c, "\"candidates\" must be an array");
+      if (!c.IsSequence()) return fail(c, "\"candidates\" must be an array");
       for (const YAML::Node& e : c) {
-        if (!e.IsMap()) return Fail(e, "a candidate must be an object");
+        if (!e.IsMap()) return fail(e, "a candidate must be an object");
         TilingCandidate t;
-        if (!Str(e, "scheme", &t.scheme, true) || !Str(e, "tiles", &t.tiles, false) ||
-            !Int(e, "l1_bytes", &t.l1_bytes, true) ||
-            !Int(e, "predicted_cycles", &t.predicted_cycles, true))
+        if (!read_str(e, "scheme", &t.scheme, true) || !read_str(e, "tiles", &t.tiles, false) ||
+            !read_int(e, "l1_bytes", &t.l1_bytes, true) ||
+            !read_int(e, "predicted_cycles", &t.predicted_cycles, true))
           return false;
         if (YAML::Node ch = e["chosen"]) {
           bool b = false;
-          if (!YAML::convert<bool>::decode(ch, b)) return Fail(ch, "\"chosen\" must be a boolean");
+          if (!YAML::convert<bool>::decode(ch, b)) return fail(ch, "\"chosen\" must be a boolean");
           t.chosen = b;
         }
         l->candidates.push_back(t);
@@ -104,30 +106,31 @@ class Reader {
     return true;
   }
 
-  bool Plan(const YAML::Node& n, L2Plan* p) {
-    if (!n.IsMap()) return Fail(n, "\"l2_plan\" must be an object");
-    if (!Str(n, "strategy", &p->strategy, false)) return false;
+  bool read_plan(const YAML::Node& n, L2Plan* p) {
+    if (!n.IsMap()) return fail(n, "\"l2_plan\" must be an object");
+    if (!read_str(n, "strategy", &p->strategy, false)) return false;
     if (YAML::Node s = n["stacks"]) {
-      if (!s.IsSequence()) return Fail(s, "\"stacks\" must be an array");
+      if (!s.IsSequence()) return fail(s, "\"stacks\" must be an array");
       for (const YAML::Node& e : s) {
-        if (!e.IsMap()) return Fail(e, "a stack must be an object");
+        if (!e.IsMap()) return fail(e, "a stack must be an object");
         L2Plan::Stack st;
-        if (!Str(e, "name", &st.name, true) || !Int(e, "peak_bytes", &st.peak_bytes, true))
+        if (!read_str(e, "name", &st.name, true) ||
+            !read_int(e, "peak_bytes", &st.peak_bytes, true))
           return false;
         p->stacks.push_back(st);
       }
     }
     if (YAML::Node b = n["buffers"]) {
-      if (!b.IsSequence()) return Fail(b, "\"buffers\" must be an array");
+      if (!b.IsSequence()) return fail(b, "\"buffers\" must be an array");
       for (const YAML::Node& e : b) {
-        if (!e.IsMap()) return Fail(e, "a buffer must be an object");
+        if (!e.IsMap()) return fail(e, "a buffer must be an object");
         L2Buffer buf;
         int64_t first = 0, last = 0;
-        if (!Str(e, "name", &buf.name, true) || !Str(e, "stack", &buf.stack, false) ||
-            !Int(e, "offset", &buf.offset, true) || !Int(e, "bytes", &buf.bytes, true) ||
-            !Int(e, "first", &first, true) || !Int(e, "last", &last, true))
+        if (!read_str(e, "name", &buf.name, true) || !read_str(e, "stack", &buf.stack, false) ||
+            !read_int(e, "offset", &buf.offset, true) || !read_int(e, "bytes", &buf.bytes, true) ||
+            !read_int(e, "first", &first, true) || !read_int(e, "last", &last, true))
           return false;
-        if (last < first) return Fail(e, "buffer \"" + buf.name + "\": last < first");
+        if (last < first) return fail(e, "buffer \"" + buf.name + "\": last < first");
         buf.first = static_cast<int>(first);
         buf.last = static_cast<int>(last);
         p->buffers.push_back(buf);
@@ -143,13 +146,13 @@ class Reader {
 
 }  // namespace
 
-const char* LayerKindName(LayerKind k) {
+const char* layer_kind_name(LayerKind k) {
   for (const KindEntry& e : kKinds)
     if (e.kind == k) return e.name;
   return "?";
 }
 
-bool LayerKindFromName(const std::string& name, LayerKind* out) {
+bool layer_kind_from_name(const std::string& name, LayerKind* out) {
   for (const KindEntry& e : kKinds) {
     if (name == e.name) {
       *out = e.kind;
@@ -159,8 +162,8 @@ bool LayerKindFromName(const std::string& name, LayerKind* out) {
   return false;
 }
 
-bool ParseExploreJson(const std::string& text, const std::string& file_name, ExploreInput* out,
-                      std::string* err) {
+bool parse_explore_json(const std::string& text, const std::string& file_name, ExploreInput* out,
+                        std::string* err) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -176,23 +179,23 @@ bool ParseExploreJson(const std::string& text, const std::string& file_name, Exp
     return false;
   }
   *out = ExploreInput();
-  if (!r.Str(root, "graph", &out->graph_name, true) || !r.Str(root, "source", &out->source, false))
+  if (!r.read_str(root, "graph", &out->graph_name, true) ||
+      !r.read_str(root, "source", &out->source, false))
     return false;
   YAML::Node layers = root["layers"];
-  if (!layers) return r.Fail(root, "missing key \"layers\"");
+  if (!layers) return r.fail(root, "missing key \"layers\"");
   if (!layers.IsSequence() || layers.size() == 0)
-    return r.Fail(layers, "\"layers\" must be a non-empty array");
+    return r.fail(layers, "\"layers\" must be a non-empty array");
   for (const YAML::Node& n : layers) {
     LayerFigures l;
-    if (!r.Layer(n, &l)) return false;
+    if (!r.read_layer(n, &l)) return false;
     out->layers.push_back(l);
   }
   if (YAML::Node p = root["l2_plan"]) {
     out->has_l2_plan = true;
-    if (!r.Plan(p, &out->l2_plan)) return false;
+    if (!r.read_plan(p, &out->l2_plan)) return false;
   }
   return true;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

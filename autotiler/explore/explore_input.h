@@ -7,8 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 // Power-model activity class of a layer's cluster phase (see power_model.h). The names are
 // the values of "kind" in the JSON input.
@@ -25,8 +24,8 @@ enum class LayerKind {
       kCount
 };
 constexpr int kNumLayerKinds = static_cast<int>(LayerKind::kCount);
-const char* LayerKindName(LayerKind k);
-bool LayerKindFromName(const std::string& name, LayerKind* out);
+const char* layer_kind_name(LayerKind k);
+bool layer_kind_from_name(const std::string& name, LayerKind* out);
 
 // One tiling the tiler considered for a node kernel.
 struct TilingCandidate {
@@ -101,8 +100,7 @@ struct ExploreOptions {
 };
 
 // Reads the --from-json format (docs/explore.md). Errors: "file:line:col: error: msg".
-bool ParseExploreJson(const std::string& text, const std::string& file_name, ExploreInput* out,
-                      std::string* err);
+bool parse_explore_json(const std::string& text, const std::string& file_name, ExploreInput* out,
+                        std::string* err);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 namespace {
 
@@ -17,8 +16,8 @@ LayerKind KindOf(const Node& n) {
 
 }  // namespace
 
-bool ExploreInputFromRun(const Graph& g, const RunResult& r, double emu_mhz, ExploreInput* out,
-                         std::string* err) {
+bool explore_input_from_run(const Graph& g, const RunResult& r, double emu_mhz, ExploreInput* out,
+                            std::string* err) {
   if (r.target != Target::kEmu) {
     *err = "explore needs a run on the emulator (cycles)";
     return false;
@@ -98,5 +97,4 @@ bool ExploreInputFromRun(const Graph& g, const RunResult& r, double emu_mhz, Exp
   return true;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

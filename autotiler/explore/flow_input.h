@@ -9,8 +9,7 @@
 #include "flow/run.h"
 #include "ir/graph.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 // How many tiling candidates per node the report lists (best first).
 constexpr size_t kReportedCandidates = 5;
@@ -19,8 +18,7 @@ constexpr size_t kReportedCandidates = 5;
 // both domains at one clock, so a layer's cluster cycles are its cycles minus its L3
 // cycles, and its L3 cycles are counted at emu_mhz with the emulator's fixed HyperBus
 // bandwidth (l3_clock_mhz = emu_mhz: L3 time does not scale with the SoC clock).
-bool ExploreInputFromRun(const Graph& g, const RunResult& r, double emu_mhz, ExploreInput* out,
-                         std::string* err);
+bool explore_input_from_run(const Graph& g, const RunResult& r, double emu_mhz, ExploreInput* out,
+                            std::string* err);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -2,22 +2,21 @@
 
 #include <algorithm>
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
-FrameEval EvaluateFrame(const std::vector<LayerFigures>& layers, const PowerParams& p,
-                        const OperatingPoint& op) {
+FrameEval evaluate_frame(const std::vector<LayerFigures>& layers, const PowerParams& p,
+                         const OperatingPoint& op) {
   FrameEval f;
   f.op = op;
   const double cl_hz = op.f_cl_mhz * 1e6, fc_hz = op.f_fc_mhz * 1e6;
-  const double wait_mw = L3WaitPowerMw(p, op);
+  const double wait_mw = l3_wait_power_mw(p, op);
   double core_mj = 0;
   for (const LayerFigures& l : layers) {
     LayerEval e;
     e.compute_s =
         static_cast<double>(l.cluster_cycles) / cl_hz + static_cast<double>(l.fc_cycles) / fc_hz;
-    e.l3_s = static_cast<double>(l.l3_cycles) / (L3ClockMhz(l, op.f_fc_mhz) * 1e6);
-    e.compute_core_mw = ComputePowerMw(p, op, l.kind, MacUtilisation(l));
+    e.l3_s = static_cast<double>(l.l3_cycles) / (l3_clock_mhz(l, op.f_fc_mhz) * 1e6);
+    e.compute_core_mw = compute_power_mw(p, op, l.kind, mac_utilisation(l));
     e.l3_core_mw = wait_mw;
     const double core = e.compute_core_mw * e.compute_s + e.l3_core_mw * e.l3_s;  // mW*s = mJ
     core_mj += core;
@@ -36,5 +35,4 @@ FrameEval EvaluateFrame(const std::vector<LayerFigures>& layers, const PowerPara
   return f;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -16,18 +16,17 @@
 #include "explore/explore_input.h"
 #include "explore/power_model.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 constexpr double kClusterPeakMacPerCycle = 16;  // 8 cores x one pv.sdotsp.h per cycle
 constexpr double kHyperBusDivider = 2;          // HyperBus clock = SoC (FC) clock / 2
 
-inline double HyperBusMhz(double f_fc_mhz) {
+inline double hyperbus_mhz(double f_fc_mhz) {
   return f_fc_mhz / kHyperBusDivider;
 }
 // The clock a layer's L3 cycles count at, at an FC frequency.
-inline double L3ClockMhz(const LayerFigures& l, double f_fc_mhz) {
-  return l.l3_clock_mhz > 0 ? l.l3_clock_mhz : HyperBusMhz(f_fc_mhz);
+inline double l3_clock_mhz(const LayerFigures& l, double f_fc_mhz) {
+  return l.l3_clock_mhz > 0 ? l.l3_clock_mhz : hyperbus_mhz(f_fc_mhz);
 }
 
 struct LayerEval {
@@ -49,8 +48,7 @@ struct FrameEval {
   std::vector<LayerEval> layers;
 };
 
-FrameEval EvaluateFrame(const std::vector<LayerFigures>& layers, const PowerParams& p,
-                        const OperatingPoint& op);
+FrameEval evaluate_frame(const std::vector<LayerFigures>& layers, const PowerParams& p,
+                         const OperatingPoint& op);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

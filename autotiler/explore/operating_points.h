@@ -7,8 +7,7 @@
 
 #include "explore/frame_model.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 struct VoltageLevel {
   double vdd;
@@ -16,16 +15,16 @@ struct VoltageLevel {
   double f_max_mhz;  // both FC and cluster
 };
 // 1.0 V up to ~175 MHz, 1.2 V up to 250 MHz (the frequencies the paper ran GAP8 at).
-const std::vector<VoltageLevel>& VoltageLevels();
+const std::vector<VoltageLevel>& voltage_levels();
 
 // Every (VDD, FC, cluster) point of the grid, in a fixed order (VDD, FC, cluster).
-std::vector<OperatingPoint> OperatingGrid(double step_mhz);
+std::vector<OperatingPoint> operating_grid(double step_mhz);
 
 struct Constraints {
   double min_fps = 0;       // <= 0: none
   double max_power_mw = 0;  // <= 0: none (average power before the DC/DC)
 };
-bool Satisfies(const FrameEval& f, const Constraints& c);
+bool satisfies(const FrameEval& f, const Constraints& c);
 
 struct RelaxedPoint {
   double vdd = 0;
@@ -48,8 +47,7 @@ struct Choice {
 // power <= max, frequencies within the voltage's range), then the grid points around the
 // relaxed optimum (floor/ceil of each frequency) are evaluated and the feasible one with the
 // lowest energy is chosen. If none of them is feasible the exhaustive grid optimum is used.
-Choice ChooseOperatingPoint(const std::vector<LayerFigures>& layers, const PowerParams& p,
-                            const Constraints& c, double step_mhz);
+Choice choose_operating_point(const std::vector<LayerFigures>& layers, const PowerParams& p,
+                              const Constraints& c, double step_mhz);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

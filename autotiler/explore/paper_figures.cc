@@ -4,10 +4,9 @@
 
 #include "explore/frame_model.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
-const std::vector<PaperLayer>& PaperLayers() {
+const std::vector<PaperLayer>& paper_layers() {
   // name, kind, MACs, L3 bytes, time ms, L3 ms, power mW (DRONET.md; the paper's Table).
   static const std::vector<PaperLayer> kTable = {
       {"conv1+pool", LayerKind::kConv, 8000000, 1664, 22.6, 0.1, 47.1},
@@ -32,7 +31,7 @@ const std::vector<PaperLayer>& PaperLayers() {
   return kTable;
 }
 
-const std::vector<PaperOperatingPoint>& PaperOperatingPoints() {
+const std::vector<PaperOperatingPoint>& paper_operating_points() {
   static const std::vector<PaperOperatingPoint> kTable = {
       {"energy-efficient", 1.0, 50, 100, 6.0, 45.0, 64.0},
       {"fastest", 1.2, 250, 250, 18.0, 272.0, 284.0},
@@ -40,10 +39,10 @@ const std::vector<PaperOperatingPoint>& PaperOperatingPoints() {
   return kTable;
 }
 
-std::vector<LayerFigures> PaperLayerFigures() {
+std::vector<LayerFigures> paper_layer_figures() {
   std::vector<LayerFigures> out;
-  const double hyper_mhz = HyperBusMhz(kPaperLayerFcMhz);
-  for (const PaperLayer& p : PaperLayers()) {
+  const double hyper_mhz = hyperbus_mhz(kPaperLayerFcMhz);
+  for (const PaperLayer& p : paper_layers()) {
     LayerFigures l;
     l.name = p.name;
     l.kind = p.kind;
@@ -58,5 +57,4 @@ std::vector<LayerFigures> PaperLayerFigures() {
   return out;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

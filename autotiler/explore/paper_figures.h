@@ -7,8 +7,7 @@
 
 #include "explore/explore_input.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 struct PaperLayer {
   const char* name;
@@ -19,7 +18,7 @@ struct PaperLayer {
   double l3_ms;        // L3 -> L2 time at the same point
   double power_mw;     // average power, after the DC/DC converter
 };
-const std::vector<PaperLayer>& PaperLayers();
+const std::vector<PaperLayer>& paper_layers();
 
 // The operating point the per-layer table was measured at.
 constexpr double kPaperLayerVdd = 1.0;
@@ -33,7 +32,7 @@ struct PaperOperatingPoint {
   double power_mw;  // SoC, before the DC/DC converter
   double board_mw;  // the whole PULP-Shield
 };
-const std::vector<PaperOperatingPoint>& PaperOperatingPoints();
+const std::vector<PaperOperatingPoint>& paper_operating_points();
 
 // Closed-loop figures.
 constexpr double kPaperBrakeSpeed = 4.0;     // m/s
@@ -47,7 +46,6 @@ constexpr double kPaperRateFails = 5.0;  // Hz: it does not
 
 // The per-layer table as LayerFigures (cycles = time x clock; L3 cycles in HyperBus cycles
 // at FC 50 MHz). Used for the fit and as the DroNet fixture.
-std::vector<LayerFigures> PaperLayerFigures();
+std::vector<LayerFigures> paper_layer_figures();
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -7,8 +7,7 @@
 #include "explore/frame_model.h"
 #include "explore/paper_figures.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 namespace {
 
@@ -25,7 +24,7 @@ constexpr ParamSpec kSpecs[] = {
 constexpr int kNumParams = sizeof(kSpecs) / sizeof(kSpecs[0]);
 constexpr int kBeta = 7;
 
-PowerParams FromVector(const std::vector<double>& x) {
+PowerParams from_vector(const std::vector<double>& x) {
   PowerParams p;
   p.leak_mw = x[0];
   p.c_fc = x[1];
@@ -38,30 +37,30 @@ PowerParams FromVector(const std::vector<double>& x) {
 
 struct Problem {
   FitOptions opt;
-  std::vector<LayerFigures> layers = PaperLayerFigures();
+  std::vector<LayerFigures> layers = paper_layer_figures();
   int evaluations = 0;
 };
 
-std::vector<FitPoint> Points(const PowerParams& p, const std::vector<LayerFigures>& layers) {
+std::vector<FitPoint> fit_points(const PowerParams& p, const std::vector<LayerFigures>& layers) {
   std::vector<FitPoint> pts;
   const OperatingPoint layer_op{kPaperLayerVdd, kPaperLayerFcMhz, kPaperLayerClMhz};
   for (const LayerFigures& l : layers)
     pts.push_back({l.name, "layer power (after DC/DC)", l.paper_power_mw,
-                   ComputePowerMw(p, layer_op, l.kind, MacUtilisation(l))});
-  for (const PaperOperatingPoint& o : PaperOperatingPoints()) {
-    FrameEval f = EvaluateFrame(layers, p, {o.vdd, o.f_fc_mhz, o.f_cl_mhz});
+                   compute_power_mw(p, layer_op, l.kind, mac_utilisation(l))});
+  for (const PaperOperatingPoint& o : paper_operating_points()) {
+    FrameEval f = evaluate_frame(layers, p, {o.vdd, o.f_fc_mhz, o.f_cl_mhz});
     pts.push_back({o.label, "SoC power (before DC/DC)", o.power_mw, f.avg_power_mw});
   }
   return pts;
 }
 
-double Cost(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+double fit_cost(const std::vector<double>& x, std::vector<double>& grad, void* data) {
   (void)grad;  // derivative-free algorithm
   Problem* pr = static_cast<Problem*>(data);
   ++pr->evaluations;
-  PowerParams p = FromVector(x);
+  PowerParams p = from_vector(x);
   double c = 0;
-  for (const FitPoint& f : Points(p, pr->layers)) {
+  for (const FitPoint& f : fit_points(p, pr->layers)) {
     const double r = (f.model_mw - f.paper_mw) / pr->opt.sigma_mw;
     c += r * r;
   }
@@ -71,7 +70,7 @@ double Cost(const std::vector<double>& x, std::vector<double>& grad, void* data)
 
 }  // namespace
 
-FitResult FitPowerModel(const FitOptions& opt) {
+FitResult fit_power_model(const FitOptions& opt) {
   Problem pr;
   pr.opt = opt;
   std::vector<double> lo, hi, x;
@@ -89,7 +88,7 @@ FitResult FitPowerModel(const FitOptions& opt) {
   nlopt::opt solver(nlopt::LN_BOBYQA, kNumParams);
   solver.set_lower_bounds(lo);
   solver.set_upper_bounds(hi);
-  solver.set_min_objective(Cost, &pr);
+  solver.set_min_objective(fit_cost, &pr);
   solver.set_xtol_rel(1e-12);
   solver.set_ftol_abs(1e-14);
   solver.set_maxeval(40000);
@@ -100,10 +99,10 @@ FitResult FitPowerModel(const FitOptions& opt) {
     // The best point found so far is in x; good enough for a fit reported with its errors.
   }
   FitResult r;
-  r.params = FromVector(x);
-  r.points = Points(r.params, pr.layers);
+  r.params = from_vector(x);
+  r.points = fit_points(r.params, pr.layers);
   std::vector<double> unused;
-  r.cost = Cost(x, unused, &pr);
+  r.cost = fit_cost(x, unused, &pr);
   r.evaluations = pr.evaluations;
   r.algorithm = std::string("NLopt ") + solver.get_algorithm_name();
   double ss = 0;
@@ -117,5 +116,4 @@ FitResult FitPowerModel(const FitOptions& opt) {
   return r;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

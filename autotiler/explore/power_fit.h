@@ -11,8 +11,7 @@
 
 #include "explore/power_model.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 struct FitPoint {
   std::string label;
@@ -38,7 +37,6 @@ struct FitResult {
   std::string algorithm;
 };
 
-FitResult FitPowerModel(const FitOptions& opt);
+FitResult fit_power_model(const FitOptions& opt);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

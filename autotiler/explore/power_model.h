@@ -17,8 +17,7 @@
 
 #include "explore/explore_input.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 struct OperatingPoint {
   double vdd = 1.0;
@@ -37,13 +36,13 @@ struct PowerParams {
 };
 
 // Fraction of the cluster's 16-bit MAC peak a layer reaches.
-double MacUtilisation(const LayerFigures& l);
+double mac_utilisation(const LayerFigures& l);
 
-double LeakageMw(const PowerParams& p, double vdd);
+double leakage_mw(const PowerParams& p, double vdd);
 // Power after the DC/DC during a layer's cluster phase and during an L3 wait.
-double ComputePowerMw(const PowerParams& p, const OperatingPoint& op, LayerKind kind,
-                      double mac_util);
-double L3WaitPowerMw(const PowerParams& p, const OperatingPoint& op);
+double compute_power_mw(const PowerParams& p, const OperatingPoint& op, LayerKind kind,
+                        double mac_util);
+double l3_wait_power_mw(const PowerParams& p, const OperatingPoint& op);
 
 // The fitted parameters as a flat list (name, unit, value), in one order, for reports.
 struct NamedValue {
@@ -52,7 +51,6 @@ struct NamedValue {
   double value;
   bool fixed;  // not fitted
 };
-std::vector<NamedValue> DescribeParams(const PowerParams& p);
+std::vector<NamedValue> describe_params(const PowerParams& p);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -6,10 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
-double QuadrotorParams::RotorSpeed(double thrust_n) const {
+double QuadrotorParams::rotor_speed(double thrust_n) const {
   // Invert thrust = a2 c^2 + a1 c + a0 for the PWM command c, then the speed line.
   double c = 0;
   if (thrust_a2 > 0) {
@@ -40,8 +39,8 @@ constexpr Extra kExtras[] = {
 
 }  // namespace
 
-bool ParseQuadrotorUrdf(const std::string& text, const std::string& name, QuadrotorParams* out,
-                        std::string* err) {
+bool parse_quadrotor_urdf(const std::string& text, const std::string& name, QuadrotorParams* out,
+                          std::string* err) {
   auto fail = [&](const std::string& msg) {
     *err = name + ": error: " + msg;
     return false;
@@ -99,5 +98,4 @@ bool ParseQuadrotorUrdf(const std::string& text, const std::string& name, Quadro
   return true;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -6,8 +6,7 @@
 
 #include <string>
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 struct QuadrotorParams {
   std::string name;
@@ -26,16 +25,15 @@ struct QuadrotorParams {
   double max_tilt_rad = 0;
 
   // Rotor speed (rad/s) that gives a rotor thrust (N), through the PWM maps.
-  double RotorSpeed(double thrust_n) const;
+  double rotor_speed(double thrust_n) const;
 };
 
 // The built-in Crazyflie 2.0 + PULP-Shield description (autotiler/explore/crazyflie2.urdf).
-const char* DefaultUrdf();
+const char* default_urdf();
 constexpr const char kDefaultUrdfName[] = "crazyflie2.urdf";
 
 // text: the URDF document; name: for messages ("name: error: ...").
-bool ParseQuadrotorUrdf(const std::string& text, const std::string& name, QuadrotorParams* out,
-                        std::string* err);
+bool parse_quadrotor_urdf(const std::string& text, const std::string& name, QuadrotorParams* out,
+                          std::string* err);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -13,8 +13,7 @@
 #include "explore/power_fit.h"
 #include "explore/quadrotor.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 struct PaperPointCompare {
   PaperOperatingPoint paper;
@@ -63,12 +62,11 @@ struct Report {
 };
 
 // Fails only on a bad URDF (err: "name: error: ...").
-bool BuildReport(const ExploreInput& in, const ExploreOptions& opt, Report* out, std::string* err);
+bool build_report(const ExploreInput& in, const ExploreOptions& opt, Report* out, std::string* err);
 
-std::string ReportJson(const Report& r);
+std::string report_json(const Report& r);
 // Writes dir/report.json and dir/report.html (dir must exist).
-bool WriteReport(const Report& r, const std::string& dir, std::string* err);
-std::string ReportHtml(const Report& r);
+bool write_report(const Report& r, const std::string& dir, std::string* err);
+std::string report_html(const Report& r);
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

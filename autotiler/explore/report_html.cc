@@ -6,28 +6,27 @@
 #include "explore/report.h"
 #include "explore/svg.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 namespace {
 
 using Pts = std::vector<std::pair<double, double>>;
 
-std::string Pct(double v) {
-  return (v >= 0 ? "+" : "") + Fixed(v, 1) + "%";
+std::string pct(double v) {
+  return (v >= 0 ? "+" : "") + fixed(v, 1) + "%";
 }
 
-std::string OpText(const OperatingPoint& op) {
-  return Fixed(op.vdd, 1) + " V, FC " + Fixed(op.f_fc_mhz, 0) + " MHz, CL " +
-         Fixed(op.f_cl_mhz, 0) + " MHz";
+std::string op_text(const OperatingPoint& op) {
+  return fixed(op.vdd, 1) + " V, FC " + fixed(op.f_fc_mhz, 0) + " MHz, CL " +
+         fixed(op.f_cl_mhz, 0) + " MHz";
 }
 
-std::string Cell(const std::string& s, bool num = true) {
+std::string cell(const std::string& s, bool num = true) {
   return std::string(num ? "<td class=\"n\">" : "<td>") + s + "</td>";
 }
 
 // A: energy per frame over (FC, cluster) frequency, one panel per VDD.
-std::string HeatMap(const Report& r) {
+std::string heat_map(const Report& r) {
   std::map<double, std::vector<const GridPoint*>> by_v;
   double e_lo = 1e300, e_hi = 0;
   for (const GridPoint& g : r.grid) {
@@ -55,7 +54,7 @@ std::string HeatMap(const Report& r) {
         cls.push_back(g->eval.op.f_cl_mhz);
     }
     const int n_fc = static_cast<int>(fcs.size()), n_cl = static_cast<int>(cls.size());
-    svg.Text(x0 + n_cl * cell / 2.0, top - 22, "VDD " + Fixed(kv.first, 1) + " V", 12, "middle");
+    svg.text(x0 + n_cl * cell / 2.0, top - 22, "VDD " + fixed(kv.first, 1) + " V", 12, "middle");
     for (const GridPoint* g : kv.second) {
       const int i =
           static_cast<int>(std::find(cls.begin(), cls.end(), g->eval.op.f_cl_mhz) - cls.begin());
@@ -66,30 +65,30 @@ std::string HeatMap(const Report& r) {
       const bool chosen = r.choice.feasible && r.choice.chosen.op.vdd == g->eval.op.vdd &&
                           r.choice.chosen.op.f_fc_mhz == g->eval.op.f_fc_mhz &&
                           r.choice.chosen.op.f_cl_mhz == g->eval.op.f_cl_mhz;
-      svg.Rect(x, y, cell - 1, cell - 1, RampColor(t),
-               OpText(g->eval.op) + ": " + Fixed(g->eval.energy_mj, 2) + " mJ/frame, " +
-                   Fixed(g->eval.fps, 1) + " fps",
+      svg.rect(x, y, cell - 1, cell - 1, ramp_color(t),
+               op_text(g->eval.op) + ": " + fixed(g->eval.energy_mj, 2) + " mJ/frame, " +
+                   fixed(g->eval.fps, 1) + " fps",
                chosen ? "#e6194b" : "none");
-      svg.Text(x + cell / 2.0, y + cell / 2.0 + 4, Fixed(g->eval.energy_mj, 1), 10, "middle",
+      svg.text(x + cell / 2.0, y + cell / 2.0 + 4, fixed(g->eval.energy_mj, 1), 10, "middle",
                t > 0.6 ? "#222" : "#fff");
     }
     for (int i = 0; i < n_cl; ++i)
-      svg.Text(x0 + i * cell + cell / 2.0, top + n_fc * cell + 14, Fixed(cls[i], 0), 10, "middle");
+      svg.text(x0 + i * cell + cell / 2.0, top + n_fc * cell + 14, fixed(cls[i], 0), 10, "middle");
     for (int j = 0; j < n_fc; ++j)
-      svg.Text(x0 - 4, top + (n_fc - 1 - j) * cell + cell / 2.0 + 4, Fixed(fcs[j], 0), 10, "end");
-    svg.Text(x0 + n_cl * cell / 2.0, top + n_fc * cell + 32, "cluster MHz", 11, "middle");
-    svg.Text(x0 - 40, top + n_fc * cell / 2.0, "FC MHz", 11, "middle", "#222", -90);
+      svg.text(x0 - 4, top + (n_fc - 1 - j) * cell + cell / 2.0 + 4, fixed(fcs[j], 0), 10, "end");
+    svg.text(x0 + n_cl * cell / 2.0, top + n_fc * cell + 32, "cluster MHz", 11, "middle");
+    svg.text(x0 - 40, top + n_fc * cell / 2.0, "FC MHz", 11, "middle", "#222", -90);
     x0 += n_cl * cell + panel_gap;
   }
-  svg.Text(left, height + 20,
-           "colour: " + Fixed(e_lo, 2) + " mJ (dark) to " + Fixed(e_hi, 2) +
+  svg.text(left, height + 20,
+           "colour: " + fixed(e_lo, 2) + " mJ (dark) to " + fixed(e_hi, 2) +
                " mJ (yellow); red frame: the chosen point",
            10);
-  return svg.Finish();
+  return svg.finish();
 }
 
 // B1: frame rate of every configuration, coloured by power.
-std::string FpsChart(const Report& r) {
+std::string fps_chart(const Report& r) {
   const int n = static_cast<int>(r.grid.size());
   const double bw = 7, left = 60, top = 20, h = 220;
   const int width = static_cast<int>(left + n * bw + 30);
@@ -103,39 +102,39 @@ std::string FpsChart(const Report& r) {
           "Frame rate per configuration, coloured by average power");
   Scale y{0, fps_hi * 1.1, top + h, top};
   Scale x{0, static_cast<double>(n), left, left + n * bw};
-  svg.Axes({0, 1, left, left + n * bw}, y, "", "frames per second", false);
+  svg.axes({0, 1, left, left + n * bw}, y, "", "frames per second", false);
   double prev_v = -1, prev_fc = -1;
   for (int i = 0; i < n; ++i) {
     const FrameEval& f = r.grid[i].eval;
     const double t = (f.avg_power_mw - p_lo) / std::max(1e-12, p_hi - p_lo);
-    svg.Rect(x(i) + 0.5, y(f.fps), bw - 1, y(0) - y(f.fps), RampColor(t),
-             OpText(f.op) + ": " + Fixed(f.fps, 2) + " fps, " + Fixed(f.avg_power_mw, 1) + " mW");
+    svg.rect(x(i) + 0.5, y(f.fps), bw - 1, y(0) - y(f.fps), ramp_color(t),
+             op_text(f.op) + ": " + fixed(f.fps, 2) + " fps, " + fixed(f.avg_power_mw, 1) + " mW");
     // A group per (VDD, FC), the cluster frequency rising within it.
     if (f.op.vdd != prev_v || f.op.f_fc_mhz != prev_fc) {
-      svg.Line(x(i), top + h, x(i), top + h + 16, "#888");
-      svg.Text(x(i) + 2, top + h + 12, Fixed(f.op.f_fc_mhz, 0), 9);
+      svg.line(x(i), top + h, x(i), top + h + 16, "#888");
+      svg.text(x(i) + 2, top + h + 12, fixed(f.op.f_fc_mhz, 0), 9);
       prev_fc = f.op.f_fc_mhz;
     }
     if (f.op.vdd != prev_v) {
-      svg.Text(x(i), top + h + 30, "VDD " + Fixed(f.op.vdd, 1) + " V", 10);
+      svg.text(x(i), top + h + 30, "VDD " + fixed(f.op.vdd, 1) + " V", 10);
       prev_v = f.op.vdd;
     }
   }
   if (r.options.min_fps > 0) {
-    svg.Line(left, y(r.options.min_fps), left + n * bw, y(r.options.min_fps), "#e6194b", 1, true);
-    svg.Text(left + n * bw, y(r.options.min_fps) - 4, "required " + Fixed(r.options.min_fps, 1), 10,
+    svg.line(left, y(r.options.min_fps), left + n * bw, y(r.options.min_fps), "#e6194b", 1, true);
+    svg.text(left + n * bw, y(r.options.min_fps) - 4, "required " + fixed(r.options.min_fps, 1), 10,
              "end", "#e6194b");
   }
-  svg.Text(left, top + h + 46,
+  svg.text(left, top + h + 46,
            "groups: FC MHz; within a group the cluster clock rises from 50 MHz in steps. "
            "Colour: " +
-               Fixed(p_lo, 0) + " mW (dark) to " + Fixed(p_hi, 0) + " mW (yellow)",
+               fixed(p_lo, 0) + " mW (dark) to " + fixed(p_hi, 0) + " mW (yellow)",
            10);
-  return svg.Finish();
+  return svg.finish();
 }
 
 // B2: power against time per frame, iso-energy lines P = E / t.
-std::string PowerTimeChart(const Report& r) {
+std::string power_time_chart(const Report& r) {
   const double left = 70, top = 20, w = 620, h = 340;
   double t_hi = 0, p_hi = 0;
   for (const GridPoint& g : r.grid) {
@@ -149,10 +148,10 @@ std::string PowerTimeChart(const Report& r) {
   Svg svg("chart-power-time", static_cast<int>(left + w + 150), static_cast<int>(top + h + 50),
           "Average power against time per frame, with iso-energy lines (mJ/frame)");
   Scale x{0, t_hi * 1.08, left, left + w}, y{0, p_hi * 1.1, top + h, top};
-  svg.Axes(x, y, "time per frame (ms)", "average power (mW)");
+  svg.axes(x, y, "time per frame (ms)", "average power (mW)");
   double e_hi = 0;
   for (const GridPoint& g : r.grid) e_hi = std::max(e_hi, g.eval.energy_mj);
-  for (double e : NiceTicks(0, e_hi * 1.2, 6)) {
+  for (double e : nice_ticks(0, e_hi * 1.2, 6)) {
     if (e <= 0) continue;
     Pts pts;
     for (int i = 0; i <= 60; ++i) {
@@ -161,33 +160,33 @@ std::string PowerTimeChart(const Report& r) {
       if (p_mw <= y.d1) pts.push_back({x(t_ms), y(p_mw)});
     }
     if (pts.size() < 2) continue;
-    svg.Polyline(pts, "#9a9a9a", 1, true);
-    svg.Text(pts.back().first + 3, pts.back().second - 3, Fixed(e, 1) + " mJ", 9, "start", "#777");
+    svg.polyline(pts, "#9a9a9a", 1, true);
+    svg.text(pts.back().first + 3, pts.back().second - 3, fixed(e, 1) + " mJ", 9, "start", "#777");
   }
   for (const GridPoint& g : r.grid) {
     const FrameEval& f = g.eval;
-    svg.Circle(x(f.frame_s * 1e3), y(f.avg_power_mw), 3.5, f.op.vdd < 1.1 ? "#3b528b" : "#f58231",
-               OpText(f.op) + ": " + Fixed(f.frame_s * 1e3, 1) + " ms, " +
-                   Fixed(f.avg_power_mw, 1) + " mW, " + Fixed(f.energy_mj, 2) + " mJ");
+    svg.circle(x(f.frame_s * 1e3), y(f.avg_power_mw), 3.5, f.op.vdd < 1.1 ? "#3b528b" : "#f58231",
+               op_text(f.op) + ": " + fixed(f.frame_s * 1e3, 1) + " ms, " +
+                   fixed(f.avg_power_mw, 1) + " mW, " + fixed(f.energy_mj, 2) + " mJ");
   }
   for (const PaperPointCompare& c : r.paper_points) {
     const double px = x(1e3 / c.paper.fps), py = y(c.paper.power_mw);
-    svg.Line(px - 6, py - 6, px + 6, py + 6, "#000", 2);
-    svg.Line(px - 6, py + 6, px + 6, py - 6, "#000", 2);
-    svg.Text(px + 8, py - 6, std::string("paper: ") + c.paper.label, 10);
+    svg.line(px - 6, py - 6, px + 6, py + 6, "#000", 2);
+    svg.line(px - 6, py + 6, px + 6, py - 6, "#000", 2);
+    svg.text(px + 8, py - 6, std::string("paper: ") + c.paper.label, 10);
   }
   if (r.choice.feasible) {
     const FrameEval& f = r.choice.chosen;
-    svg.Circle(x(f.frame_s * 1e3), y(f.avg_power_mw), 7, "none", "chosen", "#e6194b");
+    svg.circle(x(f.frame_s * 1e3), y(f.avg_power_mw), 7, "none", "chosen", "#e6194b");
   }
-  svg.Legend(left + w + 20, top + 20, {{"1.0 V", "#3b528b"}, {"1.2 V", "#f58231"}});
-  svg.Text(left + w + 20, top + 60, "x: paper", 10);
-  svg.Text(left + w + 20, top + 76, "red ring: chosen", 10);
-  return svg.Finish();
+  svg.legend(left + w + 20, top + 20, {{"1.0 V", "#3b528b"}, {"1.2 V", "#f58231"}});
+  svg.text(left + w + 20, top + 60, "x: paper", 10);
+  svg.text(left + w + 20, top + 76, "red ring: chosen", 10);
+  return svg.finish();
 }
 
 // Per-layer power at the calibration point: paper against model.
-std::string LayerPowerChart(const Report& r) {
+std::string layer_power_chart(const Report& r) {
   std::vector<const FitPoint*> layers;
   for (const FitPoint& p : r.fit.points)
     if (p.what[0] == 'l') layers.push_back(&p);
@@ -199,21 +198,21 @@ std::string LayerPowerChart(const Report& r) {
   double hi = 0;
   for (const FitPoint* p : layers) hi = std::max({hi, p->paper_mw, p->model_mw});
   Scale y{0, hi * 1.1, top + h, top};
-  svg.Axes({0, 1, left, left + n * gw}, y, "", "mW (after DC/DC)", false);
+  svg.axes({0, 1, left, left + n * gw}, y, "", "mW (after DC/DC)", false);
   for (int i = 0; i < n; ++i) {
     const double x = left + i * gw + 3;
-    svg.Rect(x, y(layers[i]->paper_mw), 13, y(0) - y(layers[i]->paper_mw), "#3b528b",
-             layers[i]->label + ": paper " + Fixed(layers[i]->paper_mw, 1) + " mW");
-    svg.Rect(x + 14, y(layers[i]->model_mw), 13, y(0) - y(layers[i]->model_mw), "#5ec962",
-             layers[i]->label + ": model " + Fixed(layers[i]->model_mw, 1) + " mW");
-    svg.Text(x + 14, top + h + 10, layers[i]->label, 9, "end", "#222", -50);
+    svg.rect(x, y(layers[i]->paper_mw), 13, y(0) - y(layers[i]->paper_mw), "#3b528b",
+             layers[i]->label + ": paper " + fixed(layers[i]->paper_mw, 1) + " mW");
+    svg.rect(x + 14, y(layers[i]->model_mw), 13, y(0) - y(layers[i]->model_mw), "#5ec962",
+             layers[i]->label + ": model " + fixed(layers[i]->model_mw, 1) + " mW");
+    svg.text(x + 14, top + h + 10, layers[i]->label, 9, "end", "#222", -50);
   }
-  svg.Legend(left + n * gw + 15, top + 20, {{"paper", "#3b528b"}, {"model", "#5ec962"}});
-  return svg.Finish();
+  svg.legend(left + n * gw + 15, top + 20, {{"paper", "#3b528b"}, {"model", "#5ec962"}});
+  return svg.finish();
 }
 
 // Per-layer cycles: emulated and predicted.
-std::string LayerCyclesChart(const Report& r) {
+std::string layer_cycles_chart(const Report& r) {
   const auto& ls = r.input.layers;
   const double left = 70, top = 20, h = 220, gw = 34;
   const int n = static_cast<int>(ls.size());
@@ -224,54 +223,54 @@ std::string LayerCyclesChart(const Report& r) {
     hi = std::max(
         {hi, static_cast<double>(l.cluster_cycles), static_cast<double>(l.predicted_cycles)});
   Scale y{0, hi * 1.1 / 1e6, top + h, top};
-  svg.Axes({0, 1, left, left + n * gw}, y, "", "Mcycles", false);
+  svg.axes({0, 1, left, left + n * gw}, y, "", "Mcycles", false);
   for (int i = 0; i < n; ++i) {
     const double x = left + i * gw + 3;
     const double e = ls[i].cluster_cycles / 1e6;
-    svg.Rect(x, y(e), 13, y(0) - y(e), "#3b528b",
+    svg.rect(x, y(e), 13, y(0) - y(e), "#3b528b",
              ls[i].name + ": emulated " + std::to_string(ls[i].cluster_cycles));
     if (ls[i].predicted_cycles >= 0) {
       const double p = ls[i].predicted_cycles / 1e6;
-      svg.Rect(x + 14, y(p), 13, y(0) - y(p), "#f58231",
+      svg.rect(x + 14, y(p), 13, y(0) - y(p), "#f58231",
                ls[i].name + ": predicted " + std::to_string(ls[i].predicted_cycles));
     }
-    svg.Text(x + 14, top + h + 10, ls[i].name, 9, "end", "#222", -50);
+    svg.text(x + 14, top + h + 10, ls[i].name, 9, "end", "#222", -50);
   }
-  svg.Legend(left + n * gw + 15, top + 20,
+  svg.legend(left + n * gw + 15, top + 20,
              {{"emulated / measured", "#3b528b"}, {"predicted (cost model)", "#f58231"}});
-  return svg.Finish();
+  return svg.finish();
 }
 
-std::string BrakingChart(const Report& r) {
+std::string braking_chart(const Report& r) {
   const BrakingSim& s = r.brake_paper_sim;
   const double left = 60, top = 20, w = 520, h = 260;
   const double t_hi = std::max({s.result.time_s, r.brake_paper.time_s, kPaperBrakeTime}) * 1.15;
   Svg svg("chart-braking", static_cast<int>(left + w + 190), static_cast<int>(top + h + 50),
           "Braking from 4 m/s: simulated speed and distance, model and paper stop points");
   Scale x{0, t_hi, left, left + w}, y{0, kPaperBrakeSpeed * 1.1, top + h, top};
-  svg.Axes(x, y, "time since the stop command (s)", "speed (m/s) / distance (m)");
+  svg.axes(x, y, "time since the stop command (s)", "speed (m/s) / distance (m)");
   Pts v, d;
   for (const SimSample& p : s.trace) {
     v.push_back({x(p.t), y(p.v)});
     d.push_back({x(p.t), y(p.x)});
   }
-  svg.Polyline(v, "#3b528b", 2);
-  svg.Polyline(d, "#21918c", 2, true);
-  svg.Circle(x(r.brake_paper.time_s), y(r.brake_paper.distance_m), 5, "#f58231",
-             "model: " + Fixed(r.brake_paper.time_s, 3) + " s, " +
-                 Fixed(r.brake_paper.distance_m, 3) + " m");
-  svg.Circle(x(kPaperBrakeTime), y(kPaperBrakeDistance), 5, "#000", "paper: 0.400 s, 0.70 m");
-  svg.Legend(left + w + 20, top + 20,
+  svg.polyline(v, "#3b528b", 2);
+  svg.polyline(d, "#21918c", 2, true);
+  svg.circle(x(r.brake_paper.time_s), y(r.brake_paper.distance_m), 5, "#f58231",
+             "model: " + fixed(r.brake_paper.time_s, 3) + " s, " +
+                 fixed(r.brake_paper.distance_m, 3) + " m");
+  svg.circle(x(kPaperBrakeTime), y(kPaperBrakeDistance), 5, "#000", "paper: 0.400 s, 0.70 m");
+  svg.legend(left + w + 20, top + 20,
              {{"speed (simulation)", "#3b528b"},
               {"distance (simulation)", "#21918c"},
               {"stop point (model)", "#f58231"},
               {"stop point (paper)", "#000"}});
-  return svg.Finish();
+  return svg.finish();
 }
 
 // Highest safe speed against frame rate, with the operating points on it.
-std::string SafeSpeedChart(const Report& r) {
-  const ClosedLoop loop = MakeClosedLoop(r.drone, r.filter);
+std::string safe_speed_chart(const Report& r) {
+  const ClosedLoop loop = make_closed_loop(r.drone, r.filter);
   const double left = 60, top = 20, w = 520, h = 260;
   double f_hi = 1;
   for (const GridPoint& g : r.grid) f_hi = std::max(f_hi, g.eval.fps);
@@ -281,34 +280,34 @@ std::string SafeSpeedChart(const Report& r) {
   std::vector<std::pair<double, double>> raw;
   for (int i = 1; i <= 80; ++i) {
     const double f = f_hi * i / 80.0;
-    const double v = loop.MaxSafeSpeed(f, r.range_m);
+    const double v = loop.max_safe_speed(f, r.range_m);
     raw.push_back({f, v});
     v_hi = std::max(v_hi, v);
   }
   Svg svg(
       "chart-safe-speed", static_cast<int>(left + w + 200), static_cast<int>(top + h + 50),
-      "Highest speed that still stops within " + Fixed(r.range_m, 1) + " m, against frame rate");
+      "Highest speed that still stops within " + fixed(r.range_m, 1) + " m, against frame rate");
   Scale x{0, f_hi, left, left + w}, y{0, v_hi * 1.1, top + h, top};
-  svg.Axes(x, y, "frames per second", "highest safe speed (m/s)");
+  svg.axes(x, y, "frames per second", "highest safe speed (m/s)");
   for (const auto& p : raw) curve.push_back({x(p.first), y(p.second)});
-  svg.Polyline(curve, "#3b528b", 2);
-  svg.Line(left, y(kPaperBrakeSpeed), left + w, y(kPaperBrakeSpeed), "#999", 1, true);
+  svg.polyline(curve, "#3b528b", 2);
+  svg.line(left, y(kPaperBrakeSpeed), left + w, y(kPaperBrakeSpeed), "#999", 1, true);
   for (const RateCheck& c : r.paper_rates) {
-    svg.Line(x(c.fps), top, x(c.fps), top + h, c.stops ? "#5ec962" : "#e6194b", 1, true);
-    svg.Text(x(c.fps) + 3, top + 12, Fixed(c.fps, 0) + " Hz: " + (c.stops ? "stops" : "fails"), 10);
+    svg.line(x(c.fps), top, x(c.fps), top + h, c.stops ? "#5ec962" : "#e6194b", 1, true);
+    svg.text(x(c.fps) + 3, top + 12, fixed(c.fps, 0) + " Hz: " + (c.stops ? "stops" : "fails"), 10);
   }
   for (const PaperPointCompare& c : r.paper_points)
-    svg.Circle(x(c.model.fps), y(loop.MaxSafeSpeed(c.model.fps, r.range_m)), 4, "#f58231",
-               std::string(c.paper.label) + ": " + Fixed(c.model.fps, 1) + " fps");
+    svg.circle(x(c.model.fps), y(loop.max_safe_speed(c.model.fps, r.range_m)), 4, "#f58231",
+               std::string(c.paper.label) + ": " + fixed(c.model.fps, 1) + " fps");
   if (r.choice.feasible)
-    svg.Circle(x(r.choice.chosen.fps), y(r.chosen_max_safe_speed), 7, "none", "chosen", "#e6194b");
-  svg.Legend(left + w + 20, top + 20,
+    svg.circle(x(r.choice.chosen.fps), y(r.chosen_max_safe_speed), 7, "none", "chosen", "#e6194b");
+  svg.legend(left + w + 20, top + 20,
              {{"safe-speed limit", "#3b528b"}, {"paper's operating points", "#f58231"}});
-  svg.Text(left + w + 20, top + 60, "dashed grey: 4 m/s", 10);
-  return svg.Finish();
+  svg.text(left + w + 20, top + 60, "dashed grey: 4 m/s", 10);
+  return svg.finish();
 }
 
-std::string L2PlanChart(const Report& r) {
+std::string l2_plan_chart(const Report& r) {
   const L2Plan& p = r.input.l2_plan;
   const double left = 70, top = 20, w = 620, h = 260;
   int last = 0;
@@ -320,7 +319,7 @@ std::string L2PlanChart(const Report& r) {
   Svg svg("chart-l2-plan", static_cast<int>(left + w + 160), static_cast<int>(top + h + 50),
           "L2 allocation: buffers over layers (x) and addresses (y)");
   Scale x{0, static_cast<double>(last + 1), left, left + w}, y{0, hi / 1024 * 1.05, top + h, top};
-  svg.Axes(x, y, "layer", "L2 offset (KB)");
+  svg.axes(x, y, "layer", "L2 offset (KB)");
   std::vector<std::string> stacks;
   for (const L2Buffer& b : p.buffers)
     if (std::find(stacks.begin(), stacks.end(), b.stack) == stacks.end()) stacks.push_back(b.stack);
@@ -328,8 +327,8 @@ std::string L2PlanChart(const Report& r) {
     const int si =
         static_cast<int>(std::find(stacks.begin(), stacks.end(), b.stack) - stacks.begin());
     const double t = stacks.size() > 1 ? si / (stacks.size() - 1.0) : 0.3;
-    svg.Rect(x(b.first), y((b.offset + b.bytes) / 1024.0), x(b.last + 1) - x(b.first),
-             y(b.offset / 1024.0) - y((b.offset + b.bytes) / 1024.0), RampColor(0.15 + 0.6 * t),
+    svg.rect(x(b.first), y((b.offset + b.bytes) / 1024.0), x(b.last + 1) - x(b.first),
+             y(b.offset / 1024.0) - y((b.offset + b.bytes) / 1024.0), ramp_color(0.15 + 0.6 * t),
              b.name + " (" + b.stack + "): " + std::to_string(b.bytes) + " B at " +
                  std::to_string(b.offset),
              "#fff");
@@ -338,13 +337,13 @@ std::string L2PlanChart(const Report& r) {
   for (size_t i = 0; i < stacks.size(); ++i)
     legend.push_back(
         {"stack " + stacks[i],
-         RampColor(0.15 + 0.6 * (stacks.size() > 1 ? i / (stacks.size() - 1.0) : 0.3))});
-  svg.Legend(left + w + 20, top + 20, legend);
-  return svg.Finish();
+         ramp_color(0.15 + 0.6 * (stacks.size() > 1 ? i / (stacks.size() - 1.0) : 0.3))});
+  svg.legend(left + w + 20, top + 20, legend);
+  return svg.finish();
 }
 
 // A chart with its title (the svg's <title>, already escaped) as a visible caption.
-std::string Figure(const std::string& svg) {
+std::string figure(const std::string& svg) {
   const size_t a = svg.find("<title>"), b = svg.find("</title>");
   const std::string caption = a < b && b != std::string::npos ? svg.substr(a + 7, b - a - 7) : "";
   return "<figure>\n<figcaption>" + caption + "</figcaption>\n" + svg + "</figure>\n";
@@ -361,15 +360,15 @@ const char kStyle[] =
 
 }  // namespace
 
-std::string ReportHtml(const Report& r) {
+std::string report_html(const Report& r) {
   std::string h;
   auto add = [&](const std::string& s) { h += s; };
   add("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>");
-  add(HtmlEscape(r.input.graph_name) + ": GAP8 design-space exploration</title>\n<style>");
+  add(html_escape(r.input.graph_name) + ": GAP8 design-space exploration</title>\n<style>");
   add(kStyle);
-  add("</style>\n</head>\n<body>\n<h1>" + HtmlEscape(r.input.graph_name) +
+  add("</style>\n</head>\n<body>\n<h1>" + html_escape(r.input.graph_name) +
       " on GAP8: design-space exploration</h1>\n");
-  add("<p class=\"note\">Figures: " + HtmlEscape(r.input.source) +
+  add("<p class=\"note\">Figures: " + html_escape(r.input.source) +
       ". Generated by <code>autotiler explore</code>; the same numbers are in report.json.</p>\n");
 
   // Summary.
@@ -378,28 +377,28 @@ std::string ReportHtml(const Report& r) {
       "</th></tr>\n");
   for (const PaperPointCompare& c : r.paper_points) {
     add("<tr><td>" + std::string(c.paper.label) + ": " +
-        OpText({c.paper.vdd, c.paper.f_fc_mhz, c.paper.f_cl_mhz}) + "</td>" +
-        Cell(Fixed(c.paper.fps, 0)) + Cell(Fixed(c.model.fps, 2)) + Cell(Pct(c.fps_error_pct())) +
-        Cell(Fixed(c.paper.power_mw, 0)) + Cell(Fixed(c.model.avg_power_mw, 1)) +
-        Cell(Pct(c.power_error_pct())) + Cell(Fixed(c.model.energy_mj, 2)) + "</tr>\n");
+        op_text({c.paper.vdd, c.paper.f_fc_mhz, c.paper.f_cl_mhz}) + "</td>" +
+        cell(fixed(c.paper.fps, 0)) + cell(fixed(c.model.fps, 2)) + cell(pct(c.fps_error_pct())) +
+        cell(fixed(c.paper.power_mw, 0)) + cell(fixed(c.model.avg_power_mw, 1)) +
+        cell(pct(c.power_error_pct())) + cell(fixed(c.model.energy_mj, 2)) + "</tr>\n");
   }
   add("</table>\n");
   add("<p>Requirements: minimum frame rate " +
-      (r.options.min_fps > 0 ? Fixed(r.options.min_fps, 2) + " fps" : std::string("none")) +
+      (r.options.min_fps > 0 ? fixed(r.options.min_fps, 2) + " fps" : std::string("none")) +
       (r.options.min_fps_from_closed_loop
-           ? " (from the closed loop: to stop within " + Fixed(r.range_m, 2) + " m at " +
-                 Fixed(r.options.speed_mps, 2) + " m/s)"
+           ? " (from the closed loop: to stop within " + fixed(r.range_m, 2) + " m at " +
+                 fixed(r.options.speed_mps, 2) + " m/s)"
            : std::string()) +
       ", power budget " +
-      (r.options.max_power_mw > 0 ? Fixed(r.options.max_power_mw, 1) + " mW"
+      (r.options.max_power_mw > 0 ? fixed(r.options.max_power_mw, 1) + " mW"
                                   : std::string("none")) +
       ". ");
   if (r.choice.feasible) {
     const FrameEval& f = r.choice.chosen;
-    add("Chosen: <b>" + OpText(f.op) + "</b>, " + Fixed(f.fps, 2) + " fps, " +
-        Fixed(f.avg_power_mw, 1) + " mW, " + Fixed(f.energy_mj, 2) + " mJ/frame (" +
-        HtmlEscape(r.choice.how) + "); highest safe speed there " +
-        Fixed(r.chosen_max_safe_speed, 2) + " m/s.</p>\n");
+    add("Chosen: <b>" + op_text(f.op) + "</b>, " + fixed(f.fps, 2) + " fps, " +
+        fixed(f.avg_power_mw, 1) + " mW, " + fixed(f.energy_mj, 2) + " mJ/frame (" +
+        html_escape(r.choice.how) + "); highest safe speed there " +
+        fixed(r.chosen_max_safe_speed, 2) + " m/s.</p>\n");
   } else {
     add("<b class=\"bad\">No operating point meets the requirements.</b></p>\n");
   }
@@ -410,28 +409,29 @@ std::string ReportHtml(const Report& r) {
       "f<sub>L3</sub> (f<sub>L3</sub> = f<sub>FC</sub> / 2, the HyperBus clock, unless the "
       "input gives a fixed L3 clock; L3 transfers are not overlapped with compute). Power before "
       "the DC/DC converter.</p>\n");
-  add(Figure(HeatMap(r)));
-  add(Figure(FpsChart(r)));
-  add(Figure(PowerTimeChart(r)));
+  add(figure(heat_map(r)));
+  add(figure(fps_chart(r)));
+  add(figure(power_time_chart(r)));
   add("<h3>Choice</h3>\n<table><tr><th>VDD</th><th>relaxed FC MHz</th><th>relaxed CL MHz</th>"
       "<th>mJ/frame</th><th>feasible</th><th>NLopt evaluations</th></tr>\n");
   for (const RelaxedPoint& p : r.choice.relaxed)
-    add("<tr>" + Cell(Fixed(p.vdd, 1)) + Cell(Fixed(p.op.f_fc_mhz, 2)) +
-        Cell(Fixed(p.op.f_cl_mhz, 2)) + Cell(Fixed(p.energy_mj, 3)) +
-        Cell(p.feasible ? "yes" : "no") + Cell(std::to_string(p.evaluations)) + "</tr>\n");
+    add("<tr>" + cell(fixed(p.vdd, 1)) + cell(fixed(p.op.f_fc_mhz, 2)) +
+        cell(fixed(p.op.f_cl_mhz, 2)) + cell(fixed(p.energy_mj, 3)) +
+        cell(p.feasible ? "yes" : "no") + cell(std::to_string(p.evaluations)) + "</tr>\n");
   add("</table>\n");
   if (r.choice.grid_feasible)
-    add("<p class=\"note\">Exhaustive grid search (cross-check): " + OpText(r.choice.grid_best.op) +
-        ", " + Fixed(r.choice.grid_best.energy_mj, 3) + " mJ/frame.</p>\n");
+    add("<p class=\"note\">Exhaustive grid search (cross-check): " +
+        op_text(r.choice.grid_best.op) + ", " + fixed(r.choice.grid_best.energy_mj, 3) +
+        " mJ/frame.</p>\n");
   add("<details><summary>All operating points</summary>\n<table><tr><th>VDD</th><th>FC MHz</th>"
       "<th>CL MHz</th><th>ms/frame</th><th>fps</th><th>avg mW</th><th>peak mW</th>"
       "<th>mJ/frame</th><th>safe speed m/s</th></tr>\n");
   for (const GridPoint& g : r.grid)
-    add("<tr>" + Cell(Fixed(g.eval.op.vdd, 1)) + Cell(Fixed(g.eval.op.f_fc_mhz, 0)) +
-        Cell(Fixed(g.eval.op.f_cl_mhz, 0)) + Cell(Fixed(g.eval.frame_s * 1e3, 2)) +
-        Cell(Fixed(g.eval.fps, 2)) + Cell(Fixed(g.eval.avg_power_mw, 1)) +
-        Cell(Fixed(g.eval.peak_power_mw, 1)) + Cell(Fixed(g.eval.energy_mj, 3)) +
-        Cell(Fixed(g.max_safe_speed, 2)) + "</tr>\n");
+    add("<tr>" + cell(fixed(g.eval.op.vdd, 1)) + cell(fixed(g.eval.op.f_fc_mhz, 0)) +
+        cell(fixed(g.eval.op.f_cl_mhz, 0)) + cell(fixed(g.eval.frame_s * 1e3, 2)) +
+        cell(fixed(g.eval.fps, 2)) + cell(fixed(g.eval.avg_power_mw, 1)) +
+        cell(fixed(g.eval.peak_power_mw, 1)) + cell(fixed(g.eval.energy_mj, 3)) +
+        cell(fixed(g.max_safe_speed, 2)) + "</tr>\n");
   add("</table></details>\n");
 
   // Power model.
@@ -439,24 +439,24 @@ std::string ReportHtml(const Report& r) {
       " + (V/1 V)<sup>&beta;</sup> (c<sub>FC</sub> f<sub>FC</sub> + f<sub>CL</sub> "
       "(c<sub>CL</sub>[kind] + c<sub>MAC</sub> u)), P<sub>in</sub> = P<sub>core</sub> / &eta;; u "
       "= MACs / (cycles &times; 16). Fitted by " +
-      HtmlEscape(r.fit.algorithm) + " to the paper's " + std::to_string(r.fit.points.size()) +
+      html_escape(r.fit.algorithm) + " to the paper's " + std::to_string(r.fit.points.size()) +
       " points (" + std::to_string(r.fit.evaluations) + " evaluations); layer RMS error " +
-      Fixed(r.fit.layer_rms_mw, 2) + " mW.</p>\n");
+      fixed(r.fit.layer_rms_mw, 2) + " mW.</p>\n");
   add("<table><tr><th>parameter</th><th>value</th><th>unit</th><th></th></tr>\n");
-  for (const NamedValue& v : DescribeParams(r.fit.params))
-    add("<tr><td>" + v.name + "</td>" + Cell(Fixed(v.value, 4)) + "<td>" + HtmlEscape(v.unit) +
+  for (const NamedValue& v : describe_params(r.fit.params))
+    add("<tr><td>" + v.name + "</td>" + cell(fixed(v.value, 4)) + "<td>" + html_escape(v.unit) +
         "</td><td>" + (v.fixed ? "fixed (assumption)" : "fitted") + "</td></tr>\n");
   add("</table>\n<table><tr><th>paper point</th><th>what</th><th>paper mW</th><th>model mW</th>"
       "<th>error</th><th>model with &beta; = 2</th><th>error</th></tr>\n");
   for (size_t i = 0; i < r.fit.points.size(); ++i) {
     const FitPoint& p = r.fit.points[i];
     const FitPoint& q = r.fit_beta2.points[i];
-    add("<tr><td>" + HtmlEscape(p.label) + "</td><td>" + p.what + "</td>" +
-        Cell(Fixed(p.paper_mw, 1)) + Cell(Fixed(p.model_mw, 2)) + Cell(Pct(p.error_pct())) +
-        Cell(Fixed(q.model_mw, 2)) + Cell(Pct(q.error_pct())) + "</tr>\n");
+    add("<tr><td>" + html_escape(p.label) + "</td><td>" + p.what + "</td>" +
+        cell(fixed(p.paper_mw, 1)) + cell(fixed(p.model_mw, 2)) + cell(pct(p.error_pct())) +
+        cell(fixed(q.model_mw, 2)) + cell(pct(q.error_pct())) + "</tr>\n");
   }
   add("</table>\n");
-  add(Figure(LayerPowerChart(r)));
+  add(figure(layer_power_chart(r)));
 
   // Tiling.
   add("<h2>Tiling</h2>\n<table><tr><th>layer</th><th>kind</th><th>MACs</th><th>chosen tiling"
@@ -467,78 +467,78 @@ std::string ReportHtml(const Report& r) {
     const double err = pred ? 100.0 * (l.predicted_cycles - l.cluster_cycles) /
                                   static_cast<double>(l.cluster_cycles)
                             : 0;
-    add("<tr><td>" + HtmlEscape(l.name) + "</td><td>" + LayerKindName(l.kind) + "</td>" +
-        Cell(std::to_string(l.macs)) + Cell(l.tiling.empty() ? "-" : HtmlEscape(l.tiling), false) +
-        Cell(std::to_string(l.cluster_cycles)) +
-        Cell(pred ? std::to_string(l.predicted_cycles) : "-") + Cell(pred ? Pct(err) : "-") +
-        Cell(Fixed(l.cluster_cycles ? static_cast<double>(l.macs) / l.cluster_cycles : 0, 2)) +
-        Cell(std::to_string(l.l3_bytes)) + Cell(std::to_string(l.dma_stall_cycles)) + "</tr>\n");
+    add("<tr><td>" + html_escape(l.name) + "</td><td>" + layer_kind_name(l.kind) + "</td>" +
+        cell(std::to_string(l.macs)) + cell(l.tiling.empty() ? "-" : html_escape(l.tiling), false) +
+        cell(std::to_string(l.cluster_cycles)) +
+        cell(pred ? std::to_string(l.predicted_cycles) : "-") + cell(pred ? pct(err) : "-") +
+        cell(fixed(l.cluster_cycles ? static_cast<double>(l.macs) / l.cluster_cycles : 0, 2)) +
+        cell(std::to_string(l.l3_bytes)) + cell(std::to_string(l.dma_stall_cycles)) + "</tr>\n");
   }
   add("</table>\n");
   bool any_candidates = false;
   for (const LayerFigures& l : r.input.layers) {
     if (l.candidates.empty()) continue;
     any_candidates = true;
-    add("<details><summary>" + HtmlEscape(l.name) + ": " + std::to_string(l.candidates.size()) +
+    add("<details><summary>" + html_escape(l.name) + ": " + std::to_string(l.candidates.size()) +
         " candidates</summary>\n<table><tr><th>scheme</th><th>tiles</th><th>L1 bytes</th>"
         "<th>predicted cycles</th><th>emulated cycles</th><th></th></tr>\n");
     // Only the chosen tiling runs, so only it has emulated cycles.
     for (const TilingCandidate& c : l.candidates)
-      add("<tr><td>" + HtmlEscape(c.scheme) + "</td><td>" + HtmlEscape(c.tiles) + "</td>" +
-          Cell(std::to_string(c.l1_bytes)) + Cell(std::to_string(c.predicted_cycles)) +
-          Cell(c.chosen ? std::to_string(l.cluster_cycles) : "-") + "<td>" +
+      add("<tr><td>" + html_escape(c.scheme) + "</td><td>" + html_escape(c.tiles) + "</td>" +
+          cell(std::to_string(c.l1_bytes)) + cell(std::to_string(c.predicted_cycles)) +
+          cell(c.chosen ? std::to_string(l.cluster_cycles) : "-") + "<td>" +
           (c.chosen ? "chosen" : "") + "</td></tr>\n");
     add("</table></details>\n");
   }
   if (!any_candidates) add("<p class=\"note\">The input lists no tiling candidates.</p>\n");
-  add(Figure(LayerCyclesChart(r)));
+  add(figure(layer_cycles_chart(r)));
 
   if (r.input.has_l2_plan) {
-    add("<h2>L2 plan</h2>\n<p>Strategy: " + HtmlEscape(r.input.l2_plan.strategy) + ". ");
+    add("<h2>L2 plan</h2>\n<p>Strategy: " + html_escape(r.input.l2_plan.strategy) + ". ");
     int64_t total = 0;
     for (const L2Plan::Stack& s : r.input.l2_plan.stacks) {
-      add("Stack " + HtmlEscape(s.name) + ": peak " + std::to_string(s.peak_bytes) + " B. ");
+      add("Stack " + html_escape(s.name) + ": peak " + std::to_string(s.peak_bytes) + " B. ");
       total += s.peak_bytes;
     }
     add("In all " + std::to_string(total) + " B.</p>\n");
-    add(Figure(L2PlanChart(r)));
+    add(figure(l2_plan_chart(r)));
   }
 
   // Closed loop.
   const QuadrotorParams& q = r.drone;
   add("<h2>Closed loop: does the drone stop in time?</h2>\n");
-  add("<p>Drone (" + HtmlEscape(r.options.urdf_name) +
-      ", read with urdfdom): " + HtmlEscape(q.name) + ", " + Fixed(q.mass_kg * 1e3, 1) +
-      " g, I<sub>yy</sub> " + Fixed(q.iyy * 1e6, 2) +
-      "&times;10<sup>-6</sup> kg&middot;m&sup2;, arm " + Fixed(q.arm_m * 1e3, 1) + " mm, " +
-      std::to_string(q.rotors) + " rotors of at most " + Fixed(q.rotor_thrust_max_n, 4) +
-      " N (thrust/weight " + Fixed(q.rotors * q.rotor_thrust_max_n / (q.mass_kg * kGravity), 2) +
-      "), rotor time constant " + Fixed(q.motor_tau_s * 1e3, 0) + " ms (assumed).</p>\n");
+  add("<p>Drone (" + html_escape(r.options.urdf_name) +
+      ", read with urdfdom): " + html_escape(q.name) + ", " + fixed(q.mass_kg * 1e3, 1) +
+      " g, I<sub>yy</sub> " + fixed(q.iyy * 1e6, 2) +
+      "&times;10<sup>-6</sup> kg&middot;m&sup2;, arm " + fixed(q.arm_m * 1e3, 1) + " mm, " +
+      std::to_string(q.rotors) + " rotors of at most " + fixed(q.rotor_thrust_max_n, 4) +
+      " N (thrust/weight " + fixed(q.rotors * q.rotor_thrust_max_n / (q.mass_kg * kGravity), 2) +
+      "), rotor time constant " + fixed(q.motor_tau_s * 1e3, 0) + " ms (assumed).</p>\n");
   const BrakingResult& b = r.brake_paper;
   const BrakingResult& s = r.brake_paper_sim.result;
-  add("<table><tr><th>braking from " + Fixed(kPaperBrakeSpeed, 0) +
+  add("<table><tr><th>braking from " + fixed(kPaperBrakeSpeed, 0) +
       " m/s</th><th>time s</th><th>distance m</th></tr>\n<tr><td>paper (Foerster parameters, "
       "Mahony model)</td>" +
-      Cell(Fixed(kPaperBrakeTime, 3)) + Cell(Fixed(kPaperBrakeDistance, 3)) +
-      "</tr>\n<tr><td>model (closed form)</td>" + Cell(Fixed(b.time_s, 3)) +
-      Cell(Fixed(b.distance_m, 3)) + "</tr>\n<tr><td>model error vs paper</td>" +
-      Cell(Pct(100 * (b.time_s - kPaperBrakeTime) / kPaperBrakeTime)) +
-      Cell(Pct(100 * (b.distance_m - kPaperBrakeDistance) / kPaperBrakeDistance)) +
-      "</tr>\n<tr><td>simulation (time step " + Fixed(r.brake_paper_sim.dt * 1e6, 0) +
-      " &micro;s)</td>" + Cell(Fixed(s.time_s, 3)) + Cell(Fixed(s.distance_m, 3)) +
-      "</tr>\n<tr><td>model vs simulation (tolerance " + Fixed(r.sim_tolerance * 100, 0) +
-      "%)</td>" + Cell(Pct(100 * (b.time_s - s.time_s) / s.time_s)) +
-      Cell(Pct(100 * (b.distance_m - s.distance_m) / s.distance_m)) + "</tr>\n</table>\n");
-  add("<p class=\"note\">Cruise pitch " + Fixed(b.cruise_pitch_deg, 1) + "&deg;, braking pitch " +
-      Fixed(b.brake_pitch_deg, 1) + "&deg; (thrust-limited, " + Fixed(q.attitude_margin * 100, 0) +
-      "% kept for attitude), deceleration " + Fixed(b.decel_mps2, 2) + " m/s&sup2; + drag " +
-      Fixed(b.drag_per_s, 3) + "/s &times; v, attitude manoeuvre " +
-      Fixed(b.attitude_time_s * 1e3, 0) + " ms; simulated altitude change " +
-      Fixed(s.altitude_change_m * 100, 1) + " cm.</p>\n");
-  add(Figure(BrakingChart(r)));
+      cell(fixed(kPaperBrakeTime, 3)) + cell(fixed(kPaperBrakeDistance, 3)) +
+      "</tr>\n<tr><td>model (closed form)</td>" + cell(fixed(b.time_s, 3)) +
+      cell(fixed(b.distance_m, 3)) + "</tr>\n<tr><td>model error vs paper</td>" +
+      cell(pct(100 * (b.time_s - kPaperBrakeTime) / kPaperBrakeTime)) +
+      cell(pct(100 * (b.distance_m - kPaperBrakeDistance) / kPaperBrakeDistance)) +
+      "</tr>\n<tr><td>simulation (time step " + fixed(r.brake_paper_sim.dt * 1e6, 0) +
+      " &micro;s)</td>" + cell(fixed(s.time_s, 3)) + cell(fixed(s.distance_m, 3)) +
+      "</tr>\n<tr><td>model vs simulation (tolerance " + fixed(r.sim_tolerance * 100, 0) +
+      "%)</td>" + cell(pct(100 * (b.time_s - s.time_s) / s.time_s)) +
+      cell(pct(100 * (b.distance_m - s.distance_m) / s.distance_m)) + "</tr>\n</table>\n");
+  add("<p class=\"note\">Cruise pitch " + fixed(b.cruise_pitch_deg, 1) + "&deg;, braking pitch " +
+      fixed(b.brake_pitch_deg, 1) + "&deg; (thrust-limited, " + fixed(q.attitude_margin * 100, 0) +
+      "% kept for attitude), deceleration " + fixed(b.decel_mps2, 2) + " m/s&sup2; + drag " +
+      fixed(b.drag_per_s, 3) + "/s &times; v, attitude manoeuvre " +
+      fixed(b.attitude_time_s * 1e3, 0) + " ms; simulated altitude change " +
+      fixed(s.altitude_change_m * 100, 1) + " cm.</p>\n");
+  add(figure(braking_chart(r)));
   add("<p>Detection: p<sub>k</sub> = (1 - a) p<sub>k-1</sub> + a c<sub>k</sub>, a = " +
-      Fixed(r.filter.alpha, 2) + ", stop when p<sub>k</sub> &gt; " + Fixed(r.filter.threshold, 2) +
-      "; with c<sub>k</sub> = " + Fixed(r.filter.c_obstacle, 2) +
+      fixed(r.filter.alpha, 2) + ", stop when p<sub>k</sub> &gt; " + fixed(r.filter.threshold, 2) +
+      "; with c<sub>k</sub> = " + fixed(r.filter.c_obstacle, 2) +
       " on obstacle frames it takes N = " + std::to_string(r.detect_frames) +
       " frames. Worst-case latency (N + 1)/f: up to one frame until the first capture, N - 1 "
       "more frames, and one frame of inference.</p>\n");
@@ -546,25 +546,24 @@ std::string ReportHtml(const Report& r) {
       "<th>paper</th></tr>\n");
   for (const RateCheck& c : r.paper_rates) {
     const bool paper_stops = c.fps >= kPaperRateOk;
-    add("<tr><td>" + Fixed(c.fps, 0) + " Hz</td>" + Cell(Fixed(c.stop_distance_m, 2)) +
+    add("<tr><td>" + fixed(c.fps, 0) + " Hz</td>" + cell(fixed(c.stop_distance_m, 2)) +
         "<td class=\"" + (c.stops == paper_stops ? "good" : "bad") + "\">" +
         (c.stops ? "stops" : "collides") + "</td><td>" + (paper_stops ? "stops" : "collides") +
         "</td></tr>\n");
   }
-  add("</table>\n<p>Minimum frame rate to stop within " + Fixed(r.range_m, 2) + " m at " +
-      Fixed(r.options.speed_mps, 2) + " m/s: <b>" + Fixed(r.min_fps, 2) +
+  add("</table>\n<p>Minimum frame rate to stop within " + fixed(r.range_m, 2) + " m at " +
+      fixed(r.options.speed_mps, 2) + " m/s: <b>" + fixed(r.min_fps, 2) +
       " fps</b>. The paper's verdict (10 Hz stops, 5 Hz does not) follows from this model if "
       "the network first reports the obstacle between " +
-      Fixed(r.paper_range_lo, 2) + " m and " + Fixed(r.paper_range_hi, 2) +
+      fixed(r.paper_range_lo, 2) + " m and " + fixed(r.paper_range_hi, 2) +
       " m away (option <code>--detect-range</code>)" +
       (r.paper_rates.front().stops
-           ? "; if it saw the obstacle at the full " + Fixed(kPaperFreeDistance, 0) +
+           ? "; if it saw the obstacle at the full " + fixed(kPaperFreeDistance, 0) +
                  " m, 5 Hz would suffice as well.</p>\n"
            : std::string(".</p>\n")));
-  add(Figure(SafeSpeedChart(r)));
+  add(figure(safe_speed_chart(r)));
   add("</body>\n</html>\n");
   return h;
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

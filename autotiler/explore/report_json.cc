@@ -2,8 +2,7 @@
 #include "explore/report.h"
 #include "json/json.h"
 
-namespace at {
-namespace explore {
+namespace at::explore {
 
 namespace {
 
@@ -22,7 +21,7 @@ json::Value frame_json(const FrameEval& f) {
 
 json::Value fit_json(const FitResult& f) {
   json::Value params = json::Value::array(), points = json::Value::array();
-  for (const NamedValue& v : DescribeParams(f.params))
+  for (const NamedValue& v : describe_params(f.params))
     params.push_back({{"name", v.name}, {"value", v.value}, {"unit", v.unit}, {"fixed", v.fixed}});
   for (const FitPoint& p : f.points)
     points.push_back({{"label", p.label},
@@ -53,7 +52,7 @@ json::Value brake_json(const BrakingResult& b, const BrakingSim& s) {
 
 json::Value layer_json(const LayerFigures& l) {
   json::Value j = {{"name", l.name},
-                   {"kind", LayerKindName(l.kind)},
+                   {"kind", layer_kind_name(l.kind)},
                    {"macs", l.macs},
                    {"cluster_cycles", l.cluster_cycles}};
   if (l.predicted_cycles >= 0) {
@@ -68,7 +67,7 @@ json::Value layer_json(const LayerFigures& l) {
   j["l3_cycles"] = l.l3_cycles;
   j["l3_clock_mhz"] = l.l3_clock_mhz;
   j["dma_stall_cycles"] = l.dma_stall_cycles;
-  j["mac_utilisation"] = MacUtilisation(l);
+  j["mac_utilisation"] = mac_utilisation(l);
   if (!l.tiling.empty()) j["tiling"] = l.tiling;
   for (const TilingCandidate& c : l.candidates) {
     json::Value& cj = j["candidates"].emplace_back();
@@ -156,7 +155,7 @@ json::Value l2_plan_json(const L2Plan& p) {
 
 }  // namespace
 
-std::string ReportJson(const Report& r) {
+std::string report_json(const Report& r) {
   json::Value j;
   j["graph"] = r.input.graph_name;
   j["source"] = r.input.source;
@@ -191,5 +190,4 @@ std::string ReportJson(const Report& r) {
   return json::dump(j, 7);
 }
 
-}  // namespace explore
-}  // namespace at
+}  // namespace at::explore

@@ -27,7 +27,7 @@
 namespace at::explore {
 namespace {
 
-std::string FindChromium() {
+std::string find_chromium() {
   if (const char* env = std::getenv("AT_CHROMIUM")) return env;
   for (const char* name : {"chromium", "chromium-browser"}) {
     const std::string cmd = std::string("command -v ") + name + " >/dev/null 2>&1";
@@ -48,7 +48,7 @@ struct Image {
 };
 
 // PNG, 8-bit RGB or RGBA, not interlaced (what Chromium writes).
-Image DecodePng(const std::string& png) {
+Image decode_png(const std::string& png) {
   Image im;
   if (png.size() < 33 || png.compare(1, 3, "PNG") != 0) return im;
   std::string idat;
@@ -129,7 +129,7 @@ struct Probe {
   std::map<std::string, Box> boxes;
 };
 
-Probe ParseProbe(const std::string& dom) {
+Probe parse_probe(const std::string& dom) {
   Probe p;
   const size_t at = dom.find("<pre id=\"probe\">");
   if (at == std::string::npos) return p;
@@ -149,7 +149,7 @@ Probe ParseProbe(const std::string& dom) {
   return p;
 }
 
-std::string ProbeScript(const std::vector<std::string>& ids) {
+std::string probe_script(const std::vector<std::string>& ids) {
   std::string list;
   for (const std::string& id : ids) list += (list.empty() ? "'" : ",'") + id + "'";
   return "<pre id=\"probe\"></pre><script>\n"
@@ -182,14 +182,14 @@ class Browser {
                             dir_ + "/" + out_name + " 2>" + dir_ + "/chromium.log";
     return std::system(cmd.c_str()) == 0;
   }
-  std::string Log() const { return test::ReadText(dir_ + "/chromium.log"); }
+  std::string Log() const { return test::read_text(dir_ + "/chromium.log"); }
 
  private:
   std::string chromium_, dir_;
 };
 
-void CheckRendersEveryChart(const Report& r, const std::string& what) {
-  const std::string chromium = FindChromium();
+void check_renders_every_chart(const Report& r, const std::string& what) {
+  const std::string chromium = find_chromium();
   if (chromium.empty()) {
     if (std::getenv("CI") || std::getenv("AT_REQUIRE_BROWSER"))
       FAIL() << "chromium not installed, and CI / AT_REQUIRE_BROWSER says it must be";
@@ -199,20 +199,20 @@ void CheckRendersEveryChart(const Report& r, const std::string& what) {
   ASSERT_NE(mkdtemp(tmpl), nullptr);
   const std::string dir = tmpl;
   std::string err;
-  ASSERT_TRUE(WriteReport(r, dir, &err)) << err;
-  const std::string html = test::ReadText(dir + "/report.html");
+  ASSERT_TRUE(write_report(r, dir, &err)) << err;
+  const std::string html = test::read_text(dir + "/report.html");
   ASSERT_EQ(html.find("<script"), std::string::npos) << "the report itself has no script";
   // The probe is appended at the end of the body, so it moves nothing above it.
   const size_t end = html.rfind("</body>");
   ASSERT_NE(end, std::string::npos);
   {
     std::ofstream f(dir + "/probe.html", std::ios::binary);
-    f << html.substr(0, end) << ProbeScript(r.chart_ids) << html.substr(end);
+    f << html.substr(0, end) << probe_script(r.chart_ids) << html.substr(end);
   }
   Browser b(chromium, dir);
   const int width = 1280;
   ASSERT_TRUE(b.Run("probe.html", "--window-size=1280,1000 --dump-dom", "dom.html")) << b.Log();
-  const Probe probe = ParseProbe(test::ReadText(dir + "/dom.html"));
+  const Probe probe = parse_probe(test::read_text(dir + "/dom.html"));
   ASSERT_GT(probe.doc_height, 500) << "the probe did not run: " << b.Log();
   const int height = static_cast<int>(probe.doc_height) + 10;
 
@@ -222,9 +222,9 @@ void CheckRendersEveryChart(const Report& r, const std::string& what) {
                         " --screenshot=" + dir + "/shot.png",
                     "shot.log"))
       << b.Log();
-  const std::string png = test::ReadText(dir + "/shot.png");
+  const std::string png = test::read_text(dir + "/shot.png");
   ASSERT_GT(png.size(), 1000u) << "no screenshot";
-  const Image im = DecodePng(png);
+  const Image im = decode_png(png);
   EXPECT_EQ(im.width, static_cast<uint32_t>(width));
 #ifdef AT_HAVE_ZLIB
   ASSERT_FALSE(im.pixels.empty()) << "the screenshot could not be decoded";
@@ -264,24 +264,24 @@ void CheckRendersEveryChart(const Report& r, const std::string& what) {
 
 // The tiny fixture has an L2 plan, so every chart kind is present.
 TEST(ExploreBrowser, ReportRendersWithEveryChart) {
-  ExploreOptions opt = test::DefaultOptions();
+  ExploreOptions opt = test::default_options();
   opt.min_fps = 10;
   Report r;
   std::string err;
-  ASSERT_TRUE(BuildReport(test::LoadFixture("tiny_synthetic.json"), opt, &r, &err)) << err;
+  ASSERT_TRUE(build_report(test::load_fixture("tiny_synthetic.json"), opt, &r, &err)) << err;
   ASSERT_EQ(r.chart_ids.back(), "chart-l2-plan");
-  CheckRendersEveryChart(r, "tiny");
+  check_renders_every_chart(r, "tiny");
 }
 
 // DroNet at the paper's figures, with a frame-rate floor and a power budget.
 TEST(ExploreBrowser, DronetReportRendersWithEveryChart) {
-  ExploreOptions opt = test::DefaultOptions();
+  ExploreOptions opt = test::default_options();
   opt.min_fps = 10;
   opt.max_power_mw = 100;
   Report r;
   std::string err;
-  ASSERT_TRUE(BuildReport(test::LoadFixture("dronet_paper.json"), opt, &r, &err)) << err;
-  CheckRendersEveryChart(r, "dronet");
+  ASSERT_TRUE(build_report(test::load_fixture("dronet_paper.json"), opt, &r, &err)) << err;
+  check_renders_every_chart(r, "dronet");
 }
 
 }  // namespace

@@ -16,23 +16,23 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
 namespace at::explore {
 namespace {
 
-std::string TempDir() {
+std::string temp_dir() {
   char tmpl[] = "/tmp/explore_cli_XXXXXX";
   const char* d = mkdtemp(tmpl);
   return d ? d : "";
 }
 
 TEST(ExploreCli, WritesBothFiles) {
-  const std::string dir = TempDir();
+  const std::string dir = temp_dir();
   ASSERT_FALSE(dir.empty());
   std::ostringstream out, err;
-  const int rc = cli::cmd_explore({"--from-json", test::FixturePath("dronet_paper.json"),
+  const int rc = cli::cmd_explore({"--from-json", test::fixture_path("dronet_paper.json"),
                                    "--min-fps", "10", "--max-power-mw", "100", "-o", dir + "/r"},
                                   out, err);
   EXPECT_EQ(rc, 0) << err.str();
   EXPECT_NE(out.str().find("chosen: VDD"), std::string::npos) << out.str();
-  const std::string json = test::ReadText(dir + "/r/report.json");
-  const std::string html = test::ReadText(dir + "/r/report.html");
+  const std::string json = test::read_text(dir + "/r/report.json");
+  const std::string html = test::read_text(dir + "/r/report.html");
   EXPECT_NE(json.find("\"graph\": \"dronet\""), std::string::npos);
   EXPECT_NE(html.find("<svg id=\"chart-energy-heatmap\""), std::string::npos);
   // No host path in the report.
@@ -47,7 +47,7 @@ TEST(ExploreCli, DronetReportIsTheCheckedInOne) {
   const std::string release = AT_EXPLORE_SHARED_DIR "/pulp-dronet-v1";
   if (!std::ifstream(release + "/frame_22.pgm").good())
     GTEST_SKIP() << "PULP-DroNet v1 release data not found in " << release;
-  const std::string dir = TempDir();
+  const std::string dir = temp_dir();
   ASSERT_FALSE(dir.empty());
   std::ostringstream out, err;
   ASSERT_EQ(cli::cmd_explore({AT_EXPLORE_GRAPHS_DIR "/dronet.yaml", "--weights",
@@ -57,26 +57,26 @@ TEST(ExploreCli, DronetReportIsTheCheckedInOne) {
             0)
       << err.str();
   for (const char* f : {"report.json", "report.html"})
-    EXPECT_TRUE(test::ReadText(dir + "/" + f) ==
-                test::ReadText(std::string(AT_EXPLORE_DOCS_DIR) + "/report/" + f))
+    EXPECT_TRUE(test::read_text(dir + "/" + f) ==
+                test::read_text(std::string(AT_EXPLORE_DOCS_DIR) + "/report/" + f))
         << f << " differs from docs/report/" << f << " (regenerate with scripts/main.sh)";
   std::system(("rm -rf " + dir).c_str());
 }
 
 // The frame-rate floor from the closed loop (what scripts/main.sh asks for).
 TEST(ExploreCli, MinFpsFromTheClosedLoop) {
-  const std::string dir = TempDir();
+  const std::string dir = temp_dir();
   ASSERT_FALSE(dir.empty());
   std::ostringstream out, err;
-  EXPECT_EQ(cli::cmd_explore({"--from-json", test::FixturePath("dronet_paper.json"), "--min-fps",
+  EXPECT_EQ(cli::cmd_explore({"--from-json", test::fixture_path("dronet_paper.json"), "--min-fps",
                               "closed-loop", "--max-power-mw", "100", "-o", dir},
                              out, err),
             0)
       << err.str();
-  const std::string json = test::ReadText(dir + "/report.json");
+  const std::string json = test::read_text(dir + "/report.json");
   EXPECT_NE(json.find("\"min_fps_from_closed_loop\": true"), std::string::npos);
   EXPECT_NE(
-      test::ReadText(dir + "/report.html").find("(from the closed loop: to stop within 4.00 m"),
+      test::read_text(dir + "/report.html").find("(from the closed loop: to stop within 4.00 m"),
       std::string::npos);
   EXPECT_NE(out.str().find("chosen: VDD"), std::string::npos) << out.str();
   std::system(("rm -rf " + dir).c_str());
@@ -91,7 +91,8 @@ TEST(ExploreCli, MinFpsFromTheClosedLoop) {
 
 TEST(ExploreCli, UsageAndInputErrors) {
   std::ostringstream out, err;
-  EXPECT_EQ(cli::cmd_explore({"--from-json", test::FixturePath("dronet_paper.json")}, out, err), 2);
+  EXPECT_EQ(cli::cmd_explore({"--from-json", test::fixture_path("dronet_paper.json")}, out, err),
+            2);
   EXPECT_EQ(err.str(), "autotiler explore: missing -o DIR\n(see autotiler explore --help)\n");
   err.str("");
   EXPECT_EQ(cli::cmd_explore({"--from-json", "x.json", "-o", "d", "--min-fps", "ten"}, out, err),

@@ -29,7 +29,7 @@ TEST(ExploreFlow, InputFromRun) {
     r.layers.push_back(l);
   }
   ExploreInput in;
-  ASSERT_TRUE(ExploreInputFromRun(g, r, 50, &in, &err)) << err;
+  ASSERT_TRUE(explore_input_from_run(g, r, 50, &in, &err)) << err;
   ASSERT_EQ(in.layers.size(), g.nodes.size());
   for (size_t i = 0; i < in.layers.size(); ++i) {
     const LayerFigures& l = in.layers[i];
@@ -47,13 +47,13 @@ TEST(ExploreFlow, InputFromRun) {
   EXPECT_FALSE(in.l2_plan.buffers.empty());
   // The L3 time of a run counts at the emulator's clock at every operating point.
   const PowerParams p;
-  const FrameEval a = EvaluateFrame(in.layers, p, {1.0, 50, 100});
-  const FrameEval b = EvaluateFrame(in.layers, p, {1.0, 100, 100});
+  const FrameEval a = evaluate_frame(in.layers, p, {1.0, 50, 100});
+  const FrameEval b = evaluate_frame(in.layers, p, {1.0, 100, 100});
   EXPECT_NEAR(a.layers[0].l3_s, 200 / 50e6, 1e-15);
   EXPECT_NEAR(b.layers[0].l3_s, 200 / 50e6, 1e-15);
 
   r.target = Target::kHost;
-  EXPECT_FALSE(ExploreInputFromRun(g, r, 50, &in, &err));
+  EXPECT_FALSE(explore_input_from_run(g, r, 50, &in, &err));
   EXPECT_EQ(err, "explore needs a run on the emulator (cycles)");
 }
 

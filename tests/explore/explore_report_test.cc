@@ -13,17 +13,17 @@
 namespace at::explore {
 namespace {
 
-using test::DefaultOptions;
-using test::LoadFixture;
+using test::default_options;
+using test::load_fixture;
 
-Report Build(const ExploreInput& in, const ExploreOptions& o) {
+Report make_report(const ExploreInput& in, const ExploreOptions& o) {
   Report r;
   std::string err;
-  EXPECT_TRUE(BuildReport(in, o, &r, &err)) << err;
+  EXPECT_TRUE(build_report(in, o, &r, &err)) << err;
   return r;
 }
 
-double Rel(double a, double b) {
+double rel_diff(double a, double b) {
   return std::fabs(a - b) / std::max(std::fabs(b), 1e-300);
 }
 
@@ -33,7 +33,7 @@ constexpr double kJsonRel = 3e-6;
 
 // Every relation report.json promises, checked on its own numbers (so the same check runs on
 // a freshly built report and on the committed example docs/report/report.json).
-void CheckConsistent(const YAML::Node& j, const std::string& what) {
+void check_consistent(const YAML::Node& j, const std::string& what) {
   SCOPED_TRACE(what);
   const double min_fps = j["options"]["min_fps"].as<double>();
   const double max_mw = j["options"]["max_power_mw"].as<double>();
@@ -73,12 +73,13 @@ void CheckConsistent(const YAML::Node& j, const std::string& what) {
     }
     t += t_l3_fc;
     const double frame_ms = p["frame_ms"].as<double>();
-    EXPECT_LT(Rel(frame_ms, t * 1e3), kJsonRel);
-    EXPECT_LT(Rel(p["fps"].as<double>(), 1e3 / frame_ms), kJsonRel);
+    EXPECT_LT(rel_diff(frame_ms, t * 1e3), kJsonRel);
+    EXPECT_LT(rel_diff(p["fps"].as<double>(), 1e3 / frame_ms), kJsonRel);
     // The cluster alone bounds the rate: fps <= f_cl / (sum of cluster cycles).
     EXPECT_LE(p["fps"].as<double>(), cl / cluster_cycles * (1 + 1e-9));
-    EXPECT_LT(Rel(p["energy_mj"].as<double>(), p["avg_power_mw"].as<double>() * frame_ms / 1e3),
-              kJsonRel);
+    EXPECT_LT(
+        rel_diff(p["energy_mj"].as<double>(), p["avg_power_mw"].as<double>() * frame_ms / 1e3),
+        kJsonRel);
     EXPECT_GE(p["peak_power_mw"].as<double>(), p["avg_power_mw"].as<double>() * (1 - kJsonRel));
   }
 
@@ -99,9 +100,9 @@ void CheckConsistent(const YAML::Node& j, const std::string& what) {
       EXPECT_LE(c["avg_power_mw"].as<double>(), max_mw * (1 + kJsonRel));
     }
     EXPECT_LE(c["energy_mj"].as<double>(), best * 1.02);
-    EXPECT_LT(Rel(ch["grid_best"]["energy_mj"].as<double>(), best), kJsonRel);
-    EXPECT_LT(Rel(c["energy_mj"].as<double>(),
-                  c["avg_power_mw"].as<double>() * c["frame_ms"].as<double>() / 1e3),
+    EXPECT_LT(rel_diff(ch["grid_best"]["energy_mj"].as<double>(), best), kJsonRel);
+    EXPECT_LT(rel_diff(c["energy_mj"].as<double>(),
+                       c["avg_power_mw"].as<double>() * c["frame_ms"].as<double>() / 1e3),
               kJsonRel);
   }
 
@@ -118,8 +119,8 @@ void CheckConsistent(const YAML::Node& j, const std::string& what) {
     EXPECT_NEAR(p["power_error_pct"].as<double>(),
                 100 * (p["model_power_mw"].as<double>() / p["paper_power_mw"].as<double>() - 1),
                 1e-4);
-    EXPECT_LT(Rel(p["model_energy_mj"].as<double>(),
-                  p["model_power_mw"].as<double>() / p["model_fps"].as<double>()),
+    EXPECT_LT(rel_diff(p["model_energy_mj"].as<double>(),
+                       p["model_power_mw"].as<double>() / p["model_fps"].as<double>()),
               kJsonRel);
     std::printf(
         "%s: %-17s fps paper %4.1f model %5.2f (%+5.1f%%), mW paper %5.1f model %6.2f "
@@ -141,8 +142,8 @@ void CheckConsistent(const YAML::Node& j, const std::string& what) {
   EXPECT_LE(tol, 0.10);
   for (const char* key : {"braking", "braking_paper_speed"}) {
     const YAML::Node b = cl[key];
-    EXPECT_LT(Rel(b["time_s"].as<double>(), b["sim_time_s"].as<double>()), tol) << key;
-    EXPECT_LT(Rel(b["distance_m"].as<double>(), b["sim_distance_m"].as<double>()), tol) << key;
+    EXPECT_LT(rel_diff(b["time_s"].as<double>(), b["sim_time_s"].as<double>()), tol) << key;
+    EXPECT_LT(rel_diff(b["distance_m"].as<double>(), b["sim_distance_m"].as<double>()), tol) << key;
   }
   // Detection: the filter p_k = (1 - a) p_(k-1) + a c first exceeds the threshold at N.
   const YAML::Node f = cl["filter"];
@@ -159,7 +160,7 @@ void CheckConsistent(const YAML::Node& j, const std::string& what) {
   const double v = j["options"]["speed_mps"].as<double>();
   const double range = j["options"]["detect_range_m"].as<double>();
   const double bd = cl["braking"]["distance_m"].as<double>();
-  EXPECT_LT(Rel(cl["min_fps"].as<double>(), v * (n + 1) / (range - bd)), kJsonRel);
+  EXPECT_LT(rel_diff(cl["min_fps"].as<double>(), v * (n + 1) / (range - bd)), kJsonRel);
   // Safe speed per point: stopping from it at the point's rate uses at most the range, and
   // the speed grows with the frame rate.
   for (const YAML::Node& p : ops) {
@@ -169,39 +170,41 @@ void CheckConsistent(const YAML::Node& j, const std::string& what) {
   }
   // The paper's 5 / 10 Hz at 4 m/s: the distances used, and the verdict against 4 m.
   for (const YAML::Node& r : cl["paper_rates"]) {
-    EXPECT_LT(Rel(r["stop_distance_m"].as<double>(),
-                  4 * (n + 1) / r["fps"].as<double>() +
-                      cl["braking_paper_speed"]["distance_m"].as<double>()),
+    EXPECT_LT(rel_diff(r["stop_distance_m"].as<double>(),
+                       4 * (n + 1) / r["fps"].as<double>() +
+                           cl["braking_paper_speed"]["distance_m"].as<double>()),
               kJsonRel);
     EXPECT_EQ(r["stops"].as<bool>(), r["stop_distance_m"].as<double>() <= 4);
   }
 }
 
 TEST(ReportJson, ConsistentNumbers) {
-  const ExploreInput in = LoadFixture("dronet_paper.json");
-  ExploreOptions o = DefaultOptions();
+  const ExploreInput in = load_fixture("dronet_paper.json");
+  ExploreOptions o = default_options();
   o.min_fps = 10;
   o.max_power_mw = 150;
-  CheckConsistent(YAML::Load(ReportJson(Build(in, o))), "paper fixture");
+  check_consistent(YAML::Load(report_json(make_report(in, o))), "paper fixture");
   // Other requirements and flight conditions.
   o.min_fps = 0;
   o.max_power_mw = 40;
   o.speed_mps = 2;
   o.free_distance_m = 3;
   o.freq_step_mhz = 12.5;
-  CheckConsistent(YAML::Load(ReportJson(Build(in, o))), "power budget only");
+  check_consistent(YAML::Load(report_json(make_report(in, o))), "power budget only");
   // The frame-rate floor from the closed loop.
-  o = DefaultOptions();
+  o = default_options();
   o.min_fps_from_closed_loop = true;
   o.max_power_mw = 100;
-  const YAML::Node j = YAML::Load(ReportJson(Build(in, o)));
-  CheckConsistent(j, "closed-loop floor");
+  const YAML::Node j = YAML::Load(report_json(make_report(in, o)));
+  check_consistent(j, "closed-loop floor");
   EXPECT_TRUE(j["options"]["min_fps_from_closed_loop"].as<bool>());
-  EXPECT_LT(Rel(j["options"]["min_fps"].as<double>(), j["closed_loop"]["min_fps"].as<double>()),
-            kJsonRel);
+  EXPECT_LT(
+      rel_diff(j["options"]["min_fps"].as<double>(), j["closed_loop"]["min_fps"].as<double>()),
+      kJsonRel);
   EXPECT_GT(j["options"]["min_fps"].as<double>(), 1);
-  o = DefaultOptions();
-  CheckConsistent(YAML::Load(ReportJson(Build(LoadFixture("tiny_synthetic.json"), o))), "tiny");
+  o = default_options();
+  check_consistent(YAML::Load(report_json(make_report(load_fixture("tiny_synthetic.json"), o))),
+                   "tiny");
 }
 
 // With only cluster cycles the frame rate is exactly f_cl / cycles.
@@ -216,17 +219,17 @@ TEST(ReportJson, FrameRateIsClusterClockOverCycles) {
   b.kind = LayerKind::kEltwise;
   b.cluster_cycles = 300000;
   in.layers = {a, b};
-  const YAML::Node j = YAML::Load(ReportJson(Build(in, DefaultOptions())));
+  const YAML::Node j = YAML::Load(report_json(make_report(in, default_options())));
   for (const YAML::Node& p : j["operating_points"])
     EXPECT_LT(
-        Rel(p["fps"].as<double>(), p["op"]["f_cl_mhz"].as<double>() * 1e6 / (700000 + 300000)),
+        rel_diff(p["fps"].as<double>(), p["op"]["f_cl_mhz"].as<double>() * 1e6 / (700000 + 300000)),
         1e-9);
 }
 
 // The committed example report (docs/report, from `scripts/main.sh` with the real weights).
 TEST(ReportJson, CommittedDronetReportIsConsistent) {
   const std::string path = std::string(AT_EXPLORE_DOCS_DIR) + "/report/report.json";
-  const std::string text = test::ReadText(path);
+  const std::string text = test::read_text(path);
   if (text.empty()) GTEST_SKIP() << "docs/report/report.json not present";
   const YAML::Node j = YAML::Load(text);
   EXPECT_EQ(j["graph"].as<std::string>(), "dronet");
@@ -240,31 +243,32 @@ TEST(ReportJson, CommittedDronetReportIsConsistent) {
     for (const YAML::Node& c : l["candidates"]) chosen += c["chosen"].as<bool>();
     EXPECT_EQ(chosen, 1) << l["name"].as<std::string>();
   }
-  CheckConsistent(j, "docs/report");
-  const std::string html = test::ReadText(std::string(AT_EXPLORE_DOCS_DIR) + "/report/report.html");
+  check_consistent(j, "docs/report");
+  const std::string html =
+      test::read_text(std::string(AT_EXPLORE_DOCS_DIR) + "/report/report.html");
   for (const YAML::Node& id : j["charts"])
     EXPECT_NE(html.find("<svg id=\"" + id.as<std::string>() + "\""), std::string::npos);
 }
 
 TEST(ReportJson, InfeasibleRequirements) {
-  ExploreOptions o = DefaultOptions();
+  ExploreOptions o = default_options();
   o.min_fps = 100;
-  const Report r = Build(LoadFixture("dronet_paper.json"), o);
+  const Report r = make_report(load_fixture("dronet_paper.json"), o);
   EXPECT_FALSE(r.choice.feasible);
-  const YAML::Node j = YAML::Load(ReportJson(r));
+  const YAML::Node j = YAML::Load(report_json(r));
   EXPECT_FALSE(j["choice"]["feasible"].as<bool>());
-  EXPECT_NE(ReportHtml(r).find("No operating point meets the requirements"), std::string::npos);
+  EXPECT_NE(report_html(r).find("No operating point meets the requirements"), std::string::npos);
 }
 
 TEST(Report, DeterministicAndComplete) {
   for (const char* fixture : {"dronet_paper.json", "tiny_synthetic.json"}) {
-    const ExploreInput in = LoadFixture(fixture);
+    const ExploreInput in = load_fixture(fixture);
     ASSERT_FALSE(in.layers.empty()) << in.graph_name;
-    const ExploreOptions o = DefaultOptions();
-    const Report a = Build(in, o), b = Build(in, o);
-    const std::string ja = ReportJson(a), ha = ReportHtml(a);
-    EXPECT_EQ(ja, ReportJson(b));
-    EXPECT_EQ(ha, ReportHtml(b));
+    const ExploreOptions o = default_options();
+    const Report a = make_report(in, o), b = make_report(in, o);
+    const std::string ja = report_json(a), ha = report_html(a);
+    EXPECT_EQ(ja, report_json(b));
+    EXPECT_EQ(ha, report_html(b));
     for (const std::string& id : a.chart_ids)
       EXPECT_NE(ha.find("<svg id=\"" + id + "\""), std::string::npos) << fixture << " " << id;
     // No script, no external resource.
@@ -272,9 +276,9 @@ TEST(Report, DeterministicAndComplete) {
     EXPECT_EQ(ha.find("http://"), ha.find("http://www.w3.org/2000/svg"));
     EXPECT_EQ(ha.find("https://"), std::string::npos);
   }
-  const Report t = Build(LoadFixture("tiny_synthetic.json"), DefaultOptions());
+  const Report t = make_report(load_fixture("tiny_synthetic.json"), default_options());
   EXPECT_EQ(t.chart_ids.back(), "chart-l2-plan");
-  const std::string h = ReportHtml(t);
+  const std::string h = report_html(t);
   EXPECT_NE(h.find("feature-wise"), std::string::npos);  // a candidate
   EXPECT_NE(h.find("conv_a: 2 candidates"), std::string::npos);
 }

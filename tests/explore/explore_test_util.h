@@ -10,27 +10,27 @@
 
 namespace at::explore::test {
 
-inline std::string ReadText(const std::string& path) {
+inline std::string read_text(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   std::ostringstream ss;
   ss << f.rdbuf();
   return ss.str();
 }
 
-inline std::string FixturePath(const std::string& name) {
+inline std::string fixture_path(const std::string& name) {
   return std::string(AT_EXPLORE_TEST_DIR) + "/" + name;
 }
 
-inline ExploreInput LoadFixture(const std::string& name) {
+inline ExploreInput load_fixture(const std::string& name) {
   ExploreInput in;
   std::string err;
-  if (!ParseExploreJson(ReadText(FixturePath(name)), name, &in, &err)) in.graph_name = err;
+  if (!parse_explore_json(read_text(fixture_path(name)), name, &in, &err)) in.graph_name = err;
   return in;
 }
 
-inline ExploreOptions DefaultOptions() {
+inline ExploreOptions default_options() {
   ExploreOptions o;
-  o.urdf_text = DefaultUrdf();
+  o.urdf_text = default_urdf();
   return o;
 }
 
