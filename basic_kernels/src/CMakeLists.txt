@@ -7,19 +7,24 @@ else()
   set(BK_LIB bk_host)
 endif()
 
-# conv_chw2.c's GAP8 inner kernels are generated into the build tree from the tool that
-# schedules them, so the header always matches the tool (both builds make it; only the GAP8
-# one compiles it).
+# The GAP8 inner kernels of conv_c1.c and conv_chw2.c are generated into the build tree by
+# the tools that schedule them, so the headers always match the tools (both builds make
+# them; only the GAP8 one compiles them).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(BK_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(BK_GEN_CHW2 ${CMAKE_CURRENT_SOURCE_DIR}/../tools/gen_chw2.py)
-add_custom_command(OUTPUT ${BK_GENERATED_DIR}/conv_chw2_gap8.h
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${BK_GENERATED_DIR}
-  COMMAND Python3::Interpreter ${BK_GEN_CHW2} ${BK_GENERATED_DIR}/conv_chw2_gap8.h
-  DEPENDS ${BK_GEN_CHW2}
-  COMMENT "Generating conv_chw2_gap8.h (basic_kernels/tools/gen_chw2.py)")
+set(BK_GENERATED_HEADERS)
+foreach(gen c1 chw2)
+  set(tool ${CMAKE_CURRENT_SOURCE_DIR}/../tools/gen_${gen}.py)
+  set(header ${BK_GENERATED_DIR}/conv_${gen}_gap8.h)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${BK_GENERATED_DIR}
+    COMMAND Python3::Interpreter ${tool} ${header}
+    DEPENDS ${tool}
+    COMMENT "Generating conv_${gen}_gap8.h (basic_kernels/tools/gen_${gen}.py)")
+  list(APPEND BK_GENERATED_HEADERS ${header})
+endforeach()
 
-add_library(${BK_LIB} STATIC ${BK_SOURCES} ${BK_GENERATED_DIR}/conv_chw2_gap8.h)
+add_library(${BK_LIB} STATIC ${BK_SOURCES} ${BK_GENERATED_HEADERS})
 target_include_directories(${BK_LIB} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_include_directories(${BK_LIB} PRIVATE ${BK_GENERATED_DIR})
 target_link_libraries(${BK_LIB} PUBLIC rt_api)

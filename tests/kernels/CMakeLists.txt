@@ -31,9 +31,3 @@ if(TARGET gap8-emu AND GAP8_GUEST_ENABLED)
            COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_bench_conv_quick.elf)
   set_tests_properties(bk_bench_conv_quick_emu PROPERTIES LABELS slow TIMEOUT 300)
 endif()
-
-# conv_c1.c's GAP8 block body is written by basic_kernels/tools/gen_c1.py; the checked-in
-# block must be what the tool writes.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-add_test(NAME bk_gen_c1_in_sync
-         COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/basic_kernels/tools/gen_c1.py --check)
