@@ -96,62 +96,22 @@ def gen(k, s, P):
     wreg = {t: TEMPS[i] for i, t in enumerate(wneeded)}
     free_in = TEMPS[len(wneeded):]
     assert len(free_in) >= 2, (k, s, P)
-    last_use = {}
-    order = [(j, m, t) for j in range(P) for (m, t) in uses[j]]
-    for idx, (j, m, t) in enumerate(order):
-        last_use[m] = idx
+    order = [(f"%[v{j}]", m, wreg[t]) for j in range(P) for (m, t) in uses[j]]
 
     body = []  # one instruction per entry, as asm text
-
-    def lw4(rd, ptr, inc="4"):
-        body.append(f".insn i 0x0b, 2, {rd}, {ptr}, {inc}")  # p.lw rd, inc(ptr!)
-
-    def lwr(rd, ptr, reg):
-        body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {reg}")  # p.lw rd, reg(ptr!)
 
     for r in range(k):
         # Weight words of this row (skipping those no pixel uses).
         for t in wneeded:
             nxt = [u for u in wneeded if u > t]
             inc = 4 * ((nxt[0] if nxt else nr + wneeded[0]) - t)
-            lw4(wreg[t], "%[w]", str(inc))
+            body.append(f".insn i 0x0b, 2, {wreg[t]}, %[w], {inc}")  # p.lw rd, inc(w!)
         jump = "%[rowj]" if r < k - 1 else "%[chanj]"
-        reg_of = {}
-        pool = list(free_in)
-        loaded = 0
-
-        def load_next():
-            nonlocal loaded
-            m = loaded
-            rd = pool.pop(0)
-            reg_of[m] = rd
-            if m == nwords - 1:
-                lwr(rd, "%[x]", jump)
-            else:
-                lw4(rd, "%[x]")
-            loaded += 1
-
-        while loaded < min(len(free_in), nwords):
-            load_next()
-        for idx, (j, m, t) in enumerate(order):
-            body.append(f".insn r 0x57, 0, 0x5C, %[v{j}], {reg_of[m]}, {wreg[t]}")
-            if last_use[m] == idx:
-                pool.append(reg_of[m])
-                if loaded < nwords:
-                    load_next()
+        issue(body, nwords, order, "%[x]", jump, free_in)
     for j in range(P):
         body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, %[v{j}], %[rnd], %[ins]")  # p.insertr
-    # Load-use check: a load's destination must not be read by the next instruction.
-    def dst_of(ins):
-        if ins.startswith(".insn i 0x0b") or ins.startswith(".insn r 0x0b"):
-            return ins.split(",")[2].strip() if ins.startswith(".insn i") else ins.split(",")[3].strip()
-        return None
-    stalls = 0
-    for a, b in zip(body, body[1:]):
-        d = dst_of(a)
-        if d and d in [x.strip() for x in b.split(",")[3:]]:
-            stalls += 1
+    stalls = count_stalls(body)
     name = f"chw2_k{k}s{s}p{P}"
     out = []
     out += comment(f"k={k} stride={s}, {P} pixel(s): {len(body)} instructions per input channel, "
@@ -177,32 +137,39 @@ def gen(k, s, P):
 
 def schedule(body, weights, words, uses, jump, wreg_names, temps):
     """Loads the weights, then streams the input words through the free temporaries, one
-    pv.sdotsp.h per (pixel, word) use, loading each word as soon as a register is free."""
+    pv.sdotsp.h per (pixel, word) use, in pixel order."""
     for i, _ in enumerate(weights):
         body.append(f".insn i 0x0b, 2, {wreg_names[i]}, %[w], 4")
-    order = [(j, m, t) for j in range(len(uses)) for (m, t) in uses[j]]
-    last_use = {}
-    for idx, (j, m, t) in enumerate(order):
-        last_use[m] = idx
-    pool = list(temps[len(weights):])
-    reg_of = {}
-    loaded = 0
+    order = [(f"%[v{j}]", m, wreg_names[t]) for j in range(len(uses)) for (m, t) in uses[j]]
+    issue(body, words, order, jump[0], jump[1], temps[len(weights):])
+
+
+def issue(body, words, order, ptr, jump, temps, inc=4):
+    """Streams `words` input words from ptr through the registers `temps`, issuing one
+    pv.sdotsp.h per (accumulator, word, weight register) of `order` (accumulator None: no
+    instruction, the word is only done with there). A word loads as soon as a register is
+    free, which is when the word it held is past its last use; loads post-increment ptr by
+    inc, the last one by the register jump instead, or by the immediate if jump is an int."""
+    last_use = {m: idx for idx, (_, m, _) in enumerate(order)}
+    pool = list(temps)
+    reg_of, loaded = {}, 0
 
     def load_next():
         nonlocal loaded
-        m = loaded
         rd = pool.pop(0)
-        reg_of[m] = rd
-        if m == words - 1:
-            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {jump[0]}, {jump[1]}")
+        reg_of[loaded] = rd
+        if loaded == words - 1 and isinstance(jump, str):
+            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {jump}")  # p.lw rd, jump(ptr!)
         else:
-            body.append(f".insn i 0x0b, 2, {rd}, {jump[0]}, 4")
+            step = jump if loaded == words - 1 else inc
+            body.append(f".insn i 0x0b, 2, {rd}, {ptr}, {step}")  # p.lw rd, step(ptr!)
         loaded += 1
 
     while pool and loaded < words:
         load_next()
-    for idx, (j, m, t) in enumerate(order):
-        body.append(f".insn r 0x57, 0, 0x5C, %[v{j}], {reg_of[m]}, {wreg_names[t]}")
+    for idx, (acc, m, wreg) in enumerate(order):
+        if acc is not None:
+            body.append(f".insn r 0x57, 0, 0x5C, {acc}, {reg_of[m]}, {wreg}")
         if last_use[m] == idx:
             pool.append(reg_of[m])
             if loaded < words:
@@ -345,32 +312,11 @@ def gen_row(s, P):
 
 
 def stream(body, words, uses, ptr, jump, temps, inc=4):
-    """Streams `words` input words from ptr (post-increment inc; the last one jumps by the
-    register jump, or by the immediate if jump is an int) through `temps`, in word order:
+    """Streams `words` input words from ptr (see issue) through `temps`, in word order:
     every (accumulator, weight register) use of a word right after its load, the next word
     loading while the current one is in use."""
-    pool = list(temps)
-    reg_of, loaded = {}, 0
-
-    def load_next():
-        nonlocal loaded
-        rd = pool.pop(0)
-        reg_of[loaded] = rd
-        if loaded == words - 1 and isinstance(jump, str):
-            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {jump}")  # p.lw rd, jump(ptr!)
-        else:
-            step = jump if loaded == words - 1 else inc
-            body.append(f".insn i 0x0b, 2, {rd}, {ptr}, {step}")  # p.lw rd, step(ptr!)
-        loaded += 1
-
-    while pool and loaded < words:
-        load_next()
-    for m in range(words):
-        for acc, wreg in uses.get(m, []):
-            body.append(f".insn r 0x57, 0, 0x5C, {acc}, {reg_of[m]}, {wreg}")
-        pool.append(reg_of[m])
-        if loaded < words:
-            load_next()
+    order = [(acc, m, wreg) for m in range(words) for acc, wreg in uses.get(m) or [(None, None)]]
+    issue(body, words, order, ptr, jump, temps, inc)
 
 
 def load_weights(body, regs):

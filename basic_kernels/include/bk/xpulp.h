@@ -21,30 +21,24 @@ static inline int32_t bk_sdotsp2(int32_t acc, bk_v2_t a, bk_v2_t b) {
   __asm__(".insn r 0x57, 0, 0x5C, %0, %1, %2" : "+r"(acc) : "r"(a), "r"(b));
   return acc;
 }
+/* An R-type instruction r = op(a, b) as a function: INSN is ".insn r opcode, funct3, funct7". */
+#define BK_XPULP_RR(name, rtype, atype, btype, insn)         \
+  static inline rtype name(atype a, btype b) {               \
+    rtype r;                                                 \
+    __asm__(insn ", %0, %1, %2" : "=r"(r) : "r"(a), "r"(b)); \
+    return r;                                                \
+  }
 /* a.lo * b.lo + a.hi * b.hi (pv.dotsp.h) */
-static inline int32_t bk_dotsp2(bk_v2_t a, bk_v2_t b) {
-  int32_t r;
-  __asm__(".insn r 0x57, 0, 0x4C, %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
-  return r;
-}
-/* {hi.lo in the high half, lo.lo in the low half} (pv.pack.h) */
-static inline bk_v2_t bk_pack2(bk_v2_t hi, bk_v2_t lo) {
-  bk_v2_t r;
-  __asm__(".insn r 0x57, 0, 0x68, %0, %1, %2" : "=r"(r) : "r"(hi), "r"(lo));
-  return r;
-}
+BK_XPULP_RR(bk_dotsp2, int32_t, bk_v2_t, bk_v2_t, ".insn r 0x57, 0, 0x4C")
+/* {a.lo in the high half, b.lo in the low half} (pv.pack.h) */
+BK_XPULP_RR(bk_pack2, bk_v2_t, bk_v2_t, bk_v2_t, ".insn r 0x57, 0, 0x68")
 /* Halfword-wise signed max (pv.max.h). */
-static inline bk_v2_t bk_max2(bk_v2_t a, bk_v2_t b) {
-  bk_v2_t r;
-  __asm__(".insn r 0x57, 0, 0x18, %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
-  return r;
-}
+BK_XPULP_RR(bk_max2, bk_v2_t, bk_v2_t, bk_v2_t, ".insn r 0x57, 0, 0x18")
 /* Signed max (p.max). */
-static inline int32_t bk_max(int32_t a, int32_t b) {
-  int32_t r;
-  __asm__(".insn r 0x33, 6, 0x02, %0, %1, %2" : "=r"(r) : "r"(a), "r"(b));
-  return r;
-}
+BK_XPULP_RR(bk_max, int32_t, int32_t, int32_t, ".insn r 0x33, 6, 0x02")
+/* a clipped to [-(b+1), b] with b = 2^k - 1 in a register (p.clipr). */
+BK_XPULP_RR(bk_clipr, int32_t, int32_t, int32_t, ".insn r 0x33, 5, 0x0A")
+#undef BK_XPULP_RR
 /* Clip to [-2^(n-1), 2^(n-1) - 1] (p.clip), n a compile-time constant 1..31. */
 #define BK_CLIP(x, n)                                                                              \
   __extension__({                                                                                  \
@@ -52,12 +46,6 @@ static inline int32_t bk_max(int32_t a, int32_t b) {
     __asm__(".insn i 0x33, 1, %0, %1, 0x140 | %2" : "=r"(bk_clip_r_) : "r"((int32_t)(x)), "i"(n)); \
     bk_clip_r_;                                                                                    \
   })
-/* Clip to [-(b+1), b] with b = 2^k - 1 in a register (p.clipr). */
-static inline int32_t bk_clipr(int32_t x, int32_t b) {
-  int32_t r;
-  __asm__(".insn r 0x33, 5, 0x0A, %0, %1, %2" : "=r"(r) : "r"(x), "r"(b));
-  return r;
-}
 
 #else /* host */
 
