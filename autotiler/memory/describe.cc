@@ -2,6 +2,7 @@
 #include <cstdarg>
 #include <cstdio>
 
+#include "json/json.h"
 #include "memory/memory_plan.h"
 
 namespace at::mem {
@@ -26,21 +27,6 @@ std::string node_at(const Graph& g, const MemoryPlan& p, int step) {
   if (step < 0 || step >= int(p.order.size())) return "-";
   const int i = p.order[step];
   return i >= 0 && i < int(g.nodes.size()) ? g.nodes[i].name : "?";
-}
-
-std::string json_str(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      o += fmt("\\u%04x", c);
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
 }
 
 }  // namespace
@@ -115,61 +101,64 @@ std::string describe(const Graph& g, const MemoryPlan& p) {
 
 std::string describe_json(const Graph& g, const MemoryPlan& p) {
   const Plan& pl = p.plan;
-  std::string o = "{\n";
-  o += "  \"planner\": " + json_str(pl.planner) + ",\n";
-  o += fmt("  \"peak\": %lld,\n  \"stack_peak\": [%lld, %lld],\n  \"lower_bound\": %lld,\n",
-           (long long)pl.peak, (long long)pl.stack_peak[0], (long long)pl.stack_peak[1],
-           (long long)pl.lower_bound);
-  o += fmt("  \"efficiency\": %.6f,\n  \"optimal\": %s,\n", pl.efficiency(),
-           pl.optimal ? "true" : "false");
-  o += "  \"note\": " + json_str(pl.note) + ",\n";
-  o += "  \"order\": [";
-  for (size_t s = 0; s < p.order.size(); ++s)
-    o += (s ? ", " : "") + json_str(node_at(g, p, int(s)));
-  o += "],\n  \"buffers\": [\n";
+  json::Value j;
+  j["planner"] = pl.planner;
+  j["peak"] = pl.peak;
+  j["stack_peak"] = {pl.stack_peak[0], pl.stack_peak[1]};
+  j["lower_bound"] = pl.lower_bound;
+  j["efficiency"] = pl.efficiency();
+  j["optimal"] = pl.optimal;
+  j["note"] = pl.note;
+  json::Value& order = j["order"] = json::Value::array();
+  for (size_t s = 0; s < p.order.size(); ++s) order.push_back(node_at(g, p, int(s)));
+  json::Value& buffers = j["buffers"] = json::Value::array();
   for (size_t i = 0; i < p.buffers.size(); ++i) {
     const Buffer& b = p.buffers[i];
     const Placement pc = i < pl.place.size() ? pl.place[i] : Placement{};
-    o += "    {\"name\": " + json_str(b.name) + ", \"kind\": " + json_str(to_string(b.kind)) +
-         fmt(", \"size\": %lld, \"first\": %d, \"last\": %d, \"stack\": %d, \"offset\": %lld}",
-             (long long)b.size, b.first, b.last, pc.stack, (long long)pc.offset) +
-         (i + 1 < p.buffers.size() ? ",\n" : "\n");
+    buffers.push_back({{"name", b.name},
+                       {"kind", to_string(b.kind)},
+                       {"size", b.size},
+                       {"first", b.first},
+                       {"last", b.last},
+                       {"stack", pc.stack},
+                       {"offset", pc.offset}});
   }
-  o += "  ],\n  \"steps\": [\n";
+  json::Value& steps = j["steps"] = json::Value::array();
   const auto occ = occupancy(p);
   for (size_t s = 0; s < occ.size(); ++s) {
-    std::string live;
+    json::Value live = json::Value::array();
     for (size_t i = 0; i < p.buffers.size(); ++i)
-      if (p.buffers[i].first <= int(s) && int(s) <= p.buffers[i].last)
-        live += (live.empty() ? "" : ", ") + std::to_string(i);
-    o += fmt("    {\"step\": %zu, \"node\": ", s) + json_str(node_at(g, p, int(s))) +
-         fmt(", \"occupancy\": [%lld, %lld], \"live\": [", (long long)occ[s][0],
-             (long long)occ[s][1]) +
-         live + "]}" + (s + 1 < occ.size() ? ",\n" : "\n");
+      if (p.buffers[i].first <= int(s) && int(s) <= p.buffers[i].last) live.push_back(i);
+    steps.push_back({{"step", s},
+                     {"node", node_at(g, p, int(s))},
+                     {"occupancy", {occ[s][0], occ[s][1]}},
+                     {"live", live}});
   }
-  o += "  ],\n  \"stream\": [\n";
+  json::Value& stream = j["stream"] = json::Value::array();
   for (size_t i = 0; i < p.stream.size() && i < g.nodes.size(); ++i) {
     const WeightStream& ws = p.stream[i];
-    o += "    {\"node\": " + json_str(g.nodes[i].name) +
-         fmt(", \"prefetched\": %s, \"chunks\": %d, \"out_channels_per_chunk\": %d, "
-             "\"chunk_bytes\": %lld, \"reason\": ",
-             ws.prefetched ? "true" : "false", ws.chunks, ws.out_channels_per_chunk,
-             (long long)ws.chunk_bytes) +
-         json_str(ws.reason) + "}" + (i + 1 < p.stream.size() ? ",\n" : "\n");
+    stream.push_back({{"node", g.nodes[i].name},
+                      {"prefetched", ws.prefetched},
+                      {"chunks", ws.chunks},
+                      {"out_channels_per_chunk", ws.out_channels_per_chunk},
+                      {"chunk_bytes", ws.chunk_bytes},
+                      {"reason", ws.reason}});
   }
-  o += fmt("  ],\n  \"l3\": {\"size\": %lld, \"input_offset\": %lld, \"nodes\": [\n",
-           (long long)p.l3_size, (long long)p.l3_input_offset);
+  json::Value& l3 = j["l3"];
+  l3["size"] = p.l3_size;
+  l3["input_offset"] = p.l3_input_offset;
+  json::Value& nodes = l3["nodes"] = json::Value::array();
   for (size_t i = 0; i < p.l3.size() && i < g.nodes.size(); ++i) {
     const L3Params& l = p.l3[i];
-    o += "    {\"node\": " + json_str(g.nodes[i].name) +
-         fmt(", \"weights_offset\": %lld, \"weights_bytes\": %lld, \"bias_offset\": %lld, "
-             "\"bias_bytes\": %lld}",
-             (long long)l.weights_offset, (long long)l.weights_bytes, (long long)l.bias_offset,
-             (long long)l.bias_bytes) +
-         (i + 1 < p.l3.size() ? ",\n" : "\n");
+    nodes.push_back({{"node", g.nodes[i].name},
+                     {"weights_offset", l.weights_offset},
+                     {"weights_bytes", l.weights_bytes},
+                     {"bias_offset", l.bias_offset},
+                     {"bias_bytes", l.bias_bytes}});
   }
-  o += "  ]}\n}\n";
-  return o;
+  // Six significant digits: the efficiency is a ratio of byte counts, and the table shows it
+  // with one decimal of a percentage.
+  return json::dump(j, 6);
 }
 
 }  // namespace at::mem

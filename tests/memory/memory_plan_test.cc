@@ -121,7 +121,9 @@ TEST(MemoryPlan, DescribeIsDeterministic) {
   const std::string j = describe_json(g, a);
   EXPECT_EQ(j.front(), '{');
   EXPECT_NE(j.find("\"planner\": \"two-stack\""), std::string::npos);
-  EXPECT_NE(j.find("\"order\": [\"conv\", \"relu\", \"add\"]"), std::string::npos) << j;
+  EXPECT_NE(j.find("\"order\": [\n    \"conv\",\n    \"relu\",\n    \"add\"\n  ]"),
+            std::string::npos)
+      << j;
 }
 
 int count(const std::string& s, const std::string& what) {
