@@ -10,6 +10,19 @@ if(GAP8_TARGET)
 endif()
 
 include(GoogleTest)
+
+# A test that compiles generated C and runs it on the host and on gap8-emu needs the host
+# runtime and kernels, the emulator and the guest build before it runs.
+function(at_test_runs_the_flow target)
+  add_dependencies(${target} rt_host bk_host)
+  if(TARGET gap8-emu)
+    add_dependencies(${target} gap8-emu)
+  endif()
+  if(GAP8_GUEST_ENABLED)
+    add_dependencies(${target} gap8_guest)
+  endif()
+endfunction()
+
 foreach(d foundation emu runtime kernels autotiler memory explore app fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

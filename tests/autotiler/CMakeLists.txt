@@ -19,14 +19,7 @@ function(at_flow_test name cases_host cases_emu)
   target_compile_definitions(${name} PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AT_SHARED_DIR="${AT_SHARED_DIR}" AT_PROPERTY_HOST_CASES=${cases_host}
     AT_PROPERTY_EMU_CASES=${cases_emu})
-  # The flow runs the host compiler on rt_host/bk_host and gap8-emu on guest programs.
-  add_dependencies(${name} rt_host bk_host)
-  if(TARGET gap8-emu)
-    add_dependencies(${name} gap8-emu)
-  endif()
-  if(GAP8_GUEST_ENABLED)
-    add_dependencies(${name} gap8_guest)
-  endif()
+  at_test_runs_the_flow(${name})
   at_warnings(${name})
 endfunction()
 

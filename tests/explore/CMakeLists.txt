@@ -24,13 +24,7 @@ target_compile_definitions(explore_test PRIVATE
   AT_EXPLORE_GRAPHS_DIR="${PROJECT_SOURCE_DIR}/graphs"
   AT_EXPLORE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 # The DroNet report test compiles and runs the graph on gap8-emu.
-add_dependencies(explore_test rt_host bk_host)
-if(TARGET gap8-emu)
-  add_dependencies(explore_test gap8-emu)
-endif()
-if(GAP8_GUEST_ENABLED)
-  add_dependencies(explore_test gap8_guest)
-endif()
+at_test_runs_the_flow(explore_test)
 at_warnings(explore_test)
 gtest_discover_tests(explore_test)
 
