@@ -6,8 +6,27 @@ if(GAP8_TARGET)
 else()
   set(BK_LIB bk_host)
 endif()
-add_library(${BK_LIB} STATIC ${BK_SOURCES})
+
+# The GAP8 inner kernels of conv_c1.c and conv_chw2.c are generated into the build tree by
+# the tools that schedule them, so the headers always match the tools (both builds make
+# them; only the GAP8 one compiles them).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(BK_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(BK_GENERATED_HEADERS)
+foreach(gen c1 chw2)
+  set(tool ${CMAKE_CURRENT_SOURCE_DIR}/../tools/gen_${gen}.py)
+  set(header ${BK_GENERATED_DIR}/conv_${gen}_gap8.h)
+  add_custom_command(OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${BK_GENERATED_DIR}
+    COMMAND Python3::Interpreter ${tool} ${header}
+    DEPENDS ${tool}
+    COMMENT "Generating conv_${gen}_gap8.h (basic_kernels/tools/gen_${gen}.py)")
+  list(APPEND BK_GENERATED_HEADERS ${header})
+endforeach()
+
+add_library(${BK_LIB} STATIC ${BK_SOURCES} ${BK_GENERATED_HEADERS})
 target_include_directories(${BK_LIB} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
+target_include_directories(${BK_LIB} PRIVATE ${BK_GENERATED_DIR})
 target_link_libraries(${BK_LIB} PUBLIC rt_api)
 set_target_properties(${BK_LIB} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 if(GAP8_TARGET)

@@ -18,13 +18,63 @@ over V columns with weights (w[a][kx], w[a+1][kx]); the third row is 2 over H wo
 the even form (w0,w1)(w2,0) or the odd form (0,w0)(w1,w2): 5 dot products for 9 MAC instead
 of 6. The caller picks which rows are the pair (output row parity) through the weights.
 
-Usage: gen_chw2.py | clang-format > basic_kernels/src/conv_chw2_gap8.h
+Usage: gen_chw2.py OUT.h (the build runs it: basic_kernels/src/CMakeLists.txt). The text is
+laid out as clang-format lays out the sources (.clang-format: 100 columns), so the build needs
+no formatter and the header reads like the rest of the tree.
 """
+
+import contextlib
+import io
+import sys
 
 CONFIGS = [(5, 2)]  # k=3 uses the V+H kernels below
 V_STRIDES = [1, 2]
 PIXELS = range(1, 9)
 TEMPS = ["t0", "t1", "t2", "t3", "t4", "t5", "t6"]
+
+
+WIDTH = 100  # .clang-format ColumnLimit
+
+
+def comment(text):
+    """A block comment, filled to WIDTH as clang-format reflows it."""
+    lines, line = [], "/*"
+    for word in text.split():
+        if len(line) + 1 + len(word) > WIDTH:
+            lines.append(line)
+            line = " *"
+        line += " " + word
+    if len(line) + 3 > WIDTH:  # the closing " */" goes with the last word
+        last = line.rsplit(" ", 1)
+        lines.append(last[0])
+        line = " * " + last[1]
+    return lines + [line + " */"]
+
+
+def fill(items, first, cont, end=""):
+    """items joined by ", " in lines of at most WIDTH columns (first line prefix `first`, the
+    others `cont`), `end` after the last item: clang-format's bin-packing of a list."""
+    lines, line = [], first
+    for i, item in enumerate(items):
+        piece = item + ("," if i + 1 < len(items) else end)
+        if line not in (first, cont) and len(line) + 1 + len(piece) > WIDTH:
+            lines.append(line)
+            line = cont
+        line += ("" if line in (first, cont) else " ") + piece
+    return lines + [line]
+
+
+def columns(items, indent):
+    """Initialiser rows of equal-width columns, as many per line as fit in WIDTH (clang-format's
+    layout of an array of structs); every item ends with a comma."""
+    cells = [item + "," for item in items]
+    for n in range(len(cells), 0, -1):
+        widths = [max(len(c) for c in cells[j::n]) for j in range(n)]
+        if len(indent) + sum(widths) + n - 1 <= WIDTH:
+            break
+    rows = [cells[i:i + n] for i in range(0, len(cells), n)]
+    return [(indent + " ".join(c.ljust(widths[j]) for j, c in enumerate(row))).rstrip()
+            for row in rows]
 
 
 def gen(k, s, P):
@@ -46,113 +96,80 @@ def gen(k, s, P):
     wreg = {t: TEMPS[i] for i, t in enumerate(wneeded)}
     free_in = TEMPS[len(wneeded):]
     assert len(free_in) >= 2, (k, s, P)
-    last_use = {}
-    order = [(j, m, t) for j in range(P) for (m, t) in uses[j]]
-    for idx, (j, m, t) in enumerate(order):
-        last_use[m] = idx
+    order = [(f"%[v{j}]", m, wreg[t]) for j in range(P) for (m, t) in uses[j]]
 
     body = []  # one instruction per entry, as asm text
-
-    def lw4(rd, ptr, inc="4"):
-        body.append(f".insn i 0x0b, 2, {rd}, {ptr}, {inc}")  # p.lw rd, inc(ptr!)
-
-    def lwr(rd, ptr, reg):
-        body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {reg}")  # p.lw rd, reg(ptr!)
 
     for r in range(k):
         # Weight words of this row (skipping those no pixel uses).
         for t in wneeded:
             nxt = [u for u in wneeded if u > t]
             inc = 4 * ((nxt[0] if nxt else nr + wneeded[0]) - t)
-            lw4(wreg[t], "%[w]", str(inc))
+            body.append(f".insn i 0x0b, 2, {wreg[t]}, %[w], {inc}")  # p.lw rd, inc(w!)
         jump = "%[rowj]" if r < k - 1 else "%[chanj]"
-        reg_of = {}
-        pool = list(free_in)
-        loaded = 0
-
-        def load_next():
-            nonlocal loaded
-            m = loaded
-            rd = pool.pop(0)
-            reg_of[m] = rd
-            if m == nwords - 1:
-                lwr(rd, "%[x]", jump)
-            else:
-                lw4(rd, "%[x]")
-            loaded += 1
-
-        while loaded < min(len(free_in), nwords):
-            load_next()
-        for idx, (j, m, t) in enumerate(order):
-            body.append(f".insn r 0x57, 0, 0x5C, %[v{j}], {reg_of[m]}, {wreg[t]}")
-            if last_use[m] == idx:
-                pool.append(reg_of[m])
-                if loaded < nwords:
-                    load_next()
+        issue(body, nwords, order, "%[x]", jump, free_in)
     for j in range(P):
         body.append(f".insn r 0x33, 5, 0x0A, %[v{j}], %[v{j}], %[bound]")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, %[v{j}], %[rnd], %[ins]")  # p.insertr
-    # Load-use check: a load's destination must not be read by the next instruction.
-    def dst_of(ins):
-        if ins.startswith(".insn i 0x0b") or ins.startswith(".insn r 0x0b"):
-            return ins.split(",")[2].strip() if ins.startswith(".insn i") else ins.split(",")[3].strip()
-        return None
-    stalls = 0
-    for a, b in zip(body, body[1:]):
-        d = dst_of(a)
-        if d and d in [x.strip() for x in b.split(",")[3:]]:
-            stalls += 1
+    stalls = count_stalls(body)
     name = f"chw2_k{k}s{s}p{P}"
     out = []
-    out.append(f"/* k={k} stride={s}, {P} pixel(s): {len(body)} instructions per input channel, "
-               f"{stalls} load-use stall(s), {P * k * k} MAC. */")
+    out += comment(f"k={k} stride={s}, {P} pixel(s): {len(body)} instructions per input channel, "
+                   f"{stalls} load-use stall(s), {P * k * k} MAC.")
     out.append(f"static void {name}(int32_t* t, const int16_t* x, const int16_t* w, const chw2_k_t* c) {{")
-    out.append("  " + " ".join(f"int32_t v{j} = t[{j}];" for j in range(P)))
+    out += [f"  int32_t v{j} = t[{j}];" for j in range(P)]
     out.append("  __asm__ volatile(")
     out.append('      ".balign 4\\n.option push\\n.option norvc\\n"')
     out.append(f'      ".insn i 0x7b, 4, x0, %[cnt], {2 * len(body)}\\n" /* lp.setup L0, cnt */')
     for ins in body:
         out.append(f'      "{ins}\\n"')
     out.append('      ".option pop\\n"')
-    outs = ", ".join(f'[v{j}] "+r"(v{j})' for j in range(P))
-    out.append(f'      : {outs}, [x] "+r"(x), [w] "+r"(w)')
-    out.append('      : [cnt] "r"(c->cnt), [rowj] "r"(c->rowj), [chanj] "r"(c->chanj), '
-               '[bound] "r"(c->bound), [ins] "r"(c->ins), [rnd] "r"(c->rnd)')
+    outs = [f'[v{j}] "+r"(v{j})' for j in range(P)] + ['[x] "+r"(x)', '[w] "+r"(w)']
+    out += fill(outs, "      : ", "        ")
+    out += fill([f'[{f}] "r"(c->{f})' for f in ["cnt", "rowj", "chanj", "bound", "ins", "rnd"]],
+                "      : ", "        ")
     clob = ", ".join(f'"{r}"' for r in TEMPS)
     out.append(f'      : {clob}, "memory");')
-    out.append("  " + " ".join(f"t[{j}] = v{j};" for j in range(P)))
+    out += [f"  t[{j}] = v{j};" for j in range(P)]
     out.append("}")
     return name, nwords, wneeded[0], "\n".join(out)
 
 
 def schedule(body, weights, words, uses, jump, wreg_names, temps):
     """Loads the weights, then streams the input words through the free temporaries, one
-    pv.sdotsp.h per (pixel, word) use, loading each word as soon as a register is free."""
+    pv.sdotsp.h per (pixel, word) use, in pixel order."""
     for i, _ in enumerate(weights):
         body.append(f".insn i 0x0b, 2, {wreg_names[i]}, %[w], 4")
-    order = [(j, m, t) for j in range(len(uses)) for (m, t) in uses[j]]
-    last_use = {}
-    for idx, (j, m, t) in enumerate(order):
-        last_use[m] = idx
-    pool = list(temps[len(weights):])
-    reg_of = {}
-    loaded = 0
+    order = [(f"%[v{j}]", m, wreg_names[t]) for j in range(len(uses)) for (m, t) in uses[j]]
+    issue(body, words, order, jump[0], jump[1], temps[len(weights):])
+
+
+def issue(body, words, order, ptr, jump, temps, inc=4):
+    """Streams `words` input words from ptr through the registers `temps`, issuing one
+    pv.sdotsp.h per (accumulator, word, weight register) of `order` (accumulator None: no
+    instruction, the word is only done with there). A word loads as soon as a register is
+    free, which is when the word it held is past its last use; loads post-increment ptr by
+    inc, the last one by the register jump instead, or by the immediate if jump is an int."""
+    last_use = {m: idx for idx, (_, m, _) in enumerate(order)}
+    pool = list(temps)
+    reg_of, loaded = {}, 0
 
     def load_next():
         nonlocal loaded
-        m = loaded
         rd = pool.pop(0)
-        reg_of[m] = rd
-        if m == words - 1:
-            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {jump[0]}, {jump[1]}")
+        reg_of[loaded] = rd
+        if loaded == words - 1 and isinstance(jump, str):
+            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {jump}")  # p.lw rd, jump(ptr!)
         else:
-            body.append(f".insn i 0x0b, 2, {rd}, {jump[0]}, 4")
+            step = jump if loaded == words - 1 else inc
+            body.append(f".insn i 0x0b, 2, {rd}, {ptr}, {step}")  # p.lw rd, step(ptr!)
         loaded += 1
 
     while pool and loaded < words:
         load_next()
-    for idx, (j, m, t) in enumerate(order):
-        body.append(f".insn r 0x57, 0, 0x5C, %[v{j}], {reg_of[m]}, {wreg_names[t]}")
+    for idx, (acc, m, wreg) in enumerate(order):
+        if acc is not None:
+            body.append(f".insn r 0x57, 0, 0x5C, {acc}, {reg_of[m]}, {wreg}")
         if last_use[m] == idx:
             pool.append(reg_of[m])
             if loaded < words:
@@ -197,7 +214,7 @@ FRAME = 4 * 16
 RUN_ARGS, RUN_DST = 4 * 14, 4 * 15  # stack slots
 
 
-def run_frame(name, comment, off, body, planes):
+def run_frame(name, text, off, body, planes):
     """The function around a channel loop `body`: nruns runs (hardware loop 1). planes:
     per output channel (its plane's byte offset field or None for the first, its states).
     A run loads the states from the output as T = (state << N) | 2^(N-1), runs the channel
@@ -239,8 +256,8 @@ def run_frame(name, comment, off, body, planes):
             f"lw ra, {off('rnd')}(a0)"]
     pro.append(f".insn i 0x7b, 4, x1, t0, {2 * len(run)}")  # lp.setup L1, nruns
     epi = [f"lw {r}, {4 * i}(sp)" for i, r in enumerate(SAVES)] + [f"addi sp, sp, {FRAME}", "ret"]
-    out = [comment.format(body=len(body), run=len(run) - len(body),
-                          stalls=count_stalls(body))]
+    out = comment(text.format(body=len(body), run=len(run) - len(body),
+                              stalls=count_stalls(body)))
     return out, asm_function(name, pro + run + epi)
 
 
@@ -287,40 +304,19 @@ def gen_row(s, P):
         return ins
     body = [sub(i) for i in body]
     name = f"bk__chw2v_run_s{s}p{P}"
-    out, fn = run_frame(name, f"/* k=3 stride={s}, runs of {P} pixel(s): {{body}} instructions "
-                        "per input channel ({stalls} load-use stall(s)), {run} per run. */",
+    out, fn = run_frame(name, f"k=3 stride={s}, runs of {P} pixel(s): {{body}} instructions "
+                        "per input channel ({stalls} load-use stall(s)), {run} per run.",
                         off1, body, [(None, acc)])
     out.append(f"void {name}(const chw2v_run_t* r);")
     return "\n".join(out + fn)
 
 
 def stream(body, words, uses, ptr, jump, temps, inc=4):
-    """Streams `words` input words from ptr (post-increment inc; the last one jumps by the
-    register jump, or by the immediate if jump is an int) through `temps`, in word order:
+    """Streams `words` input words from ptr (see issue) through `temps`, in word order:
     every (accumulator, weight register) use of a word right after its load, the next word
     loading while the current one is in use."""
-    pool = list(temps)
-    reg_of, loaded = {}, 0
-
-    def load_next():
-        nonlocal loaded
-        rd = pool.pop(0)
-        reg_of[loaded] = rd
-        if loaded == words - 1 and isinstance(jump, str):
-            body.append(f".insn r 0x0b, 7, 0x10, {rd}, {ptr}, {jump}")  # p.lw rd, jump(ptr!)
-        else:
-            step = jump if loaded == words - 1 else inc
-            body.append(f".insn i 0x0b, 2, {rd}, {ptr}, {step}")  # p.lw rd, step(ptr!)
-        loaded += 1
-
-    while pool and loaded < words:
-        load_next()
-    for m in range(words):
-        for acc, wreg in uses.get(m, []):
-            body.append(f".insn r 0x57, 0, 0x5C, {acc}, {reg_of[m]}, {wreg}")
-        pool.append(reg_of[m])
-        if loaded < words:
-            load_next()
+    order = [(acc, m, wreg) for m in range(words) for acc, wreg in uses.get(m) or [(None, None)]]
+    issue(body, words, order, ptr, jump, temps, inc)
 
 
 def load_weights(body, regs):
@@ -372,9 +368,9 @@ def gen_run2(P):
         body.append(f".insn r 0x33, 5, 0x0A, {acc}, {acc}, s10")  # p.clipr
         body.append(f".insn r 0x33, 2, 0x40, {acc}, ra, s11")  # p.insertr
     name = f"bk__chw2v_run2_s2p{P}"
-    out, fn = run_frame(name, f"/* k=3 stride=2, two output channels, runs of {P} pixel(s): "
+    out, fn = run_frame(name, f"k=3 stride=2, two output channels, runs of {P} pixel(s): "
                         "{body} instructions per input channel ({stalls} load-use stall(s), "
-                        f"{2 * P * 9} MAC), {{run}} per run. */", off2, body,
+                        f"{2 * P * 9} MAC), {{run}} per run.", off2, body,
                         [(None, accA), ("plane", accB)])
     out.append(f"void {name}(const chw2v_run2_t* r);")
     return "\n".join(out + fn)
@@ -396,7 +392,7 @@ def count_stalls(body):
 
 
 def main():
-    print("/* Generated by basic_kernels/tools/gen_chw2.py; do not edit. */")
+    print("/* Generated at build time by basic_kernels/tools/gen_chw2.py; do not edit. */")
     print("#ifndef BK_CONV_CHW2_GAP8_H")
     print("#define BK_CONV_CHW2_GAP8_H")
     print()
@@ -445,8 +441,10 @@ def main():
         print(gen_run2(P))
         print()
     print("typedef void (*chw2v_run2_fn_t)(const chw2v_run2_t*);")
-    print("static chw2v_run2_fn_t const chw2v_runs2[CHW2V_RUN2_MAX + 1] = {NULL, " +
-          ", ".join(f"bk__chw2v_run2_s2p{P}" for P in range(1, RUN2_PMAX + 1)) + "};")
+    # clang-format puts one name a line, aligned after the brace, when the list does not fit.
+    head = "static chw2v_run2_fn_t const chw2v_runs2[CHW2V_RUN2_MAX + 1] = {"
+    names = ["NULL"] + [f"bk__chw2v_run2_s2p{P}" for P in range(1, RUN2_PMAX + 1)]
+    print(head + (",\n" + " " * len(head)).join(names) + "};")
     print()
     print("typedef void (*chw2v_run_fn_t)(const chw2v_run_t*);")
     print("/* [stride - 1][pixels per run], NULL where there is none */")
@@ -456,22 +454,28 @@ def main():
     for s in V_STRIDES:
         names = [f"bk__chw2v_run_s{s}p{P}" if P in RUN_PIXELS[s] else "NULL"
                  for P in range(1, rmax + 1)]
-        print("    {NULL, " + ", ".join(names) + "},")
+        print("\n".join(fill(["NULL"] + names, "    {", "     ", "},")))
     print("};")
     print()
     print("typedef void (*chw2_fn_t)(int32_t*, const int16_t*, const int16_t*, const chw2_k_t*);")
     print("typedef struct chw2_kernel {")
     print("  uint8_t k, stride, pixels, words; /* words: input words read per window row */")
-    print("  uint8_t wfirst; /* first weight word of a row that the kernel reads */")
+    print("  uint8_t wfirst;                   /* first weight word of a row that the kernel reads */")
     print("  chw2_fn_t fn;")
     print("} chw2_kernel_t;")
     print("static const chw2_kernel_t chw2_kernels[] = {")
-    for k, s, P, name, nwords, w0 in table:
-        print(f"    {{{k}, {s}, {P}, {nwords}, {w0}, {name}}},")
+    rows = [f"{{{k}, {s}, {P}, {nwords}, {w0}, {name}}}" for k, s, P, name, nwords, w0 in table]
+    print("\n".join(columns(rows, "    ")))
     print("};")
     print()
     print("#endif /* BK_CONV_CHW2_GAP8_H */")
 
 
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) != 2:
+        raise SystemExit("usage: gen_chw2.py OUT.h")
+    text = io.StringIO()
+    with contextlib.redirect_stdout(text):
+        main()
+    with open(sys.argv[1], "w") as f:
+        f.write(text.getvalue())

@@ -21,7 +21,10 @@ target_link_libraries(explore_test PRIVATE at_explore_flow at_front yaml-cpp GTe
 target_compile_definitions(explore_test PRIVATE
   AT_EXPLORE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   AT_EXPLORE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"
-  AT_EXPLORE_GRAPHS_DIR="${PROJECT_SOURCE_DIR}/graphs")
+  AT_EXPLORE_GRAPHS_DIR="${PROJECT_SOURCE_DIR}/graphs"
+  AT_EXPLORE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+# The DroNet report test compiles and runs the graph on gap8-emu.
+at_test_runs_the_flow(explore_test)
 at_warnings(explore_test)
 gtest_discover_tests(explore_test)
 
