@@ -11,6 +11,7 @@ if(AT_GUEST AND GAP8_CC)
     BINARY_DIR ${GAP8_GUEST_DIR}
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${CMAKE_SOURCE_DIR}/runtime/gap8/toolchain.cmake
                -DCMAKE_BUILD_TYPE=Release
+               -DGAP8_REGS_DIR=${CMAKE_BINARY_DIR}/runtime/emu/generated
     BUILD_ALWAYS ON
     INSTALL_COMMAND "")
 else()

@@ -15,3 +15,8 @@ foreach(d host emu)
     add_subdirectory(${d})
   endif()
 endforeach()
+
+# The guest build includes the register header generated here (runtime/emu).
+if(TARGET gap8_guest AND TARGET gap8_regs_header)
+  add_dependencies(gap8_guest gap8_regs_header)
+endif()

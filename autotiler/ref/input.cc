@@ -4,40 +4,21 @@
 #include <cctype>
 #include <fstream>
 
+#include "pgm.h"
 #include "ref/weights.h"
 
 namespace at::ref {
 namespace {
 
-// Netpbm header field: skips whitespace and '#' comments, reads a decimal number.
-bool pgm_number(const std::vector<uint8_t>& b, size_t* pos, int64_t* v) {
-  size_t p = *pos;
-  for (;;) {
-    while (p < b.size() && std::isspace(b[p])) ++p;
-    if (p < b.size() && b[p] == '#') {
-      while (p < b.size() && b[p] != '\n') ++p;
-      continue;
-    }
-    break;
-  }
-  if (p >= b.size() || !std::isdigit(b[p])) return false;
-  int64_t x = 0;
-  while (p < b.size() && std::isdigit(b[p]) && x < (int64_t(1) << 40)) x = x * 10 + (b[p++] - '0');
-  *v = x;
-  *pos = p;
-  return true;
-}
-
 bool load_pgm(const Graph& g, const Tensor& t, const std::string& path,
               const std::vector<uint8_t>& b, std::vector<int16_t>* out, std::string* err) {
-  size_t pos = 2;
-  int64_t w = 0, h = 0, maxval = 0;
-  if (!pgm_number(b, &pos, &w) || !pgm_number(b, &pos, &h) || !pgm_number(b, &pos, &maxval) ||
-      pos >= b.size() || !std::isspace(b[pos])) {
+  gap8emu::PgmHeader ph;
+  if (!gap8emu::parse_pgm_header(b, &ph)) {
     *err = path + ": error: malformed PGM header\n";
     return false;
   }
-  ++pos;  // the single whitespace byte before the raster
+  const int64_t w = ph.width, h = ph.height, maxval = ph.maxval;
+  const size_t pos = ph.raster;
   if (maxval < 1 || maxval > 255) {
     *err = path + ": error: PGM maxval " + std::to_string(maxval) + ": only 8-bit PGM is read\n";
     return false;

@@ -18,6 +18,7 @@
 
 #include "elf_loader.h"
 #include "machine.h"
+#include "pgm/pgm.h"
 
 namespace gap8emu {
 namespace {
@@ -32,29 +33,6 @@ long frame_number(const std::string& name) {
   size_t end = name.size() - 4, b = end;
   while (b > 0 && std::isdigit(static_cast<unsigned char>(name[b - 1]))) --b;
   return b == end ? -1 : std::strtol(name.substr(b, end - b).c_str(), nullptr, 10);
-}
-
-// Header of a binary 8-bit PGM; *raster = offset of the pixels.
-bool parse_pgm(const std::vector<uint8_t>& b, uint32_t* w, uint32_t* h, size_t* raster) {
-  if (b.size() < 2 || b[0] != 'P' || b[1] != '5') return false;
-  size_t p = 2;
-  uint32_t v[3];
-  for (uint32_t& x : v) {
-    for (;;) {
-      while (p < b.size() && std::isspace(b[p])) ++p;
-      if (p < b.size() && b[p] == '#') {
-        while (p < b.size() && b[p] != '\n') ++p;
-        continue;
-      }
-      break;
-    }
-    if (p >= b.size() || !std::isdigit(b[p])) return false;
-    x = 0;
-    while (p < b.size() && std::isdigit(b[p]) && x < 100000) x = x * 10 + (b[p++] - '0');
-  }
-  if (p >= b.size() || v[2] < 1 || v[2] > 255) return false;
-  *w = v[0], *h = v[1], *raster = p + 1;
-  return true;
 }
 
 }  // namespace
@@ -93,8 +71,9 @@ bool Machine::app_devices_init(std::string* err) {
     *err = "--spi-mhz must be between 0.001 and 100";
     return false;
   }
-  cam_.period_ticks = static_cast<uint64_t>(std::llround(double(ticks_per_sec_) / cfg_.camera_fps));
-  spi_.ticks_per_byte = 8.0 * double(ticks_per_sec_) / (cfg_.spi_mhz * 1e6);
+  cam_.period_ticks =
+      static_cast<uint64_t>(std::llround(double(clk_.ticks_per_sec) / cfg_.camera_fps));
+  spi_.ticks_per_byte = 8.0 * double(clk_.ticks_per_sec) / (cfg_.spi_mhz * 1e6);
   if (!cfg_.camera_frames_dir.empty()) {
     if (!list_camera_frames(cfg_.camera_frames_dir, &cam_.frames, err)) return false;
     cam_.present = true;
@@ -103,13 +82,6 @@ bool Machine::app_devices_init(std::string* err) {
     spi_.out.reset(std::fopen(cfg_.spi_out_file.c_str(), "wb"));
     if (!spi_.out) {
       *err = cfg_.spi_out_file + ": cannot write (--spi-out)";
-      return false;
-    }
-  }
-  if (!cfg_.device_log_file.empty()) {
-    dev_log_.reset(std::fopen(cfg_.device_log_file.c_str(), "w"));
-    if (!dev_log_) {
-      *err = cfg_.device_log_file + ": cannot write (--device-log)";
       return false;
     }
   }
@@ -168,8 +140,8 @@ Acc Machine::camera_access(Core& c, uint32_t off, bool write, uint32_t* val) {
     return Acc::kFault;
   }
   uint32_t o;
-  Region* reg = region_of(k.l2, &o, nullptr);
-  if (!reg || reg == &l1_ || k.size > reg->size - o) {
+  Region* reg = ext_memory(k.l2, &o);
+  if (!reg || k.size > reg->size - o) {
     fault(c, StopReason::kDeviceError, std::string(what) + ": outside L2/FC memory");
     return Acc::kFault;
   }
@@ -196,7 +168,7 @@ Acc Machine::camera_access(Core& c, uint32_t off, bool write, uint32_t* val) {
   cam_.free_tick = k.done;
   k.serial = cam_.serial++;
   cam_.captures.push_back(k);
-  post(k.done, kEvCameraDone, k.serial);
+  post(k.done, nullptr, k.serial);
   return Acc::kOk;
 }
 
@@ -210,35 +182,35 @@ void Machine::camera_complete(uint32_t serial) {
   const std::string& path = cam_.frames[k.frame];
   std::vector<uint8_t> bytes;
   std::string err;
-  uint32_t w = 0, h = 0;
-  size_t raster = 0;
-  if (!read_file(path, 1u << 24, &bytes, &err) || !parse_pgm(bytes, &w, &h, &raster) ||
-      w != kCamWidth || h != kCamHeight || bytes.size() - raster < size_t(w) * h) {
+  PgmHeader ph;
+  if (!read_file(path, 1u << 24, &bytes, &err) || !parse_pgm_header(bytes, &ph) || ph.maxval < 1 ||
+      ph.maxval > 255 || ph.width != kCamWidth || ph.height != kCamHeight ||
+      bytes.size() - ph.raster < size_t(kCamWidth) * kCamHeight) {
     fault(cores_[kFc], StopReason::kDeviceError,
           "camera: " + path + ": not a 324x244 8-bit binary PGM" +
               (err.empty() ? "" : " (" + err + ")"));
     return;
   }
   uint32_t o;
-  Region* reg = region_of(k.l2, &o, nullptr);
+  Region* reg = ext_memory(k.l2, &o);
   if (!reg) return;
   for (uint32_t y = 0; y < k.h; ++y)
     std::memcpy(reg->mem.data() + o + size_t(y) * k.w,
-                bytes.data() + raster + size_t(k.y0 + y) * w + k.x0, k.w);
+                bytes.data() + ph.raster + size_t(k.y0 + y) * kCamWidth + k.x0, k.w);
   reg->invalidate(o, k.size);
   cam_.completed++;
   if (dev_log_) {
     const char* slash = std::strrchr(path.c_str(), '/');
     std::fprintf(dev_log_.get(), "camera %u %s queued %llu start %llu done %llu\n", k.frame,
                  slash ? slash + 1 : path.c_str(),
-                 static_cast<unsigned long long>(k.queued / fc_period_),
-                 static_cast<unsigned long long>(k.start / fc_period_),
-                 static_cast<unsigned long long>(k.done / fc_period_));
+                 static_cast<unsigned long long>(k.queued / clk_.fc_period),
+                 static_cast<unsigned long long>(k.start / clk_.fc_period),
+                 static_cast<unsigned long long>(k.done / clk_.fc_period));
   }
   if (trace_) {
     char nm[64];
     std::snprintf(nm, sizeof nm, "camera frame %u", k.frame);
-    trace_segment(22, nm, k.start, k.done, "");
+    trace(22, nm, k.start, k.done, "");
   }
 }
 

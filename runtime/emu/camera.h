@@ -6,24 +6,16 @@
 #define GAP8EMU_CAMERA_H
 
 #include <cstdint>
-#include <cstdio>
-#include <memory>
 #include <string>
 #include <vector>
+
+#include "device.h"
 
 namespace gap8emu {
 
 // Offsets inside the uDMA (0x1A102000): peripheral id * 0x80 (GAP8's ids, as HyperBus = 3).
 constexpr uint32_t kCamBase = 9 * 0x80;  // CPI: RX +0x00, custom registers +0x20
 constexpr uint32_t kCamWidth = 324, kCamHeight = 244;
-
-// A file the devices write, closed when the machine goes.
-struct FileCloser {
-  void operator()(FILE* f) const {
-    if (f) std::fclose(f);
-  }
-};
-using File = std::unique_ptr<FILE, FileCloser>;
 
 // The frame files of a folder in camera order: names ending in .pgm, sorted by the number
 // before the extension (frame_2 before frame_10), then by name. Empty folder: an error.

@@ -5,56 +5,45 @@
 
 namespace gap8emu {
 
-int exit_code_of(StopReason reason, int guest_status) {
-  switch (reason) {
-    case StopReason::kExit:
-      return guest_status & 0xff;
-    case StopReason::kLoadError:
-      return 1;
-    case StopReason::kBadAddress:
-      return 100;
-    case StopReason::kMisaligned:
-      return 101;
-    case StopReason::kIllegalInstruction:
-      return 102;
-    case StopReason::kStackOverflow:
-      return 103;
-    case StopReason::kMaxCycles:
-      return 104;
-    case StopReason::kDeadlock:
-      return 105;
-    case StopReason::kBadSyscall:
-      return 106;
-    case StopReason::kDeviceError:
-      return 107;
+namespace {
+
+struct ReasonRow {
+  StopReason reason;
+  int exit_code;  // kExit: the guest's status instead
+  const char* name;
+};
+
+const ReasonRow kReasons[] = {
+    {StopReason::kExit, 0, "exit"},
+    {StopReason::kLoadError, 1, "load-error"},
+    {StopReason::kBadAddress, 100, "bad-address"},
+    {StopReason::kMisaligned, 101, "misaligned"},
+    {StopReason::kIllegalInstruction, 102, "illegal-instruction"},
+    {StopReason::kStackOverflow, 103, "stack-overflow"},
+    {StopReason::kMaxCycles, 104, "max-cycles"},
+    {StopReason::kDeadlock, 105, "deadlock"},
+    {StopReason::kBadSyscall, 106, "bad-syscall"},
+    {StopReason::kDeviceError, 107, "device-error"},
+};
+
+const ReasonRow* reason_row(StopReason reason) {
+  for (const ReasonRow& r : kReasons) {
+    if (r.reason == reason) return &r;
   }
-  return 1;
+  return nullptr;
+}
+
+}  // namespace
+
+int exit_code_of(StopReason reason, int guest_status) {
+  if (reason == StopReason::kExit) return guest_status & 0xff;
+  const ReasonRow* r = reason_row(reason);
+  return r ? r->exit_code : 1;
 }
 
 const char* stop_reason_name(StopReason reason) {
-  switch (reason) {
-    case StopReason::kExit:
-      return "exit";
-    case StopReason::kLoadError:
-      return "load-error";
-    case StopReason::kBadAddress:
-      return "bad-address";
-    case StopReason::kMisaligned:
-      return "misaligned";
-    case StopReason::kIllegalInstruction:
-      return "illegal-instruction";
-    case StopReason::kStackOverflow:
-      return "stack-overflow";
-    case StopReason::kMaxCycles:
-      return "max-cycles";
-    case StopReason::kDeadlock:
-      return "deadlock";
-    case StopReason::kBadSyscall:
-      return "bad-syscall";
-    case StopReason::kDeviceError:
-      return "device-error";
-  }
-  return "?";
+  const ReasonRow* r = reason_row(reason);
+  return r ? r->name : "?";
 }
 
 Emulator::Emulator(const EmuConfig& config) : m_(new Machine(config)) {}

@@ -117,7 +117,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
 #define AFTER_CALL() \
   if (c.yield) lim = 0;
 
-  // One bank access of a cluster core at the current cycle (see Machine::l1_bank_wait).
+  // One bank access of a cluster core at the current cycle (see L1Tcdm::bank_wait).
 #define L1_BANK(EA)                                                      \
   {                                                                      \
     const uint64_t w_ = l1_bank_wait(((EA) >> 2) & 15, cycle + cyc - 1); \
@@ -134,7 +134,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
     const uint32_t o1_ = (EA)-kL1Base, o2_ = (EA)-kL2Base;        \
     if (!((EA) & (SIZE - 1)) && o1_ < kL1Size && !c.fc) {         \
       L1_BANK(EA);                                                \
-      V = rd_mem<SIZE>(l1_.mem.data() + o1_);                     \
+      V = rd_mem<SIZE>(l1r_->mem.data() + o1_);                   \
       R = Acc::kOk;                                               \
     } else if (!((EA) & (SIZE - 1)) && o2_ < kL2Size) {           \
       const uint32_t lat_ = c.fc ? tm_.fc_l2 : tm_.cl_l2;         \
@@ -142,7 +142,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
       c.stall[kStallL2Access] += lat_ - 1;                        \
       c.ext_loads++;                                              \
       c.ext_load_cyc += lat_;                                     \
-      V = rd_mem<SIZE>(l2_.mem.data() + o2_);                     \
+      V = rd_mem<SIZE>(l2r_->mem.data() + o2_);                   \
       R = Acc::kOk;                                               \
     } else {                                                      \
       SYNC();                                                     \
@@ -159,8 +159,8 @@ void Machine::run_core(Core& c, uint64_t limit) {
     const uint32_t o1_ = (EA)-kL1Base, o2_ = (EA)-kL2Base; \
     if (!((EA) & (SIZE - 1)) && o1_ < kL1Size && !c.fc) {  \
       L1_BANK(EA);                                         \
-      wr_mem<SIZE>(l1_.mem.data() + o1_, V);               \
-      l1_.invalidate(o1_, SIZE);                           \
+      wr_mem<SIZE>(l1r_->mem.data() + o1_, V);             \
+      l1r_->invalidate(o1_, SIZE);                         \
       R = Acc::kOk;                                        \
     } else if (!((EA) & (SIZE - 1)) && o2_ < kL2Size) {    \
       const uint32_t lat_ = c.fc ? tm_.fc_l2 : tm_.cl_l2;  \
@@ -168,8 +168,8 @@ void Machine::run_core(Core& c, uint64_t limit) {
       c.stall[kStallL2Access] += lat_ - 1;                 \
       c.ext_stores++;                                      \
       c.ext_store_cyc += lat_;                             \
-      wr_mem<SIZE>(l2_.mem.data() + o2_, V);               \
-      l2_.invalidate(o2_, SIZE);                           \
+      wr_mem<SIZE>(l2r_->mem.data() + o2_, V);             \
+      l2r_->invalidate(o2_, SIZE);                         \
       R = Acc::kOk;                                        \
     } else {                                               \
       SYNC();                                              \
@@ -190,30 +190,31 @@ void Machine::run_core(Core& c, uint64_t limit) {
   uint32_t base = x[d->rs1];                                                \
   uint32_t inc = (d->mode & 2) ? x[d->rs3] : static_cast<uint32_t>(d->imm); \
   uint32_t ea = (d->mode & 1) ? base : base + inc;
-#define DO_LOAD(SIZE, EXT, ELW)               \
-  {                                           \
-    EA_LOAD();                                \
-    uint32_t v = 0;                           \
-    Acc r;                                    \
-    if (ELW) {                                \
-      SYNC();                                 \
-      uint64_t cy_ = cyc;                     \
-      uint32_t v_ = 0;                        \
-      r = load(c, ea, SIZE, &v_, &cy_, true); \
-      v = v_, cyc = cy_;                      \
-      AFTER_CALL();                           \
-    } else {                                  \
-      MEM_LOAD(SIZE, ea, v, r);               \
-    }                                         \
-    if (r == Acc::kFault) return;             \
-    if (d->mode & 1) x[d->rs1] = base + inc;  \
-    if (r == Acc::kOk) {                      \
-      x[d->rd] = EXT;                         \
-      lm = bit(d->rd);                        \
-    } else {                                  \
-      c.wait_rd = d->rd;                      \
-    }                                         \
-    NEXT;                                     \
+#define DO_LOAD(SIZE, EXT, ELW)                    \
+  {                                                \
+    EA_LOAD();                                     \
+    uint32_t v = 0;                                \
+    Acc r;                                         \
+    if (ELW) {                                     \
+      c.loads++;                                   \
+      SYNC();                                      \
+      uint64_t cy_ = cyc;                          \
+      uint32_t v_ = 0;                             \
+      r = slow_load(c, ea, SIZE, &v_, &cy_, true); \
+      v = v_, cyc = cy_;                           \
+      AFTER_CALL();                                \
+    } else {                                       \
+      MEM_LOAD(SIZE, ea, v, r);                    \
+    }                                              \
+    if (r == Acc::kFault) return;                  \
+    if (d->mode & 1) x[d->rs1] = base + inc;       \
+    if (r == Acc::kOk) {                           \
+      x[d->rd] = EXT;                              \
+      lm = bit(d->rd);                             \
+    } else {                                       \
+      c.wait_rd = d->rd;                           \
+    }                                              \
+    NEXT;                                          \
   }
 #define DO_STORE(SIZE)                       \
   {                                          \
@@ -506,7 +507,7 @@ L_MRET:
 L_WFI:
   if (!c.fc) {
     SYNC();
-    sleep(c, Wait::kEvent, 0, kStallEventWait, 0, cyc);
+    sleep(c, Wait::kEvent, kStallEventWait, 0, cyc);
     AFTER_CALL();
   }
   NEXT;

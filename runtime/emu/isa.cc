@@ -1,6 +1,7 @@
 #include "isa.h"
 
 #include <cstdio>
+#include <utility>
 
 #include "insn.h"
 
@@ -574,52 +575,16 @@ std::string disasm(const Decoded& d, uint32_t pc) {
   auto target = [&](int32_t off) { return hex(pc + static_cast<uint32_t>(off)); };
   using F = Fmt;
   F f = e.fmt;
-  switch (f) {  // RVC rows print in the style of their 32-bit form
-    case F::C_ADDI4SPN:
-    case F::C_ADDI:
-    case F::C_LI:
-    case F::C_ADDI16SP:
-    case F::C_ANDI:
-      f = F::I;
-      break;
-    case F::C_LUI:
-      f = F::U;
-      break;
-    case F::C_SRLI:
-    case F::C_SRAI:
-    case F::C_SLLI:
-      f = F::ISH;
-      break;
-    case F::C_LW:
-    case F::C_LWSP:
-      f = F::LOAD;
-      break;
-    case F::C_SW:
-    case F::C_SWSP:
-      f = F::STORE;
-      break;
-    case F::C_JAL:
-    case F::C_J:
-      f = F::J;
-      break;
-    case F::C_BEQZ:
-    case F::C_BNEZ:
-      f = F::BRANCH;
-      break;
-    case F::C_JR:
-    case F::C_JALR:
-      f = F::JALR;
-      break;
-    case F::C_MV:
-    case F::C_ADD:
-    case F::C_ARITH:
-      f = F::R;
-      break;
-    case F::C_EBREAK:
-      f = F::NONE;
-      break;
-    default:
-      break;
+  // RVC rows print in the style of their 32-bit form.
+  static const std::pair<F, F> kRvcAs[] = {
+      {F::C_ADDI4SPN, F::I},  {F::C_ADDI, F::I},  {F::C_LI, F::I},       {F::C_ADDI16SP, F::I},
+      {F::C_ANDI, F::I},      {F::C_LUI, F::U},   {F::C_SRLI, F::ISH},   {F::C_SRAI, F::ISH},
+      {F::C_SLLI, F::ISH},    {F::C_LW, F::LOAD}, {F::C_LWSP, F::LOAD},  {F::C_SW, F::STORE},
+      {F::C_SWSP, F::STORE},  {F::C_JAL, F::J},   {F::C_J, F::J},        {F::C_BEQZ, F::BRANCH},
+      {F::C_BNEZ, F::BRANCH}, {F::C_JR, F::JALR}, {F::C_JALR, F::JALR},  {F::C_MV, F::R},
+      {F::C_ADD, F::R},       {F::C_ARITH, F::R}, {F::C_EBREAK, F::NONE}};
+  for (const auto& p : kRvcAs) {
+    if (f == p.first) f = p.second;
   }
   s += ' ';
   switch (f) {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstring>
 
+#include "console_exit.h"
 #include "elf_loader.h"
+#include "event_unit.h"
 
 namespace gap8emu {
 namespace {
@@ -39,46 +41,39 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   if (!(cfg.hyper_mbps >= 0.001 && cfg.hyper_mbps <= 100000.0)) {
     cfg_error_ = "--hyper-mbps must be between 0.001 and 100000";
   }
-  fc_period_ = cl_khz;
-  cl_period_ = fc_khz;
-  ticks_per_sec_ = fc_khz * cl_khz * 1000;
-  udma_ticks_per_byte_ = static_cast<double>(ticks_per_sec_) / (cfg.hyper_mbps * 1e6);
+  clk_.fc_period = cl_khz;
+  clk_.cl_period = fc_khz;
+  clk_.ticks_per_sec = fc_khz * cl_khz * 1000;
 
-  l2_.base = kL2Base, l2_.size = kL2Size;
-  l1_.base = kL1Base, l1_.size = kL1Size;
-  fcmem_.base = kFcMemBase, fcmem_.size = plat_->fc_mem ? kFcMemSize : 0;
-  for (Region* r : {&l2_, &l1_, &fcmem_}) {
-    r->mem.reset(r->size);
-    r->dec.reset(r->size / 2);
-  }
+  bus_.build(DeviceEnv{this, &cfg_, plat_, &tm_, clk_}, plat_->mask);
+  l1_ = bus_.get<L1Tcdm>(DeviceId::kL1);
+  l1r_ = &l1_->region();
+  l2r_ = &bus_.get<Memory>(DeviceId::kL2)->region();
+  eu_ = bus_.get<EventUnit>(DeviceId::kEventUnit);
+  console_ = bus_.get<ConsoleExit>(DeviceId::kConsoleExit);
   for (int i = 0; i < kNumCores; ++i) {
     Core& c = cores_[i];
     c.id = i;
     c.fc = i == kFc;
-    c.period = c.fc ? fc_period_ : cl_period_;
+    c.period = c.fc ? clk_.fc_period : clk_.cl_period;
     c.hartid = c.fc ? (plat_->fc_cluster_id << 5) : static_cast<uint32_t>(i);
   }
   cores_[kFc].x[2] = kL2Base + kL2Size;  // a usable stack for programs that do not set one
-  for (int b = 0; b < 16; ++b) l1_bank_free_[b] = 0;
 
-  l3_.reset(kL3Size);
-  if (!cfg.l3_file.empty()) {
-    std::vector<uint8_t> img;
-    std::string err;
-    if (!read_file(cfg.l3_file, kL3Size, &img, &err)) {
-      cfg_error_ = err + " (--l3: the HyperRAM holds 8 MB)";
-    } else {
-      std::copy(img.begin(), img.end(), l3_.data());
-    }
-  } else if (!cfg.l3_data.empty()) {
-    if (cfg.l3_data.size() > kL3Size) {
-      cfg_error_ = "L3 image larger than the 8 MB HyperRAM";
-    } else {
-      std::copy(cfg.l3_data.begin(), cfg.l3_data.end(), l3_.data());
+  // The devices' options and images in table order, then their files: the first error
+  // wins, except that one found before the devices (the clocks) stops them from opening.
+  for (int step = 0; step < 2; ++step) {
+    for (const auto& d : bus_.devices()) {
+      std::string err;
+      if (d && !(step == 0 ? d->configure(&err) : d->open(&err))) cfg_error_ = err;
+      if (!cfg_error_.empty()) return;
     }
   }
-  std::string dev_err;
-  if (cfg_error_.empty() && !app_devices_init(&dev_err)) cfg_error_ = dev_err;
+  if (!app_devices_init(&cfg_error_)) return;
+  if (!cfg.device_log_file.empty()) {
+    dev_log_.reset(std::fopen(cfg.device_log_file.c_str(), "w"));
+    if (!dev_log_) cfg_error_ = cfg.device_log_file + ": cannot write (--device-log)";
+  }
 }
 
 bool Machine::ok(std::string* err) const {
@@ -89,34 +84,24 @@ bool Machine::ok(std::string* err) const {
 
 // ---- memory map ------------------------------------------------------------------------
 
-Region* Machine::region_of(uint32_t addr, uint32_t* off, const Core* c) {
-  if (addr - kL2Base < kL2Size) return *off = addr - kL2Base, &l2_;
-  if (addr - kL1Base < kL1Size) return *off = addr - kL1Base, &l1_;
-  if (fcmem_.size && addr - kFcMemBase < fcmem_.size) return *off = addr - kFcMemBase, &fcmem_;
-  if (c && !c->fc && addr < kL1Size) return *off = addr, &l1_;  // own-cluster alias
-  return nullptr;
+Region* Machine::region_of(uint32_t addr, uint32_t* off, const Core* c) const {
+  const Segment* s = bus_.find(addr);
+  if (!s || !s->mem || !s->serves(c) || s->row->view != 0) return nullptr;
+  *off = s->off(addr);
+  return &s->mem->region();
 }
 
-const Region* Machine::region_of_const(uint32_t addr, uint32_t* off) const {
-  return const_cast<Machine*>(this)->region_of(addr, off, nullptr);
+Region* Machine::ext_memory(uint32_t addr, uint32_t* off) {
+  Region* r = region_of(addr, off, nullptr);
+  return r == l1r_ ? nullptr : r;
 }
 
 bool Machine::peek(uint32_t addr, void* out, size_t size) const {
   uint32_t off;
-  const Region* r = region_of_const(addr, &off);
+  const Region* r = region_of(addr, &off, nullptr);
   if (!r || size > r->size - off) return false;
   std::memcpy(out, r->mem.data() + off, size);
   return true;
-}
-
-std::string Machine::guest_string(uint32_t addr, size_t max) const {
-  std::string s;
-  for (size_t i = 0; i < max; ++i) {
-    char ch;
-    if (!peek(addr + static_cast<uint32_t>(i), &ch, 1) || ch == 0) break;
-    s += ch;
-  }
-  return s;
 }
 
 bool Machine::load_raw(uint32_t addr, const uint8_t* bytes, size_t size, std::string* err) {
@@ -191,56 +176,6 @@ bool Machine::decode_at(Core& c, Decoded* d, uint32_t off) {
 
 // ---- loads and stores -----------------------------------------------------------------
 
-Acc Machine::load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc, bool elw) {
-  c.loads++;
-  if (!elw && !(addr & (size - 1))) {
-    uint32_t off = addr - kL1Base;
-    if (off < kL1Size && !c.fc) {
-      l1_bank_access(c, (addr >> 2) & 15, cyc);
-      uint32_t v = 0;
-      std::memcpy(&v, l1_.mem.data() + off, size);
-      *val = v;
-      return Acc::kOk;
-    }
-    off = addr - kL2Base;
-    if (off < kL2Size) {
-      uint32_t lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
-      add_stall(c, cyc, lat - 1, kStallL2Access);
-      c.ext_loads++;
-      c.ext_load_cyc += lat;
-      uint32_t v = 0;
-      std::memcpy(&v, l2_.mem.data() + off, size);
-      *val = v;
-      return Acc::kOk;
-    }
-  }
-  return slow_load(c, addr, size, val, cyc, elw);
-}
-
-Acc Machine::store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc) {
-  c.stores++;
-  if (!(addr & (size - 1))) {
-    uint32_t off = addr - kL1Base;
-    if (off < kL1Size && !c.fc) {
-      l1_bank_access(c, (addr >> 2) & 15, cyc);
-      std::memcpy(l1_.mem.data() + off, &val, size);
-      l1_.invalidate(off, size);
-      return Acc::kOk;
-    }
-    off = addr - kL2Base;
-    if (off < kL2Size) {
-      uint32_t lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
-      add_stall(c, cyc, lat - 1, kStallL2Access);
-      c.ext_stores++;
-      c.ext_store_cyc += lat;
-      std::memcpy(l2_.mem.data() + off, &val, size);
-      l2_.invalidate(off, size);
-      return Acc::kOk;
-    }
-  }
-  return slow_store(c, addr, size, val, cyc);
-}
-
 namespace {
 std::string addr_msg(const char* what, uint32_t addr, uint32_t size) {
   char b[96];
@@ -252,345 +187,111 @@ std::string addr_msg(const char* what, uint32_t addr, uint32_t size) {
 Acc Machine::slow_load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc,
                        bool elw) {
   (void)elw;  // p.elw sleeps only through the event unit's sleeping registers
-  uint32_t off;
-  bool tas = false;
-  Region* r = region_of(addr, &off, &c);
-  if (!r && addr - kL1TasBase < kL1Size) r = &l1_, off = addr - kL1TasBase, tas = true;
-  if (r) {
-    if (size > r->size - off) {
+  return slow_access(c, addr, size, val, false, cyc);
+}
+
+Acc Machine::slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc) {
+  return slow_access(c, addr, size, &val, true, cyc);
+}
+
+// Any access the cores' fast paths do not take: a memory through its latency or banks
+// (misaligned: two transactions), else a device register through the bus.
+Acc Machine::slow_access(Core& c, uint32_t addr, uint32_t size, uint32_t* val, bool store,
+                         uint64_t* cyc) {
+  const char* what = store ? "store" : "load";
+  const uint32_t orig = addr;  // messages name the address the core used
+  const Segment* s = bus_.find(addr);
+  if (s && s->row && s->row->kind == RowKind::kAlias && s->serves(&c)) {
+    addr = addr - s->row->base + s->row->view;
+    s = bus_.find(addr);
+  }
+  if (s && s->mem && s->serves(&c)) {
+    Memory& m = *s->mem;
+    Region& r = m.region();
+    const uint32_t off = s->off(addr);
+    if (size > r.size - off) {
       fault(c, StopReason::kBadAddress,
-            addr_msg("load", addr, size) + " runs past the end of memory");
+            addr_msg(what, orig, size) + " runs past the end of memory");
       return Acc::kFault;
     }
-    bool mis = (addr & (size - 1)) != 0;
-    uint32_t n = mis ? 2 : 1;  // a misaligned access takes two memory transactions
-    if (r == &l1_ && !c.fc) {
+    const bool mis = (addr & (size - 1)) != 0;
+    const uint32_t n = mis ? 2 : 1;  // a misaligned access takes two memory transactions
+    if (m.banked(c.fc)) {
       for (uint32_t k = 0; k < n; ++k) {
-        l1_bank_access(c, ((addr >> 2) + k) & 15, cyc);
+        const uint64_t w = l1_bank_wait(L1Tcdm::bank_of(addr + 4 * k), c.cycle + *cyc - 1);
+        *cyc += w;
+        c.stall[kStallBankConflict] += w;
+        c.tcdm_cont += w;
         if (k) add_stall(c, cyc, 1, kStallMisaligned);
       }
     } else {
-      uint32_t lat = 1;
-      if (r == &l1_)
-        lat = tm_.fc_l1;
-      else if (r == &l2_)
-        lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
-      else if (r == &fcmem_)
-        lat = c.fc ? 1 : tm_.cl_l2;
+      const uint32_t lat = m.latency(c.fc);
       add_stall(c, cyc, lat - 1, kStallL2Access);
       if (mis) add_stall(c, cyc, lat, kStallMisaligned);
-      if (lat > 1) c.ext_loads++, c.ext_load_cyc += lat * n;
+      if (lat > 1 && store) c.ext_stores++, c.ext_store_cyc += lat * n;
+      if (lat > 1 && !store) c.ext_loads++, c.ext_load_cyc += lat * n;
+    }
+    if (store) {
+      std::memcpy(r.mem.data() + off, val, size);
+      r.invalidate(off, size);
+      return Acc::kOk;
     }
     uint32_t v = 0;
-    std::memcpy(&v, r->mem.data() + off, size);
-    if (tas) {
-      std::memset(r->mem.data() + off, 0xff, size);
-      r->invalidate(off, size);
+    std::memcpy(&v, r.mem.data() + off, size);
+    if (s->row->view == kL1ViewTestAndSet) {
+      std::memset(r.mem.data() + off, 0xff, size);
+      r.invalidate(off, size);
     }
     *val = v;
     return Acc::kOk;
   }
   if (addr & (size - 1)) {
-    fault(c, StopReason::kMisaligned, addr_msg("misaligned device load", addr, size));
+    fault(c, StopReason::kMisaligned,
+          addr_msg(store ? "misaligned device store" : "misaligned device load", orig, size));
     return Acc::kFault;
   }
-  bool known = false;
-  uint32_t v = 0;
-  Acc a = periph_read(c, addr & ~3u, &v, cyc, &known);
-  if (!known) {
-    fault(c, StopReason::kBadAddress,
-          addr_msg("load", addr, size) + " outside any memory or device");
+  const uint32_t sh = 8 * (addr & 3);
+  const uint32_t mask = size == 4 ? 0xffffffffu : (1u << (8 * size)) - 1;
+  uint32_t v = store ? (*val & mask) << sh : 0;
+  const Acc a = device_access(c, s, addr & ~3u, &v, store, cyc);
+  if (a == Acc::kNoReg) {
+    fault(c, StopReason::kBadAddress, addr_msg(what, orig, size) + " outside any memory or device");
     return Acc::kFault;
   }
-  if (a == Acc::kOk)
-    *val = (v >> (8 * (addr & 3))) & (size == 4 ? 0xffffffffu : (1u << (8 * size)) - 1);
+  if (a == Acc::kOk && !store) *val = (v >> sh) & mask;
   return a;
 }
 
-Acc Machine::slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc) {
-  uint32_t off;
-  Region* r = region_of(addr, &off, &c);
-  if (!r && addr - kL1TasBase < kL1Size) r = &l1_, off = addr - kL1TasBase;
-  if (r) {
-    if (size > r->size - off) {
-      fault(c, StopReason::kBadAddress,
-            addr_msg("store", addr, size) + " runs past the end of memory");
-      return Acc::kFault;
-    }
-    bool mis = (addr & (size - 1)) != 0;
-    uint32_t n = mis ? 2 : 1;
-    if (r == &l1_ && !c.fc) {
-      for (uint32_t k = 0; k < n; ++k) {
-        l1_bank_access(c, ((addr >> 2) + k) & 15, cyc);
-        if (k) add_stall(c, cyc, 1, kStallMisaligned);
-      }
-    } else {
-      uint32_t lat = 1;
-      if (r == &l1_)
-        lat = tm_.fc_l1;
-      else if (r == &l2_)
-        lat = c.fc ? tm_.fc_l2 : tm_.cl_l2;
-      else if (r == &fcmem_)
-        lat = c.fc ? 1 : tm_.cl_l2;
-      add_stall(c, cyc, lat - 1, kStallL2Access);
-      if (mis) add_stall(c, cyc, lat, kStallMisaligned);
-      if (lat > 1) c.ext_stores++, c.ext_store_cyc += lat * n;
-    }
-    std::memcpy(r->mem.data() + off, &val, size);
-    r->invalidate(off, size);
-    return Acc::kOk;
-  }
-  if (addr & (size - 1)) {
-    fault(c, StopReason::kMisaligned, addr_msg("misaligned device store", addr, size));
-    return Acc::kFault;
-  }
-  bool known = false;
-  uint32_t v = size == 4 ? val : (val & ((1u << (8 * size)) - 1)) << (8 * (addr & 3));
-  Acc a = periph_write(c, addr & ~3u, v, cyc, &known);
-  if (!known) {
-    fault(c, StopReason::kBadAddress,
-          addr_msg("store", addr, size) + " outside any memory or device");
-    return Acc::kFault;
-  }
-  return a;
-}
-
-// ---- peripherals ------------------------------------------------------------------------
-
-Acc Machine::periph_read(Core& c, uint32_t addr, uint32_t* val, uint64_t* cyc, bool* known) {
-  if (!c.fc && addr - 0x00200000u < 0x00100000u) addr += 0x10000000;  // own-cluster alias
+// A register access: the window's latency, then the device of the row.
+Acc Machine::device_access(Core& c, const Segment* s, uint32_t addr, uint32_t* val, bool store,
+                           uint64_t* cyc) {
   c.yield = true;
-  *known = true;
-  if (addr - kClPeriph < 0x100000u) {
-    uint32_t off = addr - kClPeriph;
-    add_stall(c, cyc, (c.fc ? tm_.fc_cl_periph : tm_.cl_periph) - 1, kStallPeriph);
-    uint64_t tick = now_tick(c, *cyc);
-    if (off < 0x400) {  // cluster control
-      if (off == 0x08)
-        *val = fetch_en_;
-      else if (off >= 0x40 && off < 0x60)
-        *val = boot_addr_[(off - 0x40) / 4];
-      else
-        *val = stub_regs_[addr];
-      return Acc::kOk;
-    }
-    if (off < 0x800) {  // timer: registers relative to its base at +0x400
-      uint64_t v = timer_held_;
-      if (timer_cfg_ & 1) v += (tick - timer_start_tick_) / cl_period_;
-      if (off == 0x400)
-        *val = timer_cfg_;
-      else if (off == 0x408)
-        *val = static_cast<uint32_t>(v);
-      else if (off == 0x40C)
-        *val = static_cast<uint32_t>(v >> 32);
-      else
-        *val = stub_regs_[addr];
-      return Acc::kOk;
-    }
-    if (off < 0x1000) {
-      fault(c, StopReason::kBadAddress,
-            "the event unit's global view (0x10200800) is not modelled; use the per-core view "
-            "at 0x10204000");
-      return Acc::kFault;
-    }
-    if (off >= 0x1400 && off < 0x1800) return *val = stub_regs_[addr], Acc::kOk;
-    if (off >= 0x1800 && off < 0x1C00) return dma_read(c, true, off - 0x1800, val, cyc, known);
-    if (off >= 0x4000 && off < 0x4400 && !c.fc) return eu_read(c, off - 0x4000, val, cyc, known);
-    if (off >= 0x4400 && off < 0x4800 && !c.fc)
-      return dma_read(c, false, off - 0x4400, val, cyc, known);
-    *known = false;
-    return Acc::kFault;
-  }
-  if (addr - kSocPeriph < 0x100000u) {
-    add_stall(c, cyc, (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph) - 1, kStallPeriph);
-    uint32_t off = addr - kSocPeriph;
-    if (off < 0x2000 || (off >= 0x6000 && off < 0x7000)) return *val = stub_regs_[addr], Acc::kOk;
-    if (off - (0x2000 + kCamBase) < 0x80u)
-      return camera_access(c, off - 0x2000 - kCamBase, false, val);
-    if (off - (0x2000 + kSpimBase) < 0x80u)
-      return spi_access(c, off - 0x2000 - kSpimBase, false, val);
-    if (off >= 0x2000 && off < 0x3000) return udma_read(c, off - 0x2000, val, known);
-    if (off >= 0x4000 && off < 0x5000) {
-      if (off == 0x4000)
-        *val = (kClusterCores << 16) | 1;  // INFO: cores, clusters
-      else
-        *val = stub_regs_[addr];
-      return Acc::kOk;
-    }
-    if (addr - plat_->console_base < plat_->console_size) return *val = 0, Acc::kOk;
-  }
-  *known = false;
-  return Acc::kFault;
-}
-
-Acc Machine::periph_write(Core& c, uint32_t addr, uint32_t val, uint64_t* cyc, bool* known) {
-  if (!c.fc && addr - 0x00200000u < 0x00100000u) addr += 0x10000000;
-  c.yield = true;
-  *known = true;
-  if (addr - kClPeriph < 0x100000u) {
-    uint32_t off = addr - kClPeriph;
-    add_stall(c, cyc, (c.fc ? tm_.fc_cl_periph : tm_.cl_periph) - 1, kStallPeriph);
-    uint64_t tick = now_tick(c, *cyc);
-    if (off < 0x400) {
-      if (off == 0x08) {
-        fetch_en_ = val;
-        for (int i = 0; i < kClusterCores; ++i) {
-          if ((val >> i) & 1) start_core(i, boot_addr_[i], tick);
-        }
-      } else if (off >= 0x40 && off < 0x60) {
-        boot_addr_[(off - 0x40) / 4] = val;
-      } else {
-        stub_regs_[addr] = val;
-      }
-      return Acc::kOk;
-    }
-    if (off < 0x800) {  // timer: registers relative to its base at +0x400
-      if (off == 0x400) {
-        uint64_t v = timer_held_;
-        if (timer_cfg_ & 1) v += (tick - timer_start_tick_) / cl_period_;
-        if (val & 2) v = 0;  // reset
-        timer_held_ = v;
-        timer_start_tick_ = tick;
-        timer_cfg_ = val & ~2u;
-      } else if (off == 0x408) {
-        timer_held_ = val, timer_start_tick_ = tick;
-      } else {
-        stub_regs_[addr] = val;
-      }
-      return Acc::kOk;
-    }
-    if (off < 0x1000) {
-      fault(c, StopReason::kBadAddress,
-            "the event unit's global view (0x10200800) is not modelled; use the per-core view "
-            "at 0x10204000");
-      return Acc::kFault;
-    }
-    if (off >= 0x1400 && off < 0x1800) return stub_regs_[addr] = val, Acc::kOk;
-    if (off >= 0x1800 && off < 0x1C00) return dma_write(c, true, off - 0x1800, val, cyc, known);
-    if (off >= 0x4000 && off < 0x4400 && !c.fc) return eu_write(c, off - 0x4000, val, cyc, known);
-    if (off >= 0x4400 && off < 0x4800 && !c.fc)
-      return dma_write(c, false, off - 0x4400, val, cyc, known);
-    *known = false;
-    return Acc::kFault;
-  }
-  if (addr - kSocPeriph < 0x100000u) {
-    const uint32_t lat = c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph;
-    if (addr - kDebugBase < 16) {
-      debug_write(c, addr - kDebugBase, val, *cyc + lat - 1, lat - 1);
-      add_stall(c, cyc, lat - 1, kStallPeriph);
-      return Acc::kOk;
-    }
+  if (!s) return Acc::kNoReg;
+  Access a{c, cyc, 0};
+  if (s->window) {
+    const bool soc = s->window->view == kSocPeriphLatency;
+    const uint32_t lat = soc ? (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph)
+                             : (c.fc ? tm_.fc_cl_periph : tm_.cl_periph);
+    a.latency_stall = lat - 1;
     add_stall(c, cyc, lat - 1, kStallPeriph);
-    uint32_t off = addr - kSocPeriph;
-    if (off < 0x2000 || (off >= 0x6000 && off < 0x7000)) return stub_regs_[addr] = val, Acc::kOk;
-    if (off - (0x2000 + kCamBase) < 0x80u)
-      return camera_access(c, off - 0x2000 - kCamBase, true, &val);
-    if (off - (0x2000 + kSpimBase) < 0x80u)
-      return spi_access(c, off - 0x2000 - kSpimBase, true, &val);
-    if (off >= 0x2000 && off < 0x3000) return udma_write(c, off - 0x2000, val, known);
-    if (off >= 0x4000 && off < 0x5000) {
-      if (off == 0x40A0 && (val & 0x80000000u)) {
-        guest_exit(c, static_cast<int>(val & 0x7fffffff));
-        return Acc::kOk;
-      }
-      stub_regs_[addr] = val;
-      return Acc::kOk;
-    }
-    if (addr - plat_->console_base < plat_->console_size) {
-      console_put((addr - plat_->console_base) >> 3, static_cast<char>(val & 0xff));
-      return Acc::kOk;
-    }
   }
-  *known = false;
-  return Acc::kFault;
+  Acc legacy;
+  if (legacy_access(c, addr, val, store, &legacy)) return legacy;
+  if (!s->dev || s->mem || !s->serves(&c)) return Acc::kNoReg;
+  const uint32_t off = s->off(addr);
+  return store ? s->dev->write(a, s->row->view, off, *val)
+               : s->dev->read(a, s->row->view, off, val);
 }
 
-// ---- console, debug device, system calls -----------------------------------------------
-
-void Machine::console_put(uint32_t stream, char ch) {
-  std::string& line = console_lines_[stream];
-  line += ch;
-  if (ch == '\n' || line.size() >= 4096) {
-    console_ += line;
-    if (cfg_.echo_console) {
-      std::fwrite(line.data(), 1, line.size(), stdout);
-      std::fflush(stdout);
-    }
-    line.clear();
-  }
+bool Machine::legacy_access(Core& c, uint32_t addr, uint32_t* val, bool store, Acc* r) {
+  const uint32_t off = addr - kRowBase_UDMA;
+  if (off - kCamBase < 0x80u) return *r = camera_access(c, off - kCamBase, store, val), true;
+  if (off - kSpimBase < 0x80u) return *r = spi_access(c, off - kSpimBase, store, val), true;
+  return false;
 }
 
-void Machine::flush_console() {
-  for (auto& kv : console_lines_) {
-    if (kv.second.empty()) continue;
-    console_ += kv.second;
-    if (cfg_.echo_console) std::fwrite(kv.second.data(), 1, kv.second.size(), stdout);
-    kv.second.clear();
-  }
-  if (cfg_.echo_console) std::fflush(stdout);
-}
-
-void Machine::debug_write(Core& c, uint32_t off, uint32_t val, uint64_t cyc, uint32_t extra) {
-  if (off == 0x8) {
-    region_name_ptr_ = val;
-    return;
-  }
-  if (off == 0xC) {
-    c.stack_limit = val;
-    return;
-  }
-  // A region starts after the marker store that begins it (cyc: that store's cycles, extra:
-  // its device latency, not yet counted) and ends before the store that ends it.
-  Core::Snap now = {c.cycle,    c.instret, {},      c.loads,     c.stores,
-                    c.branches, c.taken,   c.jumps, c.compressed};
-  std::memcpy(now.stall, c.stall, sizeof now.stall);
-  uint64_t tick = c.cycle * c.period;
-  if (off == 0x0) {
-    now.cycle += cyc;
-    now.instret += 1;
-    now.stall[kStallPeriph] += extra;
-    tick = now.cycle * c.period;
-  } else {
-    now.stores -= 1;
-  }
-  if (off == 0x0) {  // begin
-    RegionRec& rec = regions_[val];
-    if (rec.name.empty()) {
-      rec.name = guest_string(region_name_ptr_, 64);
-      if (rec.name.empty()) rec.name = "region" + std::to_string(val);
-    }
-    if (c.open_regions.count(val)) return;  // nested begin of the same id on one core: ignored
-    if (rec.active++ == 0) rec.start_tick = tick;
-    c.open_regions[val] = now;
-    return;
-  }
-  if (off == 0x4) {  // end
-    auto it = c.open_regions.find(val);
-    if (it == c.open_regions.end()) return;
-    const Core::Snap& s = it->second;
-    RegionRec& rec = regions_[val];
-    CoreStats& cs = rec.cores[c.id];
-    cs.name = core_name(c.id);
-    cs.hartid = c.hartid;
-    cs.started = true;
-    cs.cycles += c.cycle - s.cycle;
-    cs.instructions += c.instret - s.instret;
-    cs.stores += now.stores - s.stores;
-    for (int k = 0; k < kNumStallCauses; ++k) cs.stalls[k] += c.stall[k] - s.stall[k];
-    cs.loads += c.loads - s.loads;
-    cs.branches += c.branches - s.branches;
-    cs.taken_branches += c.taken - s.taken;
-    cs.jumps += c.jumps - s.jumps;
-    cs.compressed += c.compressed - s.compressed;
-    c.open_regions.erase(it);
-    if (--rec.active == 0) {
-      rec.wall_ticks += tick - rec.start_tick;
-      rec.count++;
-      if (trace_) {
-        trace_segment(30, rec.name.c_str(), rec.start_tick, tick, "\"id\":" + std::to_string(val));
-      }
-    }
-  }
+void Machine::raise(uint32_t core_mask, uint32_t bits, uint64_t tick) {
+  eu_->raise(core_mask, bits, tick);
 }
 
 bool Machine::ecall(Core& c) {
@@ -611,12 +312,12 @@ bool Machine::ecall(Core& c) {
       return false;
     }
     uint32_t stream = c.fc ? (plat_->fc_cluster_id << 4) : static_cast<uint32_t>(c.id);
-    for (char ch : tmp) console_put(stream, ch);
+    for (char ch : tmp) console_->put(stream, ch);
     c.x[10] = len;
     return true;
   }
   if (nr == 93 || nr == 94) {
-    guest_exit(c, static_cast<int>(c.x[10]));
+    exit(c, static_cast<int>(c.x[10]));
     return true;
   }
   fault(c, StopReason::kBadSyscall,
@@ -721,26 +422,15 @@ bool Machine::csr_access(Core& c, uint32_t csr, uint32_t kind, uint32_t src, boo
       return ro(c.hartid);
     case 0xC10:
       return ro(3);
-    case 0x7B0:
-      return rw(c.lp_start[0]);
-    case 0x7B1:
-      return rw(c.lp_end[0]);
-    case 0x7B2: {
-      bool r = rw(c.lp_count[0]);
-      c.hwl = c.lp_count[0] | c.lp_count[1];
-      return r;
-    }
-    case 0x7B4:
-      return rw(c.lp_start[1]);
-    case 0x7B5:
-      return rw(c.lp_end[1]);
-    case 0x7B6: {
-      bool r = rw(c.lp_count[1]);
-      c.hwl = c.lp_count[0] | c.lp_count[1];
-      return r;
-    }
     default:
       break;
+  }
+  if (csr >= 0x7B0 && csr <= 0x7B6 && (csr & 3) != 3) {  // hardware loops 0 (0x7B0..) and 1
+    const int l = (csr >> 2) & 1;
+    uint32_t* const regs[3] = {&c.lp_start[l], &c.lp_end[l], &c.lp_count[l]};
+    const bool r = rw(*regs[csr & 3]);
+    c.hwl = c.lp_count[0] | c.lp_count[1];
+    return r;
   }
   if (csr == plat_->csr_pcer || csr == plat_->csr_pcmr) {
     perf_fold(c);
@@ -810,7 +500,7 @@ void Machine::fault(Core& c, StopReason r, const std::string& why) {
   result_.message = core_name(c.id) + b + "`" + insn + "`: " + why;
 }
 
-void Machine::guest_exit(Core& c, int status) {
+void Machine::exit(Core& c, int status) {
   if (stop_) return;
   stop_ = true;
   c.yield = true;
@@ -832,10 +522,10 @@ void Machine::start_core(int i, uint32_t boot, uint64_t tick) {
   pos_[i] = c.cycle * c.period;
 }
 
-void Machine::sleep(Core& c, Wait w, uint8_t rd, int cause, uint32_t arg, uint64_t cyc) {
+void Machine::sleep(Core& c, Wait w, int cause, uint32_t arg, uint64_t cyc) {
   c.state = CoreState::kSleeping;
   c.wait = w;
-  c.wait_rd = rd;
+  c.wait_rd = 0;
   c.wait_cause = static_cast<uint8_t>(cause);
   c.wait_arg = arg;
   c.sleep_start = c.cycle + cyc;
@@ -856,8 +546,7 @@ void Machine::wake(Core& c, uint64_t tick, uint32_t value) {
   c.load_mask = 0;
   pos_[c.id] = c.cycle * c.period;
   if (trace_) {
-    trace_segment(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, resume * c.period,
-                  "");
+    trace(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, resume * c.period, "");
     c.seg_start = resume * c.period;
   }
 }
@@ -887,7 +576,7 @@ RunResult Machine::run() {
     }
   }
   if (!cfg_.itrace_file.empty()) itrace_ = std::fopen(cfg_.itrace_file.c_str(), "w");
-  const uint64_t time_limit = cfg_.max_cycles ? cfg_.max_cycles * fc_period_ : kNever;
+  const uint64_t time_limit = cfg_.max_cycles ? cfg_.max_cycles * clk_.fc_period : kNever;
   while (!stop_) {
     int best = -1;
     uint64_t bt = kNever, second = kNever;
@@ -914,14 +603,12 @@ RunResult Machine::run() {
     if (te <= bt) {
       Ev e = events_.top();
       events_.pop();
-      if (e.kind == kEvDmaDone)
-        dma_complete(e.idx);
-      else if (e.kind == kEvUdmaDone)
-        udma_complete(e.idx);
-      else if (e.kind == kEvCameraDone)
-        camera_complete(e.idx);
+      if (e.dev)
+        e.dev->complete(e.tag);
+      else if (e.tag & kLegacySpi)
+        spi_complete(e.tag & ~kLegacySpi);
       else
-        spi_complete(e.idx);
+        camera_complete(e.tag);
       continue;
     }
     if (bt >= time_limit) {
@@ -956,15 +643,14 @@ RunResult Machine::run() {
   if (end_tick_ == 0) {
     for (const Core& c : cores_) end_tick_ = std::max(end_tick_, c.cycle * c.period);
   }
-  flush_console();
+  console_->flush();
   RunResult r = result_;
   collect_stats(&r);
   if (trace_) {
     for (Core& c : cores_) {
       if (c.state == CoreState::kRunning) trace_busy_end(c, std::max(end_tick_, c.seg_start));
       if (c.state == CoreState::kSleeping && end_tick_ > c.sleep_start * c.period) {
-        trace_segment(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, end_tick_,
-                      "");
+        trace(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, end_tick_, "");
       }
     }
     std::fputs("]}\n", trace_);
@@ -997,37 +683,26 @@ CoreStats Machine::core_stats(const Core& c) const {
 
 void Machine::collect_stats(RunResult* r) {
   r->exit_code = exit_code_of(r->reason, r->guest_status);
-  r->console = console_;
+  r->console = console_->text();
   RunStats& s = r->stats;
   s.platform = plat_->name;
   s.fc_mhz = cfg_.fc_mhz, s.cl_mhz = cfg_.cl_mhz;
-  s.fc_cycles = end_tick_ / fc_period_;
-  s.cl_cycles = end_tick_ / cl_period_;
-  s.seconds = static_cast<double>(end_tick_) / static_cast<double>(ticks_per_sec_);
+  s.fc_cycles = end_tick_ / clk_.fc_period;
+  s.cl_cycles = end_tick_ / clk_.cl_period;
+  s.seconds = static_cast<double>(end_tick_) / static_cast<double>(clk_.ticks_per_sec);
   for (const Core& c : cores_) {
     s.cores.push_back(core_stats(c));
     s.instructions += c.instret;
   }
-  for (const auto& kv : regions_) {
-    RegionStats rs;
-    rs.id = kv.first;
-    rs.name = kv.second.name;
-    rs.count = kv.second.count;
-    rs.fc_cycles = kv.second.wall_ticks / fc_period_;
-    rs.cl_cycles = kv.second.wall_ticks / cl_period_;
-    rs.seconds = static_cast<double>(kv.second.wall_ticks) / static_cast<double>(ticks_per_sec_);
-    for (const auto& cs : kv.second.cores) rs.cores.push_back(cs.second);
-    s.regions.push_back(rs);
+  for (const auto& d : bus_.devices()) {
+    if (d) d->add_stats(&s);
   }
-  s.dma_transfers = dma_count_, s.dma_bytes = dma_bytes_;
-  s.udma_transfers = udma_count_, s.udma_bytes = udma_bytes_;
 }
 
-void Machine::trace_segment(int tid, const char* name, uint64_t t0, uint64_t t1,
-                            const std::string& args) {
+void Machine::trace(int tid, const char* name, uint64_t t0, uint64_t t1, const std::string& args) {
   if (!trace_ || t1 <= t0) return;
   if (++trace_events_ > 4000000) return;  // keep files openable
-  double us = static_cast<double>(ticks_per_sec_) / 1e6;
+  double us = static_cast<double>(clk_.ticks_per_sec) / 1e6;
   std::fprintf(
       trace_,
       ",{\"name\":\"%s\",\"ph\":\"X\",\"pid\":0,\"tid\":%d,\"ts\":%.6f,\"dur\":%.6f%s%s%s}\n", name,
@@ -1036,7 +711,7 @@ void Machine::trace_segment(int tid, const char* name, uint64_t t0, uint64_t t1,
 }
 
 void Machine::trace_busy_end(Core& c, uint64_t tick) {
-  trace_segment(c.id, "busy", c.seg_start, tick, "");
+  trace(c.id, "busy", c.seg_start, tick, "");
   c.seg_start = tick;
 }
 

@@ -1,11 +1,13 @@
 #include "platform.h"
 
+#include "address_map.h"
+
 namespace gap8emu {
 namespace {
 
 const Platform kPlatforms[] = {
-    {"gap8", 0x1A110000, 0x2000, 32, true, 6, 0x7A0, 0x7A1, false, true},
-    {"pulp-open", 0x1A10F000, 0x1000, 31, false, 7, 0xCC0, 0xCC1, true, false},
+    {"gap8", kPlatGap8, 32, 6, 0x7A0, 0x7A1, false, true},
+    {"pulp-open", kPlatPulpOpen, 31, 7, 0xCC0, 0xCC1, true, false},
 };
 
 }  // namespace

@@ -9,12 +9,12 @@
 
 namespace gap8emu {
 
+// The address-map differences (console, FC data memory) are rows of address_map.def,
+// selected by mask.
 struct Platform {
   const char* name;
-  uint32_t console_base;  // + (cluster << 7) + (core << 3)
-  uint32_t console_size;
+  uint8_t mask;            // kPlatGap8 or kPlatPulpOpen (address_map.h)
   uint32_t fc_cluster_id;  // mhartid of the FC = id << 5
-  bool fc_mem;             // FC data memory at 0x1B000000
   int mchan_version;       // 6 or 7
   uint16_t csr_pcer, csr_pcmr;
   bool has_mcycle;     // mcycle/minstret (and cycle/instret) CSRs

@@ -43,8 +43,8 @@ Acc Machine::spi_access(Core& c, uint32_t off, bool write, uint32_t* val) {
   char what[128];
   std::snprintf(what, sizeof what, "SPI send (%u bytes from 0x%08x)", s.size, s.l2);
   uint32_t o;
-  Region* reg = region_of(s.l2, &o, nullptr);
-  if (s.size && (!reg || reg == &l1_ || s.size > reg->size - o)) {
+  Region* reg = ext_memory(s.l2, &o);
+  if (s.size && (!reg || s.size > reg->size - o)) {
     fault(c, StopReason::kDeviceError, std::string(what) + ": outside L2/FC memory");
     return Acc::kFault;
   }
@@ -60,7 +60,7 @@ Acc Machine::spi_access(Core& c, uint32_t off, bool write, uint32_t* val) {
   spi_.free_tick = s.done;
   s.serial = spi_.serial++;
   spi_.sends.push_back(s);
-  post(s.done, kEvSpiDone, s.serial);
+  post(s.done, nullptr, s.serial | kLegacySpi);
   return Acc::kOk;
 }
 
@@ -71,7 +71,7 @@ void Machine::spi_complete(uint32_t serial) {
   const SpiState::Send s = *it;
   spi_.sends.erase(it);
   uint32_t o;
-  Region* reg = region_of(s.l2, &o, nullptr);
+  Region* reg = ext_memory(s.l2, &o);
   if (s.size && !reg) return;
   if (spi_.out && s.size) {
     std::fwrite(reg->mem.data() + o, 1, s.size, spi_.out.get());
@@ -80,16 +80,16 @@ void Machine::spi_complete(uint32_t serial) {
   if (dev_log_) {
     std::fprintf(dev_log_.get(), "spi %llu bytes %u queued %llu start %llu done %llu\n",
                  static_cast<unsigned long long>(spi_.completed), s.size,
-                 static_cast<unsigned long long>(s.queued / fc_period_),
-                 static_cast<unsigned long long>(s.start / fc_period_),
-                 static_cast<unsigned long long>(s.done / fc_period_));
+                 static_cast<unsigned long long>(s.queued / clk_.fc_period),
+                 static_cast<unsigned long long>(s.start / clk_.fc_period),
+                 static_cast<unsigned long long>(s.done / clk_.fc_period));
   }
   spi_.completed++;
   spi_.bytes += s.size;
   if (trace_) {
     char nm[64];
     std::snprintf(nm, sizeof nm, "SPI %u B", s.size);
-    trace_segment(23, nm, s.start, s.done, "");
+    trace(23, nm, s.start, s.done, "");
   }
 }
 

@@ -1,111 +1,132 @@
-// The uDMA HyperBus channels (GAP8 peripheral 3): RX (L3 -> L2) and TX (L2 -> L3) to the
-// 8 MB HyperRAM. One bus serves the transfers in order: a fixed set-up, then the bytes at
-// the configured HyperBus bandwidth. A channel holds one transfer in progress and one queued.
+#include "udma.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-#include "machine.h"
+#include "address_map.h"
+#include "elf_loader.h"
 
 namespace gap8emu {
 namespace {
 
-constexpr uint32_t kRegBase = 0x180;  // offsets inside the uDMA (0x1A102000)
-constexpr uint32_t kRegEnd = 0x280;
-constexpr uint32_t kExtAddr = 0x1A0;
+constexpr uint32_t kRegBase = kReg_UDMA_HYPER_RX_ADDR;  // the channel registers' block
+constexpr uint32_t kRegEnd = kRegBase + 0x100;
+constexpr uint32_t kRxCfg = kReg_UDMA_HYPER_RX_CFG, kTxCfg = kReg_UDMA_HYPER_TX_CFG;
+constexpr uint32_t kCfgEn = 0x10, kCfgClear = 0x20;
+constexpr uint32_t kHyperFlash = 0x01000000;  // the chip-select bit of the external address
 
 }  // namespace
 
-Acc Machine::udma_read(Core& c, uint32_t off, uint32_t* val, bool* known) {
-  *known = true;
-  if (off < kRegBase || off >= kRegEnd) return *val = stub_regs_[0x1A102000 + off], Acc::kOk;
-  uint32_t r = (off - kRegBase) / 4;
-  if (off == 0x188 || off == 0x198) {
-    int ch = off == 0x188 ? 0 : 1;
-    uint64_t now = c.cycle * c.period;
-    int n = 0;
-    for (const auto& kv : udma_xfers_) {
-      if (kv.second.ch == ch && !kv.second.cancelled && kv.second.done > now) n++;
+bool Udma::configure(std::string* err) {
+  const EmuConfig& cfg = *env_.cfg;
+  l3_.reset(kL3Size);
+  if (!cfg.l3_file.empty()) {
+    std::vector<uint8_t> img;
+    if (!read_file(cfg.l3_file, kL3Size, &img, err)) {
+      *err += " (--l3: the HyperRAM holds 8 MB)";
+      return false;
     }
-    *val = (udma_regs_[r] & ~0x30u) | (n >= 1 ? 0x10u : 0) | (n >= 2 ? 0x20u : 0);
+    std::copy(img.begin(), img.end(), l3_.data());
+  } else if (!cfg.l3_data.empty()) {
+    if (cfg.l3_data.size() > kL3Size) {
+      *err = "L3 image larger than the 8 MB HyperRAM";
+      return false;
+    }
+    std::copy(cfg.l3_data.begin(), cfg.l3_data.end(), l3_.data());
+  }
+  return true;
+}
+
+// Transfers of channel ch queued or in flight at tick now.
+int Udma::live(int ch, uint64_t now) const {
+  int n = 0;
+  for (const auto& kv : xfers_) {
+    if (kv.second.ch == ch && !kv.second.cancelled && kv.second.done > now) n++;
+  }
+  return n;
+}
+
+Acc Udma::read(Access& a, uint32_t, uint32_t off, uint32_t* val) {
+  if (off < kRegBase || off >= kRegEnd) return *val = other_.get(off), Acc::kOk;
+  uint32_t r = (off - kRegBase) / 4;
+  if (off == kRxCfg || off == kTxCfg) {
+    const int n = live(off == kRxCfg ? 0 : 1, a.start_tick());
+    *val = (regs_[r] & ~(kCfgEn | kCfgClear)) | (n >= 1 ? kCfgEn : 0) | (n >= 2 ? kCfgClear : 0);
     return Acc::kOk;
   }
-  *val = udma_regs_[r];
+  *val = regs_[r];
   return Acc::kOk;
 }
 
-Acc Machine::udma_write(Core& c, uint32_t off, uint32_t val, bool* known) {
-  *known = true;
-  if (off < kRegBase || off >= kRegEnd) return stub_regs_[0x1A102000 + off] = val, Acc::kOk;
-  uint32_t r = (off - kRegBase) / 4;
-  udma_regs_[r] = val;
-  if (off != 0x188 && off != 0x198) return Acc::kOk;
-  int ch = off == 0x188 ? 0 : 1;
-  uint64_t now = c.cycle * c.period;
-  if (val & 0x20) {  // clear: drop what is queued or in flight on this channel
-    for (auto& kv : udma_xfers_) {
+Acc Udma::write(Access& a, uint32_t, uint32_t off, uint32_t val) {
+  if (off < kRegBase || off >= kRegEnd) return other_.set(off, val), Acc::kOk;
+  Core& c = a.core;
+  regs_[(off - kRegBase) / 4] = val;
+  if (off != kRxCfg && off != kTxCfg) return Acc::kOk;
+  int ch = off == kRxCfg ? 0 : 1;
+  uint64_t now = a.start_tick();
+  if (val & kCfgClear) {  // clear: drop what is queued or in flight on this channel
+    for (auto& kv : xfers_) {
       if (kv.second.ch == ch) kv.second.cancelled = true;
     }
   }
-  if (!(val & 0x10)) return Acc::kOk;
-  UdmaXfer x{};
+  if (!(val & kCfgEn)) return Acc::kOk;
+  Xfer x{};
   x.ch = ch;
-  x.l2 = udma_regs_[(off - 8 - kRegBase) / 4];
-  x.size = udma_regs_[(off - 4 - kRegBase) / 4];
-  x.l3 = udma_regs_[(kExtAddr - kRegBase) / 4];
+  x.l2 = regs_[(off - 8 - kRegBase) / 4];
+  x.size = regs_[(off - 4 - kRegBase) / 4];
+  x.l3 = regs_[(kReg_UDMA_HYPER_EXT_ADDR - kRegBase) / 4];
   char what[128];
   std::snprintf(what, sizeof what, "uDMA %s transfer (%u bytes, L2 0x%08x, L3 0x%08x)",
                 ch == 0 ? "RX" : "TX", x.size, x.l2, x.l3);
-  if (x.l3 & 0x01000000) {
-    fault(c, StopReason::kDeviceError, std::string(what) + ": HyperFlash is not modelled");
+  if (x.l3 & kHyperFlash) {
+    host_.fault(c, StopReason::kDeviceError, std::string(what) + ": HyperFlash is not modelled");
     return Acc::kFault;
   }
   if (x.l3 > kL3Size || x.size > kL3Size - x.l3) {
-    fault(c, StopReason::kDeviceError, std::string(what) + ": outside the 8 MB HyperRAM");
+    host_.fault(c, StopReason::kDeviceError, std::string(what) + ": outside the 8 MB HyperRAM");
     return Acc::kFault;
   }
   uint32_t o;
-  Region* reg = region_of(x.l2, &o, nullptr);
-  if (x.size && (!reg || reg == &l1_ || x.size > reg->size - o)) {
-    fault(c, StopReason::kDeviceError, std::string(what) + ": L2 side outside L2/FC memory");
+  Region* reg = host_.ext_memory(x.l2, &o);
+  if (x.size && (!reg || x.size > reg->size - o)) {
+    host_.fault(c, StopReason::kDeviceError, std::string(what) + ": L2 side outside L2/FC memory");
     return Acc::kFault;
   }
-  int n = 0;
-  for (const auto& kv : udma_xfers_) {
-    if (kv.second.ch == ch && !kv.second.cancelled && kv.second.done > now) n++;
-  }
-  if (n >= 2) {
-    fault(c, StopReason::kDeviceError,
-          std::string(what) + ": channel already holds two transfers (poll bit 5 of the config)");
+  if (live(ch, now) >= 2) {
+    host_.fault(
+        c, StopReason::kDeviceError,
+        std::string(what) + ": channel already holds two transfers (poll bit 5 of the config)");
     return Acc::kFault;
   }
-  uint64_t start = std::max(now, udma_bus_free_);
-  uint64_t dur =
-      tm_.udma_setup * fc_period_ +
-      static_cast<uint64_t>(std::llround((tm_.udma_cmd_bytes + x.size) * udma_ticks_per_byte_));
+  const Timing& tm = *env_.tm;
+  const double ticks_per_byte =
+      static_cast<double>(env_.clocks.ticks_per_sec) / (env_.cfg->hyper_mbps * 1e6);
+  uint64_t start = std::max(now, bus_free_);
+  uint64_t dur = tm.udma_setup * env_.clocks.fc_period +
+                 static_cast<uint64_t>(std::llround((tm.udma_cmd_bytes + x.size) * ticks_per_byte));
   x.done = start + dur;
-  udma_bus_free_ = x.done;
-  uint32_t serial = udma_serial_++;
-  udma_xfers_[serial] = x;
-  post(x.done, kEvUdmaDone, serial);
-  udma_count_++;
-  udma_bytes_ += x.size;
-  if (trace_) {
+  bus_free_ = x.done;
+  xfers_[serial_] = x;
+  host_.post(x.done, this, serial_++);
+  count_++, bytes_ += x.size;
+  if (host_.tracing()) {
     char nm[64];
     std::snprintf(nm, sizeof nm, "%s %u B", ch == 0 ? "L3->L2" : "L2->L3", x.size);
-    trace_segment(21, nm, start, x.done, "");
+    host_.trace(21, nm, start, x.done, "");
   }
   return Acc::kOk;
 }
 
-void Machine::udma_complete(uint32_t idx) {
-  auto it = udma_xfers_.find(idx);
-  if (it == udma_xfers_.end()) return;
-  UdmaXfer x = it->second;
-  udma_xfers_.erase(it);
+void Udma::complete(uint32_t idx) {
+  auto it = xfers_.find(idx);
+  if (it == xfers_.end()) return;
+  Xfer x = it->second;
+  xfers_.erase(it);
   if (x.cancelled || !x.size) return;
   uint32_t o;
-  Region* reg = region_of(x.l2, &o, nullptr);
+  Region* reg = host_.ext_memory(x.l2, &o);
   if (!reg) return;
   if (x.ch == 0) {
     std::memcpy(reg->mem.data() + o, l3_.data() + x.l3, x.size);
@@ -113,6 +134,10 @@ void Machine::udma_complete(uint32_t idx) {
   } else {
     std::memcpy(l3_.data() + x.l3, reg->mem.data() + o, x.size);
   }
+}
+
+std::unique_ptr<Device> make_udma(const DeviceEnv& env) {
+  return std::make_unique<Udma>(env);
 }
 
 }  // namespace gap8emu

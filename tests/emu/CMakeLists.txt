@@ -7,8 +7,16 @@ add_executable(emu_tests
   emu_fault_test.cc
   emu_trace_test.cc
   emu_simd_test.cc
-  emu_test_util.cc)
-target_link_libraries(emu_tests PRIVATE gap8emu GTest::gtest_main)
+  emu_test_util.cc
+  bus_test.cc
+  cluster_ctrl_timer_test.cc
+  cluster_dma_test.cc
+  console_debug_test.cc
+  event_unit_test.cc
+  memory_devices_test.cc
+  pgm_test.cc
+  udma_test.cc)
+target_link_libraries(emu_tests PRIVATE gap8emu gap8_pgm GTest::gtest_main)
 at_warnings(emu_tests)
 if(GAP8_GUEST_ENABLED)
   add_dependencies(emu_tests gap8_guest)

@@ -5,10 +5,11 @@
  * i.e. also at _start, because the FC writes the table's address as their boot address.
  * mhartid tells them apart: the cluster has id 0, the FC 32 (31 on pulp-open).
  */
-#define RT_EXIT_REG 0x1A1040A0
+#include "gap8_map.h"
+#define RT_EXIT_REG RT_MAP_SOC_CTRL_EXIT
 /* gap8-emu's debug device: the writing core's stack limit (lowest valid sp), for its stack
    overflow guard. Emulator-only, like the region markers. */
-#define RT_DEBUG_STACK_LIMIT 0x1A1F000C
+#define RT_DEBUG_STACK_LIMIT RT_MAP_DEBUG_STACK_LIMIT
 
   .section .vectors, "ax"
   .option push

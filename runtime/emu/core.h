@@ -1,0 +1,93 @@
+// A core's architectural and timing state as the scheduler, the interpreter and the devices
+// see it, and the timing parameters of the machine. Internal to the emulator.
+#ifndef GAP8EMU_CORE_H
+#define GAP8EMU_CORE_H
+
+#include <cstdint>
+#include <map>
+
+#include "emulator.h"
+
+namespace gap8emu {
+
+constexpr int kClusterCores = 8;
+constexpr int kFc = 8;  // index of the FC in Machine::cores_
+constexpr int kNumCores = 9;
+
+struct Region;
+
+// Timing parameters not in the RI5CY pipeline table. The measured ones come from GAP8.md;
+// the others are assumptions, listed in docs/emulator.md.
+struct Timing {
+  uint32_t branch_taken = 3, branch_taken_unaligned = 4, jal = 2, jalr = 2, jalr_dep = 1;
+  uint32_t mulh = 5, div_base = 3, csr = 4;
+  uint32_t cl_l2 = 16;          // cluster core -> L2 / FC memory (measured)
+  uint32_t fc_l2 = 6;           // FC -> L2 (GAP8.md)
+  uint32_t fc_l1 = 16;          // FC -> cluster L1 (assumed: crosses into the cluster)
+  uint32_t cl_periph = 1;       // cluster core -> cluster peripherals
+  uint32_t fc_cl_periph = 16;   // FC -> cluster peripherals (assumed)
+  uint32_t cl_soc_periph = 16;  // cluster core -> SoC peripherals (assumed)
+  uint32_t fc_soc_periph = 2;   // FC -> SoC peripherals (assumed)
+  uint32_t wake = 8;            // event-unit wake-up after the event (measured ~8)
+  // Cluster DMA, fitted to the measured transfers of GAP8.md (cluster cycles).
+  double dma_setup = 73.571;     // 256 B in 105, 16 KB in 2085
+  double dma_in_bpc = 8.14545;   // L2 -> L1 bytes per cycle
+  double dma_out_bpc = 7.88671;  // L1 -> L2 bytes per cycle (16 KB in 2151)
+  double dma_line = 0.0759;      // per 2D line (8 KB in 64 B lines: 1089)
+  // uDMA HyperBus (FC cycles + bytes at the bus bandwidth).
+  uint32_t udma_setup = 72, udma_cmd_bytes = 6;
+};
+
+enum class CoreState : uint8_t { kOff, kRunning, kSleeping };
+
+enum class Wait : uint8_t { kNone, kEvent, kEventClear, kFifo, kMutex, kDmaAlloc };
+
+struct Core {
+  uint32_t x[32] = {};
+  uint32_t pc = 0;
+  uint64_t cycle = 0;   // local cycles in the core's clock domain
+  uint64_t period = 1;  // ticks per cycle
+  int id = 0;           // 0..7 cluster, 8 FC
+  bool fc = false;
+  uint32_t hartid = 0;
+  CoreState state = CoreState::kOff;
+  bool started = false;
+  bool yield = false;  // leave the run loop after this instruction
+  // Fetch window: the region the PC is in, seen at guest address fbase.
+  uint32_t fbase = 0, fsize = 0;
+  Region* freg = nullptr;
+  // Pipeline state for the timing model.
+  uint32_t load_mask = 0;  // register written by the previous instruction if it was a load
+  uint8_t last_rd = 0;     // register written by the previous instruction (x0: none)
+  // Hardware loops.
+  uint32_t lp_start[2] = {}, lp_end[2] = {}, lp_count[2] = {};
+  bool hwl = false;  // any loop count non-zero
+  // CSRs.
+  uint32_t mstatus = 0, mtvec = 0, mepc = 0, mcause = 0, mscratch = 0, mtval = 0, mie = 0;
+  uint32_t pcer = 0, pcmr = 0;
+  uint64_t pc_base[32] = {}, pc_snap[32] = {};
+  uint32_t stack_limit = 0;
+  // Statistics.
+  uint64_t instret = 0, sleep_cycles = 0;
+  uint64_t stall[kNumStallCauses] = {};
+  uint64_t loads = 0, stores = 0, branches = 0, taken = 0, jumps = 0, compressed = 0, elw = 0;
+  uint64_t ext_loads = 0, ext_stores = 0, ext_load_cyc = 0, ext_store_cyc = 0, tcdm_cont = 0;
+  // Sleeping.
+  Wait wait = Wait::kNone;
+  uint8_t wait_rd = 0;
+  uint8_t wait_cause = kStallEventWait;
+  uint32_t wait_arg = 0;
+  uint64_t sleep_start = 0;
+  // Timeline trace: start tick of the current busy segment.
+  uint64_t seg_start = 0;
+  // Regions open on this core: id -> snapshot taken at begin.
+  struct Snap {
+    uint64_t cycle, instret, stall[kNumStallCauses], loads, stores, branches, taken, jumps,
+        compressed;
+  };
+  std::map<uint32_t, Snap> open_regions;
+};
+
+}  // namespace gap8emu
+
+#endif  // GAP8EMU_CORE_H
