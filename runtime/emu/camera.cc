@@ -10,6 +10,8 @@
 // Timing: a capture takes one frame period from when it is queued with the sensor idle,
 // or from the end of the capture before it; captures never overlap, no frame is dropped
 // (each capture gets the next file). The pixels land in L2 when the capture completes.
+#include "camera.h"
+
 #include <dirent.h>
 #include <algorithm>
 #include <cctype>
@@ -17,8 +19,8 @@
 #include <cstring>
 
 #include "elf_loader.h"
-#include "machine.h"
 #include "pgm/pgm.h"
+#include "region.h"
 
 namespace gap8emu {
 namespace {
@@ -62,156 +64,160 @@ bool list_camera_frames(const std::string& dir, std::vector<std::string>* paths,
   return true;
 }
 
-bool Machine::app_devices_init(std::string* err) {
-  if (!(cfg_.camera_fps > 0 && cfg_.camera_fps <= 60.0)) {
+bool Camera::configure(std::string* err) {
+  const EmuConfig& cfg = *env_.cfg;
+  if (!(cfg.camera_fps > 0 && cfg.camera_fps <= 60.0)) {
     *err = "--camera-fps must be in (0, 60] (the HiMax sensor's range)";
     return false;
   }
-  if (!(cfg_.spi_mhz >= 0.001 && cfg_.spi_mhz <= 100.0)) {
-    *err = "--spi-mhz must be between 0.001 and 100";
-    return false;
-  }
-  cam_.period_ticks =
-      static_cast<uint64_t>(std::llround(double(clk_.ticks_per_sec) / cfg_.camera_fps));
-  spi_.ticks_per_byte = 8.0 * double(clk_.ticks_per_sec) / (cfg_.spi_mhz * 1e6);
-  if (!cfg_.camera_frames_dir.empty()) {
-    if (!list_camera_frames(cfg_.camera_frames_dir, &cam_.frames, err)) return false;
-    cam_.present = true;
-  }
-  if (!cfg_.spi_out_file.empty()) {
-    spi_.out.reset(std::fopen(cfg_.spi_out_file.c_str(), "wb"));
-    if (!spi_.out) {
-      *err = cfg_.spi_out_file + ": cannot write (--spi-out)";
-      return false;
-    }
+  period_ticks_ =
+      static_cast<uint64_t>(std::llround(double(env_.clocks.ticks_per_sec) / cfg.camera_fps));
+  return true;
+}
+
+bool Camera::open(std::string* err) {
+  const EmuConfig& cfg = *env_.cfg;
+  if (!cfg.camera_frames_dir.empty()) {
+    if (!list_camera_frames(cfg.camera_frames_dir, &frames_, err)) return false;
+    present_ = true;
   }
   return true;
 }
 
-Acc Machine::camera_access(Core& c, uint32_t off, bool write, uint32_t* val) {
-  const uint32_t r = (off & 0x7f) / 4;
-  if (!write) {
-    *val = cam_.regs[r];
-    if (off == kRxCfg) {
-      size_t n = 0;
-      for (const auto& k : cam_.captures) n += !k.cancelled;
-      *val = (*val & ~(kCfgEn | kCfgClear)) | (n >= 1 ? kCfgEn : 0) | (n >= 2 ? kCfgClear : 0);
-    }
-    return Acc::kOk;
+size_t Camera::live() const {
+  size_t n = 0;
+  for (const auto& k : captures_) n += !k.cancelled;
+  return n;
+}
+
+Acc Camera::read(Access&, uint32_t, uint32_t off, uint32_t* val) {
+  *val = regs_[(off & 0x7f) / 4];
+  if (off == kRxCfg) {
+    const size_t n = live();
+    *val = (*val & ~(kCfgEn | kCfgClear)) | (n >= 1 ? kCfgEn : 0) | (n >= 2 ? kCfgClear : 0);
   }
-  cam_.regs[r] = *val;
+  return Acc::kOk;
+}
+
+Acc Camera::write(Access& a, uint32_t, uint32_t off, uint32_t val) {
+  regs_[(off & 0x7f) / 4] = val;
   if (off != kRxCfg) return Acc::kOk;
-  const uint32_t v = *val;
-  if (v & kCfgClear) {
-    for (auto& k : cam_.captures) k.cancelled = true;
+  if (val & kCfgClear) {
+    for (auto& k : captures_) k.cancelled = true;
   }
-  if (!(v & kCfgEn)) return Acc::kOk;
-  CameraState::Capture k{};
-  k.l2 = cam_.regs[kRxAddr / 4];
-  k.size = cam_.regs[kRxSize / 4];
+  if (!(val & kCfgEn)) return Acc::kOk;
+  return queue_capture(a);
+}
+
+Acc Camera::queue_capture(Access& a) {
+  Core& c = a.core;
+  Capture k{};
+  k.l2 = regs_[kRxAddr / 4];
+  k.size = regs_[kRxSize / 4];
   char what[160];
   std::snprintf(what, sizeof what, "camera capture (%u bytes to 0x%08x)", k.size, k.l2);
-  if (!cam_.present) {
-    fault(c, StopReason::kDeviceError,
-          std::string(what) + ": no camera frames (run gap8-emu with --frames DIR)");
+  if (!present_) {
+    host_.fault(c, StopReason::kDeviceError,
+                std::string(what) + ": no camera frames (run gap8-emu with --frames DIR)");
     return Acc::kFault;
   }
-  const uint32_t glob = cam_.regs[kGlob / 4];
+  const uint32_t glob = regs_[kGlob / 4];
   if (!(glob & kGlobEnable)) {
-    fault(c, StopReason::kDeviceError,
-          std::string(what) + ": the camera interface is not enabled (GLOB bit 31)");
+    host_.fault(c, StopReason::kDeviceError,
+                std::string(what) + ": the camera interface is not enabled (GLOB bit 31)");
     return Acc::kFault;
   }
   k.x0 = 0, k.y0 = 0, k.w = kCamWidth, k.h = kCamHeight;
   if (glob & kGlobSlice) {
-    const uint32_t ll = cam_.regs[kLl / 4], ur = cam_.regs[kUr / 4];
+    const uint32_t ll = regs_[kLl / 4], ur = regs_[kUr / 4];
     const uint32_t x0 = ll & 0xffff, y0 = ll >> 16, x1 = ur & 0xffff, y1 = ur >> 16;
     if (x1 < x0 || y1 < y0 || x1 >= kCamWidth || y1 >= kCamHeight) {
-      fault(c, StopReason::kDeviceError,
-            std::string(what) + ": slice window outside the 324x244 frame or empty");
+      host_.fault(c, StopReason::kDeviceError,
+                  std::string(what) + ": slice window outside the 324x244 frame or empty");
       return Acc::kFault;
     }
     k.x0 = x0, k.y0 = y0, k.w = x1 - x0 + 1, k.h = y1 - y0 + 1;
   }
   if (k.size != k.w * k.h) {
-    fault(c, StopReason::kDeviceError,
-          std::string(what) + ": size must be the window's " + std::to_string(k.w * k.h) +
-              " bytes (" + std::to_string(k.w) + "x" + std::to_string(k.h) + ")");
+    host_.fault(c, StopReason::kDeviceError,
+                std::string(what) + ": size must be the window's " + std::to_string(k.w * k.h) +
+                    " bytes (" + std::to_string(k.w) + "x" + std::to_string(k.h) + ")");
     return Acc::kFault;
   }
   uint32_t o;
-  Region* reg = ext_memory(k.l2, &o);
+  Region* reg = host_.ext_memory(k.l2, &o);
   if (!reg || k.size > reg->size - o) {
-    fault(c, StopReason::kDeviceError, std::string(what) + ": outside L2/FC memory");
+    host_.fault(c, StopReason::kDeviceError, std::string(what) + ": outside L2/FC memory");
     return Acc::kFault;
   }
-  size_t live = 0;
-  for (const auto& q : cam_.captures) live += !q.cancelled;
-  if (live >= 2) {
-    fault(c, StopReason::kDeviceError,
-          std::string(what) +
-              ": the channel already holds two captures (poll bit 5 of the "
-              "config)");
+  if (live() >= 2) {
+    host_.fault(c, StopReason::kDeviceError,
+                std::string(what) +
+                    ": the channel already holds two captures (poll bit 5 of the "
+                    "config)");
     return Acc::kFault;
   }
-  if (cam_.next_frame >= cam_.frames.size()) {
-    fault(c, StopReason::kDeviceError,
-          std::string(what) + ": no frame left (" + std::to_string(cam_.frames.size()) +
-              " in the --frames folder)");
+  if (next_frame_ >= frames_.size()) {
+    host_.fault(c, StopReason::kDeviceError,
+                std::string(what) + ": no frame left (" + std::to_string(frames_.size()) +
+                    " in the --frames folder)");
     return Acc::kFault;
   }
-  const uint64_t now = c.cycle * c.period;
-  k.frame = cam_.next_frame++;
+  const uint64_t now = a.start_tick();
+  k.frame = next_frame_++;
   k.queued = now;
-  k.start = std::max(now, cam_.free_tick);
-  k.done = k.start + cam_.period_ticks;
-  cam_.free_tick = k.done;
-  k.serial = cam_.serial++;
-  cam_.captures.push_back(k);
-  post(k.done, nullptr, k.serial);
+  k.start = std::max(now, free_tick_);
+  k.done = k.start + period_ticks_;
+  free_tick_ = k.done;
+  k.serial = serial_++;
+  captures_.push_back(k);
+  host_.post(k.done, this, k.serial);
   return Acc::kOk;
 }
 
-void Machine::camera_complete(uint32_t serial) {
-  auto it = std::find_if(cam_.captures.begin(), cam_.captures.end(),
-                         [&](const CameraState::Capture& k) { return k.serial == serial; });
-  if (it == cam_.captures.end()) return;
-  const CameraState::Capture k = *it;
-  cam_.captures.erase(it);
+void Camera::complete(uint32_t serial) {
+  auto it = std::find_if(captures_.begin(), captures_.end(),
+                         [&](const Capture& k) { return k.serial == serial; });
+  if (it == captures_.end()) return;
+  const Capture k = *it;
+  captures_.erase(it);
   if (k.cancelled) return;
-  const std::string& path = cam_.frames[k.frame];
+  const std::string& path = frames_[k.frame];
   std::vector<uint8_t> bytes;
   std::string err;
   PgmHeader ph;
   if (!read_file(path, 1u << 24, &bytes, &err) || !parse_pgm_header(bytes, &ph) || ph.maxval < 1 ||
       ph.maxval > 255 || ph.width != kCamWidth || ph.height != kCamHeight ||
       bytes.size() - ph.raster < size_t(kCamWidth) * kCamHeight) {
-    fault(cores_[kFc], StopReason::kDeviceError,
-          "camera: " + path + ": not a 324x244 8-bit binary PGM" +
-              (err.empty() ? "" : " (" + err + ")"));
+    host_.fault(host_.core(kFc), StopReason::kDeviceError,
+                "camera: " + path + ": not a 324x244 8-bit binary PGM" +
+                    (err.empty() ? "" : " (" + err + ")"));
     return;
   }
   uint32_t o;
-  Region* reg = ext_memory(k.l2, &o);
+  Region* reg = host_.ext_memory(k.l2, &o);
   if (!reg) return;
   for (uint32_t y = 0; y < k.h; ++y)
     std::memcpy(reg->mem.data() + o + size_t(y) * k.w,
                 bytes.data() + ph.raster + size_t(k.y0 + y) * kCamWidth + k.x0, k.w);
   reg->invalidate(o, k.size);
-  cam_.completed++;
-  if (dev_log_) {
+  if (FILE* log = host_.device_log()) {
     const char* slash = std::strrchr(path.c_str(), '/');
-    std::fprintf(dev_log_.get(), "camera %u %s queued %llu start %llu done %llu\n", k.frame,
+    std::fprintf(log, "camera %u %s queued %llu start %llu done %llu\n", k.frame,
                  slash ? slash + 1 : path.c_str(),
-                 static_cast<unsigned long long>(k.queued / clk_.fc_period),
-                 static_cast<unsigned long long>(k.start / clk_.fc_period),
-                 static_cast<unsigned long long>(k.done / clk_.fc_period));
+                 static_cast<unsigned long long>(k.queued / env_.clocks.fc_period),
+                 static_cast<unsigned long long>(k.start / env_.clocks.fc_period),
+                 static_cast<unsigned long long>(k.done / env_.clocks.fc_period));
   }
-  if (trace_) {
+  if (host_.tracing()) {
     char nm[64];
     std::snprintf(nm, sizeof nm, "camera frame %u", k.frame);
-    trace(22, nm, k.start, k.done, "");
+    host_.trace(22, nm, k.start, k.done, "");
   }
+}
+
+std::unique_ptr<Device> make_camera(const DeviceEnv& env) {
+  return std::make_unique<Camera>(env);
 }
 
 }  // namespace gap8emu

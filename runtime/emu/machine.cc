@@ -69,7 +69,6 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
       if (!cfg_error_.empty()) return;
     }
   }
-  if (!app_devices_init(&cfg_error_)) return;
   if (!cfg.device_log_file.empty()) {
     dev_log_.reset(std::fopen(cfg.device_log_file.c_str(), "w"));
     if (!dev_log_) cfg_error_ = cfg.device_log_file + ": cannot write (--device-log)";
@@ -275,19 +274,10 @@ Acc Machine::device_access(Core& c, const Segment* s, uint32_t addr, uint32_t* v
     a.latency_stall = lat - 1;
     add_stall(c, cyc, lat - 1, kStallPeriph);
   }
-  Acc legacy;
-  if (legacy_access(c, addr, val, store, &legacy)) return legacy;
   if (!s->dev || s->mem || !s->serves(&c)) return Acc::kNoReg;
   const uint32_t off = s->off(addr);
   return store ? s->dev->write(a, s->row->view, off, *val)
                : s->dev->read(a, s->row->view, off, val);
-}
-
-bool Machine::legacy_access(Core& c, uint32_t addr, uint32_t* val, bool store, Acc* r) {
-  const uint32_t off = addr - kRowBase_UDMA;
-  if (off - kCamBase < 0x80u) return *r = camera_access(c, off - kCamBase, store, val), true;
-  if (off - kSpimBase < 0x80u) return *r = spi_access(c, off - kSpimBase, store, val), true;
-  return false;
 }
 
 void Machine::raise(uint32_t core_mask, uint32_t bits, uint64_t tick) {
@@ -603,12 +593,7 @@ RunResult Machine::run() {
     if (te <= bt) {
       Ev e = events_.top();
       events_.pop();
-      if (e.dev)
-        e.dev->complete(e.tag);
-      else if (e.tag & kLegacySpi)
-        spi_complete(e.tag & ~kLegacySpi);
-      else
-        camera_complete(e.tag);
+      e.dev->complete(e.tag);
       continue;
     }
     if (bt >= time_limit) {

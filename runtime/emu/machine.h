@@ -19,7 +19,6 @@
 #include "l1_tcdm.h"
 #include "platform.h"
 #include "region.h"
-#include "spi.h"
 
 namespace gap8emu {
 
@@ -79,18 +78,6 @@ class Machine : public Host {
   bool ecall(Core& c);
 
   uint64_t cycle_at(const Core& c, uint64_t tick) const { return (tick + c.period - 1) / c.period; }
-
-  // The camera and the SPI master, not yet on the bus (camera.cc, spi.cc): off is the
-  // offset inside the peripheral; their completions are posted with no device.
-  static constexpr uint32_t kLegacySpi = 0x80000000u;
-  bool app_devices_init(std::string* err);
-  bool legacy_access(Core& c, uint32_t addr, uint32_t* val, bool store, Acc* r);
-  Acc camera_access(Core& c, uint32_t off, bool write, uint32_t* val);
-  Acc spi_access(Core& c, uint32_t off, bool write, uint32_t* val);
-  void camera_complete(uint32_t serial);
-  void spi_complete(uint32_t serial);
-  CameraState cam_;
-  SpiState spi_;
 
   // Device completions in simulated time.
   struct Ev {

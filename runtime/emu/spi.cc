@@ -5,11 +5,13 @@
 // modelled. GAP8's SPIM takes command words (chip select, mode, lengths) in the TX stream;
 // this model has no command decoder: every TX byte is payload, sent at --spi-mhz, one bit
 // per clock, one send after the other.
+#include "spi.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 
-#include "machine.h"
+#include "region.h"
 
 namespace gap8emu {
 namespace {
@@ -19,78 +21,108 @@ constexpr uint32_t kCfgEn = 1u << 4, kCfgClear = 1u << 5;
 
 }  // namespace
 
-Acc Machine::spi_access(Core& c, uint32_t off, bool write, uint32_t* val) {
-  const uint32_t r = (off & 0x7f) / 4;
-  if (!write) {
-    *val = spi_.regs[r];
-    if (off == kTxCfg) {
-      const size_t n = spi_.sends.size();
-      *val = (*val & ~(kCfgEn | kCfgClear)) | (n >= 1 ? kCfgEn : 0) | (n >= 2 ? kCfgClear : 0);
-    }
-    return Acc::kOk;
+bool Spi::configure(std::string* err) {
+  const EmuConfig& cfg = *env_.cfg;
+  if (!(cfg.spi_mhz >= 0.001 && cfg.spi_mhz <= 100.0)) {
+    *err = "--spi-mhz must be between 0.001 and 100";
+    return false;
   }
-  spi_.regs[r] = *val;
-  if (off == kRxCfg && (*val & kCfgEn)) {
-    fault(c, StopReason::kDeviceError, "SPI receive (SPIM0 RX channel) is not modelled");
-    return Acc::kFault;
+  ticks_per_byte_ = 8.0 * double(env_.clocks.ticks_per_sec) / (cfg.spi_mhz * 1e6);
+  return true;
+}
+
+bool Spi::open(std::string* err) {
+  const EmuConfig& cfg = *env_.cfg;
+  if (cfg.spi_out_file.empty()) return true;
+  out_.reset(std::fopen(cfg.spi_out_file.c_str(), "wb"));
+  if (!out_) {
+    *err = cfg.spi_out_file + ": cannot write (--spi-out)";
+    return false;
   }
-  if (off != kTxCfg) return Acc::kOk;
-  if (*val & kCfgClear) spi_.sends.clear();  // what was not sent is dropped
-  if (!(*val & kCfgEn)) return Acc::kOk;
-  SpiState::Send s{};
-  s.l2 = spi_.regs[kTxAddr / 4];
-  s.size = spi_.regs[kTxSize / 4];
-  char what[128];
-  std::snprintf(what, sizeof what, "SPI send (%u bytes from 0x%08x)", s.size, s.l2);
-  uint32_t o;
-  Region* reg = ext_memory(s.l2, &o);
-  if (s.size && (!reg || s.size > reg->size - o)) {
-    fault(c, StopReason::kDeviceError, std::string(what) + ": outside L2/FC memory");
-    return Acc::kFault;
+  return true;
+}
+
+Acc Spi::read(Access&, uint32_t, uint32_t off, uint32_t* val) {
+  *val = regs_[(off & 0x7f) / 4];
+  if (off == kTxCfg) {
+    const size_t n = sends_.size();
+    *val = (*val & ~(kCfgEn | kCfgClear)) | (n >= 1 ? kCfgEn : 0) | (n >= 2 ? kCfgClear : 0);
   }
-  if (spi_.sends.size() >= 2) {
-    fault(c, StopReason::kDeviceError,
-          std::string(what) + ": the channel already holds two sends (poll bit 5 of the config)");
-    return Acc::kFault;
-  }
-  const uint64_t now = c.cycle * c.period;
-  s.queued = now;
-  s.start = std::max(now, spi_.free_tick);
-  s.done = s.start + static_cast<uint64_t>(std::llround(double(s.size) * spi_.ticks_per_byte));
-  spi_.free_tick = s.done;
-  s.serial = spi_.serial++;
-  spi_.sends.push_back(s);
-  post(s.done, nullptr, s.serial | kLegacySpi);
   return Acc::kOk;
 }
 
-void Machine::spi_complete(uint32_t serial) {
-  auto it = std::find_if(spi_.sends.begin(), spi_.sends.end(),
-                         [&](const SpiState::Send& s) { return s.serial == serial; });
-  if (it == spi_.sends.end()) return;  // dropped by a clear
-  const SpiState::Send s = *it;
-  spi_.sends.erase(it);
+Acc Spi::write(Access& a, uint32_t, uint32_t off, uint32_t val) {
+  regs_[(off & 0x7f) / 4] = val;
+  if (off == kRxCfg && (val & kCfgEn)) {
+    host_.fault(a.core, StopReason::kDeviceError, "SPI receive (SPIM0 RX channel) is not modelled");
+    return Acc::kFault;
+  }
+  if (off != kTxCfg) return Acc::kOk;
+  if (val & kCfgClear) sends_.clear();  // what was not sent is dropped
+  if (!(val & kCfgEn)) return Acc::kOk;
+  return queue_send(a);
+}
+
+Acc Spi::queue_send(Access& a) {
+  Send s{};
+  s.l2 = regs_[kTxAddr / 4];
+  s.size = regs_[kTxSize / 4];
+  char what[128];
+  std::snprintf(what, sizeof what, "SPI send (%u bytes from 0x%08x)", s.size, s.l2);
   uint32_t o;
-  Region* reg = ext_memory(s.l2, &o);
+  Region* reg = host_.ext_memory(s.l2, &o);
+  if (s.size && (!reg || s.size > reg->size - o)) {
+    host_.fault(a.core, StopReason::kDeviceError, std::string(what) + ": outside L2/FC memory");
+    return Acc::kFault;
+  }
+  if (sends_.size() >= 2) {
+    host_.fault(
+        a.core, StopReason::kDeviceError,
+        std::string(what) + ": the channel already holds two sends (poll bit 5 of the config)");
+    return Acc::kFault;
+  }
+  const uint64_t now = a.start_tick();
+  s.queued = now;
+  s.start = std::max(now, free_tick_);
+  s.done = s.start + static_cast<uint64_t>(std::llround(double(s.size) * ticks_per_byte_));
+  free_tick_ = s.done;
+  s.serial = serial_++;
+  host_.post(s.done, this, s.serial);
+  sends_.push_back(s);
+  return Acc::kOk;
+}
+
+void Spi::complete(uint32_t serial) {
+  auto it =
+      std::find_if(sends_.begin(), sends_.end(), [&](const Send& s) { return s.serial == serial; });
+  if (it == sends_.end()) return;  // dropped by a clear
+  const Send s = *it;
+  sends_.erase(it);
+  uint32_t o;
+  Region* reg = host_.ext_memory(s.l2, &o);
   if (s.size && !reg) return;
-  if (spi_.out && s.size) {
-    std::fwrite(reg->mem.data() + o, 1, s.size, spi_.out.get());
-    std::fflush(spi_.out.get());  // readers follow the run (autotiler progress)
+  if (out_ && s.size) {
+    std::fwrite(reg->mem.data() + o, 1, s.size, out_.get());
+    std::fflush(out_.get());  // readers follow the run (autotiler progress)
   }
-  if (dev_log_) {
-    std::fprintf(dev_log_.get(), "spi %llu bytes %u queued %llu start %llu done %llu\n",
-                 static_cast<unsigned long long>(spi_.completed), s.size,
-                 static_cast<unsigned long long>(s.queued / clk_.fc_period),
-                 static_cast<unsigned long long>(s.start / clk_.fc_period),
-                 static_cast<unsigned long long>(s.done / clk_.fc_period));
-  }
-  spi_.completed++;
-  spi_.bytes += s.size;
-  if (trace_) {
+  if (host_.tracing()) {
     char nm[64];
     std::snprintf(nm, sizeof nm, "SPI %u B", s.size);
-    trace(23, nm, s.start, s.done, "");
+    host_.trace(23, nm, s.start, s.done, "");
   }
+  const uint64_t fc = env_.clocks.fc_period;
+  if (FILE* log = host_.device_log()) {
+    std::fprintf(log, "spi %llu bytes %u queued %llu start %llu done %llu\n",
+                 static_cast<unsigned long long>(sent_), s.size,
+                 static_cast<unsigned long long>(s.queued / fc),
+                 static_cast<unsigned long long>(s.start / fc),
+                 static_cast<unsigned long long>(s.done / fc));
+  }
+  sent_++;
+}
+
+std::unique_ptr<Device> make_spi(const DeviceEnv& env) {
+  return std::make_unique<Spi>(env);
 }
 
 }  // namespace gap8emu

@@ -9,6 +9,7 @@ add_executable(emu_tests
   emu_simd_test.cc
   emu_test_util.cc
   bus_test.cc
+  camera_spi_test.cc
   cluster_ctrl_timer_test.cc
   cluster_dma_test.cc
   console_debug_test.cc

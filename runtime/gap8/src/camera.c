@@ -7,7 +7,7 @@
 #include "internal.h"
 #include "rt/rt.h"
 
-#define RT_UDMA_CAM (RT_UDMA_BASE + 9 * 0x80)
+#define RT_UDMA_CAM RT_MAP_UDMA_CAM
 #define RT_CAM_RX_ADDR (RT_UDMA_CAM + 0x00)
 #define RT_CAM_RX_SIZE (RT_UDMA_CAM + 0x04)
 #define RT_CAM_RX_CFG (RT_UDMA_CAM + 0x08)
@@ -18,7 +18,7 @@
 #define RT_CAM_GLOB_ENABLE (1u << 31)
 #define RT_CAM_GLOB_SLICE (1u << 7)
 
-#define RT_UDMA_SPIM0 (RT_UDMA_BASE + 1 * 0x80)
+#define RT_UDMA_SPIM0 RT_MAP_UDMA_SPIM0
 #define RT_SPI_TX_ADDR (RT_UDMA_SPIM0 + 0x10)
 #define RT_SPI_TX_SIZE (RT_UDMA_SPIM0 + 0x14)
 #define RT_SPI_TX_CFG (RT_UDMA_SPIM0 + 0x18)
