@@ -5,6 +5,7 @@
 #include "cli/common.h"
 #include "cli/json.h"
 #include "front/stats.h"
+#include "ops/op.h"
 
 namespace at::cli {
 namespace {
@@ -19,7 +20,8 @@ void shape_json(Json& j, const std::string& k, const Shape& s) {
 }
 
 bool accumulates(const Node& n) {
-  return n.has(OpKind::kConv) || n.has(OpKind::kLinear);
+  const OpDef* d = body_def(n);
+  return d && d->has_weights;
 }
 
 void print_json(const Graph& g, std::ostream& out) {

@@ -6,6 +6,7 @@
 #include "cli/args.h"
 #include "cli/common.h"
 #include "cli/json.h"
+#include "ops/op.h"
 #include "ref/executor.h"
 #include "ref/float_ref.h"
 #include "ref/input.h"
@@ -21,7 +22,7 @@ constexpr size_t kMaxPrinted = 16;  // network outputs up to this size are print
 std::string graph_mode(const Graph& g) {
   std::string m;
   for (const Node& n : g.nodes) {
-    if (!n.has(OpKind::kConv) && !n.has(OpKind::kLinear)) continue;
+    if (const OpDef* d = body_def(n); !d || !d->has_weights) continue;
     const std::string s = to_string(n.mode);
     if (m.empty())
       m = s;

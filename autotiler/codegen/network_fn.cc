@@ -2,17 +2,15 @@
 
 #include <algorithm>
 
+#include "codegen/node_emit.h"
+#include "ops/op.h"
+
 namespace at {
 
 namespace {
 
 bool has_weights(const NodeKernel& nk) {
-  return nk.kind == KernelKind::kConv || nk.kind == KernelKind::kLinear;
-}
-
-int64_t bias_in_buffer(const mem::MemoryPlan& mp, int n) {
-  if (size_t(n) < mp.bias_offset_in_buffer.size()) return mp.bias_offset_in_buffer[size_t(n)];
-  return mp.l3[size_t(n)].bias_offset - mp.l3[size_t(n)].weights_offset;
+  return op_def(nk.kind).has_weights;
 }
 
 const mem::WeightStream& stream_of(const mem::MemoryPlan& mp, int n) {
@@ -25,9 +23,7 @@ bool chunked(const mem::MemoryPlan& mp, int n) {
 }
 
 const std::string& tensor_macro(const NetworkFnInput& c, const std::string& tensor) {
-  size_t t = 0;
-  while (t < c.g.tensors.size() && c.g.tensors[t].name != tensor) ++t;
-  return c.buffer_macro[size_t(c.mp.tensor_buffer[t])];
+  return c.buffer_macro[size_t(c.mp.tensor_buffer[size_t(tensor_index(c.g, tensor))])];
 }
 
 long long ll(int64_t v) {
@@ -109,7 +105,7 @@ bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan
     const NodeKernel& nk = tp.nodes[n].nk;
     const Tiling& t = tp.nodes[n].best;
     const std::string where = "node '" + g.nodes[n].name + "': weights streamed in chunks ";
-    if (nk.kind != KernelKind::kConv) {
+    if (!op_def(nk.kind).streams_weights) {
       *err = where + "are supported for conv nodes only";
       return false;
     }
@@ -157,13 +153,6 @@ void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp) {
   w.line("return net_stream.slot[k & 1];");
   w.close_scope();
   w.blank();
-}
-
-std::string chunk_weights_expr(const mem::MemoryPlan& mp, int n, const std::string& o0,
-                               const std::string& per_out, const std::string& rest) {
-  const int ch = stream_of(mp, n).out_channels_per_chunk;
-  return strf("net_chunk(%s / %d) + ((int32_t)(%s %% %d) * %s%s)", o0.c_str(), ch, o0.c_str(), ch,
-              per_out.c_str(), rest.c_str());
 }
 
 void emit_network_fn(CWriter& w, const NetworkFnInput& c) {

@@ -40,12 +40,6 @@ bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan
 // Emits nothing unless plan_has_chunks(mp).
 void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp);
 
-// The expression node n's weight fetch uses for the weights of output channel `o0`
-// (a C expression of type int), input-channel offset expression `rest` (taps, added):
-// "net_chunk(o0 / CH) + (int32_t)(o0 % CH) * <per_out> + rest" for a chunked node.
-std::string chunk_weights_expr(const mem::MemoryPlan& mp, int n, const std::string& o0,
-                               const std::string& per_out, const std::string& rest);
-
 void emit_network_fn(CWriter& w, const NetworkFnInput& in);
 
 }  // namespace at

@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ops/op.h"
+
 namespace at {
 namespace explore {
 
 namespace {
 
 LayerKind KindOf(const Node& n) {
-  if (const Op* c = n.find(OpKind::kConv))
-    return c->k == 1 ? LayerKind::kConv1x1 : LayerKind::kConv;
-  if (n.has(OpKind::kLinear)) return LayerKind::kLinear;
+  const OpDef* d = body_def(n);
+  if (d && d->convolution) return body_op(n)->k == 1 ? LayerKind::kConv1x1 : LayerKind::kConv;
+  if (d && d->has_weights) return LayerKind::kLinear;
   return LayerKind::kEltwise;  // relu, add, stand-alone pooling
 }
 

@@ -8,6 +8,7 @@
 #include "flow/compile.h"
 #include "flow/run.h"
 #include "front/parse.h"
+#include "ops/op.h"
 #include "tiling/tiling.h"
 
 namespace at {
@@ -51,10 +52,7 @@ std::string calibration_graph(const std::string& mode) {
 namespace {
 
 struct Sample {
-  KernelKind kind;
-  int k, stride;
-  bool one_channel;
-  Mode mode;
+  NodeKernel nk;
   ComputeFeatures f;
   double compute;           // measured cycles in forks
   double overhead;          // measured cycles outside forks, DMA waits and L3
@@ -222,11 +220,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         const NodeTiling& nt = trial.nodes[i];
         const LayerResult& l = r.layers[i];
         Sample smp;
-        smp.kind = nt.nk.kind;
-        smp.k = nt.nk.k;
-        smp.stride = nt.nk.stride;
-        smp.one_channel = nt.nk.in.c == 1;
-        smp.mode = nt.nk.mode;
+        smp.nk = nt.nk;
         smp.f = nt.best.cost.features;
         smp.compute = double(l.compute);
         smp.overhead =
@@ -252,43 +246,29 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
   // Fits the table to all samples so far.
   auto fit_table = [&]() -> bool {
     CostTable t = default_cost_table();
-    auto of = [&](KernelKind kind) {
-      std::vector<Sample> v;
-      for (const Sample& s : samples)
-        if (s.kind == kind) v.push_back(s);
-      return v;
-    };
-    // One conv row per (k, stride, one-channel, mode) the calibration graphs have.
+    // One coefficient row per row the op table gives the samples (a conv row per kernel size,
+    // stride, one-channel class and mode the calibration graphs have), fitted to its samples
+    // in the order the rows first appear.
     t.conv.clear();
+    for (const Sample& s : samples) op_def(s.nk.kind).cost_row(&t, s.nk);
+    std::vector<std::vector<double*>> rows;
+    std::vector<std::vector<Sample>> of_row;
     for (const Sample& s : samples) {
-      if (s.kind != KernelKind::kConv) continue;
-      bool known = false;
-      for (const ConvCoef& c : t.conv)
-        known = known || (c.k == s.k && c.stride == s.stride && c.one_channel == s.one_channel &&
-                          c.mode == s.mode);
-      if (known) continue;
-      ConvCoef c;
-      c.k = s.k;
-      c.stride = s.stride;
-      c.one_channel = s.one_channel;
-      c.mode = s.mode;
-      std::vector<Sample> v;
-      for (const Sample& e : samples)
-        if (e.kind == KernelKind::kConv && e.k == c.k && e.stride == c.stride &&
-            e.one_channel == c.one_channel && e.mode == c.mode)
-          v.push_back(e);
-      if (!fit_row(v, 7,
-                   {&c.fixed, &c.per_mac, &c.per_out, &c.per_out_cin, &c.per_in, &c.per_pooled,
-                    &c.per_blocked_mac})) {
-        *err = "calibration: too few samples for a conv row";
+      const std::vector<double*> r = op_def(s.nk.kind).cost_row(&t, s.nk);
+      size_t k = 0;
+      while (k < rows.size() && rows[k].front() != r.front()) ++k;
+      if (k == rows.size()) {
+        rows.push_back(r);
+        of_row.emplace_back();
+      }
+      of_row[k].push_back(s);
+    }
+    for (size_t k = 0; k < rows.size(); ++k)
+      if (!fit_row(of_row[k], int(rows[k].size()), rows[k])) {
+        *err = std::string("calibration: too few samples for a ") +
+               to_string(of_row[k].front().nk.kind) + " row";
         return false;
       }
-      t.conv.push_back(c);
-    }
-    fit_row(of(KernelKind::kPool), 2, {&t.pool_fixed, &t.pool_per_out});
-    fit_row(of(KernelKind::kRelu), 2, {&t.relu_fixed, &t.relu_per_elem});
-    fit_row(of(KernelKind::kAdd), 2, {&t.add_fixed, &t.add_per_elem});
-    fit_row(of(KernelKind::kLinear), 3, {&t.linear_fixed, &t.linear_per_mac, &t.linear_per_out});
     {
       std::vector<std::vector<double>> X;
       std::vector<double> y, c;

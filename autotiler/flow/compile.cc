@@ -1,5 +1,7 @@
 #include "flow/compile.h"
 
+#include "ops/op.h"
+
 namespace at {
 
 bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std::string* err) {
@@ -16,7 +18,7 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)
       // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole.
-      po.out_channel_tile.push_back(n.nk.kind == KernelKind::kConv &&
+      po.out_channel_tile.push_back(op_def(n.nk.kind).streams_weights &&
                                             n.best.wmode != WeightsMode::kResident
                                         ? n.best.kout_tile
                                         : -1);

@@ -12,6 +12,7 @@
 #include "front/diag.h"
 #include "front/source_map.h"
 #include "front/verify.h"
+#include "ops/op.h"
 
 namespace at {
 namespace {
@@ -259,49 +260,50 @@ bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource
   }
   const std::optional<OpKind> kind = op_from_string(name);
   if (!kind) {
-    return r.fail(name_mark, "unknown op '" + name +
-                                 "' (expected set_bias, conv, max_pool, relu, add, linear)");
+    std::string names;
+    for (const OpDef* d : op_table())
+      names += (names.empty() ? "" : ", ") + std::string(to_string(d->kind));
+    return r.fail(name_mark, "unknown op '" + name + "' (expected " + names + ")");
   }
   op.kind = *kind;
-  std::vector<const char*> keys;
-  if (op.kind == OpKind::kConv) keys = {"k", "stride", "pad", "out"};
-  if (op.kind == OpKind::kMaxPool) keys = {"k", "stride"};
-  if (op.kind == OpKind::kLinear) keys = {"out"};
-  if (keys.empty()) {
+  const OpDef& def = op_def(op.kind);
+  if (def.attrs.empty()) {
     if (params && !params.IsNull())
       return r.fail(Reader::mark_or(params, name_mark), "op '" + name + "' takes no parameters");
     n->ops.push_back(op);
     return true;
   }
   if (!params || params.IsNull())
-    return r.fail(name_mark, "op '" + name + "' needs parameters (" +
-                                 std::string(op.kind == OpKind::kLinear ? "out" : "k, ...") + ")");
+    return r.fail(name_mark,
+                  "op '" + name + "' needs parameters (" + std::string(def.attrs_hint) + ")");
+  std::vector<const char*> keys;
+  for (const AttrSpec& a : def.attrs) keys.push_back(a.key);
   Reader::Map m;
   if (!r.map(params, name_mark, "'" + name + "'", keys, &m)) return false;
-  const Reader::Entry* e = nullptr;
-  if (op.kind != OpKind::kLinear) {
-    if (!r.require(m, "k", &e) || !r.int32(*e, 1, kMaxDim, &op.k)) return false;
-    op.stride = op.kind == OpKind::kMaxPool ? op.k : 1;
-    if ((e = m.find("stride"))) {
-      int64_t s = 0;
-      if (!r.integer(*e, INT32_MIN, kMaxDim, &s)) return false;
-      if (s < 1)
-        return r.fail(e->value.Mark(), "stride must be at least 1, got " + e->value.Scalar());
-      op.stride = int(s);
+  for (const AttrSpec& a : def.attrs) {
+    const Reader::Entry* e = m.find(a.key);
+    if (!e) {
+      if (a.required && !r.require(m, a.key, &e)) return false;
+      if (a.default_k) op.*a.field = op.k;
+      continue;
+    }
+    if (a.at_least_msg) {
+      int64_t v = 0;
+      if (!r.integer(*e, INT32_MIN, kMaxDim, &v)) return false;
+      if (v < a.lo)
+        return r.fail(e->value.Mark(), std::string(a.key) + " must be at least " +
+                                           std::to_string(a.lo) + ", got " + e->value.Scalar());
+      op.*a.field = int(v);
+    } else if (!r.int32(*e, a.lo, kMaxDim, &(op.*a.field))) {
+      return false;
+    }
+    if (def.check_attrs) {
+      const char* key = "";
+      const std::string msg = def.check_attrs(op, &key);
+      if (!msg.empty()) return r.fail(m.find(key) ? m.find(key)->value.Mark() : name_mark, msg);
     }
   }
-  if (op.kind == OpKind::kConv) {
-    if ((e = m.find("pad"))) {
-      if (!r.int32(*e, 0, kMaxDim, &op.pad)) return false;
-      if (op.pad >= op.k)
-        return r.fail(e->value.Mark(), "padding " + std::to_string(op.pad) +
-                                           " must be smaller than the kernel size " +
-                                           std::to_string(op.k));
-    }
-  }
-  if (op.kind == OpKind::kConv || op.kind == OpKind::kLinear) {
-    if (!r.require(m, "out", &e) || !r.int32(*e, 1, kMaxDim, &ns->cout)) return false;
-  }
+  if (op.out) ns->cout = op.out;
   n->ops.push_back(op);
   return true;
 }
@@ -637,7 +639,7 @@ bool parse_graph_file(const std::string& path, Graph* g, std::string* err) {
 Graph with_mode(const Graph& g, Mode m) {
   Graph out = g;
   for (Node& n : out.nodes)
-    if (n.has(OpKind::kConv) || n.has(OpKind::kLinear)) n.mode = m;
+    if (const OpDef* d = body_def(n); d && d->has_weights) n.mode = m;
   return out;
 }
 

@@ -2,6 +2,8 @@
 
 #include <climits>
 
+#include "ops/op.h"
+
 namespace at {
 
 NodeStats node_stats(const Graph& g, const Node& n) {
@@ -13,14 +15,8 @@ NodeStats node_stats(const Graph& g, const Node& n) {
   if (n.weights) s.params += n.weights->count;
   if (n.bias) s.params += n.bias->count;
   s.weight_bytes = s.params * 2;
-  if (const Op* conv = n.find(OpKind::kConv)) {
-    // Per element of the conv's own output, before a pooling epilogue.
-    const int64_t oh = (int64_t(s.in.h) + 2 * conv->pad - conv->k) / conv->stride + 1;
-    const int64_t ow = (int64_t(s.in.w) + 2 * conv->pad - conv->k) / conv->stride + 1;
-    s.macs = int64_t(s.out.c) * oh * ow * s.in.c * conv->k * conv->k;
-  } else if (n.has(OpKind::kLinear)) {
-    s.macs = s.in.elems() * s.out.c;
-  }
+  if (const Op* body = body_op(n))
+    if (const auto macs = op_def(body->kind).macs) s.macs = macs(*body, s.in, s.out);
   return s;
 }
 
@@ -36,7 +32,7 @@ GraphStats graph_stats(const Graph& g) {
   for (const Node& n : g.nodes) {
     const NodeStats s = node_stats(g, n);
     add_sat(&t.macs, s.macs);
-    if (n.has(OpKind::kConv)) add_sat(&t.conv_macs, s.macs);
+    if (const OpDef* d = body_def(n); d && d->convolution) add_sat(&t.conv_macs, s.macs);
     add_sat(&t.params, s.params);
     add_sat(&t.weight_bytes, s.weight_bytes);
     add_sat(&t.out_bytes, s.out_bytes);
@@ -48,23 +44,8 @@ std::string describe(const Node& n) {
   std::string s;
   for (const Op& op : n.ops) {
     if (!s.empty()) s += "+";
-    const std::string k = std::to_string(op.k);
-    switch (op.kind) {
-      case OpKind::kSetBias:
-        s += "bias";
-        break;
-      case OpKind::kConv:
-        s += "conv" + k + "x" + k;
-        if (op.stride != 1) s += "/" + std::to_string(op.stride);
-        if (op.pad) s += "p" + std::to_string(op.pad);
-        break;
-      case OpKind::kMaxPool:
-        s += "pool" + k + "x" + k;
-        if (op.stride != op.k) s += "/" + std::to_string(op.stride);
-        break;
-      default:
-        s += to_string(op.kind);
-    }
+    const auto word = op_def(op.kind).word;
+    s += word ? word(op) : std::string(to_string(op.kind));
   }
   return s;
 }

@@ -1,12 +1,14 @@
 #include "front/verify.h"
 
+#include <algorithm>
 #include <climits>
 #include <set>
 
+#include "front/size_checks.h"
+#include "ops/op.h"
+
 namespace at::front {
 namespace {
-
-constexpr int64_t kMaxBytes = 0xFFFFFFFFll;  // a buffer must be addressable with 32 bits
 
 std::string q(const std::string& s) {
   return "'" + s + "'";
@@ -15,27 +17,14 @@ std::string num(int64_t v) {
   return std::to_string(v);
 }
 
-// a * b, saturating at INT64_MAX (operands are non-negative).
-int64_t mul(int64_t a, int64_t b) {
-  if (a != 0 && b > INT64_MAX / a) return INT64_MAX;
-  return a * b;
-}
-int64_t elems(const Shape& s) {
-  return mul(mul(s.c, s.h), s.w);
-}
-
-bool check_bytes(Diag* d, const Loc& loc, const std::string& what, int64_t n_elems,
-                 const std::string& dims) {
-  const int64_t bytes = mul(n_elems, 2);
-  if (bytes <= kMaxBytes) return true;
-  return d->error(loc, dims + " int16 for " + what + ": " +
-                           (bytes == INT64_MAX ? std::string("more than 2^63") : num(bytes)) +
-                           " bytes, more than a 32-bit address space holds");
-}
-
 // "a 'relu'", "an 'add'".
 std::string a_kind(OpKind k) {
-  return (k == OpKind::kAdd ? "an '" : "a '") + std::string(to_string(k)) + "'";
+  const std::string n = to_string(k);
+  return (std::string("aeiou").find(n[0]) != std::string::npos ? "an '" : "a '") + n + "'";
+}
+
+bool in_list(const std::vector<OpKind>& v, OpKind k) {
+  return std::find(v.begin(), v.end(), k) != v.end();
 }
 
 // The body op and the checks of a node's composition: which ops may appear in which stage.
@@ -43,38 +32,33 @@ bool check_composition(const Node& n, const NodeSource& ns, Diag* d, const Op** 
   const Op* body = nullptr;
   for (const Op& op : n.ops) {
     const std::string name = q(to_string(op.kind));
-    if (op.kind == OpKind::kSetBias && op.stage != Stage::kPrologue)
-      return d->error(op.loc, "set_bias belongs in the prologue");
-    if (op.stage == Stage::kPrologue && op.kind != OpKind::kSetBias)
+    const unsigned stages = op_def(op.kind).stages;
+    if (stages == kInPrologue && op.stage != Stage::kPrologue)
+      return d->error(op.loc, std::string(to_string(op.kind)) + " belongs in the prologue");
+    if (op.stage == Stage::kPrologue && !(stages & kInPrologue))
       return d->error(op.loc, name + " cannot be in the prologue (only set_bias can)");
     if (op.stage == Stage::kBody) {
       if (body) return d->error(op.loc, "a node has one body op; " + name + " is a second one");
       body = &op;
     }
-    if (op.stage == Stage::kEpilogue && op.kind != OpKind::kRelu && op.kind != OpKind::kMaxPool)
+    if (op.stage == Stage::kEpilogue && !(op_def(op.kind).stages & kInEpilogue))
       return d->error(op.loc, name + " cannot be in the epilogue (only relu and max_pool can)");
   }
   if (!body) return d->error(ns.body_loc, "'body' needs one op");
   const std::string bname = q(to_string(body->kind));
-  bool relu = false, pool = false;
+  const OpDef& bdef = op_def(body->kind);
+  std::vector<OpKind> seen;
   for (const Op& op : n.ops) {
+    const std::string oname = to_string(op.kind);
     if (op.stage == Stage::kPrologue) {
-      if (body->kind != OpKind::kConv)
-        return d->error(op.loc, "set_bias only goes with conv (" + bname + " has no prologue)");
-      if (&op != &n.ops.front()) return d->error(op.loc, "set_bias appears twice");
+      if (!in_list(bdef.prologues, op.kind))
+        return d->error(op.loc, oname + " only goes with conv (" + bname + " has no prologue)");
+      if (&op != &n.ops.front()) return d->error(op.loc, oname + " appears twice");
     }
     if (op.stage != Stage::kEpilogue) continue;
-    if (op.kind == OpKind::kRelu) {
-      if (relu) return d->error(op.loc, "relu appears twice in the epilogue");
-      relu = true;
-    } else {
-      if (pool) return d->error(op.loc, "max_pool appears twice in the epilogue");
-      pool = true;
-    }
-    const bool allowed = body->kind == OpKind::kConv ||
-                         (op.kind == OpKind::kRelu &&
-                          (body->kind == OpKind::kMaxPool || body->kind == OpKind::kAdd));
-    if (!allowed)
+    if (in_list(seen, op.kind)) return d->error(op.loc, oname + " appears twice in the epilogue");
+    seen.push_back(op.kind);
+    if (!in_list(bdef.epilogues, op.kind))
       return d->error(op.loc, q(to_string(op.kind)) + " cannot follow " + bname +
                                   " (epilogues: conv takes relu and max_pool, max_pool and add "
                                   "take relu)");
@@ -103,7 +87,7 @@ bool depends_on(const Graph& g, size_t j, size_t i) {
 bool check_param(const std::optional<Param>& p, const Loc& key_loc, bool wanted, const char* what,
                  OpKind kind, Diag* d) {
   if (p && !wanted) {
-    if (std::string(what) == "bias" && kind == OpKind::kConv)
+    if (std::string(what) == "bias" && !op_def(kind).prologues.empty())
       return d->error(key_loc, "a bias needs set_bias in the prologue");
     return d->error(key_loc, a_kind(kind) + " node takes no " + what);
   }
@@ -132,7 +116,7 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
                                q(g->nodes[j].name) + " (line " + num(src.nodes[j].output_loc.line) +
                                ")");
   }
-  if (!check_bytes(d, input.loc, "the input " + q(input.name), elems(input.shape),
+  if (!check_bytes(d, input.loc, "the input " + q(input.name), sat_elems(input.shape),
                    to_string(input.shape)))
     return false;
 
@@ -142,9 +126,10 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
     const Op* body = nullptr;
     if (!check_composition(n, ns, d, &body)) return false;
     const OpKind kind = body->kind;
+    const OpDef& def = op_def(kind);
 
     // Edges: every input is the graph input or an earlier node's output.
-    const size_t want_inputs = kind == OpKind::kAdd ? 2 : 1;
+    const size_t want_inputs = size_t(def.inputs);
     if (n.inputs.size() != want_inputs)
       return d->error(
           ns.input_locs[n.inputs.size() > want_inputs ? want_inputs : n.inputs.size() - 1],
@@ -172,59 +157,21 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
     const Tensor& in = *ins[0];
 
     // Parameters: which a node takes.
-    const bool accum = kind == OpKind::kConv || kind == OpKind::kLinear;
+    const bool accum = def.has_weights;
     if (!check_param(n.weights, ns.weights_key_loc, accum, "weights", kind, d)) return false;
-    const bool bias_ok = kind == OpKind::kLinear || n.has(OpKind::kSetBias);
+    bool bias_ok = false;
+    for (const Op& op : n.ops) bias_ok = bias_ok || op_def(op.kind).own_bias;
     if (!check_param(n.bias, ns.bias_key_loc, bias_ok, "bias", kind, d)) return false;
     if (accum && !n.weights) return d->error(n.loc, "node " + q(n.name) + " needs 'weights'");
-    if (n.has(OpKind::kSetBias) && !n.bias)
-      return d->error(n.ops.front().loc, "set_bias needs a 'bias' in the node");
+    for (const Op& op : n.ops)
+      if (op_def(op.kind).needs_bias && !n.bias)
+        return d->error(op.loc, std::string(to_string(op.kind)) + " needs a 'bias' in the node");
 
     // Shapes, op by op.
     Shape s = in.shape;
-    for (const Op& op : n.ops) {
-      if (op.kind == OpKind::kConv) {
-        const int64_t ph = int64_t(s.h) + 2 * int64_t(op.pad);
-        const int64_t pw = int64_t(s.w) + 2 * int64_t(op.pad);
-        if (op.k > ph || op.k > pw)
-          return d->error(op.loc, "kernel " + num(op.k) + "x" + num(op.k) +
-                                      " is larger than the padded input " + num(ph) + "x" +
-                                      num(pw) + " (" + to_string(s) + ", pad " + num(op.pad) + ")");
-        const int64_t oh = (ph - op.k) / op.stride + 1, ow = (pw - op.k) / op.stride + 1;
-        if (oh > INT32_MAX || ow > INT32_MAX)
-          return d->error(op.loc, "the conv output is " + num(oh) + "x" + num(ow) +
-                                      ": larger than 32-bit sizes allow");
-        const int64_t wcount = mul(mul(mul(ns.cout, s.c), op.k), op.k);
-        if (!check_bytes(d, n.weights->src.loc, "the weights", wcount,
-                         num(ns.cout) + "x" + num(s.c) + "x" + num(op.k) + "x" + num(op.k)))
-          return false;
-        n.weights->count = wcount;
-        s = Shape{ns.cout, int(oh), int(ow)};
-        if (!check_bytes(d, op.loc, "the conv output", elems(s), to_string(s))) return false;
-      } else if (op.kind == OpKind::kMaxPool) {
-        if (op.k > s.h || op.k > s.w)
-          return d->error(op.loc, "pool window " + num(op.k) + "x" + num(op.k) +
-                                      " is larger than its input " + to_string(s));
-        s = Shape{s.c, (s.h - op.k) / op.stride + 1, (s.w - op.k) / op.stride + 1};
-      } else if (op.kind == OpKind::kAdd) {
-        const Tensor& b = *ins[1];
-        if (b.shape != in.shape)
-          return d->error(ns.input_locs[1], "shape mismatch: add of " + q(in.name) + " (" +
-                                                to_string(in.shape) + ") and " + q(b.name) + " (" +
-                                                to_string(b.shape) + ")");
-        if (b.frac != in.frac)
-          return d->error(ns.input_locs[1], "frac mismatch: add of " + q(in.name) + " (frac " +
-                                                num(in.frac) + ") and " + q(b.name) + " (frac " +
-                                                num(b.frac) + ")");
-      } else if (op.kind == OpKind::kLinear) {
-        const int64_t wcount = mul(ns.cout, elems(s));
-        if (!check_bytes(d, n.weights->src.loc, "the weights", wcount,
-                         num(ns.cout) + "x" + num(elems(s))))
-          return false;
-        n.weights->count = wcount;
-        s = Shape{ns.cout, 1, 1};
-      }
-    }
+    ShapeCtx sc{n, ns, ins, d};
+    for (const Op& op : n.ops)
+      if (!op_def(op.kind).infer(op, sc, &s)) return false;
     if (n.bias) n.bias->count = s.c;
 
     // Fractional bits and the shift.
@@ -251,7 +198,7 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
     } else {
       n.shift = 0;
     }
-    if (!check_bytes(d, ns.output_loc, "tensor " + q(out.name), elems(s), to_string(s)))
+    if (!check_bytes(d, ns.output_loc, "tensor " + q(out.name), sat_elems(s), to_string(s)))
       return false;
     g->tensors.push_back(out);
   }

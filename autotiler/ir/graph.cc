@@ -6,7 +6,9 @@ std::string to_string(const Shape& s) {
   return std::to_string(s.c) + "x" + std::to_string(s.h) + "x" + std::to_string(s.w);
 }
 
-const char* to_string(Mode m) { return m == Mode::kInt32 ? "int32" : "per_input_channel"; }
+const char* to_string(Mode m) {
+  return m == Mode::kInt32 ? "int32" : "per_input_channel";
+}
 
 std::optional<Mode> mode_from_string(const std::string& s) {
   if (s == "per_input_channel") return Mode::kPerInputChannel;
@@ -20,7 +22,7 @@ struct OpName {
   const char* name;
 };
 constexpr OpName kOpNames[] = {
-#define AT_OP(id, name) {OpKind::id, name},
+#define AT_OP(id, name, def) {OpKind::id, name},
 #include "ir/ops.def"
 #undef AT_OP
 };

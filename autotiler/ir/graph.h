@@ -42,7 +42,7 @@ std::optional<Mode> mode_from_string(const std::string& s);
 
 // Basic kernels a node kernel is composed of. The one list of them: ops.def.
 enum class OpKind {
-#define AT_OP(id, name) id,
+#define AT_OP(id, name, def) id,
 #include "ir/ops.def"
 #undef AT_OP
 };
@@ -57,15 +57,16 @@ struct Op {
   int k = 1;       // conv: kernel size (square); max_pool: window
   int stride = 1;  // conv, max_pool
   int pad = 0;     // conv: symmetric padding, (k-1)/2 style, PyTorch semantics
+  int out = 0;     // conv: output channels; linear: outputs (the graph file's `out`)
   Loc loc;
 };
 
 // Where the values of a weights or bias tensor come from.
 struct ParamSource {
   enum class Kind { kFile, kSynthetic } kind = Kind::kFile;
-  std::string file;    // kFile: name resolved against the weights directory at run time
-  uint32_t seed = 0;   // kSynthetic: deterministic generator seed
-  int lo = -256;       // kSynthetic: inclusive value range
+  std::string file;   // kFile: name resolved against the weights directory at run time
+  uint32_t seed = 0;  // kSynthetic: deterministic generator seed
+  int lo = -256;      // kSynthetic: inclusive value range
   int hi = 255;
   bool has_sum = false;  // the graph gives the expected checksum (sum of uint16 words)
   uint32_t sum = 0;

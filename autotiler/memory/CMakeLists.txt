@@ -11,5 +11,5 @@ add_library(at_memory
   weight_streaming.cc
   describe.cc
   plan_svg.cc)
-target_link_libraries(at_memory PUBLIC at_ir)
+target_link_libraries(at_memory PUBLIC at_ir PRIVATE at_ops)
 at_warnings(at_memory)

@@ -1,11 +1,13 @@
 #include "memory/inplace.h"
 
+#include "ops/op.h"
+
 namespace at::mem {
 
 bool is_elementwise(const Node& n) {
   if (n.ops.empty()) return false;
   for (const Op& op : n.ops)
-    if (op.kind != OpKind::kRelu && op.kind != OpKind::kAdd) return false;
+    if (!op_def(op.kind).in_place) return false;
   return true;
 }
 

@@ -1,5 +1,7 @@
 #include "memory/weight_streaming.h"
 
+#include "ops/op.h"
+
 namespace at::mem {
 
 namespace {
@@ -16,7 +18,8 @@ std::string bytes(int64_t v) {
 int64_t out_channels(const Graph& g, const Node& nd) {
   const Tensor* t = g.tensor(nd.output);
   if (!t) return 1;
-  return nd.has(OpKind::kLinear) ? t->shape.elems() : t->shape.c;
+  const OpDef* d = body_def(nd);
+  return d && d->weight_rows ? d->weight_rows(t->shape) : t->shape.c;
 }
 
 void chunk(const Graph& g, const PlanOptions& opt, MemoryPlan* mp) {

@@ -1,5 +1,6 @@
 #include "ref/executor.h"
 
+#include "ops/op.h"
 #include "ref/ops.h"
 
 namespace at::ref {
@@ -46,40 +47,11 @@ bool run_reference(const Graph& g, const WeightSet& w, const std::vector<int16_t
     }
     const int cout = g.tensor(n.output)->shape.c;
     std::vector<int16_t> cur = *in;
-    for (const Op& op : n.ops) {
-      switch (op.kind) {
-        case OpKind::kSetBias:
-          break;  // the conv starts from the bias (ops.h)
-        case OpKind::kConv: {
-          ConvParams p;
-          p.k = op.k;
-          p.stride = op.stride;
-          p.pad = op.pad;
-          p.shift = n.shift;
-          p.mode = n.mode;
-          const int16_t* bias = n.has(OpKind::kSetBias) ? np.bias.data() : nullptr;
-          cur = conv(cur, s, np.weights.data(), bias, cout, p, &s);
-          break;
-        }
-        case OpKind::kMaxPool:
-          cur = max_pool(cur, s, op.k, op.stride, &s);
-          break;
-        case OpKind::kRelu:
-          cur = relu(cur);
-          break;
-        case OpKind::kAdd: {
-          Shape s2;
-          const std::vector<int16_t>* b = value(n.inputs.at(1), &s2);
-          cur = add(cur, *b);
-          break;
-        }
-        case OpKind::kLinear:
-          cur = linear(cur, np.weights.data(), np.bias.empty() ? nullptr : np.bias.data(), cout,
-                       n.shift);
-          s = Shape{cout, 1, 1};
-          break;
-      }
-    }
+    const RefCtx rc{n, np.weights, np.bias, cout, [&](size_t k) {
+                      Shape sk;
+                      return value(n.inputs.at(k), &sk);
+                    }};
+    for (const Op& op : n.ops) op_def(op.kind).ref(op, rc, &cur, &s);
     r->checksums[i] = checksum(cur);
     r->outputs[i] = std::move(cur);
   }

@@ -1,13 +1,12 @@
 #include "ref/float_ref.h"
 
-#include <Eigen/Dense>
+#include "ops/op.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace at::ref {
 namespace {
-
-using Mat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 float scale(int frac) {
   return std::ldexp(1.0f, -frac);
@@ -17,53 +16,6 @@ std::vector<float> to_real(const std::vector<int16_t>& v, int frac) {
   std::vector<float> out(v.size());
   const float s = scale(frac);
   for (size_t i = 0; i < v.size(); ++i) out[i] = float(v[i]) * s;
-  return out;
-}
-
-// Convolution as one matrix product: W [cout][cin*k*k] x im2col [cin*k*k][oh*ow].
-std::vector<float> conv_f(const std::vector<float>& in, const Shape is, const Mat& w,
-                          const std::vector<float>& bias, const Op& op, int cout, Shape* os) {
-  const int k = op.k;
-  const int oh = (is.h + 2 * op.pad - k) / op.stride + 1;
-  const int ow = (is.w + 2 * op.pad - k) / op.stride + 1;
-  Mat cols = Mat::Zero(int64_t(is.c) * k * k, int64_t(oh) * ow);
-  for (int ci = 0; ci < is.c; ++ci)
-    for (int ky = 0; ky < k; ++ky)
-      for (int kx = 0; kx < k; ++kx) {
-        const int64_t row = (int64_t(ci) * k + ky) * k + kx;
-        for (int oy = 0; oy < oh; ++oy) {
-          const int iy = oy * op.stride - op.pad + ky;
-          if (iy < 0 || iy >= is.h) continue;
-          for (int ox = 0; ox < ow; ++ox) {
-            const int ix = ox * op.stride - op.pad + kx;
-            if (ix < 0 || ix >= is.w) continue;
-            cols(row, int64_t(oy) * ow + ox) = in[size_t((int64_t(ci) * is.h + iy) * is.w + ix)];
-          }
-        }
-      }
-  Mat out = w * cols;
-  if (!bias.empty())
-    for (int co = 0; co < cout; ++co) out.row(co).array() += bias[size_t(co)];
-  *os = Shape{cout, oh, ow};
-  return std::vector<float>(out.data(), out.data() + out.size());
-}
-
-std::vector<float> pool_f(const std::vector<float>& in, const Shape is, int k, int stride,
-                          Shape* os_out) {
-  // is by value: os_out may alias the caller's input shape.
-  const Shape os{is.c, (is.h - k) / stride + 1, (is.w - k) / stride + 1};
-  std::vector<float> out(size_t(os.elems()));
-  for (int c = 0; c < os.c; ++c)
-    for (int oy = 0; oy < os.h; ++oy)
-      for (int ox = 0; ox < os.w; ++ox) {
-        float m = -INFINITY;
-        for (int ky = 0; ky < k; ++ky)
-          for (int kx = 0; kx < k; ++kx)
-            m = std::max(
-                m, in[size_t((int64_t(c) * is.h + oy * stride + ky) * is.w + ox * stride + kx)]);
-        out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
-      }
-  *os_out = os;
   return out;
 }
 
@@ -78,32 +30,11 @@ std::vector<float> float_node(const Graph& g, const WeightSet& w, size_t i, In i
   Shape s = g.tensor(n.inputs.at(0))->shape;
   std::vector<float> cur = in(0);
   const int cout = g.tensor(n.output)->shape.c;
-  std::vector<float> bias;
+  std::vector<float> bias, weights;
   if (n.bias) bias = to_real(w.nodes[i].bias, n.bias->frac);
-  for (const Op& op : n.ops) {
-    if (op.kind == OpKind::kConv || op.kind == OpKind::kLinear) {
-      const std::vector<float> wr = to_real(w.nodes[i].weights, n.weights->frac);
-      const int64_t cols = int64_t(wr.size()) / cout;
-      const Mat wm = Eigen::Map<const Mat>(wr.data(), cout, cols);
-      if (op.kind == OpKind::kConv) {
-        cur =
-            conv_f(cur, s, wm, n.has(OpKind::kSetBias) ? bias : std::vector<float>{}, op, cout, &s);
-      } else {
-        const Eigen::Map<const Eigen::VectorXf> v(cur.data(), int64_t(cur.size()));
-        Eigen::VectorXf o = wm * v;
-        if (!bias.empty()) o += Eigen::Map<const Eigen::VectorXf>(bias.data(), cout);
-        cur.assign(o.data(), o.data() + o.size());
-        s = Shape{cout, 1, 1};
-      }
-    } else if (op.kind == OpKind::kMaxPool) {
-      cur = pool_f(cur, s, op.k, op.stride, &s);
-    } else if (op.kind == OpKind::kRelu) {
-      for (float& v : cur) v = std::max(v, 0.0f);
-    } else if (op.kind == OpKind::kAdd) {
-      const std::vector<float> b = in(1);
-      for (size_t j = 0; j < cur.size(); ++j) cur[j] += b[j];
-    }
-  }
+  if (n.weights) weights = to_real(w.nodes[i].weights, n.weights->frac);
+  const FloatCtx fc{n, weights, bias, cout, in};
+  for (const Op& op : n.ops) op_def(op.kind).ref_float(op, fc, &cur, &s);
   return cur;
 }
 

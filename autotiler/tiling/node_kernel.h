@@ -1,7 +1,7 @@
-// The tiler's view of one node kernel: which basic-kernel composition it is (conv with its
-// optional bias, ReLU and max-pool; standalone max-pool; ReLU; add; linear), with the shapes
-// and parameters the tiling, the cost model and the emitter need. Everything else in the
-// tiler works on this, not on the raw op list.
+// The tiler's view of one node kernel: its body op (the op table's row, ops/op.h) with the
+// ops fused around it (a conv's bias, ReLU and max-pool; an add's ReLU), with the shapes and
+// parameters the tiling, the cost model and the emitter need. Everything else in the tiler
+// works on this, not on the raw op list.
 #pragma once
 
 #include <cstdint>
@@ -11,12 +11,8 @@
 
 namespace at {
 
-// The one list of node-kernel compositions the tiler and the emitter support.
-enum class KernelKind { kConv, kPool, kRelu, kAdd, kLinear };
-const char* to_string(KernelKind k);
-
 struct NodeKernel {
-  KernelKind kind = KernelKind::kConv;
+  OpKind kind = OpKind::kConv;  // the body op
   int node = -1;
   Shape in;                         // first input
   Shape out;                        // final output (after pooling)
@@ -34,12 +30,9 @@ struct NodeKernel {
   int64_t nin() const { return in.elems(); }  // linear, eltwise
 };
 
-// Fills *nk for node index n, or reports (file:line:col: error: ...) a composition the tiler
-// does not support.
-bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err);
-
 // Input rows [y0, y0+rows) of a conv or pool that produce final output rows [o0, o1), with
-// the virtual padding rows at each side (conv only; clipped at the map's border).
+// the virtual padding rows at each side (clipped at the map's border). A node without a conv
+// is a 1x1 window of stride 1 before its pooling.
 struct RowSpan {
   int in_y0 = 0, in_rows = 0;
   int pad_top = 0, pad_bottom = 0;

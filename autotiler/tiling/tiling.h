@@ -61,7 +61,7 @@ struct TileCost {
 
 struct Tiling {
   int node = -1;
-  KernelKind kind = KernelKind::kConv;
+  OpKind kind = OpKind::kConv;  // the body op
   Scheme scheme = Scheme::kSpatial;
   int cores = 8;
   // conv / pool: final output rows per tile; relu / add: elements per tile.
@@ -82,6 +82,11 @@ struct Tiling {
 };
 
 struct TilingPlan;
+
+// Fills *nk for node index n from the op table (every op of the node fuses itself, the body
+// op checks the result), or reports (file:line:col: error: ...) a composition the tiler does
+// not support.
+bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err);
 
 // Runs a whole graph with the given tiling of every node on the emulator and returns each
 // node's measured cycles (its layer without the L3 transfer); the flow implements it (tiling

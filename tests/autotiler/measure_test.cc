@@ -9,6 +9,7 @@
 #include "flow/measure.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
+#include "ops/op.h"
 #include "random_graph.h"
 
 namespace at {
@@ -21,12 +22,17 @@ TEST(Calibration, GraphsAreValidAndTileInBothModes) {
     ASSERT_TRUE(parse_graph_text(calibration_graph(mode), "calibrate.yaml", &g, &err)) << err;
     TilingPlan p;
     ASSERT_TRUE(tile_graph(g, TilingOptions{}, &p, &err)) << err;
-    bool kinds[5] = {false, false, false, false, false};
+    std::vector<bool> kinds(op_table().size(), false);
     for (const NodeTiling& n : p.nodes) {
-      kinds[int(n.nk.kind)] = true;
+      kinds[size_t(n.nk.kind)] = true;
       EXPECT_GE(n.candidates.size(), 2u) << "calibration needs alternatives: " << n.nk.node;
     }
-    for (bool k : kinds) EXPECT_TRUE(k) << "every node-kernel kind is calibrated";
+    // Every op that can be a node kernel's body is calibrated.
+    for (const OpDef* d : op_table()) {
+      if (d->complete) {
+        EXPECT_TRUE(kinds[size_t(d->kind)]) << to_string(d->kind);
+      }
+    }
   }
 }
 

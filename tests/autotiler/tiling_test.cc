@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "front/parse.h"
+#include "ops/op.h"
 #include "tiling/tiling.h"
 
 namespace at {
@@ -36,7 +37,7 @@ TEST(Tiling, EveryCandidateFitsAndCountsItsBuffers) {
           end = b.offset + b.bytes * b.copies;
         }
         EXPECT_EQ(sum, t.l1_bytes);
-        if (t.scheme == Scheme::kFeature && n.nk.kind == KernelKind::kConv) {
+        if (t.scheme == Scheme::kFeature && n.nk.kind == OpKind::kConv) {
           EXPECT_EQ(t.n_h, 1);
         }
         if (n.nk.pool_k) {
@@ -49,7 +50,7 @@ TEST(Tiling, EveryCandidateFitsAndCountsItsBuffers) {
         if (t.wmode == WeightsMode::kPerKout || t.wmode == WeightsMode::kPerStep) {
           EXPECT_EQ(t.buffer("w")->copies, 2);
         }
-        if (n.nk.mode == Mode::kInt32 && t.n_kin > 1 && n.nk.kind == KernelKind::kConv) {
+        if (n.nk.mode == Mode::kInt32 && t.n_kin > 1 && n.nk.kind == OpKind::kConv) {
           EXPECT_NE(t.buffer("acc"), nullptr);
         }
       }
@@ -117,7 +118,7 @@ TEST(Tiling, DroNetUsesBothSchemesAndFitsTheDefaultBudget) {
   EXPECT_EQ(kDefaultL1Budget, RT_L1_HEAP_SIZE);
   int feature = 0;
   for (const NodeTiling& n : p.nodes)
-    if (n.nk.kind == KernelKind::kConv && n.best.scheme == Scheme::kFeature) ++feature;
+    if (n.nk.kind == OpKind::kConv && n.best.scheme == Scheme::kFeature) ++feature;
   EXPECT_GT(feature, 0);
 }
 
@@ -167,28 +168,18 @@ TEST(CostTable, ComputeIsTheCoefficientRowTimesTheFeatures) {
   for (const NodeTiling& n : p.nodes) {
     const ComputeFeatures& f = n.best.cost.features;
     double v = 0;
-    switch (n.nk.kind) {
-      case KernelKind::kConv: {
-        const ConvCoef& c = conv_coef(t, n.nk.k, n.nk.stride, n.nk.in.c, n.nk.mode);
-        v = c.fixed * f.v[0] + c.per_mac * f.v[1] + c.per_out * f.v[2] + c.per_out_cin * f.v[3] +
-            c.per_in * f.v[4] + c.per_pooled * f.v[5] + c.per_blocked_mac * f.v[6];
-        break;
-      }
-      case KernelKind::kPool:
-        v = t.pool_fixed * f.v[0] + t.pool_per_out * f.v[1];
-        break;
-      case KernelKind::kRelu:
-        v = t.relu_fixed * f.v[0] + t.relu_per_elem * f.v[1];
-        break;
-      case KernelKind::kAdd:
-        v = t.add_fixed * f.v[0] + t.add_per_elem * f.v[1];
-        break;
-      case KernelKind::kLinear:
-        v = t.linear_fixed * f.v[0] + t.linear_per_mac * f.v[1] + t.linear_per_out * f.v[2];
-        break;
+    if (n.nk.kind == OpKind::kConv) {
+      const ConvCoef& c = conv_coef(t, n.nk.k, n.nk.stride, n.nk.in.c, n.nk.mode);
+      v = c.fixed * f.v[0] + c.per_mac * f.v[1] + c.per_out * f.v[2] + c.per_out_cin * f.v[3] +
+          c.per_in * f.v[4] + c.per_pooled * f.v[5] + c.per_blocked_mac * f.v[6];
+    } else {
+      // The op table's row of the other ops: the coefficients the features multiply.
+      CostTable copy = t;
+      const std::vector<double*> row = op_def(n.nk.kind).cost_row(&copy, n.nk);
+      for (size_t i = 0; i < row.size(); ++i) v += *row[i] * f.v[i];
     }
     EXPECT_NEAR(v, n.best.cost.compute, 1e-6 * (1 + v)) << to_string(n.nk.kind);
-    EXPECT_GE(f.v[0], double(n.best.steps()) * (n.nk.kind == KernelKind::kConv ? 1 : 0));
+    EXPECT_GE(f.v[0], double(n.best.steps()) * (n.nk.kind == OpKind::kConv ? 1 : 0));
   }
 }
 

@@ -116,7 +116,7 @@ TEST(StreamingCodegen, ResidentWeightsAreNotChunked) {
   ASSERT_TRUE(compile_graph(g, o, &c, &err)) << err;
   int resident = -1;
   for (size_t n = 0; n < c.tiling.nodes.size(); ++n) {
-    if (c.tiling.nodes[n].nk.kind != KernelKind::kConv) continue;
+    if (c.tiling.nodes[n].nk.kind != OpKind::kConv) continue;
     if (c.tiling.nodes[n].best.wmode == WeightsMode::kResident) {
       EXPECT_EQ(c.memory.stream[n].chunks, 1) << g.nodes[n].name;
       resident = int(n);
@@ -127,15 +127,14 @@ TEST(StreamingCodegen, ResidentWeightsAreNotChunked) {
   // The emitter refuses chunks where the tile loops cannot follow them: a resident conv
   // (if the tiling has one) and a linear node (DroNet always has two).
   for (size_t n = 0; n < c.tiling.nodes.size(); ++n) {
-    const KernelKind k = c.tiling.nodes[n].nk.kind;
-    if (int(n) != resident && k != KernelKind::kLinear) continue;
+    const OpKind k = c.tiling.nodes[n].nk.kind;
+    if (int(n) != resident && k != OpKind::kLinear) continue;
     mem::MemoryPlan bad = c.memory;
     bad.stream[n].chunks = 3;
     bad.stream[n].out_channels_per_chunk = 1;
     std::vector<GeneratedFile> files;
     EXPECT_FALSE(emit_network(g, c.tiling, bad, EmitOptions{}, &files, &err)) << g.nodes[n].name;
-    EXPECT_NE(err.find(k == KernelKind::kLinear ? "conv nodes only" : "resident"),
-              std::string::npos)
+    EXPECT_NE(err.find(k == OpKind::kLinear ? "conv nodes only" : "resident"), std::string::npos)
         << err;
   }
 }

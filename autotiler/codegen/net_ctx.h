@@ -1,0 +1,31 @@
+// What every artefact of the generated network is emitted from: the graph, its tiling and
+// memory plan, the options and the names (node_emit.h). Each artefact is a pass of its own
+// (network_h, network_c, main_c, l3_image, plan_report) that returns text; emit.h lists them.
+#pragma once
+
+#include <string>
+
+#include "codegen/node_emit.h"
+#include "ir/graph.h"
+#include "memory/memory_plan.h"
+#include "tiling/tiling.h"
+
+namespace at {
+
+struct EmitOptions {
+  // The graph file as named in the banner (e.g. "graphs/dronet.yaml"): never a host path.
+  std::string source_name;
+};
+
+struct NetCtx {
+  const Graph& g;
+  const TilingPlan& tp;
+  const mem::MemoryPlan& mp;
+  const EmitOptions& opt;
+  Names names;
+};
+
+// The first comment of every generated file: where it comes from, "do not edit", and what.
+std::string banner(const EmitOptions& opt, const char* what);
+
+}  // namespace at

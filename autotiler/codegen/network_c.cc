@@ -1,0 +1,123 @@
+#include "codegen/network_c.h"
+
+#include "codegen/c_writer.h"
+#include "codegen/l3_image.h"
+#include "codegen/network_fn.h"
+#include "ops/op.h"
+
+namespace at {
+
+namespace {
+
+// "---- node 3 "conv3": conv 3x3/2 pad 1 + relu, 32x50x50 -> 32x25x25"
+std::string title(const Node& nd, int n, const NodeKernel& nk) {
+  std::string s;
+  for (const Op& op : nd.ops) {
+    if (!s.empty()) s += " + ";
+    s += to_string(op.kind);
+    if (const auto note = op_def(op.kind).note) s += note(op);
+  }
+  return strf("---- node %d \"%s\": ", n, nd.name.c_str()) + s + ", " + to_string(nk.in) + " -> " +
+         to_string(nk.out);
+}
+
+}  // namespace
+
+std::string emit_network_c(const NetCtx& c) {
+  const Graph& g = c.g;
+  const std::string& N = c.names.NET;
+  const std::string& n = c.names.net;
+  CWriter w;
+  w.comment(banner(c.opt,
+                   "\nOne function per node kernel (tile loops, double-buffered DMA, a fork "
+                   "of the basic\nkernel per tile) and the network function."));
+  w.line("#include <string.h>");
+  w.blank();
+  w.line("#include \"bk/bk.h\"");
+  w.line(strf("#include \"%s.h\"", n.c_str()));
+  w.line("#include \"rt/rt.h\"");
+  w.blank();
+  w.line(
+      strf("#define NET_CORES %d /* cluster cores every basic kernel is forked on */", c.tp.cores));
+  w.blank();
+  // L2 buffers.
+  w.comment(strf("L2 buffers (%s plan, %lld bytes in all): offsets in the L2 block.",
+                 c.mp.plan.planner.c_str(), static_cast<long long>(c.mp.plan.peak)));
+  for (size_t b = 0; b < c.mp.buffers.size(); ++b) {
+    const mem::Buffer& buf = c.mp.buffers[b];
+    const mem::Placement& pl = c.mp.plan.place[b];
+    const char* kind = buf.kind == mem::BufferKind::kWeights ? "weights + bias"
+                       : buf.kind == mem::BufferKind::kInput ? "network input"
+                                                             : "feature map";
+    w.line(strf("#define %s %lldu /* \"%s\", %s, %lld bytes, stack %d, steps %d..%d */",
+                c.names.buffer_macro[b].c_str(), static_cast<long long>(pl.offset),
+                buf.name.c_str(), kind, static_cast<long long>(buf.size), pl.stack, buf.first,
+                buf.last));
+  }
+  w.blank();
+  emit_l3_defines(w, c);
+  w.comment("State shared by the FC and cluster core 0 during one layer.");
+  w.open_scope("typedef struct");
+  w.line("uint8_t* l2;        /* the network's L2 block */");
+  w.line("uint32_t dma_stall; /* cycles core 0 waited for DMA */");
+  w.line("uint32_t compute;   /* cycles in forks */");
+  w.close_scope(" net_ctx_t;");
+  w.blank();
+  w.comment("One row tile of a conv or pool node (see the tables below).");
+  w.open_scope("typedef struct");
+  w.line("uint16_t in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows;");
+  w.close_scope(" net_rows_t;");
+  w.blank();
+  w.line("static inline int net_min(int a, int b) { return a < b ? a : b; }");
+  w.blank();
+  w.comment("Waits for a DMA transfer, counting the cycles core 0 stalls.");
+  w.open_scope("static void net_wait(net_ctx_t* ctx, rt_dma_id_t id)");
+  w.line("const uint32_t t0 = rt_cycles();");
+  w.line("rt_dma_wait(id);");
+  w.line("ctx->dma_stall += rt_cycles() - t0;");
+  w.close_scope();
+  w.blank();
+  w.comment("Runs a basic kernel on the team, counting its cycles.");
+  w.open_scope("static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args)");
+  w.line("const uint32_t t0 = rt_cycles();");
+  w.line("rt_team_fork(NET_CORES, fn, args);");
+  w.line("ctx->compute += rt_cycles() - t0;");
+  w.close_scope();
+  w.blank();
+  emit_stream_support(w, c.mp);
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const NodeTiling& nt = c.tp.nodes[i];
+    NodeEmit e{g,
+               c.mp,
+               c.names,
+               int(i),
+               g.nodes[i],
+               nt.nk,
+               nt.best,
+               strf("N%zu", i),
+               strf("n%zu", i),
+               title(g.nodes[i], int(i), nt.nk),
+               nt.best.label()};
+    op_def(nt.nk.kind).emit(w, e);
+  }
+  // Names and outputs.
+  w.open_scope(strf("const char* const %s_layer_names[%s_NB_LAYERS] =", n.c_str(), N.c_str()));
+  for (const Node& nd : g.nodes) w.line("\"" + nd.name + "\",");
+  w.close_scope(";");
+  w.open_scope(strf("const char* const %s_output_names[%s_NB_OUTPUTS] =", n.c_str(), N.c_str()));
+  for (const std::string& o : g.outputs) w.line("\"" + o + "\",");
+  w.close_scope(";");
+  w.open_scope(strf("const uint32_t %s_output_offsets[%s_NB_OUTPUTS] =", n.c_str(), N.c_str()));
+  for (const std::string& o : g.outputs) w.line(tensor_macro(g, c.mp, c.names, o) + ",");
+  w.close_scope(";");
+  w.open_scope(strf("const uint32_t %s_output_elems[%s_NB_OUTPUTS] =", n.c_str(), N.c_str()));
+  for (const std::string& o : g.outputs)
+    w.line(strf("%lldu,", static_cast<long long>(g.tensor(o)->shape.elems())));
+  w.close_scope(";");
+  w.blank();
+  // The network function (network_fn.h).
+  emit_network_fn(w, NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn});
+  return w.str();
+}
+
+}  // namespace at

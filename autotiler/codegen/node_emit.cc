@@ -1,0 +1,218 @@
+#include "codegen/node_emit.h"
+
+#include <algorithm>
+
+namespace at {
+
+Names make_names(const Graph& g, const mem::MemoryPlan& mp) {
+  Names nm;
+  nm.net = c_ident(g.name.empty() ? "net" : g.name);
+  nm.NET = upper(nm.net);
+  std::vector<std::string> used;
+  for (size_t b = 0; b < mp.buffers.size(); ++b) {
+    std::string m = nm.NET + "_L2_" + upper(c_ident(mp.buffers[b].name));
+    if (std::find(used.begin(), used.end(), m) != used.end()) m += strf("_%zu", b);
+    used.push_back(m);
+    nm.buffer_macro.push_back(m);
+  }
+  for (size_t i = 0; i < g.nodes.size(); ++i)
+    nm.node_fn.push_back(strf("node%zu_", i) + c_ident(g.nodes[i].name));
+  return nm;
+}
+
+int tensor_index(const Graph& g, const std::string& name) {
+  for (size_t i = 0; i < g.tensors.size(); ++i)
+    if (g.tensors[i].name == name) return int(i);
+  return -1;
+}
+
+const std::string& tensor_macro(const Graph& g, const mem::MemoryPlan& mp, const Names& nm,
+                                const std::string& tensor) {
+  const int ti = tensor_index(g, tensor);
+  return nm.buffer_macro[size_t(mp.tensor_buffer[size_t(ti)])];
+}
+
+int64_t bias_in_buffer(const mem::MemoryPlan& mp, int n) {
+  if (size_t(n) < mp.bias_offset_in_buffer.size()) return mp.bias_offset_in_buffer[size_t(n)];
+  return mp.l3[size_t(n)].bias_offset - mp.l3[size_t(n)].weights_offset;
+}
+
+bool weights_chunked(const mem::MemoryPlan& mp, int n) {
+  return size_t(n) < mp.stream.size() && mp.stream[size_t(n)].chunks > 1;
+}
+
+std::string chunk_weights_expr(const mem::MemoryPlan& mp, int n, const std::string& o0,
+                               const std::string& per_out, const std::string& rest) {
+  const int ch = size_t(n) < mp.stream.size() ? mp.stream[size_t(n)].out_channels_per_chunk : 0;
+  return strf("net_chunk(%s / %d) + ((int32_t)(%s %% %d) * %s%s)", o0.c_str(), ch, o0.c_str(), ch,
+              per_out.c_str(), rest.c_str());
+}
+
+void define(CWriter& w, const std::string& P, const char* name, int64_t v, const char* what) {
+  w.line(strf("#define %s_%s %lld /* %s */", P.c_str(), name, static_cast<long long>(v), what));
+}
+
+void emit_l1_buffers(CWriter& w, const Tiling& t) {
+  for (const L1Buffer& b : t.buffers) {
+    const char* type = b.name == "acc" ? "int32_t" : b.name == "scratch" ? "uint8_t" : "int16_t";
+    std::string cmt = strf("%s: %lld bytes%s", b.what.c_str(), static_cast<long long>(b.bytes),
+                           b.copies > 1 ? ", double-buffered" : "");
+    if (b.copies == 1) {
+      w.line(strf("%s* const l1_%s = (%s*)(l1 + %lld); /* %s */", type, b.name.c_str(), type,
+                  static_cast<long long>(b.offset), cmt.c_str()));
+    } else {
+      w.line(strf("%s* const l1_%s[2] = {(%s*)(l1 + %lld), (%s*)(l1 + %lld)}; /* %s */", type,
+                  b.name.c_str(), type, static_cast<long long>(b.offset), type,
+                  static_cast<long long>(b.offset + b.bytes), cmt.c_str()));
+    }
+  }
+}
+
+std::string l1(const Tiling& t, const std::string& name, const std::string& idx) {
+  const L1Buffer* b = t.buffer(name);
+  if (!b) return "NULL";
+  return b->copies > 1 ? "l1_" + name + "[" + idx + "]" : "l1_" + name;
+}
+
+void emit_rows_table(CWriter& w, const NodeEmit& e) {
+  w.comment(
+      "Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero\n"
+      "rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows).");
+  w.open_scope(strf("static const net_rows_t %s_rows[%s_NH] =", e.p.c_str(), e.P.c_str()));
+  w.comment("in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows");
+  for (int i = 0; i < e.t.n_h; ++i) {
+    const int o0 = i * e.t.h_tile, o1 = std::min(e.nk.out.h, (i + 1) * e.t.h_tile);
+    RowSpan r = row_span(e.nk, o0, o1);
+    w.line(strf("{%d, %d, %d, %d, %d, %d, %d},", r.in_y0, r.in_rows, r.pad_top, r.pad_bottom,
+                r.conv_rows, o0, o1 - o0));
+  }
+  w.close_scope(";");
+}
+
+bool rows_contiguous(const NodeKernel& nk, const Tiling& t) {
+  if (t.n_h != 1) return false;
+  return row_span(nk, 0, nk.out.h).in_rows == nk.in.h;
+}
+
+void emit_fetch_rows(CWriter& w, const NodeEmit& e, const std::string& comment,
+                     const std::vector<std::string>& head) {
+  const char* P = e.P.c_str();
+  w.comment(comment);
+  w.open_scope(
+      strf("static rt_dma_id_t %s_fetch_in(const int16_t* in, int16_t* dst, int s)", e.p.c_str()));
+  for (const std::string& l : head) w.line(l);
+  w.line(strf("const int16_t* src = in + ((int32_t)c0 * %s_H + r->in_y0) * %s_W;", P, P));
+  if (rows_contiguous(e.nk, e.t))
+    w.line(strf("return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * %s_H * %s_W * 2));", P, P));
+  else
+    w.line(
+        strf("return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * %s_W * 2), "
+             "%s_H * %s_W * 2,\n                          (uint32_t)(r->in_rows * %s_W * 2));",
+             P, P, P, P));
+  w.close_scope();
+  w.blank();
+}
+
+void emit_node_fn_head(CWriter& w, const NodeEmit& e) {
+  w.comment(strf("Node %d \"%s\" on cluster core 0.", e.n, e.nd.name.c_str()));
+  w.open_scope(strf("static void %s(void* arg)", e.fn().c_str()));
+  w.line("net_ctx_t* ctx = (net_ctx_t*)arg;");
+  w.line(strf("const int16_t* in = (const int16_t*)(ctx->l2 + %s); /* %s, %s */",
+              e.in_macro(0).c_str(), e.nd.inputs[0].c_str(), to_string(e.nk.in).c_str()));
+}
+
+void emit_out_and_l1(CWriter& w, const NodeEmit& e) {
+  w.line(strf("int16_t* out = (int16_t*)(ctx->l2 + %s); /* %s, %s */", e.out_macro().c_str(),
+              e.nd.output.c_str(), to_string(e.nk.out).c_str()));
+  w.line(strf("uint8_t* const l1 = (uint8_t*)rt_l1_alloc(%s_L1_BYTES);", e.P.c_str()));
+  emit_l1_buffers(w, e.t);
+}
+
+void emit_drain_and_free(CWriter& w, bool in_dma) {
+  w.line("if (out_busy[0]) net_wait(ctx, out_dma[0]);");
+  w.line("if (out_busy[1]) net_wait(ctx, out_dma[1]);");
+  if (in_dma) w.line("(void)in_dma;");
+  w.line("rt_l1_free_all();");
+  w.close_scope();
+  w.blank();
+}
+
+void emit_out_tile(CWriter& w, const NodeEmit& e, const char* idx, const char* c0, const char* cn) {
+  const char* P = e.P.c_str();
+  if (e.t.n_h == 1)
+    w.line(
+        strf("out_dma[%s & 1] = rt_dma_l1_to_l2(out + (int32_t)%s * %s_HO * %s_WO, y, "
+             "(uint32_t)(%s * %s_HO * %s_WO * 2));",
+             idx, c0, P, P, cn, P, P));
+  else
+    w.line(
+        strf("out_dma[%s & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)%s * %s_HO + r->out_y0) * "
+             "%s_WO, y,\n                                    (uint32_t)(%s * r->out_rows * "
+             "%s_WO * 2), %s_HO * %s_WO * 2,\n                                    "
+             "(uint32_t)(r->out_rows * %s_WO * 2));",
+             idx, c0, P, P, cn, P, P, P, P));
+  w.line(strf("out_busy[%s & 1] = 1;", idx));
+}
+
+void emit_bk_call(CWriter& w, const char* kernel, const std::vector<BkArg>& args) {
+  for (const BkArg& a : args) w.line(strf("args.%s = %s;", a.field, a.c.c_str()));
+  w.line(strf("net_fork(ctx, %s, &args);", kernel));
+}
+
+void emit_eltwise(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
+                  const std::vector<BkArg>& args) {
+  const Tiling& t = e.t;
+  const bool two = inputs == 2;
+  const char* P = e.P.c_str();
+  w.comment(e.title +
+            strf("\nTiling: %s, %lld bytes of L1; the result is computed in place in the input "
+                 "tile.",
+                 e.label.c_str(), static_cast<long long>(t.l1_bytes)));
+  define(w, e.P, "N", e.nk.out.elems(), "elements");
+  define(w, e.P, "E_T", t.h_tile, "elements per tile");
+  define(w, e.P, "NT", t.n_h, "tiles");
+  define(w, e.P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
+  w.blank();
+  emit_node_fn_head(w, e);
+  if (two)
+    w.line(strf("const int16_t* in2 = (const int16_t*)(ctx->l2 + %s); /* %s */",
+                e.in_macro(1).c_str(), e.nd.inputs[1].c_str()));
+  emit_out_and_l1(w, e);
+  w.line("rt_dma_id_t in_dma = 0;");
+  if (two) w.line("rt_dma_id_t in2_dma = 0;");
+  w.line("rt_dma_id_t out_dma[2] = {0, 0};");
+  w.line("int out_busy[2] = {0, 0};");
+  w.line("bk_eltwise_args_t args;");
+  w.line("memset(&args, 0, sizeof args);");
+  w.blank();
+  w.line(strf("in_dma = rt_dma_l2_to_l1(%s, in, (uint32_t)net_min(%s_E_T, %s_N) * 2);",
+              l1(t, "in", "0").c_str(), P, P));
+  if (two)
+    w.line(strf("in2_dma = rt_dma_l2_to_l1(%s, in2, (uint32_t)net_min(%s_E_T, %s_N) * 2);",
+                l1(t, "in2", "0").c_str(), P, P));
+  w.open_scope(strf("for (int t = 0; t < %s_NT; t++)", P));
+  w.comment("Element tiles: [e0, e0 + en)");
+  w.line(strf("const int32_t e0 = (int32_t)t * %s_E_T;", P));
+  w.line(strf("const int en = net_min(%s_E_T, (int)(%s_N - e0));", P, P));
+  w.line(strf("int16_t* const x = %s;", l1(t, "in", "t & 1").c_str()));
+  w.line("net_wait(ctx, in_dma);");
+  if (two) w.line("net_wait(ctx, in2_dma);");
+  if (t.n_h > 1) {
+    w.open_scope(strf("if (t + 1 < %s_NT)", P));
+    w.comment("The next tile loads while this one computes, once its buffer has drained.");
+    w.line(strf("const int32_t e1 = e0 + %s_E_T;", P));
+    w.line(strf("const uint32_t bytes = (uint32_t)net_min(%s_E_T, (int)(%s_N - e1)) * 2;", P, P));
+    w.line("if (out_busy[(t + 1) & 1]) net_wait(ctx, out_dma[(t + 1) & 1]);");
+    w.line("out_busy[(t + 1) & 1] = 0;");
+    w.line("in_dma = rt_dma_l2_to_l1(l1_in[(t + 1) & 1], in + e1, bytes);");
+    if (two) w.line("in2_dma = rt_dma_l2_to_l1(l1_in2[(t + 1) & 1], in2 + e1, bytes);");
+    w.close_scope();
+  }
+  emit_bk_call(w, kernel, args);
+  w.line("out_dma[t & 1] = rt_dma_l1_to_l2(out + e0, x, (uint32_t)en * 2);");
+  w.line("out_busy[t & 1] = 1;");
+  w.close_scope();
+  emit_drain_and_free(w, false);
+}
+
+}  // namespace at

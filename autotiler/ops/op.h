@@ -1,0 +1,129 @@
+// The op table: every op of the graph file is described once, by one OpDef in a file of its
+// own (ops/<op>.cc), and found through op_def(kind). The rows are ir/ops.def.
+//
+// An OpDef serves every layer that needs to know what an op is:
+//   front    its attributes and their checks, where it may stand in a node (prologue, body,
+//            epilogue), its inputs and parameters, shape inference (verify), the word the
+//            tables use and its MACs (stats);
+//   ref      the fixed-point reference (both arithmetic modes) and the float reference;
+//   tiling   for a body op: the node kernel it makes with its fused ops, the candidate
+//            tilings, the L1 buffers and cost of one (complete), the cost-model row it fits;
+//   memory   whether it may run in place, how its weights split into output channels;
+//   codegen  the node function it emits, with the basic-kernel call (bk_*); the same
+//            argument description sizes the kernel scratch in process (bk_*_buffer_size).
+// Passes hold no list of ops: they ask the table.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "front/diag.h"
+#include "front/source_map.h"
+#include "ir/graph.h"
+#include "tiling/cost_model.h"
+#include "tiling/node_kernel.h"
+#include "tiling/tiling.h"
+
+namespace at {
+
+class CWriter;
+struct NodeEmit;
+
+// One integer attribute of an op in the graph file: `conv: {k: 3, stride: 2, pad: 1, out: 32}`.
+struct AttrSpec {
+  const char* key;
+  int Op::*field;
+  bool required = false;
+  int lo = 1;                 // smallest value
+  bool at_least_msg = false;  // out of range below: "<key> must be at least <lo>, got <v>"
+  bool default_k = false;     // missing: the value of k (a pool's stride)
+};
+
+// What an op's shape inference sees: the node (its parameter counts are filled here), where
+// its keys are in the file, its input tensors, the diagnostics.
+struct ShapeCtx {
+  Node& n;
+  const front::NodeSource& ns;
+  const std::vector<const Tensor*>& ins;
+  Diag* d;
+};
+
+// What an op's reference sees: its node, the node's parameters, and the node's inputs.
+struct RefCtx {
+  const Node& n;
+  const std::vector<int16_t>& weights;
+  const std::vector<int16_t>& bias;
+  int cout = 0;  // channels of the node's output
+  std::function<const std::vector<int16_t>*(size_t k)> input;
+};
+struct FloatCtx {
+  const Node& n;
+  const std::vector<float>& weights;  // real values
+  const std::vector<float>& bias;
+  int cout = 0;
+  std::function<std::vector<float>(size_t k)> input;
+};
+
+// Whether an op may stand in a stage of a node.
+enum StageMask : unsigned { kInPrologue = 1, kInBody = 2, kInEpilogue = 4 };
+
+struct OpDef {
+  OpKind kind;  // the name is to_string(kind) (ir/ops.def)
+
+  // ---- graph file (front/parse.cc)
+  std::vector<AttrSpec> attrs;  // read in this order; empty: the op takes no parameters
+  const char* attrs_hint = "";  // "op 'x' needs parameters (<hint>)"
+  // A check across attributes: a message and the key to point at, or an empty message.
+  std::string (*check_attrs)(const Op& op, const char** key) = nullptr;
+
+  // ---- composition and parameters (front/verify.cc)
+  unsigned stages = kInBody;
+  std::vector<OpKind> prologues, epilogues;  // body ops: the ops that may fuse around it
+  int inputs = 1;
+  bool has_weights = false;  // the node has weights (and rescales: its shift)
+  bool own_bias = false;     // takes the node's bias (linear; set_bias for a conv)
+  bool needs_bias = false;   // and cannot do without it (set_bias)
+  // Shape of the op's output from s (the value so far in the node); fills parameter counts.
+  bool (*infer)(const Op& op, ShapeCtx& c, Shape* s) = nullptr;
+
+  // ---- statistics (front/stats.cc)
+  bool convolution = false;  // counted in the conv MACs
+  int64_t (*macs)(const Op& op, const Shape& in, const Shape& out) = nullptr;
+  std::string (*word)(const Op& op) = nullptr;  // nullptr: the name
+
+  // ---- reference (ref/executor.cc, ref/float_ref.cc): cur and s, in and out
+  void (*ref)(const Op& op, const RefCtx& c, std::vector<int16_t>* cur, Shape* s) = nullptr;
+  void (*ref_float)(const Op& op, const FloatCtx& c, std::vector<float>* cur, Shape* s) = nullptr;
+
+  // ---- the node kernel (tiling/): every op of a node adds itself; the body checks the rest
+  void (*fuse)(const Op& op, NodeKernel* nk) = nullptr;
+  bool (*check_kernel)(const Graph& g, const Node& nd, NodeKernel* nk, std::string* why) = nullptr;
+  std::vector<Tiling> (*candidates)(const NodeKernel& nk) = nullptr;  // scheme and tile sizes
+  bool (*complete)(const NodeKernel& nk, const CostTable& tab, Tiling* t) = nullptr;
+  std::string (*label)(const Tiling& t) = nullptr;
+  // The cost-table coefficients a node's compute features multiply, in feature order (what
+  // calibration fits); a missing row (conv: per kernel size, stride, mode) is added.
+  std::vector<double*> (*cost_row)(CostTable* tab, const NodeKernel& nk) = nullptr;
+
+  // ---- memory (memory/)
+  bool in_place = false;         // element-wise: the output may take an input's L2 buffer
+  bool streams_weights = false;  // weights may come to L2 in chunks of output channels
+  int64_t (*weight_rows)(const Shape& out) = nullptr;  // output channels of the weights
+
+  // ---- codegen (codegen/)
+  std::string (*note)(const Op& op) = nullptr;  // after the name in comments: " 3x3/2 pad 1"
+  void (*emit)(CWriter& w, const NodeEmit& e) = nullptr;
+};
+
+const OpDef& op_def(OpKind k);
+// Every row, in the order of ir/ops.def.
+const std::vector<const OpDef*>& op_table();
+
+// The body op of a node (the first op in the body stage that can be a body), or nullptr; and
+// its row.
+const Op* body_op(const Node& n);
+const OpDef* body_def(const Node& n);
+
+}  // namespace at

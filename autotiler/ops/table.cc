@@ -1,0 +1,33 @@
+#include "ops/op.h"
+
+namespace at {
+
+#define AT_OP(id, name, def) extern const OpDef k##def##Op;
+#include "ir/ops.def"
+#undef AT_OP
+
+const std::vector<const OpDef*>& op_table() {
+  static const std::vector<const OpDef*> table = {
+#define AT_OP(id, name, def) &k##def##Op,
+#include "ir/ops.def"
+#undef AT_OP
+  };
+  return table;
+}
+
+const OpDef& op_def(OpKind k) {
+  return *op_table()[size_t(k)];
+}
+
+const Op* body_op(const Node& n) {
+  for (const Op& op : n.ops)
+    if (op.stage == Stage::kBody && (op_def(op.kind).stages & kInBody)) return &op;
+  return nullptr;
+}
+
+const OpDef* body_def(const Node& n) {
+  const Op* op = body_op(n);
+  return op ? &op_def(op->kind) : nullptr;
+}
+
+}  // namespace at

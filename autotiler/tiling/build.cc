@@ -1,0 +1,230 @@
+#include "tiling/build.h"
+
+#include <algorithm>
+
+namespace at {
+
+int ceil_div(int64_t a, int64_t b) {
+  return int((a + b - 1) / b);
+}
+
+namespace {
+int64_t align_up(int64_t v) {
+  return (v + kL1Align - 1) / kL1Align * kL1Align;
+}
+}  // namespace
+
+std::vector<int> tile_sizes(int d) {
+  std::vector<int> v;
+  for (int n = 1; n <= d; ++n) {
+    int t = ceil_div(d, n);
+    if (v.empty() || v.back() != t) v.push_back(t);
+  }
+  return v;
+}
+
+std::vector<Part> parts(int d, int t) {
+  std::vector<Part> p;
+  if (d / t > 0) p.push_back({t, d / t});
+  if (d % t) p.push_back({d % t, 1});
+  return p;
+}
+
+void add_buffer(Tiling* t, const char* name, const std::string& what, int64_t bytes, int copies) {
+  if (bytes <= 0) return;
+  L1Buffer b;
+  b.name = name;
+  b.what = what;
+  b.bytes = align_up(bytes);
+  b.copies = copies;
+  t->buffers.push_back(b);
+}
+
+void layout(Tiling* t) {
+  int64_t off = 0;
+  for (L1Buffer& b : t->buffers) {
+    b.offset = off;
+    off += b.bytes * b.copies;
+  }
+  t->l1_bytes = off;
+}
+
+void max_rows(const NodeKernel& nk, int h_tile, int n_h, int* in_rows, int* conv_rows) {
+  *in_rows = 0;
+  *conv_rows = 0;
+  for (int i = 0; i < n_h; ++i) {
+    RowSpan r = row_span(nk, i * h_tile, std::min(nk.out.h, (i + 1) * h_tile));
+    *in_rows = std::max(*in_rows, r.in_rows);
+    *conv_rows = std::max(*conv_rows, r.conv_rows);
+  }
+}
+
+std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split) {
+  std::vector<Tiling> v;
+  for (Scheme s : {Scheme::kSpatial, Scheme::kFeature})
+    for (int h : s == Scheme::kFeature ? std::vector<int>{nk.out.h} : tile_sizes(nk.out.h))
+      for (int ko : tile_sizes(nk.out.c))
+        for (int ki : kin_split ? tile_sizes(nk.in.c) : std::vector<int>{nk.in.c}) {
+          Tiling t;
+          t.scheme = s;
+          t.h_tile = h;
+          t.kout_tile = ko;
+          t.kin_tile = ki;
+          v.push_back(t);
+        }
+  return v;
+}
+
+double dot(const double* coef, int n, const ComputeFeatures& f) {
+  double s = 0;
+  for (int i = 0; i < n; ++i) s += coef[i] * f.v[i];
+  return s;
+}
+
+namespace {
+
+void add_features(ComputeFeatures* sum, const ComputeFeatures& f, double n) {
+  for (int i = 0; i < kMaxFeatures; ++i) sum->v[i] += n * f.v[i];
+}
+
+struct Xfer {
+  int64_t bytes = 0, lines = 0;
+};
+// A strided block of `lines` lines of `line` bytes; contiguous when full == true.
+Xfer xfer(int64_t lines, int64_t line, bool contiguous) {
+  return contiguous ? Xfer{lines * line, 0} : Xfer{lines * line, lines > 1 ? lines : 0};
+}
+
+}  // namespace
+
+void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout,
+                const StepCompute& compute, Tiling* t) {
+  TileCost c;
+  auto dma = [&](const Xfer& x) { return dma_engine_cycles(tab, x.bytes, x.lines); };
+  const int64_t kk = int64_t(nk.k) * nk.k;
+  const int cin = nk.in.c, cout = nk.out.c, hout = nk.out.h;
+  // Head: everything loaded before the first step is exposed.
+  int transfers = 0;
+  if (nk.has_bias) {
+    c.dma_exposed += dma(Xfer{int64_t(cout) * 2, 0});
+    ++transfers;
+  }
+  if (t->wmode == WeightsMode::kResident) {
+    c.dma_exposed += dma(Xfer{int64_t(cout) * cin * kk * 2, t->n_kin > 1 ? cout * t->n_kin : 0});
+    transfers += t->n_kin;
+  }
+  const int out_drains = kin_is_kout ? 1 : t->n_kin;
+  for (const Part& po : parts(cout, t->kout_tile)) {
+    for (const Part& ph : parts(hout, t->h_tile)) {
+      const RowSpan rs = row_span(nk, 0, ph.size);
+      // Representative stripe: a middle tile reads its whole receptive field.
+      const int in_rows = std::min(nk.in.h, rs.in_rows + rs.pad_top + rs.pad_bottom);
+      for (const Part& pi : parts(kin_is_kout ? 1 : cin, kin_is_kout ? 1 : t->kin_tile)) {
+        const int64_t n = int64_t(po.count) * ph.count * pi.count;
+        const int kin_n = kin_is_kout ? po.size : pi.size;
+        ComputeFeatures f;
+        const double comp = compute(
+            StepWork{t->scheme, t->cores, po.size, ph.size, rs.conv_rows, in_rows, kin_n}, &f);
+        const Xfer in = xfer(kin_n, int64_t(in_rows) * nk.in.w * 2, in_rows == nk.in.h);
+        const Xfer w = xfer(po.size, int64_t(kin_n) * kk * 2, t->n_kin == 1);
+        const Xfer out = xfer(po.size, int64_t(ph.size) * nk.out.w * 2, ph.size == nk.out.h);
+        // DMA issued during a step: the next input tile, the next weights, the previous
+        // output tile (once per n_kin steps).
+        double d = 0;
+        double xf = 0;
+        if (!t->in_resident) {
+          d += dma(in);
+          xf += 1;
+        }
+        if (t->wmode == WeightsMode::kPerStep) {
+          d += dma(w);
+          xf += 1;
+        } else if (t->wmode == WeightsMode::kPerKout) {
+          d += dma(w) / double(t->n_h * t->n_kin);
+          xf += 1.0 / double(t->n_h * t->n_kin);
+        }
+        d += dma(out) / double(out_drains);
+        xf += 1.0 / double(out_drains);
+        c.compute += double(n) * comp;
+        add_features(&c.features, f, double(n));
+        c.dma_exposed += double(n) * std::max(0.0, d - comp);
+        c.fixed += double(n) * (tab.step + xf * tab.dma_setup);
+      }
+    }
+  }
+  // Head: the first input tile and weights; tail: the last output tile.
+  {
+    const int kin0 = kin_is_kout ? t->kout_tile : t->kin_tile;
+    const RowSpan rs = row_span(nk, 0, std::min(hout, t->h_tile));
+    const Xfer in0 = xfer(kin0, int64_t(rs.in_rows) * nk.in.w * 2, rs.in_rows == nk.in.h);
+    const Xfer w0 = xfer(t->kout_tile, int64_t(kin0) * kk * 2, t->n_kin == 1);
+    const Xfer out0 = xfer(t->kout_tile, int64_t(t->h_tile) * nk.out.w * 2, t->h_tile == nk.out.h);
+    c.dma_exposed += dma(in0) + dma(out0);
+    if (t->wmode == WeightsMode::kPerKout || t->wmode == WeightsMode::kPerStep)
+      c.dma_exposed += dma(w0);
+    transfers += 2;
+  }
+  c.fixed += transfers * tab.dma_setup;
+  t->cost = c;
+}
+
+namespace {
+
+void cost_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double fixed,
+                  double per_elem, Tiling* t) {
+  TileCost c;
+  const int64_t n = nk.out.elems();
+  for (const Part& p : parts(int(n), t->h_tile)) {
+    const double comp = fixed + per_elem * ceil_div(p.size, t->cores);
+    const double in = dma_engine_cycles(tab, int64_t(p.size) * 2 * inputs, 0);
+    const double out = dma_engine_cycles(tab, int64_t(p.size) * 2, 0);
+    c.compute += p.count * comp;
+    c.features.v[0] += p.count;
+    c.features.v[1] += double(p.count) * ceil_div(p.size, t->cores);
+    // The next tile's inputs overlap this tile's compute; the output of a tile must drain
+    // before its buffer is refilled, so it is not hidden (two buffers, not three).
+    c.dma_exposed += p.count * (std::max(0.0, in - comp) + out);
+    c.fixed += p.count * (tab.step + (inputs + 1) * tab.dma_setup);
+  }
+  c.dma_exposed += dma_engine_cycles(tab, int64_t(std::min<int64_t>(n, t->h_tile)) * 2 * inputs, 0);
+  t->cost = c;
+}
+
+}  // namespace
+
+std::vector<Tiling> eltwise_tilings(const NodeKernel& nk) {
+  const int n_el = int(nk.out.elems());
+  std::vector<Tiling> v;
+  for (int c : tile_sizes(n_el)) {
+    const int e = c == n_el ? c : std::min(n_el, (c + 1) / 2 * 2);  // even: 4-byte aligned tiles
+    if (!v.empty() && v.back().h_tile == e) continue;
+    Tiling t;
+    t.h_tile = e;
+    v.push_back(t);
+  }
+  return v;
+}
+
+bool complete_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double fixed,
+                      double per_elem, Tiling* t) {
+  const int64_t n = nk.out.elems();
+  if (t->h_tile < 1 || t->h_tile > n) return false;
+  t->scheme = Scheme::kSpatial;
+  t->n_h = ceil_div(n, t->h_tile);
+  t->kin_tile = t->kout_tile = 1;
+  t->n_kin = t->n_kout = 1;
+  t->in_resident = t->n_h == 1;
+  t->wmode = WeightsMode::kNone;
+  const int copies = t->n_h > 1 ? 2 : 1;
+  add_buffer(t, "in", "input tile, result computed in place", int64_t(t->h_tile) * 2, copies);
+  if (inputs == 2) add_buffer(t, "in2", "second input tile", int64_t(t->h_tile) * 2, copies);
+  layout(t);
+  cost_eltwise(nk, tab, inputs, fixed, per_elem, t);
+  return true;
+}
+
+std::string eltwise_label(const Tiling& t) {
+  return " elems=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h);
+}
+
+}  // namespace at

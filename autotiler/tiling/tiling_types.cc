@@ -1,0 +1,44 @@
+// The value types of tiling.h that know no op (the op-dependent parts are in tiling.cc).
+#include <algorithm>
+
+#include "tiling/tiling.h"
+
+namespace at {
+
+const char* to_string(Scheme s) {
+  return s == Scheme::kFeature ? "feature" : "spatial";
+}
+
+const char* to_string(WeightsMode w) {
+  switch (w) {
+    case WeightsMode::kNone:
+      return "none";
+    case WeightsMode::kResident:
+      return "resident";
+    case WeightsMode::kPerKout:
+      return "per_kout";
+    case WeightsMode::kPerStep:
+      return "per_step";
+  }
+  return "?";
+}
+
+const L1Buffer* Tiling::buffer(const std::string& n) const {
+  for (const L1Buffer& b : buffers)
+    if (b.name == n) return &b;
+  return nullptr;
+}
+
+int64_t TilingPlan::l1_peak() const {
+  int64_t m = 0;
+  for (const NodeTiling& n : nodes) m = std::max(m, n.best.l1_bytes);
+  return m;
+}
+
+double TilingPlan::predicted_cycles() const {
+  double s = 0;
+  for (const NodeTiling& n : nodes) s += n.best.cost.total();
+  return s;
+}
+
+}  // namespace at
