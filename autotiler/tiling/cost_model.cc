@@ -73,6 +73,11 @@ std::string cost_table_source(const CostTable& t) {
   s += "t.linear_per_out = " + num(t.linear_per_out) + ";\n";
   s += "t.l3_setup = " + num(t.l3_setup) + ";\n";
   s += "t.l3_per_byte = " + num(t.l3_per_byte) + ";\n";
+  for (const auto& [op, row] : t.rows) {
+    s += "t.rows[\"" + op + "\"] = {";
+    for (size_t i = 0; i < row.size(); ++i) s += (i ? ", " : "") + num(row[i]);
+    s += "};\n";
+  }
   return s;
 }
 

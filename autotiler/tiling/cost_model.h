@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,9 @@ struct CostTable {
   double add_fixed = 0, add_per_elem = 0;
   double linear_fixed = 0, linear_per_mac = 0, linear_per_out = 0;
   double l3_setup = 0, l3_per_byte = 0;  // uDMA L3 -> L2 (FC), for reports
+  // Rows of ops without named fields above, by op name; the op's file says which features
+  // its coefficients multiply and what it assumes while its row is missing.
+  std::map<std::string, std::vector<double>> rows;
 };
 
 // The table compiled into the tool (cost_table.inc).

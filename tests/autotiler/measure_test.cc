@@ -27,9 +27,15 @@ TEST(Calibration, GraphsAreValidAndTileInBothModes) {
       kinds[size_t(n.nk.kind)] = true;
       EXPECT_GE(n.candidates.size(), 2u) << "calibration needs alternatives: " << n.nk.node;
     }
-    // Every op that can be a node kernel's body is calibrated.
+    // Every op with a named row in the cost table is calibrated (ops with a row of their own,
+    // CostTable::rows, are calibrated from graphs that have them: calibrate --graph).
     for (const OpDef* d : op_table()) {
-      if (d->complete) {
+      if (!d->cost_row) continue;
+      CostTable t;
+      NodeKernel nk;
+      nk.kind = d->kind;
+      d->cost_row(&t, nk);
+      if (t.rows.empty()) {
         EXPECT_TRUE(kinds[size_t(d->kind)]) << to_string(d->kind);
       }
     }

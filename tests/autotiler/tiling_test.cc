@@ -193,5 +193,18 @@ TEST(CostTable, SourceRoundTripsTheCheckedInTable) {
     for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, 1, 8, m).mode, m);
 }
 
+TEST(CostTable, SourceHoldsTheRowsOfOtherOps) {
+  CostTable t;
+  EXPECT_EQ(cost_table_source(t).find("t.rows"), std::string::npos);
+  t.rows["b_op"] = {1, 2.5};
+  t.rows["a_op"] = {3};
+  const std::string src = cost_table_source(t);
+  const size_t a = src.find("t.rows[\"a_op\"] = {3};\n");
+  const size_t b = src.find("t.rows[\"b_op\"] = {1, 2.5};\n");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_LT(a, b);  // by name: deterministic
+}
+
 }  // namespace
 }  // namespace at
