@@ -83,6 +83,19 @@ std::vector<int16_t> max_pool(const std::vector<int16_t>& in, const Shape& is, i
   return out;
 }
 
+std::vector<int16_t> global_avg_pool(const std::vector<int16_t>& in, const Shape& is) {
+  const int64_t n = int64_t(is.h) * is.w;
+  std::vector<int16_t> out(size_t(is.c));
+  for (int c = 0; c < is.c; ++c) {
+    int64_t sum = 0;
+    for (int64_t i = 0; i < n; ++i) sum += in[size_t(c * n + i)];
+    const int64_t num = sum + n / 2;
+    const int64_t q = num / n - (num % n < 0 ? 1 : 0);  // floor division
+    out[size_t(c)] = int16_t(q);
+  }
+  return out;
+}
+
 std::vector<int16_t> relu(const std::vector<int16_t>& in) {
   std::vector<int16_t> out(in.size());
   for (size_t i = 0; i < in.size(); ++i) out[i] = std::max<int16_t>(in[i], 0);

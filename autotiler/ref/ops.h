@@ -40,6 +40,10 @@ Shape pool_out_shape(const Shape& in, int k, int stride);
 std::vector<int16_t> max_pool(const std::vector<int16_t>& in, const Shape& in_shape, int k,
                               int stride, Shape* out_shape);
 
+// Global average pool, C x H x W -> C x 1 x 1: per channel, sum = the exact sum of its
+// n = H * W values (n <= 65536), out = floor((sum + floor(n / 2)) / n).
+std::vector<int16_t> global_avg_pool(const std::vector<int16_t>& in, const Shape& in_shape);
+
 std::vector<int16_t> relu(const std::vector<int16_t>& in);
 // sat16(a + b) elementwise.
 std::vector<int16_t> add(const std::vector<int16_t>& a, const std::vector<int16_t>& b);

@@ -112,6 +112,21 @@ typedef struct {
 int bk_maxpool_check(const bk_maxpool_args_t* a);
 void bk_maxpool_q16(void* args);
 
+/* ---- global average pool: per channel, the rounded mean of its n = H * W values ---------
+ * out[c] = floor((sum + floor(n / 2)) / n), sum the exact int32 sum of in[c][0..n) (n is at
+ * most BK_GLOBAL_AVGPOOL_MAX_N, so the sum cannot wrap). Channels are split over the team;
+ * no scratch (bk_global_avgpool_buffer_size() is 0). */
+#define BK_GLOBAL_AVGPOOL_MAX_N 65536u
+typedef struct {
+  const int16_t* in; /* [c][n] */
+  int16_t* out;      /* [c] */
+  uint16_t c;
+  uint32_t n; /* values per channel */
+} bk_global_avgpool_args_t;
+int bk_global_avgpool_check(const bk_global_avgpool_args_t* a);
+uint32_t bk_global_avgpool_buffer_size(const bk_global_avgpool_args_t* a);
+void bk_global_avgpool_q16(void* args);
+
 /* ---- element-wise: ReLU, saturating add, add + ReLU (in place allowed: out == in) ------- */
 typedef struct {
   const int16_t* in;  /* [n] */
