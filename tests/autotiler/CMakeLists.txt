@@ -71,3 +71,7 @@ add_executable(bench_autotiler_compile compile_bench.cc)
 target_link_libraries(bench_autotiler_compile PRIVATE at_flow at_front)
 target_compile_definitions(bench_autotiler_compile PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 at_warnings(bench_autotiler_compile)
+
+# global_avg_pool end to end (the op added as one file and one table row).
+at_flow_test(test_autotiler_global_avg_pool 0 0 global_avg_pool_test.cc)
+gtest_discover_tests(test_autotiler_global_avg_pool)
