@@ -29,6 +29,17 @@ struct BkField {
 
 // The struct the in-process call sees: every non-pointer argument's value.
 template <typename S>
+S bk_struct(const std::vector<BkArg>& args, const std::vector<BkField<S>>& fields);
+
+// The in-process scratch size of a kernel: size_fn (bk_*_buffer_size) of bk_struct(args).
+template <typename S>
+uint32_t bk_buffer_size(const std::vector<BkArg>& args, const std::vector<BkField<S>>& fields,
+                        uint32_t (*size_fn)(const S*)) {
+  const S s = bk_struct(args, fields);
+  return size_fn(&s);
+}
+
+template <typename S>
 S bk_struct(const std::vector<BkArg>& args, const std::vector<BkField<S>>& fields) {
   S s = {};
   for (const BkArg& a : args) {

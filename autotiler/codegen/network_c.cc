@@ -15,7 +15,7 @@ std::string title(const Node& nd, int n, const NodeKernel& nk) {
   for (const Op& op : nd.ops) {
     if (!s.empty()) s += " + ";
     s += to_string(op.kind);
-    if (const auto note = op_def(op.kind).note) s += note(op);
+    s += op_def(op.kind).note(op);
   }
   return strf("---- node %d \"%s\": ", n, nd.name.c_str()) + s + ", " + to_string(nk.in) + " -> " +
          to_string(nk.out);

@@ -128,6 +128,15 @@ void emit_out_and_l1(CWriter& w, const NodeEmit& e) {
   emit_l1_buffers(w, e.t);
 }
 
+void emit_step_state(CWriter& w, const std::vector<std::string>& dmas, const char* args_type) {
+  for (const std::string& d : dmas) w.line("rt_dma_id_t " + d + " = 0;");
+  w.line("rt_dma_id_t out_dma[2] = {0, 0};");
+  w.line("int out_busy[2] = {0, 0};");
+  w.line(strf("%s args;", args_type));
+  w.line("memset(&args, 0, sizeof args);");
+  w.blank();
+}
+
 void emit_drain_and_free(CWriter& w, bool in_dma) {
   w.line("if (out_busy[0]) net_wait(ctx, out_dma[0]);");
   w.line("if (out_busy[1]) net_wait(ctx, out_dma[1]);");
@@ -178,13 +187,9 @@ void emit_eltwise(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
     w.line(strf("const int16_t* in2 = (const int16_t*)(ctx->l2 + %s); /* %s */",
                 e.in_macro(1).c_str(), e.nd.inputs[1].c_str()));
   emit_out_and_l1(w, e);
-  w.line("rt_dma_id_t in_dma = 0;");
-  if (two) w.line("rt_dma_id_t in2_dma = 0;");
-  w.line("rt_dma_id_t out_dma[2] = {0, 0};");
-  w.line("int out_busy[2] = {0, 0};");
-  w.line("bk_eltwise_args_t args;");
-  w.line("memset(&args, 0, sizeof args);");
-  w.blank();
+  emit_step_state(
+      w, two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"},
+      "bk_eltwise_args_t");
   w.line(strf("in_dma = rt_dma_l2_to_l1(%s, in, (uint32_t)net_min(%s_E_T, %s_N) * 2);",
               l1(t, "in", "0").c_str(), P, P));
   if (two)

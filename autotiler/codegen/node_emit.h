@@ -77,6 +77,9 @@ void emit_fetch_rows(CWriter& w, const NodeEmit& e, const std::string& comment,
 void emit_node_fn_head(CWriter& w, const NodeEmit& e);
 // The output pointer `out` and the node's L1 block with its buffers.
 void emit_out_and_l1(CWriter& w, const NodeEmit& e);
+// The node function's DMA ids (each of `dmas`, and the two output transfers with their busy
+// flags) and its basic-kernel argument struct of type args_type, zeroed.
+void emit_step_state(CWriter& w, const std::vector<std::string>& dmas, const char* args_type);
 // The node function's end: the output DMAs drained, L1 freed.
 void emit_drain_and_free(CWriter& w, bool in_dma);
 // "out_dma[<i> & 1] = ..." of a [cn][rows][WO] output tile back to L2.

@@ -297,11 +297,9 @@ bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource
     } else if (!r.int32(*e, a.lo, kMaxDim, &(op.*a.field))) {
       return false;
     }
-    if (def.check_attrs) {
-      const char* key = "";
-      const std::string msg = def.check_attrs(op, &key);
-      if (!msg.empty()) return r.fail(m.find(key) ? m.find(key)->value.Mark() : name_mark, msg);
-    }
+    const char* key = "";
+    const std::string msg = def.check_attrs(op, &key);
+    if (!msg.empty()) return r.fail(m.find(key) ? m.find(key)->value.Mark() : name_mark, msg);
   }
   if (op.out) ns->cout = op.out;
   n->ops.push_back(op);

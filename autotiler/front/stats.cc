@@ -16,7 +16,7 @@ NodeStats node_stats(const Graph& g, const Node& n) {
   if (n.bias) s.params += n.bias->count;
   s.weight_bytes = s.params * 2;
   if (const Op* body = body_op(n))
-    if (const auto macs = op_def(body->kind).macs) s.macs = macs(*body, s.in, s.out);
+    s.macs = op_def(body->kind).macs(*body, s.in, s.out);
   return s;
 }
 
@@ -44,8 +44,7 @@ std::string describe(const Node& n) {
   std::string s;
   for (const Op& op : n.ops) {
     if (!s.empty()) s += "+";
-    const auto word = op_def(op.kind).word;
-    s += word ? word(op) : std::string(to_string(op.kind));
+    s += op_def(op.kind).word(op);
   }
   return s;
 }

@@ -19,7 +19,7 @@ int64_t out_channels(const Graph& g, const Node& nd) {
   const Tensor* t = g.tensor(nd.output);
   if (!t) return 1;
   const OpDef* d = body_def(nd);
-  return d && d->weight_rows ? d->weight_rows(t->shape) : t->shape.c;
+  return d ? d->weight_rows(t->shape) : t->shape.c;
 }
 
 void chunk(const Graph& g, const PlanOptions& opt, MemoryPlan* mp) {

@@ -3,6 +3,7 @@
 #include "codegen/bk_call.h"
 #include "codegen/node_emit.h"
 #include "ops/common.h"
+#include "ops/eltwise.h"
 #include "ops/op.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
@@ -10,79 +11,58 @@
 namespace at {
 namespace {
 
-std::string q(const std::string& s) {
-  return "'" + s + "'";
-}
+class AddOp final : public EltwiseOpDef {
+ public:
+  AddOp() : EltwiseOpDef(OpKind::kAdd, 2, &CostTable::add_fixed, &CostTable::add_per_elem) {
+    epilogues = {OpKind::kRelu};
+  }
 
-bool infer(const Op&, ShapeCtx& c, Shape*) {
-  const Tensor& a = *c.ins[0];
-  const Tensor& b = *c.ins[1];
-  const Loc& at = c.ns.input_locs[1];
-  if (b.shape != a.shape)
-    return c.d->error(at, "shape mismatch: add of " + q(a.name) + " (" + to_string(a.shape) +
-                              ") and " + q(b.name) + " (" + to_string(b.shape) + ")");
-  if (b.frac != a.frac)
-    return c.d->error(at, "frac mismatch: add of " + q(a.name) + " (frac " + num(a.frac) +
-                              ") and " + q(b.name) + " (frac " + num(b.frac) + ")");
-  return true;
-}
+  static std::string q(const std::string& s) { return "'" + s + "'"; }
 
-void reference(const Op&, const RefCtx& c, std::vector<int16_t>* cur, Shape*) {
-  *cur = ref::add(*cur, *c.input(1));
-}
+  bool infer(const Op&, ShapeCtx& c, Shape*) const override {
+    const Tensor& a = *c.ins[0];
+    const Tensor& b = *c.ins[1];
+    const Loc& at = c.ns.input_locs[1];
+    if (b.shape != a.shape)
+      return c.d->error(at, "shape mismatch: add of " + q(a.name) + " (" + to_string(a.shape) +
+                                ") and " + q(b.name) + " (" + to_string(b.shape) + ")");
+    if (b.frac != a.frac)
+      return c.d->error(at, "frac mismatch: add of " + q(a.name) + " (frac " + num(a.frac) +
+                                ") and " + q(b.name) + " (frac " + num(b.frac) + ")");
+    return true;
+  }
 
-void reference_float(const Op&, const FloatCtx& c, std::vector<float>* cur, Shape*) {
-  const std::vector<float> b = c.input(1);
-  for (size_t j = 0; j < cur->size(); ++j) (*cur)[j] += b[j];
-}
+  void reference(const Op&, const RefCtx& c, std::vector<int16_t>* cur, Shape*) const override {
+    *cur = ref::add(*cur, *c.input(1));
+  }
 
-void fuse(const Op&, NodeKernel*) {}
+  void reference_float(const Op&, const FloatCtx& c, std::vector<float>* cur,
+                       Shape*) const override {
+    const std::vector<float> b = c.input(1);
+    for (size_t j = 0; j < cur->size(); ++j) (*cur)[j] += b[j];
+  }
 
-bool check_kernel(const Graph& g, const Node& nd, NodeKernel* nk, std::string* why) {
-  if (nd.inputs.size() != 2) return fail(why, "add needs two inputs");
-  const Tensor* in2 = g.tensor(nd.inputs[1]);
-  if (!in2 || in2->shape != nk->in || nk->out != nk->in)
-    return fail(why, "add operands and output must have the same shape");
-  return true;
-}
+  bool check_kernel(const Graph& g, const Node& nd, NodeKernel* nk,
+                    std::string* why) const override {
+    if (nd.inputs.size() != 2) return fail(why, "add needs two inputs");
+    const Tensor* in2 = g.tensor(nd.inputs[1]);
+    if (!in2 || in2->shape != nk->in || nk->out != nk->in)
+      return fail(why, "add operands and output must have the same shape");
+    return true;
+  }
 
-bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
-  return complete_eltwise(nk, tab, 2, tab.add_fixed, tab.add_per_elem, t);
-}
-
-std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) {
-  return {&tab->add_fixed, &tab->add_per_elem};
-}
-
-void emit(CWriter& w, const NodeEmit& e) {
-  emit_eltwise(w, e, 2, "bk_add_q16",
-               {{"in", "x", 0, true},
-                {"in2", l1(e.t, "in2", "t & 1"), 0, true},
-                {"out", "x", 0, true},
-                {"n", "(uint32_t)en", e.t.h_tile},
-                {"relu", e.nk.relu ? "1" : "0", e.nk.relu}});
-}
+  void emit(CWriter& w, const NodeEmit& e) const override {
+    emit_eltwise(w, e, 2, "bk_add_q16",
+                 {{"in", "x", 0, true},
+                  {"in2", l1(e.t, "in2", "t & 1"), 0, true},
+                  {"out", "x", 0, true},
+                  {"n", "(uint32_t)en", e.t.h_tile},
+                  {"relu", e.nk.relu ? "1" : "0", e.nk.relu}});
+  }
+};
 
 }  // namespace
 
-extern const OpDef kAddOp;
-const OpDef kAddOp = [] {
-  OpDef d;
-  d.kind = OpKind::kAdd;
-  d.epilogues = {OpKind::kRelu};
-  d.inputs = 2;
-  d.infer = infer;
-  d.ref = reference;
-  d.ref_float = reference_float;
-  d.fuse = fuse;
-  d.check_kernel = check_kernel;
-  d.candidates = eltwise_tilings;
-  d.complete = complete;
-  d.label = eltwise_label;
-  d.cost_row = cost_row;
-  d.in_place = true;
-  d.emit = emit;
-  return d;
-}();
+AT_OP_ROW(Add, AddOp)
 
 }  // namespace at

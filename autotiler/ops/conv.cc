@@ -16,545 +16,514 @@
 namespace at {
 namespace {
 
-// ---- graph file and shapes
-
-std::string check_pad(const Op& op, const char** key) {
-  *key = "pad";
-  if (op.pad >= op.k)
-    return "padding " + std::to_string(op.pad) + " must be smaller than the kernel size " +
-           std::to_string(op.k);
-  return "";
-}
-
-bool infer(const Op& op, ShapeCtx& c, Shape* sp) {
-  Shape& s = *sp;
-  const int64_t ph = int64_t(s.h) + 2 * int64_t(op.pad);
-  const int64_t pw = int64_t(s.w) + 2 * int64_t(op.pad);
-  if (op.k > ph || op.k > pw)
-    return c.d->error(op.loc, "kernel " + num(op.k) + "x" + num(op.k) +
-                                  " is larger than the padded input " + num(ph) + "x" + num(pw) +
-                                  " (" + to_string(s) + ", pad " + num(op.pad) + ")");
-  const int64_t oh = (ph - op.k) / op.stride + 1, ow = (pw - op.k) / op.stride + 1;
-  if (oh > INT32_MAX || ow > INT32_MAX)
-    return c.d->error(op.loc, "the conv output is " + num(oh) + "x" + num(ow) +
-                                  ": larger than 32-bit sizes allow");
-  const int cout = c.ns.cout;
-  const int64_t wcount = sat_mul(sat_mul(sat_mul(cout, s.c), op.k), op.k);
-  if (!check_bytes(c.d, c.n.weights->src.loc, "the weights", wcount,
-                   num(cout) + "x" + num(s.c) + "x" + num(op.k) + "x" + num(op.k)))
-    return false;
-  c.n.weights->count = wcount;
-  s = Shape{cout, int(oh), int(ow)};
-  return check_bytes(c.d, op.loc, "the conv output", sat_elems(s), to_string(s));
-}
-
-// Per element of the conv's own output, before a pooling epilogue.
-int64_t macs(const Op& op, const Shape& in, const Shape& out) {
-  const int64_t oh = (int64_t(in.h) + 2 * op.pad - op.k) / op.stride + 1;
-  const int64_t ow = (int64_t(in.w) + 2 * op.pad - op.k) / op.stride + 1;
-  return int64_t(out.c) * oh * ow * in.c * op.k * op.k;
-}
-
-std::string word(const Op& op) {
-  const std::string k = std::to_string(op.k);
-  std::string s = "conv" + k + "x" + k;
-  if (op.stride != 1) s += "/" + std::to_string(op.stride);
-  if (op.pad) s += "p" + std::to_string(op.pad);
-  return s;
-}
-
-std::string note(const Op& op) {
-  return strf(" %dx%d/%d pad %d", op.k, op.k, op.stride, op.pad);
-}
-
-// ---- reference
-
-void reference(const Op& op, const RefCtx& c, std::vector<int16_t>* cur, Shape* s) {
-  ref::ConvParams p;
-  p.k = op.k;
-  p.stride = op.stride;
-  p.pad = op.pad;
-  p.shift = c.n.shift;
-  p.mode = c.n.mode;
-  const int16_t* bias = c.n.has(OpKind::kSetBias) ? c.bias.data() : nullptr;
-  *cur = ref::conv(*cur, *s, c.weights.data(), bias, c.cout, p, s);
-}
-
-using Mat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// Convolution as one matrix product: W [cout][cin*k*k] x im2col [cin*k*k][oh*ow].
-void reference_float(const Op& op, const FloatCtx& c, std::vector<float>* cur, Shape* sp) {
-  const Shape is = *sp;
-  const std::vector<float>& in = *cur;
-  const int cout = c.cout;
-  const Mat w = Eigen::Map<const Mat>(c.weights.data(), cout, int64_t(c.weights.size()) / cout);
-  const int k = op.k;
-  const int oh = (is.h + 2 * op.pad - k) / op.stride + 1;
-  const int ow = (is.w + 2 * op.pad - k) / op.stride + 1;
-  Mat cols = Mat::Zero(int64_t(is.c) * k * k, int64_t(oh) * ow);
-  for (int ci = 0; ci < is.c; ++ci)
-    for (int ky = 0; ky < k; ++ky)
-      for (int kx = 0; kx < k; ++kx) {
-        const int64_t row = (int64_t(ci) * k + ky) * k + kx;
-        for (int oy = 0; oy < oh; ++oy) {
-          const int iy = oy * op.stride - op.pad + ky;
-          if (iy < 0 || iy >= is.h) continue;
-          for (int ox = 0; ox < ow; ++ox) {
-            const int ix = ox * op.stride - op.pad + kx;
-            if (ix < 0 || ix >= is.w) continue;
-            cols(row, int64_t(oy) * ow + ox) = in[size_t((int64_t(ci) * is.h + iy) * is.w + ix)];
-          }
-        }
-      }
-  Mat out = w * cols;
-  if (c.n.has(OpKind::kSetBias) && !c.bias.empty())
-    for (int co = 0; co < cout; ++co) out.row(co).array() += c.bias[size_t(co)];
-  *sp = Shape{cout, oh, ow};
-  cur->assign(out.data(), out.data() + out.size());
-}
-
-// ---- the node kernel
-
-void fuse(const Op& op, NodeKernel* nk) {
-  nk->k = op.k;
-  nk->stride = op.stride;
-  nk->pad = op.pad;
-}
-
-bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) {
-  if (!nd.weights) return fail(why, "conv without weights");
-  nk->conv_out.c = nk->out.c;
-  nk->conv_out.h = (nk->in.h + 2 * nk->pad - nk->k) / nk->stride + 1;
-  nk->conv_out.w = (nk->in.w + 2 * nk->pad - nk->k) / nk->stride + 1;
-  if (nk->pool_k) {
-    if (nk->pool_stride <= 0) return fail(why, "bad max_pool");
-    if ((nk->conv_out.h - nk->pool_k) / nk->pool_stride + 1 != nk->out.h ||
-        (nk->conv_out.w - nk->pool_k) / nk->pool_stride + 1 != nk->out.w)
-      return fail(why, "output shape does not match conv + max_pool");
-  } else if (nk->conv_out != nk->out) {
-    return fail(why, "output shape does not match the conv");
-  }
-  nk->macs = nk->conv_out.elems() * nk->in.c * nk->k * nk->k;
-  return true;
-}
-
-// bk_conv_q16's arguments: the C of a step of the node function (s, a, o, j, cn, on, r in
-// scope) and the values of the largest tile (in_rows, conv_rows) for bk_conv_buffer_size.
-std::vector<BkArg> conv_args(const NodeKernel& nk, const Tiling& t, const std::string& P,
-                             int in_rows, int conv_rows) {
-  const char* p = P.c_str();
-  const std::string w = t.wmode == WeightsMode::kResident
-                            ? strf("l1_w + (int32_t)j * %s_COUT * %s_KIN_T * %s_KK", p, p, p)
-                        : t.wmode == WeightsMode::kPerKout ? "l1_w[a & 1]"
-                                                           : "l1_w[s & 1]";
-  const bool i32 = nk.mode == Mode::kInt32;
-  const bool feature = t.scheme == Scheme::kFeature;
-  return {
-      {"in", l1(t, "in", "s & 1"), 0, true},
-      {"w", w, 0, true},
-      {"bias", nk.has_bias ? "l1_bias + o0" : "NULL", 0, true},
-      {"out", "y", 0, true},
-      {"acc", t.buffer("acc") ? "l1_acc" : "NULL", 0, true},
-      {"scratch", t.buffer("scratch") ? "l1_scratch" : "NULL", 0, true},
-      {"cin", "(uint16_t)cn", t.kin_tile},
-      {"in_h", "r->in_rows", in_rows},
-      {"in_w", P + "_W", nk.in.w},
-      {"cout", "(uint16_t)on", t.kout_tile},
-      {"out_h", "r->conv_rows", conv_rows},
-      {"out_w", P + "_WC", nk.conv_out.w},
-      {"k", std::to_string(nk.k), nk.k},
-      {"stride", std::to_string(nk.stride), nk.stride},
-      {"pad_top", "(uint8_t)r->pad_top", nk.pad},
-      {"pad_bottom", "(uint8_t)r->pad_bottom", nk.pad},
-      {"pad_left", std::to_string(nk.pad), nk.pad},
-      {"pad_right", std::to_string(nk.pad), nk.pad},
-      {"shift", std::to_string(nk.shift), nk.shift},
-      {"mode", i32 ? "BK_MODE_INT32" : "BK_MODE_PER_INPUT_CHANNEL",
-       i32 ? BK_MODE_INT32 : BK_MODE_PER_INPUT_CHANNEL},
-      {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL",
-       feature ? BK_SCHEME_FEATURE : BK_SCHEME_SPATIAL},
-      {"first", "(uint8_t)(j == 0)", 1},
-      {"last", "(uint8_t)(j == " + P + "_NKIN - 1)", t.n_kin == 1},
-      {"relu", nk.relu ? "1" : "0", nk.relu},
-      {"pool_k", std::to_string(nk.pool_k), nk.pool_k},
-      {"pool_stride", std::to_string(nk.pool_stride), nk.pool_stride},
-      {"nb_cores", "NET_CORES", t.cores},
-  };
-}
-
-uint32_t bk_conv_buffer_size_of(const std::vector<BkArg>& args) {
-  using S = bk_conv_args_t;
-  static const std::vector<BkField<S>> fields = {
-      AT_BK_FIELD(S, cin),        AT_BK_FIELD(S, in_h),        AT_BK_FIELD(S, in_w),
-      AT_BK_FIELD(S, cout),       AT_BK_FIELD(S, out_h),       AT_BK_FIELD(S, out_w),
-      AT_BK_FIELD(S, k),          AT_BK_FIELD(S, stride),      AT_BK_FIELD(S, pad_top),
-      AT_BK_FIELD(S, pad_bottom), AT_BK_FIELD(S, pad_left),    AT_BK_FIELD(S, pad_right),
-      AT_BK_FIELD(S, shift),      AT_BK_FIELD(S, mode),        AT_BK_FIELD(S, scheme),
-      AT_BK_FIELD(S, first),      AT_BK_FIELD(S, last),        AT_BK_FIELD(S, relu),
-      AT_BK_FIELD(S, pool_k),     AT_BK_FIELD(S, pool_stride), AT_BK_FIELD(S, nb_cores),
-  };
-  const S a = bk_struct(args, fields);
-  return bk_conv_buffer_size(&a);
-}
-
-// Compute cycles of one fork on a tile (the slowest core, the fork included); *f gets the
-// fork's counts (see ComputeFeatures).
-double conv_compute(const NodeKernel& nk, const CostTable& tab, const StepWork& st,
-                    ComputeFeatures* f) {
-  const Scheme s = st.scheme;
-  const int cores = st.cores, kout_n = st.kout_n, out_rows = st.out_rows;
-  const int conv_rows = st.conv_rows, in_rows = st.in_rows, kin_n = st.kin_n;
-  const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, nk.in.c, nk.mode);
-  const int64_t wc = nk.conv_out.w;
-  int64_t outs_core, blocked_core;  // blocked: channels per core rounded up to 4
-  int64_t pooled_core = 0;
-  auto block4 = [](int64_t ch) { return (ch + 3) / 4 * 4; };
-  if (s == Scheme::kFeature) {
-    const int64_t co = ceil_div(kout_n, cores);
-    outs_core = co * conv_rows * wc;
-    blocked_core = block4(co) * conv_rows * wc;
-    pooled_core = nk.pool_k ? co * out_rows * nk.out.w : 0;
-  } else if (nk.pool_k) {
-    const int64_t pr = ceil_div(out_rows, cores);
-    const int64_t cr = std::min<int64_t>(conv_rows, (pr - 1) * nk.pool_stride + nk.pool_k);
-    outs_core = kout_n * cr * wc;
-    blocked_core = block4(kout_n) * cr * wc;
-    pooled_core = kout_n * pr * nk.out.w;
-  } else {
-    outs_core = int64_t(kout_n) * ceil_div(conv_rows, cores) * wc;
-    blocked_core = block4(kout_n) * ceil_div(conv_rows, cores) * wc;
-  }
-  *f = ComputeFeatures{};
-  f->v[0] = 1;
-  f->v[1] = double(outs_core) * kin_n * nk.k * nk.k;
-  f->v[2] = double(outs_core);
-  f->v[3] = double(outs_core) * kin_n;
-  f->v[4] = double(int64_t(kin_n) * in_rows * nk.in.w) / cores;
-  f->v[5] = double(pooled_core);
-  f->v[6] = double(blocked_core) * kin_n * nk.k * nk.k;
-  const double coef[7] = {c.fixed,  c.per_mac,    c.per_out,        c.per_out_cin,
-                          c.per_in, c.per_pooled, c.per_blocked_mac};
-  return dot(coef, 7, *f);
-}
-
-std::vector<Tiling> candidates(const NodeKernel& nk) {
-  return row_channel_tilings(nk, nk.pool_k == 0);  // fused pooling needs whole channels
-}
-
-bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
-  const int64_t kk = int64_t(nk.k) * nk.k;
-  const int cin = nk.in.c, cout = nk.out.c;
-  if (t->h_tile < 1 || t->h_tile > nk.out.h || t->kin_tile < 1 || t->kin_tile > cin ||
-      t->kout_tile < 1 || t->kout_tile > cout)
-    return false;
-  t->n_h = ceil_div(nk.out.h, t->h_tile);
-  t->n_kin = ceil_div(cin, t->kin_tile);
-  t->n_kout = ceil_div(cout, t->kout_tile);
-  if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
-  if (nk.pool_k && t->n_kin != 1) return false;  // fused pooling needs whole channels
-  t->in_resident = t->n_h == 1 && t->n_kin == 1;
-  if (t->n_kout == 1 && (t->n_kin == 1 || t->n_h > 1))
-    t->wmode = WeightsMode::kResident;
-  else if (t->n_kin == 1)
-    t->wmode = WeightsMode::kPerKout;
-  else
-    t->wmode = WeightsMode::kPerStep;
-  int in_rows, conv_rows;
-  max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
-  add_buffer(t, "in", "input tile [kin][rows][w]", int64_t(t->kin_tile) * in_rows * nk.in.w * 2,
-             t->in_resident ? 1 : 2);
-  if (t->wmode == WeightsMode::kResident)
-    add_buffer(t, "w", "weights, all of them, [kin tile][cout][kin][k][k]",
-               int64_t(cout) * cin * kk * 2, 1);
-  else if (t->wmode == WeightsMode::kPerKout)
-    add_buffer(t, "w", "weights of a K_out tile [kout][cin][k][k]",
-               int64_t(t->kout_tile) * cin * kk * 2, 2);
-  else
-    add_buffer(t, "w", "weights of a step [kout][kin][k][k]",
-               int64_t(t->kout_tile) * t->kin_tile * kk * 2, 2);
-  if (nk.has_bias) add_buffer(t, "bias", "bias [cout]", int64_t(cout) * 2, 1);
-  add_buffer(t, "out", "output tile [kout][rows][w]",
-             int64_t(t->kout_tile) * t->h_tile * nk.out.w * 2, t->n_kout * t->n_h > 1 ? 2 : 1);
-  if (nk.mode == Mode::kInt32 && t->n_kin > 1)
-    add_buffer(t, "acc", "int32 partial sums [kout][conv rows][w]",
-               int64_t(t->kout_tile) * conv_rows * nk.conv_out.w * 4, 1);
-  t->scratch = bk_conv_buffer_size_of(conv_args(nk, *t, "", in_rows, conv_rows));
-  add_buffer(t, "scratch", "kernel scratch (bk_conv_buffer_size)", t->scratch, 1);
-  layout(t);
-  cost_steps(
-      nk, tab, false,
-      [&](const StepWork& s, ComputeFeatures* f) { return conv_compute(nk, tab, s, f); }, t);
-  return true;
-}
-
-std::string label(const Tiling& t) {
-  return " h=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h) +
-         " kin=" + std::to_string(t.kin_tile) + "/" + std::to_string(t.n_kin) +
-         " kout=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout) +
-         " w=" + to_string(t.wmode);
-}
-
-// One row per kernel size, stride, one-input-channel class and mode.
-std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) {
-  ConvCoef* row = nullptr;
-  for (ConvCoef& c : tab->conv)
-    if (c.k == nk.k && c.stride == nk.stride && c.one_channel == (nk.in.c == 1) &&
-        c.mode == nk.mode)
-      row = &c;
-  if (!row) {
-    ConvCoef c;
-    c.k = nk.k;
-    c.stride = nk.stride;
-    c.one_channel = nk.in.c == 1;
-    c.mode = nk.mode;
-    tab->conv.push_back(c);
-    row = &tab->conv.back();
-  }
-  return {&row->fixed,  &row->per_mac,    &row->per_out,        &row->per_out_cin,
-          &row->per_in, &row->per_pooled, &row->per_blocked_mac};
-}
-
-int64_t weight_rows(const Shape& out) {
-  return out.c;
-}
-
-// ---- the node function
-
-void emit(CWriter& w, const NodeEmit& e) {
-  const NodeKernel& nk = e.nk;
-  const Tiling& t = e.t;
-  const std::string& P = e.P;
-  const std::string& p = e.p;
-  w.comment(
-      e.title +
-      strf("\nTiling: %s (%s), %lld bytes of L1.", e.label.c_str(),
-           t.scheme == Scheme::kFeature ? "output channels over the cores"
-                                        : "output rows over the cores",
-           static_cast<long long>(t.l1_bytes)) +
-      "\nSteps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j.");
-  define(w, P, "CIN", nk.in.c, "input channels");
-  define(w, P, "H", nk.in.h, "input rows");
-  define(w, P, "W", nk.in.w, "input columns");
-  define(w, P, "COUT", nk.out.c, "output channels");
-  define(w, P, "HO", nk.out.h, "output rows");
-  define(w, P, "WO", nk.out.w, "output columns");
-  define(w, P, "WC", nk.conv_out.w, "conv output columns (before pooling)");
-  define(w, P, "KK", int64_t(nk.k) * nk.k, "taps per filter");
-  define(w, P, "KIN_T", t.kin_tile, "input channels per K_in tile");
-  define(w, P, "NKIN", t.n_kin, "K_in tiles");
-  define(w, P, "KOUT_T", t.kout_tile, "output channels per K_out tile");
-  define(w, P, "NKOUT", t.n_kout, "K_out tiles");
-  define(w, P, "NH", t.n_h, "row tiles");
-  define(w, P, "STEPS", t.steps(), "NKOUT * NH * NKIN");
-  define(w, P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
-  w.blank();
-  emit_rows_table(w, e);
-  w.blank();
-
-  // Input tile fetch.
-  emit_fetch_rows(
-      w, e,
-      strf("Starts the DMA of step s's input tile (K_in tile j, rows of row tile t)%s.",
-           rows_contiguous(nk, t) ? ""
-                                  : ": cn lines\nof in_rows * W pixels, H * W pixels apart in L2"),
-      {strf("const int t = (s / %s_NKIN) %% %s_NH;", P.c_str(), P.c_str()),
-       strf("const int c0 = (s %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()),
-       strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()),
-       strf("const net_rows_t* r = &%s_rows[t];", p.c_str())});
-
-  // Weights fetch.
-  if (t.wmode == WeightsMode::kPerKout) {
-    w.comment("Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2).");
-    w.open_scope(
-        strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int a)", p.c_str()));
-    w.line(strf("const int c0 = a * %s_KOUT_T;", P.c_str()));
-    w.line(strf("const int cn = net_min(%s_KOUT_T, %s_COUT - c0);", P.c_str(), P.c_str()));
-    // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
-    const bool chunked = weights_chunked(e.mp, e.n);
-    if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
-    const std::string src =
-        chunked
-            ? chunk_weights_expr(e.mp, e.n, "c0", strf("%s_CIN * %s_KK", P.c_str(), P.c_str()), "")
-            : strf("w + (int32_t)c0 * %s_CIN * %s_KK", P.c_str(), P.c_str());
-    w.line(strf("return rt_dma_l2_to_l1(dst, %s, (uint32_t)(cn * %s_CIN * %s_KK * 2));",
-                src.c_str(), P.c_str(), P.c_str()));
-    w.close_scope();
-    w.blank();
-  } else if (t.wmode == WeightsMode::kPerStep) {
-    w.comment(
-        "Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,\n"
-        "CIN * KK taps apart in L2.");
-    w.open_scope(
-        strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int s)", p.c_str()));
-    w.line(strf("const int o0 = (s / (%s_NH * %s_NKIN)) * %s_KOUT_T;", P.c_str(), P.c_str(),
-                P.c_str()));
-    w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
-    w.line(strf("const int c0 = (s %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()));
-    w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
-    // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
-    const bool chunked = weights_chunked(e.mp, e.n);
-    if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
-    const std::string src =
-        chunked ? chunk_weights_expr(e.mp, e.n, "o0", strf("%s_CIN * %s_KK", P.c_str(), P.c_str()),
-                                     strf(" + c0 * %s_KK", P.c_str()))
-                : strf("w + ((int32_t)o0 * %s_CIN + c0) * %s_KK", P.c_str(), P.c_str());
-    w.line(
-        strf("return rt_dma_l2_to_l1_2d(dst, %s, "
-             "(uint32_t)(on * cn * %s_KK * 2),\n                          %s_CIN * %s_KK * 2, "
-             "(uint32_t)(cn * %s_KK * 2));",
-             src.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str()));
-    w.close_scope();
-    w.blank();
-  }
-
-  // The node function.
-  const std::string& w_m = e.weights_macro();
-  emit_node_fn_head(w, e);
-  w.line(strf("const int16_t* w = (const int16_t*)(ctx->l2 + %s); /* weights [%d][%d][%d][%d] */",
-              w_m.c_str(), nk.out.c, nk.in.c, nk.k, nk.k));
-  if (nk.has_bias)
-    w.line(strf("const int16_t* bias = (const int16_t*)(ctx->l2 + %s + %lld); /* bias [%d] */",
-                w_m.c_str(), static_cast<long long>(bias_in_buffer(e.mp, e.n)), nk.out.c));
-  emit_out_and_l1(w, e);
-  w.line("rt_dma_id_t in_dma = 0;");
-  if (t.wmode != WeightsMode::kResident) w.line("rt_dma_id_t w_dma = 0;");
-  w.line("rt_dma_id_t out_dma[2] = {0, 0};");
-  w.line("int out_busy[2] = {0, 0};");
-  w.line("bk_conv_args_t args;");
-  w.line("memset(&args, 0, sizeof args);");
-  w.blank();
-  w.comment("Before the first step: bias, resident weights, the first input tile and weights.");
-  if (nk.has_bias)
-    w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, %s_COUT * 2));", P.c_str()));
-  if (t.wmode == WeightsMode::kResident) {
-    if (t.n_kin == 1) {
-      w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, %s_COUT * %s_CIN * %s_KK * 2));",
-                  P.c_str(), P.c_str(), P.c_str()));
-    } else {
-      w.comment("All weights, rearranged per K_in tile j as [j][COUT][kin][k][k].");
-      w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
-      w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
-      w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
-      w.line(
-          strf("net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * %s_COUT * %s_KIN_T * "
-               "%s_KK, w + c0 * %s_KK,\n                                (uint32_t)(%s_COUT * "
-               "cn * %s_KK * 2), %s_CIN * %s_KK * 2,\n                                "
-               "(uint32_t)(cn * %s_KK * 2)));",
-               P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(),
-               P.c_str(), P.c_str()));
-      w.close_scope();
-    }
-  } else {
-    w.line(strf("w_dma = %s_fetch_w(w, l1_w[0], 0);", p.c_str()));
-  }
-  if (t.in_resident)
-    w.line(strf("net_wait(ctx, %s_fetch_in(in, l1_in, 0));", p.c_str()));
-  else
-    w.line(strf("in_dma = %s_fetch_in(in, l1_in[0], 0);", p.c_str()));
-  w.open_scope(strf("for (int a = 0; a < %s_NKOUT; a++)", P.c_str()));
-  w.comment("K_out tiles: output channels [o0, o0 + on)");
-  w.line(strf("const int o0 = a * %s_KOUT_T;", P.c_str()));
-  w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
-  if (t.wmode == WeightsMode::kPerKout) {
-    w.comment("This tile's weights; the next tile's load while this one computes.");
-    w.line("net_wait(ctx, w_dma);");
-    w.line(strf("if (a + 1 < %s_NKOUT) w_dma = %s_fetch_w(w, l1_w[(a + 1) & 1], a + 1);", P.c_str(),
-                p.c_str()));
-  }
-  w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
-  w.comment("Row tiles");
-  w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
-  w.line(strf("const int o = a * %s_NH + t; /* output tile */", P.c_str()));
-  w.line(strf("int16_t* const y = %s;", l1(t, "out", "o & 1").c_str()));
-  w.line("if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);");
-  w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
-  w.comment("K_in tiles: input channels [c0, c0 + cn)");
-  if (!t.in_resident || t.wmode == WeightsMode::kPerStep)
-    w.line(strf("const int s = o * %s_NKIN + j; /* step */", P.c_str()));
-  w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
-  w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
-  if (!t.in_resident) {
-    w.comment("This step's input tile; the next one loads while the cores compute.");
-    w.line("net_wait(ctx, in_dma);");
-    w.line(strf("if (s + 1 < %s_STEPS) in_dma = %s_fetch_in(in, l1_in[(s + 1) & 1], s + 1);",
-                P.c_str(), p.c_str()));
-  }
-  if (t.wmode == WeightsMode::kPerStep) {
-    w.line("net_wait(ctx, w_dma);");
-    w.line(strf("if (s + 1 < %s_STEPS) w_dma = %s_fetch_w(w, l1_w[(s + 1) & 1], s + 1);", P.c_str(),
-                p.c_str()));
-  }
-  int in_rows, conv_rows;
-  max_rows(nk, t.h_tile, t.n_h, &in_rows, &conv_rows);
-  emit_bk_call(w, "bk_conv_q16", conv_args(nk, t, P, in_rows, conv_rows));
-  w.close_scope();
-  w.comment("Output tile (a, t) back to L2.");
-  emit_out_tile(w, e, "o", "o0", "on");
-  w.close_scope();
-  w.close_scope();
-  emit_drain_and_free(w, true);
-}
-
-// set_bias: the conv's prologue; the conv starts from the bias (ref/ops.h, bk_conv_q16).
-void fuse_bias(const Op&, NodeKernel* nk) {
-  nk->has_bias = true;
-}
-void no_ref(const Op&, const RefCtx&, std::vector<int16_t>*, Shape*) {}
-void no_float(const Op&, const FloatCtx&, std::vector<float>*, Shape*) {}
-bool no_shape(const Op&, ShapeCtx&, Shape*) {
-  return true;
-}
-std::string bias_word(const Op&) {
-  return "bias";
-}
-
-}  // namespace
-
-extern const OpDef kConvOp;
-const OpDef kConvOp = [] {
-  OpDef d;
-  d.kind = OpKind::kConv;
-  d.attrs = {{"k", &Op::k, true, 1},
+class ConvOp final : public OpDef {
+ public:
+  ConvOp() : OpDef(OpKind::kConv) {
+    attrs = {{"k", &Op::k, true, 1},
              {"stride", &Op::stride, false, 1, true},
              {"pad", &Op::pad, false, 0},
              {"out", &Op::out, true, 1}};
-  d.attrs_hint = "k, ...";
-  d.check_attrs = check_pad;
-  d.prologues = {OpKind::kSetBias};
-  d.epilogues = {OpKind::kRelu, OpKind::kMaxPool};
-  d.has_weights = true;
-  d.infer = infer;
-  d.convolution = true;
-  d.macs = macs;
-  d.word = word;
-  d.ref = reference;
-  d.ref_float = reference_float;
-  d.fuse = fuse;
-  d.check_kernel = check_kernel;
-  d.candidates = candidates;
-  d.complete = complete;
-  d.label = label;
-  d.cost_row = cost_row;
-  d.streams_weights = true;
-  d.weight_rows = weight_rows;
-  d.note = note;
-  d.emit = emit;
-  return d;
-}();
+    attrs_hint = "k, ...";
+    prologues = {OpKind::kSetBias};
+    epilogues = {OpKind::kRelu, OpKind::kMaxPool};
+    has_weights = true;
+    convolution = true;
+    streams_weights = true;
+  }
 
-extern const OpDef kSetBiasOp;
-const OpDef kSetBiasOp = [] {
-  OpDef d;
-  d.kind = OpKind::kSetBias;
-  d.stages = kInPrologue;
-  d.own_bias = true;
-  d.needs_bias = true;
-  d.infer = no_shape;
-  d.word = bias_word;
-  d.ref = no_ref;
-  d.ref_float = no_float;
-  d.fuse = fuse_bias;
-  return d;
-}();
+  // ---- graph file and shapes
+
+  std::string check_attrs(const Op& op, const char** key) const override {
+    *key = "pad";
+    if (op.pad >= op.k)
+      return "padding " + std::to_string(op.pad) + " must be smaller than the kernel size " +
+             std::to_string(op.k);
+    return "";
+  }
+
+  bool infer(const Op& op, ShapeCtx& c, Shape* sp) const override {
+    Shape& s = *sp;
+    const int64_t ph = int64_t(s.h) + 2 * int64_t(op.pad);
+    const int64_t pw = int64_t(s.w) + 2 * int64_t(op.pad);
+    if (op.k > ph || op.k > pw)
+      return c.d->error(op.loc, "kernel " + num(op.k) + "x" + num(op.k) +
+                                    " is larger than the padded input " + num(ph) + "x" + num(pw) +
+                                    " (" + to_string(s) + ", pad " + num(op.pad) + ")");
+    const int64_t oh = (ph - op.k) / op.stride + 1, ow = (pw - op.k) / op.stride + 1;
+    if (oh > INT32_MAX || ow > INT32_MAX)
+      return c.d->error(op.loc, "the conv output is " + num(oh) + "x" + num(ow) +
+                                    ": larger than 32-bit sizes allow");
+    const int cout = c.ns.cout;
+    const int64_t wcount = sat_mul(sat_mul(sat_mul(cout, s.c), op.k), op.k);
+    if (!check_bytes(c.d, c.n.weights->src.loc, "the weights", wcount,
+                     num(cout) + "x" + num(s.c) + "x" + num(op.k) + "x" + num(op.k)))
+      return false;
+    c.n.weights->count = wcount;
+    s = Shape{cout, int(oh), int(ow)};
+    return check_bytes(c.d, op.loc, "the conv output", sat_elems(s), to_string(s));
+  }
+
+  // Per element of the conv's own output, before a pooling epilogue.
+  int64_t macs(const Op& op, const Shape& in, const Shape& out) const override {
+    const int64_t oh = (int64_t(in.h) + 2 * op.pad - op.k) / op.stride + 1;
+    const int64_t ow = (int64_t(in.w) + 2 * op.pad - op.k) / op.stride + 1;
+    return int64_t(out.c) * oh * ow * in.c * op.k * op.k;
+  }
+
+  std::string word(const Op& op) const override {
+    const std::string k = std::to_string(op.k);
+    std::string s = "conv" + k + "x" + k;
+    if (op.stride != 1) s += "/" + std::to_string(op.stride);
+    if (op.pad) s += "p" + std::to_string(op.pad);
+    return s;
+  }
+
+  std::string note(const Op& op) const override {
+    return strf(" %dx%d/%d pad %d", op.k, op.k, op.stride, op.pad);
+  }
+
+  // ---- reference
+
+  void reference(const Op& op, const RefCtx& c, std::vector<int16_t>* cur,
+                 Shape* s) const override {
+    ref::ConvParams p;
+    p.k = op.k;
+    p.stride = op.stride;
+    p.pad = op.pad;
+    p.shift = c.n.shift;
+    p.mode = c.n.mode;
+    const int16_t* bias = c.n.has(OpKind::kSetBias) ? c.bias.data() : nullptr;
+    *cur = ref::conv(*cur, *s, c.weights.data(), bias, c.cout, p, s);
+  }
+
+  using Mat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+  // Convolution as one matrix product: W [cout][cin*k*k] x im2col [cin*k*k][oh*ow].
+  void reference_float(const Op& op, const FloatCtx& c, std::vector<float>* cur,
+                       Shape* sp) const override {
+    const Shape is = *sp;
+    const std::vector<float>& in = *cur;
+    const int cout = c.cout;
+    const Mat w = Eigen::Map<const Mat>(c.weights.data(), cout, int64_t(c.weights.size()) / cout);
+    const int k = op.k;
+    const int oh = (is.h + 2 * op.pad - k) / op.stride + 1;
+    const int ow = (is.w + 2 * op.pad - k) / op.stride + 1;
+    Mat cols = Mat::Zero(int64_t(is.c) * k * k, int64_t(oh) * ow);
+    for (int ci = 0; ci < is.c; ++ci)
+      for (int ky = 0; ky < k; ++ky)
+        for (int kx = 0; kx < k; ++kx) {
+          const int64_t row = (int64_t(ci) * k + ky) * k + kx;
+          for (int oy = 0; oy < oh; ++oy) {
+            const int iy = oy * op.stride - op.pad + ky;
+            if (iy < 0 || iy >= is.h) continue;
+            for (int ox = 0; ox < ow; ++ox) {
+              const int ix = ox * op.stride - op.pad + kx;
+              if (ix < 0 || ix >= is.w) continue;
+              cols(row, int64_t(oy) * ow + ox) = in[size_t((int64_t(ci) * is.h + iy) * is.w + ix)];
+            }
+          }
+        }
+    Mat out = w * cols;
+    if (c.n.has(OpKind::kSetBias) && !c.bias.empty())
+      for (int co = 0; co < cout; ++co) out.row(co).array() += c.bias[size_t(co)];
+    *sp = Shape{cout, oh, ow};
+    cur->assign(out.data(), out.data() + out.size());
+  }
+
+  // ---- the node kernel
+
+  void fuse(const Op& op, NodeKernel* nk) const override {
+    nk->k = op.k;
+    nk->stride = op.stride;
+    nk->pad = op.pad;
+  }
+
+  bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) const override {
+    if (!nd.weights) return fail(why, "conv without weights");
+    nk->conv_out.c = nk->out.c;
+    nk->conv_out.h = (nk->in.h + 2 * nk->pad - nk->k) / nk->stride + 1;
+    nk->conv_out.w = (nk->in.w + 2 * nk->pad - nk->k) / nk->stride + 1;
+    if (nk->pool_k) {
+      if (nk->pool_stride <= 0) return fail(why, "bad max_pool");
+      if ((nk->conv_out.h - nk->pool_k) / nk->pool_stride + 1 != nk->out.h ||
+          (nk->conv_out.w - nk->pool_k) / nk->pool_stride + 1 != nk->out.w)
+        return fail(why, "output shape does not match conv + max_pool");
+    } else if (nk->conv_out != nk->out) {
+      return fail(why, "output shape does not match the conv");
+    }
+    nk->macs = nk->conv_out.elems() * nk->in.c * nk->k * nk->k;
+    return true;
+  }
+
+  // bk_conv_q16's arguments: the C of a step of the node function (s, a, o, j, cn, on, r in
+  // scope) and the values of the largest tile (in_rows, conv_rows) for bk_conv_buffer_size.
+  static std::vector<BkArg> conv_args(const NodeKernel& nk, const Tiling& t, const std::string& P,
+                                      int in_rows, int conv_rows) {
+    const char* p = P.c_str();
+    const std::string w = t.wmode == WeightsMode::kResident
+                              ? strf("l1_w + (int32_t)j * %s_COUT * %s_KIN_T * %s_KK", p, p, p)
+                          : t.wmode == WeightsMode::kPerKout ? "l1_w[a & 1]"
+                                                             : "l1_w[s & 1]";
+    const bool i32 = nk.mode == Mode::kInt32;
+    const bool feature = t.scheme == Scheme::kFeature;
+    return {
+        {"in", l1(t, "in", "s & 1"), 0, true},
+        {"w", w, 0, true},
+        {"bias", nk.has_bias ? "l1_bias + o0" : "NULL", 0, true},
+        {"out", "y", 0, true},
+        {"acc", t.buffer("acc") ? "l1_acc" : "NULL", 0, true},
+        {"scratch", t.buffer("scratch") ? "l1_scratch" : "NULL", 0, true},
+        {"cin", "(uint16_t)cn", t.kin_tile},
+        {"in_h", "r->in_rows", in_rows},
+        {"in_w", P + "_W", nk.in.w},
+        {"cout", "(uint16_t)on", t.kout_tile},
+        {"out_h", "r->conv_rows", conv_rows},
+        {"out_w", P + "_WC", nk.conv_out.w},
+        {"k", std::to_string(nk.k), nk.k},
+        {"stride", std::to_string(nk.stride), nk.stride},
+        {"pad_top", "(uint8_t)r->pad_top", nk.pad},
+        {"pad_bottom", "(uint8_t)r->pad_bottom", nk.pad},
+        {"pad_left", std::to_string(nk.pad), nk.pad},
+        {"pad_right", std::to_string(nk.pad), nk.pad},
+        {"shift", std::to_string(nk.shift), nk.shift},
+        {"mode", i32 ? "BK_MODE_INT32" : "BK_MODE_PER_INPUT_CHANNEL",
+         i32 ? BK_MODE_INT32 : BK_MODE_PER_INPUT_CHANNEL},
+        {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL",
+         feature ? BK_SCHEME_FEATURE : BK_SCHEME_SPATIAL},
+        {"first", "(uint8_t)(j == 0)", 1},
+        {"last", "(uint8_t)(j == " + P + "_NKIN - 1)", t.n_kin == 1},
+        {"relu", nk.relu ? "1" : "0", nk.relu},
+        {"pool_k", std::to_string(nk.pool_k), nk.pool_k},
+        {"pool_stride", std::to_string(nk.pool_stride), nk.pool_stride},
+        {"nb_cores", "NET_CORES", t.cores},
+    };
+  }
+
+  static uint32_t bk_conv_buffer_size_of(const std::vector<BkArg>& args) {
+    using S = bk_conv_args_t;
+    static const std::vector<BkField<S>> fields = {
+        AT_BK_FIELD(S, cin),        AT_BK_FIELD(S, in_h),        AT_BK_FIELD(S, in_w),
+        AT_BK_FIELD(S, cout),       AT_BK_FIELD(S, out_h),       AT_BK_FIELD(S, out_w),
+        AT_BK_FIELD(S, k),          AT_BK_FIELD(S, stride),      AT_BK_FIELD(S, pad_top),
+        AT_BK_FIELD(S, pad_bottom), AT_BK_FIELD(S, pad_left),    AT_BK_FIELD(S, pad_right),
+        AT_BK_FIELD(S, shift),      AT_BK_FIELD(S, mode),        AT_BK_FIELD(S, scheme),
+        AT_BK_FIELD(S, first),      AT_BK_FIELD(S, last),        AT_BK_FIELD(S, relu),
+        AT_BK_FIELD(S, pool_k),     AT_BK_FIELD(S, pool_stride), AT_BK_FIELD(S, nb_cores),
+    };
+    return bk_buffer_size(args, fields, bk_conv_buffer_size);
+  }
+
+  // Compute cycles of one fork on a tile (the slowest core, the fork included); *f gets the
+  // fork's counts (see ComputeFeatures).
+  static double conv_compute(const NodeKernel& nk, const CostTable& tab, const StepWork& st,
+                             ComputeFeatures* f) {
+    const Scheme s = st.scheme;
+    const int cores = st.cores, kout_n = st.kout_n, out_rows = st.out_rows;
+    const int conv_rows = st.conv_rows, in_rows = st.in_rows, kin_n = st.kin_n;
+    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, nk.in.c, nk.mode);
+    const int64_t wc = nk.conv_out.w;
+    int64_t outs_core, blocked_core;  // blocked: channels per core rounded up to 4
+    int64_t pooled_core = 0;
+    auto block4 = [](int64_t ch) { return (ch + 3) / 4 * 4; };
+    if (s == Scheme::kFeature) {
+      const int64_t co = ceil_div(kout_n, cores);
+      outs_core = co * conv_rows * wc;
+      blocked_core = block4(co) * conv_rows * wc;
+      pooled_core = nk.pool_k ? co * out_rows * nk.out.w : 0;
+    } else if (nk.pool_k) {
+      const int64_t pr = ceil_div(out_rows, cores);
+      const int64_t cr = std::min<int64_t>(conv_rows, (pr - 1) * nk.pool_stride + nk.pool_k);
+      outs_core = kout_n * cr * wc;
+      blocked_core = block4(kout_n) * cr * wc;
+      pooled_core = kout_n * pr * nk.out.w;
+    } else {
+      outs_core = int64_t(kout_n) * ceil_div(conv_rows, cores) * wc;
+      blocked_core = block4(kout_n) * ceil_div(conv_rows, cores) * wc;
+    }
+    *f = ComputeFeatures{};
+    f->v[0] = 1;
+    f->v[1] = double(outs_core) * kin_n * nk.k * nk.k;
+    f->v[2] = double(outs_core);
+    f->v[3] = double(outs_core) * kin_n;
+    f->v[4] = double(int64_t(kin_n) * in_rows * nk.in.w) / cores;
+    f->v[5] = double(pooled_core);
+    f->v[6] = double(blocked_core) * kin_n * nk.k * nk.k;
+    const double coef[7] = {c.fixed,  c.per_mac,    c.per_out,        c.per_out_cin,
+                            c.per_in, c.per_pooled, c.per_blocked_mac};
+    return dot(coef, 7, *f);
+  }
+
+  std::vector<Tiling> candidates(const NodeKernel& nk) const override {
+    return row_channel_tilings(nk, nk.pool_k == 0);  // fused pooling needs whole channels
+  }
+
+  bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
+    const int64_t kk = int64_t(nk.k) * nk.k;
+    const int cin = nk.in.c, cout = nk.out.c;
+    if (t->h_tile < 1 || t->h_tile > nk.out.h || t->kin_tile < 1 || t->kin_tile > cin ||
+        t->kout_tile < 1 || t->kout_tile > cout)
+      return false;
+    t->n_h = ceil_div(nk.out.h, t->h_tile);
+    t->n_kin = ceil_div(cin, t->kin_tile);
+    t->n_kout = ceil_div(cout, t->kout_tile);
+    if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
+    if (nk.pool_k && t->n_kin != 1) return false;  // fused pooling needs whole channels
+    t->in_resident = t->n_h == 1 && t->n_kin == 1;
+    if (t->n_kout == 1 && (t->n_kin == 1 || t->n_h > 1))
+      t->wmode = WeightsMode::kResident;
+    else if (t->n_kin == 1)
+      t->wmode = WeightsMode::kPerKout;
+    else
+      t->wmode = WeightsMode::kPerStep;
+    int in_rows, conv_rows;
+    max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
+    add_buffer(t, "in", "input tile [kin][rows][w]", int64_t(t->kin_tile) * in_rows * nk.in.w * 2,
+               t->in_resident ? 1 : 2);
+    if (t->wmode == WeightsMode::kResident)
+      add_buffer(t, "w", "weights, all of them, [kin tile][cout][kin][k][k]",
+                 int64_t(cout) * cin * kk * 2, 1);
+    else if (t->wmode == WeightsMode::kPerKout)
+      add_buffer(t, "w", "weights of a K_out tile [kout][cin][k][k]",
+                 int64_t(t->kout_tile) * cin * kk * 2, 2);
+    else
+      add_buffer(t, "w", "weights of a step [kout][kin][k][k]",
+                 int64_t(t->kout_tile) * t->kin_tile * kk * 2, 2);
+    if (nk.has_bias) add_buffer(t, "bias", "bias [cout]", int64_t(cout) * 2, 1);
+    add_buffer(t, "out", "output tile [kout][rows][w]",
+               int64_t(t->kout_tile) * t->h_tile * nk.out.w * 2, t->n_kout * t->n_h > 1 ? 2 : 1);
+    if (nk.mode == Mode::kInt32 && t->n_kin > 1)
+      add_buffer(t, "acc", "int32 partial sums [kout][conv rows][w]",
+                 int64_t(t->kout_tile) * conv_rows * nk.conv_out.w * 4, 1);
+    t->scratch = bk_conv_buffer_size_of(conv_args(nk, *t, "", in_rows, conv_rows));
+    add_buffer(t, "scratch", "kernel scratch (bk_conv_buffer_size)", t->scratch, 1);
+    layout(t);
+    cost_steps(
+        nk, tab, false,
+        [&](const StepWork& s, ComputeFeatures* f) { return conv_compute(nk, tab, s, f); }, t);
+    return true;
+  }
+
+  std::string label(const Tiling& t) const override {
+    return " h=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h) +
+           " kin=" + std::to_string(t.kin_tile) + "/" + std::to_string(t.n_kin) +
+           " kout=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout) +
+           " w=" + to_string(t.wmode);
+  }
+
+  // One row per kernel size, stride, one-input-channel class and mode.
+  std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {
+    ConvCoef* row = nullptr;
+    for (ConvCoef& c : tab->conv)
+      if (c.k == nk.k && c.stride == nk.stride && c.one_channel == (nk.in.c == 1) &&
+          c.mode == nk.mode)
+        row = &c;
+    if (!row) {
+      ConvCoef c;
+      c.k = nk.k;
+      c.stride = nk.stride;
+      c.one_channel = nk.in.c == 1;
+      c.mode = nk.mode;
+      tab->conv.push_back(c);
+      row = &tab->conv.back();
+    }
+    return {&row->fixed,  &row->per_mac,    &row->per_out,        &row->per_out_cin,
+            &row->per_in, &row->per_pooled, &row->per_blocked_mac};
+  }
+
+  int64_t weight_rows(const Shape& out) const override { return out.c; }
+
+  // ---- the node function
+
+  void emit(CWriter& w, const NodeEmit& e) const override {
+    const NodeKernel& nk = e.nk;
+    const Tiling& t = e.t;
+    const std::string& P = e.P;
+    const std::string& p = e.p;
+    w.comment(
+        e.title +
+        strf("\nTiling: %s (%s), %lld bytes of L1.", e.label.c_str(),
+             t.scheme == Scheme::kFeature ? "output channels over the cores"
+                                          : "output rows over the cores",
+             static_cast<long long>(t.l1_bytes)) +
+        "\nSteps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j.");
+    define(w, P, "CIN", nk.in.c, "input channels");
+    define(w, P, "H", nk.in.h, "input rows");
+    define(w, P, "W", nk.in.w, "input columns");
+    define(w, P, "COUT", nk.out.c, "output channels");
+    define(w, P, "HO", nk.out.h, "output rows");
+    define(w, P, "WO", nk.out.w, "output columns");
+    define(w, P, "WC", nk.conv_out.w, "conv output columns (before pooling)");
+    define(w, P, "KK", int64_t(nk.k) * nk.k, "taps per filter");
+    define(w, P, "KIN_T", t.kin_tile, "input channels per K_in tile");
+    define(w, P, "NKIN", t.n_kin, "K_in tiles");
+    define(w, P, "KOUT_T", t.kout_tile, "output channels per K_out tile");
+    define(w, P, "NKOUT", t.n_kout, "K_out tiles");
+    define(w, P, "NH", t.n_h, "row tiles");
+    define(w, P, "STEPS", t.steps(), "NKOUT * NH * NKIN");
+    define(w, P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
+    w.blank();
+    emit_rows_table(w, e);
+    w.blank();
+
+    // Input tile fetch.
+    emit_fetch_rows(
+        w, e,
+        strf("Starts the DMA of step s's input tile (K_in tile j, rows of row tile t)%s.",
+             rows_contiguous(nk, t)
+                 ? ""
+                 : ": cn lines\nof in_rows * W pixels, H * W pixels apart in L2"),
+        {strf("const int t = (s / %s_NKIN) %% %s_NH;", P.c_str(), P.c_str()),
+         strf("const int c0 = (s %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()),
+         strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()),
+         strf("const net_rows_t* r = &%s_rows[t];", p.c_str())});
+
+    // Weights fetch.
+    if (t.wmode == WeightsMode::kPerKout) {
+      w.comment("Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2).");
+      w.open_scope(
+          strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int a)", p.c_str()));
+      w.line(strf("const int c0 = a * %s_KOUT_T;", P.c_str()));
+      w.line(strf("const int cn = net_min(%s_KOUT_T, %s_COUT - c0);", P.c_str(), P.c_str()));
+      // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
+      const bool chunked = weights_chunked(e.mp, e.n);
+      if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
+      const std::string src =
+          chunked ? chunk_weights_expr(e.mp, e.n, "c0",
+                                       strf("%s_CIN * %s_KK", P.c_str(), P.c_str()), "")
+                  : strf("w + (int32_t)c0 * %s_CIN * %s_KK", P.c_str(), P.c_str());
+      w.line(strf("return rt_dma_l2_to_l1(dst, %s, (uint32_t)(cn * %s_CIN * %s_KK * 2));",
+                  src.c_str(), P.c_str(), P.c_str()));
+      w.close_scope();
+      w.blank();
+    } else if (t.wmode == WeightsMode::kPerStep) {
+      w.comment(
+          "Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,\n"
+          "CIN * KK taps apart in L2.");
+      w.open_scope(
+          strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int s)", p.c_str()));
+      w.line(strf("const int o0 = (s / (%s_NH * %s_NKIN)) * %s_KOUT_T;", P.c_str(), P.c_str(),
+                  P.c_str()));
+      w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
+      w.line(strf("const int c0 = (s %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()));
+      w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
+      // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
+      const bool chunked = weights_chunked(e.mp, e.n);
+      if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
+      const std::string src =
+          chunked
+              ? chunk_weights_expr(e.mp, e.n, "o0", strf("%s_CIN * %s_KK", P.c_str(), P.c_str()),
+                                   strf(" + c0 * %s_KK", P.c_str()))
+              : strf("w + ((int32_t)o0 * %s_CIN + c0) * %s_KK", P.c_str(), P.c_str());
+      w.line(
+          strf("return rt_dma_l2_to_l1_2d(dst, %s, "
+               "(uint32_t)(on * cn * %s_KK * 2),\n                          %s_CIN * %s_KK * 2, "
+               "(uint32_t)(cn * %s_KK * 2));",
+               src.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str()));
+      w.close_scope();
+      w.blank();
+    }
+
+    // The node function.
+    const std::string& w_m = e.weights_macro();
+    emit_node_fn_head(w, e);
+    w.line(strf("const int16_t* w = (const int16_t*)(ctx->l2 + %s); /* weights [%d][%d][%d][%d] */",
+                w_m.c_str(), nk.out.c, nk.in.c, nk.k, nk.k));
+    if (nk.has_bias)
+      w.line(strf("const int16_t* bias = (const int16_t*)(ctx->l2 + %s + %lld); /* bias [%d] */",
+                  w_m.c_str(), static_cast<long long>(bias_in_buffer(e.mp, e.n)), nk.out.c));
+    emit_out_and_l1(w, e);
+    emit_step_state(w,
+                    t.wmode != WeightsMode::kResident ? std::vector<std::string>{"in_dma", "w_dma"}
+                                                      : std::vector<std::string>{"in_dma"},
+                    "bk_conv_args_t");
+    w.comment("Before the first step: bias, resident weights, the first input tile and weights.");
+    if (nk.has_bias)
+      w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, %s_COUT * 2));", P.c_str()));
+    if (t.wmode == WeightsMode::kResident) {
+      if (t.n_kin == 1) {
+        w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, %s_COUT * %s_CIN * %s_KK * 2));",
+                    P.c_str(), P.c_str(), P.c_str()));
+      } else {
+        w.comment("All weights, rearranged per K_in tile j as [j][COUT][kin][k][k].");
+        w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
+        w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
+        w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
+        w.line(
+            strf("net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * %s_COUT * %s_KIN_T * "
+                 "%s_KK, w + c0 * %s_KK,\n                                (uint32_t)(%s_COUT * "
+                 "cn * %s_KK * 2), %s_CIN * %s_KK * 2,\n                                "
+                 "(uint32_t)(cn * %s_KK * 2)));",
+                 P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(),
+                 P.c_str(), P.c_str()));
+        w.close_scope();
+      }
+    } else {
+      w.line(strf("w_dma = %s_fetch_w(w, l1_w[0], 0);", p.c_str()));
+    }
+    if (t.in_resident)
+      w.line(strf("net_wait(ctx, %s_fetch_in(in, l1_in, 0));", p.c_str()));
+    else
+      w.line(strf("in_dma = %s_fetch_in(in, l1_in[0], 0);", p.c_str()));
+    w.open_scope(strf("for (int a = 0; a < %s_NKOUT; a++)", P.c_str()));
+    w.comment("K_out tiles: output channels [o0, o0 + on)");
+    w.line(strf("const int o0 = a * %s_KOUT_T;", P.c_str()));
+    w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
+    if (t.wmode == WeightsMode::kPerKout) {
+      w.comment("This tile's weights; the next tile's load while this one computes.");
+      w.line("net_wait(ctx, w_dma);");
+      w.line(strf("if (a + 1 < %s_NKOUT) w_dma = %s_fetch_w(w, l1_w[(a + 1) & 1], a + 1);",
+                  P.c_str(), p.c_str()));
+    }
+    w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
+    w.comment("Row tiles");
+    w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
+    w.line(strf("const int o = a * %s_NH + t; /* output tile */", P.c_str()));
+    w.line(strf("int16_t* const y = %s;", l1(t, "out", "o & 1").c_str()));
+    w.line("if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);");
+    w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
+    w.comment("K_in tiles: input channels [c0, c0 + cn)");
+    if (!t.in_resident || t.wmode == WeightsMode::kPerStep)
+      w.line(strf("const int s = o * %s_NKIN + j; /* step */", P.c_str()));
+    w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
+    w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
+    if (!t.in_resident) {
+      w.comment("This step's input tile; the next one loads while the cores compute.");
+      w.line("net_wait(ctx, in_dma);");
+      w.line(strf("if (s + 1 < %s_STEPS) in_dma = %s_fetch_in(in, l1_in[(s + 1) & 1], s + 1);",
+                  P.c_str(), p.c_str()));
+    }
+    if (t.wmode == WeightsMode::kPerStep) {
+      w.line("net_wait(ctx, w_dma);");
+      w.line(strf("if (s + 1 < %s_STEPS) w_dma = %s_fetch_w(w, l1_w[(s + 1) & 1], s + 1);",
+                  P.c_str(), p.c_str()));
+    }
+    int in_rows, conv_rows;
+    max_rows(nk, t.h_tile, t.n_h, &in_rows, &conv_rows);
+    emit_bk_call(w, "bk_conv_q16", conv_args(nk, t, P, in_rows, conv_rows));
+    w.close_scope();
+    w.comment("Output tile (a, t) back to L2.");
+    emit_out_tile(w, e, "o", "o0", "on");
+    w.close_scope();
+    w.close_scope();
+    emit_drain_and_free(w, true);
+  }
+};
+
+// set_bias: the conv's prologue; the conv starts from the bias (ref/ops.h, bk_conv_q16).
+class SetBiasOp final : public OpDef {
+ public:
+  SetBiasOp() : OpDef(OpKind::kSetBias) {
+    stages = kInPrologue;
+    own_bias = true;
+    needs_bias = true;
+  }
+  std::string word(const Op&) const override { return "bias"; }
+  void fuse(const Op&, NodeKernel* nk) const override { nk->has_bias = true; }
+};
+
+}  // namespace
+
+AT_OP_ROW(Conv, ConvOp)
+AT_OP_ROW(SetBias, SetBiasOp)
 
 }  // namespace at

@@ -19,179 +19,160 @@
 namespace at {
 namespace {
 
-constexpr const char* kName = "global_avg_pool";
+class GlobalAvgPoolOp final : public OpDef {
+ public:
+  GlobalAvgPoolOp() : OpDef(OpKind::kGlobalAvgPool) {}
 
-bool infer(const Op& op, ShapeCtx& c, Shape* s) {
-  const int64_t n = int64_t(s->h) * s->w;
-  if (n > int64_t(BK_GLOBAL_AVGPOOL_MAX_N))
-    return c.d->error(op.loc, "global_avg_pool over " + to_string(*s) + ": " + num(n) +
-                                  " values per channel, at most " + num(BK_GLOBAL_AVGPOOL_MAX_N) +
-                                  " (the exact int32 sum)");
-  *s = Shape{s->c, 1, 1};
-  return true;
-}
+  static constexpr const char* kName = "global_avg_pool";
 
-std::string word(const Op&) {
-  return "gap";
-}
-
-void reference(const Op&, const RefCtx&, std::vector<int16_t>* cur, Shape* s) {
-  *cur = ref::global_avg_pool(*cur, *s);
-  *s = Shape{s->c, 1, 1};
-}
-
-void reference_float(const Op&, const FloatCtx&, std::vector<float>* cur, Shape* s) {
-  const int64_t n = int64_t(s->h) * s->w;
-  std::vector<float> out(size_t(s->c));
-  for (int c = 0; c < s->c; ++c) {
-    double sum = 0;
-    for (int64_t i = 0; i < n; ++i) sum += (*cur)[size_t(c * n + i)];
-    out[size_t(c)] = float(sum / double(n));
+  bool infer(const Op& op, ShapeCtx& c, Shape* s) const override {
+    const int64_t n = int64_t(s->h) * s->w;
+    if (n > int64_t(BK_GLOBAL_AVGPOOL_MAX_N))
+      return c.d->error(op.loc, "global_avg_pool over " + to_string(*s) + ": " + num(n) +
+                                    " values per channel, at most " + num(BK_GLOBAL_AVGPOOL_MAX_N) +
+                                    " (the exact int32 sum)");
+    *s = Shape{s->c, 1, 1};
+    return true;
   }
-  *cur = std::move(out);
-  *s = Shape{s->c, 1, 1};
-}
 
-void fuse(const Op&, NodeKernel*) {}
+  std::string word(const Op&) const override { return "gap"; }
 
-bool check_kernel(const Graph&, const Node&, NodeKernel* nk, std::string* why) {
-  if (nk->out != Shape{nk->in.c, 1, 1})
-    return fail(why, "global_avg_pool output must be " + std::to_string(nk->in.c) + "x1x1");
-  return true;
-}
-
-std::vector<Tiling> candidates(const NodeKernel& nk) {
-  std::vector<Tiling> v;
-  for (int c : tile_sizes(nk.in.c)) {
-    Tiling t;
-    t.scheme = Scheme::kFeature;  // channels over the cores
-    t.kout_tile = c;
-    v.push_back(t);
+  void reference(const Op&, const RefCtx&, std::vector<int16_t>* cur, Shape* s) const override {
+    *cur = ref::global_avg_pool(*cur, *s);
+    *s = Shape{s->c, 1, 1};
   }
-  return v;
-}
 
-std::vector<double> coefs(const CostTable& tab) {
-  const auto it = tab.rows.find(kName);
-  if (it != tab.rows.end() && it->second.size() == 2) return it->second;
-  return {tab.relu_fixed, tab.relu_per_elem};
-}
-
-bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
-  const int c = nk.in.c;
-  const int64_t n = int64_t(nk.in.h) * nk.in.w;
-  if (t->kout_tile < 1 || t->kout_tile > c) return false;
-  t->scheme = Scheme::kFeature;
-  t->h_tile = t->n_h = 1;
-  t->kin_tile = t->kout_tile;
-  t->n_kin = 1;
-  t->n_kout = ceil_div(c, t->kout_tile);
-  t->in_resident = t->n_kout == 1;
-  t->wmode = WeightsMode::kNone;
-  const int copies = t->n_kout > 1 ? 2 : 1;
-  add_buffer(t, "in", "input maps [c][h][w]", int64_t(t->kout_tile) * n * 2, copies);
-  add_buffer(t, "out", "means [c]", int64_t(t->kout_tile) * 2, copies);
-  layout(t);
-  // The next tile's maps load while this one computes; a tile's means drain before their
-  // buffer is reused.
-  const std::vector<double> k = coefs(tab);
-  TileCost cost;
-  for (const Part& p : parts(c, t->kout_tile)) {
-    const double per_core = double(ceil_div(p.size, t->cores)) * double(n);
-    const double comp = k[0] + k[1] * per_core;
-    const double in = dma_engine_cycles(tab, int64_t(p.size) * n * 2, 0);
-    const double out = dma_engine_cycles(tab, int64_t(p.size) * 2, 0);
-    cost.compute += p.count * comp;
-    cost.features.v[0] += p.count;
-    cost.features.v[1] += p.count * per_core;
-    cost.dma_exposed += p.count * ((t->in_resident ? 0.0 : std::max(0.0, in - comp)) + out);
-    cost.fixed += p.count * (tab.step + 2 * tab.dma_setup);
+  void reference_float(const Op&, const FloatCtx&, std::vector<float>* cur,
+                       Shape* s) const override {
+    const int64_t n = int64_t(s->h) * s->w;
+    std::vector<float> out(size_t(s->c));
+    for (int c = 0; c < s->c; ++c) {
+      double sum = 0;
+      for (int64_t i = 0; i < n; ++i) sum += (*cur)[size_t(c * n + i)];
+      out[size_t(c)] = float(sum / double(n));
+    }
+    *cur = std::move(out);
+    *s = Shape{s->c, 1, 1};
   }
-  cost.dma_exposed += dma_engine_cycles(tab, int64_t(t->kout_tile) * n * 2, 0);
-  t->cost = cost;
-  return true;
-}
 
-std::string label(const Tiling& t) {
-  return " c=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout);
-}
+  bool check_kernel(const Graph&, const Node&, NodeKernel* nk, std::string* why) const override {
+    if (nk->out != Shape{nk->in.c, 1, 1})
+      return fail(why, "global_avg_pool output must be " + std::to_string(nk->in.c) + "x1x1");
+    return true;
+  }
 
-std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) {
-  std::vector<double>& r = tab->rows[kName];
-  if (r.size() != 2) r = coefs(*tab);
-  return {&r[0], &r[1]};
-}
+  std::vector<Tiling> candidates(const NodeKernel& nk) const override {
+    std::vector<Tiling> v;
+    for (int c : tile_sizes(nk.in.c)) {
+      Tiling t;
+      t.scheme = Scheme::kFeature;  // channels over the cores
+      t.kout_tile = c;
+      v.push_back(t);
+    }
+    return v;
+  }
 
-void emit(CWriter& w, const NodeEmit& e) {
-  const NodeKernel& nk = e.nk;
-  const Tiling& t = e.t;
-  const char* P = e.P.c_str();
-  w.comment(e.title +
-            strf("\nTiling: %s (channels over the cores), %lld bytes of L1.", e.label.c_str(),
-                 static_cast<long long>(t.l1_bytes)) +
-            "\nSteps: channel tile a.");
-  define(w, e.P, "C", nk.in.c, "channels");
-  define(w, e.P, "N", int64_t(nk.in.h) * nk.in.w, "values per channel (H * W)");
-  define(w, e.P, "C_T", t.kout_tile, "channels per tile");
-  define(w, e.P, "NC", t.n_kout, "channel tiles");
-  define(w, e.P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
-  w.blank();
-  emit_node_fn_head(w, e);
-  emit_out_and_l1(w, e);
-  w.line("rt_dma_id_t in_dma = 0;");
-  w.line("rt_dma_id_t out_dma[2] = {0, 0};");
-  w.line("int out_busy[2] = {0, 0};");
-  w.line("bk_global_avgpool_args_t args;");
-  w.line("memset(&args, 0, sizeof args);");
-  w.blank();
-  w.line(strf("in_dma = rt_dma_l2_to_l1(%s, in, (uint32_t)(net_min(%s_C_T, %s_C) * %s_N * 2));",
-              l1(t, "in", "0").c_str(), P, P, P));
-  w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P));
-  w.comment("Channel tiles: channels [c0, c0 + cn)");
-  w.line(strf("const int c0 = a * %s_C_T;", P));
-  w.line(strf("const int cn = net_min(%s_C_T, %s_C - c0);", P, P));
-  w.line(strf("int16_t* const y = %s;", l1(t, "out", "a & 1").c_str()));
-  w.line("net_wait(ctx, in_dma);");
-  if (t.n_kout > 1) {
-    w.open_scope(strf("if (a + 1 < %s_NC)", P));
-    w.comment("The next tile's maps load while this one computes.");
-    w.line(strf("const int c1 = c0 + %s_C_T;", P));
-    w.line(
-        strf("in_dma = rt_dma_l2_to_l1(l1_in[(a + 1) & 1], in + (int32_t)c1 * %s_N,\n"
-             "                         (uint32_t)(net_min(%s_C_T, %s_C - c1) * %s_N * 2));",
-             P, P, P, P));
+  static std::vector<double> coefs(const CostTable& tab) {
+    const auto it = tab.rows.find(kName);
+    if (it != tab.rows.end() && it->second.size() == 2) return it->second;
+    return {tab.relu_fixed, tab.relu_per_elem};
+  }
+
+  bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
+    const int c = nk.in.c;
+    const int64_t n = int64_t(nk.in.h) * nk.in.w;
+    if (t->kout_tile < 1 || t->kout_tile > c) return false;
+    t->scheme = Scheme::kFeature;
+    t->h_tile = t->n_h = 1;
+    t->kin_tile = t->kout_tile;
+    t->n_kin = 1;
+    t->n_kout = ceil_div(c, t->kout_tile);
+    t->in_resident = t->n_kout == 1;
+    t->wmode = WeightsMode::kNone;
+    const int copies = t->n_kout > 1 ? 2 : 1;
+    add_buffer(t, "in", "input maps [c][h][w]", int64_t(t->kout_tile) * n * 2, copies);
+    add_buffer(t, "out", "means [c]", int64_t(t->kout_tile) * 2, copies);
+    layout(t);
+    // The next tile's maps load while this one computes; a tile's means drain before their
+    // buffer is reused.
+    const std::vector<double> k = coefs(tab);
+    TileCost cost;
+    for (const Part& p : parts(c, t->kout_tile)) {
+      const double per_core = double(ceil_div(p.size, t->cores)) * double(n);
+      const double comp = k[0] + k[1] * per_core;
+      const double in = dma_engine_cycles(tab, int64_t(p.size) * n * 2, 0);
+      const double out = dma_engine_cycles(tab, int64_t(p.size) * 2, 0);
+      cost.compute += p.count * comp;
+      cost.features.v[0] += p.count;
+      cost.features.v[1] += p.count * per_core;
+      cost.dma_exposed += p.count * ((t->in_resident ? 0.0 : std::max(0.0, in - comp)) + out);
+      cost.fixed += p.count * (tab.step + 2 * tab.dma_setup);
+    }
+    cost.dma_exposed += dma_engine_cycles(tab, int64_t(t->kout_tile) * n * 2, 0);
+    t->cost = cost;
+    return true;
+  }
+
+  std::string label(const Tiling& t) const override {
+    return " c=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout);
+  }
+
+  std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {
+    std::vector<double>& r = tab->rows[kName];
+    if (r.size() != 2) r = coefs(*tab);
+    return {&r[0], &r[1]};
+  }
+
+  void emit(CWriter& w, const NodeEmit& e) const override {
+    const NodeKernel& nk = e.nk;
+    const Tiling& t = e.t;
+    const char* P = e.P.c_str();
+    w.comment(e.title +
+              strf("\nTiling: %s (channels over the cores), %lld bytes of L1.", e.label.c_str(),
+                   static_cast<long long>(t.l1_bytes)) +
+              "\nSteps: channel tile a.");
+    define(w, e.P, "C", nk.in.c, "channels");
+    define(w, e.P, "N", int64_t(nk.in.h) * nk.in.w, "values per channel (H * W)");
+    define(w, e.P, "C_T", t.kout_tile, "channels per tile");
+    define(w, e.P, "NC", t.n_kout, "channel tiles");
+    define(w, e.P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
+    w.blank();
+    emit_node_fn_head(w, e);
+    emit_out_and_l1(w, e);
+    emit_step_state(w, {"in_dma"}, "bk_global_avgpool_args_t");
+    w.line(strf("in_dma = rt_dma_l2_to_l1(%s, in, (uint32_t)(net_min(%s_C_T, %s_C) * %s_N * 2));",
+                l1(t, "in", "0").c_str(), P, P, P));
+    w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P));
+    w.comment("Channel tiles: channels [c0, c0 + cn)");
+    w.line(strf("const int c0 = a * %s_C_T;", P));
+    w.line(strf("const int cn = net_min(%s_C_T, %s_C - c0);", P, P));
+    w.line(strf("int16_t* const y = %s;", l1(t, "out", "a & 1").c_str()));
+    w.line("net_wait(ctx, in_dma);");
+    if (t.n_kout > 1) {
+      w.open_scope(strf("if (a + 1 < %s_NC)", P));
+      w.comment("The next tile's maps load while this one computes.");
+      w.line(strf("const int c1 = c0 + %s_C_T;", P));
+      w.line(
+          strf("in_dma = rt_dma_l2_to_l1(l1_in[(a + 1) & 1], in + (int32_t)c1 * %s_N,\n"
+               "                         (uint32_t)(net_min(%s_C_T, %s_C - c1) * %s_N * 2));",
+               P, P, P, P));
+      w.close_scope();
+    }
+    w.line("if (out_busy[a & 1]) net_wait(ctx, out_dma[a & 1]);");
+    emit_bk_call(w, "bk_global_avgpool_q16",
+                 {{"in", l1(t, "in", "a & 1"), 0, true},
+                  {"out", "y", 0, true},
+                  {"c", "(uint16_t)cn", t.kout_tile},
+                  {"n", strf("%s_N", P), int64_t(nk.in.h) * nk.in.w}});
+    w.line("out_dma[a & 1] = rt_dma_l1_to_l2(out + c0, y, (uint32_t)cn * 2);");
+    w.line("out_busy[a & 1] = 1;");
     w.close_scope();
+    emit_drain_and_free(w, true);
   }
-  w.line("if (out_busy[a & 1]) net_wait(ctx, out_dma[a & 1]);");
-  emit_bk_call(w, "bk_global_avgpool_q16",
-               {{"in", l1(t, "in", "a & 1"), 0, true},
-                {"out", "y", 0, true},
-                {"c", "(uint16_t)cn", t.kout_tile},
-                {"n", strf("%s_N", P), int64_t(nk.in.h) * nk.in.w}});
-  w.line("out_dma[a & 1] = rt_dma_l1_to_l2(out + c0, y, (uint32_t)cn * 2);");
-  w.line("out_busy[a & 1] = 1;");
-  w.close_scope();
-  emit_drain_and_free(w, true);
-}
+};
 
 }  // namespace
 
-extern const OpDef kGlobalAvgPoolOp;
-const OpDef kGlobalAvgPoolOp = [] {
-  OpDef d;
-  d.kind = OpKind::kGlobalAvgPool;
-  d.infer = infer;
-  d.word = word;
-  d.ref = reference;
-  d.ref_float = reference_float;
-  d.fuse = fuse;
-  d.check_kernel = check_kernel;
-  d.candidates = candidates;
-  d.complete = complete;
-  d.label = label;
-  d.cost_row = cost_row;
-  d.emit = emit;
-  return d;
-}();
+AT_OP_ROW(GlobalAvgPool, GlobalAvgPoolOp)
 
 }  // namespace at

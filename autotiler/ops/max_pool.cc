@@ -14,208 +14,192 @@
 namespace at {
 namespace {
 
-bool infer(const Op& op, ShapeCtx& c, Shape* s) {
-  if (op.k > s->h || op.k > s->w)
-    return c.d->error(op.loc, "pool window " + num(op.k) + "x" + num(op.k) +
-                                  " is larger than its input " + to_string(*s));
-  *s = Shape{s->c, (s->h - op.k) / op.stride + 1, (s->w - op.k) / op.stride + 1};
-  return true;
-}
-
-std::string word(const Op& op) {
-  const std::string k = std::to_string(op.k);
-  std::string s = "pool" + k + "x" + k;
-  if (op.stride != op.k) s += "/" + std::to_string(op.stride);
-  return s;
-}
-
-std::string note(const Op& op) {
-  return strf(" %dx%d/%d", op.k, op.k, op.stride);
-}
-
-void reference(const Op& op, const RefCtx&, std::vector<int16_t>* cur, Shape* s) {
-  *cur = ref::max_pool(*cur, *s, op.k, op.stride, s);
-}
-
-void reference_float(const Op& op, const FloatCtx&, std::vector<float>* cur, Shape* sp) {
-  const Shape is = *sp;
-  const int k = op.k, stride = op.stride;
-  const std::vector<float>& in = *cur;
-  const Shape os{is.c, (is.h - k) / stride + 1, (is.w - k) / stride + 1};
-  std::vector<float> out(size_t(os.elems()));
-  for (int c = 0; c < os.c; ++c)
-    for (int oy = 0; oy < os.h; ++oy)
-      for (int ox = 0; ox < os.w; ++ox) {
-        float m = -INFINITY;
-        for (int ky = 0; ky < k; ++ky)
-          for (int kx = 0; kx < k; ++kx)
-            m = std::max(
-                m, in[size_t((int64_t(c) * is.h + oy * stride + ky) * is.w + ox * stride + kx)]);
-        out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
-      }
-  *sp = os;
-  *cur = std::move(out);
-}
-
-void fuse(const Op& op, NodeKernel* nk) {
-  nk->pool_k = op.k;
-  nk->pool_stride = op.stride;
-}
-
-bool check_kernel(const Graph&, const Node&, NodeKernel* nk, std::string* why) {
-  if (nk->pool_k <= 0 || nk->pool_stride <= 0) return fail(why, "bad max_pool");
-  return true;
-}
-
-std::vector<Tiling> candidates(const NodeKernel& nk) {
-  return row_channel_tilings(nk, false);
-}
-
-double compute(const NodeKernel& nk, const CostTable& tab, const StepWork& s, ComputeFeatures* f) {
-  const int64_t per_core = s.scheme == Scheme::kFeature
-                               ? int64_t(ceil_div(s.kout_n, s.cores)) * s.out_rows * nk.out.w
-                               : int64_t(s.kout_n) * ceil_div(s.out_rows, s.cores) * nk.out.w;
-  *f = ComputeFeatures{};
-  f->v[0] = 1;
-  f->v[1] = double(per_core);
-  return tab.pool_fixed + tab.pool_per_out * double(per_core);
-}
-
-bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) {
-  const int c = nk.out.c;
-  if (t->h_tile < 1 || t->h_tile > nk.out.h || t->kout_tile < 1 || t->kout_tile > c) return false;
-  t->kin_tile = t->kout_tile;
-  t->n_kin = 1;
-  t->n_h = ceil_div(nk.out.h, t->h_tile);
-  t->n_kout = ceil_div(c, t->kout_tile);
-  if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
-  t->in_resident = t->steps() == 1;
-  t->wmode = WeightsMode::kNone;
-  int in_rows, conv_rows;
-  max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
-  add_buffer(t, "in", "input tile [c][rows][w]", int64_t(t->kout_tile) * in_rows * nk.in.w * 2,
-             t->in_resident ? 1 : 2);
-  add_buffer(t, "out", "output tile [c][rows][w]", int64_t(t->kout_tile) * t->h_tile * nk.out.w * 2,
-             t->steps() > 1 ? 2 : 1);
-  layout(t);
-  cost_steps(
-      nk, tab, true, [&](const StepWork& s, ComputeFeatures* f) { return compute(nk, tab, s, f); },
-      t);
-  return true;
-}
-
-std::string label(const Tiling& t) {
-  return " h=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h) +
-         " c=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout);
-}
-
-std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) {
-  return {&tab->pool_fixed, &tab->pool_per_out};
-}
-
-// bk_maxpool_q16's arguments in a step (c0, cn, r in scope).
-std::vector<BkArg> args(const NodeKernel& nk, const Tiling& t, const std::string& P) {
-  const bool feature = t.scheme == Scheme::kFeature;
-  return {
-      {"in", l1(t, "in", "s & 1"), 0, true},
-      {"out", "y", 0, true},
-      {"c", "(uint16_t)cn", t.kout_tile},
-      {"in_h", "r->in_rows", 0},
-      {"in_w", P + "_W", nk.in.w},
-      {"out_h", "r->out_rows", t.h_tile},
-      {"out_w", P + "_WO", nk.out.w},
-      {"k", std::to_string(nk.pool_k), nk.pool_k},
-      {"stride", std::to_string(nk.pool_stride), nk.pool_stride},
-      {"relu", nk.relu ? "1" : "0", nk.relu},
-      {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL",
-       feature ? BK_SCHEME_FEATURE : BK_SCHEME_SPATIAL},
-  };
-}
-
-void emit(CWriter& w, const NodeEmit& e) {
-  const NodeKernel& nk = e.nk;
-  const Tiling& t = e.t;
-  const std::string& P = e.P;
-  const std::string& p = e.p;
-  w.comment(
-      e.title +
-      strf("\nTiling: %s, %lld bytes of L1.", e.label.c_str(), static_cast<long long>(t.l1_bytes)) +
-      "\nSteps: channel tile a, row tile t (innermost); s = a * NH + t.");
-  define(w, P, "C", nk.in.c, "channels");
-  define(w, P, "H", nk.in.h, "input rows");
-  define(w, P, "W", nk.in.w, "input columns");
-  define(w, P, "HO", nk.out.h, "output rows");
-  define(w, P, "WO", nk.out.w, "output columns");
-  define(w, P, "C_T", t.kout_tile, "channels per tile");
-  define(w, P, "NC", t.n_kout, "channel tiles");
-  define(w, P, "NH", t.n_h, "row tiles");
-  define(w, P, "STEPS", t.steps(), "NC * NH");
-  define(w, P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
-  w.blank();
-  emit_rows_table(w, e);
-  w.blank();
-  emit_fetch_rows(w, e,
-                  "Starts the DMA of step s's input tile (channel tile a, rows of row tile t).",
-                  {strf("const int c0 = (s / %s_NH) * %s_C_T;", P.c_str(), P.c_str()),
-                   strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()),
-                   strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), P.c_str())});
-  emit_node_fn_head(w, e);
-  emit_out_and_l1(w, e);
-  w.line("rt_dma_id_t in_dma = 0;");
-  w.line("rt_dma_id_t out_dma[2] = {0, 0};");
-  w.line("int out_busy[2] = {0, 0};");
-  w.line("bk_maxpool_args_t args;");
-  w.line("memset(&args, 0, sizeof args);");
-  w.blank();
-  if (t.in_resident)
-    w.line(strf("net_wait(ctx, %s_fetch_in(in, l1_in, 0));", p.c_str()));
-  else
-    w.line(strf("in_dma = %s_fetch_in(in, l1_in[0], 0);", p.c_str()));
-  w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P.c_str()));
-  w.comment("Channel tiles: channels [c0, c0 + cn)");
-  w.line(strf("const int c0 = a * %s_C_T;", P.c_str()));
-  w.line(strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()));
-  w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
-  w.comment("Row tiles");
-  w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
-  w.line(strf("const int s = a * %s_NH + t; /* step */", P.c_str()));
-  w.line(strf("int16_t* const y = %s;", l1(t, "out", "s & 1").c_str()));
-  if (!t.in_resident) {
-    w.line("net_wait(ctx, in_dma);");
-    w.line(strf("if (s + 1 < %s_STEPS) in_dma = %s_fetch_in(in, l1_in[(s + 1) & 1], s + 1);",
-                P.c_str(), p.c_str()));
+class MaxPoolOp final : public OpDef {
+ public:
+  MaxPoolOp() : OpDef(OpKind::kMaxPool) {
+    attrs = {{"k", &Op::k, true, 1}, {"stride", &Op::stride, false, 1, true, true}};
+    attrs_hint = "k, ...";
+    stages = kInBody | kInEpilogue;
+    epilogues = {OpKind::kRelu};
   }
-  w.line("if (out_busy[s & 1]) net_wait(ctx, out_dma[s & 1]);");
-  emit_bk_call(w, "bk_maxpool_q16", args(nk, t, P));
-  emit_out_tile(w, e, "s", "c0", "cn");
-  w.close_scope();
-  w.close_scope();
-  emit_drain_and_free(w, true);
-}
+
+  bool infer(const Op& op, ShapeCtx& c, Shape* s) const override {
+    if (op.k > s->h || op.k > s->w)
+      return c.d->error(op.loc, "pool window " + num(op.k) + "x" + num(op.k) +
+                                    " is larger than its input " + to_string(*s));
+    *s = Shape{s->c, (s->h - op.k) / op.stride + 1, (s->w - op.k) / op.stride + 1};
+    return true;
+  }
+
+  std::string word(const Op& op) const override {
+    const std::string k = std::to_string(op.k);
+    std::string s = "pool" + k + "x" + k;
+    if (op.stride != op.k) s += "/" + std::to_string(op.stride);
+    return s;
+  }
+
+  std::string note(const Op& op) const override { return strf(" %dx%d/%d", op.k, op.k, op.stride); }
+
+  void reference(const Op& op, const RefCtx&, std::vector<int16_t>* cur, Shape* s) const override {
+    *cur = ref::max_pool(*cur, *s, op.k, op.stride, s);
+  }
+
+  void reference_float(const Op& op, const FloatCtx&, std::vector<float>* cur,
+                       Shape* sp) const override {
+    const Shape is = *sp;
+    const int k = op.k, stride = op.stride;
+    const std::vector<float>& in = *cur;
+    const Shape os{is.c, (is.h - k) / stride + 1, (is.w - k) / stride + 1};
+    std::vector<float> out(size_t(os.elems()));
+    for (int c = 0; c < os.c; ++c)
+      for (int oy = 0; oy < os.h; ++oy)
+        for (int ox = 0; ox < os.w; ++ox) {
+          float m = -INFINITY;
+          for (int ky = 0; ky < k; ++ky)
+            for (int kx = 0; kx < k; ++kx)
+              m = std::max(
+                  m, in[size_t((int64_t(c) * is.h + oy * stride + ky) * is.w + ox * stride + kx)]);
+          out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
+        }
+    *sp = os;
+    *cur = std::move(out);
+  }
+
+  void fuse(const Op& op, NodeKernel* nk) const override {
+    nk->pool_k = op.k;
+    nk->pool_stride = op.stride;
+  }
+
+  bool check_kernel(const Graph&, const Node&, NodeKernel* nk, std::string* why) const override {
+    if (nk->pool_k <= 0 || nk->pool_stride <= 0) return fail(why, "bad max_pool");
+    return true;
+  }
+
+  std::vector<Tiling> candidates(const NodeKernel& nk) const override {
+    return row_channel_tilings(nk, false);
+  }
+
+  static double compute(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
+                        ComputeFeatures* f) {
+    const int64_t per_core = s.scheme == Scheme::kFeature
+                                 ? int64_t(ceil_div(s.kout_n, s.cores)) * s.out_rows * nk.out.w
+                                 : int64_t(s.kout_n) * ceil_div(s.out_rows, s.cores) * nk.out.w;
+    *f = ComputeFeatures{};
+    f->v[0] = 1;
+    f->v[1] = double(per_core);
+    return tab.pool_fixed + tab.pool_per_out * double(per_core);
+  }
+
+  bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
+    const int c = nk.out.c;
+    if (t->h_tile < 1 || t->h_tile > nk.out.h || t->kout_tile < 1 || t->kout_tile > c) return false;
+    t->kin_tile = t->kout_tile;
+    t->n_kin = 1;
+    t->n_h = ceil_div(nk.out.h, t->h_tile);
+    t->n_kout = ceil_div(c, t->kout_tile);
+    if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
+    t->in_resident = t->steps() == 1;
+    t->wmode = WeightsMode::kNone;
+    int in_rows, conv_rows;
+    max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
+    add_buffer(t, "in", "input tile [c][rows][w]", int64_t(t->kout_tile) * in_rows * nk.in.w * 2,
+               t->in_resident ? 1 : 2);
+    add_buffer(t, "out", "output tile [c][rows][w]",
+               int64_t(t->kout_tile) * t->h_tile * nk.out.w * 2, t->steps() > 1 ? 2 : 1);
+    layout(t);
+    cost_steps(
+        nk, tab, true,
+        [&](const StepWork& s, ComputeFeatures* f) { return compute(nk, tab, s, f); }, t);
+    return true;
+  }
+
+  std::string label(const Tiling& t) const override {
+    return " h=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h) +
+           " c=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout);
+  }
+
+  std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {
+    return {&tab->pool_fixed, &tab->pool_per_out};
+  }
+
+  // bk_maxpool_q16's arguments in a step (c0, cn, r in scope).
+  static std::vector<BkArg> args(const NodeKernel& nk, const Tiling& t, const std::string& P) {
+    const bool feature = t.scheme == Scheme::kFeature;
+    return {
+        {"in", l1(t, "in", "s & 1"), 0, true},
+        {"out", "y", 0, true},
+        {"c", "(uint16_t)cn", t.kout_tile},
+        {"in_h", "r->in_rows", 0},
+        {"in_w", P + "_W", nk.in.w},
+        {"out_h", "r->out_rows", t.h_tile},
+        {"out_w", P + "_WO", nk.out.w},
+        {"k", std::to_string(nk.pool_k), nk.pool_k},
+        {"stride", std::to_string(nk.pool_stride), nk.pool_stride},
+        {"relu", nk.relu ? "1" : "0", nk.relu},
+        {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL",
+         feature ? BK_SCHEME_FEATURE : BK_SCHEME_SPATIAL},
+    };
+  }
+
+  void emit(CWriter& w, const NodeEmit& e) const override {
+    const NodeKernel& nk = e.nk;
+    const Tiling& t = e.t;
+    const std::string& P = e.P;
+    const std::string& p = e.p;
+    w.comment(e.title +
+              strf("\nTiling: %s, %lld bytes of L1.", e.label.c_str(),
+                   static_cast<long long>(t.l1_bytes)) +
+              "\nSteps: channel tile a, row tile t (innermost); s = a * NH + t.");
+    define(w, P, "C", nk.in.c, "channels");
+    define(w, P, "H", nk.in.h, "input rows");
+    define(w, P, "W", nk.in.w, "input columns");
+    define(w, P, "HO", nk.out.h, "output rows");
+    define(w, P, "WO", nk.out.w, "output columns");
+    define(w, P, "C_T", t.kout_tile, "channels per tile");
+    define(w, P, "NC", t.n_kout, "channel tiles");
+    define(w, P, "NH", t.n_h, "row tiles");
+    define(w, P, "STEPS", t.steps(), "NC * NH");
+    define(w, P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
+    w.blank();
+    emit_rows_table(w, e);
+    w.blank();
+    emit_fetch_rows(w, e,
+                    "Starts the DMA of step s's input tile (channel tile a, rows of row tile t).",
+                    {strf("const int c0 = (s / %s_NH) * %s_C_T;", P.c_str(), P.c_str()),
+                     strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()),
+                     strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), P.c_str())});
+    emit_node_fn_head(w, e);
+    emit_out_and_l1(w, e);
+    emit_step_state(w, {"in_dma"}, "bk_maxpool_args_t");
+    if (t.in_resident)
+      w.line(strf("net_wait(ctx, %s_fetch_in(in, l1_in, 0));", p.c_str()));
+    else
+      w.line(strf("in_dma = %s_fetch_in(in, l1_in[0], 0);", p.c_str()));
+    w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P.c_str()));
+    w.comment("Channel tiles: channels [c0, c0 + cn)");
+    w.line(strf("const int c0 = a * %s_C_T;", P.c_str()));
+    w.line(strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()));
+    w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
+    w.comment("Row tiles");
+    w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
+    w.line(strf("const int s = a * %s_NH + t; /* step */", P.c_str()));
+    w.line(strf("int16_t* const y = %s;", l1(t, "out", "s & 1").c_str()));
+    if (!t.in_resident) {
+      w.line("net_wait(ctx, in_dma);");
+      w.line(strf("if (s + 1 < %s_STEPS) in_dma = %s_fetch_in(in, l1_in[(s + 1) & 1], s + 1);",
+                  P.c_str(), p.c_str()));
+    }
+    w.line("if (out_busy[s & 1]) net_wait(ctx, out_dma[s & 1]);");
+    emit_bk_call(w, "bk_maxpool_q16", args(nk, t, P));
+    emit_out_tile(w, e, "s", "c0", "cn");
+    w.close_scope();
+    w.close_scope();
+    emit_drain_and_free(w, true);
+  }
+};
 
 }  // namespace
 
-extern const OpDef kMaxPoolOp;
-const OpDef kMaxPoolOp = [] {
-  OpDef d;
-  d.kind = OpKind::kMaxPool;
-  d.attrs = {{"k", &Op::k, true, 1}, {"stride", &Op::stride, false, 1, true, true}};
-  d.attrs_hint = "k, ...";
-  d.stages = kInBody | kInEpilogue;
-  d.epilogues = {OpKind::kRelu};
-  d.infer = infer;
-  d.word = word;
-  d.ref = reference;
-  d.ref_float = reference_float;
-  d.fuse = fuse;
-  d.check_kernel = check_kernel;
-  d.candidates = candidates;
-  d.complete = complete;
-  d.label = label;
-  d.cost_row = cost_row;
-  d.note = note;
-  d.emit = emit;
-  return d;
-}();
+AT_OP_ROW(MaxPool, MaxPoolOp)
 
 }  // namespace at

@@ -69,14 +69,21 @@ struct FloatCtx {
 // Whether an op may stand in a stage of a node.
 enum StageMask : unsigned { kInPrologue = 1, kInBody = 2, kInEpilogue = 4 };
 
-struct OpDef {
+// A row of the table: an op's facts as data, its behaviour as virtual functions whose
+// defaults fit an op that does not take part in a layer (no shape change, no kernel).
+class OpDef {
+ public:
+  explicit OpDef(OpKind k) : kind(k) {}
+  virtual ~OpDef() = default;
+
   OpKind kind;  // the name is to_string(kind) (ir/ops.def)
 
   // ---- graph file (front/parse.cc)
   std::vector<AttrSpec> attrs;  // read in this order; empty: the op takes no parameters
   const char* attrs_hint = "";  // "op 'x' needs parameters (<hint>)"
-  // A check across attributes: a message and the key to point at, or an empty message.
-  std::string (*check_attrs)(const Op& op, const char** key) = nullptr;
+  // A check across attributes, after each one is read: a message and the key to point at,
+  // or an empty message.
+  virtual std::string check_attrs(const Op&, const char** /*key*/) const { return ""; }
 
   // ---- composition and parameters (front/verify.cc)
   unsigned stages = kInBody;
@@ -86,36 +93,48 @@ struct OpDef {
   bool own_bias = false;     // takes the node's bias (linear; set_bias for a conv)
   bool needs_bias = false;   // and cannot do without it (set_bias)
   // Shape of the op's output from s (the value so far in the node); fills parameter counts.
-  bool (*infer)(const Op& op, ShapeCtx& c, Shape* s) = nullptr;
+  virtual bool infer(const Op&, ShapeCtx&, Shape*) const { return true; }
 
   // ---- statistics (front/stats.cc)
   bool convolution = false;  // counted in the conv MACs
-  int64_t (*macs)(const Op& op, const Shape& in, const Shape& out) = nullptr;
-  std::string (*word)(const Op& op) = nullptr;  // nullptr: the name
+  virtual int64_t macs(const Op&, const Shape& /*in*/, const Shape& /*out*/) const { return 0; }
+  virtual std::string word(const Op& op) const { return to_string(op.kind); }
 
   // ---- reference (ref/executor.cc, ref/float_ref.cc): cur and s, in and out
-  void (*ref)(const Op& op, const RefCtx& c, std::vector<int16_t>* cur, Shape* s) = nullptr;
-  void (*ref_float)(const Op& op, const FloatCtx& c, std::vector<float>* cur, Shape* s) = nullptr;
+  virtual void reference(const Op&, const RefCtx&, std::vector<int16_t>* /*cur*/,
+                         Shape* /*s*/) const {}
+  virtual void reference_float(const Op&, const FloatCtx&, std::vector<float>* /*cur*/,
+                               Shape* /*s*/) const {}
 
   // ---- the node kernel (tiling/): every op of a node adds itself; the body checks the rest
-  void (*fuse)(const Op& op, NodeKernel* nk) = nullptr;
-  bool (*check_kernel)(const Graph& g, const Node& nd, NodeKernel* nk, std::string* why) = nullptr;
-  std::vector<Tiling> (*candidates)(const NodeKernel& nk) = nullptr;  // scheme and tile sizes
-  bool (*complete)(const NodeKernel& nk, const CostTable& tab, Tiling* t) = nullptr;
-  std::string (*label)(const Tiling& t) = nullptr;
+  virtual void fuse(const Op&, NodeKernel*) const {}
+  virtual bool check_kernel(const Graph&, const Node&, NodeKernel*, std::string* /*why*/) const {
+    return true;
+  }
+  // Scheme and tile sizes of every tiling worth trying; complete_tiling fills the rest.
+  virtual std::vector<Tiling> candidates(const NodeKernel&) const { return {}; }
+  virtual bool complete(const NodeKernel&, const CostTable&, Tiling*) const { return false; }
+  virtual std::string label(const Tiling&) const { return ""; }
   // The cost-table coefficients a node's compute features multiply, in feature order (what
   // calibration fits); a missing row (conv: per kernel size, stride, mode) is added.
-  std::vector<double*> (*cost_row)(CostTable* tab, const NodeKernel& nk) = nullptr;
+  virtual std::vector<double*> cost_row(CostTable*, const NodeKernel&) const { return {}; }
 
   // ---- memory (memory/)
   bool in_place = false;         // element-wise: the output may take an input's L2 buffer
   bool streams_weights = false;  // weights may come to L2 in chunks of output channels
-  int64_t (*weight_rows)(const Shape& out) = nullptr;  // output channels of the weights
+  virtual int64_t weight_rows(const Shape& out) const { return out.c; }  // of the weights
 
   // ---- codegen (codegen/)
-  std::string (*note)(const Op& op) = nullptr;  // after the name in comments: " 3x3/2 pad 1"
-  void (*emit)(CWriter& w, const NodeEmit& e) = nullptr;
+  virtual std::string note(const Op&) const { return ""; }  // in comments: " 3x3/2 pad 1"
+  virtual void emit(CWriter&, const NodeEmit&) const {}
 };
+
+// Defines the row function <def>Def() of ir/ops.def for the OpDef subclass Class.
+#define AT_OP_ROW(def, Class) \
+  const OpDef& def##Def() {   \
+    static const Class op;    \
+    return op;                \
+  }
 
 const OpDef& op_def(OpKind k);
 // Every row, in the order of ir/ops.def.

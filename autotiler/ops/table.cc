@@ -2,13 +2,13 @@
 
 namespace at {
 
-#define AT_OP(id, name, def) extern const OpDef k##def##Op;
+#define AT_OP(id, name, def) const OpDef& def##Def();
 #include "ir/ops.def"
 #undef AT_OP
 
 const std::vector<const OpDef*>& op_table() {
   static const std::vector<const OpDef*> table = {
-#define AT_OP(id, name, def) &k##def##Op,
+#define AT_OP(id, name, def) &def##Def(),
 #include "ir/ops.def"
 #undef AT_OP
   };

@@ -51,7 +51,7 @@ bool run_reference(const Graph& g, const WeightSet& w, const std::vector<int16_t
                       Shape sk;
                       return value(n.inputs.at(k), &sk);
                     }};
-    for (const Op& op : n.ops) op_def(op.kind).ref(op, rc, &cur, &s);
+    for (const Op& op : n.ops) op_def(op.kind).reference(op, rc, &cur, &s);
     r->checksums[i] = checksum(cur);
     r->outputs[i] = std::move(cur);
   }

@@ -34,7 +34,7 @@ std::vector<float> float_node(const Graph& g, const WeightSet& w, size_t i, In i
   if (n.bias) bias = to_real(w.nodes[i].bias, n.bias->frac);
   if (n.weights) weights = to_real(w.nodes[i].weights, n.weights->frac);
   const FloatCtx fc{n, weights, bias, cout, in};
-  for (const Op& op : n.ops) op_def(op.kind).ref_float(op, fc, &cur, &s);
+  for (const Op& op : n.ops) op_def(op.kind).reference_float(op, fc, &cur, &s);
   return cur;
 }
 

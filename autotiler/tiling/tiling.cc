@@ -34,7 +34,7 @@ bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err) {
   nk->out = out->shape;
   nk->conv_out = out->shape;
   const OpDef* body = body_def(nd);
-  if (!body || !body->complete) return fail("no basic kernel to run");
+  if (!body) return fail("no basic kernel to run");
   nk->kind = body->kind;
   for (const Op& op : nd.ops) {
     const std::vector<OpKind>& around =

@@ -10,17 +10,8 @@ const char* to_string(Scheme s) {
 }
 
 const char* to_string(WeightsMode w) {
-  switch (w) {
-    case WeightsMode::kNone:
-      return "none";
-    case WeightsMode::kResident:
-      return "resident";
-    case WeightsMode::kPerKout:
-      return "per_kout";
-    case WeightsMode::kPerStep:
-      return "per_step";
-  }
-  return "?";
+  static const char* const kNames[] = {"none", "resident", "per_kout", "per_step"};
+  return kNames[int(w)];
 }
 
 const L1Buffer* Tiling::buffer(const std::string& n) const {

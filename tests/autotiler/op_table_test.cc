@@ -22,32 +22,49 @@ TEST(OpTable, OneRowPerKindInOrder) {
   }
 }
 
-TEST(OpTable, EveryRowHasTheHooksOfItsStages) {
+TEST(OpTable, EveryRowIsConsistent) {
   for (const OpDef* d : op_table()) {
     const std::string n = to_string(d->kind);
     EXPECT_NE(d->stages, 0u) << n;
-    EXPECT_TRUE(d->infer && d->ref && d->ref_float && d->fuse) << n;
     for (const AttrSpec& a : d->attrs) EXPECT_TRUE(a.key && a.field) << n;
     if (!d->attrs.empty()) {
       EXPECT_STRNE(d->attrs_hint, "") << n;
     }
-    if (d->stages & kInBody) {
-      EXPECT_TRUE(d->check_kernel && d->candidates && d->complete && d->label && d->cost_row &&
-                  d->emit)
-          << n;
-      for (OpKind k : d->prologues) EXPECT_TRUE(op_def(k).stages & kInPrologue) << n;
-      for (OpKind k : d->epilogues) EXPECT_TRUE(op_def(k).stages & kInEpilogue) << n;
-    }
+    for (OpKind k : d->prologues) EXPECT_TRUE(op_def(k).stages & kInPrologue) << n;
+    for (OpKind k : d->epilogues) EXPECT_TRUE(op_def(k).stages & kInEpilogue) << n;
+    EXPECT_TRUE(d->prologues.empty() || (d->stages & kInBody)) << n;
     EXPECT_TRUE(!d->has_weights || (d->stages & kInBody)) << n;
-    EXPECT_TRUE(!d->streams_weights || (d->has_weights && d->weight_rows)) << n;
+    EXPECT_TRUE(!d->streams_weights || d->has_weights) << n;
     EXPECT_TRUE(!d->needs_bias || d->own_bias) << n;
     EXPECT_GE(d->inputs, 1) << n;
   }
 }
 
+// A body op makes a node kernel: for a small map it has candidates that complete, a label,
+// a cost row and a node function.
+TEST(OpTable, EveryBodyOpTilesASmallMap) {
+  for (const OpDef* d : op_table()) {
+    if (!(d->stages & kInBody)) continue;
+    const std::string n = to_string(d->kind);
+    NodeKernel nk;
+    nk.kind = d->kind;
+    nk.in = nk.conv_out = Shape{4, 6, 6};
+    nk.out = d->has_weights || d->kind == OpKind::kGlobalAvgPool ? Shape{4, 1, 1} : nk.in;
+    if (d->convolution) nk.out = nk.conv_out = Shape{4, 6, 6}, nk.k = 1;
+    const std::vector<Tiling> c = d->candidates(nk);
+    ASSERT_FALSE(c.empty()) << n;
+    Tiling t = c.front();
+    EXPECT_TRUE(complete_tiling(nk, TilingOptions{}, &t)) << n;
+    EXPECT_GT(t.l1_bytes, 0) << n;
+    EXPECT_FALSE(d->label(t).empty()) << n;
+    CostTable tab;
+    EXPECT_FALSE(d->cost_row(&tab, nk).empty()) << n;
+  }
+}
+
 TEST(OpTable, CostRowsFitTheFeatures) {
   for (const OpDef* d : op_table()) {
-    if (!d->cost_row) continue;
+    if (!(d->stages & kInBody)) continue;
     CostTable t;
     NodeKernel nk;
     nk.kind = d->kind;
