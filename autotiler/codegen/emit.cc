@@ -25,6 +25,12 @@ std::string banner(const EmitOptions& opt, const char* what) {
          " \xe2\x80\x94 do not edit\n" + what;
 }
 
+CWriter start_file(const EmitOptions& opt, const char* what) {
+  CWriter w;
+  w.comment(banner(opt, what));
+  return w;
+}
+
 namespace {
 
 // The plan's invariants the emitted code relies on: every node with weights has its buffer,

@@ -7,11 +7,11 @@ namespace at {
 std::string emit_main_c(const NetCtx& c) {
   const std::string& N = c.names.NET;
   const std::string& n = c.names.net;
-  CWriter w;
-  w.comment(banner(c.opt,
-                   "\nThe program: reads the input from L3, runs the network, prints per layer its "
-                   "checksum\n(sum of the output's uint16 values), an FNV-1a hash of its bytes and "
-                   "its cycles, then\nthe outputs."));
+  CWriter w =
+      start_file(c.opt,
+                 "\nThe program: reads the input from L3, runs the network, prints per layer its "
+                 "checksum\n(sum of the output's uint16 values), an FNV-1a hash of its bytes and "
+                 "its cycles, then\nthe outputs.");
   w.line(strf("#include \"%s.h\"", n.c_str()));
   w.line("#include \"rt/rt.h\"");
   w.blank();

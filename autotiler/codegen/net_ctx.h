@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "codegen/c_writer.h"
 #include "codegen/node_emit.h"
 #include "ir/graph.h"
 #include "memory/memory_plan.h"
@@ -27,5 +28,7 @@ struct NetCtx {
 
 // The first comment of every generated file: where it comes from, "do not edit", and what.
 std::string banner(const EmitOptions& opt, const char* what);
+// A C file that starts with the banner.
+CWriter start_file(const EmitOptions& opt, const char* what);
 
 }  // namespace at

@@ -27,10 +27,9 @@ std::string emit_network_c(const NetCtx& c) {
   const Graph& g = c.g;
   const std::string& N = c.names.NET;
   const std::string& n = c.names.net;
-  CWriter w;
-  w.comment(banner(c.opt,
-                   "\nOne function per node kernel (tile loops, double-buffered DMA, a fork "
-                   "of the basic\nkernel per tile) and the network function."));
+  CWriter w = start_file(c.opt,
+                         "\nOne function per node kernel (tile loops, double-buffered DMA, a fork "
+                         "of the basic\nkernel per tile) and the network function.");
   w.line("#include <string.h>");
   w.blank();
   w.line("#include \"bk/bk.h\"");

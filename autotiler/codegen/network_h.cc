@@ -8,10 +8,9 @@ std::string emit_network_h(const NetCtx& c) {
   const Graph& g = c.g;
   const std::string& N = c.names.NET;
   const std::string& n = c.names.net;
-  CWriter w;
-  w.comment(banner(c.opt,
-                   "\nThe network's interface: sizes of its L2 block and L3 image, per-layer "
-                   "statistics,\nand the network function."));
+  CWriter w = start_file(c.opt,
+                         "\nThe network's interface: sizes of its L2 block and L3 image, per-layer "
+                         "statistics,\nand the network function.");
   w.line(strf("#ifndef %s_H", N.c_str()));
   w.line(strf("#define %s_H", N.c_str()));
   w.blank();
