@@ -296,18 +296,13 @@ class ConvOp final : public OpDef {
                  int64_t(t->kout_tile) * conv_rows * nk.conv_out.w * 4, 1);
     t->scratch = bk_conv_buffer_size_of(conv_args(nk, *t, "", in_rows, conv_rows));
     add_buffer(t, "scratch", "kernel scratch (bk_conv_buffer_size)", t->scratch, 1);
-    layout(t);
-    cost_steps(
-        nk, tab, false,
-        [&](const StepWork& s, ComputeFeatures* f) { return conv_compute(nk, tab, s, f); }, t);
+    cost_steps(nk, tab, false, conv_compute, t);
     return true;
   }
 
   std::string label(const Tiling& t) const override {
-    return " h=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h) +
-           " kin=" + std::to_string(t.kin_tile) + "/" + std::to_string(t.n_kin) +
-           " kout=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout) +
-           " w=" + to_string(t.wmode);
+    return tiles("h", t.h_tile, t.n_h) + tiles("kin", t.kin_tile, t.n_kin) +
+           tiles("kout", t.kout_tile, t.n_kout) + " w=" + to_string(t.wmode);
   }
 
   // One row per kernel size, stride, one-input-channel class and mode.

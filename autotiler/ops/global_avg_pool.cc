@@ -92,7 +92,6 @@ class GlobalAvgPoolOp final : public OpDef {
     const int copies = t->n_kout > 1 ? 2 : 1;
     add_buffer(t, "in", "input maps [c][h][w]", int64_t(t->kout_tile) * n * 2, copies);
     add_buffer(t, "out", "means [c]", int64_t(t->kout_tile) * 2, copies);
-    layout(t);
     // The next tile's maps load while this one computes; a tile's means drain before their
     // buffer is reused.
     const std::vector<double> k = coefs(tab);
@@ -113,9 +112,7 @@ class GlobalAvgPoolOp final : public OpDef {
     return true;
   }
 
-  std::string label(const Tiling& t) const override {
-    return " c=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout);
-  }
+  std::string label(const Tiling& t) const override { return tiles("c", t.kout_tile, t.n_kout); }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {
     std::vector<double>& r = tab->rows[kName];

@@ -113,8 +113,10 @@ class LinearOp final : public OpDef {
     return bk_buffer_size(a, fields, bk_linear_buffer_size);
   }
 
-  static double linear_compute(const CostTable& tab, Scheme s, int cores, int kout_n, int kin_n,
+  static double linear_compute(const NodeKernel&, const CostTable& tab, const StepWork& st,
                                ComputeFeatures* f) {
+    const Scheme s = st.scheme;
+    const int cores = st.cores, kout_n = st.kout_n, kin_n = st.kin_n;
     *f = ComputeFeatures{};
     f->v[0] = 1;
     if (s == Scheme::kFeature) {
@@ -147,23 +149,16 @@ class LinearOp final : public OpDef {
       add_buffer(t, "acc", "int32 partial sums [out]", int64_t(t->kout_tile) * 4, 1);
     t->scratch = buffer_size(args(nk, *t, ""));
     add_buffer(t, "scratch", "kernel scratch (bk_linear_buffer_size)", t->scratch, 1);
-    layout(t);
     // The step loops see a 1x1 map of nin channels.
     NodeKernel v = nk;
     v.in = Shape{nin, 1, 1};
     v.out = v.conv_out = Shape{nout, 1, 1};
-    cost_steps(
-        v, tab, false,
-        [&](const StepWork& s, ComputeFeatures* f) {
-          return linear_compute(tab, s.scheme, s.cores, s.kout_n, s.kin_n, f);
-        },
-        t);
+    cost_steps(v, tab, false, linear_compute, t);
     return true;
   }
 
   std::string label(const Tiling& t) const override {
-    return " in=" + std::to_string(t.kin_tile) + "/" + std::to_string(t.n_kin) +
-           " out=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout);
+    return tiles("in", t.kin_tile, t.n_kin) + tiles("out", t.kout_tile, t.n_kout);
   }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {

@@ -106,16 +106,12 @@ class MaxPoolOp final : public OpDef {
                t->in_resident ? 1 : 2);
     add_buffer(t, "out", "output tile [c][rows][w]",
                int64_t(t->kout_tile) * t->h_tile * nk.out.w * 2, t->steps() > 1 ? 2 : 1);
-    layout(t);
-    cost_steps(
-        nk, tab, true,
-        [&](const StepWork& s, ComputeFeatures* f) { return compute(nk, tab, s, f); }, t);
+    cost_steps(nk, tab, true, compute, t);
     return true;
   }
 
   std::string label(const Tiling& t) const override {
-    return " h=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h) +
-           " c=" + std::to_string(t.kout_tile) + "/" + std::to_string(t.n_kout);
+    return tiles("h", t.h_tile, t.n_h) + tiles("c", t.kout_tile, t.n_kout);
   }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {

@@ -75,6 +75,10 @@ std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split) {
   return v;
 }
 
+std::string tiles(const char* dim, int tile, int count) {
+  return std::string(" ") + dim + "=" + std::to_string(tile) + "/" + std::to_string(count);
+}
+
 double dot(const double* coef, int n, const ComputeFeatures& f) {
   double s = 0;
   for (int i = 0; i < n; ++i) s += coef[i] * f.v[i];
@@ -97,8 +101,8 @@ Xfer xfer(int64_t lines, int64_t line, bool contiguous) {
 
 }  // namespace
 
-void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout,
-                const StepCompute& compute, Tiling* t) {
+void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, StepCompute compute,
+                Tiling* t) {
   TileCost c;
   auto dma = [&](const Xfer& x) { return dma_engine_cycles(tab, x.bytes, x.lines); };
   const int64_t kk = int64_t(nk.k) * nk.k;
@@ -123,8 +127,8 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout,
         const int64_t n = int64_t(po.count) * ph.count * pi.count;
         const int kin_n = kin_is_kout ? po.size : pi.size;
         ComputeFeatures f;
-        const double comp = compute(
-            StepWork{t->scheme, t->cores, po.size, ph.size, rs.conv_rows, in_rows, kin_n}, &f);
+        const StepWork work{t->scheme, t->cores, po.size, ph.size, rs.conv_rows, in_rows, kin_n};
+        const double comp = compute(nk, tab, work, &f);
         const Xfer in = xfer(kin_n, int64_t(in_rows) * nk.in.w * 2, in_rows == nk.in.h);
         const Xfer w = xfer(po.size, int64_t(kin_n) * kk * 2, t->n_kin == 1);
         const Xfer out = xfer(po.size, int64_t(ph.size) * nk.out.w * 2, ph.size == nk.out.h);
@@ -218,13 +222,12 @@ bool complete_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, do
   const int copies = t->n_h > 1 ? 2 : 1;
   add_buffer(t, "in", "input tile, result computed in place", int64_t(t->h_tile) * 2, copies);
   if (inputs == 2) add_buffer(t, "in2", "second input tile", int64_t(t->h_tile) * 2, copies);
-  layout(t);
   cost_eltwise(nk, tab, inputs, fixed, per_elem, t);
   return true;
 }
 
 std::string eltwise_label(const Tiling& t) {
-  return " elems=" + std::to_string(t.h_tile) + "/" + std::to_string(t.n_h);
+  return tiles("elems", t.h_tile, t.n_h);
 }
 
 }  // namespace at

@@ -29,7 +29,8 @@ std::vector<Part> parts(int d, int t);
 
 // Appends an L1 buffer of bytes (rounded up to kL1Align) unless bytes is 0.
 void add_buffer(Tiling* t, const char* name, const std::string& what, int64_t bytes, int copies);
-// Places the buffers one after the other and sets t->l1_bytes.
+// Places the buffers one after the other and sets t->l1_bytes (complete_tiling does, after
+// the op's complete).
 void layout(Tiling* t);
 
 // Largest input stripe (rows) over the row tiles, and the largest conv row count.
@@ -38,6 +39,9 @@ void max_rows(const NodeKernel& nk, int h_tile, int n_h, int* in_rows, int* conv
 // Every (scheme, rows, channels) tiling of a node with output rows: spatial with any row
 // tile, feature with whole maps; kin: the K_in tile sizes to try, or empty for none.
 std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split);
+
+// " <dim>=<tile>/<count>", the pieces of Tiling::label(): " h=25/2".
+std::string tiles(const char* dim, int tile, int count);
 
 double dot(const double* coef, int n, const ComputeFeatures& f);
 
@@ -48,14 +52,15 @@ struct StepWork {
   int cores;
   int kout_n, out_rows, conv_rows, in_rows, kin_n;
 };
-using StepCompute = std::function<double(const StepWork& s, ComputeFeatures* f)>;
+using StepCompute = double (*)(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
+                               ComputeFeatures* f);
 
 // Cost of a node whose steps run K_out tile, row tile, K_in tile (innermost), from the
 // transfers of its tiles and the compute of each step. nk's shapes are the loop's view: a
 // linear layer is a 1x1 map of nin channels. kin_is_kout: the input tile is the output's
 // channels (pooling), there is no K_in loop.
-void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout,
-                const StepCompute& compute, Tiling* t);
+void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, StepCompute compute,
+                Tiling* t);
 
 // An element-wise node (relu, add): tiles of h_tile contiguous elements split over the
 // cores, computed in place in the input tile(s); `inputs` inputs, compute fixed + per_elem

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "ops/op.h"
+#include "tiling/build.h"
 
 namespace at {
 
@@ -59,7 +60,9 @@ bool complete_tiling(const NodeKernel& nk, const TilingOptions& opt, Tiling* t) 
   t->cores = opt.cores;
   t->buffers.clear();
   t->scratch = 0;
-  return op_def(nk.kind).complete(nk, tab, t);
+  if (!op_def(nk.kind).complete(nk, tab, t)) return false;
+  layout(t);
+  return true;
 }
 
 namespace {
