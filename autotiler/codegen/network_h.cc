@@ -5,7 +5,6 @@
 namespace at {
 
 std::string emit_network_h(const NetCtx& c) {
-  const Graph& g = c.g;
   const std::string& N = c.names.NET;
   const std::string& n = c.names.net;
   CWriter w = start_file(c.opt,
@@ -16,15 +15,16 @@ std::string emit_network_h(const NetCtx& c) {
   w.blank();
   w.line("#include <stdint.h>");
   w.blank();
-  define(w, N, "NB_LAYERS", int64_t(g.nodes.size()), "node kernels, in execution order");
+  define(w, N, "NB_LAYERS", int64_t(c.g.nodes.size()), "node kernels, in execution order");
   define(w, N, "L2_BYTES", c.mp.plan.peak, "the L2 block the network runs in (rt_l2_alloc)");
   define(w, N, "L3_BYTES", c.mp.l3_size, "the L3 image: weights and biases, then the input");
   define(w, N, "L3_INPUT", c.mp.l3_input_offset, "offset of the input tensor in L3");
-  const int in_t = tensor_index(g, g.input.tensor);
-  define(w, N, "INPUT_BYTES", g.tensors[size_t(in_t)].shape.bytes(), "the input tensor's bytes");
+  const int in_t = tensor_index(c.g, c.g.input.tensor);
+  define(w, N, "INPUT_BYTES", c.g.tensors[size_t(in_t)].shape.bytes(), "the input tensor's bytes");
   define(w, N, "L2_INPUT", c.mp.plan.place[size_t(c.mp.tensor_buffer[size_t(in_t)])].offset,
          "offset of the input tensor in the L2 block");
-  w.line(strf("#define %s_NB_OUTPUTS %d /* network outputs */", N.c_str(), int(g.outputs.size())));
+  w.line(
+      strf("#define %s_NB_OUTPUTS %d /* network outputs */", N.c_str(), int(c.g.outputs.size())));
   w.blank();
   w.comment("Cycles of one layer, measured on the FC (cycles, l3) and on cluster core 0.");
   w.open_scope("typedef struct");

@@ -17,26 +17,22 @@ std::optional<Mode> mode_from_string(const std::string& s) {
 }
 
 namespace {
-struct OpName {
-  OpKind kind;
-  const char* name;
-};
-constexpr OpName kOpNames[] = {
-#define AT_OP(id, name, def) {OpKind::id, name},
+// The names in OpKind order (both come from ops.def).
+constexpr const char* kOpNames[] = {
+#define AT_OP(id, name, def) name,
 #include "ir/ops.def"
 #undef AT_OP
 };
+constexpr size_t kOps = sizeof kOpNames / sizeof kOpNames[0];
 }  // namespace
 
 const char* to_string(OpKind k) {
-  for (const OpName& o : kOpNames)
-    if (o.kind == k) return o.name;
-  return "?";
+  return size_t(k) < kOps ? kOpNames[size_t(k)] : "?";
 }
 
 std::optional<OpKind> op_from_string(const std::string& s) {
-  for (const OpName& o : kOpNames)
-    if (s == o.name) return o.kind;
+  for (size_t i = 0; i < kOps; ++i)
+    if (s == kOpNames[i]) return OpKind(i);
   return std::nullopt;
 }
 
