@@ -27,6 +27,53 @@ bool in_list(const std::vector<OpKind>& v, OpKind k) {
   return std::find(v.begin(), v.end(), k) != v.end();
 }
 
+// "a", "a and b", "a, b and c".
+std::string join_and(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i)
+    s += (i == 0 ? "" : i + 1 == v.size() ? " and " : ", ") + v[i];
+  return s;
+}
+
+// The ops some body takes in a prologue (or an epilogue), in the order the bodies list them.
+std::string fusable(bool prologue) {
+  std::vector<std::string> names;
+  for (const OpDef* b : op_table())
+    for (OpKind k : prologue ? b->prologues : b->epilogues)
+      if (std::find(names.begin(), names.end(), to_string(k)) == names.end())
+        names.push_back(to_string(k));
+  return join_and(names);
+}
+
+// The bodies that take op k in their prologue.
+std::string takers(OpKind k) {
+  std::vector<std::string> names;
+  for (const OpDef* b : op_table())
+    if (in_list(b->prologues, k)) names.push_back(to_string(b->kind));
+  return join_and(names);
+}
+
+// "conv takes relu and max_pool, max_pool and add take relu": the bodies grouped by the
+// epilogues they take.
+std::string epilogue_rules() {
+  std::vector<std::pair<std::vector<OpKind>, std::vector<std::string>>> groups;
+  for (const OpDef* b : op_table()) {
+    if (b->epilogues.empty()) continue;
+    size_t g = 0;
+    while (g < groups.size() && groups[g].first != b->epilogues) ++g;
+    if (g == groups.size()) groups.push_back({b->epilogues, {}});
+    groups[g].second.push_back(to_string(b->kind));
+  }
+  std::string s;
+  for (const auto& [eps, bodies] : groups) {
+    std::vector<std::string> names;
+    for (OpKind k : eps) names.push_back(to_string(k));
+    s += (s.empty() ? "" : ", ") + join_and(bodies) + (bodies.size() > 1 ? " take " : " takes ") +
+         join_and(names);
+  }
+  return s;
+}
+
 // The body op and the checks of a node's composition: which ops may appear in which stage.
 bool check_composition(const Node& n, const NodeSource& ns, Diag* d, const Op** body_out) {
   const Op* body = nullptr;
@@ -36,13 +83,14 @@ bool check_composition(const Node& n, const NodeSource& ns, Diag* d, const Op** 
     if (stages == kInPrologue && op.stage != Stage::kPrologue)
       return d->error(op.loc, std::string(to_string(op.kind)) + " belongs in the prologue");
     if (op.stage == Stage::kPrologue && !(stages & kInPrologue))
-      return d->error(op.loc, name + " cannot be in the prologue (only set_bias can)");
+      return d->error(op.loc, name + " cannot be in the prologue (only " + fusable(true) + " can)");
     if (op.stage == Stage::kBody) {
       if (body) return d->error(op.loc, "a node has one body op; " + name + " is a second one");
       body = &op;
     }
     if (op.stage == Stage::kEpilogue && !(op_def(op.kind).stages & kInEpilogue))
-      return d->error(op.loc, name + " cannot be in the epilogue (only relu and max_pool can)");
+      return d->error(op.loc,
+                      name + " cannot be in the epilogue (only " + fusable(false) + " can)");
   }
   if (!body) return d->error(ns.body_loc, "'body' needs one op");
   const std::string bname = q(to_string(body->kind));
@@ -52,7 +100,8 @@ bool check_composition(const Node& n, const NodeSource& ns, Diag* d, const Op** 
     const std::string oname = to_string(op.kind);
     if (op.stage == Stage::kPrologue) {
       if (!in_list(bdef.prologues, op.kind))
-        return d->error(op.loc, oname + " only goes with conv (" + bname + " has no prologue)");
+        return d->error(op.loc, oname + " only goes with " + takers(op.kind) + " (" + bname +
+                                    " has no prologue)");
       if (&op != &n.ops.front()) return d->error(op.loc, oname + " appears twice");
     }
     if (op.stage != Stage::kEpilogue) continue;
@@ -60,8 +109,7 @@ bool check_composition(const Node& n, const NodeSource& ns, Diag* d, const Op** 
     seen.push_back(op.kind);
     if (!in_list(bdef.epilogues, op.kind))
       return d->error(op.loc, q(to_string(op.kind)) + " cannot follow " + bname +
-                                  " (epilogues: conv takes relu and max_pool, max_pool and add "
-                                  "take relu)");
+                                  " (epilogues: " + epilogue_rules() + ")");
   }
   *body_out = body;
   return true;
@@ -87,8 +135,11 @@ bool depends_on(const Graph& g, size_t j, size_t i) {
 bool check_param(const std::optional<Param>& p, const Loc& key_loc, bool wanted, const char* what,
                  OpKind kind, Diag* d) {
   if (p && !wanted) {
-    if (std::string(what) == "bias" && !op_def(kind).prologues.empty())
-      return d->error(key_loc, "a bias needs set_bias in the prologue");
+    if (std::string(what) == "bias")
+      for (OpKind k : op_def(kind).prologues)
+        if (op_def(k).own_bias)
+          return d->error(key_loc,
+                          "a bias needs " + std::string(to_string(k)) + " in the prologue");
     return d->error(key_loc, a_kind(kind) + " node takes no " + what);
   }
   return true;

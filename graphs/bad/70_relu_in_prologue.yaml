@@ -1,0 +1,10 @@
+# bad graph: only set_bias can be a prologue
+name: bad
+input: {name: x, shape: [2, 8, 8], frac: 8}
+nodes:
+  - name: c1
+    inputs: [x]
+    output: {name: y, frac: 8}
+    prologue: [relu]
+    body: [conv: {k: 3, stride: 1, pad: 1, out: 4}]
+    weights: {synthetic: {seed: 1}, frac: 8}
