@@ -46,11 +46,27 @@ TEST(OpTable, EveryBodyOpTilesASmallMap) {
   for (const OpDef* d : op_table()) {
     if (!(d->stages & kInBody)) continue;
     const std::string n = to_string(d->kind);
+    // The op's own shape inference gives the output of a 4x6x6 input (k 1, out 4).
+    Node nd;
+    nd.weights = Param{};
+    front::NodeSource ns;
+    ns.cout = 4;
+    ns.input_locs.resize(2);
+    const Tensor x{"x", Shape{4, 6, 6}, 8, {}};
+    const std::vector<const Tensor*> ins = {&x, &x};
+    Diag diag("t.yaml", "");
+    ShapeCtx sc{nd, ns, ins, &diag};
+    Op op;
+    op.kind = d->kind;
+    op.k = 1;
+    op.out = 4;
+    Shape out = x.shape;
+    ASSERT_TRUE(d->infer(op, sc, &out)) << n << ": " << diag.str();
     NodeKernel nk;
     nk.kind = d->kind;
-    nk.in = nk.conv_out = Shape{4, 6, 6};
-    nk.out = d->has_weights || d->kind == OpKind::kGlobalAvgPool ? Shape{4, 1, 1} : nk.in;
-    if (d->convolution) nk.out = nk.conv_out = Shape{4, 6, 6}, nk.k = 1;
+    nk.in = x.shape;
+    nk.out = nk.conv_out = out;
+    d->fuse(op, &nk);
     const std::vector<Tiling> c = d->candidates(nk);
     ASSERT_FALSE(c.empty()) << n;
     Tiling t = c.front();
