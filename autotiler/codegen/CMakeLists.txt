@@ -7,7 +7,7 @@ at_warnings(at_codegen_core)
 
 # at_codegen: the C emitter, one pass per artefact (readable C99 for GAP8 and the host,
 # deterministic), and the one file writer.
-add_library(at_codegen app_main_emit.cc emit.cc file_writer.cc l3_image.cc main_c.cc network_c.cc
+add_library(at_codegen app_main_emit.cc emit.cc file_writer.cc l3_layout.cc main_c.cc network_c.cc
   network_fn.cc network_h.cc plan_report.cc)
 target_include_directories(at_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(at_codegen PUBLIC at_ir at_codegen_core at_tiling at_memory at_ops)

@@ -6,7 +6,7 @@
 //                             <net>_run()
 //   <net>.c    network_c.h    one function per node kernel (each op's own, ops/op.h) and the
 //                             network function (network_fn.h); the L3 image's offsets
-//                             (l3_image.h)
+//                             (l3_layout.h)
 //   main.c     main_c.h       the program for the target: input from L3, the network,
 //                             per-layer checksums and statistics, the outputs
 //   plan.txt   plan_report.h  the tiling per node, L1 bytes, the L2 plan and the L3 image

@@ -1,6 +1,6 @@
 // What every artefact of the generated network is emitted from: the graph, its tiling and
 // memory plan, the options and the names (node_emit.h). Each artefact is a pass of its own
-// (network_h, network_c, main_c, l3_image, plan_report) that returns text; emit.h lists them.
+// (network_h, network_c, main_c, l3_layout, plan_report) that returns text; emit.h lists them.
 #pragma once
 
 #include <string>

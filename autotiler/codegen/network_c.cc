@@ -1,7 +1,7 @@
 #include "codegen/network_c.h"
 
 #include "codegen/c_writer.h"
-#include "codegen/l3_image.h"
+#include "codegen/l3_layout.h"
 #include "codegen/network_fn.h"
 #include "ops/op.h"
 

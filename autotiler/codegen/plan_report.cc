@@ -1,7 +1,7 @@
 #include "codegen/plan_report.h"
 
 #include "codegen/c_writer.h"
-#include "codegen/l3_image.h"
+#include "codegen/l3_layout.h"
 #include "memory/memory_plan.h"
 
 namespace at {
@@ -11,7 +11,7 @@ std::string plan_report(const Graph& g, const TilingPlan& tp, const mem::MemoryP
   std::string s = banner(opt, "\n\n");
   s += "== tiling\n" + describe(g, tp, false);
   s += "\n== L2 plan\n" + mem::describe(g, mp);
-  s += l3_image_report(g, mp);
+  s += l3_layout_report(g, mp);
   return s;
 }
 

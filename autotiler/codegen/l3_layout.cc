@@ -1,4 +1,4 @@
-#include "codegen/l3_image.h"
+#include "codegen/l3_layout.h"
 
 #include "ops/op.h"
 
@@ -22,7 +22,7 @@ void emit_l3_defines(CWriter& w, const NetCtx& c) {
   w.blank();
 }
 
-std::string l3_image_report(const Graph& g, const mem::MemoryPlan& mp) {
+std::string l3_layout_report(const Graph& g, const mem::MemoryPlan& mp) {
   std::string s = "\n== L3 image (" + std::to_string(mp.l3_size) + " bytes)\n";
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const mem::L3Params& l = mp.l3[i];
