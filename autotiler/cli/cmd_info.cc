@@ -5,6 +5,7 @@
 #include "cli/common.h"
 #include "front/stats.h"
 #include "json/json.h"
+#include "ops/op.h"
 
 namespace at::cli {
 namespace {
@@ -14,7 +15,8 @@ json::Value shape_json(const Shape& s) {
 }
 
 bool accumulates(const Node& n) {
-  return n.has(OpKind::kConv) || n.has(OpKind::kLinear);
+  const OpDef* d = body_def(n);
+  return d && d->has_weights;
 }
 
 void print_json(const Graph& g, std::ostream& out) {

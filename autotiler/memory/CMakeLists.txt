@@ -13,5 +13,5 @@ add_library(at_memory
   describe.cc
   plan_svg.cc
   l3_image.cc)
-target_link_libraries(at_memory PUBLIC at_ir PRIVATE at_json)
+target_link_libraries(at_memory PUBLIC at_ir PRIVATE at_json at_ops)
 at_warnings(at_memory)

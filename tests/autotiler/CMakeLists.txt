@@ -2,7 +2,7 @@
 set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 # Fast unit tests: tiling, codegen (golden files of generated/dronet/).
-add_executable(test_autotiler tiling_test.cc codegen_test.cc)
+add_executable(test_autotiler tiling_test.cc codegen_test.cc file_writer_test.cc op_table_test.cc)
 target_link_libraries(test_autotiler PRIVATE at_flow at_front GTest::gtest_main)
 target_compile_definitions(test_autotiler PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 at_warnings(test_autotiler)
@@ -68,3 +68,7 @@ add_executable(bench_autotiler_compile compile_bench.cc)
 target_link_libraries(bench_autotiler_compile PRIVATE at_flow at_front)
 target_compile_definitions(bench_autotiler_compile PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 at_warnings(bench_autotiler_compile)
+
+# global_avg_pool end to end (the op added as one file and one table row).
+at_flow_test(test_autotiler_global_avg_pool 0 0 global_avg_pool_test.cc)
+gtest_discover_tests(test_autotiler_global_avg_pool)
