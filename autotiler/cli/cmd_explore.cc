@@ -16,18 +16,10 @@
 #include "explore/flow_input.h"
 #include "explore/report.h"
 #include "explore/svg.h"
+#include "flow/process.h"
 
 namespace at::cli {
 namespace {
-
-bool read_text(const std::string& path, std::string* out) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  *out = ss.str();
-  return true;
-}
 
 // A decimal option given as text; empty keeps *out.
 bool parse_double(const std::string& name, const std::string& v, double lo, double* out,
@@ -110,7 +102,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
     opt.urdf_text = explore::default_urdf();
     opt.urdf_name = explore::kDefaultUrdfName;
   } else {
-    if (!read_text(urdf_path, &opt.urdf_text)) {
+    if (!read_file(urdf_path, &opt.urdf_text)) {
       err << urdf_path << ": error: cannot read the file\n";
       return 1;
     }
@@ -121,7 +113,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
   std::string e;
   if (from_json) {
     std::string text;
-    if (!read_text(json_path, &text)) {
+    if (!read_file(json_path, &text)) {
       err << json_path << ": error: cannot read the file\n";
       return 1;
     }

@@ -28,11 +28,8 @@ int cmd_generate(const std::vector<std::string>& args, std::ostream& out, std::o
   }
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
-  CompileOptions opt;
-  opt.tiling.l1_budget = budget;
-  opt.tiling.cores = int(cores);
-  apply_memory_flags(mf, &opt.memory);
-  opt.source_name = source_name.empty() ? source_name_for(graph) : source_name;
+  const CompileOptions opt = compile_options(
+      budget, cores, mf, source_name.empty() ? source_name_for(graph) : source_name);
   Compiled c;
   std::string e;
   if (!compile_graph(g, opt, &c, &e) || !write_files(dir, c.files, &e)) {

@@ -39,6 +39,16 @@ void apply_memory_flags(const MemoryFlags& f, mem::PlanOptions* po) {
   po->weight_chunk_bytes = f.chunk_bytes > 0 ? f.chunk_bytes : f.stream ? kStreamChunkBytes : 0;
 }
 
+CompileOptions compile_options(int64_t l1_budget, int64_t cores, const MemoryFlags& f,
+                               const std::string& source_name) {
+  CompileOptions opt;
+  opt.tiling.l1_budget = l1_budget;
+  opt.tiling.cores = int(cores);
+  apply_memory_flags(f, &opt.memory);
+  opt.source_name = source_name;
+  return opt;
+}
+
 int cmd_plan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("plan", "the L2 plan and the L3 image of a graph");
   std::string graph, mode, svg;
@@ -56,11 +66,7 @@ int cmd_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
-  CompileOptions opt;
-  opt.tiling.l1_budget = budget;
-  opt.tiling.cores = int(cores);
-  apply_memory_flags(mf, &opt.memory);
-  opt.source_name = source_name_for(graph);
+  const CompileOptions opt = compile_options(budget, cores, mf, source_name_for(graph));
   Compiled c;
   std::string e;
   if (!compile_graph(g, opt, &c, &e)) {

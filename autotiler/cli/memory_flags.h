@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/args.h"
+#include "flow/compile.h"
 #include "memory/memory_plan.h"
 
 namespace at::cli {
@@ -24,5 +25,8 @@ constexpr int64_t kStreamChunkBytes = 16 * 1024;
 void add_memory_flags(Args& a, MemoryFlags* f);
 // Copies the flags into po (l2_capacity only when given).
 void apply_memory_flags(const MemoryFlags& f, mem::PlanOptions* po);
+// The compile options of `plan` and `generate`: L1 budget, cores, memory flags, banner name.
+CompileOptions compile_options(int64_t l1_budget, int64_t cores, const MemoryFlags& f,
+                               const std::string& source_name);
 
 }  // namespace at::cli

@@ -182,6 +182,17 @@ class Reader {
 
 constexpr int kMaxDim = INT32_MAX;
 
+// The arithmetic mode of the graph or of one node.
+bool read_mode(Reader& r, const Reader::Entry& e, Mode* mode) {
+  std::string s;
+  if (!r.str(e, &s)) return false;
+  const std::optional<Mode> md = mode_from_string(s);
+  if (!md)
+    return r.fail(e.value.Mark(), "unknown mode '" + s + "' (expected per_input_channel or int32)");
+  *mode = *md;
+  return true;
+}
+
 bool read_param(Reader& r, const Reader::Entry& e, Param* p, Loc* frac_loc) {
   Reader::Map m;
   if (!r.map(e.value, e.key_node.Mark(), "'" + e.key + "'", {"file", "synthetic", "frac", "sum"},
@@ -367,16 +378,7 @@ bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode gra
     if (!read_param(r, *e, &*n->bias, &ns->bias_frac_loc)) return false;
   }
   n->mode = graph_mode;
-  if ((e = m.find("mode"))) {
-    std::string s;
-    if (!r.str(*e, &s)) return false;
-    const std::optional<Mode> md = mode_from_string(s);
-    if (!md)
-      return r.fail(e->value.Mark(),
-                    "unknown mode '" + s + "' (expected per_input_channel or int32)");
-    n->mode = *md;
-  }
-  return true;
+  return !(e = m.find("mode")) || read_mode(r, *e, &n->mode);
 }
 
 bool read_input(Reader& r, const Reader::Entry& e, Graph* g) {
@@ -433,15 +435,7 @@ bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
   const Reader::Entry* e = nullptr;
   if (!r.require(m, "name", &e) || !r.str(*e, &g->name)) return false;
   Mode mode = Mode::kPerInputChannel;
-  if ((e = m.find("mode"))) {
-    std::string s;
-    if (!r.str(*e, &s)) return false;
-    const std::optional<Mode> md = mode_from_string(s);
-    if (!md)
-      return r.fail(e->value.Mark(),
-                    "unknown mode '" + s + "' (expected per_input_channel or int32)");
-    mode = *md;
-  }
+  if ((e = m.find("mode")) && !read_mode(r, *e, &mode)) return false;
   if (!r.require(m, "input", &e) || !read_input(r, *e, g)) return false;
   if (!r.require(m, "nodes", &e) || !r.seq(*e, "nodes")) return false;
   src->nodes_loc = r.loc(e->key_node);

@@ -155,11 +155,7 @@ class Exact {
 
 bool OffsetPlanner::plan(const std::vector<Buffer>& buffers, int64_t capacity, Plan* out,
                          std::string* err) const {
-  const std::string bad = check_buffers(buffers);
-  if (!bad.empty()) {
-    if (err) *err = bad;
-    return false;
-  }
+  if (!check_buffers(buffers, err)) return false;
   const std::vector<Buffer>& b = buffers;
   const int64_t lb = live_lower_bound(b);
   const std::vector<std::vector<int>> orders = {

@@ -89,8 +89,7 @@ bool verify_plan(const std::vector<Buffer>& buffers, const Plan& plan, std::stri
     if (err) *err = m;
     return false;
   };
-  const std::string bad = check_buffers(buffers);
-  if (!bad.empty()) return fail(bad);
+  if (!check_buffers(buffers, err)) return false;
   if (plan.place.size() != buffers.size())
     return fail("plan has " + std::to_string(plan.place.size()) + " placements for " +
                 std::to_string(buffers.size()) + " buffers");

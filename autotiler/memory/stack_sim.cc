@@ -61,15 +61,19 @@ void stack_plan_from_assignment(const std::vector<Buffer>& buffers,
   out->lower_bound = live_lower_bound(buffers);
 }
 
-std::string check_buffers(const std::vector<Buffer>& buffers) {
-  for (size_t i = 0; i < buffers.size(); ++i) {
-    const Buffer& b = buffers[i];
-    if (b.size < 0) return "buffer '" + b.name + "' has a negative size";
-    if (b.first < 0 || b.last < b.first)
-      return "buffer '" + b.name + "' has an empty or negative lifetime [" +
-             std::to_string(b.first) + ", " + std::to_string(b.last) + "]";
+bool check_buffers(const std::vector<Buffer>& buffers, std::string* err) {
+  for (const Buffer& b : buffers) {
+    std::string why;
+    if (b.size < 0)
+      why = "buffer '" + b.name + "' has a negative size";
+    else if (b.first < 0 || b.last < b.first)
+      why = "buffer '" + b.name + "' has an empty or negative lifetime [" +
+            std::to_string(b.first) + ", " + std::to_string(b.last) + "]";
+    if (why.empty()) continue;
+    if (err) *err = why;
+    return false;
   }
-  return "";
+  return true;
 }
 
 bool check_capacity(const Plan& plan, int64_t capacity, std::string* err) {

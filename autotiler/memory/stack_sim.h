@@ -27,8 +27,9 @@ StackSim simulate_stacks(const std::vector<Buffer>& buffers, const std::vector<i
 void stack_plan_from_assignment(const std::vector<Buffer>& buffers,
                                 const std::vector<int>& stack_of, Plan* out);
 
-// Empty when the buffers are well formed (size >= 0, 0 <= first <= last), else the reason.
-std::string check_buffers(const std::vector<Buffer>& buffers);
+// True when the buffers are well formed (size >= 0, 0 <= first <= last); else *err (when not
+// null) says which is not.
+bool check_buffers(const std::vector<Buffer>& buffers, std::string* err);
 
 // "planner: needs N bytes of L2 (X KB), capacity C bytes" when capacity > 0 is exceeded.
 bool check_capacity(const Plan& plan, int64_t capacity, std::string* err);

@@ -198,11 +198,7 @@ class Search {
 
 bool TwoStackPlanner::plan(const std::vector<Buffer>& buffers, int64_t capacity, Plan* out,
                            std::string* err) const {
-  const std::string bad = check_buffers(buffers);
-  if (!bad.empty()) {
-    if (err) *err = bad;
-    return false;
-  }
+  if (!check_buffers(buffers, err)) return false;
   const std::vector<int> order = alloc_order(buffers);
   const int64_t lb = live_lower_bound(buffers);
   std::vector<int> stack_of = greedy(buffers, order);
@@ -232,11 +228,7 @@ bool TwoStackPlanner::plan(const std::vector<Buffer>& buffers, int64_t capacity,
 
 bool OneStackPlanner::plan(const std::vector<Buffer>& buffers, int64_t capacity, Plan* out,
                            std::string* err) const {
-  const std::string bad = check_buffers(buffers);
-  if (!bad.empty()) {
-    if (err) *err = bad;
-    return false;
-  }
+  if (!check_buffers(buffers, err)) return false;
   Plan p;
   p.planner = name();
   stack_plan_from_assignment(buffers, std::vector<int>(buffers.size(), 0), &p);
