@@ -13,12 +13,64 @@ void CWriter::line(const std::string& s) {
   out_ += '\n';
 }
 
+namespace {
+
+// "*/" would end the comment and "/*" inside one is a warning: a backslash between their
+// characters keeps what the text says.
+std::string without_comment_marks(const std::string& s) {
+  std::string r;
+  for (size_t i = 0; i < s.size(); ++i) {
+    r += s[i];
+    if (i + 1 < s.size() && ((s[i] == '*' && s[i + 1] == '/') || (s[i] == '/' && s[i + 1] == '*')))
+      r += '\\';
+  }
+  return r;
+}
+
+// Control bytes and DEL as three-digit octal escapes.
+void escape_byte(unsigned char u, std::string* r) {
+  char b[8];
+  std::snprintf(b, sizeof b, "\\%03o", u);
+  *r += b;
+}
+
+}  // namespace
+
+std::string c_string(const std::string& text) {
+  std::string r = "\"";
+  for (char c : text) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\' || c == '?') {
+      r += '\\';
+      r += c;
+    } else if (u < 0x20 || u >= 0x7f) {
+      escape_byte(u, &r);
+    } else {
+      r += c;
+    }
+  }
+  return r + "\"";
+}
+
+std::string comment_text(const std::string& text) {
+  std::string r;
+  for (char c : text) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f)
+      escape_byte(u, &r);
+    else
+      r += c;
+  }
+  return without_comment_marks(r);
+}
+
 void CWriter::comment(const std::string& text) {
   std::vector<std::string> lines;
   size_t p = 0;
   while (true) {
     size_t q = text.find('\n', p);
-    lines.push_back(text.substr(p, q == std::string::npos ? std::string::npos : q - p));
+    lines.push_back(
+        without_comment_marks(text.substr(p, q == std::string::npos ? std::string::npos : q - p)));
     if (q == std::string::npos) break;
     p = q + 1;
   }

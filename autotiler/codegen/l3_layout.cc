@@ -11,12 +11,14 @@ void emit_l3_defines(CWriter& w, const NetCtx& c) {
     const NodeKernel& nk = c.tp.nodes[i].nk;
     if (!op_def(nk.kind).has_weights) continue;
     const mem::L3Params& l = c.mp.l3[i];
-    w.line(strf("#define N%zu_L3_W %lldu /* \"%s\" weights, %lld bytes */", i,
-                static_cast<long long>(l.weights_offset), g.nodes[i].name.c_str(),
+    w.line(strf("#define N%zu_L3_W %lldu /* %s weights, %lld bytes */", i,
+                static_cast<long long>(l.weights_offset),
+                comment_text(c_string(g.nodes[i].name)).c_str(),
                 static_cast<long long>(l.weights_bytes)));
     if (nk.has_bias)
-      w.line(strf("#define N%zu_L3_B %lldu /* \"%s\" bias, %lld bytes */", i,
-                  static_cast<long long>(l.bias_offset), g.nodes[i].name.c_str(),
+      w.line(strf("#define N%zu_L3_B %lldu /* %s bias, %lld bytes */", i,
+                  static_cast<long long>(l.bias_offset),
+                  comment_text(c_string(g.nodes[i].name)).c_str(),
                   static_cast<long long>(l.bias_bytes)));
   }
   w.blank();

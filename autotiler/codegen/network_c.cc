@@ -17,8 +17,8 @@ std::string title(const Node& nd, int n, const NodeKernel& nk) {
     s += to_string(op.kind);
     s += op_def(op.kind).note(op);
   }
-  return strf("---- node %d \"%s\": ", n, nd.name.c_str()) + s + ", " + to_string(nk.in) + " -> " +
-         to_string(nk.out);
+  return strf("---- node %d %s: ", n, c_string(nd.name).c_str()) + s + ", " + to_string(nk.in) +
+         " -> " + to_string(nk.out);
 }
 
 }  // namespace
@@ -48,10 +48,10 @@ std::string emit_network_c(const NetCtx& c) {
     const char* kind = buf.kind == mem::BufferKind::kWeights ? "weights + bias"
                        : buf.kind == mem::BufferKind::kInput ? "network input"
                                                              : "feature map";
-    w.line(strf("#define %s %lldu /* \"%s\", %s, %lld bytes, stack %d, steps %d..%d */",
+    w.line(strf("#define %s %lldu /* %s, %s, %lld bytes, stack %d, steps %d..%d */",
                 c.names.buffer_macro[b].c_str(), static_cast<long long>(pl.offset),
-                buf.name.c_str(), kind, static_cast<long long>(buf.size), pl.stack, buf.first,
-                buf.last));
+                comment_text(c_string(buf.name)).c_str(), kind, static_cast<long long>(buf.size),
+                pl.stack, buf.first, buf.last));
   }
   w.blank();
   emit_l3_defines(w, c);
@@ -101,10 +101,10 @@ std::string emit_network_c(const NetCtx& c) {
   }
   // Names and outputs.
   w.open_scope(strf("const char* const %s_layer_names[%s_NB_LAYERS] =", n.c_str(), N.c_str()));
-  for (const Node& nd : g.nodes) w.line("\"" + nd.name + "\",");
+  for (const Node& nd : g.nodes) w.line(c_string(nd.name) + ",");
   w.close_scope(";");
   w.open_scope(strf("const char* const %s_output_names[%s_NB_OUTPUTS] =", n.c_str(), N.c_str()));
-  for (const std::string& o : g.outputs) w.line("\"" + o + "\",");
+  for (const std::string& o : g.outputs) w.line(c_string(o) + ",");
   w.close_scope(";");
   w.open_scope(strf("const uint32_t %s_output_offsets[%s_NB_OUTPUTS] =", n.c_str(), N.c_str()));
   for (const std::string& o : g.outputs) w.line(tensor_macro(g, c.mp, c.names, o) + ",");

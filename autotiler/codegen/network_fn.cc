@@ -207,13 +207,13 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
     }
     auto prefetch_next = [&]() {
       if (next < 0) return;
-      w.comment(strf("Prefetch of layer %d \"%s\"'s parameters while this layer runs.", next,
-                     g.nodes[size_t(next)].name.c_str()));
+      w.comment(strf("Prefetch of layer %d %s's parameters while this layer runs.", next,
+                     c_string(g.nodes[size_t(next)].name).c_str()));
       issue(w, reads_of(c, next), "pre");
     };
     w.blank();
-    w.comment(strf("layer %zu \"%s\": %s", i, nd.name.c_str(), to_string(nk.kind)));
-    w.line(strf("rt_region_begin(%zu, \"%s\");", i, nd.name.c_str()));
+    w.comment(strf("layer %zu %s: %s", i, c_string(nd.name).c_str(), to_string(nk.kind)));
+    w.line(strf("rt_region_begin(%zu, %s);", i, c_string(nd.name).c_str()));
     w.line("t0 = rt_cycles();");
     if (has_weights(nk)) {
       if (!streaming) {

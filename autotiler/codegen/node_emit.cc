@@ -4,14 +4,30 @@
 
 namespace at {
 
+std::string net_ident(const Graph& g) {
+  // Stems the network's files and include guard must not take: the program's main.c, the C
+  // headers the generated sources include with -I on their own folder, and the project
+  // headers' include guards (<NET>_H).
+  static const char* const kReserved[] = {
+      "main",     "assert",  "complex", "ctype",  "errno", "fenv",   "float",
+      "inttypes", "iso646",  "limits",  "locale", "math",  "setjmp", "signal",
+      "stdarg",   "stdbool", "stddef",  "stdint", "stdio", "stdlib", "string",
+      "tgmath",   "time",    "wchar",   "wctype", "rt_rt", "bk_bk",  "rt_rt_host"};
+  std::string n = c_ident(g.name.empty() ? "net" : g.name);
+  for (const char* r : kReserved)
+    if (n == r) return n + "_net";
+  return n;
+}
+
 Names make_names(const Graph& g, const mem::MemoryPlan& mp) {
   Names nm;
-  nm.net = c_ident(g.name.empty() ? "net" : g.name);
+  nm.net = net_ident(g);
   nm.NET = upper(nm.net);
-  std::vector<std::string> used;
+  // The header's own L2 macros (network_h.cc) come first, so a buffer never takes them.
+  std::vector<std::string> used = {nm.NET + "_L2_BYTES", nm.NET + "_L2_INPUT"};
   for (size_t b = 0; b < mp.buffers.size(); ++b) {
     std::string m = nm.NET + "_L2_" + upper(c_ident(mp.buffers[b].name));
-    if (std::find(used.begin(), used.end(), m) != used.end()) m += strf("_%zu", b);
+    while (std::find(used.begin(), used.end(), m) != used.end()) m += strf("_%zu", b);
     used.push_back(m);
     nm.buffer_macro.push_back(m);
   }
@@ -114,16 +130,17 @@ void emit_fetch_rows(CWriter& w, const NodeEmit& e, const std::string& comment,
 }
 
 void emit_node_fn_head(CWriter& w, const NodeEmit& e) {
-  w.comment(strf("Node %d \"%s\" on cluster core 0.", e.n, e.nd.name.c_str()));
+  w.comment(strf("Node %d %s on cluster core 0.", e.n, c_string(e.nd.name).c_str()));
   w.open_scope(strf("static void %s(void* arg)", e.fn().c_str()));
   w.line("net_ctx_t* ctx = (net_ctx_t*)arg;");
   w.line(strf("const int16_t* in = (const int16_t*)(ctx->l2 + %s); /* %s, %s */",
-              e.in_macro(0).c_str(), e.nd.inputs[0].c_str(), to_string(e.nk.in).c_str()));
+              e.in_macro(0).c_str(), comment_text(e.nd.inputs[0]).c_str(),
+              to_string(e.nk.in).c_str()));
 }
 
 void emit_out_and_l1(CWriter& w, const NodeEmit& e) {
   w.line(strf("int16_t* out = (int16_t*)(ctx->l2 + %s); /* %s, %s */", e.out_macro().c_str(),
-              e.nd.output.c_str(), to_string(e.nk.out).c_str()));
+              comment_text(e.nd.output).c_str(), to_string(e.nk.out).c_str()));
   w.line(strf("uint8_t* const l1 = (uint8_t*)rt_l1_alloc(%s_L1_BYTES);", e.P.c_str()));
   emit_l1_buffers(w, e.t);
 }
@@ -185,7 +202,7 @@ void emit_eltwise(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
   emit_node_fn_head(w, e);
   if (two)
     w.line(strf("const int16_t* in2 = (const int16_t*)(ctx->l2 + %s); /* %s */",
-                e.in_macro(1).c_str(), e.nd.inputs[1].c_str()));
+                e.in_macro(1).c_str(), comment_text(e.nd.inputs[1]).c_str()));
   emit_out_and_l1(w, e);
   emit_step_state(
       w, two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"},

@@ -23,6 +23,9 @@ struct Names {
   std::vector<std::string> buffer_macro;  // per memory-plan buffer
   std::vector<std::string> node_fn;       // per node: node3_conv3
 };
+// The network's C name (files <net>.h, <net>.c, functions <net>_*): the graph's name as an
+// identifier, never one that collides with the program's other files or headers.
+std::string net_ident(const Graph& g);
 Names make_names(const Graph& g, const mem::MemoryPlan& mp);
 
 int tensor_index(const Graph& g, const std::string& name);

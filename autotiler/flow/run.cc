@@ -18,6 +18,14 @@ bool expect_word(std::istringstream& is, const char* w) {
   return (is >> s) && s == w;
 }
 
+// One space, then exactly name, then a space.
+bool expect_name(std::istringstream& is, const std::string& name) {
+  if (is.get() != ' ') return false;
+  for (char c : name)
+    if (is.get() != static_cast<unsigned char>(c)) return false;
+  return is.peek() == ' ';
+}
+
 }  // namespace
 
 bool parse_console(const Graph& g, const std::string& console, RunResult* r, std::string* err) {
@@ -33,13 +41,16 @@ bool parse_console(const Graph& g, const std::string& console, RunResult* r, std
     if (!(is >> head)) continue;
     if (head == "layer") {
       int i = -1;
-      std::string name, hash;
+      std::string hash;
       LayerResult lr;
-      if (!(is >> i >> name) || i < 0 || size_t(i) >= g.nodes.size() ||
-          !expect_word(is, "cycles") || !(is >> lr.cycles) || !expect_word(is, "l3") ||
-          !(is >> lr.l3_cycles) || !expect_word(is, "dma_stall") || !(is >> lr.dma_stall) ||
-          !expect_word(is, "compute") || !(is >> lr.compute) || !expect_word(is, "checksum") ||
-          !(is >> lr.checksum) || !expect_word(is, "hash") || !(is >> hash)) {
+      // Names may hold spaces: the program prints the graph's own name, so it is matched
+      // whole rather than read as a word.
+      if (!(is >> i) || i < 0 || size_t(i) >= g.nodes.size() ||
+          !expect_name(is, g.nodes[size_t(i)].name) || !expect_word(is, "cycles") ||
+          !(is >> lr.cycles) || !expect_word(is, "l3") || !(is >> lr.l3_cycles) ||
+          !expect_word(is, "dma_stall") || !(is >> lr.dma_stall) || !expect_word(is, "compute") ||
+          !(is >> lr.compute) || !expect_word(is, "checksum") || !(is >> lr.checksum) ||
+          !expect_word(is, "hash") || !(is >> hash)) {
         *err = "cannot parse the program's line: " + line;
         return false;
       }
@@ -51,15 +62,18 @@ bool parse_console(const Graph& g, const std::string& console, RunResult* r, std
       dst.compute = lr.compute;
       dst.checksum = lr.checksum;
       dst.hash = lr.hash;
-      dst.name = name;
+      dst.name = g.nodes[size_t(i)].name;
       seen[size_t(i)] = true;
     } else if (head == "output") {
       OutputValues o;
       std::string count;
-      if (!(is >> o.name >> count) || count.empty() || count.back() != ':') {
+      const size_t k = r->outputs.size();
+      if (k >= g.outputs.size() || !expect_name(is, g.outputs[k]) || !(is >> count) ||
+          count.empty() || count.back() != ':') {
         *err = "cannot parse the program's line: " + line;
         return false;
       }
+      o.name = g.outputs[k];
       const long n = std::strtol(count.c_str(), nullptr, 10);
       int v;
       while (is >> v) o.values.push_back(int16_t(v));

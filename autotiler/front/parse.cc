@@ -117,7 +117,20 @@ class Reader {
     if (!e.value.IsScalar() || e.value.Scalar().empty())
       return fail(mark_or(e.value, e.key_node.Mark()),
                   "'" + e.key + "' must be a name" + got(e.value));
+    if (!printable(e.value, "'" + e.key + "'")) return false;
     *out = e.value.Scalar();
+    return true;
+  }
+
+  // Names travel into console lines, C strings and file names: a control byte (a newline, a
+  // tab, an escape) in one would break those lines.
+  bool printable(const YAML::Node& v, const std::string& what) {
+    for (char c : v.Scalar()) {
+      const unsigned char u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u == 0x7f)
+        return fail(v.Mark(), what + " must not contain control characters (byte " +
+                                  std::to_string(int(u)) + ")");
+    }
     return true;
   }
 
@@ -335,6 +348,7 @@ bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode gra
     if (!in.IsScalar() || in.Scalar().empty())
       return r.fail(Reader::mark_or(in, e->value.Mark()),
                     "an input must be a tensor name" + Reader::got(in));
+    if (!r.printable(in, "an input")) return false;
     n->inputs.push_back(in.Scalar());
     ns->input_locs.push_back(r.loc(in));
   }
@@ -452,6 +466,7 @@ bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
       if (!o.IsScalar() || o.Scalar().empty())
         return r.fail(Reader::mark_or(o, e->value.Mark()),
                       "an output must be a tensor name" + Reader::got(o));
+      if (!r.printable(o, "an output")) return false;
       g->outputs.push_back(o.Scalar());
       src->output_locs.push_back(r.loc(o));
     }

@@ -72,3 +72,6 @@ at_warnings(bench_autotiler_compile)
 # global_avg_pool end to end (the op added as one file and one table row).
 at_flow_test(test_autotiler_global_avg_pool 0 0 global_avg_pool_test.cc)
 gtest_discover_tests(test_autotiler_global_avg_pool)
+
+at_flow_test(test_autotiler_hostile_names 0 0 hostile_names_test.cc)
+gtest_discover_tests(test_autotiler_hostile_names)
