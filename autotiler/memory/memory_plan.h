@@ -22,7 +22,7 @@ struct PlanOptions {
   std::string planner = "two-stack";
   int64_t l2_capacity = 0;  // bytes available to the plan (the runtime's L2 heap); 0: no limit
   int64_t align = 8;
-  // Added (issue 6), all off by default so the paper's plan stays the default.
+  // The passes below are all off by default so that the default plan is the paper's.
   // Choose the execution order among the valid topological orders to lower the most bytes
   // live at once (exec_order.h); MemoryPlan::order records it.
   bool reorder = false;
@@ -44,8 +44,8 @@ struct L3Params {
   int64_t bias_offset = -1, bias_bytes = 0;
 };
 
-// Added: how a node's weights reach L2 (weight streaming; the default is one buffer
-// fetched just before the node and freed just after).
+// How a node's weights reach L2 (weight streaming; the default is one buffer fetched just
+// before the node and freed just after).
 struct WeightStream {
   bool prefetched = false;  // buffer allocated one step early; the uDMA runs during it
   int chunks = 1;           // > 1: streamed in chunks, two chunk slots in L2
@@ -62,15 +62,14 @@ struct MemoryPlan {
   std::vector<L3Params> l3;        // per node
   int64_t l3_input_offset = 0;     // the input tensor's bytes follow the weights
   int64_t l3_size = 0;             // weights + input
-  // Added: execution order, order[step] = node index (identity unless reorder is on).
+  // Execution order, order[step] = node index (identity unless reorder is on).
   std::vector<int> order;
-  // Added: per node (graph order), its weight streaming; chunks == 1 and !prefetched by
-  // default.
+  // Per node (graph order), its weight streaming; chunks == 1 and !prefetched by default.
   std::vector<WeightStream> stream;
-  // Added: inside a weights+bias buffer, where the bias starts (per node; 0 if none).
+  // Inside a weights+bias buffer, where the bias starts (per node; 0 if none).
   std::vector<int64_t> bias_offset_in_buffer;
-  // Added: per node, the index into its inputs of the input its output overwrites (both
-  // tensors map to one buffer in tensor_buffer), or -1 (always -1 unless inplace_eltwise).
+  // Per node, the index into its inputs of the input its output overwrites (both tensors
+  // map to one buffer in tensor_buffer), or -1 (always -1 unless inplace_eltwise).
   std::vector<int> inplace;
 };
 
@@ -78,11 +77,11 @@ bool plan_memory(const Graph& g, const PlanOptions& opt, MemoryPlan* out, std::s
 
 // A per-step table: what lives where, each stack's occupancy (plain text, deterministic).
 std::string describe(const Graph& g, const MemoryPlan& p);
-// Added: the same as JSON, for reports (deterministic, keys in a fixed order).
+// The same as JSON, for reports (deterministic, keys in a fixed order).
 std::string describe_json(const Graph& g, const MemoryPlan& p);
 
-// Added: step of each node (inverse of order) and the bytes each stack (or the offset
-// area) occupies at each step: occupancy[step][stack] = highest end of a live buffer on it.
+// Step of each node (inverse of order) and the bytes each stack (or the offset area)
+// occupies at each step: occupancy[step][stack] = highest end of a live buffer on it.
 std::vector<int> step_of_node(const MemoryPlan& p);
 std::vector<std::vector<int64_t>> occupancy(const MemoryPlan& p);
 

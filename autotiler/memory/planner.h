@@ -44,9 +44,9 @@ struct Plan {
   int64_t stack_peak[2] = {0, 0};
   int64_t lower_bound = 0;  // most bytes live at any one step
   double efficiency() const { return peak ? double(lower_bound) / double(peak) : 1.0; }
-  // Added: whether the search proved the peak minimal for this planner's rules (stack
-  // planners: the sum of the stack peaks under LIFO; offset: any non-overlapping layout),
-  // and a one-line account of how the plan was found (deterministic text).
+  // Whether the search proved the peak minimal for this planner's rules (stack planners: the sum of
+  // the stack peaks under LIFO; offset: any non-overlapping layout), and a one-line account of how
+  // the plan was found (deterministic text).
   bool optimal = false;
   std::string note;
 };
@@ -64,7 +64,7 @@ class Planner {
 // "two-stack" (the paper's), "one-stack", "offset"; nullptr for an unknown name.
 std::unique_ptr<Planner> make_planner(const std::string& name);
 std::vector<std::string> planner_names();
-// Added: whether the named planner places buffers on LIFO stacks ("two-stack", "one-stack").
+// Whether the named planner places buffers on LIFO stacks ("two-stack", "one-stack").
 bool planner_uses_stacks(const std::string& name);
 
 // Most bytes live at any one step (the lower bound of every planner).

@@ -1,4 +1,4 @@
-# Tests of the tiling search, the C emitter and the flow (issue 5).
+# Tests of the tiling search, the C emitter and the flow.
 set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 # Fast unit tests: tiling, codegen (golden files of generated/dronet/).

@@ -341,7 +341,8 @@ TEST(MemoryPlanDronet, ChunkedWeights) {
   EXPECT_EQ(mp.stream[16].chunks, 1);  // dense1: one output
 }
 
-// Issue 6's target: at most 256 KB of L2 in all, weight buffers included.
+// DroNet with every pass fits a 256 KB L2 budget, weight buffers included; the plan's peak
+// is pinned so that a regression in any pass shows.
 TEST(MemoryPlanDronet, AllPassesWithin256KB) {
   for (const std::string planner : {"offset", "two-stack"}) {
     MemoryPlan mp;

@@ -26,7 +26,7 @@ extern "C" {
 #define RT_L2_SIZE (512 * 1024)
 /* Bytes rt_l1_alloc can hand out in all: L1 minus the cluster stacks (2 KB for core 0,
  * 1 KB for each other core) and 64 bytes of runtime variables. The L1 budget of a tiling.
- * (Added by the runtime; runtime/gap8/gap8.ld checks it.) */
+ * runtime/gap8/gap8.ld reserves the same stacks and variables, so the two sizes agree. */
 #define RT_L1_HEAP_SIZE (RT_L1_SIZE - 2048 - 7 * 1024 - 64)
 
 /* ---- identity ------------------------------------------------------------------------ */
