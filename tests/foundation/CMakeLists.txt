@@ -1,6 +1,6 @@
 # Foundation tests: front end (parser, verifier, bad-graph corpus), reference executor, the
 # DroNet reference run on the release data (skipped when ../shared is absent), the CLI, the
-# JSON output.
+# JSON output; the structure of the source tree.
 set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 add_executable(test_foundation
@@ -19,6 +19,14 @@ target_compile_definitions(test_foundation PRIVATE
   AT_SHARED_DIR="${AT_SHARED_DIR}")
 at_warnings(test_foundation)
 gtest_discover_tests(test_foundation)
+
+# Structure: the rules of the op table and the emulator's address table, checked on the
+# source tree itself.
+add_executable(test_structure structure_scan.cc structure_test.cc)
+target_link_libraries(test_structure PRIVATE GTest::gtest_main)
+target_compile_definitions(test_structure PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+at_warnings(test_structure)
+gtest_discover_tests(test_structure)
 
 # Benchmark (not a test): front end and reference executor speed on DroNet.
 find_package(benchmark REQUIRED)
