@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the checked-in generated code (generated/<net>/) from graphs/<net>.yaml with the
-# autotiler of a build tree, exactly as the golden test (tests/autotiler/golden_test.cc)
+# autotiler of a build tree, exactly as the golden test (Codegen.GoldenFilesOfDroNet, tests/autotiler/codegen_test.cc)
 # regenerates it. Usage: scripts/update-golden.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."

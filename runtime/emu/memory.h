@@ -14,7 +14,7 @@ namespace gap8emu {
 class Memory : public Device {
  public:
   // lat_fc / lat_cl: cycles of an access from the FC / a cluster core; banked: the cluster
-  // cores go through the TCDM banks instead (L1TcdmMemory).
+  // cores go through the TCDM banks instead (L1Tcdm).
   Memory(const DeviceEnv& env, uint32_t base, uint32_t size, uint32_t lat_fc, uint32_t lat_cl,
          bool banked);
   Region& region() { return region_; }
