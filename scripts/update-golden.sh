@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the checked-in generated code (generated/<net>/) from graphs/<net>.yaml with the
-# autotiler of a build tree, exactly as the golden test (Codegen.GoldenFilesOfDroNet, tests/autotiler/codegen_test.cc)
-# regenerates it. Usage: scripts/update-golden.sh [BUILD_DIR]   (default: build)
+# autotiler of a build tree, exactly as the golden test (Codegen.GoldenFilesOfDroNet in
+# tests/autotiler/codegen_test.cc) regenerates it. Usage: scripts/update-golden.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
