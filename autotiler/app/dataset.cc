@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <system_error>
+
+#include "front/input_file.h"
 
 namespace at::app {
 namespace fs = std::filesystem;
@@ -24,11 +26,14 @@ long frame_number(const std::string& name) {
 }
 
 bool read_labels(const std::string& path, std::vector<int>* labels, std::string* err) {
-  std::ifstream f(path);
-  if (!f) {
-    *err = path + ": error: cannot open the labels file\n";
+  // A label a line: a megabyte is far more than any folder of frames has.
+  std::string text, why;
+  if (!read_input_file(path, int64_t(1) << 20, &text, &why)) {
+    *err = path + ": error: cannot open the labels file" +
+           (why == "no such file" ? std::string() : ": " + why) + "\n";
     return false;
   }
+  std::istringstream f(text);
   std::string line;
   for (int ln = 1; std::getline(f, line); ++ln) {
     size_t b = 0, e = line.size();

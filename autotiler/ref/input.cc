@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
 
+#include "front/input_file.h"
 #include "pgm.h"
 #include "ref/weights.h"
 
 namespace at::ref {
 namespace {
+
+constexpr int64_t kMaxPgmHeader = 4096;
 
 bool load_pgm(const Graph& g, const Tensor& t, const std::string& path,
               const std::vector<uint8_t>& b, std::vector<int16_t>* out, std::string* err) {
@@ -33,11 +35,17 @@ bool load_pgm(const Graph& g, const Tensor& t, const std::string& path,
            "\n";
     return false;
   }
-  if (int64_t(b.size() - pos) < w * h) {
+  if (int64_t(b.size() - pos) != w * h) {
     *err = path + ": error: the PGM raster has " + std::to_string(b.size() - pos) +
            " bytes, expected " + std::to_string(w * h) + "\n";
     return false;
   }
+  for (size_t i = pos; i < b.size(); ++i)
+    if (b[i] > maxval) {
+      *err = path + ": error: PGM pixel " + std::to_string(i - pos) + " is " +
+             std::to_string(b[i]) + ", above maxval " + std::to_string(maxval) + "\n";
+      return false;
+    }
   out->resize(size_t(t.shape.elems()));
   const int cx = g.input.frame_w ? g.input.crop_x : 0, cy = g.input.frame_w ? g.input.crop_y : 0;
   for (int y = 0; y < t.shape.h; ++y)
@@ -56,12 +64,18 @@ bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* i
     *err = g.file + ": error: the graph has no input tensor\n";
     return false;
   }
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    *err = path + ": error: cannot open the input file\n";
+  // A raw tensor, or an 8-bit PGM of the frame (or of the tensor's size) with a header of a
+  // few kilobytes at most: nothing larger is read.
+  const int64_t fw = g.input.frame_w ? g.input.frame_w : t->shape.w;
+  const int64_t fh = g.input.frame_w ? g.input.frame_h : t->shape.h;
+  const int64_t most = std::max(t->shape.bytes(), fw * fh + kMaxPgmHeader);
+  std::string bytes, why;
+  if (!read_input_file(path, most, &bytes, &why)) {
+    *err = path + ": error: cannot open the input file" +
+           (why == "no such file" ? std::string() : ": " + why) + "\n";
     return false;
   }
-  std::vector<uint8_t> b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> b(bytes.begin(), bytes.end());
   if (b.size() >= 3 && b[0] == 'P' && b[1] == '5' && std::isspace(b[2]))
     return load_pgm(g, *t, path, b, input, err);
   if (g.input.frame_w) {

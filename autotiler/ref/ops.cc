@@ -7,12 +7,18 @@ namespace at::ref {
 namespace {
 
 // Wrapping 32-bit arithmetic without signed-overflow undefined behaviour.
-int32_t wadd(int32_t a, int32_t b) { return int32_t(uint32_t(a) + uint32_t(b)); }
-int32_t wshl(int32_t a, int n) { return int32_t(uint32_t(a) << n); }
+int32_t wadd(int32_t a, int32_t b) {
+  return int32_t(uint32_t(a) + uint32_t(b));
+}
+int32_t wshl(int32_t a, int n) {
+  return int32_t(uint32_t(a) << n);
+}
 
 }  // namespace
 
-int16_t sat16(int32_t v) { return int16_t(std::clamp<int32_t>(v, -32768, 32767)); }
+int16_t sat16(int32_t v) {
+  return int16_t(std::clamp<int32_t>(v, -32768, 32767));
+}
 
 int32_t round_shift(int32_t v, int n) {
   if (n == 0) return v;
@@ -75,8 +81,8 @@ std::vector<int16_t> max_pool(const std::vector<int16_t>& in, const Shape& is, i
         int16_t m = INT16_MIN;
         for (int ky = 0; ky < k; ++ky)
           for (int kx = 0; kx < k; ++kx)
-            m = std::max(m, in[size_t((int64_t(c) * is.h + oy * stride + ky) * is.w +
-                                      ox * stride + kx)]);
+            m = std::max(
+                m, in[size_t((int64_t(c) * is.h + oy * stride + ky) * is.w + ox * stride + kx)]);
         out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
       }
   if (out_shape) *out_shape = os;
@@ -109,8 +115,8 @@ std::vector<int16_t> add(const std::vector<int16_t>& a, const std::vector<int16_
   return out;
 }
 
-std::vector<int16_t> linear(const std::vector<int16_t>& in, const int16_t* w,
-                            const int16_t* bias, int nout, int shift) {
+std::vector<int16_t> linear(const std::vector<int16_t>& in, const int16_t* w, const int16_t* bias,
+                            int nout, int shift) {
   std::vector<int16_t> out(static_cast<size_t>(nout));
   const size_t nin = in.size();
   for (int o = 0; o < nout; ++o) {

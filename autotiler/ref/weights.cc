@@ -1,6 +1,6 @@
 #include "ref/weights.h"
 
-#include <fstream>
+#include "front/input_file.h"
 
 #include "ref/ops.h"
 
@@ -34,16 +34,21 @@ bool read_file(const std::string& dir, const Param& p, std::vector<int16_t>* out
     return false;
   }
   const std::string path = dir + "/" + p.src.file;
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
-    *err = where(p) + ": error: cannot open weights file " + path + "\n";
+  const int64_t expected = p.count * 2;
+  std::string bytes, why;
+  int64_t size = -1;
+  const bool read = read_input_file(path, expected, &bytes, &why, &size);
+  if (!read && (size < 0 || size <= expected)) {
+    *err = where(p) + ": error: " +
+           (why == "no such file" ? "cannot open weights file " + path
+                                  : "weights file " + path + ": " + why) +
+           "\n";
     return false;
   }
-  std::vector<char> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  const int64_t expected = p.count * 2;
-  if (int64_t(bytes.size()) != expected) {
+  if (read) size = int64_t(bytes.size());
+  if (size != expected) {
     *err = where(p) + ": error: " + path + ": expected " + std::to_string(expected) + " bytes (" +
-           std::to_string(p.count) + " int16), the file has " + std::to_string(bytes.size()) + "\n";
+           std::to_string(p.count) + " int16), the file has " + std::to_string(size) + "\n";
     return false;
   }
   out->resize(size_t(p.count));

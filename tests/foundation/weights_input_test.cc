@@ -1,5 +1,6 @@
 // Weights (files, synthetic, sizes, checksums) and inputs (PGM crop, raw tensors, synthetic).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -131,6 +132,43 @@ TEST_F(Files, PgmOfTheWrongSizeOrNotPgm) {
   write("short.pgm", "P5 4 3 255\n" + std::string(5, '\0'));
   EXPECT_FALSE(ref::load_input(g, d() + "/short.pgm", &in, &err));
   EXPECT_EQ(err, d() + "/short.pgm: error: the PGM raster has 5 bytes, expected 12\n");
+}
+
+TEST_F(Files, PgmWithTrailingBytesOrPixelsAboveMaxval) {
+  const Graph g = parse(kFrame);
+  V in;
+  std::string err;
+  write("long.pgm", "P5 4 3 255\n" + std::string(13, '\0'));
+  EXPECT_FALSE(ref::load_input(g, d() + "/long.pgm", &in, &err));
+  EXPECT_EQ(err, d() + "/long.pgm: error: the PGM raster has 13 bytes, expected 12\n");
+  write("max.pgm", "P5 4 3 200\n" + std::string(5, '\0') + char(201) + std::string(6, '\0'));
+  EXPECT_FALSE(ref::load_input(g, d() + "/max.pgm", &in, &err));
+  EXPECT_EQ(err, d() + "/max.pgm: error: PGM pixel 5 is 201, above maxval 200\n");
+}
+
+// Directories, FIFOs, devices and links to them are refused at once (no hang, no attempt to
+// read an endless file), both as weights and as the input.
+TEST_F(Files, NonRegularFilesAreRefused) {
+  const Graph conv = parse(kConv);
+  const Graph frame = parse(kFrame);
+  fs::create_directory(dir_ / "w.bin");
+  ASSERT_EQ(mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  fs::create_symlink("/dev/urandom", dir_ / "random");
+  ref::WeightSet w;
+  V in;
+  std::string err;
+  EXPECT_FALSE(ref::load_weights(conv, d(), &w, &err));
+  EXPECT_EQ(err, "g.yaml:9:21: error: weights file " + d() +
+                     "/w.bin: not a regular file (a directory)\n");
+  const std::pair<std::string, std::string> cases[] = {{d() + "/fifo", "a FIFO"},
+                                                       {"/dev/zero", "a character device"},
+                                                       {d() + "/random", "a character device"},
+                                                       {d(), "a directory"}};
+  for (const auto& [path, kind] : cases) {
+    EXPECT_FALSE(ref::load_input(frame, path, &in, &err)) << path;
+    EXPECT_EQ(err,
+              path + ": error: cannot open the input file: not a regular file (" + kind + ")\n");
+  }
 }
 
 TEST_F(Files, RawTensorInput) {
