@@ -1,7 +1,10 @@
 // autotiler ref GRAPH [--weights DIR] [--input FILE] ...: the bit-exact reference run.
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <system_error>
 
 #include "cli/args.h"
 #include "cli/common.h"
@@ -32,9 +35,28 @@ std::string graph_mode(const Graph& g) {
   return m.empty() ? "none" : m;
 }
 
+// A tensor name as part of a file name: letters, digits, '-', '_' and '.' only, so a name
+// such as "/../x" names a file inside the dump folder; the node index keeps names unique.
+std::string file_stem(const std::string& name) {
+  std::string s;
+  for (char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    s += std::isalnum(u) || c == '-' || c == '_' || c == '.' ? c : '_';
+  }
+  return s;
+}
+
 bool dump(const Graph& g, const ref::RefResult& r, const std::string& dir, std::ostream& err) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    err << dir << ": error: cannot create the dump folder" << (ec ? ": " + ec.message() : "")
+        << "\n";
+    return false;
+  }
   for (size_t i = 0; i < g.nodes.size(); ++i) {
-    const std::string path = dir + "/" + std::to_string(i) + "_" + g.nodes[i].output + ".raw";
+    const std::string path =
+        dir + "/" + std::to_string(i) + "_" + file_stem(g.nodes[i].output) + ".raw";
     std::ofstream f(path, std::ios::binary);
     for (int16_t v : r.outputs[i]) {
       const char b[2] = {char(uint16_t(v) & 0xff), char(uint16_t(v) >> 8)};

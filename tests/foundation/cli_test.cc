@@ -1,6 +1,10 @@
 // The autotiler command, run in memory: exit codes, help, tables, JSON, diagnostics.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -116,6 +120,36 @@ TEST(Cli, RefDronetFrame22) {
                        "  collision (1x1x1, Q11): -6028 (-2.943359)\n"),
             std::string::npos)
       << t.out;
+}
+
+}  // namespace
+}  // namespace at
+
+namespace at {
+namespace {
+
+// --dump creates its folder and keeps every file inside it, whatever the tensor names hold.
+TEST(Cli, RefDumpStaysInItsFolder) {
+  namespace fs = std::filesystem;
+  const fs::path top = fs::temp_directory_path() / ("at_cli_dump_" + std::to_string(getpid()));
+  fs::remove_all(top);
+  fs::create_directories(top);
+  std::ofstream(top / "g.yaml") << R"(name: t
+input: {name: x, shape: [1, 2, 2], frac: 8}
+nodes:
+  - {name: r, inputs: [x], output: '/../../X', body: [relu]}
+  - {name: s, inputs: ['/../../X'], output: 'a b/..', body: [relu]}
+)";
+  const fs::path dir = top / "new" / "dump";
+  const Out r = run({"ref", (top / "g.yaml").string(), "--dump", dir.string()});
+  EXPECT_EQ(r.rc, 0) << r.err;
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(top))
+    names.push_back(fs::relative(e.path(), top).string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"g.yaml", "new", "new/dump", "new/dump/0__.._.._X.raw",
+                                             "new/dump/1_a_b_...raw"}));
+  fs::remove_all(top);
 }
 
 }  // namespace
