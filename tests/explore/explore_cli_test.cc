@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "explore_test_util.h"
+#include "flow/toolchain.h"
 
 namespace at::cli {
 int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
@@ -47,6 +48,8 @@ TEST(ExploreCli, DronetReportIsTheCheckedInOne) {
   const std::string release = AT_EXPLORE_SHARED_DIR "/pulp-dronet-v1";
   if (!std::ifstream(release + "/frame_22.pgm").good())
     GTEST_SKIP() << "PULP-DroNet v1 release data not found in " << release;
+  std::string why;
+  if (!target_available(Target::kEmu, &why)) GTEST_SKIP() << why;
   const std::string dir = temp_dir();
   ASSERT_FALSE(dir.empty());
   std::ostringstream out, err;
