@@ -1,5 +1,6 @@
 #include "cli/args.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 
@@ -18,6 +19,15 @@ void Args::option(const std::string& name, const std::string& metavar, const std
                   std::string* out) {
   Spec s{name, metavar, help, Spec::kString};
   s.s = out;
+  specs_.push_back(s);
+}
+
+void Args::option_choice(const std::string& name, const std::string& metavar,
+                         const std::string& help, const std::vector<std::string>& choices,
+                         std::string* out) {
+  Spec s{name, metavar, help, Spec::kString};
+  s.s = out;
+  s.choices = choices;
   specs_.push_back(s);
 }
 
@@ -103,6 +113,12 @@ int Args::parse(const std::vector<std::string>& args, std::ostream& out, std::os
         v = args[++i];
       }
       if (spec->kind == Spec::kString) {
+        const std::vector<std::string>& c = spec->choices;
+        if (!c.empty() && std::find(c.begin(), c.end(), v) == c.end()) {
+          std::string list;
+          for (const std::string& x : c) list += (list.empty() ? "" : ", ") + x;
+          return fail(err, "option " + name + " takes one of " + list + ", got '" + v + "'");
+        }
         *spec->s = v;
       } else {
         char* end = nullptr;

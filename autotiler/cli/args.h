@@ -24,6 +24,9 @@ class Args {
   // --name VALUE or --name=VALUE; *out keeps its value when not given.
   void option(const std::string& name, const std::string& metavar, const std::string& help,
               std::string* out);
+  // A string option that takes one of choices; any other value is a usage error.
+  void option_choice(const std::string& name, const std::string& metavar, const std::string& help,
+                     const std::vector<std::string>& choices, std::string* out);
   // An integer option; out of range or not a number is a usage error.
   void option_int(const std::string& name, const std::string& metavar, const std::string& help,
                   int64_t lo, int64_t hi, int64_t* out);
@@ -45,6 +48,7 @@ class Args {
     int64_t* i = nullptr;
     bool* b = nullptr;
     int64_t lo = 0, hi = 0;
+    std::vector<std::string> choices = {};  // kString: empty means any value
     bool seen = false;
   };
   int fail(std::ostream& err, const std::string& msg) const;

@@ -4,6 +4,7 @@
 #include "cli/args.h"
 #include "cli/common.h"
 #include "cli/memory_flags.h"
+#include "cli/tiling_flags.h"
 #include "flow/compile.h"
 
 namespace at::cli {
@@ -15,8 +16,7 @@ int cmd_generate(const std::vector<std::string>& args, std::ostream& out, std::o
   a.positional("GRAPH", "graph file", &graph);
   a.option("-o", "DIR", "output folder (created if missing)", &dir);
   a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
-  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 1024, RT_L1_SIZE, &budget);
-  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
+  add_l1_and_cores_flags(a, &budget, &cores);
   MemoryFlags mf;
   add_memory_flags(a, &mf);
   a.option("--source-name", "NAME", "graph name shown in the banner (default: GRAPH as given)",

@@ -7,6 +7,7 @@
 #include "cli/args.h"
 #include "cli/common.h"
 #include "cli/memory_flags.h"
+#include "cli/tiling_flags.h"
 #include "flow/compile.h"
 #include "memory/plan_svg.h"
 
@@ -15,7 +16,8 @@ namespace at::cli {
 void add_memory_flags(Args& a, MemoryFlags* f) {
   std::string names;
   for (const std::string& n : mem::planner_names()) names += (names.empty() ? "" : ", ") + n;
-  a.option("--planner", "NAME", "L2 planner (" + names + ")", &f->planner);
+  a.option_choice("--planner", "NAME", "L2 planner (" + names + ")", mem::planner_names(),
+                  &f->planner);
   a.option_int("--l2-capacity", "BYTES", "L2 bytes the plan may use (prefetch fills up to it)", 1,
                RT_L2_SIZE, &f->l2_capacity);
   a.flag("--reorder", "choose the execution order with the fewest bytes live at once", &f->reorder);
@@ -57,9 +59,7 @@ int cmd_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   int64_t budget = kDefaultL1Budget, cores = 8;
   a.positional("GRAPH", "graph file", &graph);
   a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &mode);
-  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use (the tiling sets weight chunks)",
-               1024, RT_L1_SIZE, &budget);
-  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &cores);
+  add_l1_and_cores_flags(a, &budget, &cores);
   add_memory_flags(a, &mf);
   a.option("--svg", "FILE", "write the plan's picture (L2 occupancy per step) to FILE", &svg);
   a.flag("--json", "the plan as JSON", &json);

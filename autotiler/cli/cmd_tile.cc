@@ -9,10 +9,14 @@
 
 namespace at::cli {
 
+void add_l1_and_cores_flags(Args& a, int64_t* l1_budget, int64_t* cores) {
+  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, l1_budget);
+  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, cores);
+}
+
 void add_tiling_flags(Args& a, TilingFlags* f) {
   a.option("--mode", "MODE", "override the arithmetic: per_input_channel or int32", &f->mode);
-  a.option_int("--l1-budget", "BYTES", "L1 bytes a node may use", 256, RT_L1_SIZE, &f->l1_budget);
-  a.option_int("--cores", "N", "cluster cores", 1, RT_MAX_CORES, &f->cores);
+  add_l1_and_cores_flags(a, &f->l1_budget, &f->cores);
   a.option_int("--measure", "K",
                "run the K best candidates of every node on gap8-emu, keep the fastest measured", 0,
                1000, &f->measure);

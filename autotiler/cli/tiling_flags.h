@@ -17,6 +17,8 @@ struct TilingFlags {
 };
 
 void add_tiling_flags(Args& a, TilingFlags* f);
+// --l1-budget and --cores alone (plan, generate), with the same ranges as add_tiling_flags.
+void add_l1_and_cores_flags(Args& a, int64_t* l1_budget, int64_t* cores);
 // The L1 budget and the cores.
 TilingOptions tiling_options(const TilingFlags& f);
 // With --measure K: the K best candidates of every node measured by m.

@@ -55,9 +55,12 @@ TEST(CliPlan, SvgAndJson) {
 
 TEST(CliPlan, Errors) {
   std::string out, err;
-  EXPECT_EQ(run({"plan", kDronet, "--planner", "best"}, &out, &err), 1);
-  EXPECT_NE(err.find("unknown planner 'best' (known: two-stack, one-stack, offset)"),
-            std::string::npos)
+  // An unknown planner is a usage error, like any other bad option value.
+  EXPECT_EQ(run({"plan", kDronet, "--planner", "best"}, &out, &err), 2);
+  EXPECT_EQ(err.rfind("autotiler plan: option --planner takes one of two-stack, one-stack, offset, "
+                      "got 'best'\n",
+                      0),
+            0u)
       << err;
   EXPECT_EQ(run({"plan", kDronet, "--planner", "one-stack"}, &out, &err), 1);
   EXPECT_NE(err.find("more than the capacity"), std::string::npos) << err;
