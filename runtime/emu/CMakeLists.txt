@@ -20,6 +20,7 @@ add_library(gap8emu
   event_unit.cc
   exec.cc
   fc_tcdm.cc
+  host_file.cc
   isa.cc
   l1_tcdm.cc
   l2.cc

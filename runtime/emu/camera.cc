@@ -18,7 +18,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "elf_loader.h"
+#include "host_file.h"
 #include "pgm/pgm.h"
 #include "region.h"
 
@@ -29,6 +29,8 @@ constexpr uint32_t kRxAddr = 0x00, kRxSize = 0x04, kRxCfg = 0x08;
 constexpr uint32_t kGlob = 0x20, kLl = 0x24, kUr = 0x28;
 constexpr uint32_t kCfgEn = 1u << 4, kCfgClear = 1u << 5;
 constexpr uint32_t kGlobEnable = 1u << 31, kGlobSlice = 1u << 7;
+// Far above a 324x244 frame and its header: a bound on what a capture reads.
+constexpr size_t kMaxFrameBytes = 1u << 24;
 
 // The number before ".pgm" (-1 if none) for the camera order.
 long frame_number(const std::string& name) {
@@ -60,7 +62,13 @@ bool list_camera_frames(const std::string& dir, std::vector<std::string>* paths,
     return false;
   }
   paths->clear();
-  for (const std::string& n : names) paths->push_back(dir + "/" + n);
+  for (const std::string& n : names) {
+    paths->push_back(dir + "/" + n);
+    if (!check_input_file(paths->back(), kMaxFrameBytes, err)) {
+      *err += " (--frames)";
+      return false;
+    }
+  }
   return true;
 }
 
@@ -186,8 +194,8 @@ void Camera::complete(uint32_t serial) {
   std::vector<uint8_t> bytes;
   std::string err;
   PgmHeader ph;
-  if (!read_file(path, 1u << 24, &bytes, &err) || !parse_pgm_header(bytes, &ph) || ph.maxval < 1 ||
-      ph.maxval > 255 || ph.width != kCamWidth || ph.height != kCamHeight ||
+  if (!read_input_file(path, kMaxFrameBytes, &bytes, &err) || !parse_pgm_header(bytes, &ph) ||
+      ph.maxval < 1 || ph.maxval > 255 || ph.width != kCamWidth || ph.height != kCamHeight ||
       bytes.size() - ph.raster < size_t(kCamWidth) * kCamHeight) {
     host_.fault(host_.core(kFc), StopReason::kDeviceError,
                 "camera: " + path + ": not a 324x244 8-bit binary PGM" +

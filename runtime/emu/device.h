@@ -13,6 +13,7 @@
 
 #include "core.h"
 #include "emulator.h"
+#include "host_file.h"
 
 namespace gap8emu {
 
@@ -44,14 +45,6 @@ struct Clocks {
 };
 
 class Device;
-
-// A file a device writes, closed when the machine goes.
-struct FileCloser {
-  void operator()(FILE* f) const {
-    if (f) std::fclose(f);
-  }
-};
-using File = std::unique_ptr<FILE, FileCloser>;
 
 class Host {
  public:
@@ -94,7 +87,8 @@ class Device {
   virtual ~Device() = default;
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
-  // Checks the options and loads input images (first step), then opens files (second).
+  // Checks the options (first step: a bad value is a usage error), then reads the input
+  // files and images and opens the output files (second: host_file.h).
   virtual bool configure(std::string* err) { return (void)err, true; }
   virtual bool open(std::string* err) { return (void)err, true; }
   // A 32-bit aligned access at off in the block `view` of the device.

@@ -1,6 +1,5 @@
 #include "elf_loader.h"
 
-#include <cstdio>
 #include <cstring>
 
 namespace gap8emu {
@@ -64,26 +63,6 @@ bool parse_elf(const uint8_t* b, size_t size, ElfImage* out, std::string* err) {
     out->segments.push_back(std::move(s));
   }
   if (out->segments.empty()) return *err = "ELF has no loadable segment", false;
-  return true;
-}
-
-bool read_file(const std::string& path, size_t max_bytes, std::vector<uint8_t>* out,
-               std::string* err) {
-  out->clear();
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return *err = path + ": cannot open", false;
-  uint8_t buf[65536];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
-    if (out->size() + n > max_bytes) {
-      std::fclose(f);
-      return *err = path + ": larger than " + std::to_string(max_bytes) + " bytes", false;
-    }
-    out->insert(out->end(), buf, buf + n);
-  }
-  bool bad = std::ferror(f) != 0;
-  std::fclose(f);
-  if (bad) return *err = path + ": read error", false;
   return true;
 }
 

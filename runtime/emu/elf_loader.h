@@ -21,8 +21,6 @@ struct ElfImage {
 };
 
 bool parse_elf(const uint8_t* bytes, size_t size, ElfImage* out, std::string* err);
-bool read_file(const std::string& path, size_t max_bytes, std::vector<uint8_t>* out,
-               std::string* err);
 
 }  // namespace gap8emu
 

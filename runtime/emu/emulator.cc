@@ -1,11 +1,13 @@
 #include "emulator.h"
 
-#include "elf_loader.h"
+#include "host_file.h"
 #include "machine.h"
 
 namespace gap8emu {
 
 namespace {
+
+constexpr size_t kMaxElfBytes = 64u << 20;  // far above the 8.5 MB of memories it can fill
 
 struct ReasonRow {
   StopReason reason;
@@ -16,6 +18,7 @@ struct ReasonRow {
 const ReasonRow kReasons[] = {
     {StopReason::kExit, 0, "exit"},
     {StopReason::kLoadError, 1, "load-error"},
+    {StopReason::kUsageError, 2, "usage-error"},
     {StopReason::kBadAddress, 100, "bad-address"},
     {StopReason::kMisaligned, 101, "misaligned"},
     {StopReason::kIllegalInstruction, 102, "illegal-instruction"},
@@ -53,9 +56,13 @@ bool Emulator::ok(std::string* err) const {
   return m_->ok(err);
 }
 
+StopReason Emulator::error_reason() const {
+  return m_->error_reason();
+}
+
 bool Emulator::load_elf_file(const std::string& path, std::string* err) {
   std::vector<uint8_t> bytes;
-  if (!read_file(path, 64u << 20, &bytes, err)) return false;
+  if (!read_input_file(path, kMaxElfBytes, &bytes, err)) return false;
   if (!m_->load_elf(bytes.data(), bytes.size(), err)) {
     *err = path + ": " + *err;
     return false;
@@ -96,14 +103,22 @@ bool Emulator::read_mem(uint32_t addr, void* out, size_t size) const {
 RunResult run_elf(const std::string& path, const EmuConfig& config) {
   Emulator emu(config);
   std::string err;
-  if (!emu.ok(&err) || !emu.load_elf_file(path, &err)) {
+  const bool configured = emu.ok(&err);
+  if (!configured || !emu.load_elf_file(path, &err)) {
     RunResult r;
-    r.reason = StopReason::kLoadError;
+    r.reason = configured ? StopReason::kLoadError : emu.error_reason();
     r.exit_code = exit_code_of(r.reason, 0);
     r.message = err;
     return r;
   }
   return emu.run();
+}
+
+std::string stop_line(const RunResult& r) {
+  if (r.reason == StopReason::kLoadError || r.reason == StopReason::kUsageError)
+    return "gap8-emu: error: " + r.message;
+  if (r.message.empty()) return "";
+  return std::string("gap8-emu: ") + stop_reason_name(r.reason) + ": " + r.message;
 }
 
 }  // namespace gap8emu

@@ -13,7 +13,8 @@ namespace gap8emu {
 // Why a run stopped. Each cause has its own process exit code (exit_code_of()).
 enum class StopReason {
   kExit,                // guest exit (exit register or ecall exit): exit code = status & 0xff
-  kLoadError,           // ELF or L3 file unusable: 1
+  kLoadError,           // an input or output file unusable (ELF, --l3, --trace ...): 1
+  kUsageError,          // an option's value out of its range (EmuConfig): 2
   kBadAddress,          // access outside any memory or device: 100
   kMisaligned,          // misaligned access where the core traps (devices): 101
   kIllegalInstruction,  // no encoding matches, reserved form, unknown CSR: 102
@@ -37,6 +38,7 @@ struct EmuConfig {
   bool echo_console = false;            // also print console lines to stdout as they come
   std::string trace_file;               // Chrome trace-event JSON timeline, optional
   std::string itrace_file;              // one line per executed instruction, optional
+  std::string stats_file;               // the stats_json() document, written when run() ends
   // Application devices (camera.h, spi.h; docs/app.md).
   std::string camera_frames_dir;  // folder of 324x244 PGM frames; empty: no camera
   double camera_fps = 60.0;       // frame period of the HiMax sensor, up to 60 fps
@@ -113,7 +115,10 @@ class Emulator {
   Emulator(const Emulator&) = delete;
   Emulator& operator=(const Emulator&) = delete;
 
-  bool ok(std::string* err) const;  // false if the configuration was rejected
+  // False if the configuration was rejected: an option's value (kUsageError) or a file
+  // (kLoadError, every file of the configuration is opened here, before the run).
+  bool ok(std::string* err) const;
+  StopReason error_reason() const;  // after ok() is false
   bool load_elf_file(const std::string& path, std::string* err);
   bool load_elf(const uint8_t* bytes, size_t size, std::string* err);
   // Raw bytes into memory (L2, L1 or FC memory), and the FC start PC: for tests.
@@ -130,8 +135,13 @@ class Emulator {
   std::unique_ptr<Machine> m_;
 };
 
-// Runs an ELF to completion; load errors come back as kLoadError with the message.
+// Runs an ELF to completion; a rejected configuration or program comes back as kUsageError
+// or kLoadError with the message.
 RunResult run_elf(const std::string& path, const EmuConfig& config);
+
+// The line gap8-emu prints on stderr for a result (no newline): "gap8-emu: error: ..." for a
+// rejected configuration or program, "gap8-emu: REASON: ..." for a fault, empty otherwise.
+std::string stop_line(const RunResult& result);
 
 // The --stats JSON document.
 std::string stats_json(const RunResult& result);

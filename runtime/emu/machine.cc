@@ -27,19 +27,21 @@ const char* stall_cause_name(int cause) {
 Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   plat_ = find_platform(cfg.platform);
   if (!plat_) {
-    cfg_error_ = "unknown platform '" + cfg.platform + "' (expected " + platform_names() + ")";
+    set_error(StopReason::kUsageError,
+              "unknown platform '" + cfg.platform + "' (expected " + platform_names() + ")");
     plat_ = find_platform("gap8");
   }
   auto khz = [&](double mhz, const char* what) -> uint64_t {
     if (!(mhz >= 0.001 && mhz <= 10000.0)) {
-      cfg_error_ = std::string(what) + " must be between 0.001 and 10000 MHz";
+      set_error(StopReason::kUsageError,
+                std::string(what) + " must be between 0.001 and 10000 MHz");
       return 1000;
     }
     return static_cast<uint64_t>(std::llround(mhz * 1000.0));
   };
   uint64_t fc_khz = khz(cfg.fc_mhz, "--fc-mhz"), cl_khz = khz(cfg.cl_mhz, "--cl-mhz");
   if (!(cfg.hyper_mbps >= 0.001 && cfg.hyper_mbps <= 100000.0)) {
-    cfg_error_ = "--hyper-mbps must be between 0.001 and 100000";
+    set_error(StopReason::kUsageError, "--hyper-mbps must be between 0.001 and 100000");
   }
   clk_.fc_period = cl_khz;
   clk_.cl_period = fc_khz;
@@ -60,19 +62,43 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   }
   cores_[kFc].x[2] = kL2Base + kL2Size;  // a usable stack for programs that do not set one
 
-  // The devices' options and images in table order, then their files: the first error
-  // wins, except that one found before the devices (the clocks) stops them from opening.
-  for (int step = 0; step < 2; ++step) {
-    for (const auto& d : bus_.devices()) {
-      std::string err;
-      if (d && !(step == 0 ? d->configure(&err) : d->open(&err))) cfg_error_ = err;
-      if (!cfg_error_.empty()) return;
+  // Every option is checked before any file is touched: the devices' options in table
+  // order, then their input and output files, then the machine's outputs. The first error
+  // stops the rest.
+  if (!cfg_error_.empty()) return;
+  std::string err;
+  for (const auto& d : bus_.devices()) {
+    if (d && !d->configure(&err)) {
+      set_error(StopReason::kUsageError, err);
+      return;
     }
   }
-  if (!cfg.device_log_file.empty()) {
-    dev_log_.reset(std::fopen(cfg.device_log_file.c_str(), "w"));
-    if (!dev_log_) cfg_error_ = cfg.device_log_file + ": cannot write (--device-log)";
+  for (const auto& d : bus_.devices()) {
+    if (d && !d->open(&err)) {
+      set_error(StopReason::kLoadError, err);
+      return;
+    }
   }
+  if (!open_outputs(&err)) set_error(StopReason::kLoadError, err);
+}
+
+void Machine::set_error(StopReason why, const std::string& err) {
+  if (cfg_error_.empty()) cfg_error_ = err, cfg_reason_ = why;
+}
+
+bool Machine::open_outputs(std::string* err) {
+  const struct {
+    const std::string& path;
+    const char* option;
+    File* file;
+  } outputs[] = {{cfg_.device_log_file, "--device-log", &dev_log_},
+                 {cfg_.trace_file, "--trace", &trace_},
+                 {cfg_.itrace_file, "--itrace", &itrace_},
+                 {cfg_.stats_file, "--stats", &stats_}};
+  for (const auto& o : outputs) {
+    if (!o.path.empty() && !open_output_file(o.path, o.option, o.file, err)) return false;
+  }
+  return true;
 }
 
 bool Machine::ok(std::string* err) const {
@@ -120,6 +146,12 @@ bool Machine::load_raw(uint32_t addr, const uint8_t* bytes, size_t size, std::st
 bool Machine::load_elf(const uint8_t* bytes, size_t size, std::string* err) {
   ElfImage img;
   if (!parse_elf(bytes, size, &img, err)) return false;
+  if (img.entry & 1) {  // instructions are 2-byte aligned (C extension)
+    char b[80];
+    std::snprintf(b, sizeof b, "entry point 0x%08x is not 2-byte aligned", img.entry);
+    *err = b;
+    return false;
+  }
   for (size_t i = 0; i < img.segments.size(); ++i) {
     const ElfSegment& s = img.segments[i];
     uint32_t off;
@@ -141,7 +173,11 @@ bool Machine::load_elf(const uint8_t* bytes, size_t size, std::string* err) {
 bool Machine::enter_code(Core& c) {
   uint32_t off;
   Region* r = region_of(c.pc, &off, &c);
-  if (!r || (c.pc & 1)) {
+  if (c.pc & 1) {
+    fault(c, StopReason::kMisaligned, "instruction fetch from an odd address");
+    return false;
+  }
+  if (!r) {
     fault(c, StopReason::kBadAddress, "instruction fetch outside L2, L1 or FC memory");
     return false;
   }
@@ -549,24 +585,23 @@ RunResult Machine::run() {
     const Core& c = cores_[i];
     pos_[i] = c.state == CoreState::kRunning ? c.cycle * c.period : kNever;
   }
-  if (!cfg_.trace_file.empty()) {
-    trace_ = std::fopen(cfg_.trace_file.c_str(), "w");
-    if (trace_) {
-      std::fputs("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n", trace_);
-      const char* extra[] = {"dma", "udma", "regions"};
-      for (int i = 0; i < kNumCores + 3; ++i) {
-        int tid = i < kNumCores ? i : (i == kNumCores ? 20 : i == kNumCores + 1 ? 21 : 30);
-        std::string n = i < kNumCores ? core_name(i) : extra[i - kNumCores];
-        std::fprintf(trace_,
-                     "%s{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":0,\"tid\":%d,\"args\":{"
-                     "\"name\":\"%s\"}}\n",
-                     trace_first_ ? "" : ",", tid, n.c_str());
-        trace_first_ = false;
-      }
+  if (trace_) {
+    std::fputs("{\"displayTimeUnit\":\"ns\",\"traceEvents\":[\n", trace_.get());
+    const char* extra[] = {"dma", "udma", "regions"};
+    for (int i = 0; i < kNumCores + 3; ++i) {
+      int tid = i < kNumCores ? i : (i == kNumCores ? 20 : i == kNumCores + 1 ? 21 : 30);
+      std::string n = i < kNumCores ? core_name(i) : extra[i - kNumCores];
+      std::fprintf(trace_.get(),
+                   "%s{\"name\":\"thread_name\",\"ph\":\"M\",\"pid\":0,\"tid\":%d,\"args\":{"
+                   "\"name\":\"%s\"}}\n",
+                   trace_first_ ? "" : ",", tid, n.c_str());
+      trace_first_ = false;
     }
   }
-  if (!cfg_.itrace_file.empty()) itrace_ = std::fopen(cfg_.itrace_file.c_str(), "w");
-  const uint64_t time_limit = cfg_.max_cycles ? cfg_.max_cycles * clk_.fc_period : kNever;
+  // A limit past what the ticks can count is no limit.
+  const uint64_t time_limit = cfg_.max_cycles && cfg_.max_cycles < kNever / clk_.fc_period
+                                  ? cfg_.max_cycles * clk_.fc_period
+                                  : kNever;
   while (!stop_) {
     int best = -1;
     uint64_t bt = kNever, second = kNever;
@@ -638,11 +673,15 @@ RunResult Machine::run() {
         trace(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, end_tick_, "");
       }
     }
-    std::fputs("]}\n", trace_);
-    std::fclose(trace_);
-    trace_ = nullptr;
+    std::fputs("]}\n", trace_.get());
+    trace_.reset();
   }
-  if (itrace_) std::fclose(itrace_), itrace_ = nullptr;
+  itrace_.reset();
+  if (stats_) {
+    const std::string j = stats_json(r);
+    std::fwrite(j.data(), 1, j.size(), stats_.get());
+    stats_.reset();
+  }
   return r;
 }
 
@@ -689,7 +728,7 @@ void Machine::trace(int tid, const char* name, uint64_t t0, uint64_t t1, const s
   if (++trace_events_ > 4000000) return;  // keep files openable
   double us = static_cast<double>(clk_.ticks_per_sec) / 1e6;
   std::fprintf(
-      trace_,
+      trace_.get(),
       ",{\"name\":\"%s\",\"ph\":\"X\",\"pid\":0,\"tid\":%d,\"ts\":%.6f,\"dur\":%.6f%s%s%s}\n", name,
       tid, static_cast<double>(t0) / us, static_cast<double>(t1 - t0) / us,
       args.empty() ? "" : ",\"args\":{", args.c_str(), args.empty() ? "" : "}");
@@ -701,8 +740,8 @@ void Machine::trace_busy_end(Core& c, uint64_t tick) {
 }
 
 void Machine::itrace(const Core& c, const Decoded& d) {
-  std::fprintf(itrace_, "%-4s %12" PRIu64 " %08x %08x %s\n", core_name(c.id).c_str(), c.cycle, c.pc,
-               d.len == 2 ? (d.raw & 0xffff) : d.raw, disasm(d, c.pc).c_str());
+  std::fprintf(itrace_.get(), "%-4s %12" PRIu64 " %08x %08x %s\n", core_name(c.id).c_str(), c.cycle,
+               c.pc, d.len == 2 ? (d.raw & 0xffff) : d.raw, disasm(d, c.pc).c_str());
 }
 
 }  // namespace gap8emu

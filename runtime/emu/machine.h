@@ -29,6 +29,9 @@ class Machine : public Host {
  public:
   explicit Machine(const EmuConfig& cfg);
   bool ok(std::string* err) const;
+  // Why the configuration was rejected: kUsageError (an option's value) or kLoadError (a
+  // file); kExit when it was not.
+  StopReason error_reason() const { return cfg_error_.empty() ? StopReason::kExit : cfg_reason_; }
   bool load_elf(const uint8_t* bytes, size_t size, std::string* err);
   bool load_raw(uint32_t addr, const uint8_t* bytes, size_t size, std::string* err);
   void set_entry(uint32_t pc) { cores_[kFc].pc = pc; }
@@ -87,6 +90,8 @@ class Machine : public Host {
     bool operator>(const Ev& o) const { return tick != o.tick ? tick > o.tick : seq > o.seq; }
   };
 
+  void set_error(StopReason why, const std::string& err);
+  bool open_outputs(std::string* err);
   void trace_busy_end(Core& c, uint64_t tick);
   void itrace(const Core& c, const Decoded& d);
   void collect_stats(RunResult* r);
@@ -96,6 +101,7 @@ class Machine : public Host {
   const Platform* plat_ = nullptr;
   Timing tm_;
   std::string cfg_error_;
+  StopReason cfg_reason_ = StopReason::kExit;
   Clocks clk_;
   Core cores_[kNumCores];
   // Scheduler: tick of the next instruction of each running core, UINT64_MAX for the
@@ -119,11 +125,12 @@ class Machine : public Host {
   std::priority_queue<Ev, std::vector<Ev>, std::greater<Ev>> events_;
   uint64_t seq_ = 0;
 
-  // Trace output.
-  FILE* trace_ = nullptr;
+  // Outputs of the run, opened with the configuration.
+  File trace_;
   bool trace_first_ = true;
   uint64_t trace_events_ = 0;
-  FILE* itrace_ = nullptr;
+  File itrace_;
+  File stats_;
 };
 
 }  // namespace gap8emu

@@ -1,5 +1,7 @@
 // gap8-emu: runs a GAP8 ELF on the emulator. Only parses flags into an EmuConfig and
 // prints what run() returns.
+#include <cctype>
+#include <cerrno>
 #include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
@@ -33,17 +35,21 @@ const char kUsage[] =
     "instruction, 103 stack overflow, 104 max cycles, 105 deadlock, 106 bad system call,\n"
     "107 device error, 1 unusable input file, 2 usage error\n";
 
+// A number as a whole argument: no leading blank, nothing after it.
 bool parse_double(const char* s, double* out) {
+  if (*s == 0 || std::isspace(static_cast<unsigned char>(*s))) return false;
   char* end = nullptr;
   *out = std::strtod(s, &end);
-  return end && *end == 0 && end != s;
+  return *end == 0;
 }
 
+// A decimal count that fits 64 bits: no sign, no blank, no base prefix.
 bool parse_u64(const char* s, uint64_t* out) {
+  if (!std::isdigit(static_cast<unsigned char>(*s))) return false;
   char* end = nullptr;
-  if (*s == '-') return false;
-  *out = std::strtoull(s, &end, 0);
-  return end && *end == 0 && end != s;
+  errno = 0;
+  *out = std::strtoull(s, &end, 10);
+  return *end == 0 && errno != ERANGE;
 }
 
 int usage_error(const std::string& msg) {
@@ -51,88 +57,89 @@ int usage_error(const std::string& msg) {
   return 2;
 }
 
+// The options that take a path (never empty: an empty path in EmuConfig means none) and
+// those that take a number; each path is opened by the emulator before the run.
+struct PathOption {
+  const char* name;
+  const char* needs;  // the usage error when the value is missing
+  std::string gap8emu::EmuConfig::*field;
+};
+const PathOption kPathOptions[] = {
+    {"--frames", "a path", &gap8emu::EmuConfig::camera_frames_dir},
+    {"--spi-out", "a path", &gap8emu::EmuConfig::spi_out_file},
+    {"--device-log", "a path", &gap8emu::EmuConfig::device_log_file},
+    {"--l3", "a file", &gap8emu::EmuConfig::l3_file},
+    {"--stats", "a file", &gap8emu::EmuConfig::stats_file},
+    {"--trace", "a file", &gap8emu::EmuConfig::trace_file},
+    {"--itrace", "a file", &gap8emu::EmuConfig::itrace_file},
+};
+
+struct NumberOption {
+  const char* name;
+  double gap8emu::EmuConfig::*field;
+};
+const NumberOption kNumberOptions[] = {
+    {"--fc-mhz", &gap8emu::EmuConfig::fc_mhz},
+    {"--cl-mhz", &gap8emu::EmuConfig::cl_mhz},
+    {"--hyper-mbps", &gap8emu::EmuConfig::hyper_mbps},
+    {"--camera-fps", &gap8emu::EmuConfig::camera_fps},
+    {"--spi-mhz", &gap8emu::EmuConfig::spi_mhz},
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   gap8emu::EmuConfig cfg;
   cfg.echo_console = true;
-  std::string elf, stats;
-  bool quiet = false;
+  std::string elf;
+  bool have_elf = false, quiet = false, options_done = false;
   for (int i = 1; i < argc; ++i) {
-    std::string a = argv[i];
-    auto value = [&](const char** v) {
-      if (i + 1 >= argc) return false;
-      *v = argv[++i];
-      return true;
-    };
-    const char* v = nullptr;
-    if (a == "-h" || a == "--help") {
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    const PathOption* po = nullptr;
+    const NumberOption* no = nullptr;
+    for (const PathOption& o : kPathOptions) po = a == o.name ? &o : po;
+    for (const NumberOption& o : kNumberOptions) no = a == o.name ? &o : no;
+    if (options_done || a.empty() || a[0] != '-') {
+      if (have_elf) return usage_error("more than one program given");
+      elf = a, have_elf = true;
+      continue;
+    }
+    if (a == "--") {
+      options_done = true;
+    } else if (a == "-h" || a == "--help") {
       std::fputs(kUsage, stdout);
       return 0;
     } else if (a == "-q" || a == "--quiet") {
       quiet = true;
+    } else if (po) {
+      if (!v || !*v) return usage_error(a + " needs " + po->needs);
+      cfg.*(po->field) = v, ++i;
+    } else if (no) {
+      if (!v || !parse_double(v, &(cfg.*(no->field)))) return usage_error(a + " needs a number");
+      ++i;
+    } else if (a == "--max-cycles") {
+      if (!v || !parse_u64(v, &cfg.max_cycles)) return usage_error(a + " needs a count");
+      ++i;
     } else if (a == "--platform") {
-      if (!value(&v)) return usage_error("--platform needs a value");
+      if (!v) return usage_error("--platform needs a value");
       if (!gap8emu::find_platform(v)) {
         return usage_error(std::string("unknown platform '") + v + "' (expected " +
                            gap8emu::platform_names() + ")");
       }
-      cfg.platform = v;
-    } else if (a == "--frames" || a == "--spi-out" || a == "--device-log") {
-      if (!value(&v)) return usage_error(a + " needs a path");
-      (a == "--frames"    ? cfg.camera_frames_dir
-       : a == "--spi-out" ? cfg.spi_out_file
-                          : cfg.device_log_file) = v;
-    } else if (a == "--camera-fps" || a == "--spi-mhz") {
-      double d;
-      if (!value(&v) || !parse_double(v, &d)) return usage_error(a + " needs a number");
-      (a == "--camera-fps" ? cfg.camera_fps : cfg.spi_mhz) = d;
-    } else if (a == "--fc-mhz" || a == "--cl-mhz" || a == "--hyper-mbps") {
-      double d;
-      if (!value(&v) || !parse_double(v, &d)) return usage_error(a + " needs a number");
-      (a == "--fc-mhz" ? cfg.fc_mhz : a == "--cl-mhz" ? cfg.cl_mhz : cfg.hyper_mbps) = d;
-    } else if (a == "--max-cycles") {
-      if (!value(&v) || !parse_u64(v, &cfg.max_cycles)) return usage_error(a + " needs a count");
-    } else if (a == "--l3") {
-      if (!value(&v)) return usage_error(a + " needs a file");
-      cfg.l3_file = v;
-    } else if (a == "--stats") {
-      if (!value(&v)) return usage_error(a + " needs a file");
-      stats = v;
-    } else if (a == "--trace") {
-      if (!value(&v)) return usage_error(a + " needs a file");
-      cfg.trace_file = v;
-    } else if (a == "--itrace") {
-      if (!value(&v)) return usage_error(a + " needs a file");
-      cfg.itrace_file = v;
-    } else if (!a.empty() && a[0] == '-') {
-      return usage_error("unknown option " + a);
-    } else if (elf.empty()) {
-      elf = a;
+      cfg.platform = v, ++i;
     } else {
-      return usage_error("more than one program given");
+      return usage_error("unknown option " + a);
     }
   }
-  if (elf.empty()) return usage_error("no program given");
-  gap8emu::RunResult r = gap8emu::run_elf(elf, cfg);
-  if (r.reason == gap8emu::StopReason::kLoadError) {
-    std::fprintf(stderr, "gap8-emu: error: %s\n", r.message.c_str());
+  if (!have_elf) return usage_error("no program given");
+  // Option values out of range (exit 2) and unusable files (exit 1) come back from the
+  // emulator, which checks them all before the run.
+  const gap8emu::RunResult r = gap8emu::run_elf(elf, cfg);
+  const std::string line = gap8emu::stop_line(r);
+  if (!line.empty()) std::fprintf(stderr, "%s\n", line.c_str());
+  if (r.reason == gap8emu::StopReason::kLoadError || r.reason == gap8emu::StopReason::kUsageError)
     return r.exit_code;
-  }
-  if (!r.message.empty()) {
-    std::fprintf(stderr, "gap8-emu: %s: %s\n", gap8emu::stop_reason_name(r.reason),
-                 r.message.c_str());
-  }
-  if (!stats.empty()) {
-    FILE* f = std::fopen(stats.c_str(), "w");
-    if (!f) {
-      std::fprintf(stderr, "gap8-emu: error: %s: cannot write\n", stats.c_str());
-      return 1;
-    }
-    std::string j = gap8emu::stats_json(r);
-    std::fwrite(j.data(), 1, j.size(), f);
-    std::fclose(f);
-  }
   if (!quiet) {
     const auto& s = r.stats;
     std::fprintf(stderr,

@@ -33,13 +33,7 @@ bool Spi::configure(std::string* err) {
 
 bool Spi::open(std::string* err) {
   const EmuConfig& cfg = *env_.cfg;
-  if (cfg.spi_out_file.empty()) return true;
-  out_.reset(std::fopen(cfg.spi_out_file.c_str(), "wb"));
-  if (!out_) {
-    *err = cfg.spi_out_file + ": cannot write (--spi-out)";
-    return false;
-  }
-  return true;
+  return cfg.spi_out_file.empty() || open_output_file(cfg.spi_out_file, "--spi-out", &out_, err);
 }
 
 Acc Spi::read(Access&, uint32_t, uint32_t off, uint32_t* val) {

@@ -5,7 +5,6 @@
 #include <cstring>
 
 #include "address_map.h"
-#include "elf_loader.h"
 
 namespace gap8emu {
 namespace {
@@ -18,12 +17,12 @@ constexpr uint32_t kHyperFlash = 0x01000000;  // the chip-select bit of the exte
 
 }  // namespace
 
-bool Udma::configure(std::string* err) {
+bool Udma::open(std::string* err) {
   const EmuConfig& cfg = *env_.cfg;
   l3_.reset(kL3Size);
   if (!cfg.l3_file.empty()) {
     std::vector<uint8_t> img;
-    if (!read_file(cfg.l3_file, kL3Size, &img, err)) {
+    if (!read_input_file(cfg.l3_file, kL3Size, &img, err)) {
       *err += " (--l3: the HyperRAM holds 8 MB)";
       return false;
     }

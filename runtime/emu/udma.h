@@ -18,7 +18,7 @@ class Udma : public Device {
  public:
   using Device::Device;
   // Loads the HyperRAM image (--l3 or EmuConfig::l3_data).
-  bool configure(std::string* err) override;
+  bool open(std::string* err) override;
   void add_stats(RunStats* s) const override { s->udma_transfers = count_, s->udma_bytes = bytes_; }
   Acc read(Access& a, uint32_t view, uint32_t off, uint32_t* val) override;
   Acc write(Access& a, uint32_t view, uint32_t off, uint32_t val) override;

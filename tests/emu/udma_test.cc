@@ -20,7 +20,7 @@ TEST(Udma, RxTransferCopiesFromTheHyperRam) {
   h.cfg.l3_data = {1, 2, 3, 4, 5, 6, 7, 8};
   Udma u(h.env());
   std::string err;
-  ASSERT_TRUE(u.configure(&err)) << err;
+  ASSERT_TRUE(u.open(&err)) << err;
   Access a = h.at(kFc, 100);
   EXPECT_EQ(u.write(a, 0, kOff(kReg_UDMA_HYPER_EXT_ADDR), 2), Acc::kOk);
   EXPECT_EQ(u.write(a, 0, kOff(kReg_UDMA_HYPER_RX_ADDR), 0x1C000010), Acc::kOk);
@@ -38,7 +38,7 @@ TEST(Udma, RxTransferCopiesFromTheHyperRam) {
 
 TEST_F(UdmaTest, OutsideTheHyperRamIsADeviceError) {
   std::string err;
-  ASSERT_TRUE(d.configure(&err));
+  ASSERT_TRUE(d.open(&err));
   Access a = h.at(kFc, 1);
   EXPECT_EQ(d.write(a, 0, kOff(kReg_UDMA_HYPER_EXT_ADDR), kL3Size - 2), Acc::kOk);
   EXPECT_EQ(d.write(a, 0, kOff(kReg_UDMA_HYPER_RX_ADDR), 0x1C000000), Acc::kOk);
@@ -53,7 +53,7 @@ TEST(Udma, ImageLargerThanTheHyperRamIsRejected) {
   h.cfg.l3_data.resize(kL3Size + 1);
   Udma u(h.env());
   std::string err;
-  EXPECT_FALSE(u.configure(&err));
+  EXPECT_FALSE(u.open(&err));
   EXPECT_EQ(err, "L3 image larger than the 8 MB HyperRAM");
 }
 
