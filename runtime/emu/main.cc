@@ -31,9 +31,10 @@ const char kUsage[] =
     "  --spi-mhz F         SPI clock in MHz (default 10)\n"
     "  --device-log FILE   one line per camera capture and SPI send (FC cycles)\n"
     "  -q, --quiet         no summary on stderr\n"
+    "  --                  the next argument is the program, even if it starts with -\n"
     "exit code: the guest's exit status, or 100 bad address, 101 misaligned, 102 illegal\n"
     "instruction, 103 stack overflow, 104 max cycles, 105 deadlock, 106 bad system call,\n"
-    "107 device error, 1 unusable input file, 2 usage error\n";
+    "107 device error, 1 unusable input or output file, 2 usage error\n";
 
 // A number as a whole argument: no leading blank, nothing after it.
 bool parse_double(const char* s, double* out) {

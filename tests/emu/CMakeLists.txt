@@ -4,6 +4,7 @@ add_executable(emu_tests
   emu_isa_table_test.cc
   emu_guest_test.cc
   emu_timing_test.cc
+  emu_cli_test.cc
   emu_fault_test.cc
   emu_trace_test.cc
   emu_simd_test.cc
@@ -19,6 +20,9 @@ add_executable(emu_tests
   udma_test.cc)
 target_link_libraries(emu_tests PRIVATE gap8emu gap8_pgm GTest::gtest_main)
 at_warnings(emu_tests)
+# The command-line tests run the gap8-emu binary.
+target_compile_definitions(emu_tests PRIVATE "GAP8_EMU_BIN=\"$<TARGET_FILE:gap8-emu>\"")
+add_dependencies(emu_tests gap8-emu)
 if(GAP8_GUEST_ENABLED)
   add_dependencies(emu_tests gap8_guest)
 endif()

@@ -20,10 +20,10 @@ std::vector<uint32_t> cat(std::vector<uint32_t> a, const std::vector<uint32_t>& 
 
 TEST(EmuFault, ExitCodesAreDistinct) {
   std::set<int> codes;
-  for (StopReason r :
-       {StopReason::kLoadError, StopReason::kBadAddress, StopReason::kMisaligned,
-        StopReason::kIllegalInstruction, StopReason::kStackOverflow, StopReason::kMaxCycles,
-        StopReason::kDeadlock, StopReason::kBadSyscall, StopReason::kDeviceError}) {
+  for (StopReason r : {StopReason::kLoadError, StopReason::kUsageError, StopReason::kBadAddress,
+                       StopReason::kMisaligned, StopReason::kIllegalInstruction,
+                       StopReason::kStackOverflow, StopReason::kMaxCycles, StopReason::kDeadlock,
+                       StopReason::kBadSyscall, StopReason::kDeviceError}) {
     EXPECT_TRUE(codes.insert(exit_code_of(r, 0)).second) << stop_reason_name(r);
   }
 }
