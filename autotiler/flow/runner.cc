@@ -44,11 +44,8 @@ void run_in_process(const std::string& elf, const gap8emu::EmuConfig& config, Pr
   *pr = ProcessResult{};
   pr->status = r.exit_code;
   pr->out = r.console;
-  if (r.reason == gap8emu::StopReason::kLoadError)
-    pr->err = "gap8-emu: error: " + r.message + "\n";
-  else if (!r.message.empty())
-    pr->err =
-        std::string("gap8-emu: ") + gap8emu::stop_reason_name(r.reason) + ": " + r.message + "\n";
+  pr->err = gap8emu::stop_line(r);
+  if (!pr->err.empty()) pr->err += "\n";
 }
 
 // start(), with on_wait called every 100 ms from this thread while it runs.

@@ -26,6 +26,11 @@ add_executable(test_structure structure_scan.cc structure_test.cc)
 target_link_libraries(test_structure PRIVATE GTest::gtest_main)
 target_compile_definitions(test_structure PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 at_warnings(test_structure)
+# GCC 12's <regex> trips -Wmaybe-uninitialized inside std::function at -O1 with the
+# sanitizers (a false positive in the library header, not in the scanner).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(structure_scan.cc PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 gtest_discover_tests(test_structure)
 
 # Benchmark (not a test): front end and reference executor speed on DroNet.
