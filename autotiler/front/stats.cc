@@ -15,8 +15,7 @@ NodeStats node_stats(const Graph& g, const Node& n) {
   if (n.weights) s.params += n.weights->count;
   if (n.bias) s.params += n.bias->count;
   s.weight_bytes = s.params * 2;
-  if (const Op* body = body_op(n))
-    s.macs = op_def(body->kind).macs(*body, s.in, s.out);
+  if (const Op* body = body_op(n)) s.macs = op_def(body->kind).macs(*body, s.in, s.out);
   return s;
 }
 

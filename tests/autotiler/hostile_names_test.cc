@@ -59,7 +59,9 @@ void run_on(Target target, const std::string& graph_name) {
   for (size_t i = 0; i < g.nodes.size(); ++i) EXPECT_EQ(r.layers[i].name, g.nodes[i].name);
   ASSERT_EQ(r.outputs.size(), 2u);
   EXPECT_EQ(r.outputs[0].name, "out put");
-  EXPECT_EQ(r.outputs[1].name, "x/*y ?" "?/");
+  EXPECT_EQ(r.outputs[1].name,
+            "x/*y ?"
+            "?/");
   for (const GeneratedFile& f : r.compiled.files) {
     if (f.name == "plan.txt") continue;
     EXPECT_EQ(f.text.find("\n#error"), std::string::npos) << f.name;
