@@ -6,7 +6,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "front/input_file.h"
+#include "ref/input.h"
 
 namespace at::app {
 namespace fs = std::filesystem;
@@ -27,13 +27,9 @@ long frame_number(const std::string& name) {
 
 bool read_labels(const std::string& path, std::vector<int>* labels, std::string* err) {
   // A label a line: a megabyte is far more than any folder of frames has.
-  std::string text, why;
-  if (!read_input_file(path, int64_t(1) << 20, &text, &why)) {
-    *err = path + ": error: cannot open the labels file" +
-           (why == "no such file" ? std::string() : ": " + why) + "\n";
-    return false;
-  }
-  std::istringstream f(text);
+  std::vector<uint8_t> bytes;
+  if (!ref::read_user_file(path, "labels file", size_t(1) << 20, &bytes, err)) return false;
+  std::istringstream f(std::string(bytes.begin(), bytes.end()));
   std::string line;
   for (int ln = 1; std::getline(f, line); ++ln) {
     size_t b = 0, e = line.size();

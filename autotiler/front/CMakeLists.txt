@@ -1,6 +1,5 @@
-# at_front_core: located diagnostics, size checks and bounded reads of input files; what the
-# op table (ops/) reports with.
-add_library(at_front_core diag.cc input_file.cc size_checks.cc)
+# at_front_core: located diagnostics and size checks, what the op table (ops/) reports with.
+add_library(at_front_core diag.cc size_checks.cc)
 target_link_libraries(at_front_core PUBLIC at_ir)
 at_warnings(at_front_core)
 

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <system_error>
 
-#include "front/input_file.h"
+#include "host_file.h"
 #include "pgm.h"
 #include "ref/weights.h"
 
@@ -69,13 +71,8 @@ bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* i
   const int64_t fw = g.input.frame_w ? g.input.frame_w : t->shape.w;
   const int64_t fh = g.input.frame_w ? g.input.frame_h : t->shape.h;
   const int64_t most = std::max(t->shape.bytes(), fw * fh + kMaxPgmHeader);
-  std::string bytes, why;
-  if (!read_input_file(path, most, &bytes, &why)) {
-    *err = path + ": error: cannot open the input file" +
-           (why == "no such file" ? std::string() : ": " + why) + "\n";
-    return false;
-  }
-  const std::vector<uint8_t> b(bytes.begin(), bytes.end());
+  std::vector<uint8_t> b;
+  if (!read_user_file(path, "input file", size_t(most), &b, err)) return false;
   if (b.size() >= 3 && b[0] == 'P' && b[1] == '5' && std::isspace(b[2]))
     return load_pgm(g, *t, path, b, input, err);
   if (g.input.frame_w) {
@@ -91,6 +88,21 @@ bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* i
   for (size_t i = 0; i < input->size(); ++i)
     (*input)[i] = int16_t(uint16_t(b[2 * i]) | uint16_t(uint16_t(b[2 * i + 1]) << 8));
   return true;
+}
+
+bool read_user_file(const std::string& path, const std::string& what, size_t max_bytes,
+                    std::vector<uint8_t>* bytes, std::string* err) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    *err = path + ": error: cannot open the " + what + "\n";
+    return false;
+  }
+  std::string why;
+  if (gap8emu::read_input_file(path, max_bytes, bytes, &why)) return true;
+  // The reader's message starts with the path; the reason follows.
+  const std::string reason = why.rfind(path + ": ", 0) == 0 ? why.substr(path.size() + 2) : why;
+  *err = path + ": error: cannot open the " + what + " (" + reason + ")\n";
+  return false;
 }
 
 std::vector<int16_t> synthetic_input(const Graph& g, uint32_t seed) {

@@ -19,4 +19,10 @@ bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* i
 // to int16), from the same generator as synthetic parameters.
 std::vector<int16_t> synthetic_input(const Graph& g, uint32_t seed);
 
+// Reads a file a user named (input, weights, labels) through the emulator's bounded reader of
+// regular files: "PATH: error: cannot open the WHAT (a FIFO, not a regular file)" and the like
+// on failure.
+bool read_user_file(const std::string& path, const std::string& what, size_t max_bytes,
+                    std::vector<uint8_t>* bytes, std::string* err);
+
 }  // namespace at::ref

@@ -1,6 +1,9 @@
 #include "ref/weights.h"
 
-#include "front/input_file.h"
+#include <filesystem>
+#include <system_error>
+
+#include "host_file.h"
 
 #include "ref/ops.h"
 
@@ -35,22 +38,28 @@ bool read_file(const std::string& dir, const Param& p, std::vector<int16_t>* out
   }
   const std::string path = dir + "/" + p.src.file;
   const int64_t expected = p.count * 2;
-  std::string bytes, why;
-  int64_t size = -1;
-  const bool read = read_input_file(path, expected, &bytes, &why, &size);
-  if (!read && (size < 0 || size <= expected)) {
-    *err = where(p) + ": error: " +
-           (why == "no such file" ? "cannot open weights file " + path
-                                  : "weights file " + path + ": " + why) +
-           "\n";
-    return false;
-  }
-  if (read) size = int64_t(bytes.size());
-  if (size != expected) {
+  auto wrong_size = [&](int64_t has) {
     *err = where(p) + ": error: " + path + ": expected " + std::to_string(expected) + " bytes (" +
-           std::to_string(p.count) + " int16), the file has " + std::to_string(size) + "\n";
+           std::to_string(p.count) + " int16), the file has " + std::to_string(has) + "\n";
+    return false;
+  };
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(st)) {
+    *err = where(p) + ": error: cannot open weights file " + path + "\n";
     return false;
   }
+  if (std::filesystem::is_regular_file(st)) {
+    const int64_t size = int64_t(std::filesystem::file_size(path, ec));
+    if (!ec && size != expected) return wrong_size(size);
+  }
+  std::vector<uint8_t> bytes;
+  std::string why;
+  if (!gap8emu::read_input_file(path, size_t(expected), &bytes, &why)) {
+    *err = where(p) + ": error: cannot open weights file " + why + "\n";
+    return false;
+  }
+  if (int64_t(bytes.size()) != expected) return wrong_size(int64_t(bytes.size()));
   out->resize(size_t(p.count));
   for (size_t i = 0; i < out->size(); ++i)
     (*out)[i] = int16_t(uint16_t(uint8_t(bytes[2 * i])) |

@@ -2,10 +2,11 @@
 # The devices of the bus are listed by the address table (address_map.def), one file pair
 # each.
 
-# The PGM reader, shared with the AutoTiler (which sees nothing else of the emulator).
-add_library(gap8_pgm pgm/pgm.cc)
-target_include_directories(gap8_pgm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pgm)
-at_warnings(gap8_pgm)
+# Host files: the PGM reader and the bounded reads of regular input files (and the output
+# files), shared with the AutoTiler, which sees nothing else of the emulator.
+add_library(gap8_host_io host_io/pgm.cc host_io/host_file.cc)
+target_include_directories(gap8_host_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host_io)
+at_warnings(gap8_host_io)
 
 add_library(gap8emu
   address_map.cc
@@ -20,7 +21,6 @@ add_library(gap8emu
   event_unit.cc
   exec.cc
   fc_tcdm.cc
-  host_file.cc
   isa.cc
   l1_tcdm.cc
   l2.cc
@@ -33,7 +33,7 @@ add_library(gap8emu
   timer.cc
   udma.cc)
 target_include_directories(gap8emu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gap8emu PRIVATE gap8_pgm)
+target_link_libraries(gap8emu PUBLIC gap8_host_io)
 at_warnings(gap8emu)
 
 add_executable(gap8-emu main.cc)

@@ -19,7 +19,7 @@
 #include <cstring>
 
 #include "host_file.h"
-#include "pgm/pgm.h"
+#include "pgm.h"
 #include "region.h"
 
 namespace gap8emu {

@@ -18,7 +18,7 @@ add_executable(emu_tests
   memory_devices_test.cc
   pgm_test.cc
   udma_test.cc)
-target_link_libraries(emu_tests PRIVATE gap8emu gap8_pgm GTest::gtest_main)
+target_link_libraries(emu_tests PRIVATE gap8emu gap8_host_io GTest::gtest_main)
 at_warnings(emu_tests)
 # The command-line tests run the gap8-emu binary.
 target_compile_definitions(emu_tests PRIVATE "GAP8_EMU_BIN=\"$<TARGET_FILE:gap8-emu>\"")

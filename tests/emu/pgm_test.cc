@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "pgm/pgm.h"
+#include "pgm.h"
 
 namespace {
 

@@ -158,8 +158,8 @@ TEST_F(Files, NonRegularFilesAreRefused) {
   V in;
   std::string err;
   EXPECT_FALSE(ref::load_weights(conv, d(), &w, &err));
-  EXPECT_EQ(err, "g.yaml:9:21: error: weights file " + d() +
-                     "/w.bin: not a regular file (a directory)\n");
+  EXPECT_EQ(err, "g.yaml:9:21: error: cannot open weights file " + d() +
+                     "/w.bin: a directory, not a regular file\n");
   const std::pair<std::string, std::string> cases[] = {{d() + "/fifo", "a FIFO"},
                                                        {"/dev/zero", "a character device"},
                                                        {d() + "/random", "a character device"},
@@ -167,7 +167,7 @@ TEST_F(Files, NonRegularFilesAreRefused) {
   for (const auto& [path, kind] : cases) {
     EXPECT_FALSE(ref::load_input(frame, path, &in, &err)) << path;
     EXPECT_EQ(err,
-              path + ": error: cannot open the input file: not a regular file (" + kind + ")\n");
+              path + ": error: cannot open the input file (" + kind + ", not a regular file)\n");
   }
 }
 

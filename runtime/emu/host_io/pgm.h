@@ -1,6 +1,6 @@
 // The header of a binary greyscale Netpbm file (P5): width, height, maxval and
 // where the raster starts. Shared by the emulator's camera and the AutoTiler's inputs
-// (library gap8_pgm, runtime/emu/pgm: no dependency of its own).
+// (library gap8_host_io, runtime/emu/host_io: no dependency of its own).
 #ifndef GAP8EMU_PGM_H
 #define GAP8EMU_PGM_H
 
