@@ -31,10 +31,10 @@ extern "C" {
 
 typedef enum {
   BK_OK = 0,
-  BK_ERR_NULL = -1,     /* a required pointer is NULL */
-  BK_ERR_SHAPE = -2,    /* sizes inconsistent (e.g. output larger than the input allows) */
-  BK_ERR_PARAM = -3,    /* kernel size, stride, padding, shift or mode out of range */
-  BK_ERR_SCRATCH = -4,  /* scratch buffer missing where bk_*_buffer_size() says one is needed */
+  BK_ERR_NULL = -1,    /* a required pointer is NULL */
+  BK_ERR_SHAPE = -2,   /* sizes inconsistent (e.g. output larger than the input allows) */
+  BK_ERR_PARAM = -3,   /* kernel size, stride, padding, shift or mode out of range */
+  BK_ERR_SCRATCH = -4, /* scratch buffer missing where bk_*_buffer_size() says one is needed */
 } bk_status_t;
 
 typedef enum { BK_MODE_PER_INPUT_CHANNEL = 0, BK_MODE_INT32 = 1 } bk_mode_t;
@@ -79,13 +79,13 @@ typedef struct {
   uint16_t cout, out_h, out_w;
   uint8_t k, stride;
   uint8_t pad_top, pad_bottom, pad_left, pad_right;
-  uint8_t shift; /* N, 0..31 */
-  uint8_t mode;  /* bk_mode_t */
+  uint8_t shift;  /* N, 0..31 */
+  uint8_t mode;   /* bk_mode_t */
   uint8_t scheme; /* bk_scheme_t */
   uint8_t first, last;
   uint8_t relu;                /* ReLU at the end of the last call */
   uint8_t pool_k, pool_stride; /* 0: no pooling */
-  uint8_t nb_cores; /* team size the scratch is sized for (rt_nb_cores() at run time) */
+  uint8_t nb_cores;            /* team size the scratch is sized for (rt_nb_cores() at run time) */
   uint8_t w_packed; /* 0: w is [cout][cin][k][k]; 1: w is already in the kernel's layout, as
                        written by bk_conv_pack_weights() for the same arguments (no re-layout
                        at run time, less scratch) */
