@@ -1,6 +1,7 @@
 # autotiler/: the compiler. One library per layer of the flow, the CLI on top.
 #   ir/      graph IR (graph.h, ops.def: the rows of the op table)
 #   json/    how JSON output is written (nlohmann-json)
+#   data/    tensor files (.npy)
 #   front/   graph-file parser, verifier, shape inference, diagnostics
 #   ref/     reference executor (fixed point, both modes; float reference)
 #   tiling/  tiling search and cost model
@@ -10,7 +11,7 @@
 #   flow/    compile + build + run a graph (host or gap8-emu)
 #   explore/ design-space exploration
 #   cli/     the autotiler command
-foreach(d ir json ref front tiling ops memory codegen flow explore app cli)
+foreach(d ir json data ref front tiling ops memory codegen flow explore app cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

@@ -20,7 +20,7 @@ std::string emit_network_h(const NetCtx& c) {
   define(w, N, "L3_BYTES", c.mp.l3_size, "the L3 image: weights and biases, then the input");
   define(w, N, "L3_INPUT", c.mp.l3_input_offset, "offset of the input tensor in L3");
   const int in_t = tensor_index(c.g, c.g.input.tensor);
-  define(w, N, "INPUT_BYTES", c.g.tensors[size_t(in_t)].shape.bytes(), "the input tensor's bytes");
+  define(w, N, "INPUT_BYTES", c.g.tensors[size_t(in_t)].bytes(), "the input tensor's bytes");
   define(w, N, "L2_INPUT", c.mp.plan.place[size_t(c.mp.tensor_buffer[size_t(in_t)])].offset,
          "offset of the input tensor in the L2 block");
   w.line(

@@ -11,7 +11,8 @@ namespace {
 
 LayerKind KindOf(const Node& n) {
   const OpDef* d = body_def(n);
-  if (d && d->convolution) return body_op(n)->k == 1 ? LayerKind::kConv1x1 : LayerKind::kConv;
+  if (d && d->convolution)
+    return body_op(n)->kh * body_op(n)->kw == 1 ? LayerKind::kConv1x1 : LayerKind::kConv;
   if (d && d->has_weights) return LayerKind::kLinear;
   return LayerKind::kEltwise;  // relu, add, stand-alone pooling
 }

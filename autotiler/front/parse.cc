@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -260,6 +261,103 @@ bool read_param(Reader& r, const Reader::Entry& e, Param* p, Loc* frac_loc) {
   return true;
 }
 
+// One integer of an attribute (the value, or one item of its pair or quadruple).
+bool attr_int(Reader& r, const AttrSpec& a, const YAML::Node& v, const YAML::Mark& where,
+              int* out) {
+  const std::string what = "'" + std::string(a.key) + "'";
+  int64_t x = 0;
+  if (a.at_least_msg) {
+    if (!r.integer(v, where, what, INT32_MIN, kMaxDim, &x)) return false;
+    if (x < a.lo)
+      return r.fail(v.Mark(), std::string(a.key) + " must be at least " + std::to_string(a.lo) +
+                                  ", got " + v.Scalar());
+  } else if (!r.integer(v, where, what, a.lo, kMaxDim, &x)) {
+    return false;
+  }
+  *out = int(x);
+  return true;
+}
+
+// A real number: a decimal or YAML's .inf / -.inf; never NaN.
+bool real(Reader& r, const YAML::Node& v, const YAML::Mark& where, const std::string& what,
+          double* out) {
+  if (!v.IsScalar())
+    return r.fail(Reader::mark_or(v, where), what + " must be a number" + Reader::got(v));
+  const std::string& s = v.Scalar();
+  if (s == ".inf" || s == "+.inf" || s == ".Inf" || s == ".INF") {
+    *out = INFINITY;
+    return true;
+  }
+  if (s == "-.inf" || s == "-.Inf" || s == "-.INF") {
+    *out = -INFINITY;
+    return true;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const double x = std::strtod(s.c_str(), &end);
+  const bool starts = !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) ||
+                                     s[0] == '-' || s[0] == '+' || s[0] == '.');
+  if (!starts || *end != '\0' || !std::isfinite(x) || errno == ERANGE)
+    return r.fail(v.Mark(), what + " must be a number, got '" + s + "'");
+  *out = x;
+  return true;
+}
+
+// An op's attribute, by its type (ops/op.h, AttrSpec).
+bool read_attr(Reader& r, const AttrSpec& a, const Reader::Entry& e, Op* op) {
+  const YAML::Node& v = e.value;
+  const YAML::Mark where = e.key_node.Mark();
+  const std::string key = "'" + std::string(a.key) + "'";
+  switch (a.type) {
+    case AttrSpec::Type::kInt:
+      return attr_int(r, a, v, where, &(op->*a.f[0]));
+    case AttrSpec::Type::kBool: {
+      if (v.IsScalar() && (v.Scalar() == "true" || v.Scalar() == "false")) {
+        op->*a.f[0] = v.Scalar() == "true";
+        return true;
+      }
+      return r.fail(Reader::mark_or(v, where), key + " must be true or false" + Reader::got(v));
+    }
+    case AttrSpec::Type::kFloat: {
+      double x = 0;
+      if (!real(r, v, where, key, &x)) return false;
+      op->*a.ff = float(x);
+      return true;
+    }
+    case AttrSpec::Type::kPair:
+    case AttrSpec::Type::kPads: {
+      const bool pads = a.type == AttrSpec::Type::kPads;
+      if (v.IsScalar()) {
+        int x = 0;
+        if (!attr_int(r, a, v, where, &x)) return false;
+        for (int i = 0; i < (pads ? 4 : 2); ++i) op->*a.f[i] = x;
+        return true;
+      }
+      const bool ok = v.IsSequence() && (v.size() == 2 || (pads && v.size() == 4));
+      if (!ok)
+        return r.fail(Reader::mark_or(v, where),
+                      key +
+                          (pads ? " must be an integer, [h, w] or [top, left, bottom, right]"
+                                : " must be an integer or [h, w]") +
+                          Reader::got(v));
+      int x[4] = {0, 0, 0, 0};
+      for (size_t i = 0; i < v.size(); ++i)
+        if (!attr_int(r, a, v[i], v.Mark(), &x[i])) return false;
+      if (!pads) {
+        op->*a.f[0] = x[0];
+        op->*a.f[1] = x[1];
+      } else if (v.size() == 2) {  // [h, w]: top = bottom, left = right
+        op->*a.f[0] = op->*a.f[2] = x[0];
+        op->*a.f[1] = op->*a.f[3] = x[1];
+      } else {
+        for (int i = 0; i < 4; ++i) op->*a.f[i] = x[i];
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
 // One op item: a bare name (`relu`) or a one-key map (`conv: {k: 3, out: 32}`).
 bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource* ns) {
   Op op;
@@ -308,19 +406,13 @@ bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource
     const Reader::Entry* e = m.find(a.key);
     if (!e) {
       if (a.required && !r.require(m, a.key, &e)) return false;
-      if (a.default_k) op.*a.field = op.k;
+      if (a.default_k) {
+        op.*a.f[0] = op.kh;
+        op.*a.f[1] = op.kw;
+      }
       continue;
     }
-    if (a.at_least_msg) {
-      int64_t v = 0;
-      if (!r.integer(*e, INT32_MIN, kMaxDim, &v)) return false;
-      if (v < a.lo)
-        return r.fail(e->value.Mark(), std::string(a.key) + " must be at least " +
-                                           std::to_string(a.lo) + ", got " + e->value.Scalar());
-      op.*a.field = int(v);
-    } else if (!r.int32(*e, a.lo, kMaxDim, &(op.*a.field))) {
-      return false;
-    }
+    if (!read_attr(r, a, *e, &op)) return false;
     const char* key = "";
     const std::string msg = def.check_attrs(op, &key);
     if (!msg.empty()) return r.fail(m.find(key) ? m.find(key)->value.Mark() : name_mark, msg);

@@ -10,11 +10,15 @@ NodeStats node_stats(const Graph& g, const Node& n) {
   NodeStats s;
   if (!n.inputs.empty())
     if (const Tensor* t = g.tensor(n.inputs[0])) s.in = t->shape;
-  if (const Tensor* t = g.tensor(n.output)) s.out = t->shape;
-  s.out_bytes = s.out.bytes();
-  if (n.weights) s.params += n.weights->count;
-  if (n.bias) s.params += n.bias->count;
-  s.weight_bytes = s.params * 2;
+  if (const Tensor* t = g.tensor(n.output)) {
+    s.out = t->shape;
+    s.out_bytes = t->bytes();
+  }
+  for (const std::optional<Param>* p : {&n.weights, &n.bias})
+    if (*p) {
+      s.params += (*p)->count;
+      s.weight_bytes += (*p)->count * dtype_bytes((*p)->dtype);
+    }
   if (const Op* body = body_op(n)) s.macs = op_def(body->kind).macs(*body, s.in, s.out);
   return s;
 }

@@ -181,7 +181,10 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
 
     // Edges: every input is the graph input or an earlier node's output.
     const size_t want_inputs = size_t(def.inputs);
-    if (n.inputs.size() != want_inputs)
+    if (want_inputs == 0 && n.inputs.size() < 2)
+      return d->error(ns.input_locs[0], a_kind(kind) + " node takes two or more inputs, not " +
+                                            num(int64_t(n.inputs.size())));
+    if (want_inputs != 0 && n.inputs.size() != want_inputs)
       return d->error(
           ns.input_locs[n.inputs.size() > want_inputs ? want_inputs : n.inputs.size() - 1],
           a_kind(kind) + " node takes " + num(int64_t(want_inputs)) + " input" +
@@ -242,7 +245,7 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
       if (n.bias && n.bias->frac != out.frac)
         return d->error(ns.bias_frac_loc, "bias frac " + num(n.bias->frac) +
                                               " must equal the output frac " + num(out.frac));
-    } else if (out.frac != in.frac) {
+    } else if (out.frac != in.frac && !def.free_frac) {
       return d->error(ns.output_frac_loc, a_kind(kind) + " node does not rescale: output frac " +
                                               num(out.frac) + " must equal the input frac " +
                                               num(in.frac));

@@ -6,6 +6,29 @@ std::string to_string(const Shape& s) {
   return std::to_string(s.c) + "x" + std::to_string(s.h) + "x" + std::to_string(s.w);
 }
 
+namespace {
+constexpr const char* kDTypeNames[] = {"fixed16", "float32", "int8", "uint8", "int32"};
+constexpr int kDTypeBytes[] = {2, 4, 1, 1, 4};
+}  // namespace
+
+const char* to_string(DType t) {
+  return kDTypeNames[size_t(t)];
+}
+
+std::optional<DType> dtype_from_string(const std::string& s) {
+  for (size_t i = 0; i < sizeof kDTypeNames / sizeof kDTypeNames[0]; ++i)
+    if (s == kDTypeNames[i]) return DType(i);
+  return std::nullopt;
+}
+
+int dtype_bytes(DType t) {
+  return kDTypeBytes[size_t(t)];
+}
+
+int64_t bytes(const Shape& s, DType t) {
+  return s.elems() * dtype_bytes(t);
+}
+
 const char* to_string(Mode m) {
   return m == Mode::kInt32 ? "int32" : "per_input_channel";
 }

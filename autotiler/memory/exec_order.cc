@@ -34,7 +34,7 @@ bool build(const Graph& g, int64_t align, bool inplace, Dag* d, std::string* err
   d->n = int(g.nodes.size());
   const size_t nt = g.tensors.size();
   d->tbytes.resize(nt);
-  for (size_t i = 0; i < nt; ++i) d->tbytes[i] = round_up(g.tensors[i].shape.bytes(), align);
+  for (size_t i = 0; i < nt; ++i) d->tbytes[i] = round_up(g.tensors[i].bytes(), align);
   d->producer.assign(nt, -1);
   d->consumers.assign(nt, 0);
   d->is_output.assign(nt, false);

@@ -18,7 +18,7 @@ int inplace_input(const Graph& g, const Node& n,
   if (!out) return -1;
   for (size_t k = 0; k < n.inputs.size(); ++k) {
     const Tensor* in = g.tensor(n.inputs[k]);
-    if (in && in->shape.bytes() == out->shape.bytes() && dies_here(n.inputs[k])) return int(k);
+    if (in && in->bytes() == out->bytes() && dies_here(n.inputs[k])) return int(k);
   }
   return -1;
 }

@@ -93,7 +93,7 @@ bool plan_for_order(const Graph& g, const PlanOptions& opt, const Planner& plann
     Buffer b;
     b.name = g.tensors[t].name;
     b.kind = prod[t] < 0 ? BufferKind::kInput : BufferKind::kFeatureMap;
-    b.size = round_up(g.tensors[t].shape.bytes(), opt.align);
+    b.size = round_up(g.tensors[t].bytes(), opt.align);
     b.first = first[t];
     b.last = last[t];
     mp.tensor_buffer[t] = int(mp.buffers.size());
@@ -156,7 +156,7 @@ bool plan_for_order(const Graph& g, const PlanOptions& opt, const Planner& plann
   }
   mp.l3_input_offset = at;
   auto in = tindex.find(g.input.tensor);
-  if (in != tindex.end()) at += round_up(g.tensors[in->second].shape.bytes(), opt.align);
+  if (in != tindex.end()) at += round_up(g.tensors[in->second].bytes(), opt.align);
   mp.l3_size = at;
 
   if (opt.prefetch_weights || opt.weight_chunk_bytes > 0) {

@@ -1,6 +1,7 @@
-// conv: a 2D convolution, with set_bias in its prologue (the bias as the accumulators'
-// initial value) and relu and max_pool fused as its epilogue; bk_conv_q16. The set_bias row
-// is here too: it exists only as a conv's prologue.
+// conv: a 2D convolution (kernel kh x kw, strides, padding per side, groups: dense, grouped
+// or depthwise), with set_bias in its prologue (the bias as the accumulators' initial value)
+// and relu and max_pool fused as its epilogue; bk_conv_q16 (square, symmetric, dense only).
+// The set_bias row is here too: it exists only as a conv's prologue.
 #include <Eigen/Dense>
 #include <algorithm>
 #include <climits>
@@ -10,6 +11,7 @@
 #include "codegen/node_emit.h"
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ops/window.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -19,67 +21,59 @@ namespace {
 class ConvOp final : public OpDef {
  public:
   ConvOp() : OpDef(OpKind::kConv) {
-    attrs = {{"k", &Op::k, true, 1},
-             {"stride", &Op::stride, false, 1, true},
-             {"pad", &Op::pad, false, 0},
-             {"out", &Op::out, true, 1}};
+    attrs = {attr_pair("k", &Op::kh, &Op::kw, true, 1),
+             attr_pair("stride", &Op::sh, &Op::sw, false, 1, true), attr_pads(),
+             attr_int("group", &Op::group, false, 1, true), attr_int("out", &Op::out, true, 1)};
     attrs_hint = "k, ...";
     prologues = {OpKind::kSetBias};
     epilogues = {OpKind::kRelu, OpKind::kMaxPool};
     has_weights = true;
     convolution = true;
     streams_weights = true;
+    codegen = true;
   }
 
   // ---- graph file and shapes
 
   std::string check_attrs(const Op& op, const char** key) const override {
-    *key = "pad";
-    if (op.pad >= op.k)
-      return "padding " + std::to_string(op.pad) + " must be smaller than the kernel size " +
-             std::to_string(op.k);
-    return "";
+    return check_window_pads(op, key);
   }
 
   bool infer(const Op& op, ShapeCtx& c, Shape* sp) const override {
     Shape& s = *sp;
-    const int64_t ph = int64_t(s.h) + 2 * int64_t(op.pad);
-    const int64_t pw = int64_t(s.w) + 2 * int64_t(op.pad);
-    if (op.k > ph || op.k > pw)
-      return c.d->error(op.loc, "kernel " + num(op.k) + "x" + num(op.k) +
-                                    " is larger than the padded input " + num(ph) + "x" + num(pw) +
-                                    " (" + to_string(s) + ", pad " + num(op.pad) + ")");
-    const int64_t oh = (ph - op.k) / op.stride + 1, ow = (pw - op.k) / op.stride + 1;
-    if (oh > INT32_MAX || ow > INT32_MAX)
-      return c.d->error(op.loc, "the conv output is " + num(oh) + "x" + num(ow) +
-                                    ": larger than 32-bit sizes allow");
+    int oh = 0, ow = 0;
+    if (!window_out(op, c, s, "kernel", &oh, &ow)) return false;
     const int cout = c.ns.cout;
-    const int64_t wcount = sat_mul(sat_mul(sat_mul(cout, s.c), op.k), op.k);
+    if (s.c % op.group != 0 || cout % op.group != 0)
+      return c.d->error(op.loc, "group " + num(op.group) + " must divide the input channels (" +
+                                    num(s.c) + ") and the output channels (" + num(cout) + ")");
+    const int cin_g = s.c / op.group;
+    const int64_t wcount = sat_mul(sat_mul(sat_mul(cout, cin_g), op.kh), op.kw);
     if (!check_bytes(c.d, c.n.weights->src.loc, "the weights", wcount,
-                     num(cout) + "x" + num(s.c) + "x" + num(op.k) + "x" + num(op.k)))
+                     num(cout) + "x" + num(cin_g) + "x" + num(op.kh) + "x" + num(op.kw)))
       return false;
     c.n.weights->count = wcount;
-    s = Shape{cout, int(oh), int(ow)};
+    s = Shape{cout, oh, ow};
     return check_bytes(c.d, op.loc, "the conv output", sat_elems(s), to_string(s));
   }
 
   // Per element of the conv's own output, before a pooling epilogue.
   int64_t macs(const Op& op, const Shape& in, const Shape& out) const override {
-    const int64_t oh = (int64_t(in.h) + 2 * op.pad - op.k) / op.stride + 1;
-    const int64_t ow = (int64_t(in.w) + 2 * op.pad - op.k) / op.stride + 1;
-    return int64_t(out.c) * oh * ow * in.c * op.k * op.k;
+    return int64_t(out.c) * op.out_h(in.h) * op.out_w(in.w) * (in.c / op.group) * op.kh * op.kw;
   }
 
   std::string word(const Op& op) const override {
-    const std::string k = std::to_string(op.k);
-    std::string s = "conv" + k + "x" + k;
-    if (op.stride != 1) s += "/" + std::to_string(op.stride);
-    if (op.pad) s += "p" + std::to_string(op.pad);
+    std::string s = "conv" + kernel_text(op);
+    if (op.sh != 1 || op.sw != 1) s += "/" + stride_text(op);
+    if (padded(op)) s += "p" + pad_text(op);
+    if (op.group != 1) s += "g" + std::to_string(op.group);
     return s;
   }
 
   std::string note(const Op& op) const override {
-    return strf(" %dx%d/%d pad %d", op.k, op.k, op.stride, op.pad);
+    if (op.square() && op.group == 1)
+      return strf(" %dx%d/%d pad %d", op.kh, op.kh, op.sh, op.pad_top);
+    return window_note(op) + (op.group != 1 ? strf(" group %d", op.group) : "");
   }
 
   // ---- reference
@@ -87,9 +81,8 @@ class ConvOp final : public OpDef {
   void reference(const Op& op, const RefCtx& c, std::vector<int16_t>* cur,
                  Shape* s) const override {
     ref::ConvParams p;
-    p.k = op.k;
-    p.stride = op.stride;
-    p.pad = op.pad;
+    p.win = ref::window_of(op);
+    p.group = op.group;
     p.shift = c.n.shift;
     p.mode = c.n.mode;
     const int16_t* bias = c.n.has(OpKind::kSetBias) ? c.bias.data() : nullptr;
@@ -98,48 +91,66 @@ class ConvOp final : public OpDef {
 
   using Mat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-  // Convolution as one matrix product: W [cout][cin*k*k] x im2col [cin*k*k][oh*ow].
+  // Convolution as one matrix product per group: W_g [cout/g][cin/g*kh*kw] x im2col_g
+  // [cin/g*kh*kw][oh*ow] (ONNX Conv: zero padding, weights [cout][cin/g][kh][kw]).
   void reference_float(const Op& op, const FloatCtx& c, std::vector<float>* cur,
                        Shape* sp) const override {
     const Shape is = *sp;
     const std::vector<float>& in = *cur;
-    const int cout = c.cout;
-    const Mat w = Eigen::Map<const Mat>(c.weights.data(), cout, int64_t(c.weights.size()) / cout);
-    const int k = op.k;
-    const int oh = (is.h + 2 * op.pad - k) / op.stride + 1;
-    const int ow = (is.w + 2 * op.pad - k) / op.stride + 1;
-    Mat cols = Mat::Zero(int64_t(is.c) * k * k, int64_t(oh) * ow);
-    for (int ci = 0; ci < is.c; ++ci)
-      for (int ky = 0; ky < k; ++ky)
-        for (int kx = 0; kx < k; ++kx) {
-          const int64_t row = (int64_t(ci) * k + ky) * k + kx;
-          for (int oy = 0; oy < oh; ++oy) {
-            const int iy = oy * op.stride - op.pad + ky;
-            if (iy < 0 || iy >= is.h) continue;
-            for (int ox = 0; ox < ow; ++ox) {
-              const int ix = ox * op.stride - op.pad + kx;
-              if (ix < 0 || ix >= is.w) continue;
-              cols(row, int64_t(oy) * ow + ox) = in[size_t((int64_t(ci) * is.h + iy) * is.w + ix)];
+    const int cout = c.cout, g = op.group;
+    const int cin_g = is.c / g, cout_g = cout / g;
+    const int64_t taps = int64_t(cin_g) * op.kh * op.kw;
+    const int oh = op.out_h(is.h), ow = op.out_w(is.w);
+    std::vector<float> result(size_t(int64_t(cout) * oh * ow));
+    for (int gi = 0; gi < g; ++gi) {
+      const Mat w =
+          Eigen::Map<const Mat>(c.weights.data() + int64_t(gi) * cout_g * taps, cout_g, taps);
+      Mat cols = Mat::Zero(taps, int64_t(oh) * ow);
+      for (int cj = 0; cj < cin_g; ++cj) {
+        const int ci = gi * cin_g + cj;
+        for (int ky = 0; ky < op.kh; ++ky)
+          for (int kx = 0; kx < op.kw; ++kx) {
+            const int64_t row = (int64_t(cj) * op.kh + ky) * op.kw + kx;
+            for (int oy = 0; oy < oh; ++oy) {
+              const int iy = oy * op.sh - op.pad_top + ky;
+              if (iy < 0 || iy >= is.h) continue;
+              for (int ox = 0; ox < ow; ++ox) {
+                const int ix = ox * op.sw - op.pad_left + kx;
+                if (ix < 0 || ix >= is.w) continue;
+                cols(row, int64_t(oy) * ow + ox) =
+                    in[size_t((int64_t(ci) * is.h + iy) * is.w + ix)];
+              }
             }
           }
-        }
-    Mat out = w * cols;
-    if (c.n.has(OpKind::kSetBias) && !c.bias.empty())
-      for (int co = 0; co < cout; ++co) out.row(co).array() += c.bias[size_t(co)];
+      }
+      Mat out = w * cols;
+      if (c.n.has(OpKind::kSetBias) && !c.bias.empty())
+        for (int co = 0; co < cout_g; ++co) out.row(co).array() += c.bias[size_t(gi * cout_g + co)];
+      std::copy(out.data(), out.data() + out.size(),
+                result.begin() + int64_t(gi) * cout_g * oh * ow);
+    }
     *sp = Shape{cout, oh, ow};
-    cur->assign(out.data(), out.data() + out.size());
+    *cur = std::move(result);
   }
 
   // ---- the node kernel
 
   void fuse(const Op& op, NodeKernel* nk) const override {
-    nk->k = op.k;
-    nk->stride = op.stride;
-    nk->pad = op.pad;
+    nk->k = op.kh;
+    nk->stride = op.sh;
+    nk->pad = op.pad_top;
   }
 
   bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) const override {
     if (!nd.weights) return fail(why, "conv without weights");
+    const Op& op = *body_op(nd);
+    if (!op.square() || op.group != 1)
+      return fail(why, "op 'conv' with kernel " + kernel_text(op) + ", stride " + stride_text(op) +
+                           ", pad " + pad_text(op) + ", group " + std::to_string(op.group) +
+                           " is not supported by the GAP8 code generator yet (it takes square "
+                           "kernels, one stride, symmetric padding and group 1)");
+    for (const Op& e : nd.ops)
+      if (e.kind == OpKind::kMaxPool && !plain_pool(e)) return fail(why, unsupported_pool(e));
     nk->conv_out.c = nk->out.c;
     nk->conv_out.h = (nk->in.h + 2 * nk->pad - nk->k) / nk->stride + 1;
     nk->conv_out.w = (nk->in.w + 2 * nk->pad - nk->k) / nk->stride + 1;

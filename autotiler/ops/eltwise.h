@@ -15,6 +15,7 @@ class EltwiseOpDef : public OpDef {
       : OpDef(k), fixed_(fixed), per_elem_(per_elem) {
     inputs = n_inputs;
     in_place = true;
+    codegen = true;
   }
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {
     return eltwise_tilings(nk);

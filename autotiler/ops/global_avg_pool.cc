@@ -21,7 +21,7 @@ namespace {
 
 class GlobalAvgPoolOp final : public OpDef {
  public:
-  GlobalAvgPoolOp() : OpDef(OpKind::kGlobalAvgPool) {}
+  GlobalAvgPoolOp() : OpDef(OpKind::kGlobalAvgPool) { codegen = true; }
 
   static constexpr const char* kName = "global_avg_pool";
 

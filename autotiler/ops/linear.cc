@@ -17,10 +17,11 @@ namespace {
 class LinearOp final : public OpDef {
  public:
   LinearOp() : OpDef(OpKind::kLinear) {
-    attrs = {{"out", &Op::out, true, 1}};
+    attrs = {attr_int("out", &Op::out, true, 1)};
     attrs_hint = "out";
     has_weights = true;
     own_bias = true;
+    codegen = true;
   }
 
   bool infer(const Op&, ShapeCtx& c, Shape* s) const override {

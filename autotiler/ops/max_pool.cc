@@ -1,5 +1,6 @@
-// max_pool: max pooling, window k, stride s, no padding; a node's body or a conv's epilogue
-// (fused in bk_conv_q16), with relu as its own epilogue; bk_maxpool_q16.
+// max_pool: max pooling, window kh x kw, strides, padding per side (padding taps are left
+// out: ONNX pads with -inf), ceil_mode; a node's body or a conv's epilogue (fused in
+// bk_conv_q16), with relu as its own epilogue; bk_maxpool_q16 (square, unpadded windows).
 #include <algorithm>
 #include <cmath>
 
@@ -8,6 +9,7 @@
 #include "codegen/node_emit.h"
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ops/window.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -17,48 +19,62 @@ namespace {
 class MaxPoolOp final : public OpDef {
  public:
   MaxPoolOp() : OpDef(OpKind::kMaxPool) {
-    attrs = {{"k", &Op::k, true, 1}, {"stride", &Op::stride, false, 1, true, true}};
+    attrs = {attr_pair("k", &Op::kh, &Op::kw, true, 1),
+             attr_pair("stride", &Op::sh, &Op::sw, false, 1, true, true), attr_pads(),
+             attr_bool("ceil_mode", &Op::ceil_mode)};
     attrs_hint = "k, ...";
     stages = kInBody | kInEpilogue;
     epilogues = {OpKind::kRelu};
+    codegen = true;
+  }
+
+  std::string check_attrs(const Op& op, const char** key) const override {
+    return check_window_pads(op, key);
   }
 
   bool infer(const Op& op, ShapeCtx& c, Shape* s) const override {
-    if (op.k > s->h || op.k > s->w)
-      return c.d->error(op.loc, "pool window " + num(op.k) + "x" + num(op.k) +
-                                    " is larger than its input " + to_string(*s));
-    *s = Shape{s->c, (s->h - op.k) / op.stride + 1, (s->w - op.k) / op.stride + 1};
+    int oh = 0, ow = 0;
+    if (!window_out(op, c, *s, "pool window", &oh, &ow)) return false;
+    *s = Shape{s->c, oh, ow};
     return true;
   }
 
   std::string word(const Op& op) const override {
-    const std::string k = std::to_string(op.k);
-    std::string s = "pool" + k + "x" + k;
-    if (op.stride != op.k) s += "/" + std::to_string(op.stride);
+    std::string s = "pool" + kernel_text(op);
+    if (op.sh != op.kh || op.sw != op.kw) s += "/" + stride_text(op);
+    if (padded(op)) s += "p" + pad_text(op);
+    if (op.ceil_mode) s += "c";
     return s;
   }
 
-  std::string note(const Op& op) const override { return strf(" %dx%d/%d", op.k, op.k, op.stride); }
+  std::string note(const Op& op) const override {
+    if (op.square() && !padded(op) && !op.ceil_mode) return strf(" %dx%d/%d", op.kh, op.kh, op.sh);
+    return window_note(op) + (op.ceil_mode ? " ceil" : "");
+  }
 
   void reference(const Op& op, const RefCtx&, std::vector<int16_t>* cur, Shape* s) const override {
-    *cur = ref::max_pool(*cur, *s, op.k, op.stride, s);
+    *cur = ref::max_pool(*cur, *s, ref::window_of(op), s);
   }
 
   void reference_float(const Op& op, const FloatCtx&, std::vector<float>* cur,
                        Shape* sp) const override {
     const Shape is = *sp;
-    const int k = op.k, stride = op.stride;
     const std::vector<float>& in = *cur;
-    const Shape os{is.c, (is.h - k) / stride + 1, (is.w - k) / stride + 1};
+    const Shape os{is.c, op.out_h(is.h), op.out_w(is.w)};
     std::vector<float> out(size_t(os.elems()));
     for (int c = 0; c < os.c; ++c)
       for (int oy = 0; oy < os.h; ++oy)
         for (int ox = 0; ox < os.w; ++ox) {
           float m = -INFINITY;
-          for (int ky = 0; ky < k; ++ky)
-            for (int kx = 0; kx < k; ++kx)
-              m = std::max(
-                  m, in[size_t((int64_t(c) * is.h + oy * stride + ky) * is.w + ox * stride + kx)]);
+          for (int ky = 0; ky < op.kh; ++ky) {
+            const int iy = oy * op.sh - op.pad_top + ky;
+            if (iy < 0 || iy >= is.h) continue;
+            for (int kx = 0; kx < op.kw; ++kx) {
+              const int ix = ox * op.sw - op.pad_left + kx;
+              if (ix < 0 || ix >= is.w) continue;
+              m = std::max(m, in[size_t((int64_t(c) * is.h + iy) * is.w + ix)]);
+            }
+          }
           out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
         }
     *sp = os;
@@ -66,11 +82,13 @@ class MaxPoolOp final : public OpDef {
   }
 
   void fuse(const Op& op, NodeKernel* nk) const override {
-    nk->pool_k = op.k;
-    nk->pool_stride = op.stride;
+    nk->pool_k = op.kh;
+    nk->pool_stride = op.sh;
   }
 
-  bool check_kernel(const Graph&, const Node&, NodeKernel* nk, std::string* why) const override {
+  bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) const override {
+    for (const Op& op : nd.ops)
+      if (op.kind == OpKind::kMaxPool && !plain_pool(op)) return fail(why, unsupported_pool(op));
     if (nk->pool_k <= 0 || nk->pool_stride <= 0) return fail(why, "bad max_pool");
     return true;
   }

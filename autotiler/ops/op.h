@@ -31,15 +31,54 @@ namespace at {
 class CWriter;
 struct NodeEmit;
 
-// One integer attribute of an op in the graph file: `conv: {k: 3, stride: 2, pad: 1, out: 32}`.
+// One attribute of an op in the graph file: `conv: {k: [3, 1], stride: 2, pad: 1, out: 32}`.
+// kInt: one integer (kBool: 0 or 1, written false/true); kPair: one integer for both or
+// [h, w]; kPads: one integer for all four sides, [h, w] (top = bottom, left = right) or
+// [top, left, bottom, right]; kFloat: a real number (also .inf, -.inf).
 struct AttrSpec {
-  const char* key;
-  int Op::*field;
+  enum class Type { kInt, kBool, kPair, kPads, kFloat };
+  const char* key = nullptr;
+  Type type = Type::kInt;
+  int Op::*f[4] = {};       // the fields: kInt, kBool: f[0]; kPair: h, w; kPads: t, l, b, r
+  float Op::*ff = nullptr;  // kFloat
   bool required = false;
-  int lo = 1;                 // smallest value
+  int lo = 1;                 // smallest value of each integer
   bool at_least_msg = false;  // out of range below: "<key> must be at least <lo>, got <v>"
-  bool default_k = false;     // missing: the value of k (a pool's stride)
+  bool default_k = false;     // missing: the kernel's kh, kw (a pool's stride)
 };
+inline AttrSpec attr_int(const char* key, int Op::*f, bool required, int lo,
+                         bool at_least_msg = false) {
+  AttrSpec a;
+  a.key = key;
+  a.f[0] = f;
+  a.required = required;
+  a.lo = lo;
+  a.at_least_msg = at_least_msg;
+  return a;
+}
+inline AttrSpec attr_bool(const char* key, int Op::*f) {
+  AttrSpec a = attr_int(key, f, false, 0);
+  a.type = AttrSpec::Type::kBool;
+  return a;
+}
+inline AttrSpec attr_pair(const char* key, int Op::*h, int Op::*w, bool required, int lo,
+                          bool at_least_msg = false, bool default_k = false) {
+  AttrSpec a = attr_int(key, h, required, lo, at_least_msg);
+  a.type = AttrSpec::Type::kPair;
+  a.f[1] = w;
+  a.default_k = default_k;
+  return a;
+}
+// `pad`: Op's four padding fields, each >= 0.
+AttrSpec attr_pads();
+inline AttrSpec attr_float(const char* key, float Op::*f, bool required) {
+  AttrSpec a;
+  a.key = key;
+  a.type = AttrSpec::Type::kFloat;
+  a.ff = f;
+  a.required = required;
+  return a;
+}
 
 // What an op's shape inference sees: the node (its parameter counts are filled here), where
 // its keys are in the file, its input tensors, the diagnostics.
@@ -57,6 +96,8 @@ struct RefCtx {
   const std::vector<int16_t>& bias;
   int cout = 0;  // channels of the node's output
   std::function<const std::vector<int16_t>*(size_t k)> input;
+  std::function<const Tensor*(size_t k)> tensor;  // the node's k-th input tensor
+  const Tensor* out = nullptr;                    // the node's output tensor
 };
 struct FloatCtx {
   const Node& n;
@@ -64,6 +105,8 @@ struct FloatCtx {
   const std::vector<float>& bias;
   int cout = 0;
   std::function<std::vector<float>(size_t k)> input;
+  std::function<const Tensor*(size_t k)> tensor;  // the node's k-th input tensor
+  const Tensor* out = nullptr;                    // the node's output tensor
 };
 
 // Whether an op may stand in a stage of a node.
@@ -88,10 +131,13 @@ class OpDef {
   // ---- composition and parameters (front/verify.cc)
   unsigned stages = kInBody;
   std::vector<OpKind> prologues, epilogues;  // body ops: the ops that may fuse around it
-  int inputs = 1;
-  bool has_weights = false;  // the node has weights (and rescales: its shift)
-  bool own_bias = false;     // takes the node's bias (linear; set_bias for a conv)
-  bool needs_bias = false;   // and cannot do without it (set_bias)
+  int inputs = 1;                            // the node's inputs; 0: two or more (concat)
+  bool has_weights = false;                  // the node has weights (and rescales: its shift)
+  bool own_bias = false;                     // takes the node's bias (linear; set_bias for a conv)
+  bool needs_bias = false;                   // and cannot do without it (set_bias)
+  // fixed16: the output's frac may differ from the input's (sigmoid, softmax: the result is
+  // a probability); the other ops without weights keep the input's.
+  bool free_frac = false;
   // Shape of the op's output from s (the value so far in the node); fills parameter counts.
   virtual bool infer(const Op&, ShapeCtx&, Shape*) const { return true; }
 
@@ -106,7 +152,10 @@ class OpDef {
   virtual void reference_float(const Op&, const FloatCtx&, std::vector<float>* /*cur*/,
                                Shape* /*s*/) const {}
 
-  // ---- the node kernel (tiling/): every op of a node adds itself; the body checks the rest
+  // ---- the node kernel (tiling/): every op of a node adds itself; the body checks the rest.
+  // codegen: the GAP8 code generator has a kernel for this body op; without it tiling
+  // rejects the node ("op 'x' is not supported by the GAP8 code generator yet").
+  bool codegen = false;
   virtual void fuse(const Op&, NodeKernel*) const {}
   virtual bool check_kernel(const Graph&, const Node&, NodeKernel*, std::string* /*why*/) const {
     return true;

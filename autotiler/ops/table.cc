@@ -15,6 +15,15 @@ const std::vector<const OpDef*>& op_table() {
   return table;
 }
 
+AttrSpec attr_pads() {
+  AttrSpec a = attr_int("pad", &Op::pad_top, false, 0);
+  a.type = AttrSpec::Type::kPads;
+  a.f[1] = &Op::pad_left;
+  a.f[2] = &Op::pad_bottom;
+  a.f[3] = &Op::pad_right;
+  return a;
+}
+
 const OpDef& op_def(OpKind k) {
   return *op_table()[size_t(k)];
 }

@@ -47,10 +47,16 @@ bool run_reference(const Graph& g, const WeightSet& w, const std::vector<int16_t
     }
     const int cout = g.tensor(n.output)->shape.c;
     std::vector<int16_t> cur = *in;
-    const RefCtx rc{n, np.weights, np.bias, cout, [&](size_t k) {
+    const RefCtx rc{n,
+                    np.weights,
+                    np.bias,
+                    cout,
+                    [&](size_t k) {
                       Shape sk;
                       return value(n.inputs.at(k), &sk);
-                    }};
+                    },
+                    [&](size_t k) { return k < n.inputs.size() ? g.tensor(n.inputs[k]) : nullptr; },
+                    g.tensor(n.output)};
     for (const Op& op : n.ops) op_def(op.kind).reference(op, rc, &cur, &s);
     r->checksums[i] = checksum(cur);
     r->outputs[i] = std::move(cur);

@@ -33,7 +33,13 @@ std::vector<float> float_node(const Graph& g, const WeightSet& w, size_t i, In i
   std::vector<float> bias, weights;
   if (n.bias) bias = to_real(w.nodes[i].bias, n.bias->frac);
   if (n.weights) weights = to_real(w.nodes[i].weights, n.weights->frac);
-  const FloatCtx fc{n, weights, bias, cout, in};
+  const FloatCtx fc{n,
+                    weights,
+                    bias,
+                    cout,
+                    in,
+                    [&](size_t k) { return k < n.inputs.size() ? g.tensor(n.inputs[k]) : nullptr; },
+                    g.tensor(n.output)};
   for (const Op& op : n.ops) op_def(op.kind).reference_float(op, fc, &cur, &s);
   return cur;
 }

@@ -70,7 +70,7 @@ bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* i
   // few kilobytes at most: nothing larger is read.
   const int64_t fw = g.input.frame_w ? g.input.frame_w : t->shape.w;
   const int64_t fh = g.input.frame_w ? g.input.frame_h : t->shape.h;
-  const int64_t most = std::max(t->shape.bytes(), fw * fh + kMaxPgmHeader);
+  const int64_t most = std::max(t->bytes(), fw * fh + kMaxPgmHeader);
   std::vector<uint8_t> b;
   if (!read_user_file(path, "input file", size_t(most), &b, err)) return false;
   if (b.size() >= 3 && b[0] == 'P' && b[1] == '5' && std::isspace(b[2]))
@@ -79,8 +79,8 @@ bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* i
     *err = path + ": error: the graph reads a camera frame: expected a P5 PGM file\n";
     return false;
   }
-  if (int64_t(b.size()) != t->shape.bytes()) {
-    *err = path + ": error: expected " + std::to_string(t->shape.bytes()) + " bytes (" +
+  if (int64_t(b.size()) != t->bytes()) {
+    *err = path + ": error: expected " + std::to_string(t->bytes()) + " bytes (" +
            to_string(t->shape) + " int16), the file has " + std::to_string(b.size()) + "\n";
     return false;
   }

@@ -37,6 +37,16 @@ bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err) {
   const OpDef* body = body_def(nd);
   if (!body) return fail("no basic kernel to run");
   nk->kind = body->kind;
+  if (!body->codegen)
+    return fail("op '" + std::string(to_string(body->kind)) +
+                "' is not supported by the GAP8 code generator yet");
+  for (const std::string& name : nd.inputs)
+    if (const Tensor* t = g.tensor(name); t && t->dtype != DType::kFixed16)
+      return fail("tensor '" + name + "' is " + to_string(t->dtype) +
+                  ": the GAP8 code generator supports fixed16 graphs only yet");
+  if (out->dtype != DType::kFixed16)
+    return fail("tensor '" + out->name + "' is " + to_string(out->dtype) +
+                ": the GAP8 code generator supports fixed16 graphs only yet");
   for (const Op& op : nd.ops) {
     const std::vector<OpKind>& around =
         op.stage == Stage::kPrologue ? body->prologues : body->epilogues;

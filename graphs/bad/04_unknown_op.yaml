@@ -7,6 +7,6 @@ nodes:
     output: {name: y, frac: 8}
     prologue: [set_bias]
     body: [conv: {k: 3, stride: 1, pad: 1, out: 4}]
-    epilogue: [sigmoid]
+    epilogue: [tanh]
     weights: {synthetic: {seed: 1}, frac: 8}
     bias: {synthetic: {seed: 2}, frac: 8}

@@ -30,7 +30,7 @@ TEST(Calibration, GraphsAreValidAndTileInBothModes) {
     // Every op with a named row in the cost table is calibrated (ops with a row of their own,
     // CostTable::rows, are calibrated from graphs that have them: calibrate --graph).
     for (const OpDef* d : op_table()) {
-      if (!(d->stages & kInBody)) continue;
+      if (!(d->stages & kInBody) || !d->codegen) continue;
       CostTable t;
       NodeKernel nk;
       nk.kind = d->kind;

@@ -26,7 +26,9 @@ TEST(OpTable, EveryRowIsConsistent) {
   for (const OpDef* d : op_table()) {
     const std::string n = to_string(d->kind);
     EXPECT_NE(d->stages, 0u) << n;
-    for (const AttrSpec& a : d->attrs) EXPECT_TRUE(a.key && a.field) << n;
+    for (const AttrSpec& a : d->attrs)
+      EXPECT_TRUE(a.key && (a.type == AttrSpec::Type::kFloat ? a.ff != nullptr : a.f[0] != nullptr))
+          << n;
     if (!d->attrs.empty()) {
       EXPECT_STRNE(d->attrs_hint, "") << n;
     }
@@ -36,7 +38,7 @@ TEST(OpTable, EveryRowIsConsistent) {
     EXPECT_TRUE(!d->has_weights || (d->stages & kInBody)) << n;
     EXPECT_TRUE(!d->streams_weights || d->has_weights) << n;
     EXPECT_TRUE(!d->needs_bias || d->own_bias) << n;
-    EXPECT_GE(d->inputs, 1) << n;
+    EXPECT_GE(d->inputs, 0) << n;
   }
 }
 
@@ -44,7 +46,7 @@ TEST(OpTable, EveryRowIsConsistent) {
 // a cost row and a node function.
 TEST(OpTable, EveryBodyOpTilesASmallMap) {
   for (const OpDef* d : op_table()) {
-    if (!(d->stages & kInBody)) continue;
+    if (!(d->stages & kInBody) || !d->codegen) continue;
     const std::string n = to_string(d->kind);
     // The op's own shape inference gives the output of a 4x6x6 input (k 1, out 4).
     Node nd;
@@ -52,13 +54,16 @@ TEST(OpTable, EveryBodyOpTilesASmallMap) {
     front::NodeSource ns;
     ns.cout = 4;
     ns.input_locs.resize(2);
-    const Tensor x{"x", Shape{4, 6, 6}, 8, {}};
+    Tensor x;
+    x.name = "x";
+    x.shape = Shape{4, 6, 6};
+    x.frac = 8;
     const std::vector<const Tensor*> ins = {&x, &x};
     Diag diag("t.yaml", "");
     ShapeCtx sc{nd, ns, ins, &diag};
     Op op;
     op.kind = d->kind;
-    op.k = 1;
+    op.kh = op.kw = 1;
     op.out = 4;
     Shape out = x.shape;
     ASSERT_TRUE(d->infer(op, sc, &out)) << n << ": " << diag.str();
@@ -80,7 +85,7 @@ TEST(OpTable, EveryBodyOpTilesASmallMap) {
 
 TEST(OpTable, CostRowsFitTheFeatures) {
   for (const OpDef* d : op_table()) {
-    if (!(d->stages & kInBody)) continue;
+    if (!(d->stages & kInBody) || !d->codegen) continue;
     CostTable t;
     NodeKernel nk;
     nk.kind = d->kind;

@@ -36,12 +36,12 @@ TEST(Parse, DronetIr) {
   EXPECT_EQ(c1.ops[0].kind, OpKind::kSetBias);
   EXPECT_EQ(c1.ops[0].stage, Stage::kPrologue);
   EXPECT_EQ(c1.ops[1].kind, OpKind::kConv);
-  EXPECT_EQ(c1.ops[1].k, 5);
-  EXPECT_EQ(c1.ops[1].stride, 2);
-  EXPECT_EQ(c1.ops[1].pad, 2);
+  EXPECT_EQ(c1.ops[1].kh, 5);
+  EXPECT_EQ(c1.ops[1].sh, 2);
+  EXPECT_EQ(c1.ops[1].pad_top, 2);
   EXPECT_EQ(c1.ops[2].kind, OpKind::kMaxPool);
   EXPECT_EQ(c1.ops[2].stage, Stage::kEpilogue);
-  EXPECT_EQ(c1.ops[2].stride, 2);
+  EXPECT_EQ(c1.ops[2].sh, 2);
   EXPECT_EQ(c1.weights->count, 800);
   EXPECT_EQ(c1.weights->frac, 12);
   EXPECT_EQ(c1.weights->src.file, "weights_conv2d_1.hex");
@@ -102,11 +102,11 @@ nodes:
     body: [conv: {k: 1, out: 1}]
     weights: {synthetic: {seed: 4}, frac: 3}
 )");
-  EXPECT_EQ(g.nodes[0].ops[0].stride, 3);             // a pool's stride defaults to its window
+  EXPECT_EQ(g.nodes[0].ops[0].sh, 3);                 // a pool's stride defaults to its window
   EXPECT_EQ(g.tensor("p")->shape, (Shape{3, 3, 3}));  // (9 - 3) / 3 + 1
   EXPECT_EQ(g.tensor("p")->frac, 7);                  // frac defaults to the input's
-  EXPECT_EQ(g.nodes[1].ops[0].stride, 1);
-  EXPECT_EQ(g.nodes[1].ops[0].pad, 0);
+  EXPECT_EQ(g.nodes[1].ops[0].sh, 1);
+  EXPECT_EQ(g.nodes[1].ops[0].pad_top, 0);
   EXPECT_EQ(g.tensor("c")->shape, (Shape{2, 1, 1}));
   EXPECT_EQ(g.nodes[1].shift, 3);  // 3 + 7 - 7
   EXPECT_EQ(g.nodes[1].mode, Mode::kPerInputChannel);

@@ -13,19 +13,33 @@ namespace at::mem::testing {
 inline Graph dronet_graph() {
   Graph g;
   g.name = "dronet";
-  g.input = {"input", 324, 244, 62, 44};
+  g.input.tensor = "input";
+  g.input.frame_w = 324;
+  g.input.frame_h = 244;
+  g.input.crop_x = 62;
+  g.input.crop_y = 44;
   auto tensor = [&](const std::string& n, int c, int h, int w) {
-    g.tensors.push_back(Tensor{n, Shape{c, h, w}, 11, {}});
+    Tensor t;
+    t.name = n;
+    t.shape = Shape{c, h, w};
+    t.frac = 11;
+    g.tensors.push_back(t);
   };
   tensor("input", 1, 200, 200);
   g.tensors.back().frac = 8;
+  auto param = [](int64_t count, int frac) {
+    Param p;
+    p.count = count;
+    p.frac = frac;
+    return p;
+  };
   auto op = [](OpKind k, Stage s, int ks = 1, int st = 1, int pad = 0) {
     Op o;
     o.kind = k;
     o.stage = s;
-    o.k = ks;
-    o.stride = st;
-    o.pad = pad;
+    o.kh = o.kw = ks;
+    o.sh = o.sw = st;
+    o.pad_top = o.pad_left = o.pad_bottom = o.pad_right = pad;
     return o;
   };
   auto conv = [&](const std::string& name, const std::string& in, const std::string& out, int cin,
@@ -38,8 +52,8 @@ inline Graph dronet_graph() {
     n.ops.push_back(op(OpKind::kConv, Stage::kBody, k, s, (k - 1) / 2));
     if (pool) n.ops.push_back(op(OpKind::kMaxPool, Stage::kEpilogue, 2, 2));
     if (relu) n.ops.push_back(op(OpKind::kRelu, Stage::kEpilogue));
-    n.weights = Param{int64_t(cout) * cin * k * k, 14, {}};
-    n.bias = Param{cout, 11, {}};
+    n.weights = param(int64_t(cout) * cin * k * k, 14);
+    n.bias = param(cout, 11);
     g.nodes.push_back(n);
     tensor(out, cout, oh, oh);
   };
@@ -62,8 +76,8 @@ inline Graph dronet_graph() {
     n.inputs = {in};
     n.output = out;
     n.ops.push_back(op(OpKind::kLinear, Stage::kBody));
-    n.weights = Param{6272, 11, {}};
-    n.bias = Param{1, 11, {}};
+    n.weights = param(6272, 11);
+    n.bias = param(1, 11);
     g.nodes.push_back(n);
     tensor(out, 1, 1, 1);
   };

@@ -1,0 +1,43 @@
+// clip: min(max(x, min), max) (ONNX Clip; min > max gives max everywhere), element-wise, a
+// node's body; ReLU6 is clip {min: 0, max: 6}. A missing bound is unbounded. Fixed16: the
+// bounds rounded to the input's Q format (ref::clip_bound). No GAP8 kernel yet.
+#include <algorithm>
+
+#include "ops/common.h"
+#include "ops/op.h"
+#include "ops/real_text.h"
+#include "ref/ops.h"
+
+namespace at {
+namespace {
+
+class ClipOp final : public OpDef {
+ public:
+  ClipOp() : OpDef(OpKind::kClip) {
+    attrs = {attr_float("min", &Op::lo, false), attr_float("max", &Op::hi, false)};
+    attrs_hint = "min, max";
+  }
+
+  std::string word(const Op& op) const override {
+    return "clip" + real_text(op.lo) + ".." + real_text(op.hi);
+  }
+  std::string note(const Op& op) const override {
+    return " " + real_text(op.lo) + ".." + real_text(op.hi);
+  }
+
+  void reference(const Op& op, const RefCtx& c, std::vector<int16_t>* cur, Shape*) const override {
+    const int frac = c.tensor(0)->frac;
+    *cur = ref::clip(*cur, ref::clip_bound(op.lo, frac), ref::clip_bound(op.hi, frac));
+  }
+
+  void reference_float(const Op& op, const FloatCtx&, std::vector<float>* cur,
+                       Shape*) const override {
+    for (float& v : *cur) v = std::min(std::max(v, op.lo), op.hi);
+  }
+};
+
+}  // namespace
+
+AT_OP_ROW(Clip, ClipOp)
+
+}  // namespace at

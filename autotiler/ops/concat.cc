@@ -1,0 +1,66 @@
+// concat: two or more inputs of the same H x W stacked along the channels, in input order
+// (ONNX Concat on axis 1); channel-major, that is the inputs' values one after the other.
+// Fixed16: the inputs must share the output's frac; int8/uint8: its scale (the quantiser
+// gives them that scale, so concat is pure placement). No GAP8 kernel yet.
+#include "codegen/c_writer.h"
+#include "ops/common.h"
+#include "ops/op.h"
+
+namespace at {
+namespace {
+
+class ConcatOp final : public OpDef {
+ public:
+  ConcatOp() : OpDef(OpKind::kConcat) { inputs = 0; }
+
+  static std::string q(const std::string& s) { return "'" + s + "'"; }
+
+  bool infer(const Op&, ShapeCtx& c, Shape* s) const override {
+    const Tensor& a = *c.ins[0];
+    int64_t ch = a.shape.c;
+    for (size_t k = 1; k < c.ins.size(); ++k) {
+      const Tensor& b = *c.ins[k];
+      const Loc& at = c.ns.input_locs[k];
+      if (b.shape.h != a.shape.h || b.shape.w != a.shape.w)
+        return c.d->error(at, "shape mismatch: concat of " + q(a.name) + " (" + to_string(a.shape) +
+                                  ") and " + q(b.name) + " (" + to_string(b.shape) +
+                                  "): the maps must have the same H x W");
+      if (b.dtype == DType::kFixed16 && a.dtype == DType::kFixed16 && b.frac != a.frac)
+        return c.d->error(at, "frac mismatch: concat of " + q(a.name) + " (frac " + num(a.frac) +
+                                  ") and " + q(b.name) + " (frac " + num(b.frac) + ")");
+      if ((b.dtype == DType::kInt8 || b.dtype == DType::kUint8) && b.scale != a.scale)
+        return c.d->error(at, "scale mismatch: concat of " + q(a.name) + " (scale " +
+                                  strf("%.9g", double(a.scale)) + ") and " + q(b.name) +
+                                  " (scale " + strf("%.9g", double(b.scale)) + ")");
+      ch += b.shape.c;
+    }
+    if (ch > INT32_MAX)
+      return c.d->error(c.ns.input_locs.back(),
+                        "concat of " + num(ch) + " channels: more than 32-bit sizes allow");
+    *s = Shape{int(ch), a.shape.h, a.shape.w};
+    return true;
+  }
+
+  void reference(const Op&, const RefCtx& c, std::vector<int16_t>* cur, Shape* s) const override {
+    for (size_t k = 1; c.tensor(k); ++k) {
+      const std::vector<int16_t>& b = *c.input(k);
+      cur->insert(cur->end(), b.begin(), b.end());
+      s->c += c.tensor(k)->shape.c;
+    }
+  }
+
+  void reference_float(const Op&, const FloatCtx& c, std::vector<float>* cur,
+                       Shape* s) const override {
+    for (size_t k = 1; c.tensor(k); ++k) {
+      const std::vector<float> b = c.input(k);
+      cur->insert(cur->end(), b.begin(), b.end());
+      s->c += c.tensor(k)->shape.c;
+    }
+  }
+};
+
+}  // namespace
+
+AT_OP_ROW(Concat, ConcatOp)
+
+}  // namespace at
