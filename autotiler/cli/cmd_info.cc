@@ -3,6 +3,7 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
+#include "codegen/c_writer.h"
 #include "front/stats.h"
 #include "json/json.h"
 #include "ops/op.h"
@@ -19,6 +20,13 @@ bool accumulates(const Node& n) {
   return d && d->has_weights;
 }
 
+// The Q column: a fixed16 tensor's frac, else its type (with an 8-bit tensor's scale).
+std::string format_of(const Tensor& t) {
+  if (t.dtype == DType::kFixed16) return std::to_string(t.frac);
+  if (t.dtype == DType::kFloat32) return "f32";
+  return std::string(t.dtype == DType::kInt8 ? "i8" : "u8") + " " + strf("%.4g", double(t.scale));
+}
+
 void print_json(const Graph& g, std::ostream& out) {
   json::Value j;
   j["graph"] = g.name;
@@ -26,7 +34,10 @@ void print_json(const Graph& g, std::ostream& out) {
   json::Value& ji = j["input"];
   ji["name"] = in.name;
   ji["shape"] = shape_json(in.shape);
-  ji["frac"] = in.frac;
+  if (in.dtype == DType::kFixed16)
+    ji["frac"] = in.frac;
+  else
+    ji["dtype"] = to_string(in.dtype);
   if (g.input.frame_w)
     ji["frame"] = {{"width", g.input.frame_w},
                    {"height", g.input.frame_h},
@@ -44,8 +55,13 @@ void print_json(const Graph& g, std::ostream& out) {
     l["output"] = n.output;
     l["in"] = shape_json(s.in);
     l["out"] = shape_json(s.out);
-    l["frac"] = g.tensor(n.output)->frac;
-    if (accumulates(n)) {
+    const Tensor& ot = *g.tensor(n.output);
+    if (ot.dtype == DType::kFixed16)
+      l["frac"] = ot.frac;
+    else
+      l["dtype"] = to_string(ot.dtype);
+    if (ot.dtype == DType::kInt8 || ot.dtype == DType::kUint8) l["scale"] = ot.scale;
+    if (accumulates(n) && ot.dtype == DType::kFixed16) {
       l["shift"] = n.shift;
       l["mode"] = to_string(n.mode);
     }
@@ -67,7 +83,8 @@ void print_json(const Graph& g, std::ostream& out) {
 void print_text(const Graph& g, std::ostream& out) {
   const Tensor& in = *g.tensor(g.input.tensor);
   out << "graph " << g.name << ": " << g.nodes.size() << " nodes; input " << in.name << " "
-      << to_string(in.shape) << " Q" << in.frac;
+      << to_string(in.shape)
+      << (in.dtype == DType::kFixed16 ? " Q" + std::to_string(in.frac) : " " + format_of(in));
   if (g.input.frame_w)
     out << ", cropped at (" << g.input.crop_x << ", " << g.input.crop_y << ") from a "
         << g.input.frame_w << "x" << g.input.frame_h << " frame";
@@ -77,11 +94,11 @@ void print_text(const Graph& g, std::ostream& out) {
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Node& n = g.nodes[i];
     const NodeStats s = node_stats(g, n);
-    const bool acc = accumulates(n);
-    t.row({std::to_string(i), n.name, describe(n), to_string(s.in), to_string(s.out),
-           std::to_string(g.tensor(n.output)->frac), acc ? std::to_string(n.shift) : "",
-           acc ? to_string(n.mode) : "", grouped(s.macs), grouped(s.params),
-           grouped(s.weight_bytes), grouped(s.out_bytes)});
+    const Tensor& ot = *g.tensor(n.output);
+    const bool acc = accumulates(n) && ot.dtype == DType::kFixed16;
+    t.row({std::to_string(i), n.name, describe(n), to_string(s.in), to_string(s.out), format_of(ot),
+           acc ? std::to_string(n.shift) : "", acc ? to_string(n.mode) : "", grouped(s.macs),
+           grouped(s.params), grouped(s.weight_bytes), grouped(s.out_bytes)});
   }
   const GraphStats s = graph_stats(g);
   t.rule();

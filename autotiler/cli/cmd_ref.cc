@@ -1,13 +1,17 @@
 // autotiler ref GRAPH [--weights DIR] [--input FILE] ...: the bit-exact reference run.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <ostream>
 #include <system_error>
 
 #include "cli/args.h"
 #include "cli/common.h"
+#include "codegen/c_writer.h"
+#include "data/npy.h"
 #include "json/json.h"
 #include "ops/op.h"
 #include "ref/executor.h"
@@ -70,6 +74,117 @@ bool dump(const Graph& g, const ref::RefResult& r, const std::string& dir, std::
   return true;
 }
 
+bool make_dir(const std::string& dir, const char* what, std::ostream& err) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    err << dir << ": error: cannot create the " << what << (ec ? ": " + ec.message() : "") << "\n";
+    return false;
+  }
+  return true;
+}
+
+// --save: each graph output as DIR/<name>.npy, float32 real values; a fixed16 graph's raw
+// int16 values beside it as DIR/<name>.raw.npy. Shapes are ONNX's: [1, C, H, W], or [1, N]
+// for an N x 1 x 1 tensor.
+bool save_outputs(const Graph& g, const std::string& dir,
+                  const std::function<std::vector<float>(const std::string&)>& real,
+                  const std::function<const std::vector<int16_t>*(const std::string&)>& raw,
+                  std::ostream& err) {
+  if (!make_dir(dir, "output folder", err)) return false;
+  for (const std::string& o : g.outputs) {
+    const Tensor& t = *g.tensor(o);
+    const std::vector<int64_t> shape =
+        t.shape.h == 1 && t.shape.w == 1 ? std::vector<int64_t>{1, t.shape.c}
+                                         : std::vector<int64_t>{1, t.shape.c, t.shape.h, t.shape.w};
+    std::string e;
+    const std::string base = dir + "/" + file_stem(o);
+    if (!npy::write_file(base + ".npy", npy::from_f32(shape, real(o)), &e)) {
+      err << e;
+      return false;
+    }
+    if (const std::vector<int16_t>* r = raw(o))
+      if (!npy::write_file(base + ".raw.npy", npy::from_i16(shape, *r), &e)) {
+        err << e;
+        return false;
+      }
+  }
+  return true;
+}
+
+// A float32 graph: the float reference (ONNX semantics) on a .npy or PGM input.
+int ref_float(const Graph& g, const std::string& weights, const std::string& input, int64_t seed,
+              const std::string& save_dir, bool json, std::ostream& out, std::ostream& err) {
+  ref::WeightSet w;
+  std::string e;
+  if (!ref::load_weights(g, weights, &w, &e)) {
+    err << e;
+    return 1;
+  }
+  std::vector<float> x;
+  if (input.empty())
+    x = ref::synthetic_input_real(g, uint32_t(seed));
+  else if (!ref::load_input_real(g, input, &x, &e)) {
+    err << e;
+    return 1;
+  }
+  std::vector<std::vector<float>> r;
+  if (!ref::run_float_real(g, w, x, &r, &e)) {
+    err << e;
+    return 1;
+  }
+  auto value = [&](const std::string& name) {
+    const int p = g.producer(name);
+    return p < 0 ? x : r[size_t(p)];
+  };
+  if (!save_dir.empty() && !save_outputs(
+                               g, save_dir, value, [](const std::string&) { return nullptr; }, err))
+    return 1;
+  if (json) {
+    at::json::Value j;
+    j["graph"] = g.name;
+    j["dtype"] = "float32";
+    j["input"] = input.empty() ? "synthetic" : "file";
+    if (input.empty()) j["seed"] = seed;
+    at::json::Value& outputs = j["outputs"] = at::json::Value::object();
+    for (const std::string& o : g.outputs) {
+      at::json::Value& v = outputs[o] = at::json::Value::object();
+      v["shape"] = to_string(g.tensor(o)->shape);
+      v["values"] = value(o);
+    }
+    out << at::json::dump(j, 9);
+    return 0;
+  }
+  out << "graph " << g.name << ", float32, input "
+      << (input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : std::string("file"))
+      << "\n\n";
+  Table t({"id", "name", "output", "shape", "min", "max", "mean"});
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const Tensor& ot = *g.tensor(g.nodes[i].output);
+    double lo = INFINITY, hi = -INFINITY, sum = 0;
+    for (float v : r[i]) {
+      lo = std::min(lo, double(v));
+      hi = std::max(hi, double(v));
+      sum += v;
+    }
+    t.row({std::to_string(i), g.nodes[i].name, ot.name, to_string(ot.shape), fixed(lo, 6),
+           fixed(hi, 6), fixed(r[i].empty() ? 0.0 : sum / double(r[i].size()), 6)});
+  }
+  t.print(out);
+  out << "\noutputs:\n";
+  for (const std::string& o : g.outputs) {
+    const std::vector<float> v = value(o);
+    out << "  " << o << " (" << to_string(g.tensor(o)->shape) << ", float32):";
+    if (v.size() > kMaxPrinted) {
+      out << " " << v.size() << " values\n";
+      continue;
+    }
+    for (float y : v) out << " " << strf("%.9g", double(y));
+    out << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -78,18 +193,25 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
          "arithmetic mode) and prints every layer's checksum (the sum of its output's uint16\n"
          "values) and the network outputs. With --float it also runs the graph in float and\n"
          "prints the quantisation error of each layer, fixed vs float.");
-  std::string graph, weights, input, mode, dump_dir;
+  std::string graph, weights, input, mode, dump_dir, save_dir;
   int64_t seed = 1;
   bool json = false, fl = false;
   a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
-  a.option("--input", "FILE", "input: a P5 PGM frame or a raw little-endian int16 tensor", &input);
+  a.option("--input", "FILE",
+           "input: a P5 PGM frame, a .npy tensor (float32 real values; int16 raw for fixed16) "
+           "or a raw little-endian int16 tensor",
+           &input);
   a.option_int("--seed", "N", "seed of the synthetic input used without --input (default 1)", 0,
                UINT32_MAX, &seed);
   a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
   a.flag("--float", "also run in float and print the per-layer quantisation error", &fl);
   a.option("--dump", "DIR", "write each layer's output to DIR/<id>_<tensor>.raw (int16 LE)",
            &dump_dir);
+  a.option("--save", "DIR",
+           "write each graph output to DIR/<output>.npy (float32 real values; a fixed16 graph's "
+           "int16 values also to DIR/<output>.raw.npy)",
+           &save_dir);
   a.flag("--json", "print JSON instead of tables", &json);
   a.epilog(
       "example:\n"
@@ -102,6 +224,14 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  if (g.tensor(g.input.tensor)->dtype == DType::kFloat32) {
+    if (fl || !dump_dir.empty()) {
+      err << "autotiler ref: --float and --dump are for fixed16 graphs; " << graph
+          << " is float32\n";
+      return 2;
+    }
+    return ref_float(g, weights, input, seed, save_dir, json, out, err);
+  }
   ref::WeightSet w;
   std::string e;
   if (!ref::load_weights(g, weights, &w, &e)) {
@@ -131,6 +261,21 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     ql = ref::quantisation_error(g, r, fa);
   }
   if (!dump_dir.empty() && !dump(g, r, dump_dir, err)) return 1;
+  auto fixed_value = [&](const std::string& name) -> const std::vector<int16_t>* {
+    const int p = g.producer(name);
+    return p < 0 ? &x : &r.outputs[size_t(p)];
+  };
+  if (!save_dir.empty() && !save_outputs(
+                               g, save_dir,
+                               [&](const std::string& name) {
+                                 std::vector<float> v;
+                                 const int frac = g.tensor(name)->frac;
+                                 for (int16_t y : *fixed_value(name))
+                                   v.push_back(float(std::ldexp(double(y), -frac)));
+                                 return v;
+                               },
+                               fixed_value, err))
+    return 1;
 
   const std::string input_desc =
       input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : "file";

@@ -207,60 +207,6 @@ bool read_mode(Reader& r, const Reader::Entry& e, Mode* mode) {
   return true;
 }
 
-bool read_param(Reader& r, const Reader::Entry& e, Param* p, Loc* frac_loc) {
-  Reader::Map m;
-  if (!r.map(e.value, e.key_node.Mark(), "'" + e.key + "'", {"file", "synthetic", "frac", "sum"},
-             &m))
-    return false;
-  p->src.loc = r.loc(m.mark);
-  const Reader::Entry* f = nullptr;
-  if (!r.require(m, "frac", &f) || !r.int32(*f, 0, 15, &p->frac)) return false;
-  *frac_loc = r.loc(f->value);
-  const Reader::Entry* file = m.find("file");
-  const Reader::Entry* syn = m.find("synthetic");
-  if (file && syn)
-    return r.fail(syn->key_node.Mark(), "'" + e.key + "' takes either 'file' or 'synthetic'");
-  if (!file && !syn) return r.fail(m.mark, "'" + e.key + "' needs 'file' or 'synthetic'");
-  if (file) {
-    p->src.kind = ParamSource::Kind::kFile;
-    if (!r.str(*file, &p->src.file)) return false;
-    p->src.loc = r.loc(file->value);
-  } else {
-    p->src.kind = ParamSource::Kind::kSynthetic;
-    Reader::Map sm;
-    if (!r.map(syn->value, syn->key_node.Mark(), "'synthetic'", {"seed", "range"}, &sm))
-      return false;
-    p->src.loc = r.loc(sm.mark);
-    const Reader::Entry* seed = nullptr;
-    int64_t s = 0;
-    if (!r.require(sm, "seed", &seed) || !r.integer(*seed, 0, UINT32_MAX, &s)) return false;
-    p->src.seed = uint32_t(s);
-    if (const Reader::Entry* range = sm.find("range")) {
-      if (!range->value.IsSequence() || range->value.size() != 2)
-        return r.fail(Reader::mark_or(range->value, range->key_node.Mark()),
-                      "'range' must be a sequence [lo, hi]" + Reader::got(range->value));
-      int64_t lo = 0, hi = 0;
-      if (!r.integer(range->value[0], range->key_node.Mark(), "range lo", INT16_MIN, INT16_MAX,
-                     &lo) ||
-          !r.integer(range->value[1], range->key_node.Mark(), "range hi", INT16_MIN, INT16_MAX,
-                     &hi))
-        return false;
-      if (lo > hi)
-        return r.fail(range->value.Mark(),
-                      "range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] is empty");
-      p->src.lo = int(lo);
-      p->src.hi = int(hi);
-    }
-  }
-  if (const Reader::Entry* sum = m.find("sum")) {
-    int64_t s = 0;
-    if (!r.integer(*sum, 0, UINT32_MAX, &s)) return false;
-    p->src.has_sum = true;
-    p->src.sum = uint32_t(s);
-  }
-  return true;
-}
-
 // One integer of an attribute (the value, or one item of its pair or quadruple).
 bool attr_int(Reader& r, const AttrSpec& a, const YAML::Node& v, const YAML::Mark& where,
               int* out) {
@@ -358,6 +304,113 @@ bool read_attr(Reader& r, const AttrSpec& a, const Reader::Entry& e, Op* op) {
   return false;
 }
 
+bool read_dtype(Reader& r, const Reader::Entry& e, DType* t) {
+  std::string s;
+  if (!r.str(e, &s)) return false;
+  const std::optional<DType> d = dtype_from_string(s);
+  if (!d)
+    return r.fail(e.value.Mark(),
+                  "unknown dtype '" + s + "' (expected fixed16, float32, int8, uint8 or int32)");
+  *t = *d;
+  return true;
+}
+
+// A positive real scale.
+bool read_scale(Reader& r, const YAML::Node& v, const YAML::Mark& where, const std::string& what,
+                float* out) {
+  double x = 0;
+  if (!real(r, v, where, what, &x)) return false;
+  if (!(x > 0) || std::isinf(x) || float(x) <= 0 || std::isinf(float(x)))
+    return r.fail(Reader::mark_or(v, where),
+                  what + " must be a positive number, got '" + v.Scalar() + "'");
+  *out = float(x);
+  return true;
+}
+
+// The parameter's dtype: given, or the default of the graph's dtype (fixed16 and float32:
+// the same; int8 and uint8: int8 weights, an int32 bias).
+bool read_param(Reader& r, const Reader::Entry& e, DType def, Param* p, Loc* frac_loc) {
+  Reader::Map m;
+  if (!r.map(e.value, e.key_node.Mark(), "'" + e.key + "'",
+             {"file", "synthetic", "dtype", "frac", "scale", "sum"}, &m))
+    return false;
+  p->src.loc = r.loc(m.mark);
+  const Reader::Entry* f = nullptr;
+  p->dtype = def;
+  if ((f = m.find("dtype")) && !read_dtype(r, *f, &p->dtype)) return false;
+  if (p->dtype == DType::kUint8)
+    return r.fail(f->value.Mark(), "a parameter cannot be uint8 (weights are int8)");
+  if (p->dtype == DType::kFixed16) {
+    if (!r.require(m, "frac", &f) || !r.int32(*f, 0, 15, &p->frac)) return false;
+    *frac_loc = r.loc(f->value);
+  } else if ((f = m.find("frac"))) {
+    return r.fail(f->key_node.Mark(), "'frac' is for fixed16 parameters; this one is " +
+                                          std::string(to_string(p->dtype)));
+  }
+  if ((f = m.find("scale"))) {
+    if (p->dtype != DType::kInt8)
+      return r.fail(f->key_node.Mark(), "'scale' is for int8 parameters; this one is " +
+                                            std::string(to_string(p->dtype)));
+    if (f->value.IsSequence()) {
+      if (f->value.size() == 0) return r.fail(f->value.Mark(), "'scale' must not be empty");
+      for (const YAML::Node& x : f->value) {
+        float s = 0;
+        if (!read_scale(r, x, f->value.Mark(), "a scale", &s)) return false;
+        p->scale.push_back(s);
+      }
+    } else {
+      float s = 0;
+      if (!read_scale(r, f->value, f->key_node.Mark(), "'scale'", &s)) return false;
+      p->scale.push_back(s);
+    }
+  } else if (p->dtype == DType::kInt8) {
+    return r.require(m, "scale", &f);
+  }
+  const Reader::Entry* file = m.find("file");
+  const Reader::Entry* syn = m.find("synthetic");
+  if (file && syn)
+    return r.fail(syn->key_node.Mark(), "'" + e.key + "' takes either 'file' or 'synthetic'");
+  if (!file && !syn) return r.fail(m.mark, "'" + e.key + "' needs 'file' or 'synthetic'");
+  if (file) {
+    p->src.kind = ParamSource::Kind::kFile;
+    if (!r.str(*file, &p->src.file)) return false;
+    p->src.loc = r.loc(file->value);
+  } else {
+    p->src.kind = ParamSource::Kind::kSynthetic;
+    Reader::Map sm;
+    if (!r.map(syn->value, syn->key_node.Mark(), "'synthetic'", {"seed", "range"}, &sm))
+      return false;
+    p->src.loc = r.loc(sm.mark);
+    const Reader::Entry* seed = nullptr;
+    int64_t s = 0;
+    if (!r.require(sm, "seed", &seed) || !r.integer(*seed, 0, UINT32_MAX, &s)) return false;
+    p->src.seed = uint32_t(s);
+    if (const Reader::Entry* range = sm.find("range")) {
+      if (!range->value.IsSequence() || range->value.size() != 2)
+        return r.fail(Reader::mark_or(range->value, range->key_node.Mark()),
+                      "'range' must be a sequence [lo, hi]" + Reader::got(range->value));
+      int64_t lo = 0, hi = 0;
+      if (!r.integer(range->value[0], range->key_node.Mark(), "range lo", INT16_MIN, INT16_MAX,
+                     &lo) ||
+          !r.integer(range->value[1], range->key_node.Mark(), "range hi", INT16_MIN, INT16_MAX,
+                     &hi))
+        return false;
+      if (lo > hi)
+        return r.fail(range->value.Mark(),
+                      "range [" + std::to_string(lo) + ", " + std::to_string(hi) + "] is empty");
+      p->src.lo = int(lo);
+      p->src.hi = int(hi);
+    }
+  }
+  if (const Reader::Entry* sum = m.find("sum")) {
+    int64_t s = 0;
+    if (!r.integer(*sum, 0, UINT32_MAX, &s)) return false;
+    p->src.has_sum = true;
+    p->src.sum = uint32_t(s);
+  }
+  return true;
+}
+
 // One op item: a bare name (`relu`) or a one-key map (`conv: {k: 3, out: 32}`).
 bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource* ns) {
   Op op;
@@ -422,7 +475,8 @@ bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource
   return true;
 }
 
-bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode graph_mode) {
+bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode graph_mode,
+               DType graph_dtype) {
   Reader::Map m;
   if (!r.map(
           y, y.Mark(), "a node",
@@ -450,14 +504,26 @@ bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode gra
     ns->output_loc = r.loc(e->value);
   } else {
     Reader::Map om;
-    if (!r.map(e->value, e->key_node.Mark(), "'output'", {"name", "frac"}, &om)) return false;
+    if (!r.map(e->value, e->key_node.Mark(), "'output'", {"name", "dtype", "frac", "scale"}, &om))
+      return false;
     const Reader::Entry* oe = nullptr;
     if (!r.require(om, "name", &oe) || !r.str(*oe, &n->output)) return false;
     ns->output_loc = r.loc(oe->value);
+    if ((oe = om.find("dtype"))) {
+      if (!read_dtype(r, *oe, &ns->output_dtype)) return false;
+      ns->output_dtype_given = true;
+      ns->output_dtype_loc = r.loc(oe->value);
+    }
     if ((oe = om.find("frac"))) {
       if (!r.int32(*oe, 0, 15, &ns->output_frac)) return false;
       ns->output_frac_given = true;
       ns->output_frac_loc = r.loc(oe->value);
+    }
+    if ((oe = om.find("scale"))) {
+      if (!read_scale(r, oe->value, oe->key_node.Mark(), "'scale'", &ns->output_scale))
+        return false;
+      ns->output_scale_given = true;
+      ns->output_scale_loc = r.loc(oe->value);
     }
   }
   const char* stage_keys[] = {"prologue", "body", "epilogue"};
@@ -476,20 +542,55 @@ bool read_node(Reader& r, const YAML::Node& y, Node* n, NodeSource* ns, Mode gra
   if ((e = m.find("weights"))) {
     n->weights.emplace();
     ns->weights_key_loc = r.loc(e->key_node);
-    if (!read_param(r, *e, &*n->weights, &ns->weights_frac_loc)) return false;
+    const DType def = graph_dtype == DType::kUint8 ? DType::kInt8 : graph_dtype;
+    if (!read_param(r, *e, def, &*n->weights, &ns->weights_frac_loc)) return false;
   }
   if ((e = m.find("bias"))) {
     n->bias.emplace();
     ns->bias_key_loc = r.loc(e->key_node);
-    if (!read_param(r, *e, &*n->bias, &ns->bias_frac_loc)) return false;
+    const bool q8 = graph_dtype == DType::kInt8 || graph_dtype == DType::kUint8;
+    if (!read_param(r, *e, q8 ? DType::kInt32 : graph_dtype, &*n->bias, &ns->bias_frac_loc))
+      return false;
   }
   n->mode = graph_mode;
   return !(e = m.find("mode")) || read_mode(r, *e, &n->mode);
 }
 
-bool read_input(Reader& r, const Reader::Entry& e, Graph* g) {
+// "1/255" or a decimal, positive.
+bool read_pixel_scale(Reader& r, const Reader::Entry& e, Input* in) {
+  if (!e.value.IsScalar())
+    return r.fail(
+        Reader::mark_or(e.value, e.key_node.Mark()),
+        "'pixel_scale' must be a number or a fraction such as 1/255" + Reader::got(e.value));
+  const std::string& s = e.value.Scalar();
+  const size_t slash = s.find('/');
+  double v = 0;
+  auto positive = [&](const std::string& t, double* x) {
+    char* end = nullptr;
+    errno = 0;
+    *x = std::strtod(t.c_str(), &end);
+    return !t.empty() && (std::isdigit(static_cast<unsigned char>(t[0])) || t[0] == '.') &&
+           *end == '\0' && errno != ERANGE && std::isfinite(*x) && *x > 0;
+  };
+  double a = 0, b = 1;
+  if (slash == std::string::npos
+          ? !positive(s, &a)
+          : !positive(s.substr(0, slash), &a) || !positive(s.substr(slash + 1), &b))
+    return r.fail(
+        e.value.Mark(),
+        "'pixel_scale' must be a positive number or a fraction such as 1/255, got '" + s + "'");
+  v = a / b;
+  if (!(v > 0) || !std::isfinite(v) || float(v) <= 0)
+    return r.fail(e.value.Mark(), "'pixel_scale' " + s + " is out of range");
+  in->pixel_scale = v;
+  in->pixel_scale_text = s;
+  return true;
+}
+
+bool read_input(Reader& r, const Reader::Entry& e, DType graph_dtype, Graph* g) {
   Reader::Map m;
-  if (!r.map(e.value, e.key_node.Mark(), "'input'", {"name", "shape", "frac", "frame"}, &m))
+  if (!r.map(e.value, e.key_node.Mark(), "'input'",
+             {"name", "shape", "dtype", "frac", "scale", "frame"}, &m))
     return false;
   Tensor t;
   t.loc = r.loc(m.mark);
@@ -507,17 +608,42 @@ bool read_input(Reader& r, const Reader::Entry& e, Graph* g) {
                    kMaxDim, &dims[i]))
       return false;
   t.shape = Shape{int(dims[0]), int(dims[1]), int(dims[2])};
-  if (!r.require(m, "frac", &x) || !r.int32(*x, 0, 15, &t.frac)) return false;
+  t.dtype = graph_dtype;
+  if ((x = m.find("dtype")) && !read_dtype(r, *x, &t.dtype)) return false;
+  if (t.dtype == DType::kInt32) return r.fail(x->value.Mark(), "the input cannot be int32");
+  if (t.dtype == DType::kFixed16) {
+    if (!r.require(m, "frac", &x) || !r.int32(*x, 0, 15, &t.frac)) return false;
+  } else if ((x = m.find("frac"))) {
+    return r.fail(x->key_node.Mark(),
+                  "'frac' is for a fixed16 input; this one is " + std::string(to_string(t.dtype)));
+  }
+  const bool q8 = t.dtype == DType::kInt8 || t.dtype == DType::kUint8;
+  if ((x = m.find("scale"))) {
+    if (!q8)
+      return r.fail(x->key_node.Mark(), "'scale' is for an int8 or uint8 input; this one is " +
+                                            std::string(to_string(t.dtype)));
+    if (!read_scale(r, x->value, x->key_node.Mark(), "'scale'", &t.scale)) return false;
+  }
   g->input.tensor = t.name;
   if ((x = m.find("frame"))) {
     Reader::Map fm;
-    if (!r.map(x->value, x->key_node.Mark(), "'frame'", {"width", "height", "x", "y"}, &fm))
+    if (!r.map(x->value, x->key_node.Mark(), "'frame'",
+               {"width", "height", "x", "y", "pixel_scale"}, &fm))
       return false;
     const Reader::Entry* f = nullptr;
     if (!r.require(fm, "width", &f) || !r.int32(*f, 1, kMaxDim, &g->input.frame_w)) return false;
     if (!r.require(fm, "height", &f) || !r.int32(*f, 1, kMaxDim, &g->input.frame_h)) return false;
     if ((f = fm.find("x")) && !r.int32(*f, 0, kMaxDim, &g->input.crop_x)) return false;
     if ((f = fm.find("y")) && !r.int32(*f, 0, kMaxDim, &g->input.crop_y)) return false;
+    if ((f = fm.find("pixel_scale")) && !read_pixel_scale(r, *f, &g->input)) return false;
+    if (!f && t.dtype != DType::kFixed16)
+      return r.fail(fm.mark, "a " + std::string(to_string(t.dtype)) +
+                                 " input read from a camera frame needs 'pixel_scale' (the "
+                                 "real value of one pixel step, e.g. 1/255)");
+    if (f && q8 && m.find("scale") && float(g->input.pixel_scale) != t.scale)
+      return r.fail(m.find("scale")->value.Mark(),
+                    "the input's scale must be the frame's pixel_scale (pixels enter as they are)");
+    if (f && q8) t.scale = float(g->input.pixel_scale);
     if (t.shape.c != 1)
       return r.fail(fm.mark, "a camera frame is grey: the input needs 1 channel, not " +
                                  std::to_string(t.shape.c));
@@ -530,26 +656,40 @@ bool read_input(Reader& r, const Reader::Entry& e, Graph* g) {
                                  std::to_string(g->input.frame_w) + "x" +
                                  std::to_string(g->input.frame_h) + " frame");
   }
+  if (q8 && !(t.scale > 0))
+    return r.fail(m.mark, "an " + std::string(to_string(t.dtype)) + " input needs 'scale'");
   g->tensors.push_back(t);
   return true;
 }
 
 bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
   Reader::Map m;
-  if (!r.map(root, root.Mark(), "the graph", {"name", "mode", "input", "nodes", "outputs"}, &m))
+  if (!r.map(root, root.Mark(), "the graph",
+             {"name", "dtype", "mode", "weights", "input", "nodes", "outputs"}, &m))
     return false;
   const Reader::Entry* e = nullptr;
   if (!r.require(m, "name", &e) || !r.str(*e, &g->name)) return false;
   Mode mode = Mode::kPerInputChannel;
   if ((e = m.find("mode")) && !read_mode(r, *e, &mode)) return false;
-  if (!r.require(m, "input", &e) || !read_input(r, *e, g)) return false;
+  DType dtype = DType::kFixed16;
+  if ((e = m.find("dtype")) && !read_dtype(r, *e, &dtype)) return false;
+  if (dtype == DType::kInt32)
+    return r.fail(e->value.Mark(), "a graph cannot be int32 (only parameters can)");
+  if ((e = m.find("weights"))) {
+    if (!r.str(*e, &g->weights)) return false;
+    const std::filesystem::path p(g->weights);
+    g->weights_dir =
+        p.is_absolute() ? g->weights : (std::filesystem::path(g->file).parent_path() / p).string();
+    if (g->weights_dir.empty()) g->weights_dir = ".";
+  }
+  if (!r.require(m, "input", &e) || !read_input(r, *e, dtype, g)) return false;
   if (!r.require(m, "nodes", &e) || !r.seq(*e, "nodes")) return false;
   src->nodes_loc = r.loc(e->key_node);
   if (e->value.size() == 0) return r.fail(e->key_node.Mark(), "'nodes' must not be empty");
   for (const YAML::Node& y : e->value) {
     g->nodes.emplace_back();
     src->nodes.emplace_back();
-    if (!read_node(r, y, &g->nodes.back(), &src->nodes.back(), mode)) return false;
+    if (!read_node(r, y, &g->nodes.back(), &src->nodes.back(), mode, dtype)) return false;
   }
   if ((e = m.find("outputs"))) {
     if (!r.seq(*e, "tensor names")) return false;

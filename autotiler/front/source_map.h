@@ -14,6 +14,12 @@ struct NodeSource {
   bool output_frac_given = false;
   int output_frac = 0;
   Loc output_frac_loc;
+  bool output_dtype_given = false;
+  DType output_dtype = DType::kFixed16;
+  Loc output_dtype_loc;
+  bool output_scale_given = false;
+  float output_scale = 0;
+  Loc output_scale_loc;
   int cout = 0;  // conv `out` or linear `out`; 0 for the other kinds
   Loc body_loc;  // the `body` key, for composition errors without an op to point at
   Loc weights_frac_loc, bias_frac_loc;

@@ -145,6 +145,53 @@ bool check_param(const std::optional<Param>& p, const Loc& key_loc, bool wanted,
   return true;
 }
 
+bool is8(DType t) {
+  return t == DType::kInt8 || t == DType::kUint8;
+}
+
+// A node computes in one arithmetic: fixed16, float32 or 8-bit (int8 and uint8 mix). Its
+// output takes the first input's dtype unless it gives one; 8-bit tensors have a scale (the
+// input's unless given); fixed16 has fracs, the others none.
+bool check_types(Node& n, const NodeSource& ns, const std::vector<const Tensor*>& ins, bool accum,
+                 Diag* d, Tensor* out) {
+  const Tensor& in = *ins[0];
+  out->dtype = ns.output_dtype_given ? ns.output_dtype : in.dtype;
+  auto family = [](DType t) { return is8(t) ? DType::kInt8 : t; };
+  const std::string arith = is8(out->dtype) ? "8-bit" : to_string(out->dtype);
+  if (out->dtype == DType::kInt32)
+    return d->error(ns.output_dtype_loc, "a tensor cannot be int32 (only parameters can)");
+  for (size_t k = 0; k < ins.size(); ++k)
+    if (family(ins[k]->dtype) != family(out->dtype))
+      return d->error(ns.output_dtype_given && k == 0 ? ns.output_dtype_loc : ns.input_locs[k],
+                      "type mismatch: node " + q(n.name) + " computes in " + arith +
+                          " but its input " + q(ins[k]->name) + " is " + to_string(ins[k]->dtype));
+  if (out->dtype != DType::kFixed16 && ns.output_frac_given)
+    return d->error(ns.output_frac_loc, "'frac' is for fixed16 tensors; " + q(out->name) + " is " +
+                                            to_string(out->dtype));
+  if (is8(out->dtype)) {
+    out->scale = ns.output_scale_given ? ns.output_scale : in.scale;
+  } else if (ns.output_scale_given) {
+    return d->error(ns.output_scale_loc, "'scale' is for int8 and uint8 tensors; " + q(out->name) +
+                                             " is " + to_string(out->dtype));
+  }
+  const bool q8 = is8(out->dtype);
+  const DType want_w = q8 ? DType::kInt8 : out->dtype;
+  const DType want_b = q8 ? DType::kInt32 : out->dtype;
+  if (accum && n.weights && n.weights->dtype != want_w)
+    return d->error(n.weights->src.loc, "the weights of a " + arith + " node must be " +
+                                            to_string(want_w) + ", not " +
+                                            to_string(n.weights->dtype));
+  if (n.bias && n.bias->dtype != want_b)
+    return d->error(n.bias->src.loc, "the bias of a " + arith + " node must be " +
+                                         to_string(want_b) + ", not " + to_string(n.bias->dtype));
+  if (q8 && n.weights && !n.weights->scale.empty() && n.weights->scale.size() != 1 &&
+      int64_t(n.weights->scale.size()) != out->shape.c)
+    return d->error(n.weights->src.loc,
+                    "the weights have " + num(int64_t(n.weights->scale.size())) +
+                        " scales; give one, or one per output channel (" + num(out->shape.c) + ")");
+  return true;
+}
+
 }  // namespace
 
 bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
@@ -228,13 +275,18 @@ bool verify_graph(Graph* g, const SourceMap& src, Diag* d) {
       if (!op_def(op.kind).infer(op, sc, &s)) return false;
     if (n.bias) n.bias->count = s.c;
 
-    // Fractional bits and the shift.
+    // Element types: the inputs' and the parameters' match the output's.
     Tensor out;
     out.name = n.output;
     out.shape = s;
     out.loc = ns.output_loc;
+    if (!check_types(n, ns, ins, accum, d, &out)) return false;
+
+    // Fractional bits and the shift.
     out.frac = ns.output_frac_given ? ns.output_frac : in.frac;
-    if (accum) {
+    if (out.dtype != DType::kFixed16) {
+      n.shift = 0;
+    } else if (accum) {
       const int shift = n.weights->frac + in.frac - out.frac;
       if (shift < 0 || shift > 31)
         return d->error(ns.output_frac_given ? ns.output_frac_loc : ns.weights_frac_loc,

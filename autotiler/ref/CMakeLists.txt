@@ -4,5 +4,5 @@ at_warnings(at_ref_ops)
 
 # at_ref: the graph-level reference (executor, weights, inputs, float reference).
 add_library(at_ref executor.cc weights.cc input.cc float_ref.cc)
-target_link_libraries(at_ref PUBLIC at_ir at_ref_ops PRIVATE Eigen3::Eigen gap8_host_io at_ops)
+target_link_libraries(at_ref PUBLIC at_ir at_ref_ops PRIVATE Eigen3::Eigen gap8_host_io at_ops at_data)
 at_warnings(at_ref)

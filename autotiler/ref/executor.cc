@@ -18,6 +18,12 @@ bool run_reference(const Graph& g, const WeightSet& w, const std::vector<int16_t
     *err = g.file + ": error: the weight set does not belong to this graph\n";
     return false;
   }
+  for (const Tensor& t : g.tensors)
+    if (t.dtype != DType::kFixed16) {
+      *err = g.file + ": error: tensor '" + t.name + "' is " + to_string(t.dtype) +
+             ": the fixed16 reference runs fixed16 graphs only\n";
+      return false;
+    }
   r->outputs.assign(g.nodes.size(), {});
   r->checksums.assign(g.nodes.size(), 0);
   // The value of a tensor: the input or an earlier node's output.

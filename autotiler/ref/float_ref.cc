@@ -31,8 +31,11 @@ std::vector<float> float_node(const Graph& g, const WeightSet& w, size_t i, In i
   std::vector<float> cur = in(0);
   const int cout = g.tensor(n.output)->shape.c;
   std::vector<float> bias, weights;
-  if (n.bias) bias = to_real(w.nodes[i].bias, n.bias->frac);
-  if (n.weights) weights = to_real(w.nodes[i].weights, n.weights->frac);
+  auto real = [](const Param& p, const std::vector<int16_t>& fx, const std::vector<float>& f) {
+    return p.dtype == DType::kFloat32 ? f : to_real(fx, p.frac);
+  };
+  if (n.bias) bias = real(*n.bias, w.nodes[i].bias, w.nodes[i].bias_f);
+  if (n.weights) weights = real(*n.weights, w.nodes[i].weights, w.nodes[i].weights_f);
   const FloatCtx fc{n,
                     weights,
                     bias,
@@ -44,13 +47,20 @@ std::vector<float> float_node(const Graph& g, const WeightSet& w, size_t i, In i
   return cur;
 }
 
-bool check(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
-           std::string* err) {
+// Float32 and fixed16 graphs run in float; an 8-bit graph's float is its quantiser's.
+template <typename T>
+bool check(const Graph& g, const WeightSet& w, const std::vector<T>& input, std::string* err) {
   const Tensor* in_t = g.tensor(g.input.tensor);
   if (!in_t || int64_t(input.size()) != in_t->shape.elems() || w.nodes.size() != g.nodes.size()) {
     *err = g.file + ": error: the input or the weights do not match the graph\n";
     return false;
   }
+  for (const Tensor& t : g.tensors)
+    if (t.dtype != DType::kFixed16 && t.dtype != DType::kFloat32) {
+      *err = g.file + ": error: tensor '" + t.name + "' is " + to_string(t.dtype) +
+             ": the float reference runs float32 and fixed16 graphs\n";
+      return false;
+    }
   return true;
 }
 
@@ -59,7 +69,28 @@ bool check(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input
 bool run_float(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
                std::vector<std::vector<float>>* outputs, std::string* err) {
   if (!check(g, w, input, err)) return false;
-  const std::vector<float> x = to_real(input, g.tensor(g.input.tensor)->frac);
+  return run_float_real(g, w, to_real(input, g.tensor(g.input.tensor)->frac), outputs, err);
+}
+
+bool run_float_real(const Graph& g, const WeightSet& w, const std::vector<float>& x,
+                    std::vector<std::vector<float>>* outputs, std::string* err) {
+  if (!check(g, w, x, err)) return false;
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const Node& n = g.nodes[i];
+    for (const std::optional<Param>* p : {&n.weights, &n.bias}) {
+      if (!*p) continue;
+      const NodeParams& np = w.nodes[i];
+      const bool is_w = p == &n.weights;
+      const size_t have = (*p)->dtype == DType::kFloat32 ? (is_w ? np.weights_f : np.bias_f).size()
+                                                         : (is_w ? np.weights : np.bias).size();
+      if (int64_t(have) != (*p)->count) {
+        *err = g.file + ": error: node '" + n.name + "' has " + std::to_string(have) + " " +
+               (is_w ? "weights" : "biases") + ", the graph needs " + std::to_string((*p)->count) +
+               "\n";
+        return false;
+      }
+    }
+  }
   outputs->assign(g.nodes.size(), {});
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Node& n = g.nodes[i];

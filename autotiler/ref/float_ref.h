@@ -15,6 +15,10 @@ namespace at::ref {
 // parameters read as value / 2^frac.
 bool run_float(const Graph& g, const WeightSet& w, const std::vector<int16_t>& input,
                std::vector<std::vector<float>>* outputs, std::string* err);
+// The same from the input's real values: a float32 graph's reference (ONNX semantics, its
+// float32 parameters), or any fixed16 graph in float (its parameters as value / 2^frac).
+bool run_float_real(const Graph& g, const WeightSet& w, const std::vector<float>& input,
+                    std::vector<std::vector<float>>* outputs, std::string* err);
 
 // Each node alone in float, on the real values of its fixed-point inputs (fx, from
 // run_reference): the error this layer adds, without the error it inherits.

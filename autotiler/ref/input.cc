@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
+#include "data/npy.h"
 #include "host_file.h"
 #include "pgm.h"
+#include "ref/ops.h"
 #include "ref/weights.h"
 
 namespace at::ref {
@@ -57,7 +61,78 @@ bool load_pgm(const Graph& g, const Tensor& t, const std::string& path,
   return true;
 }
 
+bool starts_npy(const std::vector<uint8_t>& b) {
+  return b.size() >= 6 && b[0] == 0x93 && std::memcmp(b.data() + 1, "NUMPY", 5) == 0;
+}
+
+bool load_npy(const Tensor& t, const std::string& path, const std::vector<uint8_t>& b,
+              npy::Array* a, std::string* err) {
+  if (!npy::decode(b, path, a, err)) return false;
+  if (a->count() != t.shape.elems()) {
+    *err = path + ": error: the array has " + std::to_string(a->count()) +
+           " values, the graph's input " + to_string(t.shape) + " needs " +
+           std::to_string(t.shape.elems()) + "\n";
+    return false;
+  }
+  return true;
+}
+
+size_t most_bytes(const Graph& g, const Tensor& t) {
+  const int64_t fw = g.input.frame_w ? g.input.frame_w : t.shape.w;
+  const int64_t fh = g.input.frame_w ? g.input.frame_h : t.shape.h;
+  const int64_t npy_most = t.shape.elems() * 4 + 65536;
+  return size_t(std::max({t.bytes(), fw * fh + kMaxPgmHeader, npy_most}));
+}
+
 }  // namespace
+
+bool load_input_real(const Graph& g, const std::string& path, std::vector<float>* input,
+                     std::string* err) {
+  const Tensor* t = g.tensor(g.input.tensor);
+  if (!t) {
+    *err = g.file + ": error: the graph has no input tensor\n";
+    return false;
+  }
+  std::vector<uint8_t> b;
+  if (!read_user_file(path, "input file", most_bytes(g, *t), &b, err)) return false;
+  if (starts_npy(b)) {
+    npy::Array a;
+    if (!load_npy(*t, path, b, &a, err)) return false;
+    if (a.type != npy::Type::kFloat32) {
+      *err = path + ": error: the array is " + std::string(npy::to_string(a.type)) +
+             ": a float32 graph reads float32 inputs\n";
+      return false;
+    }
+    *input = a.f32();
+    return true;
+  }
+  if (b.size() >= 3 && b[0] == 'P' && b[1] == '5' && std::isspace(b[2])) {
+    std::vector<int16_t> px;
+    if (!load_pgm(g, *t, path, b, &px, err)) return false;
+    if (!(g.input.pixel_scale > 0)) {
+      *err = path + ": error: the graph's input has no pixel_scale: a frame cannot be read\n";
+      return false;
+    }
+    input->resize(px.size());
+    for (size_t i = 0; i < px.size(); ++i) (*input)[i] = float(px[i] * g.input.pixel_scale);
+    return true;
+  }
+  *err = path + ": error: expected a .npy tensor or a P5 PGM frame\n";
+  return false;
+}
+
+std::vector<float> synthetic_input_real(const Graph& g, uint32_t seed) {
+  const Tensor* t = g.tensor(g.input.tensor);
+  if (!t) return {};
+  std::vector<float> out;
+  if (g.input.frame_w) {
+    for (int16_t p : synthetic_values(seed, 0, 255, t->shape.elems()))
+      out.push_back(float(p * g.input.pixel_scale));
+    return out;
+  }
+  for (int16_t v : synthetic_values(seed, -256, 255, t->shape.elems())) out.push_back(v / 256.f);
+  return out;
+}
 
 bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* input,
                 std::string* err) {
@@ -68,13 +143,26 @@ bool load_input(const Graph& g, const std::string& path, std::vector<int16_t>* i
   }
   // A raw tensor, or an 8-bit PGM of the frame (or of the tensor's size) with a header of a
   // few kilobytes at most: nothing larger is read.
-  const int64_t fw = g.input.frame_w ? g.input.frame_w : t->shape.w;
-  const int64_t fh = g.input.frame_w ? g.input.frame_h : t->shape.h;
-  const int64_t most = std::max(t->bytes(), fw * fh + kMaxPgmHeader);
   std::vector<uint8_t> b;
-  if (!read_user_file(path, "input file", size_t(most), &b, err)) return false;
+  if (!read_user_file(path, "input file", most_bytes(g, *t), &b, err)) return false;
   if (b.size() >= 3 && b[0] == 'P' && b[1] == '5' && std::isspace(b[2]))
     return load_pgm(g, *t, path, b, input, err);
+  if (starts_npy(b)) {
+    npy::Array a;
+    if (!load_npy(*t, path, b, &a, err)) return false;
+    if (a.type == npy::Type::kInt16) {
+      *input = a.i16();
+      return true;
+    }
+    if (a.type != npy::Type::kFloat32) {
+      *err = path + ": error: the array is " + std::string(npy::to_string(a.type)) +
+             ": a fixed16 input reads int16 (as they are) or float32 (real values)\n";
+      return false;
+    }
+    input->clear();
+    for (float v : a.f32()) input->push_back(round_sat16(std::ldexp(double(v), t->frac)));
+    return true;
+  }
   if (g.input.frame_w) {
     *err = path + ": error: the graph reads a camera frame: expected a P5 PGM file\n";
     return false;

@@ -1,10 +1,14 @@
 #include "ref/weights.h"
 
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <system_error>
 
 #include "host_file.h"
 
+#include "data/npy.h"
 #include "ref/ops.h"
 
 namespace at::ref {
@@ -67,24 +71,121 @@ bool read_file(const std::string& dir, const Param& p, std::vector<int16_t>* out
   return true;
 }
 
-bool load_param(const std::string& dir, const Param& p, std::vector<int16_t>* out,
-                std::string* err) {
-  if (p.src.kind == ParamSource::Kind::kSynthetic) {
-    *out = synthetic_values(p.src.seed, p.src.lo, p.src.hi, p.count);
-  } else if (!read_file(dir, p, out, err)) {
+bool checked_sum(const Param& p, const std::vector<int16_t>& v, std::string* err) {
+  if (!p.src.has_sum) return true;
+  const uint32_t sum = checksum(v);
+  if (sum == p.src.sum) return true;
+  *err = where(p) + ": error: " +
+         (p.src.kind == ParamSource::Kind::kFile ? p.src.file : std::string("synthetic")) +
+         ": checksum " + std::to_string(sum) + " differs from the graph's " +
+         std::to_string(p.src.sum) + "\n";
+  return false;
+}
+
+bool is_npy(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  char m[6] = {};
+  f.read(m, 6);
+  return f && std::memcmp(m, "\x93NUMPY", 6) == 0;
+}
+
+// The npy type that holds a parameter of dtype t.
+npy::Type npy_type(DType t) {
+  switch (t) {
+    case DType::kFloat32:
+      return npy::Type::kFloat32;
+    case DType::kInt8:
+      return npy::Type::kInt8;
+    case DType::kUint8:
+      return npy::Type::kUint8;
+    case DType::kInt32:
+      return npy::Type::kInt32;
+    case DType::kFixed16:
+      break;
+  }
+  return npy::Type::kInt16;
+}
+
+bool read_npy(const std::string& path, const Param& p, npy::Array* a, std::string* err) {
+  std::string e;
+  if (!npy::read_file(path, a, &e)) {
+    *err = where(p) + ": error: weights file " + e;
     return false;
   }
-  if (p.src.has_sum) {
-    const uint32_t sum = checksum(*out);
-    if (sum != p.src.sum) {
-      *err = where(p) + ": error: " +
-             (p.src.kind == ParamSource::Kind::kFile ? p.src.file : std::string("synthetic")) +
-             ": checksum " + std::to_string(sum) + " differs from the graph's " +
-             std::to_string(p.src.sum) + "\n";
-      return false;
-    }
+  const npy::Type want = npy_type(p.dtype);
+  if (a->type != want) {
+    *err = where(p) + ": error: " + path + " holds " + npy::to_string(a->type) + ", the " +
+           to_string(p.dtype) + " parameter needs " + npy::to_string(want) + "\n";
+    return false;
+  }
+  if (a->count() != p.count) {
+    std::string dims;
+    for (int64_t d : a->shape) dims += (dims.empty() ? "" : "x") + std::to_string(d);
+    *err = where(p) + ": error: " + path + " holds " + std::to_string(a->count()) + " values (" +
+           (dims.empty() ? "a scalar" : dims) + "), the graph needs " + std::to_string(p.count) +
+           "\n";
+    return false;
   }
   return true;
+}
+
+template <typename T>
+bool narrowed(const Param& p, const std::vector<int16_t>& v, std::vector<T>* out,
+              std::string* err) {
+  out->clear();
+  for (int16_t x : v) {
+    if (x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max()) {
+      *err = where(p) + ": error: synthetic value " + std::to_string(x) + " does not fit " +
+             to_string(p.dtype) + "\n";
+      return false;
+    }
+    out->push_back(T(x));
+  }
+  return true;
+}
+
+// One parameter into the vector of its dtype (i16, f32, i8 or i32).
+bool load_param(const std::string& dir, const Param& p, std::vector<int16_t>* i16,
+                std::vector<float>* f32, std::vector<int8_t>* i8, std::vector<int32_t>* i32,
+                std::string* err) {
+  if (p.src.kind == ParamSource::Kind::kSynthetic) {
+    const std::vector<int16_t> v = synthetic_values(p.src.seed, p.src.lo, p.src.hi, p.count);
+    switch (p.dtype) {
+      case DType::kFloat32:
+        f32->clear();
+        for (int16_t x : v) f32->push_back(float(x) / 256.0f);
+        return true;
+      case DType::kInt8:
+        return narrowed(p, v, i8, err);
+      case DType::kInt32:
+        i32->assign(v.begin(), v.end());
+        return true;
+      default:
+        *i16 = v;
+        return checked_sum(p, *i16, err);
+    }
+  }
+  if (dir.empty()) {
+    *err = where(p) + ": error: weights file " + p.src.file +
+           ": no weights directory given (--weights DIR, or 'weights' in the graph file)\n";
+    return false;
+  }
+  const std::string path = dir + "/" + p.src.file;
+  if (is_npy(path)) {
+    npy::Array a;
+    if (!read_npy(path, p, &a, err)) return false;
+    *f32 = a.f32();
+    *i8 = a.i8();
+    *i32 = a.i32();
+    *i16 = a.i16();
+    return p.dtype != DType::kFixed16 || checked_sum(p, *i16, err);
+  }
+  if (p.dtype != DType::kFixed16) {
+    *err = where(p) + ": error: " + path + " is not a .npy file: a " + to_string(p.dtype) +
+           " parameter is read from .npy only\n";
+    return false;
+  }
+  return read_file(dir, p, i16, err) && checked_sum(p, *i16, err);
 }
 
 }  // namespace
@@ -97,12 +198,19 @@ std::vector<int16_t> synthetic_values(uint32_t seed, int lo, int hi, int64_t cou
   return v;
 }
 
-bool load_weights(const Graph& g, const std::string& dir, WeightSet* w, std::string* err) {
+bool load_weights(const Graph& g, const std::string& dir_given, WeightSet* w, std::string* err) {
+  const std::string dir = dir_given.empty() ? g.weights_dir : dir_given;
   w->nodes.assign(g.nodes.size(), NodeParams{});
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Node& n = g.nodes[i];
-    if (n.weights && !load_param(dir, *n.weights, &w->nodes[i].weights, err)) return false;
-    if (n.bias && !load_param(dir, *n.bias, &w->nodes[i].bias, err)) return false;
+    NodeParams& np = w->nodes[i];
+    std::vector<int8_t> no_i8;
+    std::vector<int32_t> no_i32;
+    if (n.weights &&
+        !load_param(dir, *n.weights, &np.weights, &np.weights_f, &np.weights_i8, &no_i32, err))
+      return false;
+    if (n.bias && !load_param(dir, *n.bias, &np.bias, &np.bias_f, &no_i8, &np.bias_i32, err))
+      return false;
   }
   return true;
 }

@@ -100,7 +100,7 @@ TEST(Cli, RefNeedsTheWeightFiles) {
   EXPECT_EQ(n.rc, 1);
   EXPECT_EQ(n.err, kGraphs +
                        "/dronet.yaml:23:21: error: weights file weights_conv2d_1.hex: no weights "
-                       "directory given (--weights DIR)\n");
+                       "directory given (--weights DIR, or 'weights' in the graph file)\n");
 }
 
 TEST(Cli, RefDronetFrame22) {
