@@ -5,6 +5,6 @@ at_warnings(at_front_core)
 
 # at_front: graph-file parser, verifier (with shape inference), per-node statistics; the
 # per-op parts come from the op table.
-add_library(at_front parse.cc verify.cc stats.cc)
+add_library(at_front parse.cc verify.cc stats.cc write_graph.cc)
 target_link_libraries(at_front PUBLIC at_ir at_front_core PRIVATE at_ops yaml-cpp)
 at_warnings(at_front)

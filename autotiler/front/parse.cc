@@ -448,13 +448,18 @@ bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource
     n->ops.push_back(op);
     return true;
   }
-  if (!params || params.IsNull())
+  bool required = false;
+  for (const AttrSpec& a : def.attrs) required = required || a.required;
+  if ((!params || params.IsNull()) && required)
     return r.fail(name_mark,
                   "op '" + name + "' needs parameters (" + std::string(def.attrs_hint) + ")");
   std::vector<const char*> keys;
   for (const AttrSpec& a : def.attrs) keys.push_back(a.key);
   Reader::Map m;
-  if (!r.map(params, name_mark, "'" + name + "'", keys, &m)) return false;
+  // An op whose attributes all have defaults may stand as a bare name.
+  if (params && !params.IsNull() && !r.map(params, name_mark, "'" + name + "'", keys, &m))
+    return false;
+  m.mark = name_mark;
   for (const AttrSpec& a : def.attrs) {
     const Reader::Entry* e = m.find(a.key);
     if (!e) {
