@@ -1,0 +1,11 @@
+# alpha not number
+name: bad
+dtype: float32
+input:
+  name: x
+  shape: [4, 8, 8]
+nodes:
+  - name: n
+    inputs: [x]
+    output: y
+    body: [leaky_relu: {alpha: abc}]

@@ -1,0 +1,11 @@
+# clip nan
+name: bad
+dtype: float32
+input:
+  name: x
+  shape: [4, 8, 8]
+nodes:
+  - name: n
+    inputs: [x]
+    output: y
+    body: [clip: {min: .nan, max: 6}]

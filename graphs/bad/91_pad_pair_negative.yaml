@@ -1,0 +1,11 @@
+# pad pair negative
+name: bad
+dtype: float32
+input:
+  name: x
+  shape: [4, 8, 8]
+nodes:
+  - name: n
+    inputs: [x]
+    output: y
+    body: [max_pool: {k: 2, pad: [-1, 0]}]

@@ -1,0 +1,12 @@
+# conv window too large
+name: bad
+dtype: float32
+input:
+  name: x
+  shape: [4, 8, 8]
+nodes:
+  - name: n
+    inputs: [x]
+    output: y
+    body: [conv: {k: [3, 11], pad: [1, 1, 1, 1], out: 4}]
+    weights: {synthetic: {seed: 1}}
