@@ -457,9 +457,11 @@ bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource
   for (const AttrSpec& a : def.attrs) keys.push_back(a.key);
   Reader::Map m;
   // An op whose attributes all have defaults may stand as a bare name.
-  if (params && !params.IsNull() && !r.map(params, name_mark, "'" + name + "'", keys, &m))
-    return false;
-  m.mark = name_mark;
+  if (params && !params.IsNull()) {
+    if (!r.map(params, name_mark, "'" + name + "'", keys, &m)) return false;
+  } else {
+    m.mark = name_mark;
+  }
   for (const AttrSpec& a : def.attrs) {
     const Reader::Entry* e = m.find(a.key);
     if (!e) {
