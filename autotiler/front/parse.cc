@@ -687,6 +687,7 @@ bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
     const std::filesystem::path p(g->weights);
     g->weights_dir =
         p.is_absolute() ? g->weights : (std::filesystem::path(g->file).parent_path() / p).string();
+    while (g->weights_dir.size() > 1 && g->weights_dir.back() == '/') g->weights_dir.pop_back();
     if (g->weights_dir.empty()) g->weights_dir = ".";
   }
   if (!r.require(m, "input", &e) || !read_input(r, *e, dtype, g)) return false;
