@@ -42,6 +42,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+# The ONNX importer: Debian's protobuf and libonnx (the generated onnx::ModelProto classes).
+find_package(Protobuf REQUIRED)
+find_package(ONNX REQUIRED)
 
 enable_testing()
 include(Gap8Guest)

@@ -8,3 +8,6 @@ at_warnings(at_front_core)
 add_library(at_front parse.cc verify.cc stats.cc)
 target_link_libraries(at_front PUBLIC at_ir at_front_core PRIVATE at_ops yaml-cpp)
 at_warnings(at_front)
+
+# at_front_onnx: the ONNX importer (front/onnx/).
+add_subdirectory(onnx)
