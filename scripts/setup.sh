@@ -8,6 +8,7 @@ packages=(
   clang libclang-rt-14-dev clang-format
   libyaml-cpp-dev nlohmann-json3-dev libeigen3-dev libnlopt-cxx-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev libelf-dev
+  libonnx-dev libprotobuf-dev libonnx-testdata python3-onnx
   gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf qemu-user
 )
 # Chromium is only needed by the report's screenshot test.

@@ -4,7 +4,7 @@
 set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 set(AT_ONNX_TESTDATA /usr/share/libonnx-testdata/data/node CACHE PATH
     "ONNX's backend node tests (Debian package libonnx-testdata)")
-add_library(at_onnx_test_models model_builder.cc)
+add_library(at_onnx_test_models model_builder.cc user_models.cc)
 target_include_directories(at_onnx_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(at_onnx_test_models PUBLIC onnx_proto protobuf::libprotobuf)
 at_warnings(at_onnx_test_models)

@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "model_builder.h"
+#include "user_models.h"
 
 namespace at::onnx_in {
 namespace {
@@ -589,6 +590,25 @@ TEST(OnnxConvert, OutputsKeepTheirNames) {
   EXPECT_EQ(summary(ls),
             "relu(x)->out 1 [1,2,2,2]\nslice(x)->same [1,2,2,2]\n"
             "slice(out 1)->out 2 [1,2,2,2]\n");
+}
+
+TEST(OnnxConvert, UserModels) {
+  const char* const want[] = {
+      // BatchNormalization folds into each conv; Clip is ReLU6.
+      // Flatten of C x 1 x 1 moves nothing: the linear reads the pool's output.
+      "conv,clip,conv,clip,conv,clip,conv,clip,conv,clip,global_avg_pool,linear,softmax,",
+      "conv,relu,conv,relu,avg_pool,flatten,linear,softmax,",
+      "conv,leaky_relu,conv,leaky_relu,add,conv,leaky_relu,concat,max_pool,conv,global_avg_pool,"
+      "linear,sigmoid,"};
+  size_t k = 0;
+  for (const onnx_test::UserModel& m : onnx_test::user_models()) {
+    Layers ls;
+    ASSERT_EQ(convert_model(m.model, &ls), "") << m.name;
+    std::string kinds;
+    for (const Layer& l : ls.layers) kinds += std::string(to_string(l.kind)) + ",";
+    EXPECT_EQ(kinds, want[k++]) << m.name;
+    EXPECT_EQ(ls.outputs, std::vector<std::string>{m.output});
+  }
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "front/onnx/model.h"
 
-#include <deque>
 #include <set>
 
 #include "host_file.h"
@@ -174,16 +173,17 @@ bool check_model(Net* net, OnnxDiag* d) {
     waiting[size_t(i)] = int(deps.size());
     for (int p : deps) users[size_t(p)].push_back(i);
   }
-  std::deque<int> ready;
+  // Kahn's algorithm taking the lowest ready index first: a sorted model keeps its order.
+  std::set<int> ready;
   for (int i = 0; i < g.node_size(); ++i)
-    if (waiting[size_t(i)] == 0) ready.push_back(i);
+    if (waiting[size_t(i)] == 0) ready.insert(i);
   net->order.clear();
   while (!ready.empty()) {
-    const int i = ready.front();
-    ready.pop_front();
+    const int i = *ready.begin();
+    ready.erase(ready.begin());
     net->order.push_back(i);
     for (int u : users[size_t(i)])
-      if (--waiting[size_t(u)] == 0) ready.push_back(u);
+      if (--waiting[size_t(u)] == 0) ready.insert(u);
   }
   if (int(net->order.size()) != g.node_size()) {
     // Walk from a waiting node up through waiting producers: the first node met twice lies

@@ -8,7 +8,8 @@ const std::string& ConvertState::resolve(const std::string& name) const {
 }
 
 const Val* OpCtx::val(int k) const {
-  auto it = s_->vals.find(input(k));
+  // The name's own entry: an alias has its own ONNX shape.
+  auto it = s_->vals.find(node.input(k));
   return it == s_->vals.end() ? nullptr : &it->second;
 }
 
