@@ -9,7 +9,7 @@ target_include_directories(at_onnx_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(at_onnx_test_models PUBLIC onnx_proto protobuf::libprotobuf)
 at_warnings(at_onnx_test_models)
 
-add_executable(test_onnx model_test.cc convert_test.cc tensor_test.cc)
+add_executable(test_onnx model_test.cc convert_test.cc tensor_test.cc import_options_test.cc)
 target_link_libraries(test_onnx PRIVATE at_front_onnx at_onnx_test_models GTest::gtest_main)
 target_compile_definitions(test_onnx PRIVATE
   AT_SHARED_DIR="${AT_SHARED_DIR}"
