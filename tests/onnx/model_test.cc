@@ -178,7 +178,7 @@ TEST(OnnxModel, WrongElementTypesOfInitializers) {
   t->add_double_data(1.0);
   EXPECT_EQ(check(b),
             "m.onnx: initializer 'd': error: element type DOUBLE is not supported (FLOAT, INT64, "
-            "INT32)\n");
+            "INT32, BOOL)\n");
   ModelBuilder short_data = relu_model();
   short_data.init("w", {2, 2}, {1, 2, 3});
   EXPECT_EQ(check(short_data),

@@ -47,7 +47,7 @@ TEST(OnnxTensor, BadTensors) {
   onnx::TensorProto str;
   str.set_data_type(onnx::TensorProto::STRING);
   EXPECT_FALSE(from_proto(str, &d, &why));
-  EXPECT_EQ(why, "element type STRING is not supported (FLOAT, INT64, INT32)");
+  EXPECT_EQ(why, "element type STRING is not supported (FLOAT, INT64, INT32, BOOL)");
 }
 
 TEST(OnnxTensor, PbFiles) {

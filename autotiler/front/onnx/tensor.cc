@@ -101,8 +101,16 @@ bool from_proto(const onnx::TensorProto& t, Dense* out, std::string* why) {
       d.i.assign(t.int32_data().begin(), t.int32_data().end());
       got = int64_t(d.i.size());
     }
+  } else if (type == onnx::TensorProto::BOOL) {
+    d.is_float = false;
+    if (raw) {
+      for (char c : t.raw_data()) d.i.push_back(c != 0);
+    } else {
+      for (int32_t v : t.int32_data()) d.i.push_back(v != 0);
+    }
+    got = int64_t(d.i.size());
   } else {
-    *why = "element type " + elem_type_name(type) + " is not supported (FLOAT, INT64, INT32)";
+    *why = "element type " + elem_type_name(type) + " is not supported (FLOAT, INT64, INT32, BOOL)";
     return false;
   }
   if (got != n) {

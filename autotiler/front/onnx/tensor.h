@@ -34,7 +34,7 @@ std::string dims_str(const std::vector<int64_t>& dims);
 // The name of an ONNX element type ("FLOAT", "INT64", ..., or "type N").
 std::string elem_type_name(int t);
 
-// Converts t (FLOAT, INT64 or INT32; inline data or raw_data, little-endian). On failure why
+// Converts t (FLOAT, INT64, INT32 or BOOL; inline data or raw_data, little-endian). On failure why
 // says what is wrong (external data, element type, a data size that does not match dims).
 bool from_proto(const onnx::TensorProto& t, Dense* out, std::string* why);
 
