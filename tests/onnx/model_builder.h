@@ -55,6 +55,7 @@ class ModelBuilder {
   NodeBuilder node(const std::string& op, const std::vector<std::string>& inputs,
                    const std::vector<std::string>& outputs, const std::string& name = "");
   onnx::ModelProto& model() { return m_; }
+  const onnx::ModelProto& proto() const { return m_; }
   std::string bytes() const;
   // Writes the model to path; false when it cannot.
   bool save(const std::string& path) const;
