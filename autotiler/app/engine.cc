@@ -37,18 +37,18 @@ class RefEngine : public Engine {
 
 }  // namespace
 
-bool map_outputs(const Graph& g, OutputMap* m, std::string* err) {
+bool map_outputs(const Graph& g, OutputMap* m, std::string* err, const std::string& steering,
+                 const std::string& collision) {
   *m = OutputMap{};
   for (size_t i = 0; i < g.outputs.size(); ++i) {
     const Tensor* t = g.tensor(g.outputs[i]);
     if (!t || t->shape.elems() != 1) continue;
-    if (t->name == "steering") m->steering = int(i), m->steering_frac = t->frac;
-    if (t->name == "collision") m->collision = int(i), m->collision_frac = t->frac;
+    if (t->name == steering) m->steering = int(i), m->steering_frac = t->frac;
+    if (t->name == collision) m->collision = int(i), m->collision_frac = t->frac;
   }
   if (m->steering < 0 || m->collision < 0) {
-    *err = g.file +
-           ": error: the graph needs two one-element outputs named 'steering' and "
-           "'collision' (the DroNet heads)\n";
+    *err = g.file + ": error: the graph needs two one-element outputs named '" + steering +
+           "' and '" + collision + "' (the steering and collision heads)\n";
     return false;
   }
   return true;

@@ -31,7 +31,11 @@ struct OutputMap {
   int steering = -1, collision = -1;  // indices into graph.outputs
   int steering_frac = 0, collision_frac = 0;
 };
-bool map_outputs(const Graph& g, OutputMap* m, std::string* err);
+// The one-element graph outputs named steering and collision (DroNet v1's names unless
+// given).
+bool map_outputs(const Graph& g, OutputMap* m, std::string* err,
+                 const std::string& steering = "steering",
+                 const std::string& collision = "collision");
 
 class Engine {
  public:

@@ -15,7 +15,7 @@ bool set_target(const std::string& name, SessionOptions* opt, std::ostream& diag
 bool run_session(const SessionOptions& opt, std::ostream& diag, Session* s) {
   const Graph& g = s->graph;
   std::string e;
-  if (!map_outputs(g, &s->heads, &e) ||
+  if (!map_outputs(g, &s->heads, &e, opt.steering_output, opt.collision_output) ||
       !(opt.labelled ? load_dataset(opt.frames_dir, &s->frames, &e)
                      : list_frames(opt.frames_dir, &s->frames, &e)) ||
       !ref::load_weights(g, opt.weights_dir, &s->weights, &e) ||

@@ -39,6 +39,7 @@ struct SessionOptions {
   std::string weights_dir;
   bool progress = true;  // false: no progress display
   bool tty = false;      // the diagnostics stream is a terminal
+  std::string steering_output = "steering", collision_output = "collision";  // the heads
 };
 
 struct Session {

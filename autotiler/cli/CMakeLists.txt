@@ -6,6 +6,8 @@ list(SORT at_cli_commands)
 add_library(at_cli commands.cc args.cc common.cc ${at_cli_commands})
 target_link_libraries(at_cli PUBLIC at_ir PRIVATE at_front at_ref at_json)
 target_link_libraries(at_cli PRIVATE at_app)  # eval, stream
+# The ONNX importer (import; info, ref and eval on MODEL.onnx).
+target_link_libraries(at_cli PRIVATE at_front_onnx gap8_host_io)
 # The tiler's subcommands (tile, plan, generate, run, calibrate).
 target_link_libraries(at_cli PRIVATE at_flow)
 # The design-space exploration report (explore).

@@ -1,6 +1,8 @@
 // autotiler eval GRAPH --weights DIR --dataset DIR: collision accuracy and F1 over a
 // labelled frame folder (HiMax layout), per-frame raw outputs on stdout and in a CSV.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -8,13 +10,77 @@
 #include <ostream>
 
 #include "app/csv.h"
+#include "app/dataset.h"
 #include "app/metrics.h"
 #include "app/progress.h"
 #include "app/session.h"
 #include "cli/args.h"
 #include "cli/common.h"
+#include "front/onnx/float_input.h"
+#include "front/onnx/import.h"
+#include "front/onnx/run_float.h"
+#include "host_file.h"
 
 namespace at::cli {
+namespace {
+
+// Whether tensor t is computed by a sigmoid (its node's last op): then it is a probability,
+// thresholded at 0.5; otherwise a logit, thresholded at 0.
+bool computed_by_sigmoid(const Graph& g, const std::string& t) {
+  const int p = g.producer(t);
+  return p >= 0 && !g.nodes[size_t(p)].ops.empty() &&
+         std::string(to_string(g.nodes[size_t(p)].ops.back().kind)) == "sigmoid";
+}
+
+// A float value in full: the shortest form that reads back the same float.
+std::string real_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.9g", v);
+  return b;
+}
+
+struct FloatFrame {
+  double steering = 0, collision = 0;  // the outputs' values
+};
+
+// A float32 graph (an imported ONNX model) on the reference: each frame through the
+// graph's preprocessing and the float reference.
+bool run_float_frames(const Graph& g, const onnx_in::FloatParams& p,
+                      const std::vector<app::Frame>& frames, const std::string& steering,
+                      const std::string& collision, std::vector<FloatFrame>* out,
+                      std::ostream& err) {
+  for (const std::string& name : {steering, collision}) {
+    const Tensor* t = g.tensor(name);
+    if (!t || t->shape.elems() != 1 ||
+        std::find(g.outputs.begin(), g.outputs.end(), name) == g.outputs.end()) {
+      err << g.file << ": error: the graph needs two one-element outputs named '" << steering
+          << "' and '" << collision
+          << "' (the steering and collision heads: --steering-output, --collision-output)\n";
+      return false;
+    }
+  }
+  for (const app::Frame& f : frames) {
+    std::vector<uint8_t> bytes;
+    std::string e;
+    std::vector<float> x;
+    std::vector<std::vector<float>> outs;
+    if (!gap8emu::read_input_file(f.path, size_t(1) << 26, &bytes, &e)) {
+      err << onnx_in::file_error(f.path, e);
+      return false;
+    }
+    if (!onnx_in::pgm_to_input(g, bytes, f.path, &x, &e) ||
+        !onnx_in::run_float_graph(g, p, x, &outs, &e)) {
+      err << e;
+      return false;
+    }
+    out->push_back({onnx_in::tensor_values(g, x, outs, steering).at(0),
+                    onnx_in::tensor_values(g, x, outs, collision).at(0)});
+  }
+  return true;
+}
+
+}  // namespace
+
 int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("eval",
          "Runs a DroNet-like graph (outputs 'steering' and 'collision') on every frame of a\n"
@@ -26,8 +92,18 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
          "frame_N.pgm files and a labels.txt of one 0/1 label per frame in frame order (or\n"
          "one such folder).");
   std::string graph, weights, dataset, target_name = "ref", csv, mode, mhz_s;
+  std::string steering_out = "steering", collision_out = "collision", frame, crop, pixel_scale;
   bool summary = false, no_progress = false;
-  a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
+  a.positional("GRAPH", "graph file (docs/graph-format.md) or ONNX model (MODEL.onnx)", &graph);
+  a.option("--steering-output", "NAME", "the steering output (default: steering)", &steering_out);
+  a.option("--collision-output", "NAME",
+           "the collision output (default: collision); computed by a sigmoid it is a "
+           "probability (collision when > 0.5), otherwise a logit (collision when > 0)",
+           &collision_out);
+  a.option("--frame", "WxH", "ONNX model: the camera frame the input is cropped from", &frame);
+  a.option("--crop", "X,Y", "ONNX model: where the input's crop starts in the frame", &crop);
+  a.option("--pixel-scale", "S", "ONNX model: the input is pixel * S (1/255 or a decimal)",
+           &pixel_scale);
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
   a.option("--dataset", "DIR", "labelled frames (HiMax layout)", &dataset);
   a.option("--target", "T", "ref (reference executor, default), host or emu (generated code)",
@@ -40,7 +116,10 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   a.epilog(
       "example:\n"
       "  autotiler eval graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
-      "      --dataset ../shared/himax-dev --csv himax.csv\n");
+      "      --dataset ../shared/himax-dev --csv himax.csv\n"
+      "  autotiler eval ../shared/pulp-dronet-v2/models/model_original_himax.onnx \\\n"
+      "      --frame 324x244 --crop 62,44 --pixel-scale 1/255 --dataset ../shared/himax-dev \\\n"
+      "      --steering-output 86 --collision-output 89\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   if (dataset.empty()) {
     err << "autotiler eval: --dataset DIR is required\n" << a.usage();
@@ -67,9 +146,72 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   so.progress = !no_progress;
   so.tty = app::stderr_is_tty();
   if (!app::set_target(target_name, &so, err)) return 2;
+  so.steering_output = steering_out;
+  so.collision_output = collision_out;
   app::Session session;
-  if (int rc = load_graph(graph, mode, &session.graph, err); rc >= 0) return rc;
-  if (!app::run_session(so, err, &session)) return 1;
+  // One row per frame, whichever engine computed it.
+  struct Row {
+    std::string steering_raw, collision_raw;
+    double steering = 0, prob = 0;
+    bool pred = false;
+  };
+  std::vector<Row> rows;
+  bool probability = false;  // the collision output is a sigmoid's
+  if (onnx_in::is_onnx_path(graph)) {
+    if (so.target != app::Target::kRef) {
+      err << "autotiler eval: an ONNX model runs on --target ref (the float reference); "
+             "quantise it for the generated code\n";
+      return 2;
+    }
+    onnx_in::ImportOptions io;
+    std::string e;
+    if (!onnx_in::parse_import_options(frame, crop, pixel_scale, &io, &e)) {
+      err << "autotiler eval: " << e << "\n";
+      return 2;
+    }
+    onnx_in::FloatParams p;
+    std::vector<FloatFrame> ff;
+    if (!onnx_in::import_onnx_file(graph, io, &session.graph, &p, &e) ||
+        !app::load_dataset(dataset, &session.frames, &e) ||
+        !app::open_csv(csv, so.csv_header, &session.csv, &e)) {
+      err << e;
+      return 1;
+    }
+    if (!run_float_frames(session.graph, p, session.frames, steering_out, collision_out, &ff, err))
+      return 1;
+    probability = computed_by_sigmoid(session.graph, collision_out);
+    for (const FloatFrame& f : ff) {
+      Row r;
+      r.steering_raw = real_text(f.steering);
+      r.collision_raw = real_text(f.collision);
+      r.steering = f.steering;
+      r.prob = probability ? f.collision : 1 / (1 + std::exp(-f.collision));
+      r.pred = probability ? f.collision > 0.5 : f.collision > 0;
+      rows.push_back(r);
+    }
+  } else {
+    if (!frame.empty() || !crop.empty() || !pixel_scale.empty()) {
+      err << "autotiler eval: --frame, --crop and --pixel-scale are for ONNX models; a graph "
+             "file holds its preprocessing\n";
+      return 2;
+    }
+    if (int rc = load_graph(graph, mode, &session.graph, err); rc >= 0) return rc;
+    if (!app::run_session(so, err, &session)) return 1;
+    const Graph& g = session.graph;
+    probability = computed_by_sigmoid(g, collision_out);
+    for (const app::Inference& r : session.run.frames) {
+      Row row;
+      row.steering_raw = std::to_string(r.out.steering);
+      row.collision_raw = std::to_string(r.out.collision);
+      row.steering = std::ldexp(double(r.out.steering), -session.heads.steering_frac);
+      const double c = std::ldexp(double(r.out.collision), -session.heads.collision_frac);
+      row.prob = probability
+                     ? c
+                     : app::collision_probability(r.out.collision, session.heads.collision_frac);
+      row.pred = probability ? c > 0.5 : r.out.collision > 0;
+      rows.push_back(row);
+    }
+  }
   const Graph& g = session.graph;
   const std::vector<app::Frame>& frames = session.frames;
 
@@ -79,25 +221,21 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   Table t({"frame", "label", "steering", "collision", "probability", "predicted"});
   for (size_t i = 0; i < frames.size(); ++i) {
     const app::Frame& f = frames[i];
-    const app::Inference& r = session.run.frames[i];
-    const double prob = app::collision_probability(r.out.collision, session.heads.collision_frac);
-    const bool pred = prob > 0.5;
-    all.add(pred, f.label == 1);
+    const Row& r = rows[i];
+    all.add(r.pred, f.label == 1);
     auto it = seq_index.find(f.sequence);
     if (it == seq_index.end()) {
       it = seq_index.emplace(f.sequence, seqs.size()).first;
       seqs.push_back({f.sequence, {}});
     }
-    seqs[it->second].second.add(pred, f.label == 1);
-    t.row({f.name, std::to_string(f.label), std::to_string(r.out.steering),
-           std::to_string(r.out.collision), fixed(prob, 6), pred ? "1" : "0"});
+    seqs[it->second].second.add(r.pred, f.label == 1);
+    t.row({f.name, std::to_string(f.label), r.steering_raw, r.collision_raw, fixed(r.prob, 6),
+           r.pred ? "1" : "0"});
     if (session.csv.is_open())
-      app::csv_row(
-          session.csv,
-          {f.sequence, f.name.substr(f.sequence.empty() ? 0 : f.sequence.size() + 1),
-           std::to_string(f.label), std::to_string(r.out.steering), std::to_string(r.out.collision),
-           fixed(std::ldexp(double(r.out.steering), -session.heads.steering_frac), 6),
-           fixed(prob, 6), pred ? "1" : "0"});
+      app::csv_row(session.csv,
+                   {f.sequence, f.name.substr(f.sequence.empty() ? 0 : f.sequence.size() + 1),
+                    std::to_string(f.label), r.steering_raw, r.collision_raw, fixed(r.steering, 6),
+                    fixed(r.prob, 6), r.pred ? "1" : "0"});
   }
   if (!app::close_csv(so, &session, err)) return 1;
 
@@ -132,8 +270,9 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
   m.print(out);
   out << "\naccuracy " << fixed(all.accuracy(), 3) << ", F1 " << fixed(all.f1(), 3)
-      << " (collision when sigmoid(logit) > 0.5; precision " << fixed(all.precision(), 3)
-      << ", recall " << fixed(all.recall(), 3) << ")\n";
+      << (probability ? " (collision when the probability > 0.5; precision "
+                      : " (collision when sigmoid(logit) > 0.5; precision ")
+      << fixed(all.precision(), 3) << ", recall " << fixed(all.recall(), 3) << ")\n";
   return 0;
 }
 
