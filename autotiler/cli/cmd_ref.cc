@@ -12,6 +12,7 @@
 #include "cli/common.h"
 #include "codegen/c_writer.h"
 #include "data/npy.h"
+#include "front/onnx/tensor.h"
 #include "json/json.h"
 #include "ops/op.h"
 #include "ref/executor.h"
@@ -113,18 +114,36 @@ bool save_outputs(const Graph& g, const std::string& dir,
 }
 
 // A float32 graph: the float reference (ONNX semantics) on a .npy or PGM input.
-int ref_float(const Graph& g, const std::string& weights, const std::string& input, int64_t seed,
-              const std::string& save_dir, bool json, std::ostream& out, std::ostream& err) {
+// w: the parameters when already loaded (an ONNX model imported on the fly), else nullptr.
+int ref_float(const Graph& g, const ref::WeightSet* pre, const std::string& weights,
+              const std::string& input, int64_t seed, const std::string& save_dir, bool json,
+              std::ostream& out, std::ostream& err) {
   ref::WeightSet w;
   std::string e;
-  if (!ref::load_weights(g, weights, &w, &e)) {
+  if (pre) {
+    w = *pre;
+  } else if (!ref::load_weights(g, weights, &w, &e)) {
     err << e;
     return 1;
   }
   std::vector<float> x;
-  if (input.empty())
+  onnx_in::Dense pb;
+  if (input.empty()) {
     x = ref::synthetic_input_real(g, uint32_t(seed));
-  else if (!ref::load_input_real(g, input, &x, &e)) {
+  } else if (input.size() > 3 && input.compare(input.size() - 3, 3, ".pb") == 0) {
+    // An ONNX TensorProto (the conformance suite's input_*.pb), in the model's units.
+    if (!onnx_in::read_tensor_file(input, &pb, &e)) {
+      err << e;
+      return 1;
+    }
+    if (!pb.is_float || pb.count() != g.tensor(g.input.tensor)->shape.elems()) {
+      err << input << ": error: a tensor of " << pb.count() << " "
+          << (pb.is_float ? "float" : "integer") << " values; the input " << g.input.tensor
+          << " needs " << g.tensor(g.input.tensor)->shape.elems() << " float values\n";
+      return 1;
+    }
+    x = pb.f;
+  } else if (!ref::load_input_real(g, input, &x, &e)) {
     err << e;
     return 1;
   }
@@ -196,12 +215,14 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   std::string graph, weights, input, mode, dump_dir, save_dir;
   int64_t seed = 1;
   bool json = false, fl = false;
-  a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
+  ModelOptions mo;
+  a.positional("GRAPH", "graph file (docs/graph-format.md) or ONNX model (MODEL.onnx)", &graph);
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
   a.option("--input", "FILE",
-           "input: a P5 PGM frame, a .npy tensor (float32 real values; int16 raw for fixed16) "
-           "or a raw little-endian int16 tensor",
+           "input: a P5 PGM frame, a .npy tensor (float32 real values; int16 raw for fixed16), "
+           "an ONNX TensorProto .pb (float32 graphs) or a raw little-endian int16 tensor",
            &input);
+  add_model_options(&a, &mo);
   a.option_int("--seed", "N", "seed of the synthetic input used without --input (default 1)", 0,
                UINT32_MAX, &seed);
   a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
@@ -223,14 +244,20 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return 2;
   }
   Graph g;
-  if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  ref::WeightSet model_w;
+  bool has_w = false;
+  if (int rc = load_graph_or_model(graph, mode, mo, &g, &model_w, &has_w, err); rc >= 0) return rc;
+  if (has_w && !weights.empty()) {
+    err << "autotiler ref: --weights is for graph files; an ONNX model holds its weights\n";
+    return 2;
+  }
   if (g.tensor(g.input.tensor)->dtype == DType::kFloat32) {
     if (fl || !dump_dir.empty()) {
       err << "autotiler ref: --float and --dump are for fixed16 graphs; " << graph
           << " is float32\n";
       return 2;
     }
-    return ref_float(g, weights, input, seed, save_dir, json, out, err);
+    return ref_float(g, has_w ? &model_w : nullptr, weights, input, seed, save_dir, json, out, err);
   }
   ref::WeightSet w;
   std::string e;

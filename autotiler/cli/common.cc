@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <optional>
 
+#include "cli/args.h"
+#include "front/onnx/import.h"
 #include "front/parse.h"
 
 namespace at::cli {
@@ -19,11 +21,62 @@ int load_graph(const std::string& path, const std::string& mode, Graph* g, std::
     }
   }
   std::string e;
+  if (onnx_in::is_onnx_path(path)) {
+    onnx_in::FloatParams p;
+    if (!onnx_in::import_onnx_file(path, onnx_in::ImportOptions{}, g, &p, &e)) {
+      err << e;
+      return 1;
+    }
+    return -1;  // float32: no arithmetic mode to override
+  }
   if (!parse_graph_file(path, g, &e)) {
     err << e;
     return 1;
   }
   if (m) *g = with_mode(*g, *m);
+  return -1;
+}
+
+void add_model_options(Args* a, ModelOptions* o) {
+  a->option("--frame", "WxH", "ONNX model: the camera frame its input is cropped from", &o->frame);
+  a->option("--crop", "X,Y", "ONNX model: where the crop starts in the frame (default 0,0)",
+            &o->crop);
+  a->option("--pixel-scale", "S", "ONNX model: its input is pixel * S (1/255 or a decimal)",
+            &o->pixel_scale);
+}
+
+int load_graph_or_model(const std::string& path, const std::string& mode, const ModelOptions& o,
+                        Graph* g, ref::WeightSet* w, bool* has_weights, std::ostream& err) {
+  *has_weights = false;
+  if (!onnx_in::is_onnx_path(path)) {
+    if (!o.frame.empty() || !o.crop.empty() || !o.pixel_scale.empty()) {
+      err << "autotiler: --frame, --crop and --pixel-scale are for ONNX models; " << path
+          << " holds its own preprocessing\n";
+      return 2;
+    }
+    return load_graph(path, mode, g, err);
+  }
+  if (!mode.empty()) {
+    err << "autotiler: --mode is for fixed16 graphs; " << path << " is a float32 ONNX model\n";
+    return 2;
+  }
+  onnx_in::ImportOptions io;
+  std::string e;
+  if (!onnx_in::parse_import_options(o.frame, o.crop, o.pixel_scale, &io, &e)) {
+    err << "autotiler: " << e << "\n";
+    return 2;
+  }
+  onnx_in::FloatParams p;
+  if (!onnx_in::import_onnx_file(path, io, g, &p, &e)) {
+    err << e;
+    return 1;
+  }
+  w->nodes.assign(g->nodes.size(), ref::NodeParams{});
+  for (size_t i = 0; i < g->nodes.size(); ++i) {
+    w->nodes[i].weights_f = std::move(p.weights[i]);
+    w->nodes[i].bias_f = std::move(p.bias[i]);
+  }
+  *has_weights = true;
   return -1;
 }
 

@@ -8,10 +8,27 @@
 #include <vector>
 
 #include "ir/graph.h"
+#include "ref/weights.h"
 
 namespace at::cli {
 
-// Parses path into *g; mode, when not empty, overrides every accumulating node's mode
+class Args;
+
+// The preprocessing of an ONNX model imported on the fly (--frame WxH, --crop X,Y,
+// --pixel-scale S; docs/onnx.md); a graph file holds its own.
+struct ModelOptions {
+  std::string frame, crop, pixel_scale;
+};
+void add_model_options(Args* a, ModelOptions* o);
+
+// A graph file, or MODEL.onnx imported on the fly with o's preprocessing; for a model *w
+// gets its float parameters and *has_weights is set. Returns -1 on success, else the exit
+// code (1: a located diagnostic on err; 2: a bad mode or option).
+int load_graph_or_model(const std::string& path, const std::string& mode, const ModelOptions& o,
+                        Graph* g, ref::WeightSet* w, bool* has_weights, std::ostream& err);
+
+// Parses path into *g (MODEL.onnx: imported, without preprocessing); mode, when not empty,
+// overrides every accumulating node's mode
 // ("per_input_channel" or "int32"). Returns -1 on success, else the exit code, the reason
 // printed on err: 1 for a graph error (located diagnostics), 2 for a bad mode name.
 int load_graph(const std::string& path, const std::string& mode, Graph* g, std::ostream& err);
