@@ -119,5 +119,39 @@ TEST_F(OnnxCli, BadModelsExitOneWithTheLocatedError) {
   EXPECT_NE(t.err.find(": error: not an ONNX model"), std::string::npos) << t.err;
 }
 
+TEST_F(OnnxCli, RefAndInfoTakeTheModel) {
+  ASSERT_TRUE(brightness_model(true).save(path("m.onnx")));
+  // A TensorProto input in the model's units: mean 10.
+  {
+    onnx::TensorProto t = float_tensor("image", {1, 1, 4, 4}, std::vector<float>(16, 10.f));
+    std::ofstream(path("x.pb"), std::ios::binary) << t.SerializeAsString();
+  }
+  Result r = cli({"ref", path("m.onnx"), "--input", path("x.pb")});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("steer (1x1x1, float32): 10.25\n"), std::string::npos) << r.out;
+  // A PGM through the preprocessing: pixel 200 times 1/100 = 2.
+  r = cli(
+      {"ref", path("m.onnx"), "--input", path("data/seq/frame_2.pgm"), "--pixel-scale", "1/100"});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("steer (1x1x1, float32): 2.25\n"), std::string::npos) << r.out;
+  r = cli({"info", path("m.onnx")});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("graph m:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("outputs: steer coll"), std::string::npos) << r.out;
+  // Usage errors: weights or preprocessing where they do not belong, a bad option value.
+  EXPECT_EQ(cli({"ref", path("m.onnx"), "--weights", path("w")}).rc, 2);
+  EXPECT_EQ(cli({"ref", path("m.onnx"), "--frame", "4x"}).rc, 2);
+  // A .pb of the wrong size.
+  {
+    onnx::TensorProto t = float_tensor("image", {3}, {1, 2, 3});
+    std::ofstream(path("bad.pb"), std::ios::binary) << t.SerializeAsString();
+  }
+  r = cli({"ref", path("m.onnx"), "--input", path("bad.pb")});
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_EQ(r.err, path("bad.pb") +
+                       ": error: a tensor of 3 float values; the input image needs "
+                       "16 float values\n");
+}
+
 }  // namespace
 }  // namespace at::onnx_test
