@@ -157,22 +157,31 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   };
   std::vector<Row> rows;
   bool probability = false;  // the collision output is a sigmoid's
-  if (onnx_in::is_onnx_path(graph)) {
+  // A float32 graph (an ONNX model, or the graph file `import` wrote) runs on the float
+  // reference; a fixed16 one through the session (the reference executor or generated code).
+  ModelOptions mo{frame, crop, pixel_scale};
+  ref::WeightSet fw;
+  bool has_w = false;
+  if (int rc = load_graph_or_model(graph, mode, mo, &session.graph, &fw, &has_w, err); rc >= 0)
+    return rc;
+  if (session.graph.tensor(session.graph.input.tensor)->dtype == DType::kFloat32) {
     if (so.target != app::Target::kRef) {
-      err << "autotiler eval: an ONNX model runs on --target ref (the float reference); "
+      err << "autotiler eval: a float32 graph runs on --target ref (the float reference); "
              "quantise it for the generated code\n";
       return 2;
     }
-    onnx_in::ImportOptions io;
     std::string e;
-    if (!onnx_in::parse_import_options(frame, crop, pixel_scale, &io, &e)) {
-      err << "autotiler eval: " << e << "\n";
-      return 2;
+    if (!has_w && !ref::load_weights(session.graph, weights, &fw, &e)) {
+      err << e;
+      return 1;
     }
     onnx_in::FloatParams p;
+    for (ref::NodeParams& np : fw.nodes) {
+      p.weights.push_back(std::move(np.weights_f));
+      p.bias.push_back(std::move(np.bias_f));
+    }
     std::vector<FloatFrame> ff;
-    if (!onnx_in::import_onnx_file(graph, io, &session.graph, &p, &e) ||
-        !app::load_dataset(dataset, &session.frames, &e) ||
+    if (!app::load_dataset(dataset, &session.frames, &e) ||
         !app::open_csv(csv, so.csv_header, &session.csv, &e)) {
       err << e;
       return 1;
@@ -190,12 +199,6 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
       rows.push_back(r);
     }
   } else {
-    if (!frame.empty() || !crop.empty() || !pixel_scale.empty()) {
-      err << "autotiler eval: --frame, --crop and --pixel-scale are for ONNX models; a graph "
-             "file holds its preprocessing\n";
-      return 2;
-    }
-    if (int rc = load_graph(graph, mode, &session.graph, err); rc >= 0) return rc;
     if (!app::run_session(so, err, &session)) return 1;
     const Graph& g = session.graph;
     probability = computed_by_sigmoid(g, collision_out);
