@@ -7,7 +7,7 @@ set(explore_cli_sources ${PROJECT_SOURCE_DIR}/autotiler/cli/cmd_explore.cc
   ${PROJECT_SOURCE_DIR}/autotiler/cli/args.cc ${PROJECT_SOURCE_DIR}/autotiler/cli/common.cc)
 add_executable(at_explore_cli explore_cli_main.cc ${explore_cli_sources})
 target_include_directories(at_explore_cli PRIVATE ${PROJECT_SOURCE_DIR}/autotiler)
-target_link_libraries(at_explore_cli PRIVATE at_explore_flow at_front)
+target_link_libraries(at_explore_cli PRIVATE at_explore_flow at_front at_front_onnx)
 at_warnings(at_explore_cli)
 
 add_executable(explore_test
@@ -17,7 +17,7 @@ add_executable(explore_test
   explore_flow_test.cc
   ${explore_cli_sources})
 target_include_directories(explore_test PRIVATE ${PROJECT_SOURCE_DIR}/autotiler)
-target_link_libraries(explore_test PRIVATE at_explore_flow at_front yaml-cpp GTest::gtest_main)
+target_link_libraries(explore_test PRIVATE at_explore_flow at_front at_front_onnx yaml-cpp GTest::gtest_main)
 target_compile_definitions(explore_test PRIVATE
   AT_EXPLORE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   AT_EXPLORE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs"

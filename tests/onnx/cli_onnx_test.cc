@@ -50,7 +50,10 @@ ModelBuilder brightness_model(bool sigmoid) {
 class OnnxCli : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) / "onnx_cli";
+    // One folder per test: ctest runs the tests of this binary in parallel.
+    dir_ =
+        fs::path(testing::TempDir()) /
+        ("onnx_cli_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "data" / "seq");
     // Four frames: uniform grey at 50, 200, 100, 250; labels 0 1 1 1 (one miss).
