@@ -238,5 +238,24 @@ TEST_F(OnnxCli, ImportRecordsThePreprocessingAndRefusesToClobber) {
   EXPECT_FALSE(fs::exists(path("bad_out")));
 }
 
+TEST_F(OnnxCli, HostileNamesSurviveTheGraphFile) {
+  // Quotes, spaces, YAML syntax, non-ASCII letters and a newline in tensor and node names.
+  const std::string in = "in put: \"x\"", mid = "- [mid]\n#", out = "sortie \xc3\xa9";
+  ModelBuilder b(13, "hostile");
+  b.input(in, {1, 2, 3, 3});
+  b.node("Relu", {in}, {mid}, "node: 'one'");
+  b.node("Sigmoid", {mid}, {out}, "node: 'one'");  // the same node name twice
+  b.output(out);
+  ASSERT_TRUE(b.save(path("h.onnx")));
+  Result r = cli({"import", path("h.onnx"), "-o", path("h")});
+  ASSERT_EQ(r.rc, 0) << r.err;
+  const Result a = cli({"ref", path("h/h.yaml"), "--seed", "3"});
+  const Result m = cli({"ref", path("h.onnx"), "--seed", "3"});
+  ASSERT_EQ(a.rc, 0) << a.err;
+  EXPECT_EQ(outputs_of(a.out), outputs_of(m.out));
+  EXPECT_NE(a.out.find("sortie \xc3\xa9"), std::string::npos) << a.out;
+  EXPECT_NE(a.out.find("- [mid]\\x0a#"), std::string::npos) << a.out;
+}
+
 }  // namespace
 }  // namespace at::onnx_test

@@ -1,6 +1,7 @@
 #include "front/onnx/lower.h"
 
 #include <cctype>
+#include <map>
 #include <set>
 
 namespace at::onnx_in {
@@ -14,6 +15,36 @@ std::string unique(std::string base, std::set<std::string>* taken) {
   for (int k = 2; !taken->insert(s).second; ++k) s = base + "_" + std::to_string(k);
   return s;
 }
+
+// A name as the graph format takes it: control characters (which it refuses) written as
+// "\xNN"; everything else is kept (the writer quotes, the code generator escapes).
+std::string graph_text(const std::string& name) {
+  std::string s;
+  for (char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      static const char kHex[] = "0123456789abcdef";
+      s += std::string("\\x") + kHex[u >> 4] + kHex[u & 15];
+    } else {
+      s += c;
+    }
+  }
+  return s;
+}
+
+// Tensor names of the graph, each ONNX name mapped once (kept unique after graph_text).
+class TensorNames {
+ public:
+  const std::string& operator()(const std::string& onnx_name) {
+    auto it = map_.find(onnx_name);
+    if (it != map_.end()) return it->second;
+    return map_.emplace(onnx_name, unique(graph_text(onnx_name), &taken_)).first->second;
+  }
+
+ private:
+  std::map<std::string, std::string> map_;
+  std::set<std::string> taken_;
+};
 
 // File-name-safe: letters, digits, '-', '_' and '.' (not leading), the rest '_'.
 std::string file_stem(const std::string& name) {
@@ -68,10 +99,11 @@ bool lower(const Layers& ls, const std::string& name, const ImportOptions& opt, 
            FloatParams* p, OnnxDiag* d) {
   *g = Graph{};
   *p = FloatParams{};
-  g->name = name;
+  TensorNames tn;
+  g->name = graph_text(name);
   g->file = d->file();
   g->weights = "weights";
-  g->input.tensor = ls.input;
+  g->input.tensor = tn(ls.input);
   g->input.frame_w = opt.frame_w;
   g->input.frame_h = opt.frame_h;
   g->input.crop_x = opt.crop_x;
@@ -79,7 +111,7 @@ bool lower(const Layers& ls, const std::string& name, const ImportOptions& opt, 
   g->input.pixel_scale = opt.pixel_scale;
   g->input.pixel_scale_text = opt.pixel_scale_text;
   Tensor in;
-  in.name = ls.input;
+  in.name = tn(ls.input);
   in.shape = shape_of(ls.input_dims);
   in.dtype = DType::kFloat32;
   g->tensors.push_back(in);
@@ -88,10 +120,10 @@ bool lower(const Layers& ls, const std::string& name, const ImportOptions& opt, 
     Node n;
     n.name = unique(l.src.name.empty()
                         ? std::string(to_string(l.kind)) + "_" + std::to_string(l.src.index)
-                        : l.src.name,
+                        : graph_text(l.src.name),
                     &names);
-    n.inputs = l.inputs;
-    n.output = l.output;
+    for (const std::string& i : l.inputs) n.inputs.push_back(tn(i));
+    n.output = tn(l.output);
     std::vector<float> w, b;
     switch (l.kind) {
       case LayerKind::kConv: {
@@ -149,7 +181,7 @@ bool lower(const Layers& ls, const std::string& name, const ImportOptions& opt, 
     if (!w.empty()) n.weights = float_param(int64_t(w.size()), stem + ".weight.npy");
     if (!b.empty()) n.bias = float_param(int64_t(b.size()), stem + ".bias.npy");
     Tensor t;
-    t.name = l.output;
+    t.name = tn(l.output);
     const std::vector<int64_t>* dims = ls.dims(l.output);
     if (!dims) return d->node_error(l.src, "internal: no shape for " + quoted(l.output));
     t.shape = shape_of(*dims);
@@ -159,7 +191,7 @@ bool lower(const Layers& ls, const std::string& name, const ImportOptions& opt, 
     p->weights.push_back(std::move(w));
     p->bias.push_back(std::move(b));
   }
-  g->outputs = ls.outputs;
+  for (const std::string& o : ls.outputs) g->outputs.push_back(tn(o));
   return true;
 }
 
