@@ -141,6 +141,22 @@ TEST(OnnxModel, CycleIsFound) {
       << e;
 }
 
+TEST(OnnxModel, DeclaredOutputShapeMustMatchTheInferredOne) {
+  ModelBuilder b = relu_model();
+  onnx::TensorShapeProto* s = b.model()
+                                  .mutable_graph()
+                                  ->mutable_output(0)
+                                  ->mutable_type()
+                                  ->mutable_tensor_type()
+                                  ->mutable_shape();
+  for (int64_t d : {1, 2, 3, 3}) s->add_dim()->set_dim_value(d);
+  EXPECT_EQ(check(b), "");
+  s->mutable_dim(3)->set_dim_value(4);
+  EXPECT_EQ(check(b),
+            "m.onnx: output 'y': error: the model declares shape [1,2,3,4], the importer infers "
+            "[1,2,3,3]\n");
+}
+
 TEST(OnnxModel, NodesOutOfOrderAreSorted) {
   ModelBuilder b(13);
   b.input("x", {1, 2, 4, 4});

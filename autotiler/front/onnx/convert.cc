@@ -76,11 +76,23 @@ bool convert(const Net& net, Layers* out, OnnxDiag* d) {
   ls.input = net.input;
   ls.input_dims = net.input_dims;
   ls.layers = std::move(s.out.layers);
-  for (const std::string& o : net.outputs) {
-    const Val& v = s.vals.at(o);
+  for (const onnx::ValueInfoProto& vi : g.output()) {
+    const Val& v = s.vals.at(vi.name());
     if (v.constant)
-      return d->value_error("output", o,
+      return d->value_error("output", vi.name(),
                             "is a constant (it does not depend on the input); not supported");
+    // A shape the model declares must be the one inferred here.
+    if (!vi.type().tensor_type().has_shape()) continue;
+    Dims declared;
+    bool fixed = true;
+    for (const onnx::TensorShapeProto::Dimension& dim : vi.type().tensor_type().shape().dim()) {
+      fixed = fixed && dim.has_dim_value();
+      declared.push_back(dim.dim_value());
+    }
+    if (fixed && declared != v.dims)
+      return d->value_error("output", vi.name(),
+                            "the model declares shape " + dims_str(declared) +
+                                ", the importer infers " + dims_str(v.dims));
   }
   ls.outputs.clear();
   for (const std::string& o : net.outputs) ls.outputs.push_back(s.resolve(o));
