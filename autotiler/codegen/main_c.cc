@@ -4,17 +4,12 @@
 
 namespace at {
 
-std::string emit_main_c(const NetCtx& c) {
-  const std::string& N = c.names.NET;
+namespace {
+
+// The per-layer line (emit.h) and the outputs, in the API's printf.
+void emit_on_layer(CWriter& w, const NetCtx& c) {
   const std::string& n = c.names.net;
-  CWriter w =
-      start_file(c.opt,
-                 "\nThe program: reads the input from L3, runs the network, prints per layer its "
-                 "checksum\n(sum of the output's uint16 values), an FNV-1a hash of its bytes and "
-                 "its cycles, then\nthe outputs.");
-  w.line(strf("#include \"%s.h\"", n.c_str()));
-  w.line("#include \"rt/rt.h\"");
-  w.blank();
+  const Api& api = c.api();
   w.open_scope(
       strf("static void on_layer(int layer, const int16_t* out, uint32_t elems, const "
            "%s_layer_stats_t* st,\n                     void* user)",
@@ -28,13 +23,161 @@ std::string emit_main_c(const NetCtx& c) {
   w.line("hash = (hash ^ (v & 0xffu)) * 16777619u;");
   w.line("hash = (hash ^ (uint32_t)(v >> 8)) * 16777619u;");
   w.close_scope();
-  w.line(
-      strf("rt_printf(\"layer %%d %%s cycles %%u l3 %%u dma_stall %%u compute %%u checksum %%u "
-           "hash %%08x\\n\", layer,\n          %s_layer_names[layer], st->cycles, st->l3, "
-           "st->dma_stall, st->compute, sum, hash);",
-           n.c_str()));
+  if (!api.pmsis())
+    w.line(
+        strf("rt_printf(\"layer %%d %%s cycles %%u l3 %%u dma_stall %%u compute %%u checksum %%u "
+             "hash %%08x\\n\", layer,\n          %s_layer_names[layer], st->cycles, st->l3, "
+             "st->dma_stall, st->compute, sum, hash);",
+             n.c_str()));
+  else
+    w.line(
+        strf("printf(\"layer %%d %%s cycles %%u l3 %%u dma_stall %%u compute %%u checksum %%u "
+             "hash %%08x\\n\", layer,\n       %s_layer_names[layer], (unsigned)st->cycles, "
+             "(unsigned)st->l3, (unsigned)st->dma_stall,\n       (unsigned)st->compute, "
+             "(unsigned)sum, (unsigned)hash);",
+             n.c_str()));
   w.close_scope();
   w.blank();
+}
+
+void emit_outputs(CWriter& w, const NetCtx& c) {
+  const std::string& N = c.names.NET;
+  const std::string& n = c.names.net;
+  const char* pf = c.api().printf_fn();
+  const char* u = c.api().pmsis() ? "(unsigned)" : "";
+  w.open_scope(strf("for (o = 0; o < %s_NB_OUTPUTS; o++)", N.c_str()));
+  w.line(strf("const int16_t* v = (const int16_t*)(l2 + %s_output_offsets[o]);", n.c_str()));
+  w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf, n.c_str(),
+              u, n.c_str()));
+  w.line(strf("for (i = 0; i < %s_output_elems[o]; i++) %s(\" %%d\", v[i]);", n.c_str(), pf));
+  w.line(strf("%s(\"\\n\");", pf));
+  w.close_scope();
+  w.line(strf("%s(\"done\\n\");", pf));
+}
+
+// PMSIS: the L3 image from the flash's file system into HyperRAM (as a board boots it).
+void emit_load_l3(CWriter& w, const NetCtx& c) {
+  const std::string& N = c.names.NET;
+  w.comment(
+      "Copies the L3 image from the flash's read-only file system (the file `make flash` put\n"
+      "there) into HyperRAM at l3, through buf in L2.");
+  w.open_scope("static int load_l3(struct pi_device* ram, uint32_t l3, uint8_t* buf)");
+  w.line("struct pi_device flash, fs;");
+  w.line("struct pi_hyperflash_conf flash_conf;");
+  w.line("struct pi_fs_conf fs_conf;");
+  w.line("pi_fs_file_t* file;");
+  w.line("uint32_t done = 0;");
+  w.line("pi_hyperflash_conf_init(&flash_conf);");
+  w.line("pi_open_from_conf(&flash, &flash_conf);");
+  w.line("if (pi_flash_open(&flash)) return -1;");
+  w.line("pi_fs_conf_init(&fs_conf);");
+  w.line("fs_conf.flash = &flash;");
+  w.line("pi_open_from_conf(&fs, &fs_conf);");
+  w.line("if (pi_fs_mount(&fs)) return -1;");
+  w.line("file = pi_fs_open(&fs, L3_FILE, 0);");
+  w.line(strf("if (!file || file->size < %s_L3_BYTES) return -1;", N.c_str()));
+  w.open_scope(strf("while (done < %s_L3_BYTES)", N.c_str()));
+  w.line(strf("const uint32_t left = %s_L3_BYTES - done;", N.c_str()));
+  w.line("const uint32_t n = left < L3_CHUNK ? left : L3_CHUNK;");
+  w.line("if (pi_fs_read(file, buf, n) != (int32_t)n) return -1;");
+  w.line("pi_ram_write(ram, l3 + done, buf, n);");
+  w.line("done += n;");
+  w.close_scope();
+  w.line("pi_fs_close(file);");
+  w.line("pi_fs_unmount(&fs);");
+  w.line("pi_flash_close(&flash);");
+  w.line("return 0;");
+  w.close_scope();
+  w.blank();
+}
+
+void emit_pmsis_main(CWriter& w, const NetCtx& c) {
+  const std::string& N = c.names.NET;
+  const std::string& n = c.names.net;
+  emit_load_l3(w, c);
+  w.comment("Fails the run with a message.");
+  w.open_scope("static void fail(const char* what)");
+  w.line("printf(\"error: %s\\n\", what);");
+  w.line("pmsis_exit(1);");
+  w.close_scope();
+  w.blank();
+  w.open_scope("static void app_main(void)");
+  w.line("struct pi_device cluster, ram;");
+  w.line("struct pi_cluster_conf cluster_conf;");
+  w.line("struct pi_hyperram_conf ram_conf;");
+  w.line(strf("uint8_t* l2 = (uint8_t*)pi_l2_malloc(%s_L2_BYTES);", N.c_str()));
+  w.line("uint32_t l3 = 0;");
+  w.line("int o;");
+  w.line("uint32_t i;");
+  w.line("if (!l2) fail(\"the L2 plan does not fit in L2\");");
+  w.line("pi_hyperram_conf_init(&ram_conf);");
+  w.line("pi_open_from_conf(&ram, &ram_conf);");
+  w.line("if (pi_ram_open(&ram)) fail(\"cannot open the HyperRAM\");");
+  w.line(strf("if (pi_ram_alloc(&ram, &l3, %s_L3_BYTES)) fail(\"the L3 image does not fit in "
+              "HyperRAM\");",
+              N.c_str()));
+  w.line("if (load_l3(&ram, l3, l2)) fail(\"cannot read \" L3_FILE \" from the flash\");");
+  w.line("pi_cluster_conf_init(&cluster_conf);");
+  w.line("pi_open_from_conf(&cluster, &cluster_conf);");
+  w.line("if (pi_cluster_open(&cluster)) fail(\"cannot open the cluster\");");
+  w.line("pi_perf_conf(1 << PI_PERF_CYCLES);");
+  w.line("pi_perf_reset();");
+  w.line("pi_perf_start();");
+  w.line(strf("pi_ram_read(&ram, l3 + %s_L3_INPUT, l2 + %s_L2_INPUT, %s_INPUT_BYTES);", N.c_str(),
+              N.c_str(), N.c_str()));
+  w.line(strf("%s_run(&cluster, &ram, l3, l2, on_layer, 0);", n.c_str()));
+  emit_outputs(w, c);
+  w.line("pi_cluster_close(&cluster);");
+  w.line("pi_ram_close(&ram);");
+  w.line("pmsis_exit(0);");
+  w.close_scope();
+  w.blank();
+  w.open_scope("int main(void)");
+  w.line("return pmsis_kickoff((void*)app_main);");
+  w.close_scope();
+}
+
+}  // namespace
+
+std::string l3_file_name(const NetCtx& c) {
+  return c.names.net + "_l3.bin";
+}
+
+std::string emit_main_c(const NetCtx& c) {
+  const std::string& N = c.names.NET;
+  const std::string& n = c.names.net;
+  const Api& api = c.api();
+  CWriter w = start_file(
+      c.opt, api.pmsis()
+                 ? "\nThe program: copies the L3 image from the flash into HyperRAM, reads the "
+                   "input from it,\nruns the network, prints per layer its checksum (sum of the "
+                   "output's uint16 values),\nan FNV-1a hash of its bytes and its cycles, then "
+                   "the outputs."
+                 : "\nThe program: reads the input from L3, runs the network, prints per layer its "
+                   "checksum\n(sum of the output's uint16 values), an FNV-1a hash of its bytes and "
+                   "its cycles, then\nthe outputs.");
+  if (api.pmsis()) {
+    w.line("#include <stdio.h>");
+    w.blank();
+    w.line("#include \"bsp/flash/hyperflash.h\"");
+    w.line("#include \"bsp/fs.h\"");
+    w.line("#include \"bsp/ram/hyperram.h\"");
+    w.line(strf("#include \"%s.h\"", n.c_str()));
+    w.line("#include \"pmsis.h\"");
+    w.blank();
+    w.line(strf("#define L3_FILE \"%s\" /* the L3 image on the flash (READFS_FILES) */",
+                l3_file_name(c).c_str()));
+    w.line(strf("#define L3_CHUNK (%s_L2_BYTES < 4096 ? %s_L2_BYTES : 4096) /* bytes per copy */",
+                N.c_str(), N.c_str()));
+    w.blank();
+    emit_on_layer(w, c);
+    emit_pmsis_main(w, c);
+    return w.str();
+  }
+  w.line(strf("#include \"%s.h\"", n.c_str()));
+  w.line("#include \"rt/rt.h\"");
+  w.blank();
+  emit_on_layer(w, c);
   w.open_scope("int main(void)");
   w.line(strf("uint8_t* l2 = (uint8_t*)rt_l2_alloc(%s_L2_BYTES);", N.c_str()));
   w.line("int o;");
@@ -47,14 +190,7 @@ std::string emit_main_c(const NetCtx& c) {
   w.line(strf("rt_l3_read(l2 + %s_L2_INPUT, %s_L3_INPUT, %s_INPUT_BYTES);", N.c_str(), N.c_str(),
               N.c_str()));
   w.line(strf("%s_run(l2, on_layer, 0);", n.c_str()));
-  w.open_scope(strf("for (o = 0; o < %s_NB_OUTPUTS; o++)", N.c_str()));
-  w.line(strf("const int16_t* v = (const int16_t*)(l2 + %s_output_offsets[o]);", n.c_str()));
-  w.line(strf("rt_printf(\"output %%s %%u:\", %s_output_names[o], %s_output_elems[o]);", n.c_str(),
-              n.c_str()));
-  w.line(strf("for (i = 0; i < %s_output_elems[o]; i++) rt_printf(\" %%d\", v[i]);", n.c_str()));
-  w.line("rt_printf(\"\\n\");");
-  w.close_scope();
-  w.line("rt_printf(\"done\\n\");");
+  emit_outputs(w, c);
   w.line("rt_exit(0);");
   w.line("return 0;");
   w.close_scope();

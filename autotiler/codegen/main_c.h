@@ -9,5 +9,7 @@
 namespace at {
 
 std::string emit_main_c(const NetCtx& c);
+// The L3 image's file name in a deployment (<net>_l3.bin): the PMSIS main reads it from flash.
+std::string l3_file_name(const NetCtx& c);
 
 }  // namespace at

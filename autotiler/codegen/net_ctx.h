@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "codegen/api.h"
 #include "codegen/c_writer.h"
 #include "codegen/node_emit.h"
 #include "ir/graph.h"
@@ -16,6 +17,8 @@ namespace at {
 struct EmitOptions {
   // The graph file as named in the banner (e.g. "graphs/dronet.yaml"): never a host path.
   std::string source_name;
+  // The API the code is written against (codegen/api.h); nullptr: the project's runtime.
+  const Api* api = nullptr;
 };
 
 struct NetCtx {
@@ -24,6 +27,7 @@ struct NetCtx {
   const mem::MemoryPlan& mp;
   const EmitOptions& opt;
   Names names;
+  const Api& api() const { return opt.api ? *opt.api : default_api(); }
 };
 
 // The first comment of every generated file: where it comes from, "do not edit", and what.

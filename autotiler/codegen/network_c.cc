@@ -30,11 +30,13 @@ std::string emit_network_c(const NetCtx& c) {
   CWriter w = start_file(c.opt,
                          "\nOne function per node kernel (tile loops, double-buffered DMA, a fork "
                          "of the basic\nkernel per tile) and the network function.");
+  const Api& api = c.api();
   w.line("#include <string.h>");
   w.blank();
   w.line("#include \"bk/bk.h\"");
+  if (api.pmsis()) w.line("#include \"bsp/ram.h\"");
   w.line(strf("#include \"%s.h\"", n.c_str()));
-  w.line("#include \"rt/rt.h\"");
+  w.line(strf("#include \"%s\"", api.header()));
   w.blank();
   w.line(
       strf("#define NET_CORES %d /* cluster cores every basic kernel is forked on */", c.tp.cores));
@@ -69,21 +71,8 @@ std::string emit_network_c(const NetCtx& c) {
   w.blank();
   w.line("static inline int net_min(int a, int b) { return a < b ? a : b; }");
   w.blank();
-  w.comment("Waits for a DMA transfer, counting the cycles core 0 stalls.");
-  w.open_scope("static void net_wait(net_ctx_t* ctx, rt_dma_id_t id)");
-  w.line("const uint32_t t0 = rt_cycles();");
-  w.line("rt_dma_wait(id);");
-  w.line("ctx->dma_stall += rt_cycles() - t0;");
-  w.close_scope();
-  w.blank();
-  w.comment("Runs a basic kernel on the team, counting its cycles.");
-  w.open_scope("static void net_fork(net_ctx_t* ctx, rt_fn_t fn, void* args)");
-  w.line("const uint32_t t0 = rt_cycles();");
-  w.line("rt_team_fork(NET_CORES, fn, args);");
-  w.line("ctx->compute += rt_cycles() - t0;");
-  w.close_scope();
-  w.blank();
-  emit_stream_support(w, c.mp);
+  api.net_helpers(w);
+  emit_stream_support(w, c.mp, api);
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const NodeTiling& nt = c.tp.nodes[i];
     NodeEmit e{g,
@@ -96,7 +85,8 @@ std::string emit_network_c(const NetCtx& c) {
                strf("N%zu", i),
                strf("n%zu", i),
                title(g.nodes[i], int(i), nt.nk),
-               nt.best.label()};
+               nt.best.label(),
+               api};
     op_def(nt.nk.kind).emit(w, e);
   }
   // Names and outputs.
@@ -115,7 +105,8 @@ std::string emit_network_c(const NetCtx& c) {
   w.close_scope(";");
   w.blank();
   // The network function (network_fn.h).
-  emit_network_fn(w, NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn});
+  emit_network_fn(w,
+                  NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn, api});
   return w.str();
 }
 

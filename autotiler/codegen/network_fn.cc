@@ -70,17 +70,37 @@ std::vector<Read> reads_of(const NetworkFnInput& c, int i) {
   return r;
 }
 
-void issue(CWriter& w, const std::vector<Read>& r, const char* ids) {
+// An API call's text as lines: a piece after "\n" that starts with a space continues the
+// line before it, any other is a statement of its own.
+void lines(CWriter& w, const std::string& text) {
+  std::string cur;
+  size_t p = 0;
+  while (true) {
+    const size_t q = text.find('\n', p);
+    const std::string piece = text.substr(p, q == std::string::npos ? std::string::npos : q - p);
+    if (p == 0 || (!piece.empty() && piece[0] == ' ')) {
+      cur += (p == 0 ? "" : "\n") + piece;
+    } else {
+      w.line(cur);
+      cur = piece;
+    }
+    if (q == std::string::npos) break;
+    p = q + 1;
+  }
+  w.line(cur);
+}
+
+void issue(CWriter& w, const NetworkFnInput& c, const std::vector<Read>& r, const char* ids) {
   for (size_t k = 0; k < r.size(); ++k)
-    w.line(strf("%s[%zu] = rt_l3_read_async(%s, %s, %lldu); /* %s */", ids, k, r[k].dst.c_str(),
-                r[k].src.c_str(), ll(r[k].bytes), r[k].what.c_str()));
+    w.line(c.api.l3_read_async(strf("%s[%zu]", ids, k), r[k].dst, r[k].src,
+                               strf("%lldu", ll(r[k].bytes))) +
+           " /* " + r[k].what + " */");
 }
 
 // The paper's sequence: blocking reads, then the layer (the text of the original emitter).
 void emit_plain_weights(CWriter& w, const NetworkFnInput& c, int i) {
   for (const Read& r : reads_of(c, i))
-    w.line(strf("rt_l3_read(%s, %s, %lldu); /* %s */", r.dst.c_str(), r.src.c_str(), ll(r.bytes),
-                r.what.c_str()));
+    w.line(c.api.l3_read(r.dst, r.src, strf("%lldu", ll(r.bytes))) + " /* " + r.what + " */");
 }
 
 bool any_streaming(const mem::MemoryPlan& mp) {
@@ -126,7 +146,7 @@ bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan
   return true;
 }
 
-void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp) {
+void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp, const Api& api) {
   if (!plan_has_chunks(mp)) return;
   w.comment(
       "Weight streaming: a layer's weights in chunks of output channels, two chunk slots in\n"
@@ -145,10 +165,10 @@ void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp) {
   w.open_scope("static const int16_t* net_chunk(int k)");
   w.line("net_stream.done = (uint32_t)k;");
   w.open_scope("if (net_stream.ready <= (uint32_t)k)");
-  w.line("const uint32_t t0 = rt_cycles();");
+  w.line(strf("const uint32_t t0 = %s;", api.cycles()));
   w.open_scope("while (net_stream.ready <= (uint32_t)k)");
   w.close_scope();
-  w.line("net_stream.wait += rt_cycles() - t0;");
+  w.line(strf("net_stream.wait += %s - t0;", api.cycles()));
   w.close_scope();
   w.line("return net_stream.slot[k & 1];");
   w.close_scope();
@@ -168,8 +188,9 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
                               "next layer's); chunked layers run asynchronously\nwhile the FC "
                               "refills their chunk slots."
                             : ""));
-  w.open_scope(
-      strf("void %s_run(uint8_t* l2, %s_layer_fn on_layer, void* user)", n.c_str(), n.c_str()));
+  const Api& api = c.api;
+  w.open_scope(strf("void %s_run(%suint8_t* l2, %s_layer_fn on_layer, void* user)", n.c_str(),
+                    api.run_params().c_str(), n.c_str()));
   w.line("net_ctx_t ctx;");
   w.line(strf("%s_layer_stats_t st;", n.c_str()));
   w.line("uint32_t t0, t1;");
@@ -178,16 +199,18 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
   for (size_t i = 0; i < g.nodes.size(); ++i)
     if (has_weights(c.tp.nodes[i].nk))
       (stream_of(c.mp, int(i)).prefetched ? use_pre : use_cur) = true;
+  const std::string l3_id = api.l3_id_type();
   if (streaming && use_cur && use_pre)
-    w.line("rt_l3_id_t cur[3], pre[3];");
+    w.line(l3_id + " cur[3], pre[3];");
   else if (streaming && use_cur)
-    w.line("rt_l3_id_t cur[3];");
+    w.line(l3_id + " cur[3];");
   else if (streaming && use_pre)
-    w.line("rt_l3_id_t pre[3];");
+    w.line(l3_id + " pre[3];");
   if (chunks) {
-    w.line("rt_l3_id_t ck; /* the chunk in flight */");
+    lines(w, api.chunk_var());
     w.line("uint32_t k;");
   }
+  api.cluster_vars(w, chunks);
   w.line("ctx.l2 = l2;");
   const size_t steps = g.nodes.size();
   auto node_at = [&](size_t step) {
@@ -209,12 +232,12 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
       if (next < 0) return;
       w.comment(strf("Prefetch of layer %d %s's parameters while this layer runs.", next,
                      c_string(g.nodes[size_t(next)].name).c_str()));
-      issue(w, reads_of(c, next), "pre");
+      issue(w, c, reads_of(c, next), "pre");
     };
     w.blank();
     w.comment(strf("layer %zu %s: %s", i, c_string(nd.name).c_str(), to_string(nk.kind)));
-    w.line(strf("rt_region_begin(%zu, %s);", i, c_string(nd.name).c_str()));
-    w.line("t0 = rt_cycles();");
+    api.region_begin(w, i, c_string(nd.name));
+    w.line(strf("t0 = %s;", api.cycles()));
     if (has_weights(nk)) {
       if (!streaming) {
         emit_plain_weights(w, c, int(i));
@@ -224,13 +247,13 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
         if (ws.prefetched)
           w.comment("Parameters prefetched during the previous layer: wait for them.");
         else
-          issue(w, r, "cur");
+          issue(w, c, r, "cur");
         for (size_t k = 0; k < r.size(); ++k)
-          if (!(chunk && k == 1)) w.line(strf("rt_l3_wait(%s[%zu]);", ids, k));
+          if (!(chunk && k == 1)) w.line(api.l3_wait(strf("%s[%zu]", ids, k)));
         if (chunk) {
           w.comment(strf("%d chunks of %d output channels; chunk 1 is on its way.", ws.chunks,
                          ws.out_channels_per_chunk));
-          w.line(strf("ck = %s[1];", ids));
+          w.line(api.chunk_take(ids, 1));
           const std::string& wm = c.buffer_macro[size_t(c.mp.weight_buffer[i])];
           w.line(strf("net_stream.slot[0] = (const int16_t*)(l2 + %s);", wm.c_str()));
           w.line(strf("net_stream.slot[1] = (const int16_t*)(l2 + %s + %lld);", wm.c_str(),
@@ -242,22 +265,22 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
       }
     }
     if (!chunk) prefetch_next();
-    w.line("t1 = rt_cycles();");
+    w.line(strf("t1 = %s;", api.cycles()));
     w.line("ctx.dma_stall = 0;");
     w.line("ctx.compute = 0;");
     if (!chunk) {
-      w.line(strf("rt_cluster_call(%s, &ctx);", c.node_fn[i].c_str()));
+      lines(w, api.cluster_call(c.node_fn[i]));
     } else {
       const mem::L3Params& l = c.mp.l3[i];
       const std::string& wm = c.buffer_macro[size_t(c.mp.weight_buffer[i])];
       const int64_t slot = bias_in_buffer(c.mp, int(i)) / 2;
       const int64_t last = l.weights_bytes - int64_t(ws.chunks - 1) * ws.chunk_bytes;
-      w.line(strf("rt_cluster_call_async(%s, &ctx);", c.node_fn[i].c_str()));
+      lines(w, api.cluster_call_async(c.node_fn[i]));
       w.comment(
           "While the cluster computes: chunk k arrives, then chunk k + 1 goes into the slot\n"
           "of chunk k - 1 once core 0 has moved on to chunk k.");
       w.open_scope(strf("for (k = 1; k < %du; k++)", ws.chunks));
-      w.line("rt_l3_wait(ck);");
+      w.line(api.chunk_wait());
       w.line("net_stream.ready = k + 1;");
       w.open_scope(strf("if (k + 1 < %du)", ws.chunks));
       w.open_scope("while (net_stream.done < k)");
@@ -267,17 +290,16 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
           last == ws.chunk_bytes
               ? strf("%lldu", ll(last))
               : strf("k + 2 == %du ? %lldu : %lldu", ws.chunks, ll(last), ll(ws.chunk_bytes));
-      w.line(
-          strf("ck = rt_l3_read_async(l2 + %s + ((k + 1) & 1) * %lldu, N%zu_L3_W + (k + 1) * "
-               "%lldu,\n                        %s);",
-               wm.c_str(), ll(slot), i, ll(ws.chunk_bytes), size.c_str()));
+      lines(w, api.chunk_refill(strf("l2 + %s + ((k + 1) & 1) * %lldu", wm.c_str(), ll(slot)),
+                                strf("N%zu_L3_W + (k + 1) * %lldu", i, ll(ws.chunk_bytes)),
+                                size));
       w.close_scope();
       w.close_scope();
       prefetch_next();
-      w.line("rt_cluster_wait();");
+      w.line(api.cluster_wait());
     }
-    w.line("st.cycles = rt_cycles() - t0;");
-    w.line(strf("rt_region_end(%zu);", i));
+    w.line(strf("st.cycles = %s - t0;", api.cycles()));
+    api.region_end(w, i);
     w.line(chunk ? "st.l3 = t1 - t0 + net_stream.wait;" : "st.l3 = t1 - t0;");
     w.line("st.dma_stall = ctx.dma_stall;");
     w.line("st.compute = ctx.compute;");

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen/api.h"
 #include "codegen/c_writer.h"
 #include "ir/graph.h"
 #include "memory/memory_plan.h"
@@ -26,6 +27,7 @@ struct NetworkFnInput {
   const std::string& net;                        // C identifier of the network
   const std::vector<std::string>& buffer_macro;  // per memory-plan buffer
   const std::vector<std::string>& node_fn;       // per node
+  const Api& api;
 };
 
 // Whether any node streams its weights in chunks (the support code is emitted only then).
@@ -38,7 +40,7 @@ bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan
 
 // net_stream and net_chunk(): the chunk hand-over between the FC and cluster core 0.
 // Emits nothing unless plan_has_chunks(mp).
-void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp);
+void emit_stream_support(CWriter& w, const mem::MemoryPlan& mp, const Api& api);
 
 void emit_network_fn(CWriter& w, const NetworkFnInput& in);
 

@@ -16,7 +16,9 @@ std::string emit_network_h(const NetCtx& c) {
   w.line("#include <stdint.h>");
   w.blank();
   define(w, N, "NB_LAYERS", int64_t(c.g.nodes.size()), "node kernels, in execution order");
-  define(w, N, "L2_BYTES", c.mp.plan.peak, "the L2 block the network runs in (rt_l2_alloc)");
+  define(w, N, "L2_BYTES", c.mp.plan.peak,
+         c.api().pmsis() ? "the L2 block the network runs in (pi_l2_malloc)"
+                         : "the L2 block the network runs in (rt_l2_alloc)");
   define(w, N, "L3_BYTES", c.mp.l3_size, "the L3 image: weights and biases, then the input");
   define(w, N, "L3_INPUT", c.mp.l3_input_offset, "offset of the input tensor in L3");
   const int in_t = tensor_index(c.g, c.g.input.tensor);
@@ -46,11 +48,17 @@ std::string emit_network_h(const NetCtx& c) {
               n.c_str(), N.c_str()));
   w.line(strf("extern const uint32_t %s_output_elems[%s_NB_OUTPUTS];", n.c_str(), N.c_str()));
   w.blank();
+  const Api& api = c.api();
+  if (api.pmsis()) {
+    w.line("struct pi_device;");
+    w.blank();
+  }
   w.comment(
-      strf("Runs the network on the FC. l2: the %s_L2_BYTES block, the input already at\n"
+      strf("Runs the network on the FC. %sl2: the %s_L2_BYTES block, the input already at\n"
            "%s_L2_INPUT; weights are read from L3 layer by layer. on_layer may be NULL.",
-           N.c_str(), N.c_str()));
-  w.line(strf("void %s_run(uint8_t* l2, %s_layer_fn on_layer, void* user);", n.c_str(), n.c_str()));
+           api.run_params_doc().c_str(), N.c_str(), N.c_str()));
+  w.line(strf("void %s_run(%suint8_t* l2, %s_layer_fn on_layer, void* user);", n.c_str(),
+              api.run_params().c_str(), n.c_str()));
   w.blank();
   w.line(strf("#endif /* %s_H */", N.c_str()));
   return w.str();

@@ -12,7 +12,7 @@ std::string net_ident(const Graph& g) {
       "main",     "assert",  "complex", "ctype",  "errno", "fenv",   "float",
       "inttypes", "iso646",  "limits",  "locale", "math",  "setjmp", "signal",
       "stdarg",   "stdbool", "stddef",  "stdint", "stdio", "stdlib", "string",
-      "tgmath",   "time",    "wchar",   "wctype", "rt_rt", "bk_bk",  "rt_rt_host"};
+      "tgmath",   "time",    "wchar",   "wctype", "rt_rt", "bk_bk",  "rt_rt_host", "pmsis"};
   std::string n = c_ident(g.name.empty() ? "net" : g.name);
   for (const char* r : kReserved)
     if (n == r) return n + "_net";
@@ -114,17 +114,15 @@ void emit_fetch_rows(CWriter& w, const NodeEmit& e, const std::string& comment,
                      const std::vector<std::string>& head) {
   const char* P = e.P.c_str();
   w.comment(comment);
-  w.open_scope(
-      strf("static rt_dma_id_t %s_fetch_in(const int16_t* in, int16_t* dst, int s)", e.p.c_str()));
+  w.open_scope(e.api.fetch_head(e.p + "_fetch_in", "const int16_t* in, int16_t* dst, int s"));
   for (const std::string& l : head) w.line(l);
   w.line(strf("const int16_t* src = in + ((int32_t)c0 * %s_H + r->in_y0) * %s_W;", P, P));
   if (rows_contiguous(e.nk, e.t))
-    w.line(strf("return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * %s_H * %s_W * 2));", P, P));
+    e.api.fetch_return(w, {true, "dst", "src", strf("(uint32_t)(cn * %s_H * %s_W * 2)", P, P)});
   else
-    w.line(
-        strf("return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * %s_W * 2), "
-             "%s_H * %s_W * 2,\n                          (uint32_t)(r->in_rows * %s_W * 2));",
-             P, P, P, P));
+    e.api.fetch_return(w, {true, "dst", "src", strf("(uint32_t)(cn * r->in_rows * %s_W * 2)", P),
+                           strf("%s_H * %s_W * 2", P, P),
+                           strf("\n                          (uint32_t)(r->in_rows * %s_W * 2)", P)});
   w.close_scope();
   w.blank();
 }
@@ -141,43 +139,50 @@ void emit_node_fn_head(CWriter& w, const NodeEmit& e) {
 void emit_out_and_l1(CWriter& w, const NodeEmit& e) {
   w.line(strf("int16_t* out = (int16_t*)(ctx->l2 + %s); /* %s, %s */", e.out_macro().c_str(),
               comment_text(e.nd.output).c_str(), to_string(e.nk.out).c_str()));
-  w.line(strf("uint8_t* const l1 = (uint8_t*)rt_l1_alloc(%s_L1_BYTES);", e.P.c_str()));
+  w.line("uint8_t* const l1 = (uint8_t*)" + e.api.l1_alloc(e.P + "_L1_BYTES") + ";");
   emit_l1_buffers(w, e.t);
+  e.api.cluster_task_start(w);
 }
 
-void emit_step_state(CWriter& w, const std::vector<std::string>& dmas, const char* args_type) {
-  for (const std::string& d : dmas) w.line("rt_dma_id_t " + d + " = 0;");
-  w.line("rt_dma_id_t out_dma[2] = {0, 0};");
+void emit_step_state(CWriter& w, const NodeEmit& e, const std::vector<std::string>& dmas,
+                     const char* args_type) {
+  e.api.dma_vars(w, dmas);
   w.line("int out_busy[2] = {0, 0};");
   w.line(strf("%s args;", args_type));
   w.line("memset(&args, 0, sizeof args);");
   w.blank();
 }
 
-void emit_drain_and_free(CWriter& w, bool in_dma) {
-  w.line("if (out_busy[0]) net_wait(ctx, out_dma[0]);");
-  w.line("if (out_busy[1]) net_wait(ctx, out_dma[1]);");
+void emit_drain_and_free(CWriter& w, const NodeEmit& e, bool in_dma) {
+  w.line(net_wait(e, "out_dma[0]", "if (out_busy[0]) "));
+  w.line(net_wait(e, "out_dma[1]", "if (out_busy[1]) "));
   if (in_dma) w.line("(void)in_dma;");
-  w.line("rt_l1_free_all();");
+  w.line(e.api.l1_free(e.P + "_L1_BYTES"));
   w.close_scope();
   w.blank();
 }
 
 void emit_out_tile(CWriter& w, const NodeEmit& e, const char* idx, const char* c0, const char* cn) {
   const char* P = e.P.c_str();
+  const std::string h = strf("out_dma[%s & 1]", idx);
   if (e.t.n_h == 1)
-    w.line(
-        strf("out_dma[%s & 1] = rt_dma_l1_to_l2(out + (int32_t)%s * %s_HO * %s_WO, y, "
-             "(uint32_t)(%s * %s_HO * %s_WO * 2));",
-             idx, c0, P, P, cn, P, P));
+    e.api.dma(w,
+              {false, "y", strf("out + (int32_t)%s * %s_HO * %s_WO", c0, P, P),
+               strf("(uint32_t)(%s * %s_HO * %s_WO * 2)", cn, P, P)},
+              h);
   else
-    w.line(
-        strf("out_dma[%s & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)%s * %s_HO + r->out_y0) * "
-             "%s_WO, y,\n                                    (uint32_t)(%s * r->out_rows * "
-             "%s_WO * 2), %s_HO * %s_WO * 2,\n                                    "
-             "(uint32_t)(r->out_rows * %s_WO * 2));",
-             idx, c0, P, P, cn, P, P, P, P));
+    e.api.dma(w,
+              {false, "y", strf("out + ((int32_t)%s * %s_HO + r->out_y0) * %s_WO", c0, P, P),
+               strf("\n                                    (uint32_t)(%s * r->out_rows * %s_WO * 2)",
+                    cn, P),
+               strf("%s_HO * %s_WO * 2", P, P),
+               strf("\n                                    (uint32_t)(r->out_rows * %s_WO * 2)", P)},
+              h);
   w.line(strf("out_busy[%s & 1] = 1;", idx));
+}
+
+std::string net_wait(const NodeEmit& e, const std::string& h, const std::string& prefix) {
+  return prefix + "net_wait(ctx, " + e.api.dma_ref(h) + ");";
 }
 
 void emit_bk_call(CWriter& w, const char* kernel, const std::vector<BkArg>& args) {
@@ -205,36 +210,37 @@ void emit_eltwise(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
                 e.in_macro(1).c_str(), comment_text(e.nd.inputs[1]).c_str()));
   emit_out_and_l1(w, e);
   emit_step_state(
-      w, two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"},
+      w, e, two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"},
       "bk_eltwise_args_t");
-  w.line(strf("in_dma = rt_dma_l2_to_l1(%s, in, (uint32_t)net_min(%s_E_T, %s_N) * 2);",
-              l1(t, "in", "0").c_str(), P, P));
+  e.api.dma(w, {true, l1(t, "in", "0"), "in", strf("(uint32_t)net_min(%s_E_T, %s_N) * 2", P, P)},
+            "in_dma");
   if (two)
-    w.line(strf("in2_dma = rt_dma_l2_to_l1(%s, in2, (uint32_t)net_min(%s_E_T, %s_N) * 2);",
-                l1(t, "in2", "0").c_str(), P, P));
+    e.api.dma(w,
+              {true, l1(t, "in2", "0"), "in2", strf("(uint32_t)net_min(%s_E_T, %s_N) * 2", P, P)},
+              "in2_dma");
   w.open_scope(strf("for (int t = 0; t < %s_NT; t++)", P));
   w.comment("Element tiles: [e0, e0 + en)");
   w.line(strf("const int32_t e0 = (int32_t)t * %s_E_T;", P));
   w.line(strf("const int en = net_min(%s_E_T, (int)(%s_N - e0));", P, P));
   w.line(strf("int16_t* const x = %s;", l1(t, "in", "t & 1").c_str()));
-  w.line("net_wait(ctx, in_dma);");
-  if (two) w.line("net_wait(ctx, in2_dma);");
+  w.line(net_wait(e, "in_dma"));
+  if (two) w.line(net_wait(e, "in2_dma"));
   if (t.n_h > 1) {
     w.open_scope(strf("if (t + 1 < %s_NT)", P));
     w.comment("The next tile loads while this one computes, once its buffer has drained.");
     w.line(strf("const int32_t e1 = e0 + %s_E_T;", P));
     w.line(strf("const uint32_t bytes = (uint32_t)net_min(%s_E_T, (int)(%s_N - e1)) * 2;", P, P));
-    w.line("if (out_busy[(t + 1) & 1]) net_wait(ctx, out_dma[(t + 1) & 1]);");
+    w.line(net_wait(e, "out_dma[(t + 1) & 1]", "if (out_busy[(t + 1) & 1]) "));
     w.line("out_busy[(t + 1) & 1] = 0;");
-    w.line("in_dma = rt_dma_l2_to_l1(l1_in[(t + 1) & 1], in + e1, bytes);");
-    if (two) w.line("in2_dma = rt_dma_l2_to_l1(l1_in2[(t + 1) & 1], in2 + e1, bytes);");
+    e.api.dma(w, {true, "l1_in[(t + 1) & 1]", "in + e1", "bytes"}, "in_dma");
+    if (two) e.api.dma(w, {true, "l1_in2[(t + 1) & 1]", "in2 + e1", "bytes"}, "in2_dma");
     w.close_scope();
   }
   emit_bk_call(w, kernel, args);
-  w.line("out_dma[t & 1] = rt_dma_l1_to_l2(out + e0, x, (uint32_t)en * 2);");
+  e.api.dma(w, {false, "x", "out + e0", "(uint32_t)en * 2"}, "out_dma[t & 1]");
   w.line("out_busy[t & 1] = 1;");
   w.close_scope();
-  emit_drain_and_free(w, false);
+  emit_drain_and_free(w, e, false);
 }
 
 }  // namespace at

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "codegen/api.h"
 #include "codegen/bk_call.h"
 #include "codegen/c_writer.h"
 #include "ir/graph.h"
@@ -53,6 +54,7 @@ struct NodeEmit {
   std::string P, p;  // the node's macro and static prefixes: N3, n3
   // "---- node 3 "conv3": conv 3x3/2 pad 1 + relu, 32x50x50 -> 32x25x25" and t.label().
   std::string title, label;
+  const Api& api;  // the runtime calls' text (codegen/api.h)
 
   const std::string& fn() const { return names.node_fn[size_t(n)]; }
   const std::string& in_macro(size_t k) const { return tensor_macro(g, mp, names, nd.inputs[k]); }
@@ -82,11 +84,15 @@ void emit_node_fn_head(CWriter& w, const NodeEmit& e);
 void emit_out_and_l1(CWriter& w, const NodeEmit& e);
 // The node function's DMA ids (each of `dmas`, and the two output transfers with their busy
 // flags) and its basic-kernel argument struct of type args_type, zeroed.
-void emit_step_state(CWriter& w, const std::vector<std::string>& dmas, const char* args_type);
+void emit_step_state(CWriter& w, const NodeEmit& e, const std::vector<std::string>& dmas,
+                     const char* args_type);
 // The node function's end: the output DMAs drained, L1 freed.
-void emit_drain_and_free(CWriter& w, bool in_dma);
+void emit_drain_and_free(CWriter& w, const NodeEmit& e, bool in_dma);
 // "out_dma[<i> & 1] = ..." of a [cn][rows][WO] output tile back to L2.
 void emit_out_tile(CWriter& w, const NodeEmit& e, const char* idx, const char* c0, const char* cn);
+
+// "net_wait(ctx, <handle h>);" with prefix (e.g. "if (out_busy[o & 1]) ").
+std::string net_wait(const NodeEmit& e, const std::string& h, const std::string& prefix = "");
 
 // A basic kernel's call: its argument assignments, then the fork on the team.
 void emit_bk_call(CWriter& w, const char* kernel, const std::vector<BkArg>& args);

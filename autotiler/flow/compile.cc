@@ -25,6 +25,7 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
   if (!mem::plan_memory(g, po, &out->memory, err)) return false;
   EmitOptions eo;
   eo.source_name = opt.source_name.empty() ? source_name_for(g.file) : opt.source_name;
+  eo.api = opt.api;
   return emit_network(g, out->tiling, out->memory, eo, &out->files, err);
 }
 

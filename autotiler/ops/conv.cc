@@ -375,8 +375,7 @@ class ConvOp final : public OpDef {
     // Weights fetch.
     if (t.wmode == WeightsMode::kPerKout) {
       w.comment("Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2).");
-      w.open_scope(
-          strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int a)", p.c_str()));
+      w.open_scope(e.api.fetch_head(p + "_fetch_w", "const int16_t* w, int16_t* dst, int a"));
       w.line(strf("const int c0 = a * %s_KOUT_T;", P.c_str()));
       w.line(strf("const int cn = net_min(%s_KOUT_T, %s_COUT - c0);", P.c_str(), P.c_str()));
       // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
@@ -386,16 +385,15 @@ class ConvOp final : public OpDef {
           chunked ? chunk_weights_expr(e.mp, e.n, "c0",
                                        strf("%s_CIN * %s_KK", P.c_str(), P.c_str()), "")
                   : strf("w + (int32_t)c0 * %s_CIN * %s_KK", P.c_str(), P.c_str());
-      w.line(strf("return rt_dma_l2_to_l1(dst, %s, (uint32_t)(cn * %s_CIN * %s_KK * 2));",
-                  src.c_str(), P.c_str(), P.c_str()));
+      e.api.fetch_return(
+          w, {true, "dst", src, strf("(uint32_t)(cn * %s_CIN * %s_KK * 2)", P.c_str(), P.c_str())});
       w.close_scope();
       w.blank();
     } else if (t.wmode == WeightsMode::kPerStep) {
       w.comment(
           "Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,\n"
           "CIN * KK taps apart in L2.");
-      w.open_scope(
-          strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int s)", p.c_str()));
+      w.open_scope(e.api.fetch_head(p + "_fetch_w", "const int16_t* w, int16_t* dst, int s"));
       w.line(strf("const int o0 = (s / (%s_NH * %s_NKIN)) * %s_KOUT_T;", P.c_str(), P.c_str(),
                   P.c_str()));
       w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
@@ -409,11 +407,10 @@ class ConvOp final : public OpDef {
               ? chunk_weights_expr(e.mp, e.n, "o0", strf("%s_CIN * %s_KK", P.c_str(), P.c_str()),
                                    strf(" + c0 * %s_KK", P.c_str()))
               : strf("w + ((int32_t)o0 * %s_CIN + c0) * %s_KK", P.c_str(), P.c_str());
-      w.line(
-          strf("return rt_dma_l2_to_l1_2d(dst, %s, "
-               "(uint32_t)(on * cn * %s_KK * 2),\n                          %s_CIN * %s_KK * 2, "
-               "(uint32_t)(cn * %s_KK * 2));",
-               src.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str()));
+      e.api.fetch_return(w, {true, "dst", src, strf("(uint32_t)(on * cn * %s_KK * 2)", P.c_str()),
+                             strf("\n                          %s_CIN * %s_KK * 2", P.c_str(),
+                                  P.c_str()),
+                             strf("(uint32_t)(cn * %s_KK * 2)", P.c_str())});
       w.close_scope();
       w.blank();
     }
@@ -427,54 +424,59 @@ class ConvOp final : public OpDef {
       w.line(strf("const int16_t* bias = (const int16_t*)(ctx->l2 + %s + %lld); /* bias [%d] */",
                   w_m.c_str(), static_cast<long long>(bias_in_buffer(e.mp, e.n)), nk.out.c));
     emit_out_and_l1(w, e);
-    emit_step_state(w,
+    emit_step_state(w, e,
                     t.wmode != WeightsMode::kResident ? std::vector<std::string>{"in_dma", "w_dma"}
                                                       : std::vector<std::string>{"in_dma"},
                     "bk_conv_args_t");
     w.comment("Before the first step: bias, resident weights, the first input tile and weights.");
     if (nk.has_bias)
-      w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, %s_COUT * 2));", P.c_str()));
+      e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_COUT * 2", P.c_str())}, "in_dma");
     if (t.wmode == WeightsMode::kResident) {
       if (t.n_kin == 1) {
-        w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, %s_COUT * %s_CIN * %s_KK * 2));",
-                    P.c_str(), P.c_str(), P.c_str()));
+        e.api.dma_now(
+            w,
+            {true, "l1_w", "w", strf("%s_COUT * %s_CIN * %s_KK * 2", P.c_str(), P.c_str(), P.c_str())},
+            "in_dma");
       } else {
         w.comment("All weights, rearranged per K_in tile j as [j][COUT][kin][k][k].");
         w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
         w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
         w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
-        w.line(
-            strf("net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * %s_COUT * %s_KIN_T * "
-                 "%s_KK, w + c0 * %s_KK,\n                                (uint32_t)(%s_COUT * "
-                 "cn * %s_KK * 2), %s_CIN * %s_KK * 2,\n                                "
-                 "(uint32_t)(cn * %s_KK * 2)));",
-                 P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(), P.c_str(),
-                 P.c_str(), P.c_str()));
+        e.api.dma_now(
+            w,
+            {true, strf("l1_w + (int32_t)j * %s_COUT * %s_KIN_T * %s_KK", P.c_str(), P.c_str(),
+                        P.c_str()),
+             strf("w + c0 * %s_KK", P.c_str()),
+             strf("\n                                (uint32_t)(%s_COUT * cn * %s_KK * 2)", P.c_str(),
+                  P.c_str()),
+             strf("%s_CIN * %s_KK * 2", P.c_str(), P.c_str()),
+             strf("\n                                (uint32_t)(cn * %s_KK * 2)", P.c_str())},
+            "in_dma");
         w.close_scope();
       }
     } else {
-      w.line(strf("w_dma = %s_fetch_w(w, l1_w[0], 0);", p.c_str()));
+      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[0], 0", "w_dma");
     }
     if (t.in_resident)
-      w.line(strf("net_wait(ctx, %s_fetch_in(in, l1_in, 0));", p.c_str()));
+      e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
     else
-      w.line(strf("in_dma = %s_fetch_in(in, l1_in[0], 0);", p.c_str()));
+      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[0], 0", "in_dma");
     w.open_scope(strf("for (int a = 0; a < %s_NKOUT; a++)", P.c_str()));
     w.comment("K_out tiles: output channels [o0, o0 + on)");
     w.line(strf("const int o0 = a * %s_KOUT_T;", P.c_str()));
     w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
     if (t.wmode == WeightsMode::kPerKout) {
       w.comment("This tile's weights; the next tile's load while this one computes.");
-      w.line("net_wait(ctx, w_dma);");
-      w.line(strf("if (a + 1 < %s_NKOUT) w_dma = %s_fetch_w(w, l1_w[(a + 1) & 1], a + 1);",
-                  P.c_str(), p.c_str()));
+      w.line(net_wait(e, "w_dma"));
+      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(a + 1) & 1], a + 1", "w_dma",
+                       strf("if (a + 1 < %s_NKOUT) ", P.c_str()));
     }
     w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
     w.comment("Row tiles");
     w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
     w.line(strf("const int o = a * %s_NH + t; /* output tile */", P.c_str()));
     w.line(strf("int16_t* const y = %s;", l1(t, "out", "o & 1").c_str()));
-    w.line("if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);");
+    w.line(net_wait(e, "out_dma[o & 1]", "if (out_busy[o & 1]) "));
     w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
     w.comment("K_in tiles: input channels [c0, c0 + cn)");
     if (!t.in_resident || t.wmode == WeightsMode::kPerStep)
@@ -483,14 +485,14 @@ class ConvOp final : public OpDef {
     w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
     if (!t.in_resident) {
       w.comment("This step's input tile; the next one loads while the cores compute.");
-      w.line("net_wait(ctx, in_dma);");
-      w.line(strf("if (s + 1 < %s_STEPS) in_dma = %s_fetch_in(in, l1_in[(s + 1) & 1], s + 1);",
-                  P.c_str(), p.c_str()));
+      w.line(net_wait(e, "in_dma"));
+      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[(s + 1) & 1], s + 1", "in_dma",
+                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
     }
     if (t.wmode == WeightsMode::kPerStep) {
-      w.line("net_wait(ctx, w_dma);");
-      w.line(strf("if (s + 1 < %s_STEPS) w_dma = %s_fetch_w(w, l1_w[(s + 1) & 1], s + 1);",
-                  P.c_str(), p.c_str()));
+      w.line(net_wait(e, "w_dma"));
+      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(s + 1) & 1], s + 1", "w_dma",
+                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
     }
     int in_rows, conv_rows;
     max_rows(nk, t.h_tile, t.n_h, &in_rows, &conv_rows);
@@ -500,7 +502,7 @@ class ConvOp final : public OpDef {
     emit_out_tile(w, e, "o", "o0", "on");
     w.close_scope();
     w.close_scope();
-    emit_drain_and_free(w, true);
+    emit_drain_and_free(w, e, true);
   }
 };
 

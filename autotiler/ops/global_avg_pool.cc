@@ -136,35 +136,38 @@ class GlobalAvgPoolOp final : public OpDef {
     w.blank();
     emit_node_fn_head(w, e);
     emit_out_and_l1(w, e);
-    emit_step_state(w, {"in_dma"}, "bk_global_avgpool_args_t");
-    w.line(strf("in_dma = rt_dma_l2_to_l1(%s, in, (uint32_t)(net_min(%s_C_T, %s_C) * %s_N * 2));",
-                l1(t, "in", "0").c_str(), P, P, P));
+    emit_step_state(w, e, {"in_dma"}, "bk_global_avgpool_args_t");
+    e.api.dma(w,
+              {true, l1(t, "in", "0"), "in",
+               strf("(uint32_t)(net_min(%s_C_T, %s_C) * %s_N * 2)", P, P, P)},
+              "in_dma");
     w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P));
     w.comment("Channel tiles: channels [c0, c0 + cn)");
     w.line(strf("const int c0 = a * %s_C_T;", P));
     w.line(strf("const int cn = net_min(%s_C_T, %s_C - c0);", P, P));
     w.line(strf("int16_t* const y = %s;", l1(t, "out", "a & 1").c_str()));
-    w.line("net_wait(ctx, in_dma);");
+    w.line(net_wait(e, "in_dma"));
     if (t.n_kout > 1) {
       w.open_scope(strf("if (a + 1 < %s_NC)", P));
       w.comment("The next tile's maps load while this one computes.");
       w.line(strf("const int c1 = c0 + %s_C_T;", P));
-      w.line(
-          strf("in_dma = rt_dma_l2_to_l1(l1_in[(a + 1) & 1], in + (int32_t)c1 * %s_N,\n"
-               "                         (uint32_t)(net_min(%s_C_T, %s_C - c1) * %s_N * 2));",
-               P, P, P, P));
+      e.api.dma(w,
+                {true, "l1_in[(a + 1) & 1]", strf("in + (int32_t)c1 * %s_N", P),
+                 strf("\n                         (uint32_t)(net_min(%s_C_T, %s_C - c1) * %s_N * 2)",
+                      P, P, P)},
+                "in_dma");
       w.close_scope();
     }
-    w.line("if (out_busy[a & 1]) net_wait(ctx, out_dma[a & 1]);");
+    w.line(net_wait(e, "out_dma[a & 1]", "if (out_busy[a & 1]) "));
     emit_bk_call(w, "bk_global_avgpool_q16",
                  {{"in", l1(t, "in", "a & 1"), 0, true},
                   {"out", "y", 0, true},
                   {"c", "(uint16_t)cn", t.kout_tile},
                   {"n", strf("%s_N", P), int64_t(nk.in.h) * nk.in.w}});
-    w.line("out_dma[a & 1] = rt_dma_l1_to_l2(out + c0, y, (uint32_t)cn * 2);");
+    e.api.dma(w, {false, "y", "out + c0", "(uint32_t)cn * 2"}, "out_dma[a & 1]");
     w.line("out_busy[a & 1] = 1;");
     w.close_scope();
-    emit_drain_and_free(w, true);
+    emit_drain_and_free(w, e, true);
   }
 };
 

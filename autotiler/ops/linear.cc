@@ -189,20 +189,18 @@ class LinearOp final : public OpDef {
     w.blank();
     w.comment(
         "Starts the DMA of step s's weights [kout][kin]: kout lines of kin weights, NIN apart.");
-    w.open_scope(
-        strf("static rt_dma_id_t %s_fetch_w(const int16_t* w, int16_t* dst, int s)", p.c_str()));
+    w.open_scope(e.api.fetch_head(p + "_fetch_w", "const int16_t* w, int16_t* dst, int s"));
     w.line(strf("const int o0 = (s / %s_NKIN) * %s_KOUT_T;", P.c_str(), P.c_str()));
     w.line(strf("const int on = net_min(%s_KOUT_T, %s_NOUT - o0);", P.c_str(), P.c_str()));
     w.line(strf("const int c0 = (s %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()));
     w.line(strf("const int cn = net_min(%s_KIN_T, %s_NIN - c0);", P.c_str(), P.c_str()));
     if (t.n_kin == 1)
-      w.line(strf("return rt_dma_l2_to_l1(dst, w + (int32_t)o0 * %s_NIN, (uint32_t)(on * cn * 2));",
-                  P.c_str()));
+      e.api.fetch_return(
+          w, {true, "dst", strf("w + (int32_t)o0 * %s_NIN", P.c_str()), "(uint32_t)(on * cn * 2)"});
     else
-      w.line(
-          strf("return rt_dma_l2_to_l1_2d(dst, w + (int32_t)o0 * %s_NIN + c0, (uint32_t)(on * "
-               "cn * 2), %s_NIN * 2,\n                          (uint32_t)(cn * 2));",
-               P.c_str(), P.c_str()));
+      e.api.fetch_return(w, {true, "dst", strf("w + (int32_t)o0 * %s_NIN + c0", P.c_str()),
+                             "(uint32_t)(on * cn * 2)", strf("%s_NIN * 2", P.c_str()),
+                             "\n                          (uint32_t)(cn * 2)"});
     w.close_scope();
     w.blank();
     const std::string& w_m = e.weights_macro();
@@ -215,20 +213,20 @@ class LinearOp final : public OpDef {
                   w_m.c_str(), static_cast<long long>(bias_in_buffer(e.mp, e.n)),
                   static_cast<long long>(nk.out.elems())));
     emit_out_and_l1(w, e);
-    emit_step_state(w, {"in_dma", "w_dma"}, "bk_linear_args_t");
+    emit_step_state(w, e, {"in_dma", "w_dma"}, "bk_linear_args_t");
     if (nk.has_bias)
-      w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, %s_NOUT * 2));", P.c_str()));
+      e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_NOUT * 2", P.c_str())}, "in_dma");
     if (t.in_resident)
-      w.line(strf("net_wait(ctx, rt_dma_l2_to_l1(l1_in, in, %s_NIN * 2));", P.c_str()));
+      e.api.dma_now(w, {true, "l1_in", "in", strf("%s_NIN * 2", P.c_str())}, "in_dma");
     else
-      w.line(strf("in_dma = rt_dma_l2_to_l1(l1_in[0], in, %s_KIN_T * 2);", P.c_str()));
-    w.line(strf("w_dma = %s_fetch_w(w, %s, 0);", p.c_str(), l1(t, "w", "0").c_str()));
+      e.api.dma(w, {true, "l1_in[0]", "in", strf("%s_KIN_T * 2", P.c_str())}, "in_dma");
+    e.api.fetch_call(w, p + "_fetch_w", "w, " + l1(t, "w", "0") + ", 0", "w_dma");
     w.open_scope(strf("for (int a = 0; a < %s_NKOUT; a++)", P.c_str()));
     w.comment("Output tiles: outputs [o0, o0 + on)");
     w.line(strf("const int o0 = a * %s_KOUT_T;", P.c_str()));
     w.line(strf("const int on = net_min(%s_KOUT_T, %s_NOUT - o0);", P.c_str(), P.c_str()));
     w.line(strf("int16_t* const y = %s;", l1(t, "out", "a & 1").c_str()));
-    w.line("if (out_busy[a & 1]) net_wait(ctx, out_dma[a & 1]);");
+    w.line(net_wait(e, "out_dma[a & 1]", "if (out_busy[a & 1]) "));
     w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
     w.comment("Input tiles: inputs [c0, c0 + cn)");
     // The step index only matters when something changes between steps.
@@ -237,25 +235,25 @@ class LinearOp final : public OpDef {
     w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
     w.line(strf("const int cn = net_min(%s_KIN_T, %s_NIN - c0);", P.c_str(), P.c_str()));
     if (!t.in_resident) {
-      w.line("net_wait(ctx, in_dma);");
+      w.line(net_wait(e, "in_dma"));
       w.open_scope(strf("if (s + 1 < %s_STEPS)", P.c_str()));
       w.line(strf("const int c1 = ((s + 1) %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()));
-      w.line(
-          strf("in_dma = rt_dma_l2_to_l1(l1_in[(s + 1) & 1], in + c1, (uint32_t)(net_min(%s_KIN_T, "
-               "%s_NIN - c1) * 2));",
-               P.c_str(), P.c_str()));
+      e.api.dma(w,
+                {true, "l1_in[(s + 1) & 1]", "in + c1",
+                 strf("(uint32_t)(net_min(%s_KIN_T, %s_NIN - c1) * 2)", P.c_str(), P.c_str())},
+                "in_dma");
       w.close_scope();
     }
-    w.line("net_wait(ctx, w_dma);");
+    w.line(net_wait(e, "w_dma"));
     if (t.steps() > 1)
-      w.line(strf("if (s + 1 < %s_STEPS) w_dma = %s_fetch_w(w, l1_w[(s + 1) & 1], s + 1);",
-                  P.c_str(), p.c_str()));
+      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(s + 1) & 1], s + 1", "w_dma",
+                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
     emit_bk_call(w, "bk_linear_q16", args(nk, t, P));
     w.close_scope();
-    w.line("out_dma[a & 1] = rt_dma_l1_to_l2(out + o0, y, (uint32_t)(on * 2));");
+    e.api.dma(w, {false, "y", "out + o0", "(uint32_t)(on * 2)"}, "out_dma[a & 1]");
     w.line("out_busy[a & 1] = 1;");
     w.close_scope();
-    emit_drain_and_free(w, true);
+    emit_drain_and_free(w, e, true);
   }
 };
 

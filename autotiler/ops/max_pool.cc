@@ -166,11 +166,11 @@ class MaxPoolOp final : public OpDef {
                      strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), P.c_str())});
     emit_node_fn_head(w, e);
     emit_out_and_l1(w, e);
-    emit_step_state(w, {"in_dma"}, "bk_maxpool_args_t");
+    emit_step_state(w, e, {"in_dma"}, "bk_maxpool_args_t");
     if (t.in_resident)
-      w.line(strf("net_wait(ctx, %s_fetch_in(in, l1_in, 0));", p.c_str()));
+      e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
     else
-      w.line(strf("in_dma = %s_fetch_in(in, l1_in[0], 0);", p.c_str()));
+      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[0], 0", "in_dma");
     w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P.c_str()));
     w.comment("Channel tiles: channels [c0, c0 + cn)");
     w.line(strf("const int c0 = a * %s_C_T;", P.c_str()));
@@ -181,16 +181,16 @@ class MaxPoolOp final : public OpDef {
     w.line(strf("const int s = a * %s_NH + t; /* step */", P.c_str()));
     w.line(strf("int16_t* const y = %s;", l1(t, "out", "s & 1").c_str()));
     if (!t.in_resident) {
-      w.line("net_wait(ctx, in_dma);");
-      w.line(strf("if (s + 1 < %s_STEPS) in_dma = %s_fetch_in(in, l1_in[(s + 1) & 1], s + 1);",
-                  P.c_str(), p.c_str()));
+      w.line(net_wait(e, "in_dma"));
+      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[(s + 1) & 1], s + 1", "in_dma",
+                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
     }
-    w.line("if (out_busy[s & 1]) net_wait(ctx, out_dma[s & 1]);");
+    w.line(net_wait(e, "out_dma[s & 1]", "if (out_busy[s & 1]) "));
     emit_bk_call(w, "bk_maxpool_q16", args(nk, t, P));
     emit_out_tile(w, e, "s", "c0", "cn");
     w.close_scope();
     w.close_scope();
-    emit_drain_and_free(w, true);
+    emit_drain_and_free(w, e, true);
   }
 };
 

@@ -69,3 +69,22 @@ void rt_l3_wait(rt_l3_id_t id) {
 void rt_l3_read(void* l2, uint32_t l3_offset, uint32_t size) {
   rt_l3_wait(rt_l3_read_async(l2, l3_offset, size));
 }
+
+/* Writes go out on the TX channel once the read queue is empty, so the shared external
+ * address register is never changed under a read that has not started. */
+void rt_l3_write(uint32_t l3_offset, const void* l2, uint32_t size) {
+  uint32_t src = (uint32_t)(uintptr_t)l2;
+  while (q_done != q_tail || in_flight) __rt_l3_pump();
+  while (size) {
+    uint32_t n = size < RT_UDMA_CHUNK_MAX ? size : RT_UDMA_CHUNK_MAX;
+    RT_REG32(RT_UDMA_EXT_ADDR) = l3_offset;
+    RT_REG32(RT_UDMA_TX_ADDR) = src;
+    RT_REG32(RT_UDMA_TX_SIZE) = n;
+    RT_REG32(RT_UDMA_TX_CFG) = RT_UDMA_CFG_EN;
+    while (RT_REG32(RT_UDMA_TX_CFG) & RT_UDMA_CFG_EN) {
+    }
+    src += n;
+    l3_offset += n;
+    size -= n;
+  }
+}

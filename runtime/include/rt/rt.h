@@ -78,6 +78,9 @@ typedef int rt_l3_id_t;
 rt_l3_id_t rt_l3_read_async(void* l2, uint32_t l3_offset, uint32_t size);
 void rt_l3_wait(rt_l3_id_t id);
 void rt_l3_read(void* l2, uint32_t l3_offset, uint32_t size);
+/* FC: L2 -> HyperRAM, returns once the bytes are there (after every queued read has ended).
+ * For loading the L3 image at boot (a PMSIS program copies it from flash). */
+void rt_l3_write(uint32_t l3_offset, const void* l2, uint32_t size);
 
 /* ---- camera and SPI (the DroNet application, docs/app.md) ---------------------------- */
 
