@@ -49,7 +49,7 @@ void print_json(const RunResult& r, std::ostream& out) {
 
 int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("run", "generate, build and run a graph on the host or on gap8-emu");
-  std::string graph, weights, input, target = "emu", keep;
+  std::string graph, weights, input, target = "emu", keep, api = "rt";
   bool json = false, no_check = false, in_process = false;
   int64_t seed = 1, mhz = 50;
   TilingFlags tf;
@@ -58,6 +58,9 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   a.option("--input", "FRAME", "input frame (PGM) or raw int16 tensor; default synthetic", &input);
   a.option_int("--seed", "N", "seed of the synthetic input", 0, 0xffffffffll, &seed);
   a.option("--target", "T", "emu (gap8-emu, default) or host", &target);
+  a.option_choice("--api", "API",
+                  "runtime API of the code: rt (the project's, default) or pmsis (GAP SDK)",
+                  api_names(), &api);
   add_tiling_flags(a, &tf);
   MemoryFlags mf;
   add_memory_flags(a, &mf);
@@ -82,6 +85,7 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   o.compile.tiling = tiling_options(tf);
   apply_memory_flags(mf, &o.compile.memory);
   o.compile.source_name = source_name_for(graph);
+  o.compile.api = find_api(api);
   o.weights_dir = weights;
   o.input_path = input;
   o.input_seed = uint32_t(seed);

@@ -251,11 +251,7 @@ class PmsisApi final : public Api {
   std::string l1_free(const std::string& bytes) const override {
     return "pi_cl_l1_free(NULL, l1, " + bytes + ");";
   }
-  void cluster_task_start(CWriter& w) const override {
-    w.line("pi_perf_conf(1 << PI_PERF_CYCLES);");
-    w.line("pi_perf_reset();");
-    w.line("pi_perf_start();");
-  }
+  void cluster_task_start(CWriter&) const override {}
   const char* cycles() const override { return "pi_perf_read(PI_PERF_CYCLES)"; }
 
   void net_helpers(CWriter& w) const override {
@@ -284,6 +280,14 @@ class PmsisApi final : public Api {
     w.line("task->slave_stack_size = 1024;");
     w.line("task->nb_cores = NET_CORES;");
     w.line("return task;");
+    w.close_scope();
+    w.blank();
+    w.comment("Starts the cluster's cycle counter (a task of its own, before the first layer).");
+    w.open_scope("static void net_perf_start(void* arg)");
+    w.line("(void)arg;");
+    w.line("pi_perf_conf(1 << PI_PERF_CYCLES);");
+    w.line("pi_perf_reset();");
+    w.line("pi_perf_start();");
     w.close_scope();
     w.blank();
   }
@@ -325,6 +329,7 @@ class PmsisApi final : public Api {
   void cluster_vars(CWriter& w, bool async) const override {
     w.line("struct pi_cluster_task task;");
     if (async) w.line("pi_task_t cluster_done;");
+    w.line("pi_cluster_send_task_to_cl(cluster, net_task(&task, net_perf_start, 0));");
   }
   std::string cluster_call(const std::string& fn) const override {
     return "pi_cluster_send_task_to_cl(cluster, net_task(&task, " + fn + ", &ctx));";

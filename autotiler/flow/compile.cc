@@ -13,6 +13,7 @@ bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std
 bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOptions& opt,
                    Compiled* out, std::string* err) {
   *out = Compiled{};
+  out->api = opt.api;
   out->tiling = tiling;
   mem::PlanOptions po = opt.memory;
   if (po.out_channel_tile.empty())

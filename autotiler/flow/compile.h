@@ -26,6 +26,7 @@ struct CompileOptions {
 };
 
 struct Compiled {
+  const Api* api = nullptr;  // the API the files are written against; nullptr: rt
   TilingPlan tiling;
   mem::MemoryPlan memory;
   std::vector<GeneratedFile> files;

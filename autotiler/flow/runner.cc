@@ -79,6 +79,7 @@ bool make_program(const Graph& g, Target target, const Compiled& c, const Progra
                   std::string* err) {
   *out = Program{};
   out->target = target;
+  out->pmsis = c.api && c.api->pmsis();
   if (!program_files(g, c.files, main, &out->files, err)) return false;
   std::vector<std::vector<int16_t>> wv, bv;
   for (const ref::NodeParams& p : w.nodes) {
@@ -145,7 +146,8 @@ bool build(const Program& p, const std::string& dir, Built* out, std::string* er
       !write_files(dir + "/src", p.files, err))
     return false;
   const auto t0 = std::chrono::steady_clock::now();
-  if (!build_program(p.target, dir + "/src", p.files, dir, &out->program, err)) return false;
+  if (!build_program(p.target, p.pmsis, dir + "/src", p.files, dir, &out->program, err))
+    return false;
   out->build_ms = ms_since(t0);
   return true;
 }

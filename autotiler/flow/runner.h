@@ -46,6 +46,7 @@ struct EmuOptions {
 // they were emitted) and its L3 image.
 struct Program {
   Target target = Target::kHost;
+  bool pmsis = false;  // written against PMSIS (codegen/api.h): linked with runtime/pmsis
   std::vector<GeneratedFile> files;
   std::vector<uint8_t> l3_image;
 };

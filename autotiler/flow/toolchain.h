@@ -1,7 +1,8 @@
 // Building generated C: natively with the host C compiler against rt_host + bk_host, or for
 // GAP8 with the RISC-V cross compiler against rt_gap8 + bk_gap8 and the runtime's linker
-// script. Compilers, flags, libraries and the linker script come from CMake
-// (flow_config.h, and the flags file the guest build writes), never from this source.
+// script. Compilers, flags, libraries and the linker script come from CMake (the build
+// tree's autotiler_flow.txt, found at run time, and the flags file the guest build
+// writes), never from this source. A PMSIS program (codegen/api.h) links runtime/pmsis too.
 #pragma once
 
 #include <string>
@@ -14,7 +15,7 @@ namespace at {
 
 // Compiles the .c files of `files` (written in src_dir) into work_dir; *program is the
 // executable (host) or the ELF (GAP8).
-bool build_program(Target target, const std::string& src_dir,
+bool build_program(Target target, bool pmsis, const std::string& src_dir,
                    const std::vector<GeneratedFile>& files, const std::string& work_dir,
                    std::string* program, std::string* err);
 

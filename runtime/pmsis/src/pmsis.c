@@ -13,7 +13,17 @@
 #include "bsp/ram.h"
 #include "bsp/ram/hyperram.h"
 
-pi_rt_perf_t pi_rt_perf[2];
+pi_rt_perf_t pi_rt_perf_fc;
+#ifdef __riscv
+pi_rt_perf_t pi_rt_perf_cl __attribute__((section(".l1.bss")));
+#else
+pi_rt_perf_t pi_rt_perf_cl;
+#endif
+
+void pi_rt_unsupported(const char* what) {
+  rt_printf("pmsis error: %s is not implemented\n", what);
+  rt_exit(3);
+}
 
 int pi_core_id(void) {
   return rt_is_fc() ? 0 : rt_core_id();

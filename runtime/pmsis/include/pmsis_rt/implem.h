@@ -35,6 +35,10 @@ struct pi_cl_dma_cmd_s {
 int pi_core_id(void);
 int pi_cluster_id(void);
 
+/* A call outside the subset: prints "pmsis error: <what> is not implemented" and ends the
+ * run with status 3. */
+void pi_rt_unsupported(const char* what);
+
 static inline pi_task_t* pi_task_block(pi_task_t* task) {
   task->kind = PI_RT_TASK_DONE;
   task->id = -1;
@@ -70,7 +74,49 @@ static inline void pmsis_exit(int err) {
   rt_exit(err);
 }
 
-#ifndef PMSIS_VENDOR_API
+#ifdef PMSIS_VENDOR_API
+/* The rest of what the vendor's headers declare inline: copies described by a structure,
+ * the cluster's size; callbacks, task pushes and a DMA flush are outside the subset. */
+static inline int pi_cl_cluster_nb_cores(void) {
+  return RT_MAX_CORES;
+}
+
+static inline void pi_cl_dma_memcpy(pi_cl_dma_copy_t* copy) {
+  pi_cl_dma_cmd_t c;
+  pi_cl_dma_cmd(copy->ext, copy->loc, copy->size, copy->dir, &c);
+  copy->id = (uint32_t)c.id;
+}
+
+static inline void pi_cl_dma_memcpy_2d(pi_cl_dma_copy_2d_t* copy) {
+  pi_cl_dma_cmd_t c;
+  pi_cl_dma_cmd_2d(copy->ext, copy->loc, copy->size, copy->stride, copy->length, copy->dir, &c);
+  copy->id = (uint32_t)c.id;
+}
+
+static inline void pi_cl_dma_wait(void* copy) {
+  rt_dma_wait((rt_dma_id_t)((pi_cl_dma_copy_t*)copy)->id);
+}
+
+static inline void pi_cl_dma_flush(void) {
+  pi_rt_unsupported("pi_cl_dma_flush");
+}
+
+static inline pi_task_t* pi_task_callback(pi_task_t* task, void (*callback)(void*), void* arg) {
+  (void)callback;
+  (void)arg;
+  pi_rt_unsupported("pi_task_callback");
+  return task;
+}
+
+static inline void pi_task_push(pi_task_t* task) {
+  (void)task;
+  pi_rt_unsupported("pi_task_push");
+}
+
+static inline void pi_task_destroy(pi_task_t* task) {
+  (void)task;
+}
+#else
 /* The vendor's headers define these two themselves. */
 static inline struct pi_cluster_task* pi_cluster_task(struct pi_cluster_task* task,
                                                       void (*entry)(void*), void* arg) {
@@ -108,16 +154,31 @@ static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
 
 /* Performance counters: PI_PERF_CYCLES (and PI_PERF_ACTIVE_CYCLES, the same here) count the
  * runtime's cycles of the calling core's domain (rt_cycles: the cluster timer, shared by the
- * cluster's cores as on GAP8, or the FC's counter) while started; other events read 0. */
+ * cluster's cores as on GAP8, or the FC's counter) while started; other events read 0. The
+ * cluster's state is in L1 (the runtime's reserved variables) and the domain is read from
+ * mhartid inline, so a read costs a few cycles more than rt_cycles. */
 typedef struct {
-  uint32_t counted; /* cycles counted before the last start */
-  uint32_t since;   /* rt_cycles() at the last start */
-  int running;
+  uint32_t base;    /* rt_cycles() - the count, while running */
+  uint32_t frozen;  /* the count, while stopped */
+  uint32_t running;
 } pi_rt_perf_t;
-extern pi_rt_perf_t pi_rt_perf[2]; /* [0]: the cluster, [1]: the FC */
+extern pi_rt_perf_t pi_rt_perf_fc, pi_rt_perf_cl;
+
+#ifdef __riscv
+static inline int pi_rt_on_fc(void) {
+  uint32_t h;
+  /* csrr h, mhartid (0xF14) as an encoding: programs may be assembled without Zicsr. */
+  __asm__ volatile(".insn i 0x73, 2, %0, x0, -236" : "=r"(h));
+  return ((h >> 5) & 0x3F) != 0; /* cluster id 0: a cluster core */
+}
+#else
+static inline int pi_rt_on_fc(void) {
+  return rt_is_fc();
+}
+#endif
 
 static inline pi_rt_perf_t* pi_rt_perf_here(void) {
-  return &pi_rt_perf[rt_is_fc() ? 1 : 0];
+  return pi_rt_on_fc() ? &pi_rt_perf_fc : &pi_rt_perf_cl;
 }
 
 static inline void pi_perf_conf(unsigned events) {
@@ -126,26 +187,26 @@ static inline void pi_perf_conf(unsigned events) {
 
 static inline void pi_perf_reset(void) {
   pi_rt_perf_t* p = pi_rt_perf_here();
-  p->counted = 0;
-  p->since = rt_cycles();
+  p->base = rt_cycles();
+  p->frozen = 0;
 }
 
 static inline void pi_perf_start(void) {
   pi_rt_perf_t* p = pi_rt_perf_here();
-  if (!p->running) p->since = rt_cycles();
+  if (!p->running) p->base = rt_cycles() - p->frozen;
   p->running = 1;
 }
 
 static inline void pi_perf_stop(void) {
   pi_rt_perf_t* p = pi_rt_perf_here();
-  if (p->running) p->counted += rt_cycles() - p->since;
+  if (p->running) p->frozen = rt_cycles() - p->base;
   p->running = 0;
 }
 
 static inline unsigned int pi_perf_read(int id) {
   const pi_rt_perf_t* p = pi_rt_perf_here();
   if (id != PI_PERF_CYCLES && id != PI_PERF_ACTIVE_CYCLES) return 0;
-  return p->counted + (p->running ? rt_cycles() - p->since : 0);
+  return p->running ? rt_cycles() - p->base : p->frozen;
 }
 
 #ifdef __cplusplus
