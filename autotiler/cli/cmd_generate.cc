@@ -62,8 +62,8 @@ int cmd_generate(const std::vector<std::string>& args, std::ostream& out, std::o
   }
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
-  CompileOptions opt = compile_options(
-      budget, cores, mf, source_name.empty() ? source_name_for(graph) : source_name);
+  CompileOptions opt = compile_options(budget, cores, mf,
+                                       source_name.empty() ? source_name_for(graph) : source_name);
   opt.api = find_api(api);
   Compiled c;
   std::string e;

@@ -54,8 +54,8 @@ class RtApi final : public Api {
   void fetch_return(CWriter& w, const Dma& d) const override {
     w.line("return " + rt_dma_call(d) + ";");
   }
-  void fetch_call(CWriter& w, const std::string& fn, const std::string& args,
-                  const std::string& h, const std::string& prefix) const override {
+  void fetch_call(CWriter& w, const std::string& fn, const std::string& args, const std::string& h,
+                  const std::string& prefix) const override {
     w.line(prefix + h + " = " + fn + "(" + args + ");");
   }
   void fetch_now(CWriter& w, const std::string& fn, const std::string& args,
@@ -127,9 +127,7 @@ class RtApi final : public Api {
   std::string l2_alloc(const std::string& bytes) const override {
     return "rt_l2_alloc(" + bytes + ")";
   }
-  std::string exit(const std::string& status) const override {
-    return "rt_exit(" + status + ");";
-  }
+  std::string exit(const std::string& status) const override { return "rt_exit(" + status + ");"; }
 };
 
 // ---- PMSIS: the vendor's API (pmsis.h, the board-support headers bsp/*.h).
@@ -236,8 +234,8 @@ class PmsisApi final : public Api {
     return "static void " + fn + "(" + params + ", pi_cl_dma_cmd_t* dma)";
   }
   void fetch_return(CWriter& w, const Dma& d) const override { pmsis_dma(w, d, "dma", ""); }
-  void fetch_call(CWriter& w, const std::string& fn, const std::string& args,
-                  const std::string& h, const std::string& prefix) const override {
+  void fetch_call(CWriter& w, const std::string& fn, const std::string& args, const std::string& h,
+                  const std::string& prefix) const override {
     w.line(prefix + fn + "(" + args + ", &" + h + ");");
   }
   void fetch_now(CWriter& w, const std::string& fn, const std::string& args,

@@ -113,9 +113,10 @@ void emit_pmsis_main(CWriter& w, const NetCtx& c) {
   w.line("pi_hyperram_conf_init(&ram_conf);");
   w.line("pi_open_from_conf(&ram, &ram_conf);");
   w.line("if (pi_ram_open(&ram)) fail(\"cannot open the HyperRAM\");");
-  w.line(strf("if (pi_ram_alloc(&ram, &l3, %s_L3_BYTES)) fail(\"the L3 image does not fit in "
-              "HyperRAM\");",
-              N.c_str()));
+  w.line(
+      strf("if (pi_ram_alloc(&ram, &l3, %s_L3_BYTES)) fail(\"the L3 image does not fit in "
+           "HyperRAM\");",
+           N.c_str()));
   w.line("if (load_l3(&ram, l3, l2)) fail(\"cannot read \" L3_FILE \" from the flash\");");
   w.line("pi_cluster_conf_init(&cluster_conf);");
   w.line("pi_open_from_conf(&cluster, &cluster_conf);");

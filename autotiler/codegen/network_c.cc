@@ -105,8 +105,7 @@ std::string emit_network_c(const NetCtx& c) {
   w.close_scope(";");
   w.blank();
   // The network function (network_fn.h).
-  emit_network_fn(w,
-                  NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn, api});
+  emit_network_fn(w, NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn, api});
   return w.str();
 }
 

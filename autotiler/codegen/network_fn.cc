@@ -291,8 +291,7 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
               ? strf("%lldu", ll(last))
               : strf("k + 2 == %du ? %lldu : %lldu", ws.chunks, ll(last), ll(ws.chunk_bytes));
       lines(w, api.chunk_refill(strf("l2 + %s + ((k + 1) & 1) * %lldu", wm.c_str(), ll(slot)),
-                                strf("N%zu_L3_W + (k + 1) * %lldu", i, ll(ws.chunk_bytes)),
-                                size));
+                                strf("N%zu_L3_W + (k + 1) * %lldu", i, ll(ws.chunk_bytes)), size));
       w.close_scope();
       w.close_scope();
       prefetch_next();

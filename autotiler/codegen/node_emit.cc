@@ -9,10 +9,10 @@ std::string net_ident(const Graph& g) {
   // headers the generated sources include with -I on their own folder, and the project
   // headers' include guards (<NET>_H).
   static const char* const kReserved[] = {
-      "main",     "assert",  "complex", "ctype",  "errno", "fenv",   "float",
-      "inttypes", "iso646",  "limits",  "locale", "math",  "setjmp", "signal",
-      "stdarg",   "stdbool", "stddef",  "stdint", "stdio", "stdlib", "string",
-      "tgmath",   "time",    "wchar",   "wctype", "rt_rt", "bk_bk",  "rt_rt_host", "pmsis"};
+      "main",   "assert", "complex", "ctype",      "errno",  "fenv",   "float",  "inttypes",
+      "iso646", "limits", "locale",  "math",       "setjmp", "signal", "stdarg", "stdbool",
+      "stddef", "stdint", "stdio",   "stdlib",     "string", "tgmath", "time",   "wchar",
+      "wctype", "rt_rt",  "bk_bk",   "rt_rt_host", "pmsis"};
   std::string n = c_ident(g.name.empty() ? "net" : g.name);
   for (const char* r : kReserved)
     if (n == r) return n + "_net";
@@ -120,9 +120,10 @@ void emit_fetch_rows(CWriter& w, const NodeEmit& e, const std::string& comment,
   if (rows_contiguous(e.nk, e.t))
     e.api.fetch_return(w, {true, "dst", "src", strf("(uint32_t)(cn * %s_H * %s_W * 2)", P, P)});
   else
-    e.api.fetch_return(w, {true, "dst", "src", strf("(uint32_t)(cn * r->in_rows * %s_W * 2)", P),
-                           strf("%s_H * %s_W * 2", P, P),
-                           strf("\n                          (uint32_t)(r->in_rows * %s_W * 2)", P)});
+    e.api.fetch_return(w,
+                       {true, "dst", "src", strf("(uint32_t)(cn * r->in_rows * %s_W * 2)", P),
+                        strf("%s_H * %s_W * 2", P, P),
+                        strf("\n                          (uint32_t)(r->in_rows * %s_W * 2)", P)});
   w.close_scope();
   w.blank();
 }
@@ -171,13 +172,14 @@ void emit_out_tile(CWriter& w, const NodeEmit& e, const char* idx, const char* c
                strf("(uint32_t)(%s * %s_HO * %s_WO * 2)", cn, P, P)},
               h);
   else
-    e.api.dma(w,
-              {false, "y", strf("out + ((int32_t)%s * %s_HO + r->out_y0) * %s_WO", c0, P, P),
-               strf("\n                                    (uint32_t)(%s * r->out_rows * %s_WO * 2)",
-                    cn, P),
-               strf("%s_HO * %s_WO * 2", P, P),
-               strf("\n                                    (uint32_t)(r->out_rows * %s_WO * 2)", P)},
-              h);
+    e.api.dma(
+        w,
+        {false, "y", strf("out + ((int32_t)%s * %s_HO + r->out_y0) * %s_WO", c0, P, P),
+         strf("\n                                    (uint32_t)(%s * r->out_rows * %s_WO * 2)", cn,
+              P),
+         strf("%s_HO * %s_WO * 2", P, P),
+         strf("\n                                    (uint32_t)(r->out_rows * %s_WO * 2)", P)},
+        h);
   w.line(strf("out_busy[%s & 1] = 1;", idx));
 }
 
@@ -210,7 +212,8 @@ void emit_eltwise(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
                 e.in_macro(1).c_str(), comment_text(e.nd.inputs[1]).c_str()));
   emit_out_and_l1(w, e);
   emit_step_state(
-      w, e, two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"},
+      w, e,
+      two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"},
       "bk_eltwise_args_t");
   e.api.dma(w, {true, l1(t, "in", "0"), "in", strf("(uint32_t)net_min(%s_E_T, %s_N) * 2", P, P)},
             "in_dma");

@@ -20,7 +20,7 @@ constexpr int64_t kDefaultL2Capacity = RT_L2_SIZE - 64 * 1024;
 struct CompileOptions {
   TilingOptions tiling;
   mem::PlanOptions memory;
-  std::string source_name;  // the graph file as named in the banner
+  std::string source_name;   // the graph file as named in the banner
   const Api* api = nullptr;  // the API of the generated code (codegen/api.h); nullptr: rt
   CompileOptions() { memory.l2_capacity = kDefaultL2Capacity; }
 };

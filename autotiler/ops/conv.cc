@@ -407,10 +407,10 @@ class ConvOp final : public OpDef {
               ? chunk_weights_expr(e.mp, e.n, "o0", strf("%s_CIN * %s_KK", P.c_str(), P.c_str()),
                                    strf(" + c0 * %s_KK", P.c_str()))
               : strf("w + ((int32_t)o0 * %s_CIN + c0) * %s_KK", P.c_str(), P.c_str());
-      e.api.fetch_return(w, {true, "dst", src, strf("(uint32_t)(on * cn * %s_KK * 2)", P.c_str()),
-                             strf("\n                          %s_CIN * %s_KK * 2", P.c_str(),
-                                  P.c_str()),
-                             strf("(uint32_t)(cn * %s_KK * 2)", P.c_str())});
+      e.api.fetch_return(
+          w, {true, "dst", src, strf("(uint32_t)(on * cn * %s_KK * 2)", P.c_str()),
+              strf("\n                          %s_CIN * %s_KK * 2", P.c_str(), P.c_str()),
+              strf("(uint32_t)(cn * %s_KK * 2)", P.c_str())});
       w.close_scope();
       w.blank();
     }
@@ -433,10 +433,10 @@ class ConvOp final : public OpDef {
       e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_COUT * 2", P.c_str())}, "in_dma");
     if (t.wmode == WeightsMode::kResident) {
       if (t.n_kin == 1) {
-        e.api.dma_now(
-            w,
-            {true, "l1_w", "w", strf("%s_COUT * %s_CIN * %s_KK * 2", P.c_str(), P.c_str(), P.c_str())},
-            "in_dma");
+        e.api.dma_now(w,
+                      {true, "l1_w", "w",
+                       strf("%s_COUT * %s_CIN * %s_KK * 2", P.c_str(), P.c_str(), P.c_str())},
+                      "in_dma");
       } else {
         w.comment("All weights, rearranged per K_in tile j as [j][COUT][kin][k][k].");
         w.open_scope(strf("for (int j = 0; j < %s_NKIN; j++)", P.c_str()));
@@ -444,11 +444,12 @@ class ConvOp final : public OpDef {
         w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
         e.api.dma_now(
             w,
-            {true, strf("l1_w + (int32_t)j * %s_COUT * %s_KIN_T * %s_KK", P.c_str(), P.c_str(),
-                        P.c_str()),
-             strf("w + c0 * %s_KK", P.c_str()),
-             strf("\n                                (uint32_t)(%s_COUT * cn * %s_KK * 2)", P.c_str(),
+            {true,
+             strf("l1_w + (int32_t)j * %s_COUT * %s_KIN_T * %s_KK", P.c_str(), P.c_str(),
                   P.c_str()),
+             strf("w + c0 * %s_KK", P.c_str()),
+             strf("\n                                (uint32_t)(%s_COUT * cn * %s_KK * 2)",
+                  P.c_str(), P.c_str()),
              strf("%s_CIN * %s_KK * 2", P.c_str(), P.c_str()),
              strf("\n                                (uint32_t)(cn * %s_KK * 2)", P.c_str())},
             "in_dma");

@@ -151,11 +151,12 @@ class GlobalAvgPoolOp final : public OpDef {
       w.open_scope(strf("if (a + 1 < %s_NC)", P));
       w.comment("The next tile's maps load while this one computes.");
       w.line(strf("const int c1 = c0 + %s_C_T;", P));
-      e.api.dma(w,
-                {true, "l1_in[(a + 1) & 1]", strf("in + (int32_t)c1 * %s_N", P),
-                 strf("\n                         (uint32_t)(net_min(%s_C_T, %s_C - c1) * %s_N * 2)",
-                      P, P, P)},
-                "in_dma");
+      e.api.dma(
+          w,
+          {true, "l1_in[(a + 1) & 1]", strf("in + (int32_t)c1 * %s_N", P),
+           strf("\n                         (uint32_t)(net_min(%s_C_T, %s_C - c1) * %s_N * 2)", P,
+                P, P)},
+          "in_dma");
       w.close_scope();
     }
     w.line(net_wait(e, "out_dma[a & 1]", "if (out_busy[a & 1]) "));

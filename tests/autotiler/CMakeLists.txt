@@ -75,3 +75,11 @@ gtest_discover_tests(test_autotiler_global_avg_pool)
 
 at_flow_test(test_autotiler_hostile_names 0 0 hostile_names_test.cc)
 gtest_discover_tests(test_autotiler_hostile_names)
+
+# The PMSIS variant (--api pmsis): vendor headers, both targets against the runtime API,
+# generate's output from any folder.
+at_flow_test(test_autotiler_pmsis 0 0 pmsis_test.cc)
+target_compile_definitions(test_autotiler_pmsis PRIVATE AT_AUTOTILER="$<TARGET_FILE:autotiler>"
+  AT_BUILD_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(test_autotiler_pmsis autotiler)
+gtest_discover_tests(test_autotiler_pmsis)

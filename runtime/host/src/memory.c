@@ -206,12 +206,11 @@ void rt_l3_write(uint32_t l3_offset, const void* l2, uint32_t size) {
     rt_host_fatal("rt_l3_write: called on cluster core %d; only the FC drives the uDMA",
                   rt_host_core);
   if (!inside(l2, size, l2_arena, RT_L2_SIZE))
-    rt_host_fatal("rt_l3_write: the L2 side is outside the L2 arena (l2=%p l3=0x%x size=%u)",
-                  l2, l3_offset, size);
+    rt_host_fatal("rt_l3_write: the L2 side is outside the L2 arena (l2=%p l3=0x%x size=%u)", l2,
+                  l3_offset, size);
   if ((uint64_t)l3_offset + size > RT_L3_SIZE)
-    rt_host_fatal(
-        "rt_l3_write: the L3 side is outside the 8 MB HyperRAM (l2=%p l3=0x%x size=%u)", l2,
-        l3_offset, size);
+    rt_host_fatal("rt_l3_write: the L3 side is outside the 8 MB HyperRAM (l2=%p l3=0x%x size=%u)",
+                  l2, l3_offset, size);
   if (!l3_loaded) l3_load();
   if (!l3_image) {
     l3_image = (unsigned char*)calloc(RT_L3_SIZE, 1);

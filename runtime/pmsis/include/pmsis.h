@@ -19,6 +19,8 @@
 #include <string.h>
 
 #ifdef PMSIS_VENDOR_API
+/* In this order: each header needs the types of the ones before it. */
+/* clang-format off */
 #include "pmsis/pmsis_types.h"
 #include "pmsis/device.h"
 #include "pmsis/task.h"
@@ -32,6 +34,7 @@
 #include "pmsis/chips/gap8/perf.h"
 #include "pmsis/drivers/spi.h"
 #include "pmsis/rtos/os_frontend_api/os.h"
+/* clang-format on */
 #else
 #include "pmsis_rt/api.h"
 #endif

@@ -227,9 +227,7 @@ int32_t pi_fs_read(pi_fs_file_t* file, void* buffer, uint32_t size) {
 
 /* ---- camera and SPI ----------------------------------------------------------------- */
 
-static struct {
-  uint32_t x, y, w, h;
-} crop = {0, 0, RT_CAMERA_WIDTH, RT_CAMERA_HEIGHT};
+static struct { uint32_t x, y, w, h; } crop = {0, 0, RT_CAMERA_WIDTH, RT_CAMERA_HEIGHT};
 
 void pi_himax_conf_init(struct pi_himax_conf* conf) {
   conf->i2c_itf = 1;

@@ -21,7 +21,7 @@ struct pi_fs_conf {
 };
 
 typedef struct pi_fs_file_s {
-  uint32_t size; /* bytes in the file */
+  uint32_t size;   /* bytes in the file */
   uint32_t offset; /* the next read's */
 } pi_fs_file_t;
 

@@ -115,7 +115,11 @@ static inline unsigned int pi_perf_read(int id);
 
 /* ---- SPI master --------------------------------------------------------------------- */
 
-typedef enum { PI_SPI_WORDSIZE_8 = 0, PI_SPI_WORDSIZE_16 = 1, PI_SPI_WORDSIZE_32 = 2 } pi_spi_wordsize_e;
+typedef enum {
+  PI_SPI_WORDSIZE_8 = 0,
+  PI_SPI_WORDSIZE_16 = 1,
+  PI_SPI_WORDSIZE_32 = 2
+} pi_spi_wordsize_e;
 typedef enum { PI_SPI_POLARITY_0 = 0, PI_SPI_POLARITY_1 = 1 } pi_spi_polarity_e;
 typedef enum { PI_SPI_PHASE_0 = 0, PI_SPI_PHASE_1 = 1 } pi_spi_phase_e;
 

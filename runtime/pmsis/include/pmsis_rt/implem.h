@@ -158,8 +158,8 @@ static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
  * cluster's state is in L1 (the runtime's reserved variables) and the domain is read from
  * mhartid inline, so a read costs a few cycles more than rt_cycles. */
 typedef struct {
-  uint32_t base;    /* rt_cycles() - the count, while running */
-  uint32_t frozen;  /* the count, while stopped */
+  uint32_t base;   /* rt_cycles() - the count, while running */
+  uint32_t frozen; /* the count, while stopped */
   uint32_t running;
 } pi_rt_perf_t;
 extern pi_rt_perf_t pi_rt_perf_fc, pi_rt_perf_cl;

@@ -1,0 +1,166 @@
+// The PMSIS variant of generated code (generate/run --api pmsis): it compiles against the
+// vendor's PMSIS headers, runs on gap8-emu and on the host with the results of the
+// runtime-API build and nearly its cycles, and generate's output folder is the same
+// whatever the working and output folders.
+#include <sys/stat.h>
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
+
+#include "flow/process.h"
+#include "flow/run.h"
+#include "flow/toolchain.h"
+#include "front/parse.h"
+
+namespace at {
+namespace {
+
+const std::string kShared = AT_SHARED_DIR;
+const std::string kWeights = kShared + "/pulp-dronet-v1/weights";
+const std::string kFrame = kShared + "/pulp-dronet-v1/frame_22.pgm";
+const std::string kVendor = kShared + "/pmsis_api/include";
+
+bool exists(const std::string& p) {
+  struct stat sb;
+  return stat(p.c_str(), &sb) == 0;
+}
+
+ProcessResult sh(const std::string& cmd, const std::string& scratch) {
+  ProcessResult r;
+  std::string err;
+  EXPECT_TRUE(run_process({"sh", "-c", cmd}, {}, scratch, &r, &err)) << err;
+  return r;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/pmsis_test_" + name;
+  std::string err;
+  sh("rm -rf '" + d + "' && mkdir -p '" + d + "'", ::testing::TempDir());
+  return d;
+}
+
+std::string generate_cmd(const std::string& extra) {
+  return std::string(AT_AUTOTILER) + " generate " + AT_SOURCE_DIR +
+         "/graphs/dronet.yaml --source-name graphs/dronet.yaml --api pmsis " + extra;
+}
+
+// DroNet v1 (Fixed16) generated with --api pmsis compiles with -Wall -Werror against the
+// vendor's headers, with the project's implementation parts (runtime/pmsis), for the host
+// and, when the cross compiler is there, for GAP8.
+TEST(Pmsis, DroNetCompilesAgainstTheVendorHeaders) {
+  if (!exists(kVendor + "/pmsis/cluster/dma/cl_dma.h"))
+    GTEST_SKIP() << kVendor << " not found: the vendor-header compile check is skipped";
+  const std::string d = fresh_dir("vendor");
+  ProcessResult g = sh(generate_cmd("-o " + d + "/out"), d);
+  ASSERT_EQ(g.status, 0) << g.err;
+  // The project's rt/rt.h before the output's bk/include (which holds the kernels' rt.h
+  // on the SDK's PMSIS, for a GAP SDK build).
+  const std::string flags = " -std=gnu99 -Wall -Werror -DPMSIS_VENDOR_API -I" + d +
+                            "/out -I" AT_SOURCE_DIR "/runtime/pmsis/include -I" AT_SOURCE_DIR
+                            "/runtime/include -I" +
+                            kVendor + " -I" + d + "/out/bk/include -c " + d + "/out/dronet.c " + d +
+                            "/out/main.c " + AT_SOURCE_DIR "/runtime/pmsis/src/pmsis.c";
+  ProcessResult host = sh("cd " + d + " && cc" + flags, d);
+  EXPECT_EQ(host.status, 0) << host.out << host.err;
+  ProcessResult which = sh("command -v riscv64-unknown-elf-gcc", d);
+  if (which.status != 0) {
+    std::printf(
+        "riscv64-unknown-elf-gcc not found: GAP8 compile against the vendor headers skipped\n");
+    return;
+  }
+  ProcessResult gap8 = sh("cd " + d +
+                              " && riscv64-unknown-elf-gcc -march=rv32imc_zicsr -mabi=ilp32 "
+                              "--specs=picolibc.specs" +
+                              flags,
+                          d);
+  EXPECT_EQ(gap8.status, 0) << gap8.out << gap8.err;
+}
+
+RunResult run_dronet(Target t, const char* api) {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
+  RunOptions o;
+  o.target = t;
+  o.weights_dir = kWeights;
+  o.input_path = kFrame;
+  o.compile.source_name = "graphs/dronet.yaml";
+  o.compile.api = find_api(api);
+  RunResult r;
+  EXPECT_TRUE(run_graph(g, o, &r, &err)) << err;
+  return r;
+}
+
+// The same PMSIS program on gap8-emu and on the host: bit-exact with the reference and with
+// the runtime-API build; its cycles beside the runtime-API build's (docs/board.md).
+void same_results(Target t) {
+  if (!exists(kWeights)) GTEST_SKIP() << kWeights << " not found: DroNet data test skipped";
+  std::string why;
+  if (!target_available(t, &why)) GTEST_SKIP() << why;
+  const RunResult rt = run_dronet(t, "rt"), pm = run_dronet(t, "pmsis");
+  ASSERT_TRUE(rt.bit_exact);
+  ASSERT_TRUE(pm.bit_exact);
+  ASSERT_EQ(rt.layers.size(), pm.layers.size());
+  std::printf("%-3s %-8s %12s %12s %8s\n", "id", "layer", "rt cycles", "pmsis", "diff");
+  for (size_t i = 0; i < rt.layers.size(); ++i) {
+    EXPECT_EQ(rt.layers[i].checksum, pm.layers[i].checksum) << rt.layers[i].name;
+    EXPECT_EQ(rt.layers[i].hash, pm.layers[i].hash) << rt.layers[i].name;
+    const double a = double(rt.layers[i].cycles), b = double(pm.layers[i].cycles);
+    std::printf("%-3zu %-8s %12.0f %12.0f %7.2f%%\n", i, rt.layers[i].name.c_str(), a, b,
+                100.0 * (b - a) / a);
+    // On the emulator cycles are simulated, deterministic: layers of more than 100k cycles
+    // stay within 2%; smaller ones carry a constant overhead of the PMSIS calls (board.md).
+    if (t == Target::kEmu && a > 100000) {
+      EXPECT_LT(std::abs(b - a) / a, 0.02) << rt.layers[i].name;
+    }
+  }
+  for (size_t o = 0; o < rt.outputs.size(); ++o)
+    EXPECT_EQ(rt.outputs[o].values, pm.outputs[o].values);
+  const double ta = double(rt.total_cycles), tb = double(pm.total_cycles);
+  std::printf("total        %12.0f %12.0f %7.2f%%\n", ta, tb, 100.0 * (tb - ta) / ta);
+  if (t == Target::kEmu) {
+    EXPECT_LT(std::abs(tb - ta) / ta, 0.02);
+  }
+}
+
+TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheEmulator) {
+  same_results(Target::kEmu);
+}
+
+TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheHost) {
+  same_results(Target::kHost);
+}
+
+// Two generate runs from different working folders, into differently named output folders,
+// give byte-identical folders that name no folder of this machine.
+TEST(Pmsis, GenerateIsTheSameFromAnyFolder) {
+  const std::string d = fresh_dir("twice");
+  const std::string w = exists(kWeights) ? "--weights " + kWeights : "";
+  ASSERT_EQ(sh("mkdir -p " + d + "/a/deep/cwd " + d + "/b", d).status, 0);
+  ProcessResult r1 = sh("cd " + d + "/a/deep/cwd && " + generate_cmd(w + " -o ../../out1"), d);
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  ProcessResult r2 = sh("cd " + d + "/b && " + generate_cmd(w + " -o " + d + "/b/second"), d);
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  ProcessResult diff = sh("diff -r " + d + "/a/out1 " + d + "/b/second", d);
+  EXPECT_EQ(diff.status, 0) << diff.out;
+  ProcessResult paths = sh(
+      "grep -rl -e '" + d + "' -e '" AT_SOURCE_DIR "' -e '" AT_BUILD_DIR "' " + d + "/a/out1", d);
+  EXPECT_NE(paths.status, 0) << "host paths in: " << paths.out;
+  ProcessResult files = sh("ls " + d + "/a/out1", d);
+  EXPECT_NE(files.out.find("Makefile"), std::string::npos);
+  EXPECT_NE(files.out.find("README.md"), std::string::npos);
+  if (!w.empty()) {
+    EXPECT_NE(files.out.find("dronet_l3.bin"), std::string::npos);
+  }
+}
+
+// The autotiler binary holds no path of the build tree (it finds autotiler_flow.txt at run
+// time).
+TEST(Pmsis, TheAutotilerHoldsNoBuildPath) {
+  ProcessResult r = sh("grep -c '" AT_BUILD_DIR "' " AT_AUTOTILER, ::testing::TempDir());
+  EXPECT_EQ(r.out, "0\n");
+}
+
+}  // namespace
+}  // namespace at
