@@ -276,7 +276,6 @@ class PmsisApi final : public Api {
     w.line("pi_cluster_task(task, fn, ctx);");
     w.line("task->stack_size = 2048;");
     w.line("task->slave_stack_size = 1024;");
-    w.line("task->nb_cores = NET_CORES;");
     w.line("return task;");
     w.close_scope();
     w.blank();

@@ -88,8 +88,13 @@ int pi_cl_team_nb_cores(void) {
 /* ---- memory ------------------------------------------------------------------------- */
 
 /* The runtime's L1 allocator is linear: blocks are given back together, when the last one
- * still held is freed (generated code holds one block per node function). */
+ * still held is freed (generated code holds one block per node function). The count is in
+ * L1 on GAP8, next to the runtime's variables: cluster core 0 allocates. */
+#ifdef __riscv
+static int l1_blocks __attribute__((section(".l1.bss")));
+#else
 static int l1_blocks;
+#endif
 
 void* pi_cl_l1_malloc(struct pi_device* device, uint32_t size) {
   void* p = rt_l1_alloc(size);
