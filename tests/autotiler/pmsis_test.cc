@@ -109,9 +109,8 @@ void same_results(Target t) {
     const double a = double(rt.layers[i].cycles), b = double(pm.layers[i].cycles);
     std::printf("%-3zu %-8s %12.0f %12.0f %7.2f%%\n", i, rt.layers[i].name.c_str(), a, b,
                 100.0 * (b - a) / a);
-    // On the emulator cycles are simulated, deterministic: layers of more than 100k cycles
-    // stay within 2%; smaller ones carry a constant overhead of the PMSIS calls (board.md).
-    if (t == Target::kEmu && a > 100000) {
+    // On the emulator cycles are simulated and deterministic: every layer within 2%.
+    if (t == Target::kEmu) {
       EXPECT_LT(std::abs(b - a) / a, 0.02) << rt.layers[i].name;
     }
   }

@@ -10,7 +10,7 @@ file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/autotiler_flow_gap8.txt CONTENT
 cflags=${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_bt}} -std=c99 -I${CMAKE_SOURCE_DIR}/runtime/include -I${CMAKE_SOURCE_DIR}/basic_kernels/include
 ldflags=${CMAKE_EXE_LINKER_FLAGS} -march=rv32im -mabi=ilp32 -T${GAP8_RUNTIME_DIR}/gap8.ld
 libs=$<TARGET_FILE:bk_gap8> $<TARGET_FILE:rt_gap8>
-pmsis_cflags=-I${CMAKE_SOURCE_DIR}/runtime/pmsis/include
+pmsis_cflags=-I${CMAKE_SOURCE_DIR}/runtime/pmsis/include -I${GAP8_REGS_DIR}
 pmsis_libs=-Wl,-u,stdout $<TARGET_FILE:pmsis_gap8>
 ")
 # printf (PMSIS programs) takes picolibc's stdout from rt_gap8, which libc is searched too

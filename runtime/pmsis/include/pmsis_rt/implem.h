@@ -156,7 +156,7 @@ static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
  * runtime's cycles of the calling core's domain (rt_cycles: the cluster timer, shared by the
  * cluster's cores as on GAP8, or the FC's counter) while started; other events read 0. The
  * cluster's state is in L1 (the runtime's reserved variables) and the domain is read from
- * mhartid inline, so a read costs a few cycles more than rt_cycles. */
+ * mhartid inline, so that a read costs about what rt_cycles does. */
 typedef struct {
   uint32_t base;   /* rt_cycles() - the count, while running */
   uint32_t frozen; /* the count, while stopped */
@@ -177,8 +177,27 @@ static inline int pi_rt_on_fc(void) {
 }
 #endif
 
-static inline pi_rt_perf_t* pi_rt_perf_here(void) {
-  return pi_rt_on_fc() ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+/* The counters themselves, read inline on GAP8 when the address map is on the include path
+ * (the flow's builds): the FC's PCCR(0) CSR, the cluster timer's low word; else rt_cycles. */
+#if defined(__riscv) && defined(__has_include)
+#if __has_include("gap8_map.h")
+#include "gap8_map.h"
+#define PI_RT_INLINE_CYCLES 1
+#endif
+#endif
+
+static inline uint32_t pi_rt_cycles(int on_fc) {
+#ifdef PI_RT_INLINE_CYCLES
+  uint32_t c;
+  if (on_fc) {
+    __asm__ volatile(".insn i 0x73, 2, %0, x0, 1920" : "=r"(c)); /* csrr c, 0x780 */
+    return c;
+  }
+  return *(volatile uint32_t*)(uintptr_t)RT_MAP_CL_TIMER_CNT_LO;
+#else
+  (void)on_fc;
+  return rt_cycles();
+#endif
 }
 
 static inline void pi_perf_conf(unsigned events) {
@@ -186,27 +205,31 @@ static inline void pi_perf_conf(unsigned events) {
 }
 
 static inline void pi_perf_reset(void) {
-  pi_rt_perf_t* p = pi_rt_perf_here();
-  p->base = rt_cycles();
+  const int fc = pi_rt_on_fc();
+  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+  p->base = pi_rt_cycles(fc);
   p->frozen = 0;
 }
 
 static inline void pi_perf_start(void) {
-  pi_rt_perf_t* p = pi_rt_perf_here();
-  if (!p->running) p->base = rt_cycles() - p->frozen;
+  const int fc = pi_rt_on_fc();
+  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+  if (!p->running) p->base = pi_rt_cycles(fc) - p->frozen;
   p->running = 1;
 }
 
 static inline void pi_perf_stop(void) {
-  pi_rt_perf_t* p = pi_rt_perf_here();
-  if (p->running) p->frozen = rt_cycles() - p->base;
+  const int fc = pi_rt_on_fc();
+  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+  if (p->running) p->frozen = pi_rt_cycles(fc) - p->base;
   p->running = 0;
 }
 
 static inline unsigned int pi_perf_read(int id) {
-  const pi_rt_perf_t* p = pi_rt_perf_here();
+  const int fc = pi_rt_on_fc();
+  const pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
   if (id != PI_PERF_CYCLES && id != PI_PERF_ACTIVE_CYCLES) return 0;
-  return p->running ? rt_cycles() - p->base : p->frozen;
+  return p->running ? pi_rt_cycles(fc) - p->base : p->frozen;
 }
 
 #ifdef __cplusplus
