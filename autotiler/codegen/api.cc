@@ -115,6 +115,7 @@ class RtApi final : public Api {
            ");";
   }
   void cluster_vars(CWriter&, bool) const override {}
+  void cluster_prepare(CWriter&, const std::string&) const override {}
   std::string cluster_call(const std::string& fn) const override {
     return "rt_cluster_call(" + fn + ", &ctx);";
   }
@@ -328,12 +329,14 @@ class PmsisApi final : public Api {
     if (async) w.line("pi_task_t cluster_done;");
     w.line("pi_cluster_send_task_to_cl(cluster, net_task(&task, net_perf_start, 0));");
   }
-  std::string cluster_call(const std::string& fn) const override {
-    return "pi_cluster_send_task_to_cl(cluster, net_task(&task, " + fn + ", &ctx));";
+  void cluster_prepare(CWriter& w, const std::string& fn) const override {
+    w.line("net_task(&task, " + fn + ", &ctx);");
   }
-  std::string cluster_call_async(const std::string& fn) const override {
-    return "pi_cluster_send_task_to_cl_async(cluster, net_task(&task, " + fn +
-           ", &ctx),\n                                 pi_task_block(&cluster_done));";
+  std::string cluster_call(const std::string&) const override {
+    return "pi_cluster_send_task_to_cl(cluster, &task);";
+  }
+  std::string cluster_call_async(const std::string&) const override {
+    return "pi_cluster_send_task_to_cl_async(cluster, &task, pi_task_block(&cluster_done));";
   }
   std::string cluster_wait() const override { return "pi_task_wait_on(&cluster_done);"; }
 

@@ -94,6 +94,8 @@ class Api {
   // The node function fn on cluster core 0: a blocking call, a start and its wait (the
   // network function declares what they need: cluster_vars).
   virtual void cluster_vars(CWriter& w, bool async) const = 0;
+  // Before the layer's first cycle reading: what the call of fn needs (PMSIS: its task).
+  virtual void cluster_prepare(CWriter& w, const std::string& fn) const = 0;
   virtual std::string cluster_call(const std::string& fn) const = 0;
   virtual std::string cluster_call_async(const std::string& fn) const = 0;
   virtual std::string cluster_wait() const = 0;

@@ -1,6 +1,7 @@
 #include "codegen/app_main_emit.h"
 
 #include "codegen/c_writer.h"
+#include "codegen/main_c.h"
 #include "codegen/node_emit.h"
 
 namespace at {
@@ -12,6 +13,89 @@ int output_index(const Graph& g, const char* name) {
     if (t && t->name == name && t->shape.elems() == 1) return int(i);
   }
   return -1;
+}
+
+// The loop on PMSIS: the devices opened, then the rt loop's steps with tasks.
+void emit_pmsis_loop(CWriter& w, const std::string& n, const std::string& N) {
+  emit_pmsis_boot_fns(w, N);
+  w.open_scope("static void app_main(void)");
+  w.line("struct pi_device cluster, ram, camera, spi;");
+  w.line("struct pi_cluster_conf cluster_conf;");
+  w.line("struct pi_hyperram_conf ram_conf;");
+  w.line("struct pi_himax_conf camera_conf;");
+  w.line("struct pi_spi_conf spi_conf;");
+  w.line(strf("uint8_t* l2 = (uint8_t*)pi_l2_malloc(%s_L2_BYTES);", N.c_str()));
+  w.line("uint8_t* frame[2];");
+  w.line("int nbuf;");
+  w.line("pi_task_t captured, sent;");
+  w.line("int sending = 0;");
+  w.line("uint32_t l3 = 0;");
+  w.line("int k;");
+  w.comment(
+      "Two frame buffers when L2 has room for them (the capture of k+1 then overlaps the\n"
+      "copy of k too); else one, and the network's input is the second buffer.");
+  w.line("frame[0] = (uint8_t*)pi_l2_malloc(APP_FRAME_BYTES);");
+  w.line("frame[1] = (uint8_t*)pi_l2_malloc(APP_FRAME_BYTES);");
+  w.line("nbuf = frame[1] ? 2 : 1;");
+  w.line("if (!l2 || !frame[0]) fail(\"the L2 plan and a frame buffer do not fit in L2\");");
+  emit_pmsis_open(w, N);
+  w.line("pi_himax_conf_init(&camera_conf);");
+  w.line("pi_open_from_conf(&camera, &camera_conf);");
+  w.line("if (pi_camera_open(&camera)) fail(\"cannot open the camera\");");
+  w.line("pi_camera_set_crop(&camera, APP_CROP_X, APP_CROP_Y, APP_CROP_W, APP_CROP_H);");
+  w.line("pi_spi_conf_init(&spi_conf);");
+  w.line("pi_open_from_conf(&spi, &spi_conf);");
+  w.line("if (pi_spi_open(&spi)) fail(\"cannot open the SPI master\");");
+  w.line("printf(\"frame buffers %d\\n\", nbuf);");
+  w.line("pi_camera_control(&camera, PI_CAMERA_CMD_START, 0);");
+  w.line("pi_camera_capture_async(&camera, frame[0], APP_FRAME_BYTES, pi_task_block(&captured));");
+  w.open_scope("for (k = 0; k < APP_NB_FRAMES; k++)");
+  w.line("const uint8_t* px = frame[k % nbuf];");
+  w.line(strf("int16_t* input = (int16_t*)(l2 + %s_L2_INPUT);", N.c_str()));
+  w.line("uint8_t* m = msg[k & 1];");
+  w.line("uint32_t i, t0;");
+  w.line("int16_t steering, collision;");
+  w.line("pi_task_wait_on(&captured);");
+  w.line("t0 = pi_perf_read(PI_PERF_CYCLES);");
+  w.comment("The next frame arrives while this one is inferred.");
+  w.open_scope("if (nbuf == 2 && k + 1 < APP_NB_FRAMES)");
+  w.line("pi_camera_capture_async(&camera, frame[(k + 1) & 1], APP_FRAME_BYTES,");
+  w.line("                        pi_task_block(&captured));");
+  w.close_scope();
+  w.line("for (i = 0; i < APP_FRAME_BYTES; i++) input[i] = (int16_t)px[i];");
+  w.open_scope("if (nbuf == 1 && k + 1 < APP_NB_FRAMES)");
+  w.line("pi_camera_capture_async(&camera, frame[0], APP_FRAME_BYTES, pi_task_block(&captured));");
+  w.close_scope();
+  w.line(strf("%s_run(&cluster, &ram, l3, l2, 0, 0);", n.c_str()));
+  w.line(
+      strf("steering = *(const int16_t*)(l2 + %s_output_offsets[APP_OUT_STEERING]);", n.c_str()));
+  w.line(
+      strf("collision = *(const int16_t*)(l2 + %s_output_offsets[APP_OUT_COLLISION]);", n.c_str()));
+  w.line("t0 = pi_perf_read(PI_PERF_CYCLES) - t0;");
+  w.line("if (sending) pi_task_wait_on(&sent);");
+  w.line("m[0] = 'D';");
+  w.line("m[1] = 'N';");
+  w.line("put16(m + 2, (uint32_t)k);");
+  w.line("put16(m + 4, (uint32_t)(uint16_t)steering);");
+  w.line("put16(m + 6, (uint32_t)(uint16_t)collision);");
+  w.line("put16(m + 8, t0);");
+  w.line("put16(m + 10, t0 >> 16);");
+  w.comment("PMSIS counts SPI lengths in bits.");
+  w.line("pi_spi_send_async(&spi, m, 8 * APP_MSG_BYTES, PI_SPI_CS_AUTO, pi_task_block(&sent));");
+  w.line("sending = 1;");
+  w.close_scope();
+  w.line("if (sending) pi_task_wait_on(&sent);");
+  w.line("pi_camera_control(&camera, PI_CAMERA_CMD_STOP, 0);");
+  w.line("pi_camera_close(&camera);");
+  w.line("pi_spi_close(&spi);");
+  w.line("pi_cluster_close(&cluster);");
+  w.line("printf(\"done\\n\");");
+  w.line("pmsis_exit(0);");
+  w.close_scope();
+  w.blank();
+  w.open_scope("int main(void)");
+  w.line("return pmsis_kickoff((void*)app_main);");
+  w.close_scope();
 }
 
 }  // namespace
@@ -32,6 +116,11 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
            "and 'collision'\n";
     return false;
   }
+  if (opt.api && opt.api->pmsis() && (g.input.crop_x > 255 || g.input.crop_y > 255)) {
+    *err = g.file + ": error: the PMSIS camera application takes a crop offset below 256 " +
+           "(pi_camera_set_crop)\n";
+    return false;
+  }
   if (opt.nb_frames < 1 || opt.nb_frames > 65535) {
     *err = "autotiler: error: the camera application runs 1 to 65535 frames\n";
     return false;
@@ -46,8 +135,13 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
             "MCU over SPI: 'D' 'N', frame (uint16), steering, collision (int16), inference FC\n"
             "cycles (uint32), little-endian. Nothing is printed per frame: the loop's timing is\n"
             "the application's.");
-  w.line(strf("#include \"%s.h\"", n.c_str()));
-  w.line("#include \"rt/rt.h\"");
+  const bool pmsis = opt.api && opt.api->pmsis();
+  if (pmsis) {
+    emit_pmsis_preamble(w, n, N, true);
+  } else {
+    w.line(strf("#include \"%s.h\"", n.c_str()));
+    w.line("#include \"rt/rt.h\"");
+  }
   w.blank();
   w.line(strf("#define APP_NB_FRAMES %d", opt.nb_frames));
   w.line(strf("#define APP_CROP_X %d", g.input.crop_x));
@@ -66,6 +160,12 @@ bool emit_app_main(const Graph& g, const AppMainOptions& opt, GeneratedFile* out
   w.line("p[1] = (uint8_t)((v >> 8) & 0xffu);");
   w.close_scope();
   w.blank();
+  if (pmsis) {
+    emit_pmsis_loop(w, n, N);
+    out->name = "main.c";
+    out->text = w.str();
+    return true;
+  }
   w.open_scope("int main(void)");
   w.line(strf("uint8_t* l2 = (uint8_t*)rt_l2_alloc(%s_L2_BYTES);", N.c_str()));
   w.line("uint8_t* frame[2];");

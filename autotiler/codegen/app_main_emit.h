@@ -16,6 +16,10 @@
 //     wait for message k-1 to have left; send message k over SPI (12 bytes, below)
 //   wait for the last message; print "done"
 //
+// With the PMSIS API the same loop opens its devices first (HyperRAM with the L3 image
+// copied from the flash, the cluster, the HiMax camera with its crop window, SPI) and waits
+// on pi_task_t events; the message's cycles are pi_perf_read's.
+//
 // The message is app/spi_message.h's: 'D' 'N', uint16 frame number, int16 steering,
 // int16 collision, uint32 FC timer ticks of the inference, little-endian. Deterministic output,
 // like emit_network.
@@ -24,14 +28,16 @@
 #include <string>
 #include <vector>
 
+#include "codegen/api.h"
 #include "codegen/emit.h"
 #include "ir/graph.h"
 
 namespace at {
 
 struct AppMainOptions {
-  std::string source_name;  // the graph file as named in the banner
-  int nb_frames = 1;        // frames the loop processes (>= 1)
+  std::string source_name;   // the graph file as named in the banner
+  int nb_frames = 1;         // frames the loop processes (>= 1)
+  const Api* api = nullptr;  // the API of the network's code (codegen/api.h); nullptr: rt
 };
 
 // The graph needs a camera input (`input.frame` of 324x244, one channel) and one-element

@@ -55,9 +55,10 @@ void emit_outputs(CWriter& w, const NetCtx& c) {
   w.line(strf("%s(\"done\\n\");", pf));
 }
 
+}  // namespace
+
 // PMSIS: the L3 image from the flash's file system into HyperRAM (as a board boots it).
-void emit_load_l3(CWriter& w, const NetCtx& c) {
-  const std::string& N = c.names.NET;
+void emit_pmsis_boot_fns(CWriter& w, const std::string& N) {
   w.comment(
       "Copies the L3 image from the flash's read-only file system (the file `make flash` put\n"
       "there) into HyperRAM at l3, through buf in L2.");
@@ -89,27 +90,34 @@ void emit_load_l3(CWriter& w, const NetCtx& c) {
   w.line("return 0;");
   w.close_scope();
   w.blank();
-}
-
-void emit_pmsis_main(CWriter& w, const NetCtx& c) {
-  const std::string& N = c.names.NET;
-  const std::string& n = c.names.net;
-  emit_load_l3(w, c);
   w.comment("Fails the run with a message.");
   w.open_scope("static void fail(const char* what)");
   w.line("printf(\"error: %s\\n\", what);");
   w.line("pmsis_exit(1);");
   w.close_scope();
   w.blank();
-  w.open_scope("static void app_main(void)");
-  w.line("struct pi_device cluster, ram;");
-  w.line("struct pi_cluster_conf cluster_conf;");
-  w.line("struct pi_hyperram_conf ram_conf;");
-  w.line(strf("uint8_t* l2 = (uint8_t*)pi_l2_malloc(%s_L2_BYTES);", N.c_str()));
-  w.line("uint32_t l3 = 0;");
-  w.line("int o;");
-  w.line("uint32_t i;");
-  w.line("if (!l2) fail(\"the L2 plan does not fit in L2\");");
+}
+
+void emit_pmsis_preamble(CWriter& w, const std::string& n, const std::string& N, bool camera) {
+  w.line("#include <stdio.h>");
+  w.blank();
+  if (camera) {
+    w.line("#include \"bsp/camera.h\"");
+    w.line("#include \"bsp/camera/himax.h\"");
+  }
+  w.line("#include \"bsp/flash/hyperflash.h\"");
+  w.line("#include \"bsp/fs.h\"");
+  w.line("#include \"bsp/ram/hyperram.h\"");
+  w.line(strf("#include \"%s.h\"", n.c_str()));
+  w.line("#include \"pmsis.h\"");
+  w.blank();
+  w.line(strf("#define L3_FILE \"%s_l3.bin\" /* the L3 image on the flash (READFS_FILES) */",
+              n.c_str()));
+  w.line(strf("#define L3_CHUNK (%s_L2_BYTES < 4096 ? %s_L2_BYTES : 4096) /* bytes per copy */",
+              N.c_str(), N.c_str()));
+}
+
+void emit_pmsis_open(CWriter& w, const std::string& N) {
   w.line("pi_hyperram_conf_init(&ram_conf);");
   w.line("pi_open_from_conf(&ram, &ram_conf);");
   w.line("if (pi_ram_open(&ram)) fail(\"cannot open the HyperRAM\");");
@@ -124,6 +132,24 @@ void emit_pmsis_main(CWriter& w, const NetCtx& c) {
   w.line("pi_perf_conf(1 << PI_PERF_CYCLES);");
   w.line("pi_perf_reset();");
   w.line("pi_perf_start();");
+}
+
+namespace {
+
+void emit_pmsis_main(CWriter& w, const NetCtx& c) {
+  const std::string& N = c.names.NET;
+  const std::string& n = c.names.net;
+  emit_pmsis_boot_fns(w, N);
+  w.open_scope("static void app_main(void)");
+  w.line("struct pi_device cluster, ram;");
+  w.line("struct pi_cluster_conf cluster_conf;");
+  w.line("struct pi_hyperram_conf ram_conf;");
+  w.line(strf("uint8_t* l2 = (uint8_t*)pi_l2_malloc(%s_L2_BYTES);", N.c_str()));
+  w.line("uint32_t l3 = 0;");
+  w.line("int o;");
+  w.line("uint32_t i;");
+  w.line("if (!l2) fail(\"the L2 plan does not fit in L2\");");
+  emit_pmsis_open(w, N);
   w.line(strf("pi_ram_read(&ram, l3 + %s_L3_INPUT, l2 + %s_L2_INPUT, %s_INPUT_BYTES);", N.c_str(),
               N.c_str(), N.c_str()));
   w.line(strf("%s_run(&cluster, &ram, l3, l2, on_layer, 0);", n.c_str()));
@@ -158,18 +184,7 @@ std::string emit_main_c(const NetCtx& c) {
                    "checksum\n(sum of the output's uint16 values), an FNV-1a hash of its bytes and "
                    "its cycles, then\nthe outputs.");
   if (api.pmsis()) {
-    w.line("#include <stdio.h>");
-    w.blank();
-    w.line("#include \"bsp/flash/hyperflash.h\"");
-    w.line("#include \"bsp/fs.h\"");
-    w.line("#include \"bsp/ram/hyperram.h\"");
-    w.line(strf("#include \"%s.h\"", n.c_str()));
-    w.line("#include \"pmsis.h\"");
-    w.blank();
-    w.line(strf("#define L3_FILE \"%s\" /* the L3 image on the flash (READFS_FILES) */",
-                l3_file_name(c).c_str()));
-    w.line(strf("#define L3_CHUNK (%s_L2_BYTES < 4096 ? %s_L2_BYTES : 4096) /* bytes per copy */",
-                N.c_str(), N.c_str()));
+    emit_pmsis_preamble(w, n, N, false);
     w.blank();
     emit_on_layer(w, c);
     emit_pmsis_main(w, c);

@@ -236,6 +236,7 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
     };
     w.blank();
     w.comment(strf("layer %zu %s: %s", i, c_string(nd.name).c_str(), to_string(nk.kind)));
+    api.cluster_prepare(w, c.node_fn[i]);
     api.region_begin(w, i, c_string(nd.name));
     w.line(strf("t0 = %s;", api.cycles()));
     if (has_weights(nk)) {

@@ -80,7 +80,9 @@ bool make_program(const Graph& g, Target target, const Compiled& c, const Progra
   *out = Program{};
   out->target = target;
   out->pmsis = c.api && c.api->pmsis();
-  if (!program_files(g, c.files, main, &out->files, err)) return false;
+  ProgramMain m = main;
+  m.app.api = c.api;  // the application's main is written against the network's API
+  if (!program_files(g, c.files, m, &out->files, err)) return false;
   std::vector<std::vector<int16_t>> wv, bv;
   for (const ref::NodeParams& p : w.nodes) {
     wv.push_back(p.weights);

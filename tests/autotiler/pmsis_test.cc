@@ -12,6 +12,7 @@
 #include "flow/run.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
+#include "ref/weights.h"
 
 namespace at {
 namespace {
@@ -129,6 +130,72 @@ TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheEmulator) {
 
 TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheHost) {
   same_results(Target::kHost);
+}
+
+// The camera application's loop (codegen/app_main_emit.h) on PMSIS: built with the network
+// and run on frames from the camera, its SPI messages carry the steering and collision of
+// the runtime-API build's, on the host and on gap8-emu.
+std::string camera_spi(Target t, const char* api, const std::string& frames) {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
+  CompileOptions opt;
+  opt.source_name = "graphs/dronet.yaml";
+  opt.api = find_api(api);
+  Compiled c;
+  EXPECT_TRUE(compile_graph(g, opt, &c, &err)) << err;
+  ref::WeightSet w;
+  EXPECT_TRUE(ref::load_weights(g, kWeights, &w, &err)) << err;
+  ProgramMain m;
+  m.camera = true;
+  m.app.source_name = "graphs/dronet.yaml";
+  m.app.nb_frames = 2;
+  Program p;
+  EXPECT_TRUE(make_program(g, t, c, m, w, {}, &p, &err)) << err;
+  const std::string d = fresh_dir(std::string("camera_") + api + "_" + to_string(t));
+  Built b;
+  EXPECT_TRUE(build(p, d, &b, &err)) << err;
+  b.io.frames_dir = frames;
+  b.io.spi_out = d + "/spi.bin";
+  Ran r;
+  EXPECT_TRUE(run(b, EmuOptions{}, "the camera application", {}, &r, &err)) << err;
+  EXPECT_NE(r.process.out.find("done"), std::string::npos) << r.process.out;
+  std::string spi;
+  EXPECT_TRUE(read_file(d + "/spi.bin", &spi));
+  return spi;
+}
+
+void camera_app(Target t) {
+  if (!exists(kWeights)) GTEST_SKIP() << kWeights << " not found: DroNet data test skipped";
+  std::string why;
+  if (!target_available(t, &why)) GTEST_SKIP() << why;
+  const std::string frames = fresh_dir(std::string("frames_") + to_string(t));
+  for (int k = 0; k < 2; ++k) {
+    std::string s = "P5\n324 244\n255\n";
+    uint32_t x = uint32_t(7 + k) * 2654435761u + 1;
+    for (int i = 0; i < 324 * 244; ++i) {
+      x = x * 1664525u + 1013904223u;
+      s += char(x >> 24);
+    }
+    std::FILE* f = std::fopen((frames + "/frame_" + std::to_string(k) + ".pgm").c_str(), "wb");
+    ASSERT_TRUE(f);
+    std::fwrite(s.data(), 1, s.size(), f);
+    std::fclose(f);
+  }
+  const std::string a = camera_spi(t, "rt", frames), b = camera_spi(t, "pmsis", frames);
+  ASSERT_EQ(a.size(), 24u);
+  ASSERT_EQ(b.size(), 24u);
+  // 'D' 'N', frame, steering, collision: the same; the cycles (bytes 8..11) are each build's.
+  for (size_t m = 0; m < 2; ++m)
+    EXPECT_EQ(a.substr(m * 12, 8), b.substr(m * 12, 8)) << "message " << m;
+}
+
+TEST(Pmsis, CameraApplicationOnTheHost) {
+  camera_app(Target::kHost);
+}
+
+TEST(Pmsis, CameraApplicationOnTheEmulator) {
+  camera_app(Target::kEmu);
 }
 
 // Two generate runs from different working folders, into differently named output folders,

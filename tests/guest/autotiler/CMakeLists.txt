@@ -11,10 +11,11 @@ cflags=${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_bt}} -std=c99 -I${CMAKE_SOURCE_DIR}/r
 ldflags=${CMAKE_EXE_LINKER_FLAGS} -march=rv32im -mabi=ilp32 -T${GAP8_RUNTIME_DIR}/gap8.ld
 libs=$<TARGET_FILE:bk_gap8> $<TARGET_FILE:rt_gap8>
 pmsis_cflags=-I${CMAKE_SOURCE_DIR}/runtime/pmsis/include -I${GAP8_REGS_DIR}
-pmsis_libs=-Wl,-u,stdout $<TARGET_FILE:pmsis_gap8>
+pmsis_libs=-Wl,-u,stdout -Wl,--defsym=vfprintf=__i_vfprintf $<TARGET_FILE:pmsis_gap8>
 ")
 # printf (PMSIS programs) takes picolibc's stdout from rt_gap8, which libc is searched too
-# late to pull in: -u stdout, as gap8_add_executable links. The flow links these; make sure they are built with the guest tree.
+# late to pull in: -u stdout, as gap8_add_executable links; and picolibc's integer-only
+# vfprintf (generated code prints no floating point), 5 KB less of L2. The flow links these; make sure they are built with the guest tree.
 add_custom_target(autotiler_flow_libs ALL DEPENDS bk_gap8 rt_gap8 pmsis_gap8)
 
 set(_gen ${CMAKE_SOURCE_DIR}/generated/dronet)
