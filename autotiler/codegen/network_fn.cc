@@ -111,6 +111,17 @@ bool any_streaming(const mem::MemoryPlan& mp) {
 
 }  // namespace
 
+std::string run_signature(const std::string& net, const Api& api) {
+  const std::string head = "void " + net + "_run(";
+  const std::string rest = "uint8_t* l2, " + net + "_layer_fn on_layer, void* user)";
+  std::string params = api.run_params();
+  if (head.size() + params.size() + rest.size() + 2 > 100 && !params.empty()) {
+    params.pop_back();  // the space after the last comma
+    return head + params + "\n" + std::string(head.size(), ' ') + rest;
+  }
+  return head + params + rest;
+}
+
 bool plan_has_chunks(const mem::MemoryPlan& mp) {
   for (const mem::WeightStream& ws : mp.stream)
     if (ws.chunks > 1) return true;
@@ -189,8 +200,7 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
                               "refills their chunk slots."
                             : ""));
   const Api& api = c.api;
-  w.open_scope(strf("void %s_run(%suint8_t* l2, %s_layer_fn on_layer, void* user)", n.c_str(),
-                    api.run_params().c_str(), n.c_str()));
+  w.open_scope(run_signature(n, api));
   w.line("net_ctx_t ctx;");
   w.line(strf("%s_layer_stats_t st;", n.c_str()));
   w.line("uint32_t t0, t1;");

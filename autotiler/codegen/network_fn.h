@@ -30,6 +30,10 @@ struct NetworkFnInput {
   const Api& api;
 };
 
+// "void <net>_run(<API's parameters>uint8_t* l2, <net>_layer_fn on_layer, void* user)",
+// wrapped after the API's parameters when longer than a line.
+std::string run_signature(const std::string& net, const Api& api);
+
 // Whether any node streams its weights in chunks (the support code is emitted only then).
 bool plan_has_chunks(const mem::MemoryPlan& mp);
 

@@ -1,6 +1,7 @@
 #include "codegen/network_h.h"
 
 #include "codegen/c_writer.h"
+#include "codegen/network_fn.h"
 
 namespace at {
 
@@ -57,8 +58,7 @@ std::string emit_network_h(const NetCtx& c) {
       strf("Runs the network on the FC. %sl2: the %s_L2_BYTES block, the input already at\n"
            "%s_L2_INPUT; weights are read from L3 layer by layer. on_layer may be NULL.",
            api.run_params_doc().c_str(), N.c_str(), N.c_str()));
-  w.line(strf("void %s_run(%suint8_t* l2, %s_layer_fn on_layer, void* user);", n.c_str(),
-              api.run_params().c_str(), n.c_str()));
+  w.line(run_signature(n, api) + ";");
   w.blank();
   w.line(strf("#endif /* %s_H */", N.c_str()));
   return w.str();

@@ -55,6 +55,17 @@ TEST(Pmsis, DroNetCompilesAgainstTheVendorHeaders) {
   const std::string d = fresh_dir("vendor");
   ProcessResult g = sh(generate_cmd("-o " + d + "/out"), d);
   ASSERT_EQ(g.status, 0) << g.err;
+  // The camera application's main too (the runner's, not generate's).
+  Graph graph;
+  std::string err;
+  ASSERT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &graph, &err)) << err;
+  AppMainOptions app;
+  app.source_name = "graphs/dronet.yaml";
+  app.api = find_api("pmsis");
+  GeneratedFile camera;
+  ASSERT_TRUE(emit_app_main(graph, app, &camera, &err)) << err;
+  camera.name = "camera_main.c";
+  ASSERT_TRUE(write_files(d + "/cam", {camera}, &err)) << err;
   // The project's rt/rt.h before the output's bk/include (which holds the kernels' rt.h
   // on the SDK's PMSIS, for a GAP SDK build).
   const std::string flags = " -std=gnu99 -Wall -Werror -DPMSIS_VENDOR_API -I" + d +
@@ -62,6 +73,12 @@ TEST(Pmsis, DroNetCompilesAgainstTheVendorHeaders) {
                             "/runtime/include -I" +
                             kVendor + " -I" + d + "/out/bk/include -c " + d + "/out/dronet.c " + d +
                             "/out/main.c " + AT_SOURCE_DIR "/runtime/pmsis/src/pmsis.c";
+  const std::string cam_flags = " -std=gnu99 -Wall -Werror -DPMSIS_VENDOR_API -I" + d + "/out -I" +
+                                AT_SOURCE_DIR "/runtime/pmsis/include -I" AT_SOURCE_DIR
+                                              "/runtime/include -I" +
+                                kVendor + " -c " + d + "/cam/camera_main.c";
+  ProcessResult cam = sh("cd " + d + "/cam && cc" + cam_flags, d);
+  EXPECT_EQ(cam.status, 0) << cam.out << cam.err;
   ProcessResult host = sh("cd " + d + " && cc" + flags, d);
   EXPECT_EQ(host.status, 0) << host.out << host.err;
   ProcessResult which = sh("command -v riscv64-unknown-elf-gcc", d);
@@ -78,7 +95,7 @@ TEST(Pmsis, DroNetCompilesAgainstTheVendorHeaders) {
   EXPECT_EQ(gap8.status, 0) << gap8.out << gap8.err;
 }
 
-RunResult run_dronet(Target t, const char* api) {
+RunResult run_dronet(Target t, const char* api, bool streamed = false) {
   Graph g;
   std::string err;
   EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
@@ -88,6 +105,15 @@ RunResult run_dronet(Target t, const char* api) {
   o.input_path = kFrame;
   o.compile.source_name = "graphs/dronet.yaml";
   o.compile.api = find_api(api);
+  if (streamed) {
+    // Weight streaming: prefetches, chunks, the asynchronous cluster call (network_fn.h).
+    o.compile.memory.planner = "offset";
+    o.compile.memory.reorder = true;
+    o.compile.memory.inplace_eltwise = true;
+    o.compile.memory.prefetch_weights = true;
+    o.compile.memory.weight_chunk_bytes = 16384;
+    o.compile.memory.l2_capacity = 262144;
+  }
   RunResult r;
   EXPECT_TRUE(run_graph(g, o, &r, &err)) << err;
   return r;
@@ -196,6 +222,28 @@ TEST(Pmsis, CameraApplicationOnTheHost) {
 
 TEST(Pmsis, CameraApplicationOnTheEmulator) {
   camera_app(Target::kEmu);
+}
+
+// The streaming network function on PMSIS (pi_ram_read_async into tasks, chunks, the
+// asynchronous cluster task): the runtime-API build's results on both targets.
+TEST(Pmsis, StreamedWeightsOnBothTargets) {
+  if (!exists(kWeights)) GTEST_SKIP() << kWeights << " not found: DroNet data test skipped";
+  for (Target t : {Target::kHost, Target::kEmu}) {
+    std::string why;
+    if (!target_available(t, &why)) {
+      std::printf("%s skipped: %s\n", to_string(t), why.c_str());
+      continue;
+    }
+    const RunResult rt = run_dronet(t, "rt", true), pm = run_dronet(t, "pmsis", true);
+    EXPECT_TRUE(rt.bit_exact);
+    EXPECT_TRUE(pm.bit_exact);
+    ASSERT_EQ(rt.layers.size(), pm.layers.size());
+    for (size_t i = 0; i < rt.layers.size(); ++i)
+      EXPECT_EQ(rt.layers[i].hash, pm.layers[i].hash) << rt.layers[i].name;
+    std::printf("%s: total cycles rt %llu, pmsis %llu\n", to_string(t),
+                static_cast<unsigned long long>(rt.total_cycles),
+                static_cast<unsigned long long>(pm.total_cycles));
+  }
 }
 
 // Two generate runs from different working folders, into differently named output folders,
