@@ -270,10 +270,13 @@ TEST(Pmsis, GenerateIsTheSameFromAnyFolder) {
 }
 
 // The autotiler binary holds no path of the build tree (it finds autotiler_flow.txt at run
-// time).
+// time); debug information, when the build has it, names its sources and is left out.
 TEST(Pmsis, TheAutotilerHoldsNoBuildPath) {
-  ProcessResult r = sh("grep -c '" AT_BUILD_DIR "' " AT_AUTOTILER, ::testing::TempDir());
-  EXPECT_EQ(r.out, "0\n");
+  const std::string d = fresh_dir("binary");
+  ProcessResult r = sh("objcopy --strip-debug " AT_AUTOTILER " " + d +
+                           "/autotiler && grep -c '" AT_BUILD_DIR "' " + d + "/autotiler",
+                       d);
+  EXPECT_EQ(r.out, "0\n") << r.err;
 }
 
 }  // namespace
