@@ -1,7 +1,9 @@
 // C emission: the writer, determinism, no host paths, and the golden files in generated/.
 #include <gtest/gtest.h>
 
+#include "codegen/api.h"
 #include "codegen/c_writer.h"
+#include "codegen/deploy.h"
 #include "flow/compile.h"
 #include "flow/process.h"
 #include "front/parse.h"
@@ -69,6 +71,57 @@ TEST(Codegen, GoldenFilesOfDroNet) {
                   << " differs from the autotiler's output at line " << line
                   << "; if the change is intended, run scripts/update-golden.sh";
   }
+}
+
+// The API table: its rows by name, and one transfer as each API writes it.
+TEST(Api, TableAndTheTextOfATransfer) {
+  EXPECT_EQ(api_names(), std::vector<std::string>({"rt", "pmsis"}));
+  ASSERT_NE(find_api("rt"), nullptr);
+  ASSERT_NE(find_api("pmsis"), nullptr);
+  EXPECT_EQ(find_api("sdk"), nullptr);
+  EXPECT_EQ(&default_api(), find_api("rt"));
+  CWriter a, b;
+  const Dma d{true, "l1_in[(s + 1) & 1]", "in + c1", "n * 2"};
+  find_api("rt")->dma(a, d, "in_dma");
+  find_api("pmsis")->dma(b, d, "in_dma");
+  EXPECT_EQ(a.str(), "in_dma = rt_dma_l2_to_l1(l1_in[(s + 1) & 1], in + c1, n * 2);\n");
+  EXPECT_EQ(
+      b.str(),
+      "pi_cl_dma_cmd((uint32_t)(uintptr_t)(in + c1), (uint32_t)(uintptr_t)l1_in[(s + 1) & 1], "
+      "n * 2,\n              PI_CL_DMA_DIR_EXT2LOC, &in_dma);\n");
+  EXPECT_EQ(find_api("pmsis")->dma_ref("out_dma[0]"), "&out_dma[0]");
+  EXPECT_EQ(find_api("rt")->dma_ref("out_dma[0]"), "out_dma[0]");
+}
+
+// generate's deployment files: the L3 image with its layout, and for PMSIS the SDK project.
+TEST(Deploy, ImageLayoutAndSdkProject) {
+  const Compiled c = compile_dronet("dronet.yaml");
+  Graph g;
+  std::string err;
+  ASSERT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
+  const std::vector<uint8_t> image(size_t(c.memory.l3_size), 7);
+  const std::vector<GeneratedFile> rt =
+      deployment_files({g, c.memory, *find_api("rt"), "graphs/dronet.yaml", image});
+  ASSERT_EQ(rt.size(), 2u);
+  EXPECT_EQ(rt[0].name, "dronet_l3.bin");
+  EXPECT_EQ(rt[0].text.size(), image.size());
+  EXPECT_EQ(rt[1].name, "dronet_l3.json");
+  EXPECT_NE(rt[1].text.find("\"offset\": 303552"), std::string::npos);  // conv9's weights
+  const std::vector<GeneratedFile> pm =
+      deployment_files({g, c.memory, *find_api("pmsis"), "graphs/dronet.yaml", image});
+  std::string names;
+  for (const GeneratedFile& f : pm) names += f.name + " ";
+  for (const char* n : {"Makefile", "README.md", "bk/include/rt/rt.h", "bk/include/bk/bk.h",
+                        "bk/src/conv.c", "bk/src/conv_c1_gap8.h"})
+    EXPECT_NE(names.find(std::string(n) + " "), std::string::npos) << n;
+  for (const GeneratedFile& f : pm)
+    if (f.name == "Makefile") {
+      for (const char* k :
+           {"APP = dronet", "APP_SRCS = ", "APP_CFLAGS", "READFS_FILES", "pmsis_rules.mk"})
+        EXPECT_NE(f.text.find(k), std::string::npos) << k;
+    }
+  // No image: no image files.
+  EXPECT_TRUE(deployment_files({g, c.memory, *find_api("rt"), "graphs/dronet.yaml", {}}).empty());
 }
 
 }  // namespace

@@ -73,5 +73,24 @@ TEST(FileWriter, ReplacesOnlyWhatAutotilerWrote) {
   ASSERT_EQ(std::system(("rm -rf " + dir).c_str()), 0);
 }
 
+// Names with folders (a GAP SDK project's bk/src/...) get their folders; a name that would
+// leave the output folder, or a folder that is a file, fails before anything is written.
+TEST(FileWriter, MakesSubfoldersAndStaysInside) {
+  char tmpl[] = "/tmp/at_file_writer_XXXXXX";
+  ASSERT_NE(mkdtemp(tmpl), nullptr);
+  const std::string dir = std::string(tmpl) + "/out";
+  std::string err;
+  ASSERT_TRUE(
+      write_files(dir, {{"bk/src/k.c", "int k;\n"}, {"bk/include/bk/k.h", "int h;\n"}}, &err))
+      << err;
+  EXPECT_EQ(read(dir + "/bk/src/k.c"), "int k;\n");
+  EXPECT_EQ(read(dir + "/bk/include/bk/k.h"), "int h;\n");
+  EXPECT_FALSE(write_files(dir, {{"../escape.c", "x"}}, &err));
+  EXPECT_NE(err.find("leaves the output folder"), std::string::npos) << err;
+  EXPECT_FALSE(write_files(dir, {{"/abs.c", "x"}}, &err));
+  EXPECT_FALSE(write_files(dir, {{"bk/src/k.c/inner.c", "x"}}, &err));
+  EXPECT_NE(err.find("is not a folder"), std::string::npos) << err;
+}
+
 }  // namespace
 }  // namespace at
