@@ -246,6 +246,50 @@ TEST(Pmsis, StreamedWeightsOnBothTargets) {
   }
 }
 
+// Names that break naive emission (quotes, comment marks, backslashes, trigraphs), a graph
+// named like PMSIS's header and a source name with a newline: the PMSIS program still
+// compiles and runs, and generate's Makefile and README keep the name in their comments.
+TEST(Pmsis, HostileNames) {
+  const std::string text = R"(name: 'pmsis'
+input: {name: 'in "put"', shape: [2, 6, 5], frac: 8}
+nodes:
+  - name: 'a"b'
+    inputs: ['in "put"']
+    output: {name: 'c*/ #error x', frac: 8}
+    body: [conv: {k: 3, stride: 1, pad: 1, out: 3}]
+    weights: {synthetic: {seed: 3}, frac: 9}
+  - name: 'conv\'
+    inputs: ['c*/ #error x']
+    output: 'x/*y ??/'
+    body: [relu]
+outputs: ['x/*y ??/']
+)";
+  Graph g;
+  std::string err;
+  ASSERT_TRUE(parse_graph_text(text, "names.yaml", &g, &err)) << err;
+  RunOptions o;
+  o.target = Target::kHost;
+  o.compile.source_name = "x*/\n#error injected \\";
+  o.compile.api = find_api("pmsis");
+  RunResult r;
+  ASSERT_TRUE(run_graph(g, o, &r, &err)) << err;
+  EXPECT_TRUE(r.bit_exact);
+  const std::string d = fresh_dir("hostile");
+  std::FILE* f = std::fopen((d + "/names.yaml").c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  ProcessResult gen =
+      sh(std::string(AT_AUTOTILER) + " generate " + d + "/names.yaml --api pmsis -o " + d +
+             "/out --source-name 'x*/\n$(shell false)'",
+         d);
+  ASSERT_EQ(gen.status, 0) << gen.err;
+  std::string mk;
+  ASSERT_TRUE(read_file(d + "/out/Makefile", &mk));
+  EXPECT_EQ(mk.find("\n$(shell"), std::string::npos) << mk;
+  EXPECT_NE(mk.find("APP = pmsis_net"), std::string::npos) << mk;
+}
+
 // Two generate runs from different working folders, into differently named output folders,
 // give byte-identical folders that name no folder of this machine.
 TEST(Pmsis, GenerateIsTheSameFromAnyFolder) {
