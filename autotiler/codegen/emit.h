@@ -10,7 +10,9 @@
 //   main.c     main_c.h       the program for the target: input from L3, the network,
 //                             per-layer checksums and statistics, the outputs
 //   plan.txt   plan_report.h  the tiling per node, L1 bytes, the L2 plan and the L3 image
-// One writer puts them on disk (file_writer.h). Output is a pure function of its inputs: no
+// Every runtime call in them is the text of the chosen API (api.h: the project's runtime or
+// PMSIS); generate adds the deployment files (deploy.h). One writer puts them on disk
+// (file_writer.h). Output is a pure function of its inputs: no
 // timestamps, no host paths, no unordered iteration; the same graph gives byte-identical
 // files.
 #pragma once
