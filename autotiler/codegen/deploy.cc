@@ -76,15 +76,17 @@ std::string readme(const DeployInput& in, const std::string& net) {
          "the Olimex ARM-USB-TINY-H on the AI-deck's JTAG header):\n"
          "\n"
          "```sh\n"
-         "source <gap_sdk>/configs/ai_deck.sh   # the SDK's board configuration\n"
-         "make clean all                        # build the application\n"
-         "make flash                            # write " +
+         "source <gap_sdk>/configs/ai_deck.sh    # the SDK's board configuration\n"
+         "make clean all platform=board          # build the application\n"
+         "make image flash platform=board        # the flash image with " +
          l3 +
-         " to the HyperFlash (READFS_FILES)\n"
-         "make run                              # load over JTAG, run, print the console\n"
+         " (READFS_FILES), written\n"
+         "make run platform=board                # load over JTAG, run, print the console\n"
          "```\n"
          "\n"
-         "`make run platform=gvsoc` runs it on the SDK's simulator instead. The same sources run "
+         "The targets are those of the SDK's `pmsis_rules.mk`; check them against the SDK version\n"
+         "in use (some name the flash files `FLASH_FILES`, some use `PMSIS_OS = freertos` on the\n"
+         "AI-deck). `make run platform=gvsoc` runs it on the SDK's simulator. The same sources run "
          "on\n"
          "the autotiler's emulator and natively (`autotiler run --api pmsis --target emu|host`),\n"
          "where the per-layer checksums are checked against the reference executor; compare them\n"
