@@ -1,0 +1,239 @@
+/*
+ * What PMSIS leaves to a chip's implementation, on the project's runtime (rt/rt.h): the
+ * structures behind the API's opaque types and the bodies of its inline functions. The same
+ * text serves the project's declarations (pmsis_rt/api.h) and the vendor's.
+ */
+#ifndef PMSIS_RT_IMPLEM_H
+#define PMSIS_RT_IMPLEM_H
+
+#include "rt/rt.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* What a task waits for: the kind of call that took it and that call's runtime id. */
+typedef enum {
+  PI_RT_TASK_DONE,    /* nothing in flight: a call that finished before returning */
+  PI_RT_TASK_L3,      /* pi_ram_read_async: rt_l3_wait(id) */
+  PI_RT_TASK_CLUSTER, /* pi_cluster_send_task_to_cl_async: rt_cluster_wait() */
+  PI_RT_TASK_CAMERA,  /* pi_camera_capture_async: rt_camera_wait(id) */
+  PI_RT_TASK_SPI      /* pi_spi_send_async: rt_spi_wait(id) */
+} pi_rt_task_kind_e;
+
+struct pi_task {
+  pi_rt_task_kind_e kind;
+  int id;
+};
+
+/* A cluster DMA transfer: the runtime's id of its hardware transfers. */
+struct pi_cl_dma_cmd_s {
+  rt_dma_id_t id;
+};
+
+/* Core 0..7 on the cluster; the FC is core 0 of cluster 32, as on GAP8. */
+int pi_core_id(void);
+int pi_cluster_id(void);
+
+/* A call outside the subset: prints "pmsis error: <what> is not implemented" and ends the
+ * run with status 3. */
+void pi_rt_unsupported(const char* what);
+
+static inline pi_task_t* pi_task_block(pi_task_t* task) {
+  task->kind = PI_RT_TASK_DONE;
+  task->id = -1;
+  return task;
+}
+
+static inline void pi_task_wait_on(pi_task_t* task) {
+  switch (task->kind) {
+    case PI_RT_TASK_L3:
+      rt_l3_wait(task->id);
+      break;
+    case PI_RT_TASK_CLUSTER:
+      rt_cluster_wait();
+      break;
+    case PI_RT_TASK_CAMERA:
+      rt_camera_wait(task->id);
+      break;
+    case PI_RT_TASK_SPI:
+      rt_spi_wait(task->id);
+      break;
+    case PI_RT_TASK_DONE:
+      break;
+  }
+  task->kind = PI_RT_TASK_DONE;
+}
+
+static inline int pmsis_kickoff(void* arg) {
+  ((void (*)(void))arg)();
+  return 0;
+}
+
+static inline void pmsis_exit(int err) {
+  rt_exit(err);
+}
+
+#ifdef PMSIS_VENDOR_API
+/* The rest of what the vendor's headers declare inline: copies described by a structure,
+ * the cluster's size; callbacks, task pushes and a DMA flush are outside the subset. */
+static inline int pi_cl_cluster_nb_cores(void) {
+  return RT_MAX_CORES;
+}
+
+static inline void pi_cl_dma_memcpy(pi_cl_dma_copy_t* copy) {
+  pi_cl_dma_cmd_t c;
+  pi_cl_dma_cmd(copy->ext, copy->loc, copy->size, copy->dir, &c);
+  copy->id = (uint32_t)c.id;
+}
+
+static inline void pi_cl_dma_memcpy_2d(pi_cl_dma_copy_2d_t* copy) {
+  pi_cl_dma_cmd_t c;
+  pi_cl_dma_cmd_2d(copy->ext, copy->loc, copy->size, copy->stride, copy->length, copy->dir, &c);
+  copy->id = (uint32_t)c.id;
+}
+
+static inline void pi_cl_dma_wait(void* copy) {
+  rt_dma_wait((rt_dma_id_t)((pi_cl_dma_copy_t*)copy)->id);
+}
+
+static inline void pi_cl_dma_flush(void) {
+  pi_rt_unsupported("pi_cl_dma_flush");
+}
+
+static inline pi_task_t* pi_task_callback(pi_task_t* task, void (*callback)(void*), void* arg) {
+  (void)callback;
+  (void)arg;
+  pi_rt_unsupported("pi_task_callback");
+  return task;
+}
+
+static inline void pi_task_push(pi_task_t* task) {
+  (void)task;
+  pi_rt_unsupported("pi_task_push");
+}
+
+static inline void pi_task_destroy(pi_task_t* task) {
+  (void)task;
+}
+#else
+/* The vendor's headers define these two themselves. */
+static inline struct pi_cluster_task* pi_cluster_task(struct pi_cluster_task* task,
+                                                      void (*entry)(void*), void* arg) {
+  task->entry = entry;
+  task->arg = arg;
+  task->stacks = (void*)0;
+  task->stack_size = 0;
+  task->slave_stack_size = 0;
+  task->nb_cores = 0;
+  return task;
+}
+#endif
+
+/* The cluster DMA: a command is one runtime transfer (which the runtime may cut into
+ * several hardware transfers), waited for exactly once. */
+static inline void pi_cl_dma_cmd(uint32_t ext, uint32_t loc, uint32_t size, pi_cl_dma_dir_e dir,
+                                 pi_cl_dma_cmd_t* cmd) {
+  cmd->id = dir == PI_CL_DMA_DIR_EXT2LOC
+                ? rt_dma_l2_to_l1((void*)(uintptr_t)loc, (const void*)(uintptr_t)ext, size)
+                : rt_dma_l1_to_l2((void*)(uintptr_t)ext, (const void*)(uintptr_t)loc, size);
+}
+
+static inline void pi_cl_dma_cmd_2d(uint32_t ext, uint32_t loc, uint32_t size, uint32_t stride,
+                                    uint32_t length, pi_cl_dma_dir_e dir, pi_cl_dma_cmd_t* cmd) {
+  cmd->id = dir == PI_CL_DMA_DIR_EXT2LOC
+                ? rt_dma_l2_to_l1_2d((void*)(uintptr_t)loc, (const void*)(uintptr_t)ext, size,
+                                     stride, length)
+                : rt_dma_l1_to_l2_2d((void*)(uintptr_t)ext, (const void*)(uintptr_t)loc, size,
+                                     stride, length);
+}
+
+static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
+  rt_dma_wait(cmd->id);
+}
+
+/* Performance counters: PI_PERF_CYCLES (and PI_PERF_ACTIVE_CYCLES, the same here) count the
+ * runtime's cycles of the calling core's domain (rt_cycles: the cluster timer, shared by the
+ * cluster's cores as on GAP8, or the FC's counter) while started; other events read 0. The
+ * cluster's state is in L1 (the runtime's reserved variables) and the domain is read from
+ * mhartid inline, so that a read costs about what rt_cycles does. */
+typedef struct {
+  uint32_t base;   /* rt_cycles() - the count, while running */
+  uint32_t frozen; /* the count, while stopped */
+  uint32_t running;
+} pi_rt_perf_t;
+extern pi_rt_perf_t pi_rt_perf_fc, pi_rt_perf_cl;
+
+#ifdef __riscv
+static inline int pi_rt_on_fc(void) {
+  uint32_t h;
+  /* csrr h, mhartid (0xF14) as an encoding: programs may be assembled without Zicsr. */
+  __asm__ volatile(".insn i 0x73, 2, %0, x0, -236" : "=r"(h));
+  return ((h >> 5) & 0x3F) != 0; /* cluster id 0: a cluster core */
+}
+#else
+static inline int pi_rt_on_fc(void) {
+  return rt_is_fc();
+}
+#endif
+
+/* The counters themselves, read inline on GAP8 when the address map is on the include path
+ * (the flow's builds): the FC's PCCR(0) CSR, the cluster timer's low word; else rt_cycles. */
+#if defined(__riscv) && defined(__has_include)
+#if __has_include("gap8_map.h")
+#include "gap8_map.h"
+#define PI_RT_INLINE_CYCLES 1
+#endif
+#endif
+
+static inline uint32_t pi_rt_cycles(int on_fc) {
+#ifdef PI_RT_INLINE_CYCLES
+  uint32_t c;
+  if (on_fc) {
+    __asm__ volatile(".insn i 0x73, 2, %0, x0, 1920" : "=r"(c)); /* csrr c, 0x780 */
+    return c;
+  }
+  return *(volatile uint32_t*)(uintptr_t)RT_MAP_CL_TIMER_CNT_LO;
+#else
+  (void)on_fc;
+  return rt_cycles();
+#endif
+}
+
+static inline void pi_perf_conf(unsigned events) {
+  (void)events;
+}
+
+static inline void pi_perf_reset(void) {
+  const int fc = pi_rt_on_fc();
+  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+  p->base = pi_rt_cycles(fc);
+  p->frozen = 0;
+}
+
+static inline void pi_perf_start(void) {
+  const int fc = pi_rt_on_fc();
+  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+  if (!p->running) p->base = pi_rt_cycles(fc) - p->frozen;
+  p->running = 1;
+}
+
+static inline void pi_perf_stop(void) {
+  const int fc = pi_rt_on_fc();
+  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+  if (p->running) p->frozen = pi_rt_cycles(fc) - p->base;
+  p->running = 0;
+}
+
+static inline unsigned int pi_perf_read(int id) {
+  const int fc = pi_rt_on_fc();
+  const pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
+  if (id != PI_PERF_CYCLES && id != PI_PERF_ACTIVE_CYCLES) return 0;
+  return p->running ? pi_rt_cycles(fc) - p->base : p->frozen;
+}
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PMSIS_RT_IMPLEM_H */

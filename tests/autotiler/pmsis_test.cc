@@ -1,0 +1,327 @@
+// The PMSIS variant of generated code (generate/run --api pmsis): it compiles against the
+// vendor's PMSIS headers, runs on gap8-emu and on the host with the results of the
+// runtime-API build and nearly its cycles, and generate's output folder is the same
+// whatever the working and output folders.
+#include <sys/stat.h>
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <cstdio>
+
+#include "flow/process.h"
+#include "flow/run.h"
+#include "flow/toolchain.h"
+#include "front/parse.h"
+#include "ref/weights.h"
+
+namespace at {
+namespace {
+
+const std::string kShared = AT_SHARED_DIR;
+const std::string kWeights = kShared + "/pulp-dronet-v1/weights";
+const std::string kFrame = kShared + "/pulp-dronet-v1/frame_22.pgm";
+const std::string kVendor = kShared + "/pmsis_api/include";
+
+bool exists(const std::string& p) {
+  struct stat sb;
+  return stat(p.c_str(), &sb) == 0;
+}
+
+ProcessResult sh(const std::string& cmd, const std::string& scratch) {
+  ProcessResult r;
+  std::string err;
+  EXPECT_TRUE(run_process({"sh", "-c", cmd}, {}, scratch, &r, &err)) << err;
+  return r;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "/pmsis_test_" + name;
+  std::string err;
+  sh("rm -rf '" + d + "' && mkdir -p '" + d + "'", ::testing::TempDir());
+  return d;
+}
+
+std::string generate_cmd(const std::string& extra) {
+  return std::string(AT_AUTOTILER) + " generate " + AT_SOURCE_DIR +
+         "/graphs/dronet.yaml --source-name graphs/dronet.yaml --api pmsis " + extra;
+}
+
+// DroNet v1 (Fixed16) generated with --api pmsis compiles with -Wall -Werror against the
+// vendor's headers, with the project's implementation parts (runtime/pmsis), for the host
+// and, when the cross compiler is there, for GAP8.
+TEST(Pmsis, DroNetCompilesAgainstTheVendorHeaders) {
+  if (!exists(kVendor + "/pmsis/cluster/dma/cl_dma.h"))
+    GTEST_SKIP() << kVendor << " not found: the vendor-header compile check is skipped";
+  const std::string d = fresh_dir("vendor");
+  ProcessResult g = sh(generate_cmd("-o " + d + "/out"), d);
+  ASSERT_EQ(g.status, 0) << g.err;
+  // The camera application's main too (the runner's, not generate's).
+  Graph graph;
+  std::string err;
+  ASSERT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &graph, &err)) << err;
+  AppMainOptions app;
+  app.source_name = "graphs/dronet.yaml";
+  app.api = find_api("pmsis");
+  GeneratedFile camera;
+  ASSERT_TRUE(emit_app_main(graph, app, &camera, &err)) << err;
+  camera.name = "camera_main.c";
+  ASSERT_TRUE(write_files(d + "/cam", {camera}, &err)) << err;
+  // The project's rt/rt.h before the output's bk/include (which holds the kernels' rt.h
+  // on the SDK's PMSIS, for a GAP SDK build).
+  const std::string flags = " -std=gnu99 -Wall -Werror -DPMSIS_VENDOR_API -I" + d +
+                            "/out -I" AT_SOURCE_DIR "/runtime/pmsis/include -I" AT_SOURCE_DIR
+                            "/runtime/include -I" +
+                            kVendor + " -I" + d + "/out/bk/include -c " + d + "/out/dronet.c " + d +
+                            "/out/main.c " + AT_SOURCE_DIR "/runtime/pmsis/src/pmsis.c";
+  const std::string cam_flags = " -std=gnu99 -Wall -Werror -DPMSIS_VENDOR_API -I" + d + "/out -I" +
+                                AT_SOURCE_DIR "/runtime/pmsis/include -I" AT_SOURCE_DIR
+                                              "/runtime/include -I" +
+                                kVendor + " -c " + d + "/cam/camera_main.c";
+  ProcessResult cam = sh("cd " + d + "/cam && cc" + cam_flags, d);
+  EXPECT_EQ(cam.status, 0) << cam.out << cam.err;
+  ProcessResult host = sh("cd " + d + " && cc" + flags, d);
+  EXPECT_EQ(host.status, 0) << host.out << host.err;
+  ProcessResult which = sh("command -v riscv64-unknown-elf-gcc", d);
+  if (which.status != 0) {
+    std::printf(
+        "riscv64-unknown-elf-gcc not found: GAP8 compile against the vendor headers skipped\n");
+    return;
+  }
+  ProcessResult gap8 = sh("cd " + d +
+                              " && riscv64-unknown-elf-gcc -march=rv32imc_zicsr -mabi=ilp32 "
+                              "--specs=picolibc.specs" +
+                              flags,
+                          d);
+  EXPECT_EQ(gap8.status, 0) << gap8.out << gap8.err;
+}
+
+RunResult run_dronet(Target t, const char* api, bool streamed = false) {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
+  RunOptions o;
+  o.target = t;
+  o.weights_dir = kWeights;
+  o.input_path = kFrame;
+  o.compile.source_name = "graphs/dronet.yaml";
+  o.compile.api = find_api(api);
+  if (streamed) {
+    // Weight streaming: prefetches, chunks, the asynchronous cluster call (network_fn.h).
+    o.compile.memory.planner = "offset";
+    o.compile.memory.reorder = true;
+    o.compile.memory.inplace_eltwise = true;
+    o.compile.memory.prefetch_weights = true;
+    o.compile.memory.weight_chunk_bytes = 16384;
+    o.compile.memory.l2_capacity = 262144;
+  }
+  RunResult r;
+  EXPECT_TRUE(run_graph(g, o, &r, &err)) << err;
+  return r;
+}
+
+// The same PMSIS program on gap8-emu and on the host: bit-exact with the reference and with
+// the runtime-API build; its cycles beside the runtime-API build's (docs/board.md).
+void same_results(Target t) {
+  if (!exists(kWeights)) GTEST_SKIP() << kWeights << " not found: DroNet data test skipped";
+  std::string why;
+  if (!target_available(t, &why)) GTEST_SKIP() << why;
+  const RunResult rt = run_dronet(t, "rt"), pm = run_dronet(t, "pmsis");
+  ASSERT_TRUE(rt.bit_exact);
+  ASSERT_TRUE(pm.bit_exact);
+  ASSERT_EQ(rt.layers.size(), pm.layers.size());
+  std::printf("%-3s %-8s %12s %12s %8s\n", "id", "layer", "rt cycles", "pmsis", "diff");
+  for (size_t i = 0; i < rt.layers.size(); ++i) {
+    EXPECT_EQ(rt.layers[i].checksum, pm.layers[i].checksum) << rt.layers[i].name;
+    EXPECT_EQ(rt.layers[i].hash, pm.layers[i].hash) << rt.layers[i].name;
+    const double a = double(rt.layers[i].cycles), b = double(pm.layers[i].cycles);
+    std::printf("%-3zu %-8s %12.0f %12.0f %7.2f%%\n", i, rt.layers[i].name.c_str(), a, b,
+                100.0 * (b - a) / a);
+    // On the emulator cycles are simulated and deterministic: every layer within 2%.
+    if (t == Target::kEmu) {
+      EXPECT_LT(std::abs(b - a) / a, 0.02) << rt.layers[i].name;
+    }
+  }
+  for (size_t o = 0; o < rt.outputs.size(); ++o)
+    EXPECT_EQ(rt.outputs[o].values, pm.outputs[o].values);
+  const double ta = double(rt.total_cycles), tb = double(pm.total_cycles);
+  std::printf("total        %12.0f %12.0f %7.2f%%\n", ta, tb, 100.0 * (tb - ta) / ta);
+  if (t == Target::kEmu) {
+    EXPECT_LT(std::abs(tb - ta) / ta, 0.02);
+  }
+}
+
+TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheEmulator) {
+  same_results(Target::kEmu);
+}
+
+TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheHost) {
+  same_results(Target::kHost);
+}
+
+// The camera application's loop (codegen/app_main_emit.h) on PMSIS: built with the network
+// and run on frames from the camera, its SPI messages carry the steering and collision of
+// the runtime-API build's, on the host and on gap8-emu.
+std::string camera_spi(Target t, const char* api, const std::string& frames) {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/dronet.yaml", &g, &err)) << err;
+  CompileOptions opt;
+  opt.source_name = "graphs/dronet.yaml";
+  opt.api = find_api(api);
+  Compiled c;
+  EXPECT_TRUE(compile_graph(g, opt, &c, &err)) << err;
+  ref::WeightSet w;
+  EXPECT_TRUE(ref::load_weights(g, kWeights, &w, &err)) << err;
+  ProgramMain m;
+  m.camera = true;
+  m.app.source_name = "graphs/dronet.yaml";
+  m.app.nb_frames = 2;
+  Program p;
+  EXPECT_TRUE(make_program(g, t, c, m, w, {}, &p, &err)) << err;
+  const std::string d = fresh_dir(std::string("camera_") + api + "_" + to_string(t));
+  Built b;
+  EXPECT_TRUE(build(p, d, &b, &err)) << err;
+  b.io.frames_dir = frames;
+  b.io.spi_out = d + "/spi.bin";
+  Ran r;
+  EXPECT_TRUE(run(b, EmuOptions{}, "the camera application", {}, &r, &err)) << err;
+  EXPECT_NE(r.process.out.find("done"), std::string::npos) << r.process.out;
+  std::string spi;
+  EXPECT_TRUE(read_file(d + "/spi.bin", &spi));
+  return spi;
+}
+
+void camera_app(Target t) {
+  if (!exists(kWeights)) GTEST_SKIP() << kWeights << " not found: DroNet data test skipped";
+  std::string why;
+  if (!target_available(t, &why)) GTEST_SKIP() << why;
+  const std::string frames = fresh_dir(std::string("frames_") + to_string(t));
+  for (int k = 0; k < 2; ++k) {
+    std::string s = "P5\n324 244\n255\n";
+    uint32_t x = uint32_t(7 + k) * 2654435761u + 1;
+    for (int i = 0; i < 324 * 244; ++i) {
+      x = x * 1664525u + 1013904223u;
+      s += char(x >> 24);
+    }
+    std::FILE* f = std::fopen((frames + "/frame_" + std::to_string(k) + ".pgm").c_str(), "wb");
+    ASSERT_TRUE(f);
+    std::fwrite(s.data(), 1, s.size(), f);
+    std::fclose(f);
+  }
+  const std::string a = camera_spi(t, "rt", frames), b = camera_spi(t, "pmsis", frames);
+  ASSERT_EQ(a.size(), 24u);
+  ASSERT_EQ(b.size(), 24u);
+  // 'D' 'N', frame, steering, collision: the same; the cycles (bytes 8..11) are each build's.
+  for (size_t m = 0; m < 2; ++m)
+    EXPECT_EQ(a.substr(m * 12, 8), b.substr(m * 12, 8)) << "message " << m;
+}
+
+TEST(Pmsis, CameraApplicationOnTheHost) {
+  camera_app(Target::kHost);
+}
+
+TEST(Pmsis, CameraApplicationOnTheEmulator) {
+  camera_app(Target::kEmu);
+}
+
+// The streaming network function on PMSIS (pi_ram_read_async into tasks, chunks, the
+// asynchronous cluster task): the runtime-API build's results on both targets.
+TEST(Pmsis, StreamedWeightsOnBothTargets) {
+  if (!exists(kWeights)) GTEST_SKIP() << kWeights << " not found: DroNet data test skipped";
+  for (Target t : {Target::kHost, Target::kEmu}) {
+    std::string why;
+    if (!target_available(t, &why)) {
+      std::printf("%s skipped: %s\n", to_string(t), why.c_str());
+      continue;
+    }
+    const RunResult rt = run_dronet(t, "rt", true), pm = run_dronet(t, "pmsis", true);
+    EXPECT_TRUE(rt.bit_exact);
+    EXPECT_TRUE(pm.bit_exact);
+    ASSERT_EQ(rt.layers.size(), pm.layers.size());
+    for (size_t i = 0; i < rt.layers.size(); ++i)
+      EXPECT_EQ(rt.layers[i].hash, pm.layers[i].hash) << rt.layers[i].name;
+    std::printf("%s: total cycles rt %llu, pmsis %llu\n", to_string(t),
+                static_cast<unsigned long long>(rt.total_cycles),
+                static_cast<unsigned long long>(pm.total_cycles));
+  }
+}
+
+// Names that break naive emission (quotes, comment marks, backslashes, trigraphs), a graph
+// named like PMSIS's header and a source name with a newline: the PMSIS program still
+// compiles and runs, and generate's Makefile and README keep the name in their comments.
+TEST(Pmsis, HostileNames) {
+  const std::string text = R"(name: 'pmsis'
+input: {name: 'in "put"', shape: [2, 6, 5], frac: 8}
+nodes:
+  - name: 'a"b'
+    inputs: ['in "put"']
+    output: {name: 'c*/ #error x', frac: 8}
+    body: [conv: {k: 3, stride: 1, pad: 1, out: 3}]
+    weights: {synthetic: {seed: 3}, frac: 9}
+  - name: 'conv\'
+    inputs: ['c*/ #error x']
+    output: 'x/*y ??/'
+    body: [relu]
+outputs: ['x/*y ??/']
+)";
+  Graph g;
+  std::string err;
+  ASSERT_TRUE(parse_graph_text(text, "names.yaml", &g, &err)) << err;
+  RunOptions o;
+  o.target = Target::kHost;
+  o.compile.source_name = "x*/\n#error injected \\";
+  o.compile.api = find_api("pmsis");
+  RunResult r;
+  ASSERT_TRUE(run_graph(g, o, &r, &err)) << err;
+  EXPECT_TRUE(r.bit_exact);
+  const std::string d = fresh_dir("hostile");
+  std::FILE* f = std::fopen((d + "/names.yaml").c_str(), "w");
+  ASSERT_TRUE(f);
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  ProcessResult gen =
+      sh(std::string(AT_AUTOTILER) + " generate " + d + "/names.yaml --api pmsis -o " + d +
+             "/out --source-name 'x*/\n$(shell false)'",
+         d);
+  ASSERT_EQ(gen.status, 0) << gen.err;
+  std::string mk;
+  ASSERT_TRUE(read_file(d + "/out/Makefile", &mk));
+  EXPECT_EQ(mk.find("\n$(shell"), std::string::npos) << mk;
+  EXPECT_NE(mk.find("APP = pmsis_net"), std::string::npos) << mk;
+}
+
+// Two generate runs from different working folders, into differently named output folders,
+// give byte-identical folders that name no folder of this machine.
+TEST(Pmsis, GenerateIsTheSameFromAnyFolder) {
+  const std::string d = fresh_dir("twice");
+  const std::string w = exists(kWeights) ? "--weights " + kWeights : "";
+  ASSERT_EQ(sh("mkdir -p " + d + "/a/deep/cwd " + d + "/b", d).status, 0);
+  ProcessResult r1 = sh("cd " + d + "/a/deep/cwd && " + generate_cmd(w + " -o ../../out1"), d);
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  ProcessResult r2 = sh("cd " + d + "/b && " + generate_cmd(w + " -o " + d + "/b/second"), d);
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  ProcessResult diff = sh("diff -r " + d + "/a/out1 " + d + "/b/second", d);
+  EXPECT_EQ(diff.status, 0) << diff.out;
+  ProcessResult paths = sh(
+      "grep -rl -e '" + d + "' -e '" AT_SOURCE_DIR "' -e '" AT_BUILD_DIR "' " + d + "/a/out1", d);
+  EXPECT_NE(paths.status, 0) << "host paths in: " << paths.out;
+  ProcessResult files = sh("ls " + d + "/a/out1", d);
+  EXPECT_NE(files.out.find("Makefile"), std::string::npos);
+  EXPECT_NE(files.out.find("README.md"), std::string::npos);
+  if (!w.empty()) {
+    EXPECT_NE(files.out.find("dronet_l3.bin"), std::string::npos);
+  }
+}
+
+// The autotiler binary holds no path of the build tree (it finds autotiler_flow.txt at run
+// time); debug information, when the build has it, names its sources and is left out.
+TEST(Pmsis, TheAutotilerHoldsNoBuildPath) {
+  const std::string d = fresh_dir("binary");
+  ProcessResult r = sh("objcopy --strip-debug " AT_AUTOTILER " " + d +
+                           "/autotiler && grep -c '" AT_BUILD_DIR "' " + d + "/autotiler",
+                       d);
+  EXPECT_EQ(r.out, "0\n") << r.err;
+}
+
+}  // namespace
+}  // namespace at
