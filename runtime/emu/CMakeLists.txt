@@ -21,6 +21,8 @@ add_library(gap8emu
   event_unit.cc
   exec.cc
   fc_tcdm.cc
+  fetch.cc
+  icache.cc
   isa.cc
   l1_tcdm.cc
   l2.cc

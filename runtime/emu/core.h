@@ -13,13 +13,15 @@ namespace gap8emu {
 constexpr int kClusterCores = 8;
 constexpr int kFc = 8;  // index of the FC in Machine::cores_
 constexpr int kNumCores = 9;
+constexpr uint32_t kNoFetchLine = 0xffffffffu;  // Core::fline when the buffer is empty
 
 struct Region;
 
 // Timing parameters not in the RI5CY pipeline table. The measured ones come from GAP8.md;
 // the others are assumptions, listed in docs/emulator.md.
 struct Timing {
-  uint32_t branch_taken = 3, branch_taken_unaligned = 4, jal = 2, jalr = 2, jalr_dep = 1;
+  uint32_t branch_taken = 3, jal = 2, jalr = 2, jalr_dep = 1;
+  uint32_t straddle = 1;  // a taken branch or jump to a 32-bit instruction at 2 mod 4
   uint32_t mulh = 5, div_base = 3, csr = 4;
   uint32_t cl_l2 = 16;          // cluster core -> L2 / FC memory (measured)
   uint32_t fc_l2 = 6;           // FC -> L2 (GAP8.md)
@@ -30,10 +32,17 @@ struct Timing {
   uint32_t fc_soc_periph = 2;   // FC -> SoC peripherals (assumed)
   uint32_t wake = 8;            // event-unit wake-up after the event (measured ~8)
   // Cluster DMA, fitted to the measured transfers of GAP8.md (cluster cycles).
-  double dma_setup = 73.571;     // 256 B in 105, 16 KB in 2085
+  // The set-up is what the virtual platform's engine takes for 256 B (78 cycles, issue 16)
+  // less the data time; the rest of the measured 105 is the issuing and polling code, which
+  // the emulator simulates itself. The slopes are unchanged by that constant.
+  double dma_setup = 46.571;     // 78 - 256 / 8.14545
   double dma_in_bpc = 8.14545;   // L2 -> L1 bytes per cycle
   double dma_out_bpc = 7.88671;  // L1 -> L2 bytes per cycle (16 KB in 2151)
   double dma_line = 0.0759;      // per 2D line (8 KB in 64 B lines: 1089)
+  // Instruction cache refill (GAP8.md: a cold pass costs about 20 cycles more per 16-byte
+  // line): the L2 latency of the first word (cluster 16, measured; FC 6), the line's three
+  // other words one per cycle, one cycle to write the line and replay the lookup.
+  uint32_t icache_refill_cl = 16 + 3 + 1, icache_refill_fc = 6 + 3 + 1;
   // uDMA HyperBus (FC cycles + bytes at the bus bandwidth).
   uint32_t udma_setup = 72, udma_cmd_bytes = 6;
 };
@@ -56,6 +65,10 @@ struct Core {
   // Fetch window: the region the PC is in, seen at guest address fbase.
   uint32_t fbase = 0, fsize = 0;
   Region* freg = nullptr;
+  // Fetch buffer: the bytes [fline, fline + fspan) need no fetch (the last 16-byte line
+  // fetched from the instruction cache; the whole window where fetch costs nothing).
+  uint32_t fline = kNoFetchLine, fspan = 16;
+  void clear_fetch_buffer() { fline = kNoFetchLine, fspan = 16; }
   // Pipeline state for the timing model.
   uint32_t load_mask = 0;  // register written by the previous instruction if it was a load
   uint8_t last_rd = 0;     // register written by the previous instruction (x0: none)
@@ -65,6 +78,8 @@ struct Core {
   // CSRs.
   uint32_t mstatus = 0, mtvec = 0, mepc = 0, mcause = 0, mscratch = 0, mtval = 0, mie = 0;
   uint32_t pcer = 0, pcmr = 0;
+  uint32_t perf_next[2] = {};  // PCER, PCMR after this instruction, when perf_pending
+  bool perf_pending = false;
   uint64_t pc_base[32] = {}, pc_snap[32] = {};
   uint32_t stack_limit = 0;
   // Statistics.

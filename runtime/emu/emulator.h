@@ -45,6 +45,7 @@ struct EmuConfig {
   std::string spi_out_file;       // every byte sent on SPI master 0's TX channel
   double spi_mhz = 10.0;          // SPI clock to the MCU
   std::string device_log_file;    // one line per capture and SPI send, FC cycle stamps
+  bool icache = true;             // false: instruction fetch is free (--no-icache)
 };
 
 // Stall causes, in the order of CoreStats::stalls.
@@ -60,6 +61,7 @@ enum StallCause {
   kStallCsr,
   kStallPeriph,
   kStallMisaligned,
+  kStallIcache,  // waiting for an instruction-cache refill (or a fetch from slow memory)
   kNumStallCauses
 };
 const char* stall_cause_name(int cause);
@@ -73,6 +75,7 @@ struct CoreStats {
   uint64_t stalls[kNumStallCauses] = {};
   uint64_t loads = 0, stores = 0, branches = 0, taken_branches = 0, jumps = 0;
   uint64_t compressed = 0;
+  uint64_t icache_misses = 0;  // refills this core started (performance event 4)
 };
 
 struct RegionStats {

@@ -101,6 +101,8 @@ void Machine::run_core(Core& c, uint64_t limit) {
   uint32_t lm = c.load_mask;
   uint64_t cycle = c.cycle, cyc = 0, lim = limit;
   const bool itr = itrace_ != nullptr;  // trace: every instruction through fetch
+  // The core's fetch buffer (Core::fline): an instruction inside it needs no fetch.
+  uint32_t fl = c.fline, fsp = c.fspan;
   // Operands, read when the handler uses them (fewer live registers in the hot loop).
 #define rs1v (x[d->rs1])
 #define rs2v (x[d->rs2])
@@ -225,13 +227,16 @@ void Machine::run_core(Core& c, uint64_t limit) {
     if (d->mode & 1) x[d->rs1] = base + inc; \
     NEXT;                                    \
   }
-#define TAKEN()                                                                       \
-  {                                                                                   \
-    npc = pc + static_cast<uint32_t>(d->imm);                                         \
-    c.taken++;                                                                        \
-    uint32_t extra = ((npc & 3) ? tm_.branch_taken_unaligned : tm_.branch_taken) - 1; \
-    cyc += extra;                                                                     \
-    c.stall[kStallBranch] += extra;                                                   \
+  // A taken branch or jump to a 32-bit instruction that straddles two words costs a cycle
+  // more; a compressed target never does.
+#define STRADDLE(T) (((T)&2) && wide_insn_at(c, T) ? tm_.straddle : 0)
+#define TAKEN()                                                        \
+  {                                                                    \
+    npc = pc + static_cast<uint32_t>(d->imm);                          \
+    c.taken++;                                                         \
+    const uint32_t extra = tm_.branch_taken - 1 + STRADDLE(npc);       \
+    cyc += extra;                                                      \
+    c.stall[kStallBranch] += extra;                                    \
   }
 #define BR(COND)     \
   c.branches++;      \
@@ -327,6 +332,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
     if (off >= fsize) goto fetch;                                                  \
     d = &dec[off >> 1];                                                            \
     if (d->op == OP_INVALID) goto fetch;                                           \
+    if (pc - fl > fsp - d->len) goto ifetch;                                       \
     DISPATCH();                                                                    \
   }
 
@@ -337,6 +343,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
     if (off < fsize) {
       d = &dec[off >> 1];
       if (d->op != OP_INVALID) {
+        if (pc - fl > fsp - d->len) goto ifetch;
         DISPATCH();
       }
     }
@@ -351,12 +358,31 @@ fetch:
     if (dd->op == OP_INVALID && !decode_at(c, dd, off)) return;
     d = dd;
   }
+  if (pc - fl > fsp - d->len) goto ifetch;
+fetched:
   if (itr) itrace(c, *d);
   DISPATCH();
+
+  // The instruction is not in the fetch buffer: fetch it (instruction cache, fetch.cc). A
+  // stall delays its start, which may pass the limit: then the others run first. The
+  // stall also covers a load-use or jalr dependency on the previous instruction.
+ifetch: {
+  SYNC();
+  const uint64_t s = fetch_stall(c, pc, d->len);
+  fl = c.fline, fsp = c.fspan;
+  if (s) {
+    cycle += s;
+    lm = 0;
+    c.last_rd = 0;
+    if (cycle >= lim) goto leave;
+  }
+  goto fetched;
+}
 
 leave:
   SYNC();
   c.yield = false;
+  if (c.perf_pending) perf_commit(c);
   return;
 
 L_INVALID:  // decode_at() never leaves OP_INVALID behind; kept for the table
@@ -379,19 +405,21 @@ L_LUI:
 L_AUIPC:
   x[d->rd] = pc + IMM;
   NEXT;
-L_JAL:
+L_JAL : {
   x[d->rd] = pc + d->len;
   npc = pc + IMM;
   c.jumps++;
-  cyc += tm_.jal - 1;
-  c.stall[kStallBranch] += tm_.jal - 1;
+  const uint32_t extra = tm_.jal - 1 + STRADDLE(npc);
+  cyc += extra;
+  c.stall[kStallBranch] += extra;
   NEXT;
+}
 L_JALR : {
   uint32_t t = (rs1v + IMM) & ~1u;
   x[d->rd] = pc + d->len;
   npc = t;
   c.jumps++;
-  uint64_t extra = tm_.jalr - 1 + ((d->reads & LAST_WR()) ? tm_.jalr_dep : 0);
+  uint64_t extra = tm_.jalr - 1 + ((d->reads & LAST_WR()) ? tm_.jalr_dep : 0) + STRADDLE(t);
   cyc += extra;
   c.stall[kStallBranch] += extra;
   NEXT;

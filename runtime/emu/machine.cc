@@ -8,6 +8,7 @@
 #include "console_exit.h"
 #include "elf_loader.h"
 #include "event_unit.h"
+#include "icache.h"
 
 namespace gap8emu {
 namespace {
@@ -16,7 +17,7 @@ constexpr uint64_t kNever = UINT64_MAX;
 
 const char* const kStallNames[kNumStallCauses] = {
     "load_use",  "branch",  "bank_conflict", "dma_wait", "barrier_wait", "event_wait",
-    "l2_access", "mul_div", "csr",           "periph",   "misaligned"};
+    "l2_access", "mul_div", "csr",           "periph",   "misaligned",   "icache"};
 
 }  // namespace
 
@@ -52,6 +53,7 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   l1r_ = &l1_->region();
   l2r_ = &bus_.get<Memory>(DeviceId::kL2)->region();
   eu_ = bus_.get<EventUnit>(DeviceId::kEventUnit);
+  ic_ = bus_.get<IcacheCtrl>(DeviceId::kIcacheCtrl);
   console_ = bus_.get<ConsoleExit>(DeviceId::kConsoleExit);
   for (int i = 0; i < kNumCores; ++i) {
     Core& c = cores_[i];
@@ -363,6 +365,8 @@ uint32_t Machine::perf_event(const Core& c, int n) const {
       return static_cast<uint32_t>(c.stall[kStallLoadUse]);
     case 3:
       return static_cast<uint32_t>(c.stall[kStallBranch]);
+    case 4:
+      return static_cast<uint32_t>(ic_->of(c).refills(c.id));
     case 5:
       return static_cast<uint32_t>(c.loads);
     case 6:
@@ -390,6 +394,12 @@ uint32_t Machine::perf_event(const Core& c, int n) const {
     default:
       return 0;
   }
+}
+
+void Machine::perf_commit(Core& c) {
+  perf_fold(c);
+  c.pcer = c.perf_next[0], c.pcmr = c.perf_next[1];
+  c.perf_pending = false;
 }
 
 void Machine::perf_fold(Core& c) {
@@ -459,10 +469,13 @@ bool Machine::csr_access(Core& c, uint32_t csr, uint32_t kind, uint32_t src, boo
     return r;
   }
   if (csr == plat_->csr_pcer || csr == plat_->csr_pcmr) {
-    perf_fold(c);
-    uint32_t& reg = csr == plat_->csr_pcer ? c.pcer : c.pcmr;
-    *old = reg;
-    if (write) reg = apply(reg);
+    // The new configuration counts from the next instruction: this one is counted as the
+    // old one says (an enabling write is not counted, a disabling one is); perf_commit().
+    const int k = csr == plat_->csr_pcer ? 0 : 1;
+    uint32_t& next = c.perf_next[k];
+    if (!c.perf_pending) c.perf_next[0] = c.pcer, c.perf_next[1] = c.pcmr;
+    *old = k ? c.pcmr : c.pcer;
+    if (write) next = apply(next), c.perf_pending = true, c.yield = true;
     return true;
   }
   if (csr >= 0x780 && csr <= 0x79F) {
@@ -479,25 +492,19 @@ bool Machine::csr_access(Core& c, uint32_t csr, uint32_t kind, uint32_t src, boo
     if (write) c.pc_base[n] = apply(*old);
     return true;
   }
-  if (plat_->has_mcycle) {
-    uint64_t cy = c.cycle, in = c.instret;
-    switch (csr) {
-      case 0xB00:
-      case 0xC00:
-        return csr == 0xB00 && write ? (*old = static_cast<uint32_t>(cy), true)
-                                     : ro(static_cast<uint32_t>(cy));
-      case 0xB80:
-      case 0xC80:
-        return ro(static_cast<uint32_t>(cy >> 32));
-      case 0xB02:
-      case 0xC02:
-        return ro(static_cast<uint32_t>(in));
-      case 0xB82:
-      case 0xC82:
-        return ro(static_cast<uint32_t>(in >> 32));
-      default:
-        break;
-    }
+  // The standard counters (machine 0xB00.., user 0xC00.., events 0x320..): GAP8's cores have
+  // none of them and read 0; pulp-open counts mcycle and reads 0 for the others (GAP8.md).
+  // The user views are read-only.
+  const bool counter = (csr & 0xF60) == 0xB00 || (csr & 0xF60) == 0xC00 ||
+                       (csr >= 0x320 && csr <= 0x33F);
+  if (counter) {
+    const uint32_t n = csr & 0x1F, hi = (csr >> 7) & 1;
+    const uint32_t v = plat_->has_mcycle && n == 0 && csr >= 0xB00
+                           ? static_cast<uint32_t>(hi ? c.cycle >> 32 : c.cycle)
+                           : 0;
+    if (csr >= 0xC00) return ro(v);
+    *old = v;  // writes are ignored
+    return true;
   }
   char b[64];
   std::snprintf(b, sizeof b, "unknown CSR 0x%03x on platform %s", csr, plat_->name);
@@ -702,6 +709,7 @@ CoreStats Machine::core_stats(const Core& c) const {
   }
   s.loads = c.loads, s.stores = c.stores, s.branches = c.branches, s.taken_branches = c.taken;
   s.jumps = c.jumps, s.compressed = c.compressed;
+  s.icache_misses = ic_->of(c).refills(c.id);
   return s;
 }
 

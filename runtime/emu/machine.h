@@ -24,6 +24,7 @@ namespace gap8emu {
 
 class ConsoleExit;
 class EventUnit;
+class IcacheCtrl;
 
 class Machine : public Host {
  public:
@@ -64,6 +65,10 @@ class Machine : public Host {
   Region* region_of(uint32_t addr, uint32_t* off, const Core* c) const;
   bool enter_code(Core& c);
   bool decode_at(Core& c, Decoded* d, uint32_t off);
+  // Instruction fetch (fetch.cc): the stall of fetching [pc, pc + len) when it is not in
+  // the core's fetch buffer, which it then refills; whether a 32-bit instruction is at a.
+  uint64_t fetch_stall(Core& c, uint32_t pc, uint32_t len);
+  bool wide_insn_at(const Core& c, uint32_t a) const;
   void run_core(Core& c, uint64_t limit_cycle);
   Acc slow_load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc, bool elw);
   Acc slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc);
@@ -78,6 +83,7 @@ class Machine : public Host {
   bool csr_access(Core& c, uint32_t csr, uint32_t op, uint32_t src, bool write, uint32_t* old);
   uint32_t perf_event(const Core& c, int n) const;
   void perf_fold(Core& c);
+  void perf_commit(Core& c);
   bool ecall(Core& c);
 
   uint64_t cycle_at(const Core& c, uint64_t tick) const { return (tick + c.period - 1) / c.period; }
@@ -114,6 +120,7 @@ class Machine : public Host {
   Region* l1r_ = nullptr;
   Region* l2r_ = nullptr;
   EventUnit* eu_ = nullptr;
+  IcacheCtrl* ic_ = nullptr;
   ConsoleExit* console_ = nullptr;
   File dev_log_;
 

@@ -30,6 +30,7 @@ const char kUsage[] =
     "  --spi-out FILE      record the bytes sent on SPI master 0 (TX)\n"
     "  --spi-mhz F         SPI clock in MHz (default 10)\n"
     "  --device-log FILE   one line per camera capture and SPI send (FC cycles)\n"
+    "  --no-icache         instruction fetch is free (no instruction-cache model)\n"
     "  -q, --quiet         no summary on stderr\n"
     "  --                  the next argument is the program, even if it starts with -\n"
     "exit code: the guest's exit status, or 100 bad address, 101 misaligned, 102 illegal\n"
@@ -113,6 +114,8 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "-q" || a == "--quiet") {
       quiet = true;
+    } else if (a == "--no-icache") {
+      cfg.icache = false;
     } else if (po) {
       if (!v || !*v) return usage_error(a + " needs " + po->needs);
       cfg.*(po->field) = v, ++i;

@@ -45,7 +45,8 @@ std::string core_json(const CoreStats& c, const std::string& ind) {
   }
   s += "},\n" + ind + " \"loads\": " + u64(c.loads) + ", \"stores\": " + u64(c.stores) +
        ", \"branches\": " + u64(c.branches) + ", \"taken_branches\": " + u64(c.taken_branches) +
-       ", \"jumps\": " + u64(c.jumps) + ", \"compressed\": " + u64(c.compressed) + "}";
+       ", \"jumps\": " + u64(c.jumps) + ", \"compressed\": " + u64(c.compressed) +
+       ", \"icache_misses\": " + u64(c.icache_misses) + "}";
   return s;
 }
 

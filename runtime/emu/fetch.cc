@@ -1,0 +1,46 @@
+// Instruction fetch timing: the core's fetch buffer and the instruction caches (icache.h).
+// Code in L2 is fetched through the cache of the core's side (cluster or FC) one 16-byte
+// line at a time; code in another memory is fetched without a cache at that memory's
+// latency (nothing extra from the cluster's L1 or the FC's own memory).
+#include <cstring>
+
+#include "icache.h"
+#include "machine.h"
+
+namespace gap8emu {
+
+uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
+  uint32_t lat = 1;
+  if (cfg_.icache && c.freg != l2r_) {
+    const Segment* s = bus_.find(pc);
+    if (s && s->mem && !s->mem->banked(c.fc)) lat = s->mem->latency(c.fc);
+  }
+  if (!cfg_.icache || (c.freg != l2r_ && lat <= 1)) {  // fetch costs nothing in this window
+    c.fline = c.fbase, c.fspan = c.fsize;
+    return 0;
+  }
+  const uint32_t first = pc & ~(kIcacheLine - 1), last = (pc + len - 1) & ~(kIcacheLine - 1);
+  uint64_t stall = 0;
+  for (uint32_t line = first;; line += kIcacheLine) {
+    if (line != c.fline || c.fspan != kIcacheLine) {
+      stall += c.freg == l2r_ ? ic_->of(c).fetch(c.id, line, c.cycle + stall) : lat - 1;
+    }
+    if (line == last) break;
+  }
+  c.fline = last, c.fspan = kIcacheLine;
+  c.stall[kStallIcache] += stall;
+  return stall;
+}
+
+bool Machine::wide_insn_at(const Core& c, uint32_t a) const {
+  uint16_t h = 0;
+  const uint32_t off = a - c.fbase;
+  if (c.freg && off + 2 <= c.fsize) {
+    std::memcpy(&h, c.freg->mem.data() + off, 2);
+  } else if (!peek(a, &h, 2)) {
+    return false;  // the fetch of the target faults
+  }
+  return (h & 3) == 3;
+}
+
+}  // namespace gap8emu
