@@ -31,14 +31,15 @@ struct Timing {
   uint32_t cl_soc_periph = 16;  // cluster core -> SoC peripherals (assumed)
   uint32_t fc_soc_periph = 2;   // FC -> SoC peripherals (assumed)
   uint32_t wake = 8;            // event-unit wake-up after the event (measured ~8)
-  // Cluster DMA, fitted to the measured transfers of GAP8.md (cluster cycles).
-  // The set-up is what the virtual platform's engine takes for 256 B (78 cycles, issue 16)
-  // less the data time; the rest of the measured 105 is the issuing and polling code, which
-  // the emulator simulates itself. The slopes are unchanged by that constant.
-  double dma_setup = 46.571;     // 78 - 256 / 8.14545
-  double dma_in_bpc = 8.14545;   // L2 -> L1 bytes per cycle
-  double dma_out_bpc = 7.88671;  // L1 -> L2 bytes per cycle (16 KB in 2151)
-  double dma_line = 0.0759;      // per 2D line (8 KB in 64 B lines: 1089)
+  // Cluster DMA (cluster cycles), from the measured transfers of GAP8.md (256 B in 105, 16 KB
+  // in 2085, L1->L2 16 KB in 2151, 2D 8 KB in 64 B lines in 1089). Each measurement holds the
+  // issuing and polling code, which the emulator simulates itself: on the virtual platform
+  // the engine takes 78 of the 105 cycles for 256 B (issue 16), so 27 are the code, taken
+  // off every measurement. The slope is the difference of the two L2->L1 transfers.
+  double dma_in_bpc = (16384.0 - 256.0) / (2085.0 - 105.0);                     // 8.145 B/cycle
+  double dma_setup = 78.0 - 256.0 / dma_in_bpc;                                 // 46.57
+  double dma_out_bpc = 16384.0 / (2151.0 - 27.0 - dma_setup);                   // 7.887 B/cycle
+  double dma_line = (1089.0 - 27.0 - dma_setup - 8192.0 / dma_in_bpc) / 128.0;  // 0.0759
   // Instruction cache refill (GAP8.md: a cold pass costs about 20 cycles more per 16-byte
   // line): the L2 latency of the first word (cluster 16, measured; FC 6), the line's three
   // other words one per cycle, one cycle to write the line and replay the lookup.
@@ -86,6 +87,7 @@ struct Core {
   uint64_t instret = 0, sleep_cycles = 0;
   uint64_t stall[kNumStallCauses] = {};
   uint64_t loads = 0, stores = 0, branches = 0, taken = 0, jumps = 0, compressed = 0, elw = 0;
+  uint64_t icache_misses = 0;  // refills this core started (performance event 4)
   uint64_t ext_loads = 0, ext_stores = 0, ext_load_cyc = 0, ext_store_cyc = 0, tcdm_cont = 0;
   // Sleeping.
   Wait wait = Wait::kNone;
@@ -98,7 +100,7 @@ struct Core {
   // Regions open on this core: id -> snapshot taken at begin.
   struct Snap {
     uint64_t cycle, instret, stall[kNumStallCauses], loads, stores, branches, taken, jumps,
-        compressed;
+        compressed, icache_misses;
   };
   std::map<uint32_t, Snap> open_regions;
 };

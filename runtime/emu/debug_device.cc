@@ -18,8 +18,8 @@ Acc DebugDevice::write(Access& a, uint32_t, uint32_t off, uint32_t val) {
   }
   // A region starts after the marker store that begins it and ends before the store that
   // ends it; *a.cyc (this store's cycles so far) includes the window latency, c.stall too.
-  Core::Snap now = {c.cycle,    c.instret, {},      c.loads,     c.stores,
-                    c.branches, c.taken,   c.jumps, c.compressed};
+  Core::Snap now = {c.cycle,    c.instret, {},      c.loads,      c.stores,
+                    c.branches, c.taken,   c.jumps, c.compressed, c.icache_misses};
   std::memcpy(now.stall, c.stall, sizeof now.stall);
   uint64_t tick = c.cycle * c.period;
   if (off == kReg_DEBUG_REGION_BEGIN) {
@@ -60,6 +60,7 @@ Acc DebugDevice::write(Access& a, uint32_t, uint32_t off, uint32_t val) {
     cs.taken_branches += c.taken - s.taken;
     cs.jumps += c.jumps - s.jumps;
     cs.compressed += c.compressed - s.compressed;
+    cs.icache_misses += c.icache_misses - s.icache_misses;
     c.open_regions.erase(it);
     if (--rec.active == 0) {
       rec.wall_ticks += tick - rec.start_tick;

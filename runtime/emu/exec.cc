@@ -230,13 +230,13 @@ void Machine::run_core(Core& c, uint64_t limit) {
   // A taken branch or jump to a 32-bit instruction that straddles two words costs a cycle
   // more; a compressed target never does.
 #define STRADDLE(T) (((T)&2) && wide_insn_at(c, T) ? tm_.straddle : 0)
-#define TAKEN()                                                        \
-  {                                                                    \
-    npc = pc + static_cast<uint32_t>(d->imm);                          \
-    c.taken++;                                                         \
-    const uint32_t extra = tm_.branch_taken - 1 + STRADDLE(npc);       \
-    cyc += extra;                                                      \
-    c.stall[kStallBranch] += extra;                                    \
+#define TAKEN()                                                  \
+  {                                                              \
+    npc = pc + static_cast<uint32_t>(d->imm);                    \
+    c.taken++;                                                   \
+    const uint32_t extra = tm_.branch_taken - 1 + STRADDLE(npc); \
+    cyc += extra;                                                \
+    c.stall[kStallBranch] += extra;                              \
   }
 #define BR(COND)     \
   c.branches++;      \
@@ -366,7 +366,7 @@ fetched:
   // The instruction is not in the fetch buffer: fetch it (instruction cache, fetch.cc). A
   // stall delays its start, which may pass the limit: then the others run first. The
   // stall also covers a load-use or jalr dependency on the previous instruction.
-ifetch: {
+ifetch : {
   SYNC();
   const uint64_t s = fetch_stall(c, pc, d->len);
   fl = c.fline, fsp = c.fspan;

@@ -23,7 +23,14 @@ uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
   uint64_t stall = 0;
   for (uint32_t line = first;; line += kIcacheLine) {
     if (line != c.fline || c.fspan != kIcacheLine) {
-      stall += c.freg == l2r_ ? ic_->of(c).fetch(c.id, line, c.cycle + stall) : lat - 1;
+      if (c.freg == l2r_) {
+        Icache& ic = ic_->of(c);
+        const uint64_t before = ic.refills(c.id);
+        stall += ic.fetch(c.id, line, c.cycle + stall);
+        c.icache_misses += ic.refills(c.id) - before;
+      } else {
+        stall += lat - 1;
+      }
     }
     if (line == last) break;
   }

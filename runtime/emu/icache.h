@@ -55,9 +55,9 @@ class Icache {
 
   uint32_t sets_, ways_, refill_;
   bool enabled_ = false;
-  std::vector<Way> way_;        // sets_ x ways_
-  std::vector<uint8_t> next_;   // per set: the way the next refill takes
-  uint64_t port_free_ = 0;      // first cycle the refill port is free
+  std::vector<Way> way_;       // sets_ x ways_
+  std::vector<uint8_t> next_;  // per set: the way the next refill takes
+  uint64_t port_free_ = 0;     // first cycle the refill port is free
   uint64_t refills_[kNumCores] = {};
 };
 

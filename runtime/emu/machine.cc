@@ -366,7 +366,7 @@ uint32_t Machine::perf_event(const Core& c, int n) const {
     case 3:
       return static_cast<uint32_t>(c.stall[kStallBranch]);
     case 4:
-      return static_cast<uint32_t>(ic_->of(c).refills(c.id));
+      return static_cast<uint32_t>(c.icache_misses);
     case 5:
       return static_cast<uint32_t>(c.loads);
     case 6:
@@ -495,8 +495,8 @@ bool Machine::csr_access(Core& c, uint32_t csr, uint32_t kind, uint32_t src, boo
   // The standard counters (machine 0xB00.., user 0xC00.., events 0x320..): GAP8's cores have
   // none of them and read 0; pulp-open counts mcycle and reads 0 for the others (GAP8.md).
   // The user views are read-only.
-  const bool counter = (csr & 0xF60) == 0xB00 || (csr & 0xF60) == 0xC00 ||
-                       (csr >= 0x320 && csr <= 0x33F);
+  const bool counter =
+      (csr & 0xF60) == 0xB00 || (csr & 0xF60) == 0xC00 || (csr >= 0x320 && csr <= 0x33F);
   if (counter) {
     const uint32_t n = csr & 0x1F, hi = (csr >> 7) & 1;
     const uint32_t v = plat_->has_mcycle && n == 0 && csr >= 0xB00
@@ -709,7 +709,7 @@ CoreStats Machine::core_stats(const Core& c) const {
   }
   s.loads = c.loads, s.stores = c.stores, s.branches = c.branches, s.taken_branches = c.taken;
   s.jumps = c.jumps, s.compressed = c.compressed;
-  s.icache_misses = ic_->of(c).refills(c.id);
+  s.icache_misses = c.icache_misses;
   return s;
 }
 

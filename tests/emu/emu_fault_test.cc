@@ -137,10 +137,25 @@ TEST(EmuFault, PlatformTable) {
   EmuConfig cfg;
   cfg.platform = "pulp-open";
   EXPECT_EQ(run_words(w, cfg).exit_code, 31);
-  // mcycle exists on pulp-open only.
-  std::vector<uint32_t> m = {i_type(0xB00, 0, 2, 10, 0x73), addi(17, 0, 93), kEcall};
-  EXPECT_EQ(run_words(m).exit_code, 102);
-  EXPECT_NE(run_words(m, cfg).exit_code, 102);
+  // The standard counters: GAP8's cores have none and read 0 (writes to the machine views
+  // are ignored); pulp-open counts mcycle and reads 0 for minstret (GAP8.md).
+  auto csr_exit = [](uint32_t csr) {
+    return std::vector<uint32_t>{i_type(static_cast<int32_t>(csr), 0, 2, 10, 0x73), addi(17, 0, 93),
+                                 kEcall};
+  };
+  for (uint32_t csr : {0xB00u, 0xB02u, 0xB80u, 0xC00u, 0xC02u, 0xB03u, 0x323u}) {
+    EXPECT_EQ(run_words(csr_exit(csr)).exit_code, 0) << std::hex << csr;
+  }
+  EXPECT_GT(run_words(csr_exit(0xB00), cfg).exit_code, 0);  // cycles since reset (low byte)
+  EXPECT_GT(run_words(csr_exit(0xC00), cfg).exit_code, 0);
+  EXPECT_EQ(run_words(csr_exit(0xB02), cfg).exit_code, 0);
+  EXPECT_EQ(run_words(csr_exit(0xC02), cfg).exit_code, 0);
+  // csrw mcycle is ignored on gap8; the user view is read-only; other CSRs stay unknown.
+  EXPECT_EQ(
+      run_words({i_type(0xB00, 5, 1, 0, 0x73), addi(10, 0, 0), addi(17, 0, 93), kEcall}).exit_code,
+      0);
+  EXPECT_EQ(run_words({i_type(0xC00, 5, 1, 0, 0x73), addi(17, 0, 93), kEcall}).exit_code, 102);
+  EXPECT_EQ(run_words(csr_exit(0x7C0)).exit_code, 102);
 }
 
 TEST(EmuFault, PerfCountersCountInstructions) {
@@ -150,7 +165,22 @@ TEST(EmuFault, PerfCountersCountInstructions) {
                              addi(0, 0, 0),   addi(0, 0, 0),
                              addi(0, 0, 0),   i_type(0x781, 0, 2, 10, 0x73),
                              addi(17, 0, 93), kEcall};
-  EXPECT_EQ(run_words(w).exit_code, 4);  // 3 nops + the csrr itself is not yet counted: 3 + 1
+  // The 3 nops only: the write that enables the counters and the reading csrr are not counted.
+  EXPECT_EQ(run_words(w).exit_code, 3);
+  // A disabling write is counted (the old configuration holds until the write retires):
+  // enable, 2 nops, disable, then read: 2 nops + the disabling write.
+  std::vector<uint32_t> d = {addi(5, 0, 2),
+                             i_type(0x7A0, 5, 1, 0, 0x73),
+                             addi(5, 0, 1),
+                             i_type(0x7A1, 5, 1, 0, 0x73),
+                             addi(0, 0, 0),
+                             addi(0, 0, 0),
+                             i_type(0x7A1, 0, 1, 0, 0x73),
+                             addi(0, 0, 0),
+                             i_type(0x781, 0, 2, 10, 0x73),
+                             addi(17, 0, 93),
+                             kEcall};
+  EXPECT_EQ(run_words(d).exit_code, 3);
 }
 
 TEST(EmuElf, MalformedFilesAreCleanErrors) {

@@ -17,6 +17,7 @@ isa_program(isa_rv32 isa_rv32.c)
 isa_program(isa_xpulp isa_xpulp.c)
 isa_program(timing_core timing_core.c)
 isa_program(timing_cluster timing_cluster.c)
+isa_program(timing_icache timing_icache.c)
 isa_program(udma udma.c)
 isa_program(bench_cluster bench_cluster.c)
 
