@@ -21,7 +21,8 @@ TEST_F(ClusterDmaTest, OneDimensionalTransferCopiesAndRaisesTheCoreEvent) {
   EXPECT_EQ(d.write(a, 0, 0x0, 0x10000040), Acc::kOk);  // L1 address
   EXPECT_EQ(d.write(a, 0, 0x0, 0x1C000100), Acc::kOk);  // L2 address: issues
   ASSERT_EQ(h.posted.size(), 1u);
-  EXPECT_GT(h.posted[0].tick, 10u + 73);  // set-up, then the bytes
+  // set-up 46.57 cycles, then 64 B at 8.145 B/cycle, each rounded to a tick (1 per cycle here)
+  EXPECT_EQ(h.posted[0].tick, 10u + 47 + 8);
   uint32_t status = 0;
   EXPECT_EQ(d.read(a, 0, 0x4, &status), Acc::kOk);
   EXPECT_EQ(status & 1u, 1u);  // transfer 0 busy
