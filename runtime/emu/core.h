@@ -15,6 +15,7 @@ constexpr int kFc = 8;  // index of the FC in Machine::cores_
 constexpr int kNumCores = 9;
 constexpr uint32_t kNoFetchLine = 0xffffffffu;  // Core::fline when the buffer is empty
 
+class Icache;
 struct Region;
 
 // Timing parameters not in the RI5CY pipeline table. The measured ones come from GAP8.md;
@@ -66,10 +67,14 @@ struct Core {
   // Fetch window: the region the PC is in, seen at guest address fbase.
   uint32_t fbase = 0, fsize = 0;
   Region* freg = nullptr;
+  const Icache* fcache = nullptr;  // the instruction cache code in the window goes through
   // Fetch buffer: the bytes [fline, fline + fspan) need no fetch (the last 16-byte line
   // fetched from the instruction cache; the whole window where fetch costs nothing).
   uint32_t fline = kNoFetchLine, fspan = 16;
-  void clear_fetch_buffer() { fline = kNoFetchLine, fspan = 16; }
+  // The run of lines around it that hit while the cache was at epoch wep (exec.cc).
+  uint32_t wlo = kNoFetchLine, wsize = 16;
+  bool wext = false;
+  uint64_t wep = ~0ull;
   // Pipeline state for the timing model.
   uint32_t load_mask = 0;  // register written by the previous instruction if it was a load
   uint8_t last_rd = 0;     // register written by the previous instruction (x0: none)

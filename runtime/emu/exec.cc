@@ -4,6 +4,7 @@
 // pre-decoded instructions, with the aligned L1/L2 accesses inline and devices out of line.
 #include <cstring>
 
+#include "icache.h"
 #include "machine.h"
 
 namespace gap8emu {
@@ -101,8 +102,21 @@ void Machine::run_core(Core& c, uint64_t limit) {
   uint32_t lm = c.load_mask;
   uint64_t cycle = c.cycle, cyc = 0, lim = limit;
   const bool itr = itrace_ != nullptr;  // trace: every instruction through fetch
-  // The core's fetch buffer (Core::fline): an instruction inside it needs no fetch.
+  // The instruction cache of the fetch window when the code there is cached (else null),
+  // and the bytes [fl, fl + fsp) an instruction may come from without a fetch that matters:
+  // the core's fetch buffer (Core::fline), or, while the cache is unchanged (its epoch), the
+  // run of lines around it that were seen to hit (Core::wlo): a fetch there would hit and
+  // change nothing. fext: every line of the run is in the cache (the buffer's line need not
+  // be: another core's refill may have evicted it), so the run may grow. Core::fline is
+  // brought up to date on the way out.
+  const Icache* fic = c.fcache;
   uint32_t fl = c.fline, fsp = c.fspan;
+  bool fext = false;
+  if (fic && c.wep == fic->epoch()) {
+    fl = c.wlo, fsp = c.wsize, fext = c.wext;
+  } else if (fic) {
+    fext = fic->hit(fl, cycle);
+  }
   // Operands, read when the handler uses them (fewer live registers in the hot loop).
 #define rs1v (x[d->rs1])
 #define rs2v (x[d->rs2])
@@ -326,8 +340,8 @@ void Machine::run_core(Core& c, uint64_t limit) {
     c.instret++;                                                                   \
     c.compressed += d->len == 2;                                                   \
     c.last_rd = d->rd;                                                             \
+    if (cycle >= lim) goto leave_next;                                             \
     pc = npc;                                                                      \
-    if (cycle >= lim) goto leave;                                                  \
     off = pc - fbase;                                                              \
     if (off >= fsize) goto fetch;                                                  \
     d = &dec[off >> 1];                                                            \
@@ -350,7 +364,11 @@ void Machine::run_core(Core& c, uint64_t limit) {
   }
 fetch:
   SYNC();
-  if (pc - c.fbase >= c.fsize && !enter_code(c)) return;
+  if (pc - c.fbase >= c.fsize) {  // another memory: nothing of the buffer counts there
+    if (!enter_code(c)) return;
+    fic = c.fcache;
+    fl = kNoFetchLine, fsp = kIcacheLine, fext = false;
+  }
   fbase = c.fbase, fsize = itr ? 0 : c.fsize, dec = c.freg->dec.data();
   off = pc - fbase;
   {
@@ -367,9 +385,23 @@ fetched:
   // stall delays its start, which may pass the limit: then the others run first. The
   // stall also covers a load-use or jalr dependency on the previous instruction.
 ifetch : {
+  // A hit inside one line changes nothing in the cache: the run of such lines grows by it,
+  // or starts again from it.
+  if (fic && (pc & (kIcacheLine - 1)) + d->len <= kIcacheLine && fic->hit(pc, cycle)) {
+    const uint32_t line = pc & ~(kIcacheLine - 1);
+    if (fext && line == fl + fsp) {
+      fsp += kIcacheLine;
+    } else if (fext && line + kIcacheLine == fl) {
+      fl = line, fsp += kIcacheLine;
+    } else {
+      fl = line, fsp = kIcacheLine, fext = true;
+    }
+    goto fetched;
+  }
   SYNC();
-  const uint64_t s = fetch_stall(c, pc, d->len);
+  const uint64_t s = fetch_stall(c, pc, d->len, fl, fsp);
   fl = c.fline, fsp = c.fspan;
+  fext = fic && fic->hit(fl, cycle + s);  // not kept when the cache is off
   if (s) {
     cycle += s;
     lm = 0;
@@ -379,7 +411,12 @@ ifetch : {
   goto fetched;
 }
 
+  // Leaving after an instruction: the fetch buffer holds the line of its last byte.
+leave_next:
+  if (fic) c.fline = (pc + d->len - 1) & ~(kIcacheLine - 1), c.fspan = kIcacheLine;
+  pc = npc;
 leave:
+  if (fic) c.wlo = fl, c.wsize = fsp, c.wext = fext, c.wep = fic->epoch();
   SYNC();
   c.yield = false;
   if (c.perf_pending) perf_commit(c);

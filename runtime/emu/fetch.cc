@@ -9,7 +9,7 @@
 
 namespace gap8emu {
 
-uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
+uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len, uint32_t wlo, uint32_t wsize) {
   uint32_t lat = 1;
   if (cfg_.icache && c.freg != l2r_) {
     const Segment* s = bus_.find(pc);
@@ -22,7 +22,7 @@ uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
   const uint32_t first = pc & ~(kIcacheLine - 1), last = (pc + len - 1) & ~(kIcacheLine - 1);
   uint64_t stall = 0;
   for (uint32_t line = first;; line += kIcacheLine) {
-    if (line != c.fline || c.fspan != kIcacheLine) {
+    if (line - wlo >= wsize || c.fspan != kIcacheLine) {
       if (c.freg == l2r_) {
         Icache& ic = ic_->of(c);
         const uint64_t before = ic.refills(c.id);
@@ -37,6 +37,10 @@ uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
   c.fline = last, c.fspan = kIcacheLine;
   c.stall[kStallIcache] += stall;
   return stall;
+}
+
+const Icache* Machine::fetch_cache(const Core& c) const {
+  return cfg_.icache && c.freg == l2r_ ? &ic_->of(c) : nullptr;
 }
 
 bool Machine::wide_insn_at(const Core& c, uint32_t a) const {

@@ -6,59 +6,54 @@
 
 namespace gap8emu {
 
-Icache::Icache(uint32_t sets, uint32_t ways, uint32_t refill)
-    : sets_(sets), ways_(ways), refill_(refill), way_(sets * ways), next_(sets, 0) {}
-
-const Icache::Way* Icache::find(uint32_t line) const {
-  const Way* w = &way_[(line % sets_) * ways_];
-  for (uint32_t i = 0; i < ways_; ++i) {
-    if (w[i].tag == line) return &w[i];
-  }
-  return nullptr;
-}
+Icache::Icache(uint32_t sets, uint32_t refill)
+    : set_mask_(sets - 1),
+      refill_(refill),
+      tag_(sets * kIcacheWays, kInvalid),
+      ready_(sets * kIcacheWays, 0),
+      next_(sets, 0) {}
 
 uint64_t Icache::probe(uint32_t addr, uint64_t now) const {
-  const uint32_t line = addr / kIcacheLine;
-  const Way* w = enabled_ ? find(line) : nullptr;
-  if (w) return w->ready > now ? w->ready - now : 0;
+  const int w = enabled_ ? find(addr / kIcacheLine) : -1;
+  if (w >= 0) return ready_[w] > now ? ready_[w] - now : 0;
   return std::max(now, port_free_) + refill_ - now;
 }
 
 uint64_t Icache::fetch(int core, uint32_t addr, uint64_t now) {
   const uint32_t line = addr / kIcacheLine;
   if (enabled_) {
-    if (const Way* w = find(line)) return w->ready > now ? w->ready - now : 0;
+    const int w = find(line);
+    if (w >= 0) return ready_[w] > now ? ready_[w] - now : 0;
   }
   const uint64_t ready = std::max(now, port_free_) + refill_;
   port_free_ = ready;
   if (core >= 0 && core < kNumCores) refills_[core]++;
   if (enabled_) {
-    const uint32_t set = line % sets_;
-    Way& w = way_[set * ways_ + next_[set]];
-    next_[set] = static_cast<uint8_t>((next_[set] + 1) % ways_);
-    w.tag = line;
-    w.ready = ready;
+    const uint32_t set = line & set_mask_;
+    const uint32_t w = set * kIcacheWays + next_[set];
+    next_[set] = static_cast<uint8_t>((next_[set] + 1) % kIcacheWays);
+    tag_[w] = line;
+    ready_[w] = ready;
+    epoch_++;
   }
   return ready - now;
 }
 
 void Icache::flush() {
-  for (Way& w : way_) w = Way{};
+  epoch_++;
+  std::fill(tag_.begin(), tag_.end(), kInvalid);
   std::fill(next_.begin(), next_.end(), 0);
 }
 
 void Icache::flush_line(uint32_t addr) {
-  const uint32_t line = addr / kIcacheLine;
-  Way* w = &way_[(line % sets_) * ways_];
-  for (uint32_t i = 0; i < ways_; ++i) {
-    if (w[i].tag == line) w[i] = Way{};
-  }
+  const int w = find(addr / kIcacheLine);
+  if (w >= 0) tag_[w] = kInvalid, epoch_++;
 }
 
 IcacheCtrl::IcacheCtrl(const DeviceEnv& env)
     : Device(env),
-      cluster_(kIcacheClusterSets, kIcacheWays, env.tm->icache_refill_cl),
-      fc_(kIcacheFcSets, kIcacheWays, env.tm->icache_refill_fc) {
+      cluster_(kIcacheClusterSets, env.tm->icache_refill_cl),
+      fc_(kIcacheFcSets, env.tm->icache_refill_fc) {
   fc_.set_enabled(true);
 }
 
@@ -76,7 +71,6 @@ Acc IcacheCtrl::write(Access&, uint32_t, uint32_t off, uint32_t val) {
       cluster_.flush();
     else
       cluster_.flush_line(val);
-    for (int i = 0; i < kClusterCores; ++i) host_.core(i).clear_fetch_buffer();
   } else {
     other_.set(off, val);
   }

@@ -31,33 +31,54 @@ constexpr uint32_t kIcacheWays = 4, kIcacheClusterSets = 64, kIcacheFcSets = 16;
 
 class Icache {
  public:
-  Icache(uint32_t sets, uint32_t ways, uint32_t refill);
+  // sets: a power of two; kIcacheWays ways.
+  Icache(uint32_t sets, uint32_t refill);
   // The stall, in cycles of the cache's clock, of a fetch of the line holding addr by core
   // at cycle now; counts the refill on that core when it starts one.
   uint64_t fetch(int core, uint32_t addr, uint64_t now);
+  // Whether a fetch of the line holding addr at cycle now hits with nothing to wait for
+  // (then fetch() would change nothing and return 0): the interpreter's fast path.
+  bool hit(uint32_t addr, uint64_t now) const {
+    const uint32_t line = addr / kIcacheLine;
+    const uint32_t* t = &tag_[(line & set_mask_) * kIcacheWays];
+    const bool in = (t[0] == line) | (t[1] == line) | (t[2] == line) | (t[3] == line);
+    return in && (now >= port_free_ || ready_[find(line)] <= now);  // no refill in flight
+  }
   // What fetch() would answer, without changing anything.
   uint64_t probe(uint32_t addr, uint64_t now) const;
   void flush();
   void flush_line(uint32_t addr);
-  void set_enabled(bool on) { enabled_ = on; }
+  // Disabled, the cache is empty and keeps nothing.
+  void set_enabled(bool on) {
+    if (on != enabled_) flush();
+    enabled_ = on;
+  }
   bool enabled() const { return enabled_; }
   uint64_t refills(int core) const { return core < kNumCores ? refills_[core] : 0; }
-  uint32_t sets() const { return sets_; }
-  uint32_t ways() const { return ways_; }
+  uint32_t sets() const { return set_mask_ + 1; }
+  // Changes with every change of the lines held (refill, flush, enable).
+  uint64_t epoch() const { return epoch_; }
 
  private:
-  struct Way {
-    uint32_t tag = kInvalid;  // line address (addr >> 4)
-    uint64_t ready = 0;       // cycle the refill of the line completes
-  };
   static constexpr uint32_t kInvalid = 0xffffffffu;
-  const Way* find(uint32_t line) const;
+  // The way of the set of line that holds it (an index into tag_ / ready_), or -1.
+  int find(uint32_t line) const {
+    const uint32_t i = (line & set_mask_) * kIcacheWays;
+    const uint32_t* t = &tag_[i];
+    return t[0] == line   ? static_cast<int>(i)
+           : t[1] == line ? static_cast<int>(i + 1)
+           : t[2] == line ? static_cast<int>(i + 2)
+           : t[3] == line ? static_cast<int>(i + 3)
+                          : -1;
+  }
 
-  uint32_t sets_, ways_, refill_;
+  uint32_t set_mask_, refill_;
   bool enabled_ = false;
-  std::vector<Way> way_;       // sets_ x ways_
-  std::vector<uint8_t> next_;  // per set: the way the next refill takes
-  uint64_t port_free_ = 0;     // first cycle the refill port is free
+  std::vector<uint32_t> tag_;    // per way: the line (addr >> 4), kInvalid when empty
+  std::vector<uint64_t> ready_;  // per way: the cycle the line's refill completes
+  std::vector<uint8_t> next_;    // per set: the way the next refill takes (round robin)
+  uint64_t port_free_ = 0;       // first cycle the refill port is free (no refill after it)
+  uint64_t epoch_ = 0;
   uint64_t refills_[kNumCores] = {};
 };
 

@@ -186,6 +186,7 @@ bool Machine::enter_code(Core& c) {
   c.freg = r;
   c.fbase = c.pc - off;
   c.fsize = r->size;
+  c.fcache = fetch_cache(c);
   return true;
 }
 

@@ -24,6 +24,7 @@ namespace gap8emu {
 
 class ConsoleExit;
 class EventUnit;
+class Icache;
 class IcacheCtrl;
 
 class Machine : public Host {
@@ -66,9 +67,12 @@ class Machine : public Host {
   bool enter_code(Core& c);
   bool decode_at(Core& c, Decoded* d, uint32_t off);
   // Instruction fetch (fetch.cc): the stall of fetching [pc, pc + len) when it is not in
-  // the core's fetch buffer, which it then refills; whether a 32-bit instruction is at a.
-  uint64_t fetch_stall(Core& c, uint32_t pc, uint32_t len);
+  // the core's fetch buffer, which it then refills; the cache the core's code goes through
+  // (null: none); whether a 32-bit instruction is at a.
+  // Lines in [wlo, wlo + wsize) need no fetch (the buffer, or lines seen to hit).
+  uint64_t fetch_stall(Core& c, uint32_t pc, uint32_t len, uint32_t wlo, uint32_t wsize);
   bool wide_insn_at(const Core& c, uint32_t a) const;
+  const Icache* fetch_cache(const Core& c) const;
   void run_core(Core& c, uint64_t limit_cycle);
   Acc slow_load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc, bool elw);
   Acc slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc);
