@@ -15,6 +15,7 @@ add_executable(emu_tests
   cluster_dma_test.cc
   console_debug_test.cc
   event_unit_test.cc
+  icache_test.cc
   memory_devices_test.cc
   pgm_test.cc
   udma_test.cc)
