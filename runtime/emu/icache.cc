@@ -25,6 +25,7 @@ uint64_t Icache::fetch(int core, uint32_t addr, uint64_t now) {
     const int w = find(line);
     if (w >= 0) return ready_[w] > now ? ready_[w] - now : 0;
   }
+  if (on_change) on_change(owner);
   const uint64_t ready = std::max(now, port_free_) + refill_;
   port_free_ = ready;
   if (core >= 0 && core < kNumCores) refills_[core]++;
@@ -40,6 +41,7 @@ uint64_t Icache::fetch(int core, uint32_t addr, uint64_t now) {
 }
 
 void Icache::flush() {
+  if (on_change) on_change(owner);
   epoch_++;
   std::fill(tag_.begin(), tag_.end(), kInvalid);
   std::fill(next_.begin(), next_.end(), 0);
@@ -47,6 +49,7 @@ void Icache::flush() {
 
 void Icache::flush_line(uint32_t addr) {
   const int w = find(addr / kIcacheLine);
+  if (on_change) on_change(owner);
   if (w >= 0) tag_[w] = kInvalid, epoch_++;
 }
 

@@ -44,13 +44,25 @@ class Icache {
     const bool in = (t[0] == line) | (t[1] == line) | (t[2] == line) | (t[3] == line);
     return in && (now >= port_free_ || ready_[find(line)] <= now);  // no refill in flight
   }
-  // What fetch() would answer, without changing anything.
+  // What fetch() would answer, without changing anything; whether the line is there.
   uint64_t probe(uint32_t addr, uint64_t now) const;
+  bool hits(uint32_t addr) const { return enabled_ && find(addr / kIcacheLine) >= 0; }
+  // A hit's stall (what fetch() answers for it), false for a miss: one lookup, no change.
+  bool look(uint32_t addr, uint64_t now, uint64_t* stall) const {
+    const int w = enabled_ ? find(addr / kIcacheLine) : -1;
+    if (w < 0) return false;
+    *stall = ready_[w] > now ? ready_[w] - now : 0;
+    return true;
+  }
+  // Called before the cache's state changes (a refill, a flush, enabling), for a scheduler
+  // whose cores may have looked at the state before.
+  void (*on_change)(void*) = nullptr;
+  void* owner = nullptr;
   void flush();
   void flush_line(uint32_t addr);
   // Disabled, the cache is empty and keeps nothing.
   void set_enabled(bool on) {
-    if (on != enabled_) flush();
+    if (on != enabled_) flush();  // calls on_change
     enabled_ = on;
   }
   bool enabled() const { return enabled_; }
