@@ -199,3 +199,36 @@ TEST(EmuTiming, ClusterBanksDmaBarrier) {
   EXPECT_GE(per, 11.0);
   EXPECT_LE(per, 15.0);
 }
+
+// The FC's own cache: 16 sets x 4 ways, refilled in the FC's L2 latency 6 + 3 + 1 = 10 FC
+// cycles. 32 addi, li a7 and ecall (34 words, 9 lines) run once from L2, cold.
+TEST(EmuTiming, FcIcacheColdPass) {
+  std::vector<uint32_t> w(32, emutest::addi(5, 5, 1));
+  w.push_back(emutest::addi(17, 0, 93));
+  w.push_back(emutest::kEcall);
+  const uint64_t lines = (w.size() * 4 + 15) / 16, fc_refill = 6 + 3 + 1;
+  RunResult r = emutest::run_words(w);
+  ASSERT_EQ(r.reason, StopReason::kExit) << r.message;
+  // The run ends after the ecall's cycle; cores[8] is the FC.
+  EXPECT_EQ(r.stats.fc_cycles, w.size() + lines * fc_refill);
+  EXPECT_EQ(r.stats.cores[8].icache_misses, lines);
+  EXPECT_EQ(r.stats.cores[8].stalls[kStallIcache], lines * fc_refill);
+  EmuConfig off;
+  off.icache = false;
+  EXPECT_EQ(emutest::run_words(w, off).stats.fc_cycles, w.size());
+}
+
+// --no-icache: fetch is free, a cold pass costs what a warm one does.
+TEST(EmuTiming, NoIcacheFetchIsFree) {
+  std::string elf = emutest::guest_elf("timing_icache");
+  if (elf.empty()) GTEST_SKIP() << "timing_icache.elf not built";
+  EmuConfig cfg;
+  cfg.icache = false;
+  RunResult r = run_elf(elf, cfg);
+  ASSERT_EQ(r.exit_code, 0) << r.message;
+  const RegionStats *cold = region(r, "fit_cold"), *warm = region(r, "fit_warm");
+  ASSERT_TRUE(cold && warm);
+  EXPECT_EQ(core_cycles(cold, "cl0"), core_cycles(warm, "cl0"));
+  EXPECT_EQ(core_cycles(cold, "cl0"), 2u + 1 + 1 + 29 * 10 + 2);
+  for (const CoreStats& c : r.stats.cores) EXPECT_EQ(c.icache_misses, 0u) << c.name;
+}

@@ -55,6 +55,7 @@ void cluster_main(uint32_t core) {
     measure(1, n_fit_cold, body_fit, 0);
     measure(2, n_fit_warm, body_fit, 0);
   }
+  cl_barrier(); /* the others wait: the debug device's name register is shared */
   measure(3, n_same8, body_same, 1);
   measure(4, n_own8, (void (*)(void))((uintptr_t)body_own + 64 * core), 1);
   if (core == 0) measure(5, n_thrash, body_5k, 0);
