@@ -4,6 +4,7 @@
 // pre-decoded instructions, with the aligned L1/L2 accesses inline and devices out of line.
 #include <cstring>
 
+#include "icache.h"
 #include "machine.h"
 
 namespace gap8emu {
@@ -101,6 +102,21 @@ void Machine::run_core(Core& c, uint64_t limit) {
   uint32_t lm = c.load_mask;
   uint64_t cycle = c.cycle, cyc = 0, lim = limit;
   const bool itr = itrace_ != nullptr;  // trace: every instruction through fetch
+  // The instruction cache of the fetch window when the code there is cached (else null),
+  // and the bytes [fl, fl + fsp) an instruction may come from without a fetch that matters:
+  // the core's fetch buffer (Core::fline), or, while the cache is unchanged (its epoch), the
+  // run of lines around it that were seen to hit (Core::wlo): a fetch there would hit and
+  // change nothing. fext: every line of the run is in the cache (the buffer's line need not
+  // be: another core's refill may have evicted it), so the run may grow. Core::fline is
+  // brought up to date on the way out.
+  const Icache* fic = c.fcache;
+  uint32_t fl = c.fline, fsp = c.fspan;
+  bool fext = false;
+  if (fic && c.wep == fic->epoch()) {
+    fl = c.wlo, fsp = c.wsize, fext = c.wext;
+  } else if (fic) {
+    fext = fic->hit(fl, cycle);
+  }
   // Operands, read when the handler uses them (fewer live registers in the hot loop).
 #define rs1v (x[d->rs1])
 #define rs2v (x[d->rs2])
@@ -225,13 +241,16 @@ void Machine::run_core(Core& c, uint64_t limit) {
     if (d->mode & 1) x[d->rs1] = base + inc; \
     NEXT;                                    \
   }
-#define TAKEN()                                                                       \
-  {                                                                                   \
-    npc = pc + static_cast<uint32_t>(d->imm);                                         \
-    c.taken++;                                                                        \
-    uint32_t extra = ((npc & 3) ? tm_.branch_taken_unaligned : tm_.branch_taken) - 1; \
-    cyc += extra;                                                                     \
-    c.stall[kStallBranch] += extra;                                                   \
+  // A taken branch or jump to a 32-bit instruction that straddles two words costs a cycle
+  // more; a compressed target never does.
+#define STRADDLE(T) (((T)&2) && wide_insn_at(c, T) ? tm_.straddle : 0)
+#define TAKEN()                                                  \
+  {                                                              \
+    npc = pc + static_cast<uint32_t>(d->imm);                    \
+    c.taken++;                                                   \
+    const uint32_t extra = tm_.branch_taken - 1 + STRADDLE(npc); \
+    cyc += extra;                                                \
+    c.stall[kStallBranch] += extra;                              \
   }
 #define BR(COND)     \
   c.branches++;      \
@@ -321,12 +340,13 @@ void Machine::run_core(Core& c, uint64_t limit) {
     c.instret++;                                                                   \
     c.compressed += d->len == 2;                                                   \
     c.last_rd = d->rd;                                                             \
+    if (cycle >= lim) goto leave_next;                                             \
     pc = npc;                                                                      \
-    if (cycle >= lim) goto leave;                                                  \
     off = pc - fbase;                                                              \
     if (off >= fsize) goto fetch;                                                  \
     d = &dec[off >> 1];                                                            \
     if (d->op == OP_INVALID) goto fetch;                                           \
+    if (pc - fl > fsp - d->len) goto ifetch;                                       \
     DISPATCH();                                                                    \
   }
 
@@ -337,13 +357,18 @@ void Machine::run_core(Core& c, uint64_t limit) {
     if (off < fsize) {
       d = &dec[off >> 1];
       if (d->op != OP_INVALID) {
+        if (pc - fl > fsp - d->len) goto ifetch;
         DISPATCH();
       }
     }
   }
 fetch:
   SYNC();
-  if (pc - c.fbase >= c.fsize && !enter_code(c)) return;
+  if (pc - c.fbase >= c.fsize) {  // another memory: nothing of the buffer counts there
+    if (!enter_code(c)) return;
+    fic = c.fcache;
+    fl = kNoFetchLine, fsp = kIcacheLine, fext = false;
+  }
   fbase = c.fbase, fsize = itr ? 0 : c.fsize, dec = c.freg->dec.data();
   off = pc - fbase;
   {
@@ -351,12 +376,50 @@ fetch:
     if (dd->op == OP_INVALID && !decode_at(c, dd, off)) return;
     d = dd;
   }
+  if (pc - fl > fsp - d->len) goto ifetch;
+fetched:
   if (itr) itrace(c, *d);
   DISPATCH();
 
+  // The instruction is not in the fetch buffer: fetch it (instruction cache, fetch.cc). A
+  // stall delays its start, which may pass the limit: then the others run first. The
+  // stall also covers a load-use or jalr dependency on the previous instruction.
+ifetch : {
+  // A hit inside one line changes nothing in the cache: the run of such lines grows by it,
+  // or starts again from it.
+  if (fic && (pc & (kIcacheLine - 1)) + d->len <= kIcacheLine && fic->hit(pc, cycle)) {
+    const uint32_t line = pc & ~(kIcacheLine - 1);
+    if (fext && line == fl + fsp) {
+      fsp += kIcacheLine;
+    } else if (fext && line + kIcacheLine == fl) {
+      fl = line, fsp += kIcacheLine;
+    } else {
+      fl = line, fsp = kIcacheLine, fext = true;
+    }
+    goto fetched;
+  }
+  SYNC();
+  const uint64_t s = fetch_stall(c, pc, d->len, fl, fsp);
+  fl = c.fline, fsp = c.fspan;
+  fext = fic && fic->hit(fl, cycle + s);  // not kept when the cache is off
+  if (s) {
+    cycle += s;
+    lm = 0;
+    c.last_rd = 0;
+    if (cycle >= lim) goto leave;
+  }
+  goto fetched;
+}
+
+  // Leaving after an instruction: the fetch buffer holds the line of its last byte.
+leave_next:
+  if (fic) c.fline = (pc + d->len - 1) & ~(kIcacheLine - 1), c.fspan = kIcacheLine;
+  pc = npc;
 leave:
+  if (fic) c.wlo = fl, c.wsize = fsp, c.wext = fext, c.wep = fic->epoch();
   SYNC();
   c.yield = false;
+  if (c.perf_pending) perf_commit(c);
   return;
 
 L_INVALID:  // decode_at() never leaves OP_INVALID behind; kept for the table
@@ -379,19 +442,21 @@ L_LUI:
 L_AUIPC:
   x[d->rd] = pc + IMM;
   NEXT;
-L_JAL:
+L_JAL : {
   x[d->rd] = pc + d->len;
   npc = pc + IMM;
   c.jumps++;
-  cyc += tm_.jal - 1;
-  c.stall[kStallBranch] += tm_.jal - 1;
+  const uint32_t extra = tm_.jal - 1 + STRADDLE(npc);
+  cyc += extra;
+  c.stall[kStallBranch] += extra;
   NEXT;
+}
 L_JALR : {
   uint32_t t = (rs1v + IMM) & ~1u;
   x[d->rd] = pc + d->len;
   npc = t;
   c.jumps++;
-  uint64_t extra = tm_.jalr - 1 + ((d->reads & LAST_WR()) ? tm_.jalr_dep : 0);
+  uint64_t extra = tm_.jalr - 1 + ((d->reads & LAST_WR()) ? tm_.jalr_dep : 0) + STRADDLE(t);
   cyc += extra;
   c.stall[kStallBranch] += extra;
   NEXT;
