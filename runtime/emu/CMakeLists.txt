@@ -28,6 +28,7 @@ add_library(gap8emu
   memory.cc
   platform.cc
   report.cc
+  soc_eu.cc
   spi.cc
   stub_regs.cc
   timer.cc

@@ -21,7 +21,11 @@ enum class DeviceId : uint8_t {
 enum class RowKind : uint8_t { kDevice, kWindow, kAlias };
 
 // Latency classes of the interconnect windows (a WINDOW row's view).
-enum WindowLatency : uint32_t { kClusterPeriphLatency = 0, kSocPeriphLatency = 1 };
+enum WindowLatency : uint32_t {
+  kClusterPeriphLatency = 0,
+  kSocPeriphLatency = 1,
+  kFcPeriphLatency = 2
+};
 
 struct Row {
   const char* name;

@@ -209,6 +209,7 @@ void Camera::complete(uint32_t serial) {
     std::memcpy(reg->mem.data() + o + size_t(y) * k.w,
                 bytes.data() + ph.raster + size_t(k.y0 + y) * kCamWidth + k.x0, k.w);
   reg->invalidate(o, k.size);
+  host_.raise_fc(kFcEvCamera, k.done);
   if (FILE* log = host_.device_log()) {
     const char* slash = std::strrchr(path.c_str(), '/');
     std::fprintf(log, "camera %u %s queued %llu start %llu done %llu\n", k.frame,

@@ -28,6 +28,8 @@ struct Timing {
   uint32_t fc_cl_periph = 16;   // FC -> cluster peripherals (assumed)
   uint32_t cl_soc_periph = 16;  // cluster core -> SoC peripherals (assumed)
   uint32_t fc_soc_periph = 2;   // FC -> SoC peripherals (assumed)
+  uint32_t fc_fc_periph = 1;    // FC -> its own peripherals (FC timer; assumed)
+  uint32_t cl_fc_periph = 16;   // cluster core -> FC peripherals (assumed)
   uint32_t wake = 8;            // event-unit wake-up after the event (measured ~8)
   // Cluster DMA, fitted to the measured transfers of GAP8.md (cluster cycles).
   double dma_setup = 73.571;     // 256 B in 105, 16 KB in 2085
@@ -40,7 +42,7 @@ struct Timing {
 
 enum class CoreState : uint8_t { kOff, kRunning, kSleeping };
 
-enum class Wait : uint8_t { kNone, kEvent, kEventClear, kFifo, kMutex, kDmaAlloc };
+enum class Wait : uint8_t { kNone, kEvent, kEventClear, kFifo, kMutex, kDmaAlloc, kFcEvent };
 
 struct Core {
   uint32_t x[32] = {};
@@ -77,6 +79,7 @@ struct Core {
   uint8_t wait_rd = 0;
   uint8_t wait_cause = kStallEventWait;
   uint32_t wait_arg = 0;
+  uint32_t wait_pc = 0;  // the instruction that went to sleep
   uint64_t sleep_start = 0;
   // Timeline trace: start tick of the current busy segment.
   uint64_t seg_start = 0;

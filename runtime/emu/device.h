@@ -46,6 +46,17 @@ struct Clocks {
 
 class Device;
 
+// What wakes the FC from `wfi`: a completion of a SoC device or a software event (the
+// cluster telling the FC that a call is done). One bit each; `wfi` wakes on any of them.
+enum FcEvent : uint32_t {
+  kFcEvSoftware = 1u << 0,  // SOC_EU software event (soc_eu.h)
+  kFcEvUdmaRx = 1u << 1,    // HyperBus RX (L3 -> L2) done
+  kFcEvUdmaTx = 1u << 2,    // HyperBus TX done
+  kFcEvCamera = 1u << 3,    // camera capture done
+  kFcEvSpi = 1u << 4,       // SPI send done
+  kFcEvTimer = 1u << 5,     // timer compare
+};
+
 class Host {
  public:
   virtual ~Host() = default;
@@ -60,6 +71,8 @@ class Host {
   virtual void post(uint64_t tick, Device* d, uint32_t tag) = 0;
   // Buffers event bits for the cluster cores of core_mask (event unit).
   virtual void raise(uint32_t core_mask, uint32_t bits, uint64_t tick) = 0;
+  // Buffers FC event bits (FcEvent); an FC asleep in `wfi` wakes.
+  virtual void raise_fc(uint32_t bits, uint64_t tick) = 0;
   // L1 TCDM, and the memory outside the cluster (L2, FC TCDM) at addr.
   virtual Region* tcdm() = 0;
   virtual Region* ext_memory(uint32_t addr, uint32_t* off) = 0;

@@ -505,11 +505,12 @@ L_MRET:
   c.stall[kStallBranch] += tm_.jal - 1;
   NEXT;
 L_WFI:
-  if (!c.fc) {
-    SYNC();
+  SYNC();
+  if (c.fc)
+    fc_wfi(c, cyc);
+  else
     sleep(c, Wait::kEvent, kStallEventWait, 0, cyc);
-    AFTER_CALL();
-  }
+  AFTER_CALL();
   NEXT;
 L_CSRRW:
 L_CSRRS:

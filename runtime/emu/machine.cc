@@ -304,9 +304,10 @@ Acc Machine::device_access(Core& c, const Segment* s, uint32_t addr, uint32_t* v
   if (!s) return Acc::kNoReg;
   Access a{c, cyc, 0};
   if (s->window) {
-    const bool soc = s->window->view == kSocPeriphLatency;
-    const uint32_t lat = soc ? (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph)
-                             : (c.fc ? tm_.fc_cl_periph : tm_.cl_periph);
+    const uint32_t view = s->window->view;
+    const uint32_t lat = view == kSocPeriphLatency  ? (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph)
+                         : view == kFcPeriphLatency ? (c.fc ? tm_.fc_fc_periph : tm_.cl_fc_periph)
+                                                    : (c.fc ? tm_.fc_cl_periph : tm_.cl_periph);
     a.latency_stall = lat - 1;
     add_stall(c, cyc, lat - 1, kStallPeriph);
   }
@@ -318,6 +319,23 @@ Acc Machine::device_access(Core& c, const Segment* s, uint32_t addr, uint32_t* v
 
 void Machine::raise(uint32_t core_mask, uint32_t bits, uint64_t tick) {
   eu_->raise(core_mask, bits, tick);
+}
+
+void Machine::raise_fc(uint32_t bits, uint64_t tick) {
+  Core& fc = cores_[kFc];
+  if (fc.state == CoreState::kSleeping && fc.wait == Wait::kFcEvent) {
+    wake(fc, tick, 0);
+    return;
+  }
+  fc_events_ |= bits;
+}
+
+void Machine::fc_wfi(Core& c, uint64_t cyc) {
+  if (fc_events_) {  // an event came since the last wfi: it ends this one at once
+    fc_events_ = 0;
+    return;
+  }
+  sleep(c, Wait::kFcEvent, kStallEventWait, 0, cyc);
 }
 
 bool Machine::ecall(Core& c) {
@@ -554,6 +572,7 @@ void Machine::sleep(Core& c, Wait w, int cause, uint32_t arg, uint64_t cyc) {
   c.wait_rd = 0;
   c.wait_cause = static_cast<uint8_t>(cause);
   c.wait_arg = arg;
+  c.wait_pc = c.pc;
   c.sleep_start = c.cycle + cyc;
   c.yield = true;
   pos_[c.id] = kNever;
@@ -615,14 +634,13 @@ RunResult Machine::run() {
     }
     uint64_t te = events_.empty() ? kNever : events_.top().tick;
     if (best < 0 && te == kNever) {
-      std::string who;
-      for (int i = 0; i < kNumCores; ++i) {
-        if (cores_[i].state == CoreState::kSleeping) who += " " + core_name(i);
-      }
       int first = 0;
       while (first < kNumCores && cores_[first].state != CoreState::kSleeping) ++first;
-      fault(cores_[first < kNumCores ? first : kFc], StopReason::kDeadlock,
-            "deadlock: every core is asleep and no event is pending (asleep:" + who + ")");
+      Core& c = cores_[first < kNumCores ? first : kFc];
+      c.pc = c.wait_pc;  // the message names the instruction that waits
+      fault(
+          c, StopReason::kDeadlock,
+          "deadlock: every core is asleep and no event is pending (asleep:" + asleep_list() + ")");
       break;
     }
     if (te <= bt) {
@@ -633,10 +651,7 @@ RunResult Machine::run() {
     }
     if (bt >= time_limit) {
       Core& c = cores_[best];
-      std::string asleep;
-      for (int i = 0; i < kNumCores; ++i) {
-        if (cores_[i].state == CoreState::kSleeping) asleep += " " + core_name(i);
-      }
+      const std::string asleep = asleep_list();
       fault(c, StopReason::kMaxCycles,
             "simulated time passed --max-cycles=" + std::to_string(cfg_.max_cycles) + " FC cycles" +
                 (asleep.empty() ? "" : " (asleep:" + asleep + ")"));
@@ -683,6 +698,19 @@ RunResult Machine::run() {
     stats_.reset();
   }
   return r;
+}
+
+// The sleeping cores, each with the PC of the instruction it waits in.
+std::string Machine::asleep_list() const {
+  std::string who;
+  for (int i = 0; i < kNumCores; ++i) {
+    const Core& c = cores_[i];
+    if (c.state != CoreState::kSleeping) continue;
+    char b[32];
+    std::snprintf(b, sizeof b, " pc=0x%08x", c.wait_pc);
+    who += (who.empty() ? " " : ", ") + core_name(i) + b;
+  }
+  return who;
 }
 
 // ---- statistics and traces ---------------------------------------------------------------

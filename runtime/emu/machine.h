@@ -52,6 +52,7 @@ class Machine : public Host {
     events_.push({tick, seq_++, d, tag});
   }
   void raise(uint32_t core_mask, uint32_t bits, uint64_t tick) override;
+  void raise_fc(uint32_t bits, uint64_t tick) override;
   Region* tcdm() override { return l1r_; }
   Region* ext_memory(uint32_t addr, uint32_t* off) override;
   std::string core_name(int i) const override { return i == kFc ? "fc" : "cl" + std::to_string(i); }
@@ -79,6 +80,9 @@ class Machine : public Host {
   uint32_t perf_event(const Core& c, int n) const;
   void perf_fold(Core& c);
   bool ecall(Core& c);
+  // FC `wfi`: consumes the pending FC events, or sleeps until one comes.
+  void fc_wfi(Core& c, uint64_t cyc);
+  std::string asleep_list() const;
 
   uint64_t cycle_at(const Core& c, uint64_t tick) const { return (tick + c.period - 1) / c.period; }
 
@@ -114,6 +118,7 @@ class Machine : public Host {
   Region* l1r_ = nullptr;
   Region* l2r_ = nullptr;
   EventUnit* eu_ = nullptr;
+  uint32_t fc_events_ = 0;  // FcEvent bits raised and not yet consumed by a `wfi`
   ConsoleExit* console_ = nullptr;
   File dev_log_;
 

@@ -113,6 +113,7 @@ void Spi::complete(uint32_t serial) {
                  static_cast<unsigned long long>(s.done / fc));
   }
   sent_++;
+  host_.raise_fc(kFcEvSpi, s.done);
 }
 
 std::unique_ptr<Device> make_spi(const DeviceEnv& env) {

@@ -123,16 +123,16 @@ void Udma::complete(uint32_t idx) {
   if (it == xfers_.end()) return;
   Xfer x = it->second;
   xfers_.erase(it);
-  if (x.cancelled || !x.size) return;
+  if (x.cancelled) return;
   uint32_t o;
   Region* reg = host_.ext_memory(x.l2, &o);
-  if (!reg) return;
-  if (x.ch == 0) {
+  if (reg && x.size && x.ch == 0) {
     std::memcpy(reg->mem.data() + o, l3_.data() + x.l3, x.size);
     reg->invalidate(o, x.size);
-  } else {
+  } else if (reg && x.size) {
     std::memcpy(l3_.data() + x.l3, reg->mem.data() + o, x.size);
   }
+  host_.raise_fc(x.ch == 0 ? kFcEvUdmaRx : kFcEvUdmaTx, x.done);
 }
 
 std::unique_ptr<Device> make_udma(const DeviceEnv& env) {

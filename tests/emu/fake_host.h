@@ -69,6 +69,9 @@ class FakeHost : public gap8emu::Host {
   void raise(uint32_t mask, uint32_t bits, uint64_t tick) override {
     raised.push_back({static_cast<int>(mask), tick, bits});
   }
+  void raise_fc(uint32_t bits, uint64_t tick) override {
+    raised.push_back({-1, tick, bits});  // mask -1: the FC
+  }
   gap8emu::Region* tcdm() override { return &l1; }
   gap8emu::Region* ext_memory(uint32_t addr, uint32_t* off) override {
     if (addr - l2.base >= l2.size) return nullptr;

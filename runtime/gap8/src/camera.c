@@ -1,6 +1,7 @@
 /*
  * The HiMax camera on the CPI uDMA channel (peripheral 9) and the SPI master 0 TX channel
- * (peripheral 1), on the FC, by polling (register layout: docs/app.md). A channel holds
+ * (peripheral 1), on the FC, sleeping in wfi until the next transfer ends (each end is an
+ * FC event; register layout: docs/app.md). A channel holds
  * one transfer running and one queued; transfers finish in order, so the number finished
  * is the number queued minus what the config register says is still there.
  */
@@ -40,8 +41,7 @@ static uint32_t chan_left(const rt_chan_t* ch) {
 /* Starts a transfer once the channel has room; returns its id. */
 static int chan_start(rt_chan_t* ch, uint32_t addr_reg, uint32_t size_reg, uint32_t l2,
                       uint32_t size) {
-  while (chan_left(ch) >= 2) {
-  }
+  while (chan_left(ch) >= 2) rt_fc_wait_event();
   RT_REG32(addr_reg) = l2;
   RT_REG32(size_reg) = size;
   RT_REG32(ch->cfg) = RT_UDMA_CFG_EN;
@@ -51,8 +51,8 @@ static int chan_start(rt_chan_t* ch, uint32_t addr_reg, uint32_t size_reg, uint3
 static void chan_wait(const rt_chan_t* ch, int id) {
   if (id < 0) return;
   /* Done once more than id transfers have finished: queued - left > id. */
-  while (((ch->queued - chan_left(ch) - (uint32_t)id - 1u) & 0x7FFFFFFFu) >= 0x40000000u) {
-  }
+  while (((ch->queued - chan_left(ch) - (uint32_t)id - 1u) & 0x7FFFFFFFu) >= 0x40000000u)
+    rt_fc_wait_event();
 }
 
 void rt_camera_open(uint32_t x, uint32_t y, uint32_t w, uint32_t h) {

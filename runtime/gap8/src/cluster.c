@@ -17,7 +17,8 @@ extern char __rt_l1_bss_end[];
 #define RT_GAP8_CALL_EVENT 0
 #endif
 
-/* FC <-> cluster core 0 mailbox, in L2: the FC polls `done` (SHARED_DEVICES.md item 6). */
+/* FC <-> cluster core 0 mailbox, in L2. Core 0 sets `done`, then raises the SoC event
+ * unit's software event, which wakes the FC from its wfi in rt_cluster_wait. */
 typedef struct {
   volatile uint32_t fn;
   volatile uint32_t arg;
@@ -50,6 +51,7 @@ static void master_loop(void) {
     rt_fn_t fn = (rt_fn_t)(uintptr_t)mailbox.fn;
     fn((void*)(uintptr_t)mailbox.arg);
     mailbox.done = 1;
+    RT_REG32(RT_SOC_EU_SW_EVENT) = 1u;
   }
 }
 
@@ -90,7 +92,11 @@ void rt_cluster_call_async(rt_fn_t fn, void* arg) {
 
 void rt_cluster_wait(void) {
   if (!rt_is_fc()) return;
-  while (!mailbox.done) __rt_l3_pump();
+  for (;;) {
+    __rt_l3_pump();
+    if (mailbox.done) return;
+    rt_fc_wait_event();
+  }
 }
 
 void rt_cluster_call(rt_fn_t fn, void* arg) {

@@ -21,15 +21,13 @@ void __rt_fc_init(uint32_t mhartid) {
     __rt_platform.pulp_open = 1;
   }
   RT_REG32(RT_UDMA_CLOCK_GATING) = 1u << RT_UDMA_HYPER_ID; /* only the HyperBus is used */
+  RT_REG32(RT_FC_TIMER_CFG) = RT_TIMER_ENABLE | RT_TIMER_RESET;
   fc_perf_start();
 }
 
 uint32_t rt_cycles(void) {
-  if (rt_is_fc()) {
-    uint32_t c;
-    __asm__ volatile("csrr %0, 0x780" : "=r"(c)); /* PCCR(0): cycles */
-    return c;
-  }
+  /* The FC's timer, not its cycle counter: the counter stops while the FC sleeps. */
+  if (rt_is_fc()) return RT_REG32(RT_FC_TIMER_CNT_LO);
   return RT_REG32(RT_CL_TIMER + RT_TIMER_CNT_LO);
 }
 

@@ -28,6 +28,13 @@ static inline void rt_eu_wait_only(uint32_t mask) {
   (void)RT_REG32(RT_EU_DEMUX + RT_EU_WAIT_CLR);
 }
 
+/* FC: sleeps until an FC event (a cluster call done, a uDMA, camera or SPI transfer done)
+ * came since the last call; returns at once if one did. Callers re-check their condition
+ * after it, so an event that lands between the check and the wait is not lost. */
+static inline void rt_fc_wait_event(void) {
+  __asm__ volatile("wfi" ::: "memory");
+}
+
 static inline int rt_hart_is_fc(uint32_t h) {
   return RT_HART_CLUSTER(h) != 0;
 }

@@ -1,7 +1,8 @@
 /*
  * L3 (HyperRAM) -> L2 reads on the FC through the uDMA HyperBus RX channel. Requests are
  * queued in software and cut into chunks the channel accepts; the FC moves the queue on
- * whenever it waits (rt_l3_wait, rt_cluster_wait), since nothing here uses interrupts.
+ * whenever it waits (rt_l3_wait, rt_cluster_wait), sleeping in wfi until the next event
+ * (a chunk done is one), since nothing here uses interrupts.
  */
 #include "internal.h"
 #include "rt/rt.h"
@@ -45,7 +46,11 @@ void __rt_l3_pump(void) {
 
 rt_l3_id_t rt_l3_read_async(void* l2, uint32_t l3_offset, uint32_t size) {
   if (size == 0) return -1; /* nothing to wait for */
-  while (q_tail - q_done >= RT_L3_QUEUE) __rt_l3_pump();
+  for (;;) { /* a full queue has a chunk in flight: its end is an event */
+    __rt_l3_pump();
+    if (q_tail - q_done < RT_L3_QUEUE) break;
+    rt_fc_wait_event();
+  }
   rt_l3_req_t* r = &queue[q_tail % RT_L3_QUEUE];
   r->l2 = (uint32_t)(uintptr_t)l2;
   r->l3 = l3_offset;
@@ -63,7 +68,11 @@ static int l3_done(uint32_t id) {
 
 void rt_l3_wait(rt_l3_id_t id) {
   if (id < 0) return;
-  while (!l3_done((uint32_t)id)) __rt_l3_pump();
+  for (;;) { /* a request not done has a chunk in flight: its end is an event */
+    __rt_l3_pump();
+    if (l3_done((uint32_t)id)) return;
+    rt_fc_wait_event();
+  }
 }
 
 void rt_l3_read(void* l2, uint32_t l3_offset, uint32_t size) {

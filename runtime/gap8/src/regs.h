@@ -33,6 +33,10 @@
 #define RT_TIMER_ENABLE 0x1
 #define RT_TIMER_RESET 0x2
 
+/* FC timer (FC clock): the FC's wall clock, which runs while the FC sleeps in wfi. */
+#define RT_FC_TIMER_CFG RT_MAP_FC_TIMER_CFG
+#define RT_FC_TIMER_CNT_LO RT_MAP_FC_TIMER_CNT_LO
+
 /* Event unit: global view (any master, e.g. the FC) and the per-core demux view. */
 #define RT_EU_GLOBAL RT_MAP_EU_GLOBAL
 #define RT_EU_DEMUX RT_MAP_EU_DEMUX
@@ -57,6 +61,9 @@
 #define RT_EVT_DMA 8
 #define RT_EVT_BARRIER 16
 #define RT_EVT_DISPATCH 18
+
+/* SoC event unit: a write to SW_EVENT wakes the FC from wfi (cluster call done). */
+#define RT_SOC_EU_SW_EVENT RT_MAP_SOC_EU_SW_EVENT
 
 /* Cluster DMA (mchan v6), per-core channel. */
 #define RT_DMA_DEMUX RT_MAP_DMA_DEMUX
