@@ -83,6 +83,21 @@ struct Core {
   uint64_t sleep_start = 0;
   // Timeline trace: start tick of the current busy segment.
   uint64_t seg_start = 0;
+  // Run-ahead (machine.cc): the core's state at its first instruction past the point every
+  // other core had reached, kept while the instructions after it (all private: no memory,
+  // device, CSR or system access) may still have to be undone because another core stops
+  // the run earlier in simulated time. ahead: ck is valid.
+  struct Checkpoint {
+    uint32_t x[32];
+    uint32_t pc, load_mask, lp_start[2], lp_end[2], lp_count[2];
+    uint8_t last_rd;
+    bool hwl;
+    uint64_t cycle, instret, compressed, branches, taken, jumps;
+    uint64_t load_use, branch_stall, mul_div;
+  } ck;
+  bool ahead = false;
+  void save_checkpoint();
+  void restore_checkpoint();
   // Regions open on this core: id -> snapshot taken at begin.
   struct Snap {
     uint64_t cycle, instret, stall[kNumStallCauses], loads, stores, branches, taken, jumps,
@@ -90,6 +105,33 @@ struct Core {
   };
   std::map<uint32_t, Snap> open_regions;
 };
+
+// The fields the private instructions change (exec.cc's run-ahead handlers).
+inline void Core::save_checkpoint() {
+  for (int i = 0; i < 32; ++i) ck.x[i] = x[i];
+  ck.pc = pc, ck.load_mask = load_mask, ck.last_rd = last_rd, ck.hwl = hwl;
+  for (int l = 0; l < 2; ++l) {
+    ck.lp_start[l] = lp_start[l], ck.lp_end[l] = lp_end[l], ck.lp_count[l] = lp_count[l];
+  }
+  ck.cycle = cycle, ck.instret = instret, ck.compressed = compressed, ck.branches = branches;
+  ck.taken = taken, ck.jumps = jumps;
+  ck.load_use = stall[kStallLoadUse], ck.branch_stall = stall[kStallBranch];
+  ck.mul_div = stall[kStallMulDiv];
+  ahead = true;
+}
+
+inline void Core::restore_checkpoint() {
+  for (int i = 0; i < 32; ++i) x[i] = ck.x[i];
+  pc = ck.pc, load_mask = ck.load_mask, last_rd = ck.last_rd, hwl = ck.hwl;
+  for (int l = 0; l < 2; ++l) {
+    lp_start[l] = ck.lp_start[l], lp_end[l] = ck.lp_end[l], lp_count[l] = ck.lp_count[l];
+  }
+  cycle = ck.cycle, instret = ck.instret, compressed = ck.compressed, branches = ck.branches;
+  taken = ck.taken, jumps = ck.jumps;
+  stall[kStallLoadUse] = ck.load_use, stall[kStallBranch] = ck.branch_stall;
+  stall[kStallMulDiv] = ck.mul_div;
+  ahead = false;
+}
 
 }  // namespace gap8emu
 

@@ -39,6 +39,10 @@ struct EmuConfig {
   std::string trace_file;               // Chrome trace-event JSON timeline, optional
   std::string itrace_file;              // one line per executed instruction, optional
   std::string stats_file;               // the stats_json() document, written when run() ends
+  // Interleave the cores one instruction at a time (the reference order) instead of
+  // letting a core run ahead through private instructions; results are identical. An
+  // --itrace run is always in this order.
+  bool lockstep = false;
   // Application devices (camera.h, spi.h; docs/app.md).
   std::string camera_frames_dir;  // folder of 324x244 PGM frames; empty: no camera
   double camera_fps = 60.0;       // frame period of the HiMax sensor, up to 60 fps

@@ -84,10 +84,45 @@ inline void wr_mem(uint8_t* p, uint32_t v) {
 
 }  // namespace
 
-void Machine::run_core(Core& c, uint64_t limit) {
+// Instructions that touch what other cores or devices see (memory, devices, CSRs, system
+// calls, sleeping) or that always fault: a core running ahead stops before them.
+constexpr bool op_shared(Op op) {
+  switch (op) {
+    case OP_INVALID:
+    case OP_LB:
+    case OP_LH:
+    case OP_LW:
+    case OP_LBU:
+    case OP_LHU:
+    case OP_SB:
+    case OP_SH:
+    case OP_SW:
+    case OP_P_ELW:
+    case OP_ECALL:
+    case OP_EBREAK:
+    case OP_WFI:
+    case OP_CSRRW:
+    case OP_CSRRS:
+    case OP_CSRRC:
+    case OP_CSRRWI:
+    case OP_CSRRSI:
+    case OP_CSRRCI:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void Machine::run_core(Core& c, uint64_t limit, uint64_t ahead_limit) {
 #define GAP8EMU_OP_LABEL(n) &&L_##n,
   static const void* const kHandlers[OP_COUNT] = {GAP8EMU_OPS(GAP8EMU_OP_LABEL)};
 #undef GAP8EMU_OP_LABEL
+  // Past the safe limit, the same handlers except that a shared instruction ends the run
+  // before it executes.
+#define GAP8EMU_AHEAD_LABEL(n) op_shared(OP_##n) ? &&ahead_stop : &&L_##n,
+  static const void* const kAhead[OP_COUNT] = {GAP8EMU_OPS(GAP8EMU_AHEAD_LABEL)};
+#undef GAP8EMU_AHEAD_LABEL
+  const void* const* tbl = kHandlers;
   // The core's hot state lives in locals while it runs; SYNC() writes it back before every
   // out-of-line call (devices, CSRs, faults read it) and on the way out. During an
   // instruction c.pc, c.cycle ... describe the state before it, as the devices expect.
@@ -99,6 +134,8 @@ void Machine::run_core(Core& c, uint64_t limit) {
   // Registers loaded by the previous instruction until the load-use check of the current
   // one, then those loaded by the current one.
   uint32_t lm = c.load_mask;
+  // Instructions that start before lim run as in lockstep (every other core is past them);
+  // then, up to ahead_limit, only private ones (run-ahead, after a checkpoint).
   uint64_t cycle = c.cycle, cyc = 0, lim = limit;
   const bool itr = itrace_ != nullptr;  // trace: every instruction through fetch
   // Operands, read when the handler uses them (fewer live registers in the hot loop).
@@ -160,7 +197,11 @@ void Machine::run_core(Core& c, uint64_t limit) {
     if (!((EA) & (SIZE - 1)) && o1_ < kL1Size && !c.fc) {  \
       L1_BANK(EA);                                         \
       wr_mem<SIZE>(l1r_->mem.data() + o1_, V);             \
-      l1r_->invalidate(o1_, SIZE);                         \
+      if (l1r_->in_code(o1_, SIZE)) {                      \
+        SYNC();                                            \
+        l1r_->invalidate(o1_, SIZE);                       \
+        AFTER_CALL();                                      \
+      }                                                    \
       R = Acc::kOk;                                        \
     } else if (!((EA) & (SIZE - 1)) && o2_ < kL2Size) {    \
       const uint32_t lat_ = c.fc ? tm_.fc_l2 : tm_.cl_l2;  \
@@ -169,7 +210,11 @@ void Machine::run_core(Core& c, uint64_t limit) {
       c.ext_stores++;                                      \
       c.ext_store_cyc += lat_;                             \
       wr_mem<SIZE>(l2r_->mem.data() + o2_, V);             \
-      l2r_->invalidate(o2_, SIZE);                         \
+      if (l2r_->in_code(o2_, SIZE)) {                      \
+        SYNC();                                            \
+        l2r_->invalidate(o2_, SIZE);                       \
+        AFTER_CALL();                                      \
+      }                                                    \
       R = Acc::kOk;                                        \
     } else {                                               \
       SYNC();                                              \
@@ -298,7 +343,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
   }                           \
   lm = 0;                     \
   npc = pc + d->len;          \
-  goto* kHandlers[d->op];
+  goto* tbl[d->op];
 
   // The end of every instruction, replicated into each handler so that each has its own
   // indirect jump: zero-overhead hardware loops (after the last instruction of a body,
@@ -322,7 +367,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
     c.compressed += d->len == 2;                                                   \
     c.last_rd = d->rd;                                                             \
     pc = npc;                                                                      \
-    if (cycle >= lim) goto leave;                                                  \
+    if (cycle >= lim) goto boundary;                                               \
     off = pc - fbase;                                                              \
     if (off >= fsize) goto fetch;                                                  \
     d = &dec[off >> 1];                                                            \
@@ -342,6 +387,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
     }
   }
 fetch:
+  if (tbl == kAhead) goto leave;  // a new window or an undecoded instruction: in order
   SYNC();
   if (pc - c.fbase >= c.fsize && !enter_code(c)) return;
   fbase = c.fbase, fsize = itr ? 0 : c.fsize, dec = c.freg->dec.data();
@@ -354,6 +400,27 @@ fetch:
   if (itr) itrace(c, *d);
   DISPATCH();
 
+boundary:
+  // The safe limit: go on ahead (private instructions only) from a checkpoint, unless a
+  // device access asked to leave or there is no room.
+  if (tbl == kAhead || c.yield || cycle >= ahead_limit) goto leave;
+  off = pc - fbase;
+  if (off >= fsize) goto leave;
+  d = &dec[off >> 1];
+  if (d->op == OP_INVALID || op_shared(static_cast<Op>(d->op))) goto leave;
+  SYNC();
+  c.save_checkpoint();
+  tbl = kAhead;
+  lim = ahead_limit;
+  DISPATCH();
+
+ahead_stop:
+  // A shared instruction while ahead: leave before it (the load-use stall DISPATCH counted
+  // is counted again when it runs; lm keeps what makes it count).
+  if (cyc == 2) c.stall[kStallLoadUse]--;
+  lm = cyc == 2 ? d->reads : 0;
+  goto leave;
+
 leave:
   SYNC();
   c.yield = false;
@@ -365,6 +432,10 @@ L_INVALID:  // decode_at() never leaves OP_INVALID behind; kept for the table
   return;
 
 stack_overflow : {
+  if (tbl == kAhead) {  // faults happen in order: undo the run-ahead, meet it again in order
+    c.restore_checkpoint();
+    return;
+  }
   SYNC();
   char b[96];
   std::snprintf(b, sizeof b, "stack overflow: sp=0x%08x below the stack limit 0x%08x", x[2],

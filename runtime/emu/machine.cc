@@ -52,6 +52,10 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   l1r_ = &l1_->region();
   l2r_ = &bus_.get<Memory>(DeviceId::kL2)->region();
   eu_ = bus_.get<EventUnit>(DeviceId::kEventUnit);
+  for (Region* r : {l1r_, l2r_, &bus_.get<Memory>(DeviceId::kFcTcdm)->region()}) {
+    r->on_code_write = &Machine::on_code_write;
+    r->owner = this;
+  }
   console_ = bus_.get<ConsoleExit>(DeviceId::kConsoleExit);
   for (int i = 0; i < kNumCores; ++i) {
     Core& c = cores_[i];
@@ -528,6 +532,12 @@ bool Machine::csr_access(Core& c, uint32_t csr, uint32_t kind, uint32_t src, boo
 void Machine::fault(Core& c, StopReason r, const std::string& why) {
   if (stop_) return;
   stop_ = true;
+  if (r != StopReason::kDeadlock && r != StopReason::kMaxCycles) {
+    if (running_)
+      settle(c.cycle * c.period, c.id);
+    else
+      settle(event_tick_, -1);
+  }
   c.yield = true;
   end_tick_ = c.cycle * c.period;
   std::string insn = "?";
@@ -547,6 +557,7 @@ void Machine::fault(Core& c, StopReason r, const std::string& why) {
 void Machine::exit(Core& c, int status) {
   if (stop_) return;
   stop_ = true;
+  settle(c.cycle * c.period, c.id);
   c.yield = true;
   end_tick_ = (c.cycle + 1) * c.period;
   result_.reason = StopReason::kExit;
@@ -564,6 +575,7 @@ void Machine::start_core(int i, uint32_t boot, uint64_t tick) {
   c.started = true;
   c.seg_start = c.cycle * c.period;
   pos_[i] = c.cycle * c.period;
+  reorder_ = true;
 }
 
 void Machine::sleep(Core& c, Wait w, int cause, uint32_t arg, uint64_t cyc) {
@@ -576,6 +588,7 @@ void Machine::sleep(Core& c, Wait w, int cause, uint32_t arg, uint64_t cyc) {
   c.sleep_start = c.cycle + cyc;
   c.yield = true;
   pos_[c.id] = kNever;
+  reorder_ = true;
   if (trace_) trace_busy_end(c, c.sleep_start * c.period);
 }
 
@@ -590,6 +603,7 @@ void Machine::wake(Core& c, uint64_t tick, uint32_t value) {
   c.wait = Wait::kNone;
   c.load_mask = 0;
   pos_[c.id] = c.cycle * c.period;
+  reorder_ = true;
   if (trace_) {
     trace(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, resume * c.period, "");
     c.seg_start = resume * c.period;
@@ -621,60 +635,10 @@ RunResult Machine::run() {
   const uint64_t time_limit = cfg_.max_cycles && cfg_.max_cycles < kNever / clk_.fc_period
                                   ? cfg_.max_cycles * clk_.fc_period
                                   : kNever;
-  while (!stop_) {
-    int best = -1;
-    uint64_t bt = kNever, second = kNever;
-    for (int i = 0; i < kNumCores; ++i) {
-      const uint64_t t = pos_[i];
-      if (t < bt) {
-        second = bt, bt = t, best = i;
-      } else if (t < second) {
-        second = t;
-      }
-    }
-    uint64_t te = events_.empty() ? kNever : events_.top().tick;
-    if (best < 0 && te == kNever) {
-      int first = 0;
-      while (first < kNumCores && cores_[first].state != CoreState::kSleeping) ++first;
-      Core& c = cores_[first < kNumCores ? first : kFc];
-      c.pc = c.wait_pc;  // the message names the instruction that waits
-      fault(
-          c, StopReason::kDeadlock,
-          "deadlock: every core is asleep and no event is pending (asleep:" + asleep_list() + ")");
-      break;
-    }
-    if (te <= bt) {
-      Ev e = events_.top();
-      events_.pop();
-      e.dev->complete(e.tag);
-      continue;
-    }
-    if (bt >= time_limit) {
-      Core& c = cores_[best];
-      const std::string asleep = asleep_list();
-      fault(c, StopReason::kMaxCycles,
-            "simulated time passed --max-cycles=" + std::to_string(cfg_.max_cycles) + " FC cycles" +
-                (asleep.empty() ? "" : " (asleep:" + asleep + ")"));
-      break;
-    }
-    if (second == bt) {
-      // Several cores at the same time: one instruction each, in index order (the order
-      // of arbitration), without rescanning between them.
-      for (int i = best; i < kNumCores && !stop_; ++i) {
-        if (pos_[i] != bt) continue;
-        Core& c = cores_[i];
-        run_core(c, c.cycle + 1);
-        if (c.state == CoreState::kRunning) pos_[i] = c.cycle * c.period;
-      }
-      continue;
-    }
-    Core& c = cores_[best];
-    uint64_t lim = std::min(std::min(second, te), time_limit);
-    uint64_t lc = lim == kNever ? kNever : (lim + c.period - 1) / c.period;
-    if (lc <= c.cycle) lc = c.cycle + 1;
-    run_core(c, lc);
-    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
-  }
+  if (cfg_.lockstep || itrace_)
+    run_lockstep(time_limit);
+  else
+    run_ahead(time_limit);
   if (end_tick_ == 0) {
     for (const Core& c : cores_) end_tick_ = std::max(end_tick_, c.cycle * c.period);
   }
@@ -711,6 +675,174 @@ std::string Machine::asleep_list() const {
     who += (who.empty() ? " " : ", ") + core_name(i) + b;
   }
   return who;
+}
+
+// The end of the run when no core can go on (every core asleep, nothing pending) or the
+// next instruction starts at --max-cycles; true when the run stops.
+bool Machine::deadlock_or_limit(int best, uint64_t bt, uint64_t te, uint64_t time_limit) {
+  if (best < 0 && te == kNever) {
+    int first = 0;
+    while (first < kNumCores && cores_[first].state != CoreState::kSleeping) ++first;
+    Core& c = cores_[first < kNumCores ? first : kFc];
+    c.pc = c.wait_pc;  // the message names the instruction that waits
+    fault(c, StopReason::kDeadlock,
+          "deadlock: every core is asleep and no event is pending (asleep:" + asleep_list() + ")");
+    return true;
+  }
+  if (te > bt && bt >= time_limit) {
+    const std::string asleep = asleep_list();
+    fault(cores_[best], StopReason::kMaxCycles,
+          "simulated time passed --max-cycles=" + std::to_string(cfg_.max_cycles) + " FC cycles" +
+              (asleep.empty() ? "" : " (asleep:" + asleep + ")"));
+    return true;
+  }
+  return false;
+}
+
+// The reference order: the core whose next instruction starts first runs it (ties in core
+// index order, the order of bank arbitration), device events before the instructions that
+// start at or after them.
+void Machine::run_lockstep(uint64_t time_limit) {
+  while (!stop_) {
+    int best = -1;
+    uint64_t bt = kNever, second = kNever;
+    for (int i = 0; i < kNumCores; ++i) {
+      const uint64_t t = pos_[i];
+      if (t < bt) {
+        second = bt, bt = t, best = i;
+      } else if (t < second) {
+        second = t;
+      }
+    }
+    uint64_t te = events_.empty() ? kNever : events_.top().tick;
+    if (deadlock_or_limit(best, bt, te, time_limit)) break;
+    if (te <= bt) {
+      Ev e = events_.top();
+      events_.pop();
+      running_ = nullptr, event_tick_ = e.tick;
+      e.dev->complete(e.tag);
+      continue;
+    }
+    if (second == bt) {
+      // Several cores at the same time: one instruction each, in index order (the order
+      // of arbitration), without rescanning between them.
+      for (int i = best; i < kNumCores && !stop_; ++i) {
+        if (pos_[i] != bt) continue;
+        Core& c = cores_[i];
+        running_ = &c;
+        run_core(c, c.cycle + 1, 0);
+        if (c.state == CoreState::kRunning) pos_[i] = c.cycle * c.period;
+      }
+      continue;
+    }
+    Core& c = cores_[best];
+    uint64_t lim = std::min(std::min(second, te), time_limit);
+    uint64_t lc = lim == kNever ? kNever : (lim + c.period - 1) / c.period;
+    if (lc <= c.cycle) lc = c.cycle + 1;
+    running_ = &c;
+    run_core(c, lc, 0);
+    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
+  }
+}
+
+// The same order for everything shared, fewer decisions: the first core (by next
+// instruction, then index) runs what the reference order would run before any other core
+// or event (the safe limit: the second core's position, the next event, --max-cycles),
+// then goes on through its private instructions up to its next shared one or a quantum,
+// from a checkpoint. The others meet its shared instruction in order; if one of them, or
+// an event, stops the run earlier, settle() takes it back to where the reference order
+// leaves it. Same-period limits need no division; sleeping cores are never chosen.
+void Machine::run_ahead(uint64_t time_limit) {
+  constexpr uint64_t kQuantum = 4096;  // cycles a core may run ahead of the safe limit
+  const uint64_t limit_cycle[2] = {
+      time_limit == kNever ? kNever : (time_limit + clk_.cl_period - 1) / clk_.cl_period,
+      time_limit == kNever ? kNever : (time_limit + clk_.fc_period - 1) / clk_.fc_period};
+  // The cores by (next instruction's tick, index): the first runs, the second bounds it.
+  // After a run only the first moves (it goes later); sleeping, waking and starting cores
+  // and settle() ask for a full sort (a few compares of nine entries).
+  int order[kNumCores];
+  for (int i = 0; i < kNumCores; ++i) order[i] = i;
+  auto before = [&](int a, int b) { return pos_[a] < pos_[b] || (pos_[a] == pos_[b] && a < b); };
+  reorder_ = true;
+  while (!stop_) {
+    if (reorder_) {
+      reorder_ = false;
+      for (int i = 1; i < kNumCores; ++i) {
+        const int v = order[i];
+        int j = i;
+        for (; j > 0 && before(v, order[j - 1]); --j) order[j] = order[j - 1];
+        order[j] = v;
+      }
+    }
+    int best = order[0], sec = order[1];
+    const uint64_t bt = pos_[best], st = pos_[sec];
+    if (bt == kNever) best = -1;
+    if (st == kNever) sec = -1;
+    const uint64_t te = events_.empty() ? kNever : events_.top().tick;
+    if ((best < 0 || bt >= time_limit) && deadlock_or_limit(best, bt, te, time_limit)) break;
+    if (te <= bt) {
+      Ev e = events_.top();
+      events_.pop();
+      running_ = nullptr, event_tick_ = e.tick;
+      e.dev->complete(e.tag);
+      continue;
+    }
+    Core& c = cores_[best];
+    c.ahead = false;  // what it ran ahead is now before every other core
+    // Safe: start tick t < cap, and before the second core (at its tick too if its index
+    // is higher).
+    const uint64_t cap = std::min(te, time_limit);
+    const uint64_t tie = best < sec ? 1 : 0;
+    uint64_t lc;
+    if (sec >= 0 && st + tie <= cap) {
+      const Core& o = cores_[sec];
+      lc = o.period == c.period ? o.cycle + tie : (st + tie + c.period - 1) / c.period;
+    } else {
+      lc = cap == kNever ? kNever : (cap + c.period - 1) / c.period;
+    }
+    const uint64_t lim_c = limit_cycle[c.fc ? 1 : 0];
+    const uint64_t ahead = lc >= lim_c || lim_c - lc < kQuantum ? lim_c : lc + kQuantum;
+    running_ = &c;
+    run_core(c, lc, ahead);
+    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
+    if (!reorder_) {  // it went later: back in from the end, where it usually belongs
+      for (int i = 0; i + 1 < kNumCores; ++i) order[i] = order[i + 1];
+      int j = kNumCores - 1;
+      for (; j > 0 && before(best, order[j - 1]); --j) order[j] = order[j - 1];
+      order[j] = best;
+    }
+  }
+}
+
+void Machine::settle(uint64_t tick, int who) {
+  if (cfg_.lockstep || itrace_) return;
+  Core* const actor = running_;
+  for (int k = 0; k < kNumCores; ++k) {
+    Core& c = cores_[k];
+    if (!c.ahead || c.state != CoreState::kRunning) continue;
+    // The reference order has run c's instructions that start before (tick, who).
+    const uint64_t until = tick + (who >= 0 && k < who ? 1 : 0);
+    if (pos_[k] < until) continue;
+    c.restore_checkpoint();
+    const uint64_t lc = (until + c.period - 1) / c.period;
+    running_ = &c;
+    run_core(c, lc, 0);
+    pos_[k] = c.cycle * c.period;
+    reorder_ = true;
+  }
+  running_ = actor;
+}
+
+// A write is about to destroy decoded instructions: the cores ahead of the writer may have
+// run them; they go back to the writer's position first (with the instructions still
+// decoded as they were).
+void Machine::code_write() {
+  if (!running_) {
+    settle(event_tick_, -1);
+    return;
+  }
+  settle(running_->cycle * running_->period, running_->id);
+  running_->yield = true;  // its safe limit came from positions that may have moved back
 }
 
 // ---- statistics and traces ---------------------------------------------------------------

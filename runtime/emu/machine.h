@@ -65,7 +65,17 @@ class Machine : public Host {
   Region* region_of(uint32_t addr, uint32_t* off, const Core* c) const;
   bool enter_code(Core& c);
   bool decode_at(Core& c, Decoded* d, uint32_t off);
-  void run_core(Core& c, uint64_t limit_cycle);
+  // Runs c's instructions that start before cycle `limit` in order, then, up to
+  // `ahead_limit`, its private ones (none when ahead_limit <= limit).
+  void run_core(Core& c, uint64_t limit, uint64_t ahead_limit);
+  void run_lockstep(uint64_t time_limit);
+  void run_ahead(uint64_t time_limit);
+  // A stop at (tick, core `who`, -1 for a device event): the cores that ran ahead of it go
+  // back to their checkpoint and run again up to it.
+  void settle(uint64_t tick, int who);
+  bool deadlock_or_limit(int best, uint64_t bt, uint64_t te, uint64_t time_limit);
+  void code_write();
+  static void on_code_write(void* m) { static_cast<Machine*>(m)->code_write(); }
   Acc slow_load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc, bool elw);
   Acc slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc);
   Acc slow_access(Core& c, uint32_t addr, uint32_t size, uint32_t* val, bool store, uint64_t* cyc);
@@ -111,6 +121,7 @@ class Machine : public Host {
   // Scheduler: tick of the next instruction of each running core, UINT64_MAX for the
   // others; kept by start_core(), sleep(), wake() and after run_core().
   uint64_t pos_[kNumCores];
+  bool reorder_ = true;  // pos_ changed for a core other than the one that ran (run_ahead)
 
   Bus bus_;
   // The devices the cores reach directly (all of them are on the bus too).
@@ -121,6 +132,11 @@ class Machine : public Host {
   uint32_t fc_events_ = 0;  // FcEvent bits raised and not yet consumed by a `wfi`
   ConsoleExit* console_ = nullptr;
   File dev_log_;
+
+  // Who acts now: the core whose instruction runs (its cycle written back before any call
+  // out of the interpreter), or a device event at event_tick_ (running_ null).
+  Core* running_ = nullptr;
+  uint64_t event_tick_ = 0;
 
   // Stop state.
   bool stop_ = false;

@@ -30,6 +30,8 @@ const char kUsage[] =
     "  --spi-out FILE      record the bytes sent on SPI master 0 (TX)\n"
     "  --spi-mhz F         SPI clock in MHz (default 10)\n"
     "  --device-log FILE   one line per camera capture and SPI send (FC cycles)\n"
+    "  --lockstep          interleave the cores one instruction at a time (the reference\n"
+    "                      order; same results, slower)\n"
     "  -q, --quiet         no summary on stderr\n"
     "  --                  the next argument is the program, even if it starts with -\n"
     "exit code: the guest's exit status, or 100 bad address, 101 misaligned, 102 illegal\n"
@@ -113,6 +115,8 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "-q" || a == "--quiet") {
       quiet = true;
+    } else if (a == "--lockstep") {
+      cfg.lockstep = true;
     } else if (po) {
       if (!v || !*v) return usage_error(a + " needs " + po->needs);
       cfg.*(po->field) = v, ++i;

@@ -37,11 +37,24 @@ struct Region {
   ZeroBuf<uint8_t> mem;
   ZeroBuf<Decoded> dec;                        // one per halfword
   uint32_t code_lo = 0xffffffff, code_hi = 0;  // decoded offsets, for invalidation
+  // Called before a write destroys decoded instructions (cores running ahead may have run
+  // them: machine.cc).
+  void (*on_code_write)(void*) = nullptr;
+  void* owner = nullptr;
+  bool in_code(uint32_t off, uint32_t len) const {
+    return off < code_hi && off + len + 2 > code_lo;
+  }
   void invalidate(uint32_t off, uint32_t len) {
-    if (off >= code_hi || off + len + 2 <= code_lo) return;
+    if (!in_code(off, len)) return;
     uint32_t a = off >= 2 ? (off - 2) >> 1 : 0;
     uint32_t b = (off + len - 1) >> 1;
-    for (uint32_t i = a; i <= b && i < dec.size(); ++i) dec[i].op = OP_INVALID;
+    bool told = false;
+    for (uint32_t i = a; i <= b && i < dec.size(); ++i) {
+      if (dec[i].op == OP_INVALID) continue;
+      if (!told && on_code_write) on_code_write(owner);
+      told = true;
+      dec[i].op = OP_INVALID;
+    }
   }
 };
 

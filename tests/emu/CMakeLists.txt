@@ -9,6 +9,7 @@ add_executable(emu_tests
   emu_trace_test.cc
   emu_simd_test.cc
   emu_sleep_test.cc
+  emu_lockstep_test.cc
   emu_test_util.cc
   bus_test.cc
   camera_spi_test.cc
