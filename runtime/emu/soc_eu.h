@@ -1,4 +1,4 @@
-// The SoC event unit (0x1A106000): +0x00 SW_EVENT, a write raises a software event on the
+// The SoC event unit (row SOC_EU): +0x00 SW_EVENT, a write raises a software event on the
 // FC (FcEvent::kFcEvSoftware, which wakes an FC asleep in `wfi`); the cluster's runtime
 // writes it when a cluster call is done. The other registers (the event masks of the FC
 // and the cluster) are plain words: the FC's `wfi` wakes on any FC event.

@@ -1,4 +1,4 @@
-// A timer: the cluster's (0x10200400, counting cluster cycles) or the FC's (0x1B200400,
+// A timer: the cluster's (row CL_TIMER, counting cluster cycles) or the FC's (FC_TIMER,
 // counting FC cycles). +0x0 config: bit 0 enable, bit 1 reset (reads 0), bit 2 compare
 // event enable, bit 4 restart from 0 at the compare value; +0x8 / +0xC the 64-bit count
 // (the low word is writable); +0x10 compare value (low word). When enabled with bit 2 set,
