@@ -13,13 +13,15 @@ namespace gap8emu {
 constexpr int kClusterCores = 8;
 constexpr int kFc = 8;  // index of the FC in Machine::cores_
 constexpr int kNumCores = 9;
+constexpr uint32_t kNoFetchLine = 0xffffffffu;  // Core::fline when the buffer is empty
 
 struct Region;
 
 // Timing parameters not in the RI5CY pipeline table. The measured ones come from GAP8.md;
 // the others are assumptions, listed in docs/emulator.md.
 struct Timing {
-  uint32_t branch_taken = 3, branch_taken_unaligned = 4, jal = 2, jalr = 2, jalr_dep = 1;
+  uint32_t branch_taken = 3, jal = 2, jalr = 2, jalr_dep = 1;
+  uint32_t straddle = 1;  // a taken branch or jump to a 32-bit instruction at 2 mod 4
   uint32_t mulh = 5, div_base = 3, csr = 4;
   uint32_t cl_l2 = 16;          // cluster core -> L2 / FC memory (measured)
   uint32_t fc_l2 = 6;           // FC -> L2 (GAP8.md)
@@ -31,11 +33,19 @@ struct Timing {
   uint32_t fc_fc_periph = 1;    // FC -> its own peripherals (FC timer; assumed)
   uint32_t cl_fc_periph = 16;   // cluster core -> FC peripherals (assumed)
   uint32_t wake = 8;            // event-unit wake-up after the event (measured ~8)
-  // Cluster DMA, fitted to the measured transfers of GAP8.md (cluster cycles).
-  double dma_setup = 73.571;     // 256 B in 105, 16 KB in 2085
-  double dma_in_bpc = 8.14545;   // L2 -> L1 bytes per cycle
-  double dma_out_bpc = 7.88671;  // L1 -> L2 bytes per cycle (16 KB in 2151)
-  double dma_line = 0.0759;      // per 2D line (8 KB in 64 B lines: 1089)
+  // Cluster DMA (cluster cycles), from the measured transfers of GAP8.md (256 B in 105, 16 KB
+  // in 2085, L1->L2 16 KB in 2151, 2D 8 KB in 64 B lines in 1089). Each measurement holds the
+  // issuing and polling code, which the emulator simulates itself: on the virtual platform
+  // the engine takes 78 of the 105 cycles for 256 B (issue 16), so 27 are the code, taken
+  // off every measurement. The slope is the difference of the two L2->L1 transfers.
+  double dma_in_bpc = (16384.0 - 256.0) / (2085.0 - 105.0);                     // 8.145 B/cycle
+  double dma_setup = 78.0 - 256.0 / dma_in_bpc;                                 // 46.57
+  double dma_out_bpc = 16384.0 / (2151.0 - 27.0 - dma_setup);                   // 7.887 B/cycle
+  double dma_line = (1089.0 - 27.0 - dma_setup - 8192.0 / dma_in_bpc) / 128.0;  // 0.0759
+  // Instruction cache refill (GAP8.md: a cold pass costs about 20 cycles more per 16-byte
+  // line): the L2 latency of the first word (cluster 16, measured; FC 6), the line's three
+  // other words one per cycle, one cycle to write the line and replay the lookup.
+  uint32_t icache_refill_cl = 16 + 3 + 1, icache_refill_fc = 6 + 3 + 1;
   // uDMA HyperBus (FC cycles + bytes at the bus bandwidth).
   uint32_t udma_setup = 72, udma_cmd_bytes = 6;
 };
@@ -58,6 +68,10 @@ struct Core {
   // Fetch window: the region the PC is in, seen at guest address fbase.
   uint32_t fbase = 0, fsize = 0;
   Region* freg = nullptr;
+  // Fetch buffer: the bytes [fline, fline + fspan) need no fetch (the last 16-byte line
+  // fetched from the instruction cache; the whole window where fetch costs nothing).
+  uint32_t fline = kNoFetchLine, fspan = 16;
+  void clear_fetch_buffer() { fline = kNoFetchLine, fspan = 16; }
   // Pipeline state for the timing model.
   uint32_t load_mask = 0;  // register written by the previous instruction if it was a load
   uint8_t last_rd = 0;     // register written by the previous instruction (x0: none)
@@ -67,12 +81,15 @@ struct Core {
   // CSRs.
   uint32_t mstatus = 0, mtvec = 0, mepc = 0, mcause = 0, mscratch = 0, mtval = 0, mie = 0;
   uint32_t pcer = 0, pcmr = 0;
+  uint32_t perf_next[2] = {};  // PCER, PCMR after this instruction, when perf_pending
+  bool perf_pending = false;
   uint64_t pc_base[32] = {}, pc_snap[32] = {};
   uint32_t stack_limit = 0;
   // Statistics.
   uint64_t instret = 0, sleep_cycles = 0;
   uint64_t stall[kNumStallCauses] = {};
   uint64_t loads = 0, stores = 0, branches = 0, taken = 0, jumps = 0, compressed = 0, elw = 0;
+  uint64_t icache_misses = 0;  // refills this core started (performance event 4)
   uint64_t ext_loads = 0, ext_stores = 0, ext_load_cyc = 0, ext_store_cyc = 0, tcdm_cont = 0;
   // Sleeping.
   Wait wait = Wait::kNone;
@@ -101,7 +118,7 @@ struct Core {
   // Regions open on this core: id -> snapshot taken at begin.
   struct Snap {
     uint64_t cycle, instret, stall[kNumStallCauses], loads, stores, branches, taken, jumps,
-        compressed;
+        compressed, icache_misses;
   };
   std::map<uint32_t, Snap> open_regions;
 };

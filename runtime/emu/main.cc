@@ -32,6 +32,7 @@ const char kUsage[] =
     "  --device-log FILE   one line per camera capture and SPI send (FC cycles)\n"
     "  --lockstep          interleave the cores one instruction at a time (the reference\n"
     "                      order; same results, slower)\n"
+    "  --no-icache         instruction fetch is free (no instruction-cache model)\n"
     "  -q, --quiet         no summary on stderr\n"
     "  --                  the next argument is the program, even if it starts with -\n"
     "exit code: the guest's exit status, or 100 bad address, 101 misaligned, 102 illegal\n"
@@ -117,6 +118,8 @@ int main(int argc, char** argv) {
       quiet = true;
     } else if (a == "--lockstep") {
       cfg.lockstep = true;
+    } else if (a == "--no-icache") {
+      cfg.icache = false;
     } else if (po) {
       if (!v || !*v) return usage_error(a + " needs " + po->needs);
       cfg.*(po->field) = v, ++i;

@@ -161,7 +161,7 @@ TEST(Lockstep, StackOverflowMetAheadFaultsInOrder) {
   std::vector<uint32_t> c1 = cat(li(5, 0x1A1F0000), li(6, 0x1C07F000));
   c1.push_back(sw(6, 5, 12));
   c1 = cat(c1, li(2, 0x1C07F000 + 16 * 700));  // 700 steps above the limit
-  c1.push_back(addi(2, 2, -16));  // loop
+  c1.push_back(addi(2, 2, -16));               // loop
   c1.push_back(jal(0, -4));
   auto w = two_cores(loads_then(1000000, {}), c1);
   const Both b = run_both([&](EmuConfig cfg) { return run_words(w, cfg); }, true);

@@ -83,7 +83,9 @@ TEST(EmuSleep, PendingDeviceEventsAreNotADeadlock) {
   w.push_back(sw(6, 5, 8));  // start
   w.push_back(kWfi);
   w = cat(w, exit_with(0));
-  RunResult r = run_words(w);
+  EmuConfig cfg;
+  cfg.icache = false;  // the figures below leave out the FC's instruction fetch
+  RunResult r = run_words(w, cfg);
   ASSERT_EQ(r.exit_code, 0) << r.message;
   const CoreStats& fc = r.stats.cores[kFc];
   EXPECT_EQ(fc.instructions, w.size());
