@@ -110,7 +110,8 @@ struct Core {
     uint8_t last_rd;
     bool hwl;
     uint64_t cycle, instret, compressed, branches, taken, jumps;
-    uint64_t load_use, branch_stall, mul_div;
+    uint64_t load_use, branch_stall, mul_div, icache_stall;
+    uint32_t fline, fspan;
   } ck;
   bool ahead = false;
   void save_checkpoint();
@@ -133,7 +134,8 @@ inline void Core::save_checkpoint() {
   ck.cycle = cycle, ck.instret = instret, ck.compressed = compressed, ck.branches = branches;
   ck.taken = taken, ck.jumps = jumps;
   ck.load_use = stall[kStallLoadUse], ck.branch_stall = stall[kStallBranch];
-  ck.mul_div = stall[kStallMulDiv];
+  ck.mul_div = stall[kStallMulDiv], ck.icache_stall = stall[kStallIcache];
+  ck.fline = fline, ck.fspan = fspan;
   ahead = true;
 }
 
@@ -146,7 +148,8 @@ inline void Core::restore_checkpoint() {
   cycle = ck.cycle, instret = ck.instret, compressed = ck.compressed, branches = ck.branches;
   taken = ck.taken, jumps = ck.jumps;
   stall[kStallLoadUse] = ck.load_use, stall[kStallBranch] = ck.branch_stall;
-  stall[kStallMulDiv] = ck.mul_div;
+  stall[kStallMulDiv] = ck.mul_div, stall[kStallIcache] = ck.icache_stall;
+  fline = ck.fline, fspan = ck.fspan;
   ahead = false;
 }
 

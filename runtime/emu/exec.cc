@@ -417,11 +417,11 @@ boundary:
   if (off >= fsize) goto leave;
   d = &dec[off >> 1];
   if (d->op == OP_INVALID || op_shared(static_cast<Op>(d->op))) goto leave;
-  if (pc - fl > fsp - d->len) goto leave;  // a fetch from the instruction cache: in order
   SYNC();
   c.save_checkpoint();
   tbl = kAhead;
   lim = ahead_limit;
+  if (pc - fl > fsp - d->len) goto ifetch;
   DISPATCH();
 
 ahead_stop:
@@ -434,10 +434,17 @@ ahead_stop:
   // The instruction is not in the fetch buffer: fetch it (instruction cache, fetch.cc). A
   // stall delays its start, which may pass the limit: then the others run first. The
   // stall also covers a load-use or jalr dependency on the previous instruction.
+  // Running ahead, a fetch only looks at the cache: one that changes it (a refill) is met
+  // in order.
 ifetch : {
-  if (tbl == kAhead) goto leave;  // the cache is shared: a new line is fetched in order
   SYNC();
-  const uint64_t s = fetch_stall(c, pc, d->len);
+  uint64_t s = 0;
+  if (tbl == kAhead) {
+    if (!fetch_ahead(c, pc, d->len, &s)) goto leave;
+  } else {
+    s = fetch_stall(c, pc, d->len);
+    AFTER_CALL();
+  }
   fl = c.fline, fsp = c.fspan;
   if (s) {
     cycle += s;

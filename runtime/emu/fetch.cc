@@ -39,6 +39,40 @@ uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
   return stall;
 }
 
+// fetch_stall() for a core running ahead (exec.cc): the cluster's cache is shared, so the
+// cache is only looked at (a hit changes nothing); false, with nothing changed, when the
+// fetch would refill a line.
+bool Machine::fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint64_t* out) {
+  uint32_t lat = 1;
+  if (cfg_.icache && c.freg != l2r_) {
+    const Segment* s = bus_.find(pc);
+    if (s && s->mem && !s->mem->banked(c.fc)) lat = s->mem->latency(c.fc);
+  }
+  *out = 0;
+  if (!cfg_.icache || (c.freg != l2r_ && lat <= 1)) {
+    c.fline = c.fbase, c.fspan = c.fsize;
+    return true;
+  }
+  const uint32_t first = pc & ~(kIcacheLine - 1), last = (pc + len - 1) & ~(kIcacheLine - 1);
+  uint64_t stall = 0;
+  for (uint32_t line = first;; line += kIcacheLine) {
+    if (line != c.fline || c.fspan != kIcacheLine) {
+      if (c.freg == l2r_) {
+        const Icache& ic = ic_->of(c);
+        if (!ic.hits(line)) return false;
+        stall += ic.probe(line, c.cycle + stall);
+      } else {
+        stall += lat - 1;
+      }
+    }
+    if (line == last) break;
+  }
+  c.fline = last, c.fspan = kIcacheLine;
+  c.stall[kStallIcache] += stall;
+  *out = stall;
+  return true;
+}
+
 bool Machine::wide_insn_at(const Core& c, uint32_t a) const {
   uint16_t h = 0;
   const uint32_t off = a - c.fbase;

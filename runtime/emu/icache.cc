@@ -29,6 +29,7 @@ uint64_t Icache::fetch(int core, uint32_t addr, uint64_t now) {
   if (enabled_) {
     if (const Way* w = find(line)) return w->ready > now ? w->ready - now : 0;
   }
+  if (on_change) on_change(owner);
   const uint64_t ready = std::max(now, port_free_) + refill_;
   port_free_ = ready;
   if (core >= 0 && core < kNumCores) refills_[core]++;
@@ -43,6 +44,7 @@ uint64_t Icache::fetch(int core, uint32_t addr, uint64_t now) {
 }
 
 void Icache::flush() {
+  if (on_change) on_change(owner);
   for (Way& w : way_) w = Way{};
   std::fill(next_.begin(), next_.end(), 0);
 }
@@ -50,6 +52,7 @@ void Icache::flush() {
 void Icache::flush_line(uint32_t addr) {
   const uint32_t line = addr / kIcacheLine;
   Way* w = &way_[(line % sets_) * ways_];
+  if (on_change) on_change(owner);
   for (uint32_t i = 0; i < ways_; ++i) {
     if (w[i].tag == line) w[i] = Way{};
   }

@@ -35,11 +35,19 @@ class Icache {
   // The stall, in cycles of the cache's clock, of a fetch of the line holding addr by core
   // at cycle now; counts the refill on that core when it starts one.
   uint64_t fetch(int core, uint32_t addr, uint64_t now);
-  // What fetch() would answer, without changing anything.
+  // What fetch() would answer, without changing anything; whether the line is there.
   uint64_t probe(uint32_t addr, uint64_t now) const;
+  bool hits(uint32_t addr) const { return enabled_ && find(addr / kIcacheLine); }
+  // Called before the cache's state changes (a refill, a flush, enabling): cores that ran
+  // ahead looked at the state before (machine.cc).
+  void (*on_change)(void*) = nullptr;
+  void* owner = nullptr;
   void flush();
   void flush_line(uint32_t addr);
-  void set_enabled(bool on) { enabled_ = on; }
+  void set_enabled(bool on) {
+    if (on != enabled_ && on_change) on_change(owner);
+    enabled_ = on;
+  }
   bool enabled() const { return enabled_; }
   uint64_t refills(int core) const { return core < kNumCores ? refills_[core] : 0; }
   uint32_t sets() const { return sets_; }

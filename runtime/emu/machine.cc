@@ -54,6 +54,7 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   l2r_ = &bus_.get<Memory>(DeviceId::kL2)->region();
   eu_ = bus_.get<EventUnit>(DeviceId::kEventUnit);
   ic_ = bus_.get<IcacheCtrl>(DeviceId::kIcacheCtrl);
+  if (ic_) ic_->cluster().on_change = &Machine::on_code_write, ic_->cluster().owner = this;
   Memory* const fc_tcdm = bus_.get<Memory>(DeviceId::kFcTcdm);  // gap8 only
   for (Region* r : {l1r_, l2r_, fc_tcdm ? &fc_tcdm->region() : nullptr}) {
     if (r) r->on_code_write = &Machine::on_code_write, r->owner = this;
@@ -840,9 +841,9 @@ void Machine::settle(uint64_t tick, int who) {
   running_ = actor;
 }
 
-// A write is about to destroy decoded instructions: the cores ahead of the writer may have
-// run them; they go back to the writer's position first (with the instructions still
-// decoded as they were).
+// A write is about to destroy decoded instructions, or the cluster's instruction cache is
+// about to change: the cores ahead of the actor may have run those instructions or looked
+// at the cache; they go back to the actor's position first (seeing what they saw).
 void Machine::code_write() {
   if (!running_) {
     settle(event_tick_, -1);

@@ -69,6 +69,7 @@ class Machine : public Host {
   // Instruction fetch (fetch.cc): the stall of fetching [pc, pc + len) when it is not in
   // the core's fetch buffer, which it then refills; whether a 32-bit instruction is at a.
   uint64_t fetch_stall(Core& c, uint32_t pc, uint32_t len);
+  bool fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint64_t* stall);
   bool wide_insn_at(const Core& c, uint32_t a) const;
   // Runs c's instructions that start before cycle `limit` in order, then, up to
   // `ahead_limit`, its private ones (none when ahead_limit <= limit).
