@@ -643,7 +643,8 @@ RunResult Machine::run() {
   const uint64_t time_limit = cfg_.max_cycles && cfg_.max_cycles < kNever / clk_.fc_period
                                   ? cfg_.max_cycles * clk_.fc_period
                                   : kNever;
-  if (cfg_.lockstep || itrace_)
+  // Running ahead packs a tick and a core index in one word (run_ahead): ticks below 2^58.
+  if (cfg_.lockstep || itrace_ || time_limit >= (uint64_t{1} << 58))
     run_lockstep(time_limit);
   else
     run_ahead(time_limit);
@@ -770,7 +771,11 @@ void Machine::run_ahead(uint64_t time_limit) {
   // and settle() ask for a full sort (a few compares of nine entries).
   int order[kNumCores];
   for (int i = 0; i < kNumCores; ++i) order[i] = i;
-  auto before = [&](int a, int b) { return pos_[a] < pos_[b] || (pos_[a] == pos_[b] && a < b); };
+  // (tick, index) as one number: the ticks stay below 2^58 (run()), kNever sorts last.
+  auto before = [&](int a, int b) {
+    return ((pos_[a] << 4) | static_cast<uint64_t>(a)) <
+           ((pos_[b] << 4) | static_cast<uint64_t>(b));
+  };
   reorder_ = true;
   while (!stop_) {
     if (reorder_) {
