@@ -274,7 +274,18 @@ void Machine::run_core(Core& c, uint64_t limit, uint64_t ahead_limit) {
   }
   // A taken branch or jump to a 32-bit instruction that straddles two words costs a cycle
   // more; a compressed target never does.
-#define STRADDLE(T) (((T)&2) && wide_insn_at(c, T) ? tm_.straddle : 0)
+  // A target already decoded says its length (its bytes cannot have changed since: a write
+  // would have dropped the entry); running ahead, reading the bytes of one not decoded yet
+  // could see them before a write that comes first in order, so the run-ahead is undone
+  // when the core reaches it (it is not decoded: `fetch`).
+  bool unsure = false;
+  auto wide_at = [&](uint32_t t) {
+    const uint32_t o = t - fbase;
+    if (o < fsize && dec[o >> 1].op != OP_INVALID) return dec[o >> 1].len == 4;
+    if (tbl == kAhead) unsure = true;
+    return wide_insn_at(c, t);
+  };
+#define STRADDLE(T) (((T)&2) && wide_at(T) ? tm_.straddle : 0)
 #define TAKEN()                                                  \
   {                                                              \
     npc = pc + static_cast<uint32_t>(d->imm);                    \
@@ -456,6 +467,10 @@ ifetch : {
 }
 
 leave:
+  if (unsure) {  // see wide_at
+    c.restore_checkpoint();
+    return;
+  }
   SYNC();
   c.yield = false;
   if (c.perf_pending) perf_commit(c);
