@@ -63,8 +63,8 @@ Acc EventUnit::wait_events(Access& a, bool clear, int cause, bool self_completed
 Acc EventUnit::global_view(Access& a) {
   char b[128];
   std::snprintf(b, sizeof b,
-                "the event unit's global view (0x%08x) is not modelled; use the per-core view at "
-                "0x%08x",
+                "the event unit's global view (0x%08x) is not modelled (but for its software "
+                "events); use the per-core view at 0x%08x",
                 kRowBase_EU_GLOBAL, kRowBase_EU_DEMUX);
   host_.fault(a.core, StopReason::kBadAddress, b);
   return Acc::kFault;
@@ -151,6 +151,12 @@ Acc EventUnit::read(Access& a, uint32_t view, uint32_t off, uint32_t* val) {
 }
 
 Acc EventUnit::write(Access& a, uint32_t view, uint32_t off, uint32_t val) {
+  if (view == kEuViewGlobal && off >= kSwEvent0 && off < kSwEvent0 + 4 * kSwEvents) {
+    // The global view's software events (how the FC wakes cluster cores): event e on the
+    // cores in the written mask.
+    raise(val & 0xff, 1u << ((off - kSwEvent0) / 4), a.tick());
+    return Acc::kOk;
+  }
   if (view == kEuViewGlobal) return global_view(a);
   Core& c = a.core;
   PerCore& e = eu_[c.id];

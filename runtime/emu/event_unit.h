@@ -1,6 +1,8 @@
 // The cluster event unit (v3). View 0, the per-core demux view (cluster cores only): event
 // masks and buffer, sleeping reads, dispatch FIFO, team config, mutexes, software events,
-// hardware barriers. View 1, the global view: not modelled (an access faults).
+// hardware barriers. View 1, the global view: its software-event triggers (+0x100 + 4e: event
+// e on the cores of the written mask, how the FC wakes cluster cores); any other access
+// faults (not modelled).
 #ifndef GAP8EMU_EVENT_UNIT_H
 #define GAP8EMU_EVENT_UNIT_H
 

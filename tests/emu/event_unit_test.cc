@@ -74,4 +74,18 @@ TEST_F(EventUnitTest, GlobalViewFaultsAndUnknownOffsetsAreNoRegister) {
   EXPECT_EQ(d.read(b, 0, 0x500, &v), Acc::kNoReg);
 }
 
+TEST_F(EventUnitTest, GlobalViewSoftwareEventReachesTheMaskedCores) {
+  Access a = h.at(kFc, 5);
+  EXPECT_EQ(d.write(a, kEuViewGlobal, 0x100 + 4 * 3, 0x05), Acc::kOk);  // event 3 on cl0, cl2
+  Access c0 = h.at(0, 6), c1 = h.at(1, 6), c2 = h.at(2, 6);
+  uint32_t v = 0;
+  EXPECT_EQ(d.read(c0, 0, 0x1C, &v), Acc::kOk);  // buffer
+  EXPECT_EQ(v, 1u << 3);
+  EXPECT_EQ(d.read(c1, 0, 0x1C, &v), Acc::kOk);
+  EXPECT_EQ(v, 0u);
+  EXPECT_EQ(d.read(c2, 0, 0x1C, &v), Acc::kOk);
+  EXPECT_EQ(v, 1u << 3);
+  EXPECT_TRUE(h.faults.empty());
+}
+
 }  // namespace

@@ -9,12 +9,12 @@ extern char _start[];
 extern char __rt_l1_bss_start[];
 extern char __rt_l1_bss_end[];
 
-/* How the FC wakes core 0 for a call. With RT_GAP8_CALL_EVENT the FC raises software event 0
- * on core 0 through the event unit's global view (0x10200800 + 0x100), which is what GAP8
- * does, and core 0 sleeps in between; gap8-emu does not model that view yet, so by default
- * core 0 polls the mailbox in L2 (one L2 load per ~19 cycles while idle). */
+/* How the FC wakes core 0 for a call: it raises software event 0 on core 0 through the
+ * event unit's global view, which is what GAP8 does, and core 0 sleeps in between. With
+ * RT_GAP8_CALL_EVENT=0 core 0 polls the mailbox in L2 instead (one L2 load per ~19 cycles
+ * while idle). */
 #ifndef RT_GAP8_CALL_EVENT
-#define RT_GAP8_CALL_EVENT 0
+#define RT_GAP8_CALL_EVENT 1
 #endif
 
 /* FC <-> cluster core 0 mailbox, in L2. Core 0 sets `done`, then raises the SoC event
