@@ -58,9 +58,9 @@ bool Machine::fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint64_t* out) {
   for (uint32_t line = first;; line += kIcacheLine) {
     if (line != c.fline || c.fspan != kIcacheLine) {
       if (c.freg == l2r_) {
-        const Icache& ic = ic_->of(c);
-        if (!ic.hits(line)) return false;
-        stall += ic.probe(line, c.cycle + stall);
+        uint64_t s = 0;
+        if (!ic_->of(c).look(line, c.cycle + stall, &s)) return false;
+        stall += s;
       } else {
         stall += lat - 1;
       }

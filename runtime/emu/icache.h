@@ -38,6 +38,16 @@ class Icache {
   // What fetch() would answer, without changing anything; whether the line is there.
   uint64_t probe(uint32_t addr, uint64_t now) const;
   bool hits(uint32_t addr) const { return enabled_ && find(addr / kIcacheLine); }
+  // A hit's stall (what fetch() answers for it), false for a miss: one lookup, no change.
+  bool look(uint32_t addr, uint64_t now, uint64_t* stall) const {
+    if (!enabled_) return false;
+    const uint32_t line = addr / kIcacheLine;
+    const Way* w = &way_[(line % sets_) * ways_];
+    for (uint32_t i = 0; i < ways_; ++i) {
+      if (w[i].tag == line) return *stall = w[i].ready > now ? w[i].ready - now : 0, true;
+    }
+    return false;
+  }
   // Called before the cache's state changes (a refill, a flush, enabling): cores that ran
   // ahead looked at the state before (machine.cc).
   void (*on_change)(void*) = nullptr;

@@ -49,4 +49,31 @@ TEST(Timer, CountsClusterCyclesWhileEnabled) {
   EXPECT_EQ(v, 0u);
 }
 
+TEST(Timer, FcTimerCompareWakesTheFc) {
+  // The FC's timer (FC cycles): compare value 100, compare event and restart enabled at tick
+  // 30; the count reaches 100 after 100 FC cycles, then again 100 later.
+  emutest::FakeHost h;
+  h.clocks.fc_period = 3;
+  std::unique_ptr<Device> d = make_fc_timer(h.env());
+  Access a = h.at(kFc, 30);
+  EXPECT_EQ(d->write(a, 0, 0x10, 100), Acc::kOk);
+  EXPECT_EQ(d->write(a, 0, kReg_CL_TIMER_CFG, 1 | 2 | 4 | 16), Acc::kOk);
+  ASSERT_FALSE(h.posted.empty());
+  EXPECT_EQ(h.posted.back().tick, 30u + 100u * 3u);
+  emutest::FakeHost::Posted first = h.posted.back();
+  h.posted.clear();
+  first.dev->complete(first.tag);  // the compare: an FC event, and the next one posted
+  ASSERT_EQ(h.raised.size(), 1u);
+  EXPECT_EQ(h.raised[0].who, -1);
+  EXPECT_EQ(h.raised[0].tick, 330u);
+  EXPECT_EQ(h.raised[0].value, kFcEvTimer);
+  ASSERT_EQ(h.posted.size(), 1u);
+  EXPECT_EQ(h.posted[0].tick, 630u);
+  // Writing the config again makes the pending compare stale.
+  Access b = h.at(kFc, 400);
+  EXPECT_EQ(d->write(b, 0, kReg_CL_TIMER_CFG, 0), Acc::kOk);
+  h.run_events();
+  EXPECT_EQ(h.raised.size(), 1u);
+}
+
 }  // namespace
