@@ -15,6 +15,7 @@ constexpr int kFc = 8;  // index of the FC in Machine::cores_
 constexpr int kNumCores = 9;
 constexpr uint32_t kNoFetchLine = 0xffffffffu;  // Core::fline when the buffer is empty
 
+class Icache;
 struct Region;
 
 // Timing parameters not in the RI5CY pipeline table. The measured ones come from GAP8.md;
@@ -68,10 +69,14 @@ struct Core {
   // Fetch window: the region the PC is in, seen at guest address fbase.
   uint32_t fbase = 0, fsize = 0;
   Region* freg = nullptr;
+  const Icache* fcache = nullptr;  // the instruction cache code in the window goes through
   // Fetch buffer: the bytes [fline, fline + fspan) need no fetch (the last 16-byte line
   // fetched from the instruction cache; the whole window where fetch costs nothing).
   uint32_t fline = kNoFetchLine, fspan = 16;
-  void clear_fetch_buffer() { fline = kNoFetchLine, fspan = 16; }
+  // The run of lines around it that hit while the cache was at epoch wep (exec.cc).
+  uint32_t wlo = kNoFetchLine, wsize = 16;
+  bool wext = false;
+  uint64_t wep = ~0ull;
   // Pipeline state for the timing model.
   uint32_t load_mask = 0;  // register written by the previous instruction if it was a load
   uint8_t last_rd = 0;     // register written by the previous instruction (x0: none)
@@ -111,7 +116,9 @@ struct Core {
     bool hwl;
     uint64_t cycle, instret, compressed, branches, taken, jumps;
     uint64_t load_use, branch_stall, mul_div, icache_stall;
-    uint32_t fline, fspan;
+    uint32_t fline, fspan, wlo, wsize;
+    bool wext;
+    uint64_t wep;
   } ck;
   bool ahead = false;
   void save_checkpoint();
@@ -135,7 +142,8 @@ inline void Core::save_checkpoint() {
   ck.taken = taken, ck.jumps = jumps;
   ck.load_use = stall[kStallLoadUse], ck.branch_stall = stall[kStallBranch];
   ck.mul_div = stall[kStallMulDiv], ck.icache_stall = stall[kStallIcache];
-  ck.fline = fline, ck.fspan = fspan;
+  ck.fline = fline, ck.fspan = fspan, ck.wlo = wlo, ck.wsize = wsize, ck.wext = wext;
+  ck.wep = wep;
   ahead = true;
 }
 
@@ -149,7 +157,8 @@ inline void Core::restore_checkpoint() {
   taken = ck.taken, jumps = ck.jumps;
   stall[kStallLoadUse] = ck.load_use, stall[kStallBranch] = ck.branch_stall;
   stall[kStallMulDiv] = ck.mul_div, stall[kStallIcache] = ck.icache_stall;
-  fline = ck.fline, fspan = ck.fspan;
+  fline = ck.fline, fspan = ck.fspan, wlo = ck.wlo, wsize = ck.wsize, wext = ck.wext;
+  wep = ck.wep;
   ahead = false;
 }
 

@@ -9,7 +9,7 @@
 
 namespace gap8emu {
 
-uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
+uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len, uint32_t wlo, uint32_t wsize) {
   uint32_t lat = 1;
   if (cfg_.icache && c.freg != l2r_) {
     const Segment* s = bus_.find(pc);
@@ -22,7 +22,7 @@ uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
   const uint32_t first = pc & ~(kIcacheLine - 1), last = (pc + len - 1) & ~(kIcacheLine - 1);
   uint64_t stall = 0;
   for (uint32_t line = first;; line += kIcacheLine) {
-    if (line != c.fline || c.fspan != kIcacheLine) {
+    if (line - wlo >= wsize || c.fspan != kIcacheLine) {
       if (c.freg == l2r_) {
         Icache& ic = ic_->of(c);
         const uint64_t before = ic.refills(c.id);
@@ -39,10 +39,15 @@ uint64_t Machine::fetch_stall(Core& c, uint32_t pc, uint32_t len) {
   return stall;
 }
 
+const Icache* Machine::fetch_cache(const Core& c) const {
+  return cfg_.icache && c.freg == l2r_ ? &ic_->of(c) : nullptr;
+}
+
 // fetch_stall() for a core running ahead (exec.cc): the cluster's cache is shared, so the
 // cache is only looked at (a hit changes nothing); false, with nothing changed, when the
 // fetch would refill a line.
-bool Machine::fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint64_t* out) {
+bool Machine::fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint32_t wlo, uint32_t wsize,
+                          uint64_t* out) {
   uint32_t lat = 1;
   if (cfg_.icache && c.freg != l2r_) {
     const Segment* s = bus_.find(pc);
@@ -56,7 +61,7 @@ bool Machine::fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint64_t* out) {
   const uint32_t first = pc & ~(kIcacheLine - 1), last = (pc + len - 1) & ~(kIcacheLine - 1);
   uint64_t stall = 0;
   for (uint32_t line = first;; line += kIcacheLine) {
-    if (line != c.fline || c.fspan != kIcacheLine) {
+    if (line - wlo >= wsize || c.fspan != kIcacheLine) {
       if (c.freg == l2r_) {
         uint64_t s = 0;
         if (!ic_->of(c).look(line, c.cycle + stall, &s)) return false;
