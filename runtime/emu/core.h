@@ -31,6 +31,8 @@ struct Timing {
   uint32_t fc_cl_periph = 16;   // FC -> cluster peripherals (assumed)
   uint32_t cl_soc_periph = 16;  // cluster core -> SoC peripherals (assumed)
   uint32_t fc_soc_periph = 2;   // FC -> SoC peripherals (assumed)
+  uint32_t fc_fc_periph = 1;    // FC -> its own peripherals (FC timer; assumed)
+  uint32_t cl_fc_periph = 16;   // cluster core -> FC peripherals (assumed)
   uint32_t wake = 8;            // event-unit wake-up after the event (measured ~8)
   // Cluster DMA (cluster cycles), from the measured transfers of GAP8.md (256 B in 105, 16 KB
   // in 2085, L1->L2 16 KB in 2151, 2D 8 KB in 64 B lines in 1089). Each measurement holds the
@@ -51,7 +53,7 @@ struct Timing {
 
 enum class CoreState : uint8_t { kOff, kRunning, kSleeping };
 
-enum class Wait : uint8_t { kNone, kEvent, kEventClear, kFifo, kMutex, kDmaAlloc };
+enum class Wait : uint8_t { kNone, kEvent, kEventClear, kFifo, kMutex, kDmaAlloc, kFcEvent };
 
 struct Core {
   uint32_t x[32] = {};
@@ -99,9 +101,28 @@ struct Core {
   uint8_t wait_rd = 0;
   uint8_t wait_cause = kStallEventWait;
   uint32_t wait_arg = 0;
+  uint32_t wait_pc = 0;  // the instruction that went to sleep
   uint64_t sleep_start = 0;
   // Timeline trace: start tick of the current busy segment.
   uint64_t seg_start = 0;
+  // Run-ahead (machine.cc): the core's state at its first instruction past the point every
+  // other core had reached, kept while the instructions after it (all private: no memory,
+  // device, CSR or system access) may still have to be undone because another core stops
+  // the run earlier in simulated time. ahead: ck is valid.
+  struct Checkpoint {
+    uint32_t x[32];
+    uint32_t pc, load_mask, lp_start[2], lp_end[2], lp_count[2];
+    uint8_t last_rd;
+    bool hwl;
+    uint64_t cycle, instret, compressed, branches, taken, jumps;
+    uint64_t load_use, branch_stall, mul_div, icache_stall;
+    uint32_t fline, fspan, wlo, wsize;
+    bool wext;
+    uint64_t wep;
+  } ck;
+  bool ahead = false;
+  void save_checkpoint();
+  void restore_checkpoint();
   // Regions open on this core: id -> snapshot taken at begin.
   struct Snap {
     uint64_t cycle, instret, stall[kNumStallCauses], loads, stores, branches, taken, jumps,
@@ -109,6 +130,37 @@ struct Core {
   };
   std::map<uint32_t, Snap> open_regions;
 };
+
+// The fields the private instructions change (exec.cc's run-ahead handlers).
+inline void Core::save_checkpoint() {
+  for (int i = 0; i < 32; ++i) ck.x[i] = x[i];
+  ck.pc = pc, ck.load_mask = load_mask, ck.last_rd = last_rd, ck.hwl = hwl;
+  for (int l = 0; l < 2; ++l) {
+    ck.lp_start[l] = lp_start[l], ck.lp_end[l] = lp_end[l], ck.lp_count[l] = lp_count[l];
+  }
+  ck.cycle = cycle, ck.instret = instret, ck.compressed = compressed, ck.branches = branches;
+  ck.taken = taken, ck.jumps = jumps;
+  ck.load_use = stall[kStallLoadUse], ck.branch_stall = stall[kStallBranch];
+  ck.mul_div = stall[kStallMulDiv], ck.icache_stall = stall[kStallIcache];
+  ck.fline = fline, ck.fspan = fspan, ck.wlo = wlo, ck.wsize = wsize, ck.wext = wext;
+  ck.wep = wep;
+  ahead = true;
+}
+
+inline void Core::restore_checkpoint() {
+  for (int i = 0; i < 32; ++i) x[i] = ck.x[i];
+  pc = ck.pc, load_mask = ck.load_mask, last_rd = ck.last_rd, hwl = ck.hwl;
+  for (int l = 0; l < 2; ++l) {
+    lp_start[l] = ck.lp_start[l], lp_end[l] = ck.lp_end[l], lp_count[l] = ck.lp_count[l];
+  }
+  cycle = ck.cycle, instret = ck.instret, compressed = ck.compressed, branches = ck.branches;
+  taken = ck.taken, jumps = ck.jumps;
+  stall[kStallLoadUse] = ck.load_use, stall[kStallBranch] = ck.branch_stall;
+  stall[kStallMulDiv] = ck.mul_div, stall[kStallIcache] = ck.icache_stall;
+  fline = ck.fline, fspan = ck.fspan, wlo = ck.wlo, wsize = ck.wsize, wext = ck.wext;
+  wep = ck.wep;
+  ahead = false;
+}
 
 }  // namespace gap8emu
 

@@ -85,10 +85,45 @@ inline void wr_mem(uint8_t* p, uint32_t v) {
 
 }  // namespace
 
-void Machine::run_core(Core& c, uint64_t limit) {
+// Instructions that touch what other cores or devices see (memory, devices, CSRs, system
+// calls, sleeping) or that always fault: a core running ahead stops before them.
+constexpr bool op_shared(Op op) {
+  switch (op) {
+    case OP_INVALID:
+    case OP_LB:
+    case OP_LH:
+    case OP_LW:
+    case OP_LBU:
+    case OP_LHU:
+    case OP_SB:
+    case OP_SH:
+    case OP_SW:
+    case OP_P_ELW:
+    case OP_ECALL:
+    case OP_EBREAK:
+    case OP_WFI:
+    case OP_CSRRW:
+    case OP_CSRRS:
+    case OP_CSRRC:
+    case OP_CSRRWI:
+    case OP_CSRRSI:
+    case OP_CSRRCI:
+      return true;
+    default:
+      return false;
+  }
+}
+
+void Machine::run_core(Core& c, uint64_t limit, uint64_t ahead_limit) {
 #define GAP8EMU_OP_LABEL(n) &&L_##n,
   static const void* const kHandlers[OP_COUNT] = {GAP8EMU_OPS(GAP8EMU_OP_LABEL)};
 #undef GAP8EMU_OP_LABEL
+  // Past the safe limit, the same handlers except that a shared instruction ends the run
+  // before it executes.
+#define GAP8EMU_AHEAD_LABEL(n) op_shared(OP_##n) ? &&ahead_stop : &&L_##n,
+  static const void* const kAhead[OP_COUNT] = {GAP8EMU_OPS(GAP8EMU_AHEAD_LABEL)};
+#undef GAP8EMU_AHEAD_LABEL
+  const void* const* tbl = kHandlers;
   // The core's hot state lives in locals while it runs; SYNC() writes it back before every
   // out-of-line call (devices, CSRs, faults read it) and on the way out. During an
   // instruction c.pc, c.cycle ... describe the state before it, as the devices expect.
@@ -100,6 +135,8 @@ void Machine::run_core(Core& c, uint64_t limit) {
   // Registers loaded by the previous instruction until the load-use check of the current
   // one, then those loaded by the current one.
   uint32_t lm = c.load_mask;
+  // Instructions that start before lim run as in lockstep (every other core is past them);
+  // then, up to ahead_limit, only private ones (run-ahead, after a checkpoint).
   uint64_t cycle = c.cycle, cyc = 0, lim = limit;
   const bool itr = itrace_ != nullptr;  // trace: every instruction through fetch
   // The instruction cache of the fetch window when the code there is cached (else null),
@@ -176,7 +213,11 @@ void Machine::run_core(Core& c, uint64_t limit) {
     if (!((EA) & (SIZE - 1)) && o1_ < kL1Size && !c.fc) {  \
       L1_BANK(EA);                                         \
       wr_mem<SIZE>(l1r_->mem.data() + o1_, V);             \
-      l1r_->invalidate(o1_, SIZE);                         \
+      if (l1r_->in_code(o1_, SIZE)) {                      \
+        SYNC();                                            \
+        l1r_->invalidate(o1_, SIZE);                       \
+        AFTER_CALL();                                      \
+      }                                                    \
       R = Acc::kOk;                                        \
     } else if (!((EA) & (SIZE - 1)) && o2_ < kL2Size) {    \
       const uint32_t lat_ = c.fc ? tm_.fc_l2 : tm_.cl_l2;  \
@@ -185,7 +226,11 @@ void Machine::run_core(Core& c, uint64_t limit) {
       c.ext_stores++;                                      \
       c.ext_store_cyc += lat_;                             \
       wr_mem<SIZE>(l2r_->mem.data() + o2_, V);             \
-      l2r_->invalidate(o2_, SIZE);                         \
+      if (l2r_->in_code(o2_, SIZE)) {                      \
+        SYNC();                                            \
+        l2r_->invalidate(o2_, SIZE);                       \
+        AFTER_CALL();                                      \
+      }                                                    \
       R = Acc::kOk;                                        \
     } else {                                               \
       SYNC();                                              \
@@ -243,7 +288,18 @@ void Machine::run_core(Core& c, uint64_t limit) {
   }
   // A taken branch or jump to a 32-bit instruction that straddles two words costs a cycle
   // more; a compressed target never does.
-#define STRADDLE(T) (((T)&2) && wide_insn_at(c, T) ? tm_.straddle : 0)
+  // A target already decoded says its length (its bytes cannot have changed since: a write
+  // would have dropped the entry); running ahead, reading the bytes of one not decoded yet
+  // could see them before a write that comes first in order, so the run-ahead is undone
+  // when the core reaches it (it is not decoded: `fetch`).
+  bool unsure = false;
+  auto wide_at = [&](uint32_t t) {
+    const uint32_t o = t - fbase;
+    if (o < fsize && dec[o >> 1].op != OP_INVALID) return dec[o >> 1].len == 4;
+    if (tbl == kAhead) unsure = true;
+    return wide_insn_at(c, t);
+  };
+#define STRADDLE(T) (((T)&2) && wide_at(T) ? tm_.straddle : 0)
 #define TAKEN()                                                  \
   {                                                              \
     npc = pc + static_cast<uint32_t>(d->imm);                    \
@@ -317,7 +373,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
   }                           \
   lm = 0;                     \
   npc = pc + d->len;          \
-  goto* kHandlers[d->op];
+  goto* tbl[d->op];
 
   // The end of every instruction, replicated into each handler so that each has its own
   // indirect jump: zero-overhead hardware loops (after the last instruction of a body,
@@ -363,6 +419,7 @@ void Machine::run_core(Core& c, uint64_t limit) {
     }
   }
 fetch:
+  if (tbl == kAhead) goto leave;  // a new window or an undecoded instruction: in order
   SYNC();
   if (pc - c.fbase >= c.fsize) {  // another memory: nothing of the buffer counts there
     if (!enter_code(c)) return;
@@ -381,9 +438,34 @@ fetched:
   if (itr) itrace(c, *d);
   DISPATCH();
 
+boundary:
+  // The safe limit: go on ahead (private instructions only) from a checkpoint, unless a
+  // device access asked to leave or there is no room.
+  if (tbl == kAhead || c.yield || cycle >= ahead_limit) goto leave;
+  off = pc - fbase;
+  if (off >= fsize) goto leave;
+  d = &dec[off >> 1];
+  if (d->op == OP_INVALID || op_shared(static_cast<Op>(d->op))) goto leave;
+  SYNC();
+  if (fic) c.wlo = fl, c.wsize = fsp, c.wext = fext, c.wep = fic->epoch();
+  c.save_checkpoint();
+  tbl = kAhead;
+  lim = ahead_limit;
+  if (pc - fl > fsp - d->len) goto ifetch;
+  DISPATCH();
+
+ahead_stop:
+  // A shared instruction while ahead: leave before it (the load-use stall DISPATCH counted
+  // is counted again when it runs; lm keeps what makes it count).
+  if (cyc == 2) c.stall[kStallLoadUse]--;
+  lm = cyc == 2 ? d->reads : 0;
+  goto leave;
+
   // The instruction is not in the fetch buffer: fetch it (instruction cache, fetch.cc). A
   // stall delays its start, which may pass the limit: then the others run first. The
   // stall also covers a load-use or jalr dependency on the previous instruction.
+  // Running ahead, a fetch only looks at the cache: one that changes it (a refill) is met
+  // in order.
 ifetch : {
   // A hit inside one line changes nothing in the cache: the run of such lines grows by it,
   // or starts again from it.
@@ -399,7 +481,13 @@ ifetch : {
     goto fetched;
   }
   SYNC();
-  const uint64_t s = fetch_stall(c, pc, d->len, fl, fsp);
+  uint64_t s = 0;
+  if (tbl == kAhead) {
+    if (!fetch_ahead(c, pc, d->len, fl, fsp, &s)) goto leave;
+  } else {
+    s = fetch_stall(c, pc, d->len, fl, fsp);
+    AFTER_CALL();
+  }
   fl = c.fline, fsp = c.fspan;
   fext = fic && fic->hit(fl, cycle + s);  // not kept when the cache is off
   if (s) {
@@ -415,7 +503,13 @@ ifetch : {
 leave_next:
   if (fic) c.fline = (pc + d->len - 1) & ~(kIcacheLine - 1), c.fspan = kIcacheLine;
   pc = npc;
+  goto boundary;
+
 leave:
+  if (unsure) {  // see wide_at
+    c.restore_checkpoint();
+    return;
+  }
   if (fic) c.wlo = fl, c.wsize = fsp, c.wext = fext, c.wep = fic->epoch();
   SYNC();
   c.yield = false;
@@ -428,6 +522,10 @@ L_INVALID:  // decode_at() never leaves OP_INVALID behind; kept for the table
   return;
 
 stack_overflow : {
+  if (tbl == kAhead) {  // faults happen in order: undo the run-ahead, meet it again in order
+    c.restore_checkpoint();
+    return;
+  }
   SYNC();
   char b[96];
   std::snprintf(b, sizeof b, "stack overflow: sp=0x%08x below the stack limit 0x%08x", x[2],
@@ -570,11 +668,12 @@ L_MRET:
   c.stall[kStallBranch] += tm_.jal - 1;
   NEXT;
 L_WFI:
-  if (!c.fc) {
-    SYNC();
+  SYNC();
+  if (c.fc)
+    fc_wfi(c, cyc);
+  else
     sleep(c, Wait::kEvent, kStallEventWait, 0, cyc);
-    AFTER_CALL();
-  }
+  AFTER_CALL();
   NEXT;
 L_CSRRW:
 L_CSRRS:

@@ -54,6 +54,11 @@ Machine::Machine(const EmuConfig& cfg) : cfg_(cfg) {
   l2r_ = &bus_.get<Memory>(DeviceId::kL2)->region();
   eu_ = bus_.get<EventUnit>(DeviceId::kEventUnit);
   ic_ = bus_.get<IcacheCtrl>(DeviceId::kIcacheCtrl);
+  if (ic_) ic_->cluster().on_change = &Machine::on_code_write, ic_->cluster().owner = this;
+  Memory* const fc_tcdm = bus_.get<Memory>(DeviceId::kFcTcdm);  // gap8 only
+  for (Region* r : {l1r_, l2r_, fc_tcdm ? &fc_tcdm->region() : nullptr}) {
+    if (r) r->on_code_write = &Machine::on_code_write, r->owner = this;
+  }
   console_ = bus_.get<ConsoleExit>(DeviceId::kConsoleExit);
   for (int i = 0; i < kNumCores; ++i) {
     Core& c = cores_[i];
@@ -307,9 +312,10 @@ Acc Machine::device_access(Core& c, const Segment* s, uint32_t addr, uint32_t* v
   if (!s) return Acc::kNoReg;
   Access a{c, cyc, 0};
   if (s->window) {
-    const bool soc = s->window->view == kSocPeriphLatency;
-    const uint32_t lat = soc ? (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph)
-                             : (c.fc ? tm_.fc_cl_periph : tm_.cl_periph);
+    const uint32_t view = s->window->view;
+    const uint32_t lat = view == kSocPeriphLatency  ? (c.fc ? tm_.fc_soc_periph : tm_.cl_soc_periph)
+                         : view == kFcPeriphLatency ? (c.fc ? tm_.fc_fc_periph : tm_.cl_fc_periph)
+                                                    : (c.fc ? tm_.fc_cl_periph : tm_.cl_periph);
     a.latency_stall = lat - 1;
     add_stall(c, cyc, lat - 1, kStallPeriph);
   }
@@ -321,6 +327,23 @@ Acc Machine::device_access(Core& c, const Segment* s, uint32_t addr, uint32_t* v
 
 void Machine::raise(uint32_t core_mask, uint32_t bits, uint64_t tick) {
   eu_->raise(core_mask, bits, tick);
+}
+
+void Machine::raise_fc(uint32_t bits, uint64_t tick) {
+  Core& fc = cores_[kFc];
+  if (fc.state == CoreState::kSleeping && fc.wait == Wait::kFcEvent) {
+    wake(fc, tick, 0);
+    return;
+  }
+  fc_events_ |= bits;
+}
+
+void Machine::fc_wfi(Core& c, uint64_t cyc) {
+  if (fc_events_) {  // an event came since the last wfi: it ends this one at once
+    fc_events_ = 0;
+    return;
+  }
+  sleep(c, Wait::kFcEvent, kStallEventWait, 0, cyc);
 }
 
 bool Machine::ecall(Core& c) {
@@ -518,6 +541,12 @@ bool Machine::csr_access(Core& c, uint32_t csr, uint32_t kind, uint32_t src, boo
 void Machine::fault(Core& c, StopReason r, const std::string& why) {
   if (stop_) return;
   stop_ = true;
+  if (r != StopReason::kDeadlock && r != StopReason::kMaxCycles) {
+    if (running_)
+      settle(c.cycle * c.period, c.id);
+    else
+      settle(event_tick_, -1);
+  }
   c.yield = true;
   end_tick_ = c.cycle * c.period;
   std::string insn = "?";
@@ -537,6 +566,7 @@ void Machine::fault(Core& c, StopReason r, const std::string& why) {
 void Machine::exit(Core& c, int status) {
   if (stop_) return;
   stop_ = true;
+  settle(c.cycle * c.period, c.id);
   c.yield = true;
   end_tick_ = (c.cycle + 1) * c.period;
   result_.reason = StopReason::kExit;
@@ -554,6 +584,7 @@ void Machine::start_core(int i, uint32_t boot, uint64_t tick) {
   c.started = true;
   c.seg_start = c.cycle * c.period;
   pos_[i] = c.cycle * c.period;
+  reorder_ = true;
 }
 
 void Machine::sleep(Core& c, Wait w, int cause, uint32_t arg, uint64_t cyc) {
@@ -562,9 +593,11 @@ void Machine::sleep(Core& c, Wait w, int cause, uint32_t arg, uint64_t cyc) {
   c.wait_rd = 0;
   c.wait_cause = static_cast<uint8_t>(cause);
   c.wait_arg = arg;
+  c.wait_pc = c.pc;
   c.sleep_start = c.cycle + cyc;
   c.yield = true;
   pos_[c.id] = kNever;
+  reorder_ = true;
   if (trace_) trace_busy_end(c, c.sleep_start * c.period);
 }
 
@@ -579,6 +612,7 @@ void Machine::wake(Core& c, uint64_t tick, uint32_t value) {
   c.wait = Wait::kNone;
   c.load_mask = 0;
   pos_[c.id] = c.cycle * c.period;
+  reorder_ = true;
   if (trace_) {
     trace(c.id, stall_cause_name(c.wait_cause), c.sleep_start * c.period, resume * c.period, "");
     c.seg_start = resume * c.period;
@@ -610,64 +644,11 @@ RunResult Machine::run() {
   const uint64_t time_limit = cfg_.max_cycles && cfg_.max_cycles < kNever / clk_.fc_period
                                   ? cfg_.max_cycles * clk_.fc_period
                                   : kNever;
-  while (!stop_) {
-    int best = -1;
-    uint64_t bt = kNever, second = kNever;
-    for (int i = 0; i < kNumCores; ++i) {
-      const uint64_t t = pos_[i];
-      if (t < bt) {
-        second = bt, bt = t, best = i;
-      } else if (t < second) {
-        second = t;
-      }
-    }
-    uint64_t te = events_.empty() ? kNever : events_.top().tick;
-    if (best < 0 && te == kNever) {
-      std::string who;
-      for (int i = 0; i < kNumCores; ++i) {
-        if (cores_[i].state == CoreState::kSleeping) who += " " + core_name(i);
-      }
-      int first = 0;
-      while (first < kNumCores && cores_[first].state != CoreState::kSleeping) ++first;
-      fault(cores_[first < kNumCores ? first : kFc], StopReason::kDeadlock,
-            "deadlock: every core is asleep and no event is pending (asleep:" + who + ")");
-      break;
-    }
-    if (te <= bt) {
-      Ev e = events_.top();
-      events_.pop();
-      e.dev->complete(e.tag);
-      continue;
-    }
-    if (bt >= time_limit) {
-      Core& c = cores_[best];
-      std::string asleep;
-      for (int i = 0; i < kNumCores; ++i) {
-        if (cores_[i].state == CoreState::kSleeping) asleep += " " + core_name(i);
-      }
-      fault(c, StopReason::kMaxCycles,
-            "simulated time passed --max-cycles=" + std::to_string(cfg_.max_cycles) + " FC cycles" +
-                (asleep.empty() ? "" : " (asleep:" + asleep + ")"));
-      break;
-    }
-    if (second == bt) {
-      // Several cores at the same time: one instruction each, in index order (the order
-      // of arbitration), without rescanning between them.
-      for (int i = best; i < kNumCores && !stop_; ++i) {
-        if (pos_[i] != bt) continue;
-        Core& c = cores_[i];
-        run_core(c, c.cycle + 1);
-        if (c.state == CoreState::kRunning) pos_[i] = c.cycle * c.period;
-      }
-      continue;
-    }
-    Core& c = cores_[best];
-    uint64_t lim = std::min(std::min(second, te), time_limit);
-    uint64_t lc = lim == kNever ? kNever : (lim + c.period - 1) / c.period;
-    if (lc <= c.cycle) lc = c.cycle + 1;
-    run_core(c, lc);
-    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
-  }
+  // Running ahead packs a tick and a core index in one word (run_ahead): ticks below 2^58.
+  if (cfg_.lockstep || itrace_ || time_limit >= (uint64_t{1} << 58))
+    run_lockstep(time_limit);
+  else
+    run_ahead(time_limit);
   if (end_tick_ == 0) {
     for (const Core& c : cores_) end_tick_ = std::max(end_tick_, c.cycle * c.period);
   }
@@ -691,6 +672,191 @@ RunResult Machine::run() {
     stats_.reset();
   }
   return r;
+}
+
+// The sleeping cores, each with the PC of the instruction it waits in.
+std::string Machine::asleep_list() const {
+  std::string who;
+  for (int i = 0; i < kNumCores; ++i) {
+    const Core& c = cores_[i];
+    if (c.state != CoreState::kSleeping) continue;
+    char b[32];
+    std::snprintf(b, sizeof b, " pc=0x%08x", c.wait_pc);
+    who += (who.empty() ? " " : ", ") + core_name(i) + b;
+  }
+  return who;
+}
+
+// The end of the run when no core can go on (every core asleep, nothing pending) or the
+// next instruction starts at --max-cycles; true when the run stops.
+bool Machine::deadlock_or_limit(int best, uint64_t bt, uint64_t te, uint64_t time_limit) {
+  if (best < 0 && te == kNever) {
+    int first = 0;
+    while (first < kNumCores && cores_[first].state != CoreState::kSleeping) ++first;
+    Core& c = cores_[first < kNumCores ? first : kFc];
+    c.pc = c.wait_pc;  // the message names the instruction that waits
+    fault(c, StopReason::kDeadlock,
+          "deadlock: every core is asleep and no event is pending (asleep:" + asleep_list() + ")");
+    return true;
+  }
+  if (te > bt && bt >= time_limit) {
+    const std::string asleep = asleep_list();
+    fault(cores_[best], StopReason::kMaxCycles,
+          "simulated time passed --max-cycles=" + std::to_string(cfg_.max_cycles) + " FC cycles" +
+              (asleep.empty() ? "" : " (asleep:" + asleep + ")"));
+    return true;
+  }
+  return false;
+}
+
+// The reference order: the core whose next instruction starts first runs it (ties in core
+// index order, the order of bank arbitration), device events before the instructions that
+// start at or after them.
+void Machine::run_lockstep(uint64_t time_limit) {
+  while (!stop_) {
+    int best = -1;
+    uint64_t bt = kNever, second = kNever;
+    for (int i = 0; i < kNumCores; ++i) {
+      const uint64_t t = pos_[i];
+      if (t < bt) {
+        second = bt, bt = t, best = i;
+      } else if (t < second) {
+        second = t;
+      }
+    }
+    uint64_t te = events_.empty() ? kNever : events_.top().tick;
+    if (deadlock_or_limit(best, bt, te, time_limit)) break;
+    if (te <= bt) {
+      Ev e = events_.top();
+      events_.pop();
+      running_ = nullptr, event_tick_ = e.tick;
+      e.dev->complete(e.tag);
+      continue;
+    }
+    if (second == bt) {
+      // Several cores at the same time: one instruction each, in index order (the order
+      // of arbitration), without rescanning between them.
+      for (int i = best; i < kNumCores && !stop_; ++i) {
+        if (pos_[i] != bt) continue;
+        Core& c = cores_[i];
+        running_ = &c;
+        run_core(c, c.cycle + 1, 0);
+        if (c.state == CoreState::kRunning) pos_[i] = c.cycle * c.period;
+      }
+      continue;
+    }
+    Core& c = cores_[best];
+    uint64_t lim = std::min(std::min(second, te), time_limit);
+    uint64_t lc = lim == kNever ? kNever : (lim + c.period - 1) / c.period;
+    if (lc <= c.cycle) lc = c.cycle + 1;
+    running_ = &c;
+    run_core(c, lc, 0);
+    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
+  }
+}
+
+// The same order for everything shared, fewer decisions: the first core (by next
+// instruction, then index) runs what the reference order would run before any other core
+// or event (the safe limit: the second core's position, the next event, --max-cycles),
+// then goes on through its private instructions up to its next shared one or a quantum,
+// from a checkpoint. The others meet its shared instruction in order; if one of them, or
+// an event, stops the run earlier, settle() takes it back to where the reference order
+// leaves it. Same-period limits need no division; sleeping cores are never chosen.
+void Machine::run_ahead(uint64_t time_limit) {
+  constexpr uint64_t kQuantum = 4096;  // cycles a core may run ahead of the safe limit
+  const uint64_t limit_cycle[2] = {
+      time_limit == kNever ? kNever : (time_limit + clk_.cl_period - 1) / clk_.cl_period,
+      time_limit == kNever ? kNever : (time_limit + clk_.fc_period - 1) / clk_.fc_period};
+  // The cores by (next instruction's tick, index): the first runs, the second bounds it.
+  // After a run only the first moves (it goes later); sleeping, waking and starting cores
+  // and settle() ask for a full sort (a few compares of nine entries).
+  int order[kNumCores];
+  for (int i = 0; i < kNumCores; ++i) order[i] = i;
+  // (tick, index) as one number: the ticks stay below 2^58 (run()), kNever sorts last.
+  auto before = [&](int a, int b) {
+    return ((pos_[a] << 4) | static_cast<uint64_t>(a)) <
+           ((pos_[b] << 4) | static_cast<uint64_t>(b));
+  };
+  reorder_ = true;
+  while (!stop_) {
+    if (reorder_) {
+      reorder_ = false;
+      for (int i = 1; i < kNumCores; ++i) {
+        const int v = order[i];
+        int j = i;
+        for (; j > 0 && before(v, order[j - 1]); --j) order[j] = order[j - 1];
+        order[j] = v;
+      }
+    }
+    int best = order[0], sec = order[1];
+    const uint64_t bt = pos_[best], st = pos_[sec];
+    if (bt == kNever) best = -1;
+    if (st == kNever) sec = -1;
+    const uint64_t te = events_.empty() ? kNever : events_.top().tick;
+    if ((best < 0 || bt >= time_limit) && deadlock_or_limit(best, bt, te, time_limit)) break;
+    if (te <= bt) {
+      Ev e = events_.top();
+      events_.pop();
+      running_ = nullptr, event_tick_ = e.tick;
+      e.dev->complete(e.tag);
+      continue;
+    }
+    Core& c = cores_[best];
+    c.ahead = false;  // what it ran ahead is now before every other core
+    // Safe: start tick t < cap, and before the second core (at its tick too if its index
+    // is higher).
+    const uint64_t cap = std::min(te, time_limit);
+    const uint64_t tie = best < sec ? 1 : 0;
+    uint64_t lc;
+    if (sec >= 0 && st + tie <= cap) {
+      const Core& o = cores_[sec];
+      lc = o.period == c.period ? o.cycle + tie : (st + tie + c.period - 1) / c.period;
+    } else {
+      lc = cap == kNever ? kNever : (cap + c.period - 1) / c.period;
+    }
+    const uint64_t lim_c = limit_cycle[c.fc ? 1 : 0];
+    const uint64_t ahead = lc >= lim_c || lim_c - lc < kQuantum ? lim_c : lc + kQuantum;
+    running_ = &c;
+    run_core(c, lc, ahead);
+    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
+    if (!reorder_) {  // it went later: back in from the end, where it usually belongs
+      for (int i = 0; i + 1 < kNumCores; ++i) order[i] = order[i + 1];
+      int j = kNumCores - 1;
+      for (; j > 0 && before(best, order[j - 1]); --j) order[j] = order[j - 1];
+      order[j] = best;
+    }
+  }
+}
+
+void Machine::settle(uint64_t tick, int who) {
+  if (cfg_.lockstep || itrace_) return;
+  Core* const actor = running_;
+  for (int k = 0; k < kNumCores; ++k) {
+    Core& c = cores_[k];
+    if (!c.ahead || c.state != CoreState::kRunning) continue;
+    // The reference order has run c's instructions that start before (tick, who).
+    const uint64_t until = tick + (who >= 0 && k < who ? 1 : 0);
+    if (pos_[k] < until) continue;
+    c.restore_checkpoint();
+    const uint64_t lc = (until + c.period - 1) / c.period;
+    running_ = &c;
+    run_core(c, lc, 0);
+    pos_[k] = c.cycle * c.period;
+    reorder_ = true;
+  }
+  running_ = actor;
+}
+
+// A write is about to destroy decoded instructions, or the cluster's instruction cache is
+// about to change: the cores ahead of the actor may have run those instructions or looked
+// at the cache; they go back to the actor's position first (seeing what they saw).
+void Machine::code_write() {
+  if (!running_) {
+    settle(event_tick_, -1);
+    return;
+  }
+  settle(running_->cycle * running_->period, running_->id);
+  running_->yield = true;  // its safe limit came from positions that may have moved back
 }
 
 // ---- statistics and traces ---------------------------------------------------------------

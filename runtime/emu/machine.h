@@ -54,6 +54,7 @@ class Machine : public Host {
     events_.push({tick, seq_++, d, tag});
   }
   void raise(uint32_t core_mask, uint32_t bits, uint64_t tick) override;
+  void raise_fc(uint32_t bits, uint64_t tick) override;
   Region* tcdm() override { return l1r_; }
   Region* ext_memory(uint32_t addr, uint32_t* off) override;
   std::string core_name(int i) const override { return i == kFc ? "fc" : "cl" + std::to_string(i); }
@@ -71,9 +72,21 @@ class Machine : public Host {
   // (null: none); whether a 32-bit instruction is at a.
   // Lines in [wlo, wlo + wsize) need no fetch (the buffer, or lines seen to hit).
   uint64_t fetch_stall(Core& c, uint32_t pc, uint32_t len, uint32_t wlo, uint32_t wsize);
+  bool fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint32_t wlo, uint32_t wsize,
+                   uint64_t* stall);
   bool wide_insn_at(const Core& c, uint32_t a) const;
   const Icache* fetch_cache(const Core& c) const;
-  void run_core(Core& c, uint64_t limit_cycle);
+  // Runs c's instructions that start before cycle `limit` in order, then, up to
+  // `ahead_limit`, its private ones (none when ahead_limit <= limit).
+  void run_core(Core& c, uint64_t limit, uint64_t ahead_limit);
+  void run_lockstep(uint64_t time_limit);
+  void run_ahead(uint64_t time_limit);
+  // A stop at (tick, core `who`, -1 for a device event): the cores that ran ahead of it go
+  // back to their checkpoint and run again up to it.
+  void settle(uint64_t tick, int who);
+  bool deadlock_or_limit(int best, uint64_t bt, uint64_t te, uint64_t time_limit);
+  void code_write();
+  static void on_code_write(void* m) { static_cast<Machine*>(m)->code_write(); }
   Acc slow_load(Core& c, uint32_t addr, uint32_t size, uint32_t* val, uint64_t* cyc, bool elw);
   Acc slow_store(Core& c, uint32_t addr, uint32_t size, uint32_t val, uint64_t* cyc);
   Acc slow_access(Core& c, uint32_t addr, uint32_t size, uint32_t* val, bool store, uint64_t* cyc);
@@ -89,6 +102,9 @@ class Machine : public Host {
   void perf_fold(Core& c);
   void perf_commit(Core& c);
   bool ecall(Core& c);
+  // FC `wfi`: consumes the pending FC events, or sleeps until one comes.
+  void fc_wfi(Core& c, uint64_t cyc);
+  std::string asleep_list() const;
 
   uint64_t cycle_at(const Core& c, uint64_t tick) const { return (tick + c.period - 1) / c.period; }
 
@@ -117,6 +133,7 @@ class Machine : public Host {
   // Scheduler: tick of the next instruction of each running core, UINT64_MAX for the
   // others; kept by start_core(), sleep(), wake() and after run_core().
   uint64_t pos_[kNumCores];
+  bool reorder_ = true;  // pos_ changed for a core other than the one that ran (run_ahead)
 
   Bus bus_;
   // The devices the cores reach directly (all of them are on the bus too).
@@ -124,9 +141,15 @@ class Machine : public Host {
   Region* l1r_ = nullptr;
   Region* l2r_ = nullptr;
   EventUnit* eu_ = nullptr;
+  uint32_t fc_events_ = 0;  // FcEvent bits raised and not yet consumed by a `wfi`
   IcacheCtrl* ic_ = nullptr;
   ConsoleExit* console_ = nullptr;
   File dev_log_;
+
+  // Who acts now: the core whose instruction runs (its cycle written back before any call
+  // out of the interpreter), or a device event at event_tick_ (running_ null).
+  Core* running_ = nullptr;
+  uint64_t event_tick_ = 0;
 
   // Stop state.
   bool stop_ = false;
