@@ -83,15 +83,18 @@ void rt_l3_read(void* l2, uint32_t l3_offset, uint32_t size) {
  * address register is never changed under a read that has not started. */
 void rt_l3_write(uint32_t l3_offset, const void* l2, uint32_t size) {
   uint32_t src = (uint32_t)(uintptr_t)l2;
-  while (q_done != q_tail || in_flight) __rt_l3_pump();
+  for (;;) { /* a read in flight ends with an event */
+    __rt_l3_pump();
+    if (q_done == q_tail && !in_flight) break;
+    rt_fc_wait_event();
+  }
   while (size) {
     uint32_t n = size < RT_UDMA_CHUNK_MAX ? size : RT_UDMA_CHUNK_MAX;
     RT_REG32(RT_UDMA_EXT_ADDR) = l3_offset;
     RT_REG32(RT_UDMA_TX_ADDR) = src;
     RT_REG32(RT_UDMA_TX_SIZE) = n;
     RT_REG32(RT_UDMA_TX_CFG) = RT_UDMA_CFG_EN;
-    while (RT_REG32(RT_UDMA_TX_CFG) & RT_UDMA_CFG_EN) {
-    }
+    while (RT_REG32(RT_UDMA_TX_CFG) & RT_UDMA_CFG_EN) rt_fc_wait_event();
     src += n;
     l3_offset += n;
     size -= n;
