@@ -3,7 +3,9 @@
 # external project with runtime/gap8/toolchain.cmake, the GAP8 side of the same tree (the
 # target runtime, the kernels for GAP8 and the guest test programs).
 cmake_minimum_required(VERSION 3.25)
-project(gap8_autotiler LANGUAGES C CXX ASM)
+# The project version is the one of `autotiler --version`, `gap8-emu --version`, the
+# installed CMake package and the pkg-config file.
+project(gap8_autotiler VERSION 0.1.0 LANGUAGES C CXX ASM)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +29,10 @@ if(CMAKE_CROSSCOMPILING)
   return()
 endif()
 set(GAP8_TARGET OFF)
+
+configure_file(cmake/at_version.h.in ${CMAKE_BINARY_DIR}/generated/at_version.h @ONLY)
+add_library(at_version INTERFACE)
+target_include_directories(at_version INTERFACE ${CMAKE_BINARY_DIR}/generated)
 
 option(AT_SANITIZE "Build host code with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(AT_FUZZ "Build the libFuzzer targets (needs clang)" OFF)

@@ -20,15 +20,14 @@ void csv_row(std::ostream& os, const std::vector<std::string>& fields) {
   os << '\n';
 }
 
-bool open_csv(const std::string& path, const std::vector<std::string>& header, std::ofstream* f,
+bool open_csv(const std::string& path, const std::vector<std::string>& header, OutputFile* f,
               std::string* err) {
   if (path.empty()) return true;
-  f->open(path);
-  if (!*f) {
-    *err = path + ": error: cannot write the CSV file\n";
+  if (!f->open(path, err)) {
+    *err += "\n";
     return false;
   }
-  csv_row(*f, header);
+  csv_row(f->stream(), header);
   return true;
 }
 

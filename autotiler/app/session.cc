@@ -35,9 +35,10 @@ bool run_session(const SessionOptions& opt, std::ostream& diag, Session* s) {
   return ok;
 }
 
-bool close_csv(const SessionOptions& opt, Session* s, std::ostream& diag) {
-  if (!s->csv.is_open() || s->csv.flush()) return true;
-  diag << opt.csv << ": error: cannot write the CSV file\n";
+bool close_csv(const SessionOptions&, Session* s, std::ostream& diag) {
+  std::string e;
+  if (!s->csv.is_open() || s->csv.commit(&e)) return true;
+  diag << e << "\n";
   return false;
 }
 

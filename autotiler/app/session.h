@@ -23,6 +23,7 @@
 
 #include "app/dataset.h"
 #include "app/engine.h"
+#include "flow/output_file.h"
 #include "ir/graph.h"
 #include "ref/weights.h"
 
@@ -46,7 +47,7 @@ struct Session {
   OutputMap heads;
   std::vector<Frame> frames;
   ref::WeightSet weights;
-  std::ofstream csv;  // open when a CSV file was asked for
+  OutputFile csv;     // open when a CSV file was asked for
   FramesRun run;      // run.frames[i] is frames[i]'s
 };
 
@@ -55,7 +56,7 @@ bool set_target(const std::string& name, SessionOptions* opt, std::ostream& diag
 
 bool run_session(const SessionOptions& opt, std::ostream& diag, Session* s);
 
-// Flushes the CSV file, when there is one; false with the message on diag.
+// Completes the CSV file, when there is one; false with the message on diag.
 bool close_csv(const SessionOptions& opt, Session* s, std::ostream& diag);
 
 }  // namespace at::app

@@ -4,7 +4,7 @@
 file(GLOB at_cli_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 list(SORT at_cli_commands)
 add_library(at_cli commands.cc args.cc common.cc ${at_cli_commands})
-target_link_libraries(at_cli PUBLIC at_ir PRIVATE at_front at_ref at_json)
+target_link_libraries(at_cli PUBLIC at_ir PRIVATE at_front at_ref at_json at_version)
 target_link_libraries(at_cli PRIVATE at_app)  # eval, stream
 # The tiler's subcommands (tile, plan, generate, run, calibrate).
 target_link_libraries(at_cli PRIVATE at_flow)
@@ -13,5 +13,5 @@ target_link_libraries(at_cli PRIVATE at_explore_flow)
 at_warnings(at_cli)
 
 add_executable(autotiler main.cc)
-target_link_libraries(autotiler PRIVATE at_cli)
+target_link_libraries(autotiler PRIVATE at_cli at_flow at_version)
 at_warnings(autotiler)

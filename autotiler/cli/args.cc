@@ -73,6 +73,7 @@ std::string Args::usage() const {
     if (s.kind != Spec::kPositional)
       line(s.name + (s.metavar.empty() ? "" : " " + s.metavar), s.help);
   line("--help", "print this help");
+  line("--", "the arguments after it are not options (a file name starting with -)");
   if (!epilog_.empty()) u += "\n" + epilog_;
   return u;
 }
@@ -83,15 +84,27 @@ int Args::fail(std::ostream& err, const std::string& msg) const {
   return 2;
 }
 
+int Args::check_applies(const std::vector<Applies>& table, std::ostream& err) const {
+  for (const Applies& a : table)
+    if (!a.applies && given(a.option))
+      return fail(err, "option " + a.option + " applies only " + a.when);
+  return -1;
+}
+
 int Args::parse(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   size_t next_pos = 0;
+  bool options_done = false;  // after "--" every argument is a positional
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
+    if (!options_done && a == "--") {
+      options_done = true;
+      continue;
+    }
+    if (!options_done && (a == "--help" || a == "-h")) {
       out << usage();
       return 0;
     }
-    if (a.size() > 1 && a[0] == '-') {
+    if (!options_done && a.size() > 1 && a[0] == '-') {
       const size_t eq = a.find('=');
       const std::string name = a.substr(0, eq);
       Spec* spec = nullptr;
@@ -113,6 +126,7 @@ int Args::parse(const std::vector<std::string>& args, std::ostream& out, std::os
         v = args[++i];
       }
       if (spec->kind == Spec::kString) {
+        if (v.empty()) return fail(err, "option " + name + " needs a non-empty value");
         const std::vector<std::string>& c = spec->choices;
         if (!c.empty() && std::find(c.begin(), c.end(), v) == c.end()) {
           std::string list;
@@ -136,6 +150,7 @@ int Args::parse(const std::vector<std::string>& args, std::ostream& out, std::os
     for (Spec& s : specs_)
       if (s.kind == Spec::kPositional && k++ == next_pos) spec = &s;
     if (!spec) return fail(err, "unexpected argument '" + a + "'");
+    if (a.empty()) return fail(err, spec->name + " is empty");
     *spec->s = a;
     spec->seen = true;
     ++next_pos;

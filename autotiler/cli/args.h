@@ -36,6 +36,17 @@ class Args {
 
   // -1: go on. 0: --help was printed to out. 2: a usage error was printed to err.
   int parse(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+  // The options a command reads only in some cases (a target, a mode, another option): one
+  // table per command, checked after parse(). An option given where it does not apply is a
+  // usage error naming when it does, never silently ignored.
+  //   a.check_applies({{"--mhz", target == "emu", "with --target emu"}}, err)
+  struct Applies {
+    std::string option;
+    bool applies;
+    std::string when;  // "with --target emu"
+  };
+  // -1: go on. 2: a usage error was printed to err.
+  int check_applies(const std::vector<Applies>& table, std::ostream& err) const;
   // Whether an option or flag was given on the command line.
   bool given(const std::string& name) const;
   std::string usage() const;

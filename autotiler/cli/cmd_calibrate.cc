@@ -7,7 +7,10 @@
 #include "cli/common.h"
 #include "flow/calibrate.h"
 #include "flow/compile.h"
+#include "flow/output_file.h"
 #include "flow/toolchain.h"
+#include "ref/input.h"
+#include "ref/weights.h"
 
 namespace at::cli {
 
@@ -27,10 +30,32 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   a.option("--weights", "DIR", "with --graph: folder of its weight files", &weights);
   a.option("--input", "FRAME", "with --graph: input frame (default synthetic)", &input);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--weights", !graph.empty(), "with --graph"},
+                                {"--input", !graph.empty(), "with --graph"}},
+                               err);
+      rc >= 0)
+    return rc;
   std::string why;
   if (!target_available(Target::kEmu, &why)) {
     err << "autotiler calibrate: error: " << why << "\n";
     return 1;
+  }
+  // Every input and the output are checked before the minutes of emulator runs.
+  OutputFile table_file;
+  if (!table_file.open(file, &why)) {
+    err << why << "\n";
+    return 1;
+  }
+  if (!graph.empty()) {
+    Graph g;
+    if (int rc = load_graph(graph, "", &g, err); rc >= 0) return rc;
+    ref::WeightSet w;
+    std::vector<int16_t> in;
+    if (!ref::load_weights(g, weights, &w, &why) ||
+        (!input.empty() && !ref::load_input(g, input, &in, &why))) {
+      err << why;
+      return 1;
+    }
   }
   CalibrationOptions o;
   o.plans = int(plans);
@@ -50,13 +75,10 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
                    (graph.empty() ? std::string() : " --graph " + source_name_for(graph)) +
                    " (gap8-emu, " + std::to_string(r.runs) + " runs, " + std::to_string(r.samples) +
                    " samples)";
-  {
-    std::ofstream f(file, std::ios::binary | std::ios::trunc);
-    f << cost_table_source(r.table);
-    if (!f) {
-      err << "autotiler calibrate: error: cannot write " << file << "\n";
-      return 1;
-    }
+  table_file.stream() << cost_table_source(r.table);
+  if (!table_file.commit(&e)) {
+    err << e << "\n";
+    return 1;
   }
   out << "wrote " << file << " (" << r.runs << " runs, " << r.samples << " samples)\n";
   out << "check (the model's picks, default L1 budget): cycles without L3\n";

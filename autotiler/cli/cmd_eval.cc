@@ -42,6 +42,9 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
       "  autotiler eval graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
       "      --dataset ../shared/himax-dev --csv himax.csv\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--mhz", target_name == "emu", "with --target emu"}}, err);
+      rc >= 0)
+    return rc;
   if (dataset.empty()) {
     err << "autotiler eval: --dataset DIR is required\n" << a.usage();
     return 2;
@@ -93,7 +96,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
            std::to_string(r.out.collision), fixed(prob, 6), pred ? "1" : "0"});
     if (session.csv.is_open())
       app::csv_row(
-          session.csv,
+          session.csv.stream(),
           {f.sequence, f.name.substr(f.sequence.empty() ? 0 : f.sequence.size() + 1),
            std::to_string(f.label), std::to_string(r.out.steering), std::to_string(r.out.collision),
            fixed(std::ldexp(double(r.out.steering), -session.heads.steering_frac), 6),

@@ -83,6 +83,12 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
       "  autotiler explore graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
       "      --min-fps closed-loop --max-power-mw 100 -o build/report\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--weights", !from_json, "with GRAPH, not --from-json"},
+                                {"--input", !from_json, "with GRAPH, not --from-json"},
+                                {"--mode", !from_json, "with GRAPH, not --from-json"}},
+                               err);
+      rc >= 0)
+    return rc;
   if (out_dir.empty()) {
     err << "autotiler explore: missing -o DIR\n(see autotiler explore --help)\n";
     return 2;

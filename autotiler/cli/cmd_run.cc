@@ -68,6 +68,11 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   a.flag("--no-check", "do not compare with the reference executor", &no_check);
   a.flag("--json", "JSON output", &json);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--mhz", target == "emu", "with --target emu"},
+                                {"--in-process", target == "emu", "with --target emu"}},
+                               err);
+      rc >= 0)
+    return rc;
   RunOptions o;
   if (target == "host") {
     o.target = Target::kHost;

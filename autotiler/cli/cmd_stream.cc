@@ -67,6 +67,9 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
       "  autotiler stream graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
       "      --frames ../shared/himax-dev/test_2 --camera-fps 30 --compute-ms 166.7\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--mhz", target_name == "emu", "with --target emu"}}, err);
+      rc >= 0)
+    return rc;
   double fps = 0, compute = -1, spi_mhz = 0, vmax = 0, mhz = 0;
   if (frames_dir.empty()) {
     err << "autotiler stream: --frames DIR is required\n" << a.usage();
@@ -153,7 +156,7 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
            c.stop ? "1" : "0", t_in, t_out});
     if (session.csv.is_open())
       app::csv_row(
-          session.csv,
+          session.csv.stream(),
           {frames[i].name, std::to_string(r.out.steering), std::to_string(r.out.collision),
            fixed(prob, 6), fixed(c.p, 6), fixed(c.s, 6), fixed(c.velocity, 6), fixed(c.yaw, 6),
            c.stop ? "1" : "0", fixed(ft.infer_start * 1e3, 3), fixed(ft.result * 1e3, 3),

@@ -47,6 +47,11 @@ int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostre
   a.option("--weights", "DIR", "with --measure: folder of the weight files", &weights);
   a.option("--input", "FRAME", "with --measure: input frame (default synthetic)", &input);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--weights", tf.measure > 0, "with --measure"},
+                                {"--input", tf.measure > 0, "with --measure"}},
+                               err);
+      rc >= 0)
+    return rc;
   Graph g;
   if (int rc = load_graph(graph, tf.mode, &g, err); rc >= 0) return rc;
   TilingOptions opt = tiling_options(tf);

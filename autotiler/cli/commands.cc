@@ -1,5 +1,7 @@
 #include "cli/commands.h"
 
+#include "at_version.h"
+
 namespace at::cli {
 
 #define AT_COMMAND(name, summary) \
@@ -20,7 +22,8 @@ namespace {
 
 void usage(std::ostream& os) {
   os << "usage: autotiler COMMAND [ARGS...]\n"
-        "       autotiler COMMAND --help\n\n"
+        "       autotiler COMMAND --help\n"
+        "       autotiler --version\n\n"
         "commands:\n";
   size_t w = 0;
   for (const Command& c : commands()) w = std::max(w, std::string(c.name).size());
@@ -39,6 +42,10 @@ int run_main(const std::vector<std::string>& args, std::ostream& out, std::ostre
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     usage(out);
+    return 0;
+  }
+  if (args[0] == "--version") {
+    out << "autotiler " << AT_VERSION << "\n";
     return 0;
   }
   for (const Command& c : commands())

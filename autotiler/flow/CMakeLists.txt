@@ -1,6 +1,6 @@
 # at_flow: compile (tile + plan + emit), build (host cc or the GAP8 cross compiler) and run
 # (host or gap8-emu) a graph, and parse what the program prints.
-add_library(at_flow calibrate.cc compile.cc measure.cc process.cc toolchain.cc run.cc runner.cc)
+add_library(at_flow calibrate.cc compile.cc interrupt.cc measure.cc output_file.cc process.cc toolchain.cc run.cc runner.cc)
 target_include_directories(at_flow PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_BINARY_DIR}/..)
 target_link_libraries(at_flow PUBLIC at_ir at_tiling at_memory at_codegen at_ref PRIVATE at_front gap8emu)
 

@@ -1,8 +1,43 @@
 #include "flow/compile.h"
 
+#include <algorithm>
+
 #include "ops/op.h"
 
 namespace at {
+namespace {
+
+// A plan over the L2 capacity: which node's step holds the most bytes and what they are, and
+// the option that helps (weights streamed from L3 in chunks), appended to *err.
+void explain_l2_overflow(const Graph& g, mem::PlanOptions po, std::string* err) {
+  if (po.l2_capacity <= 0) return;
+  const bool streaming = po.prefetch_weights && po.weight_chunk_bytes > 0;
+  po.l2_capacity = 0;
+  mem::MemoryPlan mp;
+  std::string e;
+  if (!mem::plan_memory(g, po, &mp, &e)) return;  // not a matter of capacity
+  int steps = 0;
+  for (const mem::Buffer& b : mp.buffers) steps = std::max(steps, b.last + 1);
+  std::vector<int64_t> live(size_t(steps), 0);
+  for (const mem::Buffer& b : mp.buffers)
+    for (int s = b.first; s <= b.last; ++s) live[size_t(s)] += b.size;
+  const int worst = int(std::max_element(live.begin(), live.end()) - live.begin());
+  if (worst >= int(mp.order.size())) return;
+  std::vector<const mem::Buffer*> at;
+  for (const mem::Buffer& b : mp.buffers)
+    if (b.first <= worst && worst <= b.last) at.push_back(&b);
+  std::stable_sort(at.begin(), at.end(),
+                   [](const mem::Buffer* a, const mem::Buffer* b) { return a->size > b->size; });
+  std::string what;
+  for (size_t i = 0; i < at.size() && i < 3; ++i)
+    what += (i ? ", " : "") + at[i]->name + " " + std::to_string(at[i]->size) + " B";
+  *err += "; the most bytes live at once, " + std::to_string(live[size_t(worst)]) +
+          ", are at node '" + g.nodes[size_t(mp.order[size_t(worst)])].name + "' (" + what + ")";
+  *err += streaming ? "; a smaller --chunk-bytes or --l1-budget may help"
+                    : "; try --stream (weights streamed from L3 in chunks, not kept whole in L2)";
+}
+
+}  // namespace
 
 bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std::string* err) {
   TilingPlan tp;
@@ -22,7 +57,10 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
                                             n.best.wmode != WeightsMode::kResident
                                         ? n.best.kout_tile
                                         : -1);
-  if (!mem::plan_memory(g, po, &out->memory, err)) return false;
+  if (!mem::plan_memory(g, po, &out->memory, err)) {
+    explain_l2_overflow(g, po, err);
+    return false;
+  }
   EmitOptions eo;
   eo.source_name = opt.source_name.empty() ? source_name_for(g.file) : opt.source_name;
   return emit_network(g, out->tiling, out->memory, eo, &out->files, err);

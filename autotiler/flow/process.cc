@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -64,7 +65,16 @@ bool run_process(const std::vector<std::string>& argv, const std::vector<std::st
   *r = ProcessResult{};
   const std::string out_path = scratch_dir + "/.stdout", err_path = scratch_dir + "/.stderr";
   std::vector<std::string> envs;
-  for (char** e = environ; *e; ++e) envs.push_back(*e);
+  // The extra entries replace inherited ones of the same name.
+  auto named = [](const std::string& entry, const std::string& other) {
+    const size_t eq = other.find('=');
+    return entry.compare(0, eq + 1, other, 0, eq + 1) == 0;
+  };
+  for (char** e = environ; *e; ++e) {
+    bool replaced = false;
+    for (const std::string& x : env) replaced = replaced || named(*e, x);
+    if (!replaced) envs.push_back(*e);
+  }
   for (const std::string& e : env) envs.push_back(e);
   std::vector<char*> cargv, cenv;
   for (const std::string& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
@@ -77,6 +87,8 @@ bool run_process(const std::vector<std::string>& argv, const std::vector<std::st
     return false;
   }
   if (pid == 0) {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) signal(sig, SIG_DFL);
+    setpgid(0, 0);  // its own group: a signal's cleanup stops it with all its children
     int fo = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     int fe = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fo < 0 || fe < 0) _exit(126);
@@ -88,13 +100,16 @@ bool run_process(const std::vector<std::string>& argv, const std::vector<std::st
     execvp(cargv[0], cargv.data());
     _exit(127);
   }
+  set_interrupt_child(pid);
   int st = 0;
   while (waitpid(pid, &st, 0) < 0) {
     if (errno != EINTR) {
+      set_interrupt_child(0);
       *err = std::string("waitpid: ") + std::strerror(errno);
       return false;
     }
   }
+  set_interrupt_child(0);
   r->status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
   read_file(out_path, &r->out);
   read_file(err_path, &r->err);
@@ -140,6 +155,7 @@ void remove_tree(const std::string& dir) {
 
 WorkDir::~WorkDir() {
   if (remove_) remove_tree(path_);
+  on_signal_.release();
 }
 
 bool WorkDir::open(const std::string& given, const std::string& prefix, bool keep,
@@ -150,6 +166,7 @@ bool WorkDir::open(const std::string& given, const std::string& prefix, bool kee
   }
   if (!make_temp_dir(prefix, &path_, err)) return false;
   remove_ = !keep;
+  if (remove_) on_signal_.track(path_);
   return true;
 }
 

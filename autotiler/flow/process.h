@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "flow/interrupt.h"
+
 namespace at {
 
 struct ProcessResult {
@@ -35,7 +37,8 @@ bool make_temp_dir(const std::string& prefix, std::string* dir, std::string* err
 void remove_tree(const std::string& dir);
 
 // The work folder of one build-and-run: the given folder (kept), or when none is given a new
-// temporary one, removed when this object goes unless keep is set.
+// temporary one, removed when this object goes unless keep is set, and on a signal
+// (flow/interrupt.h) unless keep is set.
 class WorkDir {
  public:
   WorkDir() = default;
@@ -48,6 +51,7 @@ class WorkDir {
  private:
   std::string path_;
   bool remove_ = false;
+  CleanupPath on_signal_;
 };
 
 }  // namespace at

@@ -103,7 +103,8 @@ bool build_program(Target target, const std::string& src_dir,
   argv.push_back("-o");
   argv.push_back(*program);
   ProcessResult pr;
-  if (!run_process(argv, {}, work_dir, &pr, err)) return false;
+  // The compiler's own temporary files go into the work folder, which a signal removes.
+  if (!run_process(argv, {"TMPDIR=" + work_dir}, work_dir, &pr, err)) return false;
   if (pr.status != 0) {
     *err = "building the generated code failed:\n" + command_line(argv) + "\n" + pr.out + pr.err;
     return false;

@@ -37,17 +37,10 @@ bool load_pgm(const Graph& g, const Tensor& t, const std::string& path,
            "\n";
     return false;
   }
-  if (int64_t(b.size() - pos) != w * h) {
-    *err = path + ": error: the PGM raster has " + std::to_string(b.size() - pos) +
-           " bytes, expected " + std::to_string(w * h) + "\n";
+  if (const std::string why = gap8emu::pgm_raster_problem(b, ph); !why.empty()) {
+    *err = path + ": error: " + why + "\n";
     return false;
   }
-  for (size_t i = pos; i < b.size(); ++i)
-    if (b[i] > maxval) {
-      *err = path + ": error: PGM pixel " + std::to_string(i - pos) + " is " +
-             std::to_string(b[i]) + ", above maxval " + std::to_string(maxval) + "\n";
-      return false;
-    }
   out->resize(size_t(t.shape.elems()));
   const int cx = g.input.frame_w ? g.input.crop_x : 0, cy = g.input.frame_w ? g.input.crop_y : 0;
   for (int y = 0; y < t.shape.h; ++y)

@@ -37,7 +37,7 @@ target_link_libraries(gap8emu PUBLIC gap8_host_io)
 at_warnings(gap8emu)
 
 add_executable(gap8-emu main.cc)
-target_link_libraries(gap8-emu PRIVATE gap8emu)
+target_link_libraries(gap8-emu PRIVATE gap8emu at_version)
 at_warnings(gap8-emu)
 
 # The register header of the target runtime, written from the address table.

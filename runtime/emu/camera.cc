@@ -196,7 +196,7 @@ void Camera::complete(uint32_t serial) {
   PgmHeader ph;
   if (!read_input_file(path, kMaxFrameBytes, &bytes, &err) || !parse_pgm_header(bytes, &ph) ||
       ph.maxval < 1 || ph.maxval > 255 || ph.width != kCamWidth || ph.height != kCamHeight ||
-      bytes.size() - ph.raster < size_t(kCamWidth) * kCamHeight) {
+      !(err = pgm_raster_problem(bytes, ph)).empty()) {
     host_.fault(host_.core(kFc), StopReason::kDeviceError,
                 "camera: " + path + ": not a 324x244 8-bit binary PGM" +
                     (err.empty() ? "" : " (" + err + ")"));

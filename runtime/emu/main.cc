@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "at_version.h"
 #include "emulator.h"
 #include "platform.h"
 
@@ -31,6 +32,7 @@ const char kUsage[] =
     "  --spi-mhz F         SPI clock in MHz (default 10)\n"
     "  --device-log FILE   one line per camera capture and SPI send (FC cycles)\n"
     "  -q, --quiet         no summary on stderr\n"
+    "  --version           print the version and exit\n"
     "  --                  the next argument is the program, even if it starts with -\n"
     "exit code: the guest's exit status, or 100 bad address, 101 misaligned, 102 illegal\n"
     "instruction, 103 stack overflow, 104 max cycles, 105 deadlock, 106 bad system call,\n"
@@ -110,6 +112,9 @@ int main(int argc, char** argv) {
       options_done = true;
     } else if (a == "-h" || a == "--help") {
       std::fputs(kUsage, stdout);
+      return 0;
+    } else if (a == "--version") {
+      std::printf("gap8-emu %s\n", AT_VERSION);
       return 0;
     } else if (a == "-q" || a == "--quiet") {
       quiet = true;

@@ -80,16 +80,17 @@ namespace at::app {
 namespace {
 
 TEST(Csv, OpenWritesTheHeaderOrNamesTheFile) {
-  std::ofstream f;
+  OutputFile f;
   std::string err;
   EXPECT_TRUE(open_csv("", {"a"}, &f, &err));  // no file asked for
   EXPECT_FALSE(f.is_open());
   EXPECT_FALSE(open_csv("no_such_dir/x.csv", {"a"}, &f, &err));
-  EXPECT_EQ(err, "no_such_dir/x.csv: error: cannot write the CSV file\n");
+  EXPECT_EQ(err, "no_such_dir/x.csv: error: cannot write the file (No such file or directory)\n");
   const std::string path = ::testing::TempDir() + "/open_csv_test.csv";
-  std::ofstream g;
+  OutputFile g;
   ASSERT_TRUE(open_csv(path, {"frame", "x,y"}, &g, &err));
-  g.close();
+  EXPECT_FALSE(std::ifstream(path)) << "the CSV appears only when complete";
+  ASSERT_TRUE(g.commit(&err)) << err;
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);

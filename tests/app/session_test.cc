@@ -49,7 +49,7 @@ TEST(Session, RunsEveryFrameAndOpensTheCsv) {
   ASSERT_EQ(s.frames.size(), 3u);
   ASSERT_EQ(s.run.frames.size(), 3u);
   EXPECT_EQ(s.frames[2].name, "frame_3.pgm");
-  csv_row(s.csv, {s.frames[0].name, std::to_string(s.run.frames[0].out.steering)});
+  csv_row(s.csv.stream(), {s.frames[0].name, std::to_string(s.run.frames[0].out.steering)});
   ASSERT_TRUE(close_csv(o, &s, diag));
   EXPECT_EQ(read(o.csv),
             "frame,steering\nframe_1.pgm," + std::to_string(s.run.frames[0].out.steering) + "\n");

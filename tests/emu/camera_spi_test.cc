@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "camera.h"
 #include "fake_host.h"
@@ -64,6 +65,37 @@ TEST(Camera, CaptureWithoutFramesIsADeviceError) {
   ASSERT_EQ(h.faults.size(), 1u);
   EXPECT_NE(h.faults[0].find("no camera frames (run gap8-emu with --frames DIR)"),
             std::string::npos);
+}
+
+// A full-frame capture of the one frame in a fresh folder; the faults it caused.
+std::vector<std::string> capture_faults(const std::string& name, const std::string& bytes) {
+  emutest::FakeHost h;
+  const std::string dir = temp_dir(name.c_str());
+  std::ofstream(dir + "/frame_1.pgm", std::ios::binary) << bytes;
+  h.cfg.camera_frames_dir = dir;
+  h.clocks.ticks_per_sec = 1000;
+  Camera cam(h.env());
+  std::string err;
+  EXPECT_TRUE(cam.configure(&err) && cam.open(&err)) << err;
+  Access a = h.at(kFc, 1);
+  EXPECT_EQ(cam.write(a, 0, 0x20, 1u << 31), Acc::kOk);
+  EXPECT_EQ(cam.write(a, 0, 0x00, 0x1C000100), Acc::kOk);
+  EXPECT_EQ(cam.write(a, 0, 0x04, kCamWidth * kCamHeight), Acc::kOk);
+  EXPECT_EQ(cam.write(a, 0, 0x08, 1u << 4), Acc::kOk);
+  h.run_events();
+  return h.faults;
+}
+
+// The frames the AutoTiler's PGM reader refuses (ref/input.cc), the camera refuses too.
+TEST(Camera, FramesWithTrailingBytesOrPixelsAboveMaxvalAreDeviceErrors) {
+  const std::string raster(size_t(kCamWidth) * kCamHeight, '\x10');
+  EXPECT_TRUE(capture_faults("emu_camera_ok", "P5\n324 244\n255\n" + raster).empty());
+  std::vector<std::string> f = capture_faults("emu_camera_trailing", "P5\n324 244\n255\n" + raster + "x");
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NE(f[0].find("the PGM raster has 79057 bytes, expected 79056"), std::string::npos) << f[0];
+  f = capture_faults("emu_camera_maxval", "P5\n324 244\n15\n" + raster);
+  ASSERT_EQ(f.size(), 1u);
+  EXPECT_NE(f[0].find("PGM pixel 0 is 16, above maxval 15"), std::string::npos) << f[0];
 }
 
 TEST(Camera, FrameRateOutOfRange) {

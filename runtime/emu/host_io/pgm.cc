@@ -37,4 +37,16 @@ bool parse_pgm_header(const std::vector<uint8_t>& b, PgmHeader* h) {
   return true;
 }
 
+std::string pgm_raster_problem(const std::vector<uint8_t>& b, const PgmHeader& h) {
+  const size_t have = b.size() >= h.raster ? b.size() - h.raster : 0;
+  if (h.width < 0 || h.height < 0 || int64_t(have) != h.width * h.height)
+    return "the PGM raster has " + std::to_string(have) + " bytes, expected " +
+           std::to_string(h.width * h.height);
+  for (size_t i = h.raster; i < b.size(); ++i)
+    if (b[i] > h.maxval)
+      return "PGM pixel " + std::to_string(i - h.raster) + " is " + std::to_string(b[i]) +
+             ", above maxval " + std::to_string(h.maxval);
+  return "";
+}
+
 }  // namespace gap8emu

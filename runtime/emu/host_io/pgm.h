@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace gap8emu {
@@ -19,6 +20,12 @@ struct PgmHeader {
 // then the single whitespace byte before the raster. False if the header is malformed;
 // the fields are not range-checked.
 bool parse_pgm_header(const std::vector<uint8_t>& bytes, PgmHeader* h);
+
+// What is wrong with the raster after a parsed header, or "" when it is exactly
+// width x height bytes, none above maxval: "the PGM raster has N bytes, expected M" or
+// "PGM pixel I is V, above maxval M". Every reader of frames (the AutoTiler's input, the
+// emulator's camera) applies it, so a frame one accepts the others accept.
+std::string pgm_raster_problem(const std::vector<uint8_t>& bytes, const PgmHeader& h);
 
 }  // namespace gap8emu
 

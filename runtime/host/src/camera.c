@@ -96,6 +96,11 @@ rt_camera_id_t rt_camera_capture_async(uint8_t* l2) {
   static uint8_t frame[RT_CAMERA_WIDTH * RT_CAMERA_HEIGHT];
   if (fread(frame, 1, sizeof frame, f) != sizeof frame)
     rt_host_fatal("camera: %s: short PGM raster", path);
+  /* The checks of the emulator's camera and the AutoTiler's reader (host_io/pgm.h). */
+  if (fgetc(f) != EOF) rt_host_fatal("camera: %s: bytes after the PGM raster", path);
+  for (size_t i = 0; i < sizeof frame; i++)
+    if (frame[i] > maxval)
+      rt_host_fatal("camera: %s: PGM pixel %zu is %u, above maxval %u", path, i, frame[i], maxval);
   fclose(f);
   free(path);
   for (uint32_t y = 0; y < win_h; y++)

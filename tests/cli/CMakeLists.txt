@@ -1,0 +1,13 @@
+# The commands as a user runs them: processes (signals, --version), every command example of
+# the docs, and the installed package used by another CMake project.
+add_executable(test_cli_process process_test.cc)
+target_link_libraries(test_cli_process PRIVATE GTest::gtest_main)
+target_compile_definitions(test_cli_process PRIVATE
+  AT_CLI_BIN="$<TARGET_FILE:autotiler>"
+  AT_EMU_BIN="$<TARGET_FILE:gap8-emu>"
+  AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  AT_VERSION_EXPECTED="${PROJECT_VERSION}")
+add_dependencies(test_cli_process autotiler gap8-emu)
+at_test_runs_the_flow(test_cli_process)
+at_warnings(test_cli_process)
+gtest_discover_tests(test_cli_process)
