@@ -35,15 +35,15 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
                                err);
       rc >= 0)
     return rc;
-  std::string why;
-  if (!target_available(Target::kEmu, &why)) {
-    err << "autotiler calibrate: error: " << why << "\n";
-    return 1;
-  }
   // Every input and the output are checked before the minutes of emulator runs.
+  std::string why;
   OutputFile table_file;
   if (!table_file.open(file, &why)) {
     err << why << "\n";
+    return 1;
+  }
+  if (!target_available(Target::kEmu, &why)) {
+    err << "autotiler calibrate: error: " << why << "\n";
     return 1;
   }
   if (!graph.empty()) {

@@ -3,6 +3,7 @@
 
 #include "cli/args.h"
 #include "cli/common.h"
+#include "cli/memory_flags.h"
 #include "cli/tiling_flags.h"
 #include "flow/measure.h"
 #include "tiling/tiling.h"
@@ -44,19 +45,23 @@ int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostre
   a.flag("--candidates", "list every feasible candidate with its L1 bytes and predicted cycles",
          &candidates);
   add_tiling_flags(a, &tf);
+  MemoryFlags mf;
+  add_memory_flags(a, &mf);
   a.option("--weights", "DIR", "with --measure: folder of the weight files", &weights);
   a.option("--input", "FRAME", "with --measure: input frame (default synthetic)", &input);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
-  if (int rc = a.check_applies({{"--weights", tf.measure > 0, "with --measure"},
-                                {"--input", tf.measure > 0, "with --measure"}},
-                               err);
-      rc >= 0)
-    return rc;
+  // The memory options shape the plans the --measure runs build (the same as generate's).
+  std::vector<Args::Applies> applies;
+  for (const char* o : {"--weights", "--input", "--planner", "--l2-capacity", "--reorder",
+                        "--inplace", "--prefetch", "--chunk-bytes", "--stream"})
+    applies.push_back({o, tf.measure > 0, "with --measure"});
+  if (int rc = a.check_applies(applies, err); rc >= 0) return rc;
   Graph g;
   if (int rc = load_graph(graph, tf.mode, &g, err); rc >= 0) return rc;
   TilingOptions opt = tiling_options(tf);
   RunOptions ro;
   ro.compile.tiling = opt;
+  apply_memory_flags(mf, &ro.compile.memory);
   ro.weights_dir = weights;
   ro.input_path = input;
   EmuMeasurer measurer(ro);

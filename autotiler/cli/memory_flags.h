@@ -1,5 +1,5 @@
-// The memory-planning options shared by `autotiler plan`, `generate` and `run` (one
-// declaration, so the three commands take the same flags): --planner, --l2-capacity,
+// The memory-planning options shared by `autotiler plan`, `generate`, `run` and `tile` (one
+// declaration, so the commands take the same flags): --planner, --l2-capacity,
 // --reorder, --inplace, --prefetch, --chunk-bytes, --stream. Defined in cmd_plan.cc.
 #pragma once
 

@@ -29,12 +29,19 @@ void explain_l2_overflow(const Graph& g, mem::PlanOptions po, std::string* err) 
   std::stable_sort(at.begin(), at.end(),
                    [](const mem::Buffer* a, const mem::Buffer* b) { return a->size > b->size; });
   std::string what;
-  for (size_t i = 0; i < at.size() && i < 3; ++i)
-    what += (i ? ", " : "") + at[i]->name + " " + std::to_string(at[i]->size) + " B";
+  int64_t weights = 0;
+  for (size_t i = 0; i < at.size(); ++i) {
+    if (at[i]->kind == mem::BufferKind::kWeights) weights += at[i]->size;
+    if (i < 3) what += (i ? ", " : "") + at[i]->name + " " + std::to_string(at[i]->size) + " B";
+  }
   *err += "; the most bytes live at once, " + std::to_string(live[size_t(worst)]) +
           ", are at node '" + g.nodes[size_t(mp.order[size_t(worst)])].name + "' (" + what + ")";
-  *err += streaming ? "; a smaller --chunk-bytes or --l1-budget may help"
-                    : "; try --stream (weights streamed from L3 in chunks, not kept whole in L2)";
+  if (weights * 4 >= live[size_t(worst)] && !streaming)
+    *err += "; try --stream (weights streamed from L3 in chunks, not kept whole in L2)";
+  else if (weights * 4 >= live[size_t(worst)])
+    *err += "; a smaller --chunk-bytes may help";
+  else
+    *err += "; feature maps dominate: try --reorder, --inplace or --planner offset";
 }
 
 }  // namespace

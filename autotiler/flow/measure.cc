@@ -15,6 +15,9 @@ bool EmuMeasurer::measure(const Graph& g, const TilingPlan& p, std::vector<doubl
                           std::string* err) {
   RunOptions o = base_;
   o.tiling = &p;
+  node_cycles->clear();
+  Compiled c;
+  if (!compile_tiled(g, p, o.compile, &c, err)) return true;  // skipped: *err says why
   RunResult r;
   if (!run_graph(g, o, &r, err)) {
     *err = "--measure run " + std::to_string(runs_ + 1) + ": " + *err;

@@ -504,6 +504,34 @@ bool read_text_file(const std::string& path, std::string* text, std::string* why
   return true;
 }
 
+// The files of the 'extends' chain being read (outermost first), to name a cycle.
+class ExtendsChain {
+ public:
+  explicit ExtendsChain(const std::string& file) { files().push_back(file); }
+  ~ExtendsChain() { files().pop_back(); }
+  // "a.yaml -> b.yaml -> a.yaml" when base is a file of the chain, else "".
+  std::string cycle_to(const std::string& base) const {
+    std::error_code ec;
+    const auto canon = [&](const std::string& f) {
+      return std::filesystem::weakly_canonical(f, ec).string();
+    };
+    const std::string b = canon(base);
+    for (size_t i = 0; i < files().size(); ++i)
+      if (canon(files()[i]) == b) {
+        std::string s;
+        for (size_t k = i; k < files().size(); ++k) s += files()[k] + " -> ";
+        return s + base;
+      }
+    return "";
+  }
+
+ private:
+  static std::vector<std::string>& files() {
+    thread_local std::vector<std::string> f;
+    return f;
+  }
+};
+
 // A graph that extends another: the base graph with a new name and, optionally, every
 // accumulating node's mode or every parameter replaced (docs/graph-format.md, "extends").
 bool read_extends(Reader& r, const YAML::Node& root, const std::string& file_name, int depth,
@@ -524,6 +552,9 @@ bool read_extends(Reader& r, const YAML::Node& root, const std::string& file_nam
   std::string text, why;
   if (!read_text_file(path, &text, &why))
     return r.fail(e->value.Mark(), "cannot read the base graph " + path + ": " + why);
+  ExtendsChain chain(file_name);
+  if (const std::string cycle = chain.cycle_to(path); !cycle.empty())
+    return r.fail(e->value.Mark(), "'extends' cycle: " + cycle);
   std::string base_err;
   if (!parse_impl(text, path, depth + 1, g, &base_err)) {
     r.fail(e->value.Mark(), "the base graph " + path + " has errors:");
@@ -606,8 +637,17 @@ bool parse_impl(const std::string& text, const std::string& file_name, int depth
   SourceMap src;
   bool ok = false;
   try {
-    const YAML::Node root = YAML::Load(text);
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    const YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
     Reader r(&d);
+    if (docs.size() > 1) {
+      // yaml-cpp marks a document by its first node; "---" is the line above.
+      const YAML::Mark m = docs[1].Mark();
+      d.error(d.loc(m.line, m.column),
+              "a second YAML document: a graph file holds one (remove the '---' before it)");
+      *err = d.str();
+      return false;
+    }
     if (root.IsMap() && root["extends"])
       ok = read_extends(r, root, file_name, depth, g);
     else

@@ -127,7 +127,16 @@ bool tile_graph(const Graph& g, const TilingOptions& opt, TilingPlan* out, std::
     TilingPlan trial = *out;
     for (NodeTiling& n : trial.nodes) n.best = n.candidates[std::min(k, n.candidates.size() - 1)];
     std::vector<double> cyc;
-    if (!opt.measurer->measure(g, trial, &cyc, err)) return false;
+    std::string why;
+    if (!opt.measurer->measure(g, trial, &cyc, &why)) {
+      *err = why;
+      return false;
+    }
+    if (cyc.empty()) {
+      out->notes.push_back("--measure run " + std::to_string(k + 1) + " (candidate " +
+                           std::to_string(k + 1) + " of every node) skipped: " + why);
+      continue;
+    }
     if (cyc.size() != out->nodes.size()) {
       *err = "internal: the measurer returned " + std::to_string(cyc.size()) + " node cycles";
       return false;
@@ -137,7 +146,12 @@ bool tile_graph(const Graph& g, const TilingOptions& opt, TilingPlan* out, std::
   }
   for (NodeTiling& n : out->nodes) {
     const size_t k = std::min(n.candidates.size(), runs);
-    std::stable_sort(n.candidates.begin(), n.candidates.begin() + long(k), better);
+    // A candidate of a skipped run is not known to run at all: the measured ones go first.
+    std::stable_sort(n.candidates.begin(), n.candidates.begin() + long(k),
+                     [](const Tiling& a, const Tiling& b) {
+                       if ((a.measured >= 0) != (b.measured >= 0)) return a.measured >= 0;
+                       return better(a, b);
+                     });
     n.best = n.candidates.front();
   }
   return true;
@@ -188,6 +202,7 @@ std::string describe(const Graph& g, const TilingPlan& p, bool candidates) {
         s += line;
       }
   }
+  for (const std::string& n : p.notes) s += "note: " + n + "\n";
   return s;
 }
 

@@ -92,6 +92,8 @@ bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err);
 // node's measured cycles (its layer without the L3 transfer); the flow implements it (tiling
 // does not depend on the build machinery). Layers run one after the other, each with L1 to
 // itself, so one run measures one candidate of every node at once: --measure K costs K runs.
+// A candidate set that cannot run (its memory plan overflows L2) is skipped, not fatal:
+// measure returns true with node_cycles empty and the reason in *err.
 class Measurer {
  public:
   virtual ~Measurer() = default;
@@ -118,6 +120,7 @@ struct TilingPlan {
   int64_t l1_budget = 0;
   int cores = 0;
   std::vector<NodeTiling> nodes;  // per graph node
+  std::vector<std::string> notes;  // --measure runs skipped, and why
   int64_t l1_peak() const;
   double predicted_cycles() const;
 };

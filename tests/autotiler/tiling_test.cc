@@ -159,6 +159,43 @@ TEST(Tiling, MeasureKeepsTheFastestMeasuredOfTheKBest) {
   EXPECT_FALSE(tile_graph(g, opt, &p, &err));
 }
 
+// A measurer whose first candidate set cannot run (as when its plan overflows L2).
+class SkippingMeasurer : public FakeMeasurer {
+ public:
+  bool measure(const Graph& g, const TilingPlan& p, std::vector<double>* cyc,
+               std::string* err) override {
+    if (runs++ == 0) {
+      cyc->clear();
+      *err = "the plan overflows L2";
+      return true;
+    }
+    --runs;
+    return FakeMeasurer::measure(g, p, cyc, err);
+  }
+};
+
+TEST(Tiling, MeasureSkipsACandidateSetThatCannotRunAndSaysSo) {
+  const Graph g = dronet();
+  TilingOptions opt;
+  SkippingMeasurer sm;
+  opt.measure_k = 2;
+  opt.measurer = &sm;
+  TilingPlan p;
+  std::string err;
+  ASSERT_TRUE(tile_graph(g, opt, &p, &err)) << err;
+  ASSERT_EQ(p.notes.size(), 1u);
+  EXPECT_EQ(p.notes[0],
+            "--measure run 1 (candidate 1 of every node) skipped: the plan overflows L2");
+  EXPECT_NE(describe(g, p, false).find("note: --measure run 1 (candidate 1 of every node) "
+                                       "skipped: the plan overflows L2\n"),
+            std::string::npos);
+  for (const NodeTiling& n : p.nodes) {
+    if (n.candidates.size() > 1) {
+      EXPECT_GE(n.candidates[0].measured, 0) << "run 2 measured it";
+    }
+  }
+}
+
 TEST(CostTable, ComputeIsTheCoefficientRowTimesTheFeatures) {
   const Graph g = dronet();
   TilingPlan p;

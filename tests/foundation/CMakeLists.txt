@@ -12,6 +12,7 @@ add_executable(test_foundation
   weights_input_test.cc
   dronet_test.cc
   cli_test.cc
+  cli_messages_test.cc
   json_test.cc)
 target_link_libraries(test_foundation PRIVATE at_cli at_front at_ref at_json GTest::gtest_main)
 target_compile_definitions(test_foundation PRIVATE

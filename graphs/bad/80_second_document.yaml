@@ -1,0 +1,4 @@
+# A graph file holds one YAML document: a second one is an error, not ignored.
+name: first
+---
+name: second
