@@ -1,7 +1,8 @@
 # runtime/: the target runtime (gap8/, cross build only), its host backend (host/) and the
 # GAP8 ISA emulator (emu/). The API both backends implement: include/rt/rt.h.
 add_library(rt_api INTERFACE)
-target_include_directories(rt_api INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(rt_api INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:include>)
 
 if(GAP8_TARGET)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gap8/CMakeLists.txt)

@@ -26,7 +26,8 @@ foreach(gen c1 chw2)
 endforeach()
 
 add_library(${BK_LIB} STATIC ${BK_SOURCES} ${BK_GENERATED_HEADERS})
-target_include_directories(${BK_LIB} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../include)
+target_include_directories(${BK_LIB} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>
+                                            $<INSTALL_INTERFACE:include>)
 target_include_directories(${BK_LIB} PRIVATE ${BK_GENERATED_DIR})
 target_link_libraries(${BK_LIB} PUBLIC rt_api)
 set_target_properties(${BK_LIB} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)

@@ -7,6 +7,8 @@ add_library(rt_host STATIC
   src/memory.c
   src/console.c
   ${CMAKE_CURRENT_SOURCE_DIR}/../gap8/src/format.c)
-target_include_directories(rt_host PUBLIC include PRIVATE src ${CMAKE_CURRENT_SOURCE_DIR}/../gap8/src)
+target_include_directories(rt_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                   $<INSTALL_INTERFACE:include>
+                            PRIVATE src ${CMAKE_CURRENT_SOURCE_DIR}/../gap8/src)
 target_link_libraries(rt_host PUBLIC rt_api Threads::Threads)
 at_warnings(rt_host)

@@ -11,3 +11,8 @@ add_dependencies(test_cli_process autotiler gap8-emu)
 at_test_runs_the_flow(test_cli_process)
 at_warnings(test_cli_process)
 gtest_discover_tests(test_cli_process)
+
+# cmake --install into a temporary prefix; a consumer project built against it.
+add_test(NAME cli.install
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+          ${CMAKE_C_COMPILER} ${PROJECT_VERSION})
