@@ -10,8 +10,18 @@ bool stderr_is_tty() {
   return isatty(fileno(stderr)) != 0;
 }
 
-Progress::Progress(std::ostream& os, bool tty, bool enabled, std::string label, int64_t total)
-    : os_(os), tty_(tty), enabled_(enabled && total > 0), label_(std::move(label)), total_(total) {}
+bool show_progress(bool tty, bool progress_flag, bool no_progress_flag) {
+  return (tty || progress_flag) && !no_progress_flag;
+}
+
+Progress::Progress(std::ostream& os, bool tty, bool enabled, std::string label, int64_t total,
+                   std::string unit)
+    : os_(os),
+      tty_(tty),
+      enabled_(enabled && total > 0),
+      label_(std::move(label)),
+      unit_(std::move(unit)),
+      total_(total) {}
 
 void Progress::update(int64_t done) {
   if (!enabled_) return;
@@ -26,7 +36,7 @@ void Progress::update(int64_t done) {
   const int64_t step = done * 10 / total_;  // a plain line per 10%
   if (step == last_step_ || (step == 0 && done != total_)) return;
   last_step_ = step;
-  os_ << label_ << ": " << done << "/" << total_ << " frames\n" << std::flush;
+  os_ << label_ << ": " << done << "/" << total_ << " " << unit_ << "\n" << std::flush;
 }
 
 void Progress::finish() {

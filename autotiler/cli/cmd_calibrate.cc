@@ -1,8 +1,10 @@
 // autotiler calibrate [-o FILE]: measures the cost model's constants on gap8-emu and writes
 // them as the checked-in table (default autotiler/tiling/cost_table.inc, run from the repo).
 #include <fstream>
+#include <memory>
 #include <ostream>
 
+#include "app/progress.h"
 #include "cli/args.h"
 #include "cli/common.h"
 #include "flow/calibrate.h"
@@ -25,7 +27,10 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   a.option_int("--plans", "K", "tilings per node and L1 budget", 1, 64, &plans);
   a.option_int("--rounds", "R", "refinement rounds: the fitted model's picks are run and added", 0,
                8, &rounds);
-  a.flag("--verbose", "progress on stderr", &verbose);
+  bool progress = false, no_progress = false;
+  a.flag("--verbose", "every run's cycles on stderr", &verbose);
+  a.flag("--progress", "progress on stderr even when it is not a terminal", &progress);
+  a.flag("--no-progress", "no progress on stderr, not even on a terminal", &no_progress);
   a.option("--graph", "FILE", "also sample this graph (both modes, default L1 budget)", &graph);
   a.option("--weights", "DIR", "with --graph: folder of its weight files", &weights);
   a.option("--input", "FRAME", "with --graph: input frame (default synthetic)", &input);
@@ -64,9 +69,19 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   if (!graph.empty()) o.graphs.push_back(graph);
   o.weights_dir = weights;
   o.input_path = input;
+  const bool tty = app::stderr_is_tty();
+  std::unique_ptr<app::Progress> bar;
+  o.on_run = [&](int done, int total) {
+    if (!bar)
+      bar = std::make_unique<app::Progress>(err, tty, app::show_progress(tty, progress, no_progress),
+                                            "calibrate", total, "runs");
+    bar->update(done);
+  };
   CalibrationResult r;
   std::string e;
-  if (!calibrate(o, &r, &e)) {
+  const bool ok = calibrate(o, &r, &e);
+  if (bar) bar->finish();
+  if (!ok) {
     err << e << "\n";
     return 1;
   }

@@ -26,7 +26,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
          "frame_N.pgm files and a labels.txt of one 0/1 label per frame in frame order (or\n"
          "one such folder).");
   std::string graph, weights, dataset, target_name = "ref", csv, mode, mhz_s;
-  bool summary = false, no_progress = false;
+  bool summary = false, no_progress = false, progress = false;
   a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
   a.option("--dataset", "DIR", "labelled frames (HiMax layout)", &dataset);
@@ -36,7 +36,8 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   a.option("--mhz", "F", "emu: FC and cluster clock in MHz (default 50, the paper's)", &mhz_s);
   a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
   a.flag("--summary", "print only the per-sequence and total metrics", &summary);
-  a.flag("--no-progress", "no progress display on stderr", &no_progress);
+  a.flag("--progress", "progress on stderr even when it is not a terminal", &progress);
+  a.flag("--no-progress", "no progress on stderr, not even on a terminal", &no_progress);
   a.epilog(
       "example:\n"
       "  autotiler eval graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
@@ -67,8 +68,8 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
                    "steering",
                    "collision_probability",
                    "predicted"};
-  so.progress = !no_progress;
   so.tty = app::stderr_is_tty();
+  so.progress = app::show_progress(so.tty, progress, no_progress);
   if (!app::set_target(target_name, &so, err)) return 2;
   app::Session session;
   if (int rc = load_graph(graph, mode, &session.graph, err); rc >= 0) return rc;

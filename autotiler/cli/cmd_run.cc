@@ -69,7 +69,9 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   a.flag("--json", "JSON output", &json);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   if (int rc = a.check_applies({{"--mhz", target == "emu", "with --target emu"},
-                                {"--in-process", target == "emu", "with --target emu"}},
+                                {"--in-process", target == "emu", "with --target emu"},
+                                {"--progress", tf.measure > 0, "with --measure"},
+                                {"--no-progress", tf.measure > 0, "with --measure"}},
                                err);
       rc >= 0)
     return rc;
@@ -98,10 +100,12 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     o.keep_work_dir = true;
   }
   EmuMeasurer measurer(o);
-  measure_with(tf, &measurer, &o.compile.tiling);
+  const std::shared_ptr<app::Progress> bar = measure_with(tf, &measurer, &o.compile.tiling, err);
   RunResult r;
   std::string e;
-  if (!run_graph(g, o, &r, &e)) {
+  const bool ok = run_graph(g, o, &r, &e);
+  if (bar) bar->finish();
+  if (!ok) {
     err << e << "\n";
     return 1;
   }

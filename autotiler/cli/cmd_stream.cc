@@ -44,7 +44,7 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
          "(docs/app.md).");
   std::string graph, weights, frames_dir, target_name = "ref", mode, csv;
   std::string fps_s = "60", compute_s, spi_s = "10", vmax_s = "1", mhz_s = "50";
-  bool no_progress = false;
+  bool no_progress = false, progress = false;
   a.positional("GRAPH", "graph file (docs/graph-format.md)", &graph);
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
   a.option("--frames", "DIR", "folder of frame_N.pgm camera frames", &frames_dir);
@@ -61,7 +61,8 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
   a.option("--v-max", "V", "forward velocity with no obstacle, m/s (default 1)", &vmax_s);
   a.option("--csv", "FILE", "also write the per-frame results to FILE (CSV)", &csv);
   a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
-  a.flag("--no-progress", "no progress display on stderr", &no_progress);
+  a.flag("--progress", "progress on stderr even when it is not a terminal", &progress);
+  a.flag("--no-progress", "no progress on stderr, not even on a terminal", &no_progress);
   a.epilog(
       "example:\n"
       "  autotiler stream graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
@@ -109,8 +110,8 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
   so.run.emu.camera_fps = fps;
   so.run.emu.spi_mhz = spi_mhz;
   so.run.emu.mhz = mhz;
-  so.progress = !no_progress;
   so.tty = app::stderr_is_tty();
+  so.progress = app::show_progress(so.tty, progress, no_progress);
   if (!app::set_target(target_name, &so, err)) return 2;
   if (so.target == app::Target::kEmu && fps > 60) {
     err << "autotiler stream: --camera-fps: the HiMax camera of gap8-emu runs at up to 60 fps\n";

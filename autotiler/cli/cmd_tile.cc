@@ -21,6 +21,10 @@ void add_tiling_flags(Args& a, TilingFlags* f) {
   a.option_int("--measure", "K",
                "run the K best candidates of every node on gap8-emu, keep the fastest measured", 0,
                1000, &f->measure);
+  a.flag("--progress", "with --measure: progress on stderr even when it is not a terminal",
+         &f->progress);
+  a.flag("--no-progress", "with --measure: no progress on stderr, not even on a terminal",
+         &f->no_progress);
 }
 
 TilingOptions tiling_options(const TilingFlags& f) {
@@ -30,10 +34,16 @@ TilingOptions tiling_options(const TilingFlags& f) {
   return o;
 }
 
-void measure_with(const TilingFlags& f, Measurer* m, TilingOptions* o) {
-  if (f.measure <= 0) return;
+std::shared_ptr<app::Progress> measure_with(const TilingFlags& f, EmuMeasurer* m,
+                                            TilingOptions* o, std::ostream& diag) {
+  if (f.measure <= 0) return nullptr;
   o->measure_k = int(f.measure);
   o->measurer = m;
+  const bool tty = app::stderr_is_tty();
+  auto bar = std::make_shared<app::Progress>(
+      diag, tty, app::show_progress(tty, f.progress, f.no_progress), "measure", f.measure, "runs");
+  m->on_run = [bar](int done) { bar->update(done); };
+  return bar;
 }
 
 int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -55,6 +65,8 @@ int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostre
   for (const char* o : {"--weights", "--input", "--planner", "--l2-capacity", "--reorder",
                         "--inplace", "--prefetch", "--chunk-bytes", "--stream"})
     applies.push_back({o, tf.measure > 0, "with --measure"});
+  for (const char* o : {"--progress", "--no-progress"})
+    applies.push_back({o, tf.measure > 0, "with --measure"});
   if (int rc = a.check_applies(applies, err); rc >= 0) return rc;
   Graph g;
   if (int rc = load_graph(graph, tf.mode, &g, err); rc >= 0) return rc;
@@ -65,10 +77,12 @@ int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostre
   ro.weights_dir = weights;
   ro.input_path = input;
   EmuMeasurer measurer(ro);
-  measure_with(tf, &measurer, &opt);
+  const std::shared_ptr<app::Progress> bar = measure_with(tf, &measurer, &opt, err);
   TilingPlan p;
   std::string e;
-  if (!tile_graph(g, opt, &p, &e)) {
+  const bool ok = tile_graph(g, opt, &p, &e);
+  if (bar) bar->finish();
+  if (!ok) {
     err << e << "\n";
     return 1;
   }

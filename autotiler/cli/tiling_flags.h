@@ -4,9 +4,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <ostream>
 #include <string>
 
 #include "cli/args.h"
+#include "app/progress.h"
+#include "flow/measure.h"
 #include "tiling/tiling.h"
 
 namespace at::cli {
@@ -14,6 +18,7 @@ namespace at::cli {
 struct TilingFlags {
   std::string mode;  // empty: the graph's
   int64_t l1_budget = kDefaultL1Budget, cores = 8, measure = 0;
+  bool progress = false, no_progress = false;  // of the --measure runs
 };
 
 void add_tiling_flags(Args& a, TilingFlags* f);
@@ -21,7 +26,10 @@ void add_tiling_flags(Args& a, TilingFlags* f);
 void add_l1_and_cores_flags(Args& a, int64_t* l1_budget, int64_t* cores);
 // The L1 budget and the cores.
 TilingOptions tiling_options(const TilingFlags& f);
-// With --measure K: the K best candidates of every node measured by m.
-void measure_with(const TilingFlags& f, Measurer* m, TilingOptions* o);
+// With --measure K: the K best candidates of every node measured by m, the runs' progress
+// on diag (app/progress.h); finish() the returned display after the tiling (nullptr without
+// --measure).
+std::shared_ptr<app::Progress> measure_with(const TilingFlags& f, EmuMeasurer* m,
+                                            TilingOptions* o, std::ostream& diag);
 
 }  // namespace at::cli

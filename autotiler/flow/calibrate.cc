@@ -181,6 +181,10 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
       s.g.name += m == Mode::kInt32 ? "_int32" : "_per_input_channel";
       sets.push_back(std::move(s));
     }
+  // The runs below: per fixed set 2 budgets x plans, per extra set plans, then per round one
+  // run of every set.
+  int total_runs = 0;
+  for (const Set& s : sets) total_runs += (s.extra ? 1 : 2) * opt.plans + opt.rounds;
   // Runs plans [k0, k1) of every node of a set under `table` (nullptr: the checked-in one)
   // and adds their layers to the samples.
   auto sample_set = [&](const Set& set, int64_t budget, const CostTable* table, int k0, int k1,
@@ -213,6 +217,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         return false;
       }
       ++out->runs;
+      if (opt.on_run) opt.on_run(out->runs, total_runs);
       if (opt.verbose)
         std::cerr << "calibrate: " << mode << ", L1 " << budget << ", plan " << k << ": "
                   << r.total_cycles << " cycles\n";

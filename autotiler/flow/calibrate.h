@@ -6,6 +6,7 @@
 // The emulator is deterministic, so the same tree gives the same table.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,9 @@ struct CalibrationOptions {
   int plans = 4;   // candidates per node and budget (runs = modes x budgets x plans)
   int rounds = 2;  // refinement rounds: the fitted model's own picks run and added
   int cores = 8;
-  bool verbose = false;  // progress on stderr
+  bool verbose = false;  // every run's cycles on stderr
+  // After every emulator run: runs done so far and the runs of the whole calibration.
+  std::function<void(int done, int total)> on_run;
   // Further graphs to sample (e.g. the network the table is for), each in both modes, with
   // the default L1 budget and `plans` candidates; their parameters from weights_dir.
   std::vector<std::string> graphs;

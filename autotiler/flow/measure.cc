@@ -17,13 +17,17 @@ bool EmuMeasurer::measure(const Graph& g, const TilingPlan& p, std::vector<doubl
   o.tiling = &p;
   node_cycles->clear();
   Compiled c;
-  if (!compile_tiled(g, p, o.compile, &c, err)) return true;  // skipped: *err says why
+  if (!compile_tiled(g, p, o.compile, &c, err)) {
+    if (on_run) on_run(++tried_);
+    return true;  // skipped: *err says why
+  }
   RunResult r;
   if (!run_graph(g, o, &r, err)) {
-    *err = "--measure run " + std::to_string(runs_ + 1) + ": " + *err;
+    *err = "--measure run " + std::to_string(tried_ + 1) + ": " + *err;
     return false;
   }
   ++runs_;
+  if (on_run) on_run(++tried_);
   node_cycles->clear();
   for (const LayerResult& l : r.layers)
     node_cycles->push_back(double(l.cycles >= l.l3_cycles ? l.cycles - l.l3_cycles : 0));

@@ -3,6 +3,7 @@
 // layer's cycles without its L3 transfer.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,10 +20,13 @@ class EmuMeasurer : public Measurer {
   bool measure(const Graph& g, const TilingPlan& p, std::vector<double>* node_cycles,
                std::string* err) override;
   int runs() const { return runs_; }
+  // Called after every run (measured or skipped) with the runs so far.
+  std::function<void(int)> on_run;
 
  private:
   RunOptions base_;
-  int runs_ = 0;
+  int runs_ = 0;   // measured
+  int tried_ = 0;  // measured or skipped
 };
 
 }  // namespace at

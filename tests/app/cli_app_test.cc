@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/metrics.h"
+#include "app/progress.h"
 #include "cli/commands.h"
 #include "front/parse.h"
 #include "ref/executor.h"
@@ -18,6 +19,24 @@ namespace at {
 namespace {
 
 using namespace app::testing;
+
+// Progress goes to stderr only when asked for (the test's stderr is not a terminal), and
+// never changes stdout.
+TEST(CliApp, ProgressOnlyWhenAskedFor) {
+  if (app::stderr_is_tty()) GTEST_SKIP() << "stderr is a terminal: the progress bar is shown";
+  const std::string graph = kGraphs + "/dronet_synthetic.yaml";
+  const std::string d = app::testing::scratch_dir();
+  for (int i = 1; i <= 2; ++i)
+    app::testing::write_pgm(d + "/frame_" + std::to_string(i) + ".pgm", 324, 244, uint32_t(i));
+  app::testing::write_file(d + "/labels.txt", "0\n1\n");
+  const Out quiet = run({"eval", graph, "--dataset", d});
+  ASSERT_EQ(quiet.rc, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  const Out shown = run({"eval", graph, "--dataset", d, "--progress"});
+  ASSERT_EQ(shown.rc, 0) << shown.err;
+  EXPECT_EQ(shown.err, "eval: 1/2 frames\neval: 2/2 frames\n");
+  EXPECT_EQ(shown.out, quiet.out);
+}
 
 // The reference executor's (steering, collision) on one frame.
 std::pair<int, int> ref_outputs(const std::string& graph, const std::string& weights,

@@ -65,6 +65,20 @@ TEST(Progress, BarOnATerminal) {
             "\reval [##############################] 2/2\n");
 }
 
+// Shown on a terminal or with --progress, never with --no-progress; captured output (not a
+// terminal) has none unless asked for.
+TEST(Progress, ShownOnATerminalOrWhenAskedFor) {
+  EXPECT_TRUE(show_progress(true, false, false));
+  EXPECT_FALSE(show_progress(false, false, false));
+  EXPECT_TRUE(show_progress(false, true, false));
+  EXPECT_FALSE(show_progress(true, false, true));
+  EXPECT_FALSE(show_progress(false, true, true));
+  std::ostringstream os;
+  Progress p(os, false, true, "calibrate", 2, "runs");
+  p.update(2);
+  EXPECT_EQ(os.str(), "calibrate: 2/2 runs\n");
+}
+
 TEST(Progress, Disabled) {
   std::ostringstream os;
   Progress p(os, true, false, "eval", 2);
