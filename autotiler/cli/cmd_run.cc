@@ -61,7 +61,10 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_tiling_flags(a, &tf);
   MemoryFlags mf;
   add_memory_flags(a, &mf);
-  a.option_int("--mhz", "F", "emulator: FC and cluster clock in MHz", 1, 1000, &mhz);
+  a.option_int("--mhz", "F",
+               "emulator: FC and cluster clock in MHz (default 50, the paper's; gap8-emu alone "
+               "runs at 250/175)",
+               1, 1000, &mhz);
   a.flag("--in-process", "emulator: run its library in this process, not the gap8-emu command",
          &in_process);
   a.option("--keep", "DIR", "build in DIR and keep it (sources, L3 image, program)", &keep);

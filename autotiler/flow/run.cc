@@ -207,11 +207,18 @@ bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::strin
 }
 
 std::string layer_table(const RunResult& r) {
+  // gap8-emu counts FC cycles; the host program's rt_cycles() is nanoseconds of wall clock,
+  // so its columns say so (and vary from run to run). "predicted" is GAP8 cycles either way.
+  const bool emu = r.target == Target::kEmu;
+  const char* unit = emu ? "cycles" : "ns";
   std::string s;
   char line[320];
+  if (!emu)
+    s += "host: times in nanoseconds of the host's clock (not GAP8 cycles, not deterministic); "
+         "predicted in GAP8 cycles\n";
   std::snprintf(line, sizeof line, "%-3s %-10s %-8s %12s %8s %10s %10s %10s %11s %s\n", "id",
-                "layer", "kernel", "cycles", "MAC/cyc", "L3->L2", "L2<->L1", "predicted",
-                "checksum", r.reference_checked ? "reference" : "");
+                "layer", "kernel", unit, emu ? "MAC/cyc" : "MAC/ns", "L3->L2", "L2<->L1",
+                "predicted", "checksum", r.reference_checked ? "reference" : "");
   s += line;
   for (size_t i = 0; i < r.layers.size(); ++i) {
     const LayerResult& l = r.layers[i];
@@ -230,11 +237,12 @@ std::string layer_table(const RunResult& r) {
   const double tot = double(r.total_cycles);
   auto pct = [&](uint64_t v) { return tot > 0 ? 100.0 * double(v) / tot : 0.0; };
   std::snprintf(line, sizeof line,
-                "total: %llu cycles, %.2f MAC/cycle\n"
+                "total: %llu %s, %.2f MAC/%s\n"
                 "  uDMA L3/L2:                 %12llu (%5.1f%%)\n"
                 "  DMA L2/L1 not overlapped:   %12llu (%5.1f%%)\n"
                 "  computation:                %12llu (%5.1f%%)\n",
-                static_cast<unsigned long long>(r.total_cycles), tot > 0 ? double(macs) / tot : 0.0,
+                static_cast<unsigned long long>(r.total_cycles), unit,
+                tot > 0 ? double(macs) / tot : 0.0, emu ? "cycle" : "ns",
                 static_cast<unsigned long long>(r.l3_cycles), pct(r.l3_cycles),
                 static_cast<unsigned long long>(r.dma_stall_cycles), pct(r.dma_stall_cycles),
                 static_cast<unsigned long long>(r.compute_cycles), pct(r.compute_cycles));

@@ -2,7 +2,8 @@
 set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 # Fast unit tests: tiling, codegen (golden files of generated/dronet/).
-add_executable(test_autotiler tiling_test.cc codegen_test.cc file_writer_test.cc op_table_test.cc)
+add_executable(test_autotiler tiling_test.cc codegen_test.cc file_writer_test.cc op_table_test.cc
+  layer_table_test.cc)
 target_link_libraries(test_autotiler PRIVATE at_flow at_front GTest::gtest_main)
 target_compile_definitions(test_autotiler PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 at_warnings(test_autotiler)
