@@ -37,11 +37,10 @@ if "$at" --help 2>&1 | grep -q '^ *tile'; then
   "$at" run "$graph" "${args[@]}" --target host
 fi
 if "$at" --help 2>&1 | grep -q '^ *explore'; then
-  # With the released weights the report is the committed example (docs/report, regenerated
-  # byte for byte by this step); with synthetic weights it goes to build/report. The frame
-  # rate required is the closed loop's (stop within 4 m at 4 m/s, the paper's experiment).
+  # The report goes to the build folder: this script writes no tracked file. The checked-in
+  # example, docs/report, is refreshed by scripts/update-report.sh. The frame rate required
+  # is the closed loop's (stop within 4 m at 4 m/s, the paper's experiment).
   report=build/report
-  if [[ -d "$data/weights" ]]; then report=docs/report; fi
   step "autotiler explore (design-space report)"
   "$at" explore "$graph" "${args[@]}" --min-fps closed-loop --max-power-mw 100 -o "$report"
   echo "report: $report/report.html"

@@ -47,8 +47,8 @@ struct Session {
   OutputMap heads;
   std::vector<Frame> frames;
   ref::WeightSet weights;
-  OutputFile csv;     // open when a CSV file was asked for
-  FramesRun run;      // run.frames[i] is frames[i]'s
+  OutputFile csv;  // open when a CSV file was asked for
+  FramesRun run;   // run.frames[i] is frames[i]'s
 };
 
 // The target named `name` (ref, host, emu); false with the command's message on diag.

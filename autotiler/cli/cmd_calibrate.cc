@@ -73,8 +73,8 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   std::unique_ptr<app::Progress> bar;
   o.on_run = [&](int done, int total) {
     if (!bar)
-      bar = std::make_unique<app::Progress>(err, tty, app::show_progress(tty, progress, no_progress),
-                                            "calibrate", total, "runs");
+      bar = std::make_unique<app::Progress>(
+          err, tty, app::show_progress(tty, progress, no_progress), "calibrate", total, "runs");
     bar->update(done);
   };
   CalibrationResult r;

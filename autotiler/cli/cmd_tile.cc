@@ -34,8 +34,8 @@ TilingOptions tiling_options(const TilingFlags& f) {
   return o;
 }
 
-std::shared_ptr<app::Progress> measure_with(const TilingFlags& f, EmuMeasurer* m,
-                                            TilingOptions* o, std::ostream& diag) {
+std::shared_ptr<app::Progress> measure_with(const TilingFlags& f, EmuMeasurer* m, TilingOptions* o,
+                                            std::ostream& diag) {
   if (f.measure <= 0) return nullptr;
   o->measure_k = int(f.measure);
   o->measurer = m;

@@ -8,8 +8,8 @@
 #include <ostream>
 #include <string>
 
-#include "cli/args.h"
 #include "app/progress.h"
+#include "cli/args.h"
 #include "flow/measure.h"
 #include "tiling/tiling.h"
 
@@ -29,7 +29,7 @@ TilingOptions tiling_options(const TilingFlags& f);
 // With --measure K: the K best candidates of every node measured by m, the runs' progress
 // on diag (app/progress.h); finish() the returned display after the tiling (nullptr without
 // --measure).
-std::shared_ptr<app::Progress> measure_with(const TilingFlags& f, EmuMeasurer* m,
-                                            TilingOptions* o, std::ostream& diag);
+std::shared_ptr<app::Progress> measure_with(const TilingFlags& f, EmuMeasurer* m, TilingOptions* o,
+                                            std::ostream& diag);
 
 }  // namespace at::cli

@@ -18,7 +18,8 @@ OutputFile::~OutputFile() {
 
 bool OutputFile::open(const std::string& path, std::string* err) {
   struct stat st;
-  if (path.empty() || path.back() == '/' || (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))) {
+  if (path.empty() || path.back() == '/' ||
+      (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))) {
     *err = path + ": error: cannot write the file (not a regular file)";
     return false;
   }

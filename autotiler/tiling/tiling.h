@@ -119,7 +119,7 @@ struct NodeTiling {
 struct TilingPlan {
   int64_t l1_budget = 0;
   int cores = 0;
-  std::vector<NodeTiling> nodes;  // per graph node
+  std::vector<NodeTiling> nodes;   // per graph node
   std::vector<std::string> notes;  // --measure runs skipped, and why
   int64_t l1_peak() const;
   double predicted_cycles() const;

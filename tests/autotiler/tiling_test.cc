@@ -186,8 +186,9 @@ TEST(Tiling, MeasureSkipsACandidateSetThatCannotRunAndSaysSo) {
   ASSERT_EQ(p.notes.size(), 1u);
   EXPECT_EQ(p.notes[0],
             "--measure run 1 (candidate 1 of every node) skipped: the plan overflows L2");
-  EXPECT_NE(describe(g, p, false).find("note: --measure run 1 (candidate 1 of every node) "
-                                       "skipped: the plan overflows L2\n"),
+  EXPECT_NE(describe(g, p, false)
+                .find("note: --measure run 1 (candidate 1 of every node) "
+                      "skipped: the plan overflows L2\n"),
             std::string::npos);
   for (const NodeTiling& n : p.nodes) {
     if (n.candidates.size() > 1) {

@@ -47,7 +47,8 @@ pid_t start(const std::vector<std::string>& argv, const std::string& tmp, const 
 // Waits (at most a minute) until some file exists under tmp: the command is at work.
 bool wait_for_work(const std::string& tmp, pid_t pid) {
   for (int i = 0; i < 60000; ++i) {
-    for (const auto& e : fs::recursive_directory_iterator(tmp, fs::directory_options::skip_permission_denied))
+    for (const auto& e :
+         fs::recursive_directory_iterator(tmp, fs::directory_options::skip_permission_denied))
       if (e.is_regular_file()) return true;
     if (waitpid(pid, nullptr, WNOHANG) == pid) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -72,8 +73,8 @@ int exit_code(pid_t pid) {
 TEST(Signals, RunLeavesNoTemporaryFolder) {
   const std::string d = scratch("run"), tmp = d + "/tmp";
   fs::create_directories(tmp);
-  const pid_t pid = start({kAutotiler, "run", kSource + "/graphs/dronet_synthetic.yaml",
-                           "--target", "host", "--no-check"},
+  const pid_t pid = start({kAutotiler, "run", kSource + "/graphs/dronet_synthetic.yaml", "--target",
+                           "host", "--no-check"},
                           tmp, d);
   ASSERT_TRUE(wait_for_work(tmp, pid)) << "the command ended before it wrote a file";
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -94,10 +95,10 @@ TEST(Signals, EvalLeavesNoPartialCsv) {
     labels += "0\n";
   }
   std::ofstream(data + "/labels.txt") << labels;
-  const pid_t pid = start({kAutotiler, "eval", kSource + "/graphs/dronet_synthetic.yaml",
-                           "--dataset", data, "--target", "host", "--csv", d + "/out.csv",
-                           "--no-progress"},
-                          tmp, d);
+  const pid_t pid =
+      start({kAutotiler, "eval", kSource + "/graphs/dronet_synthetic.yaml", "--dataset", data,
+             "--target", "host", "--csv", d + "/out.csv", "--no-progress"},
+            tmp, d);
   ASSERT_TRUE(wait_for_work(tmp, pid)) << "the command ended before it wrote a file";
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);

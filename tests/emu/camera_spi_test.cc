@@ -90,7 +90,8 @@ std::vector<std::string> capture_faults(const std::string& name, const std::stri
 TEST(Camera, FramesWithTrailingBytesOrPixelsAboveMaxvalAreDeviceErrors) {
   const std::string raster(size_t(kCamWidth) * kCamHeight, '\x10');
   EXPECT_TRUE(capture_faults("emu_camera_ok", "P5\n324 244\n255\n" + raster).empty());
-  std::vector<std::string> f = capture_faults("emu_camera_trailing", "P5\n324 244\n255\n" + raster + "x");
+  std::vector<std::string> f =
+      capture_faults("emu_camera_trailing", "P5\n324 244\n255\n" + raster + "x");
   ASSERT_EQ(f.size(), 1u);
   EXPECT_NE(f[0].find("the PGM raster has 79057 bytes, expected 79056"), std::string::npos) << f[0];
   f = capture_faults("emu_camera_maxval", "P5\n324 244\n15\n" + raster);

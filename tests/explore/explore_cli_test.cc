@@ -42,7 +42,7 @@ TEST(ExploreCli, WritesBothFiles) {
   std::system(("rm -rf " + dir).c_str());
 }
 
-// docs/report is what scripts/main.sh's explore step writes; it must be reproducible from the
+// docs/report is what scripts/update-report.sh writes; it must be reproducible from the
 // tree (the same command, byte for byte).
 TEST(ExploreCli, DronetReportIsTheCheckedInOne) {
   const std::string release = AT_EXPLORE_SHARED_DIR "/pulp-dronet-v1";
@@ -62,7 +62,7 @@ TEST(ExploreCli, DronetReportIsTheCheckedInOne) {
   for (const char* f : {"report.json", "report.html"})
     EXPECT_TRUE(test::read_text(dir + "/" + f) ==
                 test::read_text(std::string(AT_EXPLORE_DOCS_DIR) + "/report/" + f))
-        << f << " differs from docs/report/" << f << " (regenerate with scripts/main.sh)";
+        << f << " differs from docs/report/" << f << " (regenerate with scripts/update-report.sh)";
   std::system(("rm -rf " + dir).c_str());
 }
 

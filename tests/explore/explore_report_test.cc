@@ -226,7 +226,8 @@ TEST(ReportJson, FrameRateIsClusterClockOverCycles) {
         1e-9);
 }
 
-// The committed example report (docs/report, from `scripts/main.sh` with the real weights).
+// The committed example report (docs/report, from `scripts/update-report.sh` with the real
+// weights).
 TEST(ReportJson, CommittedDronetReportIsConsistent) {
   const std::string path = std::string(AT_EXPLORE_DOCS_DIR) + "/report/report.json";
   const std::string text = test::read_text(path);

@@ -110,7 +110,9 @@ TEST(CliMessages, L2OverflowNamesTheNodeAndSuggestsStream) {
 TEST(CliMessages, CalibrateChecksItsOutputBeforeTheWork) {
   const Out r = run({"calibrate", "-o", "/no/such/folder/table.inc"});
   EXPECT_EQ(r.rc, 1);
-  EXPECT_EQ(r.err, "/no/such/folder/table.inc: error: cannot write the file (No such file or directory)\n");
+  EXPECT_EQ(
+      r.err,
+      "/no/such/folder/table.inc: error: cannot write the file (No such file or directory)\n");
 }
 
 }  // namespace
