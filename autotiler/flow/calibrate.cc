@@ -15,7 +15,9 @@ namespace at {
 
 std::string calibration_graph(const std::string& mode) {
   // Shapes like DroNet's, smaller: a one-channel 5x5/2 conv with pooling, 3x3 at strides 1
-  // and 2, 1x1 shortcuts at strides 1 and 2, 5x5 over many channels, relu, add, pool, linear.
+  // and 2, 1x1 shortcuts at strides 1 and 2, 5x5 over many channels, relu, add, pool, linear;
+  // and one-channel convs without pooling (5x5 and 3x3 at strides 1 and 2), which the kernels
+  // run on other paths than the pooled 5x5/2 (bk_conv_path), each with its own cost row.
   int seed = 0;
   auto p = [&](const char* key, int frac) {
     return std::string("    ") + key + ": {synthetic: {seed: " + std::to_string(++seed) +
@@ -45,7 +47,11 @@ std::string calibration_graph(const std::string& mode) {
   y += "  - name: l0\n    inputs: [p0]\n    output: {name: l0, frac: 10}\n"
        "    body: [linear: {out: 8}]\n" +
        p("weights", 10) + p("bias", 10);
-  y += "outputs: [c6, l0]\n";
+  y += conv("c7", "x", 5, 1, 2, 4, "");  // [4, 96, 96]
+  y += conv("c8", "x", 5, 2, 2, 8, "");  // [8, 48, 48]
+  y += conv("c9", "x", 3, 1, 1, 4, "");  // [4, 96, 96]
+  y += conv("c10", "x", 3, 2, 1, 8, "");  // [8, 48, 48]
+  y += "outputs: [c6, l0, c7, c8, c9, c10]\n";
   return y;
 }
 
@@ -119,12 +125,18 @@ bool fit(const std::vector<std::vector<double>>& X, const std::vector<double>& y
   return true;
 }
 
+// Fits a row to minimise the relative error of its samples (each equation divided by its
+// measured cycles): the model is judged per node, and a small layer's 20% matters as much
+// as a large one's.
 bool fit_row(const std::vector<Sample>& s, int n, const std::vector<double*>& dst) {
   std::vector<std::vector<double>> X;
   std::vector<double> y;
   for (const Sample& e : s) {
-    X.push_back(std::vector<double>(e.f.v, e.f.v + n));
-    y.push_back(e.compute);
+    const double w = e.compute > 0 ? 1.0 / e.compute : 1.0;
+    std::vector<double> row(e.f.v, e.f.v + n);
+    for (double& x : row) x *= w;
+    X.push_back(row);
+    y.push_back(e.compute * w);
   }
   std::vector<double> c;
   if (s.empty() || !fit(X, y, n, &c)) return false;
@@ -277,9 +289,13 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     {
       std::vector<std::vector<double>> X;
       std::vector<double> y, c;
+      // Relative to each node's cycles, as the rows (fit_row): the per-step and per-transfer
+      // costs must hold for a small element-wise node as for a large conv.
       for (const Sample& s : samples) {
-        X.push_back({s.steps, s.transfers});
-        y.push_back(s.overhead);
+        const double total = s.compute + s.overhead;
+        const double w = total > 0 ? 1.0 / total : 1.0;
+        X.push_back({s.steps * w, s.transfers * w});
+        y.push_back(s.overhead * w);
       }
       if (fit(X, y, 2, &c)) {
         t.step = c[0];

@@ -199,7 +199,7 @@ class ConvOp final : public OpDef {
     };
   }
 
-  static uint32_t bk_conv_buffer_size_of(const std::vector<BkArg>& args) {
+  static const std::vector<BkField<bk_conv_args_t>>& conv_fields() {
     using S = bk_conv_args_t;
     static const std::vector<BkField<S>> fields = {
         AT_BK_FIELD(S, cin),        AT_BK_FIELD(S, in_h),        AT_BK_FIELD(S, in_w),
@@ -210,7 +210,26 @@ class ConvOp final : public OpDef {
         AT_BK_FIELD(S, first),      AT_BK_FIELD(S, last),        AT_BK_FIELD(S, relu),
         AT_BK_FIELD(S, pool_k),     AT_BK_FIELD(S, pool_stride), AT_BK_FIELD(S, nb_cores),
     };
-    return bk_buffer_size(args, fields, bk_conv_buffer_size);
+    return fields;
+  }
+
+  static uint32_t bk_conv_buffer_size_of(const std::vector<BkArg>& args) {
+    return bk_buffer_size(args, conv_fields(), bk_conv_buffer_size);
+  }
+
+  // The kernel library's path for the node's calls (bk_conv_path), asked of the library on
+  // the arguments of a whole-layer call: the path depends on the layer's shape, mode, shift
+  // and pooling, not on its tiling (the one-channel paths need the whole sum in one call,
+  // which a one-channel conv always is).
+  static int conv_path(const NodeKernel& nk) {
+    Tiling t;
+    t.h_tile = nk.out.h;
+    t.kin_tile = nk.in.c;
+    t.kout_tile = nk.out.c;
+    t.n_h = t.n_kin = t.n_kout = 1;
+    using S = bk_conv_args_t;
+    const S s = bk_struct(conv_args(nk, t, "", nk.in.h, nk.conv_out.h), conv_fields());
+    return bk_conv_path(&s);
   }
 
   // Compute cycles of one fork on a tile (the slowest core, the fork included); *f gets the
@@ -220,7 +239,7 @@ class ConvOp final : public OpDef {
     const Scheme s = st.scheme;
     const int cores = st.cores, kout_n = st.kout_n, out_rows = st.out_rows;
     const int conv_rows = st.conv_rows, in_rows = st.in_rows, kin_n = st.kin_n;
-    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, nk.in.c, nk.mode);
+    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, conv_path(nk), nk.mode);
     const int64_t wc = nk.conv_out.w;
     int64_t outs_core, blocked_core;  // blocked: channels per core rounded up to 4
     int64_t pooled_core = 0;
@@ -305,18 +324,17 @@ class ConvOp final : public OpDef {
            tiles("kout", t.kout_tile, t.n_kout) + " w=" + to_string(t.wmode);
   }
 
-  // One row per kernel size, stride, one-input-channel class and mode.
+  // One row per kernel size, stride, kernel path and mode.
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {
     ConvCoef* row = nullptr;
+    const int path = conv_path(nk);
     for (ConvCoef& c : tab->conv)
-      if (c.k == nk.k && c.stride == nk.stride && c.one_channel == (nk.in.c == 1) &&
-          c.mode == nk.mode)
-        row = &c;
+      if (c.k == nk.k && c.stride == nk.stride && c.path == path && c.mode == nk.mode) row = &c;
     if (!row) {
       ConvCoef c;
       c.k = nk.k;
       c.stride = nk.stride;
-      c.one_channel = nk.in.c == 1;
+      c.path = path;
       c.mode = nk.mode;
       tab->conv.push_back(c);
       row = &tab->conv.back();

@@ -15,17 +15,16 @@ const CostTable& default_cost_table() {
   return table;
 }
 
-const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int cin, Mode m) {
+const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, Mode m) {
   const ConvCoef* best = nullptr;
   int best_score = 0;
   for (const ConvCoef& c : t.conv) {
     if (c.mode != m) continue;
-    const int score =
-        100 * std::abs(c.k - k) + 10 * (c.one_channel != (cin == 1)) + (c.stride != stride);
+    const int score = 1000 * (c.path != path) + 100 * std::abs(c.k - k) + (c.stride != stride);
     if (!best || score < best_score) best = &c, best_score = score;
   }
   if (!best) {
-    static const ConvCoef fallback{3, 1, false, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0};
+    static const ConvCoef fallback{3, 1, 2, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0};
     return t.conv.empty() ? fallback : t.conv.front();
   }
   return *best;
@@ -57,7 +56,7 @@ std::string cost_table_source(const CostTable& t) {
   s += "t.conv = {\n";
   for (const ConvCoef& c : t.conv)
     s += "    {" + std::to_string(c.k) + ", " + std::to_string(c.stride) + ", " +
-         (c.one_channel ? "true" : "false") + ", Mode::" +
+         std::to_string(c.path) + ", Mode::" +
          (c.mode == Mode::kInt32 ? std::string("kInt32") : std::string("kPerInputChannel")) + ", " +
          num(c.fixed) + ", " + num(c.per_mac) + ", " + num(c.per_out) + ", " + num(c.per_out_cin) +
          ", " + num(c.per_in) + ", " + num(c.per_pooled) + ", " + num(c.per_blocked_mac) + "},\n";

@@ -20,11 +20,13 @@ namespace at {
 // input tile elements (the kernels' re-layout of the tile, shared by the team) + per_pooled
 // * pooled outputs + per_blocked_mac * MACs with the output channels of a core rounded up
 // to blocks of 4 (the register-blocked inner steps); counts per core.
-// Rows are per kernel size, stride and mode, with separate rows for one-input-channel convs
-// (the kernels have a special path for them).
+// Rows are per kernel size, stride, mode and the kernel library's path for the call
+// (bk_conv_path: direct, HWC, CHW2, 1x1, one-channel 5x5/2): the paths cost differently, and
+// a path's row never predicts another's (a one-channel 5x5/1 conv runs CHW2 at 0.7 MAC/cycle,
+// not the 4.7 of the one-channel 5x5/2 path).
 struct ConvCoef {
   int k = 3, stride = 1;
-  bool one_channel = false;
+  int path = 2;  // bk_conv_path()
   Mode mode = Mode::kPerInputChannel;
   double fixed = 0, per_mac = 0, per_out = 0, per_out_cin = 0, per_in = 0, per_pooled = 0;
   double per_blocked_mac = 0;
@@ -60,9 +62,9 @@ struct CostTable {
 // The table compiled into the tool (cost_table.inc).
 const CostTable& default_cost_table();
 
-// The coefficient row for a conv of kernel size k, stride s and cin input channels in mode m:
-// the same mode, the nearest k, then the same one-channel class, then the same stride.
-const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int cin, Mode m);
+// The coefficient row for a conv of kernel size k, stride s and kernel path (bk_conv_path) in
+// mode m: the same mode, the same path, the nearest k, then the same stride.
+const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, Mode m);
 
 double dma_engine_cycles(const CostTable& t, int64_t bytes, int64_t lines);
 

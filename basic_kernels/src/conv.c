@@ -44,6 +44,10 @@ bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
   return BK_PATH_DIRECT;
 }
 
+int bk_conv_path(const bk_conv_args_t* a) {
+  return (int)bk__conv_path(a);
+}
+
 uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
   if (!a) return 0;
   switch (bk__conv_path(a)) {

@@ -205,17 +205,14 @@ TEST(CostTable, ComputeIsTheCoefficientRowTimesTheFeatures) {
   const CostTable& t = default_cost_table();
   for (const NodeTiling& n : p.nodes) {
     const ComputeFeatures& f = n.best.cost.features;
+    // The op table's row of the node (for a conv, the table's row of its kernel path): the
+    // coefficients the features multiply.
     double v = 0;
-    if (n.nk.kind == OpKind::kConv) {
-      const ConvCoef& c = conv_coef(t, n.nk.k, n.nk.stride, n.nk.in.c, n.nk.mode);
-      v = c.fixed * f.v[0] + c.per_mac * f.v[1] + c.per_out * f.v[2] + c.per_out_cin * f.v[3] +
-          c.per_in * f.v[4] + c.per_pooled * f.v[5] + c.per_blocked_mac * f.v[6];
-    } else {
-      // The op table's row of the other ops: the coefficients the features multiply.
-      CostTable copy = t;
-      const std::vector<double*> row = op_def(n.nk.kind).cost_row(&copy, n.nk);
-      for (size_t i = 0; i < row.size(); ++i) v += *row[i] * f.v[i];
-    }
+    CostTable copy = t;
+    const size_t rows = copy.conv.size();
+    const std::vector<double*> row = op_def(n.nk.kind).cost_row(&copy, n.nk);
+    ASSERT_EQ(copy.conv.size(), rows) << "the table has no row for " << g.nodes[size_t(n.nk.node)].name;
+    for (size_t i = 0; i < row.size(); ++i) v += *row[i] * f.v[i];
     EXPECT_NEAR(v, n.best.cost.compute, 1e-6 * (1 + v)) << to_string(n.nk.kind);
     EXPECT_GE(f.v[0], double(n.best.steps()) * (n.nk.kind == OpKind::kConv ? 1 : 0));
   }
@@ -228,7 +225,7 @@ TEST(CostTable, SourceRoundTripsTheCheckedInTable) {
   EXPECT_NE(src.find("t.dma_per_byte = "), std::string::npos);
   // Every mode has a coefficient row.
   for (Mode m : {Mode::kPerInputChannel, Mode::kInt32})
-    for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, 1, 8, m).mode, m);
+    for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, 1, 2, m).mode, m);
 }
 
 TEST(CostTable, SourceHoldsTheRowsOfOtherOps) {

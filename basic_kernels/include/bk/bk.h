@@ -93,6 +93,10 @@ typedef struct {
 int bk_conv_check(const bk_conv_args_t* a);
 uint32_t bk_conv_buffer_size(const bk_conv_args_t* a);
 void bk_conv_q16(void* args);
+/* Which implementation bk_conv_q16 runs for these arguments: 0 direct loops, 1 HWC (SIMD
+ * over channel or kx pairs), 2 CHW2 (kx pairs on a padded CHW tile), 3 1x1, 4 one input
+ * channel 5x5/2 + 2x2 pool. The tiler keys its cost model on it (the paths cost differently). */
+int bk_conv_path(const bk_conv_args_t* a);
 /* Packed weights for a call with these arguments (mode, k, stride, cin, cout and shift
  * decide the layout; w_packed is ignored): size in int16 elements, and the packing itself
  * from [cout][cin][k][k], single-threaded (for the code generator, once per weight tile, on
