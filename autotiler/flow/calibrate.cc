@@ -16,8 +16,9 @@ namespace at {
 std::string calibration_graph(const std::string& mode) {
   // Shapes like DroNet's, smaller: a one-channel 5x5/2 conv with pooling, 3x3 at strides 1
   // and 2, 1x1 shortcuts at strides 1 and 2, 5x5 over many channels, relu, add, pool, linear;
-  // and one-channel convs without pooling (5x5 and 3x3 at strides 1 and 2), which the kernels
-  // run on other paths than the pooled 5x5/2 (bk_conv_path), each with its own cost row.
+  // and the shapes the kernels run on other paths or cost otherwise (bk_conv_path), each with
+  // its own cost row: one-channel convs without pooling (1x1, 3x3, 5x5 at strides 1 and 2)
+  // and with other pooled shapes, 5x5/2 and pooled 3x3/2 over many channels.
   int seed = 0;
   auto p = [&](const char* key, int frac) {
     return std::string("    ") + key + ": {synthetic: {seed: " + std::to_string(++seed) +
@@ -47,11 +48,18 @@ std::string calibration_graph(const std::string& mode) {
   y += "  - name: l0\n    inputs: [p0]\n    output: {name: l0, frac: 10}\n"
        "    body: [linear: {out: 8}]\n" +
        p("weights", 10) + p("bias", 10);
-  y += conv("c7", "x", 5, 1, 2, 4, "");  // [4, 96, 96]
-  y += conv("c8", "x", 5, 2, 2, 8, "");  // [8, 48, 48]
-  y += conv("c9", "x", 3, 1, 1, 4, "");  // [4, 96, 96]
-  y += conv("c10", "x", 3, 2, 1, 8, "");  // [8, 48, 48]
-  y += "outputs: [c6, l0, c7, c8, c9, c10]\n";
+  const std::string pool = "max_pool: {k: 2, stride: 2}";
+  y += conv("c7", "x", 5, 1, 2, 2, "");      // [2, 96, 96]
+  y += conv("c8", "x", 5, 2, 2, 8, "");      // [8, 48, 48]
+  y += conv("c9", "x", 3, 1, 1, 2, "");      // [2, 96, 96]
+  y += conv("c10", "x", 3, 2, 1, 8, "");     // [8, 48, 48]
+  y += conv("c11", "x", 1, 1, 0, 2, "");     // [2, 96, 96]
+  y += conv("c12", "x", 1, 2, 0, 8, "");     // [8, 48, 48]
+  y += conv("c13", "x", 3, 2, 1, 8, pool);   // [8, 24, 24]
+  y += conv("c14", "x", 5, 1, 2, 4, pool);   // [4, 48, 48]
+  y += conv("c15", "r0", 5, 2, 2, 16, "");   // [16, 12, 12]
+  y += conv("c16", "c6", 3, 2, 1, 8, pool);  // [8, 6, 6]
+  y += "outputs: [c6, l0, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16]\n";
   return y;
 }
 

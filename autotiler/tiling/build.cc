@@ -178,19 +178,28 @@ void cost_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double
                   double per_elem, Tiling* t) {
   TileCost c;
   const int64_t n = nk.out.elems();
+  std::vector<int> sizes;  // the tiles in order
   for (const Part& p : parts(int(n), t->h_tile)) {
     const double comp = fixed + per_elem * ceil_div(p.size, t->cores);
-    const double in = dma_engine_cycles(tab, int64_t(p.size) * 2 * inputs, 0);
-    const double out = dma_engine_cycles(tab, int64_t(p.size) * 2, 0);
     c.compute += p.count * comp;
     c.features.v[0] += p.count;
     c.features.v[1] += double(p.count) * ceil_div(p.size, t->cores);
-    // The next tile's inputs overlap this tile's compute; the output of a tile must drain
-    // before its buffer is refilled, so it is not hidden (two buffers, not three).
-    c.dma_exposed += p.count * (std::max(0.0, in - comp) + out);
     c.fixed += p.count * (tab.step + (inputs + 1) * tab.dma_setup);
+    sizes.insert(sizes.end(), size_t(p.count), p.size);
   }
-  c.dma_exposed += dma_engine_cycles(tab, int64_t(std::min<int64_t>(n, t->h_tile)) * 2 * inputs, 0);
+  // Two buffers: while tile k computes, the engine brings tile k+1's inputs into the other
+  // buffer and drains tile k-1's output from it (the one DMA engine serialises them); what
+  // exceeds the compute is exposed. The first tile's inputs and the last tile's output are
+  // exposed whole.
+  auto in = [&](size_t k) {
+    return k < sizes.size() ? dma_engine_cycles(tab, int64_t(sizes[k]) * 2 * inputs, 0) : 0.0;
+  };
+  auto out = [&](size_t k) { return dma_engine_cycles(tab, int64_t(sizes[k]) * 2, 0); };
+  if (!sizes.empty()) c.dma_exposed += in(0) + out(sizes.size() - 1);
+  for (size_t k = 0; k < sizes.size(); ++k) {
+    const double comp = fixed + per_elem * ceil_div(sizes[k], t->cores);
+    c.dma_exposed += std::max(0.0, in(k + 1) + (k > 0 ? out(k - 1) : 0.0) - comp);
+  }
   t->cost = c;
 }
 

@@ -76,3 +76,14 @@ gtest_discover_tests(test_autotiler_global_avg_pool)
 
 at_flow_test(test_autotiler_hostile_names 0 0 hostile_names_test.cc)
 gtest_discover_tests(test_autotiler_hostile_names)
+
+# The cost model's error per node against gap8-emu: DroNet (within 15%) and random convs
+# (the distribution printed; slow: 25 emulator runs).
+at_flow_test(test_autotiler_cost_model 0 0 cost_model_error_test.cc)
+target_link_libraries(test_autotiler_cost_model PRIVATE at_front)
+target_compile_definitions(test_autotiler_cost_model PRIVATE AT_RANDOM_CONV_MAX_ERROR=0.5)
+add_test(NAME autotiler.cost_model.dronet COMMAND test_autotiler_cost_model
+         --gtest_filter=CostModelError.Dronet*)
+add_test(NAME autotiler.cost_model.random_convs COMMAND test_autotiler_cost_model
+         --gtest_filter=CostModelError.RandomConvs)
+set_tests_properties(autotiler.cost_model.random_convs PROPERTIES LABELS slow)
