@@ -2,6 +2,7 @@
 
 #include "app/csv.h"
 #include "app/progress.h"
+#include "ref/input.h"
 
 namespace at::app {
 
@@ -25,6 +26,16 @@ bool run_session(const SessionOptions& opt, std::ostream& diag, Session* s) {
   }
   std::vector<std::string> paths;
   for (const Frame& f : s->frames) paths.push_back(f.path);
+  // The generated application reads copies of the frames (camera_app.h): each is checked
+  // here first, with the AutoTiler's reader, so an error names the user's file.
+  if (opt.target != Target::kRef)
+    for (const std::string& p : paths) {
+      std::vector<int16_t> x;
+      if (!ref::load_input(g, p, &x, &e)) {
+        diag << e;
+        return false;
+      }
+    }
   FramesOptions fo = opt.run;
   fo.weights_dir = opt.weights_dir;
   Progress progress(diag, opt.tty, opt.progress, opt.label, int64_t(s->frames.size()));

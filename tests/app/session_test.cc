@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <sstream>
 
 #include "app/csv.h"
@@ -68,6 +69,29 @@ TEST(Session, ErrorsGoToTheDiagnostics) {
   std::ostringstream diag;
   EXPECT_FALSE(run_session(o, diag, &s));
   EXPECT_TRUE(has(diag.str(), d + ": error: no labels.txt")) << diag.str();
+}
+
+// The generated application runs on copies of the frames: a frame it would refuse is
+// refused before the build, naming the user's file (not the temporary copy).
+TEST(Session, ABadFrameIsNamedAsTheUserGaveIt) {
+  const std::string d = scratch_dir();
+  write_pgm(d + "/frame_1.pgm", 324, 244, 1);
+  testing::write_file(d + "/frame_2.pgm",
+                      "P5\n324 244\n255\n" + std::string(324 * 244, '\x10') + "trailing");
+  for (const char* target : {"host", "emu"}) {
+    SessionOptions o;
+    o.label = "stream";
+    o.frames_dir = d;
+    o.progress = false;
+    ASSERT_TRUE(set_target(target, &o, std::cerr));
+    Session s;
+    std::string err;
+    ASSERT_TRUE(parse_graph_file(kTiny, &s.graph, &err)) << err;
+    std::ostringstream diag;
+    EXPECT_FALSE(run_session(o, diag, &s));
+    EXPECT_EQ(diag.str(),
+              d + "/frame_2.pgm: error: the PGM raster has 79064 bytes, expected 79056\n");
+  }
 }
 
 }  // namespace
