@@ -690,11 +690,11 @@ static void node4_conv4(void* arg) {
 }
 
 /* ---- node 5 "add1": add, 32x25x25 -> 32x25x25
- * Tiling: spatial elems=6668/3, 53344 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=5000/4, 40000 bytes of L1; the result is computed in place in the input tile. */
 #define N5_N 20000 /* elements */
-#define N5_E_T 6668 /* elements per tile */
-#define N5_NT 3 /* tiles */
-#define N5_L1_BYTES 53344 /* L1 block of this node */
+#define N5_E_T 5000 /* elements per tile */
+#define N5_NT 4 /* tiles */
+#define N5_L1_BYTES 40000 /* L1 block of this node */
 
 /* Node 5 "add1" on cluster core 0. */
 static void node5_add1(void* arg) {
@@ -703,8 +703,8 @@ static void node5_add1(void* arg) {
   const int16_t* in2 = (const int16_t*)(ctx->l2 + DRONET_L2_CONV4); /* conv4 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_ADD1); /* add1, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N5_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 13336)}; /* input tile, result computed in place: 13336 bytes, double-buffered */
-  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 26672), (int16_t*)(l1 + 40008)}; /* second input tile: 13336 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10000)}; /* input tile, result computed in place: 10000 bytes, double-buffered */
+  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 20000), (int16_t*)(l1 + 30000)}; /* second input tile: 10000 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t in2_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -745,11 +745,11 @@ static void node5_add1(void* arg) {
 }
 
 /* ---- node 6 "relu2": relu, 32x25x25 -> 32x25x25
- * Tiling: spatial elems=6668/3, 26672 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=10000/2, 40000 bytes of L1; the result is computed in place in the input tile. */
 #define N6_N 20000 /* elements */
-#define N6_E_T 6668 /* elements per tile */
-#define N6_NT 3 /* tiles */
-#define N6_L1_BYTES 26672 /* L1 block of this node */
+#define N6_E_T 10000 /* elements per tile */
+#define N6_NT 2 /* tiles */
+#define N6_L1_BYTES 40000 /* L1 block of this node */
 
 /* Node 6 "relu2" on cluster core 0. */
 static void node6_relu2(void* arg) {
@@ -757,7 +757,7 @@ static void node6_relu2(void* arg) {
   const int16_t* in = (const int16_t*)(ctx->l2 + DRONET_L2_ADD1); /* add1, 32x25x25 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_RELU2); /* relu2, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N6_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 13336)}; /* input tile, result computed in place: 13336 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 20000)}; /* input tile, result computed in place: 20000 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
