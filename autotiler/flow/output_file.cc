@@ -55,9 +55,11 @@ bool OutputFile::commit(std::string* err) {
   const mode_t mask = umask(0);
   umask(mask);
   chmod(tmp_.c_str(), 0666 & ~mask);
-  const bool ok = !out_.fail() && rename(tmp_.c_str(), path_.c_str()) == 0;
+  const bool written = !out_.fail();
+  const bool ok = written && rename(tmp_.c_str(), path_.c_str()) == 0;
   if (!ok) {
-    *err = path_ + ": error: cannot write the file";
+    *err = path_ + ": error: cannot write the file" +
+           (written ? " (" + std::string(std::strerror(errno)) + ")" : "");
     unlink(tmp_.c_str());
   }
   tmp_.clear();

@@ -407,7 +407,11 @@ bool read_input(Reader& r, const Reader::Entry& e, Graph* g) {
   if (!r.require(m, "shape", &x)) return false;
   if (!x->value.IsSequence() || x->value.size() != 3)
     return r.fail(Reader::mark_or(x->value, x->key_node.Mark()),
-                  "'shape' must be a sequence [C, H, W]" + Reader::got(x->value));
+                  "'shape' must be a sequence [C, H, W]" +
+                      (x->value.IsSequence()
+                           ? ", got " + std::to_string(x->value.size()) + " element" +
+                                 (x->value.size() == 1 ? "" : "s")
+                           : Reader::got(x->value)));
   int64_t dims[3];
   const char* dn[] = {"C", "H", "W"};
   for (int i = 0; i < 3; ++i)
@@ -461,6 +465,7 @@ bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
   }
   if ((e = m.find("outputs"))) {
     if (!r.seq(*e, "tensor names")) return false;
+    if (e->value.size() == 0) return r.fail(e->value.Mark(), "'outputs' must not be empty");
     src->outputs_given = true;
     for (const YAML::Node& o : e->value) {
       if (!o.IsScalar() || o.Scalar().empty())

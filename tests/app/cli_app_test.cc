@@ -114,8 +114,8 @@ TEST(Eval, SyntheticDronetMatchesTheReference) {
   ASSERT_EQ(s.rc, 0) << s.err;
   EXPECT_FALSE(has(s.out, "seq_1/frame_1.pgm"));
   EXPECT_TRUE(has(s.out, want));
-  // Progress goes to stderr only, as plain lines when it is not a terminal.
-  Out p = run({"eval", graph, "--dataset", d, "--summary"});
+  // Progress goes to stderr only, as plain lines when it is not a terminal (--progress).
+  Out p = run({"eval", graph, "--dataset", d, "--summary", "--progress"});
   EXPECT_EQ(p.out, s.out);
   EXPECT_TRUE(has(p.err, "eval: 4/4 frames\n")) << p.err;
 }
