@@ -93,7 +93,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
          "one such folder).");
   std::string graph, weights, dataset, target_name = "ref", csv, mode, mhz_s;
   std::string steering_out = "steering", collision_out = "collision", frame, crop, pixel_scale;
-  bool summary = false, no_progress = false;
+  bool summary = false, no_progress = false, progress = false;
   a.positional("GRAPH", "graph file (docs/graph-format.md) or ONNX model (MODEL.onnx)", &graph);
   a.option("--steering-output", "NAME", "the steering output (default: steering)", &steering_out);
   a.option("--collision-output", "NAME",
@@ -112,7 +112,8 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
   a.option("--mhz", "F", "emu: FC and cluster clock in MHz (default 50, the paper's)", &mhz_s);
   a.option("--mode", "MODE", "override the arithmetic mode: per_input_channel or int32", &mode);
   a.flag("--summary", "print only the per-sequence and total metrics", &summary);
-  a.flag("--no-progress", "no progress display on stderr", &no_progress);
+  a.flag("--progress", "progress on stderr even when it is not a terminal", &progress);
+  a.flag("--no-progress", "no progress on stderr, not even on a terminal", &no_progress);
   a.epilog(
       "example:\n"
       "  autotiler eval graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
@@ -121,6 +122,9 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
       "      --frame 324x244 --crop 62,44 --pixel-scale 1/255 --dataset ../shared/himax-dev \\\n"
       "      --steering-output 86 --collision-output 89\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--mhz", target_name == "emu", "with --target emu"}}, err);
+      rc >= 0)
+    return rc;
   if (dataset.empty()) {
     err << "autotiler eval: --dataset DIR is required\n" << a.usage();
     return 2;
@@ -143,8 +147,8 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
                    "steering",
                    "collision_probability",
                    "predicted"};
-  so.progress = !no_progress;
   so.tty = app::stderr_is_tty();
+  so.progress = app::show_progress(so.tty, progress, no_progress);
   if (!app::set_target(target_name, &so, err)) return 2;
   so.steering_output = steering_out;
   so.collision_output = collision_out;
@@ -235,7 +239,7 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
     t.row({f.name, std::to_string(f.label), r.steering_raw, r.collision_raw, fixed(r.prob, 6),
            r.pred ? "1" : "0"});
     if (session.csv.is_open())
-      app::csv_row(session.csv,
+      app::csv_row(session.csv.stream(),
                    {f.sequence, f.name.substr(f.sequence.empty() ? 0 : f.sequence.size() + 1),
                     std::to_string(f.label), r.steering_raw, r.collision_raw, fixed(r.steering, 6),
                     fixed(r.prob, 6), r.pred ? "1" : "0"});

@@ -64,13 +64,23 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   add_tiling_flags(a, &tf);
   MemoryFlags mf;
   add_memory_flags(a, &mf);
-  a.option_int("--mhz", "F", "emulator: FC and cluster clock in MHz", 1, 1000, &mhz);
+  a.option_int("--mhz", "F",
+               "emulator: FC and cluster clock in MHz (default 50, the paper's; gap8-emu alone "
+               "runs at 250/175)",
+               1, 1000, &mhz);
   a.flag("--in-process", "emulator: run its library in this process, not the gap8-emu command",
          &in_process);
   a.option("--keep", "DIR", "build in DIR and keep it (sources, L3 image, program)", &keep);
   a.flag("--no-check", "do not compare with the reference executor", &no_check);
   a.flag("--json", "JSON output", &json);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
+  if (int rc = a.check_applies({{"--mhz", target == "emu", "with --target emu"},
+                                {"--in-process", target == "emu", "with --target emu"},
+                                {"--progress", tf.measure > 0, "with --measure"},
+                                {"--no-progress", tf.measure > 0, "with --measure"}},
+                               err);
+      rc >= 0)
+    return rc;
   RunOptions o;
   if (target == "host") {
     o.target = Target::kHost;
@@ -97,10 +107,12 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     o.keep_work_dir = true;
   }
   EmuMeasurer measurer(o);
-  measure_with(tf, &measurer, &o.compile.tiling);
+  const std::shared_ptr<app::Progress> bar = measure_with(tf, &measurer, &o.compile.tiling, err);
   RunResult r;
   std::string e;
-  if (!run_graph(g, o, &r, &e)) {
+  const bool ok = run_graph(g, o, &r, &e);
+  if (bar) bar->finish();
+  if (!ok) {
     err << e << "\n";
     return 1;
   }

@@ -15,7 +15,10 @@ namespace at {
 
 std::string calibration_graph(const std::string& mode) {
   // Shapes like DroNet's, smaller: a one-channel 5x5/2 conv with pooling, 3x3 at strides 1
-  // and 2, 1x1 shortcuts at strides 1 and 2, 5x5 over many channels, relu, add, pool, linear.
+  // and 2, 1x1 shortcuts at strides 1 and 2, 5x5 over many channels, relu, add, pool, linear;
+  // and the shapes the kernels run on other paths or cost otherwise (bk_conv_path), each with
+  // its own cost row: one-channel convs without pooling (1x1, 3x3, 5x5 at strides 1 and 2)
+  // and with other pooled shapes, 5x5/2 and pooled 3x3/2 over many channels.
   int seed = 0;
   auto p = [&](const char* key, int frac) {
     return std::string("    ") + key + ": {synthetic: {seed: " + std::to_string(++seed) +
@@ -45,7 +48,18 @@ std::string calibration_graph(const std::string& mode) {
   y += "  - name: l0\n    inputs: [p0]\n    output: {name: l0, frac: 10}\n"
        "    body: [linear: {out: 8}]\n" +
        p("weights", 10) + p("bias", 10);
-  y += "outputs: [c6, l0]\n";
+  const std::string pool = "max_pool: {k: 2, stride: 2}";
+  y += conv("c7", "x", 5, 1, 2, 2, "");      // [2, 96, 96]
+  y += conv("c8", "x", 5, 2, 2, 8, "");      // [8, 48, 48]
+  y += conv("c9", "x", 3, 1, 1, 2, "");      // [2, 96, 96]
+  y += conv("c10", "x", 3, 2, 1, 8, "");     // [8, 48, 48]
+  y += conv("c11", "x", 1, 1, 0, 2, "");     // [2, 96, 96]
+  y += conv("c12", "x", 1, 2, 0, 8, "");     // [8, 48, 48]
+  y += conv("c13", "x", 3, 2, 1, 8, pool);   // [8, 24, 24]
+  y += conv("c14", "x", 5, 1, 2, 4, pool);   // [4, 48, 48]
+  y += conv("c15", "r0", 5, 2, 2, 16, "");   // [16, 12, 12]
+  y += conv("c16", "c6", 3, 2, 1, 8, pool);  // [8, 6, 6]
+  y += "outputs: [c6, l0, c7, c8, c9, c10, c11, c12, c13, c14, c15, c16]\n";
   return y;
 }
 
@@ -119,12 +133,18 @@ bool fit(const std::vector<std::vector<double>>& X, const std::vector<double>& y
   return true;
 }
 
+// Fits a row to minimise the relative error of its samples (each equation divided by its
+// measured cycles): the model is judged per node, and a small layer's 20% matters as much
+// as a large one's.
 bool fit_row(const std::vector<Sample>& s, int n, const std::vector<double*>& dst) {
   std::vector<std::vector<double>> X;
   std::vector<double> y;
   for (const Sample& e : s) {
-    X.push_back(std::vector<double>(e.f.v, e.f.v + n));
-    y.push_back(e.compute);
+    const double w = e.compute > 0 ? 1.0 / e.compute : 1.0;
+    std::vector<double> row(e.f.v, e.f.v + n);
+    for (double& x : row) x *= w;
+    X.push_back(row);
+    y.push_back(e.compute * w);
   }
   std::vector<double> c;
   if (s.empty() || !fit(X, y, n, &c)) return false;
@@ -181,6 +201,10 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
       s.g.name += m == Mode::kInt32 ? "_int32" : "_per_input_channel";
       sets.push_back(std::move(s));
     }
+  // The runs below: per fixed set 2 budgets x plans, per extra set plans, then per round one
+  // run of every set.
+  int total_runs = 0;
+  for (const Set& s : sets) total_runs += (s.extra ? 1 : 2) * opt.plans + opt.rounds;
   // Runs plans [k0, k1) of every node of a set under `table` (nullptr: the checked-in one)
   // and adds their layers to the samples.
   auto sample_set = [&](const Set& set, int64_t budget, const CostTable* table, int k0, int k1,
@@ -213,6 +237,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         return false;
       }
       ++out->runs;
+      if (opt.on_run) opt.on_run(out->runs, total_runs);
       if (opt.verbose)
         std::cerr << "calibrate: " << mode << ", L1 " << budget << ", plan " << k << ": "
                   << r.total_cycles << " cycles\n";
@@ -272,9 +297,13 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     {
       std::vector<std::vector<double>> X;
       std::vector<double> y, c;
+      // Relative to each node's cycles, as the rows (fit_row): the per-step and per-transfer
+      // costs must hold for a small element-wise node as for a large conv.
       for (const Sample& s : samples) {
-        X.push_back({s.steps, s.transfers});
-        y.push_back(s.overhead);
+        const double total = s.compute + s.overhead;
+        const double w = total > 0 ? 1.0 / total : 1.0;
+        X.push_back({s.steps * w, s.transfers * w});
+        y.push_back(s.overhead * w);
       }
       if (fit(X, y, 2, &c)) {
         t.step = c[0];

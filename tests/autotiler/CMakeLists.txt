@@ -2,7 +2,8 @@
 set(AT_SHARED_DIR ${CMAKE_SOURCE_DIR}/../shared)
 
 # Fast unit tests: tiling, codegen (golden files of generated/dronet/).
-add_executable(test_autotiler tiling_test.cc codegen_test.cc file_writer_test.cc op_table_test.cc)
+add_executable(test_autotiler tiling_test.cc codegen_test.cc file_writer_test.cc op_table_test.cc
+  layer_table_test.cc)
 target_link_libraries(test_autotiler PRIVATE at_flow at_front GTest::gtest_main)
 target_compile_definitions(test_autotiler PRIVATE AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 at_warnings(test_autotiler)
@@ -83,3 +84,15 @@ target_compile_definitions(test_autotiler_pmsis PRIVATE AT_AUTOTILER="$<TARGET_F
   AT_BUILD_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(test_autotiler_pmsis autotiler)
 gtest_discover_tests(test_autotiler_pmsis)
+
+# The cost model's error per node against gap8-emu: DroNet (within 15%) and random convs
+# (the distribution printed; slow: 25 emulator runs).
+at_flow_test(test_autotiler_cost_model 0 0 cost_model_error_test.cc)
+target_link_libraries(test_autotiler_cost_model PRIVATE at_front)
+target_compile_definitions(test_autotiler_cost_model PRIVATE AT_RANDOM_CONV_MEDIAN_ERROR=0.25
+                           AT_RANDOM_CONV_MAX_RATIO=3.0)
+add_test(NAME autotiler.cost_model.dronet COMMAND test_autotiler_cost_model
+         --gtest_filter=CostModelError.Dronet*)
+add_test(NAME autotiler.cost_model.random_convs COMMAND test_autotiler_cost_model
+         --gtest_filter=CostModelError.RandomConvs)
+set_tests_properties(autotiler.cost_model.random_convs PROPERTIES LABELS slow)
