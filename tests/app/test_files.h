@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "cli/commands.h"
 
 namespace at::app::testing {
@@ -19,7 +21,8 @@ inline std::string scratch_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path p =
       std::filesystem::path(::testing::TempDir()) /
-      (std::string("app_") + info->test_suite_name() + "_" + info->name());
+      (std::string("app_") + info->test_suite_name() + "_" + info->name() + "_" +
+       std::to_string(getpid()));  // build trees of one machine may run the same test at once
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();
