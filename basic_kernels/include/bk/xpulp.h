@@ -21,6 +21,17 @@ static inline int32_t bk_sdotsp2(int32_t acc, bk_v2_t a, bk_v2_t b) {
   __asm__(".insn r 0x57, 0, 0x5C, %0, %1, %2" : "+r"(acc) : "r"(a), "r"(b));
   return acc;
 }
+/* A "v4" holds four bytes, the one at the lower address in the low byte.
+ * acc + sum of the four s8(a) * s8(b) (pv.sdotsp.b) */
+static inline int32_t bk_sdot4(int32_t acc, uint32_t a, uint32_t b) {
+  __asm__(".insn r 0x57, 1, 0x5C, %0, %1, %2" : "+r"(acc) : "r"(a), "r"(b));
+  return acc;
+}
+/* acc + sum of the four u8(a) * s8(b) (pv.sdotusp.b) */
+static inline int32_t bk_sdotu4(int32_t acc, uint32_t a, uint32_t b) {
+  __asm__(".insn r 0x57, 1, 0x54, %0, %1, %2" : "+r"(acc) : "r"(a), "r"(b));
+  return acc;
+}
 /* An R-type instruction r = op(a, b) as a function: INSN is ".insn r opcode, funct3, funct7". */
 #define BK_XPULP_RR(name, rtype, atype, btype, insn)         \
   static inline rtype name(atype a, btype b) {               \
@@ -36,6 +47,8 @@ BK_XPULP_RR(bk_pack2, bk_v2_t, bk_v2_t, bk_v2_t, ".insn r 0x57, 0, 0x68")
 BK_XPULP_RR(bk_max2, bk_v2_t, bk_v2_t, bk_v2_t, ".insn r 0x57, 0, 0x18")
 /* Signed max (p.max). */
 BK_XPULP_RR(bk_max, int32_t, int32_t, int32_t, ".insn r 0x33, 6, 0x02")
+/* Signed min (p.min). */
+BK_XPULP_RR(bk_min, int32_t, int32_t, int32_t, ".insn r 0x33, 4, 0x02")
 /* a clipped to [-(b+1), b] with b = 2^k - 1 in a register (p.clipr). */
 BK_XPULP_RR(bk_clipr, int32_t, int32_t, int32_t, ".insn r 0x33, 5, 0x0A")
 #undef BK_XPULP_RR
@@ -69,6 +82,21 @@ static inline bk_v2_t bk_max2(bk_v2_t a, bk_v2_t b) {
 static inline int32_t bk_max(int32_t a, int32_t b) {
   return a > b ? a : b;
 }
+static inline int32_t bk_min(int32_t a, int32_t b) {
+  return a < b ? a : b;
+}
+static inline int32_t bk_sdot4(int32_t acc, uint32_t a, uint32_t b) {
+  uint32_t s = (uint32_t)acc;
+  for (int i = 0; i < 4; ++i)
+    s += (uint32_t)((int32_t)(int8_t)(a >> (8 * i)) * (int8_t)(b >> (8 * i)));
+  return (int32_t)s;
+}
+static inline int32_t bk_sdotu4(int32_t acc, uint32_t a, uint32_t b) {
+  uint32_t s = (uint32_t)acc;
+  for (int i = 0; i < 4; ++i)
+    s += (uint32_t)((int32_t)(uint8_t)(a >> (8 * i)) * (int8_t)(b >> (8 * i)));
+  return (int32_t)s;
+}
 static inline int32_t bk_clip_c(int32_t x, int n) {
   int32_t hi = (int32_t)((1u << (n - 1)) - 1u), lo = -hi - 1;
   return x < lo ? lo : (x > hi ? hi : x);
@@ -87,6 +115,15 @@ static inline bk_v2_t bk_ld2(const int16_t* p) {
   return v;
 }
 static inline void bk_st2(int16_t* p, bk_v2_t v) {
+  __builtin_memcpy(__builtin_assume_aligned(p, 4), &v, sizeof v);
+}
+/* Four bytes at p (4-byte aligned) as one word. */
+static inline uint32_t bk_ld4(const void* p) {
+  uint32_t v;
+  __builtin_memcpy(&v, __builtin_assume_aligned(p, 4), sizeof v);
+  return v;
+}
+static inline void bk_st4(void* p, uint32_t v) {
   __builtin_memcpy(__builtin_assume_aligned(p, 4), &v, sizeof v);
 }
 

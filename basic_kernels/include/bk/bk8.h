@@ -1,0 +1,153 @@
+/*
+ * int8 basic kernels: the same contract as bk.h (data already in L1, run by every core of a
+ * team, `rt_team_fork(n, bk8_conv, &args)`, both parallel schemes, any team size 1..8, the
+ * same bits for all of them), for the int8 arithmetic of docs/arithmetic.md:
+ *
+ *   activations int8 [-128,127] or uint8 [0,255], weights int8, bias int32;
+ *   acc = bias[c] + sum x * w                          (wrapping int32; padding taps are 0)
+ *   out = clamp((int64(acc) * M[c] + 2^(n[c]-1)) >> n[c], lo, hi)   (no rounding term for n 0)
+ *
+ * with [lo, hi] the output type's range intersected with the fused activation (ReLU: lo =
+ * 0; Clip(a, b): the quantised bounds), inside [-128, 127] (int8 out) or [0, 255] (uint8
+ * out). Outputs are stored as bytes (int8_t or uint8_t, the type the clamp implies).
+ *
+ * Layout: tensors are channel-major [c][h][w], as the Fixed16 kernels and the reference
+ * executor; kernels that reduce over input channels re-lay the tile out in L1 scratch as
+ * HWC (channels innermost, 4 to a word) themselves (docs/kernels.md, "int8").
+ *
+ * Names are bk8_<op>; every kernel takes one void* to its argument struct. bk8_*_check()
+ * returns BK_OK or a bk_status_t error; bk8_*_buffer_size() the exact L1 scratch bytes.
+ */
+#ifndef BK_BK8_H
+#define BK_BK8_H
+
+#include <stdint.h>
+
+#include "bk/bk.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Per-channel requantisation: out = clamp(rshift_round(int64(acc) * m[c], n[c]), lo, hi). */
+typedef struct {
+  const int32_t* m; /* [channels], 0 <= m < 2^31 */
+  const uint8_t* n; /* [channels], 0..62 */
+  int16_t lo, hi;   /* inside [-128, 127] or [0, 255] */
+} bk8_requant_t;
+
+/* ---- convolution kh x kw (+ fused max-pool) on one tile ---------------------------------
+ * As bk_conv_args_t: the tile holds the input rows/cols present; pad_* are virtual zero
+ * rows/cols beyond it (the tile says which borders are padded). Output pixel (oy, ox)
+ * reads tile rows oy*stride_h - pad_top .. + kh-1 and cols ox*stride_w - pad_left ...
+ * K_in split: first = start from the bias, last = requantise; in between the int32 sums
+ * live in acc[cout][out_h][out_w]. depthwise: one input channel per output channel (cin ==
+ * cout, w is [c][kh][kw]), first && last. Fused max-pool (pool_k > 0, first && last): out
+ * receives the pooled map; the requantisation is non-decreasing, so the kernels pool the
+ * int32 sums and requantise once per pooled output (the same bits). */
+typedef struct {
+  const void* in;      /* [cin][in_h][in_w], int8 or uint8 (in_unsigned) */
+  const int8_t* w;     /* [cout][cin][kh][kw] (w_packed 0) or bk8_conv_pack_weights() */
+  const int32_t* bias; /* [cout], read when first; NULL = 0 */
+  bk8_requant_t q;     /* per output channel, used when last */
+  void* out;           /* [cout][out_h][out_w] bytes, or the pooled sizes */
+  int32_t* acc;        /* when not (first && last), else NULL */
+  void* scratch;       /* bk8_conv_buffer_size() bytes (4-byte aligned), or NULL when 0 */
+  uint16_t cin, in_h, in_w;
+  uint16_t cout, out_h, out_w;
+  uint8_t kh, kw, stride_h, stride_w;
+  uint8_t pad_top, pad_bottom, pad_left, pad_right;
+  uint8_t in_unsigned; /* 1: in is uint8 (camera pixels, outputs of ReLU) */
+  uint8_t depthwise;
+  uint8_t scheme; /* bk_scheme_t */
+  uint8_t first, last;
+  uint8_t pool_k, pool_stride;
+  uint8_t nb_cores; /* team size the scratch is sized for */
+  uint8_t w_packed;
+} bk8_conv_args_t;
+int bk8_conv_check(const bk8_conv_args_t* a);
+uint32_t bk8_conv_buffer_size(const bk8_conv_args_t* a);
+void bk8_conv(void* args);
+/* Weights in the layout the chosen path reads (bytes), packed once on the host. */
+uint32_t bk8_conv_packed_weights_size(const bk8_conv_args_t* a);
+int bk8_conv_pack_weights(const bk8_conv_args_t* a, const int8_t* w, int8_t* packed);
+
+/* ---- pooling (window k x k, stride s, no padding beyond the tile's pad_*) -------------
+ * max: on the bytes directly (scale in = scale out), then clamped to [lo, hi] (ReLU);
+ * avg: sum over the window's taps inside the map, out = clamp(rshift_round(int64(sum) *
+ * m[count], n[count]), lo, hi) with the multiplier of the tap count (count 1..k*k; the
+ * quantiser's table folds 1/count and the scales; m, n have k*k + 1 entries, index 0
+ * unused). */
+typedef enum { BK8_POOL_MAX = 0, BK8_POOL_AVG = 1 } bk8_pool_kind_t;
+typedef struct {
+  const void* in; /* [c][in_h][in_w] */
+  void* out;      /* [c][out_h][out_w] */
+  uint16_t c, in_h, in_w, out_h, out_w;
+  uint8_t k, stride;
+  uint8_t pad_top, pad_bottom, pad_left, pad_right;
+  uint8_t kind; /* bk8_pool_kind_t */
+  uint8_t in_unsigned;
+  uint8_t scheme;
+  bk8_requant_t q; /* avg: m/n by tap count; max: only lo/hi */
+} bk8_pool_args_t;
+int bk8_pool_check(const bk8_pool_args_t* a);
+void bk8_pool(void* args);
+
+/* ---- global average pool: per channel, sum of n values (exact in int32 for n <= 2^23),
+ * out = clamp(rshift_round(int64(sum) * m, sh), lo, hi), one multiplier for the tensor. */
+typedef struct {
+  const void* in; /* [c][n] */
+  void* out;      /* [c] */
+  uint16_t c;
+  uint32_t n;
+  uint8_t in_unsigned;
+  int32_t m;
+  uint8_t sh;
+  int16_t lo, hi;
+} bk8_global_avgpool_args_t;
+int bk8_global_avgpool_check(const bk8_global_avgpool_args_t* a);
+void bk8_global_avgpool(void* args);
+
+/* ---- add with two input scales: out = clamp(rshift_round(int64(a) * ma + int64(b) * mb,
+ * sh), lo, hi); in place allowed (out == in or in2). */
+typedef struct {
+  const void* in;
+  const void* in2;
+  void* out;
+  uint32_t n;
+  uint8_t in_unsigned, in2_unsigned;
+  int32_t ma, mb;
+  uint8_t sh; /* 0..62 */
+  int16_t lo, hi;
+} bk8_add_args_t;
+int bk8_add_check(const bk8_add_args_t* a);
+void bk8_add(void* args);
+
+/* ---- linear: acc[o] = bias[o] + sum_i in[i] * w[o][i], requantised per output ---------
+ * BK_LINEAR_OVER_OUTPUTS splits outputs over the cores; BK_LINEAR_OVER_INPUTS splits the
+ * inputs and reduces per-core partial sums (scratch) after a barrier. Inputs may come in
+ * several calls (first/last) with the sums in acc[nout]. */
+typedef struct {
+  const void* in;      /* [nin] */
+  const int8_t* w;     /* [nout][w_stride] */
+  const int32_t* bias; /* [nout], read when first; NULL = 0 */
+  bk8_requant_t q;     /* [nout], used when last */
+  void* out;           /* [nout] bytes, when last */
+  int32_t* acc;        /* [nout] when not (first && last) */
+  void* scratch;       /* bk8_linear_buffer_size() bytes */
+  uint32_t nin, w_stride;
+  uint16_t nout;
+  uint8_t in_unsigned;
+  uint8_t scheme; /* bk_linear_scheme_t */
+  uint8_t first, last;
+  uint8_t nb_cores;
+} bk8_linear_args_t;
+int bk8_linear_check(const bk8_linear_args_t* a);
+uint32_t bk8_linear_buffer_size(const bk8_linear_args_t* a);
+void bk8_linear(void* args);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* BK_BK8_H */

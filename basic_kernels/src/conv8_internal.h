@@ -1,0 +1,36 @@
+/* int8 convolution paths, shared by conv8.c (checks, sizes, dispatch) and one file per
+ * path. */
+#ifndef BK8_CONV_INTERNAL_H
+#define BK8_CONV_INTERNAL_H
+
+#include "bk8_internal.h"
+
+/* A pure function of the arguments, the same on the host and on GAP8. */
+typedef enum {
+  BK8_PATH_HWC = 0, /* several input channels: HWC tile in scratch, 4 channels per word */
+  BK8_PATH_ROW = 1, /* one input channel per output (cin 1, depthwise): padded rows, kx words */
+} bk8_conv_path_t;
+
+bk8_conv_path_t bk8__conv_path(const bk8_conv_args_t* a);
+uint32_t bk8__conv_team(const bk8_conv_args_t* a);
+
+uint32_t bk8__hwc_scratch(const bk8_conv_args_t* a);
+uint32_t bk8__hwc_wsize(const bk8_conv_args_t* a);
+void bk8__hwc_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int id, int nc);
+void bk8__hwc_run(const bk8_conv_args_t* a, int id, int nc);
+
+uint32_t bk8__row_scratch(const bk8_conv_args_t* a);
+uint32_t bk8__row_wsize(const bk8_conv_args_t* a);
+void bk8__row_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int id, int nc);
+void bk8__row_run(const bk8_conv_args_t* a, int id, int nc);
+
+static inline uint32_t bk8__pooled(uint32_t n, uint32_t pk, uint32_t ps) {
+  return (n - pk) / ps + 1;
+}
+
+/* The end of a value: the int32 sum -> the clamped output byte. */
+static inline void bk8__put(void* out, uint32_t i, int32_t v) {
+  ((uint8_t*)out)[i] = (uint8_t)v;
+}
+
+#endif /* BK8_CONV_INTERNAL_H */
