@@ -97,7 +97,7 @@ typedef struct {
   int32_t cis;
   int32_t* co; /* end sums (dst == NULL), rows cos bytes apart */
   int32_t cos;
-  const int32_t* qp; /* dst != NULL: per channel {m, rnd, sh} of the fast requantisation */
+  const bk8_rq_t* qp; /* dst != NULL: the 4 channels' fast requantisations */
   int32_t lo, hi;
   uint8_t* dst; /* output bytes, channel rows dsb bytes apart */
   int32_t dsb;
@@ -108,10 +108,11 @@ typedef struct {
 #define LWR(d, p, r) ".insn r 0x0b, 7, 0x10, " d ", " p ", " r "\n" /* p.lw d, r(p!) */
 #define PMAX(d, r) ".insn r 0x33, 6, 0x02, " d ", " d ", " r "\n"
 #define PMIN(d, r) ".insn r 0x33, 4, 0x02, " d ", " d ", " r "\n"
-/* One output channel's 4 sums: requantise with {m, rnd, sh} at t0 (then t0 += 12), clamp
+/* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (then t0 +=
+ * 16), clamp
  * to [t1, t2], 4 bytes at t3, then t3 += t4 (the next channel's row). */
 #define FIN4(a, b, c, d)                                                                      \
-  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 12\n"                            \
+  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 16\n"                            \
   "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d    \
   ", t5\n"                                                                                    \
   "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d        \
@@ -193,8 +194,8 @@ static void k4x4_gen(k4x4_t* t, int u) {
       }
   for (uint32_t j = 0; j < 16; ++j) {
     if (t->dst) {
-      const int32_t* q = t->qp + 3 * (j / 4);
-      const int32_t v = (bk8_mulh(t->c[j], q[0]) + q[1]) >> q[2];
+      const bk8_rq_t* q = t->qp + j / 4;
+      const int32_t v = (bk8_mulh(t->c[j], q->m) + q->rnd) >> q->sh;
       t->dst[(j / 4) * (uint32_t)t->dsb + j % 4] = (uint8_t)bk_min(bk_max(v, t->lo), t->hi);
     } else {
       t->co[(j / 4) * (uint32_t)(t->cos / 4) + j % 4] = t->c[j];
@@ -297,7 +298,7 @@ static void zero_quads(uint8_t* d, uint32_t n, uint32_t c4, uint32_t q0, uint32_
     for (uint32_t q = q0; q < q1; ++q) bk_st4(d + 4u * q, 0);
 }
 
-static void relayout_x(const bk8_conv_args_t* a, const geom_t* g, uint8_t* x, int id, int nc) {
+static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const geom_t* g, uint8_t* x, int id, int nc) {
   const uint32_t c4 = g->c4, nq = c4 / 4u, plane = (uint32_t)a->in_h * a->in_w;
   const uint8_t* in = (const uint8_t*)a->in;
   uint32_t lo, hi;
@@ -391,13 +392,14 @@ static inline void put(const bk8_conv_args_t* a, int fin, const bk8_rq_t* r, int
 
 /* Channels co..co+3 (a block of 4), pixels [p_lo, p_hi). fin: requantise into dst, else
  * the sums go to acc (channel rows ds apart in both). */
-static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, uint32_t oy0,
+/* Not inlined: worker stacks are 1 KB. */
+static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, uint32_t oy0,
                      int fin, uint8_t* dst, int32_t* acc, uint32_t ds) {
   const bk8_conv_args_t* a = c->a;
   const geom_t* g = c->g;
   const uint32_t ow = c->ow, n = g->n, k = g->sub ? 1u : a->kh;
   const int8_t* w = c->w + (size_t)co * g->wco;
-  int32_t b[4], b16[16], qp[12];
+  int32_t b[4], b16[16];
   bk8_rq_t r[4];
   int fast = fin;
   for (uint32_t j = 0; j < 4; ++j) {
@@ -405,7 +407,6 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
     if (fin) {
       r[j] = bk8_rq_prep(a->q.m[co + j], a->q.n[co + j]);
       fast &= r[j].fast;
-      qp[3 * j] = r[j].m, qp[3 * j + 1] = r[j].rnd, qp[3 * j + 2] = r[j].sh;
     }
   }
   for (uint32_t j = 0; j < 16; ++j) b16[j] = b[j / 4];
@@ -416,7 +417,7 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
   t.n = n;
   t.k = k;
   t.adv = (int32_t)(g->xadv - n * 4u);
-  t.qp = qp, t.lo = a->q.lo, t.hi = a->q.hi, t.dsb = (int32_t)ds;
+  t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dsb = (int32_t)ds;
   void (*step)(k4x4_t*) = c->u ? k4x4_u : k4x4_s;
   uint32_t oy = oy0, ox = p_lo - oy * ow;
   for (uint32_t p = p_lo; p < p_hi;) {
@@ -453,7 +454,7 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
       x1 = pix(c, oy, ox);
       if (++ox == ow) ox = 0, ++oy;
     }
-    int32_t v[8];
+    int32_t* v = t.c;
     for (uint32_t j = 0; j < 4; ++j)
       for (uint32_t q = 0; q < np; ++q) v[np * j + q] = a->first ? b[j] : acc[i + j * ds + q];
     kstep_any(c->u, 4, (int)np, v, x0, x1, w, 16, n, k, g->xadv);
@@ -465,7 +466,7 @@ static void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, 
 }
 
 /* Channels [co_lo, co_hi), pixels [p_lo, p_hi); (co, p) at (co - co_lo) * ds + p - p_lo. */
-static void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_lo, uint32_t p_hi,
+static __attribute__((noinline)) void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_lo, uint32_t p_hi,
                     uint32_t oy0, int fin, uint8_t* dst, int32_t* acc, uint32_t ds) {
   const bk8_conv_args_t* a = c->a;
   const geom_t* g = c->g;

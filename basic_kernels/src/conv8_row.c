@@ -87,7 +87,7 @@ void bk8__row_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int
   relayout_w(a, &g, src, dst, id, nc);
 }
 
-static void relayout_x(const bk8_conv_args_t* a, const rgeom_t* g, uint8_t* x, int id, int nc) {
+static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const rgeom_t* g, uint8_t* x, int id, int nc) {
   uint32_t lo, hi;
   bk_split(g->nch * g->hp, id, nc, &lo, &hi);
   const uint8_t* in = (const uint8_t*)a->in;
@@ -170,33 +170,35 @@ static inline __attribute__((always_inline)) int32_t pixel1(int u, int32_t s, co
   return s;
 }
 
-/* The sums of output channel co, conv row oy, pixels [0, out_w), into s (which holds the
- * starting sums). */
+/* The sums of output channel co, conv row oy, pixels [x0, x0 + nx) (x0 a multiple of 4),
+ * into s (which holds the starting sums). */
 static inline __attribute__((always_inline)) void row_sums_u(int u, const rctx_t* c, uint32_t co,
-                                                             uint32_t oy, int32_t* s) {
+                                                             uint32_t oy, uint32_t x0,
+                                                             uint32_t nx, int32_t* s) {
   const bk8_conv_args_t* a = c->a;
   const rgeom_t* g = c->g;
   const uint32_t kh = a->kh, kw = a->kw, sw = a->stride_w, nw = g->nw, wpe = g->wpe;
   const uint32_t ci = a->depthwise ? co : 0u;
-  const uint8_t* x = c->x + ((size_t)ci * g->hp + oy * a->stride_h) * wpe;
+  const uint8_t* x = c->x + ((size_t)ci * g->hp + oy * a->stride_h) * wpe + x0 * sw;
   const uint8_t* w = (const uint8_t*)c->w + (size_t)co * g->wco;
   const uint32_t wo = kh * nw * 4u; /* bytes between the offsets' sets */
   uint32_t ox = 0;
   if (sw == 2 && kw >= 2 && kw <= 6)
-    for (; ox + 8 <= a->out_w; ox += 8) block8_s2(u, s + ox, x + 2 * ox, w, w + 2 * wo, kh, wpe, 4u * nw);
+    for (; ox + 8 <= nx; ox += 8) block8_s2(u, s + ox, x + 2 * ox, w, w + 2 * wo, kh, wpe, 4u * nw);
   else if (sw == 1 && kw >= 2 && kw <= 5)
-    for (; ox + 4 <= a->out_w; ox += 4) block4_s1(u, s + ox, x + ox, w, kh, wpe, nw);
-  for (; ox < a->out_w; ++ox) {
+    for (; ox + 4 <= nx; ox += 4) block4_s1(u, s + ox, x + ox, w, kh, wpe, nw);
+  for (; ox < nx; ++ox) {
     const uint32_t c0 = ox * sw, o = c0 & 3u;
     s[ox] = pixel1(u, s[ox], x + (c0 & ~3u), w + o * wo, kh, wpe, nw, (o + kw + 3u) / 4u);
   }
 }
 
-static void row_sums(const rctx_t* c, uint32_t co, uint32_t oy, int32_t* s) {
+static __attribute__((noinline)) void row_sums(const rctx_t* c, uint32_t co, uint32_t oy,
+                                               uint32_t x0, uint32_t nx, int32_t* s) {
   if (c->u)
-    row_sums_u(1, c, co, oy, s);
+    row_sums_u(1, c, co, oy, x0, nx, s);
   else
-    row_sums_u(0, c, co, oy, s);
+    row_sums_u(0, c, co, oy, x0, nx, s);
 }
 
 void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
@@ -232,20 +234,13 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
       /* The sums in acc when not last, else in this core's... acc or out directly. */
       const size_t off = ((size_t)co * a->out_h + r) * ow;
       int32_t* s = a->last && a->first ? NULL : a->acc + off;
-      int32_t tmp[64];
-      for (uint32_t x0 = 0; x0 < ow; x0 += 64) {
-        const uint32_t n = ow - x0 < 64 ? ow - x0 : 64;
+      int32_t tmp[32]; /* cluster stacks are 1 KB */
+      for (uint32_t x0 = 0; x0 < ow; x0 += 32) {
+        const uint32_t n = ow - x0 < 32 ? ow - x0 : 32;
         int32_t* t = s ? s + x0 : tmp;
         if (a->first)
           for (uint32_t i = 0; i < n; ++i) t[i] = b;
-        /* row_sums covers a whole row: run it on a row view of n pixels. */
-        bk8_conv_args_t v = *a;
-        v.out_w = (uint16_t)n;
-        rctx_t cv = c;
-        cv.a = &v;
-        const uint8_t* xs = c.x;
-        cv.x = xs + x0 * a->stride_w;
-        row_sums(&cv, co, r, t);
+        row_sums(&c, co, r, x0, n, t);
         if (a->last)
           for (uint32_t i = 0; i < n; ++i) out[off + x0 + i] = (uint8_t)bk8_rq(&rq, t[i], a->q.lo, a->q.hi);
       }
@@ -254,7 +249,7 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
     for (uint32_t j = 0; j < pk; ++j) {
       int32_t* t = buf + j * ow;
       for (uint32_t i = 0; i < ow; ++i) t[i] = b;
-      row_sums(&c, co, r * ps + j, t);
+      row_sums(&c, co, r * ps + j, 0, ow, t);
     }
     uint8_t* o = out + ((size_t)co * rows + r) * pw;
     for (uint32_t px = 0; px < pw; ++px) {

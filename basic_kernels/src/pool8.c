@@ -33,10 +33,6 @@ void bk8_pool(void* args) {
     bk_split(a->out_h, id, nc, &r_lo, &r_hi);
   const int k = a->k, s = a->stride, ih = a->in_h, iw = a->in_w, u = a->in_unsigned;
   const int32_t lo = a->q.lo, hi = a->q.hi;
-  bk8_rq_t rq[65];
-  const int nk = k * k <= 64 ? k * k : 0; /* prepared multipliers by tap count */
-  if (a->kind == BK8_POOL_AVG)
-    for (int i = 1; i <= nk; ++i) rq[i] = bk8_rq_prep(a->q.m[i], a->q.n[i]);
   for (uint32_t c = c_lo; c < c_hi; ++c) {
     const uint8_t* in = (const uint8_t*)a->in + (size_t)c * ih * iw;
     uint8_t* out = (uint8_t*)a->out + (size_t)c * a->out_h * a->out_w;
@@ -57,12 +53,8 @@ void bk8_pool(void* args) {
           for (int y = ya; y < yb; ++y)
             for (int x = xa; x < xb; ++x) sum += bk8_ld(in, (uint32_t)(y * iw + x), u);
           const int cnt = (yb - ya) * (xb - xa);
-          if (cnt <= nk) {
-            v = bk8_rq(&rq[cnt], sum, lo, hi);
-          } else {
-            const bk8_rq_t r = bk8_rq_prep(a->q.m[cnt], a->q.n[cnt]);
-            v = bk8_rq(&r, sum, lo, hi);
-          }
+          const bk8_rq_t r = bk8_rq_prep(a->q.m[cnt], a->q.n[cnt]);
+          v = bk8_rq(&r, sum, lo, hi);
         }
         out[(size_t)oy * a->out_w + ox] = (uint8_t)v;
       }

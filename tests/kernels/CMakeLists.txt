@@ -22,10 +22,16 @@ if(TARGET rt_host)
   target_link_libraries(bk_kernels_check_host PRIVATE bk_host rt_host)
   at_warnings(bk_kernels_check_host)
   add_test(NAME bk_kernels_check_host COMMAND bk_kernels_check_host)
+  add_executable(bk_kernels8_check_host ${BK_GUEST_SRC}/kernels8_check.c)
+  target_link_libraries(bk_kernels8_check_host PRIVATE bk_host rt_host)
+  at_warnings(bk_kernels8_check_host)
+  add_test(NAME bk_kernels8_check_host COMMAND bk_kernels8_check_host)
 endif()
 if(TARGET gap8-emu AND GAP8_GUEST_ENABLED)
   add_test(NAME bk_kernels_check_emu
            COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_kernels_check.elf)
+  add_test(NAME bk_kernels8_check_emu
+           COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_kernels8_check.elf)
   # Two DroNet layers on the emulator; fails when an int32 3x3 row misses its target.
   add_test(NAME bk_bench_conv_quick_emu
            COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_bench_conv_quick.elf)

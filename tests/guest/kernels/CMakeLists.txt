@@ -16,3 +16,7 @@ if(COMMAND gap8_add_executable AND TARGET bk_gap8)
   gap8_add_executable(bk_bench_conv_unpacked SOURCES bench_conv.c LIBS bk_gap8)
   target_compile_definitions(bk_bench_conv_unpacked PRIVATE BENCH_UNPACKED)
 endif()
+if(COMMAND gap8_add_executable AND TARGET bk_gap8)
+  # The int8 kernels' fixed subset (kernels8_check.c).
+  gap8_add_executable(bk_kernels8_check SOURCES kernels8_check.c LIBS bk_gap8)
+endif()
