@@ -20,3 +20,9 @@ if(COMMAND gap8_add_executable AND TARGET bk_gap8)
   # The int8 kernels' fixed subset (kernels8_check.c).
   gap8_add_executable(bk_kernels8_check SOURCES kernels8_check.c LIBS bk_gap8)
 endif()
+if(COMMAND gap8_add_executable AND TARGET bk_gap8)
+  # int8 vs Fixed16 convolution benchmark (bench8_conv.c, docs/bench-kernels.md "int8").
+  gap8_add_executable(bk_bench8_conv SOURCES bench8_conv.c LIBS bk_gap8)
+  gap8_add_executable(bk_bench8_conv_l3 SOURCES bench8_conv.c LIBS bk_gap8)
+  target_compile_definitions(bk_bench8_conv_l3 PRIVATE BENCH_LAYER=3)
+endif()
