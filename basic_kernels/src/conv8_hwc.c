@@ -85,11 +85,13 @@ uint32_t bk8__hwc_wsize(const bk8_conv_args_t* a) {
   return g.w_bytes;
 }
 
-/* ---- the 4x4 step ---------------------------------------------------------------------- */
+/* ---- the 4x4 step ----------------------------------------------------------------------
+ * Four pixels of the share, anywhere (their windows may lie on two output rows), each with
+ * its own pointer: a share's pixels run 4 at a time across row ends (a 7-wide map is 49
+ * pixels = 12 steps and 1 pixel, not 7 x (4 + 2 + 1)). */
 typedef struct {
-  const uint8_t* x; /* first window row of the first pixel */
-  const int8_t* w;  /* the block's interleaved weights */
-  int32_t s, back;  /* bytes: pixel spacing; 4 - 3*spacing */
+  const uint8_t* x[4]; /* first window row of each pixel */
+  const int8_t* w;     /* the block's interleaved weights */
   uint32_t n, k;
   int32_t adv; /* bytes added after a window row */
   int32_t c[16];
@@ -104,69 +106,81 @@ typedef struct {
 } k4x4_t;
 
 #ifdef __riscv
-#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n"              /* p.lw d, 4(p!) */
-#define LWR(d, p, r) ".insn r 0x0b, 7, 0x10, " d ", " p ", " r "\n" /* p.lw d, r(p!) */
+#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n" /* p.lw d, 4(p!) */
 #define PMAX(d, r) ".insn r 0x33, 6, 0x02, " d ", " d ", " r "\n"
 #define PMIN(d, r) ".insn r 0x33, 4, 0x02, " d ", " d ", " r "\n"
+#define CLIPUR(d, r) ".insn r 0x33, 6, 0x0A, " d ", " d ", " r "\n" /* p.clipur: [0, r] */
 /* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (then t0 +=
- * 16), clamp
- * to [t1, t2], 4 bytes at t3, then t3 += t4 (the next channel's row). */
-#define FIN4(a, b, c, d)                                                                      \
-  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 16\n"                            \
-  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d    \
-  ", t5\n"                                                                                    \
-  "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d        \
-  ", t6\n"                                                                                    \
-  "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c ", a1\n sra " d ", " d        \
-  ", a1\n" PMAX(a, "t1") PMAX(b, "t1") PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") \
-      PMIN(c, "t2") PMIN(d, "t2") "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d \
-      ", 3(t3)\n add t3, t3, t4\n"
-/* 28 live registers in the loop: the statement takes one pointer to its arguments, saves it
- * on the stack and names every register itself (as conv_hwc.c). DOT is the funct7 of the
- * dot product: 0x5C pv.sdotsp.b, 0x54 pv.sdotusp.b (pixel unsigned). */
+ * 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next channel's row). */
+#define RQ4(a, b, c, d)                                                                        \
+  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 16\n"                             \
+  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d     \
+  ", t5\n"                                                                                     \
+  "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d         \
+  ", t6\n"                                                                                     \
+  "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c ", a1\n sra " d ", " d ", a1\n"
+#define ST4(a, b, c, d) \
+  "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
+#define FIN4(a, b, c, d)                                                                         \
+  RQ4(a, b, c, d) PMAX(a, "t1") PMAX(b, "t1") PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2")          \
+      PMIN(b, "t2") PMIN(c, "t2") PMIN(d, "t2") ST4(a, b, c, d)
+#define FIN4U(a, b, c, d) \
+  RQ4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2") ST4(a, b, c, d)
+/* 28 live registers in the loop (16 sums, 6 temporaries, 4 pixel pointers, the weight
+ * pointer, the row advance): the statement takes one pointer to its arguments, saves it on
+ * the stack and names every register itself (as conv_hwc.c); the inner loop's count, set up
+ * again in every window row, lives in tp (saved and restored: no interrupt runs on the
+ * cluster cores). DOTF is the funct7 of the dot
+ * product: 0x5C pv.sdotsp.b, 0x54 pv.sdotusp.b (pixel unsigned). Per word: 4 pixel loads,
+ * 4 weight loads, 16 dot products, every load at least one instruction before its use. */
 #define K4X4_BODY(DOTF)                                                                          \
   register k4x4_t* a0 __asm__("a0") = t;                                                         \
   __asm__ volatile(                                                                              \
       "addi sp, sp, -16\n"                                                                       \
-      "sw a0, 12(sp)\n"                                                                          \
-      "lw t0, 92(a0)\n lw t1, 96(a0)\n"                                                          \
+      "sw a0, 12(sp)\n sw tp, 8(sp)\n"                                                          \
+      "lw t0, 96(a0)\n lw t1, 100(a0)\n"                                                         \
       "lw s0, 0(t0)\n lw s1, 4(t0)\n lw s2, 8(t0)\n lw s3, 12(t0)\n add t0, t0, t1\n"            \
       "lw s4, 0(t0)\n lw s5, 4(t0)\n lw s6, 8(t0)\n lw s7, 12(t0)\n add t0, t0, t1\n"            \
       "lw s8, 0(t0)\n lw s9, 4(t0)\n lw s10, 8(t0)\n lw s11, 12(t0)\n add t0, t0, t1\n"          \
       "lw a4, 0(t0)\n lw a5, 4(t0)\n lw a6, 8(t0)\n lw a7, 12(t0)\n"                             \
-      "lw a1, 4(a0)\n lw a2, 8(a0)\n lw a3, 12(a0)\n lw t6, 16(a0)\n"                            \
-      "lw t0, 20(a0)\n lw ra, 24(a0)\n lw a0, 0(a0)\n"                                           \
+      "lw t0, 24(a0)\n lw tp, 20(a0)\n lw a1, 16(a0)\n lw ra, 28(a0)\n"                          \
+      "lw a2, 4(a0)\n lw a3, 8(a0)\n lw t6, 12(a0)\n lw a0, 0(a0)\n"                             \
       ".balign 4\n.option push\n.option norvc\n"                                                 \
-      ".insn i 0x7b, 4, x1, t0, 52\n" /* lp.setup L1, k: 26 instructions */                     \
-      ".insn i 0x7b, 4, x0, t6, 48\n" /* lp.setup L0, n: 24 instructions */                     \
-      LWR("t0", "a0", "a2") LW4("t2", "a1") LW4("t3", "a1") LWR("t1", "a0", "a2")                \
+      ".insn i 0x7b, 4, x1, t0, 58\n" /* lp.setup L1, k: 29 instructions */                     \
+      ".insn i 0x7b, 4, x0, tp, 48\n" /* lp.setup L0, n: 24 instructions */                     \
+      LW4("t0", "a0") LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2")                            \
       DOT("s0", "t0", "t2", DOTF) DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1")                    \
       DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") DOT("s5", "t1", "t3", DOTF)                    \
       DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) DOT("a4", "t0", "t5", DOTF)        \
-      LWR("t0", "a0", "a2") DOT("a5", "t1", "t5", DOTF) LWR("t1", "a0", "a3")                    \
+      LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF) LW4("t1", "t6")                                \
       DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF) DOT("s3", "t1", "t2", DOTF)        \
       DOT("s7", "t1", "t3", DOTF) DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF)      \
       DOT("a6", "t0", "t5", DOTF) DOT("a7", "t1", "t5", DOTF)                                    \
-      "add a0, a0, ra\n"                                                                         \
+      "add a0, a0, ra\n add a2, a2, ra\n add a3, a3, ra\n add t6, t6, ra\n"                      \
       ".option pop\n"                                                                            \
-      "lw a0, 12(sp)\n"                                                                          \
+      "lw a0, 12(sp)\n lw tp, 8(sp)\n"                                                           \
       "addi sp, sp, 16\n"                                                                        \
-      "lw t3, 120(a0)\n"                                                                         \
+      "lw t3, 124(a0)\n"                                                                         \
       "beqz t3, 1f\n"                                                                            \
-      "lw t0, 108(a0)\n lw t1, 112(a0)\n lw t2, 116(a0)\n lw t4, 124(a0)\n" FIN4(                \
-          "s0", "s1", "s2", "s3") FIN4("s4", "s5", "s6", "s7") FIN4("s8", "s9", "s10", "s11")    \
-          FIN4("a4", "a5", "a6", "a7") "j 2f\n"                                                  \
-                                       "1:\n"                                                    \
-                                       "lw t0, 100(a0)\n lw t1, 104(a0)\n"                       \
-                                       "sw s0, 0(t0)\n sw s1, 4(t0)\n sw s2, 8(t0)\n sw s3, "    \
-                                       "12(t0)\n add t0, t0, t1\n"                               \
-                                       "sw s4, 0(t0)\n sw s5, 4(t0)\n sw s6, 8(t0)\n sw s7, "    \
-                                       "12(t0)\n add t0, t0, t1\n"                               \
-                                       "sw s8, 0(t0)\n sw s9, 4(t0)\n sw s10, 8(t0)\n sw s11, "  \
-                                       "12(t0)\n add t0, t0, t1\n"                               \
-                                       "sw a4, 0(t0)\n sw a5, 4(t0)\n sw a6, 8(t0)\n sw a7, "    \
-                                       "12(t0)\n"                                                \
-                                       "2:\n"                                                    \
+      "lw t0, 112(a0)\n lw t1, 116(a0)\n lw t2, 120(a0)\n lw t4, 128(a0)\n"                      \
+      "bnez t1, 3f\n" FIN4U("s0", "s1", "s2", "s3") FIN4U("s4", "s5", "s6", "s7")                \
+          FIN4U("s8", "s9", "s10", "s11") FIN4U("a4", "a5", "a6", "a7") "j 2f\n"                 \
+                                                                        "3:\n" FIN4(             \
+                                                                            "s0", "s1", "s2",    \
+                                                                            "s3")                \
+              FIN4("s4", "s5", "s6", "s7") FIN4("s8", "s9", "s10", "s11")                        \
+                  FIN4("a4", "a5", "a6", "a7") "j 2f\n"                                          \
+                                               "1:\n"                                            \
+                                               "lw t0, 104(a0)\n lw t1, 108(a0)\n"               \
+                                               "sw s0, 0(t0)\n sw s1, 4(t0)\n sw s2, 8(t0)\n "   \
+                                               "sw s3, 12(t0)\n add t0, t0, t1\n"                \
+                                               "sw s4, 0(t0)\n sw s5, 4(t0)\n sw s6, 8(t0)\n "   \
+                                               "sw s7, 12(t0)\n add t0, t0, t1\n"                \
+                                               "sw s8, 0(t0)\n sw s9, 4(t0)\n sw s10, 8(t0)\n "  \
+                                               "sw s11, 12(t0)\n add t0, t0, t1\n"               \
+                                               "sw a4, 0(t0)\n sw a5, 4(t0)\n sw a6, 8(t0)\n "   \
+                                               "sw a7, 12(t0)\n"                                 \
+                                               "2:\n"                                            \
       : "+r"(a0)                                                                                 \
       :                                                                                          \
       : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", "s6", \
@@ -181,13 +195,13 @@ static void k4x4_u(k4x4_t* t) {
 #undef DOT
 #else
 static void k4x4_gen(k4x4_t* t, int u) {
-  const uint8_t* x = t->x;
   const int8_t* w = t->w;
   for (uint32_t j = 0; j < 16; ++j) t->c[j] = t->ci[(j / 4) * (uint32_t)(t->cis / 4) + j % 4];
-  for (uint32_t ky = 0; ky < t->k; ++ky, x += t->adv + 4 * (int32_t)t->n)
+  const uint32_t row = (uint32_t)t->adv + 4u * t->n;
+  for (uint32_t ky = 0; ky < t->k; ++ky)
     for (uint32_t i = 0; i < t->n; ++i, w += 16)
       for (uint32_t j = 0; j < 4; ++j) {
-        const uint32_t xj = bk_ld4(x + j * (uint32_t)t->s + 4 * i);
+        const uint32_t xj = bk_ld4(t->x[j] + ky * row + 4 * i);
         for (uint32_t ch = 0; ch < 4; ++ch)
           t->c[4 * ch + j] = u ? bk_sdotu4(t->c[4 * ch + j], xj, bk_ld4(w + 4 * ch))
                                : bk_sdot4(t->c[4 * ch + j], xj, bk_ld4(w + 4 * ch));
@@ -412,8 +426,6 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
   for (uint32_t j = 0; j < 16; ++j) b16[j] = b[j / 4];
   k4x4_t t;
   t.w = w;
-  t.s = (int32_t)g->cstep;
-  t.back = 4 - 3 * t.s;
   t.n = n;
   t.k = k;
   t.adv = (int32_t)(g->xadv - n * 4u);
@@ -422,7 +434,7 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
   uint32_t oy = oy0, ox = p_lo - oy * ow;
   for (uint32_t p = p_lo; p < p_hi;) {
     const size_t i = p - p_lo;
-    if (ox + 4 <= ow && p + 4 <= p_hi) {
+    if (p + 4 <= p_hi) {
       if (a->first)
         t.ci = b16, t.cis = 16;
       else
@@ -436,13 +448,14 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
         else
           t.co = acc + i, t.cos = (int32_t)ds * 4;
       }
-      t.x = pix(c, oy, ox);
+      for (uint32_t j = 0; j < 4; ++j) {
+        t.x[j] = pix(c, oy, ox);
+        if (++ox == ow) ox = 0, ++oy;
+      }
       step(&t);
       if (fin && !fast)
         for (uint32_t j = 0; j < 16; ++j)
           dst[i + (j / 4) * ds + j % 4] = (uint8_t)bk8_rq(&r[j / 4], t.c[j], a->q.lo, a->q.hi);
-      ox += 4;
-      if (ox == ow) ox = 0, ++oy;
       p += 4;
       continue;
     }
