@@ -34,7 +34,8 @@ static void rgeom(const bk8_conv_args_t* a, rgeom_t* g) {
   const uint32_t hn = (a->out_h - 1u) * a->stride_h + a->kh;
   const uint32_t wp = (uint32_t)a->pad_left + a->in_w + a->pad_right;
   /* The words of the last window end by (ow-1)*sw + 3 + kw. */
-  const uint32_t need = (a->out_w - 1u) * a->stride_w + 3u + a->kw;
+  /* 16 bytes of slack: the pooled stride-2 blocks read whole 8-column blocks. */
+  const uint32_t need = (a->out_w - 1u) * a->stride_w + 3u + a->kw + 16u;
   g->nch = a->depthwise ? a->cin : 1u;
   g->hp = hp < hn ? hp : hn;
   g->wpe = ((wp > need ? wp : need) + 3u) & ~3u;
@@ -87,6 +88,45 @@ void bk8__row_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int
   relayout_w(a, &g, src, dst, id, nc);
 }
 
+/* One padded row: pl zeros, the n bytes of src, zeros up to wpe (a multiple of 4); the
+ * words that lie inside src are single (possibly misaligned) word loads. */
+static void copy_row(uint8_t* row, const uint8_t* src, uint32_t pl, uint32_t n, uint32_t wpe) {
+  const uint32_t i0 = (pl + 3u) / 4u, i1 = (pl + n) / 4u;
+  for (uint32_t i = 0; i < wpe / 4u; ++i) {
+    if (i == i0 && i0 < i1) {
+      const uint8_t* s0 = src + 4u * i0 - pl;
+      uint32_t* d = (uint32_t*)(void*)(row + 4u * i0);
+      const uint32_t nw = i1 - i0;
+#ifdef __riscv
+      /* p.lw (misaligned: two transactions), p.sw: a hardware loop of 2 instructions. */
+      __asm__ volatile(
+          ".balign 4\n.option push\n.option norvc\n"
+          ".insn i 0x7b, 4, x0, %[n], 4\n" /* lp.setup L0, n: 2 instructions */
+          ".insn i 0x0b, 2, t0, %[s], 4\n"  /* p.lw t0, 4(s!) */
+          ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */
+          ".option pop\n"
+          : [s] "+r"(s0), [d] "+r"(d)
+          : [n] "r"(nw)
+          : "t0", "memory");
+#else
+      for (uint32_t j = 0; j < nw; ++j) {
+        uint32_t v;
+        __builtin_memcpy(&v, s0 + 4u * j, 4);
+        d[j] = v;
+      }
+#endif
+      i = i1 - 1u;
+      continue;
+    }
+    uint32_t v = 0;
+    for (uint32_t j = 0; j < 4; ++j) {
+      const uint32_t c = 4u * i + j;
+      if (c >= pl && c < pl + n) v |= (uint32_t)src[c - pl] << (8 * j);
+    }
+    bk_st4(row + 4u * i, v);
+  }
+}
+
 static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const rgeom_t* g, uint8_t* x, int id, int nc) {
   uint32_t lo, hi;
   bk_split(g->nch * g->hp, id, nc, &lo, &hi);
@@ -101,10 +141,7 @@ static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const
       for (uint32_t i = 0; i < g->wpe; i += 4) bk_st4(row + i, 0);
       continue;
     }
-    const uint8_t* s = in + ((size_t)c * a->in_h + (uint32_t)iy) * iw;
-    for (uint32_t i = 0; i < pl; ++i) row[i] = 0;
-    for (uint32_t i = 0; i < w; ++i) row[pl + i] = s[i];
-    for (uint32_t i = pl + w; i < g->wpe; ++i) row[i] = 0;
+    copy_row(row, in + ((size_t)c * a->in_h + (uint32_t)iy) * iw, pl, w, g->wpe);
   }
 }
 
@@ -143,6 +180,108 @@ static inline __attribute__((always_inline)) void block8_s2(int u, int32_t s[8],
   }
   s[0] = s0, s[1] = s1, s[2] = s2, s[3] = s3, s[4] = s4, s[5] = s5, s[6] = s6, s[7] = s7;
 }
+
+/* The 2x2/2-pooled block of the stride-2 path: conv rows at x0 and x1, 8 pixels each from
+ * an even ox, 16 sums from 0 (the bias is added after the max, which it commutes with),
+ * pooled in registers into m[4]. */
+static inline __attribute__((always_inline)) void pool8_s2(int u, int32_t m[4], const uint8_t* x0,
+                                                           const uint8_t* x1, const uint8_t* w0,
+                                                           const uint8_t* w2, uint32_t kh,
+                                                           uint32_t wpe, uint32_t wrow) {
+  int32_t a[8] = {0, 0, 0, 0, 0, 0, 0, 0}, b[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  for (uint32_t ky = 0; ky < kh; ++ky, x0 += wpe, x1 += wpe, w0 += wrow, w2 += wrow) {
+    const uint32_t e0 = bk_ld4(w0), e1 = bk_ld4(w0 + 4), o0 = bk_ld4(w2), o1 = bk_ld4(w2 + 4);
+    uint32_t p = bk_ld4(x0), q = bk_ld4(x1);
+    for (int j = 0; j < 4; ++j) {
+      const uint32_t pn = bk_ld4(x0 + 4 * j + 4), qn = bk_ld4(x1 + 4 * j + 4);
+      a[2 * j] = dot4(u, dot4(u, a[2 * j], p, e0), pn, e1);
+      a[2 * j + 1] = dot4(u, dot4(u, a[2 * j + 1], p, o0), pn, o1);
+      b[2 * j] = dot4(u, dot4(u, b[2 * j], q, e0), qn, e1);
+      b[2 * j + 1] = dot4(u, dot4(u, b[2 * j + 1], q, o0), qn, o1);
+      p = pn, q = qn;
+    }
+  }
+  for (int j = 0; j < 4; ++j)
+    m[j] = bk_max(bk_max(a[2 * j], a[2 * j + 1]), bk_max(b[2 * j], b[2 * j + 1]));
+}
+
+#ifdef __riscv
+/* The pooled row of the stride-2 path in one statement (nw == 2): per block of 8 conv
+ * columns x 2 conv rows, 16 sums from 0 in registers, per window row 4 weight words (the o =
+ * 0 and o = 2 sets, post-increment), 5 input words of each conv row streamed through 4
+ * registers, 32 dot products: 48 instructions per 80 MAC in a hardware loop over kh; then
+ * 12 p.max give the block's 4 pooled sums, requantised and stored as bytes (rq.fast), else
+ * stored as int32 for C. */
+typedef struct {
+  const uint8_t* x0; /* conv row 0, column 0 of the block (advanced by the statement) */
+  const uint8_t* x1; /* conv row 1 */
+  const uint8_t* w0; /* offset-0 weights [kh][2] */
+  const uint8_t* w2; /* offset-2 weights */
+  uint32_t kh, wpe, nblk;
+  void* dst;   /* 4 bytes (rq.fast) or 4 int32 pooled sums per block */
+  bk8_rq_t rq; /* at 32: m, rnd, sh, fast */
+  int32_t bias, lo, hi;
+} p8_t;
+/* bias, mulh, rounding, shift, clamp of one pooled sum (rq fast: n >= 33) */
+#define PRQ(r)                                                                                 \
+  "add " r ", " r ", t4\n mulh " r ", " r ", t1\n add " r ", " r ", t2\n sra " r ", " r ", t3\n" \
+  ".insn r 0x33, 6, 0x02, " r ", " r ", t5\n .insn r 0x33, 4, 0x02, " r ", " r ", t6\n"
+#define PDOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
+#define PJ(sa, sb, ta, tb, p, q, pn, qn, f)                                                    \
+  PDOT(sa, p, "t2", f) PDOT(sa, pn, "t3", f) PDOT(sb, p, "t4", f) PDOT(sb, pn, "t5", f)       \
+      PDOT(ta, q, "t2", f) PDOT(ta, qn, "t3", f) PDOT(tb, q, "t4", f) PDOT(tb, qn, "t5", f)
+#define POOL8_BODY(f)                                                                          \
+  register p8_t* a0 __asm__("a0") = t;                                                         \
+  __asm__ volatile(                                                                            \
+      "addi sp, sp, -16\n sw a0, 12(sp)\n sw tp, 8(sp)\n lw tp, 20(a0)\n"                       \
+      ".balign 4\n.option push\n.option norvc\n"                                               \
+      "1:\n"                                                                                   \
+      "li s0, 0\n li s1, 0\n li s2, 0\n li s3, 0\n li s4, 0\n li s5, 0\n li s6, 0\n li s7, 0\n"  \
+      "li s8, 0\n li s9, 0\n li s10, 0\n li s11, 0\n li a4, 0\n li a5, 0\n li a6, 0\n li a7, 0\n" \
+      "lw t0, 16(a0)\n lw a2, 8(a0)\n lw a3, 12(a0)\n lw a1, 4(a0)\n lw a0, 0(a0)\n"            \
+      ".insn i 0x7b, 4, x0, t0, 96\n" /* lp.setup L0, kh: 48 instructions */                   \
+      ".insn i 0x0b, 2, t2, a2, 4\n .insn i 0x0b, 2, t3, a2, 4\n"                               \
+      ".insn i 0x0b, 2, t4, a3, 4\n .insn i 0x0b, 2, t5, a3, 4\n"                               \
+      "lw t0, 0(a0)\n lw t1, 0(a1)\n lw t6, 4(a0)\n lw ra, 4(a1)\n"                             \
+      PJ("s0", "s1", "s8", "s9", "t0", "t1", "t6", "ra", f)                                    \
+      "lw t0, 8(a0)\n lw t1, 8(a1)\n"                                                          \
+      PJ("s2", "s3", "s10", "s11", "t6", "ra", "t0", "t1", f)                                  \
+      "lw t6, 12(a0)\n lw ra, 12(a1)\n"                                                        \
+      PJ("s4", "s5", "a4", "a5", "t0", "t1", "t6", "ra", f)                                    \
+      "lw t0, 16(a0)\n lw t1, 16(a1)\n"                                                        \
+      PJ("s6", "s7", "a6", "a7", "t6", "ra", "t0", "t1", f)                                    \
+      "add a0, a0, tp\n add a1, a1, tp\n"                                                      \
+      "lw a0, 12(sp)\n"                                                                        \
+      ".insn r 0x33, 6, 0x02, s0, s0, s1\n .insn r 0x33, 6, 0x02, s8, s8, s9\n"                \
+      ".insn r 0x33, 6, 0x02, s0, s0, s8\n"                                                    \
+      ".insn r 0x33, 6, 0x02, s2, s2, s3\n .insn r 0x33, 6, 0x02, s10, s10, s11\n"             \
+      ".insn r 0x33, 6, 0x02, s2, s2, s10\n"                                                   \
+      ".insn r 0x33, 6, 0x02, s4, s4, s5\n .insn r 0x33, 6, 0x02, a4, a4, a5\n"                \
+      ".insn r 0x33, 6, 0x02, s4, s4, a4\n"                                                    \
+      ".insn r 0x33, 6, 0x02, s6, s6, s7\n .insn r 0x33, 6, 0x02, a6, a6, a7\n"                \
+      ".insn r 0x33, 6, 0x02, s6, s6, a6\n"                                                    \
+      "lw t0, 28(a0)\n lw t1, 44(a0)\n bnez t1, 4f\n"                                        \
+      "sw s0, 0(t0)\n sw s2, 4(t0)\n sw s4, 8(t0)\n sw s6, 12(t0)\n addi t0, t0, 16\n j 5f\n"    \
+      "4:\n lw t1, 32(a0)\n lw t2, 36(a0)\n lw t3, 40(a0)\n lw t4, 48(a0)\n lw t5, 52(a0)\n"     \
+      "lw t6, 56(a0)\n" PRQ("s0") PRQ("s2") PRQ("s4") PRQ("s6")                                 \
+      "sb s0, 0(t0)\n sb s2, 1(t0)\n sb s4, 2(t0)\n sb s6, 3(t0)\n addi t0, t0, 4\n"            \
+      "5:\n sw t0, 28(a0)\n"                                                                   \
+      "lw t0, 0(a0)\n lw t1, 4(a0)\n addi t0, t0, 16\n addi t1, t1, 16\n"                      \
+      "sw t0, 0(a0)\n sw t1, 4(a0)\n"                                                          \
+      "lw t0, 24(a0)\n addi t0, t0, -1\n sw t0, 24(a0)\n bnez t0, 1b\n"                        \
+      ".option pop\n"                                                                          \
+      "lw tp, 8(sp)\n addi sp, sp, 16\n"                                                       \
+      : "+r"(a0)                                                                               \
+      :                                                                                        \
+      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", "s6", \
+        "s7", "s8", "s9", "s10", "s11", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "memory");
+static __attribute__((noinline)) void pool8_row_s(p8_t* t) {
+  POOL8_BODY(0x5C)
+}
+static __attribute__((noinline)) void pool8_row_u(p8_t* t) {
+  POOL8_BODY(0x54)
+}
+#endif
 
 /* Stride 1, 2 <= kw <= 5, 4 pixels from ox = 0 mod 4: pixel j has offset j; 2 input words. */
 static inline __attribute__((always_inline)) void block4_s1(int u, int32_t s[4], const uint8_t* x,
@@ -191,6 +330,72 @@ static inline __attribute__((always_inline)) void row_sums_u(int u, const rctx_t
     const uint32_t c0 = ox * sw, o = c0 & 3u;
     s[ox] = pixel1(u, s[ox], x + (c0 & ~3u), w + o * wo, kh, wpe, nw, (o + kw + 3u) / 4u);
   }
+}
+
+/* Pooled row r of channel co (pool 2x2/2, stride 2, 2 <= kw <= 6): blocks of 4 pooled
+ * outputs in registers, the rest through pixel1. */
+static inline __attribute__((always_inline)) void pool_row_s2_u(int u, const rctx_t* c,
+                                                                uint32_t co, uint32_t r,
+                                                                int32_t b, const bk8_rq_t* rq,
+                                                                uint8_t* o, uint32_t pw) {
+  const bk8_conv_args_t* a = c->a;
+  const rgeom_t* g = c->g;
+  const uint32_t kh = a->kh, kw = a->kw, nw = g->nw, wpe = g->wpe, wrow = 4u * nw;
+  const uint32_t ci = a->depthwise ? co : 0u, sh = a->stride_h;
+  const uint8_t* x0 = c->x + ((size_t)ci * g->hp + 2u * r * sh) * wpe;
+  const uint8_t* x1 = x0 + sh * wpe;
+  const uint8_t* w = (const uint8_t*)c->w + (size_t)co * g->wco;
+  const uint32_t wo = kh * nw * 4u;
+  uint32_t q = 0;
+#ifdef __riscv
+  /* Whole blocks, the last one past pw (the rows have 16 bytes of slack, bk8__row_scratch):
+   * its extra pooled outputs are dropped. */
+  if (nw == 2) {
+    uint8_t ob[4];
+    int32_t m[4 * 8];
+    for (; q < pw;) {
+      /* The full blocks write their bytes straight to o; a last partial one goes via ob. */
+      const uint32_t full = (pw - q) / 4u, nb = full ? (rq->fast ? full : (full < 8u ? full : 8u)) : 1u;
+      const uint32_t no = full ? 4u * nb : pw - q;
+      p8_t t = {x0 + 4u * q, x1 + 4u * q, w, w + 2u * wo, kh, wpe, nb, NULL, *rq, b, a->q.lo,
+                a->q.hi};
+      t.dst = rq->fast ? (full ? (void*)(o + q) : (void*)ob) : (void*)m;
+      if (u)
+        pool8_row_u(&t);
+      else
+        pool8_row_s(&t);
+      if (!rq->fast)
+        for (uint32_t j = 0; j < no; ++j)
+          o[q + j] = (uint8_t)bk8_rq(rq, bk_wadd(m[j], b), a->q.lo, a->q.hi);
+      else if (!full)
+        for (uint32_t j = 0; j < no; ++j) o[q + j] = ob[j];
+      q += no;
+    }
+  }
+#endif
+  for (; q + 4 <= pw; q += 4) {
+    int32_t m[4];
+    pool8_s2(u, m, x0 + 4u * q, x1 + 4u * q, w, w + 2u * wo, kh, wpe, wrow);
+    for (int j = 0; j < 4; ++j) o[q + (uint32_t)j] = (uint8_t)bk8_rq(rq, bk_wadd(m[j], b), a->q.lo, a->q.hi);
+  }
+  for (; q < pw; ++q) {
+    int32_t m = INT32_MIN;
+    for (uint32_t j = 0; j < 4; ++j) {
+      const uint32_t c0 = (2u * q + (j & 1u)) * 2u, off = c0 & 3u;
+      const uint8_t* xr = (j < 2 ? x0 : x1) + (c0 & ~3u);
+      m = bk_max(m, pixel1(u, 0, xr, w + off * wo, kh, wpe, nw, (off + kw + 3u) / 4u));
+    }
+    o[q] = (uint8_t)bk8_rq(rq, bk_wadd(m, b), a->q.lo, a->q.hi);
+  }
+}
+
+static __attribute__((noinline)) void pool_row_s2(const rctx_t* c, uint32_t co, uint32_t r,
+                                                  int32_t b, const bk8_rq_t* rq, uint8_t* o,
+                                                  uint32_t pw) {
+  if (c->u)
+    pool_row_s2_u(1, c, co, r, b, rq, o, pw);
+  else
+    pool_row_s2_u(0, c, co, r, b, rq, o, pw);
 }
 
 static __attribute__((noinline)) void row_sums(const rctx_t* c, uint32_t co, uint32_t oy,
@@ -244,6 +449,10 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
         if (a->last)
           for (uint32_t i = 0; i < n; ++i) out[off + x0 + i] = (uint8_t)bk8_rq(&rq, t[i], a->q.lo, a->q.hi);
       }
+      continue;
+    }
+    if (pk == 2 && ps == 2 && a->stride_w == 2 && a->kw >= 2 && a->kw <= 6) {
+      pool_row_s2(&c, co, r, b, &rq, out + ((size_t)co * rows + r) * pw, pw);
       continue;
     }
     for (uint32_t j = 0; j < pk; ++j) {
