@@ -52,7 +52,7 @@ void bk8_pool(void* args) {
           int32_t sum = 0;
           for (int y = ya; y < yb; ++y)
             for (int x = xa; x < xb; ++x) sum += bk8_ld(in, (uint32_t)(y * iw + x), u);
-          const int cnt = (yb - ya) * (xb - xa);
+          const int cnt = a->count_include_pad ? k * k : (yb - ya) * (xb - xa);
           const bk8_rq_t r = bk8_rq_prep(a->q.m[cnt], a->q.n[cnt]);
           v = bk8_rq(&r, sum, lo, hi);
         }

@@ -72,12 +72,12 @@ void bk8_conv(void* args);
 uint32_t bk8_conv_packed_weights_size(const bk8_conv_args_t* a);
 int bk8_conv_pack_weights(const bk8_conv_args_t* a, const int8_t* w, int8_t* packed);
 
-/* ---- pooling (window k x k, stride s, no padding beyond the tile's pad_*) -------------
- * max: on the bytes directly (scale in = scale out), then clamped to [lo, hi] (ReLU);
- * avg: sum over the window's taps inside the map, out = clamp(rshift_round(int64(sum) *
- * m[count], n[count]), lo, hi) with the multiplier of the tap count (count 1..k*k; the
- * quantiser's table folds 1/count and the scales; m, n have k*k + 1 entries, index 0
- * unused). */
+/* ---- pooling (window k x k, stride s; pad_* virtual rows/cols beyond the tile) --------
+ * max: the maximum of the window's taps inside the map (padding taps are ignored), scale
+ * and type unchanged, clamped to [lo, hi] (a fused ReLU/Clip);
+ * avg: sum = the int32 sum of the taps inside the map, cnt = k*k (count_include_pad) or
+ * the number of those taps, out = clamp(requant(sum, m[cnt], n[cnt]), lo, hi); m and n have
+ * k*k + 1 entries (index 0 unused), the multipliers of (s_in / s_out) / cnt. */
 typedef enum { BK8_POOL_MAX = 0, BK8_POOL_AVG = 1 } bk8_pool_kind_t;
 typedef struct {
   const void* in; /* [c][in_h][in_w] */
@@ -86,6 +86,7 @@ typedef struct {
   uint8_t k, stride;
   uint8_t pad_top, pad_bottom, pad_left, pad_right;
   uint8_t kind; /* bk8_pool_kind_t */
+  uint8_t count_include_pad;
   uint8_t in_unsigned;
   uint8_t scheme;
   bk8_requant_t q; /* avg: m/n by tap count; max: only lo/hi */
@@ -109,12 +110,14 @@ int bk8_global_avgpool_check(const bk8_global_avgpool_args_t* a);
 void bk8_global_avgpool(void* args);
 
 /* ---- add with two input scales: out = clamp(rshift_round(int64(a) * ma + int64(b) * mb,
- * sh), lo, hi); in place allowed (out == in or in2). */
+ * sh), lo, hi); in place allowed (out == in or in2). hw > 0: in2 is a per-channel constant
+ * [n / hw] broadcast over the hw values of each channel of in. */
 typedef struct {
   const void* in;
   const void* in2;
   void* out;
   uint32_t n;
+  uint32_t hw;
   uint8_t in_unsigned, in2_unsigned;
   int32_t ma, mb;
   uint8_t sh; /* 0..62 */
@@ -122,6 +125,51 @@ typedef struct {
 } bk8_add_args_t;
 int bk8_add_check(const bk8_add_args_t* a);
 void bk8_add(void* args);
+
+/* ---- element-wise activation, not fused: out = clamp(requant(q, m, sh), lo, hi) (ReLU,
+ * Clip, a rescaling), or LeakyRelu: q >= 0 ? requant(q, m, sh) : requant(q, mn, shn),
+ * negated when neg_negate (alpha < 0), then the clamp. In place allowed. */
+typedef enum { BK8_ACT_REQUANT = 0, BK8_ACT_LEAKY = 1 } bk8_act_kind_t;
+typedef struct {
+  const void* in;
+  void* out;
+  uint32_t n;
+  uint8_t kind; /* bk8_act_kind_t */
+  uint8_t in_unsigned;
+  uint8_t neg_negate;
+  int32_t m, mn;
+  uint8_t sh, shn;
+  int16_t lo, hi;
+} bk8_act_args_t;
+int bk8_act_check(const bk8_act_args_t* a);
+void bk8_act(void* args);
+
+/* ---- sigmoid: out = table[q + 128] (int8 input) or table[q] (uint8), uint8 output of
+ * scale 1/256; the 256-entry table is built from the input scale when the graph is
+ * quantised. In place allowed. */
+typedef struct {
+  const void* in;
+  uint8_t* out;
+  const uint8_t* table; /* [256] */
+  uint32_t n;
+  uint8_t in_unsigned;
+} bk8_sigmoid_args_t;
+int bk8_sigmoid_check(const bk8_sigmoid_args_t* a);
+void bk8_sigmoid(void* args);
+
+/* ---- softmax over c channels at each of hw positions ([c][hw], uint8 output of scale
+ * 1/256): m = max q_i, d_i = m - q_i, sum = sum of e[d_i] (uint32), inv = floor(2^47 / sum),
+ * out_i = min(255, (e[d_i] * inv + 2^38) >> 39). e[256] from the input scale (e[0] =
+ * 65536). Positions are split over the cores. */
+typedef struct {
+  const void* in;
+  uint8_t* out;
+  const uint32_t* e; /* [256] */
+  uint32_t c, hw;
+  uint8_t in_unsigned;
+} bk8_softmax_args_t;
+int bk8_softmax_check(const bk8_softmax_args_t* a);
+void bk8_softmax(void* args);
 
 /* ---- linear: acc[o] = bias[o] + sum_i in[i] * w[o][i], requantised per output ---------
  * BK_LINEAR_OVER_OUTPUTS splits outputs over the cores; BK_LINEAR_OVER_INPUTS splits the

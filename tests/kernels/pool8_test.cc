@@ -1,0 +1,111 @@
+// int8 pooling kernels vs the plain reference: max and average pooling (any window,
+// stride, padding of the tile's borders, count_include_pad, int8 and uint8) and the global
+// average pool, on 1..8 cores in both schemes.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+
+#include "bk/bk8.h"
+#include "harness.h"
+#include "ref8.h"
+
+namespace {
+
+using ref8::rnd;
+
+TEST(Pool8Kernel, MaxAndAverageMatchReference) {
+  std::mt19937 rng(811);
+  int cases = 0, avg = 0, padded = 0, uns = 0, by_cores[9] = {0};
+  for (int i = 0; i < 300 && !testing::Test::HasFailure(); ++i) {
+    const int k = rnd(rng, 1, 4), s = rnd(rng, 1, 3), c = rnd(rng, 1, 6);
+    const int pt = rnd(rng, 0, k - 1), pb = rnd(rng, 0, k - 1), pl = rnd(rng, 0, k - 1),
+              pr = rnd(rng, 0, k - 1);
+    const int h = rnd(rng, std::max(1, k - pt - pb), 12), w = rnd(rng, std::max(1, k - pl - pr), 13);
+    const int oh = (h + pt + pb - k) / s + 1, ow = (w + pl + pr - k) / s + 1;
+    const bool is_avg = i % 2, u = rnd(rng, 0, 1), cip = rnd(rng, 0, 1);
+    const int cores = 1 + i % 8;
+    int lo, hi;
+    ref8::random_clamp(rng, &lo, &hi);
+    std::vector<uint8_t> in(static_cast<size_t>(c) * h * w);
+    for (auto& v : in) v = uint8_t(rnd(rng, 0, 255));
+    std::vector<int32_t> m(size_t(k * k + 1));
+    std::vector<uint8_t> n(size_t(k * k + 1));
+    for (int j = 1; j <= k * k; ++j) ref8::random_mn(rng, &m[size_t(j)], &n[size_t(j)], 33);
+    std::vector<uint8_t> out(static_cast<size_t>(c) * oh * ow, 0x5a);
+    bk8_pool_args_t a;
+    std::memset(&a, 0, sizeof a);
+    a.in = in.data(), a.out = out.data(), a.c = uint16_t(c), a.in_h = uint16_t(h);
+    a.in_w = uint16_t(w), a.out_h = uint16_t(oh), a.out_w = uint16_t(ow), a.k = uint8_t(k);
+    a.stride = uint8_t(s), a.pad_top = uint8_t(pt), a.pad_bottom = uint8_t(pb);
+    a.pad_left = uint8_t(pl), a.pad_right = uint8_t(pr);
+    a.kind = is_avg ? BK8_POOL_AVG : BK8_POOL_MAX, a.count_include_pad = cip;
+    a.in_unsigned = u, a.scheme = uint8_t((i / 8) % 2);
+    a.q.m = m.data(), a.q.n = n.data(), a.q.lo = int16_t(lo), a.q.hi = int16_t(hi);
+    ASSERT_EQ(bk8_pool_check(&a), BK_OK);
+    bktest::run_team(cores, bk8_pool, &a);
+    ++cases, avg += is_avg, padded += pt + pb + pl + pr > 0, uns += u, ++by_cores[cores];
+    for (int ch = 0; ch < c; ++ch)
+      for (int y = 0; y < oh; ++y)
+        for (int x = 0; x < ow; ++x) {
+          int mx = -1000, sum = 0, taps = 0;
+          for (int ky = 0; ky < k; ++ky)
+            for (int kx = 0; kx < k; ++kx) {
+              const int iy = y * s - pt + ky, ix = x * s - pl + kx;
+              if (iy < 0 || iy >= h || ix < 0 || ix >= w) continue;
+              const uint8_t b = in[(static_cast<size_t>(ch) * h + iy) * w + ix];
+              const int v = u ? int(b) : int(int8_t(b));
+              mx = std::max(mx, v), sum += v, ++taps;
+            }
+          const int cnt = cip ? k * k : taps;
+          const int e = is_avg ? ref8::requant(int64_t(sum) * m[size_t(cnt)], n[size_t(cnt)], lo, hi)
+                               : std::clamp(mx, lo, hi);
+          const uint8_t g = out[(static_cast<size_t>(ch) * oh + y) * ow + x];
+          ASSERT_EQ(e, lo < 0 ? int(int8_t(g)) : int(g))
+              << "case " << i << " k " << k << " s " << s << " avg " << is_avg << " c " << ch
+              << " y " << y << " x " << x;
+        }
+  }
+  std::printf("[ cases    ] pool8: %d random cases vs the reference (average %d, max %d; border "
+              "padding %d; uint8 input %d; cores 1..8:",
+              cases, avg, cases - avg, padded, uns);
+  for (int j = 1; j <= 8; ++j) std::printf(" %d", by_cores[j]);
+  std::printf(")\n");
+  EXPECT_GE(cases, 200);
+}
+
+TEST(Pool8Kernel, GlobalAverageMatchesReference) {
+  std::mt19937 rng(812);
+  int cases = 0;
+  for (int i = 0; i < 220 && !testing::Test::HasFailure(); ++i) {
+    const int c = rnd(rng, 1, 9), n = rnd(rng, 0, 3) ? rnd(rng, 1, 60) : rnd(rng, 1, 3000);
+    const bool u = rnd(rng, 0, 1);
+    int lo, hi;
+    ref8::random_clamp(rng, &lo, &hi);
+    int32_t m;
+    uint8_t sh;
+    ref8::random_mn(rng, &m, &sh, 38);
+    std::vector<uint8_t> in(static_cast<size_t>(c) * n), out(static_cast<size_t>(c), 0x5a);
+    for (auto& v : in) v = uint8_t(rnd(rng, 0, 255));
+    bk8_global_avgpool_args_t a;
+    std::memset(&a, 0, sizeof a);
+    a.in = in.data(), a.out = out.data(), a.c = uint16_t(c), a.n = uint32_t(n), a.in_unsigned = u;
+    a.m = m, a.sh = sh, a.lo = int16_t(lo), a.hi = int16_t(hi);
+    ASSERT_EQ(bk8_global_avgpool_check(&a), BK_OK);
+    bktest::run_team(1 + i % 8, bk8_global_avgpool, &a);
+    ++cases;
+    for (int ch = 0; ch < c; ++ch) {
+      int64_t sum = 0;
+      for (int j = 0; j < n; ++j) {
+        const uint8_t b = in[size_t(ch) * n + j];
+        sum += u ? int(b) : int(int8_t(b));
+      }
+      const int e = ref8::requant(sum * m, sh, lo, hi);
+      ASSERT_EQ(e, lo < 0 ? int(int8_t(out[size_t(ch)])) : int(out[size_t(ch)])) << "case " << i;
+    }
+  }
+  std::printf("[ cases    ] global_avgpool8: %d random cases vs the reference\n", cases);
+  EXPECT_GE(cases, 200);
+}
+
+}  // namespace
