@@ -112,18 +112,19 @@ typedef struct {
 #define CLIPUR(d, r) ".insn r 0x33, 6, 0x0A, " d ", " d ", " r "\n" /* p.clipur: [0, r] */
 /* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (then t0 +=
  * 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next channel's row). */
-#define RQ4(a, b, c, d)                                                                        \
-  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 16\n"                             \
-  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d     \
-  ", t5\n"                                                                                     \
-  "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d         \
-  ", t6\n"                                                                                     \
+#define RQ4(a, b, c, d)                                                                    \
+  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 16\n"                         \
+  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
+  ", t5\n"                                                                                 \
+  "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d     \
+  ", t6\n"                                                                                 \
   "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c ", a1\n sra " d ", " d ", a1\n"
 #define ST4(a, b, c, d) \
   "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
-#define FIN4(a, b, c, d)                                                                         \
-  RQ4(a, b, c, d) PMAX(a, "t1") PMAX(b, "t1") PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2")          \
-      PMIN(b, "t2") PMIN(c, "t2") PMIN(d, "t2") ST4(a, b, c, d)
+#define FIN4(a, b, c, d)                                                              \
+  RQ4(a, b, c, d)                                                                     \
+  PMAX(a, "t1") PMAX(b, "t1") PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") \
+      PMIN(c, "t2") PMIN(d, "t2") ST4(a, b, c, d)
 #define FIN4U(a, b, c, d) \
   RQ4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2") ST4(a, b, c, d)
 /* 28 live registers in the loop (16 sums, 6 temporaries, 4 pixel pointers, the weight
@@ -133,8 +134,8 @@ typedef struct {
  * cluster cores). DOTF is the funct7 of the dot
  * product: 0x5C pv.sdotsp.b, 0x54 pv.sdotusp.b (pixel unsigned). Per word: 4 pixel loads,
  * 4 weight loads, 16 dot products, every load at least one instruction before its use. */
-#define K4X4_BODY(DOTF)                                                                          \
-  register k4x4_t* a0 __asm__("a0") = t;                                                         \
+#define K4X4_BODY(DOTF)                  \
+  register k4x4_t* a0 __asm__("a0") = t; \
   __asm__ volatile(                                                                              \
       "addi sp, sp, -16\n"                                                                       \
       "sw a0, 12(sp)\n sw tp, 8(sp)\n"                                                          \
@@ -234,8 +235,8 @@ static inline __attribute__((always_inline)) int32_t dot4(int u, int32_t acc, ui
 
 static inline __attribute__((always_inline)) void kstep(int u, int nch, int np, int32_t* c,
                                                         const uint8_t* x0, const uint8_t* x1,
-                                                        const int8_t* w, uint32_t wstep,
-                                                        uint32_t n, uint32_t k, uint32_t xadv) {
+                                                        const int8_t* w, uint32_t wstep, uint32_t n,
+                                                        uint32_t k, uint32_t xadv) {
   for (uint32_t ky = 0; ky < k; ++ky, x0 += xadv, x1 += xadv)
     for (uint32_t i = 0; i < n; ++i, w += wstep) {
       const uint32_t xa = bk_ld4(x0 + 4 * i), xb = np > 1 ? bk_ld4(x1 + 4 * i) : 0;
@@ -250,15 +251,23 @@ static inline __attribute__((always_inline)) void kstep(int u, int nch, int np, 
 static void kstep_any(int u, int nch, int np, int32_t* c, const uint8_t* x0, const uint8_t* x1,
                       const int8_t* w, uint32_t wstep, uint32_t n, uint32_t k, uint32_t xadv) {
   if (u) {
-    if (nch == 4 && np == 2) kstep(1, 4, 2, c, x0, x1, w, wstep, n, k, xadv);
-    else if (nch == 4) kstep(1, 4, 1, c, x0, x1, w, wstep, n, k, xadv);
-    else if (np == 2) kstep(1, 1, 2, c, x0, x1, w, wstep, n, k, xadv);
-    else kstep(1, 1, 1, c, x0, x1, w, wstep, n, k, xadv);
+    if (nch == 4 && np == 2)
+      kstep(1, 4, 2, c, x0, x1, w, wstep, n, k, xadv);
+    else if (nch == 4)
+      kstep(1, 4, 1, c, x0, x1, w, wstep, n, k, xadv);
+    else if (np == 2)
+      kstep(1, 1, 2, c, x0, x1, w, wstep, n, k, xadv);
+    else
+      kstep(1, 1, 1, c, x0, x1, w, wstep, n, k, xadv);
   } else {
-    if (nch == 4 && np == 2) kstep(0, 4, 2, c, x0, x1, w, wstep, n, k, xadv);
-    else if (nch == 4) kstep(0, 4, 1, c, x0, x1, w, wstep, n, k, xadv);
-    else if (np == 2) kstep(0, 1, 2, c, x0, x1, w, wstep, n, k, xadv);
-    else kstep(0, 1, 1, c, x0, x1, w, wstep, n, k, xadv);
+    if (nch == 4 && np == 2)
+      kstep(0, 4, 2, c, x0, x1, w, wstep, n, k, xadv);
+    else if (nch == 4)
+      kstep(0, 4, 1, c, x0, x1, w, wstep, n, k, xadv);
+    else if (np == 2)
+      kstep(0, 1, 2, c, x0, x1, w, wstep, n, k, xadv);
+    else
+      kstep(0, 1, 1, c, x0, x1, w, wstep, n, k, xadv);
   }
 }
 
@@ -279,10 +288,10 @@ static void pack_pixels(uint8_t* d, const uint8_t* const s[4], uint32_t n, uint3
           ".insn r 0x0b, 7, 0x20, t1, %[b], %[ss]\n"
           ".insn r 0x0b, 7, 0x20, t2, %[c], %[ss]\n"
           ".insn r 0x0b, 7, 0x20, t3, %[e], %[ss]\n"
-          ".insn i 0x33, 2, t0, t1, -792\n" /* p.insert t0, t1, 7, 8 (0xCE8) */
-          ".insn i 0x33, 2, t0, t2, -784\n" /* p.insert t0, t2, 7, 16 */
-          ".insn i 0x33, 2, t0, t3, -776\n" /* p.insert t0, t3, 7, 24 */
-          ".insn r 0x2b, 6, 0, %[ds], %[d], t0\n"        /* p.sw t0, ds(d!) */
+          ".insn i 0x33, 2, t0, t1, -792\n"       /* p.insert t0, t1, 7, 8 (0xCE8) */
+          ".insn i 0x33, 2, t0, t2, -784\n"       /* p.insert t0, t2, 7, 16 */
+          ".insn i 0x33, 2, t0, t3, -776\n"       /* p.insert t0, t3, 7, 24 */
+          ".insn r 0x2b, 6, 0, %[ds], %[d], t0\n" /* p.sw t0, ds(d!) */
           ".option pop\n"
           : [a] "+r"(p0), [b] "+r"(p1), [c] "+r"(p2), [e] "+r"(p3), [d] "+r"(d)
           : [n] "r"(n), [ds] "r"(dstep), [ss] "r"(sstep)
@@ -312,7 +321,8 @@ static void zero_quads(uint8_t* d, uint32_t n, uint32_t c4, uint32_t q0, uint32_
     for (uint32_t q = q0; q < q1; ++q) bk_st4(d + 4u * q, 0);
 }
 
-static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const geom_t* g, uint8_t* x, int id, int nc) {
+static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const geom_t* g,
+                                                 uint8_t* x, int id, int nc) {
   const uint32_t c4 = g->c4, nq = c4 / 4u, plane = (uint32_t)a->in_h * a->in_w;
   const uint8_t* in = (const uint8_t*)a->in;
   uint32_t lo, hi;
@@ -407,8 +417,9 @@ static inline void put(const bk8_conv_args_t* a, int fin, const bk8_rq_t* r, int
 /* Channels co..co+3 (a block of 4), pixels [p_lo, p_hi). fin: requantise into dst, else
  * the sums go to acc (channel rows ds apart in both). */
 /* Not inlined: worker stacks are 1 KB. */
-static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi, uint32_t oy0,
-                     int fin, uint8_t* dst, int32_t* acc, uint32_t ds) {
+static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint32_t p_lo,
+                                               uint32_t p_hi, uint32_t oy0, int fin, uint8_t* dst,
+                                               int32_t* acc, uint32_t ds) {
   const bk8_conv_args_t* a = c->a;
   const geom_t* g = c->g;
   const uint32_t ow = c->ow, n = g->n, k = g->sub ? 1u : a->kh;
@@ -432,6 +443,15 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
   t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dsb = (int32_t)ds;
   void (*step)(k4x4_t*) = c->u ? k4x4_u : k4x4_s;
   uint32_t oy = oy0, ox = p_lo - oy * ow;
+  /* The current pixel's window, stepped along (one multiply per output row). */
+  const uint8_t* cur = pix(c, oy, ox);
+#define NEXT_PIXEL()                                    \
+  do {                                                  \
+    if (++ox == ow)                                     \
+      ox = 0, ++oy, cur = c->x + (size_t)oy * g->rstep; \
+    else                                                \
+      cur += g->cstep;                                  \
+  } while (0)
   for (uint32_t p = p_lo; p < p_hi;) {
     const size_t i = p - p_lo;
     if (p + 4 <= p_hi) {
@@ -449,8 +469,8 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
           t.co = acc + i, t.cos = (int32_t)ds * 4;
       }
       for (uint32_t j = 0; j < 4; ++j) {
-        t.x[j] = pix(c, oy, ox);
-        if (++ox == ow) ox = 0, ++oy;
+        t.x[j] = cur;
+        NEXT_PIXEL();
       }
       step(&t);
       if (fin && !fast)
@@ -460,12 +480,12 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       continue;
     }
     const uint32_t np = p + 2 <= p_hi ? 2u : 1u;
-    const uint8_t* x0 = pix(c, oy, ox);
-    if (++ox == ow) ox = 0, ++oy;
+    const uint8_t* x0 = cur;
+    NEXT_PIXEL();
     const uint8_t* x1 = x0;
     if (np == 2) {
-      x1 = pix(c, oy, ox);
-      if (++ox == ow) ox = 0, ++oy;
+      x1 = cur;
+      NEXT_PIXEL();
     }
     int32_t* v = t.c;
     for (uint32_t j = 0; j < 4; ++j)
@@ -476,11 +496,13 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
         put(a, fin, &r[j], v[np * j + q], dst + i + j * ds + q, acc + i + j * ds + q);
     p += np;
   }
+#undef NEXT_PIXEL
 }
 
 /* Channels [co_lo, co_hi), pixels [p_lo, p_hi); (co, p) at (co - co_lo) * ds + p - p_lo. */
-static __attribute__((noinline)) void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi, uint32_t p_lo, uint32_t p_hi,
-                    uint32_t oy0, int fin, uint8_t* dst, int32_t* acc, uint32_t ds) {
+static __attribute__((noinline)) void compute(const ctx_t* c, uint32_t co_lo, uint32_t co_hi,
+                                              uint32_t p_lo, uint32_t p_hi, uint32_t oy0, int fin,
+                                              uint8_t* dst, int32_t* acc, uint32_t ds) {
   const bk8_conv_args_t* a = c->a;
   const geom_t* g = c->g;
   const uint32_t ow = c->ow, n = g->n, k = g->sub ? 1u : a->kh, full = a->cout & ~3u;

@@ -21,11 +21,11 @@
 #include "conv8_internal.h"
 
 typedef struct {
-  uint32_t nch;   /* channels in X: cin (1) or the depthwise channels */
-  uint32_t hp;    /* rows of X per channel */
-  uint32_t wpe;   /* bytes per row */
-  uint32_t nw;    /* words per window row and offset in W */
-  uint32_t wco;   /* weight bytes per output channel: 4 offsets x kh x nw words */
+  uint32_t nch; /* channels in X: cin (1) or the depthwise channels */
+  uint32_t hp;  /* rows of X per channel */
+  uint32_t wpe; /* bytes per row */
+  uint32_t nw;  /* words per window row and offset in W */
+  uint32_t wco; /* weight bytes per output channel: 4 offsets x kh x nw words */
   uint32_t x_bytes, w_bytes;
 } rgeom_t;
 
@@ -75,7 +75,8 @@ static void relayout_w(const bk8_conv_args_t* a, const rgeom_t* g, const int8_t*
           uint32_t v = 0;
           for (uint32_t j = 0; j < 4; ++j) {
             const int kx = (int)(4u * wi + j) - (int)o;
-            if (kx >= 0 && kx < (int)kw) v |= (uint32_t)(uint8_t)s[ky * kw + (uint32_t)kx] << (8 * j);
+            if (kx >= 0 && kx < (int)kw)
+              v |= (uint32_t)(uint8_t)s[ky * kw + (uint32_t)kx] << (8 * j);
           }
           bk_st4(d, v);
         }
@@ -102,7 +103,7 @@ static void copy_row(uint8_t* row, const uint8_t* src, uint32_t pl, uint32_t n, 
       __asm__ volatile(
           ".balign 4\n.option push\n.option norvc\n"
           ".insn i 0x7b, 4, x0, %[n], 4\n" /* lp.setup L0, n: 2 instructions */
-          ".insn i 0x0b, 2, t0, %[s], 4\n"  /* p.lw t0, 4(s!) */
+          ".insn i 0x0b, 2, t0, %[s], 4\n" /* p.lw t0, 4(s!) */
           ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */
           ".option pop\n"
           : [s] "+r"(s0), [d] "+r"(d)
@@ -127,7 +128,8 @@ static void copy_row(uint8_t* row, const uint8_t* src, uint32_t pl, uint32_t n, 
   }
 }
 
-static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const rgeom_t* g, uint8_t* x, int id, int nc) {
+static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const rgeom_t* g,
+                                                 uint8_t* x, int id, int nc) {
   uint32_t lo, hi;
   bk_split(g->nch * g->hp, id, nc, &lo, &hi);
   const uint8_t* in = (const uint8_t*)a->in;
@@ -158,8 +160,8 @@ static inline __attribute__((always_inline)) int32_t dot4(int u, int32_t acc, ui
   return u ? bk_sdotu4(acc, x, w) : bk_sdot4(acc, x, w);
 }
 
-/* Stride 2, 2 <= kw <= 6 (nw >= 2), 8 pixels from an even ox: 5 input words and 4 weight words per window
- * row (the o = 0 and o = 2 sets), 16 dot products. */
+/* Stride 2, 2 <= kw <= 6 (nw >= 2), 8 pixels from an even ox: 5 input words and 4 weight words per
+ * window row (the o = 0 and o = 2 sets), 16 dot products. */
 static inline __attribute__((always_inline)) void block8_s2(int u, int32_t s[8], const uint8_t* x,
                                                             const uint8_t* w0, const uint8_t* w2,
                                                             uint32_t kh, uint32_t wpe,
@@ -223,15 +225,17 @@ typedef struct {
   int32_t bias, lo, hi;
 } p8_t;
 /* bias, mulh, rounding, shift, clamp of one pooled sum (rq fast: n >= 33) */
-#define PRQ(r)                                                                                 \
-  "add " r ", " r ", t4\n mulh " r ", " r ", t1\n add " r ", " r ", t2\n sra " r ", " r ", t3\n" \
+#define PRQ(r)                                                                          \
+  "add " r ", " r ", t4\n mulh " r ", " r ", t1\n add " r ", " r ", t2\n sra " r ", " r \
+  ", t3\n"                                                                              \
   ".insn r 0x33, 6, 0x02, " r ", " r ", t5\n .insn r 0x33, 4, 0x02, " r ", " r ", t6\n"
 #define PDOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
-#define PJ(sa, sb, ta, tb, p, q, pn, qn, f)                                                    \
-  PDOT(sa, p, "t2", f) PDOT(sa, pn, "t3", f) PDOT(sb, p, "t4", f) PDOT(sb, pn, "t5", f)       \
-      PDOT(ta, q, "t2", f) PDOT(ta, qn, "t3", f) PDOT(tb, q, "t4", f) PDOT(tb, qn, "t5", f)
-#define POOL8_BODY(f)                                                                          \
-  register p8_t* a0 __asm__("a0") = t;                                                         \
+#define PJ(sa, sb, ta, tb, p, q, pn, qn, f)                                             \
+  PDOT(sa, p, "t2", f)                                                                  \
+  PDOT(sa, pn, "t3", f) PDOT(sb, p, "t4", f) PDOT(sb, pn, "t5", f) PDOT(ta, q, "t2", f) \
+      PDOT(ta, qn, "t3", f) PDOT(tb, q, "t4", f) PDOT(tb, qn, "t5", f)
+#define POOL8_BODY(f)                  \
+  register p8_t* a0 __asm__("a0") = t; \
   __asm__ volatile(                                                                            \
       "addi sp, sp, -16\n sw a0, 12(sp)\n sw tp, 8(sp)\n lw tp, 20(a0)\n"                       \
       ".balign 4\n.option push\n.option norvc\n"                                               \
@@ -301,9 +305,9 @@ static inline __attribute__((always_inline)) void block4_s1(int u, int32_t s[4],
 
 /* One pixel, any stride and kw: nwo(o) words per window row. */
 static inline __attribute__((always_inline)) int32_t pixel1(int u, int32_t s, const uint8_t* x,
-                                                           const uint8_t* w, uint32_t kh,
-                                                           uint32_t wpe, uint32_t nw,
-                                                           uint32_t nwo) {
+                                                            const uint8_t* w, uint32_t kh,
+                                                            uint32_t wpe, uint32_t nw,
+                                                            uint32_t nwo) {
   for (uint32_t ky = 0; ky < kh; ++ky, x += wpe, w += 4u * nw)
     for (uint32_t i = 0; i < nwo; ++i) s = dot4(u, s, bk_ld4(x + 4 * i), bk_ld4(w + 4 * i));
   return s;
@@ -312,8 +316,8 @@ static inline __attribute__((always_inline)) int32_t pixel1(int u, int32_t s, co
 /* The sums of output channel co, conv row oy, pixels [x0, x0 + nx) (x0 a multiple of 4),
  * into s (which holds the starting sums). */
 static inline __attribute__((always_inline)) void row_sums_u(int u, const rctx_t* c, uint32_t co,
-                                                             uint32_t oy, uint32_t x0,
-                                                             uint32_t nx, int32_t* s) {
+                                                             uint32_t oy, uint32_t x0, uint32_t nx,
+                                                             int32_t* s) {
   const bk8_conv_args_t* a = c->a;
   const rgeom_t* g = c->g;
   const uint32_t kh = a->kh, kw = a->kw, sw = a->stride_w, nw = g->nw, wpe = g->wpe;
@@ -334,10 +338,10 @@ static inline __attribute__((always_inline)) void row_sums_u(int u, const rctx_t
 
 /* Pooled row r of channel co (pool 2x2/2, stride 2, 2 <= kw <= 6): blocks of 4 pooled
  * outputs in registers, the rest through pixel1. */
-static inline __attribute__((always_inline)) void pool_row_s2_u(int u, const rctx_t* c,
-                                                                uint32_t co, uint32_t r,
-                                                                int32_t b, const bk8_rq_t* rq,
-                                                                uint8_t* o, uint32_t pw) {
+static inline __attribute__((always_inline)) void pool_row_s2_u(int u, const rctx_t* c, uint32_t co,
+                                                                uint32_t r, int32_t b,
+                                                                const bk8_rq_t* rq, uint8_t* o,
+                                                                uint32_t pw) {
   const bk8_conv_args_t* a = c->a;
   const rgeom_t* g = c->g;
   const uint32_t kh = a->kh, kw = a->kw, nw = g->nw, wpe = g->wpe, wrow = 4u * nw;
@@ -355,10 +359,11 @@ static inline __attribute__((always_inline)) void pool_row_s2_u(int u, const rct
     int32_t m[4 * 8];
     for (; q < pw;) {
       /* The full blocks write their bytes straight to o; a last partial one goes via ob. */
-      const uint32_t full = (pw - q) / 4u, nb = full ? (rq->fast ? full : (full < 8u ? full : 8u)) : 1u;
+      const uint32_t full = (pw - q) / 4u,
+                     nb = full ? (rq->fast ? full : (full < 8u ? full : 8u)) : 1u;
       const uint32_t no = full ? 4u * nb : pw - q;
-      p8_t t = {x0 + 4u * q, x1 + 4u * q, w, w + 2u * wo, kh, wpe, nb, NULL, *rq, b, a->q.lo,
-                a->q.hi};
+      p8_t t = {x0 + 4u * q, x1 + 4u * q, w,   w + 2u * wo, kh,      wpe,
+                nb,          NULL,        *rq, b,           a->q.lo, a->q.hi};
       t.dst = rq->fast ? (full ? (void*)(o + q) : (void*)ob) : (void*)m;
       if (u)
         pool8_row_u(&t);
@@ -376,7 +381,8 @@ static inline __attribute__((always_inline)) void pool_row_s2_u(int u, const rct
   for (; q + 4 <= pw; q += 4) {
     int32_t m[4];
     pool8_s2(u, m, x0 + 4u * q, x1 + 4u * q, w, w + 2u * wo, kh, wpe, wrow);
-    for (int j = 0; j < 4; ++j) o[q + (uint32_t)j] = (uint8_t)bk8_rq(rq, bk_wadd(m[j], b), a->q.lo, a->q.hi);
+    for (int j = 0; j < 4; ++j)
+      o[q + (uint32_t)j] = (uint8_t)bk8_rq(rq, bk_wadd(m[j], b), a->q.lo, a->q.hi);
   }
   for (; q < pw; ++q) {
     int32_t m = INT32_MIN;
@@ -421,8 +427,8 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t rows = pk ? bk8__pooled(a->out_h, pk, ps) : a->out_h;
   const uint32_t pw = pk ? bk8__pooled(ow, pk, ps) : ow;
-  int32_t* buf = (int32_t*)(x + g.x_bytes + (a->w_packed ? 0u : g.w_bytes)) +
-                 (size_t)id * pool_buf_words(a);
+  int32_t* buf =
+      (int32_t*)(x + g.x_bytes + (a->w_packed ? 0u : g.w_bytes)) + (size_t)id * pool_buf_words(a);
   uint8_t* out = (uint8_t*)a->out;
   uint32_t lo, hi;
   if (a->scheme == BK_SCHEME_FEATURE) {
@@ -447,7 +453,8 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
           for (uint32_t i = 0; i < n; ++i) t[i] = b;
         row_sums(&c, co, r, x0, n, t);
         if (a->last)
-          for (uint32_t i = 0; i < n; ++i) out[off + x0 + i] = (uint8_t)bk8_rq(&rq, t[i], a->q.lo, a->q.hi);
+          for (uint32_t i = 0; i < n; ++i)
+            out[off + x0 + i] = (uint8_t)bk8_rq(&rq, t[i], a->q.lo, a->q.hi);
       }
       continue;
     }

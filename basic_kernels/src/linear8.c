@@ -35,7 +35,8 @@ static int32_t dot(const uint8_t* x, const int8_t* w, uint32_t n, int u) {
     else
       for (; i + 4 <= n; i += 4) s = bk_sdot4(s, bk_ld4(x + i), bk_ld4(w + i));
   }
-  for (; i < n; ++i) s = (int32_t)((uint32_t)s + (uint32_t)((u ? (int32_t)x[i] : (int32_t)(int8_t)x[i]) * w[i]));
+  for (; i < n; ++i)
+    s = (int32_t)((uint32_t)s + (uint32_t)((u ? (int32_t)x[i] : (int32_t)(int8_t)x[i]) * w[i]));
   return s;
 }
 

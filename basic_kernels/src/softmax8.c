@@ -19,9 +19,9 @@ static void position(const bk8_softmax_args_t* a, uint32_t p) {
   for (uint32_t i = 0; i < c; ++i) sum += a->e[m - bk8_ld(in, i * hw + p, a->in_unsigned)];
   const uint64_t inv = ((uint64_t)1 << 47) / sum;
   for (uint32_t i = 0; i < c; ++i) {
-    const uint64_t v = ((uint64_t)a->e[m - bk8_ld(in, i * hw + p, a->in_unsigned)] * inv +
-                        ((uint64_t)1 << 38)) >>
-                       39;
+    const uint64_t v =
+        ((uint64_t)a->e[m - bk8_ld(in, i * hw + p, a->in_unsigned)] * inv + ((uint64_t)1 << 38)) >>
+        39;
     a->out[i * hw + p] = (uint8_t)(v > 255u ? 255u : v);
   }
 }

@@ -73,7 +73,8 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
   const int typical_n = int(std::ceil(std::log2(double(amax) + 1))) + 24;
   std::vector<int32_t> m(size_t(c.cout));
   std::vector<uint8_t> n(size_t(c.cout));
-  for (int co = 0; co < c.cout; ++co) ref8::random_mn(rng, &m[size_t(co)], &n[size_t(co)], typical_n);
+  for (int co = 0; co < c.cout; ++co)
+    ref8::random_mn(rng, &m[size_t(co)], &n[size_t(co)], typical_n);
   int lo, hi;
   ref8::random_clamp(rng, &lo, &hi);
   const int oh = c.oh(), ow = c.ow();
@@ -195,9 +196,9 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
         const int gv = lo < 0 ? int(int8_t(g)) : int(g);
         if (e != gv) {
           ++bad;
-          ADD_FAILURE() << "co " << co << " y " << y << " x " << xx << ": expected " << e
-                        << " got " << gv << " (tile rows " << r0 << ".." << r1 << " cols " << q0
-                        << ".." << q1 << " co " << co0 << ".." << co1 << ", " << cuts.size() - 1
+          ADD_FAILURE() << "co " << co << " y " << y << " x " << xx << ": expected " << e << " got "
+                        << gv << " (tile rows " << r0 << ".." << r1 << " cols " << q0 << ".." << q1
+                        << " co " << co0 << ".." << co1 << ", " << cuts.size() - 1
                         << " cin chunks; m " << m[size_t(co0 + co)] << " n "
                         << int(n[size_t(co0 + co)]) << ")";
         }
@@ -213,8 +214,9 @@ Case random_case(std::mt19937& rng, int i, int kind) {
     c.kh = rnd(rng, 1, 7);
     c.kw = rnd(rng, 0, 2) ? c.kh : rnd(rng, 1, 7);
   } else {
-    c.kh = c.kw = kind == 1 ? ks[i % 3] : kind == 2 ? (rnd(rng, 0, 2) ? 5 : rnd(rng, 1, 7))
-                                                   : (rnd(rng, 0, 3) ? 3 : rnd(rng, 1, 5));
+    c.kh = c.kw = kind == 1   ? ks[i % 3]
+                  : kind == 2 ? (rnd(rng, 0, 2) ? 5 : rnd(rng, 1, 7))
+                              : (rnd(rng, 0, 3) ? 3 : rnd(rng, 1, 5));
   }
   c.sh = rnd(rng, 0, 4) == 0 ? 3 : rnd(rng, 1, 2);
   c.sw = rnd(rng, 0, 3) == 0 ? rnd(rng, 1, 3) : c.sh;

@@ -47,9 +47,9 @@ TEST(Eltwise8Kernel, AddMatchesReference) {
     ++cases, bcast += hw > 0;
     const uint8_t* got = inplace ? x.data() : z.data();
     for (int j = 0; j < n; ++j) {
-      const int e = ref8::requant(int64_t(val(x0[size_t(j)], ua)) * ma +
-                                      int64_t(val(y[size_t(hw ? j / hw : j)], ub)) * mb,
-                                  sh, lo, hi);
+      const int e = ref8::requant(
+          int64_t(val(x0[size_t(j)], ua)) * ma + int64_t(val(y[size_t(hw ? j / hw : j)], ub)) * mb,
+          sh, lo, hi);
       ASSERT_EQ(e, val(got[size_t(j)], lo >= 0)) << "case " << i << " element " << j;
     }
   }

@@ -29,7 +29,8 @@ TEST(Linear8Kernel, MatchesReference) {
     for (auto& v : x) v = uint8_t(rnd(rng, 0, 255));
     std::vector<int8_t> w(static_cast<size_t>(nout) * stride + 3);
     for (auto& v : w) v = int8_t(rnd(rng, -127, 127));
-    std::vector<int32_t> bias(static_cast<size_t>(nout)), m(static_cast<size_t>(nout)), acc(static_cast<size_t>(nout), 0x5a5a5a5a);
+    std::vector<int32_t> bias(static_cast<size_t>(nout)), m(static_cast<size_t>(nout)),
+        acc(static_cast<size_t>(nout), 0x5a5a5a5a);
     std::vector<uint8_t> n(static_cast<size_t>(nout)), out(static_cast<size_t>(nout), 0x5a);
     for (auto& v : bias) v = rnd(rng, -100000, 100000);
     for (int o = 0; o < nout; ++o) ref8::random_mn(rng, &m[size_t(o)], &n[size_t(o)], 40);
@@ -71,9 +72,10 @@ TEST(Linear8Kernel, MatchesReference) {
       ASSERT_EQ(e, lo < 0 ? int(int8_t(g)) : int(g)) << "case " << i << " output " << o;
     }
   }
-  std::printf("[ cases    ] linear8: %d random cases vs the reference (over inputs %d; split "
-              "inputs %d)\n",
-              cases, over_inputs, split);
+  std::printf(
+      "[ cases    ] linear8: %d random cases vs the reference (over inputs %d; split "
+      "inputs %d)\n",
+      cases, over_inputs, split);
   EXPECT_GE(cases, 200);
 }
 

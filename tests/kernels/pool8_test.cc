@@ -21,7 +21,8 @@ TEST(Pool8Kernel, MaxAndAverageMatchReference) {
     const int k = rnd(rng, 1, 4), s = rnd(rng, 1, 3), c = rnd(rng, 1, 6);
     const int pt = rnd(rng, 0, k - 1), pb = rnd(rng, 0, k - 1), pl = rnd(rng, 0, k - 1),
               pr = rnd(rng, 0, k - 1);
-    const int h = rnd(rng, std::max(1, k - pt - pb), 12), w = rnd(rng, std::max(1, k - pl - pr), 13);
+    const int h = rnd(rng, std::max(1, k - pt - pb), 12),
+              w = rnd(rng, std::max(1, k - pl - pr), 13);
     const int oh = (h + pt + pb - k) / s + 1, ow = (w + pl + pr - k) / s + 1;
     const bool is_avg = i % 2, u = rnd(rng, 0, 1), cip = rnd(rng, 0, 1);
     const int cores = 1 + i % 8;
@@ -58,17 +59,19 @@ TEST(Pool8Kernel, MaxAndAverageMatchReference) {
               mx = std::max(mx, v), sum += v, ++taps;
             }
           const int cnt = cip ? k * k : taps;
-          const int e = is_avg ? ref8::requant(int64_t(sum) * m[size_t(cnt)], n[size_t(cnt)], lo, hi)
-                               : std::clamp(mx, lo, hi);
+          const int e = is_avg
+                            ? ref8::requant(int64_t(sum) * m[size_t(cnt)], n[size_t(cnt)], lo, hi)
+                            : std::clamp(mx, lo, hi);
           const uint8_t g = out[(static_cast<size_t>(ch) * oh + y) * ow + x];
           ASSERT_EQ(e, lo < 0 ? int(int8_t(g)) : int(g))
               << "case " << i << " k " << k << " s " << s << " avg " << is_avg << " c " << ch
               << " y " << y << " x " << x;
         }
   }
-  std::printf("[ cases    ] pool8: %d random cases vs the reference (average %d, max %d; border "
-              "padding %d; uint8 input %d; cores 1..8:",
-              cases, avg, cases - avg, padded, uns);
+  std::printf(
+      "[ cases    ] pool8: %d random cases vs the reference (average %d, max %d; border "
+      "padding %d; uint8 input %d; cores 1..8:",
+      cases, avg, cases - avg, padded, uns);
   for (int j = 1; j <= 8; ++j) std::printf(" %d", by_cores[j]);
   std::printf(")\n");
   EXPECT_GE(cases, 200);

@@ -77,11 +77,21 @@ inline int rnd(std::mt19937& rng, int lo, int hi) {
 // A random output clamp: int8, uint8, ReLU (int8 -> [0,127]), Clip-like bounds.
 inline void random_clamp(std::mt19937& rng, int* lo, int* hi) {
   switch (rnd(rng, 0, 4)) {
-    case 0: *lo = -128, *hi = 127; break;
-    case 1: *lo = 0, *hi = 255; break;
-    case 2: *lo = 0, *hi = 127; break;
-    case 3: *lo = 0, *hi = rnd(rng, 1, 255); break;
-    default: *lo = rnd(rng, -128, 0), *hi = rnd(rng, 0, 127); break;
+    case 0:
+      *lo = -128, *hi = 127;
+      break;
+    case 1:
+      *lo = 0, *hi = 255;
+      break;
+    case 2:
+      *lo = 0, *hi = 127;
+      break;
+    case 3:
+      *lo = 0, *hi = rnd(rng, 1, 255);
+      break;
+    default:
+      *lo = rnd(rng, -128, 0), *hi = rnd(rng, 0, 127);
+      break;
   }
 }
 

@@ -43,7 +43,8 @@ TEST(Softmax8Kernel, MatchesDefinition) {
       for (int ch = 0; ch < c; ++ch) sum += e[m - q(ch)];
       const uint64_t inv = (uint64_t(1) << 47) / sum;
       for (int ch = 0; ch < c; ++ch) {
-        const uint64_t v = std::min<uint64_t>(255, (e[m - q(ch)] * inv + (uint64_t(1) << 38)) >> 39);
+        const uint64_t v =
+            std::min<uint64_t>(255, (e[m - q(ch)] * inv + (uint64_t(1) << 38)) >> 39);
         ASSERT_EQ(v, z[size_t(ch) * hw + p]) << "case " << i << " position " << p << " c " << ch;
       }
     }

@@ -270,8 +270,8 @@ int main(void) {
   }
   for (int i = 0; i < 128; ++i) g_m[i] = 1610612736 + i, g_n[i] = 40;
   rt_printf("MAC/cycle, whole layer in L1-sized tiles, data in L1 (fork and barrier included)\n");
-  rt_printf("%-4s %-22s %-21s %-8s %9s %8s %9s %8s  %s\n", "L", "layer", "kernels", "scheme",
-            "MAC", "1 core", "8 cores", "8c/core", "tile rows x cout x cin (1c / 8c)");
+  rt_printf("%-4s %-22s %-21s %-8s %9s %8s %9s %8s  %s\n", "L", "layer", "kernels", "scheme", "MAC",
+            "1 core", "8 cores", "8c/core", "tile rows x cout x cin (1c / 8c)");
   for (unsigned li = 0; li < NLAYERS; ++li) {
     const layer_t* l = &layers[li];
 #ifdef BENCH_LAYER

@@ -36,7 +36,6 @@ static int32_t requant(int64_t p, int n, int lo, int hi) {
   return p < lo ? lo : p > hi ? hi : (int32_t)p;
 }
 
-
 static int16_t g_x[MAXE];
 static int8_t g_w[MAXE];
 static int32_t g_bias[64], g_m[64];
@@ -91,7 +90,8 @@ static int conv_case(int idx, int kind) {
   const int ptop = rnd(0, 2) ? (kh - 1) / 2 : rnd(0, kh - 1);
   const int pleft = rnd(0, 2) ? (kw - 1) / 2 : rnd(0, kw - 1);
   const int pbot = rnd(0, 1) ? ptop : rnd(0, kh - 1), pright = rnd(0, 1) ? pleft : rnd(0, kw - 1);
-  const int h = rnd(imax(1, kh - ptop - pbot), 12), w = rnd(imax(1, kw - pleft - pright), kind == 1 ? 40 : 20);
+  const int h = rnd(imax(1, kh - ptop - pbot), 12),
+            w = rnd(imax(1, kw - pleft - pright), kind == 1 ? 40 : 20);
   const int cin = kind == 1 ? 1 : rnd(1, kind == 2 ? 12 : 9);
   const int cout = kind == 2 ? cin : rnd(1, 12);
   const int dw = kind == 2, uns = kind == 1 ? 1 : rnd(0, 1);
@@ -124,7 +124,8 @@ static int conv_case(int idx, int kind) {
             for (int kx = 0; kx < kw; ++kx) {
               const int ix = ox * s - pleft + kx;
               if (ix < 0 || ix >= w) continue;
-              sum += (uint32_t)(g_x[(ci * h + iy) * w + ix] * g_w[((co * wc + j) * kh + ky) * kw + kx]);
+              sum += (uint32_t)(g_x[(ci * h + iy) * w + ix] *
+                                g_w[((co * wc + j) * kh + ky) * kw + kx]);
             }
           }
         }
@@ -142,7 +143,8 @@ static int conv_case(int idx, int kind) {
         for (int x = 0; x < fw; ++x) {
           int m = -1000;
           for (int a = 0; a < pk; ++a)
-            for (int b = 0; b < pk; ++b) m = imax(m, g_tmp[(c * oh + y * ps + a) * ow + x * ps + b]);
+            for (int b = 0; b < pk; ++b)
+              m = imax(m, g_tmp[(c * oh + y * ps + a) * ow + x * ps + b]);
           g_ref[(c * fh + y) * fw + x] = (int16_t)m;
         }
   }
@@ -171,11 +173,13 @@ static int conv_case(int idx, int kind) {
     for (int ci = 0; ci < tc; ++ci)
       for (int y = 0; y < th; ++y)
         for (int x = 0; x < tw; ++x)
-          tin[(ci * th + y) * tw + x] = (uint8_t)g_x[((tci0 + c0 + ci) * h + iy0 + y) * w + ix0 + x];
+          tin[(ci * th + y) * tw + x] =
+              (uint8_t)g_x[((tci0 + c0 + ci) * h + iy0 + y) * w + ix0 + x];
     for (int co = 0; co < tco; ++co)
       for (int j = 0; j < twc; ++j)
         for (int t = 0; t < kh * kw; ++t)
-          twt[(co * twc + j) * kh * kw + t] = g_w[((co0 + co) * wc + (dw ? 0 : c0 + j)) * kh * kw + t];
+          twt[(co * twc + j) * kh * kw + t] =
+              g_w[((co0 + co) * wc + (dw ? 0 : c0 + j)) * kh * kw + t];
     bk8_conv_args_t a = {0};
     a.in = tin;
     a.w = twt;
@@ -282,16 +286,20 @@ static int small_cases(int idx) {
   run_team(cores, bk8_linear, &l);
   for (int j = 0; j < nout; ++j) {
     uint32_t acc = (uint32_t)g_bias[j];
-    for (int i = 0; i < n; ++i) acc += (uint32_t)((uns ? (int)y[i] : (int)(int8_t)y[i]) * wt[j * n + i]);
+    for (int i = 0; i < n; ++i)
+      acc += (uint32_t)((uns ? (int)y[i] : (int)(int8_t)y[i]) * wt[j * n + i]);
     if ((int8_t)o[j] != requant((int64_t)(int32_t)acc * g_m[j], g_n[j], -128, 127)) ++fails;
   }
   /* max-pool 2x2/2 and 3x3/2 on a c x 9 x 11 map */
-  const int c = rnd(1, 6), ph = 9, pw = 11, k = 2 + (idx & 1), oh = (ph - k) / 2 + 1, ow = (pw - k) / 2 + 1;
+  const int c = rnd(1, 6), ph = 9, pw = 11, k = 2 + (idx & 1), oh = (ph - k) / 2 + 1,
+            ow = (pw - k) / 2 + 1;
   bk8_pool_args_t p = {0};
   p.in = x, p.out = z, p.c = (uint16_t)imin(c, n / (ph * pw) > 0 ? n / (ph * pw) : 0);
   if (p.c > 0) {
-    p.in_h = ph, p.in_w = pw, p.out_h = (uint16_t)oh, p.out_w = (uint16_t)ow, p.k = (uint8_t)k, p.stride = 2;
-    p.in_unsigned = (uint8_t)uns, p.scheme = (uint8_t)((idx / 8) & 1), p.q.lo = uns ? 0 : -128, p.q.hi = 127;
+    p.in_h = ph, p.in_w = pw, p.out_h = (uint16_t)oh, p.out_w = (uint16_t)ow, p.k = (uint8_t)k,
+    p.stride = 2;
+    p.in_unsigned = (uint8_t)uns, p.scheme = (uint8_t)((idx / 8) & 1), p.q.lo = uns ? 0 : -128,
+    p.q.hi = 127;
     run_team(cores, bk8_pool, &p);
     for (int ch = 0; ch < p.c; ++ch)
       for (int yy = 0; yy < oh; ++yy)
