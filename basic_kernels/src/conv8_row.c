@@ -120,10 +120,11 @@ static void copy_row(uint8_t* row, const uint8_t* src, uint32_t pl, uint32_t n, 
       continue;
     }
     uint32_t v = 0;
-    for (uint32_t j = 0; j < 4; ++j) {
-      const uint32_t c = 4u * i + j;
-      if (c >= pl && c < pl + n) v |= (uint32_t)src[c - pl] << (8 * j);
-    }
+    if (4u * i + 4u > pl && 4u * i < pl + n) /* an edge word: part padding, part map */
+      for (uint32_t j = 0; j < 4; ++j) {
+        const uint32_t c = 4u * i + j;
+        if (c >= pl && c < pl + n) v |= (uint32_t)src[c - pl] << (8 * j);
+      }
     bk_st4(row + 4u * i, v);
   }
 }
@@ -232,8 +233,10 @@ typedef struct {
 #define PDOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
 #define PJ(sa, sb, ta, tb, p, q, pn, qn, f)                                             \
   PDOT(sa, p, "t2", f)                                                                  \
-  PDOT(sa, pn, "t3", f) PDOT(sb, p, "t4", f) PDOT(sb, pn, "t5", f) PDOT(ta, q, "t2", f) \
-      PDOT(ta, qn, "t3", f) PDOT(tb, q, "t4", f) PDOT(tb, qn, "t5", f)
+  PDOT(sa, pn, "t3", f)                                                                 \
+  PDOT(sb, p, "t4", f)                                                                  \
+  PDOT(sb, pn, "t5", f) PDOT(ta, q, "t2", f) PDOT(ta, qn, "t3", f) PDOT(tb, q, "t4", f) \
+      PDOT(tb, qn, "t5", f)
 #define POOL8_BODY(f)                  \
   register p8_t* a0 __asm__("a0") = t; \
   __asm__ volatile(                                                                            \
@@ -284,6 +287,56 @@ static __attribute__((noinline)) void pool8_row_s(p8_t* t) {
 }
 static __attribute__((noinline)) void pool8_row_u(p8_t* t) {
   POOL8_BODY(0x54)
+}
+#endif
+
+#ifdef __riscv
+/* 3x3 stride 1 (depthwise, or one input channel), a row of one channel in blocks of 4
+ * pixels (from ox = 0 mod 4: pixel j has offset j), requantised in the statement: per
+ * window row 2 input words (post-increment) and 6 weight words (offsets 0, 1: one word; 2,
+ * 3: two) for 6 dot products, then per pixel mulh, add, shift, p.max, p.min, p.sb: 70
+ * instructions (86 cycles with the mulh)
+ * per 36 MAC in a hardware loop over the blocks (rq fast). */
+typedef struct {
+  const uint8_t* x[3]; /* window rows 0..2 of the first block */
+  const uint8_t* w;    /* [o][3][2] words */
+  uint8_t* dst;
+  uint32_t nblk;
+  int32_t bias, m, rnd, sh, lo, hi;
+} dw3_t;
+#define DDOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
+#define DROW(p, o, f)                                                                  \
+  ".insn i 0x0b, 2, a6, " p ", 4\n lw a7, 0(" p ")\n lw t6, " #o "(a4)\n lw ra, " #o   \
+  " + 24(a4)\n" DDOT("s0", "a6", "t6", f) "lw t6, " #o " + 48(a4)\n" DDOT(             \
+      "s1", "a6", "ra",                                                                \
+      f) "lw ra, " #o                                                                  \
+         " + 52(a4)\n" DDOT("s2", "a6", "t6", f) "lw t6, " #o " + 72(a4)\n" DDOT(      \
+             "s2", "a7", "ra", f) "lw ra, " #o " + 76(a4)\n" DDOT("s3", "a6", "t6", f) \
+             DDOT("s3", "a7", "ra", f)
+#define DRQ(r)                                                                 \
+  "mulh " r ", " r ", t1\n add " r ", " r ", t2\n sra " r ", " r               \
+  ", t3\n"                                                                     \
+  ".insn r 0x33, 6, 0x02, " r ", " r ", t4\n .insn r 0x33, 4, 0x02, " r ", " r \
+  ", t5\n"                                                                     \
+  ".insn s 0x2b, 0, " r ", 1(a5)\n"
+#define DW3_BODY(f)                                                                               \
+  __asm__ volatile(                                                                               \
+      "lw a1, 0(%0)\n lw a2, 4(%0)\n lw a3, 8(%0)\n lw a4, 12(%0)\n lw a5, 16(%0)\n"              \
+      "lw t6, 20(%0)\n lw t0, 24(%0)\n lw t1, 28(%0)\n lw t2, 32(%0)\n lw t3, 36(%0)\n"           \
+      "lw t4, 40(%0)\n lw t5, 44(%0)\n"                                                           \
+      ".balign 4\n.option push\n.option norvc\n"                                                  \
+      ".insn i 0x7b, 4, x0, t6, 140\n" /* lp.setup L0, nblk: 70 instructions */                   \
+      "mv s0, t0\n mv s1, t0\n mv s2, t0\n mv s3, t0\n" DROW("a1", 0, f) DROW("a2", 8, f)         \
+          DROW("a3", 16, f) DRQ("s0") DRQ("s1") DRQ("s2") DRQ("s3") ".option pop\n"               \
+      :                                                                                           \
+      : "r"(t)                                                                                    \
+      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "a1", "a2", "a3", \
+        "a4", "a5", "a6", "a7", "memory");
+static __attribute__((noinline)) void dw3_row_s(const dw3_t* t) {
+  DW3_BODY(0x5C)
+}
+static __attribute__((noinline)) void dw3_row_u(const dw3_t* t) {
+  DW3_BODY(0x54)
 }
 #endif
 
@@ -446,7 +499,51 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
       const size_t off = ((size_t)co * a->out_h + r) * ow;
       int32_t* s = a->last && a->first ? NULL : a->acc + off;
       int32_t tmp[32]; /* cluster stacks are 1 KB */
-      for (uint32_t x0 = 0; x0 < ow; x0 += 32) {
+      uint32_t x0 = 0;
+#ifdef __riscv
+      if (a->first && a->last && rq.fast && a->kh == 3 && a->kw == 3 && a->stride_h == 1 &&
+          a->stride_w == 1) {
+        /* Whole blocks; a last partial one (the rows have 16 bytes of slack) goes via ob. */
+        const uint8_t* xr = c.x + ((size_t)(a->depthwise ? co : 0u) * g.hp + r) * g.wpe;
+        const uint8_t* wc = (const uint8_t*)c.w + (size_t)co * g.wco;
+        dw3_t t = {{xr, xr + g.wpe, xr + 2u * g.wpe},
+                   wc,
+                   out + off,
+                   ow / 4u,
+                   b,
+                   rq.m,
+                   rq.rnd,
+                   rq.sh,
+                   a->q.lo,
+                   a->q.hi};
+        if (t.nblk) {
+          if (c.u)
+            dw3_row_u(&t);
+          else
+            dw3_row_s(&t);
+        }
+        x0 = ow & ~3u;
+        if (x0 < ow) {
+          uint8_t ob[4];
+          dw3_t tl = {{xr + x0, xr + g.wpe + x0, xr + 2u * g.wpe + x0},
+                      wc,
+                      ob,
+                      1,
+                      b,
+                      rq.m,
+                      rq.rnd,
+                      rq.sh,
+                      a->q.lo,
+                      a->q.hi};
+          if (c.u)
+            dw3_row_u(&tl);
+          else
+            dw3_row_s(&tl);
+          for (; x0 < ow; ++x0) out[off + x0] = ob[x0 & 3u];
+        }
+      }
+#endif
+      for (; x0 < ow; x0 += 32) {
         const uint32_t n = ow - x0 < 32 ? ow - x0 : 32;
         int32_t* t = s ? s + x0 : tmp;
         if (a->first)

@@ -81,12 +81,15 @@ static void random_clamp(int* lo, int* hi) {
   }
 }
 
-/* kind 0: several input channels, 1: one input channel (5x5/2 + pool in most), 2: depthwise */
+/* kind 0: several input channels, 1: one input channel (5x5/2 + pool in most), 2: depthwise,
+ * 3: depthwise 3x3/1 whole rows (the block kernel) */
 static int conv_case(int idx, int kind) {
+  const int dw3 = kind == 3;
+  if (dw3) kind = 2;
   const int ks[] = {3, 1, 3, 5, 3, 1, 2, 4, 7, 3};
-  const int kh = kind == 1 ? (idx % 4 ? 5 : 3) : ks[idx % 10];
+  const int kh = dw3 ? 3 : kind == 1 ? (idx % 4 ? 5 : 3) : ks[idx % 10];
   const int kw = kind == 0 && idx % 7 == 6 ? rnd(1, 5) : kh;
-  const int s = kind == 1 ? 2 : rnd(0, 3) == 0 ? 1 + (idx & 1) : 1 + (idx / 10) % 2;
+  const int s = dw3 ? 1 : kind == 1 ? 2 : rnd(0, 3) == 0 ? 1 + (idx & 1) : 1 + (idx / 10) % 2;
   const int ptop = rnd(0, 2) ? (kh - 1) / 2 : rnd(0, kh - 1);
   const int pleft = rnd(0, 2) ? (kw - 1) / 2 : rnd(0, kw - 1);
   const int pbot = rnd(0, 1) ? ptop : rnd(0, kh - 1), pright = rnd(0, 1) ? pleft : rnd(0, kw - 1);
@@ -148,7 +151,7 @@ static int conv_case(int idx, int kind) {
           g_ref[(c * fh + y) * fw + x] = (int16_t)m;
         }
   }
-  const int whole = rnd(0, 1);
+  const int whole = dw3 || rnd(0, 1);
   const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh);
   const int q0 = whole ? 0 : rnd(0, fw - 1), q1 = whole ? fw : rnd(q0 + 1, fw);
   const int co0 = whole ? 0 : rnd(0, cout - 1), co1 = whole ? cout : rnd(co0 + 1, cout);
@@ -324,6 +327,7 @@ int main(void) {
   for (int i = 0; i < 120; ++i, ++n) fails += conv_case(i, 0);
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 1);
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 2);
+  for (int i = 0; i < 24; ++i, ++n) fails += conv_case(i, 3);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels8_check: %d of %d cases failed\n", fails, n);
   return fails;
