@@ -14,7 +14,7 @@ endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(BK_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set(BK_GENERATED_HEADERS)
-foreach(gen c1 chw2)
+foreach(gen c1 chw2 c1v8)
   set(tool ${CMAKE_CURRENT_SOURCE_DIR}/../tools/gen_${gen}.py)
   set(header ${BK_GENERATED_DIR}/conv_${gen}_gap8.h)
   add_custom_command(OUTPUT ${header}

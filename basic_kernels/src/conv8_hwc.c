@@ -123,8 +123,9 @@ typedef struct {
   "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
 #define FIN4(a, b, c, d)                                                              \
   RQ4(a, b, c, d)                                                                     \
-  PMAX(a, "t1") PMAX(b, "t1") PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") \
-      PMIN(c, "t2") PMIN(d, "t2") ST4(a, b, c, d)
+  PMAX(a, "t1")                                                                       \
+  PMAX(b, "t1") PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") \
+      PMIN(d, "t2") ST4(a, b, c, d)
 #define FIN4U(a, b, c, d) \
   RQ4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2") ST4(a, b, c, d)
 /* 28 live registers in the loop (16 sums, 6 temporaries, 4 pixel pointers, the weight
@@ -274,8 +275,7 @@ static void kstep_any(int u, int nch, int np, int32_t* c, const uint8_t* x0, con
 /* ---- re-layout of the tile and the weights --------------------------------------------- */
 /* n pixels of channels s[0..3] (NULL: a zero byte), sstep bytes apart, into the words
  * d[0], d[dstep], ... */
-static void pack_pixels(uint8_t* d, const uint8_t* const s[4], uint32_t n, uint32_t dstep,
-                        uint32_t sstep) {
+void bk8__pack4(uint8_t* d, const uint8_t* const s[4], uint32_t n, uint32_t dstep, uint32_t sstep) {
   if (s[1] && s[2] && s[3]) {
     const uint8_t *p0 = s[0], *p1 = s[1], *p2 = s[2], *p3 = s[3];
 #ifdef __riscv
@@ -353,7 +353,7 @@ static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const
       const uint32_t c = 4u * q;
       const uint8_t* s[4];
       for (uint32_t j = 0; j < 4; ++j) s[j] = c + j < a->cin ? src + (c + j) * plane : NULL;
-      pack_pixels(row + pl * c4 + c, s, w, c4, sstep);
+      bk8__pack4(row + pl * c4 + c, s, w, c4, sstep);
     }
   }
 }
@@ -380,7 +380,7 @@ static void relayout_w(const bk8_conv_args_t* a, const geom_t* g, const int8_t* 
       const uint8_t* p[4];
       for (uint32_t j = 0; j < 4; ++j)
         p[j] = 4u * q + j < a->cin ? (const uint8_t*)s + (4u * q + j) * kk : NULL;
-      pack_pixels(dst + q * step, p, kk, nq * step, 1);
+      bk8__pack4(dst + q * step, p, kk, nq * step, 1);
     }
   }
 }

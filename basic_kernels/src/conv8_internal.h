@@ -19,6 +19,10 @@ uint32_t bk8__hwc_wsize(const bk8_conv_args_t* a);
 void bk8__hwc_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int id, int nc);
 void bk8__hwc_run(const bk8_conv_args_t* a, int id, int nc);
 
+/* n words d[0], d[dstep], ... of the bytes s[0..3][i * sstep] (NULL: a zero byte), the one
+ * of s[0] lowest; d 4-byte aligned. */
+void bk8__pack4(uint8_t* d, const uint8_t* const s[4], uint32_t n, uint32_t dstep, uint32_t sstep);
+
 uint32_t bk8__row_scratch(const bk8_conv_args_t* a);
 uint32_t bk8__row_wsize(const bk8_conv_args_t* a);
 void bk8__row_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int id, int nc);
