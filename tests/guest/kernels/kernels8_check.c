@@ -3,7 +3,8 @@
  * runtime): random convolution tiles (several input channels: the 4x4 SIMD step and its
  * remainders; one input channel; depthwise; kh x kw, strides, border padding, uint8 input,
  * fused pooling, input-channel splits, shifts below and above 33, 1..8 cores, both
- * schemes), pooling, add and linear cases, each compared bit for bit with a plain C99
+ * schemes), pooling (max, average), add, linear, activation, sigmoid and softmax cases,
+ * each compared bit for bit with a plain C99
  * reference of the int8 arithmetic (docs/arithmetic.md). Exit status: the number of failing
  * cases (0 = all pass).
  */
@@ -317,6 +318,87 @@ static int small_cases(int idx) {
           const uint8_t g = z[(ch * oh + yy) * ow + xx];
           if ((uns ? (int)g : (int)(int8_t)g) != m) ++fails;
         }
+  }
+  /* average pool 3x3/2 with a padded border, count_include_pad or not */
+  if (p.c > 0) {
+    int32_t am[10];
+    uint8_t an[10];
+    for (int j = 1; j <= 9; ++j) random_mn(&am[j], &an[j], 33);
+    p.kind = BK8_POOL_AVG, p.k = 3, p.stride = 2, p.pad_top = p.pad_left = 1;
+    p.pad_bottom = p.pad_right = (uint8_t)(idx & 1);
+    p.count_include_pad = (uint8_t)((idx >> 1) & 1);
+    p.out_h = (uint16_t)((ph + 1 + (idx & 1) - 3) / 2 + 1);
+    p.out_w = (uint16_t)((pw + 1 + (idx & 1) - 3) / 2 + 1);
+    p.q.m = am, p.q.n = an;
+    run_team(cores, bk8_pool, &p);
+    for (int ch = 0; ch < p.c; ++ch)
+      for (int yy = 0; yy < p.out_h; ++yy)
+        for (int xx = 0; xx < p.out_w; ++xx) {
+          int sum = 0, taps = 0;
+          for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) {
+              const int iy = 2 * yy - 1 + a, ix = 2 * xx - 1 + b;
+              if (iy < 0 || iy >= ph || ix < 0 || ix >= pw) continue;
+              const uint8_t v = x[(ch * ph + iy) * pw + ix];
+              sum += uns ? (int)v : (int)(int8_t)v, ++taps;
+            }
+          const int cnt = p.count_include_pad ? 9 : taps;
+          const int ev = requant((int64_t)sum * am[cnt], an[cnt], p.q.lo, p.q.hi);
+          const uint8_t g = z[(ch * p.out_h + yy) * p.out_w + xx];
+          if ((p.q.lo < 0 ? (int)(int8_t)g : (int)g) != ev) ++fails;
+        }
+  }
+  /* LeakyRelu / requantise, sigmoid, softmax over c channels at 9 positions */
+  {
+    bk8_act_args_t t = {0};
+    t.in = y, t.out = z, t.n = (uint32_t)n, t.kind = (uint8_t)(idx & 1),
+    t.in_unsigned = (uint8_t)uns;
+    t.neg_negate = (uint8_t)((idx >> 2) & 1);
+    random_mn(&t.m, &t.sh, 30);
+    random_mn(&t.mn, &t.shn, 32);
+    t.lo = -128, t.hi = 127;
+    run_team(cores, bk8_act, &t);
+    for (int i = 0; i < n; ++i) {
+      const int q = uns ? (int)y[i] : (int)(int8_t)y[i];
+      int ev;
+      if (t.kind == BK8_ACT_LEAKY && q < 0) {
+        int64_t v = (int64_t)q * t.mn;
+        if (t.shn) v = (v + ((int64_t)1 << (t.shn - 1))) >> t.shn;
+        if (t.neg_negate) v = -v;
+        ev = v < -128 ? -128 : v > 127 ? 127 : (int)v;
+      } else {
+        ev = requant((int64_t)q * t.m, t.sh, -128, 127);
+      }
+      if ((int8_t)z[i] != ev) ++fails;
+    }
+    static uint8_t table[256];
+    static uint32_t ex[256];
+    for (int i = 0; i < 256; ++i) table[i] = (uint8_t)rnd(0, 255);
+    ex[0] = 65536;
+    for (int i = 1; i < 256; ++i) ex[i] = (uint32_t)rnd(0, (int)ex[i - 1]);
+    bk8_sigmoid_args_t sg = {y, z, table, (uint32_t)n, (uint8_t)uns};
+    run_team(cores, bk8_sigmoid, &sg);
+    for (int i = 0; i < n; ++i)
+      if (z[i] != table[(uint8_t)(y[i] + (uns ? 0 : 128))]) ++fails;
+    const int sc = imax(1, n / 9);
+    bk8_softmax_args_t sm = {x, z, ex, (uint32_t)sc, 9u, (uint8_t)uns};
+    run_team(cores, bk8_softmax, &sm);
+    for (int pos = 0; pos < 9; ++pos) {
+      int mx = -1000;
+      for (int ch = 0; ch < sc; ++ch)
+        mx = imax(mx, uns ? (int)x[ch * 9 + pos] : (int)(int8_t)x[ch * 9 + pos]);
+      uint32_t sum = 0;
+      for (int ch = 0; ch < sc; ++ch)
+        sum += ex[mx - (uns ? (int)x[ch * 9 + pos] : (int)(int8_t)x[ch * 9 + pos])];
+      const uint64_t inv = ((uint64_t)1 << 47) / sum;
+      for (int ch = 0; ch < sc; ++ch) {
+        const uint64_t v =
+            ((uint64_t)ex[mx - (uns ? (int)x[ch * 9 + pos] : (int)(int8_t)x[ch * 9 + pos])] * inv +
+             ((uint64_t)1 << 38)) >>
+            39;
+        if (z[ch * 9 + pos] != (v > 255 ? 255 : v)) ++fails;
+      }
+    }
   }
   if (fails) rt_printf("small8 case %d: %d mismatches\n", idx, fails);
   return fails != 0;
