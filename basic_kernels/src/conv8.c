@@ -21,7 +21,7 @@ int bk8_conv_check(const bk8_conv_args_t* a) {
     return BK_ERR_PARAM;
   if (a->cin == 0 || a->cout == 0 || a->in_h == 0 || a->in_w == 0 || a->out_h == 0 || a->out_w == 0)
     return BK_ERR_SHAPE;
-  if (a->depthwise && (a->cin != a->cout || !a->first || !a->last)) return BK_ERR_PARAM;
+  if (a->depthwise && (a->cout % a->cin || !a->first || !a->last)) return BK_ERR_PARAM;
   const uint32_t ph = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
   const uint32_t pw = (uint32_t)a->pad_left + a->in_w + a->pad_right;
   if (ph < a->kh || pw < a->kw) return BK_ERR_SHAPE;

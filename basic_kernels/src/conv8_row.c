@@ -66,6 +66,11 @@ static void rgeom(const bk8_conv_args_t* a, rgeom_t* g) {
   g->w_bytes = (uint32_t)a->cout * g->wco;
 }
 
+/* The input channel of output channel co: depthwise with a channel multiplier cout / cin. */
+static inline uint32_t in_channel(const bk8_conv_args_t* a, uint32_t co) {
+  return a->depthwise ? co / (uint32_t)(a->cout / a->cin) : 0u;
+}
+
 static uint32_t pool_buf_words(const bk8_conv_args_t* a) {
   return a->pool_k ? (uint32_t)a->pool_k * a->out_w : 0u;
 }
@@ -400,7 +405,7 @@ static inline __attribute__((always_inline)) void row_sums_u(int u, const rctx_t
   const bk8_conv_args_t* a = c->a;
   const rgeom_t* g = c->g;
   const uint32_t kh = a->kh, kw = a->kw, sw = a->stride_w, nw = g->nw, wpe = g->wpe;
-  const uint32_t ci = a->depthwise ? co : 0u;
+  const uint32_t ci = in_channel(a, co);
   const uint8_t* x = c->x + ((size_t)ci * g->hp + oy * a->stride_h) * wpe + x0 * sw;
   const uint8_t* w = (const uint8_t*)c->w + (size_t)co * g->wco;
   const uint32_t wo = kh * nw * 4u; /* bytes between the offsets' sets */
@@ -424,7 +429,7 @@ static inline __attribute__((always_inline)) void pool_row_s2_u(int u, const rct
   const bk8_conv_args_t* a = c->a;
   const rgeom_t* g = c->g;
   const uint32_t kh = a->kh, kw = a->kw, nw = g->nw, wpe = g->wpe, wrow = 4u * nw;
-  const uint32_t ci = a->depthwise ? co : 0u, sh = a->stride_h;
+  const uint32_t ci = in_channel(a, co), sh = a->stride_h;
   const uint8_t* x0 = c->x + ((size_t)ci * g->hp + 2u * r * sh) * wpe;
   const uint8_t* x1 = x0 + sh * wpe;
   const uint8_t* w = (const uint8_t*)c->w + (size_t)co * g->wco;
@@ -658,7 +663,7 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
       if (a->first && a->last && rq.fast && a->kh == 3 && a->kw == 3 && a->stride_h == 1 &&
           a->stride_w == 1) {
         /* Whole blocks; a last partial one (the rows have 16 bytes of slack) goes via ob. */
-        const uint8_t* xr = c.x + ((size_t)(a->depthwise ? co : 0u) * g.hp + r) * g.wpe;
+        const uint8_t* xr = c.x + ((size_t)in_channel(a, co) * g.hp + r) * g.wpe;
         const uint8_t* wc = (const uint8_t*)c.w + (size_t)co * g.wco;
         dw3_t t = {{xr, xr + g.wpe, xr + 2u * g.wpe},
                    wc,

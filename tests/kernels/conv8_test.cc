@@ -38,14 +38,16 @@ struct Case {
 
 struct Coverage {
   int cases = 0, feature = 0, pooled = 0, split = 0, one_pixel = 0, padded = 0, packed = 0;
-  int uns = 0, dw = 0, cin1 = 0, slow_n = 0, by_cores[9] = {0};
+  int uns = 0, dw = 0, dw_mult = 0, cin1 = 0, slow_n = 0, by_cores[9] = {0};
   void print(const char* what) const {
     std::printf(
         "[ cases    ] %s: %d random cases vs the reference (feature %d, spatial %d; fused pool "
         "%d; K_in split %d; 1-pixel tiles %d; border padding %d; packed %d; uint8 input %d; "
-        "depthwise %d; one input channel %d; a shift below 33 %d; cores 1..8:",
+        "depthwise %d (channel multiplier > 1: %d); one input channel %d; a shift below 33 %d; "
+        "cores "
+        "1..8:",
         what, cases, feature, cases - feature, pooled, split, one_pixel, padded, packed, uns, dw,
-        cin1, slow_n);
+        dw_mult, cin1, slow_n);
     for (int n = 1; n <= 8; ++n) std::printf(" %d", by_cores[n]);
     std::printf(")\n");
   }
@@ -89,7 +91,10 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
 
   const int r0 = rnd(rng, 0, fh - 1), r1 = rnd(rng, r0 + 1, fh);
   const int q0 = rnd(rng, 0, fw - 1), q1 = rnd(rng, q0 + 1, fw);
-  const int co0 = rnd(rng, 0, c.cout - 1), co1 = rnd(rng, co0 + 1, c.cout);
+  // Depthwise tiles hold whole groups of the channel multiplier m.
+  const int dm = c.depthwise ? c.cout / c.cin : 1;
+  const int g0 = rnd(rng, 0, c.cout / dm - 1), g1 = rnd(rng, g0 + 1, c.cout / dm);
+  const int co0 = dm * g0, co1 = dm * g1;
   Range cr{r0, r1}, cq{q0, q1};
   if (k.pk) {
     cr = Range{r0 * k.ps, (r1 - 1) * k.ps + k.pk};
@@ -101,7 +106,7 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
   input_range(cq, c.kw, c.sw, c.pl, c.w, &iq, &pl, &pr);
   const int th = ir.hi - ir.lo, tw = iq.hi - iq.lo, tco = co1 - co0;
   // Depthwise tiles take the same input channels as their outputs.
-  const int tci0 = c.depthwise ? co0 : 0, tcin = c.depthwise ? tco : c.cin;
+  const int tci0 = c.depthwise ? g0 : 0, tcin = c.depthwise ? g1 - g0 : c.cin;
 
   std::vector<int> cuts{0, tcin};
   if (!k.pk && !c.depthwise && c.cin > 1) {
@@ -120,6 +125,7 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
   cov->packed += k.packed;
   cov->uns += k.in_unsigned;
   cov->dw += c.depthwise;
+  cov->dw_mult += c.depthwise && c.cout > c.cin;
   cov->cin1 += c.cin == 1;
   cov->slow_n += std::any_of(n.begin() + co0, n.begin() + co1, [](uint8_t v) { return v < 33; });
   ++cov->by_cores[k.cores];
@@ -226,7 +232,7 @@ Case random_case(std::mt19937& rng, int i, int kind) {
   c.pl = pad(c.kw), c.pr = rnd(rng, 0, 1) ? c.pl : pad(c.kw);
   c.depthwise = kind == 3;
   c.cin = kind == 2 ? 1 : rnd(rng, 1, 11);
-  c.cout = c.depthwise ? c.cin : rnd(rng, 1, 11);
+  c.cout = c.depthwise ? c.cin * (rnd(rng, 0, 3) ? 1 : rnd(rng, 2, 3)) : rnd(rng, 1, 11);
   const int loh = std::max(1, c.kh - c.pt - c.pb), low = std::max(1, c.kw - c.pl - c.pr);
   c.h = rnd(rng, loh, loh + (kind == 2 ? 16 : 11));
   c.w = rnd(rng, low, low + (kind == 2 ? 45 : 13));

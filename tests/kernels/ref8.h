@@ -18,7 +18,7 @@ inline int32_t requant(int64_t p, int n, int lo, int hi) {
 struct Conv {
   int cin, cout, h, w, kh, kw, sh, sw;
   int pt, pb, pl, pr;  // the layer's padding
-  bool depthwise;
+  bool depthwise;      // output channel co reads input channel co / (cout / cin)
   int oh() const { return (h + pt + pb - kh) / sh + 1; }
   int ow() const { return (w + pl + pr - kw) / sw + 1; }
 };
@@ -35,7 +35,7 @@ inline std::vector<int32_t> conv_sums(const Conv& c, const std::vector<int>& x,
       for (int ox = 0; ox < ow; ++ox) {
         uint32_t s = uint32_t(bias[size_t(co)]);
         for (int j = 0; j < wc; ++j) {
-          const int ci = c.depthwise ? co : j;
+          const int ci = c.depthwise ? co / (c.cout / c.cin) : j;
           for (int ky = 0; ky < c.kh; ++ky) {
             const int iy = oy * c.sh - c.pt + ky;
             if (iy < 0 || iy >= c.h) continue;

@@ -41,10 +41,10 @@ typedef struct {
  * rows/cols beyond it (the tile says which borders are padded). Output pixel (oy, ox)
  * reads tile rows oy*stride_h - pad_top .. + kh-1 and cols ox*stride_w - pad_left ...
  * K_in split: first = start from the bias, last = requantise; in between the int32 sums
- * live in acc[cout][out_h][out_w]. depthwise: one input channel per output channel (cin ==
- * cout, w is [c][kh][kw]), first && last. Fused max-pool (pool_k > 0, first && last): out
- * receives the pooled map; the requantisation is non-decreasing, so the kernels pool the
- * int32 sums and requantise once per pooled output (the same bits). */
+ * live in acc[cout][out_h][out_w]. depthwise: output channel co reads input channel co / m
+ * only (channel multiplier m = cout / cin, w is [cout][kh][kw]), first && last. Fused max-pool
+ * (pool_k > 0, first && last): out receives the pooled map; the requantisation is non-decreasing,
+ * so the kernels pool the int32 sums and requantise once per pooled output (the same bits). */
 typedef struct {
   const void* in;      /* [cin][in_h][in_w], int8 or uint8 (in_unsigned) */
   const int8_t* w;     /* [cout][cin][kh][kw] (w_packed 0) or bk8_conv_pack_weights() */

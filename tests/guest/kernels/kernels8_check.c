@@ -97,7 +97,8 @@ static int conv_case(int idx, int kind) {
   const int h = rnd(imax(1, kh - ptop - pbot), 12),
             w = rnd(imax(1, kw - pleft - pright), kind == 1 ? 40 : 20);
   const int cin = kind == 1 ? 1 : rnd(1, kind == 2 ? 12 : 9);
-  const int cout = kind == 2 ? cin : rnd(1, 12);
+  const int dm = kind == 2 && idx % 3 == 2 ? 2 : 1; /* depthwise channel multiplier */
+  const int cout = kind == 2 ? cin * dm : rnd(1, 12);
   const int dw = kind == 2, uns = kind == 1 ? 1 : rnd(0, 1);
   const int cores = 1 + idx % 8, scheme = (idx / 8) % 2;
   const int oh = (h + ptop + pbot - kh) / s + 1, ow = (w + pleft + pright - kw) / s + 1;
@@ -121,7 +122,7 @@ static int conv_case(int idx, int kind) {
       for (int ox = 0; ox < ow; ++ox) {
         uint32_t sum = (uint32_t)g_bias[co];
         for (int j = 0; j < wc; ++j) {
-          const int ci = dw ? co : j;
+          const int ci = dw ? co / dm : j;
           for (int ky = 0; ky < kh; ++ky) {
             const int iy = oy * s - ptop + ky;
             if (iy < 0 || iy >= h) continue;
@@ -155,7 +156,8 @@ static int conv_case(int idx, int kind) {
   const int whole = dw3 || rnd(0, 1);
   const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh);
   const int q0 = whole ? 0 : rnd(0, fw - 1), q1 = whole ? fw : rnd(q0 + 1, fw);
-  const int co0 = whole ? 0 : rnd(0, cout - 1), co1 = whole ? cout : rnd(co0 + 1, cout);
+  const int g0 = whole ? 0 : rnd(0, cout / dm - 1), g1 = whole ? cout / dm : rnd(g0 + 1, cout / dm);
+  const int co0 = dm * g0, co1 = dm * g1;
   const int tco = co1 - co0;
   int cr0 = r0, cr1 = r1, cq0 = q0, cq1 = q1;
   if (pk) cr0 = r0 * ps, cr1 = (r1 - 1) * ps + pk, cq0 = q0 * ps, cq1 = (q1 - 1) * ps + pk;
@@ -164,7 +166,7 @@ static int conv_case(int idx, int kind) {
   const int iy0 = imax(0, ya), iy1 = imin(h, yb), ix0 = imax(0, xa), ix1 = imin(w, xb);
   const int th = iy1 - iy0, tw = ix1 - ix0, toh = cr1 - cr0, tow = cq1 - cq0;
   const int fth = r1 - r0, ftw = q1 - q0;
-  const int tcin = dw ? tco : cin, tci0 = dw ? co0 : 0;
+  const int tcin = dw ? tco / dm : cin, tci0 = dw ? g0 : 0;
   const int split = !pk && !dw && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1) : tcin;
   rt_l1_free_all();
   uint8_t* out = (uint8_t*)rt_l1_alloc((uint32_t)(tco * fth * ftw + 4));
