@@ -124,8 +124,9 @@ typedef struct {
 #define FIN4(a, b, c, d)                                                              \
   RQ4(a, b, c, d)                                                                     \
   PMAX(a, "t1")                                                                       \
-  PMAX(b, "t1") PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") \
-      PMIN(d, "t2") ST4(a, b, c, d)
+  PMAX(b, "t1")                                                                       \
+  PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") PMIN(d, "t2") \
+      ST4(a, b, c, d)
 #define FIN4U(a, b, c, d) \
   RQ4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2") ST4(a, b, c, d)
 /* 28 live registers in the loop (16 sums, 6 temporaries, 4 pixel pointers, the weight
@@ -279,6 +280,37 @@ void bk8__pack4(uint8_t* d, const uint8_t* const s[4], uint32_t n, uint32_t dste
   if (s[1] && s[2] && s[3]) {
     const uint8_t *p0 = s[0], *p1 = s[1], *p2 = s[2], *p3 = s[3];
 #ifdef __riscv
+    const uint32_t quads = sstep == 1 ? n / 4u : 0u;
+    if (quads) {
+      /* Contiguous sources: a 4x4 byte transpose per 4 pixels, 4 (possibly misaligned)
+       * p.lw, 4 pv.shuffle2.b pairing the channels, 2 pv.pack.h and 2 pv.shuffle2.h forming
+       * the pixels' words, 4 p.sw: 22 instructions per 4 pixels. */
+      const uint32_t m1 = 0x05010400u, m2 = 0x07030602u, m3 = 0x00030001u;
+      __asm__ volatile(
+          ".balign 4\n.option push\n.option norvc\n"
+          ".insn i 0x7b, 4, x0, %[q], 44\n" /* lp.setup L0, quads: 22 instructions */
+          ".insn i 0x0b, 2, t0, %[a], 4\n"  /* p.lw t0, 4(a!) */
+          ".insn i 0x0b, 2, t1, %[b], 4\n"
+          ".insn i 0x0b, 2, t2, %[c], 4\n"
+          ".insn i 0x0b, 2, t3, %[e], 4\n"
+          "mv t4, t0\n .insn r 0x57, 1, 0x64, t4, t1, %[m1]\n" /* c0 c1 of pixels 0, 1 */
+          "mv t5, t0\n .insn r 0x57, 1, 0x64, t5, t1, %[m2]\n" /* c0 c1 of pixels 2, 3 */
+          "mv t6, t2\n .insn r 0x57, 1, 0x64, t6, t3, %[m1]\n" /* c2 c3 of pixels 0, 1 */
+          "mv t0, t2\n .insn r 0x57, 1, 0x64, t0, t3, %[m2]\n" /* c2 c3 of pixels 2, 3 */
+          ".insn r 0x57, 0, 0x68, t1, t6, t4\n"                /* pixel 0 (pv.pack.h) */
+          ".insn r 0x2b, 6, 0, %[ds], %[d], t1\n"              /* p.sw t1, ds(d!) */
+          "mv t2, t4\n .insn r 0x57, 0, 0x64, t2, t6, %[m3]\n" /* pixel 1 (pv.shuffle2.h) */
+          ".insn r 0x2b, 6, 0, %[ds], %[d], t2\n"
+          ".insn r 0x57, 0, 0x68, t3, t0, t5\n" /* pixel 2 */
+          ".insn r 0x2b, 6, 0, %[ds], %[d], t3\n"
+          "mv t1, t5\n .insn r 0x57, 0, 0x64, t1, t0, %[m3]\n" /* pixel 3 */
+          ".insn r 0x2b, 6, 0, %[ds], %[d], t1\n"
+          ".option pop\n"
+          : [a] "+r"(p0), [b] "+r"(p1), [c] "+r"(p2), [e] "+r"(p3), [d] "+r"(d)
+          : [q] "r"(quads), [ds] "r"(dstep), [m1] "r"(m1), [m2] "r"(m2), [m3] "r"(m3)
+          : "t0", "t1", "t2", "t3", "t4", "t5", "t6", "memory");
+      n -= 4u * quads;
+    }
     if (n) {
       /* p.lbu x4 (post-increment), p.insert x3, p.sw: 8 instructions a pixel. */
       __asm__ volatile(
@@ -452,7 +484,24 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
     else                                                \
       cur += g->cstep;                                  \
   } while (0)
-  for (uint32_t p = p_lo; p < p_hi;) {
+  uint32_t p = p_lo;
+  if (a->first && fast) {
+    /* The common case in a tight loop: sums from the bias, requantised by the step. */
+    t.ci = b16, t.cis = 16;
+    for (; p + 4 <= p_hi; p += 4) {
+      t.dst = dst + (p - p_lo);
+      t.x[0] = cur;
+      NEXT_PIXEL();
+      t.x[1] = cur;
+      NEXT_PIXEL();
+      t.x[2] = cur;
+      NEXT_PIXEL();
+      t.x[3] = cur;
+      NEXT_PIXEL();
+      step(&t);
+    }
+  }
+  while (p < p_hi) {
     const size_t i = p - p_lo;
     if (p + 4 <= p_hi) {
       if (a->first)

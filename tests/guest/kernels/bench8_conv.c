@@ -49,6 +49,8 @@ typedef struct {
   tiling_t t;
   uint8_t* l1;
   uint32_t cycles;
+  int region; /* gap8-emu --stats region: "L<id> <kernels> <scheme> <cores>" */
+  const char* name;
 } job_t;
 
 static int32_t g_m[128];
@@ -111,8 +113,7 @@ static uint32_t setup8(const job_t* j, const tiling_t* t, int r0, int co0, int c
   if (l->pad && (l->w + 2 * l->pad - l->k) % l->s) a->pad_right = 0;
   a->in_unsigned = 1;
   a->depthwise = (uint8_t)l->dw;
-  a->q.m = g_m;
-  a->q.n = g_n;
+
   a->q.lo = l->id == 0 ? -128 : 0; /* v2: conv1 has no activation, the others Clip(0,6) */
   a->q.hi = l->id == 0 ? 127 : 255;
   a->scheme = (uint8_t)j->scheme;
@@ -129,6 +130,17 @@ static uint32_t setup8(const job_t* j, const tiling_t* t, int r0, int co0, int c
   a->w = (const int8_t*)p;
   TAKE(p, (uint32_t)g.co * 4u);
   a->bias = (const int32_t*)p;
+  /* The requantisation constants in L1 too, as the bias (read once per block). */
+  TAKE(p, (uint32_t)g.co * 4u);
+  a->q.m = (const int32_t*)p;
+  TAKE(p, (uint32_t)g.co);
+  a->q.n = (const uint8_t*)p;
+  if (l1) {
+    for (int i = 0; i < g.co; ++i)
+      ((int32_t*)(void*)a->q.m)[i] = g_m[i], ((uint8_t*)a->q.n)[i] = g_n[i];
+  } else {
+    a->q.m = g_m, a->q.n = g_n; /* sizing only */
+  }
   TAKE(p, (uint32_t)g.co * g.fr * fw);
   a->out = p;
   if (!(a->first && a->last)) {
@@ -244,15 +256,30 @@ static void run_layer(void* arg) {
     for (int co0 = 0; co0 < l->cout; co0 += j->t.co)
       for (int ci0 = 0; ci0 < (l->dw ? 1 : l->cin); ci0 += j->t.ci) {
         setup_any(j, &j->t, r0, co0, ci0, &u, j->l1);
+        rt_region_begin(j->region, j->name);
         const uint32_t t0 = cycles_now();
         rt_team_fork(j->cores, j->kind == 0 ? bk8_conv : bk_conv_q16, &u);
         j->cycles += cycles_now() - t0;
+        rt_region_end(j->region);
       }
 }
 
 static uint32_t layer_macs(const layer_t* l) {
   const int oh = conv_oh(l), ow = (l->w + 2 * l->pad - l->k) / l->s + 1;
   return (uint32_t)oh * ow * l->cout * (l->dw ? 1 : l->cin) * l->k * l->k;
+}
+
+static char* put_str(char* p, const char* s) {
+  while (*s) *p++ = *s++;
+  return p;
+}
+static char* put_uint(char* p, uint32_t v) {
+  char d[10];
+  int n = 0;
+  do d[n++] = (char)('0' + v % 10u), v /= 10u;
+  while (v);
+  while (n) *p++ = d[--n];
+  return p;
 }
 
 static void put_milli(uint32_t v) {
@@ -269,6 +296,7 @@ int main(void) {
     ((uint32_t*)l1)[i] = (x >> 8) & 0x03FF03FFu;
   }
   for (int i = 0; i < 128; ++i) g_m[i] = 1610612736 + i, g_n[i] = 40;
+  int region = 1;
   rt_printf("MAC/cycle, whole layer in L1-sized tiles, data in L1 (fork and barrier included)\n");
   rt_printf("%-4s %-22s %-21s %-8s %9s %8s %9s %8s  %s\n", "L", "layer", "kernels", "scheme", "MAC",
             "1 core", "8 cores", "8c/core", "tile rows x cout x cin (1c / 8c)");
@@ -283,7 +311,13 @@ int main(void) {
         uint32_t cyc[2];
         tiling_t tl[2];
         for (int c = 0; c < 2; ++c) {
-          job_t j = {l, kind, scheme, c ? 8 : 1, {0, 0, 0}, l1, 0};
+          static char names[NLAYERS * 8][48];
+          char* nm = names[(unsigned)(region - 1) % (NLAYERS * 8u)];
+          char* q = put_uint(put_str(nm, "L"), (uint32_t)l->id);
+          q = put_str(put_str(q, " "), kind_name[kind]);
+          q = put_str(q, scheme ? " spatial " : " feature ");
+          *put_uint(q, c ? 8u : 1u) = 0;
+          job_t j = {l, kind, scheme, c ? 8 : 1, {0, 0, 0}, l1, 0, region++, nm};
           pick_tiling(&j);
           rt_cluster_call(run_layer, &j);
           cyc[c] = j.cycles;
