@@ -121,12 +121,12 @@ typedef struct {
   "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c ", a1\n sra " d ", " d ", a1\n"
 #define ST4(a, b, c, d) \
   "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
-#define FIN4(a, b, c, d)                                                              \
-  RQ4(a, b, c, d)                                                                     \
-  PMAX(a, "t1")                                                                       \
-  PMAX(b, "t1")                                                                       \
-  PMAX(c, "t1") PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") PMIN(d, "t2") \
-      ST4(a, b, c, d)
+#define FIN4(a, b, c, d) \
+  RQ4(a, b, c, d)        \
+  PMAX(a, "t1")          \
+  PMAX(b, "t1")          \
+  PMAX(c, "t1")          \
+  PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") PMIN(d, "t2") ST4(a, b, c, d)
 #define FIN4U(a, b, c, d) \
   RQ4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2") ST4(a, b, c, d)
 /* 28 live registers in the loop (16 sums, 6 temporaries, 4 pixel pointers, the weight
@@ -456,7 +456,7 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
   const geom_t* g = c->g;
   const uint32_t ow = c->ow, n = g->n, k = g->sub ? 1u : a->kh;
   const int8_t* w = c->w + (size_t)co * g->wco;
-  int32_t b[4], b16[16];
+  int32_t b[4];
   bk8_rq_t r[4];
   int fast = fin;
   for (uint32_t j = 0; j < 4; ++j) {
@@ -466,7 +466,6 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       fast &= r[j].fast;
     }
   }
-  for (uint32_t j = 0; j < 16; ++j) b16[j] = b[j / 4];
   k4x4_t t;
   t.w = w;
   t.n = n;
@@ -487,7 +486,9 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
   uint32_t p = p_lo;
   if (a->first && fast) {
     /* The common case in a tight loop: sums from the bias, requantised by the step. */
-    t.ci = b16, t.cis = 16;
+    /* The bias block in t.c (4 words per channel): with dst set the step never writes t.c. */
+    for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+    t.ci = t.c, t.cis = 16;
     for (; p + 4 <= p_hi; p += 4) {
       t.dst = dst + (p - p_lo);
       t.x[0] = cur;
@@ -504,9 +505,11 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
   while (p < p_hi) {
     const size_t i = p - p_lo;
     if (p + 4 <= p_hi) {
-      if (a->first)
-        t.ci = b16, t.cis = 16;
-      else
+      if (a->first) {
+        /* The bias block in t.c (the step reads all its start sums before it writes). */
+        for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+        t.ci = t.c, t.cis = 16;
+      } else
         t.ci = acc + i, t.cis = (int32_t)ds * 4;
       if (fast) {
         t.dst = dst + i;

@@ -123,41 +123,48 @@ void bk8__row_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int
 /* One padded row: pl zeros, the n bytes of src, zeros up to wpe (a multiple of 4); the
  * words that lie inside src are single (possibly misaligned) word loads. */
 static void copy_row(uint8_t* row, const uint8_t* src, uint32_t pl, uint32_t n, uint32_t wpe) {
-  const uint32_t i0 = (pl + 3u) / 4u, i1 = (pl + n) / 4u;
-  for (uint32_t i = 0; i < wpe / 4u; ++i) {
-    if (i == i0 && i0 < i1) {
-      const uint8_t* s0 = src + 4u * i0 - pl;
-      uint32_t* d = (uint32_t*)(void*)(row + 4u * i0);
-      const uint32_t nw = i1 - i0;
-#ifdef __riscv
-      /* p.lw (misaligned: two transactions), p.sw: a hardware loop of 2 instructions. */
-      __asm__ volatile(
-          ".balign 4\n.option push\n.option norvc\n"
-          ".insn i 0x7b, 4, x0, %[n], 4\n" /* lp.setup L0, n: 2 instructions */
-          ".insn i 0x0b, 2, t0, %[s], 4\n" /* p.lw t0, 4(s!) */
-          ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */
-          ".option pop\n"
-          : [s] "+r"(s0), [d] "+r"(d)
-          : [n] "r"(nw)
-          : "t0", "memory");
-#else
-      for (uint32_t j = 0; j < nw; ++j) {
-        uint32_t v;
-        __builtin_memcpy(&v, s0 + 4u * j, 4);
-        d[j] = v;
-      }
-#endif
-      i = i1 - 1u;
-      continue;
-    }
+  const uint32_t nwords = wpe / 4u, end = pl + n;
+  uint32_t i = 0;
+  for (; 4u * i + 4u <= pl; ++i) bk_st4(row + 4u * i, 0);
+  if (4u * i < pl) { /* padding, then the first bytes of the map */
     uint32_t v = 0;
-    if (4u * i + 4u > pl && 4u * i < pl + n) /* an edge word: part padding, part map */
-      for (uint32_t j = 0; j < 4; ++j) {
-        const uint32_t c = 4u * i + j;
-        if (c >= pl && c < pl + n) v |= (uint32_t)src[c - pl] << (8 * j);
-      }
+    for (uint32_t c = pl; c < 4u * i + 4u && c < end; ++c)
+      v |= (uint32_t)src[c - pl] << (8 * (c & 3u));
     bk_st4(row + 4u * i, v);
+    ++i;
   }
+  const uint32_t i1 = end / 4u; /* words [i, i1) lie inside the map */
+  if (i < i1) {
+    const uint8_t* s0 = src + 4u * i - pl;
+    uint32_t* d = (uint32_t*)(void*)(row + 4u * i);
+    const uint32_t nw = i1 - i;
+#ifdef __riscv
+    /* p.lw (misaligned: two transactions), p.sw: a hardware loop of 2 instructions. */
+    __asm__ volatile(
+        ".balign 4\n.option push\n.option norvc\n"
+        ".insn i 0x7b, 4, x0, %[n], 4\n" /* lp.setup L0, n: 2 instructions */
+        ".insn i 0x0b, 2, t0, %[s], 4\n" /* p.lw t0, 4(s!) */
+        ".insn s 0x2b, 2, t0, 4(%[d])\n" /* p.sw t0, 4(d!) */
+        ".option pop\n"
+        : [s] "+r"(s0), [d] "+r"(d)
+        : [n] "r"(nw)
+        : "t0", "memory");
+#else
+    for (uint32_t j = 0; j < nw; ++j) {
+      uint32_t v;
+      __builtin_memcpy(&v, s0 + 4u * j, 4);
+      d[j] = v;
+    }
+#endif
+    i = i1;
+  }
+  if (i < nwords && 4u * i < end) { /* the last bytes of the map, then padding */
+    uint32_t v = 0;
+    for (uint32_t c = 4u * i; c < end; ++c) v |= (uint32_t)src[c - pl] << (8 * (c & 3u));
+    bk_st4(row + 4u * i, v);
+    ++i;
+  }
+  for (; i < nwords; ++i) bk_st4(row + 4u * i, 0);
 }
 
 static __attribute__((noinline)) void relayout_x(const bk8_conv_args_t* a, const rgeom_t* g,
@@ -440,11 +447,11 @@ static inline __attribute__((always_inline)) void pool_row_s2_u(int u, const rct
    * its extra pooled outputs are dropped. */
   if (nw == 2) {
     uint8_t ob[4];
-    int32_t m[4 * 8];
+    int32_t m[4 * 2]; /* worker stacks are 1 KB */
     for (; q < pw;) {
       /* The full blocks write their bytes straight to o; a last partial one goes via ob. */
       const uint32_t full = (pw - q) / 4u,
-                     nb = full ? (rq->fast ? full : (full < 8u ? full : 8u)) : 1u;
+                     nb = full ? (rq->fast ? full : (full < 2u ? full : 2u)) : 1u;
       const uint32_t no = full ? 4u * nb : pw - q;
       p8_t t = {x0 + 4u * q, x1 + 4u * q, w,   w + 2u * wo, kh,      wpe,
                 nb,          NULL,        *rq, b,           a->q.lo, a->q.hi};
@@ -649,15 +656,15 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
   } else {
     bk_split((uint32_t)a->cout * rows, id, nc, &lo, &hi);
   }
-  for (uint32_t it = lo; it < hi; ++it) {
-    const uint32_t co = it / rows, r = it - co * rows;
+  uint32_t co = lo / rows, r = lo - co * rows; /* item it = (co, r), stepped along */
+  for (uint32_t it = lo; it < hi; ++it, r = r + 1u == rows ? 0u : r + 1u, co += r == 0u) {
     const int32_t b = a->first ? (a->bias ? a->bias[co] : 0) : 0;
     const bk8_rq_t rq = a->last ? bk8_rq_prep(a->q.m[co], a->q.n[co]) : bk8_rq_prep(0, 0);
     if (!pk) {
       /* The sums in acc when not last, else in this core's... acc or out directly. */
       const size_t off = ((size_t)co * a->out_h + r) * ow;
       int32_t* s = a->last && a->first ? NULL : a->acc + off;
-      int32_t tmp[32]; /* cluster stacks are 1 KB */
+      int32_t tmp[16]; /* worker stacks are 1 KB */
       uint32_t x0 = 0;
 #ifdef __riscv
       if (a->first && a->last && rq.fast && a->kh == 3 && a->kw == 3 && a->stride_h == 1 &&
@@ -702,8 +709,8 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
         }
       }
 #endif
-      for (; x0 < ow; x0 += 32) {
-        const uint32_t n = ow - x0 < 32 ? ow - x0 : 32;
+      for (; x0 < ow; x0 += 16) {
+        const uint32_t n = ow - x0 < 16 ? ow - x0 : 16;
         int32_t* t = s ? s + x0 : tmp;
         if (a->first)
           for (uint32_t i = 0; i < n; ++i) t[i] = b;
