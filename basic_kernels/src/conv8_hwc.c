@@ -199,23 +199,26 @@ static void k4x4_u(k4x4_t* t) {
 #else
 static void k4x4_gen(k4x4_t* t, int u) {
   const int8_t* w = t->w;
-  for (uint32_t j = 0; j < 16; ++j) t->c[j] = t->ci[(j / 4) * (uint32_t)(t->cis / 4) + j % 4];
+  /* The sums in a local array, as the GAP8 step keeps them in registers (t->c may be its
+   * start block). */
+  int32_t c[16];
+  for (uint32_t j = 0; j < 16; ++j) c[j] = t->ci[(j / 4) * (uint32_t)(t->cis / 4) + j % 4];
   const uint32_t row = (uint32_t)t->adv + 4u * t->n;
   for (uint32_t ky = 0; ky < t->k; ++ky)
     for (uint32_t i = 0; i < t->n; ++i, w += 16)
       for (uint32_t j = 0; j < 4; ++j) {
         const uint32_t xj = bk_ld4(t->x[j] + ky * row + 4 * i);
         for (uint32_t ch = 0; ch < 4; ++ch)
-          t->c[4 * ch + j] = u ? bk_sdotu4(t->c[4 * ch + j], xj, bk_ld4(w + 4 * ch))
-                               : bk_sdot4(t->c[4 * ch + j], xj, bk_ld4(w + 4 * ch));
+          c[4 * ch + j] = u ? bk_sdotu4(c[4 * ch + j], xj, bk_ld4(w + 4 * ch))
+                            : bk_sdot4(c[4 * ch + j], xj, bk_ld4(w + 4 * ch));
       }
   for (uint32_t j = 0; j < 16; ++j) {
     if (t->dst) {
       const bk8_rq_t* q = t->qp + j / 4;
-      const int32_t v = (bk8_mulh(t->c[j], q->m) + q->rnd) >> q->sh;
+      const int32_t v = (bk8_mulh(c[j], q->m) + q->rnd) >> q->sh;
       t->dst[(j / 4) * (uint32_t)t->dsb + j % 4] = (uint8_t)bk_min(bk_max(v, t->lo), t->hi);
     } else {
-      t->co[(j / 4) * (uint32_t)(t->cos / 4) + j % 4] = t->c[j];
+      t->co[(j / 4) * (uint32_t)(t->cos / 4) + j % 4] = c[j];
     }
   }
 }

@@ -22,13 +22,34 @@ void bk8_add(void* args) {
   uint8_t* o = (uint8_t*)a->out;
   const int ua = a->in_unsigned, ub = a->in2_unsigned, sh = a->sh;
   const int32_t ma = a->ma, mb = a->mb, vlo = a->lo, vhi = a->hi;
-  /* With sh >= 33 and both |m| < 2^31, a 32-bit sum of two mulh loses exactness (each floor
-   * drops a fraction), so the sum is formed in 64 bits. */
+  /* Exact in 32 bits for 17 <= sh <= 47: with m = mh * 2^16 + ml, a * ma + b * mb = H * 2^16 +
+   * L, H = a * mah + b * mbh and L = a * mal + b * mbl (both below 2^25 in magnitude), so
+   * floor((H * 2^16 + L + 2^(sh-1)) / 2^sh) = (H + (L >> 16) + 2^(sh-17)) >> (sh - 16); for sh
+   * >= 48 the sum is below 2^40 < 2^(sh-1) in magnitude and the result is 0. Other shifts take
+   * the 64-bit form. */
+  if (sh >= 17 && sh <= 47) {
+    const int32_t mah = ma >> 16, mal = ma & 0xFFFF, mbh = mb >> 16, mbl = mb & 0xFFFF;
+    const int32_t rnd = (int32_t)1 << (sh - 17), s2 = sh - 16;
+    /* in2's element j, stepped along (broadcast: j advances every hw elements). */
+    uint32_t j = a->hw ? lo / a->hw : lo, k = a->hw ? lo - j * a->hw : 0;
+    for (uint32_t i = lo; i < hi; ++i) {
+      const int32_t x = ua ? (int32_t)p[i] : (int32_t)(int8_t)p[i];
+      const int32_t y = ub ? (int32_t)q[j] : (int32_t)(int8_t)q[j];
+      if (!a->hw)
+        ++j;
+      else if (++k == a->hw)
+        k = 0, ++j;
+      const int32_t h = x * mah + y * mbh, l = x * mal + y * mbl;
+      o[i] = (uint8_t)bk_min(bk_max((h + (l >> 16) + rnd) >> s2, vlo), vhi);
+    }
+    return;
+  }
   for (uint32_t i = lo; i < hi; ++i) {
     const int32_t x = ua ? (int32_t)p[i] : (int32_t)(int8_t)p[i];
     const uint32_t j = a->hw ? i / a->hw : i;
     const int32_t y = ub ? (int32_t)q[j] : (int32_t)(int8_t)q[j];
-    o[i] = (uint8_t)bk8_round_clamp64((int64_t)x * ma + (int64_t)y * mb, sh, vlo, vhi);
+    o[i] = (uint8_t)(sh >= 48 ? bk_min(bk_max(0, vlo), vhi)
+                              : bk8_round_clamp64((int64_t)x * ma + (int64_t)y * mb, sh, vlo, vhi));
   }
 }
 

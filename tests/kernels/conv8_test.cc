@@ -39,6 +39,7 @@ struct Case {
 struct Coverage {
   int cases = 0, feature = 0, pooled = 0, split = 0, one_pixel = 0, padded = 0, packed = 0;
   int uns = 0, dw = 0, dw_mult = 0, cin1 = 0, slow_n = 0, by_cores[9] = {0};
+  long outputs = 0, inside = 0;  // compared outputs, and those strictly inside the clamp
   void print(const char* what) const {
     std::printf(
         "[ cases    ] %s: %d random cases vs the reference (feature %d, spatial %d; fused pool "
@@ -49,7 +50,7 @@ struct Coverage {
         what, cases, feature, cases - feature, pooled, split, one_pixel, padded, packed, uns, dw,
         dw_mult, cin1, slow_n);
     for (int n = 1; n <= 8; ++n) std::printf(" %d", by_cores[n]);
-    std::printf(")\n");
+    std::printf("; %ld outputs, %ld strictly inside the clamp)\n", outputs, inside);
   }
 };
 
@@ -89,11 +90,14 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
   int fh = oh, fw = ow;
   if (k.pk) ref = ref8::max_pool(ref, c.cout, oh, ow, k.pk, k.ps, &fh, &fw);
 
-  const int r0 = rnd(rng, 0, fh - 1), r1 = rnd(rng, r0 + 1, fh);
-  const int q0 = rnd(rng, 0, fw - 1), q1 = rnd(rng, q0 + 1, fw);
+  // A third of the tiles are whole maps (long runs of 4x4 steps), the others random boxes.
+  const bool whole = rnd(rng, 0, 2) == 0;
+  const int r0 = whole ? 0 : rnd(rng, 0, fh - 1), r1 = whole ? fh : rnd(rng, r0 + 1, fh);
+  const int q0 = whole ? 0 : rnd(rng, 0, fw - 1), q1 = whole ? fw : rnd(rng, q0 + 1, fw);
   // Depthwise tiles hold whole groups of the channel multiplier m.
   const int dm = c.depthwise ? c.cout / c.cin : 1;
-  const int g0 = rnd(rng, 0, c.cout / dm - 1), g1 = rnd(rng, g0 + 1, c.cout / dm);
+  const int g0 = whole ? 0 : rnd(rng, 0, c.cout / dm - 1);
+  const int g1 = whole ? c.cout / dm : rnd(rng, g0 + 1, c.cout / dm);
   const int co0 = dm * g0, co1 = dm * g1;
   Range cr{r0, r1}, cq{q0, q1};
   if (k.pk) {
@@ -200,6 +204,8 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
         const int e = ref[(size_t(co0 + co) * fh + r0 + y) * fw + q0 + xx];
         const uint8_t g = out[(size_t(co) * fth + y) * ftw + xx];
         const int gv = lo < 0 ? int(int8_t(g)) : int(g);
+        ++cov->outputs;
+        cov->inside += e > lo && e < hi;
         if (e != gv) {
           ++bad;
           ADD_FAILURE() << "co " << co << " y " << y << " x " << xx << ": expected " << e << " got "
@@ -258,6 +264,8 @@ void run_family(int kind, unsigned seed, const char* what, int count) {
   }
   cov.print(what);
   EXPECT_GE(cov.cases, 200);
+  // The multipliers put many results inside the clamp: a wrong sum shows.
+  EXPECT_GE(cov.inside * 3, cov.outputs);
 }
 
 TEST(Conv8Kernel, AnyKernelMatchesReference) {
