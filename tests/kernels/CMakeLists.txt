@@ -37,4 +37,8 @@ if(TARGET gap8-emu AND GAP8_GUEST_ENABLED)
   add_test(NAME bk_bench_conv_quick_emu
            COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_bench_conv_quick.elf)
   set_tests_properties(bk_bench_conv_quick_emu PROPERTIES LABELS slow TIMEOUT 300)
+  # int8: fails when a 3x3 row misses 1.8 / 13 MAC/cycle or pointwise 11 on 8 cores.
+  add_test(NAME bk_bench8_conv_quick_emu
+           COMMAND gap8-emu -q ${GAP8_GUEST_DIR}/tests/guest/kernels/bk_bench8_conv_quick.elf)
+  set_tests_properties(bk_bench8_conv_quick_emu PROPERTIES LABELS slow TIMEOUT 300)
 endif()

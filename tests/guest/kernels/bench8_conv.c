@@ -10,6 +10,8 @@
  * re-layout, barrier included), summed over the tiles. int8 data as in v2: uint8 inputs
  * (camera pixels, outputs of Clip(0,6)), int8 weights, per-channel requantisation.
  * Run: gap8-emu -q BUILD/gap8/tests/guest/kernels/bk_bench8_conv.elf (docs/bench-kernels.md).
+ * -DBENCH_QUICK (bk_bench8_conv_quick, ctest bk_bench8_conv_quick_emu): layers 3, 13 and 91,
+ * int8 only, exit status = the rows below the issue's targets.
  */
 #include "bk/bk.h"
 #include "bk/bk8.h"
@@ -296,16 +298,24 @@ int main(void) {
     ((uint32_t*)l1)[i] = (x >> 8) & 0x03FF03FFu;
   }
   for (int i = 0; i < 128; ++i) g_m[i] = 1610612736 + i, g_n[i] = 40;
-  int region = 1;
+  int region = 1, missed = 0;
   rt_printf("MAC/cycle, whole layer in L1-sized tiles, data in L1 (fork and barrier included)\n");
   rt_printf("%-4s %-22s %-21s %-8s %9s %8s %9s %8s  %s\n", "L", "layer", "kernels", "scheme", "MAC",
             "1 core", "8 cores", "8c/core", "tile rows x cout x cin (1c / 8c)");
   for (unsigned li = 0; li < NLAYERS; ++li) {
     const layer_t* l = &layers[li];
+#ifdef BENCH_QUICK /* the ctest: layers 3, 13 (3x3) and 91 (pointwise), int8 only */
+    if (l->id != 3 && l->id != 13 && l->id != 91) continue;
+#endif
 #ifdef BENCH_LAYER
     if (l->id != BENCH_LAYER) continue;
 #endif
-    for (int kind = 0; kind < 3; ++kind)
+#ifdef BENCH_QUICK
+    const int kinds = 1;
+#else
+    const int kinds = 3;
+#endif
+    for (int kind = 0; kind < kinds; ++kind)
       for (int scheme = 0; scheme < (kind == 0 ? 2 : 1); ++scheme) {
         if (kind && l->dw) continue; /* no Fixed16 depthwise kernel */
         uint32_t cyc[2];
@@ -336,7 +346,21 @@ int main(void) {
         put_milli(m8 / 8u);
         rt_printf("  %dx%dx%d / %dx%dx%d\n", tl[0].rows, tl[0].co, tl[0].ci, tl[1].rows, tl[1].co,
                   tl[1].ci);
+        /* The issue's targets for int8: 3x3 >= 1.8 on one core and >= 13 on 8, pointwise
+         * >= 11 on 8 cores. */
+        if (kind == 0 && l->k == 3 && !l->dw && (m1 < 1800u || m8 < 13000u)) {
+          rt_printf("L%d int8 %s: below the target\n", l->id, scheme ? "spatial" : "feature");
+          ++missed;
+        }
+        if (kind == 0 && l->k == 1 && l->s == 1 && m8 < 11000u) {
+          rt_printf("L%d int8 %s: below the target\n", l->id, scheme ? "spatial" : "feature");
+          ++missed;
+        }
       }
   }
-  return 0;
+#ifdef BENCH_QUICK
+  return missed; /* the quick run is a test: exit status = rows below target */
+#else
+  return 0 * missed;
+#endif
 }
