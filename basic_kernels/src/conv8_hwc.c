@@ -276,6 +276,49 @@ static void kstep_any(int u, int nch, int np, int32_t* c, const uint8_t* x0, con
   }
 }
 
+#ifdef __riscv
+/* 4 channels x 2 pixels (the two may lie on two rows), for the 1-3 pixels at a share's end:
+ * per word 2 pixel loads, 4 weight loads, 8 dot products (32 MAC in 14 cycles). Temporaries
+ * are fixed registers (clobbers); the loop bodies are written without compressed
+ * instructions so that the hardware-loop end offsets are the constants below. */
+#define K4X2_BODY(DOTF)                                                                       \
+  int32_t c00 = c[0], c01 = c[1], c10 = c[2], c11 = c[3], c20 = c[4], c21 = c[5], c30 = c[6], \
+          c31 = c[7];                                                                         \
+  const uint32_t adv = xadv - n * 4u;                                                         \
+  __asm__ volatile(                                                                           \
+      ".balign 4\n.option push\n.option norelax\n.option norvc\n"                             \
+      ".insn i 0x7b, 4, x1, %[k], 34\n" /* lp.setup L1, k: 17 instructions */                 \
+      ".insn i 0x7b, 4, x0, %[n], 28\n" /* lp.setup L0, n: 14 instructions */                 \
+      ".insn i 0x0b, 2, t0, %[p0], 4\n .insn i 0x0b, 2, t1, %[p1], 4\n"                       \
+      ".insn i 0x0b, 2, t2, %[q], 4\n .insn i 0x0b, 2, t3, %[q], 4\n"                         \
+      ".insn r 0x57, 1, " DOTF ", %[c00], t0, t2\n .insn r 0x57, 1, " DOTF                    \
+      ", %[c01], t1, t2\n"                                                                    \
+      ".insn i 0x0b, 2, t4, %[q], 4\n"                                                        \
+      ".insn r 0x57, 1, " DOTF ", %[c10], t0, t3\n .insn r 0x57, 1, " DOTF                    \
+      ", %[c11], t1, t3\n"                                                                    \
+      ".insn i 0x0b, 2, t5, %[q], 4\n"                                                        \
+      ".insn r 0x57, 1, " DOTF ", %[c20], t0, t4\n .insn r 0x57, 1, " DOTF                    \
+      ", %[c21], t1, t4\n"                                                                    \
+      ".insn r 0x57, 1, " DOTF ", %[c30], t0, t5\n .insn r 0x57, 1, " DOTF                    \
+      ", %[c31], t1, t5\n"                                                                    \
+      "add %[p0], %[p0], %[adv]\n add %[p1], %[p1], %[adv]\n"                                 \
+      ".option pop\n"                                                                         \
+      : [c00] "+r"(c00), [c01] "+r"(c01), [c10] "+r"(c10), [c11] "+r"(c11), [c20] "+r"(c20),  \
+        [c21] "+r"(c21), [c30] "+r"(c30), [c31] "+r"(c31), [p0] "+r"(x0), [p1] "+r"(x1),      \
+        [q] "+r"(w)                                                                           \
+      : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)                                                \
+      : "t0", "t1", "t2", "t3", "t4", "t5", "memory");                                        \
+  c[0] = c00, c[1] = c01, c[2] = c10, c[3] = c11, c[4] = c20, c[5] = c21, c[6] = c30, c[7] = c31;
+static void k4x2_s(int32_t c[8], const uint8_t* x0, const uint8_t* x1, const int8_t* w, uint32_t n,
+                   uint32_t k, uint32_t xadv) {
+  K4X2_BODY("0x5C")
+}
+static void k4x2_u(int32_t c[8], const uint8_t* x0, const uint8_t* x1, const int8_t* w, uint32_t n,
+                   uint32_t k, uint32_t xadv) {
+  K4X2_BODY("0x54")
+}
+#endif
+
 /* ---- re-layout of the tile and the weights --------------------------------------------- */
 /* n pixels of channels s[0..3] (NULL: a zero byte), sstep bytes apart, into the words
  * d[0], d[dstep], ... */
@@ -545,7 +588,19 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
     int32_t* v = t.c;
     for (uint32_t j = 0; j < 4; ++j)
       for (uint32_t q = 0; q < np; ++q) v[np * j + q] = a->first ? b[j] : acc[i + j * ds + q];
+#ifdef __riscv
+    if (np == 2) {
+      /* k4x2 wants v[2 * channel + pixel], as kstep_any's np = 2 order */
+      if (c->u)
+        k4x2_u(v, x0, x1, w, n, k, g->xadv);
+      else
+        k4x2_s(v, x0, x1, w, n, k, g->xadv);
+    } else {
+      kstep_any(c->u, 4, 1, v, x0, x1, w, 16, n, k, g->xadv);
+    }
+#else
     kstep_any(c->u, 4, (int)np, v, x0, x1, w, 16, n, k, g->xadv);
+#endif
     for (uint32_t j = 0; j < 4; ++j)
       for (uint32_t q = 0; q < np; ++q)
         put(a, fin, &r[j], v[np * j + q], dst + i + j * ds + q, acc + i + j * ds + q);
