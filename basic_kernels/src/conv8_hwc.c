@@ -317,6 +317,37 @@ static void k4x2_u(int32_t c[8], const uint8_t* x0, const uint8_t* x1, const int
                    uint32_t k, uint32_t xadv) {
   K4X2_BODY("0x54")
 }
+/* 4 channels x 1 pixel: per word 1 pixel load, 4 weight loads, 4 dot products. */
+#define K4X1_BODY(DOTF)                                                                        \
+  int32_t c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];                                          \
+  const uint32_t adv = xadv - n * 4u;                                                          \
+  __asm__ volatile(                                                                            \
+      ".balign 4\n.option push\n.option norelax\n.option norvc\n"                              \
+      ".insn i 0x7b, 4, x1, %[k], 24\n" /* lp.setup L1, k: 12 instructions */                  \
+      ".insn i 0x7b, 4, x0, %[n], 18\n" /* lp.setup L0, n: 9 instructions */                   \
+      ".insn i 0x0b, 2, t0, %[p0], 4\n .insn i 0x0b, 2, t2, %[q], 4\n"                         \
+      ".insn i 0x0b, 2, t3, %[q], 4\n .insn r 0x57, 1, " DOTF                                  \
+      ", %[c0], t0, t2\n"                                                                      \
+      ".insn i 0x0b, 2, t4, %[q], 4\n .insn r 0x57, 1, " DOTF                                  \
+      ", %[c1], t0, t3\n"                                                                      \
+      ".insn i 0x0b, 2, t5, %[q], 4\n .insn r 0x57, 1, " DOTF                                  \
+      ", %[c2], t0, t4\n"                                                                      \
+      ".insn r 0x57, 1, " DOTF                                                                 \
+      ", %[c3], t0, t5\n"                                                                      \
+      "nop\n add %[p0], %[p0], %[adv]\n"                                                       \
+      ".option pop\n"                                                                          \
+      : [c0] "+r"(c0), [c1] "+r"(c1), [c2] "+r"(c2), [c3] "+r"(c3), [p0] "+r"(x0), [q] "+r"(w) \
+      : [k] "r"(k), [n] "r"(n), [adv] "r"(adv)                                                 \
+      : "t0", "t2", "t3", "t4", "t5", "memory");                                               \
+  c[0] = c0, c[1] = c1, c[2] = c2, c[3] = c3;
+static void k4x1_s(int32_t c[4], const uint8_t* x0, const int8_t* w, uint32_t n, uint32_t k,
+                   uint32_t xadv) {
+  K4X1_BODY("0x5C")
+}
+static void k4x1_u(int32_t c[4], const uint8_t* x0, const int8_t* w, uint32_t n, uint32_t k,
+                   uint32_t xadv) {
+  K4X1_BODY("0x54")
+}
 #endif
 
 /* ---- re-layout of the tile and the weights --------------------------------------------- */
@@ -595,8 +626,10 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
         k4x2_u(v, x0, x1, w, n, k, g->xadv);
       else
         k4x2_s(v, x0, x1, w, n, k, g->xadv);
+    } else if (c->u) {
+      k4x1_u(v, x0, w, n, k, g->xadv);
     } else {
-      kstep_any(c->u, 4, 1, v, x0, x1, w, 16, n, k, g->xadv);
+      k4x1_s(v, x0, w, n, k, g->xadv);
     }
 #else
     kstep_any(c->u, 4, (int)np, v, x0, x1, w, 16, n, k, g->xadv);
