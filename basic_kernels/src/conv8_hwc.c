@@ -12,7 +12,7 @@
  * loop over the n words nested in one over the kh window rows; the step requantises its 16
  * sums itself (mulh, add, shift, p.max / p.min with the clamp, sb) when every channel of
  * the block has n >= 33 (bk8_rq_prep), else leaves them to C. Pixels left at a share's end
- * take 4x2 / 4x1 steps, channels beyond the last block of 4 take 1x2 / 1x1.
+ * take 4x2 / 4x1 steps (asm), channels beyond the last block of 4 take 1x2 / 1x1 (C).
  *
  * Team work: as the Fixed16 HWC path (conv_hwc.c): the re-layout in (row, channel quad)
  * units, the weights by output channel, the compute in equal shares of the (block of 4
