@@ -1,7 +1,8 @@
 # The kernel library: bk_host (host build, C99, runs on threads through rt_host) and
 # bk_gap8 (guest build, Xpulp inner loops).
 set(BK_SOURCES setbias.c conv.c conv_hwc.c conv_chw2.c conv_p1x1.c conv_c1.c pool.c eltwise.c linear.c
-  global_avgpool.c conv8.c conv8_hwc.c conv8_row.c pool8.c eltwise8.c linear8.c softmax8.c)
+  global_avgpool.c conv8.c conv8_hwc.c conv8_row.c pool8.c eltwise8.c linear8.c softmax8.c
+  conv8_c1v.c)
 if(GAP8_TARGET)
   set(BK_LIB bk_gap8)
 else()

@@ -40,6 +40,12 @@ static inline int32_t bk8_rq(const bk8_rq_t* r, int32_t acc, int32_t lo, int32_t
   return bk8_round_clamp64((int64_t)acc * r->m, r->sh, lo, hi);
 }
 
+/* acc + the 4-way dot product of pixel word x (uint8 when u, else int8) and weight word w. */
+static inline __attribute__((always_inline)) int32_t bk8_dot4(int u, int32_t acc, uint32_t x,
+                                                              uint32_t w) {
+  return u ? bk_sdotu4(acc, x, w) : bk_sdot4(acc, x, w);
+}
+
 /* Element i of an int8 or uint8 buffer. */
 static inline int32_t bk8_ld(const void* p, uint32_t i, int is_unsigned) {
   return is_unsigned ? (int32_t)((const uint8_t*)p)[i] : (int32_t)((const int8_t*)p)[i];

@@ -233,10 +233,6 @@ static void k4x4_u(k4x4_t* t) {
 /* Remainder steps, plain C with the dot-product intrinsics (u: unsigned pixels, a constant
  * after inlining). np pixels (1 or 2) of nch channels (4: interleaved block; 1: words wstep
  * bytes apart). */
-static inline __attribute__((always_inline)) int32_t dot4(int u, int32_t acc, uint32_t x,
-                                                          uint32_t w) {
-  return u ? bk_sdotu4(acc, x, w) : bk_sdot4(acc, x, w);
-}
 
 static inline __attribute__((always_inline)) void kstep(int u, int nch, int np, int32_t* c,
                                                         const uint8_t* x0, const uint8_t* x1,
@@ -247,8 +243,8 @@ static inline __attribute__((always_inline)) void kstep(int u, int nch, int np, 
       const uint32_t xa = bk_ld4(x0 + 4 * i), xb = np > 1 ? bk_ld4(x1 + 4 * i) : 0;
       for (int j = 0; j < nch; ++j) {
         const uint32_t wj = bk_ld4(w + 4 * j);
-        c[np * j] = dot4(u, c[np * j], xa, wj);
-        if (np > 1) c[np * j + 1] = dot4(u, c[np * j + 1], xb, wj);
+        c[np * j] = bk8_dot4(u, c[np * j], xa, wj);
+        if (np > 1) c[np * j + 1] = bk8_dot4(u, c[np * j + 1], xb, wj);
       }
     }
 }

@@ -28,6 +28,19 @@ uint32_t bk8__row_wsize(const bk8_conv_args_t* a);
 void bk8__row_pack(const bk8_conv_args_t* a, const int8_t* src, int8_t* dst, int id, int nc);
 void bk8__row_run(const bk8_conv_args_t* a, int id, int nc);
 
+/* The first layer's V view (conv8_c1v.c). Its weights: the ROW path's W of the channel,
+ * then at BK8_C1V_WOFF the 5 V words. */
+#define BK8_C1V_WOFF 160u /* 4 offsets x 5 rows x 2 words */
+int bk8__c1v_applies(const bk8_conv_args_t* a);
+uint32_t bk8__c1v_words(const bk8_conv_args_t* a); /* words per V row */
+/* V rows [0, rows) (the team's share) from the padded rows x (wpe bytes apart). */
+void bk8__c1v_relayout(const uint8_t* x, uint32_t wpe, uint32_t* v, uint32_t vw, uint32_t rows,
+                       int id, int nc);
+/* Pooled row r of one channel (w: its packed weights), requantised with rq (fast) into o. */
+void bk8__c1v_pool_row(const uint32_t* v, uint32_t vw, const uint8_t* x, uint32_t wpe,
+                       const uint8_t* w, uint32_t r, int32_t b, const bk8_rq_t* rq, int32_t lo,
+                       int32_t hi, int u, uint8_t* o, uint32_t pw);
+
 static inline uint32_t bk8__pooled(uint32_t n, uint32_t pk, uint32_t ps) {
   return (n - pk) / ps + 1;
 }

@@ -32,15 +32,6 @@ typedef struct {
   uint32_t v_bytes; /* V[out_h][vw] */
 } rgeom_t;
 
-/* 5x5/2 with a 2x2/2 pool, one input channel: besides the padded rows X, a view of 4 rows in
- * a word, V[oy][c] = X[2oy .. 2oy+3][c], so a window is 5 V words (rows 0-3) and 2 X words
- * (row 4): 7 dot products per 25 MAC instead of 10 (gen_c1v8.py). */
-static int v4_applies(const bk8_conv_args_t* a) {
-  return !a->depthwise && a->cin == 1 && a->kh == 5 && a->kw == 5 && a->stride_h == 2 &&
-         a->stride_w == 2 && a->pool_k == 2 && a->pool_stride == 2;
-}
-#define V4_WOFF 160u /* the V weights after the 4 offset sets (4 x 5 rows x 2 words) */
-
 static void rgeom(const bk8_conv_args_t* a, rgeom_t* g) {
   const uint32_t hp = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
   const uint32_t hn = (a->out_h - 1u) * a->stride_h + a->kh;
@@ -53,12 +44,11 @@ static void rgeom(const bk8_conv_args_t* a, rgeom_t* g) {
   g->wpe = ((wp > need ? wp : need) + 3u) & ~3u;
   g->nw = (3u + a->kw + 3u) / 4u;
   g->wco = 4u * a->kh * g->nw * 4u;
-  g->v4 = v4_applies(a);
+  g->v4 = bk8__c1v_applies(a);
   g->vw = g->v_bytes = 0;
   if (g->v4) {
     /* A block reads 19 V words from 16m; the last (partial) block is computed whole. */
-    const uint32_t pw = bk8__pooled(a->out_w, 2, 2);
-    g->vw = 16u * ((pw + 3u) / 4u) + 4u;
+    g->vw = bk8__c1v_words(a);
     g->v_bytes = (uint32_t)a->out_h * g->vw * 4u;
     g->wco += 20u;
   }
@@ -107,7 +97,7 @@ static void relayout_w(const bk8_conv_args_t* a, const rgeom_t* g, const int8_t*
           }
           bk_st4(d, v);
         }
-    if (g->v4) /* V word kx: the taps of rows 0..3 in column kx */
+    if (g->v4) /* the V words (at BK8_C1V_WOFF), word kx: the taps of rows 0..3 in column kx */
       for (uint32_t kx = 0; kx < 5; ++kx, d += 4)
         bk_st4(d, (uint32_t)(uint8_t)s[kx] | (uint32_t)(uint8_t)s[5 + kx] << 8 |
                       (uint32_t)(uint8_t)s[10 + kx] << 16 | (uint32_t)(uint8_t)s[15 + kx] << 24);
@@ -194,11 +184,6 @@ typedef struct {
   int u;
 } rctx_t;
 
-static inline __attribute__((always_inline)) int32_t dot4(int u, int32_t acc, uint32_t x,
-                                                          uint32_t w) {
-  return u ? bk_sdotu4(acc, x, w) : bk_sdot4(acc, x, w);
-}
-
 /* Stride 2, 2 <= kw <= 6 (nw >= 2), 8 pixels from an even ox: 5 input words and 4 weight words per
  * window row (the o = 0 and o = 2 sets), 16 dot products. */
 static inline __attribute__((always_inline)) void block8_s2(int u, int32_t s[8], const uint8_t* x,
@@ -210,14 +195,14 @@ static inline __attribute__((always_inline)) void block8_s2(int u, int32_t s[8],
     const uint32_t a0 = bk_ld4(w0), a1 = bk_ld4(w0 + 4), b0 = bk_ld4(w2), b1 = bk_ld4(w2 + 4);
     const uint32_t x0 = bk_ld4(x), x1 = bk_ld4(x + 4), x2 = bk_ld4(x + 8), x3 = bk_ld4(x + 12),
                    x4 = bk_ld4(x + 16);
-    s0 = dot4(u, dot4(u, s0, x0, a0), x1, a1);
-    s1 = dot4(u, dot4(u, s1, x0, b0), x1, b1);
-    s2 = dot4(u, dot4(u, s2, x1, a0), x2, a1);
-    s3 = dot4(u, dot4(u, s3, x1, b0), x2, b1);
-    s4 = dot4(u, dot4(u, s4, x2, a0), x3, a1);
-    s5 = dot4(u, dot4(u, s5, x2, b0), x3, b1);
-    s6 = dot4(u, dot4(u, s6, x3, a0), x4, a1);
-    s7 = dot4(u, dot4(u, s7, x3, b0), x4, b1);
+    s0 = bk8_dot4(u, bk8_dot4(u, s0, x0, a0), x1, a1);
+    s1 = bk8_dot4(u, bk8_dot4(u, s1, x0, b0), x1, b1);
+    s2 = bk8_dot4(u, bk8_dot4(u, s2, x1, a0), x2, a1);
+    s3 = bk8_dot4(u, bk8_dot4(u, s3, x1, b0), x2, b1);
+    s4 = bk8_dot4(u, bk8_dot4(u, s4, x2, a0), x3, a1);
+    s5 = bk8_dot4(u, bk8_dot4(u, s5, x2, b0), x3, b1);
+    s6 = bk8_dot4(u, bk8_dot4(u, s6, x3, a0), x4, a1);
+    s7 = bk8_dot4(u, bk8_dot4(u, s7, x3, b0), x4, b1);
   }
   s[0] = s0, s[1] = s1, s[2] = s2, s[3] = s3, s[4] = s4, s[5] = s5, s[6] = s6, s[7] = s7;
 }
@@ -235,10 +220,10 @@ static inline __attribute__((always_inline)) void pool8_s2(int u, int32_t m[4], 
     uint32_t p = bk_ld4(x0), q = bk_ld4(x1);
     for (int j = 0; j < 4; ++j) {
       const uint32_t pn = bk_ld4(x0 + 4 * j + 4), qn = bk_ld4(x1 + 4 * j + 4);
-      a[2 * j] = dot4(u, dot4(u, a[2 * j], p, e0), pn, e1);
-      a[2 * j + 1] = dot4(u, dot4(u, a[2 * j + 1], p, o0), pn, o1);
-      b[2 * j] = dot4(u, dot4(u, b[2 * j], q, e0), qn, e1);
-      b[2 * j + 1] = dot4(u, dot4(u, b[2 * j + 1], q, o0), qn, o1);
+      a[2 * j] = bk8_dot4(u, bk8_dot4(u, a[2 * j], p, e0), pn, e1);
+      a[2 * j + 1] = bk8_dot4(u, bk8_dot4(u, a[2 * j + 1], p, o0), pn, o1);
+      b[2 * j] = bk8_dot4(u, bk8_dot4(u, b[2 * j], q, e0), qn, e1);
+      b[2 * j + 1] = bk8_dot4(u, bk8_dot4(u, b[2 * j + 1], q, o0), qn, o1);
       p = pn, q = qn;
     }
   }
@@ -386,10 +371,10 @@ static inline __attribute__((always_inline)) void block4_s1(int u, int32_t s[4],
   int32_t s0 = s[0], s1 = s[1], s2 = s[2], s3 = s[3];
   for (uint32_t ky = 0; ky < kh; ++ky, x += wpe, w += wrow) {
     const uint32_t x0 = bk_ld4(x), x1 = bk_ld4(x + 4);
-    s0 = dot4(u, dot4(u, s0, x0, bk_ld4(w)), x1, bk_ld4(w + 4));
-    s1 = dot4(u, dot4(u, s1, x0, bk_ld4(w + wo)), x1, bk_ld4(w + wo + 4));
-    s2 = dot4(u, dot4(u, s2, x0, bk_ld4(w + 2 * wo)), x1, bk_ld4(w + 2 * wo + 4));
-    s3 = dot4(u, dot4(u, s3, x0, bk_ld4(w + 3 * wo)), x1, bk_ld4(w + 3 * wo + 4));
+    s0 = bk8_dot4(u, bk8_dot4(u, s0, x0, bk_ld4(w)), x1, bk_ld4(w + 4));
+    s1 = bk8_dot4(u, bk8_dot4(u, s1, x0, bk_ld4(w + wo)), x1, bk_ld4(w + wo + 4));
+    s2 = bk8_dot4(u, bk8_dot4(u, s2, x0, bk_ld4(w + 2 * wo)), x1, bk_ld4(w + 2 * wo + 4));
+    s3 = bk8_dot4(u, bk8_dot4(u, s3, x0, bk_ld4(w + 3 * wo)), x1, bk_ld4(w + 3 * wo + 4));
   }
   s[0] = s0, s[1] = s1, s[2] = s2, s[3] = s3;
 }
@@ -400,7 +385,7 @@ static inline __attribute__((always_inline)) int32_t pixel1(int u, int32_t s, co
                                                             uint32_t wpe, uint32_t nw,
                                                             uint32_t nwo) {
   for (uint32_t ky = 0; ky < kh; ++ky, x += wpe, w += 4u * nw)
-    for (uint32_t i = 0; i < nwo; ++i) s = dot4(u, s, bk_ld4(x + 4 * i), bk_ld4(w + 4 * i));
+    for (uint32_t i = 0; i < nwo; ++i) s = bk8_dot4(u, s, bk_ld4(x + 4 * i), bk_ld4(w + 4 * i));
   return s;
 }
 
@@ -495,128 +480,6 @@ static __attribute__((noinline)) void pool_row_s2(const rctx_t* c, uint32_t co, 
     pool_row_s2_u(0, c, co, r, b, rq, o, pw);
 }
 
-/* V rows [lo, hi) of the team's share from the padded rows X (after the barrier). */
-static __attribute__((noinline)) void relayout_v(const rgeom_t* g, const uint8_t* x, uint32_t* v,
-                                                 uint32_t rows, int id, int nc) {
-  uint32_t lo, hi;
-  bk_split(rows, id, nc, &lo, &hi);
-  const uint32_t nw = g->vw < g->wpe ? g->vw : g->wpe;
-  for (uint32_t oy = lo; oy < hi; ++oy) {
-    const uint8_t* r = x + (size_t)2u * oy * g->wpe;
-    const uint8_t* const s[4] = {r, r + g->wpe, r + 2u * g->wpe, r + 3u * g->wpe};
-    uint32_t* d = v + (size_t)oy * g->vw;
-    bk8__pack4((uint8_t*)d, s, nw, 4, 1);
-    for (uint32_t c = nw; c < g->vw; ++c) d[c] = 0;
-  }
-}
-
-/* One pooled row of the V view: nblk blocks of 4 pooled outputs (8 conv columns x 2 conv
- * rows), requantised (rq fast) into dst. */
-typedef struct {
-  const uint32_t* v0; /* V row of conv row 0, at the block */
-  const uint32_t* v1;
-  const uint8_t* h0; /* X row 2oy + 4 of conv row 0, at the block */
-  const uint8_t* h1;
-  const uint8_t* w; /* the channel's packed weights */
-  uint8_t* dst;
-  uint32_t nblk;
-  int32_t bias, m, rnd, sh, lo, hi;
-} c1v_t;
-
-#ifdef __riscv
-#include "conv_c1v8_gap8.h"
-#define C1V8_STR2(x) #x
-#define C1V8_STR(x) C1V8_STR2(x)
-#define C1V8_BODY(DOTF)                 \
-  register c1v_t* a0 __asm__("a0") = t; \
-  __asm__ volatile(                                                                              \
-      "addi sp, sp, -16\n sw a0, 12(sp)\n sw tp, 8(sp)\n"                                        \
-      "lw a1, 16(a0)\n"                                                                          \
-      "lw s0, 160(a1)\n lw s1, 164(a1)\n lw s2, 168(a1)\n lw s3, 172(a1)\n lw s4, 176(a1)\n"     \
-      "lw s5, 32(a1)\n lw s6, 36(a1)\n lw s7, 112(a1)\n lw s8, 116(a1)\n"                        \
-      "lw t4, 0(a0)\n lw t5, 4(a0)\n lw t6, 8(a0)\n lw ra, 12(a0)\n lw tp, 20(a0)\n"             \
-      "lw t0, 24(a0)\n"                                                                          \
-      ".balign 4\n.option push\n.option norvc\n"                                                 \
-      ".insn i 0x7b, 4, x0, t0, 2 * " C1V8_STR(C1V8_N) "\n" /* lp.setup L0, nblk */             \
-      C1V8_LOOP(DOTF)                                                                            \
-      ".option pop\n"                                                                            \
-      "lw tp, 8(sp)\n addi sp, sp, 16\n"                                                         \
-      : "+r"(a0)                                                                                 \
-      :                                                                                          \
-      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", "s6", \
-        "s7", "s8", "s9", "s10", "s11", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "memory");
-static __attribute__((noinline)) void c1v_row(c1v_t* t, int u) {
-  if (u) {
-    C1V8_BODY("0x54")
-  } else {
-    C1V8_BODY("0x5C")
-  }
-}
-#else
-static void c1v_row(c1v_t* t, int u) {
-  const uint8_t* w = t->w;
-  const uint32_t e0 = bk_ld4(w + 32), e1 = bk_ld4(w + 36), o0 = bk_ld4(w + 112),
-                 o1 = bk_ld4(w + 116);
-  for (uint32_t b = 0; b < t->nblk; ++b) {
-    int32_t m[4] = {INT32_MIN, INT32_MIN, INT32_MIN, INT32_MIN};
-    for (int r = 0; r < 2; ++r) {
-      const uint32_t* v = (r ? t->v1 : t->v0) + 16u * b;
-      const uint8_t* h = (r ? t->h1 : t->h0) + 16u * b;
-      int32_t s[8];
-      for (int j = 0; j < 8; ++j) {
-        s[j] = 0;
-        for (int k = 0; k < 5; ++k) s[j] = dot4(u, s[j], v[2 * j + k], bk_ld4(w + V4_WOFF + 4 * k));
-      }
-      for (int q = 0; q < 4; ++q) {
-        const uint32_t q0 = bk_ld4(h + 4 * q), q1 = bk_ld4(h + 4 * q + 4);
-        s[2 * q] = dot4(u, dot4(u, s[2 * q], q0, e0), q1, e1);
-        s[2 * q + 1] = dot4(u, dot4(u, s[2 * q + 1], q0, o0), q1, o1);
-      }
-      for (int q = 0; q < 4; ++q) {
-        const int32_t pm = bk_max(s[2 * q], s[2 * q + 1]);
-        m[q] = bk_max(m[q], pm);
-      }
-    }
-    for (int q = 0; q < 4; ++q) {
-      const int32_t v = (bk8_mulh(bk_wadd(m[q], t->bias), t->m) + t->rnd) >> t->sh;
-      *t->dst++ = (uint8_t)bk_min(bk_max(v, t->lo), t->hi);
-    }
-  }
-}
-#endif
-
-/* Pooled row r of channel co through the V view (rq fast). */
-static void v4_pool_row(const rctx_t* c, const uint32_t* v, uint32_t co, uint32_t r, int32_t b,
-                        const bk8_rq_t* rq, uint8_t* o, uint32_t pw) {
-  const bk8_conv_args_t* a = c->a;
-  const rgeom_t* g = c->g;
-  const uint32_t full = pw / 4u;
-  c1v_t t = {v + (size_t)2u * r * g->vw,
-             v + (size_t)(2u * r + 1u) * g->vw,
-             c->x + (size_t)(4u * r + 4u) * g->wpe,
-             c->x + (size_t)(4u * r + 6u) * g->wpe,
-             (const uint8_t*)c->w + (size_t)co * g->wco,
-             o,
-             full,
-             b,
-             rq->m,
-             rq->rnd,
-             rq->sh,
-             a->q.lo,
-             a->q.hi};
-  if (full) c1v_row(&t, c->u);
-  if (4u * full < pw) {
-    /* The last partial block whole (V and X rows have the slack), its extra outputs dropped. */
-    uint8_t ob[4];
-    c1v_t tl = t;
-    tl.v0 = t.v0 + 16u * full, tl.v1 = t.v1 + 16u * full;
-    tl.h0 = t.h0 + 16u * full, tl.h1 = t.h1 + 16u * full;
-    tl.dst = ob, tl.nblk = 1;
-    c1v_row(&tl, c->u);
-    for (uint32_t q = 4u * full; q < pw; ++q) o[q] = ob[q & 3u];
-  }
-}
-
 static __attribute__((noinline)) void row_sums(const rctx_t* c, uint32_t co, uint32_t oy,
                                                uint32_t x0, uint32_t nx, int32_t* s) {
   if (c->u)
@@ -638,7 +501,7 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
   uint32_t* vbuf = (uint32_t*)(void*)(x + g.x_bytes + (a->w_packed ? 0u : g.w_bytes) +
                                       bk8__conv_team(a) * pool_buf_words(a) * 4u);
   if (g.v4) {
-    if (id < nc) relayout_v(&g, x, vbuf, a->out_h, id, nc);
+    if (id < nc) bk8__c1v_relayout(x, g.wpe, vbuf, g.vw, a->out_h, id, nc);
     rt_team_barrier();
   }
   if (id >= nc) return;
@@ -661,7 +524,7 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
     const int32_t b = a->first ? (a->bias ? a->bias[co] : 0) : 0;
     const bk8_rq_t rq = a->last ? bk8_rq_prep(a->q.m[co], a->q.n[co]) : bk8_rq_prep(0, 0);
     if (!pk) {
-      /* The sums in acc when not last, else in this core's... acc or out directly. */
+      /* The sums: in acc when the call does not finish them, else in tmp, a chunk at a time. */
       const size_t off = ((size_t)co * a->out_h + r) * ow;
       int32_t* s = a->last && a->first ? NULL : a->acc + off;
       int32_t tmp[16]; /* worker stacks are 1 KB */
@@ -722,7 +585,8 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
       continue;
     }
     if (g.v4 && rq.fast) {
-      v4_pool_row(&c, vbuf, co, r, b, &rq, out + ((size_t)co * rows + r) * pw, pw);
+      bk8__c1v_pool_row(vbuf, g.vw, c.x, g.wpe, (const uint8_t*)c.w + (size_t)co * g.wco, r, b, &rq,
+                        a->q.lo, a->q.hi, c.u, out + ((size_t)co * rows + r) * pw, pw);
       continue;
     }
     if (pk == 2 && ps == 2 && a->stride_w == 2 && a->kw >= 2 && a->kw <= 6) {
