@@ -318,14 +318,16 @@ static __attribute__((noinline)) void pool8_row_u(p8_t* t) {
  * pixels (from ox = 0 mod 4: pixel j has offset j), requantised in the statement: per
  * window row 2 input words (post-increment) and 6 weight words (offsets 0, 1: one word; 2,
  * 3: two) for 6 dot products, then per pixel mulh, add, shift, p.max, p.min, p.sb: 70
- * instructions (86 cycles with the mulh)
- * per 36 MAC in a hardware loop over the blocks (rq fast). */
+ * instructions (86 cycles with the mulh) per 36 MAC in a hardware loop over the blocks,
+ * nested in one over the output rows (rq fast). */
 typedef struct {
   const uint8_t* x[3]; /* window rows 0..2 of the first block */
   const uint8_t* w;    /* [o][3][2] words */
   uint8_t* dst;
-  uint32_t nblk;
+  uint32_t nblk; /* blocks per row */
   int32_t bias, m, rnd, sh, lo, hi;
+  uint32_t rows;        /* output rows (a hardware loop around the blocks') */
+  int32_t xstep, dstep; /* bytes from a row's end to the next row's start: x rows, dst */
 } dw3_t;
 #define DDOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
 #define DROW(p, o, f)                                                                  \
@@ -342,19 +344,23 @@ typedef struct {
   ".insn r 0x33, 6, 0x02, " r ", " r ", t4\n .insn r 0x33, 4, 0x02, " r ", " r \
   ", t5\n"                                                                     \
   ".insn s 0x2b, 0, " r ", 1(a5)\n"
-#define DW3_BODY(f)                                                                               \
+#define DW3_BODY(f) \
   __asm__ volatile(                                                                               \
       "lw a1, 0(%0)\n lw a2, 4(%0)\n lw a3, 8(%0)\n lw a4, 12(%0)\n lw a5, 16(%0)\n"              \
       "lw t6, 20(%0)\n lw t0, 24(%0)\n lw t1, 28(%0)\n lw t2, 32(%0)\n lw t3, 36(%0)\n"           \
-      "lw t4, 40(%0)\n lw t5, 44(%0)\n"                                                           \
+      "lw t4, 40(%0)\n lw t5, 44(%0)\n lw s4, 48(%0)\n lw s5, 20(%0)\n lw s6, 52(%0)\n"         \
+      "lw s7, 56(%0)\n"                                                                           \
       ".balign 4\n.option push\n.option norvc\n"                                                  \
-      ".insn i 0x7b, 4, x0, t6, 140\n" /* lp.setup L0, nblk: 70 instructions */                   \
+      ".insn i 0x7b, 4, x1, s4, 150\n" /* lp.setup L1, rows: 75 instructions */                   \
+      ".insn i 0x7b, 4, x0, s5, 140\n" /* lp.setup L0, nblk: 70 instructions */                   \
       "mv s0, t0\n mv s1, t0\n mv s2, t0\n mv s3, t0\n" DROW("a1", 0, f) DROW("a2", 8, f)         \
-          DROW("a3", 16, f) DRQ("s0") DRQ("s1") DRQ("s2") DRQ("s3") ".option pop\n"               \
+          DROW("a3", 16, f) DRQ("s0") DRQ("s1") DRQ("s2") DRQ("s3")                               \
+      "add a1, a1, s6\n add a2, a2, s6\n add a3, a3, s6\n add a5, a5, s7\n"                       \
+      ".option pop\n"                                                                             \
       :                                                                                           \
       : "r"(t)                                                                                    \
-      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "a1", "a2", "a3", \
-        "a4", "a5", "a6", "a7", "memory");
+      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", "s6", \
+        "s7", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "memory");
 static __attribute__((noinline)) void dw3_row_s(const dw3_t* t) {
   DW3_BODY(0x5C)
 }
@@ -525,14 +531,40 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
     const bk8_rq_t rq = a->last ? bk8_rq_prep(a->q.m[co], a->q.n[co]) : bk8_rq_prep(0, 0);
     if (!pk) {
       /* The sums: in acc when the call does not finish them, else in tmp, a chunk at a time. */
-      const size_t off = ((size_t)co * a->out_h + r) * ow;
+      size_t off = ((size_t)co * a->out_h + r) * ow;
       int32_t* s = a->last && a->first ? NULL : a->acc + off;
       int32_t tmp[16]; /* worker stacks are 1 KB */
       uint32_t x0 = 0;
 #ifdef __riscv
       if (a->first && a->last && rq.fast && a->kh == 3 && a->kw == 3 && a->stride_h == 1 &&
           a->stride_w == 1) {
-        /* Whole blocks; a last partial one (the rows have 16 bytes of slack) goes via ob. */
+        /* This core's further rows of the channel: all but the last in one statement, each
+         * row's last block whole (the rows have 16 bytes of slack), its up to 3 extra bytes
+         * landing on the next row's first ones, which that row then writes (so ow >= 2). */
+        const uint32_t run = hi - it < rows - r ? hi - it : rows - r;
+        if (run > 1 && ow >= 2) {
+          const uint8_t* xb = c.x + ((size_t)in_channel(a, co) * g.hp + r) * g.wpe;
+          const uint32_t nb = (ow + 3u) / 4u;
+          const dw3_t tb = {{xb, xb + g.wpe, xb + 2u * g.wpe},
+                            (const uint8_t*)c.w + (size_t)co * g.wco,
+                            out + off,
+                            nb,
+                            b,
+                            rq.m,
+                            rq.rnd,
+                            rq.sh,
+                            a->q.lo,
+                            a->q.hi,
+                            run - 1u,
+                            (int32_t)(g.wpe - 4u * nb),
+                            (int32_t)ow - (int32_t)(4u * nb)};
+          if (c.u)
+            dw3_row_u(&tb);
+          else
+            dw3_row_s(&tb);
+          it += run - 1u, r += run - 1u, off += (size_t)(run - 1u) * ow;
+        }
+        /* The last row: whole blocks; a last partial one goes via ob. */
         const uint8_t* xr = c.x + ((size_t)in_channel(a, co) * g.hp + r) * g.wpe;
         const uint8_t* wc = (const uint8_t*)c.w + (size_t)co * g.wco;
         dw3_t t = {{xr, xr + g.wpe, xr + 2u * g.wpe},
@@ -544,7 +576,10 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
                    rq.rnd,
                    rq.sh,
                    a->q.lo,
-                   a->q.hi};
+                   a->q.hi,
+                   1,
+                   0,
+                   0};
         if (t.nblk) {
           if (c.u)
             dw3_row_u(&t);
@@ -563,7 +598,10 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
                       rq.rnd,
                       rq.sh,
                       a->q.lo,
-                      a->q.hi};
+                      a->q.hi,
+                      1,
+                      0,
+                      0};
           if (c.u)
             dw3_row_u(&tl);
           else

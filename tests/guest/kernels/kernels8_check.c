@@ -153,7 +153,7 @@ static int conv_case(int idx, int kind) {
           g_ref[(c * fh + y) * fw + x] = (int16_t)m;
         }
   }
-  const int whole = dw3 || rnd(0, 1);
+  const int whole = (dw3 && idx % 2 == 0) || rnd(0, 1);
   const int r0 = rnd(0, fh - 1), r1 = rnd(r0 + 1, fh);
   const int q0 = whole ? 0 : rnd(0, fw - 1), q1 = whole ? fw : rnd(q0 + 1, fw);
   const int g0 = whole ? 0 : rnd(0, cout / dm - 1), g1 = whole ? cout / dm : rnd(g0 + 1, cout / dm);
@@ -242,9 +242,11 @@ static int conv_case(int idx, int kind) {
         const int g = lo < 0 ? (int)(int8_t)gb : (int)gb;
         if (e != g && fails++ < 3)
           rt_printf(
-              "conv8 case %d (kind %d k%dx%d s%d cin%d cout%d pool%d cores%d scheme%d n%d): co %d "
+              "conv8 case %d (kind %d k%dx%d s%d cin%d cout%d pool%d cores%d scheme%d n%d) tile "
+              "%dx%d co %d..%d: co %d "
               "y %d x %d expected %d got %d\n",
-              idx, kind, kh, kw, s, cin, cout, pk, cores, scheme, g_n[co0 + co], co, y, x, e, g);
+              idx, kind, kh, kw, s, cin, cout, pk, cores, scheme, g_n[co0 + co], toh, tow, co0, co1,
+              co, y, x, e, g);
       }
   return fails != 0;
 }
@@ -411,7 +413,7 @@ int main(void) {
   for (int i = 0; i < 120; ++i, ++n) fails += conv_case(i, 0);
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 1);
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 2);
-  for (int i = 0; i < 24; ++i, ++n) fails += conv_case(i, 3);
+  for (int i = 0; i < 48; ++i, ++n) fails += conv_case(i, 3);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels8_check: %d of %d cases failed\n", fails, n);
   return fails;
