@@ -27,6 +27,11 @@ int bk8_conv_check(const bk8_conv_args_t* a) {
   if (ph < a->kh || pw < a->kw) return BK_ERR_SHAPE;
   if (a->out_h > (ph - a->kh) / a->stride_h + 1 || a->out_w > (pw - a->kw) / a->stride_w + 1)
     return BK_ERR_SHAPE;
+  /* Sizes that L1 could never hold, so that the 32-bit scratch sizes cannot wrap. */
+  const uint64_t c4 = ((uint64_t)a->cin + 3u) & ~3ull, big = 1ull << 30;
+  if ((uint64_t)ph * (pw + 32u) * c4 > big || (uint64_t)a->cout * a->kh * (a->kw + 8u) * c4 > big ||
+      (uint64_t)a->cout * a->out_h * a->out_w > big)
+    return BK_ERR_SHAPE;
   if (a->pool_k > 0) {
     if (a->pool_stride == 0 || !a->first || !a->last) return BK_ERR_PARAM;
     if (a->pool_k > a->out_h || a->pool_k > a->out_w) return BK_ERR_SHAPE;

@@ -305,7 +305,9 @@ TEST(Conv8Kernel, ChecksArguments) {
   a.pad_left = 0, a.scratch = nullptr;
   EXPECT_EQ(bk8_conv_check(&a), BK_ERR_SCRATCH);
   a.scratch = scratch.data(), a.first = 0;
-  EXPECT_EQ(bk8_conv_check(&a), BK_ERR_NULL);  // a K_in split needs acc
+  EXPECT_EQ(bk8_conv_check(&a), BK_ERR_NULL);                  // a K_in split needs acc
+  a.first = 1, a.cin = 60000, a.in_w = 60000, a.in_h = 60000;  // a scratch no L1 could hold
+  EXPECT_EQ(bk8_conv_check(&a), BK_ERR_SHAPE);
 }
 
 }  // namespace
