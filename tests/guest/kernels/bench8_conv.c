@@ -37,6 +37,7 @@ static const layer_t layers[] = {
     {14, 64, 13, 13, 128, 1, 2, 0, 0, 0, "conv 1x1/2"},
     {90, 64, 25, 25, 64, 3, 1, 1, 0, 1, "depthwise 3x3/1"},
     {91, 64, 25, 25, 64, 1, 1, 0, 0, 0, "pointwise 1x1/1"},
+    {92, 64, 26, 26, 64, 3, 1, 1, 2, 0, "conv 3x3/1 + pool 2x2"},
 };
 #define NLAYERS (sizeof layers / sizeof layers[0])
 
