@@ -115,8 +115,10 @@ static void c1v_row(c1v_t* t, int u) {
 
 void bk8__c1v_pool_row(const uint32_t* v, uint32_t vw, const uint8_t* x, uint32_t wpe,
                        const uint8_t* w, uint32_t r, int32_t b, const bk8_rq_t* rq, int32_t lo,
-                       int32_t hi, int u, uint8_t* o, uint32_t pw) {
-  const uint32_t full = pw / 4u;
+                       int32_t hi, int u, uint8_t* o, uint32_t pw, int spill) {
+  /* spill: the up to 3 bytes after o[pw) are the caller's to overwrite later, so the last
+   * block may store all of its outputs. */
+  const uint32_t full = spill ? (pw + 3u) / 4u : pw / 4u;
   c1v_t t = {v + (size_t)2u * r * vw,
              v + (size_t)(2u * r + 1u) * vw,
              x + (size_t)(4u * r + 4u) * wpe,

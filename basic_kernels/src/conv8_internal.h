@@ -36,10 +36,11 @@ uint32_t bk8__c1v_words(const bk8_conv_args_t* a); /* words per V row */
 /* V rows [0, rows) (the team's share) from the padded rows x (wpe bytes apart). */
 void bk8__c1v_relayout(const uint8_t* x, uint32_t wpe, uint32_t* v, uint32_t vw, uint32_t rows,
                        int id, int nc);
-/* Pooled row r of one channel (w: its packed weights), requantised with rq (fast) into o. */
+/* Pooled row r of one channel (w: its packed weights), requantised with rq (fast) into o;
+ * spill: o[pw .. pw+2] may be written (the caller writes them afterwards). */
 void bk8__c1v_pool_row(const uint32_t* v, uint32_t vw, const uint8_t* x, uint32_t wpe,
                        const uint8_t* w, uint32_t r, int32_t b, const bk8_rq_t* rq, int32_t lo,
-                       int32_t hi, int u, uint8_t* o, uint32_t pw);
+                       int32_t hi, int u, uint8_t* o, uint32_t pw, int spill);
 
 static inline uint32_t bk8__pooled(uint32_t n, uint32_t pk, uint32_t ps) {
   return (n - pk) / ps + 1;

@@ -623,8 +623,10 @@ void bk8__row_run(const bk8_conv_args_t* a, int id, int nc) {
       continue;
     }
     if (g.v4 && rq.fast) {
+      /* The next item's outputs follow this one's and are this core's, computed next. */
       bk8__c1v_pool_row(vbuf, g.vw, c.x, g.wpe, (const uint8_t*)c.w + (size_t)co * g.wco, r, b, &rq,
-                        a->q.lo, a->q.hi, c.u, out + ((size_t)co * rows + r) * pw, pw);
+                        a->q.lo, a->q.hi, c.u, out + ((size_t)co * rows + r) * pw, pw,
+                        it + 1u < hi && pw >= 2u);
       continue;
     }
     if (pk == 2 && ps == 2 && a->stride_w == 2 && a->kw >= 2 && a->kw <= 6) {
