@@ -2,6 +2,7 @@
 #   ir/      graph IR (graph.h, ops.def: the rows of the op table)
 #   json/    how JSON output is written (nlohmann-json)
 #   front/   graph-file parser, verifier, shape inference, diagnostics
+#   quant/   post-training quantisation (int8 multipliers, ranges, calibration images)
 #   ref/     reference executor (fixed point, both modes; float reference)
 #   tiling/  tiling search and cost model
 #   ops/     the op table: one file per op, used by front, ref, tiling, memory and codegen
@@ -10,7 +11,7 @@
 #   flow/    compile + build + run a graph (host or gap8-emu)
 #   explore/ design-space exploration
 #   cli/     the autotiler command
-foreach(d ir json ref front tiling ops memory codegen flow explore app cli)
+foreach(d ir json quant ref front tiling ops memory codegen flow explore app cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()

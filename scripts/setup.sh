@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git python3
   clang libclang-rt-14-dev clang-format
   libyaml-cpp-dev nlohmann-json3-dev libeigen3-dev libnlopt-cxx-dev liburdfdom-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libelf-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libelf-dev libjpeg62-turbo-dev libpng-dev
   gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf qemu-user
 )
 # Chromium is only needed by the report's screenshot test.

@@ -23,7 +23,7 @@ function(at_test_runs_the_flow target)
   endif()
 endfunction()
 
-foreach(d foundation emu runtime kernels autotiler memory explore app fuzz)
+foreach(d foundation emu runtime kernels autotiler quant memory explore app fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})
   endif()
