@@ -5,7 +5,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 find_package(JPEG REQUIRED)
 
-add_library(at_quant_core multiplier.cc tables.cc image.cc preprocess.cc range.cc qformat.cc
+add_library(at_quant_core multiplier.cc tables.cc image.cc preprocess.cc range.cc qformat.cc calibration_set.cc
             sqnr.cc)
 target_include_directories(at_quant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(at_quant_core PRIVATE gap8_host_io JPEG::JPEG PkgConfig::LIBPNG)
