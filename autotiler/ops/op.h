@@ -30,6 +30,7 @@ namespace at {
 
 class CWriter;
 struct NodeEmit;
+struct Int8Ctx;  // ref/int8_ctx.h
 
 // One integer attribute of an op in the graph file: `conv: {k: 3, stride: 2, pad: 1, out: 32}`.
 struct AttrSpec {
@@ -127,6 +128,25 @@ class OpDef {
   // ---- codegen (codegen/)
   virtual std::string note(const Op&) const { return ""; }  // in comments: " 3x3/2 pad 1"
   virtual void emit(CWriter&, const NodeEmit&) const {}
+
+  // ---- quantisation (quant/) and the int8 reference (ref/int8_executor.cc)
+  // How a quantised graph scales the op's output (docs/quantization.md): its own calibrated
+  // range; the input's scale or Q format (the values move or are clamped, never rescaled);
+  // uint8 at 1/256 (a probability).
+  enum class QuantScale { kOwn, kInput, kUnit };
+  QuantScale quant_scale = QuantScale::kOwn;
+  bool int8_inputs_share = false;     // every input takes the output's scale (concat)
+  bool fixed16_inputs_share = false;  // inputs and output have one Q format (add, concat)
+  float quant_input_cap = 0;  // > 0: the range of a tensor only this op reads is capped
+  // Whether the output can be negative given whether the input can (uint8 if it cannot).
+  virtual bool nonnegative(const Op&, bool input_nonnegative) const { return false; }
+  // The int8 reference (docs/arithmetic.md, "int8 arithmetic"): cur and s, in and out.
+  // False with a reason when the op has none or the graph breaks its scale rules.
+  virtual bool reference_int8(const Op&, const Int8Ctx&, std::vector<int32_t>* /*cur*/,
+                              Shape* /*s*/, std::string* why) const {
+    *why = "op '" + std::string(to_string(kind)) + "' has no int8 reference";
+    return false;
+  }
 };
 
 // Defines the row function <def>Def() of ir/ops.def for the OpDef subclass Class.
