@@ -139,7 +139,7 @@ class OpDef {
   bool fixed16_inputs_share = false;  // inputs and output have one Q format (add, concat)
   float quant_input_cap = 0;  // > 0: the range of a tensor only this op reads is capped
   // Whether the output can be negative given whether the input can (uint8 if it cannot).
-  virtual bool nonnegative(const Op&, bool input_nonnegative) const { return false; }
+  virtual bool nonnegative(const Op&, bool /*input_nonnegative*/) const { return false; }
   // The int8 reference (docs/arithmetic.md, "int8 arithmetic"): cur and s, in and out.
   // False with a reason when the op has none or the graph breaks its scale rules.
   virtual bool reference_int8(const Op&, const Int8Ctx&, std::vector<int32_t>* /*cur*/,
