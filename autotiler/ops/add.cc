@@ -5,6 +5,7 @@
 #include "ops/common.h"
 #include "ops/eltwise.h"
 #include "ops/op.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -14,6 +15,7 @@ namespace {
 class AddOp final : public EltwiseOpDef {
  public:
   AddOp() : EltwiseOpDef(OpKind::kAdd, 2, &CostTable::add_fixed, &CostTable::add_per_elem) {
+    fixed16_inputs_share = true;
     epilogues = {OpKind::kRelu};
   }
 
@@ -58,6 +60,17 @@ class AddOp final : public EltwiseOpDef {
                   {"out", "x", 0, true},
                   {"n", "(uint32_t)en", e.t.h_tile},
                   {"relu", e.nk.relu ? "1" : "0", e.nk.relu}});
+  }
+
+  bool nonnegative(const Op&, bool in) const override { return in; }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string*) const override {
+    const double so = ref::int8::out_scale(c);
+    const quant::Multiplier2 m = quant::multiplier_shift2(ref::int8::in_scale(op, c, 0) / so,
+                                                          ref::int8::in_scale(op, c, 1) / so);
+    *cur = ref::int8::add(*cur, *c.input(1), *s, m, ref::int8::out_clamp(c));
+    return true;
   }
 };
 

@@ -8,6 +8,7 @@
 #include "ops/common.h"
 #include "ops/op.h"
 #include "ops/window.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 
 namespace at {
@@ -85,6 +86,16 @@ class AvgPoolOp final : public OpDef {
         }
     *sp = os;
     *cur = std::move(out);
+  }
+
+  bool nonnegative(const Op&, bool in) const override { return in; }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string*) const override {
+    *cur = ref::int8::avg_pool(*cur, *s, ref::window_of(op), op.count_include_pad != 0,
+                               ref::int8::in_scale(op, c) / ref::int8::out_scale(c),
+                               ref::int8::out_clamp(c), s);
+    return true;
   }
 };
 

@@ -6,6 +6,7 @@
 #include "ops/common.h"
 #include "ops/op.h"
 #include "ops/real_text.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 
 namespace at {
@@ -14,6 +15,7 @@ namespace {
 class ClipOp final : public OpDef {
  public:
   ClipOp() : OpDef(OpKind::kClip) {
+    quant_scale = QuantScale::kInput;
     attrs = {attr_float("min", &Op::lo, false), attr_float("max", &Op::hi, false)};
     attrs_hint = "min, max";
   }
@@ -33,6 +35,16 @@ class ClipOp final : public OpDef {
   void reference_float(const Op& op, const FloatCtx&, std::vector<float>* cur,
                        Shape*) const override {
     for (float& v : *cur) v = std::min(std::max(v, op.lo), op.hi);
+  }
+
+  bool nonnegative(const Op& op, bool in) const override { return in || op.lo >= 0; }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape*,
+                      std::string*) const override {
+    const double so = ref::int8::out_scale(c);
+    *cur = ref::int8::requantize(*cur, quant::multiplier_shift(ref::int8::in_scale(op, c) / so),
+                                 ref::int8::with_clip(ref::int8::out_clamp(c), op.lo, op.hi, so));
+    return true;
   }
 };
 

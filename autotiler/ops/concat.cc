@@ -5,13 +5,18 @@
 #include "codegen/c_writer.h"
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ref/int8_ctx.h"
 
 namespace at {
 namespace {
 
 class ConcatOp final : public OpDef {
  public:
-  ConcatOp() : OpDef(OpKind::kConcat) { inputs = 0; }
+  ConcatOp() : OpDef(OpKind::kConcat) {
+    inputs = 0;
+    int8_inputs_share = true;
+    fixed16_inputs_share = true;
+  }
 
   static std::string q(const std::string& s) { return "'" + s + "'"; }
 
@@ -56,6 +61,22 @@ class ConcatOp final : public OpDef {
       cur->insert(cur->end(), b.begin(), b.end());
       s->c += c.tensor(k)->shape.c;
     }
+  }
+
+  bool nonnegative(const Op&, bool in) const override { return in; }
+
+  bool reference_int8(const Op&, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string*) const override {
+    std::vector<const std::vector<int32_t>*> ins;
+    std::vector<Shape> shapes;
+    std::vector<quant::Multiplier> m;
+    for (size_t k = 0; k < c.n.inputs.size(); ++k) {
+      ins.push_back(c.input(k));
+      shapes.push_back(c.tensor(k)->shape);
+      m.push_back(quant::multiplier_shift(double(c.tensor(k)->scale) / ref::int8::out_scale(c)));
+    }
+    *cur = ref::int8::concat(ins, shapes, m, ref::int8::out_clamp(c), s);
+    return true;
   }
 };
 

@@ -12,6 +12,7 @@
 #include "ops/common.h"
 #include "ops/op.h"
 #include "ops/window.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -513,6 +514,21 @@ class ConvOp final : public OpDef {
     w.close_scope();
     emit_drain_and_free(w, true);
   }
+
+  bool nonnegative(const Op&, bool) const override { return false; }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string* why) const override {
+    if (!c.n.weights || c.n.weights->scale.empty()) {
+      *why = "an int8 conv needs per-channel weight scales";
+      return false;
+    }
+    const std::vector<quant::Multiplier> m =
+        ref::int8::channel_multipliers(c, ref::int8::in_scale(op, c));
+    *cur = ref::int8::conv(*cur, *s, c.weights.data(), c.bias.empty() ? nullptr : c.bias.data(),
+                           c.cout, ref::window_of(op), op.group, m, ref::int8::out_clamp(c), s);
+    return true;
+  }
 };
 
 // set_bias: the conv's prologue; the conv starts from the bias (ref/ops.h, bk_conv_q16).
@@ -525,6 +541,12 @@ class SetBiasOp final : public OpDef {
   }
   std::string word(const Op&) const override { return "bias"; }
   void fuse(const Op&, NodeKernel* nk) const override { nk->has_bias = true; }
+
+  // The conv takes the node's bias as its accumulator's start.
+  bool reference_int8(const Op&, const Int8Ctx&, std::vector<int32_t>*, Shape*,
+                      std::string*) const override {
+    return true;
+  }
 };
 
 }  // namespace

@@ -2,13 +2,14 @@
 // and Reshape to [1, N]; channel-major, the values stay where they are. A node's body.
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ref/int8_ctx.h"
 
 namespace at {
 namespace {
 
 class FlattenOp final : public OpDef {
  public:
-  FlattenOp() : OpDef(OpKind::kFlatten) {}
+  FlattenOp() : OpDef(OpKind::kFlatten) { quant_scale = QuantScale::kInput; }
 
   bool infer(const Op& op, ShapeCtx& c, Shape* s) const override {
     const int64_t n = s->elems();
@@ -25,6 +26,14 @@ class FlattenOp final : public OpDef {
 
   void reference_float(const Op&, const FloatCtx&, std::vector<float>*, Shape* s) const override {
     *s = Shape{int(s->elems()), 1, 1};
+  }
+
+  bool nonnegative(const Op&, bool in) const override { return in; }
+
+  bool reference_int8(const Op&, const Int8Ctx&, std::vector<int32_t>*, Shape* s,
+                      std::string*) const override {
+    *s = Shape{int(s->elems()), 1, 1};
+    return true;
   }
 };
 

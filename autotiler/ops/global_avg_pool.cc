@@ -13,6 +13,7 @@
 #include "codegen/node_emit.h"
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -165,6 +166,16 @@ class GlobalAvgPoolOp final : public OpDef {
     w.line("out_busy[a & 1] = 1;");
     w.close_scope();
     emit_drain_and_free(w, true);
+  }
+
+  bool nonnegative(const Op&, bool in) const override { return in; }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string*) const override {
+    *cur = ref::int8::global_avg_pool(
+        *cur, *s, ref::int8::in_scale(op, c) / ref::int8::out_scale(c), ref::int8::out_clamp(c));
+    *s = Shape{s->c, 1, 1};
+    return true;
   }
 };
 

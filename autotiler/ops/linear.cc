@@ -8,6 +8,7 @@
 #include "codegen/node_emit.h"
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -257,6 +258,20 @@ class LinearOp final : public OpDef {
     w.line("out_busy[a & 1] = 1;");
     w.close_scope();
     emit_drain_and_free(w, true);
+  }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string* why) const override {
+    if (!c.n.weights || c.n.weights->scale.empty()) {
+      *why = "an int8 linear needs per-output weight scales";
+      return false;
+    }
+    const std::vector<quant::Multiplier> m =
+        ref::int8::channel_multipliers(c, ref::int8::in_scale(op, c));
+    *cur = ref::int8::linear(*cur, c.weights.data(), c.bias.empty() ? nullptr : c.bias.data(),
+                             c.cout, m, ref::int8::out_clamp(c));
+    *s = Shape{c.cout, 1, 1};
+    return true;
   }
 };
 

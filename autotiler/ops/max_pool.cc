@@ -10,6 +10,7 @@
 #include "ops/common.h"
 #include "ops/op.h"
 #include "ops/window.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -19,6 +20,7 @@ namespace {
 class MaxPoolOp final : public OpDef {
  public:
   MaxPoolOp() : OpDef(OpKind::kMaxPool) {
+    quant_scale = QuantScale::kInput;
     attrs = {attr_pair("k", &Op::kh, &Op::kw, true, 1),
              attr_pair("stride", &Op::sh, &Op::sw, false, 1, true, true), attr_pads(),
              attr_bool("ceil_mode", &Op::ceil_mode)};
@@ -209,6 +211,19 @@ class MaxPoolOp final : public OpDef {
     w.close_scope();
     w.close_scope();
     emit_drain_and_free(w, true);
+  }
+
+  bool nonnegative(const Op&, bool in) const override { return in; }
+
+  // On the 8-bit values at one scale (the quantiser keeps the input's).
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string* why) const override {
+    if (op.stage != Stage::kEpilogue && ref::int8::in_scale(op, c) != ref::int8::out_scale(c)) {
+      *why = "an int8 max_pool keeps its input's scale";
+      return false;
+    }
+    *cur = ref::int8::max_pool(*cur, *s, ref::window_of(op), ref::int8::out_clamp(c), s);
+    return true;
   }
 };
 

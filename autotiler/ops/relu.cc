@@ -7,6 +7,7 @@
 #include "ops/common.h"
 #include "ops/eltwise.h"
 #include "ops/op.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 #include "tiling/build.h"
 
@@ -16,6 +17,7 @@ namespace {
 class ReluOp final : public EltwiseOpDef {
  public:
   ReluOp() : EltwiseOpDef(OpKind::kRelu, 1, &CostTable::relu_fixed, &CostTable::relu_per_elem) {
+    quant_scale = QuantScale::kInput;
     stages = kInBody | kInEpilogue;
   }
 
@@ -42,6 +44,18 @@ class ReluOp final : public EltwiseOpDef {
                   {"out", "x", 0, true},
                   {"n", "(uint32_t)en", e.t.h_tile},
                   {"relu", "0", 0}});
+  }
+
+  bool nonnegative(const Op&, bool) const override { return true; }
+
+  // As an epilogue a clamp at the node's scale; as a body a requantisation (r = 1 when the
+  // quantiser keeps the input's scale) with the ReLU clamp.
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape*,
+                      std::string*) const override {
+    const double r = ref::int8::in_scale(op, c) / ref::int8::out_scale(c);
+    *cur = ref::int8::requantize(*cur, quant::multiplier_shift(r),
+                                 ref::int8::with_relu(ref::int8::out_clamp(c)));
+    return true;
   }
 };
 

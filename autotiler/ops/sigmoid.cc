@@ -4,6 +4,8 @@
 
 #include "ops/common.h"
 #include "ops/op.h"
+#include "quant/tables.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 
 namespace at {
@@ -11,7 +13,11 @@ namespace {
 
 class SigmoidOp final : public OpDef {
  public:
-  SigmoidOp() : OpDef(OpKind::kSigmoid) { free_frac = true; }
+  SigmoidOp() : OpDef(OpKind::kSigmoid) {
+    free_frac = true;
+    quant_scale = QuantScale::kUnit;
+    quant_input_cap = 8;
+  }
 
   void reference(const Op&, const RefCtx& c, std::vector<int16_t>* cur, Shape*) const override {
     *cur = ref::sigmoid(*cur, c.tensor(0)->frac, c.out->frac);
@@ -19,6 +25,19 @@ class SigmoidOp final : public OpDef {
 
   void reference_float(const Op&, const FloatCtx&, std::vector<float>* cur, Shape*) const override {
     for (float& v : *cur) v = 1.0f / (1.0f + std::exp(-v));
+  }
+
+  bool nonnegative(const Op&, bool) const override { return true; }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape*,
+                      std::string* why) const override {
+    if (!ref::int8::is_unsigned(*c.out) || c.out->scale != 1.0f / 256) {
+      *why = "an int8 sigmoid's output is uint8 with scale 1/256";
+      return false;
+    }
+    const bool u = ref::int8::is_unsigned(*c.tensor(0));
+    *cur = ref::int8::sigmoid(*cur, quant::sigmoid_table(ref::int8::in_scale(op, c), u), u);
+    return true;
   }
 };
 

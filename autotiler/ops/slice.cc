@@ -3,6 +3,7 @@
 // A node's body.
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ref/int8_ctx.h"
 
 namespace at {
 namespace {
@@ -10,6 +11,7 @@ namespace {
 class SliceOp final : public OpDef {
  public:
   SliceOp() : OpDef(OpKind::kSlice) {
+    quant_scale = QuantScale::kInput;
     attrs = {attr_int("begin", &Op::begin, true, 0), attr_int("end", &Op::end, true, 1)};
     attrs_hint = "begin, end";
   }
@@ -49,6 +51,14 @@ class SliceOp final : public OpDef {
   void reference_float(const Op& op, const FloatCtx&, std::vector<float>* cur,
                        Shape* s) const override {
     cut(op, cur, s);
+  }
+
+  bool nonnegative(const Op&, bool in) const override { return in; }
+
+  bool reference_int8(const Op& op, const Int8Ctx&, std::vector<int32_t>* cur, Shape* s,
+                      std::string*) const override {
+    *cur = ref::int8::slice(*cur, *s, op.begin, op.end, s);
+    return true;
   }
 };
 

@@ -6,6 +6,8 @@
 
 #include "ops/common.h"
 #include "ops/op.h"
+#include "quant/tables.h"
+#include "ref/int8_ctx.h"
 #include "ref/ops.h"
 
 namespace at {
@@ -13,7 +15,10 @@ namespace {
 
 class SoftmaxOp final : public OpDef {
  public:
-  SoftmaxOp() : OpDef(OpKind::kSoftmax) { free_frac = true; }
+  SoftmaxOp() : OpDef(OpKind::kSoftmax) {
+    free_frac = true;
+    quant_scale = QuantScale::kUnit;
+  }
 
   void reference(const Op&, const RefCtx& c, std::vector<int16_t>* cur, Shape* s) const override {
     *cur = ref::softmax(*cur, *s, c.tensor(0)->frac, c.out->frac);
@@ -33,6 +38,18 @@ class SoftmaxOp final : public OpDef {
       }
       for (int c = 0; c < s->c; ++c) v[size_t(c * hw + p)] = float(v[size_t(c * hw + p)] / sum);
     }
+  }
+
+  bool nonnegative(const Op&, bool) const override { return true; }
+
+  bool reference_int8(const Op& op, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
+                      std::string* why) const override {
+    if (!ref::int8::is_unsigned(*c.out) || c.out->scale != 1.0f / 256) {
+      *why = "an int8 softmax's output is uint8 with scale 1/256";
+      return false;
+    }
+    *cur = ref::int8::softmax(*cur, *s, quant::softmax_exp_table(ref::int8::in_scale(op, c)));
+    return true;
   }
 };
 

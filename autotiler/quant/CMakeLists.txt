@@ -10,3 +10,8 @@ add_library(at_quant_core multiplier.cc tables.cc image.cc preprocess.cc range.c
 target_include_directories(at_quant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(at_quant_core PRIVATE gap8_host_io JPEG::JPEG PkgConfig::LIBPNG)
 at_warnings(at_quant_core)
+
+# at_quant: the quantiser over graphs (types and scales, parameters, the calibration run).
+add_library(at_quant plan.cc params.cc quantize.cc)
+target_link_libraries(at_quant PUBLIC at_quant_core at_ir at_ref PRIVATE at_ops)
+at_warnings(at_quant)

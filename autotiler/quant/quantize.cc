@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "ops/op.h"
+#include "quant/multiplier.h"
 #include "quant/params.h"
 #include "quant/sqnr.h"
 #include "ref/executor.h"

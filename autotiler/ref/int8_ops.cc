@@ -89,7 +89,7 @@ Values linear(const Values& in, const int8_t* w, const int32_t* bias, int nout,
               const std::vector<quant::Multiplier>& mult, Clamp c) {
   assert(int(mult.size()) == nout);
   const size_t nin = in.size();
-  Values out(size_t(nout));
+  Values out(static_cast<size_t>(nout));
   for (int o = 0; o < nout; ++o) {
     int32_t acc = bias ? bias[o] : 0;
     const int8_t* row = w + size_t(o) * nin;

@@ -3,8 +3,9 @@ find_package(JPEG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 add_executable(test_quant multiplier_test.cc tables_test.cc image_test.cc preprocess_test.cc
-               range_test.cc qformat_sqnr_test.cc calibration_set_test.cc)
-target_link_libraries(test_quant PRIVATE at_quant_core JPEG::JPEG PkgConfig::LIBPNG
+               range_test.cc qformat_sqnr_test.cc calibration_set_test.cc
+               params_test.cc int8_ops_test.cc)
+target_link_libraries(test_quant PRIVATE at_quant at_ref_ops at_quant_core JPEG::JPEG PkgConfig::LIBPNG
                       GTest::gtest_main)
 target_compile_definitions(test_quant PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 at_warnings(test_quant)

@@ -237,9 +237,9 @@ TEST(Int8OpsProperty, ConvIsTheRoundedRealResult) {
     const int cin_g = cin / group;
     std::vector<int8_t> wt(size_t(cout * cin_g * w.kh * w.kw));
     for (int8_t& v : wt) v = int8_t(uni(-127, 127));
-    std::vector<int32_t> b(size_t(cout));
+    std::vector<int32_t> b(static_cast<size_t>(cout));
     for (int32_t& v : b) v = uni(-5000, 5000);
-    std::vector<double> r(size_t(cout));
+    std::vector<double> r(static_cast<size_t>(cout));
     std::vector<Multiplier> m;
     for (double& x : r) {
       x = std::exp2(std::uniform_real_distribution<double>(-14, -4)(rng));
