@@ -1,23 +1,10 @@
 #include "quant/preprocess.h"
 
-#include <cctype>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
-
 namespace at::quant {
 namespace {
 
 std::string size_str(int w, int h) {
   return std::to_string(w) + "x" + std::to_string(h);
-}
-
-bool parse_positive(const std::string& s, double* v) {
-  if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
-  errno = 0;
-  char* end = nullptr;
-  *v = std::strtod(s.c_str(), &end);
-  return errno == 0 && end == s.c_str() + s.size() && std::isfinite(*v) && *v > 0;
 }
 
 }  // namespace
@@ -49,16 +36,6 @@ std::vector<float> to_real(const std::vector<uint8_t>& px, double pixel_scale) {
   std::vector<float> v(px.size());
   for (size_t i = 0; i < px.size(); ++i) v[i] = float(px[i] * pixel_scale);
   return v;
-}
-
-bool parse_pixel_scale(const std::string& text, double* scale) {
-  const size_t slash = text.find('/');
-  if (slash == std::string::npos) return parse_positive(text, scale);
-  double num = 0, den = 0;
-  if (!parse_positive(text.substr(0, slash), &num) || !parse_positive(text.substr(slash + 1), &den))
-    return false;
-  *scale = num / den;
-  return std::isfinite(*scale) && *scale > 0;
 }
 
 }  // namespace at::quant

@@ -26,8 +26,5 @@ bool crop_pixels(const GreyImage& img, const Preprocess& p, int w, int h, const 
 // p * pixel_scale for every pixel.
 std::vector<float> to_real(const std::vector<uint8_t>& px, double pixel_scale);
 
-// "1/255", "1/256", "0.00392156862745098" or "1": the scale as a double; false for anything
-// else (zero, negative, not finite, trailing text).
-bool parse_pixel_scale(const std::string& text, double* scale);
 
 }  // namespace at::quant

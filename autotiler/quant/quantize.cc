@@ -52,7 +52,7 @@ bool run_quantized(const Quantized& q, const CalibInput& in, std::vector<std::ve
   out->assign(g.nodes.size(), {});
   if (it->dtype == DType::kFixed16) {
     ref::RefResult r;
-    if (!ref::run_reference(g, q.fixed16, fixed16_input(in, it->frac), &r, err)) return false;
+    if (!ref::run_reference(g, q.w, fixed16_input(in, it->frac), &r, err)) return false;
     for (size_t i = 0; i < g.nodes.size(); ++i)
       (*out)[i] = dequantize16(r.outputs[i], g.tensor(g.nodes[i].output)->frac);
     return true;
@@ -63,7 +63,7 @@ bool run_quantized(const Quantized& q, const CalibInput& in, std::vector<std::ve
   else
     x = ref::quantize_input(in.real, *it);
   ref::Int8Result r;
-  if (!ref::run_int8(g, q.int8, x, &r, err)) return false;
+  if (!ref::run_int8(g, q.w, x, &r, err)) return false;
   for (size_t i = 0; i < g.nodes.size(); ++i)
     (*out)[i] = ref::dequantize(r.outputs[i], *g.tensor(g.nodes[i].output));
   return true;
@@ -114,10 +114,7 @@ bool quantize(const Graph& g, const FloatParams& p, const FloatRunner& run_float
 
   // 3. Parameters.
   const bool int8 = o.scheme == Scheme::kInt8;
-  if (int8)
-    q.int8.nodes.resize(g.nodes.size());
-  else
-    q.fixed16.nodes.resize(g.nodes.size());
+  q.w.nodes.resize(g.nodes.size());
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     Node& n = q.g.nodes[i];
     if (!n.weights && !n.bias) continue;
@@ -126,8 +123,8 @@ bool quantize(const Graph& g, const FloatParams& p, const FloatRunner& run_float
     const int rows = n.weights ? to.shape.c : 0;
     if (int8) {
       const Int8Params ip = quantize_int8(p.weights[i], p.bias[i], rows, ti.scale);
-      q.int8.nodes[i].weights = ip.weights;
-      q.int8.nodes[i].bias = ip.bias;
+      q.w.nodes[i].weights_i8 = ip.weights;
+      q.w.nodes[i].bias_i32 = ip.bias;
       if (n.weights) {
         n.weights->dtype = DType::kInt8;
         n.weights->scale = ip.scale;
@@ -143,8 +140,8 @@ bool quantize(const Graph& g, const FloatParams& p, const FloatRunner& run_float
       const bool pix = pixels && n.inputs[0] == g.input.tensor;
       const double factor = pix ? po.pixel_scale * 256 : 1.0;
       const Fixed16Params fp = quantize_fixed16(p.weights[i], p.bias[i], to.frac, factor);
-      q.fixed16.nodes[i].weights = fp.weights;
-      q.fixed16.nodes[i].bias = fp.bias;
+      q.w.nodes[i].weights = fp.weights;
+      q.w.nodes[i].bias = fp.bias;
       if (n.weights) {
         n.weights->dtype = DType::kFixed16;
         n.weights->frac = fp.frac;

@@ -53,9 +53,8 @@ struct TensorRow {
 };
 
 struct Quantized {
-  Graph g;                      // the quantised graph: tensor and parameter types and scales
-  ref::Int8WeightSet int8;      // int8 scheme
-  ref::WeightSet fixed16;       // fixed16 scheme
+  Graph g;        // the quantised graph: tensor and parameter types and scales
+  ref::WeightSet w;  // int8: weights_i8 and bias_i32; fixed16: weights and bias
   std::vector<TensorRow> rows;  // per tensor, graph order
 };
 

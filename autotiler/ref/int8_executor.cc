@@ -33,7 +33,7 @@ std::vector<int32_t> quantize_input(const std::vector<float>& x, const Tensor& t
   return q;
 }
 
-bool run_int8(const Graph& g, const Int8WeightSet& w, const std::vector<int32_t>& input,
+bool run_int8(const Graph& g, const WeightSet& w, const std::vector<int32_t>& input,
               Int8Result* r, std::string* err) {
   const Tensor* in_t = g.tensor(g.input.tensor);
   if (!in_t || int64_t(input.size()) != in_t->shape.elems()) {
@@ -64,7 +64,7 @@ bool run_int8(const Graph& g, const Int8WeightSet& w, const std::vector<int32_t>
   };
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Node& n = g.nodes[i];
-    const Int8Params& np = w.nodes[i];
+    const NodeParams& np = w.nodes[i];
     const Tensor* t0 = g.tensor(n.inputs.at(0));
     const Tensor* out = g.tensor(n.output);
     if (!t0 || !out) {
@@ -73,17 +73,17 @@ bool run_int8(const Graph& g, const Int8WeightSet& w, const std::vector<int32_t>
     }
     const int64_t wneed = n.weights ? n.weights->count : 0;
     const int64_t bneed = n.bias ? n.bias->count : 0;
-    if (int64_t(np.weights.size()) != wneed || int64_t(np.bias.size()) != bneed) {
+    if (int64_t(np.weights_i8.size()) != wneed || int64_t(np.bias_i32.size()) != bneed) {
       *err = where(g, n.loc) + ": error: node '" + n.name + "' has " +
-             std::to_string(np.weights.size()) + " weights and " + std::to_string(np.bias.size()) +
+             std::to_string(np.weights_i8.size()) + " weights and " + std::to_string(np.bias_i32.size()) +
              " biases, the graph needs " + std::to_string(wneed) + " and " + std::to_string(bneed) +
              "\n";
       return false;
     }
     const Int8Ctx c{
         n,
-        np.weights,
-        np.bias,
+        np.weights_i8,
+        np.bias_i32,
         out->shape.c,
         out,
         [&](size_t k) { return value(n.inputs.at(k)); },

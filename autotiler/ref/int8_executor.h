@@ -8,23 +8,17 @@
 #include <vector>
 
 #include "ir/graph.h"
+#include "ref/weights.h"
 
 namespace at::ref {
-
-struct Int8Params {
-  std::vector<int8_t> weights;  // int8, [out][in / group][kh][kw] or [out][in]
-  std::vector<int32_t> bias;    // int32
-};
-struct Int8WeightSet {
-  std::vector<Int8Params> nodes;  // indexed like graph.nodes
-};
 
 struct Int8Result {
   std::vector<std::vector<int32_t>> outputs;  // per node, node order: int8 or uint8 values
 };
 
-// input: the input tensor's 8-bit values (camera pixels as they are for a uint8 input).
-bool run_int8(const Graph& g, const Int8WeightSet& w, const std::vector<int32_t>& input,
+// input: the input tensor's 8-bit values (camera pixels as they are for a uint8 input); w:
+// the int8 weights and int32 biases (NodeParams::weights_i8, bias_i32).
+bool run_int8(const Graph& g, const WeightSet& w, const std::vector<int32_t>& input,
               Int8Result* r, std::string* err);
 
 // scale * q of every value.

@@ -10,3 +10,12 @@ target_link_libraries(test_quant PRIVATE at_quant at_ref_ops at_quant_core JPEG:
 target_compile_definitions(test_quant PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 at_warnings(test_quant)
 gtest_discover_tests(test_quant)
+
+# PULP-DroNet v2 quantised: the accuracy test and the benchmark that prints the table.
+add_library(at_test_dronet_v2 STATIC dronet_v2.cc)
+target_link_libraries(at_test_dronet_v2 PUBLIC at_quant at_front_onnx)
+at_warnings(at_test_dronet_v2)
+add_executable(bench_quant_dronet_v2 bench_quant_dronet_v2.cc)
+target_link_libraries(bench_quant_dronet_v2 PRIVATE at_test_dronet_v2)
+target_compile_definitions(bench_quant_dronet_v2 PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+at_warnings(bench_quant_dronet_v2)

@@ -41,17 +41,7 @@ TEST(Preprocess, OtherSizesAreRefused) {
   EXPECT_FALSE(crop_pixels(image(6, 5), outside, 3, 2, "c.pgm", &out, &err));
 }
 
-TEST(Preprocess, PixelScale) {
-  double s = 0;
-  ASSERT_TRUE(parse_pixel_scale("1/255", &s));
-  EXPECT_EQ(s, 1.0 / 255);
-  ASSERT_TRUE(parse_pixel_scale("0.00390625", &s));
-  EXPECT_EQ(s, 1.0 / 256);
-  ASSERT_TRUE(parse_pixel_scale("1", &s));
-  EXPECT_EQ(s, 1.0);
-  for (const char* bad :
-       {"", "0", "-1", "1/0", "1/", "/2", "x", "1/255x", " 1", "inf", "nan", "1e999"})
-    EXPECT_FALSE(parse_pixel_scale(bad, &s)) << bad;
+TEST(Preprocess, ToReal) {
   const auto v = to_real({0, 51, 255}, 1.0 / 255);
   EXPECT_EQ(v, (std::vector<float>{0.0f, 0.2f, 1.0f}));
 }
