@@ -16,6 +16,7 @@ class ClipOp final : public OpDef {
  public:
   ClipOp() : OpDef(OpKind::kClip) {
     quant_scale = QuantScale::kInput;
+    quant_clamps = true;
     attrs = {attr_float("min", &Op::lo, false), attr_float("max", &Op::hi, false)};
     attrs_hint = "min, max";
   }

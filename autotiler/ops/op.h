@@ -186,7 +186,10 @@ class OpDef {
   QuantScale quant_scale = QuantScale::kOwn;
   bool int8_inputs_share = false;     // every input takes the output's scale (concat)
   bool fixed16_inputs_share = false;  // inputs and output have one Q format (add, concat)
-  float quant_input_cap = 0;  // > 0: the range of a tensor only this op reads is capped
+  float quant_input_cap = 0;          // > 0: the range of a tensor only this op reads is capped
+  // The op only clamps (relu, clip): a tensor only such ops read needs no more range than
+  // their outputs have, since what lies beyond is clamped away either way.
+  bool quant_clamps = false;
   // Whether the output can be negative given whether the input can (uint8 if it cannot).
   virtual bool nonnegative(const Op&, bool /*input_nonnegative*/) const { return false; }
   // The int8 reference (docs/arithmetic.md, "int8 arithmetic"): cur and s, in and out.

@@ -18,6 +18,7 @@ class ReluOp final : public EltwiseOpDef {
  public:
   ReluOp() : EltwiseOpDef(OpKind::kRelu, 1, &CostTable::relu_fixed, &CostTable::relu_per_elem) {
     quant_scale = QuantScale::kInput;
+    quant_clamps = true;
     stages = kInBody | kInEpilogue;
   }
 

@@ -30,8 +30,8 @@ bool load_calibration_input(const Graph& g, const std::string& path, CalibInput*
     npy::Array a;
     if (!npy::read_file(path, &a, err)) return false;
     if (a.type != npy::Type::kFloat32 || a.count() != t->shape.elems()) {
-      *err = path + ": error: expected float32 values of the input " + to_string(t->shape) +
-             " (" + std::to_string(t->shape.elems()) + " values), the file has " +
+      *err = path + ": error: expected float32 values of the input " + to_string(t->shape) + " (" +
+             std::to_string(t->shape.elems()) + " values), the file has " +
              std::to_string(a.count()) + " " + npy::to_string(a.type) + "\n";
       return false;
     }

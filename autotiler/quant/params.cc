@@ -35,11 +35,11 @@ Int8Params quantize_int8(const std::vector<float>& w, const std::vector<float>& 
 }
 
 Fixed16Params quantize_fixed16(const std::vector<float>& w, const std::vector<float>& b,
-                               int out_frac, double input_factor) {
+                               int out_frac, double input_factor, int max_frac) {
   Fixed16Params p;
   double m = 0;
   for (float v : w) m = std::max(m, std::fabs(double(v) * input_factor));
-  p.frac = frac_for_range(m);
+  p.frac = std::max(0, std::min(frac_for_range(m), max_frac));
   auto q16 = [](double x) {
     return int16_t(std::clamp<int64_t>(round_half_away(std::clamp(x, -1e9, 1e9)), -32768, 32767));
   };
@@ -49,6 +49,12 @@ Fixed16Params quantize_fixed16(const std::vector<float>& w, const std::vector<fl
   p.bias.resize(b.size());
   for (size_t i = 0; i < b.size(); ++i) p.bias[i] = q16(std::ldexp(double(b[i]), out_frac));
   return p;
+}
+
+int max_weight_frac(double acc_bound, int in_frac) {
+  if (!(acc_bound > 0)) return 15;
+  const int total = int(std::floor(30 - std::log2(acc_bound)));
+  return std::clamp(total - in_frac, 0, 15);
 }
 
 }  // namespace at::quant

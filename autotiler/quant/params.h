@@ -24,8 +24,14 @@ struct Fixed16Params {
   int frac = 0;  // the weights' (the bias has the output's)
 };
 // input_factor multiplies every weight first: the real value of one input LSB over 2^-frac
-// (1 except for pixels fed as p / 256 with another pixel scale).
+// (1 except for pixels fed as p / 256 with another pixel scale). The weights' frac is the
+// largest that holds max |w|, at most max_frac (the accumulator's headroom, below).
 Fixed16Params quantize_fixed16(const std::vector<float>& w, const std::vector<float>& b,
-                               int out_frac, double input_factor);
+                               int out_frac, double input_factor, int max_frac = 15);
+
+// The largest weight frac whose int32 accumulator holds acc_bound (a bound of the node's
+// accumulated real value, bias included) with a bit to spare: acc_bound * 2^(w + in) <=
+// 2^30. The 32-bit sum wraps, so only the final value has to fit.
+int max_weight_frac(double acc_bound, int in_frac);
 
 }  // namespace at::quant

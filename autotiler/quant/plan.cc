@@ -62,6 +62,19 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
         cap = std::max(cap, d->quant_input_cap);
     }
     if (all_cap) r = std::min(r, double(cap));
+    // Read only by clamps: their outputs' ranges are enough.
+    bool clamped = !readers[t].empty();
+    double after = 0;
+    for (size_t n : readers[t]) {
+      const OpDef* d = body_def(g.nodes[n]);
+      const int out = tensor_index(g, g.nodes[n].output);
+      if (!d || !d->quant_clamps || out < 0 || g.nodes[n].ops.size() != 1) {
+        clamped = false;
+        break;
+      }
+      after = std::max(after, estimated(ranges[size_t(out)], o, levels));
+    }
+    if (clamped && after > 0) r = std::min(r, after);
     return r;
   };
   auto set_own = [&](size_t t) {

@@ -26,5 +26,4 @@ bool crop_pixels(const GreyImage& img, const Preprocess& p, int w, int h, const 
 // p * pixel_scale for every pixel.
 std::vector<float> to_real(const std::vector<uint8_t>& px, double pixel_scale);
 
-
 }  // namespace at::quant

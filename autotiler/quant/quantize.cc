@@ -42,7 +42,7 @@ std::vector<float> dequantize16(const std::vector<int16_t>& q, int frac) {
 }  // namespace
 
 Estimator default_estimator(Scheme s) {
-  return s == Scheme::kInt8 ? Estimator::kMse : Estimator::kMinMax;
+  return s == Scheme::kInt8 ? Estimator::kPercentile : Estimator::kMinMax;
 }
 
 bool run_quantized(const Quantized& q, const CalibInput& in, std::vector<std::vector<float>>* out,
@@ -139,7 +139,24 @@ bool quantize(const Graph& g, const FloatParams& p, const FloatRunner& run_float
       // Pixels read as p / 2^8 stand for p * pixel_scale: the weights take the factor.
       const bool pix = pixels && n.inputs[0] == g.input.tensor;
       const double factor = pix ? po.pixel_scale * 256 : 1.0;
-      const Fixed16Params fp = quantize_fixed16(p.weights[i], p.bias[i], to.frac, factor);
+      // The accumulator's real value: twice the largest output seen when nothing follows the
+      // body in the node, else the bound |x| <= R_in, sum |w| + |b| of the worst row.
+      bool epilogue = false;
+      for (const Op& op : n.ops) epilogue = epilogue || op.stage == Stage::kEpilogue;
+      double bound = 2 * ranges[size_t(node_tensor[i])].max_abs();
+      if (epilogue && n.weights && rows > 0) {
+        const std::vector<float>& wv = p.weights[i];
+        const size_t per = wv.size() / size_t(rows);
+        const double rin = ranges[size_t(tensor_index(g, n.inputs[0]))].max_abs();
+        bound = 0;
+        for (int r = 0; r < rows; ++r) {
+          double l1 = p.bias[i].empty() ? 0 : std::fabs(double(p.bias[i][size_t(r)]));
+          for (size_t k = 0; k < per; ++k) l1 += rin * std::fabs(double(wv[size_t(r) * per + k]));
+          bound = std::max(bound, l1);
+        }
+      }
+      const Fixed16Params fp = quantize_fixed16(p.weights[i], p.bias[i], to.frac, factor,
+                                                max_weight_frac(bound, ti.frac));
       q.w.nodes[i].weights = fp.weights;
       q.w.nodes[i].bias = fp.bias;
       if (n.weights) {

@@ -37,7 +37,7 @@ using FloatRunner = std::function<bool(const std::vector<float>& input,
 
 struct QuantizeOptions {
   Scheme scheme = Scheme::kInt8;
-  std::optional<Estimator> estimator;  // default: mse for int8, minmax for fixed16
+  std::optional<Estimator> estimator;  // default: percentile for int8, minmax for fixed16
   double percentile = 99.99;
 };
 Estimator default_estimator(Scheme s);
@@ -53,8 +53,8 @@ struct TensorRow {
 };
 
 struct Quantized {
-  Graph g;        // the quantised graph: tensor and parameter types and scales
-  ref::WeightSet w;  // int8: weights_i8 and bias_i32; fixed16: weights and bias
+  Graph g;                      // the quantised graph: tensor and parameter types and scales
+  ref::WeightSet w;             // int8: weights_i8 and bias_i32; fixed16: weights and bias
   std::vector<TensorRow> rows;  // per tensor, graph order
 };
 

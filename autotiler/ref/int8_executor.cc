@@ -33,8 +33,8 @@ std::vector<int32_t> quantize_input(const std::vector<float>& x, const Tensor& t
   return q;
 }
 
-bool run_int8(const Graph& g, const WeightSet& w, const std::vector<int32_t>& input,
-              Int8Result* r, std::string* err) {
+bool run_int8(const Graph& g, const WeightSet& w, const std::vector<int32_t>& input, Int8Result* r,
+              std::string* err) {
   const Tensor* in_t = g.tensor(g.input.tensor);
   if (!in_t || int64_t(input.size()) != in_t->shape.elems()) {
     *err = g.file + ": error: the input has " + std::to_string(input.size()) +
@@ -75,9 +75,9 @@ bool run_int8(const Graph& g, const WeightSet& w, const std::vector<int32_t>& in
     const int64_t bneed = n.bias ? n.bias->count : 0;
     if (int64_t(np.weights_i8.size()) != wneed || int64_t(np.bias_i32.size()) != bneed) {
       *err = where(g, n.loc) + ": error: node '" + n.name + "' has " +
-             std::to_string(np.weights_i8.size()) + " weights and " + std::to_string(np.bias_i32.size()) +
-             " biases, the graph needs " + std::to_string(wneed) + " and " + std::to_string(bneed) +
-             "\n";
+             std::to_string(np.weights_i8.size()) + " weights and " +
+             std::to_string(np.bias_i32.size()) + " biases, the graph needs " +
+             std::to_string(wneed) + " and " + std::to_string(bneed) + "\n";
       return false;
     }
     const Int8Ctx c{

@@ -18,8 +18,8 @@ struct Int8Result {
 
 // input: the input tensor's 8-bit values (camera pixels as they are for a uint8 input); w:
 // the int8 weights and int32 biases (NodeParams::weights_i8, bias_i32).
-bool run_int8(const Graph& g, const WeightSet& w, const std::vector<int32_t>& input,
-              Int8Result* r, std::string* err);
+bool run_int8(const Graph& g, const WeightSet& w, const std::vector<int32_t>& input, Int8Result* r,
+              std::string* err);
 
 // scale * q of every value.
 std::vector<float> dequantize(const std::vector<int32_t>& q, const Tensor& t);

@@ -3,6 +3,7 @@
 // test_2, the 9 frames and the calibration set (docs/quantization.md, "Measured").
 // Usage: bench_quant_dronet_v2 [SHARED_DIR] [--table]  (--table: also the per-tensor tables)
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -28,8 +29,10 @@ int main(int argc, char** argv) {
   }
   std::printf("%-8s %-10s %-12s %6s %8s %10s %10s\n", "scheme", "estimator", "set", "frames",
               "same %", "mean |d|", "max |d|");
+  const char* only = std::getenv("AT_QUANT_ONLY");  // "int8" or "fixed16": one scheme
   for (Scheme s : {Scheme::kInt8, Scheme::kFixed16})
     for (Estimator e : {Estimator::kMinMax, Estimator::kPercentile, Estimator::kMse}) {
+      if (only && std::string(only) != to_string(s)) continue;
       QuantizeOptions o;
       o.scheme = s;
       o.estimator = e;

@@ -40,3 +40,21 @@ TEST(Params, Fixed16) {
 
 }  // namespace
 }  // namespace at::quant
+
+namespace at::quant {
+namespace {
+
+TEST(Params, AccumulatorHeadroom) {
+  // A logit of 20 at Q13 inputs: 20 * 2^(w + 13) <= 2^30 -> w + 13 <= 25.6 -> w <= 12.
+  EXPECT_EQ(max_weight_frac(20, 13), 12);
+  EXPECT_EQ(max_weight_frac(1, 8), 15);   // capped at Q15
+  EXPECT_EQ(max_weight_frac(0, 8), 15);   // nothing seen
+  EXPECT_EQ(max_weight_frac(1e9, 8), 0);  // never below 0
+  // The cap lowers the weights' format.
+  const Fixed16Params p = quantize_fixed16({0.5f}, {}, 10, 1.0, 12);
+  EXPECT_EQ(p.frac, 12);
+  EXPECT_EQ(p.weights[0], 2048);
+}
+
+}  // namespace
+}  // namespace at::quant
