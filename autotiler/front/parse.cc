@@ -448,13 +448,20 @@ bool read_op(Reader& r, const YAML::Node& item, Stage stage, Node* n, NodeSource
     n->ops.push_back(op);
     return true;
   }
-  if (!params || params.IsNull())
+  bool required = false;
+  for (const AttrSpec& a : def.attrs) required = required || a.required;
+  if ((!params || params.IsNull()) && required)
     return r.fail(name_mark,
                   "op '" + name + "' needs parameters (" + std::string(def.attrs_hint) + ")");
   std::vector<const char*> keys;
   for (const AttrSpec& a : def.attrs) keys.push_back(a.key);
   Reader::Map m;
-  if (!r.map(params, name_mark, "'" + name + "'", keys, &m)) return false;
+  // An op whose attributes all have defaults may stand as a bare name.
+  if (params && !params.IsNull()) {
+    if (!r.map(params, name_mark, "'" + name + "'", keys, &m)) return false;
+  } else {
+    m.mark = name_mark;
+  }
   for (const AttrSpec& a : def.attrs) {
     const Reader::Entry* e = m.find(a.key);
     if (!e) {
@@ -680,6 +687,7 @@ bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
     const std::filesystem::path p(g->weights);
     g->weights_dir =
         p.is_absolute() ? g->weights : (std::filesystem::path(g->file).parent_path() / p).string();
+    while (g->weights_dir.size() > 1 && g->weights_dir.back() == '/') g->weights_dir.pop_back();
     if (g->weights_dir.empty()) g->weights_dir = ".";
   }
   if (!r.require(m, "input", &e) || !read_input(r, *e, dtype, g)) return false;
