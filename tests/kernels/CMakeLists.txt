@@ -3,7 +3,8 @@
 # exist, a test double of the cluster calls (rt_stub.cc) stands in.
 add_executable(bk_kernels_test conv_test.cc pool_test.cc eltwise_test.cc linear_test.cc
                                global_avgpool_test.cc conv8_test.cc pool8_test.cc
-                               eltwise8_test.cc softmax8_test.cc linear8_test.cc harness.cc)
+                               eltwise8_test.cc softmax8_test.cc linear8_test.cc int8_ref_test.cc
+                               harness.cc)
 target_include_directories(bk_kernels_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bk_kernels_test PRIVATE bk_host at_ref_ops GTest::gtest_main
                                               Threads::Threads)
