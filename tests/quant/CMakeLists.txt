@@ -1,0 +1,26 @@
+# Post-training quantisation: the parts of at_quant without the graph IR.
+find_package(JPEG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+add_executable(test_quant multiplier_test.cc tables_test.cc image_test.cc preprocess_test.cc
+               range_test.cc qformat_sqnr_test.cc calibration_set_test.cc
+               params_test.cc int8_ops_test.cc)
+target_link_libraries(test_quant PRIVATE at_quant at_ref_ops at_quant_core JPEG::JPEG PkgConfig::LIBPNG
+                      GTest::gtest_main)
+target_compile_definitions(test_quant PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+at_warnings(test_quant)
+gtest_discover_tests(test_quant)
+
+# PULP-DroNet v2 quantised: the accuracy test and the benchmark that prints the table.
+add_library(at_test_dronet_v2 STATIC dronet_v2.cc)
+target_link_libraries(at_test_dronet_v2 PUBLIC at_quant at_front_onnx)
+at_warnings(at_test_dronet_v2)
+add_executable(bench_quant_dronet_v2 bench_quant_dronet_v2.cc)
+target_link_libraries(bench_quant_dronet_v2 PRIVATE at_test_dronet_v2)
+target_compile_definitions(bench_quant_dronet_v2 PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+at_warnings(bench_quant_dronet_v2)
+add_executable(test_quant_dronet_v2 dronet_v2_test.cc)
+target_link_libraries(test_quant_dronet_v2 PRIVATE at_test_dronet_v2 GTest::gtest_main)
+target_compile_definitions(test_quant_dronet_v2 PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+at_warnings(test_quant_dronet_v2)
+gtest_discover_tests(test_quant_dronet_v2)
