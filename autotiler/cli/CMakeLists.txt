@@ -8,6 +8,8 @@ target_link_libraries(at_cli PUBLIC at_ir PRIVATE at_front at_ref at_json at_dat
 target_link_libraries(at_cli PRIVATE at_app)  # eval, stream
 # The ONNX importer (import; info, ref and eval on MODEL.onnx).
 target_link_libraries(at_cli PRIVATE at_front_onnx gap8_host_io)
+# Post-training quantisation (quantize; ref on int8 graphs).
+target_link_libraries(at_cli PRIVATE at_quant)
 # The tiler's subcommands (tile, plan, generate, run, calibrate).
 target_link_libraries(at_cli PRIVATE at_flow)
 # The design-space exploration report (explore).

@@ -14,9 +14,12 @@
 #include "data/npy.h"
 #include "json/json.h"
 #include "ops/op.h"
+#include "quant/calibration.h"
+#include "quant/calibration_set.h"
 #include "ref/executor.h"
 #include "ref/float_ref.h"
 #include "ref/input.h"
+#include "ref/int8_executor.h"
 #include "ref/ops.h"
 #include "ref/weights.h"
 
@@ -87,10 +90,11 @@ bool make_dir(const std::string& dir, const char* what, std::ostream& err) {
 // --save: each graph output as DIR/<name>.npy, float32 real values; a fixed16 graph's raw
 // int16 values beside it as DIR/<name>.raw.npy. Shapes are ONNX's: [1, C, H, W], or [1, N]
 // for an N x 1 x 1 tensor.
-bool save_outputs(const Graph& g, const std::string& dir,
-                  const std::function<std::vector<float>(const std::string&)>& real,
-                  const std::function<const std::vector<int16_t>*(const std::string&)>& raw,
-                  std::ostream& err) {
+bool save_outputs(
+    const Graph& g, const std::string& dir,
+    const std::function<std::vector<float>(const std::string&)>& real,
+    const std::function<const std::vector<int16_t>*(const std::string&)>& raw, std::ostream& err,
+    const std::function<const std::vector<int32_t>*(const std::string&)>& raw8 = nullptr) {
   if (!make_dir(dir, "output folder", err)) return false;
   for (const std::string& o : g.outputs) {
     const Tensor& t = *g.tensor(o);
@@ -108,6 +112,18 @@ bool save_outputs(const Graph& g, const std::string& dir,
         err << e;
         return false;
       }
+    // An int8 graph's raw values in their own type.
+    if (const std::vector<int32_t>* r = raw8 ? raw8(o) : nullptr) {
+      npy::Array a;
+      if (t.dtype == DType::kUint8)
+        a = npy::from_u8(shape, std::vector<uint8_t>(r->begin(), r->end()));
+      else
+        a = npy::from_i8(shape, std::vector<int8_t>(r->begin(), r->end()));
+      if (!npy::write_file(base + ".raw.npy", a, &e)) {
+        err << e;
+        return false;
+      }
+    }
   }
   return true;
 }
@@ -185,6 +201,119 @@ int ref_float(const Graph& g, const std::string& weights, const std::string& inp
   return 0;
 }
 
+// An int8 graph: the integer reference (docs/arithmetic.md, "int8 arithmetic") on an image
+// (its pixels as they are), a .npy of real values (quantised at the input's scale) or of the
+// input's raw int8/uint8 values; outputs dequantised, raw values beside them with --save.
+int ref_int8(const Graph& g, const std::string& weights, const std::string& input, int64_t seed,
+             const std::string& save_dir, bool json, std::ostream& out, std::ostream& err) {
+  ref::WeightSet w;
+  std::string e;
+  if (!ref::load_weights(g, weights, &w, &e)) {
+    err << e;
+    return 1;
+  }
+  const Tensor& it = *g.tensor(g.input.tensor);
+  const bool u = it.dtype == DType::kUint8;
+  std::vector<int32_t> x;
+  if (input.empty()) {
+    for (int16_t v :
+         ref::synthetic_values(uint32_t(seed), u ? 0 : -128, u ? 255 : 127, it.shape.elems()))
+      x.push_back(v);
+  } else if (quant::is_npy_path(input)) {
+    npy::Array a;
+    if (!npy::read_file(input, &a, &e)) {
+      err << e;
+      return 1;
+    }
+    const bool raw = a.type == (u ? npy::Type::kUint8 : npy::Type::kInt8);
+    if ((!raw && a.type != npy::Type::kFloat32) || a.count() != it.shape.elems()) {
+      err << input << ": error: expected " << it.shape.elems() << " float32 (real) or "
+          << to_string(it.dtype) << " (raw) values of the input " << to_string(it.shape)
+          << ", the file has " << a.count() << " " << npy::to_string(a.type) << "\n";
+      return 1;
+    }
+    if (raw && u)
+      for (uint8_t v : a.u8()) x.push_back(v);
+    else if (raw)
+      for (int8_t v : a.i8()) x.push_back(v);
+    else
+      x = ref::quantize_input(a.f32(), it);
+  } else {
+    quant::CalibInput ci;
+    if (!quant::load_calibration_input(g, input, &ci, &e)) {
+      err << e;
+      return 1;
+    }
+    if (!u) {
+      err << input << ": error: an image feeds a uint8 input; " << it.name << " is "
+          << to_string(it.dtype) << "\n";
+      return 1;
+    }
+    x.assign(ci.pixels.begin(), ci.pixels.end());
+  }
+  ref::Int8Result r;
+  if (!ref::run_int8(g, w, x, &r, &e)) {
+    err << e;
+    return 1;
+  }
+  auto raw = [&](const std::string& name) -> const std::vector<int32_t>* {
+    const int p = g.producer(name);
+    return p < 0 ? &x : &r.outputs[size_t(p)];
+  };
+  auto real = [&](const std::string& name) { return ref::dequantize(*raw(name), *g.tensor(name)); };
+  if (!save_dir.empty() &&
+      !save_outputs(
+          g, save_dir, real, [](const std::string&) { return nullptr; }, err, raw))
+    return 1;
+  if (json) {
+    at::json::Value j;
+    j["graph"] = g.name;
+    j["dtype"] = "int8";
+    j["input"] = input.empty() ? "synthetic" : "file";
+    if (input.empty()) j["seed"] = seed;
+    at::json::Value& outputs = j["outputs"] = at::json::Value::object();
+    for (const std::string& o : g.outputs) {
+      at::json::Value& v = outputs[o] = at::json::Value::object();
+      v["shape"] = to_string(g.tensor(o)->shape);
+      v["dtype"] = to_string(g.tensor(o)->dtype);
+      v["scale"] = g.tensor(o)->scale;
+      v["raw"] = *raw(o);
+      v["values"] = real(o);
+    }
+    out << at::json::dump(j, 9);
+    return 0;
+  }
+  out << "graph " << g.name << ", int8, input "
+      << (input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : std::string("file"))
+      << "\n\n";
+  Table t({"id", "name", "output", "shape", "type", "scale", "min", "max"});
+  for (size_t i = 0; i < g.nodes.size(); ++i) {
+    const Tensor& ot = *g.tensor(g.nodes[i].output);
+    int32_t lo = INT32_MAX, hi = INT32_MIN;
+    for (int32_t v : r.outputs[i]) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    t.row({std::to_string(i), g.nodes[i].name, ot.name, to_string(ot.shape), to_string(ot.dtype),
+           strf("%.9g", double(ot.scale)), std::to_string(lo), std::to_string(hi)});
+  }
+  t.print(out);
+  out << "\noutputs (dequantised: scale * raw):\n";
+  for (const std::string& o : g.outputs) {
+    const std::vector<float> v = real(o);
+    out << "  " << o << " (" << to_string(g.tensor(o)->shape) << ", "
+        << to_string(g.tensor(o)->dtype) << "):";
+    if (v.size() > kMaxPrinted) {
+      out << " " << v.size() << " values\n";
+      continue;
+    }
+    for (size_t k = 0; k < v.size(); ++k)
+      out << " " << strf("%.9g", double(v[k])) << " (" << (*raw(o))[k] << ")";
+    out << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -231,6 +360,13 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
       return 2;
     }
     return ref_float(g, weights, input, seed, save_dir, json, out, err);
+  }
+  if (ref::is_int8_graph(g)) {
+    if (fl || !dump_dir.empty()) {
+      err << "autotiler ref: --float and --dump are for fixed16 graphs; " << graph << " is int8\n";
+      return 2;
+    }
+    return ref_int8(g, weights, input, seed, save_dir, json, out, err);
   }
   ref::WeightSet w;
   std::string e;

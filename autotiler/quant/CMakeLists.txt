@@ -12,6 +12,6 @@ target_link_libraries(at_quant_core PRIVATE gap8_host_io JPEG::JPEG PkgConfig::L
 at_warnings(at_quant_core)
 
 # at_quant: the quantiser over graphs (types and scales, parameters, the calibration run).
-add_library(at_quant plan.cc params.cc quantize.cc calibration.cc agreement.cc)
-target_link_libraries(at_quant PUBLIC at_quant_core at_ir at_ref PRIVATE at_ops at_data)
+add_library(at_quant plan.cc params.cc quantize.cc calibration.cc agreement.cc write.cc)
+target_link_libraries(at_quant PUBLIC at_quant_core at_ir at_ref PRIVATE at_ops at_data at_front)
 at_warnings(at_quant)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "quant/multiplier.h"
 #include "quant/qformat.h"
@@ -18,7 +19,9 @@ Int8Params quantize_int8(const std::vector<float>& w, const std::vector<float>& 
   for (int r = 0; r < rows; ++r) {
     double m = 0;
     for (size_t i = 0; i < per; ++i) m = std::max(m, std::fabs(double(w[size_t(r) * per + i])));
-    const float sw = m > 0 ? float(m / 127) : 1.0f;
+    // A channel of zeros, or of weights so small that their scale is no normal float32
+    // (dead channels after folding BatchNormalization), quantises to zeros at scale 1.
+    const float sw = float(m / 127) >= std::numeric_limits<float>::min() ? float(m / 127) : 1.0f;
     p.scale[size_t(r)] = sw;
     for (size_t i = 0; i < per; ++i) {
       const size_t k = size_t(r) * per + i;

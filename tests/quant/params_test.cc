@@ -16,6 +16,14 @@ TEST(Params, Int8PerChannel) {
   EXPECT_EQ(p.bias[1], 10);  // 1 / (0.1 * 1)
 }
 
+TEST(Params, Int8DenormalChannelScaleIsOne) {
+  const Int8Params p = quantize_int8({1e-40f, -2e-40f, 0.5f, 0.25f}, {0.0f, 0.0f}, 2, 1.0f);
+  EXPECT_EQ(p.scale[0], 1.0f);
+  EXPECT_EQ(p.weights[0], 0);
+  EXPECT_EQ(p.weights[1], 0);
+  EXPECT_EQ(p.weights[2], 127);
+}
+
 TEST(Params, Int8BiasSaturates) {
   const Int8Params p = quantize_int8({1e-6f}, {1e6f}, 1, 1e-6f);
   EXPECT_EQ(p.weights[0], 127);
