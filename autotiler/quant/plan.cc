@@ -130,7 +130,13 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
     const OpDef* body = body_def(n);
     const int first = n.inputs.empty() ? -1 : tensor_index(g, n.inputs[0]);
     const OpDef::QuantScale qs = body ? body->quant_scale : OpDef::QuantScale::kOwn;
-    if (qs == OpDef::QuantScale::kInput && first >= 0) {
+    // A clamp whose bounds lie outside its input's range (clip to [-3, -2] of values in
+    // [-1, 1]) makes values the input's scale does not cover: it gets its own scale.
+    const bool outside =
+        first >= 0 && int8 &&
+        ranges[t].max_abs() >
+            1.01 * p[size_t(first)].scale * (p[size_t(first)].dtype == DType::kUint8 ? 255 : 127);
+    if (qs == OpDef::QuantScale::kInput && first >= 0 && !outside) {
       p[t] = p[size_t(first)];
       if (int8) p[t].dtype = v ? DType::kUint8 : DType::kInt8;
     } else if (qs == OpDef::QuantScale::kUnit) {

@@ -32,12 +32,17 @@ Clamp with_relu(Clamp c) {
 }
 
 Clamp with_clip(Clamp c, float a, float b, double s) {
-  // Bounds beyond every 8-bit value change nothing; clamping first keeps llround defined.
-  auto q = [s](float v) { return std::clamp(double(v) / s, -1e6, 1e6); };
-  if (!std::isinf(a) || a > 0)
-    c.lo = std::max<int32_t>(c.lo, int32_t(quant::round_half_away(q(a))));
-  if (!std::isinf(b) || b < 0)
-    c.hi = std::min<int32_t>(c.hi, int32_t(quant::round_half_away(q(b))));
+  // Each bound in steps, held to the type's range (so lo <= hi whenever a <= b, even for
+  // bounds outside the range); an infinite bound is the range's end.
+  auto q = [&](float v) {
+    if (std::isinf(v)) return v > 0 ? c.hi : c.lo;
+    const double x = std::clamp(double(v) / s, -1e6, 1e6);
+    return std::clamp<int32_t>(int32_t(quant::round_half_away(x)), c.lo, c.hi);
+  };
+  const int32_t lo = q(a), hi = q(b);
+  c.lo = std::max(c.lo, lo);
+  c.hi = std::min(c.hi, hi);
+  if (c.lo > c.hi) c.lo = c.hi;  // a > b: ONNX's Clip then gives b
   return c;
 }
 

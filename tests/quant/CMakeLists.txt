@@ -24,3 +24,10 @@ target_link_libraries(test_quant_dronet_v2 PRIVATE at_test_dronet_v2 GTest::gtes
 target_compile_definitions(test_quant_dronet_v2 PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 at_warnings(test_quant_dronet_v2)
 gtest_discover_tests(test_quant_dronet_v2)
+
+# Random float graphs quantised to int8: every node against float (tests/ir's generator).
+add_executable(test_quant_property int8_property_test.cc ${CMAKE_SOURCE_DIR}/tests/ir/random_ir_graph.cc)
+target_include_directories(test_quant_property PRIVATE ${CMAKE_SOURCE_DIR}/tests/ir)
+target_link_libraries(test_quant_property PRIVATE at_quant at_front at_ops GTest::gtest_main)
+at_warnings(test_quant_property)
+gtest_discover_tests(test_quant_property)

@@ -166,6 +166,14 @@ TEST(Int8Ops, RequantizeClipAndLeakyRelu) {
   const Clamp u = with_clip(kU8, 0, 6, 6.0 / 255);
   EXPECT_EQ(u.lo, 0);
   EXPECT_EQ(u.hi, 255);
+  // Bounds beyond the type's range are held to it: clip(-3, -2) at s = 0.001 is -128.
+  const Clamp below = with_clip(kI8, -3, -2, 0.001);
+  EXPECT_EQ(below.lo, -128);
+  EXPECT_EQ(below.hi, -128);
+  EXPECT_EQ(requantize({5, -100}, multiplier_shift(1.0), below), (Values{-128, -128}));
+  const Clamp swapped = with_clip(kI8, 0.5, 0.2, 0.01);  // a > b: b
+  EXPECT_EQ(swapped.lo, 20);
+  EXPECT_EQ(swapped.hi, 20);
   const Clamp open = with_clip(kI8, -INFINITY, INFINITY, 0.1);
   EXPECT_EQ(open.lo, -128);
   EXPECT_EQ(open.hi, 127);
