@@ -133,7 +133,7 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
     // A clamp whose bounds lie outside its input's range (clip to [-3, -2] of values in
     // [-1, 1]) makes values the input's scale does not cover: it gets its own scale.
     const bool outside =
-        first >= 0 && int8 &&
+        first >= 0 && int8 && body && body->quant_clamps &&
         ranges[t].max_abs() >
             1.01 * p[size_t(first)].scale * (p[size_t(first)].dtype == DType::kUint8 ? 255 : 127);
     if (qs == OpDef::QuantScale::kInput && first >= 0 && !outside) {
@@ -182,7 +182,11 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
         if (!body) continue;
         std::vector<size_t> ts;
         const int t = tensor_index(g, n.output);
-        if (body->quant_scale == OpDef::QuantScale::kInput || body->fixed16_inputs_share) {
+        // Fixed16 ops without weights keep their input's format unless they set their own
+        // (free_frac: sigmoid, softmax).
+        const bool keeps = body->quant_scale == OpDef::QuantScale::kInput ||
+                           (!body->has_weights && !body->free_frac);
+        if (keeps || body->fixed16_inputs_share) {
           ts.push_back(size_t(t));
           for (size_t k = 0; k < (body->fixed16_inputs_share ? n.inputs.size() : 1); ++k)
             ts.push_back(size_t(tensor_index(g, n.inputs[k])));

@@ -31,3 +31,10 @@ target_include_directories(test_quant_property PRIVATE ${CMAKE_SOURCE_DIR}/tests
 target_link_libraries(test_quant_property PRIVATE at_quant at_front at_ops GTest::gtest_main)
 at_warnings(test_quant_property)
 gtest_discover_tests(test_quant_property)
+
+# The three user networks (tests/onnx/user_models) quantised in both schemes, through ref.
+add_executable(test_quant_user_models user_models_quant_test.cc)
+target_link_libraries(test_quant_user_models PRIVATE at_quant at_cli at_front_onnx at_data
+                      at_onnx_test_models GTest::gtest_main)
+at_warnings(test_quant_user_models)
+gtest_discover_tests(test_quant_user_models)
