@@ -38,3 +38,8 @@ target_link_libraries(test_quant_user_models PRIVATE at_quant at_cli at_front_on
                       at_onnx_test_models GTest::gtest_main)
 at_warnings(test_quant_user_models)
 gtest_discover_tests(test_quant_user_models)
+
+add_executable(test_quant_cli cli_quantize_test.cc)
+target_link_libraries(test_quant_cli PRIVATE at_cli at_data at_onnx_test_models GTest::gtest_main)
+at_warnings(test_quant_cli)
+gtest_discover_tests(test_quant_cli)
