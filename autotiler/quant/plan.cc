@@ -50,18 +50,31 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
   const bool int8 = o.scheme == Scheme::kInt8;
 
   // A tensor's own range, capped when every reader caps its input (a sigmoid saturates).
+  // The range each tensor's readers need: a capping reader (sigmoid) its cap, a reader that
+  // passes values through (slice, flatten, max-pool) what its own output needs, any other
+  // reader everything; a graph output its own range. Back to front, so readers come first.
+  // (PULP-DroNet v2: the Gemm's two outputs are sliced apart, one into a sigmoid.)
+  const double kAll = INFINITY;
+  std::vector<double> need(g.tensors.size(), 0.0);
+  for (const std::string& out : g.outputs)
+    if (const int t = tensor_index(g, out); t >= 0)
+      need[size_t(t)] = estimated(ranges[size_t(t)], o, 127);
+  for (size_t k = g.nodes.size(); k-- > 0;) {
+    const Node& n = g.nodes[k];
+    const OpDef* d = body_def(n);
+    const int out = tensor_index(g, n.output);
+    double c = kAll;
+    if (d && d->quant_input_cap > 0)
+      c = d->quant_input_cap;
+    else if (d && d->quant_scale == OpDef::QuantScale::kInput && !d->quant_clamps && out >= 0)
+      c = need[size_t(out)];
+    for (const std::string& in : n.inputs)
+      if (const int t = tensor_index(g, in); t >= 0) need[size_t(t)] = std::max(need[size_t(t)], c);
+  }
+
   auto own_range = [&](size_t t, int levels) {
     double r = estimated(ranges[t], o, levels);
-    float cap = 0;
-    bool all_cap = !readers[t].empty();
-    for (size_t n : readers[t]) {
-      const OpDef* d = body_def(g.nodes[n]);
-      if (!d || d->quant_input_cap <= 0)
-        all_cap = false;
-      else
-        cap = std::max(cap, d->quant_input_cap);
-    }
-    if (all_cap) r = std::min(r, double(cap));
+    if (need[t] > 0 && need[t] < kAll) r = std::min(r, need[t]);
     // Read only by clamps: their outputs' ranges are enough.
     bool clamped = !readers[t].empty();
     double after = 0;

@@ -36,7 +36,10 @@ std::string slurp(const fs::path& p) {
 class CliQuantize : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "at_cli_quantize_test";
+    // One folder per test: ctest runs them in parallel.
+    dir_ = fs::temp_directory_path() /
+           ("at_cli_quantize_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "calib");
     const onnx_test::UserModel um = onnx_test::user_models()[1];  // kws_cnn, [1,1,49,10]
