@@ -20,8 +20,9 @@ target_compile_definitions(onnx_conformance PRIVATE AT_ONNX_TESTDATA="${AT_ONNX_
 at_warnings(onnx_conformance)
 
 add_executable(test_onnx model_test.cc convert_test.cc tensor_test.cc import_options_test.cc
-  conformance_test.cc dronet_v2_test.cc user_models_test.cc run_float_test.cc cli_onnx_test.cc)
-target_link_libraries(test_onnx PRIVATE at_cli at_front_onnx at_onnx_conformance
+  conformance_test.cc dronet_v2_test.cc user_models_test.cc run_float_test.cc cli_onnx_test.cc
+  random_model_test.cc)
+target_link_libraries(test_onnx PRIVATE at_cli at_front at_front_onnx at_onnx_conformance
   at_onnx_test_models GTest::gtest_main)
 target_compile_definitions(test_onnx PRIVATE
   AT_SHARED_DIR="${AT_SHARED_DIR}"
