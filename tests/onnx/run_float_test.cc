@@ -86,6 +86,41 @@ TEST(OnnxRunFloat, MatMulAddIsGemmAndSplitConcatIsIdentity) {
   EXPECT_EQ(run(sc, ramp(20), &err), ramp(20));
 }
 
+TEST(OnnxRunFloat, PerChannelSubMulDiv) {
+  // (x - mean) / std * gain, per channel: a depthwise 1x1 conv (nothing to fold into).
+  ModelBuilder b(13);
+  b.input("x", {1, 2, 1, 2});
+  b.init("mean", {2, 1, 1}, {1, -1});
+  b.init("std", {1, 2, 1, 1}, {2, 4});
+  b.init("gain", {}, {3});
+  b.node("Sub", {"x", "mean"}, {"a"});
+  b.node("Div", {"a", "std"}, {"n"});
+  b.node("Mul", {"gain", "n"}, {"y"});
+  b.output("y");
+  std::string err;
+  const std::vector<float> y = run(b, {3, 5, 3, 7}, &err);
+  ASSERT_EQ(err, "");
+  EXPECT_EQ(y, (std::vector<float>{3, 6, 3, 6}));
+  ModelBuilder rev(13);
+  rev.input("x", {1, 2, 1, 2});
+  rev.init("k", {}, {1});
+  rev.node("Sub", {"k", "x"}, {"y"}, "s");
+  rev.output("y");
+  EXPECT_TRUE(run(rev, {1, 2, 3, 4}, &err).empty());
+  EXPECT_EQ(err,
+            "m.onnx: node 's' (Sub, opset 13): error: Sub of a constant by a computed tensor "
+            "is not supported (only tensor - constant)\n");
+  ModelBuilder two(13);
+  two.input("x", {1, 2, 1, 2});
+  two.node("Relu", {"x"}, {"r"});
+  two.node("Mul", {"x", "r"}, {"y"}, "m");
+  two.output("y");
+  EXPECT_TRUE(run(two, {1, 2, 3, 4}, &err).empty());
+  EXPECT_EQ(err,
+            "m.onnx: node 'm' (Mul, opset 13): error: Mul of two computed tensors is not "
+            "supported (one operand must be a per-channel constant)\n");
+}
+
 TEST(OnnxRunFloat, InputOfTheWrongSize) {
   ModelBuilder b(13);
   b.input("x", {1, 2, 2, 2});

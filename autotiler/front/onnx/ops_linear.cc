@@ -1,4 +1,5 @@
-// Add (same shape, or a per-channel constant), Gemm and MatMul (to linear), Concat.
+// Add (same shape, or a per-channel constant), Sub, Mul and Div by a per-channel constant,
+// Gemm and MatMul (to linear), Concat.
 #include "front/onnx/onnx_ops.h"
 
 namespace at::onnx_in {
@@ -24,20 +25,43 @@ bool per_channel(const Dims& x, const Dense& k, std::vector<float>* v) {
 
 }  // namespace
 
-bool convert_add(OpCtx& c) {
+namespace {
+
+enum class Arith { kAdd, kSub, kMul, kDiv };
+
+// Add, Sub, Mul, Div with a per-channel constant: the affine map y = x * s + b per channel
+// (a batch_norm layer: folded into a conv or linear before it, else a depthwise 1x1 conv).
+// Add also takes two computed tensors of the same shape; constants fold.
+bool arith(OpCtx& c, Arith op) {
   const Val *a, *b;
   if (!c.need(0, "A", &a) || !c.need(1, "B", &b) || !c.at_most_outputs(1)) return false;
+  auto apply = [op](float x, float y) {
+    switch (op) {
+      case Arith::kAdd:
+        return x + y;
+      case Arith::kSub:
+        return x - y;
+      case Arith::kMul:
+        return x * y;
+      default:
+        return x / y;
+    }
+  };
   if (a->constant && b->constant) {
     const Dense &x = *a->constant, &y = *b->constant;
     if (!x.is_float || !y.is_float || (x.dims != y.dims && y.count() != 1))
       return c.error("constant operands " + dims_str(x.dims) + " and " + dims_str(y.dims) +
                      " are not supported (FLOAT, same shape or a scalar B)");
     Dense r = x;
-    for (size_t k = 0; k < r.f.size(); ++k) r.f[k] += y.f[y.f.size() == 1 ? 0 : k];
+    for (size_t k = 0; k < r.f.size(); ++k) r.f[k] = apply(r.f[k], y.f[y.f.size() == 1 ? 0 : k]);
     c.set_constant(0, std::move(r));
     return true;
   }
   if (!a->constant && !b->constant) {
+    if (op != Arith::kAdd)
+      return c.error(c.node.op_type() +
+                     " of two computed tensors is not supported (one operand must be a "
+                     "per-channel constant)");
     if (a->dims != b->dims)
       return c.error("operands " + dims_str(a->dims) + " and " + dims_str(b->dims) +
                      " differ; Add needs the same shape (or a per-channel constant)");
@@ -49,19 +73,46 @@ bool convert_add(OpCtx& c) {
   const int kx = a->constant ? 1 : 0;
   const Dims& x = (kx ? b : a)->dims;
   const Dense& k = *(kx ? a : b)->constant;
-  std::vector<float> bias;
-  if (!per_channel(x, k, &bias))
+  std::vector<float> v;
+  if (!per_channel(x, k, &v))
     return c.error("the constant " + dims_str(k.dims) + " is not per channel of " + dims_str(x) +
                    " (FLOAT, one value or one per channel, broadcast along the channel axis)");
-  // A per-channel affine map with scale 1: folded into a conv or linear before it, else a
-  // depthwise 1x1 conv (fold_layers).
+  if ((op == Arith::kSub || op == Arith::kDiv) && kx == 1)
+    return c.error(c.node.op_type() +
+                   " of a constant by a computed tensor is not supported (only tensor " +
+                   (op == Arith::kSub ? "- constant" : "/ constant") + ")");
+  std::vector<float> scale(v.size(), 1.f), shift(v.size(), 0.f);
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (op == Arith::kAdd) shift[i] = v[i];
+    if (op == Arith::kSub) shift[i] = -v[i];
+    if (op == Arith::kMul) scale[i] = v[i];
+    if (op == Arith::kDiv) {
+      if (v[i] == 0) return c.error("division by a zero constant");
+      scale[i] = 1.f / v[i];
+    }
+  }
   Layer& l = c.emit(LayerKind::kBatchNorm);
   l.inputs = {c.input(kx)};
-  l.weights.assign(bias.size(), 1.f);
-  l.bias = bias;
-  l.out = int(bias.size());
+  l.weights = scale;
+  l.bias = shift;
+  l.out = int(v.size());
   c.set_output(0, x);
   return true;
+}
+
+}  // namespace
+
+bool convert_add(OpCtx& c) {
+  return arith(c, Arith::kAdd);
+}
+bool convert_sub(OpCtx& c) {
+  return arith(c, Arith::kSub);
+}
+bool convert_mul(OpCtx& c) {
+  return arith(c, Arith::kMul);
+}
+bool convert_div(OpCtx& c) {
+  return arith(c, Arith::kDiv);
 }
 
 namespace {
