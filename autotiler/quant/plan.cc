@@ -50,18 +50,31 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
   const bool int8 = o.scheme == Scheme::kInt8;
 
   // A tensor's own range, capped when every reader caps its input (a sigmoid saturates).
+  // The range each tensor's readers need: a capping reader (sigmoid) its cap, a reader that
+  // passes values through (slice, flatten, max-pool) what its own output needs, any other
+  // reader everything; a graph output its own range. Back to front, so readers come first.
+  // (PULP-DroNet v2: the Gemm's two outputs are sliced apart, one into a sigmoid.)
+  const double kAll = INFINITY;
+  std::vector<double> need(g.tensors.size(), 0.0);
+  for (const std::string& out : g.outputs)
+    if (const int t = tensor_index(g, out); t >= 0)
+      need[size_t(t)] = estimated(ranges[size_t(t)], o, 127);
+  for (size_t k = g.nodes.size(); k-- > 0;) {
+    const Node& n = g.nodes[k];
+    const OpDef* d = body_def(n);
+    const int out = tensor_index(g, n.output);
+    double c = kAll;
+    if (d && d->quant_input_cap > 0)
+      c = d->quant_input_cap;
+    else if (d && d->quant_scale == OpDef::QuantScale::kInput && !d->quant_clamps && out >= 0)
+      c = need[size_t(out)];
+    for (const std::string& in : n.inputs)
+      if (const int t = tensor_index(g, in); t >= 0) need[size_t(t)] = std::max(need[size_t(t)], c);
+  }
+
   auto own_range = [&](size_t t, int levels) {
     double r = estimated(ranges[t], o, levels);
-    float cap = 0;
-    bool all_cap = !readers[t].empty();
-    for (size_t n : readers[t]) {
-      const OpDef* d = body_def(g.nodes[n]);
-      if (!d || d->quant_input_cap <= 0)
-        all_cap = false;
-      else
-        cap = std::max(cap, d->quant_input_cap);
-    }
-    if (all_cap) r = std::min(r, double(cap));
+    if (need[t] > 0 && need[t] < kAll) r = std::min(r, need[t]);
     // Read only by clamps: their outputs' ranges are enough.
     bool clamped = !readers[t].empty();
     double after = 0;
@@ -130,7 +143,13 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
     const OpDef* body = body_def(n);
     const int first = n.inputs.empty() ? -1 : tensor_index(g, n.inputs[0]);
     const OpDef::QuantScale qs = body ? body->quant_scale : OpDef::QuantScale::kOwn;
-    if (qs == OpDef::QuantScale::kInput && first >= 0) {
+    // A clamp whose bounds lie outside its input's range (clip to [-3, -2] of values in
+    // [-1, 1]) makes values the input's scale does not cover: it gets its own scale.
+    const bool outside =
+        first >= 0 && int8 && body && body->quant_clamps &&
+        ranges[t].max_abs() >
+            1.01 * p[size_t(first)].scale * (p[size_t(first)].dtype == DType::kUint8 ? 255 : 127);
+    if (qs == OpDef::QuantScale::kInput && first >= 0 && !outside) {
       p[t] = p[size_t(first)];
       if (int8) p[t].dtype = v ? DType::kUint8 : DType::kInt8;
     } else if (qs == OpDef::QuantScale::kUnit) {
@@ -176,7 +195,11 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
         if (!body) continue;
         std::vector<size_t> ts;
         const int t = tensor_index(g, n.output);
-        if (body->quant_scale == OpDef::QuantScale::kInput || body->fixed16_inputs_share) {
+        // Fixed16 ops without weights keep their input's format unless they set their own
+        // (free_frac: sigmoid, softmax).
+        const bool keeps = body->quant_scale == OpDef::QuantScale::kInput ||
+                           (!body->has_weights && !body->free_frac);
+        if (keeps || body->fixed16_inputs_share) {
           ts.push_back(size_t(t));
           for (size_t k = 0; k < (body->fixed16_inputs_share ? n.inputs.size() : 1); ++k)
             ts.push_back(size_t(tensor_index(g, n.inputs[k])));
