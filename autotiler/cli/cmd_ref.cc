@@ -1,10 +1,8 @@
 // autotiler ref GRAPH [--weights DIR] [--input FILE] ...: the bit-exact reference run.
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <ostream>
 #include <system_error>
 
@@ -22,6 +20,7 @@
 #include "ref/input.h"
 #include "ref/int8_executor.h"
 #include "ref/ops.h"
+#include "ref/save_outputs.h"
 #include "ref/weights.h"
 
 namespace at::cli {
@@ -43,17 +42,6 @@ std::string graph_mode(const Graph& g) {
   return m.empty() ? "none" : m;
 }
 
-// A tensor name as part of a file name: letters, digits, '-', '_' and '.' only, so a name
-// such as "/../x" names a file inside the dump folder; the node index keeps names unique.
-std::string file_stem(const std::string& name) {
-  std::string s;
-  for (char c : name) {
-    const unsigned char u = static_cast<unsigned char>(c);
-    s += std::isalnum(u) || c == '-' || c == '_' || c == '.' ? c : '_';
-  }
-  return s;
-}
-
 bool dump(const Graph& g, const ref::RefResult& r, const std::string& dir, std::ostream& err) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -64,7 +52,7 @@ bool dump(const Graph& g, const ref::RefResult& r, const std::string& dir, std::
   }
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const std::string path =
-        dir + "/" + std::to_string(i) + "_" + file_stem(g.nodes[i].output) + ".raw";
+        dir + "/" + std::to_string(i) + "_" + ref::file_stem(g.nodes[i].output) + ".raw";
     std::ofstream f(path, std::ios::binary);
     for (int16_t v : r.outputs[i]) {
       const char b[2] = {char(uint16_t(v) & 0xff), char(uint16_t(v) >> 8)};
@@ -73,57 +61,6 @@ bool dump(const Graph& g, const ref::RefResult& r, const std::string& dir, std::
     if (!f) {
       err << path << ": error: cannot write the output\n";
       return false;
-    }
-  }
-  return true;
-}
-
-bool make_dir(const std::string& dir, const char* what, std::ostream& err) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    err << dir << ": error: cannot create the " << what << (ec ? ": " + ec.message() : "") << "\n";
-    return false;
-  }
-  return true;
-}
-
-// --save: each graph output as DIR/<name>.npy, float32 real values; a fixed16 graph's raw
-// int16 values beside it as DIR/<name>.raw.npy. Shapes are ONNX's: [1, C, H, W], or [1, N]
-// for an N x 1 x 1 tensor.
-bool save_outputs(
-    const Graph& g, const std::string& dir,
-    const std::function<std::vector<float>(const std::string&)>& real,
-    const std::function<const std::vector<int16_t>*(const std::string&)>& raw, std::ostream& err,
-    const std::function<const std::vector<int32_t>*(const std::string&)>& raw8 = nullptr) {
-  if (!make_dir(dir, "output folder", err)) return false;
-  for (const std::string& o : g.outputs) {
-    const Tensor& t = *g.tensor(o);
-    const std::vector<int64_t> shape =
-        t.shape.h == 1 && t.shape.w == 1 ? std::vector<int64_t>{1, t.shape.c}
-                                         : std::vector<int64_t>{1, t.shape.c, t.shape.h, t.shape.w};
-    std::string e;
-    const std::string base = dir + "/" + file_stem(o);
-    if (!npy::write_file(base + ".npy", npy::from_f32(shape, real(o)), &e)) {
-      err << e;
-      return false;
-    }
-    if (const std::vector<int16_t>* r = raw(o))
-      if (!npy::write_file(base + ".raw.npy", npy::from_i16(shape, *r), &e)) {
-        err << e;
-        return false;
-      }
-    // An int8 graph's raw values in their own type.
-    if (const std::vector<int32_t>* r = raw8 ? raw8(o) : nullptr) {
-      npy::Array a;
-      if (t.dtype == DType::kUint8)
-        a = npy::from_u8(shape, std::vector<uint8_t>(r->begin(), r->end()));
-      else
-        a = npy::from_i8(shape, std::vector<int8_t>(r->begin(), r->end()));
-      if (!npy::write_file(base + ".raw.npy", a, &e)) {
-        err << e;
-        return false;
-      }
     }
   }
   return true;
@@ -172,9 +109,15 @@ int ref_float(const Graph& g, const ref::WeightSet* pre, const std::string& weig
     const int p = g.producer(name);
     return p < 0 ? x : r[size_t(p)];
   };
-  if (!save_dir.empty() && !save_outputs(
-                               g, save_dir, value, [](const std::string&) { return nullptr; }, err))
+  if (!save_dir.empty() && !ref::save_outputs(
+                               g, save_dir,
+                               [&](const std::string& name) {
+                                 return ref::OutputData{value(name), {}};
+                               },
+                               &e)) {
+    err << e;
     return 1;
+  }
   if (json) {
     at::json::Value j;
     j["graph"] = g.name;
@@ -280,10 +223,15 @@ int ref_int8(const Graph& g, const std::string& weights, const std::string& inpu
     return p < 0 ? &x : &r.outputs[size_t(p)];
   };
   auto real = [&](const std::string& name) { return ref::dequantize(*raw(name), *g.tensor(name)); };
-  if (!save_dir.empty() &&
-      !save_outputs(
-          g, save_dir, real, [](const std::string&) { return nullptr; }, err, raw))
+  if (!save_dir.empty() && !ref::save_outputs(
+                               g, save_dir,
+                               [&](const std::string& name) {
+                                 return ref::OutputData{real(name), *raw(name)};
+                               },
+                               &e)) {
+    err << e;
     return 1;
+  }
   if (json) {
     at::json::Value j;
     j["graph"] = g.name;
@@ -349,7 +297,7 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   a.option("--weights", "DIR", "directory the graph's weight files are read from", &weights);
   a.option("--input", "FILE",
            "input: a P5 PGM frame, a .npy tensor (float32 real values; int16 raw for fixed16), "
-           "an ONNX TensorProto .pb (float32 graphs) or a raw little-endian int16 tensor",
+           "an ONNX TensorProto .pb (float32 values) or a raw little-endian int16 tensor",
            &input);
   add_model_options(&a, &mo);
   a.option_int("--seed", "N", "seed of the synthetic input used without --input (default 1)", 0,
@@ -404,7 +352,7 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   std::vector<int16_t> x;
   if (input.empty())
     x = ref::synthetic_input(g, uint32_t(seed));
-  else if (!ref::load_input(g, input, &x, &e)) {
+  else if (!load_fixed16_input(g, input, &x, &e)) {
     err << e;
     return 1;
   }
@@ -428,17 +376,15 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     const int p = g.producer(name);
     return p < 0 ? &x : &r.outputs[size_t(p)];
   };
-  if (!save_dir.empty() && !save_outputs(
+  if (!save_dir.empty() && !ref::save_outputs(
                                g, save_dir,
                                [&](const std::string& name) {
-                                 std::vector<float> v;
-                                 const int frac = g.tensor(name)->frac;
-                                 for (int16_t y : *fixed_value(name))
-                                   v.push_back(float(std::ldexp(double(y), -frac)));
-                                 return v;
+                                 return ref::fixed16_output(*g.tensor(name), *fixed_value(name));
                                },
-                               fixed_value, err))
+                               &e)) {
+    err << e;
     return 1;
+  }
 
   const std::string input_desc =
       input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : "file";

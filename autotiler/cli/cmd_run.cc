@@ -9,6 +9,7 @@
 #include "flow/measure.h"
 #include "flow/run.h"
 #include "json/json.h"
+#include "ref/save_outputs.h"
 
 namespace at::cli {
 
@@ -49,13 +50,17 @@ void print_json(const RunResult& r, std::ostream& out) {
 
 int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("run", "generate, build and run a graph on the host or on gap8-emu");
-  std::string graph, weights, input, target = "emu", keep;
+  std::string graph, weights, input, target = "emu", keep, save_dir;
   bool json = false, no_check = false, in_process = false;
   int64_t seed = 1, mhz = 50;
   TilingFlags tf;
   a.positional("GRAPH", "graph file", &graph);
   a.option("--weights", "DIR", "folder of the weight files", &weights);
-  a.option("--input", "FRAME", "input frame (PGM) or raw int16 tensor; default synthetic", &input);
+  a.option("--input", "FILE",
+           "input: a P5 PGM frame, a .npy tensor (float32 real values or int16 raw), an ONNX "
+           "TensorProto .pb (float32 real values) or a raw little-endian int16 tensor; "
+           "default synthetic",
+           &input);
   a.option_int("--seed", "N", "seed of the synthetic input", 0, 0xffffffffll, &seed);
   a.option("--target", "T", "emu (gap8-emu, default) or host", &target);
   add_tiling_flags(a, &tf);
@@ -66,6 +71,10 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
          &in_process);
   a.option("--keep", "DIR", "build in DIR and keep it (sources, L3 image, program)", &keep);
   a.flag("--no-check", "do not compare with the reference executor", &no_check);
+  a.option("--save", "DIR",
+           "write each graph output to DIR/<output>.npy (float32, dequantised) and its int16 "
+           "values to DIR/<output>.raw.npy",
+           &save_dir);
   a.flag("--json", "JSON output", &json);
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   RunOptions o;
@@ -79,11 +88,27 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   }
   Graph g;
   if (int rc = load_graph(graph, tf.mode, &g, err); rc >= 0) return rc;
+  if (!save_dir.empty()) {
+    std::vector<std::string> files;
+    std::string e;  // two outputs sharing a file: refused before the build
+    if (!ref::output_files(g, save_dir, &files, &e)) {
+      err << e;
+      return 1;
+    }
+  }
   o.compile.tiling = tiling_options(tf);
   apply_memory_flags(mf, &o.compile.memory);
   o.compile.source_name = source_name_for(graph);
   o.weights_dir = weights;
-  o.input_path = input;
+  std::vector<int16_t> input_values;
+  if (!input.empty()) {
+    std::string e;
+    if (!load_fixed16_input(g, input, &input_values, &e)) {
+      err << e;
+      return 1;
+    }
+    o.input = &input_values;
+  }
   o.input_seed = uint32_t(seed);
   o.check_reference = !no_check;
   o.emu_mhz = double(mhz);
@@ -99,6 +124,18 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   if (!run_graph(g, o, &r, &e)) {
     err << e << "\n";
     return 1;
+  }
+  if (!save_dir.empty()) {
+    const std::vector<OutputValues>& outs = r.outputs;
+    auto value = [&](const std::string& name) {
+      for (const OutputValues& v : outs)
+        if (v.name == name) return ref::fixed16_output(*g.tensor(name), v.values);
+      return ref::OutputData{};
+    };
+    if (!ref::save_outputs(g, save_dir, value, &e)) {
+      err << e;
+      return 1;
+    }
   }
   if (json) {
     print_json(r, out);

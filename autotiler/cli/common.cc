@@ -7,9 +7,30 @@
 
 #include "cli/args.h"
 #include "front/onnx/import.h"
+#include "front/onnx/tensor.h"
 #include "front/parse.h"
+#include "ref/input.h"
+#include "ref/ops.h"
 
 namespace at::cli {
+
+bool load_fixed16_input(const Graph& g, const std::string& path, std::vector<int16_t>* x,
+                        std::string* err) {
+  if (path.size() <= 3 || path.compare(path.size() - 3, 3, ".pb") != 0)
+    return ref::load_input(g, path, x, err);
+  onnx_in::Dense pb;
+  if (!onnx_in::read_tensor_file(path, &pb, err)) return false;
+  const Tensor& t = *g.tensor(g.input.tensor);
+  if (!pb.is_float || pb.count() != t.shape.elems()) {
+    *err = path + ": error: a tensor of " + std::to_string(pb.count()) + " " +
+           (pb.is_float ? "float" : "integer") + " values; the input " + t.name + " needs " +
+           std::to_string(t.shape.elems()) + " float values\n";
+    return false;
+  }
+  x->clear();
+  for (float v : pb.f) x->push_back(ref::round_sat16(std::ldexp(double(v), t.frac)));
+  return true;
+}
 
 int load_graph(const std::string& path, const std::string& mode, Graph* g, std::ostream& err) {
   std::optional<Mode> m;

@@ -27,6 +27,12 @@ void add_model_options(Args* a, ModelOptions* o);
 int load_graph_or_model(const std::string& path, const std::string& mode, const ModelOptions& o,
                         Graph* g, ref::WeightSet* w, bool* has_weights, std::ostream& err);
 
+// The input of a fixed16 graph (ref, run): what ref::load_input reads (PGM, .npy, raw int16),
+// or an ONNX TensorProto .pb of float32 real values, rounded to the input's frac like a
+// float32 .npy. False with "PATH: error: ..." in *err.
+bool load_fixed16_input(const Graph& g, const std::string& path, std::vector<int16_t>* x,
+                        std::string* err);
+
 // Parses path into *g (MODEL.onnx: imported, without preprocessing); mode, when not empty,
 // overrides every accumulating node's mode
 // ("per_input_channel" or "int32"). Returns -1 on success, else the exit code, the reason

@@ -110,6 +110,10 @@ struct Inputs {
 
 bool load_inputs(const Graph& g, const RunOptions& opt, Inputs* in, std::string* err) {
   if (!ref::load_weights(g, opt.weights_dir, &in->weights, err)) return false;
+  if (opt.input) {
+    in->input = *opt.input;
+    return true;
+  }
   if (opt.input_path.empty()) {
     in->input = ref::synthetic_input(g, opt.input_seed);
     return true;

@@ -27,9 +27,10 @@ struct RunOptions {
   const TilingPlan* tiling = nullptr;  // given: these tilings, not compile.tiling's search
   std::string weights_dir;             // empty: every parameter must be synthetic
   std::string input_path;              // PGM frame or raw int16 tensor; empty: synthetic input
-  uint32_t input_seed = 1;             // for the synthetic input
-  bool check_reference = true;         // run the reference executor and compare every layer
-  std::string work_dir;                // empty: a fresh temporary folder, removed afterwards
+  const std::vector<int16_t>* input = nullptr;  // given: this input (input_path is not read)
+  uint32_t input_seed = 1;                      // for the synthetic input
+  bool check_reference = true;  // run the reference executor and compare every layer
+  std::string work_dir;         // empty: a fresh temporary folder, removed afterwards
   bool keep_work_dir = false;
   // Emulator: FC and cluster at the same clock (the paper's cycle break-down); HyperBus
   // bandwidth as the paper's board.

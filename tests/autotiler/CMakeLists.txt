@@ -75,3 +75,13 @@ gtest_discover_tests(test_autotiler_global_avg_pool)
 
 at_flow_test(test_autotiler_hostile_names 0 0 hostile_names_test.cc)
 gtest_discover_tests(test_autotiler_hostile_names)
+
+# run --input/--save against ref --input/--save (the CLI; DroNet v1 on both targets).
+at_flow_test(test_autotiler_run_save 0 0 cli_run_save_test.cc)
+target_link_libraries(test_autotiler_run_save PRIVATE at_cli at_data onnx_proto
+  protobuf::libprotobuf)
+add_test(NAME autotiler.run_save COMMAND test_autotiler_run_save
+         --gtest_filter=-RunSave.DroNetOnTheEmulator)
+add_test(NAME autotiler.run_save.emu COMMAND test_autotiler_run_save
+         --gtest_filter=RunSave.DroNetOnTheEmulator)
+set_tests_properties(autotiler.run_save.emu PROPERTIES LABELS slow)
