@@ -101,7 +101,8 @@ int cmd_run(const std::vector<std::string>& args, std::ostream& out, std::ostrea
   o.compile.source_name = source_name_for(graph);
   o.weights_dir = weights;
   std::vector<int16_t> input_values;
-  if (!input.empty()) {
+  o.input_path = input;  // a graph the code generator refuses: its located error comes first
+  if (!input.empty() && g.tensor(g.input.tensor)->dtype == DType::kFixed16) {
     std::string e;
     if (!load_fixed16_input(g, input, &input_values, &e)) {
       err << e;
