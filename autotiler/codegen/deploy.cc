@@ -126,7 +126,7 @@ std::string l3_layout_json(const Graph& g, const mem::MemoryPlan& mp, const std:
   const int ti = tensor_index(g, g.input.tensor);
   j["input"] = {{"tensor", g.input.tensor},
                 {"offset", mp.l3_input_offset},
-                {"bytes", ti >= 0 ? g.tensors[size_t(ti)].shape.bytes() : 0}};
+                {"bytes", ti >= 0 ? g.tensors[size_t(ti)].bytes() : 0}};
   return json::dump(j, 6) + "\n";
 }
 
