@@ -154,7 +154,7 @@ static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
 
 /* Performance counters: PI_PERF_CYCLES (and PI_PERF_ACTIVE_CYCLES, the same here) count the
  * runtime's cycles of the calling core's domain (rt_cycles: the cluster timer, shared by the
- * cluster's cores as on GAP8, or the FC's counter) while started; other events read 0. The
+ * cluster's cores as on GAP8, or the FC's timer) while started; other events read 0. The
  * cluster's state is in L1 (the runtime's reserved variables) and the domain is read from
  * mhartid inline, so that a read costs about what rt_cycles does. */
 typedef struct {
@@ -178,7 +178,7 @@ static inline int pi_rt_on_fc(void) {
 #endif
 
 /* The counters themselves, read inline on GAP8 when the address map is on the include path
- * (the flow's builds): the FC's PCCR(0) CSR, the cluster timer's low word; else rt_cycles. */
+ * (the flow's builds): the FC timer's or the cluster timer's low word; else rt_cycles. */
 #if defined(__riscv) && defined(__has_include)
 #if __has_include("gap8_map.h")
 #include "gap8_map.h"
@@ -189,11 +189,9 @@ static inline int pi_rt_on_fc(void) {
 static inline uint32_t pi_rt_cycles(int on_fc) {
 #ifdef PI_RT_INLINE_CYCLES
   uint32_t c;
-  if (on_fc) {
-    __asm__ volatile(".insn i 0x73, 2, %0, x0, 1920" : "=r"(c)); /* csrr c, 0x780 */
-    return c;
-  }
-  return *(volatile uint32_t*)(uintptr_t)RT_MAP_CL_TIMER_CNT_LO;
+  /* The FC's timer, not its cycle counter, which stops while the FC sleeps in wfi. */
+  c = *(volatile uint32_t*)(uintptr_t)(on_fc ? RT_MAP_FC_TIMER_CNT_LO : RT_MAP_CL_TIMER_CNT_LO);
+  return c;
 #else
   (void)on_fc;
   return rt_cycles();
