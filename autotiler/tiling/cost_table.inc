@@ -1,40 +1,40 @@
 // Cost-model constants, measured on gap8-emu. Regenerate with:
-//   autotiler calibrate --plans 4 --rounds 3 --graph graphs/dronet.yaml (gap8-emu, 36 runs, 714 samples)
+//   autotiler calibrate --plans 4 --rounds 2 --graph graphs/dronet.yaml (gap8-emu, 32 runs, 636 samples)
 // Included by cost_model.cc inside a function that fills CostTable t.
-t.source = "autotiler calibrate --plans 4 --rounds 3 --graph graphs/dronet.yaml (gap8-emu, 36 runs, 714 samples)";
-t.dma_setup = 140.863;
+t.source = "autotiler calibrate --plans 4 --rounds 2 --graph graphs/dronet.yaml (gap8-emu, 32 runs, 636 samples)";
+t.dma_setup = 317.068;
 t.dma_per_byte = 0.122768;
 t.dma_per_line = 0.0759;
 t.fork = 0;
-t.step = 161.226;
+t.step = 118;
 t.conv = {
-    {5, 2, 4, Mode::kPerInputChannel, 0, 0.0346413, 0.866035, 0.866035, 55.784, 3.46414, 0.0346413},
-    {3, 1, 2, Mode::kPerInputChannel, 3723.38, 0.529229, 8.90088, 4.76306, 3.59649, 0, 0},
-    {3, 2, 2, Mode::kPerInputChannel, 2142.96, 0.542704, 6.91484, 4.88434, 1.69288, 211.762, 0.0473889},
-    {1, 2, 3, Mode::kPerInputChannel, 45.8994, 1.6939, 15.2989, 1.6939, 0, 0, 0.395125},
-    {1, 1, 3, Mode::kPerInputChannel, 318, 0.463523, 28.0312, 0.463523, 16.4561, 0, 0.890606},
-    {5, 1, 2, Mode::kPerInputChannel, 4315.75, 3.74114, 80.9329, 93.5286, 0, 21.658, 0},
-    {5, 2, 1, Mode::kPerInputChannel, 0, 0, 0, 0, 73.6114, 0, 0},
-    {3, 2, 1, Mode::kPerInputChannel, 588.983, 0.0225122, 0.20261, 0.20261, 54.3787, 23.6572, 0.0225121},
-    {1, 1, 1, Mode::kPerInputChannel, 1199.05, 0.484473, 0.484473, 0.484473, 97.9986, 0, 0.242237},
-    {1, 2, 1, Mode::kPerInputChannel, 1674.58, 0.0970296, 0.0970295, 0.0970295, 28.5825, 0, 0.0970295},
-    {5, 2, 2, Mode::kPerInputChannel, 93.5929, 0.540198, 48.5928, 13.5049, 0, 0, 0.0718264},
-    {5, 2, 4, Mode::kInt32, 0, 0.0346413, 0.866035, 0.866035, 55.784, 3.46414, 0.0346413},
-    {3, 1, 1, Mode::kInt32, 0, 0.257607, 56.4586, 2.31846, 6.61822, 0, 0.038425},
-    {3, 2, 1, Mode::kInt32, 716.402, 0, 16.7779, 0, 11.0186, 16.4864, 0.457984},
-    {1, 2, 1, Mode::kInt32, 898.087, 0, 7.87629, 0, 8.97972, 0, 0.0481168},
-    {1, 1, 1, Mode::kInt32, 0, 0, 44.3801, 0, 3.86964, 0, 0},
-    {5, 1, 1, Mode::kInt32, 0, 0, 53.7398, 0, 0, 0, 0.760126},
-    {5, 2, 1, Mode::kInt32, 0, 0.0989751, 14.6789, 2.47438, 22.451, 0, 0.229558},
+    {5, 2, 4, Mode::kPerInputChannel, 0, 0.0341112, 0.85278, 0.85278, 70.211, 3.41112, 0.0341112},
+    {3, 1, 2, Mode::kPerInputChannel, 9270.74, 0.486016, 8.94379, 4.37415, 7.84552, 0, 0},
+    {3, 2, 2, Mode::kPerInputChannel, 7946.35, 0.503134, 9.24519, 4.52821, 3.98222, 226.987, 0.0138811},
+    {1, 2, 3, Mode::kPerInputChannel, 36.7643, 1.23781, 22.1977, 1.23781, 0, 0, 1.12995},
+    {1, 1, 3, Mode::kPerInputChannel, 635.64, 0.497563, 28.0868, 0.497563, 17.0616, 0, 0.919796},
+    {5, 1, 2, Mode::kPerInputChannel, 4207.41, 3.8517, 80.3772, 96.2925, 0, 13.6539, 0},
+    {5, 2, 1, Mode::kPerInputChannel, 845.043, 0, 0, 0, 79.2269, 0, 0},
+    {3, 2, 1, Mode::kPerInputChannel, 315.203, 0, 0, 0, 41.942, 13.0965, 1.23622},
+    {1, 1, 1, Mode::kPerInputChannel, 1868.23, 0.0473165, 0.0473165, 0.0473165, 103.453, 0, 0.0236582},
+    {1, 2, 1, Mode::kPerInputChannel, 3427.62, 0, 0, 0, 31.0426, 0, 0},
+    {5, 2, 2, Mode::kPerInputChannel, 8293.07, 0.623163, 26.0863, 15.5791, 3.17698, 0, 0},
+    {5, 2, 4, Mode::kInt32, 0, 0.0353161, 0.882905, 0.882905, 68.6517, 3.53162, 0.0353161},
+    {3, 1, 1, Mode::kInt32, 2293.06, 0.243171, 54.9619, 2.18854, 10.7063, 0, 0.0382291},
+    {3, 2, 1, Mode::kInt32, 3272.12, 0.0272196, 14.114, 0.244978, 13.0098, 24.023, 0.424939},
+    {1, 2, 1, Mode::kInt32, 2944.21, 0, 6.85126, 0, 10.1889, 0, 0.0931953},
+    {1, 1, 1, Mode::kInt32, 2574.56, 0, 41.5276, 0, 4.01743, 0, 0},
+    {5, 1, 1, Mode::kInt32, 0, 0, 54.0139, 0, 27.729, 0, 0.552748},
+    {5, 2, 1, Mode::kInt32, 1906.19, 0.0841772, 13.0927, 2.10443, 25.1755, 0, 0.259942},
 };
-t.pool_fixed = 209.748;
-t.pool_per_out = 80.6742;
-t.relu_fixed = 198.707;
-t.relu_per_elem = 1.69582;
-t.add_fixed = 234.539;
-t.add_per_elem = 6.33452;
-t.linear_fixed = 339.683;
-t.linear_per_mac = 9.51508;
-t.linear_per_out = 0;
-t.l3_setup = 358.716;
-t.l3_per_byte = 0.155565;
+t.pool_fixed = 252.231;
+t.pool_per_out = 87.4693;
+t.relu_fixed = 356.729;
+t.relu_per_elem = 1.67192;
+t.add_fixed = 299.971;
+t.add_per_elem = 6.58445;
+t.linear_fixed = 314.211;
+t.linear_per_mac = 10.2059;
+t.linear_per_out = 3.72297;
+t.l3_setup = 623.85;
+t.l3_per_byte = 0.155489;

@@ -690,11 +690,11 @@ static void node4_conv4(void* arg) {
 }
 
 /* ---- node 5 "add1": add, 32x25x25 -> 32x25x25
- * Tiling: spatial elems=5000/4, 40000 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=6668/3, 53344 bytes of L1; the result is computed in place in the input tile. */
 #define N5_N 20000 /* elements */
-#define N5_E_T 5000 /* elements per tile */
-#define N5_NT 4 /* tiles */
-#define N5_L1_BYTES 40000 /* L1 block of this node */
+#define N5_E_T 6668 /* elements per tile */
+#define N5_NT 3 /* tiles */
+#define N5_L1_BYTES 53344 /* L1 block of this node */
 
 /* Node 5 "add1" on cluster core 0. */
 static void node5_add1(void* arg) {
@@ -703,8 +703,8 @@ static void node5_add1(void* arg) {
   const int16_t* in2 = (const int16_t*)(ctx->l2 + DRONET_L2_CONV4); /* conv4 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_ADD1); /* add1, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N5_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10000)}; /* input tile, result computed in place: 10000 bytes, double-buffered */
-  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 20000), (int16_t*)(l1 + 30000)}; /* second input tile: 10000 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 13336)}; /* input tile, result computed in place: 13336 bytes, double-buffered */
+  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 26672), (int16_t*)(l1 + 40008)}; /* second input tile: 13336 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t in2_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -794,7 +794,7 @@ static void node6_relu2(void* arg) {
 }
 
 /* ---- node 7 "conv5": set_bias + conv 3x3/2 pad 1 + relu, 32x25x25 -> 64x13x13
- * Tiling: feature h=13/1 kin=4/8 kout=32/2 w=per_step (output channels over the cores), 51472 bytes of L1.
+ * Tiling: feature h=13/1 kin=3/11 kout=64/1 w=per_step (output channels over the cores), 49424 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N7_CIN 32 /* input channels */
 #define N7_H 25 /* input rows */
@@ -804,13 +804,13 @@ static void node6_relu2(void* arg) {
 #define N7_WO 13 /* output columns */
 #define N7_WC 13 /* conv output columns (before pooling) */
 #define N7_KK 9 /* taps per filter */
-#define N7_KIN_T 4 /* input channels per K_in tile */
-#define N7_NKIN 8 /* K_in tiles */
-#define N7_KOUT_T 32 /* output channels per K_out tile */
-#define N7_NKOUT 2 /* K_out tiles */
+#define N7_KIN_T 3 /* input channels per K_in tile */
+#define N7_NKIN 11 /* K_in tiles */
+#define N7_KOUT_T 64 /* output channels per K_out tile */
+#define N7_NKOUT 1 /* K_out tiles */
 #define N7_NH 1 /* row tiles */
-#define N7_STEPS 16 /* NKOUT * NH * NKIN */
-#define N7_L1_BYTES 51472 /* L1 block of this node */
+#define N7_STEPS 11 /* NKOUT * NH * NKIN */
+#define N7_L1_BYTES 49424 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -848,11 +848,11 @@ static void node7_conv5(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV5_PARAMS + 36864); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV5); /* conv5, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N7_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 5000)}; /* input tile [kin][rows][w]: 5000 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 10000), (int16_t*)(l1 + 12304)}; /* weights of a step [kout][kin][k][k]: 2304 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 14608); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 14736), (int16_t*)(l1 + 25552)}; /* output tile [kout][rows][w]: 10816 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36368); /* kernel scratch (bk_conv_buffer_size): 15104 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 3752)}; /* input tile [kin][rows][w]: 3752 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 7504), (int16_t*)(l1 + 10960)}; /* weights of a step [kout][kin][k][k]: 3456 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 14416); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out = (int16_t*)(l1 + 14544); /* output tile [kout][rows][w]: 21632 bytes */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36176); /* kernel scratch (bk_conv_buffer_size): 13248 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -872,7 +872,7 @@ static void node7_conv5(void* arg) {
       /* Row tiles */
       const net_rows_t* r = &n7_rows[t];
       const int o = a * N7_NH + t; /* output tile */
-      int16_t* const y = l1_out[o & 1];
+      int16_t* const y = l1_out;
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N7_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
@@ -1056,7 +1056,7 @@ static void node8_conv6(void* arg) {
 }
 
 /* ---- node 9 "conv7": set_bias + conv 1x1/2 pad 0, 32x25x25 -> 64x13x13
- * Tiling: feature h=13/1 kin=32/1 kout=16/4 w=per_kout (output channels over the cores), 52992 bytes of L1.
+ * Tiling: spatial h=13/1 kin=32/1 kout=16/4 w=per_kout (output rows over the cores), 52992 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N9_CIN 32 /* input channels */
 #define N9_H 25 /* input rows */
@@ -1158,7 +1158,7 @@ static void node9_conv7(void* arg) {
         args.pad_right = 0;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N9_NKIN - 1);
         args.relu = 0;
@@ -1179,11 +1179,11 @@ static void node9_conv7(void* arg) {
 }
 
 /* ---- node 10 "add2": add, 64x13x13 -> 64x13x13
- * Tiling: spatial elems=3606/3, 28864 bytes of L1; the result is computed in place in the input tile. */
+ * Tiling: spatial elems=5408/2, 43264 bytes of L1; the result is computed in place in the input tile. */
 #define N10_N 10816 /* elements */
-#define N10_E_T 3606 /* elements per tile */
-#define N10_NT 3 /* tiles */
-#define N10_L1_BYTES 28864 /* L1 block of this node */
+#define N10_E_T 5408 /* elements per tile */
+#define N10_NT 2 /* tiles */
+#define N10_L1_BYTES 43264 /* L1 block of this node */
 
 /* Node 10 "add2" on cluster core 0. */
 static void node10_add2(void* arg) {
@@ -1192,8 +1192,8 @@ static void node10_add2(void* arg) {
   const int16_t* in2 = (const int16_t*)(ctx->l2 + DRONET_L2_CONV7); /* conv7 */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_ADD2); /* add2, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N10_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 7216)}; /* input tile, result computed in place: 7216 bytes, double-buffered */
-  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 14432), (int16_t*)(l1 + 21648)}; /* second input tile: 7216 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 10816)}; /* input tile, result computed in place: 10816 bytes, double-buffered */
+  int16_t* const l1_in2[2] = {(int16_t*)(l1 + 21632), (int16_t*)(l1 + 32448)}; /* second input tile: 10816 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t in2_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -1283,7 +1283,7 @@ static void node11_relu3(void* arg) {
 }
 
 /* ---- node 12 "conv8": set_bias + conv 3x3/2 pad 1 + relu, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=13/5 kout=32/4 w=per_step (output channels over the cores), 51936 bytes of L1.
+ * Tiling: feature h=7/1 kin=8/8 kout=64/2 w=per_step (output channels over the cores), 55072 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N12_CIN 64 /* input channels */
 #define N12_H 13 /* input rows */
@@ -1293,13 +1293,13 @@ static void node11_relu3(void* arg) {
 #define N12_WO 7 /* output columns */
 #define N12_WC 7 /* conv output columns (before pooling) */
 #define N12_KK 9 /* taps per filter */
-#define N12_KIN_T 13 /* input channels per K_in tile */
-#define N12_NKIN 5 /* K_in tiles */
-#define N12_KOUT_T 32 /* output channels per K_out tile */
-#define N12_NKOUT 4 /* K_out tiles */
+#define N12_KIN_T 8 /* input channels per K_in tile */
+#define N12_NKIN 8 /* K_in tiles */
+#define N12_KOUT_T 64 /* output channels per K_out tile */
+#define N12_NKOUT 2 /* K_out tiles */
 #define N12_NH 1 /* row tiles */
-#define N12_STEPS 20 /* NKOUT * NH * NKIN */
-#define N12_L1_BYTES 51936 /* L1 block of this node */
+#define N12_STEPS 16 /* NKOUT * NH * NKIN */
+#define N12_L1_BYTES 55072 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
@@ -1337,11 +1337,11 @@ static void node12_conv8(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV8_PARAMS + 147456); /* bias [128] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV8); /* conv8, 128x7x7 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N12_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4400)}; /* input tile [kin][rows][w]: 4400 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 8800), (int16_t*)(l1 + 16288)}; /* weights of a step [kout][kin][k][k]: 7488 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 23776); /* bias [cout]: 256 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 24032), (int16_t*)(l1 + 27168)}; /* output tile [kout][rows][w]: 3136 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 30304); /* kernel scratch (bk_conv_buffer_size): 21632 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 2704)}; /* input tile [kin][rows][w]: 2704 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 5408), (int16_t*)(l1 + 14624)}; /* weights of a step [kout][kin][k][k]: 9216 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 23840); /* bias [cout]: 256 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 24096), (int16_t*)(l1 + 30368)}; /* output tile [kout][rows][w]: 6272 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36640); /* kernel scratch (bk_conv_buffer_size): 18432 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};

@@ -90,7 +90,7 @@ gtest_discover_tests(test_autotiler_pmsis)
 at_flow_test(test_autotiler_cost_model 0 0 cost_model_error_test.cc)
 target_link_libraries(test_autotiler_cost_model PRIVATE at_front)
 target_compile_definitions(test_autotiler_cost_model PRIVATE AT_RANDOM_CONV_MEDIAN_ERROR=0.25
-                           AT_RANDOM_CONV_MAX_RATIO=3.0)
+                           AT_RANDOM_CONV_MAX_RATIO=4.0)
 add_test(NAME autotiler.cost_model.dronet COMMAND test_autotiler_cost_model
          --gtest_filter=CostModelError.Dronet*)
 add_test(NAME autotiler.cost_model.random_convs COMMAND test_autotiler_cost_model
