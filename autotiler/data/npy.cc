@@ -114,8 +114,8 @@ class HeaderParser {
       if (i_ >= s_.size() || !std::isdigit(static_cast<unsigned char>(s_[i_]))) return false;
       int64_t v = 0;
       while (i_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[i_]))) {
+        if (v > ((int64_t(1) << 62) - 9) / 10) return false;  // v * 10 + 9 stays below 2^62
         v = v * 10 + (s_[i_++] - '0');
-        if (v > (int64_t(1) << 62)) return false;
       }
       out->push_back(v);
       skip();

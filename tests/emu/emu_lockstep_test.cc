@@ -207,6 +207,7 @@ TEST(Lockstep, GuestCorpusIdentical) {
     }
     closedir(d);
   }
+  if (elfs.empty()) GTEST_SKIP() << "no guest programs under " << root << " (AT_GUEST=OFF)";
   ASSERT_GE(elfs.size(), 20u) << root;
   for (const std::string& elf : elfs) {
     // Timelines of the long programs would be hundreds of MB: their statistics suffice.

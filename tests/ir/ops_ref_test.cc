@@ -303,7 +303,7 @@ TEST(Fixed16Ref, GroupedAsymmetricConvBothModes) {
                 }
               // 32-bit wrapping, as on the core
               if (mode == Mode::kPerInputChannel)
-                state = sat(int32_t(uint32_t(int32_t(uint32_t(state << shift) + uint32_t(dot))) +
+                state = sat(int32_t(uint32_t(int32_t((uint32_t(state) << shift) + uint32_t(dot))) +
                                     uint32_t(half)) >>
                             shift);
               else
