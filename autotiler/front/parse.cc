@@ -608,10 +608,9 @@ bool read_input(Reader& r, const Reader::Entry& e, DType graph_dtype, Graph* g) 
   if (!x->value.IsSequence() || x->value.size() != 3)
     return r.fail(Reader::mark_or(x->value, x->key_node.Mark()),
                   "'shape' must be a sequence [C, H, W]" +
-                      (x->value.IsSequence()
-                           ? ", got " + std::to_string(x->value.size()) + " element" +
-                                 (x->value.size() == 1 ? "" : "s")
-                           : Reader::got(x->value)));
+                      (x->value.IsSequence() ? ", got " + std::to_string(x->value.size()) +
+                                                   " element" + (x->value.size() == 1 ? "" : "s")
+                                             : Reader::got(x->value)));
   int64_t dims[3];
   const char* dn[] = {"C", "H", "W"};
   for (int i = 0; i < 3; ++i)
@@ -724,6 +723,47 @@ bool read_graph(Reader& r, const YAML::Node& root, Graph* g, SourceMap* src) {
 namespace {
 
 constexpr int kMaxExtends = 8;
+
+// Where a second YAML document starts (0-based line and column of its first content, or of
+// its "---" when it has none): a "---" or "..." marker at column 0 after the first
+// document's content. Markers cannot stand at column 0 inside a document, so no parse is
+// needed.
+bool second_document(const std::string& text, int* line, int* col) {
+  auto marker = [](const std::string& l, const char* m) {
+    return l.compare(0, 3, m) == 0 &&
+           (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+  };
+  bool content = false, ended = false;
+  int marker_line = -1;
+  size_t start = 0;
+  for (int n = 0; start <= text.size(); ++n) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string l = text.substr(start, end - start);
+    start = end + 1;
+    size_t from = 0;
+    if (marker(l, "---")) {
+      if (content) ended = true;
+      if (ended && marker_line < 0) marker_line = n;
+      from = 3;
+    } else if (marker(l, "...")) {
+      if (content) ended = true;
+      continue;
+    }
+    const size_t c = l.find_first_not_of(" \t\r", from);
+    if (c == std::string::npos || l[c] == '#') continue;
+    if (ended) {
+      *line = n;
+      *col = int(c);
+      return true;
+    }
+    content = true;
+  }
+  if (marker_line < 0) return false;
+  *line = marker_line;
+  *col = 0;
+  return true;
+}
 
 bool parse_impl(const std::string& text, const std::string& file_name, int depth, Graph* g,
                 std::string* err);
@@ -882,17 +922,16 @@ bool parse_impl(const std::string& text, const std::string& file_name, int depth
   SourceMap src;
   bool ok = false;
   try {
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    const YAML::Node root = docs.empty() ? YAML::Node() : docs[0];
-    Reader r(&d);
-    if (docs.size() > 1) {
-      // yaml-cpp marks a document by its first node; "---" is the line above.
-      const YAML::Mark m = docs[1].Mark();
-      d.error(d.loc(m.line, m.column),
+    // Found by its marker, not by YAML::LoadAll: LoadAll can loop on a broken later document.
+    int doc_line = 0, doc_col = 0;
+    if (second_document(text, &doc_line, &doc_col)) {
+      d.error(d.loc(doc_line, doc_col),
               "a second YAML document: a graph file holds one (remove the '---' before it)");
       *err = d.str();
       return false;
     }
+    const YAML::Node root = YAML::Load(text);
+    Reader r(&d);
     if (root.IsMap() && root["extends"])
       ok = read_extends(r, root, file_name, depth, g);
     else
