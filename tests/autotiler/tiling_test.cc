@@ -211,7 +211,8 @@ TEST(CostTable, ComputeIsTheCoefficientRowTimesTheFeatures) {
     CostTable copy = t;
     const size_t rows = copy.conv.size();
     const std::vector<double*> row = op_def(n.nk.kind).cost_row(&copy, n.nk);
-    ASSERT_EQ(copy.conv.size(), rows) << "the table has no row for " << g.nodes[size_t(n.nk.node)].name;
+    ASSERT_EQ(copy.conv.size(), rows)
+        << "the table has no row for " << g.nodes[size_t(n.nk.node)].name;
     for (size_t i = 0; i < row.size(); ++i) v += *row[i] * f.v[i];
     EXPECT_NEAR(v, n.best.cost.compute, 1e-6 * (1 + v)) << to_string(n.nk.kind);
     EXPECT_GE(f.v[0], double(n.best.steps()) * (n.nk.kind == OpKind::kConv ? 1 : 0));

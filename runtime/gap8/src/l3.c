@@ -46,7 +46,7 @@ void __rt_l3_pump(void) {
 
 rt_l3_id_t rt_l3_read_async(void* l2, uint32_t l3_offset, uint32_t size) {
   if (size == 0) return -1; /* nothing to wait for */
-  for (;;) { /* a full queue has a chunk in flight: its end is an event */
+  for (;;) {                /* a full queue has a chunk in flight: its end is an event */
     __rt_l3_pump();
     if (q_tail - q_done < RT_L3_QUEUE) break;
     rt_fc_wait_event();
