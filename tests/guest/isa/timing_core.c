@@ -22,17 +22,32 @@ static volatile uint32_t perf_out[2];
   ".balign 4\n sw t6, 0(t5)\n"
 #define END "sw t6, 4(t5)\n"
 
-#define NAMES(X)                                                                                   \
-  X(n_ld_indep, "ld_indep")                                                                        \
-  X(n_ld_dep, "ld_dep")                                                                            \
-  X(n_br_taken, "br_taken")                                                                        \
-  X(n_br_not, "br_not_taken") X(n_jal, "jal") X(n_hwloop, "hwloop") X(n_mulh, "mulh")              \
-      X(n_div1, "div_1") X(n_div16, "div_65536") X(n_csr, "csr") X(n_l2, "l2_load")                \
-          X(n_jalr_dep, "jalr_dep") X(n_misal, "misaligned_l1") X(n_mac, "mac_dot")                \
-              X(n_br_c0, "br_to_c_0mod4") X(n_br_c2, "br_to_c_2mod4") X(n_br_w0, "br_to_32_0mod4") \
-                  X(n_br_w2, "br_to_32_2mod4") X(n_jal_c2, "jal_to_c_2mod4")                       \
-                      X(n_jal_w2, "jal_to_32_2mod4") X(n_jalr_w2, "jalr_to_32_2mod4")              \
-                          X(n_dma256, "dma_256") X(n_dma16k, "dma_16k")
+// clang-format off
+#define NAMES(X) \
+  X(n_ld_indep, "ld_indep") \
+  X(n_ld_dep, "ld_dep") \
+  X(n_br_taken, "br_taken") \
+  X(n_br_not, "br_not_taken") \
+  X(n_jal, "jal") \
+  X(n_hwloop, "hwloop") \
+  X(n_mulh, "mulh") \
+  X(n_div1, "div_1") \
+  X(n_div16, "div_65536") \
+  X(n_csr, "csr") \
+  X(n_l2, "l2_load") \
+  X(n_jalr_dep, "jalr_dep") \
+  X(n_misal, "misaligned_l1") \
+  X(n_mac, "mac_dot") \
+  X(n_br_c0, "br_to_c_0mod4") \
+  X(n_br_c2, "br_to_c_2mod4") \
+  X(n_br_w0, "br_to_32_0mod4") \
+  X(n_br_w2, "br_to_32_2mod4") \
+  X(n_jal_c2, "jal_to_c_2mod4") \
+  X(n_jal_w2, "jal_to_32_2mod4") \
+  X(n_jalr_w2, "jalr_to_32_2mod4") \
+  X(n_dma256, "dma_256") \
+  X(n_dma16k, "dma_16k")
+// clang-format on
 #define DEF(sym, str) const char sym[] = str;
 NAMES(DEF)
 
