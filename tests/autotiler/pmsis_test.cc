@@ -320,6 +320,11 @@ TEST(Pmsis, GenerateIsTheSameFromAnyFolder) {
 // The autotiler binary holds no path of the build tree (it finds autotiler_flow.txt at run
 // time); debug information, when the build has it, names its sources and is left out.
 TEST(Pmsis, TheAutotilerHoldsNoBuildPath) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer names each module's source in its global-variable metadata, and a
+  // generated source lives in the build tree: the check is for the builds that ship.
+  GTEST_SKIP() << "an AddressSanitizer build names its sources: the check applies to others";
+#endif
   const std::string d = fresh_dir("binary");
   ProcessResult r = sh("objcopy --strip-debug " AT_AUTOTILER " " + d +
                            "/autotiler && grep -c '" AT_BUILD_DIR "' " + d + "/autotiler",
