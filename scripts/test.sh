@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Each stage's heading carries the seconds since the start: the log shows where CI time goes.
-stage() { stage "[$SECONDS s] $*"; }
+stage() { echo "== [$SECONDS s] $*"; }
 AT_WITH_BROWSER=1 scripts/setup.sh  # chromium: the report's screenshot test
 # Chromium was installed just above, so the screenshot test must run, not skip.
 export AT_REQUIRE_BROWSER=1
