@@ -26,7 +26,8 @@ inline uint32_t ub(uint32_t v, int i) {
   return (v >> (8 * i)) & 0xff;
 }
 
-inline uint32_t simd_b(const Decoded* d, const uint32_t* x, bool h) {
+__attribute__((always_inline)) inline uint32_t simd_b(const Decoded* d, const uint32_t* x,
+                                                     bool h) {
   if (d->mode == 0) return x[d->rs2];
   if (d->mode == 1)
     return h ? (x[d->rs2] & 0xffff) * 0x00010001u : (x[d->rs2] & 0xff) * 0x01010101u;
@@ -138,6 +139,7 @@ void Machine::run_core(Core& c, uint64_t limit, uint64_t ahead_limit) {
   // Instructions that start before lim run as in lockstep (every other core is past them);
   // then, up to ahead_limit, only private ones (run-ahead, after a checkpoint).
   uint64_t cycle = c.cycle, cyc = 0, lim = limit;
+  uint64_t icount = c.instret, ccount = c.compressed;  // retired, compressed
   const bool itr = itrace_ != nullptr;  // trace: every instruction through fetch
   // The instruction cache of the fetch window when the code there is cached (else null),
   // and the bytes [fl, fl + fsp) an instruction may come from without a fetch that matters:
@@ -160,11 +162,13 @@ void Machine::run_core(Core& c, uint64_t limit, uint64_t ahead_limit) {
 #define IMM (static_cast<uint32_t>(d->imm))
 
 #define LAST_WR() bit(c.last_rd)
-#define SYNC()        \
-  {                   \
-    c.pc = pc;        \
-    c.cycle = cycle;  \
-    c.load_mask = lm; \
+#define SYNC()             \
+  {                        \
+    c.pc = pc;             \
+    c.cycle = cycle;       \
+    c.load_mask = lm;      \
+    c.instret = icount;    \
+    c.compressed = ccount; \
   }
   // A device access, sleep or exit asks to leave after this instruction.
 #define AFTER_CALL() \
@@ -393,8 +397,8 @@ void Machine::run_core(Core& c, uint64_t limit, uint64_t ahead_limit) {
     }                                                                              \
     if (d->writes_sp && x[2] < c.stack_limit) goto stack_overflow;                 \
     cycle += cyc;                                                                  \
-    c.instret++;                                                                   \
-    c.compressed += d->len == 2;                                                   \
+    icount++;                                                                      \
+    ccount += d->len == 2;                                                         \
     c.last_rd = d->rd;                                                             \
     if (cycle >= lim) goto leave_next;                                             \
     pc = npc;                                                                      \
@@ -445,7 +449,7 @@ boundary:
   off = pc - fbase;
   if (off >= fsize) goto leave;
   d = &dec[off >> 1];
-  if (d->op == OP_INVALID || op_shared(static_cast<Op>(d->op))) goto leave;
+  if (kAhead[d->op] == &&ahead_stop) goto leave;  // shared, or not decoded (OP_INVALID)
   SYNC();
   if (fic) c.wlo = fl, c.wsize = fsp, c.wext = fext, c.wep = fic->epoch();
   c.save_checkpoint();

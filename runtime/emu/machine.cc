@@ -767,28 +767,24 @@ void Machine::run_ahead(uint64_t time_limit) {
   const uint64_t limit_cycle[2] = {
       time_limit == kNever ? kNever : (time_limit + clk_.cl_period - 1) / clk_.cl_period,
       time_limit == kNever ? kNever : (time_limit + clk_.fc_period - 1) / clk_.fc_period};
-  // The cores by (next instruction's tick, index): the first runs, the second bounds it.
-  // After a run only the first moves (it goes later); sleeping, waking and starting cores
-  // and settle() ask for a full sort (a few compares of nine entries).
-  int order[kNumCores];
-  for (int i = 0; i < kNumCores; ++i) order[i] = i;
-  // (tick, index) as one number: the ticks stay below 2^58 (run()), kNever sorts last.
-  auto before = [&](int a, int b) {
-    return ((pos_[a] << 4) | static_cast<uint64_t>(a)) <
-           ((pos_[b] << 4) | static_cast<uint64_t>(b));
-  };
+  // The cores by (next instruction's tick, index), as sorted keys tick << 4 | index (the
+  // ticks stay below 2^58, run(); a sleeping core's kNever sorts last): the first runs, the
+  // second bounds it. After a run only the first moves (it goes later: a branchless merge);
+  // sleeping, waking and starting cores and settle() ask for a full sort.
+  uint64_t key[kNumCores];
+  auto key_of = [&](int i) { return (pos_[i] << 4) | static_cast<uint64_t>(i); };
   reorder_ = true;
   while (!stop_) {
     if (reorder_) {
       reorder_ = false;
-      for (int i = 1; i < kNumCores; ++i) {
-        const int v = order[i];
+      for (int i = 0; i < kNumCores; ++i) {
+        const uint64_t v = key_of(i);
         int j = i;
-        for (; j > 0 && before(v, order[j - 1]); --j) order[j] = order[j - 1];
-        order[j] = v;
+        for (; j > 0 && v < key[j - 1]; --j) key[j] = key[j - 1];
+        key[j] = v;
       }
     }
-    int best = order[0], sec = order[1];
+    int best = static_cast<int>(key[0] & 15), sec = static_cast<int>(key[1] & 15);
     const uint64_t bt = pos_[best], st = pos_[sec];
     if (bt == kNever) best = -1;
     if (st == kNever) sec = -1;
@@ -806,7 +802,7 @@ void Machine::run_ahead(uint64_t time_limit) {
     // Safe: start tick t < cap, and before the second core (at its tick too if its index
     // is higher).
     const uint64_t cap = std::min(te, time_limit);
-    const uint64_t tie = best < sec ? 1 : 0;
+    const uint64_t tie = static_cast<uint64_t>(best < sec);
     uint64_t lc;
     if (sec >= 0 && st + tie <= cap) {
       const Core& o = cores_[sec];
@@ -818,12 +814,19 @@ void Machine::run_ahead(uint64_t time_limit) {
     const uint64_t ahead = lc >= lim_c || lim_c - lc < kQuantum ? lim_c : lc + kQuantum;
     running_ = &c;
     run_core(c, lc, ahead);
-    if (c.state == CoreState::kRunning) pos_[best] = c.cycle * c.period;
-    if (!reorder_) {  // it went later: back in from the end, where it usually belongs
-      for (int i = 0; i + 1 < kNumCores; ++i) order[i] = order[i + 1];
-      int j = kNumCores - 1;
-      for (; j > 0 && before(best, order[j - 1]); --j) order[j] = order[j - 1];
-      order[j] = best;
+    const uint64_t np = c.cycle * c.period;
+    pos_[best] = c.state == CoreState::kRunning ? np : pos_[best];
+    if (!reorder_) {
+      // key[0] leaves, k enters: r[i] = min(key[i + 1], max(key[i], k)) with key[0] below
+      // every key and key[kNumCores] above.
+      const uint64_t k = key_of(best);
+      uint64_t lo = 0;
+      for (int i = 0; i < kNumCores; ++i) {
+        const uint64_t hi = i + 1 < kNumCores ? key[i + 1] : kNever;
+        const uint64_t m = lo > k ? lo : k;
+        lo = hi;
+        key[i] = hi < m ? hi : m;
+      }
     }
   }
 }
