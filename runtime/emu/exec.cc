@@ -26,8 +26,7 @@ inline uint32_t ub(uint32_t v, int i) {
   return (v >> (8 * i)) & 0xff;
 }
 
-__attribute__((always_inline)) inline uint32_t simd_b(const Decoded* d, const uint32_t* x,
-                                                     bool h) {
+__attribute__((always_inline)) inline uint32_t simd_b(const Decoded* d, const uint32_t* x, bool h) {
   if (d->mode == 0) return x[d->rs2];
   if (d->mode == 1)
     return h ? (x[d->rs2] & 0xffff) * 0x00010001u : (x[d->rs2] & 0xff) * 0x01010101u;
@@ -140,7 +139,7 @@ void Machine::run_core(Core& c, uint64_t limit, uint64_t ahead_limit) {
   // then, up to ahead_limit, only private ones (run-ahead, after a checkpoint).
   uint64_t cycle = c.cycle, cyc = 0, lim = limit;
   uint64_t icount = c.instret, ccount = c.compressed;  // retired, compressed
-  const bool itr = itrace_ != nullptr;  // trace: every instruction through fetch
+  const bool itr = itrace_ != nullptr;                 // trace: every instruction through fetch
   // The instruction cache of the fetch window when the code there is cached (else null),
   // and the bytes [fl, fl + fsp) an instruction may come from without a fetch that matters:
   // the core's fetch buffer (Core::fline), or, while the cache is unchanged (its epoch), the
