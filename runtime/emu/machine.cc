@@ -769,7 +769,7 @@ void Machine::run_ahead(uint64_t time_limit) {
       time_limit == kNever ? kNever : (time_limit + clk_.fc_period - 1) / clk_.fc_period};
   // The cores by (next instruction's tick, index), as sorted keys tick << 4 | index (the
   // ticks stay below 2^58, run(); a sleeping core's kNever sorts last): the first runs, the
-  // second bounds it. After a run only the first moves (it goes later: a branchless merge);
+  // second bounds it. After a run only the first moves (replace_first_key);
   // sleeping, waking and starting cores and settle() ask for a full sort.
   uint64_t key[kNumCores];
   auto key_of = [&](int i) { return (pos_[i] << 4) | static_cast<uint64_t>(i); };
@@ -816,18 +816,7 @@ void Machine::run_ahead(uint64_t time_limit) {
     run_core(c, lc, ahead);
     const uint64_t np = c.cycle * c.period;
     pos_[best] = c.state == CoreState::kRunning ? np : pos_[best];
-    if (!reorder_) {
-      // key[0] leaves, k enters: r[i] = min(key[i + 1], max(key[i], k)) with key[0] below
-      // every key and key[kNumCores] above.
-      const uint64_t k = key_of(best);
-      uint64_t lo = 0;
-      for (int i = 0; i < kNumCores; ++i) {
-        const uint64_t hi = i + 1 < kNumCores ? key[i + 1] : kNever;
-        const uint64_t m = lo > k ? lo : k;
-        lo = hi;
-        key[i] = hi < m ? hi : m;
-      }
-    }
+    if (!reorder_) replace_first_key(key, kNumCores, key_of(best));
   }
 }
 

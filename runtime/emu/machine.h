@@ -27,6 +27,19 @@ class EventUnit;
 class Icache;
 class IcacheCtrl;
 
+// The scheduler's order (run_ahead): key[0..n) sorted ascending; key[0] leaves and k
+// enters, without a data-dependent branch: r[i] = min(key[i + 1], max(key[i], k)), with
+// key[0] taken as below every key and key[n] as above.
+inline void replace_first_key(uint64_t* key, int n, uint64_t k) {
+  uint64_t lo = 0;
+  for (int i = 0; i < n; ++i) {
+    const uint64_t hi = i + 1 < n ? key[i + 1] : UINT64_MAX;
+    const uint64_t m = lo > k ? lo : k;
+    lo = hi;
+    key[i] = hi < m ? hi : m;
+  }
+}
+
 class Machine : public Host {
  public:
   explicit Machine(const EmuConfig& cfg);

@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "emu_test_util.h"
+#include "machine.h"
 
 using namespace gap8emu;
 using namespace emutest;
@@ -126,6 +129,31 @@ void expect_same(const Both& b) {
 }
 
 }  // namespace
+
+// The run-ahead scheduler's order: after a run the first key leaves and the core's new key
+// enters; the result must be the sorted keys, whatever their values and ties.
+TEST(Lockstep, SortedOrderKeepsTheKeysSorted) {
+  std::mt19937_64 rng(16);
+  for (int n = 1; n <= kNumCores; ++n) {
+    for (int iter = 0; iter < 20000; ++iter) {
+      // Small ranges make ties and equal keys common; a sleeping core's key is near the top.
+      const uint64_t range = iter % 3 == 0 ? 4 : iter % 3 == 1 ? 64 : ~0ull;
+      auto draw = [&] {
+        const uint64_t v = rng() % 8 == 0 ? (~0ull << 4) | (rng() & 15) : rng();
+        return range == ~0ull ? v : v % range;
+      };
+      std::vector<uint64_t> key(static_cast<size_t>(n));
+      for (uint64_t& k : key) k = draw();
+      std::sort(key.begin(), key.end());
+      const uint64_t k = draw();
+      std::vector<uint64_t> want(key.begin() + 1, key.end());
+      want.push_back(k);
+      std::sort(want.begin(), want.end());
+      replace_first_key(key.data(), n, k);
+      ASSERT_EQ(key, want) << "n=" << n << " iteration " << iter;
+    }
+  }
+}
 
 TEST(Lockstep, ExitWhileAnotherCoreIsAhead) {
   auto exit_reg = cat(li(5, 0x1A1040A0), li(6, 0x80000003));
