@@ -48,7 +48,7 @@ add_test(NAME autotiler.property.host COMMAND test_autotiler_property
          --gtest_filter=Property.RandomGraphsOnTheHost)
 add_test(NAME autotiler.property.emu COMMAND test_autotiler_property
          --gtest_filter=Property.RandomGraphsOnTheEmulator)
-set_tests_properties(autotiler.property.host autotiler.property.emu PROPERTIES LABELS slow)
+set_tests_properties(autotiler.property.host autotiler.property.emu PROPERTIES LABELS slow COST 500)
 at_flow_test(test_autotiler_property_quick 8 0 property_test.cc)
 add_test(NAME autotiler.property.quick COMMAND test_autotiler_property_quick
          --gtest_filter=Property.RandomGraphsOnTheHost)

@@ -26,4 +26,5 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME cli.doc_examples
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/doc_examples.py ${CMAKE_SOURCE_DIR}
           ${CMAKE_BINARY_DIR})
-set_tests_properties(cli.doc_examples PROPERTIES LABELS slow)
+# COST: the longest tests start first, so they do not form the tail of a parallel run.
+set_tests_properties(cli.doc_examples PROPERTIES LABELS slow COST 1000)
