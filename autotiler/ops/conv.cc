@@ -229,6 +229,12 @@ class ConvOp final : public OpDef {
     return bk_buffer_size(args, conv_fields(), bk_conv_buffer_size);
   }
 
+  // acc's bytes (bk_conv_acc_size): the int32 sums of a K_in split, or with a fused pool in
+  // per_input_channel mode the int16 state of the tile's conv rows.
+  static uint32_t bk_conv_acc_size_of(const std::vector<BkArg>& args) {
+    return bk_buffer_size(args, conv_fields(), bk_conv_acc_size);
+  }
+
   // The kernel library's path for the node's calls (bk_conv_path), asked of the library on
   // the arguments of a whole-layer call: the path depends on the layer's shape, mode, shift
   // and pooling, not on its tiling (the one-channel paths need the whole sum in one call,
@@ -285,7 +291,7 @@ class ConvOp final : public OpDef {
   }
 
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {
-    return row_channel_tilings(nk, nk.pool_k == 0);  // fused pooling needs whole channels
+    return row_channel_tilings(nk, true);
   }
 
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
@@ -298,7 +304,6 @@ class ConvOp final : public OpDef {
     t->n_kin = ceil_div(cin, t->kin_tile);
     t->n_kout = ceil_div(cout, t->kout_tile);
     if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
-    if (nk.pool_k && t->n_kin != 1) return false;  // fused pooling needs whole channels
     t->in_resident = t->n_h == 1 && t->n_kin == 1;
     if (t->n_kout == 1 && (t->n_kin == 1 || t->n_h > 1))
       t->wmode = WeightsMode::kResident;
@@ -322,9 +327,14 @@ class ConvOp final : public OpDef {
     if (nk.has_bias) add_buffer(t, "bias", "bias [cout]", int64_t(cout) * 2, 1);
     add_buffer(t, "out", "output tile [kout][rows][w]",
                int64_t(t->kout_tile) * t->h_tile * nk.out.w * 2, t->n_kout * t->n_h > 1 ? 2 : 1);
-    if (nk.mode == Mode::kInt32 && t->n_kin > 1)
-      add_buffer(t, "acc", "int32 partial sums [kout][conv rows][w]",
-                 int64_t(t->kout_tile) * conv_rows * nk.conv_out.w * 4, 1);
+    // A K_in split keeps the state of the tile's conv rows in acc: int32 sums, or with a
+    // fused pool in per_input_channel mode the int16 state (out holds pooled rows only).
+    const int64_t acc = bk_conv_acc_size_of(conv_args(nk, *t, "", in_rows, conv_rows));
+    if (acc > 0)
+      add_buffer(t, "acc",
+                 nk.mode == Mode::kInt32 ? "int32 partial sums [kout][conv rows][w]"
+                                         : "int16 conv state before pooling [kout][conv rows][w]",
+                 acc, 1);
     t->scratch = bk_conv_buffer_size_of(conv_args(nk, *t, "", in_rows, conv_rows));
     add_buffer(t, "scratch", "kernel scratch (bk_conv_buffer_size)", t->scratch, 1);
     cost_steps(nk, tab, false, conv_compute, t);

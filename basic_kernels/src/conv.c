@@ -4,6 +4,26 @@
 
 #include "conv_internal.h"
 
+/* Fused pooling over a K_in split: the pooled output needs whole sums, so every call runs
+ * the path on the unpooled conv tile with its state in acc, and the last one then finishes
+ * and pools (pool_finish). */
+static int pool_split(const bk_conv_args_t* a) {
+  return a->pool_k && !(a->first && a->last);
+}
+
+/* The arguments the path runs on: a pooled split's calls as unpooled, never-finishing calls
+ * (rounding, ReLU and pooling are pool_finish's) whose state is acc: the int32 sums, or in
+ * per_input_channel mode the int16 state [cout][out_h][out_w] as the path's output. */
+static const bk_conv_args_t* path_args(const bk_conv_args_t* a, bk_conv_args_t* tmp) {
+  if (!pool_split(a)) return a;
+  *tmp = *a;
+  tmp->pool_k = tmp->pool_stride = 0;
+  tmp->last = 0;
+  tmp->relu = 0;
+  if (a->mode == BK_MODE_PER_INPUT_CHANNEL) tmp->out = (int16_t*)a->acc;
+  return tmp;
+}
+
 int bk_conv_check(const bk_conv_args_t* a) {
   if (!a || !a->in || !a->w || !a->out) return BK_ERR_NULL;
   if (a->mode > BK_MODE_INT32 || a->scheme > BK_SCHEME_SPATIAL) return BK_ERR_PARAM;
@@ -20,10 +40,9 @@ int bk_conv_check(const bk_conv_args_t* a) {
     return BK_ERR_SHAPE;
   if (a->pool_k > 0) {
     if (a->pool_stride == 0) return BK_ERR_PARAM;
-    if (!a->first || !a->last) return BK_ERR_PARAM;
     if (a->pool_k > a->out_h || a->pool_k > a->out_w) return BK_ERR_SHAPE;
   }
-  if (a->mode == BK_MODE_INT32 && !(a->first && a->last) && !a->acc) return BK_ERR_NULL;
+  if (bk_conv_acc_size(a) > 0 && !a->acc) return BK_ERR_NULL;
   if (a->w_packed && bk__conv_path(a) != BK_PATH_DIRECT && ((uintptr_t)a->w & 3u))
     return BK_ERR_PARAM; /* packed weights are read as words */
   if (bk_conv_buffer_size(a) > 0 && (!a->scratch || ((uintptr_t)a->scratch & 3u)))
@@ -36,6 +55,8 @@ uint32_t bk__conv_team(const bk_conv_args_t* a) {
 }
 
 bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
+  bk_conv_args_t tmp;
+  a = path_args(a, &tmp);
   if (bk__c1_applies(a)) return BK_PATH_C1;
   if (bk__hwc_applies(a)) return BK_PATH_HWC;
   /* The state update of both needs 1 <= N <= 15 (p.insertr sets N >= 1 low bits). */
@@ -48,8 +69,17 @@ int bk_conv_path(const bk_conv_args_t* a) {
   return (int)bk__conv_path(a);
 }
 
+uint32_t bk_conv_acc_size(const bk_conv_args_t* a) {
+  if (!a || (a->first && a->last)) return 0;
+  const uint32_t n = (uint32_t)a->cout * a->out_h * a->out_w;
+  if (a->mode == BK_MODE_INT32) return n * (uint32_t)sizeof(int32_t);
+  return a->pool_k ? n * (uint32_t)sizeof(int16_t) : 0;
+}
+
 uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
   if (!a) return 0;
+  bk_conv_args_t tmp;
+  a = path_args(a, &tmp);
   switch (bk__conv_path(a)) {
     case BK_PATH_HWC:
       return bk__hwc_scratch(a);
@@ -133,8 +163,38 @@ static void direct_run(const bk_conv_args_t* a, int id, int nc) {
   }
 }
 
+/* The end of a pooled split (last call, after the barrier): per (channel, pooled row) of
+ * this core's share, each conv value of the window finished from acc (int32: rounding and
+ * saturation; per_input_channel: the int16 state is the value), the maximum, then ReLU
+ * (which commutes with the maximum). */
+static void pool_finish(const bk_conv_args_t* a, int id, int nc) {
+  const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
+  const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
+  const int i32 = a->mode == BK_MODE_INT32;
+  const int16_t* s16 = (const int16_t*)a->acc;
+  uint32_t lo, hi;
+  bk_split((uint32_t)a->cout * ph, id, nc, &lo, &hi);
+  for (uint32_t u = lo; u < hi; ++u) {
+    const uint32_t co = u / ph, r = u % ph;
+    const size_t row0 = ((size_t)co * a->out_h + r * ps) * ow;
+    int16_t* dst = a->out + (size_t)u * pw;
+    for (uint32_t px = 0; px < pw; ++px) {
+      int32_t m = INT16_MIN;
+      for (uint32_t j = 0; j < pk; ++j)
+        for (uint32_t i = 0; i < pk; ++i) {
+          const size_t e = row0 + j * ow + px * ps + i;
+          const int32_t v = i32 ? bk_sat16(bk_round_shift(a->acc[e], a->shift)) : s16[e];
+          if (v > m) m = v;
+        }
+      dst[px] = (int16_t)(a->relu && m < 0 ? 0 : m);
+    }
+  }
+}
+
 void bk_conv_q16(void* args) {
-  const bk_conv_args_t* a = (const bk_conv_args_t*)args;
+  const bk_conv_args_t* call = (const bk_conv_args_t*)args;
+  bk_conv_args_t tmp;
+  const bk_conv_args_t* a = path_args(call, &tmp);
   const int id = rt_core_id();
   const int nc = bk_team(a->nb_cores);
   switch (bk__conv_path(a)) {
@@ -154,10 +214,16 @@ void bk_conv_q16(void* args) {
       if (id < nc) direct_run(a, id, nc);
       break;
   }
+  if (pool_split(call) && call->last) {
+    rt_team_barrier(); /* every core's sums of the tile are in acc */
+    if (id < nc) pool_finish(call, id, nc);
+  }
 }
 
 uint32_t bk_conv_packed_weights_size(const bk_conv_args_t* a) {
   if (!a) return 0;
+  bk_conv_args_t tmp;
+  a = path_args(a, &tmp);
   switch (bk__conv_path(a)) {
     case BK_PATH_HWC:
       return bk__hwc_wsize(a);
@@ -173,6 +239,8 @@ uint32_t bk_conv_packed_weights_size(const bk_conv_args_t* a) {
 int bk_conv_pack_weights(const bk_conv_args_t* a, const int16_t* w, int16_t* packed) {
   if (!a || !w || !packed) return BK_ERR_NULL;
   if (a->k == 0 || a->cin == 0 || a->cout == 0) return BK_ERR_SHAPE;
+  bk_conv_args_t tmp;
+  a = path_args(a, &tmp);
   switch (bk__conv_path(a)) {
     case BK_PATH_HWC:
       bk__hwc_pack(a, w, packed, 0, 1);

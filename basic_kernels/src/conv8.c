@@ -4,6 +4,22 @@
 
 #include "conv8_internal.h"
 
+/* Fused pooling over a K_in split: every call runs the path on the unpooled conv tile, the
+ * sums in acc; the last one then pools and requantises (pool_finish). */
+static int pool_split(const bk8_conv_args_t* a) {
+  return a->pool_k && !(a->first && a->last);
+}
+
+/* The arguments the path runs on: a pooled split's calls as unpooled calls that only
+ * accumulate into acc. */
+static const bk8_conv_args_t* path_args(const bk8_conv_args_t* a, bk8_conv_args_t* tmp) {
+  if (!pool_split(a)) return a;
+  *tmp = *a;
+  tmp->pool_k = tmp->pool_stride = 0;
+  tmp->last = 0;
+  return tmp;
+}
+
 bk8_conv_path_t bk8__conv_path(const bk8_conv_args_t* a) {
   return a->depthwise || a->cin == 1 ? BK8_PATH_ROW : BK8_PATH_HWC;
 }
@@ -33,7 +49,7 @@ int bk8_conv_check(const bk8_conv_args_t* a) {
       (uint64_t)a->cout * a->out_h * a->out_w > big)
     return BK_ERR_SHAPE;
   if (a->pool_k > 0) {
-    if (a->pool_stride == 0 || !a->first || !a->last) return BK_ERR_PARAM;
+    if (a->pool_stride == 0) return BK_ERR_PARAM;
     if (a->pool_k > a->out_h || a->pool_k > a->out_w) return BK_ERR_SHAPE;
   }
   if (!(a->first && a->last) && !a->acc) return BK_ERR_NULL;
@@ -46,20 +62,51 @@ int bk8_conv_check(const bk8_conv_args_t* a) {
 
 uint32_t bk8_conv_buffer_size(const bk8_conv_args_t* a) {
   if (!a) return 0;
+  bk8_conv_args_t tmp;
+  a = path_args(a, &tmp);
   return bk8__conv_path(a) == BK8_PATH_HWC ? bk8__hwc_scratch(a) : bk8__row_scratch(a);
 }
 
+/* The end of a pooled split (last call, after the barrier): per (channel, pooled row) of
+ * this core's share, the maximum of the window's int32 sums, requantised once (the
+ * requantisation is non-decreasing: the same bits as requantising every sum, then pooling). */
+static void pool_finish(const bk8_conv_args_t* a, int id, int nc) {
+  const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
+  const uint32_t ph = bk8__pooled(a->out_h, pk, ps), pw = bk8__pooled(ow, pk, ps);
+  uint32_t lo, hi;
+  bk_split((uint32_t)a->cout * ph, id, nc, &lo, &hi);
+  for (uint32_t u = lo; u < hi; ++u) {
+    const uint32_t co = u / ph, r = u % ph;
+    const bk8_rq_t rq = bk8_rq_prep(a->q.m[co], a->q.n[co]);
+    const int32_t* row0 = a->acc + ((size_t)co * a->out_h + r * ps) * ow;
+    for (uint32_t px = 0; px < pw; ++px) {
+      int32_t m = row0[px * ps];
+      for (uint32_t j = 0; j < pk; ++j)
+        for (uint32_t i = 0; i < pk; ++i) m = bk_max(m, row0[j * ow + px * ps + i]);
+      bk8__put(a->out, u * pw + px, bk8_rq(&rq, m, a->q.lo, a->q.hi));
+    }
+  }
+}
+
 void bk8_conv(void* args) {
-  const bk8_conv_args_t* a = (const bk8_conv_args_t*)args;
+  const bk8_conv_args_t* call = (const bk8_conv_args_t*)args;
+  bk8_conv_args_t tmp;
+  const bk8_conv_args_t* a = path_args(call, &tmp);
   const int id = rt_core_id(), nc = bk_team(a->nb_cores);
   if (bk8__conv_path(a) == BK8_PATH_HWC)
     bk8__hwc_run(a, id, nc);
   else
     bk8__row_run(a, id, nc);
+  if (pool_split(call) && call->last) {
+    rt_team_barrier(); /* every core's sums of the tile are in acc */
+    if (id < nc) pool_finish(call, id, nc);
+  }
 }
 
 uint32_t bk8_conv_packed_weights_size(const bk8_conv_args_t* a) {
   if (!a) return 0;
+  bk8_conv_args_t tmp;
+  a = path_args(a, &tmp);
   return bk8__conv_path(a) == BK8_PATH_HWC ? bk8__hwc_wsize(a) : bk8__row_wsize(a);
 }
 
@@ -68,6 +115,8 @@ int bk8_conv_pack_weights(const bk8_conv_args_t* a, const int8_t* w, int8_t* pac
   if (a->kh == 0 || a->kw == 0 || a->cin == 0 || a->cout == 0 || a->stride_w == 0)
     return BK_ERR_SHAPE;
   if (((uintptr_t)packed & 3u)) return BK_ERR_PARAM;
+  bk8_conv_args_t tmp;
+  a = path_args(a, &tmp);
   if (bk8__conv_path(a) == BK8_PATH_HWC)
     bk8__hwc_pack(a, w, packed, 0, 1);
   else

@@ -34,6 +34,7 @@ struct Case {
   int pk, ps;
   int cores, scheme, nb_cores;
   bool packed;
+  bool pool_split = false;  // with pooling: input channels in 2..4 calls
 };
 
 struct Coverage {
@@ -113,8 +114,8 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
   const int tci0 = c.depthwise ? g0 : 0, tcin = c.depthwise ? g1 - g0 : c.cin;
 
   std::vector<int> cuts{0, tcin};
-  if (!k.pk && !c.depthwise && c.cin > 1) {
-    const int nc = rnd(rng, 0, std::min(2, c.cin - 1));
+  if ((!k.pk || k.pool_split) && !c.depthwise && c.cin > 1) {
+    const int nc = rnd(rng, k.pool_split ? 1 : 0, std::min(k.pool_split ? 3 : 2, c.cin - 1));
     for (int i = 0; i < nc; ++i) cuts.push_back(rnd(rng, 1, c.cin - 1));
     std::sort(cuts.begin(), cuts.end());
     cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
@@ -255,14 +256,35 @@ Case random_case(std::mt19937& rng, int i, int kind) {
   return k;
 }
 
+// kind 4: fused max-pool with the input channels in 2..4 calls (the sums in acc, pooled by
+// the last call), several input channels.
+Case pool_split_case(std::mt19937& rng, int i) {
+  Case k = random_case(rng, i, 1);
+  ref8::Conv& c = k.c;
+  c.cin = rnd(rng, 2, 13);
+  k.pk = rnd(rng, 0, 2) ? 2 : 3;
+  k.ps = rnd(rng, 0, 2) ? 2 : rnd(rng, 1, 3);
+  // Conv outputs of at least pool_k rows and columns.
+  while (c.oh() < k.pk) ++c.h;
+  while (c.ow() < k.pk) ++c.w;
+  k.pool_split = true;
+  return k;
+}
+
 void run_family(int kind, unsigned seed, const char* what, int count) {
   std::mt19937 rng(seed);
   Coverage cov;
   for (int i = 0; i < count; ++i) {
-    run_case(rng, random_case(rng, i, kind), &cov);
+    run_case(rng, kind == 4 ? pool_split_case(rng, i) : random_case(rng, i, kind), &cov);
     if (testing::Test::HasFailure()) break;
   }
   cov.print(what);
+  if (kind == 4) {
+    EXPECT_EQ(cov.pooled, cov.cases);
+    EXPECT_EQ(cov.split, cov.cases);
+    EXPECT_GT(cov.one_pixel, 0);
+    for (int n = 1; n <= 8; ++n) EXPECT_GT(cov.by_cores[n], 0) << n << " cores";
+  }
   EXPECT_GE(cov.cases, 200);
   // The multipliers put many results inside the clamp: a wrong sum shows.
   EXPECT_GE(cov.inside * 3, cov.outputs);
@@ -279,6 +301,10 @@ TEST(Conv8Kernel, OneInputChannelMatchesReference) {
 }
 TEST(Conv8Kernel, DepthwiseMatchesReference) {
   run_family(3, 804, "conv8 depthwise", 240);
+}
+
+TEST(Conv8Kernel, PooledKinSplitMatchesReference) {
+  run_family(4, 805, "conv8 + pool, K_in split", 260);
 }
 
 TEST(Conv8Kernel, ChecksArguments) {

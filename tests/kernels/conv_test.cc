@@ -37,14 +37,15 @@ struct Case {
   int pk, ps;  // 0: no pooling
   int cores;
   int scheme;
-  int nb_cores;  // what the scratch is sized for (>= cores)
-  bool packed;   // weights packed by bk_conv_pack_weights()
+  int nb_cores;             // what the scratch is sized for (>= cores)
+  bool packed;              // weights packed by bk_conv_pack_weights()
+  bool pool_split = false;  // with pooling: input channels in 2..4 calls
 };
 
 // What the random cases covered, printed by each test so that the counts can be checked.
 struct Coverage {
   int cases = 0, int32 = 0, feature = 0, pooled = 0, split = 0, one_pixel = 0, padded = 0;
-  int packed = 0, by_cores[9] = {0};
+  int packed = 0, by_cores[9] = {0}, by_path[5] = {0};
   void print(const char* what) const {
     std::printf(
         "[ cases    ] %s: %d random cases vs the reference (int32 %d, per_input_channel %d;"
@@ -96,9 +97,14 @@ void run_case(std::mt19937& rng, const Case& c, Coverage* cov = nullptr) {
   input_range(cq, c.k, c.s, c.pad, c.w, &iq, &pl, &pr);
   const int th = ir.hi - ir.lo, tw = iq.hi - iq.lo, tco = co1 - co0;
 
-  // Input-channel chunks (several calls): only without pooling.
+  // Input-channel chunks (several calls): without pooling, or with it when asked for.
   std::vector<int> cuts{0, c.cin};
-  if (!c.pk && c.cin > 1) {
+  if (c.pool_split && c.pk && c.cin > 1) {
+    int n = rnd(rng, 1, std::min(3, c.cin - 1));
+    for (int i = 0; i < n; ++i) cuts.push_back(rnd(rng, 1, c.cin - 1));
+    std::sort(cuts.begin(), cuts.end());
+    cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  } else if (!c.pk && c.cin > 1) {
     int n = rnd(rng, 0, std::min(2, c.cin - 1));
     for (int i = 0; i < n; ++i) cuts.push_back(rnd(rng, 1, c.cin - 1));
     std::sort(cuts.begin(), cuts.end());
@@ -172,6 +178,8 @@ void run_case(std::mt19937& rng, const Case& c, Coverage* cov = nullptr) {
     std::vector<uint8_t> scratch(bk_conv_buffer_size(&a) + 1);
     a.scratch = bk_conv_buffer_size(&a) ? scratch.data() : nullptr;
     ASSERT_EQ(bk_conv_check(&a), BK_OK);
+    ASSERT_LE(bk_conv_acc_size(&a), acc.size() * sizeof(int32_t));
+    if (cov && ck == 0) ++cov->by_path[bk_conv_path(&a)];
     bktest::run_team(c.cores, bk_conv_q16, &a);
   }
   int bad = 0;
@@ -328,6 +336,57 @@ TEST(Conv, DroNetShapes) {
       }
 }
 
+// Fused pooling with the input channels in 2 to 4 calls: the state of the conv tile in acc
+// (int32 sums, or the per_input_channel int16 state), pooled by the last call. Every path
+// but the one-channel ones: int32 (HWC), per_input_channel 1x1 (P1X1), N 1..15 (CHW2),
+// other N (direct).
+TEST(Conv, PooledKinSplitMatchesReference) {
+  std::mt19937 rng(97531u);
+  Coverage cov;
+  int mult4 = 0;
+  for (int i = 0; i < 320; ++i) {
+    Case c;
+    c.k = rnd(rng, 0, 3) == 0 ? 1 : rnd(rng, 0, 2) ? 3 : rnd(rng, 2, 5);
+    c.s = rnd(rng, 0, 3) == 0 ? 2 : 1;
+    c.pad = rnd(rng, 0, 2) ? (c.k - 1) / 2 : rnd(rng, 0, c.k - 1);
+    c.pk = rnd(rng, 2, 3);
+    c.ps = rnd(rng, 0, 3) ? 2 : rnd(rng, 1, 3);
+    // Conv outputs of at least pool_k, so the pooled map has a row and a column.
+    const int lo = (c.pk - 1) * c.s + c.k - 2 * c.pad;
+    c.h = rnd(rng, std::max(1, lo), std::max(1, lo) + 9);
+    c.w = rnd(rng, std::max(1, lo), std::max(1, lo) + 13);
+    if (rnd(rng, 0, 9) == 0) c.h = std::max(1, lo);  // one pooled row
+    c.cin = rnd(rng, 2, 13);
+    c.cout = rnd(rng, 1, 11);
+    c.shift = rnd(rng, 0, 7) == 0 ? (rnd(rng, 0, 1) ? 0 : rnd(rng, 16, 31)) : rnd(rng, 1, 15);
+    c.mode = (i & 1) ? at::Mode::kInt32 : at::Mode::kPerInputChannel;
+    c.relu = rnd(rng, 0, 1);
+    c.cores = 1 + i % 8;
+    c.scheme = (i / 8) % 2;
+    c.nb_cores = rnd(rng, 0, 3) ? c.cores : 8;
+    c.packed = rnd(rng, 0, 1);
+    c.pool_split = true;
+    const int oh = (c.h + 2 * c.pad - c.k) / c.s + 1, ow = (c.w + 2 * c.pad - c.k) / c.s + 1;
+    ASSERT_GE(oh, c.pk);
+    ASSERT_GE(ow, c.pk);
+    mult4 += c.cin % 4 == 0;
+    run_case(rng, c, &cov);
+    if (HasFailure()) return;
+  }
+  cov.print("conv + pool, K_in split");
+  std::printf(
+      "[ cases    ] of which paths direct %d, HWC %d, CHW2 %d, 1x1 %d; input channels a multiple "
+      "of 4: %d\n",
+      cov.by_path[0], cov.by_path[1], cov.by_path[2], cov.by_path[3], mult4);
+  EXPECT_GE(cov.cases, 200);
+  EXPECT_EQ(cov.pooled, cov.cases);
+  EXPECT_GE(cov.split, 200);
+  EXPECT_GT(cov.one_pixel, 0);
+  EXPECT_GT(cov.padded, 0);
+  for (int p = 0; p < 4; ++p) EXPECT_GT(cov.by_path[p], 0) << "path " << p;
+  for (int n = 1; n <= 8; ++n) EXPECT_GT(cov.by_cores[n], 0) << n << " cores";
+}
+
 TEST(Conv, CheckRejectsBadArguments) {
   int16_t buf[64] = {0};
   bk_conv_args_t a;
@@ -374,6 +433,25 @@ TEST(Conv, CheckRejectsBadArguments) {
   b = a;
   b.shift = 32;
   EXPECT_EQ(bk_conv_check(&b), BK_ERR_PARAM);
+  // Pooling over a K_in split keeps the conv tile's state in acc, in both modes.
+  b = a;
+  b.in_h = b.in_w = 4;
+  b.out_h = b.out_w = 2;
+  b.pool_k = b.pool_stride = 2;
+  b.last = 0;
+  EXPECT_EQ(bk_conv_acc_size(&b), 2u * 2 * 2);  // the int16 state
+  EXPECT_EQ(bk_conv_check(&b), BK_ERR_NULL);
+  int32_t acc[4];
+  b.acc = acc;
+  EXPECT_EQ(bk_conv_check(&b), BK_OK);
+  b.mode = BK_MODE_INT32;
+  EXPECT_EQ(bk_conv_acc_size(&b), 4u * 2 * 2);
+  b.pool_k = b.pool_stride = 0;
+  b.mode = BK_MODE_PER_INPUT_CHANNEL;
+  EXPECT_EQ(bk_conv_acc_size(&b), 0u);  // the state lives in out
+  b.last = 1;
+  b.mode = BK_MODE_INT32;
+  EXPECT_EQ(bk_conv_acc_size(&b), 0u);
   EXPECT_EQ(bk_conv_check(nullptr), BK_ERR_NULL);
 }
 

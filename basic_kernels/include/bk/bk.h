@@ -62,18 +62,22 @@ void bk_setbias_q16(void* args);
  * the previous call); last = this call finishes the output (ReLU, pooling, and in int32 mode
  * the final rounding). In int32 mode a split over input channels (first && last not both
  * set) keeps the 32-bit partial sums in acc[cout][out_h][out_w]; in per_input_channel mode
- * the int16 state lives in out itself.
+ * the int16 state lives in out itself. Both modes split exactly: the per_input_channel
+ * state is an int16 after every input channel, whichever call takes the next one.
  *
- * Fused max-pool (pool_k > 0): only with first && last; out then receives the pooled map,
- * out_h/out_w are the conv output's sizes and the pooled sizes are
- * (out_h - pool_k) / pool_stride + 1; pre-pool rows are kept in scratch
- * (bk_conv_buffer_size() bytes). */
+ * Fused max-pool (pool_k > 0): out receives the pooled map, out_h/out_w are the conv
+ * output's sizes and the pooled sizes are (out_h - pool_k) / pool_stride + 1. With
+ * first && last the pre-pool rows are kept in scratch (bk_conv_buffer_size() bytes). With
+ * a K_in split the state of the whole conv tile lives in acc across the calls (int32 mode:
+ * the 32-bit sums as above; per_input_channel: the int16 state [cout][out_h][out_w] in
+ * acc's bytes), out is written by the last call only, which finishes every conv value
+ * (rounding, saturation), pools and applies ReLU. bk_conv_acc_size() gives acc's bytes. */
 typedef struct {
   const int16_t* in;   /* [cin][in_h][in_w] */
   const int16_t* w;    /* [cout][cin][k][k] */
   const int16_t* bias; /* [cout], read when first */
   int16_t* out;        /* [cout][out_h][out_w], or pooled sizes when pool_k > 0 */
-  int32_t* acc;        /* int32 mode with a split over input channels, else NULL */
+  int32_t* acc;        /* bk_conv_acc_size() bytes (a split in int32 mode, or pooled), or NULL */
   void* scratch;       /* bk_conv_buffer_size() bytes, or NULL when that is 0 */
   uint16_t cin, in_h, in_w;
   uint16_t cout, out_h, out_w;
@@ -92,6 +96,9 @@ typedef struct {
 } bk_conv_args_t;
 int bk_conv_check(const bk_conv_args_t* a);
 uint32_t bk_conv_buffer_size(const bk_conv_args_t* a);
+/* Bytes acc must hold: 0 for first && last; 4 * cout * out_h * out_w in int32 mode; 2 * that
+ * count in per_input_channel mode with pooling; 0 in per_input_channel mode without. */
+uint32_t bk_conv_acc_size(const bk_conv_args_t* a);
 void bk_conv_q16(void* args);
 /* Which implementation bk_conv_q16 runs for these arguments: 0 direct loops, 1 HWC (SIMD
  * over channel or kx pairs), 2 CHW2 (kx pairs on a padded CHW tile), 3 1x1, 4 one input

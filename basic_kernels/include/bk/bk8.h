@@ -43,8 +43,9 @@ typedef struct {
  * K_in split: first = start from the bias, last = requantise; in between the int32 sums
  * live in acc[cout][out_h][out_w]. depthwise: output channel co reads input channel co / m
  * only (channel multiplier m = cout / cin, w is [cout][kh][kw]), first && last. Fused max-pool
- * (pool_k > 0, first && last): out receives the pooled map; the requantisation is non-decreasing,
- * so the kernels pool the int32 sums and requantise once per pooled output (the same bits). */
+ * (pool_k > 0): out receives the pooled map; the requantisation is non-decreasing, so the
+ * kernels pool the int32 sums and requantise once per pooled output (the same bits). With a
+ * K_in split the sums of the whole conv tile stay in acc and the last call pools them. */
 typedef struct {
   const void* in;      /* [cin][in_h][in_w], int8 or uint8 (in_unsigned) */
   const int8_t* w;     /* [cout][cin][kh][kw] (w_packed 0) or bk8_conv_pack_weights() */
