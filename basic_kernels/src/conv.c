@@ -6,21 +6,29 @@
 
 /* Fused pooling over a K_in split: the pooled output needs whole sums, so every call runs
  * the path on the unpooled conv tile with its state in acc, and the last one then finishes
- * and pools (pool_finish). */
+ * and pools (pool_finish). The path's arguments for that are a modified copy, kept at the
+ * start of scratch rather than on the stack (the cluster cores' stacks are 1 KB). */
 static int pool_split(const bk_conv_args_t* a) {
   return a->pool_k && !(a->first && a->last);
 }
 
-/* The arguments the path runs on: a pooled split's calls as unpooled, never-finishing calls
- * (rounding, ReLU and pooling are pool_finish's) whose state is acc: the int32 sums, or in
- * per_input_channel mode the int16 state [cout][out_h][out_w] as the path's output. */
+#define SPLIT_ARGS_BYTES ((uint32_t)((sizeof(bk_conv_args_t) + 7u) & ~7u))
+
+/* A pooled split's calls as the path runs them: unpooled, never finishing (rounding, ReLU
+ * and pooling are pool_finish's), the state in acc: the int32 sums, or in per_input_channel
+ * mode the int16 state [cout][out_h][out_w] as the path's output. */
+static void strip(const bk_conv_args_t* a, bk_conv_args_t* t) {
+  *t = *a;
+  t->pool_k = t->pool_stride = 0;
+  t->last = 0;
+  t->relu = 0;
+  if (a->mode == BK_MODE_PER_INPUT_CHANNEL) t->out = (int16_t*)a->acc;
+  t->scratch = a->scratch ? (uint8_t*)a->scratch + SPLIT_ARGS_BYTES : NULL;
+}
+
 static const bk_conv_args_t* path_args(const bk_conv_args_t* a, bk_conv_args_t* tmp) {
   if (!pool_split(a)) return a;
-  *tmp = *a;
-  tmp->pool_k = tmp->pool_stride = 0;
-  tmp->last = 0;
-  tmp->relu = 0;
-  if (a->mode == BK_MODE_PER_INPUT_CHANNEL) tmp->out = (int16_t*)a->acc;
+  strip(a, tmp);
   return tmp;
 }
 
@@ -54,15 +62,24 @@ uint32_t bk__conv_team(const bk_conv_args_t* a) {
   return a->nb_cores ? a->nb_cores : RT_MAX_CORES;
 }
 
-bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
-  bk_conv_args_t tmp;
-  a = path_args(a, &tmp);
+static bk_conv_path_t path_of(const bk_conv_args_t* a) {
   if (bk__c1_applies(a)) return BK_PATH_C1;
   if (bk__hwc_applies(a)) return BK_PATH_HWC;
   /* The state update of both needs 1 <= N <= 15 (p.insertr sets N >= 1 low bits). */
   if (a->shift >= 1 && a->shift <= 15 && a->k == 1 && a->pool_k == 0) return BK_PATH_P1X1;
   if (a->shift >= 1 && a->shift <= 15) return BK_PATH_CHW2;
   return BK_PATH_DIRECT;
+}
+
+/* Out of line: its copy of the arguments is off the stack before a path runs. */
+static __attribute__((noinline)) bk_conv_path_t split_path(const bk_conv_args_t* a) {
+  bk_conv_args_t t;
+  strip(a, &t);
+  return path_of(&t);
+}
+
+bk_conv_path_t bk__conv_path(const bk_conv_args_t* a) {
+  return pool_split(a) ? split_path(a) : path_of(a);
 }
 
 int bk_conv_path(const bk_conv_args_t* a) {
@@ -76,11 +93,8 @@ uint32_t bk_conv_acc_size(const bk_conv_args_t* a) {
   return a->pool_k ? n * (uint32_t)sizeof(int16_t) : 0;
 }
 
-uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
-  if (!a) return 0;
-  bk_conv_args_t tmp;
-  a = path_args(a, &tmp);
-  switch (bk__conv_path(a)) {
+static uint32_t path_scratch(const bk_conv_args_t* a) {
+  switch (path_of(a)) {
     case BK_PATH_HWC:
       return bk__hwc_scratch(a);
     case BK_PATH_CHW2:
@@ -92,6 +106,14 @@ uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
   }
   /* Fused pooling: each core keeps the pool_k conv rows of one pooled row. */
   return a->pool_k ? bk__conv_team(a) * a->pool_k * a->out_w * (uint32_t)sizeof(int16_t) : 0;
+}
+
+uint32_t bk_conv_buffer_size(const bk_conv_args_t* a) {
+  if (!a) return 0;
+  if (!pool_split(a)) return path_scratch(a);
+  bk_conv_args_t t;
+  strip(a, &t);
+  return SPLIT_ARGS_BYTES + path_scratch(&t);
 }
 
 /* One output row of one output channel, direct form. dst16 gets the int16 result (or the
@@ -139,7 +161,7 @@ static void conv_row_direct(const bk_conv_args_t* a, uint32_t co, uint32_t oy, i
   }
 }
 
-static void direct_run(const bk_conv_args_t* a, int id, int nc) {
+static __attribute__((noinline)) void direct_run(const bk_conv_args_t* a, int id, int nc) {
   const uint32_t pk = a->pool_k, ps = a->pool_stride;
   const uint32_t rows = pk ? (a->out_h - pk) / ps + 1 : a->out_h;
   const uint32_t pw = pk ? (a->out_w - pk) / ps + 1 : a->out_w;
@@ -167,7 +189,7 @@ static void direct_run(const bk_conv_args_t* a, int id, int nc) {
  * this core's share, each conv value of the window finished from acc (int32: rounding and
  * saturation; per_input_channel: the int16 state is the value), the maximum, then ReLU
  * (which commutes with the maximum). */
-static void pool_finish(const bk_conv_args_t* a, int id, int nc) {
+static __attribute__((noinline)) void pool_finish(const bk_conv_args_t* a, int id, int nc) {
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t ph = bk__pooled(a->out_h, pk, ps), pw = bk__pooled(ow, pk, ps);
   const int i32 = a->mode == BK_MODE_INT32;
@@ -191,13 +213,18 @@ static void pool_finish(const bk_conv_args_t* a, int id, int nc) {
   }
 }
 
-void bk_conv_q16(void* args) {
-  const bk_conv_args_t* call = (const bk_conv_args_t*)args;
-  bk_conv_args_t tmp;
-  const bk_conv_args_t* a = path_args(call, &tmp);
-  const int id = rt_core_id();
+/* A pooled split's path arguments, written by core 0 at the start of scratch. */
+static __attribute__((noinline)) const bk_conv_args_t* split_args(const bk_conv_args_t* a, int id) {
+  bk_conv_args_t* t = (bk_conv_args_t*)a->scratch;
+  if (id == 0) strip(a, t);
+  rt_team_barrier();
+  return t;
+}
+
+/* The path of these arguments on this core. */
+static void run_path(const bk_conv_args_t* a, int id) {
   const int nc = bk_team(a->nb_cores);
-  switch (bk__conv_path(a)) {
+  switch (path_of(a)) {
     case BK_PATH_HWC:
       bk__hwc_run(a, id, nc);
       break;
@@ -214,10 +241,27 @@ void bk_conv_q16(void* args) {
       if (id < nc) direct_run(a, id, nc);
       break;
   }
-  if (pool_split(call) && call->last) {
+}
+
+/* A pooled split's call: the path on the unpooled tile, then (last call) the pooling. */
+static __attribute__((noinline)) void split_run(const bk_conv_args_t* call, int id) {
+  run_path(split_args(call, id), id);
+  if (call->last) {
+    const int nc = bk_team(call->nb_cores);
     rt_team_barrier(); /* every core's sums of the tile are in acc */
     if (id < nc) pool_finish(call, id, nc);
   }
+}
+
+/* The paths are called last (tail calls): their frames are deep and a cluster core's stack
+ * is 1 KB. */
+void bk_conv_q16(void* args) {
+  const bk_conv_args_t* a = (const bk_conv_args_t*)args;
+  const int id = rt_core_id();
+  if (pool_split(a))
+    split_run(a, id);
+  else
+    run_path(a, id);
 }
 
 uint32_t bk_conv_packed_weights_size(const bk_conv_args_t* a) {

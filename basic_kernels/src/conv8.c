@@ -5,18 +5,26 @@
 #include "conv8_internal.h"
 
 /* Fused pooling over a K_in split: every call runs the path on the unpooled conv tile, the
- * sums in acc; the last one then pools and requantises (pool_finish). */
+ * sums in acc; the last one then pools and requantises (pool_finish). The path's arguments
+ * for that are a modified copy, kept at the start of scratch rather than on the stack (the
+ * cluster cores' stacks are 1 KB). */
 static int pool_split(const bk8_conv_args_t* a) {
   return a->pool_k && !(a->first && a->last);
 }
 
-/* The arguments the path runs on: a pooled split's calls as unpooled calls that only
- * accumulate into acc. */
+#define SPLIT_ARGS_BYTES ((uint32_t)((sizeof(bk8_conv_args_t) + 7u) & ~7u))
+
+/* A pooled split's calls as the path runs them: unpooled, only accumulating into acc. */
+static void strip(const bk8_conv_args_t* a, bk8_conv_args_t* t) {
+  *t = *a;
+  t->pool_k = t->pool_stride = 0;
+  t->last = 0;
+  t->scratch = a->scratch ? (uint8_t*)a->scratch + SPLIT_ARGS_BYTES : NULL;
+}
+
 static const bk8_conv_args_t* path_args(const bk8_conv_args_t* a, bk8_conv_args_t* tmp) {
   if (!pool_split(a)) return a;
-  *tmp = *a;
-  tmp->pool_k = tmp->pool_stride = 0;
-  tmp->last = 0;
+  strip(a, tmp);
   return tmp;
 }
 
@@ -60,17 +68,22 @@ int bk8_conv_check(const bk8_conv_args_t* a) {
   return BK_OK;
 }
 
+static uint32_t path_scratch(const bk8_conv_args_t* a) {
+  return bk8__conv_path(a) == BK8_PATH_HWC ? bk8__hwc_scratch(a) : bk8__row_scratch(a);
+}
+
 uint32_t bk8_conv_buffer_size(const bk8_conv_args_t* a) {
   if (!a) return 0;
-  bk8_conv_args_t tmp;
-  a = path_args(a, &tmp);
-  return bk8__conv_path(a) == BK8_PATH_HWC ? bk8__hwc_scratch(a) : bk8__row_scratch(a);
+  if (!pool_split(a)) return path_scratch(a);
+  bk8_conv_args_t t;
+  strip(a, &t);
+  return SPLIT_ARGS_BYTES + path_scratch(&t);
 }
 
 /* The end of a pooled split (last call, after the barrier): per (channel, pooled row) of
  * this core's share, the maximum of the window's int32 sums, requantised once (the
  * requantisation is non-decreasing: the same bits as requantising every sum, then pooling). */
-static void pool_finish(const bk8_conv_args_t* a, int id, int nc) {
+static __attribute__((noinline)) void pool_finish(const bk8_conv_args_t* a, int id, int nc) {
   const uint32_t pk = a->pool_k, ps = a->pool_stride, ow = a->out_w;
   const uint32_t ph = bk8__pooled(a->out_h, pk, ps), pw = bk8__pooled(ow, pk, ps);
   uint32_t lo, hi;
@@ -88,19 +101,42 @@ static void pool_finish(const bk8_conv_args_t* a, int id, int nc) {
   }
 }
 
-void bk8_conv(void* args) {
-  const bk8_conv_args_t* call = (const bk8_conv_args_t*)args;
-  bk8_conv_args_t tmp;
-  const bk8_conv_args_t* a = path_args(call, &tmp);
-  const int id = rt_core_id(), nc = bk_team(a->nb_cores);
+/* A pooled split's path arguments, written by core 0 at the start of scratch. */
+static __attribute__((noinline)) const bk8_conv_args_t* split_args(const bk8_conv_args_t* a,
+                                                                   int id) {
+  bk8_conv_args_t* t = (bk8_conv_args_t*)a->scratch;
+  if (id == 0) strip(a, t);
+  rt_team_barrier();
+  return t;
+}
+
+static void run_path(const bk8_conv_args_t* a, int id) {
+  const int nc = bk_team(a->nb_cores);
   if (bk8__conv_path(a) == BK8_PATH_HWC)
     bk8__hwc_run(a, id, nc);
   else
     bk8__row_run(a, id, nc);
-  if (pool_split(call) && call->last) {
+}
+
+/* A pooled split's call: the path on the unpooled tile, then (last call) the pooling. */
+static __attribute__((noinline)) void split_run(const bk8_conv_args_t* call, int id) {
+  run_path(split_args(call, id), id);
+  if (call->last) {
+    const int nc = bk_team(call->nb_cores);
     rt_team_barrier(); /* every core's sums of the tile are in acc */
     if (id < nc) pool_finish(call, id, nc);
   }
+}
+
+/* The paths are called last (tail calls): their frames are deep and a cluster core's stack
+ * is 1 KB. */
+void bk8_conv(void* args) {
+  const bk8_conv_args_t* a = (const bk8_conv_args_t*)args;
+  const int id = rt_core_id();
+  if (pool_split(a))
+    split_run(a, id);
+  else
+    run_path(a, id);
 }
 
 uint32_t bk8_conv_packed_weights_size(const bk8_conv_args_t* a) {

@@ -2,11 +2,10 @@
  * The int8 kernels' fixed subset for the emulator (and, built natively, for the host
  * runtime): random convolution tiles (several input channels: the 4x4 SIMD step and its
  * remainders; one input channel; depthwise; kh x kw, strides, border padding, uint8 input,
- * fused pooling, input-channel splits, shifts below and above 33, 1..8 cores, both
- * schemes), pooling (max, average), add, linear, activation, sigmoid and softmax cases,
- * each compared bit for bit with a plain C99
- * reference of the int8 arithmetic (docs/arithmetic.md). Exit status: the number of failing
- * cases (0 = all pass).
+ * fused pooling, input-channel splits, fused pooling over input-channel splits, shifts
+ * below and above 33, 1..8 cores, both schemes), pooling (max, average), add, linear, activation,
+ * sigmoid and softmax cases, each compared bit for bit with a plain C99 reference of the int8
+ * arithmetic (docs/arithmetic.md). Exit status: the number of failing cases (0 = all pass).
  */
 #include "bk/bk8.h"
 #include "rt/rt.h"
@@ -87,6 +86,9 @@ static void random_clamp(int* lo, int* hi) {
 static int conv_case(int idx, int kind) {
   const int dw3 = kind == 3;
   if (dw3) kind = 2;
+  /* kind 4: several input channels, fused pooling, the channels in two or more calls */
+  const int psplit = kind == 4;
+  if (psplit) kind = 0;
   const int ks[] = {3, 1, 3, 5, 3, 1, 2, 4, 7, 3};
   const int kh = dw3 ? 3 : kind == 1 ? (idx % 4 ? 5 : 3) : ks[idx % 10];
   const int kw = kind == 0 && idx % 7 == 6 ? rnd(1, 5) : kh;
@@ -94,9 +96,9 @@ static int conv_case(int idx, int kind) {
   const int ptop = rnd(0, 2) ? (kh - 1) / 2 : rnd(0, kh - 1);
   const int pleft = rnd(0, 2) ? (kw - 1) / 2 : rnd(0, kw - 1);
   const int pbot = rnd(0, 1) ? ptop : rnd(0, kh - 1), pright = rnd(0, 1) ? pleft : rnd(0, kw - 1);
-  const int h = rnd(imax(1, kh - ptop - pbot), 12),
-            w = rnd(imax(1, kw - pleft - pright), kind == 1 ? 40 : 20);
-  const int cin = kind == 1 ? 1 : rnd(1, kind == 2 ? 12 : 9);
+  const int h = rnd(imax(psplit ? 2 * s + kh : 1, kh - ptop - pbot), 12),
+            w = rnd(imax(psplit ? 2 * s + kw : 1, kw - pleft - pright), kind == 1 ? 40 : 20);
+  const int cin = kind == 1 ? 1 : rnd(psplit ? 2 : 1, kind == 2 ? 12 : 9);
   const int dm = kind == 2 && idx % 3 == 2 ? 2 : 1; /* depthwise channel multiplier */
   const int cout = kind == 2 ? cin * dm : rnd(1, 12);
   const int dw = kind == 2, uns = kind == 1 ? 1 : rnd(0, 1);
@@ -138,9 +140,9 @@ static int conv_case(int idx, int kind) {
             (int16_t)requant((int64_t)(int32_t)sum * g_m[co], g_n[co], lo, hi);
       }
   int pk = 0, ps = 0, fh = oh, fw = ow;
-  if ((kind == 1 ? rnd(0, 3) != 0 : rnd(0, 3) == 0) && oh >= 3 && ow >= 3) {
+  if ((psplit || (kind == 1 ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
     pk = kind == 1 || rnd(0, 1) ? 2 : 3;
-    ps = 2;
+    ps = psplit && rnd(0, 2) == 0 ? rnd(1, 3) : 2;
     for (int i = 0; i < cout * oh * ow; ++i) g_tmp[i] = g_ref[i];
     fh = (oh - pk) / ps + 1, fw = (ow - pk) / ps + 1;
     for (int c = 0; c < cout; ++c)
@@ -167,7 +169,13 @@ static int conv_case(int idx, int kind) {
   const int th = iy1 - iy0, tw = ix1 - ix0, toh = cr1 - cr0, tow = cq1 - cq0;
   const int fth = r1 - r0, ftw = q1 - q0;
   const int tcin = dw ? tco / dm : cin, tci0 = dw ? g0 : 0;
-  const int split = !pk && !dw && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1) : tcin;
+  const int split = psplit                               ? rnd(1, cin - 1)
+                    : !pk && !dw && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1)
+                                                         : tcin;
+  if (psplit && (!pk || split >= cin)) {
+    rt_printf("conv case %d: not a pooled split\n", idx);
+    return 1;
+  }
   rt_l1_free_all();
   uint8_t* out = (uint8_t*)rt_l1_alloc((uint32_t)(tco * fth * ftw + 4));
   int32_t* acc = (int32_t*)rt_l1_alloc((uint32_t)(tco * toh * tow * 4 + 4));
@@ -414,6 +422,7 @@ int main(void) {
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 1);
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 2);
   for (int i = 0; i < 48; ++i, ++n) fails += conv_case(i, 3);
+  for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 4);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels8_check: %d of %d cases failed\n", fails, n);
   return fails;

@@ -2,7 +2,7 @@
  * The kernels' fixed subset for the emulator (and, built natively, for the host runtime):
  * random convolution tiles (k 1/3/5/any, stride 1/2, border padding, both modes, fused
  * pooling, input-channel splits, 1..8 cores, both schemes; then one-input-channel tiles with
- * an even stride), max-pool, add, ReLU and linear
+ * an even stride; then fused pooling over input-channel splits), max-pool, add, ReLU and linear
  * cases, each compared bit for bit with a plain C99 copy of the reference ops
  * (autotiler/ref/ops.cc). Exit status: the number of failing cases (0 = all pass).
  */
@@ -118,6 +118,9 @@ static int conv_case(int idx, int one_ch) {
    * (stride 1) / 16 (stride 2): every column-block length of the run kernels. */
   const int sweep = one_ch == 2;
   if (sweep) one_ch = 0;
+  /* one_ch 3: fused pooling with the input channels in two or more calls. */
+  const int psplit = one_ch == 3;
+  if (psplit) one_ch = 0;
   const int k = sweep ? 3 : one_ch ? c1_ks[idx % 4] : ks[idx % 10];
   const int s = sweep            ? 1 + (idx & 1)
                 : one_ch         ? (idx % 5 == 4 ? 4 : 2)
@@ -126,9 +129,10 @@ static int conv_case(int idx, int one_ch) {
   const int pad = sweep ? 1 : rnd(0, 2) ? (k - 1) / 2 : rnd(0, k - 1);
   const int lo = imax(1, k - 2 * pad);
   const int sw = s == 1 ? 1 + (idx / 2) % 30 : 2 * (1 + (idx / 2) % 16) - rnd(0, 1);
-  const int h = rnd(lo, lo + (one_ch ? 20 : 9));
-  const int w = sweep ? sw : rnd(lo, lo + (one_ch ? 50 : 20));
-  const int cin = one_ch ? 1 : rnd(1, 7), cout = rnd(1, 12);
+  const int plo = psplit ? imax(lo, 2 * s + k) : lo; /* 3 conv rows and columns to pool */
+  const int h = rnd(plo, plo + (one_ch ? 20 : 9));
+  const int w = sweep ? sw : rnd(plo, plo + (one_ch ? 50 : 20));
+  const int cin = one_ch ? 1 : rnd(psplit ? 2 : 1, psplit ? 11 : 7), cout = rnd(1, 12);
   const int n = rnd(0, 9) == 0 ? rnd(0, 31) : rnd(0, 15);
   const int mode = sweep ? 0 : idx & 1, relu = rnd(0, 1), cores = 1 + idx % 8;
   const int scheme = (idx / 8) % 2;
@@ -144,9 +148,10 @@ static int conv_case(int idx, int one_ch) {
   int fh = oh, fw = ow;
   /* 5x5/2 one-channel cases: the 2x2/2 pool (the block kernel), the first ones whole tiles. */
   const int dronet = one_ch && k == 5 && s == 2;
-  if (!sweep && (dronet || (one_ch ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
+  if (!sweep && (psplit || dronet || (one_ch ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 &&
+      ow >= 3) {
     pk = dronet || (one_ch && rnd(0, 3)) ? 2 : rnd(2, 3);
-    ps = 2;
+    ps = psplit && rnd(0, 2) == 0 ? rnd(1, 3) : 2;
     for (int i = 0; i < cout * oh * ow; ++i) g_tmp[i] = g_ref[i];
     ref_pool(g_tmp, cout, oh, ow, pk, ps, g_ref, &fh, &fw);
   }
@@ -166,8 +171,12 @@ static int conv_case(int idx, int one_ch) {
   const int th = iy1 - iy0, tw = ix1 - ix0, toh = cr1 - cr0, tow = cq1 - cq0;
   const int fth = r1 - r0, ftw = q1 - q0;
   const int packed = rnd(0, 1);
-  const int split = !pk && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1) : cin;
+  const int split = psplit ? rnd(1, cin - 1) : !pk && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1) : cin;
 
+  if (psplit && (!pk || split >= cin)) {
+    rt_printf("conv case %d: not a pooled split\n", idx);
+    return 1;
+  }
   rt_l1_free_all();
   int16_t* out = (int16_t*)rt_l1_alloc((uint32_t)(tco * fth * ftw * 2 + 4));
   int32_t* acc = (int32_t*)rt_l1_alloc((uint32_t)(tco * toh * tow * 4 + 4));
@@ -299,6 +308,8 @@ int main(void) {
    * pixel) plane start and end inside blocks and rows. */
   for (int i = 0; i < 24; ++i, ++n) fails += conv_case(16 * i + (i & 1 ? 13 : 15), 0);
   for (int i = 0; i < 92; ++i, ++n) fails += conv_case(i, 2);
+  /* Fused pooling over a K_in split: the state in acc, pooled by the last call. */
+  for (int i = 0; i < 48; ++i, ++n) fails += conv_case(i, 3);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   rt_printf("kernels_check: %d of %d cases failed\n", fails, n);
   return fails;
