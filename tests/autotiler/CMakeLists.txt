@@ -74,6 +74,10 @@ at_warnings(bench_autotiler_compile)
 at_flow_test(test_autotiler_global_avg_pool 0 0 global_avg_pool_test.cc)
 gtest_discover_tests(test_autotiler_global_avg_pool)
 
+# A conv + max-pool over more input channels than L1 holds at once, tiled over K_in.
+at_flow_test(test_autotiler_kin_pool 0 0 kin_pool_test.cc)
+gtest_discover_tests(test_autotiler_kin_pool)
+
 at_flow_test(test_autotiler_hostile_names 0 0 hostile_names_test.cc)
 gtest_discover_tests(test_autotiler_hostile_names)
 
