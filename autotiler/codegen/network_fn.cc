@@ -136,19 +136,24 @@ bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan
     const NodeKernel& nk = tp.nodes[n].nk;
     const Tiling& t = tp.nodes[n].best;
     const std::string where = "node '" + g.nodes[n].name + "': weights streamed in chunks ";
-    if (!op_def(nk.kind).streams_weights) {
-      *err = where + "are supported for conv nodes only";
+    const OpDef& d = op_def(nk.kind);
+    if (!d.streams_weights) {
+      *err = where + "are supported only for ops whose weights stream (conv, linear)";
       return false;
     }
     if (t.wmode == WeightsMode::kResident) {
       *err = where + "but its tiling keeps all weights in L1 (resident)";
       return false;
     }
-    const int64_t per_out = int64_t(nk.in.c) * nk.k * nk.k * 2;
-    if (ws.out_channels_per_chunk <= 0 || ws.out_channels_per_chunk % t.kout_tile != 0 ||
+    // Weight rows: a conv's output channels, a linear layer's outputs.
+    const Param* wp = g.nodes[n].weights ? &*g.nodes[n].weights : nullptr;
+    const int64_t rows = d.weight_rows(nk.out);
+    const int64_t per_out = wp && rows > 0 ? wp->count / rows * dtype_bytes(wp->dtype) : int64_t(0);
+    if (per_out <= 0 || ws.out_channels_per_chunk <= 0 ||
+        ws.out_channels_per_chunk % t.kout_tile != 0 ||
         ws.chunk_bytes != ws.out_channels_per_chunk * per_out ||
-        mp.l3[n].weights_bytes != int64_t(nk.out.c) * per_out || ws.chunks < 3 ||
-        int64_t(ws.chunks - 1) * ws.out_channels_per_chunk >= nk.out.c) {
+        mp.l3[n].weights_bytes != rows * per_out || ws.chunks < 3 ||
+        int64_t(ws.chunks - 1) * ws.out_channels_per_chunk >= rows) {
       *err = where + strf("of %d output channels do not hold whole K_out tiles of %d",
                           ws.out_channels_per_chunk, t.kout_tile);
       return false;

@@ -37,8 +37,9 @@ std::string run_signature(const std::string& net, const Api& api);
 // Whether any node streams its weights in chunks (the support code is emitted only then).
 bool plan_has_chunks(const mem::MemoryPlan& mp);
 
-// Checks the streaming decisions against the tiling: chunks only for conv nodes whose
-// weights go to L1 per K_out tile or per step, whole K_out tiles per chunk.
+// Checks the streaming decisions against the tiling: chunks only for ops that stream
+// weights (OpDef::streams_weights: conv, linear) whose weights go to L1 per K_out tile or per
+// step, whole K_out tiles (of weight rows) per chunk.
 bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan& mp,
                      std::string* err);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "memory/weight_streaming.h"
 #include "ops/op.h"
 
 namespace at {
@@ -44,6 +45,38 @@ void explain_l2_overflow(const Graph& g, mem::PlanOptions po, std::string* err) 
     *err += "; feature maps dominate: try --reorder, --inplace or --planner offset";
 }
 
+// With weight chunks on, a node whose weights are larger than the whole L2 capacity can only
+// run with them streamed, in chunks of whole output tiles fetched per tile: when its best
+// tiling does not allow that (weights resident in L1, or two chunks would hold them all) it
+// takes its best tiling that does, preferring output tiles within the chunk limit.
+void stream_large_weights(const Graph& g, const mem::PlanOptions& po, TilingPlan* tp) {
+  if (po.weight_chunk_bytes <= 0) return;
+  const int64_t cap = po.l2_capacity > 0 ? po.l2_capacity : kDefaultL2Capacity;
+  for (size_t i = 0; i < g.nodes.size() && i < tp->nodes.size(); ++i) {
+    const Node& nd = g.nodes[i];
+    NodeTiling& nt = tp->nodes[i];
+    const OpDef& d = op_def(nt.nk.kind);
+    if (!nd.weights || !d.streams_weights) continue;
+    const int64_t bytes = nd.weights->count * dtype_bytes(nd.weights->dtype);
+    const int64_t rows = d.weight_rows(nt.nk.out);
+    if (bytes <= cap || rows <= 0 || bytes % rows != 0) continue;
+    const int64_t row_bytes = bytes / rows;
+    auto streams = [&](const Tiling& t, bool within_limit) {
+      if (t.wmode == WeightsMode::kResident) return false;
+      if (within_limit && t.kout_tile * row_bytes > po.weight_chunk_bytes) return false;
+      return 2 * mem::chunk_rows(row_bytes, t.kout_tile, po.weight_chunk_bytes) < rows;
+    };
+    if (streams(nt.best, false)) continue;
+    bool found = false;
+    for (bool within_limit : {true, false})
+      for (const Tiling& t : nt.candidates)
+        if (!found && streams(t, within_limit)) {
+          nt.best = t;
+          found = true;
+        }
+  }
+}
+
 }  // namespace
 
 bool compile_graph(const Graph& g, const CompileOptions& opt, Compiled* out, std::string* err) {
@@ -57,6 +90,7 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
   *out = Compiled{};
   out->api = opt.api;
   out->tiling = tiling;
+  stream_large_weights(g, opt.memory, &out->tiling);
   mem::PlanOptions po = opt.memory;
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)

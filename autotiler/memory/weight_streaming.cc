@@ -14,7 +14,8 @@ std::string bytes(int64_t v) {
   return std::to_string(v) + " B";
 }
 
-// Output channels of a node: a conv's output channels; a linear layer's output values.
+// Weight rows of a node (what chunks hold whole): a conv's output channels; a linear
+// layer's output values.
 int64_t out_channels(const Graph& g, const Node& nd) {
   const Tensor* t = g.tensor(nd.output);
   if (!t) return 1;
@@ -28,7 +29,7 @@ void chunk(const Graph& g, const PlanOptions& opt, MemoryPlan* mp) {
     WeightStream& ws = mp->stream[i];
     const int wb = mp->weight_buffer[i];
     if (wb < 0 || !nd.weights) continue;
-    const int64_t wbytes = nd.weights->count * 2;
+    const int64_t wbytes = nd.weights->count * dtype_bytes(nd.weights->dtype);
     const int64_t outs = out_channels(g, nd);
     if (wbytes <= opt.weight_chunk_bytes) {
       ws.reason = "weights " + bytes(wbytes) + " within the chunk limit " +
@@ -50,12 +51,10 @@ void chunk(const Graph& g, const PlanOptions& opt, MemoryPlan* mp) {
     int64_t tile = 1;
     if (i < opt.out_channel_tile.size() && opt.out_channel_tile[i] > 0)
       tile = opt.out_channel_tile[i];
-    int64_t k = opt.weight_chunk_bytes / (per_out * tile) * tile;
+    const int64_t k = chunk_rows(per_out, tile, opt.weight_chunk_bytes);
     std::string why;
-    if (k < tile) {
-      k = tile;
+    if (per_out * tile > opt.weight_chunk_bytes)
       why = " (one output-channel tile of " + std::to_string(tile) + " exceeds the limit)";
-    }
     if (2 * k >= outs) {
       ws.reason = "weights " + bytes(wbytes) + " over the chunk limit, but two chunk slots of " +
                   std::to_string(k) + " channels would hold them all: one buffer";
@@ -75,6 +74,11 @@ void chunk(const Graph& g, const PlanOptions& opt, MemoryPlan* mp) {
 }
 
 }  // namespace
+
+int64_t chunk_rows(int64_t row_bytes, int64_t tile, int64_t limit) {
+  const int64_t k = limit / (row_bytes * tile) * tile;
+  return k < tile ? tile : k;
+}
 
 bool stream_weights(const Graph& g, const PlanOptions& opt, const Planner& planner, MemoryPlan* mp,
                     std::string* err) {

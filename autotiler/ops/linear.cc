@@ -22,6 +22,7 @@ class LinearOp final : public OpDef {
     attrs_hint = "out";
     has_weights = true;
     own_bias = true;
+    streams_weights = true;
     codegen = true;
   }
 
@@ -196,13 +197,18 @@ class LinearOp final : public OpDef {
     w.line(strf("const int on = net_min(%s_KOUT_T, %s_NOUT - o0);", P.c_str(), P.c_str()));
     w.line(strf("const int c0 = (s %% %s_NKIN) * %s_KIN_T;", P.c_str(), P.c_str()));
     w.line(strf("const int cn = net_min(%s_KIN_T, %s_NIN - c0);", P.c_str(), P.c_str()));
+    // Weight streaming (memory planner): the chunk slot in L2 that holds these outputs.
+    const bool chunked = weights_chunked(e.mp, e.n);
+    if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
+    const std::string rest = t.n_kin == 1 ? "" : " + c0";
+    const std::string src = chunked ? chunk_weights_expr(e.mp, e.n, "o0", P + "_NIN", rest)
+                                    : strf("w + (int32_t)o0 * %s_NIN", P.c_str()) + rest;
     if (t.n_kin == 1)
-      e.api.fetch_return(
-          w, {true, "dst", strf("w + (int32_t)o0 * %s_NIN", P.c_str()), "(uint32_t)(on * cn * 2)"});
+      e.api.fetch_return(w, {true, "dst", src, "(uint32_t)(on * cn * 2)"});
     else
-      e.api.fetch_return(w, {true, "dst", strf("w + (int32_t)o0 * %s_NIN + c0", P.c_str()),
-                             "(uint32_t)(on * cn * 2)", strf("%s_NIN * 2", P.c_str()),
-                             "\n                          (uint32_t)(cn * 2)"});
+      e.api.fetch_return(
+          w, {true, "dst", src, "(uint32_t)(on * cn * 2)", strf("%s_NIN * 2", P.c_str()),
+              "\n                          (uint32_t)(cn * 2)"});
     w.close_scope();
     w.blank();
     const std::string& w_m = e.weights_macro();

@@ -1,8 +1,8 @@
 // A conv with a fused max-pool whose input channels do not fit L1 at once is tiled over
 // input channels (the conv tile's state in an L1 acc buffer across the K_in tiles, pooled by
-// the last one): 128 input channels tile, generate and run bit-exact against the reference
-// executor in both arithmetic modes on the host and on gap8-emu; random pooled convs in a
-// small L1 likewise.
+// the last one): graphs/examples/wide_pool.yaml (128 input channels) tiles, generates and
+// runs bit-exact against the reference executor in both arithmetic modes on the host and on
+// gap8-emu; random pooled convs in a small L1 likewise.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -14,35 +14,28 @@
 namespace at {
 namespace {
 
-// 128 x 24 x 40 input, 3x3 conv to 32 channels, ReLU, max-pool 2x2/2: a whole-channel tile
-// (128 channels of 4 input rows) is larger than L1.
-std::string pool128(const char* mode) {
-  return std::string("name: pool128\nmode: ") + mode + R"(
-input: {name: x, shape: [128, 24, 40], frac: 10}
-nodes:
-  - name: conv
-    inputs: [x]
-    output: {name: c, frac: 10}
-    prologue: [set_bias]
-    body: [conv: {k: 3, stride: 1, pad: 1, out: 32}]
-    epilogue: [relu, max_pool: {k: 2, stride: 2}]
-    weights: {synthetic: {seed: 1, range: [-256, 255]}, frac: 14}
-    bias: {synthetic: {seed: 2, range: [-256, 255]}, frac: 10}
-outputs: [c]
-)";
+// graphs/examples/wide_pool.yaml: 128 x 24 x 40 input, 3x3 conv to 32 channels, ReLU,
+// max-pool 2x2/2; a whole-channel tile (128 channels of 4 input rows) is larger than L1.
+Graph wide_pool(Mode mode) {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/examples/wide_pool.yaml", &g, &err)) << err;
+  return with_mode(g, mode);
 }
 
 Graph parse(const std::string& yaml) {
   Graph g;
   std::string err;
-  EXPECT_TRUE(parse_graph_text(yaml, "pool128.yaml", &g, &err)) << err;
+  EXPECT_TRUE(parse_graph_text(yaml, "pooled.yaml", &g, &err)) << err;
   return g;
 }
 
+const Mode kModes[] = {Mode::kInt32, Mode::kPerInputChannel};
+
 TEST(KinPool, TilesOverInputChannelsWithAnAccBuffer) {
-  for (const char* mode : {"int32", "per_input_channel"}) {
-    SCOPED_TRACE(mode);
-    const Graph g = parse(pool128(mode));
+  for (Mode mode : kModes) {
+    SCOPED_TRACE(to_string(mode));
+    const Graph g = wide_pool(mode);
     TilingOptions opt;
     NodeTiling nt;
     std::string err;
@@ -65,7 +58,7 @@ TEST(KinPool, TilesOverInputChannelsWithAnAccBuffer) {
     const L1Buffer* acc = b.buffer("acc");
     ASSERT_NE(acc, nullptr) << b.label();
     const int64_t conv_rows = std::min(2 * b.h_tile, 24);
-    EXPECT_EQ(acc->bytes, int64_t(b.kout_tile) * conv_rows * 40 * (mode[0] == 'i' ? 4 : 2));
+    EXPECT_EQ(acc->bytes, int64_t(b.kout_tile) * conv_rows * 40 * (mode == Mode::kInt32 ? 4 : 2));
   }
 }
 
@@ -86,20 +79,20 @@ void run(const Graph& g, Target target, int64_t l1_budget, uint32_t seed, bool* 
   EXPECT_TRUE(r.bit_exact) << t.label();
 }
 
-TEST(KinPool, Pool128BitExactOnTheHost) {
-  for (const char* mode : {"int32", "per_input_channel"}) {
+TEST(KinPool, WidePoolBitExactOnTheHost) {
+  for (Mode mode : kModes) {
     bool split = false;
-    run(parse(pool128(mode)), Target::kHost, kDefaultL1Budget, 7, &split);
-    EXPECT_TRUE(split) << mode;
+    run(wide_pool(mode), Target::kHost, kDefaultL1Budget, 7, &split);
+    EXPECT_TRUE(split) << to_string(mode);
   }
 }
 
-TEST(KinPool, Pool128BitExactOnTheEmulator) {
-  for (const char* mode : {"int32", "per_input_channel"}) {
+TEST(KinPool, WidePoolBitExactOnTheEmulator) {
+  for (Mode mode : kModes) {
     bool split = false;
-    run(parse(pool128(mode)), Target::kEmu, kDefaultL1Budget, 7, &split);
+    run(wide_pool(mode), Target::kEmu, kDefaultL1Budget, 7, &split);
     if (HasFatalFailure() || IsSkipped()) return;
-    EXPECT_TRUE(split) << mode;
+    EXPECT_TRUE(split) << to_string(mode);
   }
 }
 

@@ -59,6 +59,8 @@ if(TARGET at_flow AND TARGET at_test_random_graph)
   add_test(NAME memory.streaming.random.emu COMMAND memory_streaming_test
            --gtest_filter=StreamingRandom.Emu)
   set_tests_properties(memory.streaming.random.emu PROPERTIES LABELS slow)
+  add_test(NAME memory.streaming.linear COMMAND memory_streaming_test
+           --gtest_filter=StreamingLinear.*)
 endif()
 
 # `autotiler plan` and the memory flags (in memory, through cli::run_main).

@@ -125,7 +125,8 @@ TEST(StreamingCodegen, ResidentWeightsAreNotChunked) {
     }
   }
   // The emitter refuses chunks where the tile loops cannot follow them: a resident conv
-  // (if the tiling has one) and a linear node (DroNet always has two).
+  // (if the tiling has one) and DroNet's two linear nodes (one output each, so no three
+  // chunks of whole output tiles).
   for (size_t n = 0; n < c.tiling.nodes.size(); ++n) {
     const OpKind k = c.tiling.nodes[n].nk.kind;
     if (int(n) != resident && k != OpKind::kLinear) continue;
@@ -134,7 +135,8 @@ TEST(StreamingCodegen, ResidentWeightsAreNotChunked) {
     bad.stream[n].out_channels_per_chunk = 1;
     std::vector<GeneratedFile> files;
     EXPECT_FALSE(emit_network(g, c.tiling, bad, EmitOptions{}, &files, &err)) << g.nodes[n].name;
-    EXPECT_NE(err.find(k == OpKind::kLinear ? "conv nodes only" : "resident"), std::string::npos)
+    const bool res = c.tiling.nodes[n].best.wmode == WeightsMode::kResident;
+    EXPECT_NE(err.find(res ? "resident" : "do not hold whole K_out tiles"), std::string::npos)
         << err;
   }
 }
@@ -257,6 +259,83 @@ void run_random(Target target, int cases) {
             << " nodes streamed in chunks\n";
   EXPECT_EQ(done, cases);
   EXPECT_GT(chunked, 0) << "no random graph streamed its weights in chunks";
+}
+
+// graphs/examples/big_linear.yaml: a 4096 x 128 linear layer, 1 MB of Fixed16 weights, more
+// than L2. Without streaming the plan overflows L2 and names --stream; with --stream's
+// options (prefetch, 16 KB chunks) the weights come from L3 in chunks of whole output tiles
+// (the flow picks a tiling whose output tiles allow that), two slots in L2, and the program
+// is bit-exact against the reference executor.
+Graph big_linear() {
+  Graph g;
+  std::string err;
+  EXPECT_TRUE(parse_graph_file(AT_SOURCE_DIR "/graphs/examples/big_linear.yaml", &g, &err)) << err;
+  return g;
+}
+
+CompileOptions stream_options() {
+  CompileOptions o;
+  o.source_name = "big_linear.yaml";
+  o.memory.prefetch_weights = true;
+  o.memory.weight_chunk_bytes = 16 * 1024;  // --stream
+  return o;
+}
+
+TEST(StreamingLinear, WeightsLargerThanL2StreamInChunksOfOutputTiles) {
+  const Graph g = big_linear();
+  Compiled c;
+  std::string err;
+  EXPECT_FALSE(compile_graph(g, CompileOptions{}, &c, &err));
+  EXPECT_NE(err.find("try --stream"), std::string::npos) << err;
+  const CompileOptions o = stream_options();
+  ASSERT_TRUE(compile_graph(g, o, &c, &err)) << err;
+  const Tiling& t = c.tiling.nodes[0].best;
+  const mem::WeightStream& ws = c.memory.stream[0];
+  EXPECT_NE(t.wmode, WeightsMode::kResident);
+  EXPECT_GE(ws.chunks, 3) << ws.reason;
+  EXPECT_EQ(ws.out_channels_per_chunk % t.kout_tile, 0) << t.label();
+  EXPECT_EQ(ws.chunk_bytes, int64_t(ws.out_channels_per_chunk) * 4096 * 2);
+  EXPECT_LE(ws.chunk_bytes, o.memory.weight_chunk_bytes);
+  EXPECT_LE(c.memory.plan.peak, o.memory.l2_capacity);
+  const std::string& src = [&]() -> const std::string& {
+    for (const GeneratedFile& f : c.files)
+      if (f.name == "big_linear.c") return f.text;
+    static const std::string none;
+    return none;
+  }();
+  EXPECT_NE(src.find("net_chunk(o0 / "), std::string::npos) << "no chunked weight fetch";
+  EXPECT_NE(src.find("rt_cluster_call_async"), std::string::npos);
+  Compiled again;
+  ASSERT_TRUE(compile_graph(g, o, &again, &err)) << err;
+  ASSERT_EQ(again.files.size(), c.files.size());
+  for (size_t i = 0; i < c.files.size(); ++i) EXPECT_EQ(again.files[i].text, c.files[i].text);
+}
+
+void run_big_linear(Target target) {
+  std::string why;
+  if (!target_available(target, &why)) GTEST_SKIP() << why;
+  const Graph g = big_linear();
+  RunOptions o;
+  o.target = target;
+  o.input_seed = 11;
+  o.compile = stream_options();
+  RunResult r;
+  std::string err;
+  ASSERT_TRUE(run_graph(g, o, &r, &err)) << err;
+  EXPECT_GE(r.compiled.memory.stream[0].chunks, 3);
+  ASSERT_EQ(r.layers.size(), 1u);
+  EXPECT_TRUE(r.layers[0].match);
+  EXPECT_TRUE(r.bit_exact);
+  std::cout << "big_linear (" << to_string(target) << "): " << r.compiled.memory.stream[0].reason
+            << "; L2 " << r.compiled.memory.plan.peak << " B, " << r.total_cycles
+            << " cycles, L3 not hidden " << r.l3_cycles << "\n";
+}
+
+TEST(StreamingLinear, BitExactOnTheHost) {
+  run_big_linear(Target::kHost);
+}
+TEST(StreamingLinear, BitExactOnTheEmulator) {
+  run_big_linear(Target::kEmu);
 }
 
 TEST(StreamingRandom, Host) {
