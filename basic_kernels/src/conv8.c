@@ -60,12 +60,17 @@ int bk8_conv_check(const bk8_conv_args_t* a) {
     if (a->pool_stride == 0) return BK_ERR_PARAM;
     if (a->pool_k > a->out_h || a->pool_k > a->out_w) return BK_ERR_SHAPE;
   }
-  if (!(a->first && a->last) && !a->acc) return BK_ERR_NULL;
+  if (bk8_conv_acc_size(a) > 0 && !a->acc) return BK_ERR_NULL;
   if (a->last && !bk8_requant_ok(&a->q, a->cout)) return BK_ERR_PARAM;
   if (a->w_packed && ((uintptr_t)a->w & 3u)) return BK_ERR_PARAM; /* read as words */
   if (bk8_conv_buffer_size(a) > 0 && (!a->scratch || ((uintptr_t)a->scratch & 3u)))
     return BK_ERR_SCRATCH;
   return BK_OK;
+}
+
+uint32_t bk8_conv_acc_size(const bk8_conv_args_t* a) {
+  if (!a || (a->first && a->last)) return 0;
+  return (uint32_t)a->cout * a->out_h * a->out_w * (uint32_t)sizeof(int32_t);
 }
 
 static uint32_t path_scratch(const bk8_conv_args_t* a) {

@@ -196,6 +196,7 @@ void run_case(std::mt19937& rng, const Case& k, Coverage* cov) {
     std::vector<uint32_t> scratch(bk8_conv_buffer_size(&a) / 4 + 1);
     a.scratch = bk8_conv_buffer_size(&a) ? scratch.data() : nullptr;
     ASSERT_EQ(bk8_conv_check(&a), BK_OK);
+    ASSERT_LE(bk8_conv_acc_size(&a), acc.size() * sizeof(int32_t));
     bktest::run_team(k.cores, bk8_conv, &a);
   }
   int bad = 0;
@@ -331,7 +332,8 @@ TEST(Conv8Kernel, ChecksArguments) {
   a.pad_left = 0, a.scratch = nullptr;
   EXPECT_EQ(bk8_conv_check(&a), BK_ERR_SCRATCH);
   a.scratch = scratch.data(), a.first = 0;
-  EXPECT_EQ(bk8_conv_check(&a), BK_ERR_NULL);                  // a K_in split needs acc
+  EXPECT_EQ(bk8_conv_check(&a), BK_ERR_NULL);  // a K_in split needs acc
+  EXPECT_EQ(bk8_conv_acc_size(&a), 4u * 2 * 2);
   a.first = 1, a.cin = 60000, a.in_w = 60000, a.in_h = 60000;  // a scratch no L1 could hold
   EXPECT_EQ(bk8_conv_check(&a), BK_ERR_SHAPE);
 }

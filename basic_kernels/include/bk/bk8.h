@@ -52,7 +52,7 @@ typedef struct {
   const int32_t* bias; /* [cout], read when first; NULL = 0 */
   bk8_requant_t q;     /* per output channel, used when last */
   void* out;           /* [cout][out_h][out_w] bytes, or the pooled sizes */
-  int32_t* acc;        /* when not (first && last), else NULL */
+  int32_t* acc;        /* bk8_conv_acc_size() bytes when not (first && last), else NULL */
   void* scratch;       /* bk8_conv_buffer_size() bytes (4-byte aligned), or NULL when 0 */
   uint16_t cin, in_h, in_w;
   uint16_t cout, out_h, out_w;
@@ -68,6 +68,8 @@ typedef struct {
 } bk8_conv_args_t;
 int bk8_conv_check(const bk8_conv_args_t* a);
 uint32_t bk8_conv_buffer_size(const bk8_conv_args_t* a);
+/* Bytes acc must hold: 0 for first && last, else 4 * cout * out_h * out_w (pooled or not). */
+uint32_t bk8_conv_acc_size(const bk8_conv_args_t* a);
 void bk8_conv(void* args);
 /* Weights in the layout the chosen path reads (bytes), packed once on the host. */
 uint32_t bk8_conv_packed_weights_size(const bk8_conv_args_t* a);
