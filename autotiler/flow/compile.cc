@@ -47,8 +47,9 @@ void explain_l2_overflow(const Graph& g, mem::PlanOptions po, std::string* err) 
 
 // With weight chunks on, a node whose weights are larger than the whole L2 capacity can only
 // run with them streamed, in chunks of whole output tiles fetched per tile: when its best
-// tiling does not allow that (weights resident in L1, or two chunks would hold them all) it
-// takes its best tiling that does, preferring output tiles within the chunk limit.
+// tiling does not allow that (weights resident in L1, or two chunks would hold them all), or
+// only with output tiles over the chunk limit, it takes its best tiling that does, preferring
+// output tiles within the chunk limit.
 void stream_large_weights(const Graph& g, const mem::PlanOptions& po, TilingPlan* tp) {
   if (po.weight_chunk_bytes <= 0) return;
   const int64_t cap = po.l2_capacity > 0 ? po.l2_capacity : kDefaultL2Capacity;
@@ -66,14 +67,17 @@ void stream_large_weights(const Graph& g, const mem::PlanOptions& po, TilingPlan
       if (within_limit && t.kout_tile * row_bytes > po.weight_chunk_bytes) return false;
       return 2 * mem::chunk_rows(row_bytes, t.kout_tile, po.weight_chunk_bytes) < rows;
     };
-    if (streams(nt.best, false)) continue;
+    // The best tiling if it streams, else the best that does: first with chunks within
+    // the limit (two slots of a larger chunk may not fit L2 either), then with any.
     bool found = false;
-    for (bool within_limit : {true, false})
+    for (bool within_limit : {true, false}) {
+      found = found || streams(nt.best, within_limit);
       for (const Tiling& t : nt.candidates)
         if (!found && streams(t, within_limit)) {
           nt.best = t;
           found = true;
         }
+    }
   }
 }
 

@@ -311,7 +311,9 @@ TEST(StreamingLinear, WeightsLargerThanL2StreamInChunksOfOutputTiles) {
   for (size_t i = 0; i < c.files.size(); ++i) EXPECT_EQ(again.files[i].text, c.files[i].text);
 }
 
-void run_big_linear(Target target) {
+// l1_budget 12000: the best tiling has output tiles of 32 rows (two 256 KB chunk slots would
+// not fit L2), so the flow takes output tiles of 2 and the inputs in several tiles.
+void run_big_linear(Target target, int64_t l1_budget) {
   std::string why;
   if (!target_available(target, &why)) GTEST_SKIP() << why;
   const Graph g = big_linear();
@@ -319,23 +321,31 @@ void run_big_linear(Target target) {
   o.target = target;
   o.input_seed = 11;
   o.compile = stream_options();
+  o.compile.tiling.l1_budget = l1_budget;
   RunResult r;
   std::string err;
   ASSERT_TRUE(run_graph(g, o, &r, &err)) << err;
   EXPECT_GE(r.compiled.memory.stream[0].chunks, 3);
+  EXPECT_LE(r.compiled.memory.stream[0].chunk_bytes, o.compile.memory.weight_chunk_bytes);
+  if (l1_budget < kDefaultL1Budget) {
+    EXPECT_GT(r.compiled.tiling.nodes[0].best.n_kin, 1);
+  }
   ASSERT_EQ(r.layers.size(), 1u);
   EXPECT_TRUE(r.layers[0].match);
   EXPECT_TRUE(r.bit_exact);
-  std::cout << "big_linear (" << to_string(target) << "): " << r.compiled.memory.stream[0].reason
-            << "; L2 " << r.compiled.memory.plan.peak << " B, " << r.total_cycles
-            << " cycles, L3 not hidden " << r.l3_cycles << "\n";
+  std::cout << "big_linear (" << to_string(target) << ", "
+            << r.compiled.tiling.nodes[0].best.label()
+            << "): " << r.compiled.memory.stream[0].reason << "; L2 " << r.compiled.memory.plan.peak
+            << " B, " << r.total_cycles << " cycles, L3 not hidden " << r.l3_cycles << "\n";
 }
 
 TEST(StreamingLinear, BitExactOnTheHost) {
-  run_big_linear(Target::kHost);
+  run_big_linear(Target::kHost, kDefaultL1Budget);
+  run_big_linear(Target::kHost, 12000);
 }
 TEST(StreamingLinear, BitExactOnTheEmulator) {
-  run_big_linear(Target::kEmu);
+  run_big_linear(Target::kEmu, kDefaultL1Budget);
+  run_big_linear(Target::kEmu, 12000);
 }
 
 TEST(StreamingRandom, Host) {
