@@ -12,7 +12,10 @@ static int pool_split(const bk8_conv_args_t* a) {
   return a->pool_k && !(a->first && a->last);
 }
 
-#define SPLIT_ARGS_BYTES ((uint32_t)((sizeof(bk8_conv_args_t) + 7u) & ~7u))
+/* Scratch bytes for the copy: a constant, so that bk_*_buffer_size() is the same on the host
+ * (64-bit pointers) and on GAP8. */
+#define SPLIT_ARGS_BYTES 128u
+typedef char bk__split_args_fit[sizeof(bk8_conv_args_t) <= SPLIT_ARGS_BYTES ? 1 : -1];
 
 /* A pooled split's calls as the path runs them: unpooled, only accumulating into acc. */
 static void strip(const bk8_conv_args_t* a, bk8_conv_args_t* t) {
