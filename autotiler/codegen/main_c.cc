@@ -10,15 +10,23 @@ namespace {
 void emit_on_layer(CWriter& w, const NetCtx& c) {
   const std::string& n = c.names.net;
   const Api& api = c.api();
+  const bool i8 = c.int8();
   w.open_scope(
-      strf("static void on_layer(int layer, const int16_t* out, uint32_t elems, const "
+      strf("static void on_layer(int layer, const %s* out, uint32_t elems, const "
            "%s_layer_stats_t* st,\n                     void* user)",
-           n.c_str()));
+           i8 ? "void" : "int16_t", n.c_str()));
   w.line("uint32_t sum = 0, hash = 2166136261u;");
   w.line("uint32_t i;");
   w.line("(void)user;");
   w.open_scope("for (i = 0; i < elems; i++)");
-  w.line("const uint16_t v = (uint16_t)out[i];");
+  if (i8) {
+    w.comment("Each 8-bit value counted as the 16-bit word of its value (as fixed16 outputs).");
+    w.line(strf("const uint16_t v = (uint16_t)(%s_layer_signed[layer] ? (int)((const int8_t*)out)[i]",
+                n.c_str()));
+    w.line("                                                : (int)((const uint8_t*)out)[i]);");
+  } else {
+    w.line("const uint16_t v = (uint16_t)out[i];");
+  }
   w.line("sum += v;");
   w.line("hash = (hash ^ (v & 0xffu)) * 16777619u;");
   w.line("hash = (hash ^ (uint32_t)(v >> 8)) * 16777619u;");
@@ -46,10 +54,19 @@ void emit_outputs(CWriter& w, const NetCtx& c) {
   const char* pf = c.api().printf_fn();
   const char* u = c.api().pmsis() ? "(unsigned)" : "";
   w.open_scope(strf("for (o = 0; o < %s_NB_OUTPUTS; o++)", N.c_str()));
-  w.line(strf("const int16_t* v = (const int16_t*)(l2 + %s_output_offsets[o]);", n.c_str()));
-  w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf, n.c_str(),
-              u, n.c_str()));
-  w.line(strf("for (i = 0; i < %s_output_elems[o]; i++) %s(\" %%d\", v[i]);", n.c_str(), pf));
+  if (c.int8()) {
+    w.line(strf("const uint8_t* v = l2 + %s_output_offsets[o];", n.c_str()));
+    w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf,
+                n.c_str(), u, n.c_str()));
+    w.line(strf("for (i = 0; i < %s_output_elems[o]; i++)", n.c_str()));
+    w.line(strf("  %s(\" %%d\", %s_output_signed[o] ? (int)(int8_t)v[i] : (int)v[i]);", pf,
+                n.c_str()));
+  } else {
+    w.line(strf("const int16_t* v = (const int16_t*)(l2 + %s_output_offsets[o]);", n.c_str()));
+    w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf,
+                n.c_str(), u, n.c_str()));
+    w.line(strf("for (i = 0; i < %s_output_elems[o]; i++) %s(\" %%d\", v[i]);", n.c_str(), pf));
+  }
   w.line(strf("%s(\"\\n\");", pf));
   w.close_scope();
   w.line(strf("%s(\"done\\n\");", pf));

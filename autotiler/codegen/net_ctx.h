@@ -28,6 +28,12 @@ struct NetCtx {
   const EmitOptions& opt;
   Names names;
   const Api& api() const { return opt.api ? *opt.api : default_api(); }
+  // An int8 network (every node int8): 8-bit tensors, bk8_* kernels.
+  bool int8() const {
+    for (const NodeTiling& n : tp.nodes)
+      if (!n.nk.int8) return false;
+    return !tp.nodes.empty();
+  }
 };
 
 // The first comment of every generated file: where it comes from, "do not edit", and what.

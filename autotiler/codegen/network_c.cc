@@ -17,6 +17,10 @@ std::string title(const Node& nd, int n, const NodeKernel& nk) {
     s += to_string(op.kind);
     s += op_def(op.kind).note(op);
   }
+  if (nk.int8)
+    return strf("---- node %d %s: ", n, c_string(nd.name).c_str()) + s + ", " +
+           (nk.in_unsigned ? "uint8 " : "int8 ") + to_string(nk.in) + " -> " +
+           (nk.out_unsigned ? "uint8 " : "int8 ") + to_string(nk.out);
   return strf("---- node %d %s: ", n, c_string(nd.name).c_str()) + s + ", " + to_string(nk.in) +
          " -> " + to_string(nk.out);
 }
@@ -34,6 +38,7 @@ std::string emit_network_c(const NetCtx& c) {
   w.line("#include <string.h>");
   w.blank();
   w.line("#include \"bk/bk.h\"");
+  if (c.int8()) w.line("#include \"bk/bk8.h\"");
   if (api.pmsis()) w.line("#include \"bsp/ram.h\"");
   w.line(strf("#include \"%s.h\"", n.c_str()));
   w.line(strf("#include \"%s\"", api.header()));
@@ -87,7 +92,7 @@ std::string emit_network_c(const NetCtx& c) {
                title(g.nodes[i], int(i), nt.nk),
                nt.best.label(),
                api};
-    op_def(nt.nk.kind).emit(w, e);
+    kernel_def(nt.nk.kind, nt.nk.int8).emit(w, e);
   }
   // Names and outputs.
   w.open_scope(strf("const char* const %s_layer_names[%s_NB_LAYERS] =", n.c_str(), N.c_str()));
@@ -103,6 +108,19 @@ std::string emit_network_c(const NetCtx& c) {
   for (const std::string& o : g.outputs)
     w.line(strf("%lldu,", static_cast<long long>(g.tensor(o)->shape.elems())));
   w.close_scope(";");
+  if (c.int8()) {
+    // Which 8-bit tensors are signed: the program reads each as int8_t or uint8_t.
+    w.open_scope(strf("const uint8_t %s_layer_signed[%s_NB_LAYERS] =", n.c_str(), N.c_str()));
+    for (const Node& nd : g.nodes)
+      w.line(strf("%d, /* %s */", g.tensor(nd.output)->dtype == DType::kInt8,
+                  to_string(g.tensor(nd.output)->dtype)));
+    w.close_scope(";");
+    w.open_scope(strf("const uint8_t %s_output_signed[%s_NB_OUTPUTS] =", n.c_str(), N.c_str()));
+    for (const std::string& o : g.outputs)
+      w.line(strf("%d, /* %s */", g.tensor(o)->dtype == DType::kInt8,
+                  to_string(g.tensor(o)->dtype)));
+    w.close_scope(";");
+  }
   w.blank();
   // The network function (network_fn.h).
   emit_network_fn(w, NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn, api});

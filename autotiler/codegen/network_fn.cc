@@ -313,8 +313,9 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
     w.line(chunk ? "st.l3 = t1 - t0 + net_stream.wait;" : "st.l3 = t1 - t0;");
     w.line("st.dma_stall = ctx.dma_stall;");
     w.line("st.compute = ctx.compute;");
-    w.line(strf("if (on_layer) on_layer(%zu, (const int16_t*)(l2 + %s), %lldu, &st, user);", i,
-                tensor_macro(c, nd.output).c_str(), ll(g.tensor(nd.output)->shape.elems())));
+    w.line(strf("if (on_layer) on_layer(%zu, (const %s*)(l2 + %s), %lldu, &st, user);", i,
+                nk.int8 ? "void" : "int16_t", tensor_macro(c, nd.output).c_str(),
+                ll(g.tensor(nd.output)->shape.elems())));
   }
   w.close_scope();
 }

@@ -38,8 +38,8 @@ std::string emit_network_h(const NetCtx& c) {
   w.close_scope(strf(" %s_layer_stats_t;", n.c_str()));
   w.blank();
   w.comment("Called after each layer with its output tensor (still in L2) and statistics.");
-  w.line(strf("typedef void (*%s_layer_fn)(int layer, const int16_t* out, uint32_t elems,",
-              n.c_str()));
+  w.line(strf("typedef void (*%s_layer_fn)(int layer, const %s* out, uint32_t elems,", n.c_str(),
+              c.int8() ? "void" : "int16_t"));
   w.line(
       strf("                            const %s_layer_stats_t* stats, void* user);", n.c_str()));
   w.blank();
@@ -48,6 +48,11 @@ std::string emit_network_h(const NetCtx& c) {
   w.line(strf("extern const uint32_t %s_output_offsets[%s_NB_OUTPUTS]; /* in the L2 block */",
               n.c_str(), N.c_str()));
   w.line(strf("extern const uint32_t %s_output_elems[%s_NB_OUTPUTS];", n.c_str(), N.c_str()));
+  if (c.int8()) {
+    w.comment("int8 network: 1 where a layer's output (an output) is int8_t, 0 where uint8_t.");
+    w.line(strf("extern const uint8_t %s_layer_signed[%s_NB_LAYERS];", n.c_str(), N.c_str()));
+    w.line(strf("extern const uint8_t %s_output_signed[%s_NB_OUTPUTS];", n.c_str(), N.c_str()));
+  }
   w.blank();
   const Api& api = c.api();
   if (api.pmsis()) {

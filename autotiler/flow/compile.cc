@@ -60,11 +60,19 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
   mem::PlanOptions po = opt.memory;
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)
-      // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole.
-      po.out_channel_tile.push_back(op_def(n.nk.kind).streams_weights &&
+      // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole
+      // (int8 weights: whole, their packed layout is not cut in chunks yet).
+      po.out_channel_tile.push_back(op_def(n.nk.kind).streams_weights && !n.nk.int8 &&
                                             n.best.wmode != WeightsMode::kResident
                                         ? n.best.kout_tile
                                         : -1);
+  // int8 nodes: their parameters' bytes as the kernel row lays them out.
+  if (po.weight_bytes.empty())
+    for (const NodeTiling& n : out->tiling.nodes) {
+      const OpDef& d = kernel_def(n.nk.kind, n.nk.int8);
+      po.weight_bytes.push_back(n.nk.int8 ? d.param_bytes(n.nk, false) : -1);
+      po.bias_bytes.push_back(n.nk.int8 ? d.param_bytes(n.nk, true) : -1);
+    }
   if (!mem::plan_memory(g, po, &out->memory, err)) {
     explain_l2_overflow(g, po, err);
     return false;

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "ref/executor.h"
+#include "ref/int8_executor.h"
 #include "ref/input.h"
 #include "ref/weights.h"
 
@@ -160,10 +161,33 @@ bool read_results(const Graph& g, const std::string& console, RunResult* r, std:
   return true;
 }
 
+// An int8 graph's integer reference (ref/int8_executor.h), its values as the program
+// prints and counts them: the 16-bit word of each 8-bit value.
+bool reference_int8(const Graph& g, const Inputs& in, ref::RefResult* rr, std::string* err) {
+  ref::Int8Result r8;
+  if (!ref::run_int8(g, in.weights, std::vector<int32_t>(in.input.begin(), in.input.end()), &r8,
+                     err))
+    return false;
+  rr->outputs.clear();
+  rr->checksums.clear();
+  for (const std::vector<int32_t>& o : r8.outputs) {
+    std::vector<int16_t> v(o.begin(), o.end());
+    uint32_t sum = 0;
+    for (int16_t x : v) sum += uint16_t(x);
+    rr->checksums.push_back(sum);
+    rr->outputs.push_back(std::move(v));
+  }
+  return true;
+}
+
 // Every layer and output against the reference executor.
 bool check(const Graph& g, const Inputs& in, RunResult* r, std::string* err) {
   ref::RefResult rr;
-  if (!ref::run_reference(g, in.weights, in.input, &rr, err)) return false;
+  if (r->compiled.tiling.int8()) {
+    if (!reference_int8(g, in, &rr, err)) return false;
+  } else if (!ref::run_reference(g, in.weights, in.input, &rr, err)) {
+    return false;
+  }
   r->reference_checked = true;
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     LayerResult& l = r->layers[i];

@@ -8,6 +8,7 @@
 #include "emulator.h"
 #include "flow/toolchain.h"
 #include "memory/l3_image.h"
+#include "ops/op.h"
 
 namespace at {
 namespace {
@@ -83,6 +84,24 @@ bool make_program(const Graph& g, Target target, const Compiled& c, const Progra
   ProgramMain m = main;
   m.app.api = c.api;  // the application's main is written against the network's API
   if (!program_files(g, c.files, m, &out->files, err)) return false;
+  if (c.tiling.int8()) {
+    // The parameters as the int8 kernels read them (packed at generate time), the input's
+    // 8-bit values as bytes.
+    std::vector<std::vector<uint8_t>> wv(g.nodes.size()), bv(g.nodes.size());
+    for (size_t n = 0; n < g.nodes.size() && n < w.nodes.size(); ++n) {
+      const NodeKernel& nk = c.tiling.nodes[n].nk;
+      const OpDef& d = kernel_def(nk.kind, true);
+      if (!d.has_weights) continue;
+      if (!d.pack_params(nk, w.nodes[n].weights_i8, w.nodes[n].bias_i32, &wv[n], &bv[n])) {
+        *err = "node '" + g.nodes[n].name + "': its int8 parameters do not fit its kernel";
+        return false;
+      }
+    }
+    std::vector<uint8_t> in(input.size());
+    for (size_t i = 0; i < input.size(); ++i) in[i] = uint8_t(input[i]);
+    out->l3_image = mem::l3_image_bytes(g, c.memory, wv, bv, in);
+    return true;
+  }
   std::vector<std::vector<int16_t>> wv, bv;
   for (const ref::NodeParams& p : w.nodes) {
     wv.push_back(p.weights);

@@ -21,4 +21,11 @@ std::vector<uint8_t> l3_image(const Graph& g, const MemoryPlan& mp,
                               const std::vector<std::vector<int16_t>>& biases,
                               const std::vector<int16_t>& input);
 
+// The same from bytes: each node's parameters as the kernels read them (int8 nodes: the
+// packed weights, the int32 bias little-endian), the input's bytes (8-bit tensors).
+std::vector<uint8_t> l3_image_bytes(const Graph& g, const MemoryPlan& mp,
+                                    const std::vector<std::vector<uint8_t>>& weights,
+                                    const std::vector<std::vector<uint8_t>>& biases,
+                                    const std::vector<uint8_t>& input);
+
 }  // namespace at::mem

@@ -19,6 +19,13 @@ int64_t round_up(int64_t v, int64_t a) {
 
 }  // namespace
 
+int64_t param_bytes(const PlanOptions& opt, int n, const Node& nd, bool bias) {
+  const std::vector<int64_t>& v = bias ? opt.bias_bytes : opt.weight_bytes;
+  if (size_t(n) < v.size() && v[size_t(n)] >= 0) return v[size_t(n)];
+  const auto& p = bias ? nd.bias : nd.weights;
+  return p ? p->count * 2 : 0;
+}
+
 std::vector<int> step_of_node(const MemoryPlan& p) {
   std::vector<int> s(p.order.size(), -1);
   for (size_t i = 0; i < p.order.size(); ++i) s[p.order[i]] = int(i);
@@ -124,8 +131,8 @@ bool plan_for_order(const Graph& g, const PlanOptions& opt, const Planner& plann
     } else {
       add_tensor(out_t);
     }
-    const int64_t wb = nd.weights ? round_up(nd.weights->count * 2, opt.align) : 0;
-    const int64_t bb = nd.bias ? round_up(nd.bias->count * 2, opt.align) : 0;
+    const int64_t wb = nd.weights ? round_up(param_bytes(opt, i, nd, false), opt.align) : 0;
+    const int64_t bb = nd.bias ? round_up(param_bytes(opt, i, nd, true), opt.align) : 0;
     if (wb + bb == 0) continue;
     Buffer b;
     b.name = nd.name + ".params";
@@ -145,12 +152,12 @@ bool plan_for_order(const Graph& g, const PlanOptions& opt, const Planner& plann
     L3Params& l = mp.l3[i];
     if (nd.weights) {
       l.weights_offset = at;
-      l.weights_bytes = nd.weights->count * 2;
+      l.weights_bytes = param_bytes(opt, i, nd, false);
       at += round_up(l.weights_bytes, opt.align);
     }
     if (nd.bias) {
       l.bias_offset = at;
-      l.bias_bytes = nd.bias->count * 2;
+      l.bias_bytes = param_bytes(opt, i, nd, true);
       at += round_up(l.bias_bytes, opt.align);
     }
   }

@@ -36,6 +36,9 @@ struct PlanOptions {
   // unknown (chunks then hold whole output channels of any count); < 0: the node's tiling
   // needs all its weights at once (never chunked).
   std::vector<int> out_channel_tile;
+  // Per node (graph order), the bytes of its weights and of its bias in L2 and L3 (int8
+  // nodes: the packed weights, the int32 bias); absent or < 0: the graph's count of int16.
+  std::vector<int64_t> weight_bytes, bias_bytes;
 };
 
 // Where one node's parameters sit in the L3 image (weights then bias, each aligned).
@@ -72,6 +75,9 @@ struct MemoryPlan {
   // map to one buffer in tensor_buffer), or -1 (always -1 unless inplace_eltwise).
   std::vector<int> inplace;
 };
+
+// Bytes of node n's weights (bias: of its bias) in L2 and L3 (PlanOptions::weight_bytes).
+int64_t param_bytes(const PlanOptions& opt, int n, const Node& nd, bool bias);
 
 bool plan_memory(const Graph& g, const PlanOptions& opt, MemoryPlan* out, std::string* err);
 

@@ -28,7 +28,7 @@ void chunk(const Graph& g, const PlanOptions& opt, MemoryPlan* mp) {
     WeightStream& ws = mp->stream[i];
     const int wb = mp->weight_buffer[i];
     if (wb < 0 || !nd.weights) continue;
-    const int64_t wbytes = nd.weights->count * 2;
+    const int64_t wbytes = param_bytes(opt, int(i), nd, false);
     const int64_t outs = out_channels(g, nd);
     if (wbytes <= opt.weight_chunk_bytes) {
       ws.reason = "weights " + bytes(wbytes) + " within the chunk limit " +

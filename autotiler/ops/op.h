@@ -157,6 +157,9 @@ class OpDef {
   // codegen: the GAP8 code generator has a kernel for this body op; without it tiling
   // rejects the node ("op 'x' is not supported by the GAP8 code generator yet").
   bool codegen = false;
+  // An int8 kernel row (ops/int8/): found by kernel_def for the nodes of int8 graphs, its
+  // tiling and codegen members replace the op's own.
+  bool int8_row = false;
   virtual void fuse(const Op&, NodeKernel*) const {}
   virtual bool check_kernel(const Graph&, const Node&, NodeKernel*, std::string* /*why*/) const {
     return true;
@@ -177,6 +180,16 @@ class OpDef {
   // ---- codegen (codegen/)
   virtual std::string note(const Op&) const { return ""; }  // in comments: " 3x3/2 pad 1"
   virtual void emit(CWriter&, const NodeEmit&) const {}
+
+  // ---- int8 parameters (int8 kernel rows): the bytes of node weights and bias in L2 and L3,
+  // and the L3 image's bytes of them, in the layout the kernel reads (packed at generate
+  // time); -1: the graph's count in its own type.
+  virtual int64_t param_bytes(const NodeKernel&, bool /*bias*/) const { return -1; }
+  virtual bool pack_params(const NodeKernel&, const std::vector<int8_t>& /*w*/,
+                           const std::vector<int32_t>& /*b*/, std::vector<uint8_t>* /*wb*/,
+                           std::vector<uint8_t>* /*bb*/) const {
+    return false;
+  }
 
   // ---- quantisation (quant/) and the int8 reference (ref/int8_executor.cc)
   // How a quantised graph scales the op's output (docs/quantization.md): its own calibrated
@@ -209,6 +222,9 @@ class OpDef {
   }
 
 const OpDef& op_def(OpKind k);
+// The row whose tiling and codegen run a node: for an int8 node the op's int8 kernel row
+// (ops/int8/) when it has one, else (and for fixed16) the op's row.
+const OpDef& kernel_def(OpKind k, bool int8);
 // Every row, in the order of ir/ops.def.
 const std::vector<const OpDef*>& op_table();
 

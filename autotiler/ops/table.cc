@@ -40,3 +40,15 @@ const OpDef* body_def(const Node& n) {
 }
 
 }  // namespace at
+
+#include "ops/int8/common8.h"
+
+namespace at {
+
+const OpDef& kernel_def(OpKind k, bool int8) {
+  if (int8)
+    if (const OpDef* r = int8::kernel_row(k)) return *r;
+  return op_def(k);
+}
+
+}  // namespace at

@@ -105,16 +105,17 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
                 Tiling* t) {
   TileCost c;
   auto dma = [&](const Xfer& x) { return dma_engine_cycles(tab, x.bytes, x.lines); };
-  const int64_t kk = int64_t(nk.k) * nk.k;
+  const int64_t kk = nk.taps();
+  const int64_t eb = nk.elem_bytes();  // activations and weights
   const int cin = nk.in.c, cout = nk.out.c, hout = nk.out.h;
   // Head: everything loaded before the first step is exposed.
   int transfers = 0;
   if (nk.has_bias) {
-    c.dma_exposed += dma(Xfer{int64_t(cout) * 2, 0});
+    c.dma_exposed += dma(Xfer{int64_t(cout) * (nk.int8 ? 9 : 2), 0});  // int8: bias, M, n
     ++transfers;
   }
   if (t->wmode == WeightsMode::kResident) {
-    c.dma_exposed += dma(Xfer{int64_t(cout) * cin * kk * 2, t->n_kin > 1 ? cout * t->n_kin : 0});
+    c.dma_exposed += dma(Xfer{int64_t(cout) * cin * kk * eb, t->n_kin > 1 ? cout * t->n_kin : 0});
     transfers += t->n_kin;
   }
   const int out_drains = kin_is_kout ? 1 : t->n_kin;
@@ -129,9 +130,9 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
         ComputeFeatures f;
         const StepWork work{t->scheme, t->cores, po.size, ph.size, rs.conv_rows, in_rows, kin_n};
         const double comp = compute(nk, tab, work, &f);
-        const Xfer in = xfer(kin_n, int64_t(in_rows) * nk.in.w * 2, in_rows == nk.in.h);
-        const Xfer w = xfer(po.size, int64_t(kin_n) * kk * 2, t->n_kin == 1);
-        const Xfer out = xfer(po.size, int64_t(ph.size) * nk.out.w * 2, ph.size == nk.out.h);
+        const Xfer in = xfer(kin_n, int64_t(in_rows) * nk.in.w * eb, in_rows == nk.in.h);
+        const Xfer w = xfer(po.size, int64_t(kin_n) * kk * eb, t->n_kin == 1);
+        const Xfer out = xfer(po.size, int64_t(ph.size) * nk.out.w * eb, ph.size == nk.out.h);
         // DMA issued during a step: the next input tile, the next weights, the previous
         // output tile (once per n_kin steps).
         double d = 0;
@@ -160,9 +161,10 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
   {
     const int kin0 = kin_is_kout ? t->kout_tile : t->kin_tile;
     const RowSpan rs = row_span(nk, 0, std::min(hout, t->h_tile));
-    const Xfer in0 = xfer(kin0, int64_t(rs.in_rows) * nk.in.w * 2, rs.in_rows == nk.in.h);
-    const Xfer w0 = xfer(t->kout_tile, int64_t(kin0) * kk * 2, t->n_kin == 1);
-    const Xfer out0 = xfer(t->kout_tile, int64_t(t->h_tile) * nk.out.w * 2, t->h_tile == nk.out.h);
+    const Xfer in0 = xfer(kin0, int64_t(rs.in_rows) * nk.in.w * eb, rs.in_rows == nk.in.h);
+    const Xfer w0 = xfer(t->kout_tile, int64_t(kin0) * kk * eb, t->n_kin == 1);
+    const Xfer out0 =
+        xfer(t->kout_tile, int64_t(t->h_tile) * nk.out.w * eb, t->h_tile == nk.out.h);
     c.dma_exposed += dma(in0) + dma(out0);
     if (t->wmode == WeightsMode::kPerKout || t->wmode == WeightsMode::kPerStep)
       c.dma_exposed += dma(w0);

@@ -25,6 +25,19 @@ struct NodeKernel {
   Mode mode = Mode::kPerInputChannel;
   int64_t macs = 0;
 
+  // int8 graphs (every tensor int8 or uint8; docs/arithmetic.md, "int8 arithmetic"): the
+  // node runs the op's int8 kernel row (ops/int8/, kernel_def), with 1-byte activations.
+  bool int8 = false;
+  bool in_unsigned = false, in2_unsigned = false, out_unsigned = false;
+  double in_scale = 0, in2_scale = 0, out_scale = 0;  // real value of one step
+  int lo = -128, hi = 127;  // the output's clamp: its type with the fused ReLU / Clip
+  // The general window of an int8 conv (k, stride, pad above are its rows: kh, stride_h,
+  // pad_top): columns, bottom padding, depthwise.
+  int kw = 1, stride_w = 1, pad_left = 0, pad_right = 0, pad_bottom = 0;
+  bool depthwise = false;
+  int elem_bytes() const { return int8 ? 1 : 2; }
+  int64_t taps() const { return int8 ? int64_t(k) * kw : int64_t(k) * k; }
+
   int cin() const { return in.c; }
   int cout() const { return out.c; }
   int64_t nin() const { return in.elems(); }  // linear, eltwise

@@ -11,7 +11,7 @@
 namespace at {
 
 std::string Tiling::label() const {
-  return to_string(scheme) + op_def(kind).label(*this);
+  return to_string(scheme) + kernel_def(kind, int8).label(*this);
 }
 
 bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err) {
@@ -37,16 +37,41 @@ bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err) {
   const OpDef* body = body_def(nd);
   if (!body) return fail("no basic kernel to run");
   nk->kind = body->kind;
-  if (!body->codegen)
+  // A node runs in fixed16 or in int8 (docs/arithmetic.md): every tensor it touches has
+  // the one arithmetic.
+  auto is8 = [](const Tensor* t) { return t->dtype == DType::kInt8 || t->dtype == DType::kUint8; };
+  nk->int8 = is8(out);
+  for (const std::string& name : nd.inputs) {
+    const Tensor* t = g.tensor(name);
+    if (!t) return fail("unknown input tensor '" + name + "'");
+    if (nk->int8 ? !is8(t) : t->dtype != DType::kFixed16)
+      return fail("tensor '" + name + "' is " + to_string(t->dtype) + " and tensor '" + out->name +
+                  "' " + to_string(out->dtype) +
+                  ": the GAP8 code generator takes fixed16 or int8/uint8 nodes");
+  }
+  if (!nk->int8 && out->dtype != DType::kFixed16)
+    return fail("tensor '" + out->name + "' is " + to_string(out->dtype) +
+                ": the GAP8 code generator takes fixed16 or int8/uint8 nodes");
+  if (!nk->int8 && !body->codegen)
     return fail("op '" + std::string(to_string(body->kind)) +
                 "' is not supported by the GAP8 code generator yet");
-  for (const std::string& name : nd.inputs)
-    if (const Tensor* t = g.tensor(name); t && t->dtype != DType::kFixed16)
-      return fail("tensor '" + name + "' is " + to_string(t->dtype) +
-                  ": the GAP8 code generator supports fixed16 graphs only yet");
-  if (out->dtype != DType::kFixed16)
-    return fail("tensor '" + out->name + "' is " + to_string(out->dtype) +
-                ": the GAP8 code generator supports fixed16 graphs only yet");
+  if (nk->int8) {
+    body = &kernel_def(body->kind, true);
+    if (!body->int8_row)
+      return fail("op '" + std::string(to_string(body->kind)) +
+                  "' on int8 tensors is not supported by the GAP8 code generator yet");
+    nk->in_unsigned = in->dtype == DType::kUint8;
+    nk->in_scale = double(in->scale);
+    if (nd.inputs.size() > 1) {
+      const Tensor* in2 = g.tensor(nd.inputs[1]);
+      nk->in2_unsigned = in2->dtype == DType::kUint8;
+      nk->in2_scale = double(in2->scale);
+    }
+    nk->out_unsigned = out->dtype == DType::kUint8;
+    nk->out_scale = double(out->scale);
+    nk->lo = nk->out_unsigned ? 0 : -128;
+    nk->hi = nk->out_unsigned ? 255 : 127;
+  }
   for (const Op& op : nd.ops) {
     const std::vector<OpKind>& around =
         op.stage == Stage::kPrologue ? body->prologues : body->epilogues;
@@ -55,7 +80,7 @@ bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err) {
       return fail("unsupported composition of basic kernels");
     if (op.stage == Stage::kBody && &op != body_op(nd))
       return fail("unsupported composition of basic kernels");
-    op_def(op.kind).fuse(op, nk);
+    kernel_def(op.kind, nk->int8).fuse(op, nk);
   }
   nk->has_bias = nk->has_bias && nd.bias.has_value();
   std::string why;
@@ -67,10 +92,11 @@ bool complete_tiling(const NodeKernel& nk, const TilingOptions& opt, Tiling* t) 
   const CostTable& tab = opt.table ? *opt.table : default_cost_table();
   t->node = nk.node;
   t->kind = nk.kind;
+  t->int8 = nk.int8;
   t->cores = opt.cores;
   t->buffers.clear();
   t->scratch = 0;
-  if (!op_def(nk.kind).complete(nk, tab, t)) return false;
+  if (!kernel_def(nk.kind, nk.int8).complete(nk, tab, t)) return false;
   layout(t);
   return true;
 }
@@ -100,7 +126,7 @@ bool enumerate_tilings(const Graph& g, int n, const TilingOptions& opt, NodeTili
     if (smallest < 0 || t.l1_bytes < smallest) smallest = t.l1_bytes;
     if (t.l1_bytes <= opt.l1_budget) out->candidates.push_back(std::move(t));
   };
-  for (const Tiling& t : op_def(nk.kind).candidates(nk)) consider(t);
+  for (const Tiling& t : kernel_def(nk.kind, nk.int8).candidates(nk)) consider(t);
   if (out->candidates.empty()) {
     const Node& nd = g.nodes[size_t(n)];
     std::string file = nd.loc.file.empty() ? g.file : nd.loc.file;

@@ -49,6 +49,7 @@ struct L1Buffer {
   int64_t bytes = 0;  // one copy, rounded up to kL1Align
   int copies = 1;
   int64_t offset = 0;  // from the start of the node's L1 block
+  std::string ctype;   // its C element type; empty: by name (acc int32_t, scratch uint8_t, int16_t)
 };
 
 struct TileCost {
@@ -62,6 +63,7 @@ struct TileCost {
 struct Tiling {
   int node = -1;
   OpKind kind = OpKind::kConv;  // the body op
+  bool int8 = false;            // the op's int8 kernel row (NodeKernel::int8)
   Scheme scheme = Scheme::kSpatial;
   int cores = 8;
   // conv / pool: final output rows per tile; relu / add: elements per tile.
@@ -123,6 +125,7 @@ struct TilingPlan {
   std::vector<std::string> notes;  // --measure runs skipped, and why
   int64_t l1_peak() const;
   double predicted_cycles() const;
+  bool int8() const;  // every node runs int8 kernels
 };
 
 // Every tiling of node n that fits the budget, best first. Fails (naming the node, the

@@ -33,3 +33,13 @@ double TilingPlan::predicted_cycles() const {
 }
 
 }  // namespace at
+
+namespace at {
+
+bool TilingPlan::int8() const {
+  for (const NodeTiling& n : nodes)
+    if (!n.nk.int8) return false;
+  return !nodes.empty();
+}
+
+}  // namespace at

@@ -1,0 +1,167 @@
+// The int8 max_pool kernel row: bk8_pool (BK8_POOL_MAX) on tiles of channels and output
+// rows, as the Fixed16 pool (ops/max_pool.cc) with 1-byte values; a fused ReLU / Clip is
+// the clamp.
+#include "bk/bk8.h"
+#include "ops/int8/common8.h"
+#include "ops/window.h"
+#include "tiling/build.h"
+
+namespace at::int8 {
+namespace {
+
+const std::vector<double> kPoolDefaults = {250, 20};  // fixed, per output per core
+
+class MaxPool8 final : public OpDef {
+ public:
+  MaxPool8() : OpDef(OpKind::kMaxPool) {
+    int8_row = true;
+    stages = op_def(OpKind::kMaxPool).stages;
+    epilogues = op_def(OpKind::kMaxPool).epilogues;
+  }
+
+  void fuse(const Op& op, NodeKernel* nk) const override {
+    if (op.kind == OpKind::kMaxPool) {
+      nk->pool_k = op.kh;
+      nk->pool_stride = op.sh;
+    } else {
+      fuse_clamp(op, nk);
+    }
+  }
+
+  bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) const override {
+    for (const Op& op : nd.ops)
+      if (op.kind == OpKind::kMaxPool && !plain_pool(op)) return fail(why, unsupported_pool(op));
+    if (nk->pool_k <= 0 || nk->pool_stride <= 0) return fail(why, "bad max_pool");
+    if (nk->in_scale != nk->out_scale || nk->in_unsigned != nk->out_unsigned)
+      return fail(why, "an int8 max_pool keeps its input's type and scale");
+    return true;
+  }
+
+  std::vector<Tiling> candidates(const NodeKernel& nk) const override {
+    return row_channel_tilings(nk, false);
+  }
+
+  static double compute(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
+                        ComputeFeatures* f) {
+    const int64_t per_core = s.scheme == Scheme::kFeature
+                                 ? int64_t(ceil_div(s.kout_n, s.cores)) * s.out_rows * nk.out.w
+                                 : int64_t(s.kout_n) * ceil_div(s.out_rows, s.cores) * nk.out.w;
+    *f = ComputeFeatures{};
+    f->v[0] = 1;
+    f->v[1] = double(per_core);
+    const std::vector<double> c = cost_row8(tab, "int8 max_pool", kPoolDefaults);
+    return c[0] + c[1] * double(per_core);
+  }
+
+  bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
+    const int c = nk.out.c;
+    if (t->h_tile < 1 || t->h_tile > nk.out.h || t->kout_tile < 1 || t->kout_tile > c) return false;
+    t->kin_tile = t->kout_tile;
+    t->n_kin = 1;
+    t->n_h = ceil_div(nk.out.h, t->h_tile);
+    t->n_kout = ceil_div(c, t->kout_tile);
+    if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
+    t->in_resident = t->steps() == 1;
+    t->wmode = WeightsMode::kNone;
+    int in_rows, conv_rows;
+    max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
+    add_buffer(t, "in", "input tile [c][rows][w] (bytes)",
+               int64_t(t->kout_tile) * in_rows * nk.in.w, t->in_resident ? 1 : 2);
+    t->buffers.back().ctype = ctype(nk.in_unsigned);
+    add_buffer(t, "out", "output tile [c][rows][w] (bytes)",
+               int64_t(t->kout_tile) * t->h_tile * nk.out.w, t->steps() > 1 ? 2 : 1);
+    t->buffers.back().ctype = ctype(nk.out_unsigned);
+    cost_steps(nk, tab, true, compute, t);
+    return true;
+  }
+
+  std::string label(const Tiling& t) const override {
+    return tiles("h", t.h_tile, t.n_h) + tiles("c", t.kout_tile, t.n_kout);
+  }
+
+  std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {
+    return cost_row8_ptrs(tab, "int8 max_pool", kPoolDefaults);
+  }
+
+  void emit(CWriter& w, const NodeEmit& e) const override {
+    const NodeKernel& nk = e.nk;
+    const Tiling& t = e.t;
+    const std::string& P = e.P;
+    const std::string& p = e.p;
+    w.comment(e.title +
+              strf("\nTiling: %s, %lld bytes of L1.", e.label.c_str(),
+                   static_cast<long long>(t.l1_bytes)) +
+              "\nSteps: channel tile a, row tile t (innermost); s = a * NH + t.");
+    define(w, P, "C", nk.in.c, "channels");
+    define(w, P, "H", nk.in.h, "input rows");
+    define(w, P, "W", nk.in.w, "input columns");
+    define(w, P, "HO", nk.out.h, "output rows");
+    define(w, P, "WO", nk.out.w, "output columns");
+    define(w, P, "C_T", t.kout_tile, "channels per tile");
+    define(w, P, "NC", t.n_kout, "channel tiles");
+    define(w, P, "NH", t.n_h, "row tiles");
+    define(w, P, "STEPS", t.steps(), "NC * NH");
+    define(w, P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
+    w.blank();
+    emit_rows_table(w, e);
+    w.blank();
+    emit_fetch_rows8(w, e,
+                     "Starts the DMA of step s's input tile (channel tile a, rows of row tile t).",
+                     {strf("const int c0 = (s / %s_NH) * %s_C_T;", P.c_str(), P.c_str()),
+                      strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()),
+                      strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), P.c_str())});
+    emit_fn_head(w, e);
+    emit_out_and_l1_8(w, e);
+    emit_step_state(w, e, {"in_dma"}, "bk8_pool_args_t");
+    if (t.in_resident)
+      e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
+    else
+      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[0], 0", "in_dma");
+    w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P.c_str()));
+    w.comment("Channel tiles: channels [c0, c0 + cn)");
+    w.line(strf("const int c0 = a * %s_C_T;", P.c_str()));
+    w.line(strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()));
+    w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
+    w.comment("Row tiles");
+    w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
+    w.line(strf("const int s = a * %s_NH + t; /* step */", P.c_str()));
+    w.line(strf("%s* const y = %s;", ctype(nk.out_unsigned), l1(t, "out", "s & 1").c_str()));
+    if (!t.in_resident) {
+      w.line(net_wait(e, "in_dma"));
+      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[(s + 1) & 1], s + 1", "in_dma",
+                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
+    }
+    w.line(net_wait(e, "out_dma[s & 1]", "if (out_busy[s & 1]) "));
+    const bool feature = t.scheme == Scheme::kFeature;
+    emit_bk_call(w, "bk8_pool",
+                 {
+                     {"in", l1(t, "in", "s & 1")},
+                     {"out", "y"},
+                     {"c", "(uint16_t)cn"},
+                     {"in_h", "r->in_rows"},
+                     {"in_w", P + "_W"},
+                     {"out_h", "r->out_rows"},
+                     {"out_w", P + "_WO"},
+                     {"k", std::to_string(nk.pool_k)},
+                     {"stride", std::to_string(nk.pool_stride)},
+                     {"kind", "BK8_POOL_MAX"},
+                     {"in_unsigned", nk.in_unsigned ? "1" : "0"},
+                     {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL"},
+                     {"q.lo", std::to_string(nk.lo)},
+                     {"q.hi", std::to_string(nk.hi)},
+                 });
+    emit_out_tile8(w, e, "s", "c0", "cn");
+    w.close_scope();
+    w.close_scope();
+    emit_drain_and_free(w, e, true);
+  }
+};
+
+}  // namespace
+
+const OpDef& max_pool8() {
+  static const MaxPool8 r;
+  return r;
+}
+
+}  // namespace at::int8
