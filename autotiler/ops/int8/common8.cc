@@ -179,8 +179,8 @@ void emit_eltwise8(CWriter& w, const NodeEmit& e, int inputs, const char* kernel
   }
   w.blank();
   if (!table.empty()) {
-    w.comment("The table into L1 (the cores read it at random).");
-    e.api.dma_now(w, {true, "l1_table", table, strf("sizeof %s", table.c_str())}, "in_dma");
+    w.line(strf("memcpy(l1_table, %s, sizeof %s); /* the cores read it at random */",
+                table.c_str(), table.c_str()));
   }
   e.api.dma(w, {true, l1(t, "in", "0"), "in", strf("(uint32_t)net_min(%s_E_T, %s_N)", P, P)},
             "in_dma");
@@ -243,7 +243,7 @@ void emit_fetch_rows8(CWriter& w, const NodeEmit& e, const std::string& comment,
   const char* P = e.P.c_str();
   const char* t = ctype(e.nk.in_unsigned);
   w.comment(comment);
-  w.open_scope(e.api.fetch_head(e.p + "_fetch_in", strf("const %s* in, uint8_t* dst, int s", t)));
+  w.open_scope(e.api.fetch_head(e.p + "_fetch_in", strf("const %s* in, %s* dst, int s", t, t)));
   for (const std::string& l : head) w.line(l);
   w.line(strf("const %s* src = in + ((int32_t)c0 * %s_H + r->in_y0) * %s_W;", t, P, P));
   if (rows_contiguous(e.nk, e.t))

@@ -305,8 +305,9 @@ class Conv8 final : public OpDef {
                     "bk8_conv_args_t");
     w.comment("Before the first step: bias, requantisation constants, weights, the first input.");
     if (nk.has_bias) e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_COUT * 4", Pc)}, "in_dma");
-    e.api.dma_now(w, {true, "l1_m", p + "_m", strf("sizeof %s_m", p.c_str())}, "in_dma");
-    e.api.dma_now(w, {true, "l1_n", p + "_n", strf("sizeof %s_n", p.c_str())}, "in_dma");
+    w.line(strf("memcpy(l1_m, %s_m, sizeof %s_m); /* a few words: core 0 copies them */",
+                p.c_str(), p.c_str()));
+    w.line(strf("memcpy(l1_n, %s_n, sizeof %s_n);", p.c_str(), p.c_str()));
     if (t.wmode == WeightsMode::kResident)
       e.api.dma_now(w, {true, "l1_w", "w", strf("%s_COUT * %s_WCO", Pc, Pc)}, "in_dma");
     else

@@ -177,8 +177,9 @@ class Linear8 final : public OpDef {
     w.comment("Before the first tile: bias, requantisation constants, the input, weights.");
     if (nk.has_bias)
       e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_NOUT * 4", Pc)}, "in_dma");
-    e.api.dma_now(w, {true, "l1_m", p + "_m", strf("sizeof %s_m", p.c_str())}, "in_dma");
-    e.api.dma_now(w, {true, "l1_n", p + "_n", strf("sizeof %s_n", p.c_str())}, "in_dma");
+    w.line(strf("memcpy(l1_m, %s_m, sizeof %s_m); /* a few words: core 0 copies them */",
+                p.c_str(), p.c_str()));
+    w.line(strf("memcpy(l1_n, %s_n, sizeof %s_n);", p.c_str(), p.c_str()));
     e.api.dma_now(w, {true, "l1_in", "in", strf("%s_NIN", Pc)}, "in_dma");
     const std::string w0 = t.n_kout > 1 ? "l1_w[0]" : "l1_w";
     e.api.fetch_call(w, p + "_fetch_w", "w, " + w0 + ", 0", "w_dma");
