@@ -110,7 +110,10 @@ struct Inputs {
 };
 
 bool load_inputs(const Graph& g, const RunOptions& opt, Inputs* in, std::string* err) {
-  if (!ref::load_weights(g, opt.weights_dir, &in->weights, err)) return false;
+  if (opt.weights)
+    in->weights = *opt.weights;
+  else if (!ref::load_weights(g, opt.weights_dir, &in->weights, err))
+    return false;
   if (opt.input) {
     in->input = *opt.input;
     return true;

@@ -1,0 +1,104 @@
+// PULP-DroNet v2 quantised to int8 from calibration/*.jpg, tiled, planned, generated and
+// run: every layer's output bit-exact with the integer reference (ref/int8_executor.h) on
+// the host for the 9 frames and the whole of himax-dev/test_2, and on gap8-emu for a few
+// frames (a frame takes seconds there); both targets print the same outputs.
+#include <gtest/gtest.h>
+
+#include "dronet_v2.h"
+#include "flow/run.h"
+#include "flow/toolchain.h"
+#include "ref/input.h"
+
+namespace at::quant {
+namespace {
+
+class Int8DronetV2 : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::string err;
+    v_ = new testing::DronetV2;
+    if (!testing::load_dronet_v2(AT_SHARED_DIR, v_, &err)) {
+      why_ = err;
+      return;
+    }
+    q_ = new Quantized;
+    QuantizeOptions o;
+    o.scheme = Scheme::kInt8;
+    if (!quantize(v_->g, testing::float_params(v_->fp), v_->run, v_->calib, o, q_, &err))
+      why_ = "quantize: " + err;
+  }
+  static void TearDownTestSuite() {
+    delete q_;
+    delete v_;
+    q_ = nullptr;
+    v_ = nullptr;
+  }
+
+  // The frames of one set, by name (test_2, frames).
+  static std::vector<std::string> set(const std::string& name) {
+    for (const auto& [n, files] : v_->sets)
+      if (n == name) return files;
+    return {};
+  }
+
+  // One frame through generate and run on target: bit-exact with the reference.
+  static void run_frame(Target target, const std::string& path, std::vector<OutputValues>* out) {
+    std::vector<int16_t> x;
+    std::string err;
+    // The 9 frames are already cropped to the input's 200x200; test_2's are HiMax frames.
+    Graph cropped = q_->g;
+    cropped.input.frame_w = cropped.input.frame_h = 0;
+    cropped.input.crop_x = cropped.input.crop_y = 0;
+    const bool frame = path.find("/frames/") != std::string::npos;
+    ASSERT_TRUE(ref::load_input(frame ? cropped : q_->g, path, &x, &err)) << err;
+    RunOptions o;
+    o.target = target;
+    o.input = &x;
+    o.weights = &q_->w;
+    RunResult r;
+    ASSERT_TRUE(run_graph(q_->g, o, &r, &err)) << path << ": " << err;
+    EXPECT_TRUE(r.bit_exact) << path << ": " << r.mismatches << " mismatches\n" << layer_table(r);
+    ASSERT_EQ(r.layers.size(), q_->g.nodes.size());
+    *out = r.outputs;
+  }
+
+  static testing::DronetV2* v_;
+  static Quantized* q_;
+  static std::string why_;
+};
+
+testing::DronetV2* Int8DronetV2::v_ = nullptr;
+Quantized* Int8DronetV2::q_ = nullptr;
+std::string Int8DronetV2::why_;
+
+TEST_F(Int8DronetV2, HostBitExactOnFramesAndTest2) {
+  if (!why_.empty()) GTEST_SKIP() << why_;
+  std::vector<std::string> files = set("frames");
+  const std::vector<std::string> t2 = set("test_2");
+  ASSERT_EQ(files.size(), 9u);
+  ASSERT_EQ(t2.size(), 34u);
+  files.insert(files.end(), t2.begin(), t2.end());
+  for (const std::string& f : files) {
+    std::vector<OutputValues> out;
+    run_frame(Target::kHost, f, &out);
+  }
+}
+
+TEST_F(Int8DronetV2, EmuBitExactAndAsTheHost) {
+  if (!why_.empty()) GTEST_SKIP() << why_;
+  std::string why;
+  if (!target_available(Target::kEmu, &why)) GTEST_SKIP() << why;
+  const std::vector<std::string> frames = set("frames"), t2 = set("test_2");
+  ASSERT_FALSE(frames.empty());
+  ASSERT_FALSE(t2.empty());
+  for (const std::string& f : {frames.front(), t2.front(), t2.back()}) {
+    std::vector<OutputValues> host, emu;
+    run_frame(Target::kHost, f, &host);
+    run_frame(Target::kEmu, f, &emu);
+    ASSERT_EQ(host.size(), emu.size());
+    for (size_t i = 0; i < host.size(); ++i) EXPECT_EQ(host[i].values, emu[i].values) << f;
+  }
+}
+
+}  // namespace
+}  // namespace at::quant
