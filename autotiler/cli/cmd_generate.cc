@@ -8,6 +8,7 @@
 #include "cli/tiling_flags.h"
 #include "codegen/deploy.h"
 #include "flow/compile.h"
+#include "flow/runner.h"
 #include "memory/l3_image.h"
 #include "ref/input.h"
 #include "ref/weights.h"
@@ -25,13 +26,7 @@ bool l3_image(const Graph& g, const Compiled& c, const std::string& weights,
   if (!ref::load_weights(g, weights, &w, err)) return false;
   std::vector<int16_t> in = ref::synthetic_input(g, seed);
   if (!input.empty() && !ref::load_input(g, input, &in, err)) return false;
-  std::vector<std::vector<int16_t>> wv, bv;
-  for (const ref::NodeParams& p : w.nodes) {
-    wv.push_back(p.weights);
-    bv.push_back(p.bias);
-  }
-  *out = mem::l3_image(g, c.memory, wv, bv, in);
-  return true;
+  return program_l3_image(g, c, w, in, out, err);
 }
 
 }  // namespace

@@ -75,15 +75,9 @@ const char* to_string(Target t) {
   return t == Target::kEmu ? "emu" : "host";
 }
 
-bool make_program(const Graph& g, Target target, const Compiled& c, const ProgramMain& main,
-                  const ref::WeightSet& w, const std::vector<int16_t>& input, Program* out,
-                  std::string* err) {
-  *out = Program{};
-  out->target = target;
-  out->pmsis = c.api && c.api->pmsis();
-  ProgramMain m = main;
-  m.app.api = c.api;  // the application's main is written against the network's API
-  if (!program_files(g, c.files, m, &out->files, err)) return false;
+bool program_l3_image(const Graph& g, const Compiled& c, const ref::WeightSet& w,
+                      const std::vector<int16_t>& input, std::vector<uint8_t>* image,
+                      std::string* err) {
   if (c.tiling.int8()) {
     // The parameters as the int8 kernels read them (packed at generate time), the input's
     // 8-bit values as bytes.
@@ -99,7 +93,7 @@ bool make_program(const Graph& g, Target target, const Compiled& c, const Progra
     }
     std::vector<uint8_t> in(input.size());
     for (size_t i = 0; i < input.size(); ++i) in[i] = uint8_t(input[i]);
-    out->l3_image = mem::l3_image_bytes(g, c.memory, wv, bv, in);
+    *image = mem::l3_image_bytes(g, c.memory, wv, bv, in);
     return true;
   }
   std::vector<std::vector<int16_t>> wv, bv;
@@ -107,8 +101,20 @@ bool make_program(const Graph& g, Target target, const Compiled& c, const Progra
     wv.push_back(p.weights);
     bv.push_back(p.bias);
   }
-  out->l3_image = mem::l3_image(g, c.memory, wv, bv, input);
+  *image = mem::l3_image(g, c.memory, wv, bv, input);
   return true;
+}
+
+bool make_program(const Graph& g, Target target, const Compiled& c, const ProgramMain& main,
+                  const ref::WeightSet& w, const std::vector<int16_t>& input, Program* out,
+                  std::string* err) {
+  *out = Program{};
+  out->target = target;
+  out->pmsis = c.api && c.api->pmsis();
+  ProgramMain m = main;
+  m.app.api = c.api;  // the application's main is written against the network's API
+  if (!program_files(g, c.files, m, &out->files, err)) return false;
+  return program_l3_image(g, c, w, input, &out->l3_image, err);
 }
 
 Command program_command(Target target, const std::string& program, const ProgramIo& io,

@@ -53,6 +53,11 @@ struct Program {
 
 // The program of a compiled graph: its files with the chosen main.c, and the L3 image of
 // its parameters and input (empty for a program that gets its input from the camera).
+// The L3 image of a compiled graph: its parameters (int8 nodes: packed as their kernels read
+// them) and the input; false when a node's parameters do not fit its kernel.
+bool program_l3_image(const Graph& g, const Compiled& c, const ref::WeightSet& w,
+                      const std::vector<int16_t>& input, std::vector<uint8_t>* image,
+                      std::string* err);
 bool make_program(const Graph& g, Target target, const Compiled& c, const ProgramMain& main,
                   const ref::WeightSet& w, const std::vector<int16_t>& input, Program* out,
                   std::string* err);

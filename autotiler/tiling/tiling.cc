@@ -45,13 +45,12 @@ bool classify_node(const Graph& g, int n, NodeKernel* nk, std::string* err) {
     const Tensor* t = g.tensor(name);
     if (!t) return fail("unknown input tensor '" + name + "'");
     if (nk->int8 ? !is8(t) : t->dtype != DType::kFixed16)
-      return fail("tensor '" + name + "' is " + to_string(t->dtype) + " and tensor '" + out->name +
-                  "' " + to_string(out->dtype) +
-                  ": the GAP8 code generator takes fixed16 or int8/uint8 nodes");
+      return fail("tensor '" + name + "' is " + to_string(t->dtype) +
+                  ": the GAP8 code generator takes fixed16 nodes or int8/uint8 nodes");
   }
   if (!nk->int8 && out->dtype != DType::kFixed16)
     return fail("tensor '" + out->name + "' is " + to_string(out->dtype) +
-                ": the GAP8 code generator takes fixed16 or int8/uint8 nodes");
+                ": the GAP8 code generator takes fixed16 nodes or int8/uint8 nodes");
   if (!nk->int8 && !body->codegen)
     return fail("op '" + std::string(to_string(body->kind)) +
                 "' is not supported by the GAP8 code generator yet");

@@ -170,7 +170,7 @@ TEST(CodeGenerator, RefusesWhatItCannotCompileYet) {
   Out o = run({"generate", kFloatOps, "-o", dir + "/a"});
   EXPECT_EQ(o.rc, 1);
   EXPECT_NE(o.err.find("float_ops.yaml:12:11: error: node 'conv_a': tensor 'x' is float32: the "
-                       "GAP8 code generator supports fixed16 graphs only yet"),
+                       "GAP8 code generator takes fixed16 nodes or int8/uint8 nodes"),
             std::string::npos)
       << o.err;
   std::ofstream(dir + "/s.yaml") << "name: s\ninput: {name: x, shape: [4, 2, 2], frac: 8}\n"
