@@ -124,6 +124,8 @@ bool run_camera_app(const Graph& g, const CameraAppOptions& opt, CameraAppResult
   main.app.source_name =
       opt.compile.source_name.empty() ? source_name_for(g.file) : opt.compile.source_name;
   main.app.nb_frames = int(opt.frames.size());
+  main.app.steering = opt.steering;
+  main.app.collision = opt.collision;
   ref::WeightSet ws;
   Compiled c;
   Program program;

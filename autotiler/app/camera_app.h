@@ -29,6 +29,7 @@ struct CameraAppOptions {
   CompileOptions compile;
   std::string weights_dir;          // empty: every parameter must be synthetic
   std::vector<std::string> frames;  // the frames, in the order the camera delivers them
+  std::string steering = "steering", collision = "collision";  // the outputs it sends
   // The emulator's clocks and devices; max_cycles is raised to 2 s of simulated time per
   // frame when that is more.
   EmuOptions emu;

@@ -1,9 +1,11 @@
 #include "app/engine.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "app/camera_app.h"
 #include "ref/executor.h"
+#include "ref/int8_executor.h"
 #include "ref/input.h"
 
 namespace at::app {
@@ -18,7 +20,15 @@ class RefEngine : public Engine {
   bool infer(const std::vector<int16_t>& input, Inference* r, std::string* err) override {
     const auto t0 = std::chrono::steady_clock::now();
     ref::RefResult rr;
-    if (!ref::run_reference(g_, w_, input, &rr, err)) return false;
+    if (ref::is_int8_graph(g_)) {
+      // The integer reference; its 8-bit values as the programs send them.
+      ref::Int8Result r8;
+      if (!ref::run_int8(g_, w_, std::vector<int32_t>(input.begin(), input.end()), &r8, err))
+        return false;
+      for (const std::vector<int32_t>& o : r8.outputs) rr.outputs.emplace_back(o.begin(), o.end());
+    } else if (!ref::run_reference(g_, w_, input, &rr, err)) {
+      return false;
+    }
     r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     auto value = [&](int i) {
       const int p = g_.producer(g_.outputs[size_t(i)]);
@@ -43,8 +53,11 @@ bool map_outputs(const Graph& g, OutputMap* m, std::string* err, const std::stri
   for (size_t i = 0; i < g.outputs.size(); ++i) {
     const Tensor* t = g.tensor(g.outputs[i]);
     if (!t || t->shape.elems() != 1) continue;
-    if (t->name == steering) m->steering = int(i), m->steering_frac = t->frac;
-    if (t->name == collision) m->collision = int(i), m->collision_frac = t->frac;
+    const bool q8 = t->dtype == DType::kInt8 || t->dtype == DType::kUint8;
+    const double unit = q8 ? double(t->scale) : std::ldexp(1.0, -t->frac);
+    if (t->name == steering) m->steering = int(i), m->steering_frac = t->frac, m->steering_scale = unit;
+    if (t->name == collision)
+      m->collision = int(i), m->collision_frac = t->frac, m->collision_scale = unit;
   }
   if (m->steering < 0 || m->collision < 0) {
     *err = g.file + ": error: the graph needs two one-element outputs named '" + steering +
@@ -104,6 +117,8 @@ bool run_frames(Target t, const Graph& g, const ref::WeightSet& w, const OutputM
   o.compile.source_name = source_name_for(g.file);
   o.weights_dir = opt.weights_dir;
   o.frames = paths;
+  o.steering = g.outputs[size_t(m.steering)];
+  o.collision = g.outputs[size_t(m.collision)];
   o.emu = opt.emu;
   o.on_progress = opt.on_progress;
   CameraAppResult r;

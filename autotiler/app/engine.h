@@ -30,6 +30,10 @@ struct Inference {
 struct OutputMap {
   int steering = -1, collision = -1;  // indices into graph.outputs
   int steering_frac = 0, collision_frac = 0;
+  // The real value of one raw unit: 2^-frac (fixed16) or the tensor's scale (int8, uint8).
+  double steering_scale = 1, collision_scale = 1;
+  double steering_value(int16_t raw) const { return double(raw) * steering_scale; }
+  double collision_value(int16_t raw) const { return double(raw) * collision_scale; }
 };
 // The one-element graph outputs named steering and collision (DroNet v1's names unless
 // given).

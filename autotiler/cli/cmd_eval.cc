@@ -210,11 +210,9 @@ int cmd_eval(const std::vector<std::string>& args, std::ostream& out, std::ostre
       Row row;
       row.steering_raw = std::to_string(r.out.steering);
       row.collision_raw = std::to_string(r.out.collision);
-      row.steering = std::ldexp(double(r.out.steering), -session.heads.steering_frac);
-      const double c = std::ldexp(double(r.out.collision), -session.heads.collision_frac);
-      row.prob = probability
-                     ? c
-                     : app::collision_probability(r.out.collision, session.heads.collision_frac);
+      row.steering = session.heads.steering_value(r.out.steering);
+      const double c = session.heads.collision_value(r.out.collision);
+      row.prob = probability ? c : app::sigmoid(c);
       row.pred = probability ? c > 0.5 : r.out.collision > 0;
       rows.push_back(row);
     }

@@ -145,9 +145,8 @@ int cmd_stream(const std::vector<std::string>& args, std::ostream& out, std::ost
         session.run.capture_done[i] >
             session.run.capture_queued[i] + uint64_t(session.run.frames[i - 1].seconds * hz))
       ++camera_waits;
-    const double prob = app::collision_probability(r.out.collision, session.heads.collision_frac);
-    const app::Command c =
-        filter.step(prob, std::ldexp(double(r.out.steering), -session.heads.steering_frac));
+    const double prob = app::sigmoid(session.heads.collision_value(r.out.collision));
+    const app::Command c = filter.step(prob, session.heads.steering_value(r.out.steering));
     const std::string t_in = session.run.timed ? fixed(ms(session.run.capture_done[i]), 3)
                                                : fixed(ft.infer_start * 1e3, 3);
     const std::string t_out =

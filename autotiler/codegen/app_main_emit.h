@@ -38,6 +38,8 @@ struct AppMainOptions {
   std::string source_name;   // the graph file as named in the banner
   int nb_frames = 1;         // frames the loop processes (>= 1)
   const Api* api = nullptr;  // the API of the network's code (codegen/api.h); nullptr: rt
+  // The one-element outputs sent as steering and collision.
+  std::string steering = "steering", collision = "collision";
 };
 
 // The graph needs a camera input (`input.frame` of 324x244, one channel) and one-element

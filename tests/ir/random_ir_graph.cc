@@ -14,7 +14,7 @@ struct T {
 
 class Gen {
  public:
-  Gen(uint32_t seed, bool fx) : rng_(seed), fx_(fx) {}
+  Gen(uint32_t seed, bool fx, bool codegen8 = false) : rng_(seed), fx_(fx), cg8_(codegen8) {}
 
   int rnd(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   bool coin() { return rnd(0, 1) == 1; }
@@ -89,7 +89,11 @@ class Gen {
       T out{name("t" + std::to_string(i)), in.c, in.h, in.w, in.frac};
       std::string body, extra, pro, epi;
       std::vector<std::string> inputs = {in.name};
-      const int kind = rnd(0, 15);
+      int kind = rnd(0, 15);
+      // The ops the int8 code generator runs: dense and depthwise conv, plain max-pools,
+      // the activations, add, slice, flatten, linear.
+      while (cg8_ && (kind == 2 || kind == 4 || kind == 9 || kind == 10 || kind == 15))
+        kind = rnd(0, 15);
       if (kind <= 2) {  // conv: dense, grouped or depthwise
         std::string attrs;
         int oh, ow;
@@ -109,10 +113,16 @@ class Gen {
         if (fx_ && coin()) epi = "[relu]";
         out.c = cout, out.h = oh, out.w = ow, out.frac = 8;
       } else if (kind <= 4) {  // pools
-        const bool avg = kind == 4, ceil = coin();
+        const bool avg = kind == 4, ceil = !cg8_ && coin();
         std::string attrs;
         int oh, ow;
-        if (!window(in, ceil, &attrs, &oh, &ow, true)) continue;
+        if (cg8_) {  // a square window of its own stride, no padding
+          const int k = rnd(1, std::min(3, std::min(in.h, in.w)));
+          attrs = "k: " + std::to_string(k);
+          oh = in.h / k, ow = in.w / k;
+        } else if (!window(in, ceil, &attrs, &oh, &ow, true)) {
+          continue;
+        }
         if (ceil) attrs += ", ceil_mode: true";
         if (avg && coin())
           attrs += ", count_include_pad: " + std::string(coin() ? "true" : "false");
@@ -191,12 +201,17 @@ class Gen {
  private:
   std::mt19937 rng_;
   bool fx_;
+  bool cg8_;
 };
 
 }  // namespace
 
 std::string random_ir_graph(uint32_t seed, const std::string& dtype) {
   return Gen(seed, dtype == "fixed16").run(dtype);
+}
+
+std::string random_int8_codegen_graph(uint32_t seed) {
+  return Gen(seed, false, true).run("float32");
 }
 
 }  // namespace at::test

@@ -50,3 +50,12 @@ target_link_libraries(test_int8_dronet_v2_run PRIVATE at_test_dronet_v2 at_flow 
 target_compile_definitions(test_int8_dronet_v2_run PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 at_warnings(test_int8_dronet_v2_run)
 gtest_discover_tests(test_int8_dronet_v2_run DISCOVERY_TIMEOUT 60)
+
+# Random int8 graphs through the code generator, bit-exact on the host and gap8-emu.
+add_executable(test_int8_codegen_property int8_codegen_property_test.cc
+               ${CMAKE_SOURCE_DIR}/tests/ir/random_ir_graph.cc)
+target_include_directories(test_int8_codegen_property PRIVATE ${CMAKE_SOURCE_DIR}/tests/ir)
+target_link_libraries(test_int8_codegen_property PRIVATE at_quant at_front at_ops at_flow
+                      GTest::gtest_main)
+at_warnings(test_int8_codegen_property)
+gtest_discover_tests(test_int8_codegen_property)

@@ -21,7 +21,8 @@ bk8_conv_args_t conv_args(const NodeKernel& nk, int cout, int in_rows, int conv_
                           int pad_bottom, Scheme s, int cores) {
   bk8_conv_args_t a;
   std::memset(&a, 0, sizeof a);
-  a.cin = uint16_t(nk.in.c);
+  // Depthwise: the tile's input channels are its output channels' (multiplier cout / cin).
+  a.cin = uint16_t(nk.depthwise ? cout / (nk.out.c / nk.in.c) : nk.in.c);
   a.in_h = uint16_t(in_rows);
   a.in_w = uint16_t(nk.in.w);
   a.cout = uint16_t(cout);
@@ -129,9 +130,10 @@ class Conv8 final : public OpDef {
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {
     std::vector<Tiling> v;
     for (Tiling t : row_channel_tilings(nk, false)) {
-      // K_out tiles: whole blocks of 4 channels of the packed weights (HWC path); the
-      // depthwise path reads its input channels per output, so it takes all of them.
-      if (t.kout_tile != nk.out.c && (nk.depthwise || (!row_path(nk) && t.kout_tile % 4)))
+      // K_out tiles: whole blocks of 4 channels of the packed weights (HWC path); depthwise:
+      // whole groups of the channel multiplier (the tile reads its own input channels).
+      const int m = nk.depthwise ? nk.out.c / nk.in.c : 1;
+      if (t.kout_tile != nk.out.c && ((!row_path(nk) && t.kout_tile % 4) || t.kout_tile % m))
         continue;
       if (nk.pool_k && t.h_tile != nk.out.h && t.scheme == Scheme::kFeature) continue;
       v.push_back(t);
@@ -171,12 +173,13 @@ class Conv8 final : public OpDef {
     t->n_h = ceil_div(nk.out.h, t->h_tile);
     t->n_kout = ceil_div(cout, t->kout_tile);
     if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
-    t->in_resident = t->n_h == 1;
+    t->in_resident = t->n_h == 1 && (!nk.depthwise || t->n_kout == 1);
     t->wmode = t->n_kout == 1 ? WeightsMode::kResident : WeightsMode::kPerKout;
     int in_rows, conv_rows;
     max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
     const int64_t per_co = wco(nk);
-    add_buffer(t, "in", "input tile [cin][rows][w] (bytes)", int64_t(cin) * in_rows * nk.in.w,
+    const int kin = nk.depthwise ? t->kout_tile / (cout / cin) : cin;
+    add_buffer(t, "in", "input tile [cin][rows][w] (bytes)", int64_t(kin) * in_rows * nk.in.w,
                t->in_resident ? 1 : 2);
     t->buffers.back().ctype = ctype(nk.in_unsigned);
     if (t->wmode == WeightsMode::kResident)
@@ -268,6 +271,7 @@ class Conv8 final : public OpDef {
     define(w, P, "WO", nk.out.w, "output columns");
     define(w, P, "WC", nk.conv_out.w, "conv output columns (before pooling)");
     define(w, P, "WCO", wco(nk), "packed weight bytes per output channel");
+    if (nk.depthwise) define(w, P, "MULT", nk.out.c / nk.in.c, "depthwise channel multiplier");
     define(w, P, "KOUT_T", t.kout_tile, "output channels per K_out tile");
     define(w, P, "NKOUT", t.n_kout, "K_out tiles");
     define(w, P, "NH", t.n_h, "row tiles");
@@ -278,9 +282,20 @@ class Conv8 final : public OpDef {
     w.blank();
     emit_rows_table(w, e);
     w.blank();
-    emit_fetch_rows8(w, e, "Starts the DMA of step s's input tile (every input channel, rows of row tile t).",
-                     {"const int c0 = 0;", strf("const int cn = %s_CIN;", Pc),
-                      strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), Pc)});
+    if (nk.depthwise)
+      emit_fetch_rows8(
+          w, e,
+          "Starts the DMA of step s's input tile (the input channels of K_out tile a, rows of\n"
+          "row tile t).",
+          {strf("const int c0 = (s / %s_NH) * %s_KOUT_T / %s_MULT;", Pc, Pc, Pc),
+           strf("const int cn = net_min(%s_KOUT_T, %s_COUT - (s / %s_NH) * %s_KOUT_T) / %s_MULT;",
+                Pc, Pc, Pc, Pc, Pc),
+           strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), Pc)});
+    else
+      emit_fetch_rows8(
+          w, e, "Starts the DMA of step s's input tile (every input channel, rows of row tile t).",
+          {"const int c0 = 0;", strf("const int cn = %s_CIN;", Pc),
+           strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), Pc)});
     if (t.wmode == WeightsMode::kPerKout) {
       w.comment("Starts the DMA of K_out tile a's packed weights (contiguous in L2).");
       w.open_scope(e.api.fetch_head(p + "_fetch_w", "const int8_t* w, int8_t* dst, int a"));
@@ -352,7 +367,7 @@ class Conv8 final : public OpDef {
             {"q.hi", std::to_string(nk.hi)},
             {"out", "y"},
             {"scratch", t.buffer("scratch") ? "l1_scratch" : "NULL"},
-            {"cin", P + "_CIN"},
+            {"cin", nk.depthwise ? "(uint16_t)(on / " + P + "_MULT)" : P + "_CIN"},
             {"in_h", "r->in_rows"},
             {"in_w", P + "_W"},
             {"cout", "(uint16_t)on"},
