@@ -8,6 +8,7 @@
 #include "app/spi_message.h"
 #include "flow/runner.h"
 #include "ref/weights.h"
+#include "tiling/fuse8.h"
 
 namespace at::app {
 namespace fs = std::filesystem;
@@ -111,9 +112,11 @@ bool read_results(const CameraAppOptions& opt, const Built& b, const ProcessResu
 
 }  // namespace
 
-bool run_camera_app(const Graph& g, const CameraAppOptions& opt, CameraAppResult* out,
+bool run_camera_app(const Graph& given, const CameraAppOptions& opt, CameraAppResult* out,
                     std::string* err) {
   *out = CameraAppResult{};
+  std::vector<int> origin;  // int8: epilogues fused (tiling/fuse8.h); the weights follow
+  const Graph g = fuse_int8_epilogues(given, &origin);
   if (opt.frames.empty()) {
     *err = "autotiler: error: no frames to run\n";
     return false;

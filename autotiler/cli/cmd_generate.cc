@@ -8,6 +8,7 @@
 #include "cli/tiling_flags.h"
 #include "codegen/deploy.h"
 #include "flow/compile.h"
+#include "tiling/fuse8.h"
 #include "flow/runner.h"
 #include "memory/l3_image.h"
 #include "ref/input.h"
@@ -57,6 +58,8 @@ int cmd_generate(const std::vector<std::string>& args, std::ostream& out, std::o
   }
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  std::vector<int> origin;  // int8: epilogues fused (tiling/fuse8.h)
+  g = fuse_int8_epilogues(g, &origin);
   CompileOptions opt = compile_options(budget, cores, mf,
                                        source_name.empty() ? source_name_for(graph) : source_name);
   opt.api = find_api(api);

@@ -9,6 +9,7 @@
 #include "cli/memory_flags.h"
 #include "cli/tiling_flags.h"
 #include "flow/compile.h"
+#include "tiling/fuse8.h"
 #include "memory/plan_svg.h"
 
 namespace at::cli {
@@ -66,6 +67,8 @@ int cmd_plan(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  std::vector<int> origin;  // int8: epilogues fused (tiling/fuse8.h)
+  g = fuse_int8_epilogues(g, &origin);
   const CompileOptions opt = compile_options(budget, cores, mf, source_name_for(graph));
   Compiled c;
   std::string e;

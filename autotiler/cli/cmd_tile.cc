@@ -1,6 +1,7 @@
 // autotiler tile GRAPH [--candidates]: the tiling decision of every node kernel.
 #include <ostream>
 
+#include "tiling/fuse8.h"
 #include "cli/args.h"
 #include "cli/common.h"
 #include "cli/memory_flags.h"
@@ -70,6 +71,8 @@ int cmd_tile(const std::vector<std::string>& args, std::ostream& out, std::ostre
   if (int rc = a.check_applies(applies, err); rc >= 0) return rc;
   Graph g;
   if (int rc = load_graph(graph, tf.mode, &g, err); rc >= 0) return rc;
+  std::vector<int> origin;  // int8: epilogues fused (tiling/fuse8.h)
+  g = fuse_int8_epilogues(g, &origin);
   TilingOptions opt = tiling_options(tf);
   RunOptions ro;
   ro.compile.tiling = opt;

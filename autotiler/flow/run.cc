@@ -9,6 +9,7 @@
 #include "ref/int8_executor.h"
 #include "ref/input.h"
 #include "ref/weights.h"
+#include "tiling/fuse8.h"
 
 namespace at {
 
@@ -210,11 +211,20 @@ bool check(const Graph& g, const Inputs& in, RunResult* r, std::string* err) {
 
 }  // namespace
 
-bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::string* err) {
+bool run_graph(const Graph& given, const RunOptions& opt, RunResult* out, std::string* err) {
   *out = RunResult{};
   out->target = opt.target;
   Inputs in;
-  if (!load_inputs(g, opt, &in, err)) return false;
+  if (!load_inputs(given, opt, &in, err)) return false;
+  // int8: epilogue ops merged into their producers (tiling/fuse8.h), unless the tilings
+  // are given for the graph as it is; the layers are the fused graph's.
+  std::vector<int> origin;
+  const Graph g = opt.tiling ? given : fuse_int8_epilogues(given, &origin);
+  if (g.nodes.size() != given.nodes.size()) {
+    ref::WeightSet w;
+    for (int i : origin) w.nodes.push_back(in.weights.nodes[size_t(i)]);
+    in.weights = std::move(w);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   TilingPlan tp;
   if (!tile(g, opt, &tp, err) || !compile_tiled(g, tp, opt.compile, &out->compiled, err))

@@ -9,6 +9,6 @@ target_link_libraries(at_tiling_core PUBLIC bk_host rt_host)
 at_warnings(at_tiling_core)
 
 # at_tiling: the tiling search over the op table's candidates.
-add_library(at_tiling tiling.cc)
+add_library(at_tiling tiling.cc fuse8.cc)
 target_link_libraries(at_tiling PUBLIC at_tiling_core at_ops)
 at_warnings(at_tiling)

@@ -78,7 +78,8 @@ class Conv8 final : public OpDef {
   Conv8() : OpDef(OpKind::kConv) {
     int8_row = true;
     prologues = op_def(OpKind::kConv).prologues;
-    epilogues = op_def(OpKind::kConv).epilogues;
+    // The clamp takes a Clip too (the int8 fusion, tiling/fuse8.h, moves Clip nodes here).
+    epilogues = {OpKind::kRelu, OpKind::kClip, OpKind::kMaxPool};
     has_weights = true;
   }
 

@@ -82,7 +82,9 @@ class Act8 final : public Eltwise8 {
 
 class Add8 final : public Eltwise8 {
  public:
-  Add8() : Eltwise8(OpKind::kAdd, 2, "int8 add", {300, 3}) {}
+  Add8() : Eltwise8(OpKind::kAdd, 2, "int8 add", {300, 3}) {
+    epilogues = {OpKind::kRelu, OpKind::kClip};  // the clamp (tiling/fuse8.h)
+  }
   bool check_kernel(const Graph&, const Node&, NodeKernel* nk, std::string* why) const override {
     if (nk->in2_scale <= 0 || nk->in_scale <= 0) return fail(why, "an int8 add needs input scales");
     return true;
