@@ -4,6 +4,14 @@
 // frames (a frame takes seconds there); both targets print the same outputs.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "app/engine.h"
+#include "front/parse.h"
+#include "quant/write.h"
+#include "ref/weights.h"
 #include "dronet_v2.h"
 #include "flow/run.h"
 #include "flow/toolchain.h"
@@ -98,6 +106,44 @@ TEST_F(Int8DronetV2, EmuBitExactAndAsTheHost) {
     ASSERT_EQ(host.size(), emu.size());
     for (size_t i = 0; i < host.size(); ++i) EXPECT_EQ(host[i].values, emu[i].values) << f;
   }
+}
+
+// eval's path: the camera application fed test_2's frames by the camera, outputs read back
+// from SPI: the host's per-frame outputs are the integer reference's, gap8-emu's the host's
+// (a few frames there; `autotiler eval --target emu` runs all 34 alike, docs/int8.md).
+TEST_F(Int8DronetV2, CameraApplicationAsTheReference) {
+  if (!why_.empty()) GTEST_SKIP() << why_;
+  const std::vector<std::string> t2 = set("test_2");
+  ASSERT_EQ(t2.size(), 34u);
+  // The application reads its parameters from files, as `autotiler eval` does.
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/at-int8-v2-" + std::to_string(getpid());
+  Quantized q = *q_;
+  std::string path, err;
+  ASSERT_TRUE(write_quantized(&q, dir, &path, &err)) << err;
+  Graph g;
+  ASSERT_TRUE(parse_graph_file(path, &g, &err)) << err;
+  ref::WeightSet w;
+  ASSERT_TRUE(ref::load_weights(g, "", &w, &err)) << err;
+  app::OutputMap m;
+  ASSERT_TRUE(app::map_outputs(g, &m, &err, "86", "89")) << err;
+  auto frames = [&](app::Target t, const std::vector<std::string>& paths) {
+    app::FramesRun r;
+    std::string e;
+    EXPECT_TRUE(app::run_frames(t, g, w, m, paths, app::FramesOptions{}, &r, &e)) << e;
+    std::vector<std::pair<int, int>> v;
+    for (const app::Inference& i : r.frames) v.push_back({i.out.steering, i.out.collision});
+    return v;
+  };
+  const auto ref = frames(app::Target::kRef, t2);
+  ASSERT_EQ(ref.size(), t2.size());
+  EXPECT_EQ(frames(app::Target::kHost, t2), ref);
+  std::string why;
+  if (!target_available(Target::kEmu, &why)) GTEST_SKIP() << why;
+  const std::vector<std::string> few(t2.begin(), t2.begin() + 3);
+  const std::vector<std::pair<int, int>> ref3(ref.begin(), ref.begin() + 3);
+  EXPECT_EQ(frames(app::Target::kEmu, few), ref3);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
