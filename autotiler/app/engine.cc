@@ -5,8 +5,8 @@
 
 #include "app/camera_app.h"
 #include "ref/executor.h"
-#include "ref/int8_executor.h"
 #include "ref/input.h"
+#include "ref/int8_executor.h"
 
 namespace at::app {
 namespace {
@@ -55,7 +55,8 @@ bool map_outputs(const Graph& g, OutputMap* m, std::string* err, const std::stri
     if (!t || t->shape.elems() != 1) continue;
     const bool q8 = t->dtype == DType::kInt8 || t->dtype == DType::kUint8;
     const double unit = q8 ? double(t->scale) : std::ldexp(1.0, -t->frac);
-    if (t->name == steering) m->steering = int(i), m->steering_frac = t->frac, m->steering_scale = unit;
+    if (t->name == steering)
+      m->steering = int(i), m->steering_frac = t->frac, m->steering_scale = unit;
     if (t->name == collision)
       m->collision = int(i), m->collision_frac = t->frac, m->collision_scale = unit;
   }

@@ -8,11 +8,11 @@
 #include "cli/tiling_flags.h"
 #include "codegen/deploy.h"
 #include "flow/compile.h"
-#include "tiling/fuse8.h"
 #include "flow/runner.h"
 #include "memory/l3_image.h"
 #include "ref/input.h"
 #include "ref/weights.h"
+#include "tiling/fuse8.h"
 
 namespace at::cli {
 

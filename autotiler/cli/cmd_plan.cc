@@ -9,8 +9,8 @@
 #include "cli/memory_flags.h"
 #include "cli/tiling_flags.h"
 #include "flow/compile.h"
-#include "tiling/fuse8.h"
 #include "memory/plan_svg.h"
+#include "tiling/fuse8.h"
 
 namespace at::cli {
 

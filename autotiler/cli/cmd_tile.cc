@@ -1,12 +1,12 @@
 // autotiler tile GRAPH [--candidates]: the tiling decision of every node kernel.
 #include <ostream>
 
-#include "tiling/fuse8.h"
 #include "cli/args.h"
 #include "cli/common.h"
 #include "cli/memory_flags.h"
 #include "cli/tiling_flags.h"
 #include "flow/measure.h"
+#include "tiling/fuse8.h"
 #include "tiling/tiling.h"
 
 namespace at::cli {

@@ -21,8 +21,9 @@ void emit_on_layer(CWriter& w, const NetCtx& c) {
   w.open_scope("for (i = 0; i < elems; i++)");
   if (i8) {
     w.comment("Each 8-bit value counted as the 16-bit word of its value (as fixed16 outputs).");
-    w.line(strf("const uint16_t v = (uint16_t)(%s_layer_signed[layer] ? (int)((const int8_t*)out)[i]",
-                n.c_str()));
+    w.line(
+        strf("const uint16_t v = (uint16_t)(%s_layer_signed[layer] ? (int)((const int8_t*)out)[i]",
+             n.c_str()));
     w.line("                                                : (int)((const uint8_t*)out)[i]);");
   } else {
     w.line("const uint16_t v = (uint16_t)out[i];");
@@ -56,15 +57,15 @@ void emit_outputs(CWriter& w, const NetCtx& c) {
   w.open_scope(strf("for (o = 0; o < %s_NB_OUTPUTS; o++)", N.c_str()));
   if (c.int8()) {
     w.line(strf("const uint8_t* v = l2 + %s_output_offsets[o];", n.c_str()));
-    w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf,
-                n.c_str(), u, n.c_str()));
+    w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf, n.c_str(),
+                u, n.c_str()));
     w.line(strf("for (i = 0; i < %s_output_elems[o]; i++)", n.c_str()));
     w.line(strf("  %s(\" %%d\", %s_output_signed[o] ? (int)(int8_t)v[i] : (int)v[i]);", pf,
                 n.c_str()));
   } else {
     w.line(strf("const int16_t* v = (const int16_t*)(l2 + %s_output_offsets[o]);", n.c_str()));
-    w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf,
-                n.c_str(), u, n.c_str()));
+    w.line(strf("%s(\"output %%s %%u:\", %s_output_names[o], %s%s_output_elems[o]);", pf, n.c_str(),
+                u, n.c_str()));
     w.line(strf("for (i = 0; i < %s_output_elems[o]; i++) %s(\" %%d\", v[i]);", n.c_str(), pf));
   }
   w.line(strf("%s(\"\\n\");", pf));

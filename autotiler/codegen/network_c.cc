@@ -117,8 +117,8 @@ std::string emit_network_c(const NetCtx& c) {
     w.close_scope(";");
     w.open_scope(strf("const uint8_t %s_output_signed[%s_NB_OUTPUTS] =", n.c_str(), N.c_str()));
     for (const std::string& o : g.outputs)
-      w.line(strf("%d, /* %s */", g.tensor(o)->dtype == DType::kInt8,
-                  to_string(g.tensor(o)->dtype)));
+      w.line(
+          strf("%d, /* %s */", g.tensor(o)->dtype == DType::kInt8, to_string(g.tensor(o)->dtype)));
     w.close_scope(";");
   }
   w.blank();

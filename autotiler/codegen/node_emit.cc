@@ -70,7 +70,7 @@ void define(CWriter& w, const std::string& P, const char* name, int64_t v, const
 
 void emit_l1_buffers(CWriter& w, const Tiling& t) {
   for (const L1Buffer& b : t.buffers) {
-    const char* type = !b.ctype.empty()   ? b.ctype.c_str()
+    const char* type = !b.ctype.empty()      ? b.ctype.c_str()
                        : b.name == "acc"     ? "int32_t"
                        : b.name == "scratch" ? "uint8_t"
                                              : "int16_t";

@@ -9,6 +9,8 @@
 #include "flow/run.h"
 #include "front/parse.h"
 #include "ops/op.h"
+#include "ref/int8_executor.h"
+#include "tiling/fuse8.h"
 #include "tiling/tiling.h"
 
 namespace at {
@@ -197,6 +199,12 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     for (Mode m : {Mode::kPerInputChannel, Mode::kInt32}) {
       Graph g;
       if (!parse_graph_file(file, &g, err)) return false;
+      if (ref::is_int8_graph(g)) {
+        // int8: one arithmetic (no mode), the nodes as the flow fuses them.
+        if (m == Mode::kInt32) continue;
+        std::vector<int> origin;
+        g = fuse_int8_epilogues(g, &origin);
+      }
       Set s{with_mode(g, m), true};
       s.g.name += m == Mode::kInt32 ? "_int32" : "_per_input_channel";
       sets.push_back(std::move(s));
@@ -275,11 +283,11 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     // stride, one-channel class and mode the calibration graphs have), fitted to its samples
     // in the order the rows first appear.
     t.conv.clear();
-    for (const Sample& s : samples) op_def(s.nk.kind).cost_row(&t, s.nk);
+    for (const Sample& s : samples) kernel_def(s.nk.kind, s.nk.int8).cost_row(&t, s.nk);
     std::vector<std::vector<double*>> rows;
     std::vector<std::vector<Sample>> of_row;
     for (const Sample& s : samples) {
-      const std::vector<double*> r = op_def(s.nk.kind).cost_row(&t, s.nk);
+      const std::vector<double*> r = kernel_def(s.nk.kind, s.nk.int8).cost_row(&t, s.nk);
       size_t k = 0;
       while (k < rows.size() && rows[k].front() != r.front()) ++k;
       if (k == rows.size()) {

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "ref/executor.h"
-#include "ref/int8_executor.h"
 #include "ref/input.h"
+#include "ref/int8_executor.h"
 #include "ref/weights.h"
 #include "tiling/fuse8.h"
 

@@ -24,10 +24,10 @@ namespace at {
 struct RunOptions {
   Target target = Target::kHost;
   CompileOptions compile;
-  const TilingPlan* tiling = nullptr;  // given: these tilings, not compile.tiling's search
-  std::string weights_dir;             // empty: every parameter must be synthetic
+  const TilingPlan* tiling = nullptr;       // given: these tilings, not compile.tiling's search
+  std::string weights_dir;                  // empty: every parameter must be synthetic
   const ref::WeightSet* weights = nullptr;  // given: these parameters (weights_dir is not read)
-  std::string input_path;              // PGM frame or raw int16 tensor; empty: synthetic input
+  std::string input_path;                   // PGM frame or raw int16 tensor; empty: synthetic input
   const std::vector<int16_t>* input = nullptr;  // given: this input (input_path is not read)
   uint32_t input_seed = 1;                      // for the synthetic input
   bool check_reference = true;  // run the reference executor and compare every layer

@@ -30,7 +30,8 @@ std::vector<uint8_t> l3_image_bytes(const Graph& g, const MemoryPlan& mp,
   std::vector<uint8_t> img(size_t(mp.l3_size), 0);
   auto put = [&](int64_t off, const std::vector<uint8_t>& v) {
     if (off < 0) return;
-    for (size_t i = 0; i < v.size() && size_t(off) + i < img.size(); ++i) img[size_t(off) + i] = v[i];
+    for (size_t i = 0; i < v.size() && size_t(off) + i < img.size(); ++i)
+      img[size_t(off) + i] = v[i];
   };
   for (size_t n = 0; n < g.nodes.size() && n < mp.l3.size(); ++n) {
     if (n < weights.size()) put(mp.l3[n].weights_offset, weights[n]);

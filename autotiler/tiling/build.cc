@@ -163,8 +163,7 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
     const RowSpan rs = row_span(nk, 0, std::min(hout, t->h_tile));
     const Xfer in0 = xfer(kin0, int64_t(rs.in_rows) * nk.in.w * eb, rs.in_rows == nk.in.h);
     const Xfer w0 = xfer(t->kout_tile, int64_t(kin0) * kk * eb, t->n_kin == 1);
-    const Xfer out0 =
-        xfer(t->kout_tile, int64_t(t->h_tile) * nk.out.w * eb, t->h_tile == nk.out.h);
+    const Xfer out0 = xfer(t->kout_tile, int64_t(t->h_tile) * nk.out.w * eb, t->h_tile == nk.out.h);
     c.dma_exposed += dma(in0) + dma(out0);
     if (t->wmode == WeightsMode::kPerKout || t->wmode == WeightsMode::kPerStep)
       c.dma_exposed += dma(w0);

@@ -70,8 +70,7 @@ Graph fuse_int8_epilogues(const Graph& g, std::vector<int>* origin) {
       const int pi = r.producer(t);
       if (pi < 0) continue;
       int readers = 0;
-      for (const Node& n : r.nodes)
-        readers += int(std::count(n.inputs.begin(), n.inputs.end(), t));
+      for (const Node& n : r.nodes) readers += int(std::count(n.inputs.begin(), n.inputs.end(), t));
       if (readers != 1 || std::count(r.outputs.begin(), r.outputs.end(), t)) continue;
       Node& p = r.nodes[size_t(pi)];
       if (!fusible(r, p, c)) continue;

@@ -59,7 +59,8 @@ void run_cases(Target target, uint32_t cases) {
     o.weights = &q.w;
     RunResult r;
     std::string err;
-    ASSERT_TRUE(run_graph(q.g, o, &r, &err)) << err << "\n" << test::random_int8_codegen_graph(seed);
+    ASSERT_TRUE(run_graph(q.g, o, &r, &err)) << err << "\n"
+                                             << test::random_int8_codegen_graph(seed);
     ASSERT_TRUE(r.reference_checked);
     EXPECT_TRUE(r.bit_exact) << r.mismatches << " mismatches\n"
                              << layer_table(r) << test::random_int8_codegen_graph(seed);

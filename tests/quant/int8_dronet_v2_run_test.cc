@@ -9,13 +9,13 @@
 #include <filesystem>
 
 #include "app/engine.h"
-#include "front/parse.h"
-#include "quant/write.h"
-#include "ref/weights.h"
 #include "dronet_v2.h"
 #include "flow/run.h"
 #include "flow/toolchain.h"
+#include "front/parse.h"
+#include "quant/write.h"
 #include "ref/input.h"
+#include "ref/weights.h"
 
 namespace at::quant {
 namespace {

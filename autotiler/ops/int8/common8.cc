@@ -59,9 +59,8 @@ void emit_fn_head(CWriter& w, const NodeEmit& e) {
   w.comment(strf("Node %d %s on cluster core 0.", e.n, c_string(e.nd.name).c_str()));
   w.open_scope(strf("static void %s(void* arg)", e.fn().c_str()));
   w.line("net_ctx_t* ctx = (net_ctx_t*)arg;");
-  w.line(strf("const %s* in = (const %s*)(ctx->l2 + %s); /* %s, %s */", t, t,
-              e.in_macro(0).c_str(), comment_text(e.nd.inputs[0]).c_str(),
-              typed(e.nk.in_unsigned, e.nk.in).c_str()));
+  w.line(strf("const %s* in = (const %s*)(ctx->l2 + %s); /* %s, %s */", t, t, e.in_macro(0).c_str(),
+              comment_text(e.nd.inputs[0]).c_str(), typed(e.nk.in_unsigned, e.nk.in).c_str()));
 }
 
 void emit_out_and_l1_8(CWriter& w, const NodeEmit& e) {
@@ -73,7 +72,8 @@ void emit_out_and_l1_8(CWriter& w, const NodeEmit& e) {
   e.api.cluster_task_start(w);
 }
 
-void emit_out_tile8(CWriter& w, const NodeEmit& e, const char* idx, const char* c0, const char* cn) {
+void emit_out_tile8(CWriter& w, const NodeEmit& e, const char* idx, const char* c0,
+                    const char* cn) {
   const char* P = e.P.c_str();
   const std::string h = strf("out_dma[%s & 1]", idx);
   if (e.t.n_h == 1)
@@ -82,13 +82,13 @@ void emit_out_tile8(CWriter& w, const NodeEmit& e, const char* idx, const char* 
                strf("(uint32_t)(%s * %s_HO * %s_WO)", cn, P, P)},
               h);
   else
-    e.api.dma(w,
-              {false, "y", strf("out + ((int32_t)%s * %s_HO + r->out_y0) * %s_WO", c0, P, P),
-               strf("\n                                    (uint32_t)(%s * r->out_rows * %s_WO)",
-                    cn, P),
-               strf("%s_HO * %s_WO", P, P),
-               strf("\n                                    (uint32_t)(r->out_rows * %s_WO)", P)},
-              h);
+    e.api.dma(
+        w,
+        {false, "y", strf("out + ((int32_t)%s * %s_HO + r->out_y0) * %s_WO", c0, P, P),
+         strf("\n                                    (uint32_t)(%s * r->out_rows * %s_WO)", cn, P),
+         strf("%s_HO * %s_WO", P, P),
+         strf("\n                                    (uint32_t)(r->out_rows * %s_WO)", P)},
+        h);
   w.line(strf("out_busy[%s & 1] = 1;", idx));
 }
 
@@ -170,8 +170,8 @@ void emit_eltwise8(CWriter& w, const NodeEmit& e, int inputs, const char* kernel
                 typed(e.nk.in2_unsigned, e.nk.out).c_str()));
   }
   emit_out_and_l1_8(w, e);
-  e.api.dma_vars(w, two ? std::vector<std::string>{"in_dma", "in2_dma"}
-                        : std::vector<std::string>{"in_dma"});
+  e.api.dma_vars(
+      w, two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"});
   w.line("int out_busy[2] = {0, 0};");
   if (kernel) {
     w.line(strf("%s args;", args_type));
@@ -179,8 +179,8 @@ void emit_eltwise8(CWriter& w, const NodeEmit& e, int inputs, const char* kernel
   }
   w.blank();
   if (!table.empty()) {
-    w.line(strf("memcpy(l1_table, %s, sizeof %s); /* the cores read it at random */",
-                table.c_str(), table.c_str()));
+    w.line(strf("memcpy(l1_table, %s, sizeof %s); /* the cores read it at random */", table.c_str(),
+                table.c_str()));
   }
   e.api.dma(w, {true, l1(t, "in", "0"), "in", strf("(uint32_t)net_min(%s_E_T, %s_N)", P, P)},
             "in_dma");

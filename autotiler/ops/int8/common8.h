@@ -9,8 +9,8 @@
 
 #include "codegen/bk_call.h"
 #include "codegen/node_emit.h"
-#include "ops/op.h"
 #include "ops/common.h"
+#include "ops/op.h"
 #include "quant/multiplier.h"
 #include "tiling/build.h"
 

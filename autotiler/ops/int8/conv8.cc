@@ -206,8 +206,8 @@ class Conv8 final : public OpDef {
     for (int i = 0; i < t->n_h; ++i) {
       const RowSpan r = row_span(nk, i * t->h_tile, std::min(nk.out.h, (i + 1) * t->h_tile));
       for (int on : {t->kout_tile, cout - (t->n_kout - 1) * t->kout_tile}) {
-        const bk8_conv_args_t a = conv_args(nk, on, r.in_rows, r.conv_rows, r.pad_top,
-                                            r.pad_bottom, t->scheme, t->cores);
+        const bk8_conv_args_t a =
+            conv_args(nk, on, r.in_rows, r.conv_rows, r.pad_top, r.pad_bottom, t->scheme, t->cores);
         if (int64_t(bk8_conv_packed_weights_size(&a)) != on * per_co) return false;
         scratch = std::max(scratch, bk8_conv_buffer_size(&a));
       }
@@ -219,8 +219,8 @@ class Conv8 final : public OpDef {
   }
 
   std::string label(const Tiling& t) const override {
-    return tiles("h", t.h_tile, t.n_h) + tiles("kout", t.kout_tile, t.n_kout) + " w=" +
-           to_string(t.wmode);
+    return tiles("h", t.h_tile, t.n_h) + tiles("kout", t.kout_tile, t.n_kout) +
+           " w=" + to_string(t.wmode);
   }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {
@@ -257,13 +257,12 @@ class Conv8 final : public OpDef {
     const std::string& p = e.p;
     const char* Pc = P.c_str();
     const bk8_conv_args_t la = layer_args(nk);
-    w.comment(
-        e.title +
-        strf("\nTiling: %s (%s), %lld bytes of L1; bk8_conv's %s path.", e.label.c_str(),
-             t.scheme == Scheme::kFeature ? "output channels over the cores"
-                                          : "output rows over the cores",
-             static_cast<long long>(t.l1_bytes), row_path(nk) ? "row" : "HWC") +
-        "\nSteps: K_out tile a, row tile t (innermost); s = a * NH + t.");
+    w.comment(e.title +
+              strf("\nTiling: %s (%s), %lld bytes of L1; bk8_conv's %s path.", e.label.c_str(),
+                   t.scheme == Scheme::kFeature ? "output channels over the cores"
+                                                : "output rows over the cores",
+                   static_cast<long long>(t.l1_bytes), row_path(nk) ? "row" : "HWC") +
+              "\nSteps: K_out tile a, row tile t (innermost); s = a * NH + t.");
     define(w, P, "CIN", nk.in.c, "input channels");
     define(w, P, "H", nk.in.h, "input rows");
     define(w, P, "W", nk.in.w, "input columns");
@@ -321,8 +320,8 @@ class Conv8 final : public OpDef {
                     "bk8_conv_args_t");
     w.comment("Before the first step: bias, requantisation constants, weights, the first input.");
     if (nk.has_bias) e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_COUT * 4", Pc)}, "in_dma");
-    w.line(strf("memcpy(l1_m, %s_m, sizeof %s_m); /* a few words: core 0 copies them */",
-                p.c_str(), p.c_str()));
+    w.line(strf("memcpy(l1_m, %s_m, sizeof %s_m); /* a few words: core 0 copies them */", p.c_str(),
+                p.c_str()));
     w.line(strf("memcpy(l1_n, %s_n, sizeof %s_n);", p.c_str(), p.c_str()));
     if (t.wmode == WeightsMode::kResident)
       e.api.dma_now(w, {true, "l1_w", "w", strf("%s_COUT * %s_WCO", Pc, Pc)}, "in_dma");

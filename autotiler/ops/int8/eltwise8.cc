@@ -93,21 +93,22 @@ class Add8 final : public Eltwise8 {
     const NodeKernel& nk = e.nk;
     const quant::Multiplier2 m =
         quant::multiplier_shift2(nk.in_scale / nk.out_scale, nk.in2_scale / nk.out_scale);
-    emit_eltwise8(w, e, 2, "bk8_add", "bk8_add_args_t",
-                  {
-                      {"in", "x"},
-                      {"in2", l1(e.t, "in2", "t & 1")},
-                      {"out", "x"},
-                      {"n", "(uint32_t)en"},
-                      {"in_unsigned", nk.in_unsigned ? "1" : "0"},
-                      {"in2_unsigned", nk.in2_unsigned ? "1" : "0"},
-                      {"ma", strf("%d /* s_a / s_out = %.9g */", m.ma, nk.in_scale / nk.out_scale)},
-                      {"mb", strf("%d /* s_b / s_out = %.9g */", m.mb, nk.in2_scale / nk.out_scale)},
-                      {"sh", strf("%d", m.n)},
-                      {"lo", strf("%d", nk.lo)},
-                      {"hi", strf("%d", nk.hi)},
-                  },
-                  0);
+    emit_eltwise8(
+        w, e, 2, "bk8_add", "bk8_add_args_t",
+        {
+            {"in", "x"},
+            {"in2", l1(e.t, "in2", "t & 1")},
+            {"out", "x"},
+            {"n", "(uint32_t)en"},
+            {"in_unsigned", nk.in_unsigned ? "1" : "0"},
+            {"in2_unsigned", nk.in2_unsigned ? "1" : "0"},
+            {"ma", strf("%d /* s_a / s_out = %.9g */", m.ma, nk.in_scale / nk.out_scale)},
+            {"mb", strf("%d /* s_b / s_out = %.9g */", m.mb, nk.in2_scale / nk.out_scale)},
+            {"sh", strf("%d", m.n)},
+            {"lo", strf("%d", nk.lo)},
+            {"hi", strf("%d", nk.hi)},
+        },
+        0);
   }
 };
 
@@ -156,14 +157,13 @@ class Copy8 final : public Eltwise8 {
   explicit Copy8(OpKind k) : Eltwise8(k, 1, "int8 copy", {0, 0}) {}
   bool check_kernel(const Graph&, const Node&, NodeKernel* nk, std::string* why) const override {
     if (nk->in_scale != nk->out_scale || nk->in_unsigned != nk->out_unsigned)
-      return fail(why, "an int8 " + std::string(to_string(nk->kind)) +
-                           " keeps its input's type and scale");
+      return fail(
+          why, "an int8 " + std::string(to_string(nk->kind)) + " keeps its input's type and scale");
     return true;
   }
   void emit(CWriter& w, const NodeEmit& e) const override {
     const Op& op = *body_op(e.nd);
-    const int64_t off =
-        op.kind == OpKind::kSlice ? int64_t(op.begin) * e.nk.in.h * e.nk.in.w : 0;
+    const int64_t off = op.kind == OpKind::kSlice ? int64_t(op.begin) * e.nk.in.h * e.nk.in.w : 0;
     emit_eltwise8(w, e, 1, nullptr, "", {}, off);
   }
 };

@@ -104,8 +104,10 @@ class Linear8 final : public OpDef {
         tc.features.v[1] += macs_core;
         tc.features.v[2] += p.size;
         const double wd = dma_engine_cycles(tab, int64_t(p.size) * nin, 0);
-        if (prev_w == 0) tc.dma_exposed += wd;
-        else tc.dma_exposed += std::max(0.0, wd - comp);
+        if (prev_w == 0)
+          tc.dma_exposed += wd;
+        else
+          tc.dma_exposed += std::max(0.0, wd - comp);
         prev_w = wd;
         tc.fixed += tab.step + tab.dma_setup;
       }
@@ -144,11 +146,11 @@ class Linear8 final : public OpDef {
     const std::string& P = e.P;
     const std::string& p = e.p;
     const char* Pc = P.c_str();
-    w.comment(e.title +
-              strf("\nTiling: %s (%s), %lld bytes of L1.", e.label.c_str(),
-                   t.scheme == Scheme::kFeature ? "outputs over the cores"
-                                                : "inputs over the cores, then a reduction",
-                   static_cast<long long>(t.l1_bytes)));
+    w.comment(e.title + strf("\nTiling: %s (%s), %lld bytes of L1.", e.label.c_str(),
+                             t.scheme == Scheme::kFeature
+                                 ? "outputs over the cores"
+                                 : "inputs over the cores, then a reduction",
+                             static_cast<long long>(t.l1_bytes)));
     define(w, P, "NIN", nk.in.elems(), "inputs");
     define(w, P, "NOUT", nk.out.c, "outputs");
     define(w, P, "KOUT_T", t.kout_tile, "outputs per K_out tile");
@@ -161,8 +163,8 @@ class Linear8 final : public OpDef {
     w.open_scope(e.api.fetch_head(p + "_fetch_w", "const int8_t* w, int8_t* dst, int a"));
     w.line(strf("const int c0 = a * %s_KOUT_T;", Pc));
     w.line(strf("const int cn = net_min(%s_KOUT_T, %s_NOUT - c0);", Pc, Pc));
-    e.api.fetch_return(w, {true, "dst", strf("w + (int32_t)c0 * %s_NIN", Pc),
-                           strf("(uint32_t)cn * %s_NIN", Pc)});
+    e.api.fetch_return(
+        w, {true, "dst", strf("w + (int32_t)c0 * %s_NIN", Pc), strf("(uint32_t)cn * %s_NIN", Pc)});
     w.close_scope();
     w.blank();
     emit_fn_head(w, e);
@@ -175,10 +177,9 @@ class Linear8 final : public OpDef {
     emit_out_and_l1_8(w, e);
     emit_step_state(w, e, {"in_dma", "w_dma"}, "bk8_linear_args_t");
     w.comment("Before the first tile: bias, requantisation constants, the input, weights.");
-    if (nk.has_bias)
-      e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_NOUT * 4", Pc)}, "in_dma");
-    w.line(strf("memcpy(l1_m, %s_m, sizeof %s_m); /* a few words: core 0 copies them */",
-                p.c_str(), p.c_str()));
+    if (nk.has_bias) e.api.dma_now(w, {true, "l1_bias", "bias", strf("%s_NOUT * 4", Pc)}, "in_dma");
+    w.line(strf("memcpy(l1_m, %s_m, sizeof %s_m); /* a few words: core 0 copies them */", p.c_str(),
+                p.c_str()));
     w.line(strf("memcpy(l1_n, %s_n, sizeof %s_n);", p.c_str(), p.c_str()));
     e.api.dma_now(w, {true, "l1_in", "in", strf("%s_NIN", Pc)}, "in_dma");
     const std::string w0 = t.n_kout > 1 ? "l1_w[0]" : "l1_w";

@@ -16,8 +16,8 @@ const OpDef& slice8();
 
 const OpDef* kernel_row(OpKind k) {
   static const std::vector<const OpDef*> rows = {
-      &conv8(), &max_pool8(), &linear8(),  &clip8(),    &relu8(),
-      &leaky_relu8(), &add8(), &sigmoid8(), &flatten8(), &slice8(),
+      &conv8(),       &max_pool8(), &linear8(),  &clip8(),    &relu8(),
+      &leaky_relu8(), &add8(),      &sigmoid8(), &flatten8(), &slice8(),
   };
   for (const OpDef* r : rows)
     if (r->kind == k) return r;
