@@ -43,14 +43,24 @@ std::string describe(const Graph& g, const MemoryPlan& p) {
              (long long)pl.stack_peak[0], (long long)pl.stack_peak[1], (long long)pl.stack_peak[0]);
   o += "search: " + pl.note + (pl.optimal ? " (optimal)" : " (not proven optimal)") + "\n";
   o += "\nbuffers:\n";
-  o += fmt("  %3s  %-24s %-11s %9s %7s %5s %9s\n", "#", "name", "kind", "bytes", "steps", "stack",
-           "offset");
+  // int8 graphs: a column with each buffer's data type.
+  bool q8 = !g.tensors.empty();
+  for (const Tensor& t : g.tensors)
+    q8 = q8 && (t.dtype == DType::kInt8 || t.dtype == DType::kUint8);
+  auto dtype = [&](const Buffer& b) -> std::string {
+    if (b.kind == BufferKind::kWeights) return "int8 weights, int32 bias";
+    const Tensor* t = g.tensor(b.name.substr(0, b.name.find('+')));
+    return t ? to_string(t->dtype) : "";
+  };
+  o += fmt("  %3s  %-24s %-11s %9s %7s %5s %9s%s\n", "#", "name", "kind", "bytes", "steps", "stack",
+           "offset", q8 ? "  dtype" : "");
   for (size_t i = 0; i < p.buffers.size(); ++i) {
     const Buffer& b = p.buffers[i];
     const Placement pc = i < pl.place.size() ? pl.place[i] : Placement{};
-    o += fmt("  %3zu  %-24s %-11s %9lld %7s %5s %9lld\n", i, b.name.c_str(), to_string(b.kind),
+    o += fmt("  %3zu  %-24s %-11s %9lld %7s %5s %9lld%s\n", i, b.name.c_str(), to_string(b.kind),
              (long long)b.size, fmt("%d-%d", b.first, b.last).c_str(),
-             stacks ? std::to_string(pc.stack).c_str() : "-", (long long)pc.offset);
+             stacks ? std::to_string(pc.stack).c_str() : "-", (long long)pc.offset,
+             q8 ? ("  " + dtype(b)).c_str() : "");
   }
   o += "\nsteps (occupancy in bytes; live buffers as #index):\n";
   if (stacks)

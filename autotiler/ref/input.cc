@@ -190,6 +190,9 @@ std::vector<int16_t> synthetic_input(const Graph& g, uint32_t seed) {
   const Tensor* t = g.tensor(g.input.tensor);
   if (!t) return {};
   if (g.input.frame_w) return synthetic_values(seed, 0, 255, t->shape.elems());
+  // An 8-bit input: values of its type.
+  if (t->dtype == DType::kUint8) return synthetic_values(seed, 0, 255, t->shape.elems());
+  if (t->dtype == DType::kInt8) return synthetic_values(seed, -128, 127, t->shape.elems());
   const int lo = std::max(-32768, -(1 << t->frac));
   const int hi = std::min(32767, (1 << t->frac) - 1);
   return synthetic_values(seed, lo, hi, t->shape.elems());
