@@ -14,11 +14,22 @@ const OpDef& sigmoid8();
 const OpDef& flatten8();
 const OpDef& slice8();
 const OpDef& global_avg_pool8();
+const OpDef& softmax8();
 
 const OpDef* kernel_row(OpKind k) {
   static const std::vector<const OpDef*> rows = {
-      &conv8(),       &max_pool8(), &linear8(),  &clip8(),    &relu8(),
-      &leaky_relu8(), &add8(),      &sigmoid8(), &flatten8(), &slice8(), &global_avg_pool8(),
+      &conv8(),
+      &max_pool8(),
+      &linear8(),
+      &clip8(),
+      &relu8(),
+      &leaky_relu8(),
+      &add8(),
+      &sigmoid8(),
+      &flatten8(),
+      &slice8(),
+      &global_avg_pool8(),
+      &softmax8(),
   };
   for (const OpDef* r : rows)
     if (r->kind == k) return r;
