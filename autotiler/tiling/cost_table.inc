@@ -38,3 +38,14 @@ t.linear_per_mac = 10.2059;
 t.linear_per_out = 3.72297;
 t.l3_setup = 623.85;
 t.l3_per_byte = 0.155489;
+// int8 rows: fitted by autotiler calibrate --plans 6 --rounds 0 --graph model_original_himax.yaml
+// (PULP-DroNet v2 quantised to int8, fused); the rows above are the checked-in calibration.
+t.rows["int8 act"] = {421.377, 45.7761};
+t.rows["int8 add"] = {335.259, 24.2741};
+t.rows["int8 conv hwc 1x1/2"] = {0, 0.893679, 0, 2.64344, 0};
+t.rows["int8 conv hwc 3x3/1"] = {10794.4, 0.412823, 0, 0, 0};
+t.rows["int8 conv hwc 3x3/2"] = {0, 0.210493, 0, 10.225, 0};
+t.rows["int8 conv row 5x5/2"] = {4628.36, 0.331257, 8.28144, 3.9408, 0};
+t.rows["int8 copy"] = {0, 0};
+t.rows["int8 linear"] = {495.392, 2.7028, 461.858};
+t.rows["int8 sigmoid"] = {263.975, 263.975};
