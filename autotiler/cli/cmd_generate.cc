@@ -8,9 +8,11 @@
 #include "cli/tiling_flags.h"
 #include "codegen/deploy.h"
 #include "flow/compile.h"
+#include "flow/runner.h"
 #include "memory/l3_image.h"
 #include "ref/input.h"
 #include "ref/weights.h"
+#include "tiling/fuse8.h"
 
 namespace at::cli {
 
@@ -25,13 +27,7 @@ bool l3_image(const Graph& g, const Compiled& c, const std::string& weights,
   if (!ref::load_weights(g, weights, &w, err)) return false;
   std::vector<int16_t> in = ref::synthetic_input(g, seed);
   if (!input.empty() && !ref::load_input(g, input, &in, err)) return false;
-  std::vector<std::vector<int16_t>> wv, bv;
-  for (const ref::NodeParams& p : w.nodes) {
-    wv.push_back(p.weights);
-    bv.push_back(p.bias);
-  }
-  *out = mem::l3_image(g, c.memory, wv, bv, in);
-  return true;
+  return program_l3_image(g, c, w, in, out, err);
 }
 
 }  // namespace
@@ -62,6 +58,8 @@ int cmd_generate(const std::vector<std::string>& args, std::ostream& out, std::o
   }
   Graph g;
   if (int rc = load_graph(graph, mode, &g, err); rc >= 0) return rc;
+  std::vector<int> origin;  // int8: epilogues fused (tiling/fuse8.h)
+  g = fuse_int8_epilogues(g, &origin);
   CompileOptions opt = compile_options(budget, cores, mf,
                                        source_name.empty() ? source_name_for(graph) : source_name);
   opt.api = find_api(api);

@@ -57,7 +57,8 @@ void stream_large_weights(const Graph& g, const mem::PlanOptions& po, TilingPlan
     const Node& nd = g.nodes[i];
     NodeTiling& nt = tp->nodes[i];
     const OpDef& d = op_def(nt.nk.kind);
-    if (!nd.weights || !d.streams_weights) continue;
+    // int8 weights are packed for their kernel path and are not cut in chunks yet.
+    if (!nd.weights || !d.streams_weights || nt.nk.int8) continue;
     const int64_t bytes = nd.weights->count * dtype_bytes(nd.weights->dtype);
     const int64_t rows = d.weight_rows(nt.nk.out);
     if (bytes <= cap || rows <= 0 || bytes % rows != 0) continue;
@@ -98,11 +99,19 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
   mem::PlanOptions po = opt.memory;
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)
-      // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole.
-      po.out_channel_tile.push_back(op_def(n.nk.kind).streams_weights &&
+      // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole
+      // (int8 weights: whole, their packed layout is not cut in chunks yet).
+      po.out_channel_tile.push_back(op_def(n.nk.kind).streams_weights && !n.nk.int8 &&
                                             n.best.wmode != WeightsMode::kResident
                                         ? n.best.kout_tile
                                         : -1);
+  // int8 nodes: their parameters' bytes as the kernel row lays them out.
+  if (po.weight_bytes.empty())
+    for (const NodeTiling& n : out->tiling.nodes) {
+      const OpDef& d = kernel_def(n.nk.kind, n.nk.int8);
+      po.weight_bytes.push_back(n.nk.int8 ? d.param_bytes(n.nk, false) : -1);
+      po.bias_bytes.push_back(n.nk.int8 ? d.param_bytes(n.nk, true) : -1);
+    }
   if (!mem::plan_memory(g, po, &out->memory, err)) {
     explain_l2_overflow(g, po, err);
     return false;

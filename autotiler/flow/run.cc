@@ -7,7 +7,9 @@
 
 #include "ref/executor.h"
 #include "ref/input.h"
+#include "ref/int8_executor.h"
 #include "ref/weights.h"
+#include "tiling/fuse8.h"
 
 namespace at {
 
@@ -109,7 +111,10 @@ struct Inputs {
 };
 
 bool load_inputs(const Graph& g, const RunOptions& opt, Inputs* in, std::string* err) {
-  if (!ref::load_weights(g, opt.weights_dir, &in->weights, err)) return false;
+  if (opt.weights)
+    in->weights = *opt.weights;
+  else if (!ref::load_weights(g, opt.weights_dir, &in->weights, err))
+    return false;
   if (opt.input) {
     in->input = *opt.input;
     return true;
@@ -160,10 +165,33 @@ bool read_results(const Graph& g, const std::string& console, RunResult* r, std:
   return true;
 }
 
+// An int8 graph's integer reference (ref/int8_executor.h), its values as the program
+// prints and counts them: the 16-bit word of each 8-bit value.
+bool reference_int8(const Graph& g, const Inputs& in, ref::RefResult* rr, std::string* err) {
+  ref::Int8Result r8;
+  if (!ref::run_int8(g, in.weights, std::vector<int32_t>(in.input.begin(), in.input.end()), &r8,
+                     err))
+    return false;
+  rr->outputs.clear();
+  rr->checksums.clear();
+  for (const std::vector<int32_t>& o : r8.outputs) {
+    std::vector<int16_t> v(o.begin(), o.end());
+    uint32_t sum = 0;
+    for (int16_t x : v) sum += uint16_t(x);
+    rr->checksums.push_back(sum);
+    rr->outputs.push_back(std::move(v));
+  }
+  return true;
+}
+
 // Every layer and output against the reference executor.
 bool check(const Graph& g, const Inputs& in, RunResult* r, std::string* err) {
   ref::RefResult rr;
-  if (!ref::run_reference(g, in.weights, in.input, &rr, err)) return false;
+  if (r->compiled.tiling.int8()) {
+    if (!reference_int8(g, in, &rr, err)) return false;
+  } else if (!ref::run_reference(g, in.weights, in.input, &rr, err)) {
+    return false;
+  }
   r->reference_checked = true;
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     LayerResult& l = r->layers[i];
@@ -183,11 +211,20 @@ bool check(const Graph& g, const Inputs& in, RunResult* r, std::string* err) {
 
 }  // namespace
 
-bool run_graph(const Graph& g, const RunOptions& opt, RunResult* out, std::string* err) {
+bool run_graph(const Graph& given, const RunOptions& opt, RunResult* out, std::string* err) {
   *out = RunResult{};
   out->target = opt.target;
   Inputs in;
-  if (!load_inputs(g, opt, &in, err)) return false;
+  if (!load_inputs(given, opt, &in, err)) return false;
+  // int8: epilogue ops merged into their producers (tiling/fuse8.h), unless the tilings
+  // are given for the graph as it is; the layers are the fused graph's.
+  std::vector<int> origin;
+  const Graph g = opt.tiling ? given : fuse_int8_epilogues(given, &origin);
+  if (g.nodes.size() != given.nodes.size()) {
+    ref::WeightSet w;
+    for (int i : origin) w.nodes.push_back(in.weights.nodes[size_t(i)]);
+    in.weights = std::move(w);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   TilingPlan tp;
   if (!tile(g, opt, &tp, err) || !compile_tiled(g, tp, opt.compile, &out->compiled, err))
