@@ -27,10 +27,28 @@ SECTIONS
 {
   .vectors ORIGIN(L2) : { KEEP(*(.vectors)) } > L2
 
+  /* The cluster's code is fetched through its 4 KB instruction cache (64 sets of 16-byte
+     lines), so where it lies decides which lines evict each other. The code every program
+     runs on the cluster comes first, at addresses that do not depend on the program's own
+     code: the basic kernels, the runtime's cluster side (fork, barrier, DMA, L1 allocator,
+     cycle counter) and memset; then generated code's node functions in name order. Two
+     programs of one network (the runtime-API and the PMSIS build, whose FC code and API
+     wrappers differ) then run the same kernels at the same addresses. */
   .text : {
     *(.text.start)
+    *libbk_gap8.a:*(.text .text.*)
+    __rt_text_cluster = .;
+    *librt_gap8.a:cluster.c.obj(.text .text.*)
+    *librt_gap8.a:dma.c.obj(.text .text.*)
+    *librt_gap8.a:alloc.c.obj(.text .text.*)
+    *librt_gap8.a:console.c.obj(.text.rt_cycles)
+    __rt_text_cluster_end = .;
+    *libc.a:memset*(.text .text.*)
+    *(SORT_BY_NAME(.text.node*))
     *(.text .text.* .gnu.linkonce.t.*)
   } > L2
+  /* crt0 enters __rt_cluster_entry (cluster.c): the runtime's patterns above match. */
+  ASSERT(__rt_text_cluster_end > __rt_text_cluster, "GAP8: runtime cluster code not placed first")
 
   .rodata : ALIGN(8) {
     *(.rodata .rodata.* .gnu.linkonce.r.*)

@@ -4,6 +4,8 @@
  * host. Written from the API's documentation; limits of this implementation are noted where
  * they are (one asynchronous cluster task at a time, linear allocators).
  */
+/* The functions themselves: not the inline bodies of pmsis_rt/implem.h. */
+#define PI_RT_NO_INLINE 1
 #include "pmsis.h"
 
 #include "bsp/camera.h"
@@ -13,11 +15,56 @@
 #include "bsp/ram.h"
 #include "bsp/ram/hyperram.h"
 
-pi_rt_perf_t pi_rt_perf_fc;
-#ifdef __riscv
-pi_rt_perf_t pi_rt_perf_cl __attribute__((section(".l1.bss")));
+/* ---- performance counters (pmsis_rt/implem.h) --------------------------------------- */
+
+#ifdef PI_RT_PERF_TIMER
+#include "gap8_map.h"
+
+/* The configuration word of the calling core's domain's timer: bit 0 enable, bit 1 reset. */
+static volatile uint32_t* perf_timer_cfg(void) {
+  return (volatile uint32_t*)(uintptr_t)(rt_is_fc() ? RT_MAP_FC_TIMER_CFG : RT_MAP_CL_TIMER_CFG);
+}
+
+void pi_rt_perf_reset(void) {
+  volatile uint32_t* cfg = perf_timer_cfg();
+  *cfg = (*cfg & 1u) | 2u;
+}
+
+void pi_rt_perf_enable(int on) {
+  volatile uint32_t* cfg = perf_timer_cfg();
+  *cfg = (*cfg & ~1u) | (on ? 1u : 0u);
+}
 #else
-pi_rt_perf_t pi_rt_perf_cl;
+/* The count of a domain: rt_cycles() - base while running, frozen while stopped. */
+static struct { uint32_t base, frozen, running; } perf_fc, perf_cl;
+
+void pi_rt_perf_reset(void) {
+  if (rt_is_fc()) {
+    perf_fc.base = rt_cycles();
+    perf_fc.frozen = 0;
+  } else {
+    perf_cl.base = rt_cycles();
+    perf_cl.frozen = 0;
+  }
+}
+
+void pi_rt_perf_enable(int on) {
+  const uint32_t now = rt_cycles();
+  if (rt_is_fc()) {
+    if (on && !perf_fc.running) perf_fc.base = now - perf_fc.frozen;
+    if (!on && perf_fc.running) perf_fc.frozen = now - perf_fc.base;
+    perf_fc.running = on != 0;
+  } else {
+    if (on && !perf_cl.running) perf_cl.base = now - perf_cl.frozen;
+    if (!on && perf_cl.running) perf_cl.frozen = now - perf_cl.base;
+    perf_cl.running = on != 0;
+  }
+}
+
+unsigned int pi_rt_perf_count(void) {
+  if (rt_is_fc()) return perf_fc.running ? rt_cycles() - perf_fc.base : perf_fc.frozen;
+  return perf_cl.running ? rt_cycles() - perf_cl.base : perf_cl.frozen;
+}
 #endif
 
 void pi_rt_unsupported(const char* what) {
@@ -99,15 +146,14 @@ static int l1_blocks;
 void* pi_cl_l1_malloc(struct pi_device* device, uint32_t size) {
   void* p = rt_l1_alloc(size);
   (void)device;
-  if (p) l1_blocks++;
+  l1_blocks += p != 0;
   return p;
 }
 
 void pi_cl_l1_free(struct pi_device* device, void* chunk, int size) {
   (void)device;
   (void)size;
-  if (!chunk || l1_blocks == 0) return;
-  if (--l1_blocks == 0) rt_l1_free_all();
+  if (chunk && l1_blocks > 0 && --l1_blocks == 0) rt_l1_free_all();
 }
 
 /* L2 is handed out for good (the runtime's L2 heap). */

@@ -28,6 +28,26 @@ void pi_ram_read_async(struct pi_device* device, uint32_t pi_ram_addr, void* add
 /* L2 -> RAM, returns once the bytes are there. */
 void pi_ram_write(struct pi_device* device, uint32_t pi_ram_addr, void* addr, uint32_t size);
 
+/* The reads of a layer's weights as inline bodies too, as pmsis_rt/implem.h has the cluster
+ * calls (pmsis.c defines the functions). */
+#if defined(__GNUC__) && !defined(PI_RT_NO_INLINE)
+extern __inline__ __attribute__((gnu_inline)) void pi_ram_read(struct pi_device* device,
+                                                               uint32_t pi_ram_addr, void* addr,
+                                                               uint32_t size) {
+  (void)device;
+  rt_l3_read(addr, pi_ram_addr, size);
+}
+
+extern __inline__ __attribute__((gnu_inline)) void pi_ram_read_async(struct pi_device* device,
+                                                                     uint32_t pi_ram_addr,
+                                                                     void* addr, uint32_t size,
+                                                                     pi_task_t* task) {
+  (void)device;
+  task->kind = PI_RT_TASK_L3;
+  task->id = rt_l3_read_async(addr, pi_ram_addr, size);
+}
+#endif
+
 #ifdef __cplusplus
 }
 #endif

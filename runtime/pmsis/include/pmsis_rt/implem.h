@@ -152,82 +152,79 @@ static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
   rt_dma_wait(cmd->id);
 }
 
-/* Performance counters: PI_PERF_CYCLES (and PI_PERF_ACTIVE_CYCLES, the same here) count the
- * runtime's cycles of the calling core's domain (rt_cycles: the cluster timer, shared by the
- * cluster's cores as on GAP8, or the FC's timer) while started; other events read 0. The
- * cluster's state is in L1 (the runtime's reserved variables) and the domain is read from
- * mhartid inline, so that a read costs about what rt_cycles does. */
-typedef struct {
-  uint32_t base;   /* rt_cycles() - the count, while running */
-  uint32_t frozen; /* the count, while stopped */
-  uint32_t running;
-} pi_rt_perf_t;
-extern pi_rt_perf_t pi_rt_perf_fc, pi_rt_perf_cl;
+/* The calls on a layer's path that the API declares as functions (pmsis.c defines them), as
+ * inline bodies too: an optimised program then calls the runtime directly, as a runtime-API
+ * one does, and runs no wrapper code of its own between them (each wrapper would be a few
+ * more lines through the cluster's 4 KB instruction cache at every layer, docs/board.md).
+ * GNU inline definitions only serve inlining; they never make a copy of their own, so the
+ * function stays pmsis.c's wherever it is not inlined. */
+#if defined(__GNUC__) && !defined(PI_RT_NO_INLINE)
+#define PI_RT_INLINE extern __inline__ __attribute__((gnu_inline))
 
-#ifdef __riscv
-static inline int pi_rt_on_fc(void) {
-  uint32_t h;
-  /* csrr h, mhartid (0xF14) as an encoding: programs may be assembled without Zicsr. */
-  __asm__ volatile(".insn i 0x73, 2, %0, x0, -236" : "=r"(h));
-  return ((h >> 5) & 0x3F) != 0; /* cluster id 0: a cluster core */
+PI_RT_INLINE void pi_cl_team_fork(int nb_cores, void (*entry)(void*), void* arg) {
+  rt_team_fork(nb_cores > 0 ? nb_cores : RT_MAX_CORES, entry, arg);
 }
-#else
-static inline int pi_rt_on_fc(void) {
-  return rt_is_fc();
+
+PI_RT_INLINE int pi_cluster_send_task_to_cl(struct pi_device* device,
+                                            struct pi_cluster_task* task) {
+  (void)device;
+  rt_cluster_call(task->entry, task->arg);
+  return 0;
 }
+
+PI_RT_INLINE int pi_cluster_send_task_to_cl_async(struct pi_device* device,
+                                                  struct pi_cluster_task* task, pi_task_t* end) {
+  (void)device;
+  rt_cluster_call_async(task->entry, task->arg);
+  end->kind = PI_RT_TASK_CLUSTER;
+  end->id = 0;
+  return 0;
+}
+
+#undef PI_RT_INLINE
 #endif
 
-/* The counters themselves, read inline on GAP8 when the address map is on the include path
- * (the flow's builds): the FC timer's or the cluster timer's low word; else rt_cycles. */
+/* Performance counters. PI_PERF_CYCLES (and PI_PERF_ACTIVE_CYCLES, the same here) is the
+ * timer of the calling core's domain, the cluster's (shared by its cores, as the API's event
+ * list says) or the FC's, which pi_perf_reset sets to 0 and pi_perf_start and pi_perf_stop
+ * enable and disable, so that it keeps its count between a stop and a start; other events
+ * read 0. On GAP8, with the address map on the include path (the flow's builds), the timers
+ * themselves do this and a read is rt_cycles(): a PMSIS program then measures with the code
+ * of the runtime-API one, and its hot code is no larger (the cluster's instruction cache is
+ * 4 KB, docs/board.md). Elsewhere (the host, whose clock does not stop) pmsis.c keeps the
+ * count in software. */
 #if defined(__riscv) && defined(__has_include)
 #if __has_include("gap8_map.h")
-#include "gap8_map.h"
-#define PI_RT_INLINE_CYCLES 1
+#define PI_RT_PERF_TIMER 1
 #endif
 #endif
 
-static inline uint32_t pi_rt_cycles(int on_fc) {
-#ifdef PI_RT_INLINE_CYCLES
-  uint32_t c;
-  /* The FC's timer, not its cycle counter, which stops while the FC sleeps in wfi. */
-  c = *(volatile uint32_t*)(uintptr_t)(on_fc ? RT_MAP_FC_TIMER_CNT_LO : RT_MAP_CL_TIMER_CNT_LO);
-  return c;
+void pi_rt_perf_reset(void);
+void pi_rt_perf_enable(int on);
+#ifdef PI_RT_PERF_TIMER
+#define pi_rt_perf_count() rt_cycles()
 #else
-  (void)on_fc;
-  return rt_cycles();
+unsigned int pi_rt_perf_count(void);
 #endif
-}
 
 static inline void pi_perf_conf(unsigned events) {
   (void)events;
 }
 
 static inline void pi_perf_reset(void) {
-  const int fc = pi_rt_on_fc();
-  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
-  p->base = pi_rt_cycles(fc);
-  p->frozen = 0;
+  pi_rt_perf_reset();
 }
 
 static inline void pi_perf_start(void) {
-  const int fc = pi_rt_on_fc();
-  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
-  if (!p->running) p->base = pi_rt_cycles(fc) - p->frozen;
-  p->running = 1;
+  pi_rt_perf_enable(1);
 }
 
 static inline void pi_perf_stop(void) {
-  const int fc = pi_rt_on_fc();
-  pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
-  if (p->running) p->frozen = pi_rt_cycles(fc) - p->base;
-  p->running = 0;
+  pi_rt_perf_enable(0);
 }
 
 static inline unsigned int pi_perf_read(int id) {
-  const int fc = pi_rt_on_fc();
-  const pi_rt_perf_t* p = fc ? &pi_rt_perf_fc : &pi_rt_perf_cl;
-  if (id != PI_PERF_CYCLES && id != PI_PERF_ACTIVE_CYCLES) return 0;
-  return p->running ? pi_rt_cycles(fc) - p->base : p->frozen;
+  return id == PI_PERF_CYCLES || id == PI_PERF_ACTIVE_CYCLES ? pi_rt_perf_count() : 0;
 }
 
 #ifdef __cplusplus
