@@ -137,12 +137,17 @@ void same_results(Target t) {
     const double a = double(rt.layers[i].cycles), b = double(pm.layers[i].cycles);
     std::printf("%-3zu %-8s %12.0f %12.0f %7.2f%%\n", i, rt.layers[i].name.c_str(), a, b,
                 100.0 * (b - a) / a);
-    // On the emulator cycles are simulated and deterministic. The goal is every layer within
-    // 2%; with the instruction caches the two builds' code placement differs and small layers
-    // reach 5.5% (a few hundred cycles: docs/board.md), so this bounds each layer at 5% or
-    // 1,000 cycles and the total at 2%.
+    // On the emulator cycles are simulated and deterministic: each layer within 2% of the
+    // runtime-API build's. Both builds run the same kernels and runtime at the same addresses
+    // (gap8.ld) and the same calls of the runtime on their hot path (pmsis_rt/implem.h), so
+    // what is left is the instruction cache's refills (20 cycles each) of code that differs:
+    // the node functions' few bytes (their placement after the kernels) and the two L1 calls
+    // the API declares as functions, pi_cl_l1_malloc and pi_cl_l1_free (their block count).
+    // Those cost a layer about 5 to 10 refills: more than 2% only below 10,000 cycles
+    // (DroNet's relu3, 7,500 cycles: +197; +2.6% at most with the code shifted by 16..640
+    // bytes). So the floor is 250 cycles, about 12 refills, for layers below 12,500 cycles.
     if (t == Target::kEmu) {
-      EXPECT_LT(std::abs(b - a), std::max(0.05 * a, 1000.0)) << rt.layers[i].name;
+      EXPECT_LT(std::abs(b - a), std::max(0.02 * a, 250.0)) << rt.layers[i].name;
     }
   }
   for (size_t o = 0; o < rt.outputs.size(); ++o)
@@ -150,7 +155,7 @@ void same_results(Target t) {
   const double ta = double(rt.total_cycles), tb = double(pm.total_cycles);
   std::printf("total        %12.0f %12.0f %7.2f%%\n", ta, tb, 100.0 * (tb - ta) / ta);
   if (t == Target::kEmu) {
-    EXPECT_LT(std::abs(tb - ta) / ta, 0.02);
+    EXPECT_LT(std::abs(tb - ta) / ta, 0.01);
   }
 }
 
