@@ -139,15 +139,15 @@ void same_results(Target t) {
                 100.0 * (b - a) / a);
     // On the emulator cycles are simulated and deterministic: each layer within 2% of the
     // runtime-API build's. Both builds run the same kernels and runtime at the same addresses
-    // (gap8.ld) and the same calls of the runtime on their hot path (pmsis_rt/implem.h), so
-    // what is left is the instruction cache's refills (20 cycles each) of code that differs:
-    // the node functions' few bytes (their placement after the kernels) and the two L1 calls
-    // the API declares as functions, pi_cl_l1_malloc and pi_cl_l1_free (their block count).
-    // Those cost a layer about 5 to 10 refills: more than 2% only below 10,000 cycles
-    // (DroNet's relu3, 7,500 cycles: +197; +2.6% at most with the code shifted by 16..640
-    // bytes). So the floor is 250 cycles, about 12 refills, for layers below 12,500 cycles.
+    // (gap8.ld) and the same runtime calls on their hot path (pmsis_rt/implem.h); what is
+    // left is instruction-cache refills (20 cycles each) of the code that differs, the node
+    // functions' few bytes and pi_cl_l1_malloc. The floor, one refill, only matters for a
+    // layer below 1,000 cycles. Every DroNet layer is within 1.8% here; moving both builds'
+    // node functions by 16..640 bytes, as unrelated code changes do, moves the small layers'
+    // figures by up to 0.7 points either way (docs/board.md): a failure after a change
+    // elsewhere is the placement's before it is the PMSIS code's.
     if (t == Target::kEmu) {
-      EXPECT_LT(std::abs(b - a), std::max(0.02 * a, 250.0)) << rt.layers[i].name;
+      EXPECT_LT(std::abs(b - a), std::max(0.02 * a, 20.0)) << rt.layers[i].name;
     }
   }
   for (size_t o = 0; o < rt.outputs.size(); ++o)

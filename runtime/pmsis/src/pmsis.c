@@ -138,22 +138,22 @@ int pi_cl_team_nb_cores(void) {
  * still held is freed (generated code holds one block per node function). The count is in
  * L1 on GAP8, next to the runtime's variables: cluster core 0 allocates. */
 #ifdef __riscv
-static int l1_blocks __attribute__((section(".l1.bss")));
+int pi_rt_l1_blocks __attribute__((section(".l1.bss")));
 #else
-static int l1_blocks;
+int pi_rt_l1_blocks;
 #endif
 
 void* pi_cl_l1_malloc(struct pi_device* device, uint32_t size) {
   void* p = rt_l1_alloc(size);
   (void)device;
-  l1_blocks += p != 0;
+  pi_rt_l1_blocks += p != 0;
   return p;
 }
 
 void pi_cl_l1_free(struct pi_device* device, void* chunk, int size) {
   (void)device;
   (void)size;
-  if (chunk && l1_blocks > 0 && --l1_blocks == 0) rt_l1_free_all();
+  if (chunk && pi_rt_l1_blocks > 0 && --pi_rt_l1_blocks == 0) rt_l1_free_all();
 }
 
 /* L2 is handed out for good (the runtime's L2 heap). */

@@ -157,12 +157,23 @@ static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
  * one does, and runs no wrapper code of its own between them (each wrapper would be a few
  * more lines through the cluster's 4 KB instruction cache at every layer, docs/board.md).
  * GNU inline definitions only serve inlining; they never make a copy of their own, so the
- * function stays pmsis.c's wherever it is not inlined. */
+ * function stays pmsis.c's wherever it is not inlined. pi_cl_l1_malloc stays a call: with
+ * its block count inline every node function would be some 12 bytes longer, which moves the
+ * later ones against the kernels (the free's count costs about what its call did). */
 #if defined(__GNUC__) && !defined(PI_RT_NO_INLINE)
 #define PI_RT_INLINE extern __inline__ __attribute__((gnu_inline))
 
 PI_RT_INLINE void pi_cl_team_fork(int nb_cores, void (*entry)(void*), void* arg) {
   rt_team_fork(nb_cores > 0 ? nb_cores : RT_MAX_CORES, entry, arg);
+}
+
+/* The L1 blocks held (pi_cl_l1_malloc, pmsis.c). */
+extern int pi_rt_l1_blocks;
+
+PI_RT_INLINE void pi_cl_l1_free(struct pi_device* device, void* chunk, int size) {
+  (void)device;
+  (void)size;
+  if (chunk && pi_rt_l1_blocks > 0 && --pi_rt_l1_blocks == 0) rt_l1_free_all();
 }
 
 PI_RT_INLINE int pi_cluster_send_task_to_cl(struct pi_device* device,
