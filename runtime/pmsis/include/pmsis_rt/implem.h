@@ -158,8 +158,8 @@ static inline void pi_cl_dma_cmd_wait(pi_cl_dma_cmd_t* cmd) {
  * more lines through the cluster's 4 KB instruction cache at every layer, docs/board.md).
  * GNU inline definitions only serve inlining; they never make a copy of their own, so the
  * function stays pmsis.c's wherever it is not inlined. pi_cl_l1_malloc stays a call: with
- * its block count inline every node function would be some 12 bytes longer, which moves the
- * later ones against the kernels (the free's count costs about what its call did). */
+ * its block count inline too, every node function grows by another 12 to 20 bytes, which
+ * moves the later ones against the kernels (the free's count costs about what its call did). */
 #if defined(__GNUC__) && !defined(PI_RT_NO_INLINE)
 #define PI_RT_INLINE extern __inline__ __attribute__((gnu_inline))
 
