@@ -167,6 +167,85 @@ TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheHost) {
   same_results(Target::kHost);
 }
 
+// pi_perf_* (pmsis_rt/implem.h): PI_PERF_CYCLES counts while started, holds its count while
+// stopped and restarts from 0 at a reset, on the FC and on the cluster, on gap8-emu (the
+// timers themselves) and natively (in software).
+const char* const kPerfProgram = R"(#include <stdio.h>
+#include "pmsis.h"
+
+static volatile uint32_t sink;
+static int ok[2];
+
+static void spin(int n) {
+  for (int i = 0; i < n; i++) sink += (uint32_t)i;
+}
+
+/* 1 when the counter runs, holds while stopped and starts again from a reset. */
+static int check(void) {
+  pi_perf_conf(1 << PI_PERF_CYCLES);
+  pi_perf_reset();
+  pi_perf_start();
+  spin(2000);
+  const uint32_t a = pi_perf_read(PI_PERF_CYCLES);
+  pi_perf_stop();
+  const uint32_t b = pi_perf_read(PI_PERF_CYCLES);
+  spin(2000);
+  const uint32_t c = pi_perf_read(PI_PERF_CYCLES);
+  pi_perf_start();
+  spin(2000);
+  const uint32_t d = pi_perf_read(PI_PERF_CYCLES);
+  pi_perf_reset();
+  const uint32_t e = pi_perf_read(PI_PERF_CYCLES);
+  return a > 0 && b >= a && c == b && d > c && e < d - c && pi_perf_read(PI_PERF_INSTR) == 0;
+}
+
+static void on_cluster(void* arg) {
+  (void)arg;
+  ok[1] = check();
+}
+
+int main(void) {
+  struct pi_device cluster;
+  struct pi_cluster_conf conf;
+  struct pi_cluster_task task;
+  ok[0] = check();
+  pi_cluster_conf_init(&conf);
+  pi_open_from_conf(&cluster, &conf);
+  pi_cluster_open(&cluster);
+  pi_cluster_send_task_to_cl(&cluster, pi_cluster_task(&task, on_cluster, 0));
+  printf("perf fc %d cluster %d\n", ok[0], ok[1]);
+  pmsis_exit(0);
+  return 0;
+}
+)";
+
+void perf_counters(Target t) {
+  std::string why;
+  if (!target_available(t, &why)) GTEST_SKIP() << why;
+  Program p;
+  p.target = t;
+  p.pmsis = true;
+  GeneratedFile f;
+  f.name = "main.c";
+  f.text = kPerfProgram;
+  p.files = {f};
+  const std::string d = fresh_dir(std::string("perf_") + to_string(t));
+  Built b;
+  std::string err;
+  ASSERT_TRUE(build(p, d, &b, &err)) << err;
+  Ran r;
+  ASSERT_TRUE(run(b, EmuOptions{}, "the perf program", {}, &r, &err)) << err;
+  EXPECT_NE(r.process.out.find("perf fc 1 cluster 1"), std::string::npos) << r.process.out;
+}
+
+TEST(PmsisPerf, CountsHoldsAndResetsOnTheEmulator) {
+  perf_counters(Target::kEmu);
+}
+
+TEST(PmsisPerf, CountsHoldsAndResetsOnTheHost) {
+  perf_counters(Target::kHost);
+}
+
 // The camera application's loop (codegen/app_main_emit.h) on PMSIS: built with the network
 // and run on frames from the camera, its SPI messages carry the steering and collision of
 // the runtime-API build's, on the host and on gap8-emu.
