@@ -31,7 +31,8 @@ SECTIONS
      lines), so where it lies decides which lines evict each other. The code every program
      runs on the cluster comes first, at addresses that do not depend on the program's own
      code: the basic kernels, the runtime's cluster side (fork, barrier, DMA, L1 allocator,
-     cycle counter) and memset; then generated code's node functions in name order. Two
+     cycle counter) and memset (picolibc's memset.S); then generated code's node functions
+     (node<id>_<name>, one section each with -ffunction-sections) in name order. Two
      programs of one network (the runtime-API and the PMSIS build, whose FC code and API
      wrappers differ) then run the same kernels at the same addresses. */
   .text : {
