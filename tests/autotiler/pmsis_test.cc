@@ -137,12 +137,17 @@ void same_results(Target t) {
     const double a = double(rt.layers[i].cycles), b = double(pm.layers[i].cycles);
     std::printf("%-3zu %-8s %12.0f %12.0f %7.2f%%\n", i, rt.layers[i].name.c_str(), a, b,
                 100.0 * (b - a) / a);
-    // On the emulator cycles are simulated and deterministic. The goal is every layer within
-    // 2%; with the instruction caches the two builds' code placement differs and small layers
-    // reach 5.5% (a few hundred cycles: docs/board.md), so this bounds each layer at 5% or
-    // 1,000 cycles and the total at 2%.
+    // On the emulator cycles are simulated and deterministic: each layer within 2% of the
+    // runtime-API build's. Both builds run the same kernels and runtime at the same addresses
+    // (gap8.ld) and the same runtime calls on their hot path (pmsis_rt/implem.h); what is
+    // left is instruction-cache refills (20 cycles each) of the code that differs, the node
+    // functions' few bytes and pi_cl_l1_malloc. The floor, one refill, only matters for a
+    // layer below 1,000 cycles. Every DroNet layer is within 1.8% here; moving both builds'
+    // node functions by 16..640 bytes, as unrelated code changes do, moves the small layers'
+    // figures by up to 0.7 points either way (docs/board.md): a failure after a change
+    // elsewhere is the placement's before it is the PMSIS code's.
     if (t == Target::kEmu) {
-      EXPECT_LT(std::abs(b - a), std::max(0.05 * a, 1000.0)) << rt.layers[i].name;
+      EXPECT_LT(std::abs(b - a), std::max(0.02 * a, 20.0)) << rt.layers[i].name;
     }
   }
   for (size_t o = 0; o < rt.outputs.size(); ++o)
@@ -150,7 +155,7 @@ void same_results(Target t) {
   const double ta = double(rt.total_cycles), tb = double(pm.total_cycles);
   std::printf("total        %12.0f %12.0f %7.2f%%\n", ta, tb, 100.0 * (tb - ta) / ta);
   if (t == Target::kEmu) {
-    EXPECT_LT(std::abs(tb - ta) / ta, 0.02);
+    EXPECT_LT(std::abs(tb - ta) / ta, 0.01);
   }
 }
 
@@ -160,6 +165,85 @@ TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheEmulator) {
 
 TEST(Pmsis, SameResultsAsTheRuntimeApiOnTheHost) {
   same_results(Target::kHost);
+}
+
+// pi_perf_* (pmsis_rt/implem.h): PI_PERF_CYCLES counts while started, holds its count while
+// stopped and restarts from 0 at a reset, on the FC and on the cluster, on gap8-emu (the
+// timers themselves) and natively (in software).
+const char* const kPerfProgram = R"(#include <stdio.h>
+#include "pmsis.h"
+
+static volatile uint32_t sink;
+static int ok[2];
+
+static void spin(int n) {
+  for (int i = 0; i < n; i++) sink += (uint32_t)i;
+}
+
+/* 1 when the counter runs, holds while stopped and starts again from a reset. */
+static int check(void) {
+  pi_perf_conf(1 << PI_PERF_CYCLES);
+  pi_perf_reset();
+  pi_perf_start();
+  spin(2000);
+  const uint32_t a = pi_perf_read(PI_PERF_CYCLES);
+  pi_perf_stop();
+  const uint32_t b = pi_perf_read(PI_PERF_CYCLES);
+  spin(2000);
+  const uint32_t c = pi_perf_read(PI_PERF_CYCLES);
+  pi_perf_start();
+  spin(2000);
+  const uint32_t d = pi_perf_read(PI_PERF_CYCLES);
+  pi_perf_reset();
+  const uint32_t e = pi_perf_read(PI_PERF_CYCLES);
+  return a > 0 && b >= a && c == b && d > c && e < d - c && pi_perf_read(PI_PERF_INSTR) == 0;
+}
+
+static void on_cluster(void* arg) {
+  (void)arg;
+  ok[1] = check();
+}
+
+int main(void) {
+  struct pi_device cluster;
+  struct pi_cluster_conf conf;
+  struct pi_cluster_task task;
+  ok[0] = check();
+  pi_cluster_conf_init(&conf);
+  pi_open_from_conf(&cluster, &conf);
+  pi_cluster_open(&cluster);
+  pi_cluster_send_task_to_cl(&cluster, pi_cluster_task(&task, on_cluster, 0));
+  printf("perf fc %d cluster %d\n", ok[0], ok[1]);
+  pmsis_exit(0);
+  return 0;
+}
+)";
+
+void perf_counters(Target t) {
+  std::string why;
+  if (!target_available(t, &why)) GTEST_SKIP() << why;
+  Program p;
+  p.target = t;
+  p.pmsis = true;
+  GeneratedFile f;
+  f.name = "main.c";
+  f.text = kPerfProgram;
+  p.files = {f};
+  const std::string d = fresh_dir(std::string("perf_") + to_string(t));
+  Built b;
+  std::string err;
+  ASSERT_TRUE(build(p, d, &b, &err)) << err;
+  Ran r;
+  ASSERT_TRUE(run(b, EmuOptions{}, "the perf program", {}, &r, &err)) << err;
+  EXPECT_NE(r.process.out.find("perf fc 1 cluster 1"), std::string::npos) << r.process.out;
+}
+
+TEST(PmsisPerf, CountsHoldsAndResetsOnTheEmulator) {
+  perf_counters(Target::kEmu);
+}
+
+TEST(PmsisPerf, CountsHoldsAndResetsOnTheHost) {
+  perf_counters(Target::kHost);
 }
 
 // The camera application's loop (codegen/app_main_emit.h) on PMSIS: built with the network
