@@ -35,10 +35,10 @@ ProcessResult sh(const std::string& cmd, const std::string& scratch) {
   return r;
 }
 
+// In the build tree: the same test of two build trees run at once must not share a folder.
 std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "/pmsis_test_" + name;
-  std::string err;
-  sh("rm -rf '" + d + "' && mkdir -p '" + d + "'", ::testing::TempDir());
+  const std::string d = AT_BUILD_DIR "/test-scratch/pmsis_test_" + name;
+  sh("rm -rf '" + d + "' && mkdir -p '" + d + "'", AT_BUILD_DIR);
   return d;
 }
 
