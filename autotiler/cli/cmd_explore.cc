@@ -1,7 +1,8 @@
 // autotiler explore: the design-space exploration report (report.html + report.json).
 //
 //   autotiler explore --from-json FIGURES.json -o DIR [requirements]
-//   autotiler explore GRAPH [--weights DIR] -o DIR [requirements]   (runs the compile flow)
+//   autotiler explore GRAPH [--weights DIR] [--prefetch] -o DIR [requirements]
+//       (runs the compile flow; an int8 graph too, its epilogues fused as `run` fuses them)
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -63,6 +64,9 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
   a.option("--weights", "DIR", "weights directory for the flow run", &weights);
   a.option("--input", "FILE", "input frame for the flow run (default: synthetic)", &input);
   a.option("--mode", "MODE", "arithmetic mode override: per_input_channel or int32", &mode);
+  bool prefetch = false;
+  a.flag("--prefetch", "flow run: fetch a layer's weights from L3 while the previous layer runs",
+         &prefetch);
   a.option("-o", "DIR", "output directory (created if missing)", &out_dir);
   a.option("--min-fps", "F",
            "required frame rate (default: none); 'closed-loop': the lowest rate that stops "
@@ -81,11 +85,14 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
       "examples:\n"
       "  autotiler explore --from-json tests/explore/dronet_paper.json -o build/report\n"
       "  autotiler explore graphs/dronet.yaml --weights ../shared/pulp-dronet-v1/weights \\\n"
-      "      --min-fps closed-loop --max-power-mw 100 -o build/report\n");
+      "      --min-fps closed-loop --max-power-mw 100 -o build/report\n"
+      "  autotiler explore q/model_original_himax.yaml --prefetch \\\n"
+      "      --input ../shared/pulp-dronet-v2/frames/frame_1.pgm -o build/report-v2\n");
   if (int rc = a.parse(args, out, err); rc >= 0) return rc;
   if (int rc = a.check_applies({{"--weights", !from_json, "with GRAPH, not --from-json"},
                                 {"--input", !from_json, "with GRAPH, not --from-json"},
-                                {"--mode", !from_json, "with GRAPH, not --from-json"}},
+                                {"--mode", !from_json, "with GRAPH, not --from-json"},
+                                {"--prefetch", !from_json, "with GRAPH, not --from-json"}},
                                err);
       rc >= 0)
     return rc;
@@ -133,6 +140,7 @@ int cmd_explore(const std::vector<std::string>& args, std::ostream& out, std::os
     RunOptions ro;
     ro.target = Target::kEmu;
     ro.compile.source_name = source_name_for(graph);
+    ro.compile.memory.prefetch_weights = prefetch;
     ro.weights_dir = weights;
     ro.input_path = input;
     err << "explore: compiling " << ro.compile.source_name << " and running it on gap8-emu\n";

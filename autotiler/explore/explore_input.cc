@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace at::explore {
@@ -15,6 +16,16 @@ struct KindEntry {
 constexpr KindEntry kKinds[] = {
 #define AT_X(id, name, doc) {LayerKind::id, name},
     AT_EXPLORE_KINDS(AT_X)
+#undef AT_X
+};
+
+struct DTypeEntry {
+  const char* name;
+  double peak_mac_per_cycle;
+};
+constexpr DTypeEntry kDTypes[] = {
+#define AT_X(name, peak, doc) {name, peak},
+    AT_EXPLORE_DTYPES(AT_X)
 #undef AT_X
 };
 
@@ -77,11 +88,16 @@ class Reader {
         !read_int(n, "l3_bytes", &l->l3_bytes, false) ||
         !read_int(n, "l3_cycles", &l->l3_cycles, false) ||
         !read_int(n, "dma_stall_cycles", &l->dma_stall_cycles, false) ||
-        !read_str(n, "tiling", &l->tiling, false) ||
+        !read_str(n, "tiling", &l->tiling, false) || !read_str(n, "dtype", &l->dtype, false) ||
         !read_num(n, "l3_clock_mhz", &l->l3_clock_mhz) ||
         !read_num(n, "paper_power_mw", &l->paper_power_mw) ||
         !read_num(n, "paper_time_ms", &l->paper_time_ms))
       return false;
+    if (!layer_dtype_known(l->dtype)) {
+      std::string names;
+      for (const DTypeEntry& d : kDTypes) names += std::string(names.empty() ? "" : ", ") + d.name;
+      return fail(n["dtype"], "unknown dtype \"" + l->dtype + "\" (expected one of " + names + ")");
+    }
     if (n["predicted_cycles"] && !read_int(n, "predicted_cycles", &l->predicted_cycles, true))
       return false;
     if (l->cluster_cycles == 0 && l->fc_cycles == 0)
@@ -145,6 +161,29 @@ class Reader {
 };
 
 }  // namespace
+
+bool layer_dtype_known(const std::string& dtype) {
+  for (const DTypeEntry& d : kDTypes)
+    if (dtype == d.name) return true;
+  return false;
+}
+
+double cluster_peak_mac_per_cycle(const std::string& dtype) {
+  for (const DTypeEntry& d : kDTypes)
+    if (dtype == d.name) return d.peak_mac_per_cycle;
+  return kDTypes[0].peak_mac_per_cycle;
+}
+
+std::string network_dtype(const std::vector<LayerFigures>& layers) {
+  std::string s;
+  std::vector<std::string> seen;
+  for (const LayerFigures& l : layers) {
+    if (std::find(seen.begin(), seen.end(), l.dtype) != seen.end()) continue;
+    seen.push_back(l.dtype);
+    s += (s.empty() ? "" : "+") + l.dtype;
+  }
+  return s;
+}
 
 const char* layer_kind_name(LayerKind k) {
   for (const KindEntry& e : kKinds)

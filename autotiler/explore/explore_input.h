@@ -27,6 +27,18 @@ constexpr int kNumLayerKinds = static_cast<int>(LayerKind::kCount);
 const char* layer_kind_name(LayerKind k);
 bool layer_kind_from_name(const std::string& name, LayerKind* out);
 
+// Data type of a layer's arithmetic and the cluster's MAC peak with it (8 cores, one SIMD
+// dot product per cycle each: pv.sdotsp.h does 2 MACs on 16-bit halves, pv.sdotsp.b and
+// pv.sdotusp.b 4 on bytes). The names are the values of "dtype" in the JSON input and the
+// tensor types of a graph (docs/graph-format.md).
+#define AT_EXPLORE_DTYPES(X)                 \
+  X("fixed16", 16, "Fixed16, pv.sdotsp.h")   \
+  X("int8", 32, "signed 8-bit, pv.sdotsp.b") \
+  X("uint8", 32, "unsigned 8-bit input, pv.sdotusp.b")
+bool layer_dtype_known(const std::string& dtype);
+// 16 for "fixed16", 32 for "int8" and "uint8"; 16 for an unknown name.
+double cluster_peak_mac_per_cycle(const std::string& dtype);
+
 // One tiling the tiler considered for a node kernel.
 struct TilingCandidate {
   std::string scheme;            // e.g. "spatial" or "feature-wise"
@@ -42,6 +54,7 @@ struct TilingCandidate {
 struct LayerFigures {
   std::string name;
   LayerKind kind = LayerKind::kConv;
+  std::string dtype = "fixed16";  // the layer's output tensor type (AT_EXPLORE_DTYPES)
   int64_t macs = 0;
   int64_t cluster_cycles = 0;     // emulated (or measured) cycles of the cluster phase
   int64_t predicted_cycles = -1;  // the tiler's cost model; -1 if unknown
@@ -102,5 +115,8 @@ struct ExploreOptions {
 // Reads the --from-json format (docs/explore.md). Errors: "file:line:col: error: msg".
 bool parse_explore_json(const std::string& text, const std::string& file_name, ExploreInput* out,
                         std::string* err);
+
+// "fixed16", "int8", "uint8+int8": the distinct dtypes of the layers in first-seen order.
+std::string network_dtype(const std::vector<LayerFigures>& layers);
 
 }  // namespace at::explore

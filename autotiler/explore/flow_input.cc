@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "ops/op.h"
+#include "tiling/fuse8.h"
 
 namespace at::explore {
 
@@ -19,12 +20,16 @@ LayerKind KindOf(const Node& n) {
 
 }  // namespace
 
-bool explore_input_from_run(const Graph& g, const RunResult& r, double emu_mhz, ExploreInput* out,
-                            std::string* err) {
+bool explore_input_from_run(const Graph& given, const RunResult& r, double emu_mhz,
+                            ExploreInput* out, std::string* err) {
   if (r.target != Target::kEmu) {
     *err = "explore needs a run on the emulator (cycles)";
     return false;
   }
+  // The run's layers are those of the graph it tiled: an int8 graph's with its epilogues
+  // fused (flow/run.h).
+  std::vector<int> origin;
+  const Graph g = fuse_int8_epilogues(given, &origin);
   if (r.layers.size() != g.nodes.size()) {
     *err = "the run has " + std::to_string(r.layers.size()) + " layers, the graph " +
            std::to_string(g.nodes.size());
@@ -43,6 +48,7 @@ bool explore_input_from_run(const Graph& g, const RunResult& r, double emu_mhz, 
     LayerFigures l;
     l.name = lr.name;
     l.kind = KindOf(g.nodes[i]);
+    if (const Tensor* t = g.tensor(g.nodes[i].output)) l.dtype = to_string(t->dtype);
     l.macs = lr.macs;
     l.cluster_cycles =
         static_cast<int64_t>(lr.cycles >= lr.l3_cycles ? lr.cycles - lr.l3_cycles : 0);

@@ -18,8 +18,7 @@
 
 namespace at::explore {
 
-constexpr double kClusterPeakMacPerCycle = 16;  // 8 cores x one pv.sdotsp.h per cycle
-constexpr double kHyperBusDivider = 2;          // HyperBus clock = SoC (FC) clock / 2
+constexpr double kHyperBusDivider = 2;  // HyperBus clock = SoC (FC) clock / 2
 
 inline double hyperbus_mhz(double f_fc_mhz) {
   return f_fc_mhz / kHyperBusDivider;

@@ -9,7 +9,7 @@ namespace at::explore {
 double mac_utilisation(const LayerFigures& l) {
   if (l.cluster_cycles <= 0) return 0;
   return static_cast<double>(l.macs) /
-         (static_cast<double>(l.cluster_cycles) * kClusterPeakMacPerCycle);
+         (static_cast<double>(l.cluster_cycles) * cluster_peak_mac_per_cycle(l.dtype));
 }
 
 double leakage_mw(const PowerParams& p, double vdd) {

@@ -4,8 +4,10 @@
 //   P_in   = P_core / eta
 //
 // P_core is the power after the SoC's DC/DC converter (the paper's per-layer table), P_in
-// before it (the paper's operating points). u = MACs / (cluster cycles * 16) is the
-// fraction of the cluster's 16-bit peak (8 cores x 2 MAC/cycle) the layer reaches; kind is
+// before it (the paper's operating points). u = MACs / (cluster cycles * peak) is the
+// fraction of the cluster's MAC peak with the layer's data type the layer reaches (16 for
+// Fixed16: 8 cores x 2 MAC/cycle; 32 for int8: 8 x 4), i.e. how busy the cores' SIMD
+// dot-product units are, the activity the paper's 16-bit layers calibrate; kind is
 // the layer's activity class. While the FC waits for an L3 transfer the cluster is clock
 // gated (its switching term is 0). P_leak(1.2 V) = leak_ratio * P_leak(1.0 V), with
 // leak_ratio an assumption (see docs/explore.md): one voltage's worth of layer data cannot
@@ -35,7 +37,7 @@ struct PowerParams {
   double eta = 0.87;                                   // DC/DC efficiency
 };
 
-// Fraction of the cluster's 16-bit MAC peak a layer reaches.
+// Fraction of the cluster's MAC peak with the layer's dtype that the layer reaches.
 double mac_utilisation(const LayerFigures& l);
 
 double leakage_mw(const PowerParams& p, double vdd);

@@ -53,6 +53,7 @@ json::Value brake_json(const BrakingResult& b, const BrakingSim& s) {
 json::Value layer_json(const LayerFigures& l) {
   json::Value j = {{"name", l.name},
                    {"kind", layer_kind_name(l.kind)},
+                   {"dtype", l.dtype},
                    {"macs", l.macs},
                    {"cluster_cycles", l.cluster_cycles}};
   if (l.predicted_cycles >= 0) {
@@ -67,6 +68,7 @@ json::Value layer_json(const LayerFigures& l) {
   j["l3_cycles"] = l.l3_cycles;
   j["l3_clock_mhz"] = l.l3_clock_mhz;
   j["dma_stall_cycles"] = l.dma_stall_cycles;
+  j["peak_mac_per_cycle"] = cluster_peak_mac_per_cycle(l.dtype);
   j["mac_utilisation"] = mac_utilisation(l);
   if (!l.tiling.empty()) j["tiling"] = l.tiling;
   for (const TilingCandidate& c : l.candidates) {
@@ -159,6 +161,7 @@ std::string report_json(const Report& r) {
   json::Value j;
   j["graph"] = r.input.graph_name;
   j["source"] = r.input.source;
+  j["dtype"] = network_dtype(r.input.layers);
   j["options"] = {{"min_fps", r.options.min_fps},
                   {"min_fps_from_closed_loop", r.options.min_fps_from_closed_loop},
                   {"max_power_mw", r.options.max_power_mw},
