@@ -19,7 +19,7 @@ namespace at::cli {
 int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   Args a("calibrate", "measure the cost model's constants on gap8-emu (writes cost_table.inc)");
   std::string file = "autotiler/tiling/cost_table.inc";
-  int64_t plans = 4, rounds = 2;
+  int64_t plans = 4, rounds = 2, spread = 64;
   bool verbose = false;
   std::string graph, weights, input;
   a.option("-o", "FILE", "where to write the table (default autotiler/tiling/cost_table.inc)",
@@ -27,6 +27,10 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   a.option_int("--plans", "K", "tilings per node and L1 budget", 1, 64, &plans);
   a.option_int("--rounds", "R", "refinement rounds: the fitted model's picks are run and added", 0,
                8, &rounds);
+  a.option_int("--spread", "N",
+               "also sample N conv layers of the seeded spread of shapes (seeds 1001..1000+N; "
+               "the cost model's test takes seeds from 1)",
+               0, 1000, &spread);
   bool progress = false, no_progress = false;
   a.flag("--verbose", "every run's cycles on stderr", &verbose);
   a.flag("--progress", "progress on stderr even when it is not a terminal", &progress);
@@ -66,6 +70,7 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
   o.plans = int(plans);
   o.rounds = int(rounds);
   o.verbose = verbose;
+  for (int64_t i = 1; i <= spread; ++i) o.spread.push_back(uint32_t(1000 + i));
   if (!graph.empty()) o.graphs.push_back(graph);
   o.weights_dir = weights;
   o.input_path = input;
@@ -86,7 +91,7 @@ int cmd_calibrate(const std::vector<std::string>& args, std::ostream& out, std::
     return 1;
   }
   r.table.source = "autotiler calibrate --plans " + std::to_string(plans) + " --rounds " +
-                   std::to_string(rounds) +
+                   std::to_string(rounds) + " --spread " + std::to_string(spread) +
                    (graph.empty() ? std::string() : " --graph " + source_name_for(graph)) +
                    " (gap8-emu, " + std::to_string(r.runs) + " runs, " + std::to_string(r.samples) +
                    " samples)";

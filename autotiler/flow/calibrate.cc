@@ -63,6 +63,54 @@ std::string calibration_graph(const std::string& mode) {
   return y;
 }
 
+SpreadConv spread_conv(uint32_t seed) {
+  uint64_t s = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto pick = [&](int n) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return int(s % uint64_t(n));
+  };
+  static const int ks[] = {1, 3, 5};
+  static const int cins[] = {1, 2, 3, 4, 5, 7, 8, 12, 16, 24, 32, 48, 64, 96, 128};
+  static const int couts[] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 128};
+  static const int cores[] = {8, 8, 8, 4, 2};
+  const int k = ks[pick(3)], stride = 1 + pick(2);
+  const int cin = cins[pick(15)];
+  int cout = couts[pick(13)];
+  const bool pool = pick(4) == 0, relu = pick(2) == 0, i32 = pick(2) == 0;
+  const int pad = pick(3) == 0 ? 0 : k / 2;
+  const bool large = pick(2) == 0;
+  int hw = large ? 24 + 8 * pick(10) : 4 + pick(13);
+  auto out = [&](int h) { return (h + 2 * pad - k) / stride + 1; };
+  // Bounded work (an emulator run of seconds) and a pooled layer's whole-channel input
+  // rows within L1.
+  auto fits = [&](int h) {
+    const int64_t o = out(h);
+    if (pool && int64_t(cin) * (k + stride) * h * 2 > 16 * 1024) return false;
+    if ((int64_t(cin) * h * h + cout * o * o) * 2 > 192 * 1024) return false;
+    return int64_t(cout) * o * o * cin * k * k <= 4000000;
+  };
+  // The weights whole in L2 with room to spare, and the maps too.
+  while (cout > 1 && int64_t(cout) * cin * k * k * 2 > 160 * 1024) cout /= 2;
+  while (hw > 4 && !fits(hw)) hw -= hw > 16 ? 8 : 2;
+  while (out(hw) < (pool ? 2 : 1)) ++hw;
+  SpreadConv c;
+  c.cores = cores[pick(5)];
+  std::string epi;
+  if (relu) epi += "relu";
+  if (pool) epi += std::string(epi.empty() ? "" : ", ") + "max_pool: {k: 2, stride: 2}";
+  c.yaml = "name: spread_" + std::to_string(seed) +
+           "\nmode: " + (i32 ? "int32" : "per_input_channel") + "\ninput: {name: x, shape: [" +
+           std::to_string(cin) + ", " + std::to_string(hw) + ", " + std::to_string(hw) +
+           "], frac: 8}\nnodes:\n  - name: conv\n    inputs: [x]\n    output: {name: y, frac: 8}\n"
+           "    prologue: [set_bias]\n    body: [conv: {k: " +
+           std::to_string(k) + ", stride: " + std::to_string(stride) +
+           ", pad: " + std::to_string(pad) + ", out: " + std::to_string(cout) + "}]\n" +
+           (epi.empty() ? "" : "    epilogue: [" + epi + "]\n") +
+           "    weights: {synthetic: {seed: 1, range: [-64, 63]}, frac: 8}\n"
+           "    bias: {synthetic: {seed: 2, range: [-64, 63]}, frac: 8}\noutputs: [y]\n";
+  return c;
+}
+
 namespace {
 
 struct Sample {
@@ -179,15 +227,18 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     Graph g;
     TilingPlan plan;
     RunResult run;
+    int cores;
   };
   std::vector<Kept> check_runs;
   struct Set {
     Graph g;
-    bool extra;
+    bool extra;        // parameters from opt.weights_dir and opt.input_path
+    bool two_budgets;  // the default L1 budget and a small one
+    int cores;
   };
   std::vector<Set> sets;
   for (const char* mode : {"per_input_channel", "int32"}) {
-    Set s{Graph{}, false};
+    Set s{Graph{}, false, true, opt.cores};
     if (!parse_graph_text(calibration_graph(mode), std::string("calibrate_") + mode + ".yaml", &s.g,
                           err))
       return false;
@@ -197,14 +248,21 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     for (Mode m : {Mode::kPerInputChannel, Mode::kInt32}) {
       Graph g;
       if (!parse_graph_file(file, &g, err)) return false;
-      Set s{with_mode(g, m), true};
+      Set s{with_mode(g, m), true, false, opt.cores};
       s.g.name += m == Mode::kInt32 ? "_int32" : "_per_input_channel";
       sets.push_back(std::move(s));
     }
+  for (uint32_t seed : opt.spread) {
+    const SpreadConv sc = spread_conv(seed);
+    Set s{Graph{}, false, false, sc.cores};
+    if (!parse_graph_text(sc.yaml, "spread_" + std::to_string(seed) + ".yaml", &s.g, err))
+      return false;
+    sets.push_back(std::move(s));
+  }
   // The runs below: per fixed set 2 budgets x plans, per extra set plans, then per round one
   // run of every set.
   int total_runs = 0;
-  for (const Set& s : sets) total_runs += (s.extra ? 1 : 2) * opt.plans + opt.rounds;
+  for (const Set& s : sets) total_runs += (s.two_budgets ? 2 : 1) * opt.plans + opt.rounds;
   // Runs plans [k0, k1) of every node of a set under `table` (nullptr: the checked-in one)
   // and adds their layers to the samples.
   auto sample_set = [&](const Set& set, int64_t budget, const CostTable* table, int k0, int k1,
@@ -212,7 +270,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     const Graph& g = set.g;
     const std::string mode = g.name;
     TilingOptions to;
-    to.cores = opt.cores;
+    to.cores = set.cores;
     to.l1_budget = budget;
     to.table = table;
     TilingPlan base;
@@ -250,19 +308,19 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         smp.compute = double(l.compute);
         smp.overhead =
             double(l.cycles) - double(l.l3_cycles) - double(l.compute) - double(l.dma_stall);
-        counts(nt.nk, nt.best, opt.cores, &smp.steps, &smp.transfers);
+        counts(nt.nk, nt.best, set.cores, &smp.steps, &smp.transfers);
         smp.l3_cycles = double(l.l3_cycles);
         const mem::L3Params& l3 = r.compiled.memory.l3[i];
         smp.l3_bytes = double(l3.weights_bytes + l3.bias_bytes);
         samples.push_back(smp);
       }
-      if (keep) check_runs.push_back({g, trial, r});
+      if (keep) check_runs.push_back({g, trial, r, set.cores});
     }
     return true;
   };
   for (const Set& set : sets)
     for (int64_t budget : {kDefaultL1Budget, int64_t(20 * 1024)}) {
-      if (set.extra && budget != kDefaultL1Budget) continue;
+      if (!set.two_budgets && budget != kDefaultL1Budget) continue;
       const bool keep = opt.rounds == 0 && budget == kDefaultL1Budget;  // else the last round's
       if (!sample_set(set, budget, nullptr, 0, 1, keep) ||
           !sample_set(set, budget, nullptr, 1, opt.plans, false))
@@ -343,7 +401,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
   }
   for (const Kept& kr : check_runs) {
     TilingOptions o;
-    o.cores = opt.cores;
+    o.cores = kr.cores;
     o.table = &out->table;
     for (size_t i = 0; i < kr.g.nodes.size(); ++i) {
       Tiling x = kr.plan.nodes[i].best;

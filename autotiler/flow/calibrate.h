@@ -25,6 +25,8 @@ struct CalibrationOptions {
   // the default L1 budget and `plans` candidates; their parameters from weights_dir.
   std::vector<std::string> graphs;
   std::string weights_dir, input_path;
+  // Seeds of spread_conv layers to sample as well (each its own graph, default budget).
+  std::vector<uint32_t> spread;
 };
 
 // One layer of the check run (plan 0, default budget) with the fitted table.
@@ -42,6 +44,17 @@ struct CalibrationResult {
 // The calibration graphs as YAML (synthetic parameters); mode is "per_input_channel" or
 // "int32".
 std::string calibration_graph(const std::string& mode);
+
+// One conv layer of a seeded spread of shapes outside DroNet's, as a graph (synthetic
+// parameters): kernel 1, 3 or 5, stride 1 or 2, 1 to 128 input and output channels (often
+// not a multiple of 4), small and large maps, both modes, with or without a fused ReLU or
+// 2x2/2 max pool, and the core count to tile it for. Calibration samples one range of seeds,
+// the cost model's test another.
+struct SpreadConv {
+  std::string yaml;
+  int cores = 8;
+};
+SpreadConv spread_conv(uint32_t seed);
 
 bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::string* err);
 

@@ -35,7 +35,8 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 
 // The build tree's autotiler_flow.txt, its {build} and {source} resolved: found from
 // $AT_BUILD_DIR, else from the running executable's folder upwards (every program of the
-// build tree lives below its root).
+// build tree lives below its root). An installed autotiler finds the install tree's file
+// the same way, below its prefix (AT_FLOW_INSTALLED_CONFIG_FILE), {build} being the prefix.
 struct FlowConfig {
   bool found = false;
   std::string root, file;
@@ -64,12 +65,15 @@ const FlowConfig& flow_config() {
     }
     for (const std::string& d : dirs) {
       std::string text;
-      if (!read_file(d + "/" + AT_FLOW_CONFIG_FILE, &text)) continue;
-      f.found = true;
-      f.root = d;
-      f.file = d + "/" + AT_FLOW_CONFIG_FILE;
-      f.kv = key_values(text);
-      break;
+      for (const char* name : {AT_FLOW_CONFIG_FILE, AT_FLOW_INSTALLED_CONFIG_FILE}) {
+        if (!read_file(d + "/" + name, &text)) continue;
+        f.found = true;
+        f.root = d;
+        f.file = d + "/" + name;
+        f.kv = key_values(text);
+        break;
+      }
+      if (f.found) break;
     }
     if (!f.found) return f;
     std::string src = f.get("source");
@@ -84,6 +88,7 @@ const FlowConfig& flow_config() {
 bool need_config(std::string* err) {
   if (flow_config().found) return true;
   *err = std::string("cannot find the build tree's ") + AT_FLOW_CONFIG_FILE +
+         " or the install tree's " + AT_FLOW_INSTALLED_CONFIG_FILE +
          " above this program (set AT_BUILD_DIR to the build folder)";
   return false;
 }
@@ -105,7 +110,9 @@ bool read_gap8_flags(Gap8Flags* f, std::string* err) {
            " (build the gap8_guest target first)";
     return false;
   }
-  for (const auto& [k, v] : key_values(text)) {
+  // The install tree's file names the prefix as {build}; the build tree's has full paths.
+  for (auto [k, v] : key_values(text)) {
+    v = replace_all(v, "{build}", flow_config().root);
     if (k == "cc")
       f->cc = v;
     else if (k == "cflags")

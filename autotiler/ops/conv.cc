@@ -10,6 +10,7 @@
 #include "codegen/bk_call.h"
 #include "codegen/node_emit.h"
 #include "ops/common.h"
+#include "ops/conv_work.h"
 #include "ops/op.h"
 #include "ops/window.h"
 #include "ref/int8_ctx.h"
@@ -245,43 +246,36 @@ class ConvOp final : public OpDef {
   }
 
   // Compute cycles of one fork on a tile (the slowest core, the fork included); *f gets the
-  // fork's counts (see ComputeFeatures).
+  // fork's counts (ops/conv_work.h). A row tile of several is taken as a middle one (its
+  // receptive field whole, no padding rows); K_in tiles of several are partial sums.
   static double conv_compute(const NodeKernel& nk, const CostTable& tab, const StepWork& st,
                              ComputeFeatures* f) {
-    const Scheme s = st.scheme;
-    const int cores = st.cores, kout_n = st.kout_n, out_rows = st.out_rows;
-    const int conv_rows = st.conv_rows, in_rows = st.in_rows, kin_n = st.kin_n;
-    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, conv_path(nk), nk.mode);
-    const int64_t wc = nk.conv_out.w;
-    int64_t outs_core, blocked_core;  // blocked: channels per core rounded up to 4
-    int64_t pooled_core = 0;
-    auto block4 = [](int64_t ch) { return (ch + 3) / 4 * 4; };
-    if (s == Scheme::kFeature) {
-      const int64_t co = ceil_div(kout_n, cores);
-      outs_core = co * conv_rows * wc;
-      blocked_core = block4(co) * conv_rows * wc;
-      pooled_core = nk.pool_k ? co * out_rows * nk.out.w : 0;
-    } else if (nk.pool_k) {
-      const int64_t pr = ceil_div(out_rows, cores);
-      const int64_t cr = std::min<int64_t>(conv_rows, (pr - 1) * nk.pool_stride + nk.pool_k);
-      outs_core = kout_n * cr * wc;
-      blocked_core = block4(kout_n) * cr * wc;
-      pooled_core = kout_n * pr * nk.out.w;
-    } else {
-      outs_core = int64_t(kout_n) * ceil_div(conv_rows, cores) * wc;
-      blocked_core = block4(kout_n) * ceil_div(conv_rows, cores) * wc;
-    }
-    *f = ComputeFeatures{};
-    f->v[0] = 1;
-    f->v[1] = double(outs_core) * kin_n * nk.k * nk.k;
-    f->v[2] = double(outs_core);
-    f->v[3] = double(outs_core) * kin_n;
-    f->v[4] = double(int64_t(kin_n) * in_rows * nk.in.w) / cores;
-    f->v[5] = double(pooled_core);
-    f->v[6] = double(blocked_core) * kin_n * nk.k * nk.k;
-    const double coef[7] = {c.fixed,  c.per_mac,    c.per_out,        c.per_out_cin,
-                            c.per_in, c.per_pooled, c.per_blocked_mac};
-    return dot(coef, 7, *f);
+    const int path = conv_path(nk);
+    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, path, nk.mode);
+    ConvCall call;
+    call.path = path;
+    call.cin = st.kin_n;
+    call.in_h = st.in_rows;
+    call.in_w = nk.in.w;
+    call.cout = st.kout_n;
+    call.out_h = st.conv_rows;
+    call.out_w = nk.conv_out.w;
+    call.k = nk.k;
+    call.stride = nk.stride;
+    const int pad_rows = st.in_rows == nk.in.h ? nk.pad : 0;
+    call.pad_top = call.pad_bottom = pad_rows;
+    call.pad_left = call.pad_right = nk.pad;
+    call.pool_k = nk.pool_k;
+    call.pool_stride = nk.pool_stride;
+    call.int32 = nk.mode == Mode::kInt32;
+    call.feature = st.scheme == Scheme::kFeature;
+    call.first = call.last = st.kin_n == nk.in.c;
+    call.cores = st.cores;
+    *f = conv_work(call);
+    const double coef[kMaxFeatures] = {c.fixed,       c.per_lane,   c.per_out, c.per_out_cin,
+                                       c.per_in,      c.per_pooled, c.per_w,   c.per_rem_lane,
+                                       c.per_partial, c.per_call};
+    return dot(coef, kMaxFeatures, *f);
   }
 
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {
@@ -351,8 +345,9 @@ class ConvOp final : public OpDef {
       tab->conv.push_back(c);
       row = &tab->conv.back();
     }
-    return {&row->fixed,  &row->per_mac,    &row->per_out,        &row->per_out_cin,
-            &row->per_in, &row->per_pooled, &row->per_blocked_mac};
+    return {&row->fixed,       &row->per_lane,   &row->per_out, &row->per_out_cin,
+            &row->per_in,      &row->per_pooled, &row->per_w,   &row->per_rem_lane,
+            &row->per_partial, &row->per_call};
   }
 
   int64_t weight_rows(const Shape& out) const override { return out.c; }

@@ -24,7 +24,7 @@ const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, Mode 
     if (!best || score < best_score) best = &c, best_score = score;
   }
   if (!best) {
-    static const ConvCoef fallback{3, 1, 2, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0};
+    static const ConvCoef fallback{3, 1, 2, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0, 0, 0, 0};
     return t.conv.empty() ? fallback : t.conv.front();
   }
   return *best;
@@ -58,8 +58,9 @@ std::string cost_table_source(const CostTable& t) {
     s += "    {" + std::to_string(c.k) + ", " + std::to_string(c.stride) + ", " +
          std::to_string(c.path) + ", Mode::" +
          (c.mode == Mode::kInt32 ? std::string("kInt32") : std::string("kPerInputChannel")) + ", " +
-         num(c.fixed) + ", " + num(c.per_mac) + ", " + num(c.per_out) + ", " + num(c.per_out_cin) +
-         ", " + num(c.per_in) + ", " + num(c.per_pooled) + ", " + num(c.per_blocked_mac) + "},\n";
+         num(c.fixed) + ", " + num(c.per_lane) + ", " + num(c.per_out) + ", " + num(c.per_out_cin) +
+         ", " + num(c.per_in) + ", " + num(c.per_pooled) + ", " + num(c.per_w) + ", " +
+         num(c.per_rem_lane) + ", " + num(c.per_partial) + ", " + num(c.per_call) + "},\n";
   s += "};\n";
   s += "t.pool_fixed = " + num(t.pool_fixed) + ";\n";
   s += "t.pool_per_out = " + num(t.pool_per_out) + ";\n";

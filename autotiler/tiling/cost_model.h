@@ -14,12 +14,15 @@
 
 namespace at {
 
-// Cycles of one fork of a convolution (the slowest core, the fork included): fixed +
-// per_mac * MACs + per_out * outputs + per_out_cin * outputs * input channels (the
-// per-channel rounding of per_input_channel mode and the channel loop's overhead) + per_in *
-// input tile elements (the kernels' re-layout of the tile, shared by the team) + per_pooled
-// * pooled outputs + per_blocked_mac * MACs with the output channels of a core rounded up
-// to blocks of 4 (the register-blocked inner steps); counts per core.
+// Cycles of one fork of a convolution (the slowest core, the fork included): the dot product
+// of a row with the counts of the call's work on its slowest core, as the kernel path's loops
+// run it (ops/conv_work.h): fixed + per_lane * lanes of the main SIMD steps + per_out *
+// outputs + per_out_cin * outputs x input channels (the per-channel state update of
+// per_input_channel) + per_in * input re-layout elements + per_pooled * pooled outputs +
+// per_w * weight re-layout elements + per_rem_lane * lanes of the remainder steps (channels
+// outside a block of 4, a tail of pixels) + per_partial * partial sums (an int32 call that
+// is not both first and last reads and writes its accumulators) + per_call * inner-kernel
+// calls (times their loop trips).
 // Rows are per kernel size, stride, mode and the kernel library's path for the call
 // (bk_conv_path: direct, HWC, CHW2, 1x1, one-channel 5x5/2): the paths cost differently, and
 // a path's row never predicts another's (a one-channel 5x5/1 conv runs CHW2 at 0.7 MAC/cycle,
@@ -28,17 +31,17 @@ struct ConvCoef {
   int k = 3, stride = 1;
   int path = 2;  // bk_conv_path()
   Mode mode = Mode::kPerInputChannel;
-  double fixed = 0, per_mac = 0, per_out = 0, per_out_cin = 0, per_in = 0, per_pooled = 0;
-  double per_blocked_mac = 0;
+  double fixed = 0, per_lane = 0, per_out = 0, per_out_cin = 0, per_in = 0, per_pooled = 0;
+  double per_w = 0, per_rem_lane = 0, per_partial = 0, per_call = 0;
 };
 
 // The compute part of the model is linear in its coefficients: a node's compute cycles are
 // the dot product of its coefficient row (ConvCoef in that order; pool: fixed, per_out;
 // relu / add: fixed, per_elem; linear: fixed, per_mac, per_out) with the sums of the
 // per-fork counts over its steps. Calibration fits the rows to measured cycles.
-constexpr int kMaxFeatures = 7;
+constexpr int kMaxFeatures = 10;
 struct ComputeFeatures {
-  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0, 0};
+  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 struct CostTable {

@@ -85,17 +85,15 @@ target_compile_definitions(test_autotiler_pmsis PRIVATE AT_AUTOTILER="$<TARGET_F
 add_dependencies(test_autotiler_pmsis autotiler)
 gtest_discover_tests(test_autotiler_pmsis)
 
-# The cost model's error per node against gap8-emu: DroNet (within 15%) and random convs
-# (the distribution printed; slow: 25 emulator runs).
+# The cost model's error per node against gap8-emu, within 15%: DroNet and a seeded spread
+# of conv shapes outside it (slow: 28 emulator runs).
 at_flow_test(test_autotiler_cost_model 0 0 cost_model_error_test.cc)
 target_link_libraries(test_autotiler_cost_model PRIVATE at_front)
-target_compile_definitions(test_autotiler_cost_model PRIVATE AT_RANDOM_CONV_MEDIAN_ERROR=0.25
-                           AT_RANDOM_CONV_MAX_RATIO=4.0)
 add_test(NAME autotiler.cost_model.dronet COMMAND test_autotiler_cost_model
          --gtest_filter=CostModelError.Dronet*)
-add_test(NAME autotiler.cost_model.random_convs COMMAND test_autotiler_cost_model
-         --gtest_filter=CostModelError.RandomConvs)
-set_tests_properties(autotiler.cost_model.random_convs PROPERTIES LABELS slow)
+add_test(NAME autotiler.cost_model.spread COMMAND test_autotiler_cost_model
+         --gtest_filter=CostModelError.Spread*)
+set_tests_properties(autotiler.cost_model.spread PROPERTIES LABELS slow)
 
 # run --input/--save against ref --input/--save (the CLI; DroNet v1 on both targets).
 at_flow_test(test_autotiler_run_save 0 0 cli_run_save_test.cc)

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "flow/calibrate.h"
 #include "flow/run.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
@@ -62,72 +63,41 @@ TEST(CostModelError, DronetWithinFifteenPercentPerNode) {
   print_distribution("DroNet, per_input_channel", e);
 }
 
-// A random conv layer as a graph: the seed picks the shape.
-std::string random_conv(uint32_t seed) {
-  uint64_t s = seed * 0x9E3779B97F4A7C15ull + 1;
-  auto next = [&](int n) {
-    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
-    return int(s % uint64_t(n));
-  };
-  static const int ks[] = {1, 3, 5}, cins[] = {2, 4, 8, 16, 32}, couts[] = {4, 8, 16, 32};
-  const int k = ks[next(3)];
-  const int stride = 1 + next(2);
-  const int cin = next(3) == 0 ? 1 : cins[next(5)];
-  const int cout = couts[next(4)];
-  const bool pool = next(3) == 0;
-  const int hw = 8 * (2 + next(5)) * stride * (pool ? 2 : 1);
-  const bool i32 = next(2) == 0;
-  char y[1024];
-  std::snprintf(y, sizeof y,
-                "name: conv_%u\nmode: %s\ninput: {name: x, shape: [%d, %d, %d], frac: 8}\n"
-                "nodes:\n  - name: conv\n    inputs: [x]\n    output: {name: y, frac: 8}\n"
-                "    prologue: [set_bias]\n"
-                "    body: [conv: {k: %d, stride: %d, pad: %d, out: %d}]\n%s"
-                "    weights: {synthetic: {seed: 1, range: [-64, 63]}, frac: 8}\n"
-                "    bias: {synthetic: {seed: 2, range: [-64, 63]}, frac: 8}\n"
-                "outputs: [y]\n",
-                seed, i32 ? "int32" : "per_input_channel", cin, hw, hw, k, stride, k / 2, cout,
-                pool ? "    epilogue: [max_pool: {k: 2, stride: 2}]\n" : "");
-  return y;
-}
+// The spread (flow/calibrate.h, spread_conv): seeds 1..kSpread, none of them sampled by the
+// calibration (its seeds start at 1001). Every node within 15%.
+constexpr uint32_t kSpread = 28;
 
-TEST(CostModelError, RandomConvs) {
+TEST(CostModelError, SpreadOfConvsWithinFifteenPercentPerNode) {
   std::string why;
   if (!target_available(Target::kEmu, &why)) GTEST_SKIP() << why;
   std::vector<double> all;
-  for (uint32_t seed = 1; seed <= 32; ++seed) {
+  for (uint32_t seed = 1; seed <= kSpread; ++seed) {
+    const SpreadConv sc = spread_conv(seed);
     Graph g;
     std::string err;
-    const std::string y = random_conv(seed);
-    ASSERT_TRUE(parse_graph_text(y, "random_conv.yaml", &g, &err)) << err << y;
-    const std::vector<double> e = node_errors(g, nullptr, &err);
-    const Node& n = g.nodes[0];
-    if (e.empty()) {
-      std::printf("  seed %2u: %s %s not run: %s\n", seed,
-                  to_string(g.tensor(g.input.tensor)->shape).c_str(), describe(n).c_str(),
-                  err.c_str());
-      continue;
-    }
-    std::printf("  seed %2u: %s %s %s -> %+6.1f%%\n", seed,
-                to_string(g.tensor(g.input.tensor)->shape).c_str(), describe(n).c_str(),
-                to_string(n.mode), 100 * e[0]);
-    all.push_back(e[0]);
+    ASSERT_TRUE(parse_graph_text(sc.yaml, "spread.yaml", &g, &err)) << err << sc.yaml;
+    RunOptions o;
+    o.target = Target::kEmu;
+    o.check_reference = false;
+    o.compile.tiling.cores = sc.cores;
+    RunResult r;
+    ASSERT_TRUE(run_graph(g, o, &r, &err)) << err << sc.yaml;
+    const LayerResult& l = r.layers[0];
+    const TileCost& c = r.compiled.tiling.nodes[0].best.cost;
+    const double measured = double(l.cycles) - double(l.l3_cycles);
+    const double e = (l.predicted - measured) / measured;
+    std::printf(
+        "  seed %2u: %-12s %-34s %-17s %d cores %-28s compute %9.0f/%9llu dma %7.0f/%7llu "
+        "fixed %7.0f/%7.0f -> %+6.1f%%\n",
+        seed, to_string(g.tensor(g.input.tensor)->shape).c_str(), describe(g.nodes[0]).c_str(),
+        to_string(g.nodes[0].mode), sc.cores, l.tiling.c_str(), c.compute,
+        static_cast<unsigned long long>(l.compute), c.dma_exposed,
+        static_cast<unsigned long long>(l.dma_stall), c.fixed,
+        measured - double(l.compute) - double(l.dma_stall), 100 * e);
+    EXPECT_LE(std::fabs(e), 0.15) << "seed " << seed << ": " << sc.yaml;
+    all.push_back(e);
   }
-  print_distribution("random convs", all);
-  ASSERT_GE(all.size(), 24u) << "most random convs must run";
-  // Outside DroNet's shapes the model is not within 15% (measured with the checked-in table:
-  // median 20%, 90th percentile 106%, max 150%, the worst one-input-channel 1x1 int32
-  // convs, docs/bench-autotiler.md); the bounds keep it there and catch a miss of the 37x
-  // kind (a one-channel 5x5/1 conv predicted with the 5x5/2 path's row).
-  std::vector<double> a, ratio;
-  for (double x : all) {
-    a.push_back(std::fabs(x));
-    ratio.push_back(std::max(1 + x, 1 / (1 + x)));
-  }
-  std::sort(a.begin(), a.end());
-  EXPECT_LE(a[a.size() / 2], AT_RANDOM_CONV_MEDIAN_ERROR) << "median |error|";
-  EXPECT_LE(*std::max_element(ratio.begin(), ratio.end()), AT_RANDOM_CONV_MAX_RATIO)
-      << "the worst random conv: predicted / measured or its inverse";
+  print_distribution("spread of convs", all);
 }
 
 }  // namespace

@@ -33,4 +33,26 @@ flags=$(PKG_CONFIG_PATH=$prefix/lib/pkgconfig pkg-config --cflags --libs gap8-au
 "$cc" -std=c99 "$here/consumer/relu.c" $flags -o "$tmp/relu_pc"
 out=$("$tmp/relu_pc")
 [[ $out == "0 0 0 0 1 2 3 4" ]] || { echo "FAIL: the pkg-config build printed '$out'"; exit 1; }
-echo "install test: 1 passed, 0 failed"
+# The installed autotiler builds and runs programs from the install tree alone: its flow
+# files name no folder of the build or source tree, and `run` works from a moved prefix with
+# no AT_BUILD_DIR (host; gap8-emu too when the GAP8 side was installed).
+src=$(cd "$here/../.." && pwd)
+share=$prefix/share/gap8-autotiler
+[[ -f $share/autotiler_flow.txt ]] || { echo "FAIL: autotiler_flow.txt not installed"; exit 1; }
+for f in "$share/autotiler_flow.txt" "$share/gap8/autotiler_flow_gap8.txt"; do
+  [[ -f $f ]] || continue
+  if grep -F -e "$(cd "$build" && pwd)" -e "$src" "$f"; then
+    echo "FAIL: $f names the build or source tree"; exit 1
+  fi
+done
+mv "$prefix" "$tmp/moved"
+moved=$tmp/moved
+cp "$here/consumer/tiny.yaml" "$tmp/tiny.yaml"
+targets=(host)
+[[ -f $moved/share/gap8-autotiler/gap8/autotiler_flow_gap8.txt ]] && targets+=(emu)
+for t in "${targets[@]}"; do
+  out=$(cd "$tmp" && env -u AT_BUILD_DIR -u AT_GAP8_EMU "$moved/bin/autotiler" run tiny.yaml \
+        --target "$t" 2>&1) || { echo "$out"; echo "FAIL: installed run --target $t"; exit 1; }
+  grep -q "bit-exact" <<<"$out" || { echo "$out"; echo "FAIL: run --target $t printed no match"; exit 1; }
+done
+echo "install test: 1 passed, 0 failed (installed run: ${targets[*]})"

@@ -13,6 +13,22 @@ libs=$<TARGET_FILE:bk_gap8> $<TARGET_FILE:rt_gap8>
 pmsis_cflags=-I${CMAKE_SOURCE_DIR}/runtime/pmsis/include -I${GAP8_REGS_DIR}
 pmsis_libs=-Wl,-u,stdout -Wl,--defsym=vfprintf=__i_vfprintf $<TARGET_FILE:pmsis_gap8>
 ")
+# The same for an installed autotiler (cmake/Install.cmake installs it with the libraries,
+# headers and linker script it names), its paths below the prefix, {build}.
+if(NOT DEFINED AT_INSTALL_LIBDIR)  # a guest tree configured alone: GNUInstallDirs' defaults
+  set(AT_INSTALL_LIBDIR lib)
+  set(AT_INSTALL_DATADIR share)
+  set(AT_INSTALL_INCLUDEDIR include)
+endif()
+set(_share "{build}/${AT_INSTALL_DATADIR}/gap8-autotiler")
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/autotiler_flow_gap8_installed.txt CONTENT
+"cc=${CMAKE_C_COMPILER}
+cflags=${CMAKE_C_FLAGS} ${CMAKE_C_FLAGS_${_bt}} -std=c99 -I{build}/${AT_INSTALL_INCLUDEDIR}
+ldflags=${CMAKE_EXE_LINKER_FLAGS} -march=rv32im -mabi=ilp32 -T${_share}/gap8/gap8.ld
+libs={build}/${AT_INSTALL_LIBDIR}/gap8/libbk_gap8.a {build}/${AT_INSTALL_LIBDIR}/gap8/librt_gap8.a
+pmsis_cflags=-I${_share}/pmsis/include -I${_share}/gap8/include
+pmsis_libs=-Wl,-u,stdout -Wl,--defsym=vfprintf=__i_vfprintf {build}/${AT_INSTALL_LIBDIR}/gap8/libpmsis_gap8.a
+")
 # printf (PMSIS programs) takes picolibc's stdout from rt_gap8, which libc is searched too
 # late to pull in: -u stdout, as gap8_add_executable links; and picolibc's integer-only
 # vfprintf (generated code prints no floating point), 5 KB less of L2. The flow links these; make sure they are built with the guest tree.

@@ -1,0 +1,31 @@
+// The work of one bk_conv_q16 call on its slowest core, counted the way the kernel path's
+// loops run (basic_kernels/src/conv_*.c): the team's shares of the re-layout of the tile and
+// of the weights, of the compute plane (blocks of 4 channels x pixels, channel pairs x rows
+// or x quads of pixels) and of the pooling items; the main SIMD steps apart from the
+// remainders (channels not in a block of 4, pixels at a row's end) and from the partial sums
+// of a call that is not both first and last. The cost model's conv row multiplies these
+// counts (tiling/cost_model.h, ConvCoef).
+#pragma once
+
+#include "tiling/cost_model.h"
+
+namespace at {
+
+// One call's arguments, as bk_conv_args_t has them.
+struct ConvCall {
+  int path = 2;  // bk_conv_path()
+  int cin = 1, in_h = 1, in_w = 1, cout = 1, out_h = 1, out_w = 1;
+  int k = 1, stride = 1, pad_top = 0, pad_bottom = 0, pad_left = 0, pad_right = 0;
+  int pool_k = 0, pool_stride = 0;
+  bool int32 = false, feature = false, first = true, last = true;
+  int cores = 8;
+};
+
+// The counts, in ConvCoef's order (ComputeFeatures::v): 1, lanes of the main steps (MACs as
+// the SIMD steps run them, zero lanes included), outputs, outputs x input channels (the
+// per-channel state update of per_input_channel), input re-layout elements, pooled outputs,
+// weight re-layout elements, remainder lanes (slower steps), partial sums (outputs read or
+// written as int32 / state between calls), inner-kernel calls (x their loop trips).
+ComputeFeatures conv_work(const ConvCall& c);
+
+}  // namespace at
