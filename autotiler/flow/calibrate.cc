@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <set>
 
 #include "flow/compile.h"
 #include "flow/run.h"
@@ -98,8 +99,9 @@ SpreadConv spread_conv(uint32_t seed) {
   std::string epi;
   if (relu) epi += "relu";
   if (pool) epi += std::string(epi.empty() ? "" : ", ") + "max_pool: {k: 2, stride: 2}";
-  c.yaml = "name: spread_" + std::to_string(seed) +
-           "\nmode: " + (i32 ? "int32" : "per_input_channel") + "\ninput: {name: x, shape: [" +
+  auto yaml = [&]() {
+    return "name: spread_" + std::to_string(seed) + "\nmode: " +
+           (i32 ? "int32" : "per_input_channel") + "\ninput: {name: x, shape: [" +
            std::to_string(cin) + ", " + std::to_string(hw) + ", " + std::to_string(hw) +
            "], frac: 8}\nnodes:\n  - name: conv\n    inputs: [x]\n    output: {name: y, frac: 8}\n"
            "    prologue: [set_bias]\n    body: [conv: {k: " +
@@ -108,6 +110,24 @@ SpreadConv spread_conv(uint32_t seed) {
            (epi.empty() ? "" : "    epilogue: [" + epi + "]\n") +
            "    weights: {synthetic: {seed: 1, range: [-64, 63]}, frac: 8}\n"
            "    bias: {synthetic: {seed: 2, range: [-64, 63]}, frac: 8}\noutputs: [y]\n";
+  };
+  // A layer that fits no tiling in L1 (a pooled one keeps its input channels whole) gets
+  // narrower maps, then fewer output channels.
+  for (;;) {
+    c.yaml = yaml();
+    Graph g;
+    TilingPlan plan;
+    TilingOptions o;
+    o.cores = c.cores;
+    std::string err;
+    if (parse_graph_text(c.yaml, "spread.yaml", &g, &err) && tile_graph(g, o, &plan, &err)) break;
+    if (hw > 8 && out(hw - 2) >= (pool ? 2 : 1))
+      hw -= hw > 16 ? 8 : 2;
+    else if (cout > 1)
+      cout /= 2;
+    else
+      break;
+  }
   return c;
 }
 
@@ -118,7 +138,9 @@ struct Sample {
   ComputeFeatures f;
   double compute;           // measured cycles in forks
   double overhead;          // measured cycles outside forks, DMA waits and L3
-  double steps, transfers;  // the model's counts
+  double dma_stall;         // measured DMA waits
+  double dma_predicted;     // the model's exposed DMA (engine rates from GAP8.md)
+  double steps, transfers, nodes;  // the model's counts
   double l3_cycles, l3_bytes;
 };
 
@@ -200,9 +222,10 @@ bool fit_row(const std::vector<Sample>& s, int n, const std::vector<double*>& ds
   return true;
 }
 
-// The model's count of steps and of DMA transfers of a tiling: its fixed cost under a table
-// whose only non-zero constant is step, or dma_setup.
-void counts(const NodeKernel& nk, const Tiling& t, int cores, double* steps, double* transfers) {
+// The model's count of steps, of DMA transfers and of node set-ups of a tiling: its fixed
+// cost under a table whose only non-zero constant is step, dma_setup or node.
+void counts(const NodeKernel& nk, const Tiling& t, int cores, double* steps, double* transfers,
+            double* nodes) {
   CostTable one;
   one.step = 1;
   TilingOptions o;
@@ -216,6 +239,11 @@ void counts(const NodeKernel& nk, const Tiling& t, int cores, double* steps, dou
   x = t;
   complete_tiling(nk, o, &x);
   *transfers = x.cost.fixed;
+  one.dma_setup = 0;
+  one.node = 1;
+  x = t;
+  complete_tiling(nk, o, &x);
+  *nodes = x.cost.fixed;
 }
 
 }  // namespace
@@ -308,7 +336,9 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         smp.compute = double(l.compute);
         smp.overhead =
             double(l.cycles) - double(l.l3_cycles) - double(l.compute) - double(l.dma_stall);
-        counts(nt.nk, nt.best, set.cores, &smp.steps, &smp.transfers);
+        smp.dma_stall = double(l.dma_stall);
+        smp.dma_predicted = nt.best.cost.dma_exposed;
+        counts(nt.nk, nt.best, set.cores, &smp.steps, &smp.transfers, &smp.nodes);
         smp.l3_cycles = double(l.l3_cycles);
         const mem::L3Params& l3 = r.compiled.memory.l3[i];
         smp.l3_bytes = double(l3.weights_bytes + l3.bias_bytes);
@@ -330,42 +360,74 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
   auto fit_table = [&]() -> bool {
     CostTable t = default_cost_table();
     // One coefficient row per row the op table gives the samples (a conv row per kernel size,
-    // stride, one-channel class and mode the calibration graphs have), fitted to its samples
-    // in the order the rows first appear.
+    // stride, kernel path and mode the sampled graphs have), fitted to its samples in the
+    // order the rows first appear; and the general rows (conv: per path and mode) fitted to
+    // all their samples. A row sampled on fewer than kMinShapes layer shapes takes its
+    // general row's values: fitted alone it would follow the few shapes it saw.
+    constexpr size_t kMinShapes = 4;
     t.conv.clear();
-    for (const Sample& s : samples) op_def(s.nk.kind).cost_row(&t, s.nk);
-    std::vector<std::vector<double*>> rows;
-    std::vector<std::vector<Sample>> of_row;
     for (const Sample& s : samples) {
-      const std::vector<double*> r = op_def(s.nk.kind).cost_row(&t, s.nk);
-      size_t k = 0;
-      while (k < rows.size() && rows[k].front() != r.front()) ++k;
-      if (k == rows.size()) {
-        rows.push_back(r);
-        of_row.emplace_back();
-      }
-      of_row[k].push_back(s);
+      op_def(s.nk.kind).cost_row(&t, s.nk);
+      op_def(s.nk.kind).general_cost_row(&t, s.nk);
     }
-    for (size_t k = 0; k < rows.size(); ++k)
-      if (!fit_row(of_row[k], int(rows[k].size()), rows[k])) {
-        *err = std::string("calibration: too few samples for a ") +
-               to_string(of_row[k].front().nk.kind) + " row";
-        return false;
+    struct Row {
+      std::vector<double*> coef, general;
+      std::vector<Sample> samples;
+      std::set<std::string> shapes;
+    };
+    std::vector<Row> rows;
+    auto row_of = [&](const std::vector<double*>& r, const std::vector<double*>& g) -> Row& {
+      for (Row& x : rows)
+        if (x.coef.front() == r.front()) return x;
+      rows.push_back({r, g, {}, {}});
+      return rows.back();
+    };
+    for (const Sample& s : samples) {
+      const OpDef& d = op_def(s.nk.kind);
+      const std::vector<double*> r = d.cost_row(&t, s.nk), g = d.general_cost_row(&t, s.nk);
+      const std::string shape = to_string(s.nk.in) + to_string(s.nk.out) + " " +
+                                std::to_string(s.nk.k) + "/" + std::to_string(s.nk.stride) + " " +
+                                std::to_string(s.nk.pad) + " " + std::to_string(s.nk.pool_k);
+      for (Row* x : {&row_of(r, g), &row_of(g, g)}) {
+        x->samples.push_back(s);
+        x->shapes.insert(shape);
+        if (r.front() == g.front()) break;
+      }
+    }
+    for (bool general : {true, false})
+      for (Row& x : rows) {
+        if ((x.coef.front() == x.general.front()) != general) continue;
+        if (!general && x.shapes.size() < kMinShapes) {
+          for (size_t i = 0; i < x.coef.size(); ++i) *x.coef[i] = *x.general[i];
+          continue;
+        }
+        if (!fit_row(x.samples, int(x.coef.size()), x.coef)) {
+          if (!general) {
+            for (size_t i = 0; i < x.coef.size(); ++i) *x.coef[i] = *x.general[i];
+            continue;
+          }
+          *err = std::string("calibration: too few samples for a ") +
+                 to_string(x.samples.front().nk.kind) + " row";
+          return false;
+        }
       }
     {
       std::vector<std::vector<double>> X;
       std::vector<double> y, c;
       // Relative to each node's cycles, as the rows (fit_row): the per-step and per-transfer
-      // costs must hold for a small element-wise node as for a large conv.
+      // costs must hold for a small element-wise node as for a large conv. They also take
+      // what the engine rates leave out of the DMA waits (each transfer's latency): the
+      // fitted cycles are all but the compute and the model's exposed DMA.
       for (const Sample& s : samples) {
-        const double total = s.compute + s.overhead;
+        const double total = s.compute + s.overhead + s.dma_stall;
         const double w = total > 0 ? 1.0 / total : 1.0;
-        X.push_back({s.steps * w, s.transfers * w});
-        y.push_back(s.overhead * w);
+        X.push_back({s.steps * w, s.transfers * w, s.nodes * w});
+        y.push_back((s.overhead + s.dma_stall - s.dma_predicted) * w);
       }
-      if (fit(X, y, 2, &c)) {
+      if (fit(X, y, 3, &c)) {
         t.step = c[0];
         t.dma_setup = c[1];
+        t.node = c[2];
       }
       X.clear();
       y.clear();

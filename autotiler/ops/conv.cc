@@ -330,24 +330,32 @@ class ConvOp final : public OpDef {
            tiles("kout", t.kout_tile, t.n_kout) + " w=" + to_string(t.wmode);
   }
 
-  // One row per kernel size, stride, kernel path and mode.
-  std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {
+  // One row per kernel size, stride, kernel path and mode; the general row of a path and
+  // mode has k = stride = 0.
+  static std::vector<double*> conv_row(CostTable* tab, int k, int stride, int path, Mode mode) {
     ConvCoef* row = nullptr;
-    const int path = conv_path(nk);
     for (ConvCoef& c : tab->conv)
-      if (c.k == nk.k && c.stride == nk.stride && c.path == path && c.mode == nk.mode) row = &c;
+      if (c.k == k && c.stride == stride && c.path == path && c.mode == mode) row = &c;
     if (!row) {
       ConvCoef c;
-      c.k = nk.k;
-      c.stride = nk.stride;
+      c.k = k;
+      c.stride = stride;
       c.path = path;
-      c.mode = nk.mode;
+      c.mode = mode;
       tab->conv.push_back(c);
       row = &tab->conv.back();
     }
-    return {&row->fixed,       &row->per_lane,   &row->per_out, &row->per_out_cin,
-            &row->per_in,      &row->per_pooled, &row->per_w,   &row->per_rem_lane,
-            &row->per_partial, &row->per_call};
+    return {&row->fixed,   &row->per_lane,     &row->per_out, &row->per_out_cin, &row->per_in,
+            &row->per_pooled, &row->per_w,     &row->per_rem_lane, &row->per_partial,
+            &row->per_call};
+  }
+
+  std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {
+    return conv_row(tab, nk.k, nk.stride, conv_path(nk), nk.mode);
+  }
+
+  std::vector<double*> general_cost_row(CostTable* tab, const NodeKernel& nk) const override {
+    return conv_row(tab, 0, 0, conv_path(nk), nk.mode);
   }
 
   int64_t weight_rows(const Shape& out) const override { return out.c; }

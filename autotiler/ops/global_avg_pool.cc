@@ -108,6 +108,7 @@ class GlobalAvgPoolOp final : public OpDef {
       cost.dma_exposed += p.count * ((t->in_resident ? 0.0 : std::max(0.0, in - comp)) + out);
       cost.fixed += p.count * (tab.step + 2 * tab.dma_setup);
     }
+    cost.fixed += tab.node;
     cost.dma_exposed += dma_engine_cycles(tab, int64_t(t->kout_tile) * n * 2, 0);
     t->cost = cost;
     return true;

@@ -168,6 +168,11 @@ class OpDef {
   // The cost-table coefficients a node's compute features multiply, in feature order (what
   // calibration fits); a missing row (conv: per kernel size, stride, mode) is added.
   virtual std::vector<double*> cost_row(CostTable*, const NodeKernel&) const { return {}; }
+  // The row that serves a node whose own row is missing or too thinly sampled to be fitted
+  // alone (conv: per kernel path and mode); the node's own row where there is no such split.
+  virtual std::vector<double*> general_cost_row(CostTable* t, const NodeKernel& nk) const {
+    return cost_row(t, nk);
+  }
 
   // ---- memory (memory/)
   bool in_place = false;         // element-wise: the output may take an input's L2 buffer

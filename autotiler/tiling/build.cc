@@ -168,7 +168,7 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
       c.dma_exposed += dma(w0);
     transfers += 2;
   }
-  c.fixed += transfers * tab.dma_setup;
+  c.fixed += transfers * tab.dma_setup + tab.node;
   t->cost = c;
 }
 
@@ -196,6 +196,7 @@ void cost_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double
   };
   auto out = [&](size_t k) { return dma_engine_cycles(tab, int64_t(sizes[k]) * 2, 0); };
   if (!sizes.empty()) c.dma_exposed += in(0) + out(sizes.size() - 1);
+  c.fixed += tab.node;
   for (size_t k = 0; k < sizes.size(); ++k) {
     const double comp = fixed + per_elem * ceil_div(sizes[k], t->cores);
     c.dma_exposed += std::max(0.0, in(k + 1) + (k > 0 ? out(k - 1) : 0.0) - comp);

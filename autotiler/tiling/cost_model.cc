@@ -20,7 +20,9 @@ const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, Mode 
   int best_score = 0;
   for (const ConvCoef& c : t.conv) {
     if (c.mode != m) continue;
-    const int score = 1000 * (c.path != path) + 100 * std::abs(c.k - k) + (c.stride != stride);
+    // The general row of the path (k = 0) before a row of another kernel size.
+    const int dk = c.k == 0 ? 50 : 100 * std::abs(c.k - k);
+    const int score = 1000 * (c.path != path) + dk + 60 * (c.k != 0 && c.stride != stride);
     if (!best || score < best_score) best = &c, best_score = score;
   }
   if (!best) {
@@ -53,6 +55,7 @@ std::string cost_table_source(const CostTable& t) {
   s += "t.dma_per_line = " + num(t.dma_per_line) + ";\n";
   s += "t.fork = " + num(t.fork) + ";\n";
   s += "t.step = " + num(t.step) + ";\n";
+  s += "t.node = " + num(t.node) + ";\n";
   s += "t.conv = {\n";
   for (const ConvCoef& c : t.conv)
     s += "    {" + std::to_string(c.k) + ", " + std::to_string(c.stride) + ", " +

@@ -51,6 +51,7 @@ struct CostTable {
   double dma_setup = 0, dma_per_byte = 0, dma_per_line = 0;
   double fork = 0;  // one rt_team_fork + implicit barrier on the whole team
   double step = 0;  // tile-loop bookkeeping on the master core per step
+  double node = 0;  // per node: the cluster call, the node function's set-up and drain
   std::vector<ConvCoef> conv;
   double pool_fixed = 0, pool_per_out = 0;  // per output pixel (window 2x2 class)
   double relu_fixed = 0, relu_per_elem = 0;
@@ -66,7 +67,8 @@ struct CostTable {
 const CostTable& default_cost_table();
 
 // The coefficient row for a conv of kernel size k, stride s and kernel path (bk_conv_path) in
-// mode m: the same mode, the same path, the nearest k, then the same stride.
+// mode m: the same mode, the same path, its own row (k, s), else the path's general row
+// (k = stride = 0), else the same k at another stride, else the nearest k.
 const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, Mode m);
 
 double dma_engine_cycles(const CostTable& t, int64_t bytes, int64_t lines);

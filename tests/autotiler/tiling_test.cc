@@ -205,12 +205,16 @@ TEST(CostTable, ComputeIsTheCoefficientRowTimesTheFeatures) {
   const CostTable& t = default_cost_table();
   for (const NodeTiling& n : p.nodes) {
     const ComputeFeatures& f = n.best.cost.features;
-    // The op table's row of the node (for a conv, the table's row of its kernel path): the
-    // coefficients the features multiply.
+    // The op table's row of the node (for a conv, the table's row of its kernel size, stride
+    // and path, else the path's general row): the coefficients the features multiply.
     double v = 0;
     CostTable copy = t;
     const size_t rows = copy.conv.size();
-    const std::vector<double*> row = op_def(n.nk.kind).cost_row(&copy, n.nk);
+    std::vector<double*> row = op_def(n.nk.kind).cost_row(&copy, n.nk);
+    if (copy.conv.size() != rows) {
+      copy = t;
+      row = op_def(n.nk.kind).general_cost_row(&copy, n.nk);
+    }
     ASSERT_EQ(copy.conv.size(), rows)
         << "the table has no row for " << g.nodes[size_t(n.nk.node)].name;
     for (size_t i = 0; i < row.size(); ++i) v += *row[i] * f.v[i];
