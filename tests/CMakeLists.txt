@@ -23,6 +23,11 @@ function(at_test_runs_the_flow target)
   endif()
 endfunction()
 
+# The autotiler command run in memory, for the tests that drive it (common/cli_capture.h).
+add_library(at_test_cli INTERFACE)
+target_include_directories(at_test_cli INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(at_test_cli INTERFACE at_cli)
+
 foreach(d foundation ir emu runtime kernels autotiler quant memory explore app onnx cli fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${d}/CMakeLists.txt)
     add_subdirectory(${d})

@@ -13,7 +13,7 @@ add_executable(test_app
   camera_app_test.cc
   app_devices_test.cc
   session_test.cc)
-target_link_libraries(test_app PRIVATE at_app at_cli at_front at_ref at_flow GTest::gtest_main)
+target_link_libraries(test_app PRIVATE at_app at_cli at_test_cli at_front at_ref at_flow GTest::gtest_main)
 
 # The camera / SPI device program (tests/guest/app/devices.c), natively; its GAP8 ELF comes
 # from the guest build and runs on gap8-emu when both exist (the tests skip otherwise).

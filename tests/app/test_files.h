@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-#include "cli/commands.h"
+#include "cli_capture.h"
 
 namespace at::app::testing {
 
@@ -45,14 +45,9 @@ inline bool has(const std::string& s, const std::string& part) {
 }
 
 // The autotiler command, run in memory.
-struct Out {
-  int rc;
-  std::string out, err;
-};
+using Out = at::test::CliOut;
 inline Out run(const std::vector<std::string>& args) {
-  std::ostringstream o, e;
-  const int rc = cli::run_main(args, o, e);
-  return {rc, o.str(), e.str()};
+  return at::test::run_cli(args);
 }
 
 // The graphs of the tree and the data beside it (../shared: the release, the HiMax frames).

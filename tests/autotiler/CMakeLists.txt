@@ -97,7 +97,7 @@ set_tests_properties(autotiler.cost_model.spread PROPERTIES LABELS slow)
 
 # run --input/--save against ref --input/--save (the CLI; DroNet v1 on both targets).
 at_flow_test(test_autotiler_run_save 0 0 cli_run_save_test.cc)
-target_link_libraries(test_autotiler_run_save PRIVATE at_cli at_data onnx_proto
+target_link_libraries(test_autotiler_run_save PRIVATE at_cli at_test_cli at_data onnx_proto
   protobuf::libprotobuf)
 add_test(NAME autotiler.run_save COMMAND test_autotiler_run_save
          --gtest_filter=-RunSave.DroNetOnTheEmulator)

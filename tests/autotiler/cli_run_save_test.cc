@@ -10,7 +10,7 @@
 #include <iterator>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli_capture.h"
 #include "data/npy.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
@@ -20,15 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Out {
-  int rc;
-  std::string out, err;
-};
-Out cli(const std::vector<std::string>& args) {
-  std::ostringstream o, e;
-  const int rc = cli::run_main(args, o, e);
-  return {rc, o.str(), e.str()};
-}
+using test::CliOut;
+using test::run_cli;
 
 std::string dir_of(const std::string& name) {
   return testing::TempDir() + "/run_save_" + name;
@@ -53,9 +46,9 @@ void expect_same_saves(const std::string& graph, const std::vector<std::string>&
   std::vector<std::string> run = {"run", graph, "--target", target, "--save", gd};
   ref.insert(ref.end(), extra.begin(), extra.end());
   run.insert(run.end(), extra.begin(), extra.end());
-  const Out r = cli(ref);
+  const CliOut r = run_cli(ref);
   ASSERT_EQ(r.rc, 0) << r.err;
-  const Out o = cli(run);
+  const CliOut o = run_cli(run);
   ASSERT_EQ(o.rc, 0) << o.err;
   EXPECT_NE(o.out.find("bit-exact with the reference executor"), std::string::npos) << o.out;
   Graph g;
@@ -111,7 +104,7 @@ TEST(RunSave, BadInputsAndClashingNamesAreErrors) {
   for (float v : {1.f, 2.f, 3.f}) t.add_float_data(v);
   std::ofstream(dir + "/short.pb", std::ios::binary) << t.SerializeAsString();
   for (const char* cmd : {"run", "ref"}) {
-    const Out o = cli({cmd, kTiny, "--input", dir + "/short.pb"});
+    const CliOut o = run_cli({cmd, kTiny, "--input", dir + "/short.pb"});
     EXPECT_EQ(o.rc, 1) << cmd;
     EXPECT_EQ(o.err, dir +
                          "/short.pb: error: a tensor of 3 float values; the input x needs 1024 "
@@ -123,7 +116,7 @@ TEST(RunSave, BadInputsAndClashingNamesAreErrors) {
                                     "    body: [relu]\n  - name: b\n    inputs: [x]\n"
                                     "    output: a_b\n    body: [relu]\noutputs: [\"a/b\", a_b]\n";
   for (const char* cmd : {"run", "ref"}) {
-    const Out o = cli({cmd, dir + "/g.yaml", "--save", dir + "/out"});
+    const CliOut o = run_cli({cmd, dir + "/g.yaml", "--save", dir + "/out"});
     EXPECT_EQ(o.rc, 1) << cmd;
     EXPECT_NE(o.err.find(dir + "/out/a_b.npy: error: the outputs 'a/b' and 'a_b' would both be "
                                "saved to this file"),

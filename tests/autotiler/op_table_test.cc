@@ -95,8 +95,7 @@ TEST(OpTable, CostRowsFitTheFeatures) {
     // The same row again: calibration groups samples by it.
     EXPECT_EQ(d->cost_row(&t, nk).front(), row.front()) << to_string(d->kind);
     // The general row multiplies the same features.
-    EXPECT_EQ(d->general_cost_row(&t, nk).size(), d->cost_row(&t, nk).size())
-        << to_string(d->kind);
+    EXPECT_EQ(d->general_cost_row(&t, nk).size(), d->cost_row(&t, nk).size()) << to_string(d->kind);
   }
 }
 

@@ -14,7 +14,8 @@ add_executable(test_foundation
   cli_test.cc
   cli_messages_test.cc
   json_test.cc)
-target_link_libraries(test_foundation PRIVATE at_cli at_front at_ref at_json GTest::gtest_main)
+target_link_libraries(test_foundation PRIVATE at_cli at_test_cli at_front at_ref at_json
+  GTest::gtest_main)
 target_compile_definitions(test_foundation PRIVATE
   AT_GRAPHS_DIR="${CMAKE_SOURCE_DIR}/graphs"
   AT_SHARED_DIR="${AT_SHARED_DIR}")

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli_capture.h"
 
 namespace at {
 namespace {
@@ -15,36 +15,29 @@ namespace {
 const std::string kGraphs = AT_GRAPHS_DIR;
 const std::string kSynthetic = kGraphs + "/dronet_synthetic.yaml";
 
-struct Out {
-  int rc;
-  std::string out, err;
-};
-Out run(const std::vector<std::string>& args) {
-  std::ostringstream o, e;
-  const int rc = cli::run_main(args, o, e);
-  return {rc, o.str(), e.str()};
-}
+using test::CliOut;
+using test::run_cli;
 
 TEST(CliMessages, EmptyArgumentsAreUsageErrors) {
-  Out r = run({"info", ""});
+  CliOut r = run_cli({"info", ""});
   EXPECT_EQ(r.rc, 2);
   EXPECT_EQ(r.err, "autotiler info: GRAPH is empty\n(see autotiler info --help)\n");
-  r = run({"ref", kSynthetic, "--weights", ""});
+  r = run_cli({"ref", kSynthetic, "--weights", ""});
   EXPECT_EQ(r.rc, 2);
   EXPECT_EQ(r.err.rfind("autotiler ref: option --weights needs a non-empty value\n", 0), 0u);
-  r = run({"ref", kSynthetic, "--dump="});
+  r = run_cli({"ref", kSynthetic, "--dump="});
   EXPECT_EQ(r.rc, 2);
 }
 
 TEST(CliMessages, DoubleDashEndsTheOptions) {
-  Out r = run({"info", "--", kSynthetic});
+  CliOut r = run_cli({"info", "--", kSynthetic});
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(r.out.rfind("graph dronet_synthetic:", 0), 0u);
   // After "--" a name starting with '-' is a file name, not an option.
-  r = run({"info", "--", "--no-such.yaml"});
+  r = run_cli({"info", "--", "--no-such.yaml"});
   EXPECT_EQ(r.rc, 1);
   EXPECT_EQ(r.err.rfind("--no-such.yaml: error: cannot read the graph file", 0), 0u) << r.err;
-  r = run({"info", "--no-such.yaml"});
+  r = run_cli({"info", "--no-such.yaml"});
   EXPECT_EQ(r.rc, 2);
 }
 
@@ -70,14 +63,14 @@ TEST(CliMessages, OptionsThatDoNotApplyAreUsageErrors) {
        "autotiler explore: option --weights applies only with GRAPH, not --from-json\n"},
   };
   for (const auto& [args, msg] : cases) {
-    const Out r = run(args);
+    const CliOut r = run_cli(args);
     EXPECT_EQ(r.rc, 2) << args[0];
     EXPECT_EQ(r.err, msg + "(see autotiler " + args[0] + " --help)\n");
   }
 }
 
 TEST(CliMessages, Version) {
-  const Out r = run({"--version"});
+  const CliOut r = run_cli({"--version"});
   EXPECT_EQ(r.rc, 0);
   EXPECT_EQ(r.out.rfind("autotiler ", 0), 0u);
   EXPECT_EQ(r.out.back(), '\n');
@@ -96,19 +89,19 @@ TEST(CliMessages, L2OverflowNamesTheNodeAndSuggestsStream) {
                          "    body: [conv: {k: 3, pad: 1, out: 160}]\n"
                          "    weights: {synthetic: {seed: 1, range: [-64, 63]}, frac: 8}\n"
                          "outputs: [y]\n";
-  Out r = run({"plan", path});
+  CliOut r = run_cli({"plan", path});
   EXPECT_EQ(r.rc, 1);
   EXPECT_EQ(r.err,
             "two-stack plan needs 501760 bytes of L2 (490 KB), more than the capacity of 458752 "
             "bytes; the most bytes live at once, 501760, are at node 'wide' (wide.params 460800 "
             "B, x 20480 B, y 20480 B); try --stream (weights streamed from L3 in chunks, not kept "
             "whole in L2)\n");
-  r = run({"plan", path, "--stream"});
+  r = run_cli({"plan", path, "--stream"});
   EXPECT_EQ(r.rc, 0) << r.err;
 }
 
 TEST(CliMessages, CalibrateChecksItsOutputBeforeTheWork) {
-  const Out r = run({"calibrate", "-o", "/no/such/folder/table.inc"});
+  const CliOut r = run_cli({"calibrate", "-o", "/no/such/folder/table.inc"});
   EXPECT_EQ(r.rc, 1);
   EXPECT_EQ(
       r.err,

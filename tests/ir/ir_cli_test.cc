@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli_capture.h"
 #include "data/npy.h"
 #include "front/parse.h"
 #include "random_ir_graph.h"
@@ -24,15 +24,8 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kFloatOps = std::string(AT_GRAPHS_DIR) + "/examples/float_ops.yaml";
 
-struct Out {
-  int rc;
-  std::string out, err;
-};
-Out run(const std::vector<std::string>& args) {
-  std::ostringstream o, e;
-  const int rc = cli::run_main(args, o, e);
-  return {rc, o.str(), e.str()};
-}
+using test::CliOut;
+using test::run_cli;
 
 std::string temp_dir(const std::string& name) {
   const std::string d = testing::TempDir() + "/ir_cli_" + name;
@@ -68,7 +61,7 @@ npy::Array read_npy(const std::string& path) {
 TEST(FloatGraph, RefSavesEveryOutputAsNpy) {
   const Graph g = parse(kFloatOps);
   const std::string dir = temp_dir("save");
-  const Out o = run({"ref", kFloatOps, "--save", dir});
+  const CliOut o = run_cli({"ref", kFloatOps, "--save", dir});
   ASSERT_EQ(o.rc, 0) << o.err;
   EXPECT_NE(o.out.find("graph float_ops, float32, input synthetic (seed 1)"), std::string::npos);
   const auto r = reference(g, ref::synthetic_input_real(g, 1));
@@ -91,7 +84,7 @@ TEST(FloatGraph, RefReadsNpyAndPgmInputs) {
   for (size_t i = 0; i < x.size(); ++i) x[i] = std::sin(float(i));
   std::string err;
   ASSERT_TRUE(npy::write_file(dir + "/x.npy", npy::from_f32({1, 1, 20, 12}, x), &err)) << err;
-  Out o = run({"ref", kFloatOps, "--input", dir + "/x.npy", "--save", dir + "/a"});
+  CliOut o = run_cli({"ref", kFloatOps, "--input", dir + "/x.npy", "--save", dir + "/a"});
   ASSERT_EQ(o.rc, 0) << o.err;
   EXPECT_EQ(read_npy(dir + "/a/probs.npy").f32(), reference(g, x)[size_t(g.producer("probs"))]);
   // A PGM frame: cropped at (4, 2), pixel * 1/255.
@@ -104,20 +97,20 @@ TEST(FloatGraph, RefReadsNpyAndPgmInputs) {
       if (y >= 2 && y < 22 && xx >= 4 && xx < 16) crop.push_back(float(p * (1.0 / 255)));
     }
   std::ofstream(dir + "/f.pgm", std::ios::binary) << pgm;
-  o = run({"ref", kFloatOps, "--input", dir + "/f.pgm", "--save", dir + "/b"});
+  o = run_cli({"ref", kFloatOps, "--input", dir + "/f.pgm", "--save", dir + "/b"});
   ASSERT_EQ(o.rc, 0) << o.err;
   EXPECT_EQ(read_npy(dir + "/b/collision.npy").f32(),
             reference(g, crop)[size_t(g.producer("collision"))]);
   // The wrong size or type is a clear error.
   ASSERT_TRUE(npy::write_file(dir + "/bad.npy", npy::from_f32({3}, {1, 2, 3}), &err));
-  o = run({"ref", kFloatOps, "--input", dir + "/bad.npy"});
+  o = run_cli({"ref", kFloatOps, "--input", dir + "/bad.npy"});
   EXPECT_EQ(o.rc, 1);
   EXPECT_NE(o.err.find("the array has 3 values, the graph's input 1x20x12 needs 240"),
             std::string::npos)
       << o.err;
   ASSERT_TRUE(
       npy::write_file(dir + "/i8.npy", npy::from_i8({240}, std::vector<int8_t>(240)), &err));
-  o = run({"ref", kFloatOps, "--input", dir + "/i8.npy"});
+  o = run_cli({"ref", kFloatOps, "--input", dir + "/i8.npy"});
   EXPECT_EQ(o.rc, 1);
   EXPECT_NE(o.err.find("a float32 graph reads float32 inputs"), std::string::npos) << o.err;
 }
@@ -137,13 +130,14 @@ TEST(FloatGraph, WeightsFolderBesideTheGraph) {
                                     "    prologue: [set_bias]\n    body: [conv: {k: 1, out: 3}]\n"
                                     "    weights: {file: c_w.npy}\n    bias: {file: c_b.npy}\n";
   ASSERT_TRUE(npy::write_file(dir + "/x.npy", npy::from_f32({1, 2, 1, 1}, {2, 4}), &err));
-  const Out o = run({"ref", dir + "/g.yaml", "--input", dir + "/x.npy", "--save", dir + "/out"});
+  const CliOut o =
+      run_cli({"ref", dir + "/g.yaml", "--input", dir + "/x.npy", "--save", dir + "/out"});
   ASSERT_EQ(o.rc, 0) << o.err;
   EXPECT_EQ(read_npy(dir + "/out/y.npy").f32(),
             (std::vector<float>{2 + 8 + 0.5f, -2 + 2 - 1, 0.5f - 12 + 2}));
   // A file of the wrong type or size names the parameter.
   ASSERT_TRUE(npy::write_file(dir + "/w/c_b.npy", npy::from_f32({2}, {1, 2}), &err));
-  const Out bad = run({"ref", dir + "/g.yaml"});
+  const CliOut bad = run_cli({"ref", dir + "/g.yaml"});
   EXPECT_EQ(bad.rc, 1);
   EXPECT_NE(bad.err.find("g.yaml:12:18: error: "), std::string::npos) << bad.err;
   EXPECT_NE(bad.err.find("holds 2 values (2), the graph needs 3"), std::string::npos) << bad.err;
@@ -152,7 +146,7 @@ TEST(FloatGraph, WeightsFolderBesideTheGraph) {
 TEST(FixedGraph, RefSavesRealAndRawOutputs) {
   const std::string g = std::string(AT_GRAPHS_DIR) + "/examples/tiny_residual.yaml";
   const std::string dir = temp_dir("fixed");
-  const Out o = run({"ref", g, "--save", dir});
+  const CliOut o = run_cli({"ref", g, "--save", dir});
   ASSERT_EQ(o.rc, 0) << o.err;
   const Graph gr = parse(g);
   for (const std::string& name : gr.outputs) {
@@ -167,7 +161,7 @@ TEST(FixedGraph, RefSavesRealAndRawOutputs) {
 
 TEST(CodeGenerator, RefusesWhatItCannotCompileYet) {
   const std::string dir = temp_dir("gen");
-  Out o = run({"generate", kFloatOps, "-o", dir + "/a"});
+  CliOut o = run_cli({"generate", kFloatOps, "-o", dir + "/a"});
   EXPECT_EQ(o.rc, 1);
   EXPECT_NE(o.err.find("float_ops.yaml:12:11: error: node 'conv_a': tensor 'x' is float32: the "
                        "GAP8 code generator supports fixed16 graphs only yet"),
@@ -179,7 +173,7 @@ TEST(CodeGenerator, RefusesWhatItCannotCompileYet) {
   for (const char* cmd : {"generate", "plan", "tile", "run"}) {
     std::vector<std::string> args = {cmd, dir + "/s.yaml"};
     if (std::string(cmd) == "generate") args.insert(args.end(), {"-o", dir + "/b"});
-    o = run(args);
+    o = run_cli(args);
     EXPECT_EQ(o.rc, 1) << cmd;
     EXPECT_NE(o.err.find("s.yaml:4:11: error: node 'sm': op 'softmax' is not supported by the "
                          "GAP8 code generator yet"),
@@ -187,14 +181,14 @@ TEST(CodeGenerator, RefusesWhatItCannotCompileYet) {
         << cmd << ": " << o.err;
   }
   // ref runs it.
-  o = run({"ref", dir + "/s.yaml"});
+  o = run_cli({"ref", dir + "/s.yaml"});
   EXPECT_EQ(o.rc, 0) << o.err;
   // A depthwise conv: a located refusal naming what the kernels take.
   std::ofstream(dir + "/d.yaml") << "name: d\ninput: {name: x, shape: [4, 6, 6], frac: 8}\n"
                                     "nodes:\n  - name: dw\n    inputs: [x]\n    output: y\n"
                                     "    body: [conv: {k: 3, pad: 1, group: 4, out: 4}]\n"
                                     "    weights: {synthetic: {seed: 1}, frac: 8}\n";
-  o = run({"generate", dir + "/d.yaml", "-o", dir + "/c"});
+  o = run_cli({"generate", dir + "/d.yaml", "-o", dir + "/c"});
   EXPECT_EQ(o.rc, 1);
   EXPECT_NE(o.err.find("d.yaml:4:11: error: node 'dw': op 'conv' with kernel 3x3, stride 1, pad "
                        "1, group 4 is not supported by the GAP8 code generator yet"),

@@ -40,6 +40,6 @@ at_warnings(test_quant_user_models)
 gtest_discover_tests(test_quant_user_models)
 
 add_executable(test_quant_cli cli_quantize_test.cc)
-target_link_libraries(test_quant_cli PRIVATE at_cli at_data at_onnx_test_models GTest::gtest_main)
+target_link_libraries(test_quant_cli PRIVATE at_cli at_test_cli at_data at_onnx_test_models GTest::gtest_main)
 at_warnings(test_quant_cli)
 gtest_discover_tests(test_quant_cli)

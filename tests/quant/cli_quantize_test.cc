@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "cli/commands.h"
+#include "cli_capture.h"
 #include "data/npy.h"
 #include "user_models.h"
 
@@ -18,15 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int rc;
-  std::string out, err;
-};
-CliRun run(const std::vector<std::string>& args) {
-  std::ostringstream o, e;
-  const int rc = cli::run_main(args, o, e);
-  return {rc, o.str(), e.str()};
-}
+using test::CliOut;
+using test::run_cli;
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -66,8 +59,8 @@ TEST_F(CliQuantize, WritesAGraphRefRuns) {
   for (const char* scheme : {"int8", "fixed16"}) {
     SCOPED_TRACE(scheme);
     const std::string out = (dir_ / scheme).string();
-    const CliRun r = run({"quantize", model_, "--calibration", (dir_ / "calib").string(),
-                          "--scheme", scheme, "-o", out});
+    const CliOut r = run_cli({"quantize", model_, "--calibration", (dir_ / "calib").string(),
+                              "--scheme", scheme, "-o", out});
     ASSERT_EQ(r.rc, 0) << r.err;
     EXPECT_NE(r.out.find(std::string("(") + scheme), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("6 calibration inputs"), std::string::npos) << r.out;
@@ -78,14 +71,14 @@ TEST_F(CliQuantize, WritesAGraphRefRuns) {
     EXPECT_NE(r.out.find("-> " + graph), std::string::npos) << r.out;
     ASSERT_TRUE(fs::exists(graph));
     EXPECT_FALSE(fs::is_empty(out + "/weights"));
-    const CliRun ref = run({"ref", graph, "--save", out + "/saved"});
+    const CliOut ref = run_cli({"ref", graph, "--save", out + "/saved"});
     ASSERT_EQ(ref.rc, 0) << ref.err;
     EXPECT_TRUE(fs::exists(out + "/saved/probs.npy"));
     EXPECT_TRUE(fs::exists(out + "/saved/probs.raw.npy"));
     // The same inputs give the same files, byte for byte.
     const std::string again = out + "-again";
-    ASSERT_EQ(run({"quantize", model_, "--calibration", (dir_ / "calib").string(), "--scheme",
-                   scheme, "-o", again})
+    ASSERT_EQ(run_cli({"quantize", model_, "--calibration", (dir_ / "calib").string(), "--scheme",
+                       scheme, "-o", again})
                   .rc,
               0);
     EXPECT_EQ(slurp(graph), slurp(again + "/kws.yaml"));
@@ -96,50 +89,52 @@ TEST_F(CliQuantize, WritesAGraphRefRuns) {
 }
 
 TEST_F(CliQuantize, EstimatorOption) {
-  const CliRun r = run({"quantize", model_, "--calibration", (dir_ / "calib").string(),
-                        "--estimator", "mse", "-o", (dir_ / "mse").string()});
+  const CliOut r = run_cli({"quantize", model_, "--calibration", (dir_ / "calib").string(),
+                            "--estimator", "mse", "-o", (dir_ / "mse").string()});
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.out.find("estimator mse"), std::string::npos) << r.out;
 }
 
 TEST_F(CliQuantize, UsageErrors) {
   const std::string calib = (dir_ / "calib").string(), out = (dir_ / "o").string();
-  EXPECT_EQ(run({"quantize", model_, "-o", out}).rc, 2);
-  EXPECT_EQ(run({"quantize", model_, "--calibration", calib}).rc, 2);
-  EXPECT_EQ(run({"quantize", model_, "--calibration", calib, "-o", out, "--scheme", "int4"}).rc, 2);
-  EXPECT_EQ(run({"quantize", model_, "--calibration", calib, "-o", out, "--estimator", "kl"}).rc,
+  EXPECT_EQ(run_cli({"quantize", model_, "-o", out}).rc, 2);
+  EXPECT_EQ(run_cli({"quantize", model_, "--calibration", calib}).rc, 2);
+  EXPECT_EQ(run_cli({"quantize", model_, "--calibration", calib, "-o", out, "--scheme", "int4"}).rc,
             2);
-  EXPECT_EQ(run({"quantize", model_, "--calibration", calib, "-o", out, "--percentile", "101"}).rc,
-            2);
+  EXPECT_EQ(
+      run_cli({"quantize", model_, "--calibration", calib, "-o", out, "--estimator", "kl"}).rc, 2);
+  EXPECT_EQ(
+      run_cli({"quantize", model_, "--calibration", calib, "-o", out, "--percentile", "101"}).rc,
+      2);
 }
 
 TEST_F(CliQuantize, InputErrors) {
   const std::string out = (dir_ / "o").string();
   // No calibration files.
   fs::create_directories(dir_ / "empty");
-  CliRun r = run({"quantize", model_, "--calibration", (dir_ / "empty").string(), "-o", out});
+  CliOut r = run_cli({"quantize", model_, "--calibration", (dir_ / "empty").string(), "-o", out});
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("no calibration files"), std::string::npos) << r.err;
   // A tensor of the wrong size.
   std::string err;
   ASSERT_TRUE(
       npy::write_file((dir_ / "calib" / "z.npy").string(), npy::from_f32({3}, {1, 2, 3}), &err));
-  r = run({"quantize", model_, "--calibration", (dir_ / "calib").string(), "-o", out});
+  r = run_cli({"quantize", model_, "--calibration", (dir_ / "calib").string(), "-o", out});
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("z.npy: error: expected float32 values of the input"), std::string::npos)
       << r.err;
   // An image for a model whose input is no frame of its size.
   fs::remove(dir_ / "calib" / "z.npy");
   std::ofstream(dir_ / "calib" / "frame.pgm", std::ios::binary) << "P5\n3 2\n255\nabcdef";
-  r = run({"quantize", model_, "--calibration", (dir_ / "calib").string(), "-o", out});
+  r = run_cli({"quantize", model_, "--calibration", (dir_ / "calib").string(), "-o", out});
   EXPECT_EQ(r.rc, 1);
   EXPECT_NE(r.err.find("frame.pgm: error: the image is 3x2, the model expects 10x49"),
             std::string::npos)
       << r.err;
   // Not a model.
   std::ofstream(dir_ / "bad.onnx") << "not protobuf";
-  r = run({"quantize", (dir_ / "bad.onnx").string(), "--calibration", (dir_ / "calib").string(),
-           "-o", out});
+  r = run_cli({"quantize", (dir_ / "bad.onnx").string(), "--calibration", (dir_ / "calib").string(),
+               "-o", out});
   EXPECT_EQ(r.rc, 1);
   EXPECT_FALSE(r.err.empty());
 }
