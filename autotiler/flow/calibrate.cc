@@ -364,7 +364,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     // order the rows first appear; and the general rows (conv: per path and mode) fitted to
     // all their samples. A row sampled on fewer than kMinShapes layer shapes takes its
     // general row's values: fitted alone it would follow the few shapes it saw.
-    constexpr size_t kMinShapes = 4;
+    constexpr size_t kMinShapes = 6;
     t.conv.clear();
     for (const Sample& s : samples) {
       op_def(s.nk.kind).cost_row(&t, s.nk);

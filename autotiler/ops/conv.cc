@@ -274,7 +274,7 @@ class ConvOp final : public OpDef {
     *f = conv_work(call);
     const double coef[kMaxFeatures] = {c.fixed,       c.per_lane,   c.per_out, c.per_out_cin,
                                        c.per_in,      c.per_pooled, c.per_w,   c.per_rem_lane,
-                                       c.per_partial, c.per_call};
+                                       c.per_partial, c.per_call,  c.per_setup};
     return dot(coef, kMaxFeatures, *f);
   }
 
@@ -347,7 +347,7 @@ class ConvOp final : public OpDef {
     }
     return {&row->fixed,   &row->per_lane,     &row->per_out, &row->per_out_cin, &row->per_in,
             &row->per_pooled, &row->per_w,     &row->per_rem_lane, &row->per_partial,
-            &row->per_call};
+            &row->per_call,  &row->per_setup};
   }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {

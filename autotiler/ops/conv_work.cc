@@ -1,6 +1,7 @@
 #include "ops/conv_work.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 namespace at {
@@ -21,6 +22,7 @@ enum F {
   kRemLanes,
   kPartial,
   kCalls,
+  kSetups,
 };
 
 int64_t cdiv(int64_t a, int64_t b) {
@@ -38,7 +40,7 @@ void split(int64_t n, int id, int nc, int64_t* lo, int64_t* hi) {
 // channels, or with the pixels at row ends): rough cycles per count, the kernels' own
 // figures (4x4 SIMD step: 32 MAC in 24 cycles; one-channel steps about twice that per MAC).
 double weight(const ComputeFeatures& f) {
-  static const double w[kMaxFeatures] = {0, 0.4, 4, 2, 1, 5, 1, 0.8, 3, 4};
+  static const double w[kMaxFeatures] = {0, 0.75, 4, 2, 1, 5, 1, 1.5, 3, 4, 40};
   double s = 0;
   for (int i = 0; i < kMaxFeatures; ++i) s += w[i] * f.v[i];
   return s;
@@ -78,18 +80,25 @@ HwcGeom hwc_geom(const ConvCall& c) {
   return g;
 }
 
-// px pixels of one block of `ch` channels (4: a full block) along rows of ow pixels.
+// px pixels of one block of `ch` channels (4: a full block) along rows of ow pixels. The
+// 4x4 step is assembly; the 4x2 and 4x1 steps at a row's end and the one-channel steps of
+// a partial block are C, slower per lane (the one-channel steps load a weight word for
+// every two dot products, the 4-channel ones for every four: counted twice).
 void hwc_block(const ConvCall& c, const HwcGeom& g, int ch, double px, int64_t ow,
                ComputeFeatures* f) {
   if (px <= 0) return;
   f->v[kOuts] += ch * px;
+  f->v[kSetups] += ch == 4 ? 1 : ch;
   if (ch == 4) {
-    const double steps4 = ow >= 4 ? px / double(ow) * double(ow / 4) : 0;
+    const double steps4 = ow >= 4 ? std::floor(px / double(ow)) * double(ow / 4) +
+                                        std::floor(std::fmod(px, double(ow)) / 4)
+                                  : 0;
     const double rest = px - 4 * steps4;
-    f->v[kLanes] += 4 * px * double(g.lanes);
+    f->v[kLanes] += 16 * steps4 * double(g.lanes);
+    f->v[kRemLanes] += 4 * rest * double(g.lanes);
     f->v[kCalls] += (steps4 + rest / 2) * c.k;
   } else {
-    f->v[kRemLanes] += ch * px * double(g.lanes);
+    f->v[kRemLanes] += 2 * ch * px * double(g.lanes);
     f->v[kCalls] += ch * px / 2 * c.k;
   }
 }
@@ -190,17 +199,32 @@ ComputeFeatures chw2(const ConvCall& c) {
   // 1) or 8 (stride 2) columns down the rows of a parity (V), of up to 7 for a channel pair
   // (V, stride 2, interleaved weights); each loops over the input channels.
   const int64_t vb = c.stride == 1 ? (ow <= 14 ? ow : 14) : (ow <= 8 ? ow : 8);
+  // The generated run kernels exist for the V view and for 5x5/2 (tools/gen_chw2.py); other
+  // shapes take the portable pixel loop: slow lanes, one call per pixel.
+  const bool generated = v || (c.k == 5 && c.stride == 2);
   auto rows = [&](double ch, double r, ComputeFeatures* w) {  // ch channels x r rows
     const double outs = ch * r * double(ow);
+    if (!generated) {
+      w->v[kRemLanes] += outs * c.cin * double(lanes);
+      w->v[kOuts] += outs;
+      w->v[kOutsCin] += outs * c.cin;
+      w->v[kSetups] += outs;
+      return;
+    }
     w->v[kLanes] += outs * c.cin * double(lanes);
     w->v[kOuts] += outs;
     w->v[kOutsCin] += outs * c.cin;
+    double runs;
     if (!v)
-      w->v[kCalls] += ch * r * double(cdiv(ow, 8)) * c.cin;
+      runs = ch * r * double(cdiv(ow, 8));
     else if (ilv && ch >= 2)
-      w->v[kCalls] += ch / 2 * r * double(cdiv(ow, 7)) * c.cin;
+      runs = ch / 2 * r * double(cdiv(ow, 7));
     else
-      w->v[kCalls] += ch * r * double(cdiv(ow, vb)) * c.cin;
+      runs = ch * r * double(cdiv(ow, vb));
+    w->v[kCalls] += runs * c.cin;
+    // The V kernels run down the rows of a parity: their arguments are set once per
+    // channel and parity.
+    w->v[kSetups] += v ? (ilv && ch >= 2 ? ch / 2 : ch) * double(c.stride == 1 ? 2 : 1) : runs;
   };
   ComputeFeatures w;
   if (!c.pool_k) {

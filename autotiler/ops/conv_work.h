@@ -25,7 +25,8 @@ struct ConvCall {
 // the SIMD steps run them, zero lanes included), outputs, outputs x input channels (the
 // per-channel state update of per_input_channel), input re-layout elements, pooled outputs,
 // weight re-layout elements, remainder lanes (slower steps), partial sums (outputs read or
-// written as int32 / state between calls), inner-kernel calls (x their loop trips).
+// written as int32 / state between calls), inner-kernel calls (x their loop trips), set-ups
+// of a run of steps (a block of channels in one compute call, a run kernel's arguments).
 ComputeFeatures conv_work(const ConvCall& c);
 
 }  // namespace at

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The installed package as another project sees it: `cmake --install` into a temporary
 # prefix, a CMake project of its own (tests/cli/consumer) built with find_package against it
-# and run, the same program built with pkg-config, and the installed commands' --version.
+# and run, the same program built with pkg-config, the installed commands' --version, and
+# `autotiler run` from the moved prefix on the installed runtime, kernels and flow files.
 # Usage: install_test.sh CMAKE BUILD_DIR C_COMPILER VERSION
 set -euo pipefail
 cmake=$1 build=$2 cc=$3 version=$4
@@ -51,8 +52,12 @@ cp "$here/consumer/tiny.yaml" "$tmp/tiny.yaml"
 targets=(host)
 [[ -f $moved/share/gap8-autotiler/gap8/autotiler_flow_gap8.txt ]] && targets+=(emu)
 for t in "${targets[@]}"; do
-  out=$(cd "$tmp" && env -u AT_BUILD_DIR -u AT_GAP8_EMU "$moved/bin/autotiler" run tiny.yaml \
-        --target "$t" 2>&1) || { echo "$out"; echo "FAIL: installed run --target $t"; exit 1; }
-  grep -q "bit-exact" <<<"$out" || { echo "$out"; echo "FAIL: run --target $t printed no match"; exit 1; }
+  for api in rt pmsis; do
+    out=$(cd "$tmp" && env -u AT_BUILD_DIR -u AT_GAP8_EMU "$moved/bin/autotiler" run tiny.yaml \
+          --target "$t" --api "$api" 2>&1) ||
+      { echo "$out"; echo "FAIL: installed run --target $t --api $api"; exit 1; }
+    grep -q "bit-exact" <<<"$out" ||
+      { echo "$out"; echo "FAIL: run --target $t --api $api printed no match"; exit 1; }
+  done
 done
 echo "install test: 1 passed, 0 failed (installed run: ${targets[*]})"
