@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <ostream>
 #include <system_error>
 
@@ -40,6 +41,37 @@ std::string graph_mode(const Graph& g) {
       return "mixed";
   }
   return m.empty() ? "none" : m;
+}
+
+// How the input is named in the printed header: "synthetic (seed N)" or "file".
+std::string input_text(const std::string& input, int64_t seed) {
+  return input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : "file";
+}
+
+// The fields every --json object starts with: the graph, the arithmetic (key: its value),
+// the input and its seed.
+at::json::Value json_head(const Graph& g, const char* key, const std::string& value,
+                          const std::string& input, int64_t seed) {
+  at::json::Value j;
+  j["graph"] = g.name;
+  j[key] = value;
+  j["input"] = input.empty() ? "synthetic" : "file";
+  if (input.empty()) j["seed"] = seed;
+  return j;
+}
+
+// The --json of a float32 or int8 run: the head, then every output's shape and what
+// `fill` adds to it.
+std::string outputs_json(const Graph& g, const char* dtype, const std::string& input, int64_t seed,
+                         const std::function<void(const std::string&, at::json::Value*)>& fill) {
+  at::json::Value j = json_head(g, "dtype", dtype, input, seed);
+  at::json::Value& outputs = j["outputs"] = at::json::Value::object();
+  for (const std::string& o : g.outputs) {
+    at::json::Value& v = outputs[o] = at::json::Value::object();
+    v["shape"] = to_string(g.tensor(o)->shape);
+    fill(o, &v);
+  }
+  return at::json::dump(j, 9);
 }
 
 bool dump(const Graph& g, const ref::RefResult& r, const std::string& dir, std::ostream& err) {
@@ -119,23 +151,12 @@ int ref_float(const Graph& g, const ref::WeightSet* pre, const std::string& weig
     return 1;
   }
   if (json) {
-    at::json::Value j;
-    j["graph"] = g.name;
-    j["dtype"] = "float32";
-    j["input"] = input.empty() ? "synthetic" : "file";
-    if (input.empty()) j["seed"] = seed;
-    at::json::Value& outputs = j["outputs"] = at::json::Value::object();
-    for (const std::string& o : g.outputs) {
-      at::json::Value& v = outputs[o] = at::json::Value::object();
-      v["shape"] = to_string(g.tensor(o)->shape);
-      v["values"] = value(o);
-    }
-    out << at::json::dump(j, 9);
+    out << outputs_json(g, "float32", input, seed, [&](const std::string& o, at::json::Value* v) {
+      (*v)["values"] = value(o);
+    });
     return 0;
   }
-  out << "graph " << g.name << ", float32, input "
-      << (input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : std::string("file"))
-      << "\n\n";
+  out << "graph " << g.name << ", float32, input " << input_text(input, seed) << "\n\n";
   Table t({"id", "name", "output", "shape", "min", "max", "mean"});
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Tensor& ot = *g.tensor(g.nodes[i].output);
@@ -233,26 +254,15 @@ int ref_int8(const Graph& g, const std::string& weights, const std::string& inpu
     return 1;
   }
   if (json) {
-    at::json::Value j;
-    j["graph"] = g.name;
-    j["dtype"] = "int8";
-    j["input"] = input.empty() ? "synthetic" : "file";
-    if (input.empty()) j["seed"] = seed;
-    at::json::Value& outputs = j["outputs"] = at::json::Value::object();
-    for (const std::string& o : g.outputs) {
-      at::json::Value& v = outputs[o] = at::json::Value::object();
-      v["shape"] = to_string(g.tensor(o)->shape);
-      v["dtype"] = to_string(g.tensor(o)->dtype);
-      v["scale"] = g.tensor(o)->scale;
-      v["raw"] = *raw(o);
-      v["values"] = real(o);
-    }
-    out << at::json::dump(j, 9);
+    out << outputs_json(g, "int8", input, seed, [&](const std::string& o, at::json::Value* v) {
+      (*v)["dtype"] = to_string(g.tensor(o)->dtype);
+      (*v)["scale"] = g.tensor(o)->scale;
+      (*v)["raw"] = *raw(o);
+      (*v)["values"] = real(o);
+    });
     return 0;
   }
-  out << "graph " << g.name << ", int8, input "
-      << (input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : std::string("file"))
-      << "\n\n";
+  out << "graph " << g.name << ", int8, input " << input_text(input, seed) << "\n\n";
   Table t({"id", "name", "output", "shape", "type", "scale", "min", "max"});
   for (size_t i = 0; i < g.nodes.size(); ++i) {
     const Tensor& ot = *g.tensor(g.nodes[i].output);
@@ -386,14 +396,9 @@ int cmd_ref(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     return 1;
   }
 
-  const std::string input_desc =
-      input.empty() ? "synthetic (seed " + std::to_string(seed) + ")" : "file";
+  const std::string input_desc = input_text(input, seed);
   if (json) {  // the flag (the library is at::json)
-    at::json::Value j;
-    j["graph"] = g.name;
-    j["mode"] = graph_mode(g);
-    j["input"] = input.empty() ? "synthetic" : "file";
-    if (input.empty()) j["seed"] = seed;
+    at::json::Value j = json_head(g, "mode", graph_mode(g), input, seed);
     at::json::Value& layers = j["layers"] = at::json::Value::array();
     for (size_t i = 0; i < g.nodes.size(); ++i) {
       at::json::Value& l = layers.emplace_back();
