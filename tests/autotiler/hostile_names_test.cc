@@ -11,31 +11,10 @@
 #include "flow/run.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
+#include "hostile_graph.h"
 
 namespace at {
 namespace {
-
-// Node and tensor names that each break naive emission in one way.
-std::string graph_text(const std::string& graph_name) {
-  return "name: '" + graph_name + R"('
-input: {name: 'in "put"', shape: [2, 6, 5], frac: 8}
-nodes:
-  - name: 'a"b'
-    inputs: ['in "put"']
-    output: {name: 'c*/ #error x', frac: 8}
-    body: [conv: {k: 3, stride: 1, pad: 1, out: 3}]
-    weights: {synthetic: {seed: 3}, frac: 9}
-  - name: 'conv\'
-    inputs: ['c*/ #error x']
-    output: 'x/*y ??/'
-    body: [relu]
-  - name: 'sp ace ünï'
-    inputs: ['x/*y ??/', 'c*/ #error x']
-    output: 'out put'
-    body: [add]
-outputs: ['out put', 'x/*y ??/']
-)";
-}
 
 Graph parse(const std::string& text) {
   Graph g;
@@ -47,7 +26,7 @@ Graph parse(const std::string& text) {
 void run_on(Target target, const std::string& graph_name) {
   std::string why;
   if (!target_available(target, &why)) GTEST_SKIP() << why;
-  const Graph g = parse(graph_text(graph_name));
+  const Graph g = parse(hostile_graph_text(graph_name));
   RunOptions o;
   o.target = target;
   o.compile.source_name = "x*/\n#error injected \\";
@@ -81,7 +60,7 @@ TEST(HostileNames, CompileAndRunOnTheEmulator) {
 TEST(HostileNames, ControlBytesAreLocatedErrors) {
   Graph g;
   std::string err;
-  EXPECT_FALSE(parse_graph_text(graph_text("tab\there"), "names.yaml", &g, &err));
+  EXPECT_FALSE(parse_graph_text(hostile_graph_text("tab\there"), "names.yaml", &g, &err));
   EXPECT_EQ(
       err.rfind("names.yaml:1:7: error: 'name' must not contain control characters (byte 9)", 0),
       0u)

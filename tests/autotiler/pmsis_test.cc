@@ -13,6 +13,7 @@
 #include "flow/run.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
+#include "hostile_graph.h"
 #include "ref/weights.h"
 
 namespace at {
@@ -254,20 +255,7 @@ TEST(Pmsis, StreamedWeightsOnBothTargets) {
 // named like PMSIS's header and a source name with a newline: the PMSIS program still
 // compiles and runs, and generate's Makefile and README keep the name in their comments.
 TEST(Pmsis, HostileNames) {
-  const std::string text = R"(name: 'pmsis'
-input: {name: 'in "put"', shape: [2, 6, 5], frac: 8}
-nodes:
-  - name: 'a"b'
-    inputs: ['in "put"']
-    output: {name: 'c*/ #error x', frac: 8}
-    body: [conv: {k: 3, stride: 1, pad: 1, out: 3}]
-    weights: {synthetic: {seed: 3}, frac: 9}
-  - name: 'conv\'
-    inputs: ['c*/ #error x']
-    output: 'x/*y ??/'
-    body: [relu]
-outputs: ['x/*y ??/']
-)";
+  const std::string text = hostile_graph_text("pmsis");
   Graph g;
   std::string err;
   ASSERT_TRUE(parse_graph_text(text, "names.yaml", &g, &err)) << err;
