@@ -245,13 +245,24 @@ class ConvOp final : public OpDef {
     return bk_conv_path(&s);
   }
 
+  // The path's variant for the layer (conv_variant), from its whole-layer call.
+  static int layer_variant(const NodeKernel& nk, int path) {
+    ConvCall call;
+    call.path = path;
+    call.cin = nk.in.c;
+    call.k = nk.k;
+    call.stride = nk.stride;
+    call.pool_k = nk.pool_k;
+    return conv_variant(call);
+  }
+
   // Compute cycles of one fork on a tile (the slowest core, the fork included); *f gets the
   // fork's counts (ops/conv_work.h). A row tile of several is taken as a middle one (its
   // receptive field whole, no padding rows); K_in tiles of several are partial sums.
   static double conv_compute(const NodeKernel& nk, const CostTable& tab, const StepWork& st,
                              ComputeFeatures* f) {
     const int path = conv_path(nk);
-    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, path, nk.mode);
+    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, path, layer_variant(nk, path), nk.mode);
     ConvCall call;
     call.path = path;
     call.cin = st.kin_n;
@@ -272,9 +283,9 @@ class ConvOp final : public OpDef {
     call.first = call.last = st.kin_n == nk.in.c;
     call.cores = st.cores;
     *f = conv_work(call);
-    const double coef[kMaxFeatures] = {c.fixed,       c.per_lane,   c.per_out, c.per_out_cin,
-                                       c.per_in,      c.per_pooled, c.per_w,   c.per_rem_lane,
-                                       c.per_partial, c.per_call,  c.per_setup};
+    const double coef[kMaxFeatures] = {c.fixed,       c.per_lane,   c.per_out,  c.per_out_cin,
+                                       c.per_in,      c.per_pooled, c.per_w,    c.per_rem_lane,
+                                       c.per_partial, c.per_call,   c.per_setup};
     return dot(coef, kMaxFeatures, *f);
   }
 
@@ -330,32 +341,38 @@ class ConvOp final : public OpDef {
            tiles("kout", t.kout_tile, t.n_kout) + " w=" + to_string(t.wmode);
   }
 
-  // One row per kernel size, stride, kernel path and mode; the general row of a path and
-  // mode has k = stride = 0.
-  static std::vector<double*> conv_row(CostTable* tab, int k, int stride, int path, Mode mode) {
+  // One row per kernel size, stride, kernel path, its variant and mode; the general row of a
+  // path, variant and mode has k = stride = 0.
+  static std::vector<double*> conv_row(CostTable* tab, int k, int stride, int path, int variant,
+                                       Mode mode) {
     ConvCoef* row = nullptr;
     for (ConvCoef& c : tab->conv)
-      if (c.k == k && c.stride == stride && c.path == path && c.mode == mode) row = &c;
+      if (c.k == k && c.stride == stride && c.path == path && c.variant == variant &&
+          c.mode == mode)
+        row = &c;
     if (!row) {
       ConvCoef c;
       c.k = k;
       c.stride = stride;
       c.path = path;
+      c.variant = variant;
       c.mode = mode;
       tab->conv.push_back(c);
       row = &tab->conv.back();
     }
-    return {&row->fixed,   &row->per_lane,     &row->per_out, &row->per_out_cin, &row->per_in,
-            &row->per_pooled, &row->per_w,     &row->per_rem_lane, &row->per_partial,
-            &row->per_call,  &row->per_setup};
+    return {&row->fixed,       &row->per_lane,   &row->per_out,  &row->per_out_cin,
+            &row->per_in,      &row->per_pooled, &row->per_w,    &row->per_rem_lane,
+            &row->per_partial, &row->per_call,   &row->per_setup};
   }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {
-    return conv_row(tab, nk.k, nk.stride, conv_path(nk), nk.mode);
+    const int path = conv_path(nk);
+    return conv_row(tab, nk.k, nk.stride, path, layer_variant(nk, path), nk.mode);
   }
 
   std::vector<double*> general_cost_row(CostTable* tab, const NodeKernel& nk) const override {
-    return conv_row(tab, 0, 0, conv_path(nk), nk.mode);
+    const int path = conv_path(nk);
+    return conv_row(tab, 0, 0, path, layer_variant(nk, path), nk.mode);
   }
 
   int64_t weight_rows(const Shape& out) const override { return out.c; }

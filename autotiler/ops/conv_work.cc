@@ -82,8 +82,7 @@ HwcGeom hwc_geom(const ConvCall& c) {
 
 // px pixels of one block of `ch` channels (4: a full block) along rows of ow pixels. The
 // 4x4 step is assembly; the 4x2 and 4x1 steps at a row's end and the one-channel steps of
-// a partial block are C, slower per lane (the one-channel steps load a weight word for
-// every two dot products, the 4-channel ones for every four: counted twice).
+// a partial block are C, slower per lane.
 void hwc_block(const ConvCall& c, const HwcGeom& g, int ch, double px, int64_t ow,
                ComputeFeatures* f) {
   if (px <= 0) return;
@@ -98,7 +97,7 @@ void hwc_block(const ConvCall& c, const HwcGeom& g, int ch, double px, int64_t o
     f->v[kRemLanes] += 4 * rest * double(g.lanes);
     f->v[kCalls] += (steps4 + rest / 2) * c.k;
   } else {
-    f->v[kRemLanes] += 2 * ch * px * double(g.lanes);
+    f->v[kRemLanes] += ch * px * double(g.lanes);
     f->v[kCalls] += ch * px / 2 * c.k;
   }
 }
@@ -302,6 +301,13 @@ ComputeFeatures rowwise(const ConvCall& c) {
 }
 
 }  // namespace
+
+int conv_variant(const ConvCall& c) {
+  if (c.path == kHwc) return c.k == 1 ? 1 : c.cin == 1 && c.stride % 2 == 0 ? 2 : 0;
+  if (c.path != kChw2) return 0;
+  if (c.k == 3 && (c.stride == 1 || c.stride == 2)) return c.stride == 2 && !c.pool_k ? 1 : 0;
+  return c.k == 5 && c.stride == 2 ? 2 : 3;
+}
 
 ComputeFeatures conv_work(const ConvCall& c) {
   ComputeFeatures f;

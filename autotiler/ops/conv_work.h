@@ -29,4 +29,10 @@ struct ConvCall {
 // of a run of steps (a block of channels in one compute call, a run kernel's arguments).
 ComputeFeatures conv_work(const ConvCall& c);
 
+// The path's form for a call, which its cost row is also keyed by: HWC 0 (padded HWC), 1
+// (1x1, the pixels it reads), 2 (one channel, kx pairs); CHW2 0 (3x3, the V view), 1 (3x3/2
+// with interleaved channel pairs), 2 (5x5/2, generated run kernels), 3 (the portable pixel
+// loop); 0 for the other paths.
+int conv_variant(const ConvCall& c);
+
 }  // namespace at

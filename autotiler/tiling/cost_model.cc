@@ -15,18 +15,20 @@ const CostTable& default_cost_table() {
   return table;
 }
 
-const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, Mode m) {
+const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, int variant, Mode m) {
   const ConvCoef* best = nullptr;
   int best_score = 0;
   for (const ConvCoef& c : t.conv) {
     if (c.mode != m) continue;
     // The general row of the path (k = 0) before a row of another kernel size.
     const int dk = c.k == 0 ? 50 : 100 * std::abs(c.k - k);
-    const int score = 1000 * (c.path != path) + dk + 60 * (c.k != 0 && c.stride != stride);
+    const int score = 1000 * (c.path != path) + 500 * (c.variant != variant) + dk +
+                      60 * (c.k != 0 && c.stride != stride);
     if (!best || score < best_score) best = &c, best_score = score;
   }
   if (!best) {
-    static const ConvCoef fallback{3, 1, 2, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0, 0, 0, 0, 0};
+    static const ConvCoef fallback{3, 1, 2, 0, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0,
+                                   0, 0, 0, 0};
     return t.conv.empty() ? fallback : t.conv.front();
   }
   return *best;
@@ -59,7 +61,7 @@ std::string cost_table_source(const CostTable& t) {
   s += "t.conv = {\n";
   for (const ConvCoef& c : t.conv)
     s += "    {" + std::to_string(c.k) + ", " + std::to_string(c.stride) + ", " +
-         std::to_string(c.path) + ", Mode::" +
+         std::to_string(c.path) + ", " + std::to_string(c.variant) + ", Mode::" +
          (c.mode == Mode::kInt32 ? std::string("kInt32") : std::string("kPerInputChannel")) + ", " +
          num(c.fixed) + ", " + num(c.per_lane) + ", " + num(c.per_out) + ", " + num(c.per_out_cin) +
          ", " + num(c.per_in) + ", " + num(c.per_pooled) + ", " + num(c.per_w) + ", " +

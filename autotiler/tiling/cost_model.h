@@ -30,7 +30,8 @@ namespace at {
 // not the 4.7 of the one-channel 5x5/2 path).
 struct ConvCoef {
   int k = 3, stride = 1;
-  int path = 2;  // bk_conv_path()
+  int path = 2;     // bk_conv_path()
+  int variant = 0;  // the path's form for the layer (ops/conv_work.h, conv_variant)
   Mode mode = Mode::kPerInputChannel;
   double fixed = 0, per_lane = 0, per_out = 0, per_out_cin = 0, per_in = 0, per_pooled = 0;
   double per_w = 0, per_rem_lane = 0, per_partial = 0, per_call = 0, per_setup = 0;
@@ -67,10 +68,11 @@ struct CostTable {
 // The table compiled into the tool (cost_table.inc).
 const CostTable& default_cost_table();
 
-// The coefficient row for a conv of kernel size k, stride s and kernel path (bk_conv_path) in
-// mode m: the same mode, the same path, its own row (k, s), else the path's general row
-// (k = stride = 0), else the same k at another stride, else the nearest k.
-const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, Mode m);
+// The coefficient row for a conv of kernel size k, stride s, kernel path (bk_conv_path) and
+// its variant in mode m: the same mode, the same path and variant, its own row (k, s), else
+// the general row of the path and variant (k = stride = 0), else the same k at another
+// stride, else the nearest k.
+const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, int variant, Mode m);
 
 double dma_engine_cycles(const CostTable& t, int64_t bytes, int64_t lines);
 
