@@ -283,9 +283,10 @@ class ConvOp final : public OpDef {
     call.first = call.last = st.kin_n == nk.in.c;
     call.cores = st.cores;
     *f = conv_work(call);
-    const double coef[kMaxFeatures] = {c.fixed,       c.per_lane,   c.per_out,  c.per_out_cin,
-                                       c.per_in,      c.per_pooled, c.per_w,    c.per_rem_lane,
-                                       c.per_partial, c.per_call,   c.per_setup};
+    f->v[kMaxFeatures - 1] = 1.0 / double(std::max<int64_t>(1, st.steps));
+    const double coef[kMaxFeatures] = {c.fixed,       c.per_lane,   c.per_out,   c.per_out_cin,
+                                       c.per_in,      c.per_pooled, c.per_w,     c.per_rem_lane,
+                                       c.per_partial, c.per_call,   c.per_setup, c.per_node};
     return dot(coef, kMaxFeatures, *f);
   }
 
@@ -360,9 +361,9 @@ class ConvOp final : public OpDef {
       tab->conv.push_back(c);
       row = &tab->conv.back();
     }
-    return {&row->fixed,       &row->per_lane,   &row->per_out,  &row->per_out_cin,
-            &row->per_in,      &row->per_pooled, &row->per_w,    &row->per_rem_lane,
-            &row->per_partial, &row->per_call,   &row->per_setup};
+    return {&row->fixed,       &row->per_lane,   &row->per_out,   &row->per_out_cin,
+            &row->per_in,      &row->per_pooled, &row->per_w,     &row->per_rem_lane,
+            &row->per_partial, &row->per_call,   &row->per_setup, &row->per_node};
   }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel& nk) const override {

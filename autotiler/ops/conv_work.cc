@@ -23,6 +23,7 @@ enum F {
   kPartial,
   kCalls,
   kSetups,
+  kNode,
 };
 
 int64_t cdiv(int64_t a, int64_t b) {
@@ -40,7 +41,7 @@ void split(int64_t n, int id, int nc, int64_t* lo, int64_t* hi) {
 // channels, or with the pixels at row ends): rough cycles per count, the kernels' own
 // figures (4x4 SIMD step: 32 MAC in 24 cycles; one-channel steps about twice that per MAC).
 double weight(const ComputeFeatures& f) {
-  static const double w[kMaxFeatures] = {0, 0.75, 4, 2, 1, 5, 1, 1.5, 3, 4, 40};
+  static const double w[kMaxFeatures] = {0, 0.75, 4, 2, 1, 5, 1, 1.5, 3, 4, 40, 0};
   double s = 0;
   for (int i = 0; i < kMaxFeatures; ++i) s += w[i] * f.v[i];
   return s;

@@ -26,7 +26,8 @@ struct ConvCall {
 // per-channel state update of per_input_channel), input re-layout elements, pooled outputs,
 // weight re-layout elements, remainder lanes (slower steps), partial sums (outputs read or
 // written as int32 / state between calls), inner-kernel calls (x their loop trips), set-ups
-// of a run of steps (a block of channels in one compute call, a run kernel's arguments).
+// of a run of steps (a block of channels in one compute call, a run kernel's arguments);
+// the last, once per node, is set by the caller (conv_compute: 1 / the node's forks).
 ComputeFeatures conv_work(const ConvCall& c);
 
 // The path's form for a call, which its cost row is also keyed by: HWC 0 (padded HWC), 1

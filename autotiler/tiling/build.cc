@@ -127,7 +127,8 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
         const int64_t n = int64_t(po.count) * ph.count * pi.count;
         const int kin_n = kin_is_kout ? po.size : pi.size;
         ComputeFeatures f;
-        const StepWork work{t->scheme, t->cores, po.size, ph.size, rs.conv_rows, in_rows, kin_n};
+        const StepWork work{t->scheme,    t->cores, po.size, ph.size,
+                            rs.conv_rows, in_rows,  kin_n,   t->steps()};
         const double comp = compute(nk, tab, work, &f);
         const Xfer in = xfer(kin_n, int64_t(in_rows) * nk.in.w * 2, in_rows == nk.in.h);
         const Xfer w = xfer(po.size, int64_t(kin_n) * kk * 2, t->n_kin == 1);

@@ -46,11 +46,14 @@ std::string tiles(const char* dim, int tile, int count);
 double dot(const double* coef, int n, const ComputeFeatures& f);
 
 // One step's compute of a node: kout_n output channels, out_rows final output rows
-// (conv_rows before pooling) from in_rows input rows of kin_n input channels.
+// (conv_rows before pooling) from in_rows input rows of kin_n input channels; steps: the
+// node's forks (a cost once per node, the first fork's cold instruction cache, is 1 / steps
+// of every fork's).
 struct StepWork {
   Scheme scheme;
   int cores;
   int kout_n, out_rows, conv_rows, in_rows, kin_n;
+  int64_t steps = 1;
 };
 using StepCompute = double (*)(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
                                ComputeFeatures* f);

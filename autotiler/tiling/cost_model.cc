@@ -27,7 +27,7 @@ const ConvCoef& conv_coef(const CostTable& t, int k, int stride, int path, int v
     if (!best || score < best_score) best = &c, best_score = score;
   }
   if (!best) {
-    static const ConvCoef fallback{3, 1, 2, 0, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0,
+    static const ConvCoef fallback{3, 1, 2, 0, Mode::kPerInputChannel, 100, 1, 4, 1, 0, 0, 0, 0,
                                    0, 0, 0, 0};
     return t.conv.empty() ? fallback : t.conv.front();
   }
@@ -66,7 +66,7 @@ std::string cost_table_source(const CostTable& t) {
          num(c.fixed) + ", " + num(c.per_lane) + ", " + num(c.per_out) + ", " + num(c.per_out_cin) +
          ", " + num(c.per_in) + ", " + num(c.per_pooled) + ", " + num(c.per_w) + ", " +
          num(c.per_rem_lane) + ", " + num(c.per_partial) + ", " + num(c.per_call) + ", " +
-         num(c.per_setup) + "},\n";
+         num(c.per_setup) + ", " + num(c.per_node) + "},\n";
   s += "};\n";
   s += "t.pool_fixed = " + num(t.pool_fixed) + ";\n";
   s += "t.pool_per_out = " + num(t.pool_per_out) + ";\n";

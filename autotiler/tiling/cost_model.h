@@ -23,7 +23,8 @@ namespace at {
 // outside a block of 4, a tail of pixels) + per_partial * partial sums (an int32 call that
 // is not both first and last reads and writes its accumulators) + per_call * inner-kernel
 // calls (times their loop trips) + per_setup * set-ups of a run of steps (a block of 4
-// channels in one compute call, a run kernel's arguments).
+// channels in one compute call, a run kernel's arguments) + per_node once per node (its
+// first fork runs the kernel's code from a cold instruction cache).
 // Rows are per kernel size, stride, mode and the kernel library's path for the call
 // (bk_conv_path: direct, HWC, CHW2, 1x1, one-channel 5x5/2): the paths cost differently, and
 // a path's row never predicts another's (a one-channel 5x5/1 conv runs CHW2 at 0.7 MAC/cycle,
@@ -35,15 +36,16 @@ struct ConvCoef {
   Mode mode = Mode::kPerInputChannel;
   double fixed = 0, per_lane = 0, per_out = 0, per_out_cin = 0, per_in = 0, per_pooled = 0;
   double per_w = 0, per_rem_lane = 0, per_partial = 0, per_call = 0, per_setup = 0;
+  double per_node = 0;
 };
 
 // The compute part of the model is linear in its coefficients: a node's compute cycles are
 // the dot product of its coefficient row (ConvCoef in that order; pool: fixed, per_out;
 // relu / add: fixed, per_elem; linear: fixed, per_mac, per_out) with the sums of the
 // per-fork counts over its steps. Calibration fits the rows to measured cycles.
-constexpr int kMaxFeatures = 11;
+constexpr int kMaxFeatures = 12;
 struct ComputeFeatures {
-  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 struct CostTable {
