@@ -284,7 +284,7 @@ static void node1_relu1(void* arg) {
 }
 
 /* ---- node 2 "conv2": set_bias + conv 3x3/2 pad 1 + relu, 32x50x50 -> 32x25x25
- * Tiling: spatial h=7/4 kin=5/7 kout=16/2 w=per_step (output rows over the cores), 50192 bytes of L1.
+ * Tiling: spatial h=2/13 kin=8/4 kout=32/1 w=resident (output rows over the cores), 51840 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N2_CIN 32 /* input channels */
 #define N2_H 50 /* input rows */
@@ -294,22 +294,31 @@ static void node1_relu1(void* arg) {
 #define N2_WO 25 /* output columns */
 #define N2_WC 25 /* conv output columns (before pooling) */
 #define N2_KK 9 /* taps per filter */
-#define N2_KIN_T 5 /* input channels per K_in tile */
-#define N2_NKIN 7 /* K_in tiles */
-#define N2_KOUT_T 16 /* output channels per K_out tile */
-#define N2_NKOUT 2 /* K_out tiles */
-#define N2_NH 4 /* row tiles */
-#define N2_STEPS 56 /* NKOUT * NH * NKIN */
-#define N2_L1_BYTES 50192 /* L1 block of this node */
+#define N2_KIN_T 8 /* input channels per K_in tile */
+#define N2_NKIN 4 /* K_in tiles */
+#define N2_KOUT_T 32 /* output channels per K_out tile */
+#define N2_NKOUT 1 /* K_out tiles */
+#define N2_NH 13 /* row tiles */
+#define N2_STEPS 52 /* NKOUT * NH * NKIN */
+#define N2_L1_BYTES 51840 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n2_rows[N2_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 14, 1, 0, 7, 0, 7},
-  {13, 15, 0, 0, 7, 7, 7},
-  {27, 15, 0, 0, 7, 14, 7},
-  {41, 9, 0, 0, 4, 21, 4},
+  {0, 4, 1, 0, 2, 0, 2},
+  {3, 5, 0, 0, 2, 2, 2},
+  {7, 5, 0, 0, 2, 4, 2},
+  {11, 5, 0, 0, 2, 6, 2},
+  {15, 5, 0, 0, 2, 8, 2},
+  {19, 5, 0, 0, 2, 10, 2},
+  {23, 5, 0, 0, 2, 12, 2},
+  {27, 5, 0, 0, 2, 14, 2},
+  {31, 5, 0, 0, 2, 16, 2},
+  {35, 5, 0, 0, 2, 18, 2},
+  {39, 5, 0, 0, 2, 20, 2},
+  {43, 5, 0, 0, 2, 22, 2},
+  {47, 3, 0, 0, 1, 24, 1},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -324,17 +333,6 @@ static rt_dma_id_t n2_fetch_in(const int16_t* in, int16_t* dst, int s) {
                           (uint32_t)(r->in_rows * N2_W * 2));
 }
 
-/* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
- * CIN * KK taps apart in L2. */
-static rt_dma_id_t n2_fetch_w(const int16_t* w, int16_t* dst, int s) {
-  const int o0 = (s / (N2_NH * N2_NKIN)) * N2_KOUT_T;
-  const int on = net_min(N2_KOUT_T, N2_COUT - o0);
-  const int c0 = (s % N2_NKIN) * N2_KIN_T;
-  const int cn = net_min(N2_KIN_T, N2_CIN - c0);
-  return rt_dma_l2_to_l1_2d(dst, w + ((int32_t)o0 * N2_CIN + c0) * N2_KK, (uint32_t)(on * cn * N2_KK * 2),
-                          N2_CIN * N2_KK * 2, (uint32_t)(cn * N2_KK * 2));
-}
-
 /* Node 2 "conv2" on cluster core 0. */
 static void node2_conv2(void* arg) {
   net_ctx_t* ctx = (net_ctx_t*)arg;
@@ -343,13 +341,12 @@ static void node2_conv2(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV2_PARAMS + 18432); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV2); /* conv2, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N2_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 7504)}; /* input tile [kin][rows][w]: 7504 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 15008), (int16_t*)(l1 + 16448)}; /* weights of a step [kout][kin][k][k]: 1440 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 17888); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 17952), (int16_t*)(l1 + 23552)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 29152); /* kernel scratch (bk_conv_buffer_size): 21040 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4000)}; /* input tile [kin][rows][w]: 4000 bytes, double-buffered */
+  int16_t* const l1_w = (int16_t*)(l1 + 8000); /* weights, all of them, [kin tile][cout][kin][k][k]: 18432 bytes */
+  int16_t* const l1_bias = (int16_t*)(l1 + 26432); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 26496), (int16_t*)(l1 + 29696)}; /* output tile [kout][rows][w]: 3200 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 32896); /* kernel scratch (bk_conv_buffer_size): 18944 bytes */
   rt_dma_id_t in_dma = 0;
-  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -357,7 +354,14 @@ static void node2_conv2(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N2_COUT * 2));
-  w_dma = n2_fetch_w(w, l1_w[0], 0);
+  /* All weights, rearranged per K_in tile j as [j][COUT][kin][k][k]. */
+  for (int j = 0; j < N2_NKIN; j++) {
+    const int c0 = j * N2_KIN_T;
+    const int cn = net_min(N2_KIN_T, N2_CIN - c0);
+    net_wait(ctx, rt_dma_l2_to_l1_2d(l1_w + (int32_t)j * N2_COUT * N2_KIN_T * N2_KK, w + c0 * N2_KK,
+                                (uint32_t)(N2_COUT * cn * N2_KK * 2), N2_CIN * N2_KK * 2,
+                                (uint32_t)(cn * N2_KK * 2)));
+  }
   in_dma = n2_fetch_in(in, l1_in[0], 0);
   for (int a = 0; a < N2_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
@@ -377,10 +381,8 @@ static void node2_conv2(void* arg) {
         /* This step's input tile; the next one loads while the cores compute. */
         net_wait(ctx, in_dma);
         if (s + 1 < N2_STEPS) in_dma = n2_fetch_in(in, l1_in[(s + 1) & 1], s + 1);
-        net_wait(ctx, w_dma);
-        if (s + 1 < N2_STEPS) w_dma = n2_fetch_w(w, l1_w[(s + 1) & 1], s + 1);
         args.in = l1_in[s & 1];
-        args.w = l1_w[s & 1];
+        args.w = l1_w + (int32_t)j * N2_COUT * N2_KIN_T * N2_KK;
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
@@ -422,7 +424,7 @@ static void node2_conv2(void* arg) {
 }
 
 /* ---- node 3 "conv3": set_bias + conv 3x3/1 pad 1, 32x25x25 -> 32x25x25
- * Tiling: feature h=25/1 kin=5/7 kout=8/4 w=per_step (output channels over the cores), 51936 bytes of L1.
+ * Tiling: spatial h=13/2 kin=7/5 kout=16/2 w=per_step (output rows over the cores), 53520 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N3_CIN 32 /* input channels */
 #define N3_H 25 /* input rows */
@@ -432,29 +434,32 @@ static void node2_conv2(void* arg) {
 #define N3_WO 25 /* output columns */
 #define N3_WC 25 /* conv output columns (before pooling) */
 #define N3_KK 9 /* taps per filter */
-#define N3_KIN_T 5 /* input channels per K_in tile */
-#define N3_NKIN 7 /* K_in tiles */
-#define N3_KOUT_T 8 /* output channels per K_out tile */
-#define N3_NKOUT 4 /* K_out tiles */
-#define N3_NH 1 /* row tiles */
-#define N3_STEPS 28 /* NKOUT * NH * NKIN */
-#define N3_L1_BYTES 51936 /* L1 block of this node */
+#define N3_KIN_T 7 /* input channels per K_in tile */
+#define N3_NKIN 5 /* K_in tiles */
+#define N3_KOUT_T 16 /* output channels per K_out tile */
+#define N3_NKOUT 2 /* K_out tiles */
+#define N3_NH 2 /* row tiles */
+#define N3_STEPS 20 /* NKOUT * NH * NKIN */
+#define N3_L1_BYTES 53520 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n3_rows[N3_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 25, 1, 1, 25, 0, 25},
+  {0, 14, 1, 0, 13, 0, 13},
+  {12, 13, 0, 1, 12, 13, 12},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
+ * of in_rows * W pixels, H * W pixels apart in L2. */
 static rt_dma_id_t n3_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N3_NKIN) % N3_NH;
   const int c0 = (s % N3_NKIN) * N3_KIN_T;
   const int cn = net_min(N3_KIN_T, N3_CIN - c0);
   const net_rows_t* r = &n3_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N3_H + r->in_y0) * N3_W;
-  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N3_H * N3_W * 2));
+  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N3_W * 2), N3_H * N3_W * 2,
+                          (uint32_t)(r->in_rows * N3_W * 2));
 }
 
 /* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
@@ -476,11 +481,11 @@ static void node3_conv3(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV3_PARAMS + 18432); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV3); /* conv3, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N3_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 6256)}; /* input tile [kin][rows][w]: 6256 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 12512), (int16_t*)(l1 + 13232)}; /* weights of a step [kout][kin][k][k]: 720 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 13952); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 14016), (int16_t*)(l1 + 24016)}; /* output tile [kout][rows][w]: 10000 bytes, double-buffered */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34016); /* kernel scratch (bk_conv_buffer_size): 17920 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 4904)}; /* input tile [kin][rows][w]: 4904 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 9808), (int16_t*)(l1 + 11824)}; /* weights of a step [kout][kin][k][k]: 2016 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 13840); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 13904), (int16_t*)(l1 + 24304)}; /* output tile [kout][rows][w]: 10400 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 34704); /* kernel scratch (bk_conv_buffer_size): 18816 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -532,7 +537,7 @@ static void node3_conv3(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N3_NKIN - 1);
         args.relu = 0;
@@ -542,7 +547,9 @@ static void node3_conv3(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N3_HO * N3_WO, y, (uint32_t)(on * N3_HO * N3_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N3_HO + r->out_y0) * N3_WO, y,
+                                    (uint32_t)(on * r->out_rows * N3_WO * 2), N3_HO * N3_WO * 2,
+                                    (uint32_t)(r->out_rows * N3_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -553,7 +560,7 @@ static void node3_conv3(void* arg) {
 }
 
 /* ---- node 4 "conv4": set_bias + conv 1x1/2 pad 0, 32x50x50 -> 32x25x25
- * Tiling: spatial h=7/4 kin=16/2 kout=16/2 w=per_step (output rows over the cores), 53888 bytes of L1.
+ * Tiling: spatial h=4/7 kin=32/1 kout=16/2 w=per_kout (output rows over the cores), 53312 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N4_CIN 32 /* input channels */
 #define N4_H 50 /* input rows */
@@ -563,22 +570,25 @@ static void node3_conv3(void* arg) {
 #define N4_WO 25 /* output columns */
 #define N4_WC 25 /* conv output columns (before pooling) */
 #define N4_KK 1 /* taps per filter */
-#define N4_KIN_T 16 /* input channels per K_in tile */
-#define N4_NKIN 2 /* K_in tiles */
+#define N4_KIN_T 32 /* input channels per K_in tile */
+#define N4_NKIN 1 /* K_in tiles */
 #define N4_KOUT_T 16 /* output channels per K_out tile */
 #define N4_NKOUT 2 /* K_out tiles */
-#define N4_NH 4 /* row tiles */
-#define N4_STEPS 16 /* NKOUT * NH * NKIN */
-#define N4_L1_BYTES 53888 /* L1 block of this node */
+#define N4_NH 7 /* row tiles */
+#define N4_STEPS 14 /* NKOUT * NH * NKIN */
+#define N4_L1_BYTES 53312 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n4_rows[N4_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 13, 0, 0, 7, 0, 7},
-  {14, 13, 0, 0, 7, 7, 7},
-  {28, 13, 0, 0, 7, 14, 7},
-  {42, 7, 0, 0, 4, 21, 4},
+  {0, 7, 0, 0, 4, 0, 4},
+  {8, 7, 0, 0, 4, 4, 4},
+  {16, 7, 0, 0, 4, 8, 4},
+  {24, 7, 0, 0, 4, 12, 4},
+  {32, 7, 0, 0, 4, 16, 4},
+  {40, 7, 0, 0, 4, 20, 4},
+  {48, 1, 0, 0, 1, 24, 1},
 };
 
 /* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
@@ -593,15 +603,11 @@ static rt_dma_id_t n4_fetch_in(const int16_t* in, int16_t* dst, int s) {
                           (uint32_t)(r->in_rows * N4_W * 2));
 }
 
-/* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
- * CIN * KK taps apart in L2. */
-static rt_dma_id_t n4_fetch_w(const int16_t* w, int16_t* dst, int s) {
-  const int o0 = (s / (N4_NH * N4_NKIN)) * N4_KOUT_T;
-  const int on = net_min(N4_KOUT_T, N4_COUT - o0);
-  const int c0 = (s % N4_NKIN) * N4_KIN_T;
-  const int cn = net_min(N4_KIN_T, N4_CIN - c0);
-  return rt_dma_l2_to_l1_2d(dst, w + ((int32_t)o0 * N4_CIN + c0) * N4_KK, (uint32_t)(on * cn * N4_KK * 2),
-                          N4_CIN * N4_KK * 2, (uint32_t)(cn * N4_KK * 2));
+/* Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2). */
+static rt_dma_id_t n4_fetch_w(const int16_t* w, int16_t* dst, int a) {
+  const int c0 = a * N4_KOUT_T;
+  const int cn = net_min(N4_KOUT_T, N4_COUT - c0);
+  return rt_dma_l2_to_l1(dst, w + (int32_t)c0 * N4_CIN * N4_KK, (uint32_t)(cn * N4_CIN * N4_KK * 2));
 }
 
 /* Node 4 "conv4" on cluster core 0. */
@@ -612,10 +618,10 @@ static void node4_conv4(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV4_PARAMS + 2048); /* bias [32] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV4); /* conv4, 32x25x25 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N4_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 20800)}; /* input tile [kin][rows][w]: 20800 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 41600), (int16_t*)(l1 + 42112)}; /* weights of a step [kout][kin][k][k]: 512 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 42624); /* bias [cout]: 64 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 42688), (int16_t*)(l1 + 48288)}; /* output tile [kout][rows][w]: 5600 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 22400)}; /* input tile [kin][rows][w]: 22400 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 44800), (int16_t*)(l1 + 45824)}; /* weights of a K_out tile [kout][cin][k][k]: 1024 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 46848); /* bias [cout]: 64 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 46912), (int16_t*)(l1 + 50112)}; /* output tile [kout][rows][w]: 3200 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -631,6 +637,9 @@ static void node4_conv4(void* arg) {
     /* K_out tiles: output channels [o0, o0 + on) */
     const int o0 = a * N4_KOUT_T;
     const int on = net_min(N4_KOUT_T, N4_COUT - o0);
+    /* This tile's weights; the next tile's load while this one computes. */
+    net_wait(ctx, w_dma);
+    if (a + 1 < N4_NKOUT) w_dma = n4_fetch_w(w, l1_w[(a + 1) & 1], a + 1);
     for (int t = 0; t < N4_NH; t++) {
       /* Row tiles */
       const net_rows_t* r = &n4_rows[t];
@@ -645,10 +654,8 @@ static void node4_conv4(void* arg) {
         /* This step's input tile; the next one loads while the cores compute. */
         net_wait(ctx, in_dma);
         if (s + 1 < N4_STEPS) in_dma = n4_fetch_in(in, l1_in[(s + 1) & 1], s + 1);
-        net_wait(ctx, w_dma);
-        if (s + 1 < N4_STEPS) w_dma = n4_fetch_w(w, l1_w[(s + 1) & 1], s + 1);
         args.in = l1_in[s & 1];
-        args.w = l1_w[s & 1];
+        args.w = l1_w[a & 1];
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
@@ -794,7 +801,7 @@ static void node6_relu2(void* arg) {
 }
 
 /* ---- node 7 "conv5": set_bias + conv 3x3/2 pad 1 + relu, 32x25x25 -> 64x13x13
- * Tiling: feature h=13/1 kin=3/11 kout=64/1 w=per_step (output channels over the cores), 49424 bytes of L1.
+ * Tiling: spatial h=7/2 kin=8/4 kout=32/2 w=per_step (output rows over the cores), 51648 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N7_CIN 32 /* input channels */
 #define N7_H 25 /* input rows */
@@ -804,29 +811,32 @@ static void node6_relu2(void* arg) {
 #define N7_WO 13 /* output columns */
 #define N7_WC 13 /* conv output columns (before pooling) */
 #define N7_KK 9 /* taps per filter */
-#define N7_KIN_T 3 /* input channels per K_in tile */
-#define N7_NKIN 11 /* K_in tiles */
-#define N7_KOUT_T 64 /* output channels per K_out tile */
-#define N7_NKOUT 1 /* K_out tiles */
-#define N7_NH 1 /* row tiles */
-#define N7_STEPS 11 /* NKOUT * NH * NKIN */
-#define N7_L1_BYTES 49424 /* L1 block of this node */
+#define N7_KIN_T 8 /* input channels per K_in tile */
+#define N7_NKIN 4 /* K_in tiles */
+#define N7_KOUT_T 32 /* output channels per K_out tile */
+#define N7_NKOUT 2 /* K_out tiles */
+#define N7_NH 2 /* row tiles */
+#define N7_STEPS 16 /* NKOUT * NH * NKIN */
+#define N7_L1_BYTES 51648 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n7_rows[N7_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 25, 1, 1, 13, 0, 13},
+  {0, 14, 1, 0, 7, 0, 7},
+  {13, 12, 0, 1, 6, 7, 6},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
+ * of in_rows * W pixels, H * W pixels apart in L2. */
 static rt_dma_id_t n7_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N7_NKIN) % N7_NH;
   const int c0 = (s % N7_NKIN) * N7_KIN_T;
   const int cn = net_min(N7_KIN_T, N7_CIN - c0);
   const net_rows_t* r = &n7_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N7_H + r->in_y0) * N7_W;
-  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N7_H * N7_W * 2));
+  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N7_W * 2), N7_H * N7_W * 2,
+                          (uint32_t)(r->in_rows * N7_W * 2));
 }
 
 /* Starts the DMA of step s's weights [kout][kin][k][k]: kout lines of kin * KK taps,
@@ -848,11 +858,11 @@ static void node7_conv5(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV5_PARAMS + 36864); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV5); /* conv5, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N7_L1_BYTES);
-  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 3752)}; /* input tile [kin][rows][w]: 3752 bytes, double-buffered */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 7504), (int16_t*)(l1 + 10960)}; /* weights of a step [kout][kin][k][k]: 3456 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 14416); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out = (int16_t*)(l1 + 14544); /* output tile [kout][rows][w]: 21632 bytes */
-  uint8_t* const l1_scratch = (uint8_t*)(l1 + 36176); /* kernel scratch (bk_conv_buffer_size): 13248 bytes */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 5600)}; /* input tile [kin][rows][w]: 5600 bytes, double-buffered */
+  int16_t* const l1_w[2] = {(int16_t*)(l1 + 11200), (int16_t*)(l1 + 15808)}; /* weights of a step [kout][kin][k][k]: 4608 bytes, double-buffered */
+  int16_t* const l1_bias = (int16_t*)(l1 + 20416); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 20544), (int16_t*)(l1 + 26368)}; /* output tile [kout][rows][w]: 5824 bytes, double-buffered */
+  uint8_t* const l1_scratch = (uint8_t*)(l1 + 32192); /* kernel scratch (bk_conv_buffer_size): 19456 bytes */
   rt_dma_id_t in_dma = 0;
   rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
@@ -872,7 +882,7 @@ static void node7_conv5(void* arg) {
       /* Row tiles */
       const net_rows_t* r = &n7_rows[t];
       const int o = a * N7_NH + t; /* output tile */
-      int16_t* const y = l1_out;
+      int16_t* const y = l1_out[o & 1];
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N7_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
@@ -904,7 +914,7 @@ static void node7_conv5(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N7_NKIN - 1);
         args.relu = 1;
@@ -914,7 +924,9 @@ static void node7_conv5(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N7_HO * N7_WO, y, (uint32_t)(on * N7_HO * N7_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N7_HO + r->out_y0) * N7_WO, y,
+                                    (uint32_t)(on * r->out_rows * N7_WO * 2), N7_HO * N7_WO * 2,
+                                    (uint32_t)(r->out_rows * N7_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -925,7 +937,7 @@ static void node7_conv5(void* arg) {
 }
 
 /* ---- node 8 "conv6": set_bias + conv 3x3/1 pad 1, 64x13x13 -> 64x13x13
- * Tiling: feature h=13/1 kin=13/5 kout=16/4 w=per_step (output channels over the cores), 52192 bytes of L1.
+ * Tiling: spatial h=13/1 kin=13/5 kout=16/4 w=per_step (output rows over the cores), 52192 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N8_CIN 64 /* input channels */
 #define N8_H 13 /* input rows */
@@ -1035,7 +1047,7 @@ static void node8_conv6(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N8_NKIN - 1);
         args.relu = 0;
@@ -1056,7 +1068,7 @@ static void node8_conv6(void* arg) {
 }
 
 /* ---- node 9 "conv7": set_bias + conv 1x1/2 pad 0, 32x25x25 -> 64x13x13
- * Tiling: spatial h=13/1 kin=32/1 kout=16/4 w=per_kout (output rows over the cores), 52992 bytes of L1.
+ * Tiling: spatial h=4/4 kin=32/1 kout=64/1 w=resident (output rows over the cores), 39936 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N9_CIN 32 /* input channels */
 #define N9_H 25 /* input rows */
@@ -1068,34 +1080,32 @@ static void node8_conv6(void* arg) {
 #define N9_KK 1 /* taps per filter */
 #define N9_KIN_T 32 /* input channels per K_in tile */
 #define N9_NKIN 1 /* K_in tiles */
-#define N9_KOUT_T 16 /* output channels per K_out tile */
-#define N9_NKOUT 4 /* K_out tiles */
-#define N9_NH 1 /* row tiles */
+#define N9_KOUT_T 64 /* output channels per K_out tile */
+#define N9_NKOUT 1 /* K_out tiles */
+#define N9_NH 4 /* row tiles */
 #define N9_STEPS 4 /* NKOUT * NH * NKIN */
-#define N9_L1_BYTES 52992 /* L1 block of this node */
+#define N9_L1_BYTES 39936 /* L1 block of this node */
 
 /* Row tiles: input rows [in_y0, in_y0 + in_rows), with pad_top / pad_bottom virtual zero
  * rows, give conv_rows rows before pooling and output rows [out_y0, out_y0 + out_rows). */
 static const net_rows_t n9_rows[N9_NH] = {
   /* in_y0, in_rows, pad_top, pad_bottom, conv_rows, out_y0, out_rows */
-  {0, 25, 0, 0, 13, 0, 13},
+  {0, 7, 0, 0, 4, 0, 4},
+  {8, 7, 0, 0, 4, 4, 4},
+  {16, 7, 0, 0, 4, 8, 4},
+  {24, 1, 0, 0, 1, 12, 1},
 };
 
-/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t). */
+/* Starts the DMA of step s's input tile (K_in tile j, rows of row tile t): cn lines
+ * of in_rows * W pixels, H * W pixels apart in L2. */
 static rt_dma_id_t n9_fetch_in(const int16_t* in, int16_t* dst, int s) {
   const int t = (s / N9_NKIN) % N9_NH;
   const int c0 = (s % N9_NKIN) * N9_KIN_T;
   const int cn = net_min(N9_KIN_T, N9_CIN - c0);
   const net_rows_t* r = &n9_rows[t];
   const int16_t* src = in + ((int32_t)c0 * N9_H + r->in_y0) * N9_W;
-  return rt_dma_l2_to_l1(dst, src, (uint32_t)(cn * N9_H * N9_W * 2));
-}
-
-/* Starts the DMA of K_out tile a's weights [kout][CIN][k][k] (contiguous in L2). */
-static rt_dma_id_t n9_fetch_w(const int16_t* w, int16_t* dst, int a) {
-  const int c0 = a * N9_KOUT_T;
-  const int cn = net_min(N9_KOUT_T, N9_COUT - c0);
-  return rt_dma_l2_to_l1(dst, w + (int32_t)c0 * N9_CIN * N9_KK, (uint32_t)(cn * N9_CIN * N9_KK * 2));
+  return rt_dma_l2_to_l1_2d(dst, src, (uint32_t)(cn * r->in_rows * N9_W * 2), N9_H * N9_W * 2,
+                          (uint32_t)(r->in_rows * N9_W * 2));
 }
 
 /* Node 9 "conv7" on cluster core 0. */
@@ -1106,12 +1116,11 @@ static void node9_conv7(void* arg) {
   const int16_t* bias = (const int16_t*)(ctx->l2 + DRONET_L2_CONV7_PARAMS + 4096); /* bias [64] */
   int16_t* out = (int16_t*)(ctx->l2 + DRONET_L2_CONV7); /* conv7, 64x13x13 */
   uint8_t* const l1 = (uint8_t*)rt_l1_alloc(N9_L1_BYTES);
-  int16_t* const l1_in = (int16_t*)(l1 + 0); /* input tile [kin][rows][w]: 40000 bytes */
-  int16_t* const l1_w[2] = {(int16_t*)(l1 + 40000), (int16_t*)(l1 + 41024)}; /* weights of a K_out tile [kout][cin][k][k]: 1024 bytes, double-buffered */
-  int16_t* const l1_bias = (int16_t*)(l1 + 42048); /* bias [cout]: 128 bytes */
-  int16_t* const l1_out[2] = {(int16_t*)(l1 + 42176), (int16_t*)(l1 + 47584)}; /* output tile [kout][rows][w]: 5408 bytes, double-buffered */
+  int16_t* const l1_in[2] = {(int16_t*)(l1 + 0), (int16_t*)(l1 + 11200)}; /* input tile [kin][rows][w]: 11200 bytes, double-buffered */
+  int16_t* const l1_w = (int16_t*)(l1 + 22400); /* weights, all of them, [kin tile][cout][kin][k][k]: 4096 bytes */
+  int16_t* const l1_bias = (int16_t*)(l1 + 26496); /* bias [cout]: 128 bytes */
+  int16_t* const l1_out[2] = {(int16_t*)(l1 + 26624), (int16_t*)(l1 + 33280)}; /* output tile [kout][rows][w]: 6656 bytes, double-buffered */
   rt_dma_id_t in_dma = 0;
-  rt_dma_id_t w_dma = 0;
   rt_dma_id_t out_dma[2] = {0, 0};
   int out_busy[2] = {0, 0};
   bk_conv_args_t args;
@@ -1119,15 +1128,12 @@ static void node9_conv7(void* arg) {
 
   /* Before the first step: bias, resident weights, the first input tile and weights. */
   net_wait(ctx, rt_dma_l2_to_l1(l1_bias, bias, N9_COUT * 2));
-  w_dma = n9_fetch_w(w, l1_w[0], 0);
-  net_wait(ctx, n9_fetch_in(in, l1_in, 0));
+  net_wait(ctx, rt_dma_l2_to_l1(l1_w, w, N9_COUT * N9_CIN * N9_KK * 2));
+  in_dma = n9_fetch_in(in, l1_in[0], 0);
   for (int a = 0; a < N9_NKOUT; a++) {
     /* K_out tiles: output channels [o0, o0 + on) */
     const int o0 = a * N9_KOUT_T;
     const int on = net_min(N9_KOUT_T, N9_COUT - o0);
-    /* This tile's weights; the next tile's load while this one computes. */
-    net_wait(ctx, w_dma);
-    if (a + 1 < N9_NKOUT) w_dma = n9_fetch_w(w, l1_w[(a + 1) & 1], a + 1);
     for (int t = 0; t < N9_NH; t++) {
       /* Row tiles */
       const net_rows_t* r = &n9_rows[t];
@@ -1136,10 +1142,14 @@ static void node9_conv7(void* arg) {
       if (out_busy[o & 1]) net_wait(ctx, out_dma[o & 1]);
       for (int j = 0; j < N9_NKIN; j++) {
         /* K_in tiles: input channels [c0, c0 + cn) */
+        const int s = o * N9_NKIN + j; /* step */
         const int c0 = j * N9_KIN_T;
         const int cn = net_min(N9_KIN_T, N9_CIN - c0);
-        args.in = l1_in;
-        args.w = l1_w[a & 1];
+        /* This step's input tile; the next one loads while the cores compute. */
+        net_wait(ctx, in_dma);
+        if (s + 1 < N9_STEPS) in_dma = n9_fetch_in(in, l1_in[(s + 1) & 1], s + 1);
+        args.in = l1_in[s & 1];
+        args.w = l1_w + (int32_t)j * N9_COUT * N9_KIN_T * N9_KK;
         args.bias = l1_bias + o0;
         args.out = y;
         args.acc = NULL;
@@ -1168,7 +1178,9 @@ static void node9_conv7(void* arg) {
         net_fork(ctx, bk_conv_q16, &args);
       }
       /* Output tile (a, t) back to L2. */
-      out_dma[o & 1] = rt_dma_l1_to_l2(out + (int32_t)o0 * N9_HO * N9_WO, y, (uint32_t)(on * N9_HO * N9_WO * 2));
+      out_dma[o & 1] = rt_dma_l1_to_l2_2d(out + ((int32_t)o0 * N9_HO + r->out_y0) * N9_WO, y,
+                                    (uint32_t)(on * r->out_rows * N9_WO * 2), N9_HO * N9_WO * 2,
+                                    (uint32_t)(r->out_rows * N9_WO * 2));
       out_busy[o & 1] = 1;
     }
   }
@@ -1283,7 +1295,7 @@ static void node11_relu3(void* arg) {
 }
 
 /* ---- node 12 "conv8": set_bias + conv 3x3/2 pad 1 + relu, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=8/8 kout=64/2 w=per_step (output channels over the cores), 55072 bytes of L1.
+ * Tiling: spatial h=7/1 kin=8/8 kout=64/2 w=per_step (output rows over the cores), 55072 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N12_CIN 64 /* input channels */
 #define N12_H 13 /* input rows */
@@ -1393,7 +1405,7 @@ static void node12_conv8(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N12_NKIN - 1);
         args.relu = 1;
@@ -1414,7 +1426,7 @@ static void node12_conv8(void* arg) {
 }
 
 /* ---- node 13 "conv9": set_bias + conv 3x3/1 pad 1, 128x7x7 -> 128x7x7
- * Tiling: feature h=7/1 kin=13/10 kout=32/4 w=per_step (output channels over the cores), 52560 bytes of L1.
+ * Tiling: spatial h=7/1 kin=13/10 kout=32/4 w=per_step (output rows over the cores), 52560 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N13_CIN 128 /* input channels */
 #define N13_H 7 /* input rows */
@@ -1524,7 +1536,7 @@ static void node13_conv9(void* arg) {
         args.pad_right = 1;
         args.shift = 14;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N13_NKIN - 1);
         args.relu = 0;
@@ -1545,7 +1557,7 @@ static void node13_conv9(void* arg) {
 }
 
 /* ---- node 14 "conv10": set_bias + conv 1x1/2 pad 0, 64x13x13 -> 128x7x7
- * Tiling: feature h=7/1 kin=64/1 kout=64/2 w=per_kout (output channels over the cores), 50816 bytes of L1.
+ * Tiling: spatial h=7/1 kin=64/1 kout=64/2 w=per_kout (output rows over the cores), 50816 bytes of L1.
  * Steps: K_out tile a, row tile t, K_in tile j (innermost); s = (a * NH + t) * NKIN + j. */
 #define N14_CIN 64 /* input channels */
 #define N14_H 13 /* input rows */
@@ -1647,7 +1659,7 @@ static void node14_conv10(void* arg) {
         args.pad_right = 0;
         args.shift = 12;
         args.mode = BK_MODE_PER_INPUT_CHANNEL;
-        args.scheme = BK_SCHEME_FEATURE;
+        args.scheme = BK_SCHEME_SPATIAL;
         args.first = (uint8_t)(j == 0);
         args.last = (uint8_t)(j == N14_NKIN - 1);
         args.relu = 0;
