@@ -109,17 +109,26 @@ TEST(Tiling, DeterministicAndIndependentOfOtherNodes) {
   EXPECT_EQ(alone.best.label(), a.nodes[8].best.label());
 }
 
-TEST(Tiling, DroNetUsesBothSchemesAndFitsTheDefaultBudget) {
+// Which scheme wins is the cost model's call (with the checked-in table every DroNet conv
+// runs spatial); the search weighs both for every conv whose whole maps fit L1 (all but
+// conv1, 200x200).
+TEST(Tiling, DroNetWeighsBothSchemesAndFitsTheDefaultBudget) {
   const Graph g = dronet();
   TilingPlan p;
   std::string err;
   ASSERT_TRUE(tile_graph(g, TilingOptions{}, &p, &err)) << err;
   EXPECT_LE(p.l1_peak(), kDefaultL1Budget);
   EXPECT_EQ(kDefaultL1Budget, RT_L1_HEAP_SIZE);
-  int feature = 0;
-  for (const NodeTiling& n : p.nodes)
-    if (n.nk.kind == OpKind::kConv && n.best.scheme == Scheme::kFeature) ++feature;
-  EXPECT_GT(feature, 0);
+  for (const NodeTiling& n : p.nodes) {
+    if (n.nk.kind != OpKind::kConv) continue;
+    int schemes[2] = {0, 0};
+    for (const Tiling& t : n.candidates) ++schemes[t.scheme == Scheme::kFeature];
+    const std::string& name = g.nodes[size_t(n.nk.node)].name;
+    EXPECT_GT(schemes[0], 0) << name;
+    if (name != "conv1") {
+      EXPECT_GT(schemes[1], 0) << name;
+    }
+  }
 }
 
 // A measurer that "measures" a fixed function of the tiling, so the choice is known.
@@ -230,7 +239,7 @@ TEST(CostTable, SourceRoundTripsTheCheckedInTable) {
   EXPECT_NE(src.find("t.dma_per_byte = "), std::string::npos);
   // Every mode has a coefficient row.
   for (Mode m : {Mode::kPerInputChannel, Mode::kInt32})
-    for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, 1, 2, m).mode, m);
+    for (int k : {1, 3, 5}) EXPECT_EQ(conv_coef(t, k, 1, 2, 0, m).mode, m);
 }
 
 TEST(CostTable, SourceHoldsTheRowsOfOtherOps) {
