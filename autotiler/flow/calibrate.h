@@ -1,8 +1,9 @@
 // `autotiler calibrate`: measures the cost model's constants on gap8-emu. Two fixed
 // calibration graphs (one per arithmetic mode; every node-kernel kind, kernel sizes 1, 3, 5,
 // strides 1 and 2, fused pooling, a one-channel input) run with several tilings per node
-// (the K best candidates, under two L1 budgets); every layer gives one sample, and a
-// least-squares fit per coefficient row (tiling/cost_model.h) turns them into a CostTable.
+// (the K best candidates, under two L1 budgets), with the extra graphs and a seeded spread
+// of single conv layers (spread_conv); every layer gives one sample, and a least-squares
+// fit per coefficient row (tiling/cost_model.h) turns them into a CostTable.
 // The emulator is deterministic, so the same tree gives the same table.
 #pragma once
 

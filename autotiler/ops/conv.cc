@@ -278,7 +278,6 @@ class ConvOp final : public OpDef {
     call.pad_left = call.pad_right = nk.pad;
     call.pool_k = nk.pool_k;
     call.pool_stride = nk.pool_stride;
-    call.int32 = nk.mode == Mode::kInt32;
     call.feature = st.scheme == Scheme::kFeature;
     call.first = call.last = st.kin_n == nk.in.c;
     call.cores = st.cores;

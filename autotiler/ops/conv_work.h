@@ -17,7 +17,7 @@ struct ConvCall {
   int cin = 1, in_h = 1, in_w = 1, cout = 1, out_h = 1, out_w = 1;
   int k = 1, stride = 1, pad_top = 0, pad_bottom = 0, pad_left = 0, pad_right = 0;
   int pool_k = 0, pool_stride = 0;
-  bool int32 = false, feature = false, first = true, last = true;
+  bool feature = false, first = true, last = true;
   int cores = 8;
 };
 
