@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <set>
 
 #include "flow/compile.h"
 #include "flow/run.h"
@@ -65,6 +66,73 @@ std::string calibration_graph(const std::string& mode) {
   return y;
 }
 
+SpreadConv spread_conv(uint32_t seed) {
+  uint64_t s = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto pick = [&](int n) {
+    s ^= s << 13, s ^= s >> 7, s ^= s << 17;
+    return int(s % uint64_t(n));
+  };
+  static const int ks[] = {1, 3, 5};
+  static const int cins[] = {1, 2, 3, 4, 5, 7, 8, 12, 16, 24, 32, 48, 64, 96, 128};
+  static const int couts[] = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 128};
+  static const int cores[] = {8, 8, 8, 4, 2};
+  const int k = ks[pick(3)], stride = 1 + pick(2);
+  const int cin = cins[pick(15)];
+  int cout = couts[pick(13)];
+  const bool pool = pick(4) == 0, relu = pick(2) == 0, i32 = pick(2) == 0;
+  const int pad = pick(3) == 0 ? 0 : k / 2;
+  const bool large = pick(2) == 0;
+  int hw = large ? 24 + 8 * pick(10) : 4 + pick(13);
+  auto out = [&](int h) { return (h + 2 * pad - k) / stride + 1; };
+  // Bounded work (an emulator run of seconds) and a pooled layer's whole-channel input
+  // rows within L1.
+  auto fits = [&](int h) {
+    const int64_t o = out(h);
+    if (pool && int64_t(cin) * (k + stride) * h * 2 > 16 * 1024) return false;
+    if ((int64_t(cin) * h * h + cout * o * o) * 2 > 192 * 1024) return false;
+    return int64_t(cout) * o * o * cin * k * k <= 4000000;
+  };
+  // The weights whole in L2 with room to spare, and the maps too.
+  while (cout > 1 && int64_t(cout) * cin * k * k * 2 > 160 * 1024) cout /= 2;
+  while (hw > 4 && !fits(hw)) hw -= hw > 16 ? 8 : 2;
+  while (out(hw) < (pool ? 2 : 1)) ++hw;
+  SpreadConv c;
+  c.cores = cores[pick(5)];
+  std::string epi;
+  if (relu) epi += "relu";
+  if (pool) epi += std::string(epi.empty() ? "" : ", ") + "max_pool: {k: 2, stride: 2}";
+  auto yaml = [&]() {
+    return "name: spread_" + std::to_string(seed) + "\nmode: " +
+           (i32 ? "int32" : "per_input_channel") + "\ninput: {name: x, shape: [" +
+           std::to_string(cin) + ", " + std::to_string(hw) + ", " + std::to_string(hw) +
+           "], frac: 8}\nnodes:\n  - name: conv\n    inputs: [x]\n    output: {name: y, frac: 8}\n"
+           "    prologue: [set_bias]\n    body: [conv: {k: " +
+           std::to_string(k) + ", stride: " + std::to_string(stride) +
+           ", pad: " + std::to_string(pad) + ", out: " + std::to_string(cout) + "}]\n" +
+           (epi.empty() ? "" : "    epilogue: [" + epi + "]\n") +
+           "    weights: {synthetic: {seed: 1, range: [-64, 63]}, frac: 8}\n"
+           "    bias: {synthetic: {seed: 2, range: [-64, 63]}, frac: 8}\noutputs: [y]\n";
+  };
+  // A layer that fits no tiling in L1 (a pooled one keeps its input channels whole) gets
+  // narrower maps, then fewer output channels.
+  for (;;) {
+    c.yaml = yaml();
+    Graph g;
+    TilingPlan plan;
+    TilingOptions o;
+    o.cores = c.cores;
+    std::string err;
+    if (parse_graph_text(c.yaml, "spread.yaml", &g, &err) && tile_graph(g, o, &plan, &err)) break;
+    if (hw > 8 && out(hw - 2) >= (pool ? 2 : 1))
+      hw -= hw > 16 ? 8 : 2;
+    else if (cout > 1)
+      cout /= 2;
+    else
+      break;
+  }
+  return c;
+}
+
 namespace {
 
 struct Sample {
@@ -72,7 +140,9 @@ struct Sample {
   ComputeFeatures f;
   double compute;           // measured cycles in forks
   double overhead;          // measured cycles outside forks, DMA waits and L3
-  double steps, transfers;  // the model's counts
+  double dma_stall;         // measured DMA waits
+  double dma_predicted;     // the model's exposed DMA (engine rates from GAP8.md)
+  double steps, transfers, nodes;  // the model's counts
   double l3_cycles, l3_bytes;
 };
 
@@ -154,9 +224,10 @@ bool fit_row(const std::vector<Sample>& s, int n, const std::vector<double*>& ds
   return true;
 }
 
-// The model's count of steps and of DMA transfers of a tiling: its fixed cost under a table
-// whose only non-zero constant is step, or dma_setup.
-void counts(const NodeKernel& nk, const Tiling& t, int cores, double* steps, double* transfers) {
+// The model's count of steps, of DMA transfers and of node set-ups of a tiling: its fixed
+// cost under a table whose only non-zero constant is step, dma_setup or node.
+void counts(const NodeKernel& nk, const Tiling& t, int cores, double* steps, double* transfers,
+            double* nodes) {
   CostTable one;
   one.step = 1;
   TilingOptions o;
@@ -170,6 +241,11 @@ void counts(const NodeKernel& nk, const Tiling& t, int cores, double* steps, dou
   x = t;
   complete_tiling(nk, o, &x);
   *transfers = x.cost.fixed;
+  one.dma_setup = 0;
+  one.node = 1;
+  x = t;
+  complete_tiling(nk, o, &x);
+  *nodes = x.cost.fixed;
 }
 
 }  // namespace
@@ -181,15 +257,18 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     Graph g;
     TilingPlan plan;
     RunResult run;
+    int cores;
   };
   std::vector<Kept> check_runs;
   struct Set {
     Graph g;
-    bool extra;
+    bool extra;        // parameters from opt.weights_dir and opt.input_path
+    bool two_budgets;  // the default L1 budget and a small one
+    int cores;
   };
   std::vector<Set> sets;
   for (const char* mode : {"per_input_channel", "int32"}) {
-    Set s{Graph{}, false};
+    Set s{Graph{}, false, true, opt.cores};
     if (!parse_graph_text(calibration_graph(mode), std::string("calibrate_") + mode + ".yaml", &s.g,
                           err))
       return false;
@@ -205,14 +284,21 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         std::vector<int> origin;
         g = fuse_int8_epilogues(g, &origin);
       }
-      Set s{with_mode(g, m), true};
+      Set s{with_mode(g, m), true, false, opt.cores};
       s.g.name += m == Mode::kInt32 ? "_int32" : "_per_input_channel";
       sets.push_back(std::move(s));
     }
+  for (uint32_t seed : opt.spread) {
+    const SpreadConv sc = spread_conv(seed);
+    Set s{Graph{}, false, false, sc.cores};
+    if (!parse_graph_text(sc.yaml, "spread_" + std::to_string(seed) + ".yaml", &s.g, err))
+      return false;
+    sets.push_back(std::move(s));
+  }
   // The runs below: per fixed set 2 budgets x plans, per extra set plans, then per round one
   // run of every set.
   int total_runs = 0;
-  for (const Set& s : sets) total_runs += (s.extra ? 1 : 2) * opt.plans + opt.rounds;
+  for (const Set& s : sets) total_runs += (s.two_budgets ? 2 : 1) * opt.plans + opt.rounds;
   // Runs plans [k0, k1) of every node of a set under `table` (nullptr: the checked-in one)
   // and adds their layers to the samples.
   auto sample_set = [&](const Set& set, int64_t budget, const CostTable* table, int k0, int k1,
@@ -220,7 +306,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
     const Graph& g = set.g;
     const std::string mode = g.name;
     TilingOptions to;
-    to.cores = opt.cores;
+    to.cores = set.cores;
     to.l1_budget = budget;
     to.table = table;
     TilingPlan base;
@@ -258,19 +344,21 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         smp.compute = double(l.compute);
         smp.overhead =
             double(l.cycles) - double(l.l3_cycles) - double(l.compute) - double(l.dma_stall);
-        counts(nt.nk, nt.best, opt.cores, &smp.steps, &smp.transfers);
+        smp.dma_stall = double(l.dma_stall);
+        smp.dma_predicted = nt.best.cost.dma_exposed;
+        counts(nt.nk, nt.best, set.cores, &smp.steps, &smp.transfers, &smp.nodes);
         smp.l3_cycles = double(l.l3_cycles);
         const mem::L3Params& l3 = r.compiled.memory.l3[i];
         smp.l3_bytes = double(l3.weights_bytes + l3.bias_bytes);
         samples.push_back(smp);
       }
-      if (keep) check_runs.push_back({g, trial, r});
+      if (keep) check_runs.push_back({g, trial, r, set.cores});
     }
     return true;
   };
   for (const Set& set : sets)
     for (int64_t budget : {kDefaultL1Budget, int64_t(20 * 1024)}) {
-      if (set.extra && budget != kDefaultL1Budget) continue;
+      if (!set.two_budgets && budget != kDefaultL1Budget) continue;
       const bool keep = opt.rounds == 0 && budget == kDefaultL1Budget;  // else the last round's
       if (!sample_set(set, budget, nullptr, 0, 1, keep) ||
           !sample_set(set, budget, nullptr, 1, opt.plans, false))
@@ -280,42 +368,74 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
   auto fit_table = [&]() -> bool {
     CostTable t = default_cost_table();
     // One coefficient row per row the op table gives the samples (a conv row per kernel size,
-    // stride, one-channel class and mode the calibration graphs have), fitted to its samples
-    // in the order the rows first appear.
+    // stride, kernel path and mode the sampled graphs have), fitted to its samples in the
+    // order the rows first appear; and the general rows (conv: per path and mode) fitted to
+    // all their samples. A row sampled on fewer than kMinShapes layer shapes takes its
+    // general row's values: fitted alone it would follow the few shapes it saw.
+    constexpr size_t kMinShapes = 6;
     t.conv.clear();
-    for (const Sample& s : samples) kernel_def(s.nk.kind, s.nk.int8).cost_row(&t, s.nk);
-    std::vector<std::vector<double*>> rows;
-    std::vector<std::vector<Sample>> of_row;
     for (const Sample& s : samples) {
-      const std::vector<double*> r = kernel_def(s.nk.kind, s.nk.int8).cost_row(&t, s.nk);
-      size_t k = 0;
-      while (k < rows.size() && rows[k].front() != r.front()) ++k;
-      if (k == rows.size()) {
-        rows.push_back(r);
-        of_row.emplace_back();
-      }
-      of_row[k].push_back(s);
+      kernel_def(s.nk.kind, s.nk.int8).cost_row(&t, s.nk);
+      kernel_def(s.nk.kind, s.nk.int8).general_cost_row(&t, s.nk);
     }
-    for (size_t k = 0; k < rows.size(); ++k)
-      if (!fit_row(of_row[k], int(rows[k].size()), rows[k])) {
-        *err = std::string("calibration: too few samples for a ") +
-               to_string(of_row[k].front().nk.kind) + " row";
-        return false;
+    struct Row {
+      std::vector<double*> coef, general;
+      std::vector<Sample> samples;
+      std::set<std::string> shapes;
+    };
+    std::vector<Row> rows;
+    auto row_of = [&](const std::vector<double*>& r, const std::vector<double*>& g) -> Row& {
+      for (Row& x : rows)
+        if (x.coef.front() == r.front()) return x;
+      rows.push_back({r, g, {}, {}});
+      return rows.back();
+    };
+    for (const Sample& s : samples) {
+      const OpDef& d = kernel_def(s.nk.kind, s.nk.int8);
+      const std::vector<double*> r = d.cost_row(&t, s.nk), g = d.general_cost_row(&t, s.nk);
+      const std::string shape = to_string(s.nk.in) + to_string(s.nk.out) + " " +
+                                std::to_string(s.nk.k) + "/" + std::to_string(s.nk.stride) + " " +
+                                std::to_string(s.nk.pad) + " " + std::to_string(s.nk.pool_k);
+      for (Row* x : {&row_of(r, g), &row_of(g, g)}) {
+        x->samples.push_back(s);
+        x->shapes.insert(shape);
+        if (r.front() == g.front()) break;
+      }
+    }
+    for (bool general : {true, false})
+      for (Row& x : rows) {
+        if ((x.coef.front() == x.general.front()) != general) continue;
+        if (!general && x.shapes.size() < kMinShapes) {
+          for (size_t i = 0; i < x.coef.size(); ++i) *x.coef[i] = *x.general[i];
+          continue;
+        }
+        if (!fit_row(x.samples, int(x.coef.size()), x.coef)) {
+          if (!general) {
+            for (size_t i = 0; i < x.coef.size(); ++i) *x.coef[i] = *x.general[i];
+            continue;
+          }
+          *err = std::string("calibration: too few samples for a ") +
+                 to_string(x.samples.front().nk.kind) + " row";
+          return false;
+        }
       }
     {
       std::vector<std::vector<double>> X;
       std::vector<double> y, c;
       // Relative to each node's cycles, as the rows (fit_row): the per-step and per-transfer
-      // costs must hold for a small element-wise node as for a large conv.
+      // costs must hold for a small element-wise node as for a large conv. They also take
+      // what the engine rates leave out of the DMA waits (each transfer's latency): the
+      // fitted cycles are all but the compute and the model's exposed DMA.
       for (const Sample& s : samples) {
-        const double total = s.compute + s.overhead;
+        const double total = s.compute + s.overhead + s.dma_stall;
         const double w = total > 0 ? 1.0 / total : 1.0;
-        X.push_back({s.steps * w, s.transfers * w});
-        y.push_back(s.overhead * w);
+        X.push_back({s.steps * w, s.transfers * w, s.nodes * w});
+        y.push_back((s.overhead + s.dma_stall - s.dma_predicted) * w);
       }
-      if (fit(X, y, 2, &c)) {
+      if (fit(X, y, 3, &c)) {
         t.step = c[0];
         t.dma_setup = c[1];
+        t.node = c[2];
       }
       X.clear();
       y.clear();
@@ -351,7 +471,7 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
   }
   for (const Kept& kr : check_runs) {
     TilingOptions o;
-    o.cores = opt.cores;
+    o.cores = kr.cores;
     o.table = &out->table;
     for (size_t i = 0; i < kr.g.nodes.size(); ++i) {
       Tiling x = kr.plan.nodes[i].best;

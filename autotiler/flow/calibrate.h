@@ -1,8 +1,9 @@
 // `autotiler calibrate`: measures the cost model's constants on gap8-emu. Two fixed
 // calibration graphs (one per arithmetic mode; every node-kernel kind, kernel sizes 1, 3, 5,
 // strides 1 and 2, fused pooling, a one-channel input) run with several tilings per node
-// (the K best candidates, under two L1 budgets); every layer gives one sample, and a
-// least-squares fit per coefficient row (tiling/cost_model.h) turns them into a CostTable.
+// (the K best candidates, under two L1 budgets), with the extra graphs and a seeded spread
+// of single conv layers (spread_conv); every layer gives one sample, and a least-squares
+// fit per coefficient row (tiling/cost_model.h) turns them into a CostTable.
 // The emulator is deterministic, so the same tree gives the same table.
 #pragma once
 
@@ -25,6 +26,8 @@ struct CalibrationOptions {
   // the default L1 budget and `plans` candidates; their parameters from weights_dir.
   std::vector<std::string> graphs;
   std::string weights_dir, input_path;
+  // Seeds of spread_conv layers to sample as well (each its own graph, default budget).
+  std::vector<uint32_t> spread;
 };
 
 // One layer of the check run (plan 0, default budget) with the fitted table.
@@ -42,6 +45,17 @@ struct CalibrationResult {
 // The calibration graphs as YAML (synthetic parameters); mode is "per_input_channel" or
 // "int32".
 std::string calibration_graph(const std::string& mode);
+
+// One conv layer of a seeded spread of shapes outside DroNet's, as a graph (synthetic
+// parameters): kernel 1, 3 or 5, stride 1 or 2, 1 to 128 input and output channels (often
+// not a multiple of 4), small and large maps, both modes, with or without a fused ReLU or
+// 2x2/2 max pool, and the core count to tile it for. Calibration samples one range of seeds,
+// the cost model's test another.
+struct SpreadConv {
+  std::string yaml;
+  int cores = 8;
+};
+SpreadConv spread_conv(uint32_t seed);
 
 bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::string* err);
 

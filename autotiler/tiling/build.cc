@@ -128,7 +128,8 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
         const int64_t n = int64_t(po.count) * ph.count * pi.count;
         const int kin_n = kin_is_kout ? po.size : pi.size;
         ComputeFeatures f;
-        const StepWork work{t->scheme, t->cores, po.size, ph.size, rs.conv_rows, in_rows, kin_n};
+        const StepWork work{t->scheme,    t->cores, po.size, ph.size,
+                            rs.conv_rows, in_rows,  kin_n,   t->steps()};
         const double comp = compute(nk, tab, work, &f);
         const Xfer in = xfer(kin_n, int64_t(in_rows) * nk.in.w * eb, in_rows == nk.in.h);
         const Xfer w = xfer(po.size, int64_t(kin_n) * kk * eb, t->n_kin == 1);
@@ -169,7 +170,7 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
       c.dma_exposed += dma(w0);
     transfers += 2;
   }
-  c.fixed += transfers * tab.dma_setup;
+  c.fixed += transfers * tab.dma_setup + tab.node;
   t->cost = c;
 }
 
@@ -197,6 +198,7 @@ void cost_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double
   };
   auto out = [&](size_t k) { return dma_engine_cycles(tab, int64_t(sizes[k]) * 2, 0); };
   if (!sizes.empty()) c.dma_exposed += in(0) + out(sizes.size() - 1);
+  c.fixed += tab.node;
   for (size_t k = 0; k < sizes.size(); ++k) {
     const double comp = fixed + per_elem * ceil_div(sizes[k], t->cores);
     c.dma_exposed += std::max(0.0, in(k + 1) + (k > 0 ? out(k - 1) : 0.0) - comp);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The installed package as another project sees it: `cmake --install` into a temporary
 # prefix, a CMake project of its own (tests/cli/consumer) built with find_package against it
-# and run, the same program built with pkg-config, and the installed commands' --version.
+# and run, the same program built with pkg-config, the installed commands' --version, and
+# `autotiler run` from the moved prefix on the installed runtime, kernels and flow files.
 # Usage: install_test.sh CMAKE BUILD_DIR C_COMPILER VERSION
 set -euo pipefail
 cmake=$1 build=$2 cc=$3 version=$4
@@ -33,4 +34,30 @@ flags=$(PKG_CONFIG_PATH=$prefix/lib/pkgconfig pkg-config --cflags --libs gap8-au
 "$cc" -std=c99 "$here/consumer/relu.c" $flags -o "$tmp/relu_pc"
 out=$("$tmp/relu_pc")
 [[ $out == "0 0 0 0 1 2 3 4" ]] || { echo "FAIL: the pkg-config build printed '$out'"; exit 1; }
-echo "install test: 1 passed, 0 failed"
+# The installed autotiler builds and runs programs from the install tree alone: its flow
+# files name no folder of the build or source tree, and `run` works from a moved prefix with
+# no AT_BUILD_DIR (host; gap8-emu too when the GAP8 side was installed).
+src=$(cd "$here/../.." && pwd)
+share=$prefix/share/gap8-autotiler
+[[ -f $share/autotiler_flow.txt ]] || { echo "FAIL: autotiler_flow.txt not installed"; exit 1; }
+for f in "$share/autotiler_flow.txt" "$share/gap8/autotiler_flow_gap8.txt"; do
+  [[ -f $f ]] || continue
+  if grep -F -e "$(cd "$build" && pwd)" -e "$src" "$f"; then
+    echo "FAIL: $f names the build or source tree"; exit 1
+  fi
+done
+mv "$prefix" "$tmp/moved"
+moved=$tmp/moved
+cp "$here/consumer/tiny.yaml" "$tmp/tiny.yaml"
+targets=(host)
+[[ -f $moved/share/gap8-autotiler/gap8/autotiler_flow_gap8.txt ]] && targets+=(emu)
+for t in "${targets[@]}"; do
+  for api in rt pmsis; do
+    out=$(cd "$tmp" && env -u AT_BUILD_DIR -u AT_GAP8_EMU "$moved/bin/autotiler" run tiny.yaml \
+          --target "$t" --api "$api" 2>&1) ||
+      { echo "$out"; echo "FAIL: installed run --target $t --api $api"; exit 1; }
+    grep -q "bit-exact" <<<"$out" ||
+      { echo "$out"; echo "FAIL: run --target $t --api $api printed no match"; exit 1; }
+  done
+done
+echo "install test: 1 passed, 0 failed (installed run: ${targets[*]})"
