@@ -341,7 +341,9 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
         Sample smp;
         smp.nk = nt.nk;
         smp.f = nt.best.cost.features;
-        smp.compute = double(l.compute);
+        // The fitted rows take what the model leaves them: a pooled split's finish is costed
+        // by the max-pool row (cost_model.h).
+        smp.compute = double(l.compute) - pool_finish_cycles(default_cost_table(), smp.f);
         smp.overhead =
             double(l.cycles) - double(l.l3_cycles) - double(l.compute) - double(l.dma_stall);
         smp.dma_stall = double(l.dma_stall);

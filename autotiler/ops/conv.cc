@@ -265,10 +265,15 @@ class ConvOp final : public OpDef {
   // Compute cycles of one fork on a tile (the slowest core, the fork included); *f gets the
   // fork's counts (ops/conv_work.h). A row tile of several is taken as a middle one (its
   // receptive field whole, no padding rows); K_in tiles of several are partial sums.
+  // A pooled K_in split runs the path of the unpooled tile (conv_work.h), its row too.
   static double conv_compute(const NodeKernel& nk, const CostTable& tab, const StepWork& st,
                              ComputeFeatures* f) {
-    const int path = conv_path(nk);
-    const ConvCoef& c = conv_coef(tab, nk.k, nk.stride, path, layer_variant(nk, path), nk.mode);
+    const bool split = st.kin_n != nk.in.c;
+    NodeKernel unpooled = nk;
+    if (split) unpooled.pool_k = unpooled.pool_stride = 0;
+    const int path = conv_path(unpooled);
+    const ConvCoef& c =
+        conv_coef(tab, nk.k, nk.stride, path, layer_variant(unpooled, path), nk.mode);
     ConvCall call;
     call.path = path;
     call.cin = st.kin_n;
@@ -288,11 +293,17 @@ class ConvOp final : public OpDef {
     call.first = call.last = st.kin_n == nk.in.c;
     call.cores = st.cores;
     *f = conv_work(call);
-    f->v[kMaxFeatures - 1] = 1.0 / double(std::max<int64_t>(1, st.steps));
-    const double coef[kMaxFeatures] = {c.fixed,       c.per_lane,   c.per_out,   c.per_out_cin,
-                                       c.per_in,      c.per_pooled, c.per_w,     c.per_rem_lane,
-                                       c.per_partial, c.per_call,   c.per_setup, c.per_node};
-    return dot(coef, kMaxFeatures, *f);
+    f->v[kConvRowFeatures - 1] = 1.0 / double(std::max<int64_t>(1, st.steps));
+    // The finish runs on the last of a K_in tile's calls: a middle step's share of it.
+    if (split) {
+      ConvCall last = call;
+      last.last = true;
+      f->v[kConvRowFeatures] = pool_finish_reads(last) / double(ceil_div(nk.in.c, st.kin_n));
+    }
+    const double coef[kConvRowFeatures] = {
+        c.fixed,  c.per_lane,     c.per_out,     c.per_out_cin, c.per_in,    c.per_pooled,
+        c.per_w,  c.per_rem_lane, c.per_partial, c.per_call,    c.per_setup, c.per_node};
+    return dot(coef, kConvRowFeatures, *f) + pool_finish_cycles(tab, *f);
   }
 
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {

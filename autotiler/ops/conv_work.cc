@@ -24,6 +24,7 @@ enum F {
   kCalls,
   kSetups,
   kNode,
+  kFinish,
 };
 
 int64_t cdiv(int64_t a, int64_t b) {
@@ -310,7 +311,19 @@ int conv_variant(const ConvCall& c) {
   return c.k == 5 && c.stride == 2 ? 2 : 3;
 }
 
-ComputeFeatures conv_work(const ConvCall& c) {
+double pool_finish_reads(const ConvCall& c) {
+  if (!c.pool_k || (c.first && c.last)) return 0;
+  const int64_t ph = (c.out_h - c.pool_k) / c.pool_stride + 1;
+  const int64_t pw = (c.out_w - c.pool_k) / c.pool_stride + 1;
+  return double(cdiv(int64_t(c.cout) * ph, c.cores) * pw * c.pool_k * c.pool_k);
+}
+
+ComputeFeatures conv_work(const ConvCall& call) {
+  ConvCall c = call;
+  if (c.pool_k && !(c.first && c.last)) {
+    c.pool_k = c.pool_stride = 0;
+    c.last = false;
+  }
   ComputeFeatures f;
   switch (c.path) {
     case kHwc:
@@ -328,6 +341,7 @@ ComputeFeatures conv_work(const ConvCall& c) {
   }
   f.v[kFixed] = 1;
   if (!(c.first && c.last)) f.v[kPartial] = f.v[kOuts];
+  if (call.last) f.v[kFinish] = pool_finish_reads(call);
   return f;
 }
 

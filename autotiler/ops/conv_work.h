@@ -28,7 +28,13 @@ struct ConvCall {
 // written as int32 / state between calls), inner-kernel calls (x their loop trips), set-ups
 // of a run of steps (a block of channels in one compute call, a run kernel's arguments);
 // the last, once per node, is set by the caller (conv_compute: 1 / the node's forks).
+// A pooled call of a K_in split runs the path unpooled with its state in acc, and the last
+// call then pools the finished sums (bk_conv_q16's pool_finish): its counts are the
+// unpooled path's, and pool_finish_reads (a feature past the conv row) the finish's.
 ComputeFeatures conv_work(const ConvCall& c);
+
+// The window reads of a pooled split's finish on the slowest core (its last call).
+double pool_finish_reads(const ConvCall& c);
 
 // The path's form for a call, which its cost row is also keyed by: HWC 0 (padded HWC), 1
 // (1x1, the pixels it reads), 2 (one channel, kx pairs); CHW2 0 (3x3, the V view), 1 (3x3/2

@@ -6,6 +6,10 @@
 
 namespace at {
 
+double pool_finish_cycles(const CostTable& t, const ComputeFeatures& f) {
+  return t.pool_per_out / 4.0 * f.v[kConvRowFeatures];
+}
+
 const CostTable& default_cost_table() {
   static const CostTable table = [] {
     CostTable t;

@@ -43,9 +43,13 @@ struct ConvCoef {
 // the dot product of its coefficient row (ConvCoef in that order; pool: fixed, per_out;
 // relu / add: fixed, per_elem; linear: fixed, per_mac, per_out) with the sums of the
 // per-fork counts over its steps. Calibration fits the rows to measured cycles.
-constexpr int kMaxFeatures = 12;
+// A conv's last feature, past its row, is the window reads of a pooled K_in split's finish
+// (ops/conv_work.h): a loop of the standalone max-pool's form, costed by its row (pool_per_out
+// per 2x2 window), not by the conv row, whose samples rarely hold one.
+constexpr int kMaxFeatures = 13;
+constexpr int kConvRowFeatures = 12;
 struct ComputeFeatures {
-  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  double v[kMaxFeatures] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 struct CostTable {
@@ -69,6 +73,9 @@ struct CostTable {
 
 // The table compiled into the tool (cost_table.inc).
 const CostTable& default_cost_table();
+
+// Cycles of a conv's pooled-split finish (its features past the conv row).
+double pool_finish_cycles(const CostTable& t, const ComputeFeatures& f);
 
 // The coefficient row for a conv of kernel size k, stride s, kernel path (bk_conv_path) and
 // its variant in mode m: the same mode, the same path and variant, its own row (k, s), else
