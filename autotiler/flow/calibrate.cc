@@ -102,8 +102,8 @@ SpreadConv spread_conv(uint32_t seed) {
   if (relu) epi += "relu";
   if (pool) epi += std::string(epi.empty() ? "" : ", ") + "max_pool: {k: 2, stride: 2}";
   auto yaml = [&]() {
-    return "name: spread_" + std::to_string(seed) + "\nmode: " +
-           (i32 ? "int32" : "per_input_channel") + "\ninput: {name: x, shape: [" +
+    return "name: spread_" + std::to_string(seed) +
+           "\nmode: " + (i32 ? "int32" : "per_input_channel") + "\ninput: {name: x, shape: [" +
            std::to_string(cin) + ", " + std::to_string(hw) + ", " + std::to_string(hw) +
            "], frac: 8}\nnodes:\n  - name: conv\n    inputs: [x]\n    output: {name: y, frac: 8}\n"
            "    prologue: [set_bias]\n    body: [conv: {k: " +
@@ -138,10 +138,10 @@ namespace {
 struct Sample {
   NodeKernel nk;
   ComputeFeatures f;
-  double compute;           // measured cycles in forks
-  double overhead;          // measured cycles outside forks, DMA waits and L3
-  double dma_stall;         // measured DMA waits
-  double dma_predicted;     // the model's exposed DMA (engine rates from GAP8.md)
+  double compute;                  // measured cycles in forks
+  double overhead;                 // measured cycles outside forks, DMA waits and L3
+  double dma_stall;                // measured DMA waits
+  double dma_predicted;            // the model's exposed DMA (engine rates from GAP8.md)
   double steps, transfers, nodes;  // the model's counts
   double l3_cycles, l3_bytes;
 };

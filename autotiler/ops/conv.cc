@@ -300,9 +300,9 @@ class ConvOp final : public OpDef {
       last.last = true;
       f->v[kConvRowFeatures] = pool_finish_reads(last) / double(ceil_div(nk.in.c, st.kin_n));
     }
-    const double coef[kConvRowFeatures] = {
-        c.fixed,  c.per_lane,     c.per_out,     c.per_out_cin, c.per_in,    c.per_pooled,
-        c.per_w,  c.per_rem_lane, c.per_partial, c.per_call,    c.per_setup, c.per_node};
+    const double coef[kConvRowFeatures] = {c.fixed,       c.per_lane,   c.per_out,   c.per_out_cin,
+                                           c.per_in,      c.per_pooled, c.per_w,     c.per_rem_lane,
+                                           c.per_partial, c.per_call,   c.per_setup, c.per_node};
     return dot(coef, kConvRowFeatures, *f) + pool_finish_cycles(tab, *f);
   }
 
