@@ -28,5 +28,6 @@ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_CO
 # Only the fuzz targets (and what they link): the rest is covered by the builds above.
 mapfile -t fuzzers < <(ninja -C build-fuzz -t targets all | grep -o '^fuzz_[A-Za-z0-9_]*' | sort -u)
 if ((${#fuzzers[@]})); then cmake --build build-fuzz -j "$(nproc)" --target "${fuzzers[@]}"; fi
-scripts/fuzz.sh build-fuzz "${AT_FUZZ_SECONDS:-30}"
+# 15 s a target: a smoke run on every CI build (scripts/fuzz.sh DIR SECONDS runs longer ones).
+scripts/fuzz.sh build-fuzz "${AT_FUZZ_SECONDS:-15}"
 stage "done"
