@@ -45,11 +45,13 @@ at_warnings(test_quant_cli)
 gtest_discover_tests(test_quant_cli)
 
 # PULP-DroNet v2 in int8 through the code generator, bit-exact on the host and gap8-emu.
+# slow: the sanitizer configuration leaves it out (2.5 minutes there, 34 frames through
+# generated code); the int8 code generator runs there in Int8CodegenProperty.
 add_executable(test_int8_dronet_v2_run int8_dronet_v2_run_test.cc)
 target_link_libraries(test_int8_dronet_v2_run PRIVATE at_test_dronet_v2 at_flow at_app GTest::gtest_main)
 target_compile_definitions(test_int8_dronet_v2_run PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 at_warnings(test_int8_dronet_v2_run)
-gtest_discover_tests(test_int8_dronet_v2_run DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_int8_dronet_v2_run DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
 # Random int8 graphs through the code generator, bit-exact on the host and gap8-emu.
 add_executable(test_int8_codegen_property int8_codegen_property_test.cc
