@@ -139,16 +139,30 @@ std::vector<TensorPlan> plan_tensors(const Graph& g, const std::vector<RangeObse
     }
     for (const Op& op : n.ops)
       if (op.stage != Stage::kPrologue) v = op_def(op.kind).nonnegative(op, v);
-    nonneg[t] = v;
+    // int8: a tensor read only by clamps to >= 0 (relu, clip(0, 6)) never shows its negative
+    // values: uint8 (a bit more), and its clamps then run in its producer (tiling/fuse8.h).
+    // Only where the producer requantises (its own scale): the others pass values through.
     const OpDef* body = body_def(n);
+    if (int8 && !v && !readers[t].empty() && body && body->quant_scale == OpDef::QuantScale::kOwn) {
+      bool clamped = true;
+      for (size_t r : readers[t]) {
+        const Node& rn = g.nodes[r];
+        const OpDef* d = body_def(rn);
+        clamped = clamped && d && d->quant_clamps && rn.ops.size() == 1 &&
+                  d->nonnegative(rn.ops[0], false);
+      }
+      v = clamped;
+    }
+    nonneg[t] = v;
     const int first = n.inputs.empty() ? -1 : tensor_index(g, n.inputs[0]);
     const OpDef::QuantScale qs = body ? body->quant_scale : OpDef::QuantScale::kOwn;
     // A clamp whose bounds lie outside its input's range (clip to [-3, -2] of values in
-    // [-1, 1]) makes values the input's scale does not cover: it gets its own scale.
-    const bool outside =
-        first >= 0 && int8 && body && body->quant_clamps &&
-        ranges[t].max_abs() >
-            1.01 * p[size_t(first)].scale * (p[size_t(first)].dtype == DType::kUint8 ? 255 : 127);
+    // [-1, 1]) makes values the input's scale does not cover: it gets its own scale. Measured
+    // on the observed values of both: the input's scale may cover less than its largest
+    // value (the estimator cuts outliers), and a clamp inside the range then saturates the
+    // same outliers in the input's type.
+    const bool outside = first >= 0 && int8 && body && body->quant_clamps &&
+                         ranges[t].max_abs() > 1.01 * ranges[size_t(first)].max_abs();
     if (qs == OpDef::QuantScale::kInput && first >= 0 && !outside) {
       p[t] = p[size_t(first)];
       if (int8) p[t].dtype = v ? DType::kUint8 : DType::kInt8;

@@ -31,8 +31,10 @@ SECTIONS
      lines), so where it lies decides which lines evict each other. The code every program
      runs on the cluster comes first, at addresses that do not depend on the program's own
      code: the basic kernels, the runtime's cluster side (fork, barrier, DMA, L1 allocator,
-     cycle counter) and memset (picolibc's memset.S); then generated code's node functions
-     (node<id>_<name>, one section each with -ffunction-sections) in name order. Two
+     cycle counter), memset and memcpy (generated code copies tables to L1 with it: where
+     its loop lies decides whether each taken branch pays the misaligned-target cycle);
+     then generated code's node functions (node<id>_<name>, one section each with
+     -ffunction-sections) in name order. Two
      programs of one network (the runtime-API and the PMSIS build, whose FC code and API
      wrappers differ) then run the same kernels at the same addresses. */
   .text : {
@@ -45,6 +47,7 @@ SECTIONS
     *librt_gap8.a:console.c.obj(.text.rt_cycles)
     __rt_text_cluster_end = .;
     *libc.a:memset*(.text .text.*)
+    *libc.a:memcpy*(.text .text.*)
     *(SORT_BY_NAME(.text.node*))
     *(.text .text.* .gnu.linkonce.t.*)
   } > L2
