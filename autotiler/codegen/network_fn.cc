@@ -225,7 +225,7 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
     lines(w, api.chunk_var());
     w.line("uint32_t k;");
   }
-  api.cluster_vars(w, chunks);
+  api.cluster_vars(w, chunks || (streaming && use_pre));
   w.line("ctx.l2 = l2;");
   const size_t steps = g.nodes.size();
   auto node_at = [&](size_t step) {
@@ -280,12 +280,16 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
         }
       }
     }
-    if (!chunk) prefetch_next();
     w.line(strf("t1 = %s;", api.cycles()));
     w.line("ctx.dma_stall = 0;");
     w.line("ctx.compute = 0;");
-    if (!chunk) {
+    if (!chunk && next < 0) {
       lines(w, api.cluster_call(c.node_fn[i]));
+    } else if (!chunk) {
+      // The FC issues the next layer's reads while the cluster computes, not before.
+      lines(w, api.cluster_call_async(c.node_fn[i]));
+      prefetch_next();
+      w.line(api.cluster_wait());
     } else {
       const mem::L3Params& l = c.mp.l3[i];
       const std::string& wm = c.buffer_macro[size_t(c.mp.weight_buffer[i])];
