@@ -108,6 +108,29 @@ void emit_rows_table(CWriter& w, const NodeEmit& e) {
   w.close_scope(";");
 }
 
+void emit_pool_head(CWriter& w, const NodeEmit& e) {
+  const NodeKernel& nk = e.nk;
+  const Tiling& t = e.t;
+  const std::string& P = e.P;
+  w.comment(
+      e.title +
+      strf("\nTiling: %s, %lld bytes of L1.", e.label.c_str(), static_cast<long long>(t.l1_bytes)) +
+      "\nSteps: channel tile a, row tile t (innermost); s = a * NH + t.");
+  define(w, P, "C", nk.in.c, "channels");
+  define(w, P, "H", nk.in.h, "input rows");
+  define(w, P, "W", nk.in.w, "input columns");
+  define(w, P, "HO", nk.out.h, "output rows");
+  define(w, P, "WO", nk.out.w, "output columns");
+  define(w, P, "C_T", t.kout_tile, "channels per tile");
+  define(w, P, "NC", t.n_kout, "channel tiles");
+  define(w, P, "NH", t.n_h, "row tiles");
+  define(w, P, "STEPS", t.steps(), "NC * NH");
+  define(w, P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
+  w.blank();
+  emit_rows_table(w, e);
+  w.blank();
+}
+
 bool rows_contiguous(const NodeKernel& nk, const Tiling& t) {
   if (t.n_h != 1) return false;
   return row_span(nk, 0, nk.out.h).in_rows == nk.in.h;

@@ -72,6 +72,9 @@ void emit_l1_buffers(CWriter& w, const Tiling& t);
 std::string l1(const Tiling& t, const std::string& name, const std::string& idx);
 // The row-tile table of a node with rows (net_rows_t <p>_rows[NH]).
 void emit_rows_table(CWriter& w, const NodeEmit& e);
+// A pooling node's head (max-pool, Fixed16 or int8): its comment, the shape and tiling
+// defines and the row-tile table.
+void emit_pool_head(CWriter& w, const NodeEmit& e);
 // Input rows cover the whole map in one piece (a contiguous 1D transfer per channel block).
 bool rows_contiguous(const NodeKernel& nk, const Tiling& t);
 // <p>_fetch_in(in, dst, s): the DMA of step s's input tile, channels [c0, c0 + cn) over

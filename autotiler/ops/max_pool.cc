@@ -162,23 +162,7 @@ class MaxPoolOp final : public OpDef {
     const Tiling& t = e.t;
     const std::string& P = e.P;
     const std::string& p = e.p;
-    w.comment(e.title +
-              strf("\nTiling: %s, %lld bytes of L1.", e.label.c_str(),
-                   static_cast<long long>(t.l1_bytes)) +
-              "\nSteps: channel tile a, row tile t (innermost); s = a * NH + t.");
-    define(w, P, "C", nk.in.c, "channels");
-    define(w, P, "H", nk.in.h, "input rows");
-    define(w, P, "W", nk.in.w, "input columns");
-    define(w, P, "HO", nk.out.h, "output rows");
-    define(w, P, "WO", nk.out.w, "output columns");
-    define(w, P, "C_T", t.kout_tile, "channels per tile");
-    define(w, P, "NC", t.n_kout, "channel tiles");
-    define(w, P, "NH", t.n_h, "row tiles");
-    define(w, P, "STEPS", t.steps(), "NC * NH");
-    define(w, P, "L1_BYTES", t.l1_bytes, "L1 block of this node");
-    w.blank();
-    emit_rows_table(w, e);
-    w.blank();
+    emit_pool_head(w, e);
     emit_fetch_rows(w, e,
                     "Starts the DMA of step s's input tile (channel tile a, rows of row tile t).",
                     {strf("const int c0 = (s / %s_NH) * %s_C_T;", P.c_str(), P.c_str()),
