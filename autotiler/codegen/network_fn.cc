@@ -148,7 +148,10 @@ bool check_streaming(const Graph& g, const TilingPlan& tp, const mem::MemoryPlan
     // Weight rows: a conv's output channels, a linear layer's outputs.
     const Param* wp = g.nodes[n].weights ? &*g.nodes[n].weights : nullptr;
     const int64_t rows = d.weight_rows(nk.out);
-    const int64_t per_out = wp && rows > 0 ? wp->count / rows * dtype_bytes(wp->dtype) : int64_t(0);
+    // int8: the packed bytes of an output channel (its kernel row's layout).
+    const int64_t per_out = !wp || rows <= 0 ? int64_t(0)
+                            : nk.int8        ? mp.l3[n].weights_bytes / rows
+                                             : wp->count / rows * dtype_bytes(wp->dtype);
     if (per_out <= 0 || ws.out_channels_per_chunk <= 0 ||
         ws.out_channels_per_chunk % t.kout_tile != 0 ||
         ws.chunk_bytes != ws.out_channels_per_chunk * per_out ||

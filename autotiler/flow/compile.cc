@@ -100,8 +100,8 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)
       // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole
-      // (int8 weights: whole, their packed layout is not cut in chunks yet).
-      po.out_channel_tile.push_back(op_def(n.nk.kind).streams_weights && !n.nk.int8 &&
+      // (the kernel row says: an int8 linear's packed weights are not cut in chunks yet).
+      po.out_channel_tile.push_back(kernel_def(n.nk.kind, n.nk.int8).streams_weights &&
                                             n.best.wmode != WeightsMode::kResident
                                         ? n.best.kout_tile
                                         : -1);

@@ -108,6 +108,44 @@ TEST_F(Int8DronetV2, EmuBitExactAndAsTheHost) {
   }
 }
 
+// Weights streamed from L3 within 200 KB of L2 (`run --stream --l2-capacity 204800`): the
+// large convs' packed int8 weights in chunks of output channels, each layer's reads issued
+// while the previous layer runs; bit-exact on both targets, the same outputs, the plan's
+// peak within the capacity (docs/int8.md: 155.0 KB, 93% of the L3 time hidden).
+TEST_F(Int8DronetV2, StreamedWeightsWithinTwoHundredKilobytes) {
+  if (!why_.empty()) GTEST_SKIP() << why_;
+  const std::vector<std::string> t2 = set("test_2");
+  ASSERT_FALSE(t2.empty());
+  std::vector<int16_t> x;
+  std::string err;
+  ASSERT_TRUE(ref::load_input(q_->g, t2.front(), &x, &err)) << err;
+  std::vector<OutputValues> first;
+  for (Target target : {Target::kHost, Target::kEmu}) {
+    std::string why;
+    if (target == Target::kEmu && !target_available(target, &why)) GTEST_SKIP() << why;
+    RunOptions o;
+    o.target = target;
+    o.input = &x;
+    o.weights = &q_->w;
+    o.compile.memory.prefetch_weights = true;
+    o.compile.memory.weight_chunk_bytes = 16384;
+    o.compile.memory.l2_capacity = 204800;
+    RunResult r;
+    ASSERT_TRUE(run_graph(q_->g, o, &r, &err)) << err;
+    EXPECT_TRUE(r.bit_exact) << r.mismatches << " mismatches\n" << layer_table(r);
+    EXPECT_LE(r.l2_peak, 204800);
+    int chunked = 0;
+    for (const mem::WeightStream& ws : r.compiled.memory.stream) chunked += ws.chunks > 1;
+    EXPECT_GE(chunked, 2) << "Conv_20's and Conv_23's weights come in chunks";
+    if (first.empty()) {
+      first = r.outputs;
+    } else {
+      ASSERT_EQ(first.size(), r.outputs.size());
+      for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(first[i].values, r.outputs[i].values);
+    }
+  }
+}
+
 // eval's path: the camera application fed test_2's frames by the camera, outputs read back
 // from SPI: the host's per-frame outputs are the integer reference's, gap8-emu's the host's
 // (a few frames there; `autotiler eval --target emu` runs all 34 alike, docs/int8.md).

@@ -81,6 +81,9 @@ class Conv8 final : public OpDef {
     // The clamp takes a Clip too (the int8 fusion, tiling/fuse8.h, moves Clip nodes here).
     epilogues = {OpKind::kRelu, OpKind::kClip, OpKind::kMaxPool};
     has_weights = true;
+    // Packed, an output channel's weights follow the previous one's (<node>_WCO bytes):
+    // chunks of whole K_out tiles are ranges of them.
+    streams_weights = true;
   }
 
   void fuse(const Op& op, NodeKernel* nk) const override {
@@ -301,8 +304,15 @@ class Conv8 final : public OpDef {
       w.open_scope(e.api.fetch_head(p + "_fetch_w", "const int8_t* w, int8_t* dst, int a"));
       w.line(strf("const int c0 = a * %s_KOUT_T;", Pc));
       w.line(strf("const int cn = net_min(%s_KOUT_T, %s_COUT - c0);", Pc, Pc));
-      e.api.fetch_return(w, {true, "dst", strf("w + (int32_t)c0 * %s_WCO", Pc),
-                             strf("(uint32_t)(cn * %s_WCO)", Pc)});
+      // Weight streaming (memory planner): the chunk slot in L2 that holds these channels.
+      const bool chunked = weights_chunked(e.mp, e.n);
+      if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
+      const int ch = chunked ? e.mp.stream[size_t(e.n)].out_channels_per_chunk : 0;
+      const std::string src =
+          chunked
+              ? strf("(const int8_t*)net_chunk(c0 / %d) + (int32_t)(c0 %% %d) * %s_WCO", ch, ch, Pc)
+              : strf("w + (int32_t)c0 * %s_WCO", Pc);
+      e.api.fetch_return(w, {true, "dst", src, strf("(uint32_t)(cn * %s_WCO)", Pc)});
       w.close_scope();
       w.blank();
     }
