@@ -6,9 +6,11 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "app/engine.h"
+#include "codegen/api.h"
 #include "dronet_v2.h"
 #include "flow/run.h"
 #include "flow/toolchain.h"
@@ -142,6 +144,44 @@ TEST_F(Int8DronetV2, StreamedWeightsWithinTwoHundredKilobytes) {
     } else {
       ASSERT_EQ(first.size(), r.outputs.size());
       for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(first[i].values, r.outputs[i].values);
+    }
+  }
+}
+
+// The PMSIS variant (`run --api pmsis`): bit-exact on both targets, every layer's output
+// that of the runtime-API build, and on gap8-emu the frame's cycles within 1% of it
+// (docs/board.md; the layers below 3,000 cycles differ by several percent there).
+TEST_F(Int8DronetV2, PmsisAsTheRuntimeApi) {
+  if (!why_.empty()) GTEST_SKIP() << why_;
+  const std::vector<std::string> t2 = set("test_2");
+  ASSERT_FALSE(t2.empty());
+  std::vector<int16_t> x;
+  std::string err;
+  ASSERT_TRUE(ref::load_input(q_->g, t2.front(), &x, &err)) << err;
+  for (Target target : {Target::kHost, Target::kEmu}) {
+    std::string why;
+    if (target == Target::kEmu && !target_available(target, &why)) GTEST_SKIP() << why;
+    RunResult r[2];
+    for (int k = 0; k < 2; ++k) {
+      RunOptions o;
+      o.target = target;
+      o.input = &x;
+      o.weights = &q_->w;
+      o.compile.api = find_api(k ? "pmsis" : "rt");
+      o.compile.memory.prefetch_weights = true;
+      o.compile.memory.weight_chunk_bytes = 16384;
+      ASSERT_TRUE(run_graph(q_->g, o, &r[k], &err)) << err;
+      EXPECT_TRUE(r[k].bit_exact) << r[k].mismatches << " mismatches\n" << layer_table(r[k]);
+    }
+    ASSERT_EQ(r[0].layers.size(), r[1].layers.size());
+    for (size_t i = 0; i < r[0].layers.size(); ++i)
+      EXPECT_EQ(r[0].layers[i].hash, r[1].layers[i].hash) << r[0].layers[i].name;
+    ASSERT_EQ(r[0].outputs.size(), r[1].outputs.size());
+    for (size_t i = 0; i < r[0].outputs.size(); ++i)
+      EXPECT_EQ(r[0].outputs[i].values, r[1].outputs[i].values);
+    if (target == Target::kEmu) {
+      const double a = double(r[0].total_cycles), b = double(r[1].total_cycles);
+      EXPECT_LT(std::abs(b - a) / a, 0.01) << a << " " << b;
     }
   }
 }
