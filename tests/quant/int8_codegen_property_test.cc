@@ -4,6 +4,8 @@
 // reference (ref/int8_executor.h). 100 graphs on the host, 20 on gap8-emu.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <random>
 
 #include "flow/run.h"
@@ -47,28 +49,38 @@ void quantized_case(uint32_t seed, Quantized* q, std::vector<int16_t>* input) {
   input->assign(xq.begin(), xq.end());
 }
 
-void run_cases(Target target, uint32_t cases) {
+// The ops the cases ran, by name.
+std::set<std::string> run_cases(Target target, uint32_t cases) {
+  std::set<std::string> ops;
   for (uint32_t seed = 1; seed <= cases; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     Quantized q;
     std::vector<int16_t> x;
-    ASSERT_NO_FATAL_FAILURE(quantized_case(seed, &q, &x));
+    quantized_case(seed, &q, &x);
+    if (::testing::Test::HasFatalFailure()) return ops;
+    for (const Node& n : q.g.nodes)
+      for (const Op& op : n.ops) ops.insert(to_string(op.kind));
     RunOptions o;
     o.target = target;
     o.input = &x;
     o.weights = &q.w;
     RunResult r;
     std::string err;
-    ASSERT_TRUE(run_graph(q.g, o, &r, &err)) << err << "\n"
-                                             << test::random_int8_codegen_graph(seed);
-    ASSERT_TRUE(r.reference_checked);
+    const bool ran = run_graph(q.g, o, &r, &err);
+    EXPECT_TRUE(ran) << err << "\n" << test::random_int8_codegen_graph(seed);
+    if (!ran) return ops;
+    EXPECT_TRUE(r.reference_checked);
     EXPECT_TRUE(r.bit_exact) << r.mismatches << " mismatches\n"
                              << layer_table(r) << test::random_int8_codegen_graph(seed);
   }
+  return ops;
 }
 
 TEST(Int8CodegenProperty, HostBitExactWithTheIntegerReference) {
-  run_cases(Target::kHost, 100);
+  const std::set<std::string> ops = run_cases(Target::kHost, 100);
+  for (const char* op : {"conv", "max_pool", "avg_pool", "relu", "clip", "leaky_relu", "sigmoid",
+                         "softmax", "add", "slice", "flatten", "linear", "global_avg_pool"})
+    EXPECT_TRUE(ops.count(op)) << "no case ran " << op;
 }
 
 TEST(Int8CodegenProperty, EmuBitExactWithTheIntegerReference) {

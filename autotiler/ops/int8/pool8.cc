@@ -1,9 +1,11 @@
-// The int8 max_pool kernel row: bk8_pool (BK8_POOL_MAX) on tiles of channels and output
+// The int8 max_pool and avg_pool kernel rows: bk8_pool on tiles of channels and output
 // rows, as the Fixed16 pool (ops/max_pool.cc) with 1-byte values; a fused ReLU / Clip is
-// the clamp.
+// the clamp. The average requantises its int32 window sums by the multipliers of
+// (s_in / s_out) / taps, one per tap count (ref::int8::avg_pool), copied to L1 by the node.
 #include "bk/bk8.h"
 #include "ops/int8/common8.h"
 #include "ops/window.h"
+#include "ref/int8_ops.h"
 #include "tiling/build.h"
 
 namespace at::int8 {
@@ -11,16 +13,18 @@ namespace {
 
 const std::vector<double> kPoolDefaults = {250, 20};  // fixed, per output per core
 
-class MaxPool8 final : public OpDef {
+class Pool8 final : public OpDef {
+  const bool avg_;
+
  public:
-  MaxPool8() : OpDef(OpKind::kMaxPool) {
+  explicit Pool8(OpKind k) : OpDef(k), avg_(k == OpKind::kAvgPool) {
     int8_row = true;
-    stages = op_def(OpKind::kMaxPool).stages;
-    epilogues = op_def(OpKind::kMaxPool).epilogues;
+    stages = op_def(k).stages;
+    epilogues = op_def(k).epilogues;
   }
 
   void fuse(const Op& op, NodeKernel* nk) const override {
-    if (op.kind == OpKind::kMaxPool) {
+    if (op.kind == kind) {
       nk->pool_k = op.kh;
       nk->pool_stride = op.sh;
     } else {
@@ -30,10 +34,12 @@ class MaxPool8 final : public OpDef {
 
   bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) const override {
     for (const Op& op : nd.ops)
-      if (op.kind == OpKind::kMaxPool && !plain_pool(op)) return fail(why, unsupported_pool(op));
-    if (nk->pool_k <= 0 || nk->pool_stride <= 0) return fail(why, "bad max_pool");
-    if (nk->in_scale != nk->out_scale || nk->in_unsigned != nk->out_unsigned)
+      if (op.kind == kind && !plain_pool(op)) return fail(why, unsupported_pool(op));
+    if (nk->pool_k <= 0 || nk->pool_stride <= 0) return fail(why, "bad pooling window");
+    if (!avg_ && (nk->in_scale != nk->out_scale || nk->in_unsigned != nk->out_unsigned))
       return fail(why, "an int8 max_pool keeps its input's type and scale");
+    if (avg_ && !(nk->in_scale > 0 && nk->out_scale > 0))
+      return fail(why, "an int8 avg_pool needs its input's and output's scales");
     return true;
   }
 
@@ -41,16 +47,25 @@ class MaxPool8 final : public OpDef {
     return row_channel_tilings(nk, false);
   }
 
-  static double compute(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
-                        ComputeFeatures* f) {
+  static double compute_rows(const char* row, const NodeKernel& nk, const CostTable& tab,
+                             const StepWork& s, ComputeFeatures* f) {
     const int64_t per_core = s.scheme == Scheme::kFeature
                                  ? int64_t(ceil_div(s.kout_n, s.cores)) * s.out_rows * nk.out.w
                                  : int64_t(s.kout_n) * ceil_div(s.out_rows, s.cores) * nk.out.w;
     *f = ComputeFeatures{};
     f->v[0] = 1;
     f->v[1] = double(per_core);
-    const std::vector<double> c = cost_row8(tab, "int8 max_pool", kPoolDefaults);
+    const std::vector<double> c = cost_row8(tab, row, kPoolDefaults);
     return c[0] + c[1] * double(per_core);
+  }
+
+  static double compute_max(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
+                            ComputeFeatures* f) {
+    return compute_rows("int8 max_pool", nk, tab, s, f);
+  }
+  static double compute_avg(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
+                            ComputeFeatures* f) {
+    return compute_rows("int8 avg_pool", nk, tab, s, f);
   }
 
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
@@ -71,7 +86,14 @@ class MaxPool8 final : public OpDef {
     add_buffer(t, "out", "output tile [c][rows][w] (bytes)",
                int64_t(t->kout_tile) * t->h_tile * nk.out.w, t->steps() > 1 ? 2 : 1);
     t->buffers.back().ctype = ctype(nk.out_unsigned);
-    cost_steps(nk, tab, true, compute, t);
+    if (avg_) {
+      const int64_t counts = int64_t(nk.pool_k) * nk.pool_k + 1;
+      add_buffer(t, "m", "multipliers M[taps] of (s_in / s_out) / taps (int32)", counts * 4, 1);
+      t->buffers.back().ctype = "int32_t";
+      add_buffer(t, "n", "shifts n[taps] (uint8)", counts, 1);
+      t->buffers.back().ctype = "uint8_t";
+    }
+    cost_steps(nk, tab, true, avg_ ? compute_avg : compute_max, t);
     return true;
   }
 
@@ -80,7 +102,7 @@ class MaxPool8 final : public OpDef {
   }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {
-    return cost_row8_ptrs(tab, "int8 max_pool", kPoolDefaults);
+    return cost_row8_ptrs(tab, avg_ ? "int8 avg_pool" : "int8 max_pool", kPoolDefaults);
   }
 
   void emit(CWriter& w, const NodeEmit& e) const override {
@@ -89,6 +111,22 @@ class MaxPool8 final : public OpDef {
     const std::string& P = e.P;
     const std::string& p = e.p;
     emit_pool_head(w, e);
+    if (avg_) {
+      // The window's taps lie inside the map (no padding): only M[k*k] is read, the others
+      // are those of the reference's table.
+      const int kk = nk.pool_k * nk.pool_k;
+      const double ratio = nk.in_scale / nk.out_scale;
+      std::vector<int64_t> mv{0}, nv{0};
+      for (int c = 1; c <= kk; ++c) {
+        const quant::Multiplier m = ref::int8::pool_multiplier(ratio, c);
+        mv.push_back(m.m);
+        nv.push_back(m.n);
+      }
+      emit_array(w, "int32_t", p + "_m", mv,
+                 strf("multipliers M[taps] of (s_in / s_out) / taps = %.9g / taps", ratio));
+      emit_array(w, "uint8_t", p + "_n", nv, "shifts n[taps] (uint8)");
+      w.blank();
+    }
     emit_fetch_rows8(w, e,
                      "Starts the DMA of step s's input tile (channel tile a, rows of row tile t).",
                      {strf("const int c0 = (s / %s_NH) * %s_C_T;", P.c_str(), P.c_str()),
@@ -97,6 +135,11 @@ class MaxPool8 final : public OpDef {
     emit_fn_head(w, e);
     emit_out_and_l1_8(w, e);
     emit_step_state(w, e, {"in_dma"}, "bk8_pool_args_t");
+    if (avg_) {
+      w.line(strf("memcpy(l1_m, %s_m, sizeof %s_m); /* a few words: core 0 copies them */",
+                  p.c_str(), p.c_str()));
+      w.line(strf("memcpy(l1_n, %s_n, sizeof %s_n);", p.c_str(), p.c_str()));
+    }
     if (t.in_resident)
       e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
     else
@@ -117,23 +160,27 @@ class MaxPool8 final : public OpDef {
     }
     w.line(net_wait(e, "out_dma[s & 1]", "if (out_busy[s & 1]) "));
     const bool feature = t.scheme == Scheme::kFeature;
-    emit_bk_call(w, "bk8_pool",
-                 {
-                     {"in", l1(t, "in", "s & 1")},
-                     {"out", "y"},
-                     {"c", "(uint16_t)cn"},
-                     {"in_h", "r->in_rows"},
-                     {"in_w", P + "_W"},
-                     {"out_h", "r->out_rows"},
-                     {"out_w", P + "_WO"},
-                     {"k", std::to_string(nk.pool_k)},
-                     {"stride", std::to_string(nk.pool_stride)},
-                     {"kind", "BK8_POOL_MAX"},
-                     {"in_unsigned", nk.in_unsigned ? "1" : "0"},
-                     {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL"},
-                     {"q.lo", std::to_string(nk.lo)},
-                     {"q.hi", std::to_string(nk.hi)},
-                 });
+    std::vector<BkArg> args = {
+        {"in", l1(t, "in", "s & 1")},
+        {"out", "y"},
+        {"c", "(uint16_t)cn"},
+        {"in_h", "r->in_rows"},
+        {"in_w", P + "_W"},
+        {"out_h", "r->out_rows"},
+        {"out_w", P + "_WO"},
+        {"k", std::to_string(nk.pool_k)},
+        {"stride", std::to_string(nk.pool_stride)},
+        {"kind", avg_ ? "BK8_POOL_AVG" : "BK8_POOL_MAX"},
+        {"in_unsigned", nk.in_unsigned ? "1" : "0"},
+        {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL"},
+        {"q.lo", std::to_string(nk.lo)},
+        {"q.hi", std::to_string(nk.hi)},
+    };
+    if (avg_) {
+      args.push_back({"q.m", "l1_m"});
+      args.push_back({"q.n", "l1_n"});
+    }
+    emit_bk_call(w, "bk8_pool", args);
     emit_out_tile8(w, e, "s", "c0", "cn");
     w.close_scope();
     w.close_scope();
@@ -144,7 +191,12 @@ class MaxPool8 final : public OpDef {
 }  // namespace
 
 const OpDef& max_pool8() {
-  static const MaxPool8 r;
+  static const Pool8 r(OpKind::kMaxPool);
+  return r;
+}
+
+const OpDef& avg_pool8() {
+  static const Pool8 r(OpKind::kAvgPool);
   return r;
 }
 

@@ -5,6 +5,7 @@ namespace at::int8 {
 
 const OpDef& conv8();
 const OpDef& max_pool8();
+const OpDef& avg_pool8();
 const OpDef& linear8();
 const OpDef& clip8();
 const OpDef& relu8();
@@ -20,6 +21,7 @@ const OpDef* kernel_row(OpKind k) {
   static const std::vector<const OpDef*> rows = {
       &conv8(),
       &max_pool8(),
+      &avg_pool8(),
       &linear8(),
       &clip8(),
       &relu8(),
