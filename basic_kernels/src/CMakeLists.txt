@@ -25,6 +25,8 @@ foreach(gen c1 chw2 c1v8)
     COMMENT "Generating conv_${gen}_gap8.h (basic_kernels/tools/gen_${gen}.py)")
   list(APPEND BK_GENERATED_HEADERS ${header})
 endforeach()
+# For the GAP SDK projects generate writes (autotiler/codegen: it carries these headers).
+set_property(GLOBAL PROPERTY BK_GENERATED_HEADERS ${BK_GENERATED_HEADERS})
 
 add_library(${BK_LIB} STATIC ${BK_SOURCES} ${BK_GENERATED_HEADERS})
 target_include_directories(${BK_LIB} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>

@@ -14,6 +14,7 @@
 #include "flow/toolchain.h"
 #include "front/parse.h"
 #include "hostile_graph.h"
+#include "pmsis_vendor.h"
 #include "ref/weights.h"
 
 namespace at {
@@ -68,33 +69,19 @@ TEST(Pmsis, DroNetCompilesAgainstTheVendorHeaders) {
   ASSERT_TRUE(emit_app_main(graph, app, &camera, &err)) << err;
   camera.name = "camera_main.c";
   ASSERT_TRUE(write_files(d + "/cam", {camera}, &err)) << err;
-  // The project's rt/rt.h before the output's bk/include (which holds the kernels' rt.h
-  // on the SDK's PMSIS, for a GAP SDK build).
-  const std::string flags = " -std=gnu99 -Wall -Werror -DPMSIS_VENDOR_API -I" + d +
-                            "/out -I" AT_SOURCE_DIR "/runtime/pmsis/include -I" AT_SOURCE_DIR
-                            "/runtime/include -I" +
-                            kVendor + " -I" + d + "/out/bk/include -c " + d + "/out/dronet.c " + d +
-                            "/out/main.c " + AT_SOURCE_DIR "/runtime/pmsis/src/pmsis.c";
   const std::string cam_flags = " -std=gnu99 -Wall -Werror -DPMSIS_VENDOR_API -I" + d + "/out -I" +
                                 AT_SOURCE_DIR "/runtime/pmsis/include -I" AT_SOURCE_DIR
                                               "/runtime/include -I" +
                                 kVendor + " -c " + d + "/cam/camera_main.c";
   ProcessResult cam = sh("cd " + d + "/cam && cc" + cam_flags, d);
   EXPECT_EQ(cam.status, 0) << cam.out << cam.err;
-  ProcessResult host = sh("cd " + d + " && cc" + flags, d);
-  EXPECT_EQ(host.status, 0) << host.out << host.err;
-  ProcessResult which = sh("command -v riscv64-unknown-elf-gcc", d);
-  if (which.status != 0) {
+  const std::vector<ProcessResult> r = test::compile_for_host_and_gap8(
+      d, test::pmsis_vendor_flags(AT_SOURCE_DIR, kVendor, d + "/out"),
+      d + "/out/dronet.c " + d + "/out/main.c " + AT_SOURCE_DIR "/runtime/pmsis/src/pmsis.c");
+  for (const ProcessResult& c : r) EXPECT_EQ(c.status, 0) << c.out << c.err;
+  if (r.size() < 2)
     std::printf(
         "riscv64-unknown-elf-gcc not found: GAP8 compile against the vendor headers skipped\n");
-    return;
-  }
-  ProcessResult gap8 = sh("cd " + d +
-                              " && riscv64-unknown-elf-gcc -march=rv32imc_zicsr -mabi=ilp32 "
-                              "--specs=picolibc.specs" +
-                              flags,
-                          d);
-  EXPECT_EQ(gap8.status, 0) << gap8.out << gap8.err;
 }
 
 RunResult run_dronet(Target t, const char* api, bool streamed = false) {

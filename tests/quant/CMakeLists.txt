@@ -49,7 +49,9 @@ gtest_discover_tests(test_quant_cli)
 # generated code); the int8 code generator runs there in Int8CodegenProperty.
 add_executable(test_int8_dronet_v2_run int8_dronet_v2_run_test.cc)
 target_link_libraries(test_int8_dronet_v2_run PRIVATE at_test_dronet_v2 at_flow at_app GTest::gtest_main)
-target_compile_definitions(test_int8_dronet_v2_run PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+target_compile_definitions(test_int8_dronet_v2_run PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+  AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(test_int8_dronet_v2_run PRIVATE ${CMAKE_SOURCE_DIR}/tests/autotiler)
 at_warnings(test_int8_dronet_v2_run)
 gtest_discover_tests(test_int8_dronet_v2_run DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 

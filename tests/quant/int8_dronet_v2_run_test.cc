@@ -11,10 +11,14 @@
 
 #include "app/engine.h"
 #include "codegen/api.h"
+#include "codegen/deploy.h"
+#include "codegen/file_writer.h"
 #include "dronet_v2.h"
+#include "flow/compile.h"
 #include "flow/run.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
+#include "pmsis_vendor.h"
 #include "quant/write.h"
 #include "ref/input.h"
 #include "ref/weights.h"
@@ -184,6 +188,43 @@ TEST_F(Int8DronetV2, PmsisAsTheRuntimeApi) {
       EXPECT_LT(std::abs(b - a) / a, 0.01) << a << " " << b;
     }
   }
+}
+
+// `generate --api pmsis` of v2 compiles with -Wall -Werror against the vendor's PMSIS
+// headers, for the host and GAP8 (the int8 kernels' header travels with the output).
+TEST_F(Int8DronetV2, PmsisCompilesAgainstTheVendorHeaders) {
+  if (!why_.empty()) GTEST_SKIP() << why_;
+  const std::string vendor = std::string(AT_SHARED_DIR) + "/pmsis_api/include";
+  if (!std::filesystem::exists(vendor + "/pmsis/cluster/dma/cl_dma.h"))
+    GTEST_SKIP() << vendor << " not found: the vendor-header compile check is skipped";
+  const std::string dir = std::filesystem::temp_directory_path().string() + "/at-int8-v2-pmsis-" +
+                          std::to_string(getpid());
+  CompileOptions opt;
+  opt.source_name = "model_original_himax.yaml";
+  opt.api = find_api("pmsis");
+  opt.memory.prefetch_weights = true;
+  opt.memory.weight_chunk_bytes = 16384;
+  Compiled c;
+  std::string err;
+  ASSERT_TRUE(compile_graph(q_->g, opt, &c, &err)) << err;
+  // The GAP SDK project's files too (its bk/ folder: the kernels' sources and headers).
+  std::vector<GeneratedFile> files = c.files;
+  for (GeneratedFile& f :
+       deployment_files(DeployInput{q_->g, c.memory, *opt.api, opt.source_name, {}}))
+    files.push_back(std::move(f));
+  std::filesystem::create_directories(dir);
+  ASSERT_TRUE(write_files(dir + "/out", files, &err)) << err;
+  std::string sources;
+  for (const GeneratedFile& f : c.files)
+    if (f.name.size() > 2 && f.name.substr(f.name.size() - 2) == ".c" &&
+        f.name.find('/') == std::string::npos)
+      sources += dir + "/out/" + f.name + " ";
+  ASSERT_FALSE(sources.empty());
+  const std::vector<ProcessResult> r = test::compile_for_host_and_gap8(
+      dir, test::pmsis_vendor_flags(AT_SOURCE_DIR, vendor, dir + "/out"),
+      sources + AT_SOURCE_DIR "/runtime/pmsis/src/pmsis.c");
+  for (const ProcessResult& p : r) EXPECT_EQ(p.status, 0) << p.out << p.err;
+  std::filesystem::remove_all(dir);
 }
 
 // eval's path: the camera application fed test_2's frames by the camera, outputs read back
