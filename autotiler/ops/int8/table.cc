@@ -18,6 +18,8 @@ const OpDef& global_avg_pool8();
 const OpDef& softmax8();
 
 const OpDef* kernel_row(OpKind k) {
+  // One row a line, outside clang-format (it packs a long list).
+  // clang-format off
   static const std::vector<const OpDef*> rows = {
       &conv8(),
       &max_pool8(),
@@ -33,6 +35,7 @@ const OpDef* kernel_row(OpKind k) {
       &global_avg_pool8(),
       &softmax8(),
   };
+  // clang-format on
   for (const OpDef* r : rows)
     if (r->kind == k) return r;
   return nullptr;
