@@ -80,8 +80,8 @@ bool Machine::fetch_ahead(Core& c, uint32_t pc, uint32_t len, uint32_t wlo, uint
 
 bool Machine::wide_insn_at(const Core& c, uint32_t a) const {
   uint16_t h = 0;
-  const uint32_t off = a - c.fbase;
-  if (c.freg && off + 2 <= c.fsize) {
+  const uint32_t off = a - c.fbase;  // wraps below the region: then off >= fsize
+  if (c.freg && off < c.fsize && c.fsize - off >= 2) {
     std::memcpy(&h, c.freg->mem.data() + off, 2);
   } else if (!peek(a, &h, 2)) {
     return false;  // the fetch of the target faults
