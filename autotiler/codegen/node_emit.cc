@@ -218,11 +218,43 @@ void emit_bk_call(CWriter& w, const char* kernel, const std::vector<BkArg>& args
   w.line(strf("net_fork(ctx, %s, &args);", kernel));
 }
 
+void emit_eltwise_tiles(CWriter& w, const NodeEmit& e, bool two, int elem_bytes, const char* x_type,
+                        const std::function<void()>& compute) {
+  const Tiling& t = e.t;
+  const char* P = e.P.c_str();
+  const std::string bytes = elem_bytes == 1 ? "" : strf(" * %d", elem_bytes);
+  const std::string first = strf("(uint32_t)net_min(%s_E_T, %s_N)", P, P) + bytes;
+  e.api.dma(w, {true, l1(t, "in", "0"), "in", first}, "in_dma");
+  if (two) e.api.dma(w, {true, l1(t, "in2", "0"), "in2", first}, "in2_dma");
+  w.open_scope(strf("for (int t = 0; t < %s_NT; t++)", P));
+  w.comment("Element tiles: [e0, e0 + en)");
+  w.line(strf("const int32_t e0 = (int32_t)t * %s_E_T;", P));
+  w.line(strf("const int en = net_min(%s_E_T, (int)(%s_N - e0));", P, P));
+  w.line(strf("%s* const x = %s;", x_type, l1(t, "in", "t & 1").c_str()));
+  w.line(net_wait(e, "in_dma"));
+  if (two) w.line(net_wait(e, "in2_dma"));
+  if (t.n_h > 1) {
+    w.open_scope(strf("if (t + 1 < %s_NT)", P));
+    w.comment("The next tile loads while this one computes, once its buffer has drained.");
+    w.line(strf("const int32_t e1 = e0 + %s_E_T;", P));
+    w.line(strf("const uint32_t bytes = (uint32_t)net_min(%s_E_T, (int)(%s_N - e1))%s;", P, P,
+                bytes.c_str()));
+    w.line(net_wait(e, "out_dma[(t + 1) & 1]", "if (out_busy[(t + 1) & 1]) "));
+    w.line("out_busy[(t + 1) & 1] = 0;");
+    e.api.dma(w, {true, "l1_in[(t + 1) & 1]", "in + e1", "bytes"}, "in_dma");
+    if (two) e.api.dma(w, {true, "l1_in2[(t + 1) & 1]", "in2 + e1", "bytes"}, "in2_dma");
+    w.close_scope();
+  }
+  compute();
+  e.api.dma(w, {false, "x", "out + e0", "(uint32_t)en" + bytes}, "out_dma[t & 1]");
+  w.line("out_busy[t & 1] = 1;");
+  w.close_scope();
+}
+
 void emit_eltwise(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
                   const std::vector<BkArg>& args) {
   const Tiling& t = e.t;
   const bool two = inputs == 2;
-  const char* P = e.P.c_str();
   w.comment(e.title +
             strf("\nTiling: %s, %lld bytes of L1; the result is computed in place in the input "
                  "tile.",
@@ -241,34 +273,7 @@ void emit_eltwise(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
       w, e,
       two ? std::vector<std::string>{"in_dma", "in2_dma"} : std::vector<std::string>{"in_dma"},
       "bk_eltwise_args_t");
-  e.api.dma(w, {true, l1(t, "in", "0"), "in", strf("(uint32_t)net_min(%s_E_T, %s_N) * 2", P, P)},
-            "in_dma");
-  if (two)
-    e.api.dma(w,
-              {true, l1(t, "in2", "0"), "in2", strf("(uint32_t)net_min(%s_E_T, %s_N) * 2", P, P)},
-              "in2_dma");
-  w.open_scope(strf("for (int t = 0; t < %s_NT; t++)", P));
-  w.comment("Element tiles: [e0, e0 + en)");
-  w.line(strf("const int32_t e0 = (int32_t)t * %s_E_T;", P));
-  w.line(strf("const int en = net_min(%s_E_T, (int)(%s_N - e0));", P, P));
-  w.line(strf("int16_t* const x = %s;", l1(t, "in", "t & 1").c_str()));
-  w.line(net_wait(e, "in_dma"));
-  if (two) w.line(net_wait(e, "in2_dma"));
-  if (t.n_h > 1) {
-    w.open_scope(strf("if (t + 1 < %s_NT)", P));
-    w.comment("The next tile loads while this one computes, once its buffer has drained.");
-    w.line(strf("const int32_t e1 = e0 + %s_E_T;", P));
-    w.line(strf("const uint32_t bytes = (uint32_t)net_min(%s_E_T, (int)(%s_N - e1)) * 2;", P, P));
-    w.line(net_wait(e, "out_dma[(t + 1) & 1]", "if (out_busy[(t + 1) & 1]) "));
-    w.line("out_busy[(t + 1) & 1] = 0;");
-    e.api.dma(w, {true, "l1_in[(t + 1) & 1]", "in + e1", "bytes"}, "in_dma");
-    if (two) e.api.dma(w, {true, "l1_in2[(t + 1) & 1]", "in2 + e1", "bytes"}, "in2_dma");
-    w.close_scope();
-  }
-  emit_bk_call(w, kernel, args);
-  e.api.dma(w, {false, "x", "out + e0", "(uint32_t)en * 2"}, "out_dma[t & 1]");
-  w.line("out_busy[t & 1] = 1;");
-  w.close_scope();
+  emit_eltwise_tiles(w, e, two, 2, "int16_t", [&] { emit_bk_call(w, kernel, args); });
   emit_drain_and_free(w, e, false);
 }
 

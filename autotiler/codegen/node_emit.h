@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,12 @@ std::string net_wait(const NodeEmit& e, const std::string& h, const std::string&
 
 // A basic kernel's call: its argument assignments, then the fork on the team.
 void emit_bk_call(CWriter& w, const char* kernel, const std::vector<BkArg>& args);
+
+// The tile loop of an element-wise node: tile t's inputs in l1_in[t & 1] (and l1_in2), the
+// next tile's fetched while compute() writes its call, the result x (type x_type) in place
+// back to out + e0; elem_bytes per element.
+void emit_eltwise_tiles(CWriter& w, const NodeEmit& e, bool two, int elem_bytes, const char* x_type,
+                        const std::function<void()>& compute);
 
 // An element-wise node (relu, add): tiles of contiguous elements, computed in place in the
 // input tile; `kernel` is the basic kernel, args its arguments (ops/<op>.cc).

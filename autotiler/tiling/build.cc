@@ -177,7 +177,7 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
 namespace {
 
 void cost_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double fixed,
-                  double per_elem, Tiling* t) {
+                  double per_elem, int elem_bytes, Tiling* t) {
   TileCost c;
   const int64_t n = nk.out.elems();
   std::vector<int> sizes;  // the tiles in order
@@ -194,9 +194,10 @@ void cost_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double
   // exceeds the compute is exposed. The first tile's inputs and the last tile's output are
   // exposed whole.
   auto in = [&](size_t k) {
-    return k < sizes.size() ? dma_engine_cycles(tab, int64_t(sizes[k]) * 2 * inputs, 0) : 0.0;
+    return k < sizes.size() ? dma_engine_cycles(tab, int64_t(sizes[k]) * elem_bytes * inputs, 0)
+                            : 0.0;
   };
-  auto out = [&](size_t k) { return dma_engine_cycles(tab, int64_t(sizes[k]) * 2, 0); };
+  auto out = [&](size_t k) { return dma_engine_cycles(tab, int64_t(sizes[k]) * elem_bytes, 0); };
   if (!sizes.empty()) c.dma_exposed += in(0) + out(sizes.size() - 1);
   c.fixed += tab.node;
   for (size_t k = 0; k < sizes.size(); ++k) {
@@ -208,11 +209,12 @@ void cost_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double
 
 }  // namespace
 
-std::vector<Tiling> eltwise_tilings(const NodeKernel& nk) {
+std::vector<Tiling> eltwise_tilings(const NodeKernel& nk, int elem_bytes) {
   const int n_el = int(nk.out.elems());
+  const int a = 4 / elem_bytes;  // word-aligned tiles
   std::vector<Tiling> v;
   for (int c : tile_sizes(n_el)) {
-    const int e = c == n_el ? c : std::min(n_el, (c + 1) / 2 * 2);  // even: 4-byte aligned tiles
+    const int e = c == n_el ? c : std::min(n_el, (c + a - 1) / a * a);
     if (!v.empty() && v.back().h_tile == e) continue;
     Tiling t;
     t.h_tile = e;
@@ -222,7 +224,7 @@ std::vector<Tiling> eltwise_tilings(const NodeKernel& nk) {
 }
 
 bool complete_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double fixed,
-                      double per_elem, Tiling* t) {
+                      double per_elem, Tiling* t, int elem_bytes) {
   const int64_t n = nk.out.elems();
   if (t->h_tile < 1 || t->h_tile > n) return false;
   t->scheme = Scheme::kSpatial;
@@ -232,9 +234,14 @@ bool complete_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, do
   t->in_resident = t->n_h == 1;
   t->wmode = WeightsMode::kNone;
   const int copies = t->n_h > 1 ? 2 : 1;
-  add_buffer(t, "in", "input tile, result computed in place", int64_t(t->h_tile) * 2, copies);
-  if (inputs == 2) add_buffer(t, "in2", "second input tile", int64_t(t->h_tile) * 2, copies);
-  cost_eltwise(nk, tab, inputs, fixed, per_elem, t);
+  const int64_t bytes = int64_t(t->h_tile) * elem_bytes;
+  add_buffer(t, "in", "input tile, result computed in place", bytes, copies);
+  if (elem_bytes == 1) t->buffers.back().ctype = "uint8_t";
+  if (inputs == 2) {
+    add_buffer(t, "in2", "second input tile", bytes, copies);
+    if (elem_bytes == 1) t->buffers.back().ctype = "uint8_t";
+  }
+  cost_eltwise(nk, tab, inputs, fixed, per_elem, elem_bytes, t);
   return true;
 }
 

@@ -67,10 +67,10 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
 
 // An element-wise node (relu, add): tiles of h_tile contiguous elements split over the
 // cores, computed in place in the input tile(s); `inputs` inputs, compute fixed + per_elem
-// * elements per core.
-std::vector<Tiling> eltwise_tilings(const NodeKernel& nk);
+// * elements per core; elem_bytes 2 (Fixed16) or 1 (int8: the buffers are uint8_t).
+std::vector<Tiling> eltwise_tilings(const NodeKernel& nk, int elem_bytes = 2);
 bool complete_eltwise(const NodeKernel& nk, const CostTable& tab, int inputs, double fixed,
-                      double per_elem, Tiling* t);
+                      double per_elem, Tiling* t, int elem_bytes = 2);
 std::string eltwise_label(const Tiling& t);
 
 }  // namespace at

@@ -92,64 +92,11 @@ void emit_out_tile8(CWriter& w, const NodeEmit& e, const char* idx, const char* 
   w.line(strf("out_busy[%s & 1] = 1;", idx));
 }
 
-std::vector<Tiling> eltwise_tilings8(const NodeKernel& nk) {
-  const int n_el = int(nk.out.elems());
-  std::vector<Tiling> v;
-  for (int c : tile_sizes(n_el)) {
-    const int e = c == n_el ? c : std::min(n_el, (c + 3) / 4 * 4);  // word-aligned tiles
-    if (!v.empty() && v.back().h_tile == e) continue;
-    Tiling t;
-    t.h_tile = e;
-    v.push_back(t);
-  }
-  return v;
-}
-
-bool complete_eltwise8(const NodeKernel& nk, const CostTable& tab, int inputs, double fixed,
-                       double per_elem, Tiling* t) {
-  const int64_t n = nk.out.elems();
-  if (t->h_tile < 1 || t->h_tile > n) return false;
-  t->scheme = Scheme::kSpatial;
-  t->n_h = ceil_div(n, t->h_tile);
-  t->kin_tile = t->kout_tile = 1;
-  t->n_kin = t->n_kout = 1;
-  t->in_resident = t->n_h == 1;
-  t->wmode = WeightsMode::kNone;
-  const int copies = t->n_h > 1 ? 2 : 1;
-  add_buffer(t, "in", "input tile (bytes), result computed in place", t->h_tile, copies);
-  t->buffers.back().ctype = "uint8_t";
-  if (inputs == 2) {
-    add_buffer(t, "in2", "second input tile (bytes)", t->h_tile, copies);
-    t->buffers.back().ctype = "uint8_t";
-  }
-  // As tiling/build.h's element-wise cost with 1-byte elements: per tile the kernel's
-  // fixed + per-element cost, the DMA of the next tile overlapped.
-  TileCost c;
-  std::vector<int> sizes;
-  for (const Part& p : parts(int(n), t->h_tile)) sizes.insert(sizes.end(), size_t(p.count), p.size);
-  auto in = [&](size_t k) {
-    return k < sizes.size() ? dma_engine_cycles(tab, int64_t(sizes[k]) * inputs, 0) : 0.0;
-  };
-  auto out = [&](size_t k) { return dma_engine_cycles(tab, int64_t(sizes[k]), 0); };
-  if (!sizes.empty()) c.dma_exposed += in(0) + out(sizes.size() - 1);
-  for (size_t k = 0; k < sizes.size(); ++k) {
-    const double comp = fixed + per_elem * ceil_div(sizes[k], t->cores);
-    c.compute += comp;
-    c.features.v[0] += 1;
-    c.features.v[1] += ceil_div(sizes[k], t->cores);
-    c.fixed += tab.step + (inputs + 1) * tab.dma_setup;
-    c.dma_exposed += std::max(0.0, in(k + 1) + (k > 0 ? out(k - 1) : 0.0) - comp);
-  }
-  t->cost = c;
-  return true;
-}
-
 void emit_eltwise8(CWriter& w, const NodeEmit& e, int inputs, const char* kernel,
                    const char* args_type, const std::vector<BkArg>& args, int64_t in_offset,
                    const std::vector<std::string>& prelude, const std::string& table) {
   const Tiling& t = e.t;
   const bool two = inputs == 2;
-  const char* P = e.P.c_str();
   w.comment(e.title + strf("\nTiling: %s, %lld bytes of L1; %s", e.label.c_str(),
                            static_cast<long long>(t.l1_bytes),
                            kernel ? "the result is computed in place in the input tile."
@@ -182,36 +129,10 @@ void emit_eltwise8(CWriter& w, const NodeEmit& e, int inputs, const char* kernel
     w.line(strf("memcpy(l1_table, %s, sizeof %s); /* the cores read it at random */", table.c_str(),
                 table.c_str()));
   }
-  e.api.dma(w, {true, l1(t, "in", "0"), "in", strf("(uint32_t)net_min(%s_E_T, %s_N)", P, P)},
-            "in_dma");
-  if (two)
-    e.api.dma(w, {true, l1(t, "in2", "0"), "in2", strf("(uint32_t)net_min(%s_E_T, %s_N)", P, P)},
-              "in2_dma");
-  w.open_scope(strf("for (int t = 0; t < %s_NT; t++)", P));
-  w.comment("Element tiles: [e0, e0 + en)");
-  w.line(strf("const int32_t e0 = (int32_t)t * %s_E_T;", P));
-  w.line(strf("const int en = net_min(%s_E_T, (int)(%s_N - e0));", P, P));
-  w.line(strf("uint8_t* const x = %s;", l1(t, "in", "t & 1").c_str()));
-  w.line(net_wait(e, "in_dma"));
-  if (two) w.line(net_wait(e, "in2_dma"));
-  if (t.n_h > 1) {
-    w.open_scope(strf("if (t + 1 < %s_NT)", P));
-    w.comment("The next tile loads while this one computes, once its buffer has drained.");
-    w.line(strf("const int32_t e1 = e0 + %s_E_T;", P));
-    w.line(strf("const uint32_t bytes = (uint32_t)net_min(%s_E_T, (int)(%s_N - e1));", P, P));
-    w.line(net_wait(e, "out_dma[(t + 1) & 1]", "if (out_busy[(t + 1) & 1]) "));
-    w.line("out_busy[(t + 1) & 1] = 0;");
-    e.api.dma(w, {true, "l1_in[(t + 1) & 1]", "in + e1", "bytes"}, "in_dma");
-    if (two) e.api.dma(w, {true, "l1_in2[(t + 1) & 1]", "in2 + e1", "bytes"}, "in2_dma");
-    w.close_scope();
-  }
-  if (kernel) {
-    for (const BkArg& a : args) w.line(strf("args.%s = %s;", a.field, a.c.c_str()));
-    w.line(strf("net_fork(ctx, %s, &args);", kernel));
-  }
-  e.api.dma(w, {false, "x", "out + e0", "(uint32_t)en"}, "out_dma[t & 1]");
-  w.line("out_busy[t & 1] = 1;");
-  w.close_scope();
+  emit_eltwise_tiles(w, e, two, 1, "uint8_t", [&] {
+    if (!kernel) return;
+    emit_bk_call(w, kernel, args);
+  });
   emit_drain_and_free(w, e, false);
 }
 

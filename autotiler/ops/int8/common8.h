@@ -44,11 +44,6 @@ void emit_out_and_l1_8(CWriter& w, const NodeEmit& e);
 // "out_dma[<idx> & 1] = ..." of a [cn][out_rows][WO] byte tile y back to L2.
 void emit_out_tile8(CWriter& w, const NodeEmit& e, const char* idx, const char* c0, const char* cn);
 
-// Element tiles: h_tile bytes, a multiple of 4 unless the whole tensor (tiling/build.h's
-// element-wise scheme with 1-byte elements).
-std::vector<Tiling> eltwise_tilings8(const NodeKernel& nk);
-bool complete_eltwise8(const NodeKernel& nk, const CostTable& tab, int inputs, double fixed,
-                       double per_elem, Tiling* t);
 // An element-wise int8 node: byte tiles in L1, in place in the input tile; kernel NULL: a
 // copy (flatten, slice: the input from byte in_offset). prelude: lines before the node
 // function; table: an L2 array the kernel reads from the L1 buffer "table".

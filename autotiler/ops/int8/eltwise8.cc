@@ -25,11 +25,11 @@ class Eltwise8 : public OpDef {
     if (op.stage == Stage::kEpilogue) fuse_clamp(op, nk);
   }
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {
-    return eltwise_tilings8(nk);
+    return eltwise_tilings(nk, 1);
   }
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
     const std::vector<double> c = cost_row8(tab, row_, defaults_);
-    if (!complete_eltwise8(nk, tab, inputs, c[0], c[1], t)) return false;
+    if (!complete_eltwise(nk, tab, inputs, c[0], c[1], t, 1)) return false;
     add_tables(t);
     return true;
   }
