@@ -61,26 +61,8 @@ class MaxPoolOp final : public OpDef {
   void reference_float(const Op& op, const FloatCtx&, std::vector<float>* cur,
                        Shape* sp) const override {
     const Shape is = *sp;
-    const std::vector<float>& in = *cur;
-    const Shape os{is.c, op.out_h(is.h), op.out_w(is.w)};
-    std::vector<float> out(size_t(os.elems()));
-    for (int c = 0; c < os.c; ++c)
-      for (int oy = 0; oy < os.h; ++oy)
-        for (int ox = 0; ox < os.w; ++ox) {
-          float m = -INFINITY;
-          for (int ky = 0; ky < op.kh; ++ky) {
-            const int iy = oy * op.sh - op.pad_top + ky;
-            if (iy < 0 || iy >= is.h) continue;
-            for (int kx = 0; kx < op.kw; ++kx) {
-              const int ix = ox * op.sw - op.pad_left + kx;
-              if (ix < 0 || ix >= is.w) continue;
-              m = std::max(m, in[size_t((int64_t(c) * is.h + iy) * is.w + ix)]);
-            }
-          }
-          out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
-        }
-    *sp = os;
-    *cur = std::move(out);
+    *cur = ref::window_max<float>(*cur, is, ref::window_of(op), -INFINITY);
+    *sp = Shape{is.c, op.out_h(is.h), op.out_w(is.w)};
   }
 
   void fuse(const Op& op, NodeKernel* nk) const override {

@@ -105,26 +105,13 @@ Values linear(const Values& in, const int8_t* w, const int32_t* bias, int nout,
 }
 
 Values max_pool(const Values& in, const Shape& is, const Window& win, Clamp c, Shape* out_shape) {
-  const Shape os = window_out(is, is.c, win);
-  Values out(size_t(os.elems()));
-  for (int ch = 0; ch < is.c; ++ch)
-    for (int oy = 0; oy < os.h; ++oy)
-      for (int ox = 0; ox < os.w; ++ox) {
-        int32_t m = INT32_MIN;
-        for (int ky = 0; ky < win.kh; ++ky) {
-          const int iy = oy * win.sh - win.pad_top + ky;
-          if (iy < 0 || iy >= is.h) continue;
-          for (int kx = 0; kx < win.kw; ++kx) {
-            const int ix = ox * win.sw - win.pad_left + kx;
-            if (ix < 0 || ix >= is.w) continue;
-            m = std::max(m, in[at3(is, ch, iy, ix)]);
-          }
-        }
-        // Every window holds an input tap (the padding is smaller than the window).
-        assert(m != INT32_MIN);
-        out[at3(os, ch, oy, ox)] = clamp(m, c);
-      }
-  if (out_shape) *out_shape = os;
+  Values out = window_max<int32_t>(in, is, win, INT32_MIN);
+  for (int32_t& m : out) {
+    // Every window holds an input tap (the padding is smaller than the window).
+    assert(m != INT32_MIN);
+    m = clamp(m, c);
+  }
+  if (out_shape) *out_shape = window_out(is, is.c, win);
   return out;
 }
 

@@ -114,24 +114,8 @@ std::vector<int16_t> max_pool(const std::vector<int16_t>& in, const Shape& is, i
 
 std::vector<int16_t> max_pool(const std::vector<int16_t>& in, const Shape& is, const Window& w,
                               Shape* out_shape) {
-  const Shape os{is.c, w.out_h(is.h), w.out_w(is.w)};
-  std::vector<int16_t> out(size_t(os.elems()));
-  for (int c = 0; c < os.c; ++c)
-    for (int oy = 0; oy < os.h; ++oy)
-      for (int ox = 0; ox < os.w; ++ox) {
-        int16_t m = INT16_MIN;
-        for (int ky = 0; ky < w.kh; ++ky) {
-          const int iy = oy * w.sh - w.pad_top + ky;
-          if (iy < 0 || iy >= is.h) continue;
-          for (int kx = 0; kx < w.kw; ++kx) {
-            const int ix = ox * w.sw - w.pad_left + kx;
-            if (ix < 0 || ix >= is.w) continue;
-            m = std::max(m, in[size_t((int64_t(c) * is.h + iy) * is.w + ix)]);
-          }
-        }
-        out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
-      }
-  if (out_shape) *out_shape = os;
+  std::vector<int16_t> out = window_max<int16_t>(in, is, w, INT16_MIN);
+  if (out_shape) *out_shape = Shape{is.c, w.out_h(is.h), w.out_w(is.w)};  // may be &is
   return out;
 }
 

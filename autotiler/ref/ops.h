@@ -34,6 +34,31 @@ struct Window {
 Window window_of(const Op& op);
 Window square_window(int k, int stride, int pad);
 
+// The maximum of each window's taps inside the map (padding taps are left out: ONNX pads
+// with -inf), for every value type of the references; a window without a tap gives `none`.
+template <typename T>
+std::vector<T> window_max(const std::vector<T>& in, const Shape& is, const Window& w, T none) {
+  const Shape os{is.c, w.out_h(is.h), w.out_w(is.w)};
+  std::vector<T> out(size_t(os.elems()));
+  for (int c = 0; c < os.c; ++c)
+    for (int oy = 0; oy < os.h; ++oy)
+      for (int ox = 0; ox < os.w; ++ox) {
+        T m = none;
+        for (int ky = 0; ky < w.kh; ++ky) {
+          const int iy = oy * w.sh - w.pad_top + ky;
+          if (iy < 0 || iy >= is.h) continue;
+          for (int kx = 0; kx < w.kw; ++kx) {
+            const int ix = ox * w.sw - w.pad_left + kx;
+            if (ix < 0 || ix >= is.w) continue;
+            const T v = in[size_t((int64_t(c) * is.h + iy) * is.w + ix)];
+            if (v > m) m = v;
+          }
+        }
+        out[size_t((int64_t(c) * os.h + oy) * os.w + ox)] = m;
+      }
+  return out;
+}
+
 struct ConvParams {
   int k = 1, stride = 1, pad = 0;  // the square, symmetric case; used when win.kh == 0
   Window win{0, 0};                // the general geometry
