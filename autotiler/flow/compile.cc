@@ -56,10 +56,11 @@ void stream_large_weights(const Graph& g, const mem::PlanOptions& po, TilingPlan
   for (size_t i = 0; i < g.nodes.size() && i < tp->nodes.size(); ++i) {
     const Node& nd = g.nodes[i];
     NodeTiling& nt = tp->nodes[i];
-    const OpDef& d = op_def(nt.nk.kind);
-    // int8 weights are packed for their kernel path and are not cut in chunks yet.
-    if (!nd.weights || !d.streams_weights || nt.nk.int8) continue;
-    const int64_t bytes = nd.weights->count * dtype_bytes(nd.weights->dtype);
+    const OpDef& d = kernel_def(nt.nk.kind, nt.nk.int8);
+    if (!nd.weights || !d.streams_weights) continue;
+    // int8: the bytes as the kernel row packs them.
+    const int64_t bytes = nt.nk.int8 ? d.param_bytes(nt.nk, false)
+                                     : nd.weights->count * dtype_bytes(nd.weights->dtype);
     const int64_t rows = d.weight_rows(nt.nk.out);
     if (bytes <= cap || rows <= 0 || bytes % rows != 0) continue;
     const int64_t row_bytes = bytes / rows;
@@ -99,8 +100,7 @@ bool compile_tiled(const Graph& g, const TilingPlan& tiling, const CompileOption
   mem::PlanOptions po = opt.memory;
   if (po.out_channel_tile.empty())
     for (const NodeTiling& n : out->tiling.nodes)
-      // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole
-      // (the kernel row says: an int8 linear's packed weights are not cut in chunks yet).
+      // Weight chunks follow K_out tiles; other kernels and L1-resident weights stay whole.
       po.out_channel_tile.push_back(kernel_def(n.nk.kind, n.nk.int8).streams_weights &&
                                             n.best.wmode != WeightsMode::kResident
                                         ? n.best.kout_tile

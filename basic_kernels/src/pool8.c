@@ -1,5 +1,6 @@
 /* int8 pooling: max (on the bytes) and average (window sum, a multiplier per tap count),
- * window k, stride s, virtual zero-free padding pad_* (taps outside the map are skipped). */
+ * window k, stride s, virtual padding pad_* (taps outside the map are skipped; the average
+ * counts them with count_include_pad), a last window that may hang beyond it (ceil_mode). */
 #include <stddef.h>
 
 #include "bk8_internal.h"
@@ -15,7 +16,12 @@ int bk8_pool_check(const bk8_pool_args_t* a) {
   const uint32_t ph = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
   const uint32_t pw = (uint32_t)a->pad_left + a->in_w + a->pad_right;
   if (ph < a->k || pw < a->k) return BK_ERR_SHAPE;
-  if (a->out_h > (ph - a->k) / a->stride + 1 || a->out_w > (pw - a->k) / a->stride + 1)
+  /* At most one window more than fit (ceil_mode), and it starts inside the map. */
+  const uint32_t s = a->stride;
+  if (a->out_h > (ph - a->k + s - 1) / s + 1 || a->out_w > (pw - a->k + s - 1) / s + 1)
+    return BK_ERR_SHAPE;
+  if ((uint32_t)(a->out_h - 1) * s >= (uint32_t)a->pad_top + a->in_h ||
+      (uint32_t)(a->out_w - 1) * s >= (uint32_t)a->pad_left + a->in_w)
     return BK_ERR_SHAPE;
   if (!bk8_clamp_ok(a->q.lo, a->q.hi)) return BK_ERR_PARAM;
   if (a->kind == BK8_POOL_AVG && !bk8_requant_ok(&a->q, (uint32_t)a->k * a->k + 1u))
@@ -52,7 +58,15 @@ void bk8_pool(void* args) {
           int32_t sum = 0;
           for (int y = ya; y < yb; ++y)
             for (int x = xa; x < xb; ++x) sum += bk8_ld(in, (uint32_t)(y * iw + x), u);
-          const int cnt = a->count_include_pad ? k * k : (yb - ya) * (xb - xa);
+          /* count_include_pad: the window inside the padded map (not what hangs beyond). */
+          int cnt = (yb - ya) * (xb - xa);
+          if (a->count_include_pad) {
+            const int pya = y0 < -(int)a->pad_top ? -(int)a->pad_top : y0;
+            const int pyb = y0 + k > ih + a->pad_bottom ? ih + a->pad_bottom : y0 + k;
+            const int pxa = x0 < -(int)a->pad_left ? -(int)a->pad_left : x0;
+            const int pxb = x0 + k > iw + a->pad_right ? iw + a->pad_right : x0 + k;
+            cnt = (pyb - pya) * (pxb - pxa);
+          }
           const bk8_rq_t r = bk8_rq_prep(a->q.m[cnt], a->q.n[cnt]);
           v = bk8_rq(&r, sum, lo, hi);
         }

@@ -113,13 +113,15 @@ class Gen {
         if (fx_ && coin()) epi = "[relu]";
         out.c = cout, out.h = oh, out.w = ow, out.frac = 8;
       } else if (kind <= 4) {  // pools
-        const bool avg = kind == 4, ceil = !cg8_ && coin();
+        const bool avg = kind == 4, ceil = coin();
         std::string attrs;
         int oh, ow;
-        if (cg8_) {  // a square window of its own stride, no padding
-          const int k = rnd(1, std::min(3, std::min(in.h, in.w)));
-          attrs = "k: " + std::to_string(k);
-          oh = in.h / k, ow = in.w / k;
+        if (cg8_) {  // a square window of one stride, padding per side
+          const int k = rnd(1, std::min(3, std::min(in.h, in.w))), st = rnd(1, 3);
+          const int pt = rnd(0, k - 1), pl = rnd(0, k - 1), pb = rnd(0, k - 1), pr = rnd(0, k - 1);
+          attrs = "k: " + std::to_string(k) + ", stride: " + std::to_string(st);
+          if (pt || pl || pb || pr) attrs += ", pad: " + pads(pt, pl, pb, pr);
+          oh = out_dim(in.h, k, st, pt, pb, ceil), ow = out_dim(in.w, k, st, pl, pr, ceil);
         } else if (!window(in, ceil, &attrs, &oh, &ow, true)) {
           continue;
         }

@@ -19,8 +19,8 @@ std::string random_ir_graph(uint32_t seed, const std::string& dtype);
 namespace at::test {
 
 // A float32 graph of the ops the int8 code generator runs (dense and depthwise conv,
-// max-pools of square windows without padding, the activations, add, slice, flatten,
-// linear), for the int8 code generator's property test.
+// max and average pools of square windows with padding per side and ceil_mode, the
+// activations, add, slice, flatten, linear), for the int8 code generator's property test.
 std::string random_int8_codegen_graph(uint32_t seed);
 
 }  // namespace at::test

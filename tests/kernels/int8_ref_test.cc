@@ -120,6 +120,7 @@ TEST(Int8Reference, PoolsMatch) {
     at::ref::Window win = at::ref::square_window(k, s, 0);
     win.pad_top = rnd(rng, 0, k - 1), win.pad_bottom = rnd(rng, 0, k - 1);
     win.pad_left = rnd(rng, 0, k - 1), win.pad_right = rnd(rng, 0, k - 1);
+    win.ceil_mode = rnd(rng, 0, 1);
     const int h = rnd(rng, std::max(1, k - win.pad_top - win.pad_bottom), 12);
     const int w = rnd(rng, std::max(1, k - win.pad_left - win.pad_right), 12);
     const bool u = rnd(rng, 0, 1), avg = i % 2, cip = rnd(rng, 0, 1);

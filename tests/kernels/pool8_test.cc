@@ -1,6 +1,6 @@
 // int8 pooling kernels vs the plain reference: max and average pooling (any window,
-// stride, padding of the tile's borders, count_include_pad, int8 and uint8) and the global
-// average pool, on 1..8 cores in both schemes.
+// stride, padding of the tile's borders, ceil_mode, count_include_pad, int8 and uint8) and the
+// global average pool, on 1..8 cores in both schemes.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -16,14 +16,21 @@ using ref8::rnd;
 
 TEST(Pool8Kernel, MaxAndAverageMatchReference) {
   std::mt19937 rng(811);
-  int cases = 0, avg = 0, padded = 0, uns = 0, by_cores[9] = {0};
+  int cases = 0, avg = 0, padded = 0, ceiled = 0, uns = 0, by_cores[9] = {0};
   for (int i = 0; i < 300 && !testing::Test::HasFailure(); ++i) {
     const int k = rnd(rng, 1, 4), s = rnd(rng, 1, 3), c = rnd(rng, 1, 6);
     const int pt = rnd(rng, 0, k - 1), pb = rnd(rng, 0, k - 1), pl = rnd(rng, 0, k - 1),
               pr = rnd(rng, 0, k - 1);
     const int h = rnd(rng, std::max(1, k - pt - pb), 12),
               w = rnd(rng, std::max(1, k - pl - pr), 13);
-    const int oh = (h + pt + pb - k) / s + 1, ow = (w + pl + pr - k) / s + 1;
+    // ceil_mode: one more window where the last one hangs over, if it starts in the map.
+    const bool ceil = rnd(rng, 0, 2) == 0;
+    auto dim = [&](int n, int p0, int p1) {
+      int o = ceil ? (n + p0 + p1 - k + s - 1) / s + 1 : (n + p0 + p1 - k) / s + 1;
+      if (ceil && (o - 1) * s >= n + p0) --o;
+      return o;
+    };
+    const int oh = dim(h, pt, pb), ow = dim(w, pl, pr);
     const bool is_avg = i % 2, u = rnd(rng, 0, 1), cip = rnd(rng, 0, 1);
     const int cores = 1 + i % 8;
     int lo, hi;
@@ -46,19 +53,21 @@ TEST(Pool8Kernel, MaxAndAverageMatchReference) {
     ASSERT_EQ(bk8_pool_check(&a), BK_OK);
     bktest::run_team(cores, bk8_pool, &a);
     ++cases, avg += is_avg, padded += pt + pb + pl + pr > 0, uns += u, ++by_cores[cores];
+    ceiled += ceil && (oh != (h + pt + pb - k) / s + 1 || ow != (w + pl + pr - k) / s + 1);
     for (int ch = 0; ch < c; ++ch)
       for (int y = 0; y < oh; ++y)
         for (int x = 0; x < ow; ++x) {
-          int mx = -1000, sum = 0, taps = 0;
+          int mx = -1000, sum = 0, taps = 0, padded_taps = 0;
           for (int ky = 0; ky < k; ++ky)
             for (int kx = 0; kx < k; ++kx) {
               const int iy = y * s - pt + ky, ix = x * s - pl + kx;
+              padded_taps += iy >= -pt && iy < h + pb && ix >= -pl && ix < w + pr;
               if (iy < 0 || iy >= h || ix < 0 || ix >= w) continue;
               const uint8_t b = in[(static_cast<size_t>(ch) * h + iy) * w + ix];
               const int v = u ? int(b) : int(int8_t(b));
               mx = std::max(mx, v), sum += v, ++taps;
             }
-          const int cnt = cip ? k * k : taps;
+          const int cnt = cip ? padded_taps : taps;
           const int e = is_avg
                             ? ref8::requant(int64_t(sum) * m[size_t(cnt)], n[size_t(cnt)], lo, hi)
                             : std::clamp(mx, lo, hi);
@@ -70,11 +79,12 @@ TEST(Pool8Kernel, MaxAndAverageMatchReference) {
   }
   std::printf(
       "[ cases    ] pool8: %d random cases vs the reference (average %d, max %d; border "
-      "padding %d; uint8 input %d; cores 1..8:",
-      cases, avg, cases - avg, padded, uns);
+      "padding %d; a ceil_mode window over the border %d; uint8 input %d; cores 1..8:",
+      cases, avg, cases - avg, padded, ceiled, uns);
   for (int j = 1; j <= 8; ++j) std::printf(" %d", by_cores[j]);
   std::printf(")\n");
   EXPECT_GE(cases, 200);
+  EXPECT_GE(ceiled, 20);
 }
 
 TEST(Pool8Kernel, GlobalAverageMatchesReference) {

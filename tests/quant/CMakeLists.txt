@@ -56,10 +56,24 @@ at_warnings(test_int8_dronet_v2_run)
 gtest_discover_tests(test_int8_dronet_v2_run DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
 # Random int8 graphs through the code generator, bit-exact on the host and gap8-emu.
-add_executable(test_int8_codegen_property int8_codegen_property_test.cc
+add_executable(test_int8_codegen_property int8_codegen_property_test.cc int8_graph_case.cc
                ${CMAKE_SOURCE_DIR}/tests/ir/random_ir_graph.cc)
 target_include_directories(test_int8_codegen_property PRIVATE ${CMAKE_SOURCE_DIR}/tests/ir)
 target_link_libraries(test_int8_codegen_property PRIVATE at_quant at_front at_ops at_flow
                       GTest::gtest_main)
 at_warnings(test_int8_codegen_property)
 gtest_discover_tests(test_int8_codegen_property)
+
+# int8 pools with padding, ceil_mode and count_include_pad through the code generator.
+add_executable(test_int8_pool_codegen int8_pool_codegen_test.cc int8_graph_case.cc)
+target_link_libraries(test_int8_pool_codegen PRIVATE at_quant at_front at_ops at_flow
+                      GTest::gtest_main)
+at_warnings(test_int8_pool_codegen)
+gtest_discover_tests(test_int8_pool_codegen)
+
+# An int8 linear layer larger than L2, its weights streamed from L3 in chunks.
+add_executable(test_int8_linear_stream int8_linear_stream_test.cc int8_graph_case.cc)
+target_link_libraries(test_int8_linear_stream PRIVATE at_quant at_front at_ops at_flow
+                      GTest::gtest_main)
+at_warnings(test_int8_linear_stream)
+gtest_discover_tests(test_int8_linear_stream)

@@ -6,47 +6,21 @@
 
 #include <set>
 
-#include <random>
-
 #include "flow/run.h"
 #include "flow/toolchain.h"
-#include "front/parse.h"
-#include "quant/quantize.h"
+#include "int8_graph_case.h"
+#include "ops/window.h"
 #include "random_ir_graph.h"
-#include "ref/float_ref.h"
-#include "ref/int8_executor.h"
-#include "ref/weights.h"
 
 namespace at::quant {
 namespace {
 
 // The random graph of seed quantised to int8, and an int8 input for it.
 void quantized_case(uint32_t seed, Quantized* q, std::vector<int16_t>* input) {
-  Graph g;
   std::string err;
-  ASSERT_TRUE(parse_graph_text(test::random_int8_codegen_graph(seed), "random.yaml", &g, &err))
+  ASSERT_TRUE(test::quantize_graph_text(test::random_int8_codegen_graph(seed), "random.yaml", seed,
+                                        4, q, input, &err))
       << err;
-  ref::WeightSet w;
-  ASSERT_TRUE(ref::load_weights(g, "", &w, &err)) << err;
-  FloatParams fp;
-  for (const ref::NodeParams& p : w.nodes) {
-    fp.weights.push_back(p.weights_f);
-    fp.bias.push_back(p.bias_f);
-  }
-  const FloatRunner run = [&](const std::vector<float>& x, std::vector<std::vector<float>>* o,
-                              std::string* e) { return ref::run_float_real(g, w, x, o, e); };
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1, 1);
-  std::vector<CalibInput> calib(4);
-  for (CalibInput& c : calib) {
-    c.real.resize(size_t(g.tensor(g.input.tensor)->shape.elems()));
-    for (float& v : c.real) v = u(rng);
-  }
-  ASSERT_TRUE(quantize(g, fp, run, calib, QuantizeOptions{}, q, &err)) << err;
-  std::vector<float> x(calib[0].real.size());
-  for (float& v : x) v = u(rng);
-  const std::vector<int32_t> xq = ref::quantize_input(x, *q->g.tensor(q->g.input.tensor));
-  input->assign(xq.begin(), xq.end());
 }
 
 // The ops the cases ran, by name.
@@ -60,6 +34,12 @@ std::set<std::string> run_cases(Target target, uint32_t cases) {
     if (::testing::Test::HasFatalFailure()) return ops;
     for (const Node& n : q.g.nodes)
       for (const Op& op : n.ops) ops.insert(to_string(op.kind));
+    // Pools with padding or ceil_mode: each row tile has its own virtual padding.
+    for (const Node& n : q.g.nodes)
+      for (const Op& op : n.ops)
+        if ((op.kind == OpKind::kMaxPool || op.kind == OpKind::kAvgPool) &&
+            op.stage == Stage::kBody && (padded(op) || op.ceil_mode))
+          ops.insert(std::string(to_string(op.kind)) + (op.ceil_mode ? " ceil" : " padded"));
     RunOptions o;
     o.target = target;
     o.input = &x;
@@ -72,6 +52,11 @@ std::set<std::string> run_cases(Target target, uint32_t cases) {
     EXPECT_TRUE(r.reference_checked);
     EXPECT_TRUE(r.bit_exact) << r.mismatches << " mismatches\n"
                              << layer_table(r) << test::random_int8_codegen_graph(seed);
+  }
+  for (const char* op : {"max_pool padded", "max_pool ceil", "avg_pool padded", "avg_pool ceil"}) {
+    if (cases >= 100) {
+      EXPECT_TRUE(ops.count(op)) << "no case ran " << op;
+    }
   }
   return ops;
 }

@@ -1,7 +1,9 @@
 // The int8 linear kernel row: bk8_linear on the whole input in L1 and tiles of outputs,
 // each tile's weights [kout][nin] (int8, as the graph holds them) double-buffered; the
 // outputs split over the cores (BK_LINEAR_OVER_OUTPUTS) or, for few outputs, the inputs with
-// a reduction (BK_LINEAR_OVER_INPUTS).
+// a reduction (BK_LINEAR_OVER_INPUTS). Weights larger than L2 stream from L3 in chunks of
+// whole K_out tiles: an output's weights are one row of nin bytes, so a chunk is a range of
+// rows.
 #include <cstring>
 
 #include "bk/bk8.h"
@@ -33,7 +35,10 @@ class Linear8 final : public OpDef {
     prologues = op_def(OpKind::kLinear).prologues;
     epilogues = op_def(OpKind::kLinear).epilogues;
     has_weights = true;
+    streams_weights = true;
   }
+
+  int64_t weight_rows(const Shape& out) const override { return out.elems(); }
 
   void fuse(const Op& op, NodeKernel* nk) const override {
     if (op.kind == OpKind::kLinear) nk->has_bias = true;
@@ -163,8 +168,15 @@ class Linear8 final : public OpDef {
     w.open_scope(e.api.fetch_head(p + "_fetch_w", "const int8_t* w, int8_t* dst, int a"));
     w.line(strf("const int c0 = a * %s_KOUT_T;", Pc));
     w.line(strf("const int cn = net_min(%s_KOUT_T, %s_NOUT - c0);", Pc, Pc));
-    e.api.fetch_return(
-        w, {true, "dst", strf("w + (int32_t)c0 * %s_NIN", Pc), strf("(uint32_t)cn * %s_NIN", Pc)});
+    // Weight streaming (memory planner): the chunk slot in L2 that holds these outputs.
+    const bool chunked = weights_chunked(e.mp, e.n);
+    if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
+    const int ch = chunked ? e.mp.stream[size_t(e.n)].out_channels_per_chunk : 0;
+    const std::string src =
+        chunked
+            ? strf("(const int8_t*)net_chunk(c0 / %d) + (int32_t)(c0 %% %d) * %s_NIN", ch, ch, Pc)
+            : strf("w + (int32_t)c0 * %s_NIN", Pc);
+    e.api.fetch_return(w, {true, "dst", src, strf("(uint32_t)cn * %s_NIN", Pc)});
     w.close_scope();
     w.blank();
     emit_fn_head(w, e);

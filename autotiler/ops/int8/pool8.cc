@@ -1,7 +1,11 @@
 // The int8 max_pool and avg_pool kernel rows: bk8_pool on tiles of channels and output
 // rows, as the Fixed16 pool (ops/max_pool.cc) with 1-byte values; a fused ReLU / Clip is
-// the clamp. The average requantises its int32 window sums by the multipliers of
-// (s_in / s_out) / taps, one per tap count (ref::int8::avg_pool), copied to L1 by the node.
+// the clamp. Square windows of one stride with padding per side and ceil_mode: the window
+// is the node kernel's (k, stride, pad, as a conv's), so each row tile gets its input rows
+// and its own virtual padding from row_span (the first pads the top, the last the bottom and
+// what a ceil_mode window hangs over, which the kernel ignores and does not count). The
+// average requantises its int32 window sums by the multipliers of (s_in / s_out) / taps,
+// one per tap count (ref::int8::avg_pool), copied to L1 by the node.
 #include "bk/bk8.h"
 #include "ops/int8/common8.h"
 #include "ops/window.h"
@@ -24,9 +28,19 @@ class Pool8 final : public OpDef {
   }
 
   void fuse(const Op& op, NodeKernel* nk) const override {
-    if (op.kind == kind) {
+    if (op.kind == kind && op.stage == Stage::kEpilogue) {
+      // A conv's epilogue (ops/int8/conv8.cc): its plain pool.
       nk->pool_k = op.kh;
       nk->pool_stride = op.sh;
+    } else if (op.kind == kind) {
+      nk->k = op.kh;
+      nk->kw = op.kw;
+      nk->stride = op.sh;
+      nk->stride_w = op.sw;
+      nk->pad = op.pad_top;
+      nk->pad_bottom = op.pad_bottom;
+      nk->pad_left = op.pad_left;
+      nk->pad_right = op.pad_right;
     } else {
       fuse_clamp(op, nk);
     }
@@ -34,8 +48,11 @@ class Pool8 final : public OpDef {
 
   bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) const override {
     for (const Op& op : nd.ops)
-      if (op.kind == kind && !plain_pool(op)) return fail(why, unsupported_pool(op));
-    if (nk->pool_k <= 0 || nk->pool_stride <= 0) return fail(why, "bad pooling window");
+      if (op.kind == kind && (op.kh != op.kw || op.sh != op.sw || op.kh > 255 || op.sh > 255))
+        return fail(why, "op '" + std::string(to_string(kind)) + "' with window " +
+                             kernel_text(op) + ", stride " + stride_text(op) +
+                             " on int8 tensors is not supported by the GAP8 code generator yet "
+                             "(it takes square windows up to 255, one stride)");
     if (!avg_ && (nk->in_scale != nk->out_scale || nk->in_unsigned != nk->out_unsigned))
       return fail(why, "an int8 max_pool keeps its input's type and scale");
     if (avg_ && !(nk->in_scale > 0 && nk->out_scale > 0))
@@ -87,7 +104,7 @@ class Pool8 final : public OpDef {
                int64_t(t->kout_tile) * t->h_tile * nk.out.w, t->steps() > 1 ? 2 : 1);
     t->buffers.back().ctype = ctype(nk.out_unsigned);
     if (avg_) {
-      const int64_t counts = int64_t(nk.pool_k) * nk.pool_k + 1;
+      const int64_t counts = int64_t(nk.k) * nk.k + 1;
       add_buffer(t, "m", "multipliers M[taps] of (s_in / s_out) / taps (int32)", counts * 4, 1);
       t->buffers.back().ctype = "int32_t";
       add_buffer(t, "n", "shifts n[taps] (uint8)", counts, 1);
@@ -112,9 +129,9 @@ class Pool8 final : public OpDef {
     const std::string& p = e.p;
     emit_pool_head(w, e);
     if (avg_) {
-      // The window's taps lie inside the map (no padding): only M[k*k] is read, the others
-      // are those of the reference's table.
-      const int kk = nk.pool_k * nk.pool_k;
+      // Every count 1..k*k: a border window (padding not counted, ceil_mode) has any number
+      // of rows times any number of columns.
+      const int kk = nk.k * nk.k;
       const double ratio = nk.in_scale / nk.out_scale;
       std::vector<int64_t> mv{0}, nv{0};
       for (int c = 1; c <= kk; ++c) {
@@ -168,14 +185,27 @@ class Pool8 final : public OpDef {
         {"in_w", P + "_W"},
         {"out_h", "r->out_rows"},
         {"out_w", P + "_WO"},
-        {"k", std::to_string(nk.pool_k)},
-        {"stride", std::to_string(nk.pool_stride)},
+        {"k", std::to_string(nk.k)},
+        {"stride", std::to_string(nk.stride)},
         {"kind", avg_ ? "BK8_POOL_AVG" : "BK8_POOL_MAX"},
         {"in_unsigned", nk.in_unsigned ? "1" : "0"},
         {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL"},
         {"q.lo", std::to_string(nk.lo)},
         {"q.hi", std::to_string(nk.hi)},
     };
+    // The row tile's virtual padding; a ceil_mode window's overhang lies beyond the bottom
+    // and right padding the kernel is given.
+    const Op& op = *body_op(e.nd);
+    const RowSpan last = row_span(nk, (t.n_h - 1) * t.h_tile, nk.out.h);
+    if (padded(op) || op.ceil_mode) {
+      args.push_back({"pad_top", "r->pad_top"});
+      args.push_back({"pad_bottom", last.pad_bottom > nk.pad_bottom
+                                        ? strf("net_min(r->pad_bottom, %d)", nk.pad_bottom)
+                                        : std::string("r->pad_bottom")});
+      args.push_back({"pad_left", std::to_string(nk.pad_left)});
+      args.push_back({"pad_right", std::to_string(nk.pad_right)});
+    }
+    if (avg_ && op.count_include_pad) args.push_back({"count_include_pad", "1"});
     if (avg_) {
       args.push_back({"q.m", "l1_m"});
       args.push_back({"q.n", "l1_n"});

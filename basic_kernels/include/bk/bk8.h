@@ -76,10 +76,13 @@ uint32_t bk8_conv_packed_weights_size(const bk8_conv_args_t* a);
 int bk8_conv_pack_weights(const bk8_conv_args_t* a, const int8_t* w, int8_t* packed);
 
 /* ---- pooling (window k x k, stride s; pad_* virtual rows/cols beyond the tile) --------
+ * The last row or column of windows may hang beyond the padding by less than the stride
+ * (ceil_mode), each window starting inside the map or the top / left padding.
  * max: the maximum of the window's taps inside the map (padding taps are ignored), scale
  * and type unchanged, clamped to [lo, hi] (a fused ReLU/Clip);
- * avg: sum = the int32 sum of the taps inside the map, cnt = k*k (count_include_pad) or
- * the number of those taps, out = clamp(requant(sum, m[cnt], n[cnt]), lo, hi); m and n have
+ * avg: sum = the int32 sum of the taps inside the map, cnt = the number of those taps, or
+ * with count_include_pad of the window's taps inside the padded map (k*k but for a window
+ * hanging beyond it), out = clamp(requant(sum, m[cnt], n[cnt]), lo, hi); m and n have
  * k*k + 1 entries (index 0 unused), the multipliers of (s_in / s_out) / cnt. */
 typedef enum { BK8_POOL_MAX = 0, BK8_POOL_AVG = 1 } bk8_pool_kind_t;
 typedef struct {
