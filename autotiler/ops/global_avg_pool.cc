@@ -63,14 +63,7 @@ class GlobalAvgPoolOp final : public OpDef {
   }
 
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {
-    std::vector<Tiling> v;
-    for (int c : tile_sizes(nk.in.c)) {
-      Tiling t;
-      t.scheme = Scheme::kFeature;  // channels over the cores
-      t.kout_tile = c;
-      v.push_back(t);
-    }
-    return v;
+    return channel_tilings(nk);
   }
 
   static std::vector<double> coefs(const CostTable& tab) {
@@ -82,14 +75,7 @@ class GlobalAvgPoolOp final : public OpDef {
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
     const int c = nk.in.c;
     const int64_t n = int64_t(nk.in.h) * nk.in.w;
-    if (t->kout_tile < 1 || t->kout_tile > c) return false;
-    t->scheme = Scheme::kFeature;
-    t->h_tile = t->n_h = 1;
-    t->kin_tile = t->kout_tile;
-    t->n_kin = 1;
-    t->n_kout = ceil_div(c, t->kout_tile);
-    t->in_resident = t->n_kout == 1;
-    t->wmode = WeightsMode::kNone;
+    if (!complete_channel_tiles(nk, t)) return false;
     const int copies = t->n_kout > 1 ? 2 : 1;
     add_buffer(t, "in", "input maps [c][h][w]", int64_t(t->kout_tile) * n * 2, copies);
     add_buffer(t, "out", "means [c]", int64_t(t->kout_tile) * 2, copies);

@@ -1,6 +1,7 @@
 // max_pool: max pooling, window kh x kw, strides, padding per side (padding taps are left
 // out: ONNX pads with -inf), ceil_mode; a node's body or a conv's epilogue (fused in
-// bk_conv_q16), with relu as its own epilogue; bk_maxpool_q16 (square, unpadded windows).
+// bk_conv_q16), with relu as its own epilogue; bk_maxpool_q16 (square, unpadded windows) in
+// the rows x channel tiling the int8 pools share (ops/pool_rows.h).
 #include <algorithm>
 #include <cmath>
 
@@ -9,6 +10,7 @@
 #include "codegen/node_emit.h"
 #include "ops/common.h"
 #include "ops/op.h"
+#include "ops/pool_rows.h"
 #include "ops/window.h"
 #include "ref/int8_ctx.h"
 #include "ref/ops.h"
@@ -101,9 +103,7 @@ class MaxPoolOp final : public OpDef {
 
   static double compute(const NodeKernel& nk, const CostTable& tab, const StepWork& s,
                         ComputeFeatures* f) {
-    const int64_t per_core = s.scheme == Scheme::kFeature
-                                 ? int64_t(ceil_div(s.kout_n, s.cores)) * s.out_rows * nk.out.w
-                                 : int64_t(s.kout_n) * ceil_div(s.out_rows, s.cores) * nk.out.w;
+    const int64_t per_core = pool_outputs_per_core(nk, s);
     *f = ComputeFeatures{};
     f->v[0] = 1;
     f->v[1] = double(per_core);
@@ -111,28 +111,10 @@ class MaxPoolOp final : public OpDef {
   }
 
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
-    const int c = nk.out.c;
-    if (t->h_tile < 1 || t->h_tile > nk.out.h || t->kout_tile < 1 || t->kout_tile > c) return false;
-    t->kin_tile = t->kout_tile;
-    t->n_kin = 1;
-    t->n_h = ceil_div(nk.out.h, t->h_tile);
-    t->n_kout = ceil_div(c, t->kout_tile);
-    if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
-    t->in_resident = t->steps() == 1;
-    t->wmode = WeightsMode::kNone;
-    int in_rows, conv_rows;
-    max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
-    add_buffer(t, "in", "input tile [c][rows][w]", int64_t(t->kout_tile) * in_rows * nk.in.w * 2,
-               t->in_resident ? 1 : 2);
-    add_buffer(t, "out", "output tile [c][rows][w]",
-               int64_t(t->kout_tile) * t->h_tile * nk.out.w * 2, t->steps() > 1 ? 2 : 1);
-    cost_steps(nk, tab, true, compute, t);
-    return true;
+    return complete_pool_rows(nk, tab, compute, t);
   }
 
-  std::string label(const Tiling& t) const override {
-    return tiles("h", t.h_tile, t.n_h) + tiles("c", t.kout_tile, t.n_kout);
-  }
+  std::string label(const Tiling& t) const override { return pool_rows_label(t); }
 
   std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {
     return {&tab->pool_fixed, &tab->pool_per_out};
@@ -158,43 +140,12 @@ class MaxPoolOp final : public OpDef {
   }
 
   void emit(CWriter& w, const NodeEmit& e) const override {
-    const NodeKernel& nk = e.nk;
-    const Tiling& t = e.t;
-    const std::string& P = e.P;
-    const std::string& p = e.p;
     emit_pool_head(w, e);
-    emit_fetch_rows(w, e,
-                    "Starts the DMA of step s's input tile (channel tile a, rows of row tile t).",
-                    {strf("const int c0 = (s / %s_NH) * %s_C_T;", P.c_str(), P.c_str()),
-                     strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()),
-                     strf("const net_rows_t* r = &%s_rows[s %% %s_NH];", p.c_str(), P.c_str())});
-    emit_node_fn_head(w, e);
-    emit_out_and_l1(w, e);
-    emit_step_state(w, e, {"in_dma"}, "bk_maxpool_args_t");
-    if (t.in_resident)
-      e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
-    else
-      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[0], 0", "in_dma");
-    w.open_scope(strf("for (int a = 0; a < %s_NC; a++)", P.c_str()));
-    w.comment("Channel tiles: channels [c0, c0 + cn)");
-    w.line(strf("const int c0 = a * %s_C_T;", P.c_str()));
-    w.line(strf("const int cn = net_min(%s_C_T, %s_C - c0);", P.c_str(), P.c_str()));
-    w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
-    w.comment("Row tiles");
-    w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
-    w.line(strf("const int s = a * %s_NH + t; /* step */", P.c_str()));
-    w.line(strf("int16_t* const y = %s;", l1(t, "out", "s & 1").c_str()));
-    if (!t.in_resident) {
-      w.line(net_wait(e, "in_dma"));
-      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[(s + 1) & 1], s + 1", "in_dma",
-                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
-    }
-    w.line(net_wait(e, "out_dma[s & 1]", "if (out_busy[s & 1]) "));
-    emit_bk_call(w, "bk_maxpool_q16", args(nk, t, P));
-    emit_out_tile(w, e, "s", "c0", "cn");
-    w.close_scope();
-    w.close_scope();
-    emit_drain_and_free(w, e, true);
+    PoolStep step;
+    step.args_type = "bk_maxpool_args_t";
+    step.kernel = "bk_maxpool_q16";
+    step.args = args(e.nk, e.t, e.P);
+    emit_pool_rows(w, e, step);
   }
 
   bool nonnegative(const Op&, bool in) const override { return in; }

@@ -75,6 +75,20 @@ inline bool window_out(const Op& op, ShapeCtx& c, const Shape& s, const char* wh
   return true;
 }
 
+// The node kernel's general window (int8 conv and pool rows): rows k, stride, pad (top) and
+// pad_bottom; columns kw, stride_w, pad_left, pad_right. row_span then gives each row tile
+// its input rows and its own virtual padding.
+inline void set_window(const Op& op, NodeKernel* nk) {
+  nk->k = op.kh;
+  nk->kw = op.kw;
+  nk->stride = op.sh;
+  nk->stride_w = op.sw;
+  nk->pad = op.pad_top;
+  nk->pad_bottom = op.pad_bottom;
+  nk->pad_left = op.pad_left;
+  nk->pad_right = op.pad_right;
+}
+
 // The node kernel's square window (k, stride, pad) is the op's only when op.square().
 inline std::string window_note(const Op& op) {
   std::string s = " " + kernel_text(op) + "/" + stride_text(op);

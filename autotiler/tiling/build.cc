@@ -75,6 +75,30 @@ std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split) {
   return v;
 }
 
+std::vector<Tiling> channel_tilings(const NodeKernel& nk) {
+  std::vector<Tiling> v;
+  for (int c : tile_sizes(nk.in.c)) {
+    Tiling t;
+    t.scheme = Scheme::kFeature;
+    t.kout_tile = c;
+    v.push_back(t);
+  }
+  return v;
+}
+
+bool complete_channel_tiles(const NodeKernel& nk, Tiling* t) {
+  const int c = nk.in.c;
+  if (t->kout_tile < 1 || t->kout_tile > c) return false;
+  t->scheme = Scheme::kFeature;
+  t->h_tile = t->n_h = 1;
+  t->kin_tile = t->kout_tile;
+  t->n_kin = 1;
+  t->n_kout = ceil_div(c, t->kout_tile);
+  t->in_resident = t->n_kout == 1;
+  t->wmode = WeightsMode::kNone;
+  return true;
+}
+
 std::string tiles(const char* dim, int tile, int count) {
   return std::string(" ") + dim + "=" + std::to_string(tile) + "/" + std::to_string(count);
 }

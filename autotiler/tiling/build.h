@@ -40,6 +40,12 @@ void max_rows(const NodeKernel& nk, int h_tile, int n_h, int* in_rows, int* conv
 // tile, feature with whole maps; kin: the K_in tile sizes to try, or empty for none.
 std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split);
 
+// Whole maps in tiles of channels over the cores (global pools): every channel tile size.
+std::vector<Tiling> channel_tilings(const NodeKernel& nk);
+// Completes such a tiling's tile counts (false when its channel tile does not fit nk); the
+// input is resident when one tile holds every channel.
+bool complete_channel_tiles(const NodeKernel& nk, Tiling* t);
+
 // " <dim>=<tile>/<count>", the pieces of Tiling::label(): " h=25/2".
 std::string tiles(const char* dim, int tile, int count);
 

@@ -31,7 +31,7 @@ struct NodeKernel {
   bool in_unsigned = false, in2_unsigned = false, out_unsigned = false;
   double in_scale = 0, in2_scale = 0, out_scale = 0;  // real value of one step
   int lo = -128, hi = 127;  // the output's clamp: its type with the fused ReLU / Clip
-  // The general window of an int8 conv (k, stride, pad above are its rows: kh, stride_h,
+  // The general window of an int8 conv or pool (k, stride, pad above are its rows: kh, stride_h,
   // pad_top): columns, bottom padding, depthwise.
   int kw = 1, stride_w = 1, pad_left = 0, pad_right = 0, pad_bottom = 0;
   bool depthwise = false;

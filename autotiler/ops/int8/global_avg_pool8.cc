@@ -21,26 +21,13 @@ class GlobalAvgPool8 final : public OpDef {
   }
 
   std::vector<Tiling> candidates(const NodeKernel& nk) const override {
-    std::vector<Tiling> v;
-    for (int c : tile_sizes(nk.in.c)) {
-      Tiling t;
-      t.kout_tile = c;
-      v.push_back(t);
-    }
-    return v;
+    return channel_tilings(nk);
   }
 
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
     const int c = nk.in.c;
     const int64_t hw = int64_t(nk.in.h) * nk.in.w;
-    if (t->kout_tile < 1 || t->kout_tile > c) return false;
-    t->scheme = Scheme::kFeature;
-    t->h_tile = t->n_h = 1;
-    t->kin_tile = t->kout_tile;
-    t->n_kin = 1;
-    t->n_kout = ceil_div(c, t->kout_tile);
-    t->in_resident = t->n_kout == 1;
-    t->wmode = WeightsMode::kNone;
+    if (!complete_channel_tiles(nk, t)) return false;
     add_buffer(t, "in", "input tile [c][H*W] (bytes)", t->kout_tile * hw, t->in_resident ? 1 : 2);
     t->buffers.back().ctype = ctype(nk.in_unsigned);
     add_buffer(t, "out", "the output [C] (bytes)", c, 1);
