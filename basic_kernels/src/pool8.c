@@ -1,30 +1,33 @@
 /* int8 pooling: max (on the bytes) and average (window sum, a multiplier per tap count),
- * window k, stride s, virtual padding pad_* (taps outside the map are skipped; the average
- * counts them with count_include_pad), a last window that may hang beyond it (ceil_mode). */
+ * window kh x kw, strides sh, sw, virtual padding pad_* (taps outside the map are skipped; the
+ * average counts them with count_include_pad), a last window that may hang beyond it (ceil_mode).
+ */
 #include <stddef.h>
 
 #include "bk8_internal.h"
 
 int bk8_pool_check(const bk8_pool_args_t* a) {
   if (!a || !a->in || !a->out) return BK_ERR_NULL;
-  if (a->k == 0 || a->stride == 0 || a->scheme > BK_SCHEME_SPATIAL || a->kind > BK8_POOL_AVG)
+  if (a->kh == 0 || a->kw == 0 || a->sh == 0 || a->sw == 0 || a->scheme > BK_SCHEME_SPATIAL ||
+      a->kind > BK8_POOL_AVG)
     return BK_ERR_PARAM;
-  if (a->pad_top >= a->k || a->pad_bottom >= a->k || a->pad_left >= a->k || a->pad_right >= a->k)
+  if (a->pad_top >= a->kh || a->pad_bottom >= a->kh || a->pad_left >= a->kw ||
+      a->pad_right >= a->kw)
     return BK_ERR_PARAM;
   if (a->c == 0 || a->in_h == 0 || a->in_w == 0 || a->out_h == 0 || a->out_w == 0)
     return BK_ERR_SHAPE;
   const uint32_t ph = (uint32_t)a->pad_top + a->in_h + a->pad_bottom;
   const uint32_t pw = (uint32_t)a->pad_left + a->in_w + a->pad_right;
-  if (ph < a->k || pw < a->k) return BK_ERR_SHAPE;
+  if (ph < a->kh || pw < a->kw) return BK_ERR_SHAPE;
   /* At most one window more than fit (ceil_mode), and it starts inside the map. */
-  const uint32_t s = a->stride;
-  if (a->out_h > (ph - a->k + s - 1) / s + 1 || a->out_w > (pw - a->k + s - 1) / s + 1)
+  if (a->out_h > (ph - a->kh + a->sh - 1) / a->sh + 1 ||
+      a->out_w > (pw - a->kw + a->sw - 1) / a->sw + 1)
     return BK_ERR_SHAPE;
-  if ((uint32_t)(a->out_h - 1) * s >= (uint32_t)a->pad_top + a->in_h ||
-      (uint32_t)(a->out_w - 1) * s >= (uint32_t)a->pad_left + a->in_w)
+  if ((uint32_t)(a->out_h - 1) * a->sh >= (uint32_t)a->pad_top + a->in_h ||
+      (uint32_t)(a->out_w - 1) * a->sw >= (uint32_t)a->pad_left + a->in_w)
     return BK_ERR_SHAPE;
   if (!bk8_clamp_ok(a->q.lo, a->q.hi)) return BK_ERR_PARAM;
-  if (a->kind == BK8_POOL_AVG && !bk8_requant_ok(&a->q, (uint32_t)a->k * a->k + 1u))
+  if (a->kind == BK8_POOL_AVG && !bk8_requant_ok(&a->q, (uint32_t)a->kh * a->kw + 1u))
     return BK_ERR_PARAM;
   return BK_OK;
 }
@@ -37,17 +40,18 @@ void bk8_pool(void* args) {
     bk_split(a->c, id, nc, &c_lo, &c_hi);
   else
     bk_split(a->out_h, id, nc, &r_lo, &r_hi);
-  const int k = a->k, s = a->stride, ih = a->in_h, iw = a->in_w, u = a->in_unsigned;
+  const int kh = a->kh, kw = a->kw, sh = a->sh, sw = a->sw, ih = a->in_h, iw = a->in_w;
+  const int u = a->in_unsigned;
   const int32_t lo = a->q.lo, hi = a->q.hi;
   for (uint32_t c = c_lo; c < c_hi; ++c) {
     const uint8_t* in = (const uint8_t*)a->in + (size_t)c * ih * iw;
     uint8_t* out = (uint8_t*)a->out + (size_t)c * a->out_h * a->out_w;
     for (uint32_t oy = r_lo; oy < r_hi; ++oy) {
-      const int y0 = (int)oy * s - a->pad_top;
-      const int ya = y0 < 0 ? 0 : y0, yb = y0 + k > ih ? ih : y0 + k;
+      const int y0 = (int)oy * sh - a->pad_top;
+      const int ya = y0 < 0 ? 0 : y0, yb = y0 + kh > ih ? ih : y0 + kh;
       for (uint32_t ox = 0; ox < a->out_w; ++ox) {
-        const int x0 = (int)ox * s - a->pad_left;
-        const int xa = x0 < 0 ? 0 : x0, xb = x0 + k > iw ? iw : x0 + k;
+        const int x0 = (int)ox * sw - a->pad_left;
+        const int xa = x0 < 0 ? 0 : x0, xb = x0 + kw > iw ? iw : x0 + kw;
         int32_t v;
         if (a->kind == BK8_POOL_MAX) {
           v = -129;
@@ -62,9 +66,9 @@ void bk8_pool(void* args) {
           int cnt = (yb - ya) * (xb - xa);
           if (a->count_include_pad) {
             const int pya = y0 < -(int)a->pad_top ? -(int)a->pad_top : y0;
-            const int pyb = y0 + k > ih + a->pad_bottom ? ih + a->pad_bottom : y0 + k;
+            const int pyb = y0 + kh > ih + a->pad_bottom ? ih + a->pad_bottom : y0 + kh;
             const int pxa = x0 < -(int)a->pad_left ? -(int)a->pad_left : x0;
-            const int pxb = x0 + k > iw + a->pad_right ? iw + a->pad_right : x0 + k;
+            const int pxb = x0 + kw > iw + a->pad_right ? iw + a->pad_right : x0 + kw;
             cnt = (pyb - pya) * (pxb - pxa);
           }
           const bk8_rq_t r = bk8_rq_prep(a->q.m[cnt], a->q.n[cnt]);

@@ -116,15 +116,7 @@ class Gen {
         const bool avg = kind == 4, ceil = coin();
         std::string attrs;
         int oh, ow;
-        if (cg8_) {  // a square window of one stride, padding per side
-          const int k = rnd(1, std::min(3, std::min(in.h, in.w))), st = rnd(1, 3);
-          const int pt = rnd(0, k - 1), pl = rnd(0, k - 1), pb = rnd(0, k - 1), pr = rnd(0, k - 1);
-          attrs = "k: " + std::to_string(k) + ", stride: " + std::to_string(st);
-          if (pt || pl || pb || pr) attrs += ", pad: " + pads(pt, pl, pb, pr);
-          oh = out_dim(in.h, k, st, pt, pb, ceil), ow = out_dim(in.w, k, st, pl, pr, ceil);
-        } else if (!window(in, ceil, &attrs, &oh, &ow, true)) {
-          continue;
-        }
+        if (!window(in, ceil, &attrs, &oh, &ow, true)) continue;
         if (ceil) attrs += ", ceil_mode: true";
         if (avg && coin())
           attrs += ", count_include_pad: " + std::string(coin() ? "true" : "false");

@@ -19,7 +19,7 @@ std::string random_ir_graph(uint32_t seed, const std::string& dtype);
 namespace at::test {
 
 // A float32 graph of the ops the int8 code generator runs (dense and depthwise conv,
-// max and average pools of square windows with padding per side and ceil_mode, the
+// max and average pools of any window with padding per side and ceil_mode, the
 // activations, add, slice, flatten, linear), for the int8 code generator's property test.
 std::string random_int8_codegen_graph(uint32_t seed);
 

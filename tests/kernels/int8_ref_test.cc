@@ -118,11 +118,12 @@ TEST(Int8Reference, PoolsMatch) {
   for (int i = 0; i < 240 && !testing::Test::HasFailure(); ++i) {
     const int k = rnd(rng, 1, 4), s = rnd(rng, 1, 3), ch = rnd(rng, 1, 5);
     at::ref::Window win = at::ref::square_window(k, s, 0);
+    if (rnd(rng, 0, 1)) win.kw = rnd(rng, 1, 4), win.sw = rnd(rng, 1, 3);
     win.pad_top = rnd(rng, 0, k - 1), win.pad_bottom = rnd(rng, 0, k - 1);
-    win.pad_left = rnd(rng, 0, k - 1), win.pad_right = rnd(rng, 0, k - 1);
+    win.pad_left = rnd(rng, 0, win.kw - 1), win.pad_right = rnd(rng, 0, win.kw - 1);
     win.ceil_mode = rnd(rng, 0, 1);
     const int h = rnd(rng, std::max(1, k - win.pad_top - win.pad_bottom), 12);
-    const int w = rnd(rng, std::max(1, k - win.pad_left - win.pad_right), 12);
+    const int w = rnd(rng, std::max(1, win.kw - win.pad_left - win.pad_right), 12);
     const bool u = rnd(rng, 0, 1), avg = i % 2, cip = rnd(rng, 0, 1);
     const at::Shape is{ch, h, w};
     const auto in = random_values(rng, size_t(is.elems()), u);
@@ -131,9 +132,9 @@ TEST(Int8Reference, PoolsMatch) {
     at::Shape os;
     const i8::Values ref =
         avg ? i8::avg_pool(in, is, win, cip, ratio, c, &os) : i8::max_pool(in, is, win, c, &os);
-    std::vector<int32_t> m(static_cast<size_t>(k * k + 1));
-    std::vector<uint8_t> n(static_cast<size_t>(k * k + 1));
-    for (int cnt = 1; cnt <= k * k; ++cnt) {
+    std::vector<int32_t> m(static_cast<size_t>(k * win.kw + 1));
+    std::vector<uint8_t> n(static_cast<size_t>(k * win.kw + 1));
+    for (int cnt = 1; cnt <= k * win.kw; ++cnt) {
       const auto pm = i8::pool_multiplier(ratio, cnt);
       m[size_t(cnt)] = pm.m, n[size_t(cnt)] = uint8_t(pm.n);
     }
@@ -142,8 +143,9 @@ TEST(Int8Reference, PoolsMatch) {
     bk8_pool_args_t a;
     std::memset(&a, 0, sizeof a);
     a.in = x.data(), a.out = out.data(), a.c = uint16_t(ch), a.in_h = uint16_t(h);
-    a.in_w = uint16_t(w), a.out_h = uint16_t(os.h), a.out_w = uint16_t(os.w), a.k = uint8_t(k);
-    a.stride = uint8_t(s), a.pad_top = uint8_t(win.pad_top), a.pad_bottom = uint8_t(win.pad_bottom);
+    a.in_w = uint16_t(w), a.out_h = uint16_t(os.h), a.out_w = uint16_t(os.w), a.kh = uint8_t(k);
+    a.kw = uint8_t(win.kw), a.sh = uint8_t(s), a.sw = uint8_t(win.sw),
+    a.pad_top = uint8_t(win.pad_top), a.pad_bottom = uint8_t(win.pad_bottom);
     a.pad_left = uint8_t(win.pad_left), a.pad_right = uint8_t(win.pad_right);
     a.kind = avg ? BK8_POOL_AVG : BK8_POOL_MAX, a.count_include_pad = cip, a.in_unsigned = u;
     a.scheme = uint8_t((i / 8) % 2), a.q.m = m.data(), a.q.n = n.data();

@@ -1,4 +1,4 @@
-// int8 pooling kernels vs the plain reference: max and average pooling (any window,
+// int8 pooling kernels vs the plain reference: max and average pooling (any kh x kw window,
 // stride, padding of the tile's borders, ceil_mode, count_include_pad, int8 and uint8) and the
 // global average pool, on 1..8 cores in both schemes.
 #include <gtest/gtest.h>
@@ -16,36 +16,40 @@ using ref8::rnd;
 
 TEST(Pool8Kernel, MaxAndAverageMatchReference) {
   std::mt19937 rng(811);
-  int cases = 0, avg = 0, padded = 0, ceiled = 0, uns = 0, by_cores[9] = {0};
+  int cases = 0, avg = 0, padded = 0, ceiled = 0, non_square = 0, uns = 0, by_cores[9] = {0};
   for (int i = 0; i < 300 && !testing::Test::HasFailure(); ++i) {
-    const int k = rnd(rng, 1, 4), s = rnd(rng, 1, 3), c = rnd(rng, 1, 6);
-    const int pt = rnd(rng, 0, k - 1), pb = rnd(rng, 0, k - 1), pl = rnd(rng, 0, k - 1),
-              pr = rnd(rng, 0, k - 1);
-    const int h = rnd(rng, std::max(1, k - pt - pb), 12),
-              w = rnd(rng, std::max(1, k - pl - pr), 13);
+    // Square windows of one stride in half the cases, else any kh x kw and strides.
+    const int kh = rnd(rng, 1, 4), sh = rnd(rng, 1, 3), c = rnd(rng, 1, 6);
+    const bool sq = rnd(rng, 0, 1);
+    const int kw = sq ? kh : rnd(rng, 1, 4), sw = sq ? sh : rnd(rng, 1, 3);
+    const int pt = rnd(rng, 0, kh - 1), pb = rnd(rng, 0, kh - 1), pl = rnd(rng, 0, kw - 1),
+              pr = rnd(rng, 0, kw - 1);
+    const int h = rnd(rng, std::max(1, kh - pt - pb), 12),
+              w = rnd(rng, std::max(1, kw - pl - pr), 13);
     // ceil_mode: one more window where the last one hangs over, if it starts in the map.
     const bool ceil = rnd(rng, 0, 2) == 0;
-    auto dim = [&](int n, int p0, int p1) {
-      int o = ceil ? (n + p0 + p1 - k + s - 1) / s + 1 : (n + p0 + p1 - k) / s + 1;
-      if (ceil && (o - 1) * s >= n + p0) --o;
+    auto dim = [&](int n, int k, int s, int p0, int p1, bool up) {
+      int o = up ? (n + p0 + p1 - k + s - 1) / s + 1 : (n + p0 + p1 - k) / s + 1;
+      if (up && (o - 1) * s >= n + p0) --o;
       return o;
     };
-    const int oh = dim(h, pt, pb), ow = dim(w, pl, pr);
+    const int oh = dim(h, kh, sh, pt, pb, ceil), ow = dim(w, kw, sw, pl, pr, ceil);
     const bool is_avg = i % 2, u = rnd(rng, 0, 1), cip = rnd(rng, 0, 1);
     const int cores = 1 + i % 8;
     int lo, hi;
     ref8::random_clamp(rng, &lo, &hi);
     std::vector<uint8_t> in(static_cast<size_t>(c) * h * w);
     for (auto& v : in) v = uint8_t(rnd(rng, 0, 255));
-    std::vector<int32_t> m(size_t(k * k + 1));
-    std::vector<uint8_t> n(size_t(k * k + 1));
-    for (int j = 1; j <= k * k; ++j) ref8::random_mn(rng, &m[size_t(j)], &n[size_t(j)], 33);
+    std::vector<int32_t> m(size_t(kh * kw + 1));
+    std::vector<uint8_t> n(size_t(kh * kw + 1));
+    for (int j = 1; j <= kh * kw; ++j) ref8::random_mn(rng, &m[size_t(j)], &n[size_t(j)], 33);
     std::vector<uint8_t> out(static_cast<size_t>(c) * oh * ow, 0x5a);
     bk8_pool_args_t a;
     std::memset(&a, 0, sizeof a);
     a.in = in.data(), a.out = out.data(), a.c = uint16_t(c), a.in_h = uint16_t(h);
-    a.in_w = uint16_t(w), a.out_h = uint16_t(oh), a.out_w = uint16_t(ow), a.k = uint8_t(k);
-    a.stride = uint8_t(s), a.pad_top = uint8_t(pt), a.pad_bottom = uint8_t(pb);
+    a.in_w = uint16_t(w), a.out_h = uint16_t(oh), a.out_w = uint16_t(ow), a.kh = uint8_t(kh);
+    a.kw = uint8_t(kw), a.sh = uint8_t(sh), a.sw = uint8_t(sw);
+    a.pad_top = uint8_t(pt), a.pad_bottom = uint8_t(pb);
     a.pad_left = uint8_t(pl), a.pad_right = uint8_t(pr);
     a.kind = is_avg ? BK8_POOL_AVG : BK8_POOL_MAX, a.count_include_pad = cip;
     a.in_unsigned = u, a.scheme = uint8_t((i / 8) % 2);
@@ -53,14 +57,15 @@ TEST(Pool8Kernel, MaxAndAverageMatchReference) {
     ASSERT_EQ(bk8_pool_check(&a), BK_OK);
     bktest::run_team(cores, bk8_pool, &a);
     ++cases, avg += is_avg, padded += pt + pb + pl + pr > 0, uns += u, ++by_cores[cores];
-    ceiled += ceil && (oh != (h + pt + pb - k) / s + 1 || ow != (w + pl + pr - k) / s + 1);
+    ceiled += ceil && (oh != dim(h, kh, sh, pt, pb, false) || ow != dim(w, kw, sw, pl, pr, false));
+    non_square += kh != kw || sh != sw;
     for (int ch = 0; ch < c; ++ch)
       for (int y = 0; y < oh; ++y)
         for (int x = 0; x < ow; ++x) {
           int mx = -1000, sum = 0, taps = 0, padded_taps = 0;
-          for (int ky = 0; ky < k; ++ky)
-            for (int kx = 0; kx < k; ++kx) {
-              const int iy = y * s - pt + ky, ix = x * s - pl + kx;
+          for (int ky = 0; ky < kh; ++ky)
+            for (int kx = 0; kx < kw; ++kx) {
+              const int iy = y * sh - pt + ky, ix = x * sw - pl + kx;
               padded_taps += iy >= -pt && iy < h + pb && ix >= -pl && ix < w + pr;
               if (iy < 0 || iy >= h || ix < 0 || ix >= w) continue;
               const uint8_t b = in[(static_cast<size_t>(ch) * h + iy) * w + ix];
@@ -73,18 +78,20 @@ TEST(Pool8Kernel, MaxAndAverageMatchReference) {
                             : std::clamp(mx, lo, hi);
           const uint8_t g = out[(static_cast<size_t>(ch) * oh + y) * ow + x];
           ASSERT_EQ(e, lo < 0 ? int(int8_t(g)) : int(g))
-              << "case " << i << " k " << k << " s " << s << " avg " << is_avg << " c " << ch
-              << " y " << y << " x " << x;
+              << "case " << i << " k " << kh << "x" << kw << " s " << sh << "x" << sw << " avg "
+              << is_avg << " c " << ch << " y " << y << " x " << x;
         }
   }
   std::printf(
       "[ cases    ] pool8: %d random cases vs the reference (average %d, max %d; border "
-      "padding %d; a ceil_mode window over the border %d; uint8 input %d; cores 1..8:",
-      cases, avg, cases - avg, padded, ceiled, uns);
+      "padding %d; a ceil_mode window over the border %d; non-square %d; uint8 input %d; cores "
+      "1..8:",
+      cases, avg, cases - avg, padded, ceiled, non_square, uns);
   for (int j = 1; j <= 8; ++j) std::printf(" %d", by_cores[j]);
   std::printf(")\n");
   EXPECT_GE(cases, 200);
   EXPECT_GE(ceiled, 20);
+  EXPECT_GE(non_square, 50);
 }
 
 TEST(Pool8Kernel, GlobalAverageMatchesReference) {

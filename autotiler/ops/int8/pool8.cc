@@ -1,11 +1,11 @@
 // The int8 max_pool and avg_pool kernel rows: bk8_pool on tiles of channels and output
 // rows, the tiling and node function of the Fixed16 pool (ops/pool_rows.h) with 1-byte
-// values; a fused ReLU / Clip is the clamp. Square windows of one stride with padding per side and
-// ceil_mode: the window is the node kernel's (k, stride, pad, as a conv's), so each row tile gets
-// its input rows and its own virtual padding from row_span (the first pads the top, the last the
-// bottom and what a ceil_mode window hangs over, which the kernel ignores and does not count). The
-// average requantises its int32 window sums by the multipliers of (s_in / s_out) / taps,
-// one per tap count (ref::int8::avg_pool), copied to L1 by the node.
+// values; a fused ReLU / Clip is the clamp. Any kh x kw window, strides, padding per side
+// and ceil_mode: the window is the node kernel's (k, stride, pad, as a conv's), so each row
+// tile gets its input rows and its own virtual padding from row_span (the first pads the
+// top, the last the bottom and what a ceil_mode window hangs over, which the kernel ignores
+// and does not count). The average requantises its int32 window sums by the multipliers of
+// (s_in / s_out) / taps, one per tap count (ref::int8::avg_pool), copied to L1 by the node.
 #include "bk/bk8.h"
 #include "ops/int8/common8.h"
 #include "ops/pool_rows.h"
@@ -42,11 +42,11 @@ class Pool8 final : public OpDef {
 
   bool check_kernel(const Graph&, const Node& nd, NodeKernel* nk, std::string* why) const override {
     for (const Op& op : nd.ops)
-      if (op.kind == kind && (op.kh != op.kw || op.sh != op.sw || op.kh > 255 || op.sh > 255))
+      if (op.kind == kind && (op.kh > 255 || op.kw > 255 || op.sh > 255 || op.sw > 255))
         return fail(why, "op '" + std::string(to_string(kind)) + "' with window " +
                              kernel_text(op) + ", stride " + stride_text(op) +
                              " on int8 tensors is not supported by the GAP8 code generator yet "
-                             "(it takes square windows up to 255, one stride)");
+                             "(it takes windows and strides up to 255)");
     if (!avg_ && (nk->in_scale != nk->out_scale || nk->in_unsigned != nk->out_unsigned))
       return fail(why, "an int8 max_pool keeps its input's type and scale");
     if (avg_ && !(nk->in_scale > 0 && nk->out_scale > 0))
@@ -80,7 +80,7 @@ class Pool8 final : public OpDef {
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
     if (!complete_pool_rows(nk, tab, avg_ ? compute_avg : compute_max, t)) return false;
     if (avg_) {
-      const int64_t counts = int64_t(nk.k) * nk.k + 1;
+      const int64_t counts = int64_t(nk.k) * nk.kw + 1;
       add_buffer(t, "m", "multipliers M[taps] of (s_in / s_out) / taps (int32)", counts * 4, 1);
       t->buffers.back().ctype = "int32_t";
       add_buffer(t, "n", "shifts n[taps] (uint8)", counts, 1);
@@ -102,9 +102,9 @@ class Pool8 final : public OpDef {
     const std::string& p = e.p;
     emit_pool_head(w, e);
     if (avg_) {
-      // Every count 1..k*k: a border window (padding not counted, ceil_mode) has any number
-      // of rows times any number of columns.
-      const int kk = nk.k * nk.k;
+      // Every count 1..kh*kw: a border window (padding not counted, ceil_mode) has any
+      // number of rows times any number of columns.
+      const int kk = nk.k * nk.kw;
       const double ratio = nk.in_scale / nk.out_scale;
       std::vector<int64_t> mv{0}, nv{0};
       for (int c = 1; c <= kk; ++c) {
@@ -134,8 +134,10 @@ class Pool8 final : public OpDef {
         {"in_w", P + "_W"},
         {"out_h", "r->out_rows"},
         {"out_w", P + "_WO"},
-        {"k", std::to_string(nk.k)},
-        {"stride", std::to_string(nk.stride)},
+        {"kh", std::to_string(nk.k)},
+        {"kw", std::to_string(nk.kw)},
+        {"sh", std::to_string(nk.stride)},
+        {"sw", std::to_string(nk.stride_w)},
         {"kind", avg_ ? "BK8_POOL_AVG" : "BK8_POOL_MAX"},
         {"in_unsigned", nk.in_unsigned ? "1" : "0"},
         {"scheme", feature ? "BK_SCHEME_FEATURE" : "BK_SCHEME_SPATIAL"},

@@ -75,21 +75,21 @@ void bk8_conv(void* args);
 uint32_t bk8_conv_packed_weights_size(const bk8_conv_args_t* a);
 int bk8_conv_pack_weights(const bk8_conv_args_t* a, const int8_t* w, int8_t* packed);
 
-/* ---- pooling (window k x k, stride s; pad_* virtual rows/cols beyond the tile) --------
+/* ---- pooling (window kh x kw, strides sh, sw; pad_* virtual rows/cols beyond the tile) --
  * The last row or column of windows may hang beyond the padding by less than the stride
  * (ceil_mode), each window starting inside the map or the top / left padding.
  * max: the maximum of the window's taps inside the map (padding taps are ignored), scale
  * and type unchanged, clamped to [lo, hi] (a fused ReLU/Clip);
  * avg: sum = the int32 sum of the taps inside the map, cnt = the number of those taps, or
- * with count_include_pad of the window's taps inside the padded map (k*k but for a window
- * hanging beyond it), out = clamp(requant(sum, m[cnt], n[cnt]), lo, hi); m and n have
- * k*k + 1 entries (index 0 unused), the multipliers of (s_in / s_out) / cnt. */
+ * with count_include_pad of the window's taps inside the padded map (kh*kw but for a
+ * window hanging beyond it), out = clamp(requant(sum, m[cnt], n[cnt]), lo, hi); m and n
+ * have kh*kw + 1 entries (index 0 unused), the multipliers of (s_in / s_out) / cnt. */
 typedef enum { BK8_POOL_MAX = 0, BK8_POOL_AVG = 1 } bk8_pool_kind_t;
 typedef struct {
   const void* in; /* [c][in_h][in_w] */
   void* out;      /* [c][out_h][out_w] */
   uint16_t c, in_h, in_w, out_h, out_w;
-  uint8_t k, stride;
+  uint8_t kh, kw, sh, sw;
   uint8_t pad_top, pad_bottom, pad_left, pad_right;
   uint8_t kind; /* bk8_pool_kind_t */
   uint8_t count_include_pad;

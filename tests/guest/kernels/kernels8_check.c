@@ -312,8 +312,8 @@ static int small_cases(int idx) {
   bk8_pool_args_t p = {0};
   p.in = x, p.out = z, p.c = (uint16_t)imin(c, n / (ph * pw) > 0 ? n / (ph * pw) : 0);
   if (p.c > 0) {
-    p.in_h = ph, p.in_w = pw, p.out_h = (uint16_t)oh, p.out_w = (uint16_t)ow, p.k = (uint8_t)k,
-    p.stride = 2;
+    p.in_h = ph, p.in_w = pw, p.out_h = (uint16_t)oh, p.out_w = (uint16_t)ow;
+    p.kh = p.kw = (uint8_t)k, p.sh = p.sw = 2;
     p.in_unsigned = (uint8_t)uns, p.scheme = (uint8_t)((idx / 8) & 1), p.q.lo = uns ? 0 : -128,
     p.q.hi = 127;
     run_team(cores, bk8_pool, &p);
@@ -336,7 +336,7 @@ static int small_cases(int idx) {
     int32_t am[10];
     uint8_t an[10];
     for (int j = 1; j <= 9; ++j) random_mn(&am[j], &an[j], 33);
-    p.kind = BK8_POOL_AVG, p.k = 3, p.stride = 2, p.pad_top = p.pad_left = 1;
+    p.kind = BK8_POOL_AVG, p.kh = p.kw = 3, p.sh = p.sw = 2, p.pad_top = p.pad_left = 1;
     p.pad_bottom = p.pad_right = (uint8_t)(idx & 1);
     p.count_include_pad = (uint8_t)((idx >> 1) & 1);
     p.out_h = (uint16_t)((ph + 1 + (idx & 1) - 3) / 2 + 1);
