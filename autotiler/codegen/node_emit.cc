@@ -58,9 +58,11 @@ bool weights_chunked(const mem::MemoryPlan& mp, int n) {
 }
 
 std::string chunk_weights_expr(const mem::MemoryPlan& mp, int n, const std::string& o0,
-                               const std::string& per_out, const std::string& rest) {
+                               const std::string& per_out, const std::string& rest,
+                               const std::string& cast) {
   const int ch = size_t(n) < mp.stream.size() ? mp.stream[size_t(n)].out_channels_per_chunk : 0;
-  return strf("net_chunk(%s / %d) + ((int32_t)(%s %% %d) * %s%s)", o0.c_str(), ch, o0.c_str(), ch,
+  return strf("%snet_chunk(%s / %d) + ((int32_t)(%s %% %d) * %s%s)",
+              cast.empty() ? "" : ("(" + cast + ")").c_str(), o0.c_str(), ch, o0.c_str(), ch,
               per_out.c_str(), rest.c_str());
 }
 

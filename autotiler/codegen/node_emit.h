@@ -39,9 +39,11 @@ int64_t bias_in_buffer(const mem::MemoryPlan& mp, int n);
 bool weights_chunked(const mem::MemoryPlan& mp, int n);
 // The expression node n's weight fetch uses for the weights of output channel `o0`
 // (a C expression of type int), input-channel offset expression `rest` (taps, added):
-// "net_chunk(o0 / CH) + (int32_t)(o0 % CH) * <per_out> + rest" for a chunked node.
+// "net_chunk(o0 / CH) + (int32_t)(o0 % CH) * <per_out> + rest" for a chunked node; cast: a
+// pointer type the slot is read as ("const int8_t*": per_out counts bytes), or empty.
 std::string chunk_weights_expr(const mem::MemoryPlan& mp, int n, const std::string& o0,
-                               const std::string& per_out, const std::string& rest);
+                               const std::string& per_out, const std::string& rest,
+                               const std::string& cast = "");
 
 struct NodeEmit {
   const Graph& g;

@@ -171,11 +171,9 @@ class Linear8 final : public OpDef {
     // Weight streaming (memory planner): the chunk slot in L2 that holds these outputs.
     const bool chunked = weights_chunked(e.mp, e.n);
     if (chunked) w.line("(void)w; /* streamed in chunks: see net_chunk */");
-    const int ch = chunked ? e.mp.stream[size_t(e.n)].out_channels_per_chunk : 0;
     const std::string src =
-        chunked
-            ? strf("(const int8_t*)net_chunk(c0 / %d) + (int32_t)(c0 %% %d) * %s_NIN", ch, ch, Pc)
-            : strf("w + (int32_t)c0 * %s_NIN", Pc);
+        chunked ? chunk_weights_expr(e.mp, e.n, "c0", P + "_NIN", "", "const int8_t*")
+                : strf("w + (int32_t)c0 * %s_NIN", Pc);
     e.api.fetch_return(w, {true, "dst", src, strf("(uint32_t)cn * %s_NIN", Pc)});
     w.close_scope();
     w.blank();
