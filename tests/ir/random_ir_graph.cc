@@ -113,16 +113,10 @@ class Gen {
         if (fx_ && coin()) epi = "[relu]";
         out.c = cout, out.h = oh, out.w = ow, out.frac = 8;
       } else if (kind <= 4) {  // pools
-        const bool avg = kind == 4, ceil = !cg8_ && coin();
+        const bool avg = kind == 4, ceil = coin();
         std::string attrs;
         int oh, ow;
-        if (cg8_) {  // a square window of its own stride, no padding
-          const int k = rnd(1, std::min(3, std::min(in.h, in.w)));
-          attrs = "k: " + std::to_string(k);
-          oh = in.h / k, ow = in.w / k;
-        } else if (!window(in, ceil, &attrs, &oh, &ow, true)) {
-          continue;
-        }
+        if (!window(in, ceil, &attrs, &oh, &ow, true)) continue;
         if (ceil) attrs += ", ceil_mode: true";
         if (avg && coin())
           attrs += ", count_include_pad: " + std::string(coin() ? "true" : "false");
