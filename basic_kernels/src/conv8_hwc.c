@@ -230,6 +230,124 @@ static void k4x4_u(k4x4_t* t) {
 }
 #endif
 
+/* ---- the 1x1 run -----------------------------------------------------------------------
+ * 1x1 steps whose pixels are consecutive in X (SUB: the pixels of an output row, c4 bytes
+ * apart), sums from the bias, requantised fast: a hardware loop over the steps around the
+ * word loop, so the step's set-up is 20 loads and 6 adds instead of a call, the struct and
+ * the stack. Four pixel pointers each advance c4 bytes in the word loop, then 3 * c4 to
+ * their pixel of the next step. */
+typedef struct {
+  int32_t c[16];      /* the bias, 4 words per channel */
+  const uint8_t* x;   /* 64: the first step's first pixel */
+  const int8_t* w;    /* 68: the block's interleaved weights */
+  uint32_t n;         /* 72: words per pixel */
+  int32_t adv;        /* 76: 3 * c4 */
+  uint32_t steps;     /* 80: >= 1 */
+  const bk8_rq_t* qp; /* 84: the 4 channels' fast requantisations */
+  int32_t lo, hi;     /* 88, 92 */
+  uint8_t* dst;       /* 96: the first step's outputs, advanced by the run */
+  int32_t dsb;        /* 100: bytes between channel rows of dst */
+  uint32_t c4;        /* 104: bytes per pixel */
+} k4run_t;
+
+#ifdef __riscv
+/* RQ4 with {m, rnd, sh} in t5, a1, ra: t6 holds a pixel pointer here. */
+#define RQ4R(a, b, c, d)                                                                   \
+  "lw t5, 0(t0)\n lw a1, 4(t0)\n lw ra, 8(t0)\n addi t0, t0, 16\n"                         \
+  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
+  ", t5\n"                                                                                 \
+  "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c ", " c ", a1\n add " d ", " d     \
+  ", a1\n"                                                                                 \
+  "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c ", " c ", ra\n sra " d ", " d ", ra\n"
+#define SB4(a, b, c, d) "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n"
+#define CLAMP4(a, b, c, d)                                         \
+  PMAX(a, "t1")                                                    \
+  PMAX(b, "t1")                                                    \
+  PMAX(c, "t1")                                                    \
+  PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") PMIN(d,  \
+                                                               "t" \
+                                                               "2")
+#define CLIP4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2")
+/* lp.setup L, rs1 (x number RS), ending at the label E (norvc, norelax between the two):
+ * the offset from the assembler, so the bodies need not be counted. */
+#define LPSETUP(L, RS, S, E) \
+  S ": .word 0x407b | (" #L " << 7) | (" #RS " << 15) | (((" E " - " S ") / 2) << 20)\n"
+/* CL: CLAMP4 or CLIP4; LO: the load of lo for CLAMP4. Per step: 16 bias loads, 2 loads and
+ * the word loop's set-up, its 24 instructions per word, 5 loads (6 with lo), 4 pointer adds,
+ * 2 for dst, per channel 16 (requantisation) + 4 (p.clipur) or 8 (p.max / p.min) + 4
+ * stores, 3 adds between the channels: 153 + 24 (n - 1) or 170 + 24 (n - 1) instructions. */
+#define K4RUN_BODY(DOTF, CL, LO)          \
+  register k4run_t* a0 __asm__("a0") = t; \
+  __asm__ volatile(                                                                      \
+      "addi sp, sp, -16\n sw tp, 12(sp)\n mv tp, a0\n"                                   \
+      "lw t0, 104(tp)\n lw a0, 64(tp)\n lw t1, 80(tp)\n"                                 \
+      "add a2, a0, t0\n add a3, a2, t0\n add t6, a3, t0\n"                               \
+      ".balign 4\n.option push\n.option norvc\n.option norelax\n"                        \
+      LPSETUP(1, 6, ".Lrs%=", ".Lre%=") /* lp.setup L1, t1 (steps) */                    \
+      "lw s0, 0(tp)\n lw s1, 4(tp)\n lw s2, 8(tp)\n lw s3, 12(tp)\n"                     \
+      "lw s4, 16(tp)\n lw s5, 20(tp)\n lw s6, 24(tp)\n lw s7, 28(tp)\n"                  \
+      "lw s8, 32(tp)\n lw s9, 36(tp)\n lw s10, 40(tp)\n lw s11, 44(tp)\n"                \
+      "lw a4, 48(tp)\n lw a5, 52(tp)\n lw a6, 56(tp)\n lw a7, 60(tp)\n"                  \
+      "lw t0, 72(tp)\n lw a1, 68(tp)\n"                                                  \
+      LPSETUP(0, 5, ".Lws%=", ".Lwe%=") /* lp.setup L0, t0 (n) */                        \
+      LW4("t0", "a0") LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2")                    \
+      DOT("s0", "t0", "t2", DOTF) DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1")            \
+      DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") DOT("s5", "t1", "t3", DOTF)            \
+      DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) DOT("a4", "t0", "t5", DOTF) \
+      LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF) LW4("t1", "t6")                        \
+      DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF) DOT("s3", "t1", "t2", DOTF) \
+      DOT("s7", "t1", "t3", DOTF) DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF) \
+      DOT("a6", "t0", "t5", DOTF) ".Lwe%=: " DOT("a7", "t1", "t5", DOTF)                 \
+      "lw ra, 76(tp)\n lw t0, 84(tp)\n lw t2, 92(tp)\n" LO "lw t3, 96(tp)\n lw t4, 100(tp)\n" \
+      "add a0, a0, ra\n add a2, a2, ra\n add a3, a3, ra\n add t6, t6, ra\n"              \
+      "addi ra, t3, 4\n sw ra, 96(tp)\n"                                                 \
+      RQ4R("s0", "s1", "s2", "s3") CL("s0", "s1", "s2", "s3") SB4("s0", "s1", "s2", "s3") \
+      "add t3, t3, t4\n"                                                                 \
+      RQ4R("s4", "s5", "s6", "s7") CL("s4", "s5", "s6", "s7") SB4("s4", "s5", "s6", "s7") \
+      "add t3, t3, t4\n"                                                                 \
+      RQ4R("s8", "s9", "s10", "s11") CL("s8", "s9", "s10", "s11")                        \
+      SB4("s8", "s9", "s10", "s11") "add t3, t3, t4\n"                                   \
+      RQ4R("a4", "a5", "a6", "a7") CL("a4", "a5", "a6", "a7")                            \
+      "sb a4, 0(t3)\n sb a5, 1(t3)\n sb a6, 2(t3)\n .Lre%=: sb a7, 3(t3)\n"              \
+      ".option pop\n"                                                                    \
+      "lw tp, 12(sp)\n addi sp, sp, 16\n"                                                \
+      : "+r"(a0)                                                                         \
+      :                                                                                  \
+      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", \
+        "s6", "s7", "s8", "s9", "s10", "s11", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "memory");
+#define DOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
+static __attribute__((noinline)) void k4run_uc(k4run_t* t) {
+  K4RUN_BODY(0x54, CLIP4, "")
+}
+static __attribute__((noinline)) void k4run_ug(k4run_t* t) {
+  K4RUN_BODY(0x54, CLAMP4, "lw t1, 88(tp)\n")
+}
+static __attribute__((noinline)) void k4run_sc(k4run_t* t) {
+  K4RUN_BODY(0x5C, CLIP4, "")
+}
+static __attribute__((noinline)) void k4run_sg(k4run_t* t) {
+  K4RUN_BODY(0x5C, CLAMP4, "lw t1, 88(tp)\n")
+}
+#undef DOT
+static void k4run(k4run_t* t, int u) {
+  if (t->lo == 0)
+    u ? k4run_uc(t) : k4run_sc(t);
+  else
+    u ? k4run_ug(t) : k4run_sg(t);
+}
+#else
+static void k4run(k4run_t* t, int u) {
+  k4x4_t s;
+  s.w = t->w, s.n = t->n, s.k = 1, s.adv = 0;
+  s.ci = t->c, s.cis = 16, s.qp = t->qp, s.lo = t->lo, s.hi = t->hi, s.dsb = t->dsb;
+  for (uint32_t i = 0; i < t->steps; ++i) {
+    for (uint32_t j = 0; j < 4; ++j) s.x[j] = t->x + (4u * i + j) * t->c4;
+    s.dst = t->dst + 4u * i;
+    k4x4_gen(&s, u);
+  }
+}
+#endif
+
 /* Remainder steps, plain C with the dot-product intrinsics (u: unsigned pixels, a constant
  * after inlining). np pixels (1 or 2) of nch channels (4: interleaved block; 1: words wstep
  * bytes apart). */
@@ -539,12 +657,11 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       fast &= r[j].fast;
     }
   }
-  k4x4_t t;
-  t.w = w;
-  t.n = n;
-  t.k = k;
-  t.adv = (int32_t)(g->xadv - n * 4u);
-  t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dsb = (int32_t)ds;
+  /* One frame for either step's arguments: worker stacks are 1 KB. */
+  union {
+    k4x4_t t;
+    k4run_t r;
+  } s;
   void (*step)(k4x4_t*) = c->u ? k4x4_u : k4x4_s;
   uint32_t oy = oy0, ox = p_lo - oy * ow;
   /* The current pixel's window, stepped along (one multiply per output row). */
@@ -557,50 +674,71 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       cur += g->cstep;                                  \
   } while (0)
   uint32_t p = p_lo;
-  if (a->first && fast) {
+  if (a->first && fast && g->sub) {
+    /* 1x1: the steps of the row in one run. */
+    const uint32_t end = (oy + 1u) * ow < p_hi ? (oy + 1u) * ow : p_hi;
+    const uint32_t steps = (end - p) / 4u;
+    if (steps) {
+      k4run_t* r4 = &s.r;
+      for (uint32_t j = 0; j < 16; ++j) r4->c[j] = b[j / 4];
+      r4->x = cur, r4->w = w, r4->n = n, r4->adv = (int32_t)(3u * g->c4), r4->steps = steps;
+      r4->qp = r, r4->lo = a->q.lo, r4->hi = a->q.hi, r4->dst = dst + (p - p_lo);
+      r4->dsb = (int32_t)ds, r4->c4 = g->c4;
+      k4run(r4, c->u);
+      p += 4u * steps, ox += 4u * steps, cur += 4u * steps * g->cstep;
+      if (ox == ow) ox = 0, ++oy, cur = c->x + (size_t)oy * g->rstep;
+    }
+  }
+  k4x4_t* const t = &s.t;
+  t->w = w;
+  t->n = n;
+  t->k = k;
+  t->adv = (int32_t)(g->xadv - n * 4u);
+  t->qp = r, t->lo = a->q.lo, t->hi = a->q.hi, t->dsb = (int32_t)ds;
+  if (a->first && fast && !g->sub) {
     /* The common case in a tight loop: sums from the bias, requantised by the step. */
-    /* The bias block in t.c (4 words per channel): with dst set the step never writes t.c. */
-    for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
-    t.ci = t.c, t.cis = 16;
+    /* The bias block in t->c (4 words per channel): with dst set the step never writes t->c. */
+    for (uint32_t j = 0; j < 16; ++j) t->c[j] = b[j / 4];
+    t->ci = t->c, t->cis = 16;
     for (; p + 4 <= p_hi; p += 4) {
-      t.dst = dst + (p - p_lo);
-      t.x[0] = cur;
+      t->dst = dst + (p - p_lo);
+      t->x[0] = cur;
       NEXT_PIXEL();
-      t.x[1] = cur;
+      t->x[1] = cur;
       NEXT_PIXEL();
-      t.x[2] = cur;
+      t->x[2] = cur;
       NEXT_PIXEL();
-      t.x[3] = cur;
+      t->x[3] = cur;
       NEXT_PIXEL();
-      step(&t);
+      step(t);
     }
   }
   while (p < p_hi) {
     const size_t i = p - p_lo;
     if (p + 4 <= p_hi) {
       if (a->first) {
-        /* The bias block in t.c (the step reads all its start sums before it writes). */
-        for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
-        t.ci = t.c, t.cis = 16;
+        /* The bias block in t->c (the step reads all its start sums before it writes). */
+        for (uint32_t j = 0; j < 16; ++j) t->c[j] = b[j / 4];
+        t->ci = t->c, t->cis = 16;
       } else
-        t.ci = acc + i, t.cis = (int32_t)ds * 4;
+        t->ci = acc + i, t->cis = (int32_t)ds * 4;
       if (fast) {
-        t.dst = dst + i;
+        t->dst = dst + i;
       } else {
-        t.dst = NULL;
+        t->dst = NULL;
         if (fin)
-          t.co = t.c, t.cos = 16;
+          t->co = t->c, t->cos = 16;
         else
-          t.co = acc + i, t.cos = (int32_t)ds * 4;
+          t->co = acc + i, t->cos = (int32_t)ds * 4;
       }
       for (uint32_t j = 0; j < 4; ++j) {
-        t.x[j] = cur;
+        t->x[j] = cur;
         NEXT_PIXEL();
       }
-      step(&t);
+      step(t);
       if (fin && !fast)
         for (uint32_t j = 0; j < 16; ++j)
-          dst[i + (j / 4) * ds + j % 4] = (uint8_t)bk8_rq(&r[j / 4], t.c[j], a->q.lo, a->q.hi);
+          dst[i + (j / 4) * ds + j % 4] = (uint8_t)bk8_rq(&r[j / 4], t->c[j], a->q.lo, a->q.hi);
       p += 4;
       continue;
     }
@@ -612,7 +750,7 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       x1 = cur;
       NEXT_PIXEL();
     }
-    int32_t* v = t.c;
+    int32_t* v = t->c;
     for (uint32_t j = 0; j < 4; ++j)
       for (uint32_t q = 0; q < np; ++q) v[np * j + q] = a->first ? b[j] : acc[i + j * ds + q];
 #ifdef __riscv
