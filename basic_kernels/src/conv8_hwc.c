@@ -260,13 +260,16 @@ typedef struct {
   ", a1\n"                                                                                 \
   "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c ", " c ", ra\n sra " d ", " d ", ra\n"
 #define SB4(a, b, c, d) "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n"
-#define CLAMP4(a, b, c, d)                                         \
-  PMAX(a, "t1")                                                    \
-  PMAX(b, "t1")                                                    \
-  PMAX(c, "t1")                                                    \
-  PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") PMIN(d,  \
-                                                               "t" \
-                                                               "2")
+#define CLAMP4(a, b, c, d) \
+  PMAX(a, "t1")            \
+  PMAX(b, "t1")            \
+  PMAX(c, "t1")            \
+  PMAX(d, "t1")            \
+  PMIN(a, "t2")            \
+  PMIN(b, "t2")            \
+  PMIN(c, "t2") PMIN(d,    \
+                     "t"   \
+                     "2")
 #define CLIP4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2")
 /* lp.setup L, rs1 (x number RS), ending at the label E (norvc, norelax between the two):
  * the offset from the assembler, so the bodies need not be counted. */
@@ -637,6 +640,44 @@ static inline void put(const bk8_conv_args_t* a, int fin, const bk8_rq_t* r, int
     *acc = v;
 }
 
+/* 1 or 2 pixels (np) of channels co..co+3 at a share's end: a 4x2 or 4x1 step, then each
+ * value to dst or acc (as compute4). Out of line and not unrolled: it runs once per block,
+ * and its code would otherwise crowd the instruction cache beside the steps. */
+static __attribute__((noinline)) void tail4(const ctx_t* c, uint32_t co, const uint8_t* x0,
+                                            const uint8_t* x1, uint32_t np, int fin,
+                                            const int32_t* b, const bk8_rq_t* r, uint8_t* dst,
+                                            int32_t* acc, uint32_t ds) {
+  const bk8_conv_args_t* a = c->a;
+  const geom_t* g = c->g;
+  const uint32_t n = g->n, k = g->sub ? 1u : a->kh;
+  const int8_t* w = c->w + (size_t)co * g->wco;
+  int32_t v[8];
+#pragma GCC unroll 1
+  for (uint32_t ch = 0; ch < 4; ++ch)
+#pragma GCC unroll 1
+    for (uint32_t q = 0; q < np; ++q) v[np * ch + q] = a->first ? b[ch] : acc[ch * ds + q];
+#ifdef __riscv
+  if (np == 2) {
+    /* k4x2 wants v[2 * channel + pixel], as kstep_any's np = 2 order */
+    if (c->u)
+      k4x2_u(v, x0, x1, w, n, k, g->xadv);
+    else
+      k4x2_s(v, x0, x1, w, n, k, g->xadv);
+  } else if (c->u) {
+    k4x1_u(v, x0, w, n, k, g->xadv);
+  } else {
+    k4x1_s(v, x0, w, n, k, g->xadv);
+  }
+#else
+  kstep_any(c->u, 4, (int)np, v, x0, x1, w, 16, n, k, g->xadv);
+#endif
+#pragma GCC unroll 1
+  for (uint32_t ch = 0; ch < 4; ++ch)
+#pragma GCC unroll 1
+    for (uint32_t q = 0; q < np; ++q)
+      put(a, fin, &r[ch], v[np * ch + q], dst + ch * ds + q, acc + ch * ds + q);
+}
+
 /* Channels co..co+3 (a block of 4), pixels [p_lo, p_hi). fin: requantise into dst, else
  * the sums go to acc (channel rows ds apart in both). */
 /* Not inlined: worker stacks are 1 KB. */
@@ -657,11 +698,6 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       fast &= r[j].fast;
     }
   }
-  /* One frame for either step's arguments: worker stacks are 1 KB. */
-  union {
-    k4x4_t t;
-    k4run_t r;
-  } s;
   void (*step)(k4x4_t*) = c->u ? k4x4_u : k4x4_s;
   uint32_t oy = oy0, ox = p_lo - oy * ow;
   /* The current pixel's window, stepped along (one multiply per output row). */
@@ -674,71 +710,56 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       cur += g->cstep;                                  \
   } while (0)
   uint32_t p = p_lo;
-  if (a->first && fast && g->sub) {
-    /* 1x1: the steps of the row in one run. */
-    const uint32_t end = (oy + 1u) * ow < p_hi ? (oy + 1u) * ow : p_hi;
-    const uint32_t steps = (end - p) / 4u;
-    if (steps) {
-      k4run_t* r4 = &s.r;
-      for (uint32_t j = 0; j < 16; ++j) r4->c[j] = b[j / 4];
-      r4->x = cur, r4->w = w, r4->n = n, r4->adv = (int32_t)(3u * g->c4), r4->steps = steps;
-      r4->qp = r, r4->lo = a->q.lo, r4->hi = a->q.hi, r4->dst = dst + (p - p_lo);
-      r4->dsb = (int32_t)ds, r4->c4 = g->c4;
-      k4run(r4, c->u);
-      p += 4u * steps, ox += 4u * steps, cur += 4u * steps * g->cstep;
-      if (ox == ow) ox = 0, ++oy, cur = c->x + (size_t)oy * g->rstep;
-    }
-  }
-  k4x4_t* const t = &s.t;
-  t->w = w;
-  t->n = n;
-  t->k = k;
-  t->adv = (int32_t)(g->xadv - n * 4u);
-  t->qp = r, t->lo = a->q.lo, t->hi = a->q.hi, t->dsb = (int32_t)ds;
-  if (a->first && fast && !g->sub) {
+  k4x4_t t;
+  t.w = w;
+  t.n = n;
+  t.k = k;
+  t.adv = (int32_t)(g->xadv - n * 4u);
+  t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dsb = (int32_t)ds;
+  if (a->first && fast) {
     /* The common case in a tight loop: sums from the bias, requantised by the step. */
-    /* The bias block in t->c (4 words per channel): with dst set the step never writes t->c. */
-    for (uint32_t j = 0; j < 16; ++j) t->c[j] = b[j / 4];
-    t->ci = t->c, t->cis = 16;
+    /* The bias block in t.c (4 words per channel): with dst set the step never writes t.c. */
+    for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+    t.ci = t.c, t.cis = 16;
     for (; p + 4 <= p_hi; p += 4) {
-      t->dst = dst + (p - p_lo);
-      t->x[0] = cur;
+      t.dst = dst + (p - p_lo);
+      t.x[0] = cur;
       NEXT_PIXEL();
-      t->x[1] = cur;
+      t.x[1] = cur;
       NEXT_PIXEL();
-      t->x[2] = cur;
+      t.x[2] = cur;
       NEXT_PIXEL();
-      t->x[3] = cur;
+      t.x[3] = cur;
       NEXT_PIXEL();
-      step(t);
+      step(&t);
     }
   }
   while (p < p_hi) {
     const size_t i = p - p_lo;
     if (p + 4 <= p_hi) {
       if (a->first) {
-        /* The bias block in t->c (the step reads all its start sums before it writes). */
-        for (uint32_t j = 0; j < 16; ++j) t->c[j] = b[j / 4];
-        t->ci = t->c, t->cis = 16;
+        /* The bias block in t.c (the step reads all its start sums before it writes). */
+        for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+        t.ci = t.c, t.cis = 16;
       } else
-        t->ci = acc + i, t->cis = (int32_t)ds * 4;
+        t.ci = acc + i, t.cis = (int32_t)ds * 4;
       if (fast) {
-        t->dst = dst + i;
+        t.dst = dst + i;
       } else {
-        t->dst = NULL;
+        t.dst = NULL;
         if (fin)
-          t->co = t->c, t->cos = 16;
+          t.co = t.c, t.cos = 16;
         else
-          t->co = acc + i, t->cos = (int32_t)ds * 4;
+          t.co = acc + i, t.cos = (int32_t)ds * 4;
       }
       for (uint32_t j = 0; j < 4; ++j) {
-        t->x[j] = cur;
+        t.x[j] = cur;
         NEXT_PIXEL();
       }
-      step(t);
+      step(&t);
       if (fin && !fast)
         for (uint32_t j = 0; j < 16; ++j)
-          dst[i + (j / 4) * ds + j % 4] = (uint8_t)bk8_rq(&r[j / 4], t->c[j], a->q.lo, a->q.hi);
+          dst[i + (j / 4) * ds + j % 4] = (uint8_t)bk8_rq(&r[j / 4], t.c[j], a->q.lo, a->q.hi);
       p += 4;
       continue;
     }
@@ -750,30 +771,45 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       x1 = cur;
       NEXT_PIXEL();
     }
-    int32_t* v = t->c;
-    for (uint32_t j = 0; j < 4; ++j)
-      for (uint32_t q = 0; q < np; ++q) v[np * j + q] = a->first ? b[j] : acc[i + j * ds + q];
-#ifdef __riscv
-    if (np == 2) {
-      /* k4x2 wants v[2 * channel + pixel], as kstep_any's np = 2 order */
-      if (c->u)
-        k4x2_u(v, x0, x1, w, n, k, g->xadv);
-      else
-        k4x2_s(v, x0, x1, w, n, k, g->xadv);
-    } else if (c->u) {
-      k4x1_u(v, x0, w, n, k, g->xadv);
-    } else {
-      k4x1_s(v, x0, w, n, k, g->xadv);
-    }
-#else
-    kstep_any(c->u, 4, (int)np, v, x0, x1, w, 16, n, k, g->xadv);
-#endif
-    for (uint32_t j = 0; j < 4; ++j)
-      for (uint32_t q = 0; q < np; ++q)
-        put(a, fin, &r[j], v[np * j + q], dst + i + j * ds + q, acc + i + j * ds + q);
+    tail4(c, co, x0, x1, np, fin, b, r, dst + i, acc + i, ds);
     p += np;
   }
 #undef NEXT_PIXEL
+}
+
+/* Channels co..co+3 of a 1x1 tile's first and last call, pixels [p_lo, p_hi) (consecutive
+ * in X), when every channel takes the fast requantisation: the 4x4 steps in one run, the
+ * 1-3 pixels left in tail4. 0 (nothing done) otherwise. */
+static __attribute__((noinline)) int run4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
+                                          uint8_t* dst, uint32_t ds) {
+  const bk8_conv_args_t* a = c->a;
+  const geom_t* g = c->g;
+  bk8_rq_t r[4];
+  int32_t b[4];
+  k4run_t t;
+#pragma GCC unroll 1
+  for (uint32_t j = 0; j < 4; ++j) {
+    r[j] = bk8_rq_prep(a->q.m[co + j], a->q.n[co + j]);
+    if (!r[j].fast) return 0;
+    b[j] = a->bias ? a->bias[co + j] : 0;
+  }
+#pragma GCC unroll 1
+  for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+  const uint32_t steps = (p_hi - p_lo) / 4u;
+  const uint8_t* x = c->x + (size_t)p_lo * g->cstep;
+  if (steps) {
+    t.x = x, t.w = c->w + (size_t)co * g->wco, t.n = g->n, t.adv = (int32_t)(3u * g->cstep);
+    t.steps = steps, t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dst = dst, t.dsb = (int32_t)ds;
+    t.c4 = g->cstep;
+    k4run(&t, c->u);
+  }
+  for (uint32_t p = p_lo + 4u * steps; p < p_hi;) {
+    const uint32_t np = p + 2 <= p_hi ? 2u : 1u;
+    const uint8_t* x0 = c->x + (size_t)p * g->cstep;
+    tail4(c, co, x0, x0 + g->cstep, np, 1, b, r, dst + (p - p_lo), NULL, ds);
+    p += np;
+  }
+  return 1;
 }
 
 /* Channels [co_lo, co_hi), pixels [p_lo, p_hi); (co, p) at (co - co_lo) * ds + p - p_lo. */
@@ -786,7 +822,9 @@ static __attribute__((noinline)) void compute(const ctx_t* c, uint32_t co_lo, ui
   for (uint32_t co = co_lo; co < co_hi;) {
     const size_t o = (size_t)(co - co_lo) * ds;
     if ((co & 3u) == 0 && co + 4 <= co_hi) {
-      compute4(c, co, p_lo, p_hi, oy0, fin, dst + o, acc + o, ds);
+      /* 1x1 without pooling: the pixels of the share are consecutive in X. */
+      if (!(g->sub && fin && a->first && c->ow >= p_hi && run4(c, co, p_lo, p_hi, dst + o, ds)))
+        compute4(c, co, p_lo, p_hi, oy0, fin, dst + o, acc + o, ds);
       co += 4;
       continue;
     }
