@@ -3,7 +3,8 @@
  * runtime): random convolution tiles (several input channels: the 4x4 SIMD step and its
  * remainders; one input channel; depthwise; kh x kw, strides, border padding, uint8 input,
  * fused pooling, input-channel splits, fused pooling over input-channel splits, shifts
- * below and above 33, 1..8 cores, both schemes), pooling (max, average), add, linear, activation,
+ * below and above 33, 1..8 cores, both schemes; 1x1 tiles in one call with shifts of 33 and
+ * more), pooling (max, average), add, linear, activation,
  * sigmoid and softmax cases, each compared bit for bit with a plain C99 reference of the int8
  * arithmetic (docs/arithmetic.md). Exit status: the number of failing cases (0 = all pass).
  */
@@ -57,11 +58,12 @@ static void run_team(int cores, rt_fn_t fn, void* arg) {
   rt_cluster_call(on_cluster, &c);
 }
 
-static void random_mn(int32_t* m, uint8_t* n, int typ) {
+/* fast: shifts of 33 and more only (the requantisation the asm steps do themselves). */
+static void random_mn(int32_t* m, uint8_t* n, int typ, int fast) {
   const int k = rnd(0, 9);
   *m = k == 0 ? 0 : k == 1 ? rnd(0, 1 << 20) : (int32_t)((1u << 30) + (rnd32() & 0x3FFFFFFFu));
   const int k2 = rnd(0, 7);
-  *n = (uint8_t)(k2 == 0 ? rnd(0, 32) : imin(62, imax(0, typ + rnd(-2, 2))));
+  *n = (uint8_t)(k2 == 0 && !fast ? rnd(0, 32) : imin(62, imax(fast ? 33 : 0, typ + rnd(-2, 2))));
 }
 
 static void random_clamp(int* lo, int* hi) {
@@ -82,25 +84,33 @@ static void random_clamp(int* lo, int* hi) {
 }
 
 /* kind 0: several input channels, 1: one input channel (5x5/2 + pool in most), 2: depthwise,
- * 3: depthwise 3x3/1 whole rows (the block kernel) */
+ * 3: depthwise 3x3/1 whole rows (the block kernel), 5: 1x1 in one call with shifts of 33 and
+ * more (the 1x1 run: up to 24 input channels, any clamp, both input types) */
 static int conv_case(int idx, int kind) {
   const int dw3 = kind == 3;
   if (dw3) kind = 2;
+  const int run = kind == 5;
+  if (run) kind = 0;
   /* kind 4: several input channels, fused pooling, the channels in two or more calls */
   const int psplit = kind == 4;
   if (psplit) kind = 0;
   const int ks[] = {3, 1, 3, 5, 3, 1, 2, 4, 7, 3};
-  const int kh = dw3 ? 3 : kind == 1 ? (idx % 4 ? 5 : 3) : ks[idx % 10];
-  const int kw = kind == 0 && idx % 7 == 6 ? rnd(1, 5) : kh;
-  const int s = dw3 ? 1 : kind == 1 ? 2 : rnd(0, 3) == 0 ? 1 + (idx & 1) : 1 + (idx / 10) % 2;
-  const int ptop = rnd(0, 2) ? (kh - 1) / 2 : rnd(0, kh - 1);
-  const int pleft = rnd(0, 2) ? (kw - 1) / 2 : rnd(0, kw - 1);
-  const int pbot = rnd(0, 1) ? ptop : rnd(0, kh - 1), pright = rnd(0, 1) ? pleft : rnd(0, kw - 1);
+  const int kh = run ? 1 : dw3 ? 3 : kind == 1 ? (idx % 4 ? 5 : 3) : ks[idx % 10];
+  const int kw = kind == 0 && !run && idx % 7 == 6 ? rnd(1, 5) : kh;
+  const int s = run              ? 1 + (idx % 4 == 3)
+                : dw3            ? 1
+                : kind == 1      ? 2
+                : rnd(0, 3) == 0 ? 1 + (idx & 1)
+                                 : 1 + (idx / 10) % 2;
+  const int ptop = run ? 0 : rnd(0, 2) ? (kh - 1) / 2 : rnd(0, kh - 1);
+  const int pleft = run ? 0 : rnd(0, 2) ? (kw - 1) / 2 : rnd(0, kw - 1);
+  const int pbot = run || rnd(0, 1) ? ptop : rnd(0, kh - 1);
+  const int pright = run || rnd(0, 1) ? pleft : rnd(0, kw - 1);
   const int h = rnd(imax(psplit ? 2 * s + kh : 1, kh - ptop - pbot), 12),
             w = rnd(imax(psplit ? 2 * s + kw : 1, kw - pleft - pright), kind == 1 ? 40 : 20);
-  const int cin = kind == 1 ? 1 : rnd(psplit ? 2 : 1, kind == 2 ? 12 : 9);
+  const int cin = kind == 1 ? 1 : rnd(psplit ? 2 : 1, run ? 24 : kind == 2 ? 12 : 9);
   const int dm = kind == 2 && idx % 3 == 2 ? 2 : 1; /* depthwise channel multiplier */
-  const int cout = kind == 2 ? cin * dm : rnd(1, 12);
+  const int cout = kind == 2 ? cin * dm : rnd(run ? 4 : 1, run ? 16 : 12);
   const int dw = kind == 2, uns = kind == 1 ? 1 : rnd(0, 1);
   const int cores = 1 + idx % 8, scheme = (idx / 8) % 2;
   const int oh = (h + ptop + pbot - kh) / s + 1, ow = (w + pleft + pright - kw) / s + 1;
@@ -118,7 +128,7 @@ static int conv_case(int idx, int kind) {
     while ((1LL << typ) < amax) ++typ;
     typ += 24;
   }
-  for (int i = 0; i < cout; ++i) random_mn(&g_m[i], &g_n[i], typ);
+  for (int i = 0; i < cout; ++i) random_mn(&g_m[i], &g_n[i], typ, run);
   for (int co = 0; co < cout; ++co)
     for (int oy = 0; oy < oh; ++oy)
       for (int ox = 0; ox < ow; ++ox) {
@@ -140,7 +150,7 @@ static int conv_case(int idx, int kind) {
             (int16_t)requant((int64_t)(int32_t)sum * g_m[co], g_n[co], lo, hi);
       }
   int pk = 0, ps = 0, fh = oh, fw = ow;
-  if ((psplit || (kind == 1 ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
+  if (!run && (psplit || (kind == 1 ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
     pk = kind == 1 || rnd(0, 1) ? 2 : 3;
     ps = psplit && rnd(0, 2) == 0 ? rnd(1, 3) : 2;
     for (int i = 0; i < cout * oh * ow; ++i) g_tmp[i] = g_ref[i];
@@ -169,7 +179,8 @@ static int conv_case(int idx, int kind) {
   const int th = iy1 - iy0, tw = ix1 - ix0, toh = cr1 - cr0, tow = cq1 - cq0;
   const int fth = r1 - r0, ftw = q1 - q0;
   const int tcin = dw ? tco / dm : cin, tci0 = dw ? g0 : 0;
-  const int split = psplit                               ? rnd(1, cin - 1)
+  const int split = run                                  ? tcin
+                    : psplit                             ? rnd(1, cin - 1)
                     : !pk && !dw && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1)
                                                          : tcin;
   if (psplit && (!pk || split >= cin)) {
@@ -283,7 +294,7 @@ static int small_cases(int idx) {
   int8_t* wt = (int8_t*)rt_l1_alloc((uint32_t)(nout * n) + 4);
   uint8_t* o = (uint8_t*)rt_l1_alloc(16);
   for (int i = 0; i < nout * n; ++i) wt[i] = (int8_t)rnd(-127, 127);
-  for (int j = 0; j < nout; ++j) random_mn(&g_m[j], &g_n[j], 46), g_bias[j] = rnd(-9999, 9999);
+  for (int j = 0; j < nout; ++j) random_mn(&g_m[j], &g_n[j], 46, 0), g_bias[j] = rnd(-9999, 9999);
   bk8_linear_args_t l = {0};
   l.in = y;
   l.w = wt;
@@ -335,7 +346,7 @@ static int small_cases(int idx) {
   if (p.c > 0) {
     int32_t am[10];
     uint8_t an[10];
-    for (int j = 1; j <= 9; ++j) random_mn(&am[j], &an[j], 33);
+    for (int j = 1; j <= 9; ++j) random_mn(&am[j], &an[j], 33, 0);
     p.kind = BK8_POOL_AVG, p.k = 3, p.stride = 2, p.pad_top = p.pad_left = 1;
     p.pad_bottom = p.pad_right = (uint8_t)(idx & 1);
     p.count_include_pad = (uint8_t)((idx >> 1) & 1);
@@ -366,8 +377,8 @@ static int small_cases(int idx) {
     t.in = y, t.out = z, t.n = (uint32_t)n, t.kind = (uint8_t)(idx & 1),
     t.in_unsigned = (uint8_t)uns;
     t.neg_negate = (uint8_t)((idx >> 2) & 1);
-    random_mn(&t.m, &t.sh, 30);
-    random_mn(&t.mn, &t.shn, 32);
+    random_mn(&t.m, &t.sh, 30, 0);
+    random_mn(&t.mn, &t.shn, 32, 0);
     t.lo = -128, t.hi = 127;
     run_team(cores, bk8_act, &t);
     for (int i = 0; i < n; ++i) {
@@ -424,6 +435,7 @@ int main(void) {
   for (int i = 0; i < 48; ++i, ++n) fails += conv_case(i, 3);
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 4);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
+  for (int i = 0; i < 64; ++i, ++n) fails += conv_case(i, 5);
   rt_printf("kernels8_check: %d of %d cases failed\n", fails, n);
   return fails;
 }
