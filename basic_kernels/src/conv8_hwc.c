@@ -106,19 +106,24 @@ typedef struct {
 } k4x4_t;
 
 #ifdef __riscv
-#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n" /* p.lw d, 4(p!) */
+#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n"        /* p.lw d, 4(p!) */
+#define LWI(d, p, i) ".insn i 0x0b, 2, " d ", " p ", " i "\n" /* p.lw d, i(p!) */
 #define PMAX(d, r) ".insn r 0x33, 6, 0x02, " d ", " d ", " r "\n"
 #define PMIN(d, r) ".insn r 0x33, 4, 0x02, " d ", " d ", " r "\n"
 #define CLIPUR(d, r) ".insn r 0x33, 6, 0x0A, " d ", " d ", " r "\n" /* p.clipur: [0, r] */
-/* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (then t0 +=
- * 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next channel's row). */
-#define RQ4(a, b, c, d)                                                                    \
-  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 16\n"                         \
-  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
-  ", t5\n"                                                                                 \
-  "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d     \
-  ", t6\n"                                                                                 \
-  "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c ", a1\n sra " d ", " d ", a1\n"
+/* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (post-increment
+ * loads: then t0 += 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next
+ * channel's row). */
+#define RQ4(a, b, c, d)                                                                            \
+  LWI("t5", "t0", "4")                                                                             \
+  LWI("t6", "t0", "4") LWI("a1", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b               \
+                                            ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d        \
+                                            ", t5\n"                                               \
+                                            "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c \
+                                            ", " c ", t6\n add " d ", " d                          \
+                                            ", t6\n"                                               \
+                                            "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c \
+                                            ", " c ", a1\n sra " d ", " d ", a1\n"
 #define ST4(a, b, c, d) \
   "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
 #define FIN4(a, b, c, d) \
@@ -252,13 +257,16 @@ typedef struct {
 
 #ifdef __riscv
 /* RQ4 with {m, rnd, sh} in t5, a1, ra: t6 holds a pixel pointer here. */
-#define RQ4R(a, b, c, d)                                                                   \
-  "lw t5, 0(t0)\n lw a1, 4(t0)\n lw ra, 8(t0)\n addi t0, t0, 16\n"                         \
-  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
-  ", t5\n"                                                                                 \
-  "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c ", " c ", a1\n add " d ", " d     \
-  ", a1\n"                                                                                 \
-  "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c ", " c ", ra\n sra " d ", " d ", ra\n"
+#define RQ4R(a, b, c, d)                                                                           \
+  LWI("t5", "t0", "4")                                                                             \
+  LWI("a1", "t0", "4") LWI("ra", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b               \
+                                            ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d        \
+                                            ", t5\n"                                               \
+                                            "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c \
+                                            ", " c ", a1\n add " d ", " d                          \
+                                            ", a1\n"                                               \
+                                            "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c \
+                                            ", " c ", ra\n sra " d ", " d ", ra\n"
 #define SB4(a, b, c, d) "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n"
 #define CLAMP4(a, b, c, d) \
   PMAX(a, "t1")            \
@@ -267,9 +275,10 @@ typedef struct {
   PMAX(d, "t1")            \
   PMIN(a, "t2")            \
   PMIN(b, "t2")            \
-  PMIN(c, "t2") PMIN(d,    \
-                     "t"   \
-                     "2")
+  PMIN(c, "t2")            \
+  PMIN(d,                  \
+       "t"                 \
+       "2")
 #define CLIP4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2")
 /* lp.setup L, rs1 (x number RS), ending at the label E (norvc, norelax between the two):
  * the offset from the assembler, so the bodies need not be counted. */
