@@ -3,8 +3,8 @@
  * runtime): random convolution tiles (several input channels: the 4x4 SIMD step and its
  * remainders; one input channel; depthwise; kh x kw, strides, border padding, uint8 input,
  * fused pooling, input-channel splits, fused pooling over input-channel splits, shifts
- * below and above 33, 1..8 cores, both schemes; 1x1 tiles in one call with shifts of 33 and
- * more), pooling (max, average), add, linear, activation,
+ * below and above 33, 1..8 cores, both schemes; 1x1 and other tiles in one call with shifts
+ * of 33 and more), pooling (max, average), add, linear, activation,
  * sigmoid and softmax cases, each compared bit for bit with a plain C99 reference of the int8
  * arithmetic (docs/arithmetic.md). Exit status: the number of failing cases (0 = all pass).
  */
@@ -85,12 +85,15 @@ static void random_clamp(int* lo, int* hi) {
 
 /* kind 0: several input channels, 1: one input channel (5x5/2 + pool in most), 2: depthwise,
  * 3: depthwise 3x3/1 whole rows (the block kernel), 5: 1x1 in one call with shifts of 33 and
- * more (the 1x1 run: up to 24 input channels, any clamp, both input types) */
+ * more (the 1x1 run: up to 24 input channels, any clamp, both input types), 6: as 0 in one call
+ * without pooling, shifts of 33 and more (the row run) */
 static int conv_case(int idx, int kind) {
   const int dw3 = kind == 3;
   if (dw3) kind = 2;
   const int run = kind == 5;
-  if (run) kind = 0;
+  /* kind 6: as 0 in one call, without pooling, shifts of 33 and more (the row run) */
+  const int fastq = run || kind == 6;
+  if (run || kind == 6) kind = 0;
   /* kind 4: several input channels, fused pooling, the channels in two or more calls */
   const int psplit = kind == 4;
   if (psplit) kind = 0;
@@ -128,7 +131,7 @@ static int conv_case(int idx, int kind) {
     while ((1LL << typ) < amax) ++typ;
     typ += 24;
   }
-  for (int i = 0; i < cout; ++i) random_mn(&g_m[i], &g_n[i], typ, run);
+  for (int i = 0; i < cout; ++i) random_mn(&g_m[i], &g_n[i], typ, fastq);
   for (int co = 0; co < cout; ++co)
     for (int oy = 0; oy < oh; ++oy)
       for (int ox = 0; ox < ow; ++ox) {
@@ -150,7 +153,7 @@ static int conv_case(int idx, int kind) {
             (int16_t)requant((int64_t)(int32_t)sum * g_m[co], g_n[co], lo, hi);
       }
   int pk = 0, ps = 0, fh = oh, fw = ow;
-  if (!run && (psplit || (kind == 1 ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
+  if (!fastq && (psplit || (kind == 1 ? rnd(0, 3) != 0 : rnd(0, 3) == 0)) && oh >= 3 && ow >= 3) {
     pk = kind == 1 || rnd(0, 1) ? 2 : 3;
     ps = psplit && rnd(0, 2) == 0 ? rnd(1, 3) : 2;
     for (int i = 0; i < cout * oh * ow; ++i) g_tmp[i] = g_ref[i];
@@ -179,7 +182,7 @@ static int conv_case(int idx, int kind) {
   const int th = iy1 - iy0, tw = ix1 - ix0, toh = cr1 - cr0, tow = cq1 - cq0;
   const int fth = r1 - r0, ftw = q1 - q0;
   const int tcin = dw ? tco / dm : cin, tci0 = dw ? g0 : 0;
-  const int split = run                                  ? tcin
+  const int split = fastq                                ? tcin
                     : psplit                             ? rnd(1, cin - 1)
                     : !pk && !dw && cin > 1 && rnd(0, 1) ? rnd(1, cin - 1)
                                                          : tcin;
@@ -436,6 +439,7 @@ int main(void) {
   for (int i = 0; i < 40; ++i, ++n) fails += conv_case(i, 4);
   for (int i = 0; i < 16; ++i, ++n) fails += small_cases(i);
   for (int i = 0; i < 64; ++i, ++n) fails += conv_case(i, 5);
+  for (int i = 0; i < 64; ++i, ++n) fails += conv_case(i, 6);
   rt_printf("kernels8_check: %d of %d cases failed\n", fails, n);
   return fails;
 }
