@@ -114,17 +114,16 @@ typedef struct {
 /* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (post-increment
  * loads: then t0 += 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next
  * channel's row). */
-#define RQ4(a, b, c, d)                                                                 \
-  LWI("t5", "t0", "4")                                                                  \
-  LWI("t6", "t0", "4")                                                                  \
-  LWI("a1", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c \
-                       ", t5\n mulh " d ", " d                                          \
-                       ", t5\n"                                                         \
-                       "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c    \
-                       ", t6\n add " d ", " d                                           \
-                       ", t6\n"                                                         \
-                       "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c    \
-                       ", a1\n sra " d ", " d ", a1\n"
+#define RQ4(a, b, c, d)                                                                            \
+  LWI("t5", "t0", "4")                                                                             \
+  LWI("t6", "t0", "4") LWI("a1", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b               \
+                                            ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d        \
+                                            ", t5\n"                                               \
+                                            "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c \
+                                            ", " c ", t6\n add " d ", " d                          \
+                                            ", t6\n"                                               \
+                                            "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c \
+                                            ", " c ", a1\n sra " d ", " d ", a1\n"
 #define ST4(a, b, c, d) \
   "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
 #define FIN4(a, b, c, d) \
@@ -258,17 +257,16 @@ typedef struct {
 
 #ifdef __riscv
 /* RQ4 with {m, rnd, sh} in t5, a1, ra: t6 holds a pixel pointer here. */
-#define RQ4R(a, b, c, d)                                                                \
-  LWI("t5", "t0", "4")                                                                  \
-  LWI("a1", "t0", "4")                                                                  \
-  LWI("ra", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c \
-                       ", t5\n mulh " d ", " d                                          \
-                       ", t5\n"                                                         \
-                       "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c ", " c    \
-                       ", a1\n add " d ", " d                                           \
-                       ", a1\n"                                                         \
-                       "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c ", " c    \
-                       ", ra\n sra " d ", " d ", ra\n"
+#define RQ4R(a, b, c, d)                                                                           \
+  LWI("t5", "t0", "4")                                                                             \
+  LWI("a1", "t0", "4") LWI("ra", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b               \
+                                            ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d        \
+                                            ", t5\n"                                               \
+                                            "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c \
+                                            ", " c ", a1\n add " d ", " d                          \
+                                            ", a1\n"                                               \
+                                            "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c \
+                                            ", " c ", ra\n sra " d ", " d ", ra\n"
 #define SB4(a, b, c, d) "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n"
 #define CLAMP4(a, b, c, d) \
   PMAX(a, "t1")            \
@@ -356,105 +354,6 @@ static void k4run(k4run_t* t, int u) {
   s.ci = t->c, s.cis = 16, s.qp = t->qp, s.lo = t->lo, s.hi = t->hi, s.dsb = t->dsb;
   for (uint32_t i = 0; i < t->steps; ++i) {
     for (uint32_t j = 0; j < 4; ++j) s.x[j] = t->x + (4u * i + j) * t->c4;
-    s.dst = t->dst + 4u * i;
-    k4x4_gen(&s, u);
-  }
-}
-#endif
-
-/* ---- the row run ------------------------------------------------------------------------
- * Several 4x4 steps along one output row (any kh x kw: the pixels' windows cstep bytes
- * apart), sums from the bias, requantised fast: the loops over the window rows and their
- * words as in k4x4, a branch over the steps around them; after the rows each pixel pointer
- * moves sadv bytes, to its pixel of the next step. */
-typedef struct {
-  const int32_t* c;   /* 0: the bias block, 4 words per channel */
-  const uint8_t* x;   /* 4: the first step's first window */
-  const int8_t* w;    /* 8 */
-  uint32_t n;         /* 12: words per window row */
-  int32_t adv;        /* 16: bytes added after a window row */
-  uint32_t k;         /* 20: window rows */
-  int32_t sadv;       /* 24: 4 cstep - k xadv */
-  uint32_t steps;     /* 28: >= 1, counted down */
-  const bk8_rq_t* qp; /* 32 */
-  int32_t lo, hi;     /* 36, 40 */
-  uint8_t* dst;       /* 44: advanced by the run */
-  int32_t dsb;        /* 48 */
-  uint32_t cstep;     /* 52 */
-} k4row_t;
-
-#ifdef __riscv
-#define K4ROW_BODY(DOTF, CL, LO)          \
-  register k4row_t* a0 __asm__("a0") = t; \
-  __asm__ volatile(                                                                        \
-      "addi sp, sp, -16\n sw tp, 12(sp)\n sw a0, 8(sp)\n mv t2, a0\n"                      \
-      "lw a0, 4(t2)\n lw t0, 52(t2)\n"                                                     \
-      "add a2, a0, t0\n add a3, a2, t0\n add t6, a3, t0\n"                                 \
-      ".balign 4\n"                                                                        \
-      "1:\n"                                                                               \
-      "lw t2, 8(sp)\n lw t0, 0(t2)\n lw tp, 12(t2)\n lw ra, 16(t2)\n lw a1, 8(t2)\n"       \
-      "lw t1, 20(t2)\n"                                                                    \
-      "lw s0, 0(t0)\n lw s1, 4(t0)\n lw s2, 8(t0)\n lw s3, 12(t0)\n"                       \
-      "lw s4, 16(t0)\n lw s5, 20(t0)\n lw s6, 24(t0)\n lw s7, 28(t0)\n"                    \
-      "lw s8, 32(t0)\n lw s9, 36(t0)\n lw s10, 40(t0)\n lw s11, 44(t0)\n"                  \
-      "lw a4, 48(t0)\n lw a5, 52(t0)\n lw a6, 56(t0)\n lw a7, 60(t0)\n"                    \
-      ".balign 4\n.option push\n.option norvc\n.option norelax\n"                          \
-      LPSETUP(1, 6, ".Lks%=", ".Lke%=") /* lp.setup L1, t1 (k) */                          \
-      LPSETUP(0, 4, ".Lws%=", ".Lwe%=") /* lp.setup L0, tp (n) */                          \
-      LW4("t0", "a0") LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2")                      \
-      DOT("s0", "t0", "t2", DOTF) DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1")              \
-      DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") DOT("s5", "t1", "t3", DOTF)              \
-      DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) DOT("a4", "t0", "t5", DOTF)  \
-      LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF) LW4("t1", "t6")                          \
-      DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF) DOT("s3", "t1", "t2", DOTF)  \
-      DOT("s7", "t1", "t3", DOTF) DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF) \
-      DOT("a6", "t0", "t5", DOTF) ".Lwe%=: " DOT("a7", "t1", "t5", DOTF)                   \
-      "add a0, a0, ra\n add a2, a2, ra\n add a3, a3, ra\n .Lke%=: add t6, t6, ra\n"        \
-      ".option pop\n"                                                                      \
-      "lw t2, 8(sp)\n"                                                                     \
-      "lw t1, 24(t2)\n lw t0, 32(t2)\n lw t3, 44(t2)\n lw t4, 48(t2)\n lw tp, 28(t2)\n"    \
-      "add a0, a0, t1\n add a2, a2, t1\n add a3, a3, t1\n add t6, t6, t1\n" LO             \
-      "addi t5, t3, 4\n sw t5, 44(t2)\n addi tp, tp, -1\n sw tp, 28(t2)\n lw t2, 40(t2)\n" \
-      RQ4R("s0", "s1", "s2", "s3") CL("s0", "s1", "s2", "s3") SB4("s0", "s1", "s2", "s3")  \
-      "add t3, t3, t4\n"                                                                   \
-      RQ4R("s4", "s5", "s6", "s7") CL("s4", "s5", "s6", "s7") SB4("s4", "s5", "s6", "s7")  \
-      "add t3, t3, t4\n"                                                                   \
-      RQ4R("s8", "s9", "s10", "s11") CL("s8", "s9", "s10", "s11")                          \
-      SB4("s8", "s9", "s10", "s11") "add t3, t3, t4\n"                                     \
-      RQ4R("a4", "a5", "a6", "a7") CL("a4", "a5", "a6", "a7") SB4("a4", "a5", "a6", "a7")  \
-      "bnez tp, 1b\n"                                                                      \
-      "lw tp, 12(sp)\n addi sp, sp, 16\n"                                                  \
-      : "+r"(a0)                                                                           \
-      :                                                                                    \
-      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5",   \
-        "s6", "s7", "s8", "s9", "s10", "s11", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "memory");
-#define DOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
-static __attribute__((noinline)) void k4row_uc(k4row_t* t) {
-  K4ROW_BODY(0x54, CLIP4, "")
-}
-static __attribute__((noinline)) void k4row_ug(k4row_t* t) {
-  K4ROW_BODY(0x54, CLAMP4, "lw t1, 36(t2)\n")
-}
-static __attribute__((noinline)) void k4row_sc(k4row_t* t) {
-  K4ROW_BODY(0x5C, CLIP4, "")
-}
-static __attribute__((noinline)) void k4row_sg(k4row_t* t) {
-  K4ROW_BODY(0x5C, CLAMP4, "lw t1, 36(t2)\n")
-}
-#undef DOT
-static void k4row(k4row_t* t, int u) {
-  if (t->lo == 0)
-    u ? k4row_uc(t) : k4row_sc(t);
-  else
-    u ? k4row_ug(t) : k4row_sg(t);
-}
-#else
-static void k4row(k4row_t* t, int u) {
-  k4x4_t s;
-  s.w = t->w, s.n = t->n, s.k = t->k, s.adv = t->adv;
-  s.ci = t->c, s.cis = 16, s.qp = t->qp, s.lo = t->lo, s.hi = t->hi, s.dsb = t->dsb;
-  for (uint32_t i = 0; i < t->steps; ++i) {
-    for (uint32_t j = 0; j < 4; ++j) s.x[j] = t->x + (4u * i + j) * t->cstep;
     s.dst = t->dst + 4u * i;
     k4x4_gen(&s, u);
   }
@@ -832,20 +731,6 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
     for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
     t.ci = t.c, t.cis = 16;
     for (; p + 4 <= p_hi; p += 4) {
-      /* The steps inside the row in one run, a step across the row's end alone. */
-      const uint32_t in_row = (ow - ox) / 4u, left = (p_hi - p) / 4u;
-      const uint32_t steps = in_row < left ? in_row : left;
-      if (steps) {
-        k4row_t rr;
-        rr.c = t.c, rr.x = cur, rr.w = w, rr.n = n, rr.adv = t.adv, rr.k = k;
-        rr.sadv = (int32_t)(4u * g->cstep) - (int32_t)(k * g->xadv), rr.steps = steps;
-        rr.qp = r, rr.lo = a->q.lo, rr.hi = a->q.hi, rr.dst = dst + (p - p_lo);
-        rr.dsb = (int32_t)ds, rr.cstep = g->cstep;
-        k4row(&rr, c->u);
-        p += 4u * (steps - 1u), ox += 4u * steps, cur += 4u * steps * g->cstep;
-        if (ox == ow) ox = 0, ++oy, cur = c->x + (size_t)oy * g->rstep;
-        continue;
-      }
       t.dst = dst + (p - p_lo);
       t.x[0] = cur;
       NEXT_PIXEL();
