@@ -348,16 +348,16 @@ int main(void) {
         rt_printf("  %dx%dx%d / %dx%dx%d\n", tl[0].rows, tl[0].co, tl[0].ci, tl[1].rows, tl[1].co,
                   tl[1].ci);
         /* The issue's targets for int8: 3x3 >= 1.8 on one core and >= 13 on 8, pointwise
-         * >= 11 on 8 cores. The quick run fails on a 3x3 miss (met with room, so a miss is a
-         * regression); the pointwise target is missed with the instruction caches on (core
-         * 0's per-tile code exceeds the cache, docs/bench-kernels.md), so it is printed. */
+         * >= 11 on 8 cores (with the instruction caches). */
         if (kind == 0 && l->k == 3 && !l->dw && (m1 < 1800u || m8 < 13000u)) {
           rt_printf("L%d int8 %s: below the target\n", l->id, scheme ? "spatial" : "feature");
           ++missed;
         }
-        if (kind == 0 && l->k == 1 && l->s == 1 && m8 < 11000u)
+        if (kind == 0 && l->k == 1 && l->s == 1 && m8 < 11000u) {
           rt_printf("L%d int8 %s: below the pointwise target\n", l->id,
                     scheme ? "spatial" : "feature");
+          ++missed;
+        }
       }
   }
 #ifdef BENCH_QUICK
