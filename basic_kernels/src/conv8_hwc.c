@@ -12,7 +12,9 @@
  * loop over the n words nested in one over the kh window rows; the step requantises its 16
  * sums itself (mulh, add, shift, p.max / p.min with the clamp, sb) when every channel of
  * the block has n >= 33 (bk8_rq_prep), else leaves them to C. Pixels left at a share's end
- * take 4x2 / 4x1 steps (asm), channels beyond the last block of 4 take 1x2 / 1x1 (C).
+ * take 4x2 / 4x1 steps (asm), channels beyond the last block of 4 take 1x2 / 1x1 (C). 1x1
+ * without pooling, in a tile's first and last call with such shifts: a share's steps in one
+ * asm run (k4run), the pixels left in tail4.
  *
  * Team work: as the Fixed16 HWC path (conv_hwc.c): the re-layout in (row, channel quad)
  * units, the weights by output channel, the compute in equal shares of the (block of 4
@@ -114,16 +116,17 @@ typedef struct {
 /* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (post-increment
  * loads: then t0 += 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next
  * channel's row). */
-#define RQ4(a, b, c, d)                                                                            \
-  LWI("t5", "t0", "4")                                                                             \
-  LWI("t6", "t0", "4") LWI("a1", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b               \
-                                            ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d        \
-                                            ", t5\n"                                               \
-                                            "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c \
-                                            ", " c ", t6\n add " d ", " d                          \
-                                            ", t6\n"                                               \
-                                            "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c \
-                                            ", " c ", a1\n sra " d ", " d ", a1\n"
+#define RQ4(a, b, c, d)                                                                 \
+  LWI("t5", "t0", "4")                                                                  \
+  LWI("t6", "t0", "4")                                                                  \
+  LWI("a1", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c \
+                       ", t5\n mulh " d ", " d                                          \
+                       ", t5\n"                                                         \
+                       "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c    \
+                       ", t6\n add " d ", " d                                           \
+                       ", t6\n"                                                         \
+                       "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c    \
+                       ", a1\n sra " d ", " d ", a1\n"
 #define ST4(a, b, c, d) \
   "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
 #define FIN4(a, b, c, d) \
@@ -236,11 +239,11 @@ static void k4x4_u(k4x4_t* t) {
 #endif
 
 /* ---- the 1x1 run -----------------------------------------------------------------------
- * 1x1 steps whose pixels are consecutive in X (SUB: the pixels of an output row, c4 bytes
- * apart), sums from the bias, requantised fast: a hardware loop over the steps around the
- * word loop, so the step's set-up is 20 loads and 6 adds instead of a call, the struct and
- * the stack. Four pixel pointers each advance c4 bytes in the word loop, then 3 * c4 to
- * their pixel of the next step. */
+ * 1x1 steps whose pixels are consecutive in X (SUB without pooling: a share's pixels, c4
+ * bytes apart), sums from the bias, requantised fast: a hardware loop over the steps around
+ * the word loop, so a step's set-up is 16 loads of the bias and 14 other instructions
+ * instead of a call, the struct and the saved registers. Four pixel pointers each advance
+ * c4 bytes in the word loop, then 3 * c4 to their pixel of the next step. */
 typedef struct {
   int32_t c[16];      /* the bias, 4 words per channel */
   const uint8_t* x;   /* 64: the first step's first pixel */
@@ -257,16 +260,17 @@ typedef struct {
 
 #ifdef __riscv
 /* RQ4 with {m, rnd, sh} in t5, a1, ra: t6 holds a pixel pointer here. */
-#define RQ4R(a, b, c, d)                                                                           \
-  LWI("t5", "t0", "4")                                                                             \
-  LWI("a1", "t0", "4") LWI("ra", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b               \
-                                            ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d        \
-                                            ", t5\n"                                               \
-                                            "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c \
-                                            ", " c ", a1\n add " d ", " d                          \
-                                            ", a1\n"                                               \
-                                            "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c \
-                                            ", " c ", ra\n sra " d ", " d ", ra\n"
+#define RQ4R(a, b, c, d)                                                                \
+  LWI("t5", "t0", "4")                                                                  \
+  LWI("a1", "t0", "4")                                                                  \
+  LWI("ra", "t0", "8") "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c \
+                       ", t5\n mulh " d ", " d                                          \
+                       ", t5\n"                                                         \
+                       "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c ", " c    \
+                       ", a1\n add " d ", " d                                           \
+                       ", a1\n"                                                         \
+                       "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c ", " c    \
+                       ", ra\n sra " d ", " d ", ra\n"
 #define SB4(a, b, c, d) "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n"
 #define CLAMP4(a, b, c, d) \
   PMAX(a, "t1")            \
