@@ -12,7 +12,9 @@
  * loop over the n words nested in one over the kh window rows; the step requantises its 16
  * sums itself (mulh, add, shift, p.max / p.min with the clamp, sb) when every channel of
  * the block has n >= 33 (bk8_rq_prep), else leaves them to C. Pixels left at a share's end
- * take 4x2 / 4x1 steps (asm), channels beyond the last block of 4 take 1x2 / 1x1 (C).
+ * take 4x2 / 4x1 steps (asm), channels beyond the last block of 4 take 1x2 / 1x1 (C). 1x1
+ * without pooling, in a tile's first and last call with such shifts: a share's steps in one
+ * asm run (k4run), the pixels left in tail4.
  *
  * Team work: as the Fixed16 HWC path (conv_hwc.c): the re-layout in (row, channel quad)
  * units, the weights by output channel, the compute in equal shares of the (block of 4
@@ -106,14 +108,18 @@ typedef struct {
 } k4x4_t;
 
 #ifdef __riscv
-#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n" /* p.lw d, 4(p!) */
+#define LW4(d, p) ".insn i 0x0b, 2, " d ", " p ", 4\n"        /* p.lw d, 4(p!) */
+#define LWI(d, p, i) ".insn i 0x0b, 2, " d ", " p ", " i "\n" /* p.lw d, i(p!) */
 #define PMAX(d, r) ".insn r 0x33, 6, 0x02, " d ", " d ", " r "\n"
 #define PMIN(d, r) ".insn r 0x33, 4, 0x02, " d ", " d ", " r "\n"
 #define CLIPUR(d, r) ".insn r 0x33, 6, 0x0A, " d ", " d ", " r "\n" /* p.clipur: [0, r] */
-/* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (then t0 +=
- * 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next channel's row). */
+/* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (post-increment
+ * loads: then t0 += 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next
+ * channel's row). */
 #define RQ4(a, b, c, d)                                                                    \
-  "lw t5, 0(t0)\n lw t6, 4(t0)\n lw a1, 8(t0)\n addi t0, t0, 16\n"                         \
+  LWI("t5", "t0", "4")                                                                     \
+  LWI("t6", "t0", "4")                                                                     \
+  LWI("a1", "t0", "8")                                                                     \
   "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
   ", t5\n"                                                                                 \
   "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d     \
@@ -227,6 +233,130 @@ static void k4x4_s(k4x4_t* t) {
 }
 static void k4x4_u(k4x4_t* t) {
   k4x4_gen(t, 1);
+}
+#endif
+
+/* ---- the 1x1 run -----------------------------------------------------------------------
+ * 1x1 steps whose pixels are consecutive in X (SUB without pooling: a share's pixels, c4
+ * bytes apart), sums from the bias, requantised fast: a hardware loop over the steps around
+ * the word loop, so a step's set-up is 16 loads of the bias and 14 other instructions
+ * instead of a call, the struct and the saved registers. Four pixel pointers each advance
+ * c4 bytes in the word loop, then 3 * c4 to their pixel of the next step. */
+typedef struct {
+  int32_t c[16];      /* the bias, 4 words per channel */
+  const uint8_t* x;   /* 64: the first step's first pixel */
+  const int8_t* w;    /* 68: the block's interleaved weights */
+  uint32_t n;         /* 72: words per pixel */
+  int32_t adv;        /* 76: 3 * c4 */
+  uint32_t steps;     /* 80: >= 1 */
+  const bk8_rq_t* qp; /* 84: the 4 channels' fast requantisations */
+  int32_t lo, hi;     /* 88, 92 */
+  uint8_t* dst;       /* 96: the first step's outputs, advanced by the run */
+  int32_t dsb;        /* 100: bytes between channel rows of dst */
+  uint32_t c4;        /* 104: bytes per pixel */
+} k4run_t;
+
+#ifdef __riscv
+/* RQ4 with {m, rnd, sh} in t5, a1, ra: t6 holds a pixel pointer here. */
+#define RQ4R(a, b, c, d)                                                                   \
+  LWI("t5", "t0", "4")                                                                     \
+  LWI("a1", "t0", "4")                                                                     \
+  LWI("ra", "t0", "8")                                                                     \
+  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
+  ", t5\n"                                                                                 \
+  "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c ", " c ", a1\n add " d ", " d     \
+  ", a1\n"                                                                                 \
+  "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c ", " c ", ra\n sra " d ", " d ", ra\n"
+#define SB4(a, b, c, d) "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n"
+#define CLAMP4(a, b, c, d) \
+  PMAX(a, "t1")            \
+  PMAX(b, "t1")            \
+  PMAX(c, "t1")            \
+  PMAX(d, "t1")            \
+  PMIN(a, "t2")            \
+  PMIN(b, "t2")            \
+  PMIN(c, "t2")            \
+  PMIN(d,                  \
+       "t"                 \
+       "2")
+#define CLIP4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2")
+/* lp.setup L, rs1 (x number RS), ending at the label E (norvc, norelax between the two):
+ * the offset from the assembler, so the bodies need not be counted. */
+#define LPSETUP(L, RS, S, E) \
+  S ": .word 0x407b | (" #L " << 7) | (" #RS " << 15) | (((" E " - " S ") / 2) << 20)\n"
+/* CL: CLAMP4 or CLIP4; LO: the load of lo for CLAMP4. Per step: 16 bias loads, 2 loads and
+ * the word loop's set-up, its 24 instructions per word, 5 loads (6 with lo), 4 pointer adds,
+ * 2 for dst, per channel 16 (requantisation) + 4 (p.clipur) or 8 (p.max / p.min) + 4
+ * stores, 3 adds between the channels: 153 + 24 (n - 1) or 170 + 24 (n - 1) instructions. */
+#define K4RUN_BODY(DOTF, CL, LO)          \
+  register k4run_t* a0 __asm__("a0") = t; \
+  __asm__ volatile(                                                                      \
+      "addi sp, sp, -16\n sw tp, 12(sp)\n mv tp, a0\n"                                   \
+      "lw t0, 104(tp)\n lw a0, 64(tp)\n lw t1, 80(tp)\n"                                 \
+      "add a2, a0, t0\n add a3, a2, t0\n add t6, a3, t0\n"                               \
+      ".balign 4\n.option push\n.option norvc\n.option norelax\n"                        \
+      LPSETUP(1, 6, ".Lrs%=", ".Lre%=") /* lp.setup L1, t1 (steps) */                    \
+      "lw s0, 0(tp)\n lw s1, 4(tp)\n lw s2, 8(tp)\n lw s3, 12(tp)\n"                     \
+      "lw s4, 16(tp)\n lw s5, 20(tp)\n lw s6, 24(tp)\n lw s7, 28(tp)\n"                  \
+      "lw s8, 32(tp)\n lw s9, 36(tp)\n lw s10, 40(tp)\n lw s11, 44(tp)\n"                \
+      "lw a4, 48(tp)\n lw a5, 52(tp)\n lw a6, 56(tp)\n lw a7, 60(tp)\n"                  \
+      "lw t0, 72(tp)\n lw a1, 68(tp)\n"                                                  \
+      LPSETUP(0, 5, ".Lws%=", ".Lwe%=") /* lp.setup L0, t0 (n) */                        \
+      LW4("t0", "a0") LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2")                    \
+      DOT("s0", "t0", "t2", DOTF) DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1")            \
+      DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") DOT("s5", "t1", "t3", DOTF)            \
+      DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) DOT("a4", "t0", "t5", DOTF) \
+      LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF) LW4("t1", "t6")                        \
+      DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF) DOT("s3", "t1", "t2", DOTF) \
+      DOT("s7", "t1", "t3", DOTF) DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF) \
+      DOT("a6", "t0", "t5", DOTF) ".Lwe%=: " DOT("a7", "t1", "t5", DOTF)                 \
+      "lw ra, 76(tp)\n lw t0, 84(tp)\n lw t2, 92(tp)\n" LO "lw t3, 96(tp)\n lw t4, 100(tp)\n" \
+      "add a0, a0, ra\n add a2, a2, ra\n add a3, a3, ra\n add t6, t6, ra\n"              \
+      "addi ra, t3, 4\n sw ra, 96(tp)\n"                                                 \
+      RQ4R("s0", "s1", "s2", "s3") CL("s0", "s1", "s2", "s3") SB4("s0", "s1", "s2", "s3") \
+      "add t3, t3, t4\n"                                                                 \
+      RQ4R("s4", "s5", "s6", "s7") CL("s4", "s5", "s6", "s7") SB4("s4", "s5", "s6", "s7") \
+      "add t3, t3, t4\n"                                                                 \
+      RQ4R("s8", "s9", "s10", "s11") CL("s8", "s9", "s10", "s11")                        \
+      SB4("s8", "s9", "s10", "s11") "add t3, t3, t4\n"                                   \
+      RQ4R("a4", "a5", "a6", "a7") CL("a4", "a5", "a6", "a7")                            \
+      "sb a4, 0(t3)\n sb a5, 1(t3)\n sb a6, 2(t3)\n .Lre%=: sb a7, 3(t3)\n"              \
+      ".option pop\n"                                                                    \
+      "lw tp, 12(sp)\n addi sp, sp, 16\n"                                                \
+      : "+r"(a0)                                                                         \
+      :                                                                                  \
+      : "ra", "t0", "t1", "t2", "t3", "t4", "t5", "t6", "s0", "s1", "s2", "s3", "s4", "s5", \
+        "s6", "s7", "s8", "s9", "s10", "s11", "a1", "a2", "a3", "a4", "a5", "a6", "a7", "memory");
+#define DOT(d, a, b, f) ".insn r 0x57, 1, " #f ", " d ", " a ", " b "\n"
+static __attribute__((noinline)) void k4run_uc(k4run_t* t) {
+  K4RUN_BODY(0x54, CLIP4, "")
+}
+static __attribute__((noinline)) void k4run_ug(k4run_t* t) {
+  K4RUN_BODY(0x54, CLAMP4, "lw t1, 88(tp)\n")
+}
+static __attribute__((noinline)) void k4run_sc(k4run_t* t) {
+  K4RUN_BODY(0x5C, CLIP4, "")
+}
+static __attribute__((noinline)) void k4run_sg(k4run_t* t) {
+  K4RUN_BODY(0x5C, CLAMP4, "lw t1, 88(tp)\n")
+}
+#undef DOT
+static void k4run(k4run_t* t, int u) {
+  if (t->lo == 0)
+    u ? k4run_uc(t) : k4run_sc(t);
+  else
+    u ? k4run_ug(t) : k4run_sg(t);
+}
+#else
+static void k4run(k4run_t* t, int u) {
+  k4x4_t s;
+  s.w = t->w, s.n = t->n, s.k = 1, s.adv = 0;
+  s.ci = t->c, s.cis = 16, s.qp = t->qp, s.lo = t->lo, s.hi = t->hi, s.dsb = t->dsb;
+  for (uint32_t i = 0; i < t->steps; ++i) {
+    for (uint32_t j = 0; j < 4; ++j) s.x[j] = t->x + (4u * i + j) * t->c4;
+    s.dst = t->dst + 4u * i;
+    k4x4_gen(&s, u);
+  }
 }
 #endif
 
@@ -519,6 +649,44 @@ static inline void put(const bk8_conv_args_t* a, int fin, const bk8_rq_t* r, int
     *acc = v;
 }
 
+/* 1 or 2 pixels (np) of channels co..co+3 at a share's end: a 4x2 or 4x1 step, then each
+ * value to dst or acc (as compute4). Out of line and not unrolled: it runs once per block,
+ * and its code would otherwise crowd the instruction cache beside the steps. */
+static __attribute__((noinline)) void tail4(const ctx_t* c, uint32_t co, const uint8_t* x0,
+                                            const uint8_t* x1, uint32_t np, int fin,
+                                            const int32_t* b, const bk8_rq_t* r, uint8_t* dst,
+                                            int32_t* acc, uint32_t ds) {
+  const bk8_conv_args_t* a = c->a;
+  const geom_t* g = c->g;
+  const uint32_t n = g->n, k = g->sub ? 1u : a->kh;
+  const int8_t* w = c->w + (size_t)co * g->wco;
+  int32_t v[8];
+#pragma GCC unroll 1
+  for (uint32_t ch = 0; ch < 4; ++ch)
+#pragma GCC unroll 1
+    for (uint32_t q = 0; q < np; ++q) v[np * ch + q] = a->first ? b[ch] : acc[ch * ds + q];
+#ifdef __riscv
+  if (np == 2) {
+    /* k4x2 wants v[2 * channel + pixel], as kstep_any's np = 2 order */
+    if (c->u)
+      k4x2_u(v, x0, x1, w, n, k, g->xadv);
+    else
+      k4x2_s(v, x0, x1, w, n, k, g->xadv);
+  } else if (c->u) {
+    k4x1_u(v, x0, w, n, k, g->xadv);
+  } else {
+    k4x1_s(v, x0, w, n, k, g->xadv);
+  }
+#else
+  kstep_any(c->u, 4, (int)np, v, x0, x1, w, 16, n, k, g->xadv);
+#endif
+#pragma GCC unroll 1
+  for (uint32_t ch = 0; ch < 4; ++ch)
+#pragma GCC unroll 1
+    for (uint32_t q = 0; q < np; ++q)
+      put(a, fin, &r[ch], v[np * ch + q], dst + ch * ds + q, acc + ch * ds + q);
+}
+
 /* Channels co..co+3 (a block of 4), pixels [p_lo, p_hi). fin: requantise into dst, else
  * the sums go to acc (channel rows ds apart in both). */
 /* Not inlined: worker stacks are 1 KB. */
@@ -539,12 +707,6 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       fast &= r[j].fast;
     }
   }
-  k4x4_t t;
-  t.w = w;
-  t.n = n;
-  t.k = k;
-  t.adv = (int32_t)(g->xadv - n * 4u);
-  t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dsb = (int32_t)ds;
   void (*step)(k4x4_t*) = c->u ? k4x4_u : k4x4_s;
   uint32_t oy = oy0, ox = p_lo - oy * ow;
   /* The current pixel's window, stepped along (one multiply per output row). */
@@ -557,6 +719,12 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       cur += g->cstep;                                  \
   } while (0)
   uint32_t p = p_lo;
+  k4x4_t t;
+  t.w = w;
+  t.n = n;
+  t.k = k;
+  t.adv = (int32_t)(g->xadv - n * 4u);
+  t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dsb = (int32_t)ds;
   if (a->first && fast) {
     /* The common case in a tight loop: sums from the bias, requantised by the step. */
     /* The bias block in t.c (4 words per channel): with dst set the step never writes t.c. */
@@ -612,30 +780,45 @@ static __attribute__((noinline)) void compute4(const ctx_t* c, uint32_t co, uint
       x1 = cur;
       NEXT_PIXEL();
     }
-    int32_t* v = t.c;
-    for (uint32_t j = 0; j < 4; ++j)
-      for (uint32_t q = 0; q < np; ++q) v[np * j + q] = a->first ? b[j] : acc[i + j * ds + q];
-#ifdef __riscv
-    if (np == 2) {
-      /* k4x2 wants v[2 * channel + pixel], as kstep_any's np = 2 order */
-      if (c->u)
-        k4x2_u(v, x0, x1, w, n, k, g->xadv);
-      else
-        k4x2_s(v, x0, x1, w, n, k, g->xadv);
-    } else if (c->u) {
-      k4x1_u(v, x0, w, n, k, g->xadv);
-    } else {
-      k4x1_s(v, x0, w, n, k, g->xadv);
-    }
-#else
-    kstep_any(c->u, 4, (int)np, v, x0, x1, w, 16, n, k, g->xadv);
-#endif
-    for (uint32_t j = 0; j < 4; ++j)
-      for (uint32_t q = 0; q < np; ++q)
-        put(a, fin, &r[j], v[np * j + q], dst + i + j * ds + q, acc + i + j * ds + q);
+    tail4(c, co, x0, x1, np, fin, b, r, dst + i, acc + i, ds);
     p += np;
   }
 #undef NEXT_PIXEL
+}
+
+/* Channels co..co+3 of a 1x1 tile's first and last call, pixels [p_lo, p_hi) (consecutive
+ * in X), when every channel takes the fast requantisation: the 4x4 steps in one run, the
+ * 1-3 pixels left in tail4. 0 (nothing done) otherwise. */
+static __attribute__((noinline)) int run4(const ctx_t* c, uint32_t co, uint32_t p_lo, uint32_t p_hi,
+                                          uint8_t* dst, uint32_t ds) {
+  const bk8_conv_args_t* a = c->a;
+  const geom_t* g = c->g;
+  bk8_rq_t r[4];
+  int32_t b[4];
+  k4run_t t;
+#pragma GCC unroll 1
+  for (uint32_t j = 0; j < 4; ++j) {
+    r[j] = bk8_rq_prep(a->q.m[co + j], a->q.n[co + j]);
+    if (!r[j].fast) return 0;
+    b[j] = a->bias ? a->bias[co + j] : 0;
+  }
+#pragma GCC unroll 1
+  for (uint32_t j = 0; j < 16; ++j) t.c[j] = b[j / 4];
+  const uint32_t steps = (p_hi - p_lo) / 4u;
+  const uint8_t* x = c->x + (size_t)p_lo * g->cstep;
+  if (steps) {
+    t.x = x, t.w = c->w + (size_t)co * g->wco, t.n = g->n, t.adv = (int32_t)(3u * g->cstep);
+    t.steps = steps, t.qp = r, t.lo = a->q.lo, t.hi = a->q.hi, t.dst = dst, t.dsb = (int32_t)ds;
+    t.c4 = g->cstep;
+    k4run(&t, c->u);
+  }
+  for (uint32_t p = p_lo + 4u * steps; p < p_hi;) {
+    const uint32_t np = p + 2 <= p_hi ? 2u : 1u;
+    const uint8_t* x0 = c->x + (size_t)p * g->cstep;
+    tail4(c, co, x0, x0 + g->cstep, np, 1, b, r, dst + (p - p_lo), NULL, ds);
+    p += np;
+  }
+  return 1;
 }
 
 /* Channels [co_lo, co_hi), pixels [p_lo, p_hi); (co, p) at (co - co_lo) * ds + p - p_lo. */
@@ -648,7 +831,9 @@ static __attribute__((noinline)) void compute(const ctx_t* c, uint32_t co_lo, ui
   for (uint32_t co = co_lo; co < co_hi;) {
     const size_t o = (size_t)(co - co_lo) * ds;
     if ((co & 3u) == 0 && co + 4 <= co_hi) {
-      compute4(c, co, p_lo, p_hi, oy0, fin, dst + o, acc + o, ds);
+      /* 1x1 without pooling: the pixels of the share are consecutive in X. */
+      if (!(g->sub && fin && a->first && c->ow >= p_hi && run4(c, co, p_lo, p_hi, dst + o, ds)))
+        compute4(c, co, p_lo, p_hi, oy0, fin, dst + o, acc + o, ds);
       co += 4;
       continue;
     }
