@@ -86,7 +86,8 @@ bool program_l3_image(const Graph& g, const Compiled& c, const ref::WeightSet& w
       const NodeKernel& nk = c.tiling.nodes[n].nk;
       const OpDef& d = kernel_def(nk.kind, true);
       if (!d.has_weights) continue;
-      if (!d.pack_params(nk, w.nodes[n].weights_i8, w.nodes[n].bias_i32, &wv[n], &bv[n])) {
+      if (!d.pack_tiled_params(nk, c.tiling.nodes[n].best, w.nodes[n].weights_i8,
+                               w.nodes[n].bias_i32, &wv[n], &bv[n])) {
         *err = "node '" + g.nodes[n].name + "': its int8 parameters do not fit its kernel";
         return false;
       }

@@ -195,6 +195,13 @@ class OpDef {
                            std::vector<uint8_t>* /*bb*/) const {
     return false;
   }
+  // The same for the node's tiling, where the layout follows it (an int8 conv split over
+  // input channels packs each step's weights as one piece); by default the untiled layout.
+  virtual bool pack_tiled_params(const NodeKernel& nk, const Tiling& /*t*/,
+                                 const std::vector<int8_t>& w, const std::vector<int32_t>& b,
+                                 std::vector<uint8_t>* wb, std::vector<uint8_t>* bb) const {
+    return pack_params(nk, w, b, wb, bb);
+  }
 
   // ---- quantisation (quant/) and the int8 reference (ref/int8_executor.cc)
   // How a quantised graph scales the op's output (docs/quantization.md): its own calibrated

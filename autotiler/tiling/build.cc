@@ -102,7 +102,7 @@ Xfer xfer(int64_t lines, int64_t line, bool contiguous) {
 }  // namespace
 
 void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, StepCompute compute,
-                Tiling* t) {
+                Tiling* t, bool w_pieces) {
   TileCost c;
   auto dma = [&](const Xfer& x) { return dma_engine_cycles(tab, x.bytes, x.lines); };
   const int64_t kk = nk.taps();
@@ -115,8 +115,9 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
     ++transfers;
   }
   if (t->wmode == WeightsMode::kResident) {
-    c.dma_exposed += dma(Xfer{int64_t(cout) * cin * kk * eb, t->n_kin > 1 ? cout * t->n_kin : 0});
-    transfers += t->n_kin;
+    const bool gather = t->n_kin > 1 && !w_pieces;
+    c.dma_exposed += dma(Xfer{int64_t(cout) * cin * kk * eb, gather ? cout * t->n_kin : 0});
+    transfers += gather ? t->n_kin : 1;
   }
   const int out_drains = kin_is_kout ? 1 : t->n_kin;
   for (const Part& po : parts(cout, t->kout_tile)) {
@@ -132,7 +133,7 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
                             rs.conv_rows, in_rows,  kin_n,   t->steps()};
         const double comp = compute(nk, tab, work, &f);
         const Xfer in = xfer(kin_n, int64_t(in_rows) * nk.in.w * eb, in_rows == nk.in.h);
-        const Xfer w = xfer(po.size, int64_t(kin_n) * kk * eb, t->n_kin == 1);
+        const Xfer w = xfer(po.size, int64_t(kin_n) * kk * eb, t->n_kin == 1 || w_pieces);
         const Xfer out = xfer(po.size, int64_t(ph.size) * nk.out.w * eb, ph.size == nk.out.h);
         // DMA issued during a step: the next input tile, the next weights, the previous
         // output tile (once per n_kin steps).
@@ -163,7 +164,7 @@ void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, St
     const int kin0 = kin_is_kout ? t->kout_tile : t->kin_tile;
     const RowSpan rs = row_span(nk, 0, std::min(hout, t->h_tile));
     const Xfer in0 = xfer(kin0, int64_t(rs.in_rows) * nk.in.w * eb, rs.in_rows == nk.in.h);
-    const Xfer w0 = xfer(t->kout_tile, int64_t(kin0) * kk * eb, t->n_kin == 1);
+    const Xfer w0 = xfer(t->kout_tile, int64_t(kin0) * kk * eb, t->n_kin == 1 || w_pieces);
     const Xfer out0 = xfer(t->kout_tile, int64_t(t->h_tile) * nk.out.w * eb, t->h_tile == nk.out.h);
     c.dma_exposed += dma(in0) + dma(out0);
     if (t->wmode == WeightsMode::kPerKout || t->wmode == WeightsMode::kPerStep)

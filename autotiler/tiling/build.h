@@ -61,9 +61,11 @@ using StepCompute = double (*)(const NodeKernel& nk, const CostTable& tab, const
 // Cost of a node whose steps run K_out tile, row tile, K_in tile (innermost), from the
 // transfers of its tiles and the compute of each step. nk's shapes are the loop's view: a
 // linear layer is a 1x1 map of nin channels. kin_is_kout: the input tile is the output's
-// channels (pooling), there is no K_in loop.
+// channels (pooling), there is no K_in loop. w_pieces: the weights of a K_in split lie in L2
+// as the steps read them (packed per step: one piece each, all of them one piece), not as
+// lines of the whole [cout][cin] array to gather.
 void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, StepCompute compute,
-                Tiling* t);
+                Tiling* t, bool w_pieces = false);
 
 // An element-wise node (relu, add): tiles of h_tile contiguous elements split over the
 // cores, computed in place in the input tile(s); `inputs` inputs, compute fixed + per_elem

@@ -32,9 +32,11 @@ struct NodeKernel {
   double in_scale = 0, in2_scale = 0, out_scale = 0;  // real value of one step
   int lo = -128, hi = 127;  // the output's clamp: its type with the fused ReLU / Clip
   // The general window of an int8 conv (k, stride, pad above are its rows: kh, stride_h,
-  // pad_top): columns, bottom padding, depthwise.
+  // pad_top): columns, bottom padding, depthwise; group: the conv's groups (depthwise: the
+  // input channels), each output channel reading in.c / group input channels.
   int kw = 1, stride_w = 1, pad_left = 0, pad_right = 0, pad_bottom = 0;
   bool depthwise = false;
+  int group = 1;
   int elem_bytes() const { return int8 ? 1 : 2; }
   int64_t taps() const { return int8 ? int64_t(k) * kw : int64_t(k) * k; }
 

@@ -63,3 +63,10 @@ target_link_libraries(test_int8_codegen_property PRIVATE at_quant at_front at_op
                       GTest::gtest_main)
 at_warnings(test_int8_codegen_property)
 gtest_discover_tests(test_int8_codegen_property)
+
+# int8 convs tiled over input channels and grouped convs, bit-exact on the host and gap8-emu.
+add_executable(test_int8_conv_tiling int8_conv_tiling_test.cc)
+target_link_libraries(test_int8_conv_tiling PRIVATE at_quant at_front at_ops at_flow
+                      GTest::gtest_main)
+at_warnings(test_int8_conv_tiling)
+gtest_discover_tests(test_int8_conv_tiling)
