@@ -167,6 +167,9 @@ class OpDef {
   // Scheme and tile sizes of every tiling worth trying; complete_tiling fills the rest.
   virtual std::vector<Tiling> candidates(const NodeKernel&) const { return {}; }
   virtual bool complete(const NodeKernel&, const CostTable&, Tiling*) const { return false; }
+  // A completed candidate the search keeps only when none of the node's others fits L1 (an
+  // int8 conv's K_in split: its cost rows are not calibrated on splits yet).
+  virtual bool fallback(const Tiling&) const { return false; }
   virtual std::string label(const Tiling&) const { return ""; }
   // The cost-table coefficients a node's compute features multiply, in feature order (what
   // calibration fits); a missing row (conv: per kernel size, stride, mode) is added.

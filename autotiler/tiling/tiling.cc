@@ -125,7 +125,12 @@ bool enumerate_tilings(const Graph& g, int n, const TilingOptions& opt, NodeTili
     if (smallest < 0 || t.l1_bytes < smallest) smallest = t.l1_bytes;
     if (t.l1_bytes <= opt.l1_budget) out->candidates.push_back(std::move(t));
   };
-  for (const Tiling& t : kernel_def(nk.kind, nk.int8).candidates(nk)) consider(t);
+  const OpDef& d = kernel_def(nk.kind, nk.int8);
+  for (const Tiling& t : d.candidates(nk)) consider(t);
+  const auto fallback = [&](const Tiling& t) { return d.fallback(t); };
+  if (!std::all_of(out->candidates.begin(), out->candidates.end(), fallback))
+    out->candidates.erase(std::remove_if(out->candidates.begin(), out->candidates.end(), fallback),
+                          out->candidates.end());
   if (out->candidates.empty()) {
     const Node& nd = g.nodes[size_t(n)];
     std::string file = nd.loc.file.empty() ? g.file : nd.loc.file;

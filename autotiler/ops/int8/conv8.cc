@@ -107,6 +107,11 @@ std::vector<double> defaults(const NodeKernel& nk) {
   return {800, 0.55, 6, 1.2, 4};
 }
 
+// A K_in split's call past the conv row: its fixed cycles (fork, re-layout set-up, the
+// barrier) and cycles per output of the call on the slowest core (measured on gap8-emu:
+// PULP-DroNet v2's 3x3/2 and 1x1/2 layers split over K_in).
+constexpr double kSplitCall = 1000, kSplitOut = 6;
+
 // K_in tile sizes worth trying for n input channels: all of them, then whole words of 4
 // channels (the packed weights' unit) for each tile count, the last tile at least 2 channels
 // (one channel would run the one-channel path, whose weights are laid out otherwise).
@@ -262,8 +267,16 @@ class Conv8 final : public OpDef {
       last.cores = cores;
       f->v[kConvRowFeatures] = pool_finish_reads(last) / double(ceil_div(nk.in.c, st.kin_n));
     }
+    // A split's calls run the general loop of 4x4 steps (start sums from acc, end sums to
+    // it; not the tight loop from the bias that requantises): per call and per output of the
+    // call, features past the row, costed by the row "int8 conv split".
+    if (split) {
+      f->v[5] = 1;
+      f->v[6] = double(outs_core);
+    }
     const std::vector<double> c = cost_row8(tab, row_name(nk), defaults(nk));
-    return dot(c.data(), 5, *f) + pool_finish_cycles(tab, *f);
+    const std::vector<double> sc = cost_row8(tab, "int8 conv split", {kSplitCall, kSplitOut});
+    return dot(c.data(), 5, *f) + sc[0] * f->v[5] + sc[1] * f->v[6] + pool_finish_cycles(tab, *f);
   }
 
   bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
@@ -358,6 +371,10 @@ class Conv8 final : public OpDef {
     cost_steps(view, tab, false, compute, t, true);
     return true;
   }
+
+  // A K_in split only when no tiling of whole input channels fits: on PULP-DroNet v2 the
+  // rows predict splits of its 3x3/2 layers 30 to 50% low, and they ran slower than whole.
+  bool fallback(const Tiling& t) const override { return t.n_kin > 1; }
 
   std::string label(const Tiling& t) const override {
     return tiles("h", t.h_tile, t.n_h) + (t.n_kin > 1 ? tiles("kin", t.kin_tile, t.n_kin) : "") +
