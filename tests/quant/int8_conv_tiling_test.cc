@@ -114,6 +114,10 @@ std::string wide_pool() {
 std::string wide_conv() {
   return conv_graph(512, 25, 25, 3, 1, 1, 16, 1, false, 0, 0, 6);
 }
+// A grouped one, 2 groups of 255 input channels (odd) and 5 output channels.
+std::string wide_grouped() {
+  return conv_graph(510, 25, 25, 3, 1, 1, 10, 2, true, 0, 0, 8);
+}
 
 TEST(Int8KinSplit, WidePoolFitsOnlyWithAnAccBuffer) {
   Case c;
@@ -149,7 +153,7 @@ TEST(Int8KinSplit, WideConvFitsOnlySplit) {
 }
 
 void run_wide(Target target) {
-  for (const std::string& yaml : {wide_pool(), wide_conv()}) {
+  for (const std::string& yaml : {wide_pool(), wide_conv(), wide_grouped()}) {
     SCOPED_TRACE(yaml);
     Case c;
     quantized(yaml, 7, &c);
@@ -171,8 +175,8 @@ TEST(Int8KinSplit, WideConvsBitExactOnTheEmulator) {
 
 // A random conv (odd sizes; k 1, 3 or 5 by 1 or 3; stride 1 or 2; sometimes relu and a
 // max-pool), dense with 9..90 input channels or grouped (groups 2..8, odd channel counts per
-// group), in an L1 small enough that most dense ones split K_in; every third with its weights
-// streamed in chunks.
+// group), in an L1 small enough that most dense ones split K_in (half of the grouped ones in
+// 8 KB); every third with its weights streamed in chunks.
 struct Drawn {
   std::string yaml;
   int64_t l1 = 0, chunk = 0;
@@ -189,7 +193,7 @@ Drawn draw(uint32_t seed, bool grouped) {
   int group = 1, cin, cout;
   if (grouped) {
     group = pick(2, 8);
-    cin = group * (2 * pick(1, 4) + 1);  // odd channels per group, at least 3
+    cin = group * (2 * pick(1, 6) + 1);  // odd channels per group, at least 3
     cout = group * pick(1, 9);
   } else {
     cin = pick(9, 90);
@@ -210,7 +214,7 @@ Drawn draw(uint32_t seed, bool grouped) {
   yaml.replace(yaml.find(pad), pad.size(),
                "pad: [" + std::to_string(kh / 2) + ", " + std::to_string(kw / 2) + "]");
   d.yaml = yaml;
-  d.l1 = grouped ? kDefaultL1Budget : 6144 + 2048 * (seed % 4);
+  d.l1 = grouped ? (seed % 2 ? kDefaultL1Budget : 8192) : 3072 + 1024 * (seed % 4);
   d.chunk = seed % 3 == 0 ? 256 : 0;
   return d;
 }
