@@ -180,6 +180,44 @@ void emit_step_state(CWriter& w, const NodeEmit& e, const std::vector<std::strin
   w.blank();
 }
 
+void emit_kout_row_loops(CWriter& w, const NodeEmit& e) {
+  const char* P = e.P.c_str();
+  const std::string& p = e.p;
+  if (e.t.in_resident)
+    e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
+  else
+    e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[0], 0", "in_dma");
+  w.open_scope(strf("for (int a = 0; a < %s_NKOUT; a++)", P));
+  w.comment("K_out tiles: output channels [o0, o0 + on)");
+  w.line(strf("const int o0 = a * %s_KOUT_T;", P));
+  w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P, P));
+  if (e.t.wmode == WeightsMode::kPerKout) {
+    w.comment("This tile's weights; the next tile's load while this one computes.");
+    w.line(net_wait(e, "w_dma"));
+    e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(a + 1) & 1], a + 1", "w_dma",
+                     strf("if (a + 1 < %s_NKOUT) ", P));
+  }
+  w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P));
+  w.comment("Row tiles");
+  w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
+}
+
+void emit_step_fetches(CWriter& w, const NodeEmit& e) {
+  const char* P = e.P.c_str();
+  const std::string& p = e.p;
+  if (!e.t.in_resident) {
+    w.comment("This step's input tile; the next one loads while the cores compute.");
+    w.line(net_wait(e, "in_dma"));
+    e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[(s + 1) & 1], s + 1", "in_dma",
+                     strf("if (s + 1 < %s_STEPS) ", P));
+  }
+  if (e.t.wmode == WeightsMode::kPerStep) {
+    w.line(net_wait(e, "w_dma"));
+    e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(s + 1) & 1], s + 1", "w_dma",
+                     strf("if (s + 1 < %s_STEPS) ", P));
+  }
+}
+
 void emit_drain_and_free(CWriter& w, const NodeEmit& e, bool in_dma) {
   w.line(net_wait(e, "out_dma[0]", "if (out_busy[0]) "));
   w.line(net_wait(e, "out_dma[1]", "if (out_busy[1]) "));

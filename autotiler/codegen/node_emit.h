@@ -91,6 +91,13 @@ void emit_step_state(CWriter& w, const NodeEmit& e, const std::vector<std::strin
                      const char* args_type);
 // The node function's end: the output DMAs drained, L1 freed.
 void emit_drain_and_free(CWriter& w, const NodeEmit& e, bool in_dma);
+// A conv node function's first input tile (its DMA started, or done when resident), then its
+// loops over K_out tiles a (channels [o0, o0 + on); weights per K_out
+// tile waited for, the next tile's started) and row tiles t (r); both scopes left open.
+void emit_kout_row_loops(CWriter& w, const NodeEmit& e);
+// Step s's transfers in those loops: its input tile waited for and the next step's started
+// (unless resident), and likewise its weights when they come per step.
+void emit_step_fetches(CWriter& w, const NodeEmit& e);
 // "out_dma[<i> & 1] = ..." of a [cn][rows][WO] output tile back to L2.
 void emit_out_tile(CWriter& w, const NodeEmit& e, const char* idx, const char* c0, const char* cn);
 

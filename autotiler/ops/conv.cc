@@ -321,12 +321,7 @@ class ConvOp final : public OpDef {
     t->n_kout = ceil_div(cout, t->kout_tile);
     if (t->scheme == Scheme::kFeature && t->n_h != 1) return false;
     t->in_resident = t->n_h == 1 && t->n_kin == 1;
-    if (t->n_kout == 1 && (t->n_kin == 1 || t->n_h > 1))
-      t->wmode = WeightsMode::kResident;
-    else if (t->n_kin == 1)
-      t->wmode = WeightsMode::kPerKout;
-    else
-      t->wmode = WeightsMode::kPerStep;
+    t->wmode = conv_weights_mode(*t);
     int in_rows, conv_rows;
     max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
     add_buffer(t, "in", "input tile [kin][rows][w]", int64_t(t->kin_tile) * in_rows * nk.in.w * 2,
@@ -529,23 +524,7 @@ class ConvOp final : public OpDef {
     } else {
       e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[0], 0", "w_dma");
     }
-    if (t.in_resident)
-      e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
-    else
-      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[0], 0", "in_dma");
-    w.open_scope(strf("for (int a = 0; a < %s_NKOUT; a++)", P.c_str()));
-    w.comment("K_out tiles: output channels [o0, o0 + on)");
-    w.line(strf("const int o0 = a * %s_KOUT_T;", P.c_str()));
-    w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", P.c_str(), P.c_str()));
-    if (t.wmode == WeightsMode::kPerKout) {
-      w.comment("This tile's weights; the next tile's load while this one computes.");
-      w.line(net_wait(e, "w_dma"));
-      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(a + 1) & 1], a + 1", "w_dma",
-                       strf("if (a + 1 < %s_NKOUT) ", P.c_str()));
-    }
-    w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", P.c_str()));
-    w.comment("Row tiles");
-    w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
+    emit_kout_row_loops(w, e);
     w.line(strf("const int o = a * %s_NH + t; /* output tile */", P.c_str()));
     w.line(strf("int16_t* const y = %s;", l1(t, "out", "o & 1").c_str()));
     w.line(net_wait(e, "out_dma[o & 1]", "if (out_busy[o & 1]) "));
@@ -555,17 +534,7 @@ class ConvOp final : public OpDef {
       w.line(strf("const int s = o * %s_NKIN + j; /* step */", P.c_str()));
     w.line(strf("const int c0 = j * %s_KIN_T;", P.c_str()));
     w.line(strf("const int cn = net_min(%s_KIN_T, %s_CIN - c0);", P.c_str(), P.c_str()));
-    if (!t.in_resident) {
-      w.comment("This step's input tile; the next one loads while the cores compute.");
-      w.line(net_wait(e, "in_dma"));
-      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[(s + 1) & 1], s + 1", "in_dma",
-                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
-    }
-    if (t.wmode == WeightsMode::kPerStep) {
-      w.line(net_wait(e, "w_dma"));
-      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(s + 1) & 1], s + 1", "w_dma",
-                       strf("if (s + 1 < %s_STEPS) ", P.c_str()));
-    }
+    emit_step_fetches(w, e);
     int in_rows, conv_rows;
     max_rows(nk, t.h_tile, t.n_h, &in_rows, &conv_rows);
     emit_bk_call(w, "bk_conv_q16", conv_args(nk, t, P, in_rows, conv_rows));

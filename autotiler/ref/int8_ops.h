@@ -39,7 +39,8 @@ int32_t clamp(int64_t v, Clamp c);
 int32_t quantize(double x, double s, Clamp c);
 
 // Convolution: weights [cout][cin / group][kh][kw] int8, bias [cout] int32 (may be null:
-// 0), one multiplier per output channel. group 1 or cin (depthwise, cout = cin * m).
+// 0), one multiplier per output channel. Any group dividing cin and cout (output channel co
+// reads the input channels of group co / (cout / group)).
 Values conv(const Values& in, const Shape& in_shape, const int8_t* weights, const int32_t* bias,
             int cout, const Window& win, int group, const std::vector<quant::Multiplier>& mult,
             Clamp c, Shape* out_shape);

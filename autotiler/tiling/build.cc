@@ -59,6 +59,11 @@ void max_rows(const NodeKernel& nk, int h_tile, int n_h, int* in_rows, int* conv
   }
 }
 
+WeightsMode conv_weights_mode(const Tiling& t) {
+  if (t.n_kout == 1 && (t.n_kin == 1 || t.n_h > 1)) return WeightsMode::kResident;
+  return t.n_kin == 1 ? WeightsMode::kPerKout : WeightsMode::kPerStep;
+}
+
 std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split) {
   std::vector<Tiling> v;
   for (Scheme s : {Scheme::kSpatial, Scheme::kFeature})

@@ -36,6 +36,11 @@ void layout(Tiling* t);
 // Largest input stripe (rows) over the row tiles, and the largest conv row count.
 void max_rows(const NodeKernel& nk, int h_tile, int n_h, int* in_rows, int* conv_rows);
 
+// The weights of a conv-like node's steps (n_kout, n_kin, n_h set): all of them resident for
+// one K_out tile (with a K_in split only when several row tiles re-read them), else per K_out
+// tile without a K_in split, else per step.
+WeightsMode conv_weights_mode(const Tiling& t);
+
 // Every (scheme, rows, channels) tiling of a node with output rows: spatial with any row
 // tile, feature with whole maps; kin: the K_in tile sizes to try, or empty for none.
 std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split);

@@ -101,6 +101,13 @@ class Gen {
         int group = 1;
         if (kind == 1) group = in.c;                   // depthwise
         if (kind == 2) group = in.c % 2 == 0 ? 2 : 1;  // grouped
+        // int8 code generation: some dense convs grouped (neither 1 nor depthwise).
+        if (cg8_ && kind == 0 && rnd(0, 3) == 0)
+          for (int gr = std::min(8, in.c - 1); gr >= 2; --gr)
+            if (in.c % gr == 0 && coin()) {
+              group = gr;
+              break;
+            }
         const int cout = group * rnd(1, 3);
         attrs += ", out: " + std::to_string(cout);
         if (group != 1 || coin()) attrs += ", group: " + std::to_string(group);

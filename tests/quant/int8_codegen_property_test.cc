@@ -49,7 +49,7 @@ void quantized_case(uint32_t seed, Quantized* q, std::vector<int16_t>* input) {
   input->assign(xq.begin(), xq.end());
 }
 
-// The ops the cases ran, by name.
+// The ops the cases ran, by name; "grouped conv" when a grouped conv did.
 std::set<std::string> run_cases(Target target, uint32_t cases) {
   std::set<std::string> ops;
   for (uint32_t seed = 1; seed <= cases; ++seed) {
@@ -67,6 +67,10 @@ std::set<std::string> run_cases(Target target, uint32_t cases) {
     RunResult r;
     std::string err;
     const bool ran = run_graph(q.g, o, &r, &err);
+    for (const NodeTiling& n : r.compiled.tiling.nodes) {
+      if (n.nk.kind != OpKind::kConv) continue;
+      if (n.nk.group > 1 && !n.nk.depthwise) ops.insert("grouped conv");
+    }
     EXPECT_TRUE(ran) << err << "\n" << test::random_int8_codegen_graph(seed);
     if (!ran) return ops;
     EXPECT_TRUE(r.reference_checked);
@@ -81,6 +85,7 @@ TEST(Int8CodegenProperty, HostBitExactWithTheIntegerReference) {
   for (const char* op : {"conv", "max_pool", "avg_pool", "relu", "clip", "leaky_relu", "sigmoid",
                          "softmax", "add", "slice", "flatten", "linear", "global_avg_pool"})
     EXPECT_TRUE(ops.count(op)) << "no case ran " << op;
+  EXPECT_TRUE(ops.count("grouped conv")) << "no case ran a grouped conv";
 }
 
 TEST(Int8CodegenProperty, EmuBitExactWithTheIntegerReference) {

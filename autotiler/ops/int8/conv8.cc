@@ -297,14 +297,7 @@ class Conv8 final : public OpDef {
     // A step's piece at a time when the candidate asks for it (one K_out tile, several row
     // tiles: all the weights would fit the rule below, fetched once but held whole).
     const bool step_w = t->wmode == WeightsMode::kPerStep && t->n_kin > 1;
-    if (step_w)
-      t->wmode = WeightsMode::kPerStep;
-    else if (t->n_kout == 1 && (t->n_kin == 1 || t->n_h > 1))
-      t->wmode = WeightsMode::kResident;
-    else if (t->n_kin == 1)
-      t->wmode = WeightsMode::kPerKout;
-    else
-      t->wmode = WeightsMode::kPerStep;
+    t->wmode = step_w ? WeightsMode::kPerStep : conv_weights_mode(*t);
     int in_rows, conv_rows;
     max_rows(nk, t->h_tile, t->n_h, &in_rows, &conv_rows);
     const int64_t per_co = wco(nk);
@@ -587,23 +580,7 @@ class Conv8 final : public OpDef {
       e.api.dma_now(w, {true, "l1_w", "w", strf("%s_COUT * %s_WCO", Pc, Pc)}, "in_dma");
     else
       e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[0], 0", "w_dma");
-    if (t.in_resident)
-      e.api.fetch_now(w, p + "_fetch_in", "in, l1_in, 0", "in_dma");
-    else
-      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[0], 0", "in_dma");
-    w.open_scope(strf("for (int a = 0; a < %s_NKOUT; a++)", Pc));
-    w.comment("K_out tiles: output channels [o0, o0 + on)");
-    w.line(strf("const int o0 = a * %s_KOUT_T;", Pc));
-    w.line(strf("const int on = net_min(%s_KOUT_T, %s_COUT - o0);", Pc, Pc));
-    if (t.wmode == WeightsMode::kPerKout) {
-      w.comment("This tile's weights; the next tile's load while this one computes.");
-      w.line(net_wait(e, "w_dma"));
-      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(a + 1) & 1], a + 1", "w_dma",
-                       strf("if (a + 1 < %s_NKOUT) ", Pc));
-    }
-    w.open_scope(strf("for (int t = 0; t < %s_NH; t++)", Pc));
-    w.comment("Row tiles");
-    w.line(strf("const net_rows_t* r = &%s_rows[t];", p.c_str()));
+    emit_kout_row_loops(w, e);
     // o: the output tile (a, t); s: the step.
     const char* o = split ? "o" : "s";
     w.line(strf(split ? "const int o = a * %s_NH + t; /* output tile */"
@@ -618,18 +595,7 @@ class Conv8 final : public OpDef {
       w.line(strf("const int s = o * %s_NKIN + j; /* step */", Pc));
       w.line(strf("const int cn = net_min(%s_KIN_T, %s - j * %s_KIN_T);", Pc, cext.c_str(), Pc));
     }
-    if (!t.in_resident) {
-      w.comment("This step's input tile; the next one loads while the cores compute.");
-      w.line(net_wait(e, "in_dma"));
-      e.api.fetch_call(w, p + "_fetch_in", "in, l1_in[(s + 1) & 1], s + 1", "in_dma",
-                       strf("if (s + 1 < %s_STEPS) ", Pc));
-    }
-    if (t.wmode == WeightsMode::kPerStep) {
-      w.comment("This step's weights; the next step's load while the cores compute.");
-      w.line(net_wait(e, "w_dma"));
-      e.api.fetch_call(w, p + "_fetch_w", "w, l1_w[(s + 1) & 1], s + 1", "w_dma",
-                       strf("if (s + 1 < %s_STEPS) ", Pc));
-    }
+    emit_step_fetches(w, e);
     const std::string jw = split ? strf(" + (int32_t)on * %s_WKIN * j", Pc) : "";
     std::string wexpr;
     if (t.wmode == WeightsMode::kResident)
