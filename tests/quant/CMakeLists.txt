@@ -26,7 +26,8 @@ at_warnings(test_quant_dronet_v2)
 gtest_discover_tests(test_quant_dronet_v2)
 
 # Random float graphs quantised to int8: every node against float (tests/ir's generator).
-add_executable(test_quant_property int8_property_test.cc ${CMAKE_SOURCE_DIR}/tests/ir/random_ir_graph.cc)
+add_executable(test_quant_property int8_property_test.cc quantize_random.cc
+               ${CMAKE_SOURCE_DIR}/tests/ir/random_ir_graph.cc)
 target_include_directories(test_quant_property PRIVATE ${CMAKE_SOURCE_DIR}/tests/ir)
 target_link_libraries(test_quant_property PRIVATE at_quant at_front at_ops GTest::gtest_main)
 at_warnings(test_quant_property)
@@ -65,7 +66,7 @@ at_warnings(test_int8_codegen_property)
 gtest_discover_tests(test_int8_codegen_property)
 
 # int8 convs tiled over input channels and grouped convs, bit-exact on the host and gap8-emu.
-add_executable(test_int8_conv_tiling int8_conv_tiling_test.cc)
+add_executable(test_int8_conv_tiling int8_conv_tiling_test.cc quantize_random.cc)
 target_link_libraries(test_int8_conv_tiling PRIVATE at_quant at_front at_ops at_flow
                       GTest::gtest_main)
 at_warnings(test_int8_conv_tiling)

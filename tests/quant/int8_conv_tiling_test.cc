@@ -11,10 +11,8 @@
 #include "flow/run.h"
 #include "flow/toolchain.h"
 #include "front/parse.h"
-#include "quant/quantize.h"
-#include "ref/float_ref.h"
+#include "quantize_random.h"
 #include "ref/int8_executor.h"
-#include "ref/weights.h"
 
 namespace at::quant {
 namespace {
@@ -29,25 +27,9 @@ void quantized(const std::string& yaml, uint32_t seed, Case* c) {
   Graph g;
   std::string err;
   ASSERT_TRUE(parse_graph_text(yaml, "conv.yaml", &g, &err)) << err;
-  ref::WeightSet w;
-  ASSERT_TRUE(ref::load_weights(g, "", &w, &err)) << err;
-  FloatParams fp;
-  for (const ref::NodeParams& p : w.nodes) {
-    fp.weights.push_back(p.weights_f);
-    fp.bias.push_back(p.bias_f);
-  }
-  const FloatRunner run = [&](const std::vector<float>& x, std::vector<std::vector<float>>* o,
-                              std::string* e) { return ref::run_float_real(g, w, x, o, e); };
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1, 1);
-  std::vector<CalibInput> calib(2);
-  for (CalibInput& ci : calib) {
-    ci.real.resize(size_t(g.tensor(g.input.tensor)->shape.elems()));
-    for (float& v : ci.real) v = u(rng);
-  }
-  ASSERT_TRUE(quantize(g, fp, run, calib, QuantizeOptions{}, &c->q, &err)) << err;
-  std::vector<float> x(calib[0].real.size());
-  for (float& v : x) v = u(rng);
+  std::vector<float> x;
+  ASSERT_TRUE(test::quantize_random(g, 2, &rng, &c->q, &x, &err)) << err;
   const std::vector<int32_t> xq = ref::quantize_input(x, *c->q.g.tensor(c->q.g.input.tensor));
   c->input.assign(xq.begin(), xq.end());
 }

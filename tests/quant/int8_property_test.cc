@@ -14,6 +14,7 @@
 #include "front/parse.h"
 #include "ops/op.h"
 #include "quant/quantize.h"
+#include "quantize_random.h"
 #include "random_ir_graph.h"
 #include "ref/float_ref.h"
 #include "ref/int8_executor.h"
@@ -52,29 +53,12 @@ TEST(Int8Property, EveryNodeIsItsFloatResultRounded) {
     std::string err;
     ASSERT_TRUE(parse_graph_text(test::random_ir_graph(seed, "float32"), "random.yaml", &g, &err))
         << err;
-    ref::WeightSet w;
-    ASSERT_TRUE(ref::load_weights(g, "", &w, &err)) << err;
-    FloatParams fp;
-    for (const ref::NodeParams& p : w.nodes) {
-      fp.weights.push_back(p.weights_f);
-      fp.bias.push_back(p.bias_f);
-    }
-    const FloatRunner run = [&](const std::vector<float>& x, std::vector<std::vector<float>>* o,
-                                std::string* e) { return ref::run_float_real(g, w, x, o, e); };
     std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> u(-1, 1);
-    std::vector<CalibInput> calib(4);
-    for (CalibInput& c : calib) {
-      c.real.resize(size_t(g.tensor(g.input.tensor)->shape.elems()));
-      for (float& v : c.real) v = u(rng);
-    }
     Quantized q;
-    QuantizeOptions o;
-    ASSERT_TRUE(quantize(g, fp, run, calib, o, &q, &err)) << err;
+    std::vector<float> x;
+    ASSERT_TRUE(test::quantize_random(g, 4, &rng, &q, &x, &err)) << err;
 
     // A fresh input, then every node of the int8 graph against float on its own inputs.
-    std::vector<float> x(calib[0].real.size());
-    for (float& v : x) v = u(rng);
     const Tensor& it = *q.g.tensor(q.g.input.tensor);
     const std::vector<int32_t> xq = ref::quantize_input(x, it);
     ref::Int8Result r;

@@ -1,0 +1,18 @@
+// A float graph with synthetic parameters quantised to int8 the way the int8 tests do it: from
+// random calibration inputs (uniform in [-1, 1]), then a fresh random input after them, both
+// drawn from the caller's generator.
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ir/graph.h"
+#include "quant/quantize.h"
+
+namespace at::test {
+
+bool quantize_random(const Graph& g, int calib_inputs, std::mt19937* rng, quant::Quantized* q,
+                     std::vector<float>* input, std::string* err);
+
+}  // namespace at::test
