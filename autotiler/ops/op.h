@@ -167,6 +167,9 @@ class OpDef {
   // Scheme and tile sizes of every tiling worth trying; complete_tiling fills the rest.
   virtual std::vector<Tiling> candidates(const NodeKernel&) const { return {}; }
   virtual bool complete(const NodeKernel&, const CostTable&, Tiling*) const { return false; }
+  // A completed candidate the search keeps only when none of the node's others fits L1 (an
+  // int8 conv's K_in split: its cost rows are not calibrated on splits yet).
+  virtual bool fallback(const Tiling&) const { return false; }
   virtual std::string label(const Tiling&) const { return ""; }
   // The cost-table coefficients a node's compute features multiply, in feature order (what
   // calibration fits); a missing row (conv: per kernel size, stride, mode) is added.
@@ -194,6 +197,13 @@ class OpDef {
                            const std::vector<int32_t>& /*b*/, std::vector<uint8_t>* /*wb*/,
                            std::vector<uint8_t>* /*bb*/) const {
     return false;
+  }
+  // The same for the node's tiling, where the layout follows it (an int8 conv split over
+  // input channels packs each step's weights as one piece); by default the untiled layout.
+  virtual bool pack_tiled_params(const NodeKernel& nk, const Tiling& /*t*/,
+                                 const std::vector<int8_t>& w, const std::vector<int32_t>& b,
+                                 std::vector<uint8_t>* wb, std::vector<uint8_t>* bb) const {
+    return pack_params(nk, w, b, wb, bb);
   }
 
   // ---- quantisation (quant/) and the int8 reference (ref/int8_executor.cc)

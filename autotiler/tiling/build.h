@@ -36,6 +36,11 @@ void layout(Tiling* t);
 // Largest input stripe (rows) over the row tiles, and the largest conv row count.
 void max_rows(const NodeKernel& nk, int h_tile, int n_h, int* in_rows, int* conv_rows);
 
+// The weights of a conv-like node's steps (n_kout, n_kin, n_h set): all of them resident for
+// one K_out tile (with a K_in split only when several row tiles re-read them), else per K_out
+// tile without a K_in split, else per step.
+WeightsMode conv_weights_mode(const Tiling& t);
+
 // Every (scheme, rows, channels) tiling of a node with output rows: spatial with any row
 // tile, feature with whole maps; kin: the K_in tile sizes to try, or empty for none.
 std::vector<Tiling> row_channel_tilings(const NodeKernel& nk, bool kin_split);
@@ -67,9 +72,11 @@ using StepCompute = double (*)(const NodeKernel& nk, const CostTable& tab, const
 // Cost of a node whose steps run K_out tile, row tile, K_in tile (innermost), from the
 // transfers of its tiles and the compute of each step. nk's shapes are the loop's view: a
 // linear layer is a 1x1 map of nin channels. kin_is_kout: the input tile is the output's
-// channels (pooling), there is no K_in loop.
+// channels (pooling), there is no K_in loop. w_pieces: the weights of a K_in split lie in L2
+// as the steps read them (packed per step: one piece each, all of them one piece), not as
+// lines of the whole [cout][cin] array to gather.
 void cost_steps(const NodeKernel& nk, const CostTable& tab, bool kin_is_kout, StepCompute compute,
-                Tiling* t);
+                Tiling* t, bool w_pieces = false);
 
 // An element-wise node (relu, add): tiles of h_tile contiguous elements split over the
 // cores, computed in place in the input tile(s); `inputs` inputs, compute fixed + per_elem
