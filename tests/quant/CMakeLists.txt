@@ -25,11 +25,17 @@ target_compile_definitions(test_quant_dronet_v2 PRIVATE AT_SHARED_DIR="${CMAKE_S
 at_warnings(test_quant_dronet_v2)
 gtest_discover_tests(test_quant_dronet_v2)
 
+# The float-to-int8 set-up the int8 tests share (quantize_random.h).
+add_library(at_test_quantize STATIC quantize_random.cc)
+target_include_directories(at_test_quantize PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(at_test_quantize PUBLIC at_quant at_front at_ops)
+at_warnings(at_test_quantize)
+
 # Random float graphs quantised to int8: every node against float (tests/ir's generator).
-add_executable(test_quant_property int8_property_test.cc quantize_random.cc
+add_executable(test_quant_property int8_property_test.cc
                ${CMAKE_SOURCE_DIR}/tests/ir/random_ir_graph.cc)
 target_include_directories(test_quant_property PRIVATE ${CMAKE_SOURCE_DIR}/tests/ir)
-target_link_libraries(test_quant_property PRIVATE at_quant at_front at_ops GTest::gtest_main)
+target_link_libraries(test_quant_property PRIVATE at_test_quantize GTest::gtest_main)
 at_warnings(test_quant_property)
 gtest_discover_tests(test_quant_property)
 
@@ -57,31 +63,31 @@ at_warnings(test_int8_dronet_v2_run)
 gtest_discover_tests(test_int8_dronet_v2_run DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
 # Random int8 graphs through the code generator, bit-exact on the host and gap8-emu.
-add_executable(test_int8_codegen_property int8_codegen_property_test.cc int8_graph_case.cc
+add_executable(test_int8_codegen_property int8_codegen_property_test.cc
                ${CMAKE_SOURCE_DIR}/tests/ir/random_ir_graph.cc)
 target_include_directories(test_int8_codegen_property PRIVATE ${CMAKE_SOURCE_DIR}/tests/ir)
-target_link_libraries(test_int8_codegen_property PRIVATE at_quant at_front at_ops at_flow
+target_link_libraries(test_int8_codegen_property PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
 at_warnings(test_int8_codegen_property)
 gtest_discover_tests(test_int8_codegen_property)
 
 # int8 pools with padding, ceil_mode and count_include_pad through the code generator.
-add_executable(test_int8_pool_codegen int8_pool_codegen_test.cc int8_graph_case.cc)
-target_link_libraries(test_int8_pool_codegen PRIVATE at_quant at_front at_ops at_flow
+add_executable(test_int8_pool_codegen int8_pool_codegen_test.cc)
+target_link_libraries(test_int8_pool_codegen PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
 at_warnings(test_int8_pool_codegen)
 gtest_discover_tests(test_int8_pool_codegen)
 
 # An int8 linear layer larger than L2, its weights streamed from L3 in chunks.
-add_executable(test_int8_linear_stream int8_linear_stream_test.cc int8_graph_case.cc)
-target_link_libraries(test_int8_linear_stream PRIVATE at_quant at_front at_ops at_flow
+add_executable(test_int8_linear_stream int8_linear_stream_test.cc)
+target_link_libraries(test_int8_linear_stream PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
 at_warnings(test_int8_linear_stream)
 gtest_discover_tests(test_int8_linear_stream)
 
 # int8 convs tiled over input channels and grouped convs, bit-exact on the host and gap8-emu.
-add_executable(test_int8_conv_tiling int8_conv_tiling_test.cc quantize_random.cc)
-target_link_libraries(test_int8_conv_tiling PRIVATE at_quant at_front at_ops at_flow
+add_executable(test_int8_conv_tiling int8_conv_tiling_test.cc)
+target_link_libraries(test_int8_conv_tiling PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
 at_warnings(test_int8_conv_tiling)
 gtest_discover_tests(test_int8_conv_tiling)

@@ -8,8 +8,8 @@
 
 #include "flow/run.h"
 #include "flow/toolchain.h"
-#include "int8_graph_case.h"
 #include "ops/window.h"
+#include "quantize_random.h"
 #include "random_ir_graph.h"
 
 namespace at::quant {

@@ -12,7 +12,7 @@
 #include "flow/compile.h"
 #include "flow/run.h"
 #include "flow/toolchain.h"
-#include "int8_graph_case.h"
+#include "quantize_random.h"
 
 namespace at::quant {
 namespace {

@@ -10,7 +10,7 @@
 
 #include "flow/run.h"
 #include "flow/toolchain.h"
-#include "int8_graph_case.h"
+#include "quantize_random.h"
 #include "tiling/tiling.h"
 
 namespace at::quant {

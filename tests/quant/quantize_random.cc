@@ -1,6 +1,8 @@
 #include "quantize_random.h"
 
+#include "front/parse.h"
 #include "ref/float_ref.h"
+#include "ref/int8_executor.h"
 #include "ref/weights.h"
 
 namespace at::test {
@@ -27,6 +29,18 @@ bool quantize_random(const Graph& g, int calib_inputs, std::mt19937* rng, quant:
   if (!quant::quantize(g, fp, run, calib, quant::QuantizeOptions{}, q, err)) return false;
   input->resize(n);
   for (float& v : *input) v = u(*rng);
+  return true;
+}
+
+bool quantize_graph_text(const std::string& yaml, const std::string& file, uint32_t seed, int calib,
+                         quant::Quantized* q, std::vector<int16_t>* input, std::string* err) {
+  Graph g;
+  if (!parse_graph_text(yaml, file, &g, err)) return false;
+  std::mt19937 rng(seed);
+  std::vector<float> x;
+  if (!quantize_random(g, calib, &rng, q, &x, err)) return false;
+  const std::vector<int32_t> xq = ref::quantize_input(x, *q->g.tensor(q->g.input.tensor));
+  input->assign(xq.begin(), xq.end());
   return true;
 }
 

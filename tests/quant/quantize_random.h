@@ -3,6 +3,7 @@
 // drawn from the caller's generator.
 #pragma once
 
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,5 +15,10 @@ namespace at::test {
 
 bool quantize_random(const Graph& g, int calib_inputs, std::mt19937* rng, quant::Quantized* q,
                      std::vector<float>* input, std::string* err);
+
+// The same for a graph's text (named `file` in diagnostics), the generator seeded with seed;
+// the input quantised as the graph's input.
+bool quantize_graph_text(const std::string& yaml, const std::string& file, uint32_t seed, int calib,
+                         quant::Quantized* q, std::vector<int16_t>* input, std::string* err);
 
 }  // namespace at::test
