@@ -139,14 +139,7 @@ class Conv8 final : public OpDef {
   }
 
   void fuse(const Op& op, NodeKernel* nk) const override {
-    nk->k = op.kh;
-    nk->kw = op.kw;
-    nk->stride = op.sh;
-    nk->stride_w = op.sw;
-    nk->pad = op.pad_top;
-    nk->pad_bottom = op.pad_bottom;
-    nk->pad_left = op.pad_left;
-    nk->pad_right = op.pad_right;
+    set_window(op, nk);
     nk->group = op.group;
   }
 
