@@ -66,14 +66,28 @@ bool check_plan(const NetCtx& c, std::string* err) {
         return false;
       }
     }
+    // A concat's kernel copies exactly the inputs the plan did not place.
+    const std::vector<InputPlacement>* pl =
+        n < c.mp.placement.size() && !c.mp.placement[n].empty() ? &c.mp.placement[n] : nullptr;
+    if (pl) {
+      bool same = nk.copy_elems.size() == pl->size();
+      for (size_t k = 0; same && k < pl->size(); ++k)
+        same = ((*pl)[k].placed ? 0 : 1) == (nk.copy_elems[k] > 0 ? 1 : 0);
+      if (!same) {
+        *err = "internal: the tiling of node '" + g.nodes[n].name +
+               "' copies other inputs than the memory plan places";
+        return false;
+      }
+    }
     if (!op_def(nk.kind).in_place) {
-      const int ob = c.mp.tensor_buffer[size_t(tensor_index(g, g.nodes[n].output))];
-      for (const std::string& in : g.nodes[n].inputs) {
-        const int ib = c.mp.tensor_buffer[size_t(tensor_index(g, in))];
-        const mem::Placement& po = c.mp.plan.place[size_t(ob)];
-        const mem::Placement& pi = c.mp.plan.place[size_t(ib)];
-        const int64_t so = c.mp.buffers[size_t(ob)].size, si = c.mp.buffers[size_t(ib)].size;
-        if (po.offset < pi.offset + si && pi.offset < po.offset + so) {
+      // Tensors, not buffers: the slices of one concat's buffer are disjoint.
+      const int ot = tensor_index(g, g.nodes[n].output);
+      const int64_t o0 = mem::tensor_address(c.mp, ot), o1 = o0 + g.tensors[size_t(ot)].bytes();
+      for (size_t k = 0; k < g.nodes[n].inputs.size(); ++k) {
+        if (pl && k < pl->size() && (*pl)[k].placed) continue;  // in its slice by design
+        const int it = tensor_index(g, g.nodes[n].inputs[k]);
+        const int64_t i0 = mem::tensor_address(c.mp, it), i1 = i0 + g.tensors[size_t(it)].bytes();
+        if (o0 < i1 && i0 < o1) {
           *err = "internal: node '" + g.nodes[n].name + "' would overwrite its input in L2";
           return false;
         }

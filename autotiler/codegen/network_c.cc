@@ -60,6 +60,16 @@ std::string emit_network_c(const NetCtx& c) {
                 comment_text(c_string(buf.name)).c_str(), kind, static_cast<long long>(buf.size),
                 pl.stack, buf.first, buf.last));
   }
+  for (size_t t = 0; t < g.tensors.size(); ++t) {
+    if (t >= c.mp.slice_of.size() || c.mp.slice_of[t] < 0) continue;
+    w.line(strf("#define %s %lldu /* %s, slice of %s at +%lld, %lld bytes */",
+                c.names.tensor_macro[t].c_str(),
+                static_cast<long long>(mem::tensor_address(c.mp, int(t))),
+                comment_text(c_string(g.tensors[t].name)).c_str(),
+                comment_text(c_string(g.tensors[size_t(c.mp.slice_of[t])].name)).c_str(),
+                static_cast<long long>(c.mp.tensor_offset[t]),
+                static_cast<long long>(g.tensors[t].bytes())));
+  }
   w.blank();
   emit_l3_defines(w, c);
   w.comment("State shared by the FC and cluster core 0 during one layer.");
@@ -123,7 +133,8 @@ std::string emit_network_c(const NetCtx& c) {
   }
   w.blank();
   // The network function (network_fn.h).
-  emit_network_fn(w, NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.node_fn, api});
+  emit_network_fn(w, NetworkFnInput{g, c.tp, c.mp, n, c.names.buffer_macro, c.names.tensor_macro,
+                                    c.names.node_fn, api});
   return w.str();
 }
 

@@ -23,7 +23,7 @@ bool chunked(const mem::MemoryPlan& mp, int n) {
 }
 
 const std::string& tensor_macro(const NetworkFnInput& c, const std::string& tensor) {
-  return c.buffer_macro[size_t(c.mp.tensor_buffer[size_t(tensor_index(c.g, tensor))])];
+  return c.tensor_macro[size_t(tensor_index(c.g, tensor))];
 }
 
 long long ll(int64_t v) {
@@ -254,7 +254,9 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
     };
     w.blank();
     w.comment(strf("layer %zu %s: %s", i, c_string(nd.name).c_str(), to_string(nk.kind)));
-    api.cluster_prepare(w, c.node_fn[i]);
+    // A concat whose inputs are all in their slices already: no kernel to run.
+    const bool no_kernel = mem::placed_entirely(c.mp, int(i));
+    if (!no_kernel) api.cluster_prepare(w, c.node_fn[i]);
     api.region_begin(w, i, c_string(nd.name));
     w.line(strf("t0 = %s;", api.cycles()));
     if (has_weights(nk)) {
@@ -286,7 +288,11 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
     w.line(strf("t1 = %s;", api.cycles()));
     w.line("ctx.dma_stall = 0;");
     w.line("ctx.compute = 0;");
-    if (!chunk && next < 0) {
+    if (no_kernel) {
+      w.comment(
+          "No kernel: the producers wrote the inputs into their slices (concat by placement).");
+      prefetch_next();
+    } else if (!chunk && next < 0) {
       lines(w, api.cluster_call(c.node_fn[i]));
     } else if (!chunk) {
       // The FC issues the next layer's reads while the cluster computes, not before.

@@ -26,6 +26,7 @@ struct NetworkFnInput {
   const mem::MemoryPlan& mp;
   const std::string& net;                        // C identifier of the network
   const std::vector<std::string>& buffer_macro;  // per memory-plan buffer
+  const std::vector<std::string>& tensor_macro;  // per graph tensor (Names::tensor_macro)
   const std::vector<std::string>& node_fn;       // per node
   const Api& api;
 };

@@ -31,6 +31,17 @@ Names make_names(const Graph& g, const mem::MemoryPlan& mp) {
     used.push_back(m);
     nm.buffer_macro.push_back(m);
   }
+  for (size_t t = 0; t < g.tensors.size() && t < mp.tensor_buffer.size(); ++t) {
+    const bool view = t < mp.slice_of.size() && mp.slice_of[t] >= 0;
+    if (!view) {
+      nm.tensor_macro.push_back(nm.buffer_macro[size_t(mp.tensor_buffer[t])]);
+      continue;
+    }
+    std::string m = nm.NET + "_L2_" + upper(c_ident(g.tensors[t].name));
+    while (std::find(used.begin(), used.end(), m) != used.end()) m += strf("_T%zu", t);
+    used.push_back(m);
+    nm.tensor_macro.push_back(m);
+  }
   for (size_t i = 0; i < g.nodes.size(); ++i)
     nm.node_fn.push_back(strf("node%zu_", i) + c_ident(g.nodes[i].name));
   return nm;
@@ -45,6 +56,7 @@ int tensor_index(const Graph& g, const std::string& name) {
 const std::string& tensor_macro(const Graph& g, const mem::MemoryPlan& mp, const Names& nm,
                                 const std::string& tensor) {
   const int ti = tensor_index(g, tensor);
+  if (size_t(ti) < nm.tensor_macro.size()) return nm.tensor_macro[size_t(ti)];
   return nm.buffer_macro[size_t(mp.tensor_buffer[size_t(ti)])];
 }
 

@@ -23,6 +23,9 @@ struct Names {
   std::string NET;                        // DRONET
   std::vector<std::string> buffer_macro;  // per memory-plan buffer
   std::vector<std::string> node_fn;       // per node: node3_conv3
+  // Per graph tensor, the macro of its L2 address: its buffer's, or for a view (a slice of
+  // a concat's output, memory_plan.h) one of its own.
+  std::vector<std::string> tensor_macro;
 };
 // The network's C name (files <net>.h, <net>.c, functions <net>_*): the graph's name as an
 // identifier, never one that collides with the program's other files or headers.

@@ -29,6 +29,41 @@ std::string node_at(const Graph& g, const MemoryPlan& p, int step) {
   return i >= 0 && i < int(g.nodes.size()) ? g.nodes[i].name : "?";
 }
 
+int tensor_at(const Graph& g, const std::string& name) {
+  for (size_t i = 0; i < g.tensors.size(); ++i)
+    if (g.tensors[i].name == name) return int(i);
+  return -1;
+}
+
+bool any_placement(const MemoryPlan& p) {
+  for (const std::vector<InputPlacement>& v : p.placement)
+    if (!v.empty()) return true;
+  return false;
+}
+
+// Per concat: where its output sits and, per input, its slice and how it gets there.
+std::string describe_placement(const Graph& g, const MemoryPlan& p) {
+  if (!any_placement(p)) return "";
+  std::string o = "\nconcat by placement (inputs written into their slices, or copied):\n";
+  for (size_t i = 0; i < p.placement.size() && i < g.nodes.size(); ++i) {
+    if (p.placement[i].empty()) continue;
+    const Node& nd = g.nodes[i];
+    const int t = tensor_at(g, nd.output);
+    if (t < 0 || size_t(t) >= p.tensor_buffer.size()) continue;
+    o += fmt("  %s: output %s in buffer #%d at +%lld%s\n", nd.name.c_str(), nd.output.c_str(),
+             p.tensor_buffer[size_t(t)], (long long)p.tensor_offset[size_t(t)],
+             placed_entirely(p, int(i)) ? ", no kernel" : "");
+    for (size_t k = 0; k < p.placement[i].size() && k < nd.inputs.size(); ++k) {
+      const InputPlacement& ip = p.placement[i][k];
+      o += fmt("    %-20s %-18s %s\n", nd.inputs[k].c_str(),
+               fmt("[%lld, %lld)", (long long)ip.offset, (long long)(ip.offset + ip.bytes)).c_str(),
+               ip.placed ? "placed (its producer writes the slice)"
+                         : ("copied (" + ip.why + ")").c_str());
+    }
+  }
+  return o;
+}
+
 }  // namespace
 
 std::string describe(const Graph& g, const MemoryPlan& p) {
@@ -62,6 +97,7 @@ std::string describe(const Graph& g, const MemoryPlan& p) {
              stacks ? std::to_string(pc.stack).c_str() : "-", (long long)pc.offset,
              q8 ? ("  " + dtype(b)).c_str() : "");
   }
+  o += describe_placement(g, p);
   o += "\nsteps (occupancy in bytes; live buffers as #index):\n";
   if (stacks)
     o += fmt("  %4s  %-16s %9s %9s %9s  %s\n", "step", "node", "stack 0", "stack 1", "total",
@@ -153,6 +189,28 @@ std::string describe_json(const Graph& g, const MemoryPlan& p) {
                       {"out_channels_per_chunk", ws.out_channels_per_chunk},
                       {"chunk_bytes", ws.chunk_bytes},
                       {"reason", ws.reason}});
+  }
+  if (any_placement(p)) {
+    json::Value& pl_j = j["placement"] = json::Value::array();
+    for (size_t i = 0; i < p.placement.size() && i < g.nodes.size(); ++i) {
+      if (p.placement[i].empty()) continue;
+      const Node& nd = g.nodes[i];
+      const int t = tensor_at(g, nd.output);
+      json::Value ins = json::Value::array();
+      for (size_t k = 0; k < p.placement[i].size() && k < nd.inputs.size(); ++k) {
+        const InputPlacement& ip = p.placement[i][k];
+        ins.push_back({{"tensor", nd.inputs[k]},
+                       {"offset", ip.offset},
+                       {"bytes", ip.bytes},
+                       {"placed", ip.placed},
+                       {"why", ip.why}});
+      }
+      pl_j.push_back({{"node", nd.name},
+                      {"output", nd.output},
+                      {"buffer", t >= 0 ? p.tensor_buffer[size_t(t)] : -1},
+                      {"offset", t >= 0 ? p.tensor_offset[size_t(t)] : 0},
+                      {"inputs", ins}});
+    }
   }
   json::Value& l3 = j["l3"];
   l3["size"] = p.l3_size;

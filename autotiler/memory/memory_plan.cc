@@ -47,6 +47,18 @@ std::vector<std::vector<int64_t>> occupancy(const MemoryPlan& p) {
   return occ;
 }
 
+bool placed_entirely(const MemoryPlan& p, int n) {
+  if (size_t(n) >= p.placement.size() || p.placement[size_t(n)].empty()) return false;
+  for (const InputPlacement& ip : p.placement[size_t(n)])
+    if (!ip.placed) return false;
+  return true;
+}
+
+int64_t tensor_address(const MemoryPlan& p, int t) {
+  const int64_t own = size_t(t) < p.tensor_offset.size() ? p.tensor_offset[size_t(t)] : 0;
+  return p.plan.place[size_t(p.tensor_buffer[size_t(t)])].offset + own;
+}
+
 namespace {
 
 // Everything for one execution order: lifetimes, buffers, L3 image, streaming, the plan
@@ -96,15 +108,51 @@ bool plan_for_order(const Graph& g, const PlanOptions& opt, const Planner& plann
   mp.weight_buffer.assign(n, -1);
   mp.bias_offset_in_buffer.assign(n, 0);
   mp.stream.assign(n, WeightStream{});
+  // Concat by placement: a placed input is a slice of its concat's output; nested concats
+  // make slices of slices, all in the buffer of the outermost output (the root).
+  mp.placement = place_inputs(g);
+  std::vector<int> parent(nt, -1);
+  std::vector<int64_t> in_parent(nt, 0);
+  for (int i = 0; i < n; ++i)
+    for (size_t k = 0; k < mp.placement[i].size(); ++k)
+      if (mp.placement[i][k].placed) {
+        const int t = tindex[g.nodes[i].inputs[k]];
+        parent[t] = tindex[g.nodes[i].output];
+        in_parent[t] = mp.placement[i][k].offset;
+      }
+  std::vector<int> root(nt);
+  mp.tensor_offset.assign(nt, 0);
+  mp.slice_of.assign(nt, -1);
+  for (int t = 0; t < nt; ++t) {
+    int r = t;
+    int64_t off = 0;
+    for (; parent[r] >= 0; r = parent[r]) off += in_parent[r];
+    root[t] = r;
+    if (r != t) {
+      mp.slice_of[t] = r;
+      mp.tensor_offset[t] = off;
+    }
+  }
+  // A root's buffer lives while any tensor in it does: from the first slice written to the
+  // last read of a slice or of the whole.
+  std::vector<int> bfirst = first, blast = last;
+  for (int t = 0; t < nt; ++t) {
+    bfirst[root[t]] = std::min(bfirst[root[t]], first[t]);
+    blast[root[t]] = std::max(blast[root[t]], last[t]);
+  }
   auto add_tensor = [&](int t) {
-    Buffer b;
-    b.name = g.tensors[t].name;
-    b.kind = prod[t] < 0 ? BufferKind::kInput : BufferKind::kFeatureMap;
-    b.size = round_up(g.tensors[t].bytes(), opt.align);
-    b.first = first[t];
-    b.last = last[t];
-    mp.tensor_buffer[t] = int(mp.buffers.size());
-    mp.buffers.push_back(b);
+    const int r = root[t];
+    if (mp.tensor_buffer[r] < 0) {
+      Buffer b;
+      b.name = g.tensors[r].name;
+      b.kind = prod[r] < 0 ? BufferKind::kInput : BufferKind::kFeatureMap;
+      b.size = round_up(g.tensors[r].bytes(), opt.align);
+      b.first = bfirst[r];
+      b.last = blast[r];
+      mp.tensor_buffer[r] = int(mp.buffers.size());
+      mp.buffers.push_back(b);
+    }
+    mp.tensor_buffer[t] = mp.tensor_buffer[r];
   };
   for (int t = 0; t < nt; ++t)
     if (prod[t] < 0) add_tensor(t);
@@ -115,12 +163,15 @@ bool plan_for_order(const Graph& g, const PlanOptions& opt, const Planner& plann
     const int i = mp.order[s];
     const Node& nd = g.nodes[i];
     const int out_t = tindex[nd.output];
+    // A slice is written where its concat wants it, never over its input; and an input
+    // that is a slice shares its buffer with the rest of the concat.
     int k = -1;
-    if (opt.inplace_eltwise)
+    if (opt.inplace_eltwise && mp.slice_of[out_t] < 0)
       k = inplace_input(g, nd, [&](const std::string& name) {
         const int t = tindex[name];
         const int b = mp.tensor_buffer[t];
-        return prod[t] >= 0 && !is_output[t] && last[t] == s && b >= 0 && mp.buffers[b].last == s;
+        return prod[t] >= 0 && !is_output[t] && last[t] == s && b >= 0 && mp.buffers[b].last == s &&
+               mp.slice_of[t] < 0;
       });
     if (k >= 0) {
       const int b = mp.tensor_buffer[tindex[nd.inputs[k]]];

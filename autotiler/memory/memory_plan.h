@@ -7,6 +7,10 @@
 // tensor, then its weights+bias buffer (weights first, bias at the aligned offset after
 // them). A tensor lives from its producer's step (the input: step 0) to its last
 // consumer's step; a network output to the last step. See planner.h for the event order.
+//
+// Concat by placement (ops/placement.h): a concat's output is one buffer, live from the step
+// of the first producer of a slice to the last reader of any slice or of the output; its
+// placed inputs are views into it (tensor_offset), not buffers of their own.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +19,7 @@
 
 #include "ir/graph.h"
 #include "memory/planner.h"
+#include "ops/placement.h"
 
 namespace at::mem {
 
@@ -74,7 +79,19 @@ struct MemoryPlan {
   // Per node, the index into its inputs of the input its output overwrites (both tensors
   // map to one buffer in tensor_buffer), or -1 (always -1 unless inplace_eltwise).
   std::vector<int> inplace;
+  // Per graph tensor: where it starts in its buffer (0 unless a view), and the tensor whose
+  // buffer it is a slice of (the outermost concat output holding it), or -1.
+  std::vector<int64_t> tensor_offset;
+  std::vector<int> slice_of;
+  // Per node: per input of a node that places its inputs (concat), placed or copied and why
+  // (ops/placement.h); empty for other nodes.
+  std::vector<std::vector<InputPlacement>> placement;
 };
+
+// Whether node n places every input (a concat that runs no kernel: nothing to copy).
+bool placed_entirely(const MemoryPlan& p, int n);
+// Byte offset of tensor t (graph index) in the planned L2 area: its buffer's plus its own.
+int64_t tensor_address(const MemoryPlan& p, int t);
 
 // Bytes of node n's weights (bias: of its bias) in L2 and L3 (PlanOptions::weight_bytes).
 int64_t param_bytes(const PlanOptions& opt, int n, const Node& nd, bool bias);

@@ -1,9 +1,12 @@
 // concat: two or more inputs of the same H x W stacked along the channels, in input order
 // (ONNX Concat on axis 1); channel-major, that is the inputs' values one after the other.
-// Fixed16: the inputs must share the output's frac; int8/uint8: its scale (the quantiser
-// gives them that scale, so concat is pure placement). No GAP8 kernel yet.
+// Fixed16: the inputs must share the output's frac; int8/uint8: each input is requantised
+// to the output's scale (the quantiser gives the inputs it can that scale, so that their
+// producers write them into their slices: ops/placement.h). The GAP8 kernel copies only what
+// is not placed (ops/concat_copy.h); the int8 row is ops/int8/concat8.cc.
 #include "codegen/c_writer.h"
 #include "ops/common.h"
+#include "ops/concat_copy.h"
 #include "ops/op.h"
 #include "ref/int8_ctx.h"
 
@@ -16,6 +19,8 @@ class ConcatOp final : public OpDef {
     inputs = 0;
     int8_inputs_share = true;
     fixed16_inputs_share = true;
+    places_inputs = true;
+    codegen = true;
   }
 
   static std::string q(const std::string& s) { return "'" + s + "'"; }
@@ -33,10 +38,6 @@ class ConcatOp final : public OpDef {
       if (b.dtype == DType::kFixed16 && a.dtype == DType::kFixed16 && b.frac != a.frac)
         return c.d->error(at, "frac mismatch: concat of " + q(a.name) + " (frac " + num(a.frac) +
                                   ") and " + q(b.name) + " (frac " + num(b.frac) + ")");
-      if ((b.dtype == DType::kInt8 || b.dtype == DType::kUint8) && b.scale != a.scale)
-        return c.d->error(at, "scale mismatch: concat of " + q(a.name) + " (scale " +
-                                  strf("%.9g", double(a.scale)) + ") and " + q(b.name) +
-                                  " (scale " + strf("%.9g", double(b.scale)) + ")");
       ch += b.shape.c;
     }
     if (ch > INT32_MAX)
@@ -64,6 +65,23 @@ class ConcatOp final : public OpDef {
   }
 
   bool nonnegative(const Op&, bool in) const override { return in; }
+
+  bool check_kernel(const Graph& g, const Node&, NodeKernel* nk, std::string*) const override {
+    concat_copies(g, nk->node, nk);
+    return true;
+  }
+  std::vector<Tiling> candidates(const NodeKernel& nk) const override { return concat_tilings(nk); }
+  // The copies move values unchanged: no compute to fit, the row is the node's DMA alone.
+  bool complete(const NodeKernel& nk, const CostTable& tab, Tiling* t) const override {
+    return complete_concat(nk, tab, 0, 0, t);
+  }
+  std::string label(const Tiling& t) const override { return concat_label(t); }
+  std::vector<double*> cost_row(CostTable* tab, const NodeKernel&) const override {
+    std::vector<double>& r = tab->rows["concat"];
+    if (r.size() != 2) r = {0, 0};
+    return {&r[0], &r[1]};
+  }
+  void emit(CWriter& w, const NodeEmit& e) const override { emit_concat(w, e); }
 
   bool reference_int8(const Op&, const Int8Ctx& c, std::vector<int32_t>* cur, Shape* s,
                       std::string*) const override {

@@ -180,6 +180,9 @@ class OpDef {
   // ---- memory (memory/)
   bool in_place = false;         // element-wise: the output may take an input's L2 buffer
   bool streams_weights = false;  // weights may come to L2 in chunks of output channels
+  // The output is the inputs one after the other (concat): their producers may write them
+  // into its slices, so that the node moves nothing (ops/placement.h).
+  bool places_inputs = false;
   virtual int64_t weight_rows(const Shape& out) const { return out.c; }  // of the weights
 
   // ---- codegen (codegen/)

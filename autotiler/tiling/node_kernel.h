@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "ir/graph.h"
 
@@ -35,6 +36,11 @@ struct NodeKernel {
   // pad_top): columns, bottom padding, depthwise.
   int kw = 1, stride_w = 1, pad_left = 0, pad_right = 0, pad_bottom = 0;
   bool depthwise = false;
+  // concat: per input, the elements the node copies into the input's slice of the output
+  // (0: its producer writes it there, ops/placement.h), and whether the copy requantises
+  // (int8: another scale or type). Empty: not known, every input is copied.
+  std::vector<int64_t> copy_elems;
+  std::vector<bool> copy_requant;
   int elem_bytes() const { return int8 ? 1 : 2; }
   int64_t taps() const { return int8 ? int64_t(k) * kw : int64_t(k) * k; }
 

@@ -16,8 +16,10 @@ namespace {
 int run_cases(Target target, uint32_t first, int want, int max_tries) {
   int done = 0, tries = 0, no_fit = 0;
   // Graphs checked that contain each kind of node kernel (the generator must reach them all).
-  const char* const kinds[] = {"conv:", "max_pool", "[relu]", "[add]", "linear:", "mode: int32"};
-  int with[6] = {0, 0, 0, 0, 0, 0};
+  const char* const kinds[] = {"conv:",   "max_pool", "[relu]",     "[add]",
+                               "linear:", "[concat]", "mode: int32"};
+  constexpr int kKinds = int(sizeof kinds / sizeof kinds[0]);
+  int with[kKinds] = {};
   for (uint32_t seed = first; done < want && tries < max_tries; ++seed, ++tries) {
     const test::RandomCase rc = test::random_case(seed);
     Graph g;
@@ -49,15 +51,15 @@ int run_cases(Target target, uint32_t first, int want, int max_tries) {
                              << " cores): " << r.mismatches << " mismatches\n"
                              << layer_table(r) << rc.yaml;
     ++done;
-    for (int k = 0; k < 6; ++k)
+    for (int k = 0; k < kKinds; ++k)
       if (rc.yaml.find(kinds[k]) != std::string::npos) ++with[k];
   }
   std::cout << to_string(target) << ": " << done << " random graphs bit-exact, " << no_fit
             << " skipped (no tiling fits their L1 budget); graphs with";
-  for (int k = 0; k < 6; ++k) std::cout << " " << kinds[k] << " " << with[k];
+  for (int k = 0; k < kKinds; ++k) std::cout << " " << kinds[k] << " " << with[k];
   std::cout << "\n";
   if (done >= 20) {
-    for (int k = 0; k < 6; ++k) {
+    for (int k = 0; k < kKinds; ++k) {
       EXPECT_GT(with[k], 0) << "no checked graph has " << kinds[k];
     }
   }

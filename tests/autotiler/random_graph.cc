@@ -53,7 +53,52 @@ RandomCase random_case(uint32_t seed) {
            ", range: [" + std::to_string(lo) + ", " + std::to_string(hi) +
            "]}, frac: " + std::to_string(frac) + "}\n";
   };
+  // Concats draw from a generator of their own: a graph that gets none is the one the seed
+  // gave before concat was drawn.
+  Gen cr(seed * 40503u + 11);
+  auto concat = [&](int i) {
+    const T anchor = ts.back();
+    std::vector<T> same;  // tensors a concat with the anchor can take: one H x W, one frac
+    for (const T& t : ts)
+      if (t.h == anchor.h && t.w == anchor.w && t.frac == anchor.frac) same.push_back(t);
+    const int k = cr.in(2, 4);
+    std::vector<T> ins = {anchor};
+    for (int j = 1; j < k; ++j) {
+      if (same.size() > 1 && cr.chance(60)) {  // an earlier tensor, maybe an input already
+        ins.push_back(same[size_t(cr.in(0, int(same.size()) - 1))]);
+        continue;
+      }
+      // A new branch from the anchor: a ReLU, or a shape-keeping conv at the anchor's frac.
+      T b{"b" + std::to_string(i) + "_" + std::to_string(j), anchor.c, anchor.h, anchor.w,
+          anchor.frac};
+      y += "  - name: nb" + std::to_string(i) + "_" + std::to_string(j) + "\n";
+      y += "    inputs: [" + anchor.name + "]\n";
+      if (cr.chance(50)) {
+        y += "    output: " + b.name + "\n    body: [relu]\n";
+      } else {
+        const int kk = std::min(anchor.h, anchor.w) >= 3 && cr.chance(50) ? 3 : 1;
+        b.c = cr.in(1, 8);
+        y += "    output: {name: " + b.name + ", frac: " + std::to_string(b.frac) + "}\n";
+        y += "    body: [conv: {k: " + std::to_string(kk) +
+             ", stride: 1, pad: " + std::to_string(kk / 2) + ", out: " + std::to_string(b.c) +
+             "}]\n";
+        y += param("weights", std::clamp(cr.in(0, 14), 0, 15));
+      }
+      ts.push_back(b);
+      same.push_back(b);
+      ins.push_back(b);
+    }
+    T out{"u" + std::to_string(i), 0, anchor.h, anchor.w, anchor.frac};
+    y += "  - name: nc" + std::to_string(i) + "\n    inputs: [";
+    for (size_t j = 0; j < ins.size(); ++j) {
+      y += (j ? ", " : "") + ins[j].name;
+      out.c += ins[j].c;
+    }
+    y += "]\n    output: " + out.name + "\n    body: [concat]\n";
+    ts.push_back(out);
+  };
   for (int i = 0; i < nodes; ++i) {
+    if (cr.chance(25) && ts.back().c <= 32) concat(i);
     const T& last = ts.back();
     const T& src = r.chance(70) ? last : ts[size_t(r.in(0, int(ts.size()) - 1))];
     const std::string name = "n" + std::to_string(i);

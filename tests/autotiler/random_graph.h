@@ -1,5 +1,7 @@
 // Random graphs for the property tests: 1 to 6 node kernels (conv with optional ReLU and
-// max-pool, ReLU, max-pool, add of two same-shaped tensors, linear at the end), random
+// max-pool, ReLU, max-pool, add of two same-shaped tensors, linear at the end) and concats
+// of 2 to 4 inputs of one map size and frac (earlier tensors, the input, the same tensor
+// twice, other concats, or new ReLU and conv branches), random
 // shapes, strides, paddings, Q formats and arithmetic mode, with synthetic parameters; plus
 // a random L1 budget (8 KB .. 64 KB, capped at the runtime's L1 heap) and core count (1..8).
 // Written as graph-file text so the real front end verifies them.

@@ -91,9 +91,9 @@ class Gen {
       std::vector<std::string> inputs = {in.name};
       int kind = rnd(0, 15);
       // The ops the int8 code generator runs: dense and depthwise conv, plain max and
-      // average pools, the activations, add, slice, flatten, linear, global_avg_pool,
-      // softmax.
-      while (cg8_ && (kind == 2 || kind == 10)) kind = rnd(0, 15);
+      // average pools, the activations, concat, add, slice, flatten, linear,
+      // global_avg_pool, softmax.
+      while (cg8_ && kind == 2) kind = rnd(0, 15);
       if (kind <= 2) {  // conv: dense, grouped or depthwise
         std::string attrs;
         int oh, ow;

@@ -81,6 +81,7 @@ TEST(Int8CodegenProperty, HostBitExactWithTheIntegerReference) {
   for (const char* op : {"conv", "max_pool", "avg_pool", "relu", "clip", "leaky_relu", "sigmoid",
                          "softmax", "add", "slice", "flatten", "linear", "global_avg_pool"})
     EXPECT_TRUE(ops.count(op)) << "no case ran " << op;
+  EXPECT_TRUE(ops.count("concat")) << "no case ran concat";
 }
 
 TEST(Int8CodegenProperty, EmuBitExactWithTheIntegerReference) {

@@ -16,6 +16,7 @@ const OpDef& flatten8();
 const OpDef& slice8();
 const OpDef& global_avg_pool8();
 const OpDef& softmax8();
+const OpDef& concat8();
 
 const OpDef* kernel_row(OpKind k) {
   // One row a line, outside clang-format (it packs a long list).
@@ -34,6 +35,7 @@ const OpDef* kernel_row(OpKind k) {
       &slice8(),
       &global_avg_pool8(),
       &softmax8(),
+      &concat8(),
   };
   // clang-format on
   for (const OpDef* r : rows)
