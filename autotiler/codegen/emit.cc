@@ -84,10 +84,16 @@ bool check_plan(const NetCtx& c, std::string* err) {
       const int ot = tensor_index(g, g.nodes[n].output);
       const int64_t o0 = mem::tensor_address(c.mp, ot), o1 = o0 + g.tensors[size_t(ot)].bytes();
       for (size_t k = 0; k < g.nodes[n].inputs.size(); ++k) {
-        if (pl && k < pl->size() && (*pl)[k].placed) continue;  // in its slice by design
+        // A concat writes only the slices of the inputs it copies; the others are there.
+        int64_t w0 = o0, w1 = o1;
+        if (pl && k < pl->size()) {
+          if ((*pl)[k].placed) continue;
+          w0 = o0 + (*pl)[k].offset;
+          w1 = w0 + (*pl)[k].bytes;
+        }
         const int it = tensor_index(g, g.nodes[n].inputs[k]);
         const int64_t i0 = mem::tensor_address(c.mp, it), i1 = i0 + g.tensors[size_t(it)].bytes();
-        if (o0 < i1 && i0 < o1) {
+        if (w0 < i1 && i0 < w1) {
           *err = "internal: node '" + g.nodes[n].name + "' would overwrite its input in L2";
           return false;
         }
