@@ -48,10 +48,7 @@ std::vector<std::vector<int64_t>> occupancy(const MemoryPlan& p) {
 }
 
 bool placed_entirely(const MemoryPlan& p, int n) {
-  if (size_t(n) >= p.placement.size() || p.placement[size_t(n)].empty()) return false;
-  for (const InputPlacement& ip : p.placement[size_t(n)])
-    if (!ip.placed) return false;
-  return true;
+  return size_t(n) < p.placement.size() && all_placed(p.placement[size_t(n)]);
 }
 
 int64_t tensor_address(const MemoryPlan& p, int t) {

@@ -199,7 +199,7 @@ void emit_copy_fn(CWriter& w, const NodeEmit& e, bool requant) {
 
 void emit_concat(CWriter& w, const NodeEmit& e) {
   const std::vector<InputPlacement>& pl = e.mp.placement[size_t(e.n)];
-  if (mem::placed_entirely(e.mp, e.n)) {
+  if (all_placed(pl)) {
     w.comment(e.title +
               "\nNo kernel: the producers write every input into its slice of the output "
               "(concat by\nplacement)." +

@@ -12,6 +12,12 @@ bool places_inputs(const Node& n) {
   return d && d->places_inputs;
 }
 
+bool all_placed(const std::vector<InputPlacement>& inputs) {
+  for (const InputPlacement& p : inputs)
+    if (!p.placed) return false;
+  return !inputs.empty();
+}
+
 namespace {
 
 std::string scale_text(const Tensor& t) {

@@ -39,5 +39,7 @@ std::vector<std::vector<InputPlacement>> place_inputs(const Graph& g);
 
 // Whether node n places its inputs (its body op's row says so).
 bool places_inputs(const Node& n);
+// Whether a placing node's inputs are all placed (it runs no kernel); false for none.
+bool all_placed(const std::vector<InputPlacement>& inputs);
 
 }  // namespace at
