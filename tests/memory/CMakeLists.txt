@@ -13,6 +13,11 @@ target_link_libraries(memory_plan_test PRIVATE at_memory GTest::gtest_main)
 at_warnings(memory_plan_test)
 gtest_discover_tests(memory_plan_test)
 
+add_executable(memory_concat_placement_test concat_placement_test.cc)
+target_link_libraries(memory_concat_placement_test PRIVATE at_memory GTest::gtest_main)
+at_warnings(memory_concat_placement_test)
+gtest_discover_tests(memory_concat_placement_test)
+
 # With the front end: DroNet from graphs/dronet.yaml (the bench reads it by default too).
 if(TARGET at_front)
   set(at_dronet_yaml "${CMAKE_SOURCE_DIR}/graphs/dronet.yaml")
