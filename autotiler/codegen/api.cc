@@ -292,6 +292,10 @@ class PmsisApi final : public Api {
   std::string run_params() const override {
     return "struct pi_device* cluster, struct pi_device* ram, uint32_t l3, ";
   }
+  void l3_params_unused(CWriter& w) const override {
+    w.line("(void)ram;");
+    w.line("(void)l3;");
+  }
   std::string run_params_doc() const override {
     return "cluster: the opened cluster, ram: the opened HyperRAM holding the L3 image at\n"
            "address l3. ";

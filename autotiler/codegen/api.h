@@ -73,6 +73,8 @@ class Api {
   virtual std::string run_params_doc() const = 0;
   // The arguments main passes for them.
   virtual std::string run_args() const = 0;
+  // Lines that mark the L3 parameters used when no layer reads weights (PMSIS: ram, l3).
+  virtual void l3_params_unused(CWriter&) const {}
   // A layer's region markers (rt: the emulator's regions; PMSIS has none).
   virtual void region_begin(CWriter& w, size_t layer, const std::string& name) const = 0;
   virtual void region_end(CWriter& w, size_t layer) const = 0;

@@ -229,6 +229,7 @@ void emit_network_fn(CWriter& w, const NetworkFnInput& c) {
     w.line("uint32_t k;");
   }
   api.cluster_vars(w, chunks || (streaming && use_pre));
+  if (!use_cur && !use_pre) api.l3_params_unused(w);  // a network without weights
   w.line("ctx.l2 = l2;");
   const size_t steps = g.nodes.size();
   auto node_at = [&](size_t step) {

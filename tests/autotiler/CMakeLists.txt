@@ -74,6 +74,10 @@ at_warnings(bench_autotiler_compile)
 at_flow_test(test_autotiler_global_avg_pool 0 0 global_avg_pool_test.cc)
 gtest_discover_tests(test_autotiler_global_avg_pool)
 
+# concat by placement end to end (views in L2, copies of what cannot be placed).
+at_flow_test(test_autotiler_concat 0 0 concat_test.cc)
+gtest_discover_tests(test_autotiler_concat)
+
 # A conv + max-pool over more input channels than L1 holds at once, tiled over K_in.
 at_flow_test(test_autotiler_kin_pool 0 0 kin_pool_test.cc)
 gtest_discover_tests(test_autotiler_kin_pool)
