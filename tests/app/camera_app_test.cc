@@ -95,12 +95,13 @@ TEST(AppMainEmit, ProgramFilesChooseTheMain) {
   EXPECT_FALSE(program_files(g, network, camera, &files, &err));
 }
 
-// Per-frame outputs of one target for the tiny graph.
+// Per-frame outputs of one target for the tiny graph (or another).
 std::vector<app::Inference> outputs(app::Target t, const std::vector<std::string>& frames,
-                                    app::FramesRun* run_out = nullptr) {
+                                    app::FramesRun* run_out = nullptr,
+                                    const std::string& graph = kTiny) {
   Graph g;
   std::string err;
-  EXPECT_TRUE(parse_graph_file(kTiny, &g, &err)) << err;
+  EXPECT_TRUE(parse_graph_file(graph, &g, &err)) << err;
   ref::WeightSet w;
   EXPECT_TRUE(ref::load_weights(g, "", &w, &err)) << err;
   app::OutputMap om;
@@ -137,6 +138,30 @@ TEST(CameraApp, HostAndEmulatorEqualTheReference) {
   ASSERT_TRUE(run.timed);
   // Frame k+1's capture is queued before frame k's result is sent.
   for (size_t k = 0; k + 1 < 4; ++k) EXPECT_LT(run.capture_queued[k + 1], run.result[k]) << k;
+}
+
+// With concats: the camera frame copied into one, the heads reading another whose inputs
+// are views in L2.
+TEST(CameraApp, ConcatViewsEqualTheReference) {
+  const std::string graph = AT_APP_GRAPHS_DIR "/tiny_camera_concat.yaml";
+  const std::string d = app::testing::scratch_dir();
+  const std::vector<std::string> frames = random_frames(d, 3);
+  const auto ref = outputs(app::Target::kRef, frames, nullptr, graph);
+  const auto host = outputs(app::Target::kHost, frames, nullptr, graph);
+  ASSERT_EQ(ref.size(), 3u);
+  ASSERT_EQ(host.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(host[k].out.steering, ref[k].out.steering) << k;
+    EXPECT_EQ(host[k].out.collision, ref[k].out.collision) << k;
+  }
+  std::string why;
+  if (!emu_available(&why)) GTEST_SKIP() << why;
+  const auto emu = outputs(app::Target::kEmu, frames, nullptr, graph);
+  ASSERT_EQ(emu.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(emu[k].out.steering, ref[k].out.steering) << k;
+    EXPECT_EQ(emu[k].out.collision, ref[k].out.collision) << k;
+  }
 }
 
 // The value after `key` in the stream command's output.
