@@ -63,3 +63,10 @@ target_link_libraries(test_int8_codegen_property PRIVATE at_quant at_front at_op
                       GTest::gtest_main)
 at_warnings(test_int8_codegen_property)
 gtest_discover_tests(test_int8_codegen_property)
+
+# int8 concat through the code generator: placed, copied and requantised inputs.
+add_executable(test_int8_concat int8_concat_test.cc)
+target_link_libraries(test_int8_concat PRIVATE at_quant at_front at_ops at_flow GTest::gtest_main)
+at_test_runs_the_flow(test_int8_concat)
+at_warnings(test_int8_concat)
+gtest_discover_tests(test_int8_concat)
