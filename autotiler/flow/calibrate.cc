@@ -411,6 +411,11 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
           for (size_t i = 0; i < x.coef.size(); ++i) *x.coef[i] = *x.general[i];
           continue;
         }
+        // Nodes that compute nothing (a concat that only moves values) leave the row as it is.
+        bool any = false;
+        for (const Sample& e : x.samples)
+          for (size_t i = 0; i < x.coef.size(); ++i) any = any || e.f.v[i] != 0;
+        if (!any) continue;
         if (!fit_row(x.samples, int(x.coef.size()), x.coef)) {
           if (!general) {
             for (size_t i = 0; i < x.coef.size(); ++i) *x.coef[i] = *x.general[i];
