@@ -59,6 +59,7 @@ target_link_libraries(test_int8_dronet_v2_run PRIVATE at_test_dronet_v2 at_flow 
 target_compile_definitions(test_int8_dronet_v2_run PRIVATE AT_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   AT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(test_int8_dronet_v2_run PRIVATE ${CMAKE_SOURCE_DIR}/tests/autotiler)
+at_test_runs_the_flow(test_int8_dronet_v2_run)
 at_warnings(test_int8_dronet_v2_run)
 gtest_discover_tests(test_int8_dronet_v2_run DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
 
@@ -68,6 +69,7 @@ add_executable(test_int8_codegen_property int8_codegen_property_test.cc
 target_include_directories(test_int8_codegen_property PRIVATE ${CMAKE_SOURCE_DIR}/tests/ir)
 target_link_libraries(test_int8_codegen_property PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
+at_test_runs_the_flow(test_int8_codegen_property)
 at_warnings(test_int8_codegen_property)
 gtest_discover_tests(test_int8_codegen_property)
 
@@ -75,6 +77,7 @@ gtest_discover_tests(test_int8_codegen_property)
 add_executable(test_int8_pool_codegen int8_pool_codegen_test.cc)
 target_link_libraries(test_int8_pool_codegen PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
+at_test_runs_the_flow(test_int8_pool_codegen)
 at_warnings(test_int8_pool_codegen)
 gtest_discover_tests(test_int8_pool_codegen)
 
@@ -82,6 +85,7 @@ gtest_discover_tests(test_int8_pool_codegen)
 add_executable(test_int8_linear_stream int8_linear_stream_test.cc)
 target_link_libraries(test_int8_linear_stream PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
+at_test_runs_the_flow(test_int8_linear_stream)
 at_warnings(test_int8_linear_stream)
 gtest_discover_tests(test_int8_linear_stream)
 
@@ -89,5 +93,13 @@ gtest_discover_tests(test_int8_linear_stream)
 add_executable(test_int8_conv_tiling int8_conv_tiling_test.cc)
 target_link_libraries(test_int8_conv_tiling PRIVATE at_test_quantize at_flow
                       GTest::gtest_main)
+at_test_runs_the_flow(test_int8_conv_tiling)
 at_warnings(test_int8_conv_tiling)
 gtest_discover_tests(test_int8_conv_tiling)
+
+# int8 concat through the code generator: placed, copied and requantised inputs.
+add_executable(test_int8_concat int8_concat_test.cc)
+target_link_libraries(test_int8_concat PRIVATE at_test_quantize at_flow GTest::gtest_main)
+at_test_runs_the_flow(test_int8_concat)
+at_warnings(test_int8_concat)
+gtest_discover_tests(test_int8_concat)

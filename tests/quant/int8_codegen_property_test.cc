@@ -71,6 +71,7 @@ TEST(Int8CodegenProperty, HostBitExactWithTheIntegerReference) {
                          "softmax", "add", "slice", "flatten", "linear", "global_avg_pool"})
     EXPECT_TRUE(ops.count(op)) << "no case ran " << op;
   EXPECT_TRUE(ops.count("grouped conv")) << "no case ran a grouped conv";
+  EXPECT_TRUE(ops.count("concat")) << "no case ran concat";
 }
 
 TEST(Int8CodegenProperty, EmuBitExactWithTheIntegerReference) {
