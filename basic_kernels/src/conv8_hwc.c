@@ -116,15 +116,16 @@ typedef struct {
 /* One output channel's 4 sums: requantise with the bk8_rq_t {m, rnd, sh} at t0 (post-increment
  * loads: then t0 += 16), the clamp CL (to [t1, t2]), 4 bytes at t3, then t3 += t4 (the next
  * channel's row). */
-#define RQ4(a, b, c, d)                                                                    \
-  LWI("t5", "t0", "4")                                                                     \
-  LWI("t6", "t0", "4")                                                                     \
-  LWI("a1", "t0", "8")                                                                     \
-  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
-  ", t5\n"                                                                                 \
-  "add " a ", " a ", t6\n add " b ", " b ", t6\n add " c ", " c ", t6\n add " d ", " d     \
-  ", t6\n"                                                                                 \
-  "sra " a ", " a ", a1\n sra " b ", " b ", a1\n sra " c ", " c ", a1\n sra " d ", " d ", a1\n"
+#define RQ4(a, b, c, d) RQ4_IN(a, b, c, d, "t5", "t6", "a1")
+/* RQ4 with {m, rnd, sh} loaded into the registers M, R, S. */
+#define RQ4_IN(a, b, c, d, M, R, S)                                                        \
+  LWI(M, "t0", "4")                                                                        \
+  LWI(R, "t0", "4") LWI(S, "t0", "8") OP4("mulh", a, b, c, d, M) OP4("add", a, b, c, d, R) \
+      OP4("sra", a, b, c, d, S)
+/* "op x, x, r" for each of the 4 registers x. */
+#define OP4(op, a, b, c, d, r)                                                                    \
+  op " " a ", " a ", " r "\n " op " " b ", " b ", " r "\n " op " " c ", " c ", " r "\n " op " " d \
+     ", " d ", " r "\n"
 #define ST4(a, b, c, d) \
   "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n add t3, t3, t4\n"
 #define FIN4(a, b, c, d) \
@@ -258,15 +259,7 @@ typedef struct {
 
 #ifdef __riscv
 /* RQ4 with {m, rnd, sh} in t5, a1, ra: t6 holds a pixel pointer here. */
-#define RQ4R(a, b, c, d)                                                                   \
-  LWI("t5", "t0", "4")                                                                     \
-  LWI("a1", "t0", "4")                                                                     \
-  LWI("ra", "t0", "8")                                                                     \
-  "mulh " a ", " a ", t5\n mulh " b ", " b ", t5\n mulh " c ", " c ", t5\n mulh " d ", " d \
-  ", t5\n"                                                                                 \
-  "add " a ", " a ", a1\n add " b ", " b ", a1\n add " c ", " c ", a1\n add " d ", " d     \
-  ", a1\n"                                                                                 \
-  "sra " a ", " a ", ra\n sra " b ", " b ", ra\n sra " c ", " c ", ra\n sra " d ", " d ", ra\n"
+#define RQ4R(a, b, c, d) RQ4_IN(a, b, c, d, "t5", "a1", "ra")
 #define SB4(a, b, c, d) "sb " a ", 0(t3)\n sb " b ", 1(t3)\n sb " c ", 2(t3)\n sb " d ", 3(t3)\n"
 #define CLAMP4(a, b, c, d) \
   PMAX(a, "t1")            \
