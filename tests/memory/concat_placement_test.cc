@@ -7,6 +7,7 @@
 #include <random>
 
 #include "memory/memory_plan.h"
+#include "plan_variants.h"
 
 namespace at::mem {
 namespace {
@@ -261,59 +262,53 @@ TEST(ConcatPlacementProperty, LiveTensorsNeverOverlap) {
       g.nodes.push_back(nd);
     }
     g.outputs = {g.tensors.back().name};
-    for (const std::string& planner : planner_names())
-      for (int flags = 0; flags < 8; ++flags) {
-        PlanOptions opt;
-        opt.planner = planner;
-        opt.reorder = flags & 1;
-        opt.inplace_eltwise = flags & 2;
-        opt.prefetch_weights = flags & 4;
-        MemoryPlan mp;
-        std::string err;
-        SCOPED_TRACE(planner + " flags " + std::to_string(flags) + " trial " +
-                     std::to_string(trial));
-        ASSERT_TRUE(plan_memory(g, opt, &mp, &err)) << err;
-        ASSERT_TRUE(verify_plan(mp.buffers, mp.plan, &err)) << err;
-        const std::vector<int> step = step_of_node(mp);
-        const int nt = int(g.tensors.size());
-        // Tensor lifetimes, the parent of each slice, the in-place pairs.
-        std::vector<int> first(size_t(nt), 0), last(size_t(nt), 0), parent(size_t(nt), -1);
-        std::vector<std::pair<int, int>> inplace;
-        for (size_t i = 0; i < g.nodes.size(); ++i) {
-          const Node& nd = g.nodes[i];
-          const int o = ti(g, nd.output);
-          first[size_t(o)] = last[size_t(o)] = step[i];
-          if (mp.inplace[i] >= 0) inplace.push_back({o, ti(g, nd.inputs[size_t(mp.inplace[i])])});
-          for (size_t k = 0; k < mp.placement[i].size(); ++k)
-            if (mp.placement[i][k].placed) {
-              const int t = ti(g, nd.inputs[k]);
-              parent[size_t(t)] = o;
-              EXPECT_EQ(tensor_address(mp, t), tensor_address(mp, o) + mp.placement[i][k].offset);
-            }
-        }
-        for (size_t i = 0; i < g.nodes.size(); ++i)
-          for (const std::string& in : g.nodes[i].inputs)
-            last[size_t(ti(g, in))] = std::max(last[size_t(ti(g, in))], step[i]);
-        for (const std::string& o : g.outputs) last[size_t(ti(g, o))] = int(g.nodes.size()) - 1;
-        auto inside = [&](int t, int u) {  // t a slice of u, at any depth
-          for (int p = parent[size_t(t)]; p >= 0; p = parent[size_t(p)])
-            if (p == u) return true;
-          return false;
-        };
-        for (int t = 0; t < nt; ++t)
-          for (int u = t + 1; u < nt; ++u) {
-            if (last[size_t(t)] < first[size_t(u)] || last[size_t(u)] < first[size_t(t)]) continue;
-            if (inside(t, u) || inside(u, t)) continue;
-            bool pair = false;
-            for (const auto& p : inplace)
-              pair = pair || (p.first == t && p.second == u) || (p.first == u && p.second == t);
-            if (pair) continue;
-            const int64_t t0 = tensor_address(mp, t), u0 = tensor_address(mp, u);
-            EXPECT_TRUE(t0 + g.tensors[size_t(t)].bytes() <= u0 ||
-                        u0 + g.tensors[size_t(u)].bytes() <= t0)
-                << g.tensors[size_t(t)].name << " and " << g.tensors[size_t(u)].name;
+    for (const testing::PlanVariant& variant : testing::plan_variants(false)) {
+      const PlanOptions& opt = variant.opt;
+      MemoryPlan mp;
+      std::string err;
+      SCOPED_TRACE(variant.label + " trial " + std::to_string(trial));
+      ASSERT_TRUE(plan_memory(g, opt, &mp, &err)) << err;
+      ASSERT_TRUE(verify_plan(mp.buffers, mp.plan, &err)) << err;
+      const std::vector<int> step = step_of_node(mp);
+      const int nt = int(g.tensors.size());
+      // Tensor lifetimes, the parent of each slice, the in-place pairs.
+      std::vector<int> first(size_t(nt), 0), last(size_t(nt), 0), parent(size_t(nt), -1);
+      std::vector<std::pair<int, int>> inplace;
+      for (size_t i = 0; i < g.nodes.size(); ++i) {
+        const Node& nd = g.nodes[i];
+        const int o = ti(g, nd.output);
+        first[size_t(o)] = last[size_t(o)] = step[i];
+        if (mp.inplace[i] >= 0) inplace.push_back({o, ti(g, nd.inputs[size_t(mp.inplace[i])])});
+        for (size_t k = 0; k < mp.placement[i].size(); ++k)
+          if (mp.placement[i][k].placed) {
+            const int t = ti(g, nd.inputs[k]);
+            parent[size_t(t)] = o;
+            EXPECT_EQ(tensor_address(mp, t), tensor_address(mp, o) + mp.placement[i][k].offset);
           }
       }
+      for (size_t i = 0; i < g.nodes.size(); ++i)
+        for (const std::string& in : g.nodes[i].inputs)
+          last[size_t(ti(g, in))] = std::max(last[size_t(ti(g, in))], step[i]);
+      for (const std::string& o : g.outputs) last[size_t(ti(g, o))] = int(g.nodes.size()) - 1;
+      auto inside = [&](int t, int u) {  // t a slice of u, at any depth
+        for (int p = parent[size_t(t)]; p >= 0; p = parent[size_t(p)])
+          if (p == u) return true;
+        return false;
+      };
+      for (int t = 0; t < nt; ++t)
+        for (int u = t + 1; u < nt; ++u) {
+          if (last[size_t(t)] < first[size_t(u)] || last[size_t(u)] < first[size_t(t)]) continue;
+          if (inside(t, u) || inside(u, t)) continue;
+          bool pair = false;
+          for (const auto& p : inplace)
+            pair = pair || (p.first == t && p.second == u) || (p.first == u && p.second == t);
+          if (pair) continue;
+          const int64_t t0 = tensor_address(mp, t), u0 = tensor_address(mp, u);
+          EXPECT_TRUE(t0 + g.tensors[size_t(t)].bytes() <= u0 ||
+                      u0 + g.tensors[size_t(u)].bytes() <= t0)
+              << g.tensors[size_t(t)].name << " and " << g.tensors[size_t(u)].name;
+        }
+    }
   }
 }
 

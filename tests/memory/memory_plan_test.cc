@@ -8,6 +8,7 @@
 #include "memory/exec_order.h"
 #include "memory/memory_plan.h"
 #include "memory/plan_svg.h"
+#include "plan_variants.h"
 
 namespace at::mem {
 namespace {
@@ -198,53 +199,46 @@ TEST(MemoryPlanProperty, RandomGraphs) {
       g.nodes.push_back(nd);
     }
     g.outputs = {g.tensors.back().name};
-    for (const std::string& planner : planner_names())
-      for (int flags = 0; flags < 16; ++flags) {
-        PlanOptions opt;
-        opt.planner = planner;
-        opt.reorder = flags & 1;
-        opt.inplace_eltwise = flags & 2;
-        opt.prefetch_weights = flags & 4;
-        opt.weight_chunk_bytes = (flags & 8) ? 512 : 0;
-        MemoryPlan mp;
-        std::string err;
-        SCOPED_TRACE(planner + " flags " + std::to_string(flags) + " trial " +
-                     std::to_string(trial));
-        ASSERT_TRUE(plan_memory(g, opt, &mp, &err)) << err;
-        ASSERT_TRUE(verify_plan(mp.buffers, mp.plan, &err)) << err;
-        const std::vector<int> step = step_of_node(mp);
-        std::vector<int> seen(g.nodes.size(), 0);
-        for (int v : mp.order) ++seen[v];
-        EXPECT_EQ(seen, std::vector<int>(g.nodes.size(), 1));
-        for (size_t i = 0; i < g.nodes.size(); ++i) {
-          const Node& nd = g.nodes[i];
-          const int s = step[i];
-          auto live = [&](int b) { return mp.buffers[b].first <= s && s <= mp.buffers[b].last; };
-          const int ob = mp.tensor_buffer[g.tensor(nd.output) - g.tensors.data()];
-          EXPECT_TRUE(live(ob));
-          if (mp.weight_buffer[i] >= 0) {
-            EXPECT_TRUE(live(mp.weight_buffer[i]));
-            EXPECT_LE(mp.buffers[mp.weight_buffer[i]].first + 1, s + 1);
+    for (const testing::PlanVariant& variant : testing::plan_variants(true)) {
+      const PlanOptions& opt = variant.opt;
+      MemoryPlan mp;
+      std::string err;
+      SCOPED_TRACE(variant.label + " trial " + std::to_string(trial));
+      ASSERT_TRUE(plan_memory(g, opt, &mp, &err)) << err;
+      ASSERT_TRUE(verify_plan(mp.buffers, mp.plan, &err)) << err;
+      const std::vector<int> step = step_of_node(mp);
+      std::vector<int> seen(g.nodes.size(), 0);
+      for (int v : mp.order) ++seen[v];
+      EXPECT_EQ(seen, std::vector<int>(g.nodes.size(), 1));
+      for (size_t i = 0; i < g.nodes.size(); ++i) {
+        const Node& nd = g.nodes[i];
+        const int s = step[i];
+        auto live = [&](int b) { return mp.buffers[b].first <= s && s <= mp.buffers[b].last; };
+        const int ob = mp.tensor_buffer[g.tensor(nd.output) - g.tensors.data()];
+        EXPECT_TRUE(live(ob));
+        if (mp.weight_buffer[i] >= 0) {
+          EXPECT_TRUE(live(mp.weight_buffer[i]));
+          EXPECT_LE(mp.buffers[mp.weight_buffer[i]].first + 1, s + 1);
+        }
+        for (size_t k = 0; k < nd.inputs.size(); ++k) {
+          const int ib = mp.tensor_buffer[g.tensor(nd.inputs[k]) - g.tensors.data()];
+          EXPECT_TRUE(live(ib));
+          // Producers run before consumers.
+          const int p = g.producer(nd.inputs[k]);
+          if (p >= 0) {
+            EXPECT_LT(step[p], s);
           }
-          for (size_t k = 0; k < nd.inputs.size(); ++k) {
-            const int ib = mp.tensor_buffer[g.tensor(nd.inputs[k]) - g.tensors.data()];
-            EXPECT_TRUE(live(ib));
-            // Producers run before consumers.
-            const int p = g.producer(nd.inputs[k]);
-            if (p >= 0) {
-              EXPECT_LT(step[p], s);
-            }
-            if (ib == ob) {
-              EXPECT_TRUE(opt.inplace_eltwise);
-              continue;
-            }
-            const Placement& pi = mp.plan.place[ib];
-            const Placement& po = mp.plan.place[ob];
-            EXPECT_TRUE(pi.offset + mp.buffers[ib].size <= po.offset ||
-                        po.offset + mp.buffers[ob].size <= pi.offset);
+          if (ib == ob) {
+            EXPECT_TRUE(opt.inplace_eltwise);
+            continue;
           }
+          const Placement& pi = mp.plan.place[ib];
+          const Placement& po = mp.plan.place[ob];
+          EXPECT_TRUE(pi.offset + mp.buffers[ib].size <= po.offset ||
+                      po.offset + mp.buffers[ob].size <= pi.offset);
         }
       }
+    }
   }
 }
 
