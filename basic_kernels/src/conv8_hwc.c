@@ -118,10 +118,10 @@ typedef struct {
  * channel's row). */
 #define RQ4(a, b, c, d) RQ4_IN(a, b, c, d, "t5", "t6", "a1")
 /* RQ4 with {m, rnd, sh} loaded into the registers M, R, S. */
-#define RQ4_IN(a, b, c, d, M, R, S)                                                        \
-  LWI(M, "t0", "4")                                                                        \
-  LWI(R, "t0", "4") LWI(S, "t0", "8") OP4("mulh", a, b, c, d, M) OP4("add", a, b, c, d, R) \
-      OP4("sra", a, b, c, d, S)
+#define RQ4_IN(a, b, c, d, M, R, S) \
+  LWI(M, "t0", "4")                 \
+  LWI(R, "t0", "4")                 \
+  LWI(S, "t0", "8") OP4("mulh", a, b, c, d, M) OP4("add", a, b, c, d, R) OP4("sra", a, b, c, d, S)
 /* "op x, x, r" for each of the 4 registers x. */
 #define OP4(op, a, b, c, d, r)                                                                    \
   op " " a ", " a ", " r "\n " op " " b ", " b ", " r "\n " op " " c ", " c ", " r "\n " op " " d \
@@ -136,6 +136,19 @@ typedef struct {
   PMAX(d, "t1") PMIN(a, "t2") PMIN(b, "t2") PMIN(c, "t2") PMIN(d, "t2") ST4(a, b, c, d)
 #define FIN4U(a, b, c, d) \
   RQ4(a, b, c, d) CLIPUR(a, "t2") CLIPUR(b, "t2") CLIPUR(c, "t2") CLIPUR(d, "t2") ST4(a, b, c, d)
+/* One word of a 4x4 step: 4 pixel loads (a0, a2, a3, t6: t0, t1), 4 weight loads (a1: t2..t5),
+ * 16 dot products into s0..s11, a4..a7, every load at least one instruction before its use;
+ * END goes before the last instruction (a hardware loop's end label, or ""). */
+#define WORD4X4(DOTF, END)                                                                    \
+  LW4("t0", "a0")                                                                             \
+  LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2") DOT("s0", "t0", "t2", DOTF)                 \
+      DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1") DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") \
+          DOT("s5", "t1", "t3", DOTF) DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) \
+              DOT("a4", "t0", "t5", DOTF) LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF)         \
+                  LW4("t1", "t6") DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF)     \
+                      DOT("s3", "t1", "t2", DOTF) DOT("s7", "t1", "t3", DOTF)                 \
+                          DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF)           \
+                              DOT("a6", "t0", "t5", DOTF) END DOT("a7", "t1", "t5", DOTF)
 /* 28 live registers in the loop (16 sums, 6 temporaries, 4 pixel pointers, the weight
  * pointer, the row advance): the statement takes one pointer to its arguments, saves it on
  * the stack and names every register itself (as conv_hwc.c); the inner loop's count, set up
@@ -158,14 +171,7 @@ typedef struct {
       ".balign 4\n.option push\n.option norvc\n"                                                 \
       ".insn i 0x7b, 4, x1, t0, 58\n" /* lp.setup L1, k: 29 instructions */                     \
       ".insn i 0x7b, 4, x0, tp, 48\n" /* lp.setup L0, n: 24 instructions */                     \
-      LW4("t0", "a0") LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2")                            \
-      DOT("s0", "t0", "t2", DOTF) DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1")                    \
-      DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") DOT("s5", "t1", "t3", DOTF)                    \
-      DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) DOT("a4", "t0", "t5", DOTF)        \
-      LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF) LW4("t1", "t6")                                \
-      DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF) DOT("s3", "t1", "t2", DOTF)        \
-      DOT("s7", "t1", "t3", DOTF) DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF)      \
-      DOT("a6", "t0", "t5", DOTF) DOT("a7", "t1", "t5", DOTF)                                    \
+      WORD4X4(DOTF, "") \
       "add a0, a0, ra\n add a2, a2, ra\n add a3, a3, ra\n add t6, t6, ra\n"                      \
       ".option pop\n"                                                                            \
       "lw a0, 12(sp)\n lw tp, 8(sp)\n"                                                           \
@@ -295,14 +301,7 @@ typedef struct {
       "lw a4, 48(tp)\n lw a5, 52(tp)\n lw a6, 56(tp)\n lw a7, 60(tp)\n"                  \
       "lw t0, 72(tp)\n lw a1, 68(tp)\n"                                                  \
       LPSETUP(0, 5, ".Lws%=", ".Lwe%=") /* lp.setup L0, t0 (n) */                        \
-      LW4("t0", "a0") LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2")                    \
-      DOT("s0", "t0", "t2", DOTF) DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1")            \
-      DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") DOT("s5", "t1", "t3", DOTF)            \
-      DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) DOT("a4", "t0", "t5", DOTF) \
-      LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF) LW4("t1", "t6")                        \
-      DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF) DOT("s3", "t1", "t2", DOTF) \
-      DOT("s7", "t1", "t3", DOTF) DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF) \
-      DOT("a6", "t0", "t5", DOTF) ".Lwe%=: " DOT("a7", "t1", "t5", DOTF)                 \
+      WORD4X4(DOTF, ".Lwe%=: ") \
       "lw ra, 76(tp)\n lw t0, 84(tp)\n lw t2, 92(tp)\n" LO "lw t3, 96(tp)\n lw t4, 100(tp)\n" \
       "add a0, a0, ra\n add a2, a2, ra\n add a3, a3, ra\n add t6, t6, ra\n"              \
       "addi ra, t3, 4\n sw ra, 96(tp)\n"                                                 \
