@@ -18,7 +18,7 @@ add_executable(explore_test
   explore_int8_test.cc
   ${explore_cli_sources})
 target_include_directories(explore_test PRIVATE ${PROJECT_SOURCE_DIR}/autotiler)
-target_link_libraries(explore_test PRIVATE at_explore_flow at_front at_front_onnx at_quant yaml-cpp
+target_link_libraries(explore_test PRIVATE at_explore_flow at_front at_front_onnx at_quant at_test_quantize yaml-cpp
   GTest::gtest_main)
 target_compile_definitions(explore_test PRIVATE
   AT_EXPLORE_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

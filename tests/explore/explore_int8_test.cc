@@ -15,6 +15,7 @@
 #include "flow/toolchain.h"
 #include "front/parse.h"
 #include "quant/quantize.h"
+#include "quantize_random.h"
 #include "ref/float_ref.h"
 #include "ref/int8_executor.h"
 #include "ref/weights.h"
@@ -63,33 +64,9 @@ nodes:
 )";
 
 void quantized_tiny(quant::Quantized* q, std::vector<int16_t>* input) {
-  Graph g;
   std::string err;
-  ASSERT_TRUE(parse_graph_text(kFloatGraph, "tiny8.yaml", &g, &err)) << err;
-  ref::WeightSet w;
-  ASSERT_TRUE(ref::load_weights(g, "", &w, &err)) << err;
-  quant::FloatParams fp;
-  for (const ref::NodeParams& p : w.nodes) {
-    fp.weights.push_back(p.weights_f);
-    fp.bias.push_back(p.bias_f);
-  }
-  const quant::FloatRunner run = [&](const std::vector<float>& x,
-                                     std::vector<std::vector<float>>* o,
-                                     std::string* e) { return ref::run_float_real(g, w, x, o, e); };
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> u(0, 1);
-  std::vector<quant::CalibInput> calib(4);
-  for (quant::CalibInput& c : calib) {
-    c.real.resize(size_t(g.tensor(g.input.tensor)->shape.elems()));
-    for (float& v : c.real) v = u(rng);
-  }
-  quant::QuantizeOptions qo;
-  qo.scheme = quant::Scheme::kInt8;
-  ASSERT_TRUE(quant::quantize(g, fp, run, calib, qo, q, &err)) << err;
-  std::vector<float> x(calib[0].real.size());
-  for (float& v : x) v = u(rng);
-  const std::vector<int32_t> xq = ref::quantize_input(x, *q->g.tensor(q->g.input.tensor));
-  input->assign(xq.begin(), xq.end());
+  ASSERT_TRUE(at::test::quantize_graph_text(kFloatGraph, "tiny8.yaml", 7, 4, q, input, &err, 0))
+      << err;
 }
 
 TEST(ExploreInt8, ReportOfAQuantisedGraphOnTheEmulator) {
