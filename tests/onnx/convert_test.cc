@@ -169,9 +169,10 @@ TEST(OnnxConvert, DepthwiseAndGroups) {
   g2.random_init("w", {4, 2, 3, 3});
   g2.node("Conv", {"x", "w"}, {"y"}, "g").i("group", 2);
   g2.output("y");
-  EXPECT_EQ(error_of(g2),
-            "m.onnx: node 'g' (Conv, opset 13): error: group 2 is not supported: only "
-            "1 (dense) or the input channels (depthwise)\n");
+  Layers gs;
+  ASSERT_EQ(convert_model(g2, &gs), "");
+  EXPECT_EQ(gs.layers[0].group, 2);
+  EXPECT_EQ(dims_str(*gs.dims("y")), "[1,4,3,3]");
 }
 
 TEST(OnnxConvert, BatchNormFoldsIntoConvOrBecomesDepthwise) {

@@ -34,15 +34,17 @@ struct Gen {
   void conv(int folded = 0) {
     const int kh = pick(1 + folded, 3), kw = pick(1 + folded, 3), sh = pick(1, 2), sw = pick(1, 2);
     const bool dw = pick(0, 2) == 0 && c > 1;
-    const int64_t out = dw ? c : pick(1, 6);
+    // Grouped (neither dense nor depthwise): 2 groups of c / 2 input channels.
+    const int64_t groups = dw ? c : (c % 2 == 0 && c > 2 && pick(0, 2) == 0 ? 2 : 1);
+    const int64_t out = dw ? c : groups * pick(1, 3);
     std::vector<int64_t> pads = {pick(0, kh - 1 - folded), pick(0, kw - 1 - folded),
                                  pick(0, kh - 1 - folded), pick(0, kw - 1 - folded)};
     if (h + pads[0] + pads[2] < kh || w + pads[1] + pads[3] < kw) return;
-    const std::string wt = b.random_init(fresh("w"), {out, dw ? 1 : c, kh, kw});
+    const std::string wt = b.random_init(fresh("w"), {out, c / groups, kh, kw});
     std::vector<std::string> in = {x, wt};
     if (pick(0, 1)) in.push_back(b.random_init(fresh("b"), {out}, 0.2f));
     const std::string y = fresh("conv");
-    b.node("Conv", in, {y}).ints("pads", pads).ints("strides", {sh, sw}).i("group", dw ? c : 1);
+    b.node("Conv", in, {y}).ints("pads", pads).ints("strides", {sh, sw}).i("group", groups);
     h = (h + pads[0] + pads[2] - kh) / sh + 1;
     w = (w + pads[1] + pads[3] - kw) / sw + 1;
     c = out;

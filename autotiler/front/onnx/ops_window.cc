@@ -105,9 +105,6 @@ bool convert_conv(OpCtx& c) {
   if (group < 1 || cin % group != 0 || m % group != 0)
     return c.error("group " + std::to_string(group) + " must divide the input channels (" +
                    std::to_string(cin) + ") and the output channels (" + std::to_string(m) + ")");
-  if (group != 1 && group != cin)
-    return c.error("group " + std::to_string(group) +
-                   " is not supported: only 1 (dense) or the input channels (depthwise)");
   if (w->dims[1] != cin / group)
     return c.error("weights " + dims_str(w->dims) + " do not match " + std::to_string(cin) +
                    " input channels in " + std::to_string(group) + " group(s)");
