@@ -423,9 +423,9 @@ bool calibrate(const CalibrationOptions& opt, CalibrationResult* out, std::strin
           }
           *err = std::string("calibration: too few samples for a ") +
                  to_string(x.samples.front().nk.kind) + " row (" +
-                 std::to_string(x.samples.size()) + " nodes of " +
-                 std::to_string(x.shapes.size()) + " shapes for " +
-                 std::to_string(x.coef.size()) + " coefficients): try more --plans";
+                 std::to_string(x.samples.size()) + " nodes of " + std::to_string(x.shapes.size()) +
+                 " shapes for " + std::to_string(x.coef.size()) +
+                 " coefficients): try more --plans";
           return false;
         }
       }

@@ -139,16 +139,17 @@ typedef struct {
 /* One word of a 4x4 step: 4 pixel loads (a0, a2, a3, t6: t0, t1), 4 weight loads (a1: t2..t5),
  * 16 dot products into s0..s11, a4..a7, every load at least one instruction before its use;
  * END goes before the last instruction (a hardware loop's end label, or ""). */
-#define WORD4X4(DOTF, END)                                                                    \
-  LW4("t0", "a0")                                                                             \
-  LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2") DOT("s0", "t0", "t2", DOTF)                 \
-      DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1") DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") \
-          DOT("s5", "t1", "t3", DOTF) DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) \
-              DOT("a4", "t0", "t5", DOTF) LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF)         \
-                  LW4("t1", "t6") DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF)     \
-                      DOT("s3", "t1", "t2", DOTF) DOT("s7", "t1", "t3", DOTF)                 \
-                          DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF)           \
-                              DOT("a6", "t0", "t5", DOTF) END DOT("a7", "t1", "t5", DOTF)
+/* clang-format off */
+#define WORD4X4(DOTF, END)                                                                  \
+  LW4("t0", "a0") LW4("t2", "a1") LW4("t3", "a1") LW4("t1", "a2")                          \
+  DOT("s0", "t0", "t2", DOTF) DOT("s4", "t0", "t3", DOTF) LW4("t4", "a1")                  \
+  DOT("s1", "t1", "t2", DOTF) LW4("t5", "a1") DOT("s5", "t1", "t3", DOTF)                  \
+  DOT("s8", "t0", "t4", DOTF) DOT("s9", "t1", "t4", DOTF) DOT("a4", "t0", "t5", DOTF)      \
+  LW4("t0", "a3") DOT("a5", "t1", "t5", DOTF) LW4("t1", "t6")                              \
+  DOT("s2", "t0", "t2", DOTF) DOT("s6", "t0", "t3", DOTF) DOT("s3", "t1", "t2", DOTF)      \
+  DOT("s7", "t1", "t3", DOTF) DOT("s10", "t0", "t4", DOTF) DOT("s11", "t1", "t4", DOTF)    \
+  DOT("a6", "t0", "t5", DOTF) END DOT("a7", "t1", "t5", DOTF)
+/* clang-format on */
 /* 28 live registers in the loop (16 sums, 6 temporaries, 4 pixel pointers, the weight
  * pointer, the row advance): the statement takes one pointer to its arguments, saves it on
  * the stack and names every register itself (as conv_hwc.c); the inner loop's count, set up
