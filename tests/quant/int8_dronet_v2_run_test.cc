@@ -55,6 +55,14 @@ class Int8DronetV2 : public ::testing::Test {
     return {};
   }
 
+  // The first frame of test_2 as the graph's input (a HiMax frame, cropped as the graph says).
+  static void first_test2_frame(std::vector<int16_t>* x) {
+    const std::vector<std::string> t2 = set("test_2");
+    ASSERT_FALSE(t2.empty());
+    std::string err;
+    ASSERT_TRUE(ref::load_input(q_->g, t2.front(), x, &err)) << err;
+  }
+
   // One frame through generate and run on target: bit-exact with the reference.
   static void run_frame(Target target, const std::string& path, std::vector<OutputValues>* out) {
     std::vector<int16_t> x;
@@ -120,11 +128,9 @@ TEST_F(Int8DronetV2, EmuBitExactAndAsTheHost) {
 // peak within the capacity (docs/int8.md: 155.0 KB, 93% of the L3 time hidden).
 TEST_F(Int8DronetV2, StreamedWeightsWithinTwoHundredKilobytes) {
   if (!why_.empty()) GTEST_SKIP() << why_;
-  const std::vector<std::string> t2 = set("test_2");
-  ASSERT_FALSE(t2.empty());
   std::vector<int16_t> x;
+  ASSERT_NO_FATAL_FAILURE(first_test2_frame(&x));
   std::string err;
-  ASSERT_TRUE(ref::load_input(q_->g, t2.front(), &x, &err)) << err;
   std::vector<OutputValues> first;
   for (Target target : {Target::kHost, Target::kEmu}) {
     std::string why;
@@ -157,11 +163,9 @@ TEST_F(Int8DronetV2, StreamedWeightsWithinTwoHundredKilobytes) {
 // (docs/board.md; the layers below 3,000 cycles differ by several percent there).
 TEST_F(Int8DronetV2, PmsisAsTheRuntimeApi) {
   if (!why_.empty()) GTEST_SKIP() << why_;
-  const std::vector<std::string> t2 = set("test_2");
-  ASSERT_FALSE(t2.empty());
   std::vector<int16_t> x;
+  ASSERT_NO_FATAL_FAILURE(first_test2_frame(&x));
   std::string err;
-  ASSERT_TRUE(ref::load_input(q_->g, t2.front(), &x, &err)) << err;
   for (Target target : {Target::kHost, Target::kEmu}) {
     std::string why;
     if (target == Target::kEmu && !target_available(target, &why)) GTEST_SKIP() << why;
